@@ -1,0 +1,38 @@
+cmake_minimum_required(VERSION 3.25)
+project(virtual_grove VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(GROVE_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(GROVE_BUILD_BENCHMARKS "Build the Google Benchmark suites" ON)
+option(GROVE_WERROR "Treat warnings as errors (CI)" OFF)
+
+add_compile_options(-Wall -Wextra)
+# g++ 12 reports -Wrestrict false positives inside std::string's operator+ at -O2/-O3
+# (GCC bug 105329); nothing in our code triggers the real diagnostic.
+add_compile_options(-Wno-restrict)
+if(GROVE_WERROR)
+  add_compile_options(-Werror)
+endif()
+
+# Every find_package of the project lives here.
+include(cmake/Dependencies.cmake)
+
+# Libraries, bottom to top; dependencies point down only.
+add_subdirectory(core)
+add_subdirectory(scenes)
+add_subdirectory(app)
+
+if(GROVE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(GROVE_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,64 @@
+#include "app/scenario.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include "core/error.h"
+#include "core/file_io.h"
+#include "core/version.h"
+
+namespace grove::app {
+
+void Scenario::Visit(core::FieldVisitor& v) {
+  std::string program_version = core::kVersion;  // written for the record; ignored on reading
+  v.Name("program_version", program_version);
+  v.Name("name", name);
+  v.Seed("seed", seed);
+  v.Section("grove", [&](core::FieldVisitor& s) { grove.Visit(s); });
+}
+
+Scenario ParseScenario(const std::string& text, const std::string& file,
+                       const std::string& default_name) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw core::InputError(core::Problem{file, e.mark.line + 1, e.mark.column + 1, "",
+                                         "YAML syntax error: " + e.msg});
+  }
+  if (!root.IsDefined() || root.IsNull()) {
+    throw core::InputError(core::Problem{
+        file, 1, 1, "", "the scenario is empty; expected a mapping such as 'name: my_run'"});
+  }
+  if (!root.IsMap()) {
+    throw core::InputError(core::Problem{file, root.Mark().line + 1, root.Mark().column + 1, "",
+                                         "a scenario is a mapping of keys to values"});
+  }
+  Scenario scenario;
+  if (!default_name.empty()) scenario.name = default_name;
+  std::vector<core::Problem> problems;
+  core::YamlReader reader(root, file, "", &problems);
+  scenario.Visit(reader);
+  reader.ReportUnknownKeys();
+  if (!problems.empty()) throw core::InputError(std::move(problems));
+  return scenario;
+}
+
+Scenario LoadScenario(const std::filesystem::path& file) {
+  // The file's stem names a scenario without a name, when it is a valid name.
+  std::string stem = file.stem().string();
+  std::vector<core::Problem> bad_stem;
+  core::Validator(&bad_stem).Name("name", stem);
+  return ParseScenario(core::ReadFile(file), file.string(), bad_stem.empty() ? stem : "");
+}
+
+std::string ResolvedScenarioYaml(const Scenario& scenario) {
+  Scenario copy = scenario;
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  core::YamlWriter writer(&out);
+  copy.Visit(writer);
+  out << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+}  // namespace grove::app

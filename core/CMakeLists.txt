@@ -1,0 +1,13 @@
+configure_file(version.h.in ${CMAKE_BINARY_DIR}/generated/core/version.h @ONLY)
+
+add_library(grove_core
+  config.cc
+  error.cc
+  file_io.cc
+  plucker.cc
+  png.cc
+  pose.cc
+  rng.cc
+)
+target_include_directories(grove_core PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(grove_core PUBLIC Eigen3::Eigen yaml-cpp PRIVATE PNG::PNG)

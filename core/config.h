@@ -1,0 +1,135 @@
+// Options structs list their fields once, in `Visit(FieldVisitor&)`; the visitors below read them
+// from YAML (with file/line/key errors), write them back resolved, or validate them in memory.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/error.h"
+
+namespace YAML {
+class Node;
+class Emitter;
+}  // namespace YAML
+
+namespace grove::core {
+
+// A closed range [min, max] drawn from per item (e.g. a tree's height).
+struct Interval {
+  double min = 0.0;
+  double max = 0.0;
+  double Lerp(double t) const { return min + t * (max - min); }
+};
+
+struct IntInterval {
+  int min = 0;
+  int max = 0;
+};
+
+class FieldVisitor {
+ public:
+  virtual ~FieldVisitor() = default;
+
+  // Each field: its key, the value to read into or write from, and its allowed range.
+  virtual void Real(std::string_view key, double& value, double min, double max) = 0;
+  virtual void Integer(std::string_view key, int& value, int min, int max) = 0;
+  virtual void Seed(std::string_view key, std::uint64_t& value) = 0;
+  virtual void Boolean(std::string_view key, bool& value) = 0;
+  // Free text matching [A-Za-z0-9_.-]+ (it may become a folder name).
+  virtual void Name(std::string_view key, std::string& value) = 0;
+  virtual void Choice(std::string_view key, std::string& value,
+                      std::span<const std::string_view> allowed) = 0;
+  // [lo, hi] with min <= lo <= hi <= max; a single number means lo = hi.
+  virtual void RealInterval(std::string_view key, Interval& value, double min, double max) = 0;
+  virtual void IntegerInterval(std::string_view key, IntInterval& value, int min, int max) = 0;
+  // A nested mapping, its fields listed by `fields`.
+  virtual void Section(std::string_view key, const std::function<void(FieldVisitor&)>& fields) = 0;
+  // A check across fields; reported at `key` of the current section when `ok` is false.
+  virtual void Require(bool ok, std::string_view key, std::string_view message) = 0;
+};
+
+// Reads a mapping node; collects every problem instead of stopping at the first.
+class YamlReader final : public FieldVisitor {
+ public:
+  // `path` is the dotted key path of `node` ("" at the top).
+  YamlReader(const YAML::Node& node, std::string file, std::string path,
+             std::vector<Problem>* problems);
+  ~YamlReader() override;
+
+  void Real(std::string_view key, double& value, double min, double max) override;
+  void Integer(std::string_view key, int& value, int min, int max) override;
+  void Seed(std::string_view key, std::uint64_t& value) override;
+  void Boolean(std::string_view key, bool& value) override;
+  void Name(std::string_view key, std::string& value) override;
+  void Choice(std::string_view key, std::string& value,
+              std::span<const std::string_view> allowed) override;
+  void RealInterval(std::string_view key, Interval& value, double min, double max) override;
+  void IntegerInterval(std::string_view key, IntInterval& value, int min, int max) override;
+  void Section(std::string_view key, const std::function<void(FieldVisitor&)>& fields) override;
+  void Require(bool ok, std::string_view key, std::string_view message) override;
+
+  // Reports keys of this mapping that no field read, with a "did you mean" suggestion.
+  void ReportUnknownKeys();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Writes every field (defaults included) as YAML.
+class YamlWriter final : public FieldVisitor {
+ public:
+  explicit YamlWriter(YAML::Emitter* out) : out_(out) {}
+
+  void Real(std::string_view key, double& value, double min, double max) override;
+  void Integer(std::string_view key, int& value, int min, int max) override;
+  void Seed(std::string_view key, std::uint64_t& value) override;
+  void Boolean(std::string_view key, bool& value) override;
+  void Name(std::string_view key, std::string& value) override;
+  void Choice(std::string_view key, std::string& value,
+              std::span<const std::string_view> allowed) override;
+  void RealInterval(std::string_view key, Interval& value, double min, double max) override;
+  void IntegerInterval(std::string_view key, IntInterval& value, int min, int max) override;
+  void Section(std::string_view key, const std::function<void(FieldVisitor&)>& fields) override;
+  void Require(bool, std::string_view, std::string_view) override {}
+
+ private:
+  YAML::Emitter* out_;
+};
+
+// Checks values already in memory (options built in code) against the same ranges.
+class Validator final : public FieldVisitor {
+ public:
+  explicit Validator(std::vector<Problem>* problems, std::string path = "")
+      : problems_(problems), path_(std::move(path)) {}
+
+  void Real(std::string_view key, double& value, double min, double max) override;
+  void Integer(std::string_view key, int& value, int min, int max) override;
+  void Seed(std::string_view, std::uint64_t&) override {}
+  void Boolean(std::string_view, bool&) override {}
+  void Name(std::string_view key, std::string& value) override;
+  void Choice(std::string_view key, std::string& value,
+              std::span<const std::string_view> allowed) override;
+  void RealInterval(std::string_view key, Interval& value, double min, double max) override;
+  void IntegerInterval(std::string_view key, IntInterval& value, int min, int max) override;
+  void Section(std::string_view key, const std::function<void(FieldVisitor&)>& fields) override;
+  void Require(bool ok, std::string_view key, std::string_view message) override;
+
+ private:
+  void Fail(std::string_view key, std::string message);
+  std::vector<Problem>* problems_;
+  std::string path_;
+};
+
+// Shortest text that reads back as the same double ("0.1", "4", "1e-06").
+std::string FormatReal(double value);
+
+// Edit distance between two keys, for "did you mean" suggestions.
+int EditDistance(std::string_view a, std::string_view b);
+
+}  // namespace grove::core

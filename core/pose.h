@@ -1,0 +1,29 @@
+// Rigid transforms named for what they map: `world_from_camera * p_in_camera = p_in_world`.
+#pragma once
+
+#include <Eigen/Geometry>
+
+namespace grove::core {
+
+struct Rigid3d {
+  Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d translation = Eigen::Vector3d::Zero();
+
+  Rigid3d() = default;
+  Rigid3d(const Eigen::Quaterniond& r, const Eigen::Vector3d& t) : rotation(r.normalized()), translation(t) {}
+
+  // Rotation from roll (x), pitch (y), yaw (z) applied in that order: R = Rz(yaw) Ry(pitch) Rx(roll).
+  static Rigid3d FromRollPitchYaw(double roll, double pitch, double yaw, const Eigen::Vector3d& t);
+
+  Rigid3d Inverse() const;
+  Eigen::Matrix4d ToMatrix() const;
+  Eigen::Vector3d operator*(const Eigen::Vector3d& p) const { return rotation * p + translation; }
+};
+
+// a_from_c = a_from_b * b_from_c.
+Rigid3d operator*(const Rigid3d& a_from_b, const Rigid3d& b_from_c);
+
+// Slerp on rotation, linear on translation; t in [0, 1] goes from a to b.
+Rigid3d Interpolate(const Rigid3d& a, const Rigid3d& b, double t);
+
+}  // namespace grove::core

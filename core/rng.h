@@ -1,0 +1,37 @@
+// Seeded random streams: each component draws from its own stream keyed by
+// (scenario seed, component name, work-item index), never by thread or time.
+#pragma once
+
+#include <cstdint>
+#include <string_view>
+
+namespace grove::core {
+
+// xoshiro256** seeded through SplitMix64; samplers are our own so results do not
+// depend on the standard library's distributions.
+class Rng {
+ public:
+  static Rng Stream(std::uint64_t seed, std::string_view component, std::uint64_t index = 0);
+  explicit Rng(std::uint64_t seed);
+
+  std::uint64_t NextU64();
+  double Uniform();                      // [0, 1), 53 random bits
+  double Uniform(double lo, double hi);  // [lo, hi)
+  int UniformInt(int lo, int hi);        // [lo, hi], unbiased
+  double Normal();                       // standard normal (Box–Muller)
+  double Normal(double mean, double sigma) { return mean + sigma * Normal(); }
+  bool Bernoulli(double p) { return Uniform() < p; }
+
+ private:
+  std::uint64_t s_[4];
+  bool has_spare_normal_ = false;
+  double spare_normal_ = 0.0;
+};
+
+// FNV-1a of a byte string (stable across platforms and runs).
+std::uint64_t Fnv1a64(std::string_view bytes);
+
+// One step of SplitMix64: a well-mixed 64-bit value of `x`.
+std::uint64_t SplitMix64(std::uint64_t x);
+
+}  // namespace grove::core

@@ -1,0 +1,326 @@
+#include "scenes/grove.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "core/error.h"
+#include "core/rng.h"
+#include "scenes/hull.h"
+#include "scenes/textures.h"
+
+namespace grove::scenes {
+namespace {
+
+using Eigen::Vector2d;
+using Eigen::Vector3d;
+using Eigen::Vector3f;
+constexpr double kPi = std::numbers::pi;
+constexpr double kDegToRad = kPi / 180.0;
+constexpr int kHullLevel = 6;       // envelope samples for the hull volume (40 962 points)
+constexpr int kFruitLevel = 2;      // fruit sphere subdivisions (320 triangles)
+constexpr int kFruitTries = 100;    // placement attempts before a fruit is given up
+
+Vector3d RandomUnitVector(core::Rng& rng) {
+  Vector3d v;
+  do {
+    v = {rng.Normal(), rng.Normal(), rng.Normal()};
+  } while (v.squaredNorm() < 1e-12);
+  return v.normalized();
+}
+
+// Samples points on a surface mesh uniformly by area.
+class SurfaceSampler {
+ public:
+  explicit SurfaceSampler(const Mesh& mesh) : mesh_(mesh) {
+    cumulative_.reserve(mesh.triangles.size());
+    double total = 0.0;
+    for (const auto& t : mesh.triangles) {
+      const Vector3d a = mesh.positions[t[0]].cast<double>();
+      const Vector3d n = (mesh.positions[t[1]].cast<double>() - a).cross(mesh.positions[t[2]].cast<double>() - a);
+      total += 0.5 * n.norm();
+      cumulative_.push_back(total);
+      normals_.push_back(n.norm() > 0 ? Vector3d(n.normalized()) : Vector3d::UnitZ());
+    }
+  }
+  double area() const { return cumulative_.empty() ? 0.0 : cumulative_.back(); }
+
+  // A point on the surface and the outward normal of its face.
+  std::pair<Vector3d, Vector3d> Sample(core::Rng& rng) const {
+    const double target = rng.Uniform() * area();
+    const size_t face = std::min<size_t>(
+        std::upper_bound(cumulative_.begin(), cumulative_.end(), target) - cumulative_.begin(),
+        cumulative_.size() - 1);
+    const auto& t = mesh_.triangles[face];
+    double u = rng.Uniform(), v = rng.Uniform();
+    if (u + v > 1.0) u = 1.0 - u, v = 1.0 - v;
+    const Vector3d a = mesh_.positions[t[0]].cast<double>();
+    const Vector3d p = a + u * (mesh_.positions[t[1]].cast<double>() - a) +
+                       v * (mesh_.positions[t[2]].cast<double>() - a);
+    return {p, normals_[face]};
+  }
+
+ private:
+  const Mesh& mesh_;
+  std::vector<double> cumulative_;
+  std::vector<Vector3d> normals_;
+};
+
+// A leaf normal drawn from the configured leaf-angle distribution, facing `outward`'s side.
+Vector3d LeafNormal(const LeafOptions& o, const Vector3d& outward, core::Rng& rng) {
+  if (o.angle_distribution == "outward") {
+    const double tilt = std::min(std::abs(rng.Normal()) * o.outward_tilt_sigma_deg * kDegToRad, 0.49 * kPi);
+    const double spin = rng.Uniform(0.0, 2.0 * kPi);
+    const Vector3d e1 = outward.unitOrthogonal(), e2 = outward.cross(e1);
+    return (std::cos(tilt) * outward + std::sin(tilt) * (std::cos(spin) * e1 + std::sin(spin) * e2)).normalized();
+  }
+  // Inclination θ of the normal from the zenith, density g(θ) on [0, π/2] (de Wit's forms).
+  const auto density = [&](double theta) {
+    if (o.angle_distribution == "spherical") return std::sin(theta);
+    if (o.angle_distribution == "planophile") return (1.0 + std::cos(2.0 * theta)) / 2.0;
+    return (1.0 - std::cos(2.0 * theta)) / 2.0;  // erectophile
+  };
+  double theta = 0.0;
+  do {
+    theta = rng.Uniform(0.0, kPi / 2.0);
+  } while (rng.Uniform() > density(theta));
+  const double azimuth = rng.Uniform(0.0, 2.0 * kPi);
+  Vector3d n(std::sin(theta) * std::cos(azimuth), std::sin(theta) * std::sin(azimuth), std::cos(theta));
+  return n.dot(outward) < 0.0 ? Vector3d(-n) : n;
+}
+
+void AppendLeafQuad(const Vector3d& center, const Vector3d& normal, const Vector3d& axis,
+                    double length, int variant, std::uint32_t id, Mesh* mesh) {
+  const Vector3d a = axis * (0.5 * length);
+  const Vector3d b = normal.cross(axis) * (0.25 * length);  // tiles are twice as long as wide
+  const float v0 = static_cast<float>(variant) / kLeafVariants;
+  const float v1 = static_cast<float>(variant + 1) / kLeafVariants;
+  const auto base = static_cast<std::uint32_t>(mesh->positions.size());
+  const Vector3d corners[4] = {center - a - b, center + a - b, center + a + b, center - a + b};
+  const Eigen::Vector2f uvs[4] = {{0.0f, v0}, {1.0f, v0}, {1.0f, v1}, {0.0f, v1}};
+  for (int i = 0; i < 4; ++i) {
+    mesh->positions.push_back(corners[i].cast<float>());
+    mesh->normals.push_back(normal.cast<float>());
+    mesh->uvs.push_back(uvs[i]);
+    mesh->ids.push_back(id);
+  }
+  mesh->triangles.push_back({base, base + 1, base + 2});
+  mesh->triangles.push_back({base, base + 2, base + 3});
+}
+
+Mesh MakeTrunk(const Vector3d& foot, double radius, double top_z, int sides, std::uint32_t id) {
+  Mesh m;
+  for (int j = 0; j < sides; ++j) {
+    const double phi = 2.0 * kPi * j / sides;
+    const Vector3f radial(static_cast<float>(std::cos(phi)), static_cast<float>(std::sin(phi)), 0.0f);
+    const Vector3d offset = radius * radial.cast<double>();
+    m.positions.push_back((foot + offset).cast<float>());
+    m.positions.push_back((foot + offset + Vector3d(0, 0, top_z - foot.z())).cast<float>());
+    m.normals.push_back(radial);
+    m.normals.push_back(radial);
+  }
+  for (int j = 0; j < sides; ++j) {
+    const std::uint32_t b0 = 2 * j, t0 = b0 + 1, b1 = 2 * ((j + 1) % sides), t1 = b1 + 1;
+    m.triangles.push_back({b0, b1, t1});
+    m.triangles.push_back({b0, t1, t0});
+  }
+  // Top cap, facing up.
+  const auto cap = static_cast<std::uint32_t>(m.positions.size());
+  m.positions.push_back(Vector3d(foot.x(), foot.y(), top_z).cast<float>());
+  for (int j = 0; j < sides; ++j) m.positions.push_back(m.positions[2 * j + 1]);
+  m.normals.resize(m.positions.size(), Vector3f::UnitZ());
+  for (int j = 0; j < sides; ++j) {
+    m.triangles.push_back({cap, cap + 1 + static_cast<std::uint32_t>(j),
+                           cap + 1 + static_cast<std::uint32_t>((j + 1) % sides)});
+  }
+  m.ids.assign(m.positions.size(), id);
+  return m;
+}
+
+std::shared_ptr<const Crown> MakeCrown(const CanopyOptions& o, const Vector2d& xy, double radius,
+                                       double skirt, double height, core::Rng& rng) {
+  const int bumps = rng.UniformInt(o.bumps.min, o.bumps.max);
+  if (o.model == "height_field") {
+    std::vector<HeightFieldCrown::Bump> list(bumps);
+    for (auto& b : list) {
+      const double r = 0.8 * radius * std::sqrt(rng.Uniform()), phi = rng.Uniform(0.0, 2.0 * kPi);
+      b.offset = {r * std::cos(phi), r * std::sin(phi)};
+      b.amplitude = o.bump_amplitude.Lerp(rng.Uniform());
+      b.width_m = radius * o.bump_width_deg.Lerp(rng.Uniform()) * kDegToRad;
+    }
+    return std::make_shared<HeightFieldCrown>(xy, radius, skirt, height, std::move(list));
+  }
+  std::vector<GaussianCrown::Bump> list(bumps);
+  for (auto& b : list) {
+    b.direction = RandomUnitVector(rng);
+    b.amplitude = o.bump_amplitude.Lerp(rng.Uniform());
+    b.width_rad = o.bump_width_deg.Lerp(rng.Uniform()) * kDegToRad;
+  }
+  return std::make_shared<GaussianCrown>(xy, radius, skirt, height, std::move(list));
+}
+
+std::string TreeName(int tree) {
+  char name[32];
+  std::snprintf(name, sizeof(name), "tree_%04d", tree);
+  return name;
+}
+
+}  // namespace
+
+size_t Grove::TriangleCount() const {
+  size_t n = 0;
+  for (const Part& p : parts) n += p.mesh.TriangleCount();
+  return n;
+}
+
+Grove BuildGrove(const GroveOptions& o, std::uint64_t seed, const ProgressFn& progress) {
+  Grove grove;
+  grove.options = o;
+  grove.seed = seed;
+  const LeafAtlas atlas = MakeLeafAtlas(seed);
+  grove.leaf_atlas = atlas.rgba;
+  grove.ground_texture = MakeGroundTexture(seed);
+  const double leaf_area = o.leaves.leaf_length_m * 0.5 * o.leaves.leaf_length_m * atlas.blade_fraction;
+  const Mesh fruit_sphere = UnitIcosphere(kFruitLevel);
+
+  double x_min = 0, x_max = 0, y_min = 0, y_max = 0, reach = 0;
+  bool any_tree = false;
+  for (int row = 0; row < o.rows; ++row) {
+    for (int index = 0; index < o.trees_per_row; ++index) {
+      const int tree = 1 + row * o.trees_per_row + index;
+      if (progress) progress(tree - 1, o.rows * o.trees_per_row);
+      core::Rng rng = core::Rng::Stream(seed, "scenes.tree", static_cast<std::uint64_t>(tree));
+      if (rng.Bernoulli(o.missing_fraction)) continue;
+      TreeTruth truth;
+      truth.tree = tree;
+      truth.row = row;
+      truth.index = index;
+      truth.replant = rng.Bernoulli(o.replant_fraction);
+      const double scale = truth.replant ? o.replant_scale : 1.0;
+      truth.base = {index * o.tree_spacing_m + o.position_jitter_m * rng.Normal(),
+                    row * o.row_spacing_m + o.position_jitter_m * rng.Normal(), 0.0};
+      const double height = scale * o.canopy.height_m.Lerp(rng.Uniform());
+      const double skirt = scale * o.canopy.skirt_height_m.Lerp(rng.Uniform());
+      const double radius = scale * o.canopy.radius_m.Lerp(rng.Uniform());
+      const double trunk_radius = scale * o.trunk.radius_m.Lerp(rng.Uniform());
+      truth.crown = MakeCrown(o.canopy, truth.base.head<2>(), radius, skirt, height, rng);
+      const Crown& crown = *truth.crown;
+      truth.height_m = crown.TopZ() - truth.base.z();
+      truth.volume_m3 = crown.Volume();
+      {
+        const Mesh fine = crown.Surface(kHullLevel);
+        std::vector<Vector3d> samples;
+        samples.reserve(fine.positions.size());
+        for (const auto& p : fine.positions) samples.push_back(p.cast<double>());
+        truth.hull_volume_m3 = ConvexHullVolume(samples).value_or(0.0);
+      }
+      truth.canopy_id = core::MakeId(core::IdClass::kLeaf, tree, 0);
+
+      // Trunk: from the ground to the crown's middle height.
+      const double trunk_top = skirt + 0.5 * (crown.TopZ() - skirt);
+      Part trunk{TreeName(tree) + "/trunk", Material::kTrunk, core::IdClass::kTrunk, tree,
+                 MakeTrunk(truth.base, trunk_radius, trunk_top, o.trunk.sides,
+                           core::MakeId(core::IdClass::kTrunk, tree, 1))};
+
+      // Leaves in the shell under the envelope.
+      const Mesh foliage = crown.FoliageSurface(o.canopy.mesh_level);
+      const SurfaceSampler surface(foliage);
+      const double leaf_count = o.leaves.area_density_m2_per_m3 * surface.area() *
+                                o.leaves.shell_depth_m / leaf_area;
+      if (leaf_count > core::kMaxInstance) {
+        throw core::InputError(core::Problem{
+            "", 0, 0, "grove.leaves.area_density_m2_per_m3",
+            "tree " + std::to_string(tree) + " would need " + std::to_string(std::lround(leaf_count)) +
+                " leaves, more than the id scheme's 65535 per tree; lower the density or the "
+                "shell depth, or raise leaf_length_m"});
+      }
+      Part leaves{TreeName(tree) + "/leaves", Material::kLeaf, core::IdClass::kLeaf, tree, {}};
+      core::Rng leaf_rng = core::Rng::Stream(seed, "scenes.leaves", static_cast<std::uint64_t>(tree));
+      truth.leaves = static_cast<int>(std::lround(leaf_count));
+      for (int k = 1; k <= truth.leaves; ++k) {
+        const auto [on_surface, outward] = surface.Sample(leaf_rng);
+        const Vector3d center = on_surface - leaf_rng.Uniform(0.0, o.leaves.shell_depth_m) * outward;
+        const Vector3d normal = LeafNormal(o.leaves, outward, leaf_rng);
+        const Vector3d e1 = normal.unitOrthogonal(), e2 = normal.cross(e1);
+        const double spin = leaf_rng.Uniform(0.0, 2.0 * kPi);
+        const Vector3d axis = std::cos(spin) * e1 + std::sin(spin) * e2;
+        const int variant = leaf_rng.UniformInt(0, kLeafVariants - 1);
+        AppendLeafQuad(center, normal, axis, o.leaves.leaf_length_m, variant,
+                       core::MakeId(core::IdClass::kLeaf, tree, static_cast<std::uint32_t>(k)), &leaves.mesh);
+      }
+
+      // Fruit inside the shell, not overlapping each other.
+      Part ripe{TreeName(tree) + "/fruit_ripe", Material::kRipeFruit, core::IdClass::kFruit, tree, {}};
+      Part unripe{TreeName(tree) + "/fruit_unripe", Material::kUnripeFruit, core::IdClass::kFruit, tree, {}};
+      core::Rng fruit_rng = core::Rng::Stream(seed, "scenes.fruit", static_cast<std::uint64_t>(tree));
+      std::vector<FruitTruth> placed;
+      for (int k = 0; k < o.fruit.per_tree; ++k) {
+        const double r = o.fruit.radius_m.Lerp(fruit_rng.Uniform());
+        const bool is_ripe = fruit_rng.Bernoulli(o.fruit.ripe_fraction);
+        bool done = false;
+        for (int attempt = 0; attempt < kFruitTries && !done; ++attempt) {
+          const auto [on_surface, outward] = surface.Sample(fruit_rng);
+          const double depth = fruit_rng.Uniform(r, std::max(r, o.leaves.shell_depth_m));
+          const Vector3d c = on_surface - depth * outward;
+          const bool free = std::none_of(placed.begin(), placed.end(), [&](const FruitTruth& f) {
+            return (f.center - c).norm() < f.radius_m + r;
+          });
+          if (!free || c.z() - r < 0.0) continue;
+          FruitTruth f;
+          f.id = core::MakeId(core::IdClass::kFruit, tree, static_cast<std::uint32_t>(placed.size() + 1));
+          f.tree = tree;
+          f.center = c;
+          f.radius_m = r;
+          f.ripe = is_ripe;
+          placed.push_back(f);
+          Mesh sphere = fruit_sphere;
+          for (auto& p : sphere.positions) p = (c + r * p.cast<double>()).cast<float>();
+          sphere.ids.assign(sphere.positions.size(), f.id);
+          (is_ripe ? ripe : unripe).mesh.Append(sphere);
+          done = true;
+        }
+        if (!done) ++grove.fruit_placement_failures;
+      }
+      truth.fruits = static_cast<int>(placed.size());
+      grove.fruits.insert(grove.fruits.end(), placed.begin(), placed.end());
+
+      grove.parts.push_back(std::move(trunk));
+      grove.parts.push_back(std::move(leaves));
+      for (Part* p : {&ripe, &unripe}) {
+        if (p->mesh.TriangleCount() > 0) grove.parts.push_back(std::move(*p));
+      }
+      if (o.canopy.render_envelope) {
+        Part envelope{TreeName(tree) + "/envelope", Material::kEnvelope, core::IdClass::kLeaf, tree,
+                      crown.Surface(o.canopy.mesh_level)};
+        envelope.mesh.ids.assign(envelope.mesh.positions.size(), truth.canopy_id);
+        grove.parts.push_back(std::move(envelope));
+      }
+
+      const double x = truth.base.x(), y = truth.base.y();
+      x_min = any_tree ? std::min(x_min, x) : x;
+      x_max = any_tree ? std::max(x_max, x) : x;
+      y_min = any_tree ? std::min(y_min, y) : y;
+      y_max = any_tree ? std::max(y_max, y) : y;
+      reach = std::max(reach, radius * (1.0 + std::max(0.0, o.canopy.bump_amplitude.max)));
+      any_tree = true;
+      grove.trees.push_back(std::move(truth));
+    }
+  }
+
+  // Ground: one textured rectangle under the whole grove.
+  const double pad = reach + o.ground.margin_m;
+  const double gx0 = x_min - pad, gx1 = x_max + pad, gy0 = y_min - pad, gy1 = y_max + pad;
+  Part ground{"ground", Material::kGround, core::IdClass::kGround, 0, {}};
+  const double tile = o.ground.texture_tile_m;
+  for (const auto& [x, y] : {std::pair{gx0, gy0}, {gx1, gy0}, {gx1, gy1}, {gx0, gy1}}) {
+    ground.mesh.positions.push_back(Vector3f(static_cast<float>(x), static_cast<float>(y), 0.0f));
+    ground.mesh.normals.push_back(Vector3f::UnitZ());
+    ground.mesh.uvs.push_back(Eigen::Vector2f(static_cast<float>(x / tile), static_cast<float>(-y / tile)));
+    ground.mesh.ids.push_back(core::MakeId(core::IdClass::kGround, 0, 0));
+  }
+  ground.mesh.triangles = {{0, 1, 2}, {0, 2, 3}};
+  grove.parts.insert(grove.parts.begin(), std::move(ground));
+  return grove;
+}
+
+}  // namespace grove::scenes

@@ -1,0 +1,73 @@
+// The virtual grove: every leaf, fruit, trunk and the ground as triangle meshes, plus its truth.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/ids.h"
+#include "core/png.h"
+#include "scenes/crown.h"
+#include "scenes/grove_options.h"
+#include "scenes/mesh.h"
+
+namespace grove::scenes {
+
+enum class Material { kGround, kTrunk, kLeaf, kRipeFruit, kUnripeFruit, kEnvelope };
+
+// One drawable piece: a tree's leaves, its ripe fruit, the ground, … Ids are per vertex.
+struct Part {
+  std::string name;  // e.g. "tree_0003/leaves"
+  Material material = Material::kGround;
+  core::IdClass id_class = core::IdClass::kNothing;
+  int tree = 0;  // 0 for the ground
+  Mesh mesh;
+};
+
+struct TreeTruth {
+  int tree = 0;  // 1-based slot number: 1 + row·trees_per_row + index
+  int row = 0;
+  int index = 0;  // position in its row
+  Eigen::Vector3d base = Eigen::Vector3d::Zero();  // trunk foot on the ground, m
+  bool replant = false;
+  double height_m = 0.0;          // ground to the envelope's top
+  double volume_m3 = 0.0;         // exact envelope volume
+  double hull_volume_m3 = 0.0;    // convex hull of the envelope
+  int leaves = 0;
+  int fruits = 0;
+  std::uint32_t canopy_id = 0;    // the tree's leaf class with instance 0
+  std::shared_ptr<const Crown> crown;
+};
+
+struct FruitTruth {
+  std::uint32_t id = 0;
+  int tree = 0;
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();
+  double radius_m = 0.0;
+  bool ripe = false;
+};
+
+struct Grove {
+  GroveOptions options;
+  std::uint64_t seed = 0;
+  std::vector<Part> parts;
+  std::vector<TreeTruth> trees;
+  std::vector<FruitTruth> fruits;
+  core::Image leaf_atlas;   // RGBA, alpha-tested
+  core::Image ground_texture;  // RGB, repeats every options.ground.texture_tile_m
+  int fruit_placement_failures = 0;  // fruit that found no free spot in the shell
+
+  size_t TriangleCount() const;
+};
+
+// Builds the grove; each tree draws from its own random streams, so a tree does not change
+// when another is added. Throws core::InputError when a tree would exceed the id scheme.
+// `progress` (optional) hears (trees done, trees in the layout) after each tree.
+using ProgressFn = std::function<void(int done, int total)>;
+Grove BuildGrove(const GroveOptions& options, std::uint64_t seed, const ProgressFn& progress = {});
+
+}  // namespace grove::scenes

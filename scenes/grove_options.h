@@ -1,0 +1,85 @@
+// The `grove:` section of a scenario: layout, canopies, leaves, fruit, ground and light.
+// Rows run along world x (east), one after another along y (north); tree 1 stands at the origin.
+#pragma once
+
+#include <string>
+
+#include "core/config.h"
+
+namespace grove::scenes {
+
+struct OriginOptions {  // the grove origin, where world (0, 0, 0) is
+  double lat_deg = 29.64;
+  double lon_deg = -82.35;
+  double alt_m = 30.0;
+  void Visit(core::FieldVisitor& v);
+};
+
+struct CanopyOptions {
+  std::string model = "gaussian_crown";  // or "height_field" (the dissertation's ch. 9 form)
+  core::Interval height_m{1.5, 3.0};     // ground to the top of the crown
+  core::Interval radius_m{1.0, 1.8};     // horizontal radius before bumps
+  core::Interval skirt_height_m{0.3, 0.5};  // ground to the crown's lowest point
+  core::IntInterval bumps{3, 8};            // Gaussian bumps per crown
+  core::Interval bump_amplitude{-0.2, 0.35};  // relative to the radius
+  core::Interval bump_width_deg{20.0, 45.0};  // angular σ (gaussian_crown); σ = radius·width (height_field)
+  int mesh_level = 4;                          // subdivisions of the envelope mesh
+  bool render_envelope = false;  // draw the envelope itself as an opaque surface (ch. 9's canopy)
+  void Visit(core::FieldVisitor& v);
+};
+
+struct TrunkOptions {
+  core::Interval radius_m{0.05, 0.09};
+  int sides = 12;
+  void Visit(core::FieldVisitor& v);
+};
+
+struct LeafOptions {
+  double area_density_m2_per_m3 = 4.0;  // one-sided leaf area per shell volume
+  double leaf_length_m = 0.07;
+  double shell_depth_m = 0.3;           // leaves grow this deep under the envelope
+  std::string angle_distribution = "outward";  // outward, spherical, planophile, erectophile
+  double outward_tilt_sigma_deg = 30.0;         // spread of "outward" normals about the envelope normal
+  void Visit(core::FieldVisitor& v);
+};
+
+struct FruitOptions {
+  int per_tree = 60;
+  double ripe_fraction = 0.7;
+  core::Interval radius_m{0.035, 0.045};
+  void Visit(core::FieldVisitor& v);
+};
+
+struct GroundOptions {
+  double margin_m = 4.0;        // ground extends this far beyond the outermost crowns
+  double texture_tile_m = 1.0;  // the soil texture repeats at this pitch
+  void Visit(core::FieldVisitor& v);
+};
+
+struct LightOptions {  // read by the camera renderer
+  double sun_elevation_deg = 50.0;
+  double sun_azimuth_deg = 135.0;  // clockwise from north
+  bool shadows = true;
+  void Visit(core::FieldVisitor& v);
+};
+
+struct GroveOptions {
+  int rows = 1;
+  int trees_per_row = 3;
+  double tree_spacing_m = 4.0;  // in-row pitch
+  double row_spacing_m = 4.0;   // between rows
+  double position_jitter_m = 0.0;  // σ of each tree's offset from its grid position
+  double missing_fraction = 0.0;   // share of grid positions with no tree
+  double replant_fraction = 0.0;   // share of trees that are young replants
+  double replant_scale = 0.5;      // size of a replant relative to a grown tree
+  OriginOptions origin;
+  CanopyOptions canopy;
+  TrunkOptions trunk;
+  LeafOptions leaves;
+  FruitOptions fruit;
+  GroundOptions ground;
+  LightOptions light;
+  void Visit(core::FieldVisitor& v);
+};
+
+}  // namespace grove::scenes

@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# The two entry points of the README, each installing what is missing first:
+#   scripts/dev.sh quickstart   build the `grove` command and run scenarios/quickstart.yaml
+#   scripts/dev.sh test         build everything and run the whole test suite
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+mode=${1:-}
+build_dir=${GROVE_BUILD_DIR:-build}
+jobs=${GROVE_JOBS:-$(nproc)}
+werror=OFF
+[[ "${CI:-}" == "true" ]] && werror=ON
+
+configure() {
+  cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DGROVE_WERROR="$werror" "$@" >/dev/null
+}
+
+case "$mode" in
+  quickstart)
+    scripts/install-deps.sh
+    configure -DGROVE_BUILD_TESTS=OFF -DGROVE_BUILD_BENCHMARKS=OFF
+    cmake --build "$build_dir" -j "$jobs" --target grove
+    "$build_dir/app/grove" run scenarios/quickstart.yaml
+    ;;
+  test)
+    scripts/install-deps.sh --test
+    configure -DGROVE_BUILD_TESTS=ON -DGROVE_BUILD_BENCHMARKS=ON
+    cmake --build "$build_dir" -j "$jobs"
+    ctest --test-dir "$build_dir" --output-on-failure -j "$jobs"
+    ;;
+  *)
+    echo "usage: scripts/dev.sh quickstart|test" >&2
+    exit 2
+    ;;
+esac

@@ -1,0 +1,29 @@
+include(GoogleTest)
+
+# grove_test(NAME SOURCES... LIBS libs...)
+function(grove_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES} support/test_support.cc)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    GROVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    GROVE_BINARY="$<TARGET_FILE:grove>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+grove_test(core_test
+  SOURCES core/config_test.cc core/file_io_test.cc core/plucker_test.cc core/png_test.cc
+          core/pose_test.cc core/rng_test.cc
+  LIBS grove_core)
+grove_test(scenes_test
+  SOURCES scenes/crown_test.cc scenes/gltf_test.cc scenes/grove_test.cc
+  LIBS grove_scenes TinyGLTF::TinyGLTF)
+grove_test(app_test
+  SOURCES app/cli_test.cc app/scenario_test.cc
+  LIBS grove_app)
+add_dependencies(app_test grove)
+grove_test(integration_test
+  SOURCES integration/quickstart_test.cc
+  LIBS grove_app)
+add_dependencies(integration_test grove)

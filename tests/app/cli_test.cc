@@ -1,0 +1,129 @@
+// The `grove` command as a user meets it: exit codes, messages and what is left on disk.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "support/test_support.h"
+
+namespace grove::app {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::RunGrove;
+using testing::ScratchDir;
+
+void Write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
+
+struct BadScenario {
+  const char* label;
+  const char* yaml;      // nullptr: the file does not exist
+  const char* expected;  // exact first line of stderr
+};
+
+const BadScenario kBadScenarios[] = {
+    {"syntax error", "name: x\ngrove: {rows: 2\n", "bad.yaml:3:1: YAML syntax error: end of map flow not found"},
+    {"unknown key, near miss", "name: x\ngrove:\n  rowz: 2\n",
+     "bad.yaml:3:3: grove.rowz: unknown key 'rowz' (did you mean 'rows'?)"},
+    {"wrong type", "grove:\n  trees_per_row: many\n",
+     "bad.yaml:2:18: grove.trees_per_row: expected an integer, got 'many'"},
+    {"out of range", "grove:\n  fruit: {ripe_fraction: 1.5}\n",
+     "bad.yaml:2:26: grove.fruit.ripe_fraction: value 1.5 is out of range [0, 1]"},
+    {"negative spacing", "grove:\n  tree_spacing_m: -4\n",
+     "bad.yaml:2:19: grove.tree_spacing_m: value -4 is out of range [0.5, 50]"},
+    {"unknown model", "grove:\n  canopy: {model: gausian_crown}\n",
+     "bad.yaml:2:19: grove.canopy.model: 'gausian_crown' is not one of: gaussian_crown, height_field "
+     "(did you mean 'gaussian_crown'?)"},
+    {"empty file", "", "bad.yaml:1:1: the scenario is empty; expected a mapping such as 'name: my_run'"},
+    {"not a mapping", "- 1\n- 2\n", "bad.yaml:1:1: a scenario is a mapping of keys to values"},
+    {"missing file", nullptr, "bad.yaml: cannot open: No such file or directory"},
+};
+
+void PrintTo(const BadScenario& c, std::ostream* os) { *os << c.label; }
+
+class BadScenarioTest : public ::testing::TestWithParam<BadScenario> {};
+
+TEST_P(BadScenarioTest, ValidateAndRunExit2WithTheMessageAndWriteNothing) {
+  const BadScenario& c = GetParam();
+  ScratchDir dir;
+  if (c.yaml) Write(dir.path() / "bad.yaml", c.yaml);
+  for (const std::string command : {"validate bad.yaml", "run bad.yaml", "run bad.yaml --out out"}) {
+    const auto r = RunGrove(command, dir.path());
+    EXPECT_EQ(r.exit_code, 2) << c.label << ": " << command;
+    EXPECT_EQ(r.err.substr(0, r.err.find('\n')), c.expected) << c.label << ": " << command;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+    EXPECT_FALSE(fs::exists(dir.path() / "results")) << c.label;
+    EXPECT_FALSE(fs::exists(dir.path() / "out")) << c.label;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Table, BadScenarioTest, ::testing::ValuesIn(kBadScenarios),
+                         [](const auto& info) {
+                           std::string name = info.param.label;
+                           for (char& ch : name) if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                           return name;
+                         });
+
+TEST(CliTest, ValidatePrintsEveryProblem) {
+  ScratchDir dir;
+  Write(dir.path() / "s.yaml", "grove:\n  rows: 0\n  row_spacing_m: x\n  leaves: {leaf_lenght_m: 1}\n");
+  const auto r = RunGrove("validate s.yaml", dir.path());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err,
+            "s.yaml:2:9: grove.rows: value 0 is out of range [1, 64]\n"
+            "s.yaml:3:18: grove.row_spacing_m: expected a number, got 'x'\n"
+            "s.yaml:4:12: grove.leaves.leaf_lenght_m: unknown key 'leaf_lenght_m' (did you mean "
+            "'leaf_length_m'?)\n");
+}
+
+TEST(CliTest, ValidScenarioValidatesSilently) {
+  const auto r = RunGrove("validate '" GROVE_SOURCE_DIR "/scenarios/quickstart.yaml'", fs::current_path());
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, "");
+  EXPECT_EQ(r.err, "");
+}
+
+TEST(CliTest, RunRefusesAnExistingFolderAndLeavesItAlone) {
+  ScratchDir dir;
+  Write(dir.path() / "s.yaml", "grove: {trees_per_row: 1, leaves: {area_density_m2_per_m3: 0.2}}\n");
+  fs::create_directories(dir.path() / "taken");
+  Write(dir.path() / "taken/keep.txt", "mine");
+  const auto r = RunGrove("run s.yaml --out taken", dir.path());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "taken: run folder exists already; choose another --out or remove it\n");
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir.path() / "taken"), fs::directory_iterator()), 1);
+}
+
+TEST(CliTest, RunWritesANewFolderEachTimeUnderResults) {
+  ScratchDir dir;
+  Write(dir.path() / "tiny.yaml", "grove: {trees_per_row: 1, leaves: {area_density_m2_per_m3: 0.2}}\n");
+  const auto first = RunGrove("run tiny.yaml", dir.path());
+  const auto second = RunGrove("run tiny.yaml", dir.path());
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  ASSERT_EQ(second.exit_code, 0) << second.err;
+  const std::string a = first.out.substr(0, first.out.size() - 1);  // last line, no newline
+  const std::string b = second.out.substr(0, second.out.size() - 1);
+  EXPECT_EQ(a.rfind("results/tiny/", 0), 0u) << a;  // the file's stem names the scenario
+  EXPECT_NE(a, b);
+  EXPECT_TRUE(fs::exists(dir.path() / a / "truth/grove.glb"));
+  EXPECT_TRUE(fs::exists(dir.path() / b / "scenario.yaml"));
+  EXPECT_NE(first.err.find("grove run: tiny: 1 trees"), std::string::npos) << first.err;
+}
+
+TEST(CliTest, HelpVersionAndUsageErrors) {
+  const fs::path here = fs::current_path();
+  EXPECT_EQ(RunGrove("--version", here).out, "grove 0.1.0\n");
+  const auto help = RunGrove("--help", here);
+  EXPECT_EQ(help.exit_code, 0);
+  EXPECT_NE(help.out.find("validate FILE"), std::string::npos);
+  EXPECT_NE(RunGrove("run --help", here).out.find("usage: grove run"), std::string::npos);
+  EXPECT_NE(RunGrove("validate --help", here).out.find("usage: grove validate"), std::string::npos);
+  const auto unknown = RunGrove("frobnicate", here);
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_EQ(unknown.err, "grove: unknown command 'frobnicate'; see 'grove --help'\n");
+  EXPECT_EQ(RunGrove("run --bogus", here).err, "grove: unknown option '--bogus' for run\n");
+  EXPECT_EQ(RunGrove("", here).exit_code, 2);
+}
+
+}  // namespace
+}  // namespace grove::app

@@ -1,0 +1,47 @@
+// The quickstart end to end: the run folder it leaves is complete, valid and reproducible.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "support/test_support.h"
+
+namespace grove {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string Slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+size_t Lines(const std::string& text) { return static_cast<size_t>(std::count(text.begin(), text.end(), '\n')); }
+
+TEST(QuickstartTest, RunFolderIsCompleteValidAndReproducible) {
+  testing::ScratchDir dir;
+  const std::string scenario = "'" GROVE_SOURCE_DIR "/scenarios/quickstart.yaml'";
+  const auto a = testing::RunGrove("run " + scenario + " --out a", dir.path());
+  const auto b = testing::RunGrove("run " + scenario + " --out b", dir.path());
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  EXPECT_EQ(a.out, "a\n");
+  for (const char* f : {"scenario.yaml", "truth/grove.glb", "truth/canopies.csv", "truth/fruits.csv", "truth/ids.yaml"}) {
+    EXPECT_TRUE(fs::exists(dir.path() / "a" / f)) << f;
+    EXPECT_EQ(Slurp(dir.path() / "a" / f), Slurp(dir.path() / "b" / f)) << f;
+  }
+  EXPECT_EQ(Lines(Slurp(dir.path() / "a/truth/canopies.csv")), 1u + 3u);  // header + 3 trees
+  EXPECT_GT(Lines(Slurp(dir.path() / "a/truth/fruits.csv")), 1u + 150u);
+  // The resolved scenario runs again to the same grove.
+  const auto c = testing::RunGrove("run a/scenario.yaml --out c", dir.path());
+  ASSERT_EQ(c.exit_code, 0) << c.err;
+  EXPECT_EQ(Slurp(dir.path() / "a/truth/grove.glb"), Slurp(dir.path() / "c/truth/grove.glb"));
+  const std::string report = testing::ValidateGltf(dir.path() / "a/truth/grove.glb");
+  EXPECT_NE(report.find("\"errors\":0,\"warnings\":0,"), std::string::npos) << report;
+}
+
+}  // namespace
+}  // namespace grove

@@ -1,0 +1,97 @@
+#include "scenes/crown.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "scenes/hull.h"
+
+namespace grove::scenes {
+namespace {
+
+using Eigen::Vector2d;
+using Eigen::Vector3d;
+constexpr double kPi = std::numbers::pi;
+
+TEST(CrownTest, IcosphereIsTheSphericalDelaunayTriangulationOfItsVertices) {
+  // On the sphere, Delaunay ⇔ convex hull: every face's plane has all vertices on one side.
+  for (int level = 0; level <= 3; ++level) {
+    const Mesh m = UnitIcosphere(level);
+    EXPECT_EQ(m.TriangleCount(), 20u << (2 * level));
+    EXPECT_GT(m.EnclosedVolume(), 0.0);  // faces point outwards
+    for (const auto& t : m.triangles) {
+      const Vector3d a = m.positions[t[0]].cast<double>();
+      const Vector3d n = (m.positions[t[1]].cast<double>() - a).cross(m.positions[t[2]].cast<double>() - a);
+      for (const auto& p : m.positions) ASSERT_LE(n.dot(p.cast<double>() - a), 1e-6) << "level " << level;
+    }
+  }
+}
+
+TEST(CrownTest, WithoutBumpsTheCrownIsAnEllipsoidOfExactVolume) {
+  const GaussianCrown crown(Vector2d(1, 2), 1.5, 0.4, 2.9, {});
+  const double c = (2.9 - 0.4) / 2.0;
+  EXPECT_NEAR(crown.semi_axes().z(), c, 1e-9);
+  EXPECT_NEAR(crown.TopZ(), 2.9, 1e-9);
+  EXPECT_TRUE(crown.center().isApprox(Vector3d(1, 2, 0.4 + c)));
+  const double analytic = 4.0 / 3.0 * kPi * 1.5 * 1.5 * c;
+  EXPECT_NEAR(crown.Volume() / analytic, 1.0, 1e-9);
+}
+
+TEST(CrownTest, MeshVolumeConvergesToTheExactVolumeAsSamplingRefines) {
+  const GaussianCrown crown(Vector2d(0, 0), 1.4, 0.3, 2.6,
+                            {{Vector3d(1, 0, 0.5), 0.3, 0.5}, {Vector3d(-1, 1, 0), -0.15, 0.4},
+                             {Vector3d(0, 0, 1), 0.2, 0.6}});
+  const double exact = crown.Volume();
+  EXPECT_NEAR(crown.VolumeByQuadrature(512) / exact, 1.0, 1e-7);
+  double previous_error = 1.0;
+  for (int level = 2; level <= 6; ++level) {
+    const double error = std::abs(crown.Surface(level).EnclosedVolume() / exact - 1.0);
+    EXPECT_LT(error, previous_error) << "level " << level;
+    previous_error = error;
+  }
+  EXPECT_LT(previous_error, 1e-3);  // < 0.1 % at level 6
+  EXPECT_NEAR(crown.TopZ(), 2.6, 1e-6);
+  // The lowest point sits at the skirt height.
+  const Mesh fine = crown.Surface(6);
+  float lowest = 1e9f;
+  for (const auto& p : fine.positions) lowest = std::min(lowest, p.z());
+  EXPECT_NEAR(lowest, 0.3, 2e-3);
+}
+
+TEST(CrownTest, HeightFieldWithoutBumpsIsAnAnalyticGaussianMound) {
+  const double radius = 1.6, bottom = 0.2, top = 2.2;
+  const HeightFieldCrown crown(Vector2d(3, 4), radius, bottom, top, {});
+  EXPECT_NEAR(crown.TopZ(), top, 1e-9);
+  // ∫ h dA over the disc with h = H exp(−r²/2σ²), σ = R/2: 2πσ²H(1 − e^{−R²/2σ²}).
+  const double sigma = radius / 2.0, h = top - bottom;
+  const double analytic = 2.0 * kPi * sigma * sigma * h * (1.0 - std::exp(-radius * radius / (2 * sigma * sigma)));
+  EXPECT_NEAR(crown.Volume() / analytic, 1.0, 1e-9);
+  EXPECT_NEAR(crown.Surface(6).EnclosedVolume() / analytic, 1.0, 1e-3);
+  EXPECT_GT(crown.Surface(3).EnclosedVolume(), 0.0);
+}
+
+TEST(CrownTest, HullOfASampledSphereApproachesItsVolume) {
+  const Mesh sphere = UnitIcosphere(6);
+  std::vector<Vector3d> points;
+  for (const auto& p : sphere.positions) points.push_back(2.0 * p.cast<double>());
+  const double analytic = 4.0 / 3.0 * kPi * 8.0;
+  EXPECT_NEAR(*ConvexHullVolume(points) / analytic, 1.0, 1e-3);
+  EXPECT_FALSE(ConvexHullVolume({Vector3d(0, 0, 0), Vector3d(1, 0, 0), Vector3d(0, 1, 0), Vector3d(1, 1, 0)}));
+  EXPECT_FALSE(ConvexHullVolume({Vector3d(0, 0, 0)}));
+}
+
+TEST(CrownTest, GaussLegendreIntegratesPolynomialsExactly) {
+  std::vector<double> x, w;
+  GaussLegendre(8, &x, &w);
+  double sum_w = 0, sum_x14 = 0;
+  for (int i = 0; i < 8; ++i) {
+    sum_w += w[i];
+    sum_x14 += w[i] * std::pow(x[i], 14);
+  }
+  EXPECT_NEAR(sum_w, 2.0, 1e-14);
+  EXPECT_NEAR(sum_x14, 2.0 / 15.0, 1e-14);  // exact up to degree 2n − 1 = 15
+}
+
+}  // namespace
+}  // namespace grove::scenes

@@ -1,0 +1,82 @@
+#include "scenes/gltf_export.h"
+
+#include <gtest/gtest.h>
+#include <tiny_gltf.h>
+
+#include <cstring>
+
+#include "core/file_io.h"
+#include "support/test_support.h"
+
+namespace grove::scenes {
+namespace {
+
+GroveOptions TinyGrove() {
+  GroveOptions o;
+  o.rows = 1;
+  o.trees_per_row = 2;
+  o.leaves.area_density_m2_per_m3 = 0.5;
+  o.fruit.per_tree = 10;
+  o.canopy.render_envelope = true;
+  return o;
+}
+
+// The floats of one accessor, with its element width.
+std::vector<float> ReadFloats(const tinygltf::Model& m, int accessor_index) {
+  const tinygltf::Accessor& a = m.accessors[accessor_index];
+  const tinygltf::BufferView& v = m.bufferViews[a.bufferView];
+  const int width = tinygltf::GetNumComponentsInType(a.type);
+  std::vector<float> out(a.count * width);
+  std::memcpy(out.data(), m.buffers[v.buffer].data.data() + v.byteOffset + a.byteOffset, out.size() * 4);
+  return out;
+}
+
+TEST(GltfTest, RoundTripKeepsGeometryIdsAndExtras) {
+  const Grove grove = BuildGrove(TinyGrove(), 9);
+  const std::vector<std::uint8_t> glb = ExportGlb(grove);
+  tinygltf::Model model;
+  tinygltf::TinyGLTF loader;
+  std::string err, warn;
+  ASSERT_TRUE(loader.LoadBinaryFromMemory(&model, &err, &warn, glb.data(), static_cast<unsigned>(glb.size())))
+      << err;
+  EXPECT_TRUE(warn.empty()) << warn;
+  EXPECT_EQ(model.meshes.size(), grove.parts.size());
+  EXPECT_EQ(model.images.size(), 2u);
+  for (size_t i = 0; i < grove.parts.size(); ++i) {
+    const Part& part = grove.parts[i];
+    const tinygltf::Primitive& prim = model.meshes[i].primitives[0];
+    const std::vector<float> positions = ReadFloats(model, prim.attributes.at("POSITION"));
+    ASSERT_EQ(positions.size(), 3 * part.mesh.VertexCount());
+    for (size_t k = 0; k < part.mesh.VertexCount(); ++k) {
+      ASSERT_EQ(positions[3 * k + 2], part.mesh.positions[k].z());
+    }
+    EXPECT_EQ(model.accessors[prim.indices].count, 3 * part.mesh.TriangleCount());
+    // id = id_base (node extras) + _INSTANCE (vertex attribute).
+    const tinygltf::Node* node = nullptr;
+    for (const auto& n : model.nodes) {
+      if (n.mesh == static_cast<int>(i)) node = &n;
+    }
+    ASSERT_NE(node, nullptr);
+    const auto id_base = static_cast<std::uint32_t>(node->extras.Get("id_base").GetNumberAsInt());
+    EXPECT_EQ(node->extras.Get("tree").GetNumberAsInt(), part.tree);
+    const std::vector<float> instance = ReadFloats(model, prim.attributes.at("_INSTANCE"));
+    for (size_t k = 0; k < part.mesh.VertexCount(); ++k) {
+      ASSERT_EQ(id_base + static_cast<std::uint32_t>(instance[k]), part.mesh.ids[k]) << part.name;
+    }
+  }
+}
+
+TEST(GltfTest, KhronosValidatorReportsNoErrorsAndNoWarnings) {
+  testing::ScratchDir dir;
+  for (const char* model : {"gaussian_crown", "height_field"}) {
+    GroveOptions o = TinyGrove();
+    o.canopy.model = model;
+    const std::filesystem::path file = dir.path() / (std::string(model) + ".glb");
+    core::WriteFileAtomic(file, ExportGlb(BuildGrove(o, 3)));
+    const std::string report = testing::ValidateGltf(file);
+    EXPECT_NE(report.find("\"errors\":0,\"warnings\":0,"), std::string::npos) << model << ": " << report;
+  }
+}
+
+}  // namespace
+}  // namespace grove::scenes

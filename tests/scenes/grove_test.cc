@@ -1,0 +1,137 @@
+#include "scenes/grove.h"
+
+#include <gtest/gtest.h>
+
+#include <map>
+#include <set>
+
+#include "core/error.h"
+#include "scenes/gltf_export.h"
+#include "scenes/truth_writer.h"
+
+namespace grove::scenes {
+namespace {
+
+GroveOptions SmallGrove() {
+  GroveOptions o;
+  o.rows = 2;
+  o.trees_per_row = 2;
+  o.leaves.area_density_m2_per_m3 = 1.0;
+  o.fruit.per_tree = 20;
+  return o;
+}
+
+TEST(GroveTest, SameSeedGivesByteIdenticalFilesAndAnotherSeedDoesNot) {
+  const Grove a = BuildGrove(SmallGrove(), 7), b = BuildGrove(SmallGrove(), 7), c = BuildGrove(SmallGrove(), 8);
+  EXPECT_EQ(ExportGlb(a), ExportGlb(b));
+  EXPECT_EQ(CanopiesCsv(a), CanopiesCsv(b));
+  EXPECT_EQ(FruitsCsv(a), FruitsCsv(b));
+  EXPECT_EQ(IdsYaml(a), IdsYaml(b));
+  EXPECT_NE(ExportGlb(a), ExportGlb(c));
+  EXPECT_NE(CanopiesCsv(a), CanopiesCsv(c));
+  EXPECT_NE(FruitsCsv(a), FruitsCsv(c));
+}
+
+TEST(GroveTest, LayoutAndTreeNumbersFollowTheGrid) {
+  const Grove g = BuildGrove(SmallGrove(), 3);
+  ASSERT_EQ(g.trees.size(), 4u);
+  for (const TreeTruth& t : g.trees) {
+    EXPECT_EQ(t.tree, 1 + t.row * 2 + t.index);
+    EXPECT_DOUBLE_EQ(t.base.x(), t.index * 4.0);
+    EXPECT_DOUBLE_EQ(t.base.y(), t.row * 4.0);
+    EXPECT_GE(t.height_m, 1.5 - 1e-6);
+    EXPECT_LE(t.height_m, 3.0 + 1e-6);
+    EXPECT_GT(t.hull_volume_m3, 0.99 * t.volume_m3);  // a hull holds the envelope (sampling aside)
+  }
+}
+
+TEST(GroveTest, A_TreeDoesNotChangeWhenItsNeighboursAreRemoved) {
+  GroveOptions full = SmallGrove();
+  const Grove with_all = BuildGrove(full, 11);
+  full.missing_fraction = 1.0;
+  EXPECT_TRUE(BuildGrove(full, 11).trees.empty());
+  GroveOptions bigger = SmallGrove();
+  bigger.rows = 3;  // adds trees 5 and 6 after the first four
+  const Grove more = BuildGrove(bigger, 11);
+  for (size_t i = 0; i < with_all.trees.size(); ++i) {
+    EXPECT_EQ(with_all.trees[i].volume_m3, more.trees[i].volume_m3);
+    EXPECT_EQ(with_all.trees[i].leaves, more.trees[i].leaves);
+  }
+}
+
+TEST(GroveTest, IdsFollowTheSchemeAndFruitTruthMatchesTheMeshes) {
+  const Grove g = BuildGrove(SmallGrove(), 5);
+  std::map<std::uint32_t, const FruitTruth*> fruits;
+  for (const FruitTruth& f : g.fruits) fruits[f.id] = &f;
+  EXPECT_EQ(fruits.size(), g.fruits.size());  // unique ids
+  for (const Part& part : g.parts) {
+    ASSERT_EQ(part.mesh.ids.size(), part.mesh.VertexCount()) << part.name;
+    for (size_t i = 0; i < part.mesh.ids.size(); ++i) {
+      const std::uint32_t id = part.mesh.ids[i];
+      ASSERT_EQ(core::ClassOfId(id), part.id_class) << part.name;
+      ASSERT_EQ(core::TreeOfId(id), static_cast<std::uint32_t>(part.tree)) << part.name;
+      if (part.id_class == core::IdClass::kFruit) {
+        const FruitTruth* f = fruits.at(id);
+        const double d = (part.mesh.positions[i].cast<double>() - f->center).norm();
+        ASSERT_NEAR(d, f->radius_m, 1e-5);
+        EXPECT_EQ(part.material == Material::kRipeFruit, f->ripe);
+      }
+    }
+  }
+  for (const FruitTruth& a : g.fruits) {
+    for (const FruitTruth& b : g.fruits) {
+      if (a.id < b.id) {
+        EXPECT_GE((a.center - b.center).norm(), a.radius_m + b.radius_m);
+      }
+    }
+  }
+}
+
+TEST(GroveTest, LeafCountFollowsTheAreaDensity) {
+  GroveOptions o = SmallGrove();
+  o.rows = o.trees_per_row = 1;
+  const Grove one = BuildGrove(o, 2);
+  o.leaves.area_density_m2_per_m3 = 3.0;
+  const Grove three = BuildGrove(o, 2);
+  EXPECT_NEAR(three.trees[0].leaves, 3.0 * one.trees[0].leaves, 2.0);
+  std::set<std::uint32_t> instances;
+  for (const Part& p : three.parts) {
+    if (p.id_class != core::IdClass::kLeaf) continue;
+    EXPECT_EQ(p.mesh.VertexCount(), 4u * three.trees[0].leaves);
+    for (std::uint32_t id : p.mesh.ids) instances.insert(core::InstanceOfId(id));
+  }
+  EXPECT_EQ(instances.size(), static_cast<size_t>(three.trees[0].leaves));
+  EXPECT_EQ(*instances.begin(), 1u);
+}
+
+TEST(GroveTest, TooManyLeavesForTheIdSchemeIsAnInputErrorWithItsKey) {
+  GroveOptions o = SmallGrove();
+  o.leaves.area_density_m2_per_m3 = 20.0;
+  o.leaves.shell_depth_m = 2.0;
+  o.leaves.leaf_length_m = 0.01;
+  try {
+    BuildGrove(o, 1);
+    FAIL();
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("grove.leaves.area_density_m2_per_m3: tree 1 would need"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(GroveTest, EnvelopeAndHeightFieldModelsBuild) {
+  GroveOptions o = SmallGrove();
+  o.canopy.render_envelope = true;
+  o.canopy.model = "height_field";
+  const Grove g = BuildGrove(o, 4);
+  int envelopes = 0;
+  for (const Part& p : g.parts) {
+    if (p.material != Material::kEnvelope) continue;
+    ++envelopes;
+    EXPECT_NEAR(p.mesh.EnclosedVolume() / g.trees[envelopes - 1].volume_m3, 1.0, 0.02);
+  }
+  EXPECT_EQ(envelopes, 4);
+}
+
+}  // namespace
+}  // namespace grove::scenes
