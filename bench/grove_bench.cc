@@ -69,7 +69,7 @@ void BM_ExportGlb(benchmark::State& state) {
   size_t glb_bytes = 0;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
-    const std::vector<std::uint8_t> glb = ExportGlb(g);
+    const std::string glb = ExportGlb(g);
     const auto t1 = std::chrono::steady_clock::now();
     // The floor: the same vertex and index bytes copied into one contiguous buffer.
     std::vector<std::uint8_t> flat;

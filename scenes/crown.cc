@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "scenes/hull.h"
+
 namespace grove::scenes {
 namespace {
 
@@ -53,6 +55,18 @@ double Crown::Volume() const {
     previous = v;
   }
   return previous;
+}
+
+double Crown::HullVolume() const {
+  const auto sampled = [&](int level) {
+    const Mesh m = Surface(level);
+    std::vector<Eigen::Vector3d> points;
+    points.reserve(m.positions.size());
+    for (const auto& p : m.positions) points.push_back(p.cast<double>());
+    return ConvexHullVolume(points).value_or(0.0);
+  };
+  const double coarse = sampled(4), fine = sampled(5);
+  return fine + (fine - coarse) / 3.0;  // halving the spacing quarters the shortfall
 }
 
 void GaussLegendre(int n, std::vector<double>* nodes, std::vector<double>* weights) {

@@ -23,6 +23,10 @@ class Crown {
 
   // VolumeByQuadrature refined until two orders agree to 1e-7, m³.
   double Volume() const;
+  // Volume of the envelope's convex hull, m³: hulls of surface samples at two resolutions
+  // (levels 4 and 5), Richardson-extrapolated for their O(h²) shortfall; within ~1e-5 of the
+  // limit (a level-6 sample alone falls ~2e-4 short).
+  double HullVolume() const;
 };
 
 // The crown of a tree: an ellipsoid of horizontal radius R and vertical semi-axis c whose unit

@@ -180,7 +180,7 @@ tinygltf::Value PartExtras(const Part& part) {
 
 }  // namespace
 
-std::vector<std::uint8_t> ExportGlb(const Grove& grove) {
+std::string ExportGlb(const Grove& grove) {
   GlbBuilder b;
   tinygltf::Model& model = b.model();
   model.asset.version = "2.0";
@@ -241,8 +241,7 @@ std::vector<std::uint8_t> ExportGlb(const Grove& grove) {
   if (!writer.WriteGltfSceneToStream(&model, stream, false, true)) {
     throw core::RuntimeError("glTF export failed");
   }
-  const std::string bytes = stream.str();
-  return std::vector<std::uint8_t>(bytes.begin(), bytes.end());
+  return std::move(stream).str();
 }
 
 }  // namespace grove::scenes

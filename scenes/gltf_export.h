@@ -3,13 +3,13 @@
 // `_INSTANCE` attribute the instance number, so id = id_base + _INSTANCE.
 #pragma once
 
-#include <cstdint>
-#include <vector>
+#include <string>
 
 #include "scenes/grove.h"
 
 namespace grove::scenes {
 
-std::vector<std::uint8_t> ExportGlb(const Grove& grove);
+// The .glb file's bytes.
+std::string ExportGlb(const Grove& grove);
 
 }  // namespace grove::scenes

@@ -6,7 +6,6 @@
 
 #include "core/error.h"
 #include "core/rng.h"
-#include "scenes/hull.h"
 #include "scenes/textures.h"
 
 namespace grove::scenes {
@@ -17,7 +16,6 @@ using Eigen::Vector3d;
 using Eigen::Vector3f;
 constexpr double kPi = std::numbers::pi;
 constexpr double kDegToRad = kPi / 180.0;
-constexpr int kHullLevel = 6;       // envelope samples for the hull volume (40 962 points)
 constexpr int kFruitLevel = 2;      // fruit sphere subdivisions (320 triangles)
 constexpr int kFruitTries = 100;    // placement attempts before a fruit is given up
 
@@ -207,13 +205,7 @@ Grove BuildGrove(const GroveOptions& o, std::uint64_t seed, const ProgressFn& pr
       const Crown& crown = *truth.crown;
       truth.height_m = crown.TopZ() - truth.base.z();
       truth.volume_m3 = crown.Volume();
-      {
-        const Mesh fine = crown.Surface(kHullLevel);
-        std::vector<Vector3d> samples;
-        samples.reserve(fine.positions.size());
-        for (const auto& p : fine.positions) samples.push_back(p.cast<double>());
-        truth.hull_volume_m3 = ConvexHullVolume(samples).value_or(0.0);
-      }
+      truth.hull_volume_m3 = crown.HullVolume();
       truth.canopy_id = core::MakeId(core::IdClass::kLeaf, tree, 0);
 
       // Trunk: from the ground to the crown's middle height.

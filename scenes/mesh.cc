@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <map>
+#include <mutex>
 #include <utility>
 
 namespace grove::scenes {
@@ -50,7 +51,9 @@ double Mesh::Area() const {
   return area;
 }
 
-Mesh UnitIcosphere(int level) {
+namespace {
+
+Mesh BuildIcosphere(int level) {
   const double phi = (1.0 + std::sqrt(5.0)) / 2.0;
   std::vector<Eigen::Vector3d> v = {
       {-1, phi, 0}, {1, phi, 0}, {-1, -phi, 0}, {1, -phi, 0}, {0, -1, phi}, {0, 1, phi},
@@ -85,6 +88,18 @@ Mesh UnitIcosphere(int level) {
   mesh.normals = mesh.positions;
   mesh.triangles = std::move(faces);
   return mesh;
+}
+
+}  // namespace
+
+Mesh UnitIcosphere(int level) {
+  // Built once per level: crowns ask for the same few levels thousands of times.
+  static std::mutex mutex;
+  static std::map<int, Mesh> cache;
+  std::lock_guard<std::mutex> lock(mutex);
+  auto it = cache.find(level);
+  if (it == cache.end()) it = cache.emplace(level, BuildIcosphere(level)).first;
+  return it->second;
 }
 
 }  // namespace grove::scenes

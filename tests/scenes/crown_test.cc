@@ -36,6 +36,7 @@ TEST(CrownTest, WithoutBumpsTheCrownIsAnEllipsoidOfExactVolume) {
   EXPECT_TRUE(crown.center().isApprox(Vector3d(1, 2, 0.4 + c)));
   const double analytic = 4.0 / 3.0 * kPi * 1.5 * 1.5 * c;
   EXPECT_NEAR(crown.Volume() / analytic, 1.0, 1e-9);
+  EXPECT_NEAR(crown.HullVolume() / analytic, 1.0, 1e-5);  // convex: the hull is the body
 }
 
 TEST(CrownTest, MeshVolumeConvergesToTheExactVolumeAsSamplingRefines) {
@@ -51,6 +52,7 @@ TEST(CrownTest, MeshVolumeConvergesToTheExactVolumeAsSamplingRefines) {
     previous_error = error;
   }
   EXPECT_LT(previous_error, 1e-3);  // < 0.1 % at level 6
+  EXPECT_GE(crown.HullVolume(), exact * (1.0 - 1e-5));  // the hull holds the envelope
   EXPECT_NEAR(crown.TopZ(), 2.6, 1e-6);
   // The lowest point sits at the skirt height.
   const Mesh fine = crown.Surface(6);

@@ -33,11 +33,12 @@ std::vector<float> ReadFloats(const tinygltf::Model& m, int accessor_index) {
 
 TEST(GltfTest, RoundTripKeepsGeometryIdsAndExtras) {
   const Grove grove = BuildGrove(TinyGrove(), 9);
-  const std::vector<std::uint8_t> glb = ExportGlb(grove);
+  const std::string glb = ExportGlb(grove);
   tinygltf::Model model;
   tinygltf::TinyGLTF loader;
   std::string err, warn;
-  ASSERT_TRUE(loader.LoadBinaryFromMemory(&model, &err, &warn, glb.data(), static_cast<unsigned>(glb.size())))
+  ASSERT_TRUE(loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(glb.data()),
+                                          static_cast<unsigned>(glb.size())))
       << err;
   EXPECT_TRUE(warn.empty()) << warn;
   EXPECT_EQ(model.meshes.size(), grove.parts.size());

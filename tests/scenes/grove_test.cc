@@ -41,7 +41,7 @@ TEST(GroveTest, LayoutAndTreeNumbersFollowTheGrid) {
     EXPECT_DOUBLE_EQ(t.base.y(), t.row * 4.0);
     EXPECT_GE(t.height_m, 1.5 - 1e-6);
     EXPECT_LE(t.height_m, 3.0 + 1e-6);
-    EXPECT_GT(t.hull_volume_m3, 0.99 * t.volume_m3);  // a hull holds the envelope (sampling aside)
+    EXPECT_GE(t.hull_volume_m3, t.volume_m3 * (1.0 - 1e-5));  // a hull holds its envelope
   }
 }
 
