@@ -1,5 +1,6 @@
 add_library(grove_app commands.cc scenario.cc)
 target_link_libraries(grove_app PUBLIC grove_core grove_scenes)
+target_compile_definitions(grove_app PRIVATE GROVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(grove main.cc)
 target_link_libraries(grove PRIVATE grove_app)

@@ -26,6 +26,13 @@ namespace fs = std::filesystem;
 
 constexpr const char* kDefaultScenario = "scenarios/quickstart.yaml";
 
+// The quickstart in the working folder, else the one of the source tree this was built from.
+fs::path DefaultScenario() {
+  if (fs::exists(kDefaultScenario)) return kDefaultScenario;
+  const fs::path built_from = fs::path(GROVE_SOURCE_DIR) / kDefaultScenario;
+  return fs::exists(built_from) ? built_from : fs::path(kDefaultScenario);
+}
+
 constexpr const char* kMainHelp = R"(usage: grove [--help] [--version] COMMAND [ARGS]
 
 Virtual Grove: a simulated citrus grove whose sensors feed real algorithms, scored
@@ -132,7 +139,7 @@ int Run(const std::vector<std::string>& args) {
     }
   }
   const auto start = std::chrono::steady_clock::now();
-  const Scenario scenario = LoadScenario(file.value_or(kDefaultScenario));
+  const Scenario scenario = LoadScenario(file ? fs::path(*file) : DefaultScenario());
   const std::string resolved = ResolvedScenarioYaml(scenario);
   core::RunFolder run(out ? fs::path(*out) : DefaultRunPath(scenario, resolved));
 

@@ -30,7 +30,10 @@ const char* ClassName(core::IdClass c) {
 
 class GlbBuilder {
  public:
-  GlbBuilder() { model_.buffers.emplace_back(); }
+  explicit GlbBuilder(size_t expected_bytes) {
+    model_.buffers.emplace_back();
+    model_.buffers[0].data.reserve(expected_bytes);
+  }
 
   // Appends bytes as a new buffer view (4-byte aligned); returns its index.
   int AddView(const void* bytes, size_t size, int target) {
@@ -181,7 +184,12 @@ tinygltf::Value PartExtras(const Part& part) {
 }  // namespace
 
 std::string ExportGlb(const Grove& grove) {
-  GlbBuilder b;
+  size_t expected_bytes = 1 << 20;  // textures and alignment
+  for (const Part& p : grove.parts) {
+    // position, normal, uv, instance per vertex; 3 indices per triangle
+    expected_bytes += p.mesh.VertexCount() * (12 + 12 + 8 + 4) + p.mesh.TriangleCount() * 12;
+  }
+  GlbBuilder b(expected_bytes);
   tinygltf::Model& model = b.model();
   model.asset.version = "2.0";
   model.asset.generator = std::string("Virtual Grove ") + core::kVersion;

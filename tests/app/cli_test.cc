@@ -110,6 +110,14 @@ TEST(CliTest, RunWritesANewFolderEachTimeUnderResults) {
   EXPECT_NE(first.err.find("grove run: tiny: 1 trees"), std::string::npos) << first.err;
 }
 
+TEST(CliTest, RunWithoutAFileRunsTheQuickstart) {
+  ScratchDir dir;  // no scenarios/ here: the source tree's quickstart is found
+  const auto r = RunGrove("run --out q", dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, "q\n");
+  EXPECT_NE(r.err.find("grove run: quickstart: 3 trees"), std::string::npos) << r.err;
+}
+
 TEST(CliTest, HelpVersionAndUsageErrors) {
   const fs::path here = fs::current_path();
   EXPECT_EQ(RunGrove("--version", here).out, "grove 0.1.0\n");

@@ -104,6 +104,39 @@ TEST(GroveTest, LeafCountFollowsTheAreaDensity) {
   EXPECT_EQ(*instances.begin(), 1u);
 }
 
+// Depth of p under a star-shaped crown's surface along its ray from the centre (m; < 0 outside).
+double DepthUnder(const GaussianCrown& crown, const Eigen::Vector3d& p) {
+  const Eigen::Vector3d u = (p - crown.center()).cwiseQuotient(crown.semi_axes()).normalized();
+  return (crown.SurfacePoint(u) - crown.center()).norm() - (p - crown.center()).norm();
+}
+
+TEST(GroveTest, LeavesAndFruitGrowInTheShellUnderTheEnvelope) {
+  GroveOptions o = SmallGrove();
+  o.rows = 1;
+  const Grove g = BuildGrove(o, 12);
+  for (const TreeTruth& t : g.trees) {
+    const auto& crown = dynamic_cast<const GaussianCrown&>(*t.crown);
+    for (const Part& p : g.parts) {
+      if (p.tree != t.tree || p.id_class != core::IdClass::kLeaf) continue;
+      double deepest = 0.0;
+      for (size_t v = 0; v < p.mesh.VertexCount(); v += 4) {
+        const Eigen::Vector3d center =
+            0.5 * (p.mesh.positions[v].cast<double>() + p.mesh.positions[v + 2].cast<double>());
+        const double depth = DepthUnder(crown, center);
+        ASSERT_GT(depth, -0.02) << "leaf outside the envelope";  // mesh vs exact surface
+        deepest = std::max(deepest, depth);
+      }
+      EXPECT_LT(deepest, 2.0 * o.leaves.shell_depth_m);
+      EXPECT_GT(deepest, 0.5 * o.leaves.shell_depth_m);
+    }
+    for (const FruitTruth& f : g.fruits) {
+      if (f.tree == t.tree) {
+        EXPECT_GT(DepthUnder(crown, f.center), 0.5 * f.radius_m);
+      }
+    }
+  }
+}
+
 TEST(GroveTest, TooManyLeavesForTheIdSchemeIsAnInputErrorWithItsKey) {
   GroveOptions o = SmallGrove();
   o.leaves.area_density_m2_per_m3 = 20.0;
