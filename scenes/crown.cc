@@ -143,6 +143,30 @@ Mesh GaussianCrown::Surface(int level) const {
   return mesh;
 }
 
+Footprint GaussianCrown::GroundFootprint() const {
+  // A = diag(R, R, c) keeps azimuths, so the outline's radius at azimuth φ is the largest
+  // R·r̂(u)·sin θ over the directions u(θ, φ) of that azimuth.
+  constexpr int kAzimuths = 1024, kPolarSteps = 128;
+  Footprint f;
+  for (int k = 0; k < kAzimuths; ++k) {
+    const double phi = 2.0 * kPi * k / kAzimuths;
+    const auto reach = [&](double theta) {
+      const Eigen::Vector3d u(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta));
+      return semi_axes_.x() * UnitRadius(u) * std::sin(theta);
+    };
+    double best_theta = 0.0, best = 0.0;
+    for (int i = 1; i < kPolarSteps; ++i) {
+      const double theta = kPi * i / kPolarSteps;
+      if (reach(theta) > best) best = reach(theta), best_theta = theta;
+    }
+    const double step = kPi / kPolarSteps;
+    best = reach(Refine(reach, best_theta, 1.0, 1.0, step, 1e-10, [](double t) { return t; }));
+    f.area_m2 += 0.5 * best * best * (2.0 * kPi / kAzimuths);
+    f.radius_m = std::max(f.radius_m, best);
+  }
+  return f;
+}
+
 double GaussianCrown::VolumeByQuadrature(int order) const {
   // V = (1/3) ∫ r(u)³ dΩ, and r = A·r̂ with A = diag(R, R, c) gives V = det(A)/3 ∫ r̂³ dΩ.
   std::vector<double> z, w;
@@ -197,32 +221,28 @@ double HeightFieldCrown::HeightAt(const Eigen::Vector2d& p) const { return scale
 Mesh HeightFieldCrown::Build(int level, bool with_base) const {
   const int rings = std::max(2, 1 << level);
   const int sectors = std::max(8, 4 << level);
+  // Odd rings turn by half a sector so that no four samples share a circle.
   auto polar = [&](int ring, int sector) {
     const double r = radius_ * ring / rings;
-    const double phi = 2.0 * kPi * sector / sectors;
+    const double phi = 2.0 * kPi * (sector + 0.5 * (ring % 2)) / sectors;
     return Eigen::Vector2d(r * std::cos(phi), r * std::sin(phi));
   };
   auto at = [&](const Eigen::Vector2d& p, double z) {
     return Eigen::Vector3f(static_cast<float>(base_xy_.x() + p.x()),
                            static_cast<float>(base_xy_.y() + p.y()), static_cast<float>(z));
   };
-  // Top: a centre vertex, then `rings` rings of `sectors` vertices.
-  Mesh top;
-  top.positions.push_back(at({0, 0}, bottom_z_ + HeightAt({0, 0})));
-  for (int i = 1; i <= rings; ++i) {
-    for (int j = 0; j < sectors; ++j) top.positions.push_back(at(polar(i, j), bottom_z_ + HeightAt(polar(i, j))));
-  }
   auto index = [&](int ring, int sector) {
     return ring == 0 ? 0u : static_cast<std::uint32_t>(1 + (ring - 1) * sectors + sector % sectors);
   };
-  for (int j = 0; j < sectors; ++j) top.triangles.push_back({0, index(1, j), index(1, j + 1)});
-  for (int i = 1; i < rings; ++i) {
-    for (int j = 0; j < sectors; ++j) {
-      const std::uint32_t a = index(i, j), b = index(i + 1, j), c = index(i + 1, j + 1), d = index(i, j + 1);
-      top.triangles.push_back({a, b, c});
-      top.triangles.push_back({a, c, d});
-    }
+  // Top: the height field over footprint samples (a centre and `rings` rings), meshed by the
+  // Delaunay triangulation of the samples as in the dissertation's ch. 9.
+  Mesh top;
+  std::vector<Eigen::Vector2d> footprint = {Eigen::Vector2d::Zero()};
+  for (int i = 1; i <= rings; ++i) {
+    for (int j = 0; j < sectors; ++j) footprint.push_back(polar(i, j));
   }
+  for (const auto& p : footprint) top.positions.push_back(at(p, bottom_z_ + HeightAt(p)));
+  top.triangles = DelaunayTriangles(footprint);
   top.ComputeNormals();
 
   // Rim wall from the base up to the top's outer ring.
@@ -260,6 +280,8 @@ Mesh HeightFieldCrown::Build(int level, bool with_base) const {
 Mesh HeightFieldCrown::Surface(int level) const { return Build(level, true); }
 
 Mesh HeightFieldCrown::FoliageSurface(int level) const { return Build(level, false); }
+
+Footprint HeightFieldCrown::GroundFootprint() const { return {kPi * radius_ * radius_, radius_}; }
 
 double HeightFieldCrown::VolumeByQuadrature(int order) const {
   std::vector<double> x, w;

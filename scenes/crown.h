@@ -9,6 +9,12 @@
 
 namespace grove::scenes {
 
+// The crown's shadow straight down on the ground.
+struct Footprint {
+  double area_m2 = 0.0;
+  double radius_m = 0.0;  // farthest horizontal reach from the crown's axis
+};
+
 class Crown {
  public:
   virtual ~Crown() = default;
@@ -20,6 +26,7 @@ class Crown {
   virtual double VolumeByQuadrature(int order) const = 0;
   // The highest point of the envelope, m.
   virtual double TopZ() const = 0;
+  virtual Footprint GroundFootprint() const = 0;
 
   // VolumeByQuadrature refined until two orders agree to 1e-7, m³.
   double Volume() const;
@@ -52,6 +59,8 @@ class GaussianCrown final : public Crown {
   Mesh Surface(int level) const override;
   double VolumeByQuadrature(int order) const override;
   double TopZ() const override { return top_z_; }
+  // The outline's radius is maximised per azimuth over 1024 azimuths (area within ~1e-5).
+  Footprint GroundFootprint() const override;
 
  private:
   // The max (sign +1) or min (sign −1) of r̂(u)·u_z over the sphere.
@@ -83,6 +92,7 @@ class HeightFieldCrown final : public Crown {
   Mesh FoliageSurface(int level) const override;
   double VolumeByQuadrature(int order) const override;
   double TopZ() const override { return bottom_z_ + scale_; }
+  Footprint GroundFootprint() const override;  // the disc
 
  private:
   double Shape(const Eigen::Vector2d& p) const;  // g(p) clamped at 0

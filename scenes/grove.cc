@@ -206,6 +206,7 @@ Grove BuildGrove(const GroveOptions& o, std::uint64_t seed, const ProgressFn& pr
       truth.height_m = crown.TopZ() - truth.base.z();
       truth.volume_m3 = crown.Volume();
       truth.hull_volume_m3 = crown.HullVolume();
+      truth.footprint = crown.GroundFootprint();
       truth.canopy_id = core::MakeId(core::IdClass::kLeaf, tree, 0);
 
       // Trunk: from the ground to the crown's middle height.

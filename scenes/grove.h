@@ -37,6 +37,7 @@ struct TreeTruth {
   double height_m = 0.0;          // ground to the envelope's top
   double volume_m3 = 0.0;         // exact envelope volume
   double hull_volume_m3 = 0.0;    // convex hull of the envelope
+  Footprint footprint;            // the envelope's shadow on the ground
   int leaves = 0;
   int fruits = 0;
   std::uint32_t canopy_id = 0;    // the tree's leaf class with instance 0

@@ -4,29 +4,79 @@ extern "C" {
 #include <libqhull_r/qhull_ra.h>
 }
 
+#include <algorithm>
 #include <cstdio>
 
 namespace grove::scenes {
+
+namespace {
+
+// Runs Qhull on `dim`-dimensional points with `options`; `use` reads the result while it lives.
+template <class Use>
+bool RunQhull(int dim, std::vector<coordT>& coords, const char* options, const Use& use) {
+  FILE* quiet = std::fopen("/dev/null", "w");
+  qhT qh_storage;
+  qhT* qh = &qh_storage;
+  qh_zero(qh, quiet);
+  char flags[64];
+  std::snprintf(flags, sizeof(flags), "%s", options);
+  const int status = qh_new_qhull(qh, dim, static_cast<int>(coords.size() / dim), coords.data(), False,
+                                  flags, nullptr, quiet);
+  if (status == 0) use(qh);
+  qh_freeqhull(qh, !qh_ALL);
+  int curlong = 0, totlong = 0;
+  qh_memfreeshort(qh, &curlong, &totlong);
+  if (quiet) std::fclose(quiet);
+  return status == 0;
+}
+
+}  // namespace
 
 std::optional<double> ConvexHullVolume(const std::vector<Eigen::Vector3d>& points) {
   if (points.size() < 4) return std::nullopt;
   std::vector<coordT> coords;
   coords.reserve(points.size() * 3);
   for (const auto& p : points) coords.insert(coords.end(), {p.x(), p.y(), p.z()});
-  FILE* quiet = std::fopen("/dev/null", "w");
-  qhT qh_storage;
-  qhT* qh = &qh_storage;
-  qh_zero(qh, quiet);
-  char options[] = "qhull FA Qt";  // FA: compute the hull's total area and volume
-  const int status = qh_new_qhull(qh, 3, static_cast<int>(points.size()), coords.data(), False,
-                                  options, nullptr, quiet);
   std::optional<double> volume;
-  if (status == 0 && qh->totvol > 0.0) volume = qh->totvol;
-  qh_freeqhull(qh, !qh_ALL);
-  int curlong = 0, totlong = 0;
-  qh_memfreeshort(qh, &curlong, &totlong);
-  if (quiet) std::fclose(quiet);
+  RunQhull(3, coords, "qhull FA Qt", [&](qhT* qh) {  // FA: the hull's total area and volume
+    if (qh->totvol > 0.0) volume = qh->totvol;
+  });
   return volume;
+}
+
+std::vector<std::array<std::uint32_t, 3>> DelaunayTriangles(const std::vector<Eigen::Vector2d>& points) {
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+  if (points.size() < 3) return triangles;
+  std::vector<coordT> coords;
+  coords.reserve(points.size() * 2);
+  for (const auto& p : points) coords.insert(coords.end(), {p.x(), p.y()});
+  const auto n = static_cast<std::uint32_t>(points.size());
+  // d: Delaunay; Qt: triangulate cocircular facets; Qbb: scale the lifted coordinate; Qz: add a
+  // point at infinity, which keeps cocircular input (rings of samples) well conditioned.
+  RunQhull(2, coords, "qhull d Qt Qbb Qz", [&](qhT* qh) {
+    facetT* facet;
+    FORALLfacets {
+      if (facet->upperdelaunay) continue;
+      std::array<std::uint32_t, 3> t{};
+      int k = 0;
+      bool finite = true;
+      vertexT *vertex, **vertexp;
+      FOREACHvertex_(facet->vertices) {
+        const int id = qh_pointid(qh, vertex->point);
+        if (id < 0 || static_cast<std::uint32_t>(id) >= n || k >= 3) {
+          finite = false;
+          break;
+        }
+        t[k++] = static_cast<std::uint32_t>(id);
+      }
+      if (!finite || k != 3) continue;
+      const Eigen::Vector2d a = points[t[1]] - points[t[0]], b = points[t[2]] - points[t[0]];
+      if (a.x() * b.y() - a.y() * b.x() < 0) std::swap(t[1], t[2]);
+      triangles.push_back(t);
+    }
+  });
+  std::sort(triangles.begin(), triangles.end());  // independent of Qhull's facet order
+  return triangles;
 }
 
 }  // namespace grove::scenes

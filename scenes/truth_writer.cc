@@ -21,11 +21,15 @@ std::string Fixed(double value, int decimals = 6) {
 }  // namespace
 
 std::string CanopiesCsv(const Grove& grove) {
-  std::string csv = "id,tree,x_m,y_m,z_base_m,height_m,volume_m3,hull_volume_m3\n";
+  std::string csv =
+      "id,tree,x_m,y_m,z_base_m,height_m,volume_m3,hull_volume_m3,footprint_area_m2,"
+      "footprint_radius_m,row,index,replant\n";
   for (const TreeTruth& t : grove.trees) {
     csv += std::to_string(t.canopy_id) + ',' + std::to_string(t.tree) + ',' + Fixed(t.base.x()) + ',' +
            Fixed(t.base.y()) + ',' + Fixed(t.base.z()) + ',' + Fixed(t.height_m) + ',' +
-           Fixed(t.volume_m3) + ',' + Fixed(t.hull_volume_m3) + '\n';
+           Fixed(t.volume_m3) + ',' + Fixed(t.hull_volume_m3) + ',' + Fixed(t.footprint.area_m2) + ',' +
+           Fixed(t.footprint.radius_m) + ',' + std::to_string(t.row) + ',' + std::to_string(t.index) +
+           ',' + (t.replant ? "1" : "0") + '\n';
   }
   return csv;
 }

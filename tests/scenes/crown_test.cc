@@ -37,6 +37,8 @@ TEST(CrownTest, WithoutBumpsTheCrownIsAnEllipsoidOfExactVolume) {
   const double analytic = 4.0 / 3.0 * kPi * 1.5 * 1.5 * c;
   EXPECT_NEAR(crown.Volume() / analytic, 1.0, 1e-9);
   EXPECT_NEAR(crown.HullVolume() / analytic, 1.0, 1e-5);  // convex: the hull is the body
+  EXPECT_NEAR(crown.GroundFootprint().area_m2 / (kPi * 1.5 * 1.5), 1.0, 1e-9);
+  EXPECT_NEAR(crown.GroundFootprint().radius_m, 1.5, 1e-9);
 }
 
 TEST(CrownTest, MeshVolumeConvergesToTheExactVolumeAsSamplingRefines) {
@@ -71,6 +73,29 @@ TEST(CrownTest, HeightFieldWithoutBumpsIsAnAnalyticGaussianMound) {
   EXPECT_NEAR(crown.Volume() / analytic, 1.0, 1e-9);
   EXPECT_NEAR(crown.Surface(6).EnclosedVolume() / analytic, 1.0, 1e-3);
   EXPECT_GT(crown.Surface(3).EnclosedVolume(), 0.0);
+  EXPECT_NEAR(crown.GroundFootprint().area_m2, kPi * radius * radius, 1e-12);
+}
+
+TEST(CrownTest, HeightFieldTopIsTheDelaunayTriangulationOfItsSamples) {
+  const HeightFieldCrown crown(Vector2d(0, 0), 1.0, 0.0, 1.0, {{Vector2d(0.3, 0.2), 0.4, 0.3}});
+  const Mesh top = crown.FoliageSurface(3);
+  // Empty circumcircles: no footprint sample lies inside any top triangle's circumcircle.
+  std::vector<Vector2d> xy;
+  for (const auto& p : top.positions) xy.push_back(p.head<2>().cast<double>());
+  int checked = 0;
+  for (const auto& t : top.triangles) {
+    const Vector2d a = xy[t[0]], b = xy[t[1]], c = xy[t[2]];
+    const double area2 = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
+    if (std::abs(area2) < 1e-9) continue;  // the rim wall's vertical faces
+    ASSERT_GT(area2, 0.0);  // counter-clockwise from above: normals point up
+    const double d = 2 * (a.x() * (b.y() - c.y()) + b.x() * (c.y() - a.y()) + c.x() * (a.y() - b.y()));
+    const Vector2d center((a.squaredNorm() * (b.y() - c.y()) + b.squaredNorm() * (c.y() - a.y()) + c.squaredNorm() * (a.y() - b.y())) / d,
+                          (a.squaredNorm() * (c.x() - b.x()) + b.squaredNorm() * (a.x() - c.x()) + c.squaredNorm() * (b.x() - a.x())) / d);
+    const double r2 = (a - center).squaredNorm();
+    for (const Vector2d& p : xy) ASSERT_GE((p - center).squaredNorm(), r2 * (1 - 1e-9));
+    ++checked;
+  }
+  EXPECT_GT(checked, 400);
 }
 
 TEST(CrownTest, HullOfASampledSphereApproachesItsVolume) {
