@@ -27,6 +27,7 @@ include(cmake/Dependencies.cmake)
 # Libraries, bottom to top; dependencies point down only.
 add_subdirectory(core)
 add_subdirectory(scenes)
+add_subdirectory(sensors)
 add_subdirectory(app)
 
 if(GROVE_BUILD_TESTS)

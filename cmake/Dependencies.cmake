@@ -5,6 +5,15 @@ find_package(TinyGLTF REQUIRED)
 find_package(Qhull REQUIRED)
 find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
+find_package(embree 3 REQUIRED)
+
+# GeographicLib ships only a Find module outside CMake's path: wrap the library in a target.
+find_library(GEOGRAPHICLIB_LIBRARY GeographicLib REQUIRED)
+find_path(GEOGRAPHICLIB_INCLUDE_DIR GeographicLib/LocalCartesian.hpp REQUIRED)
+add_library(GeographicLib::GeographicLib UNKNOWN IMPORTED)
+set_target_properties(GeographicLib::GeographicLib PROPERTIES
+  IMPORTED_LOCATION "${GEOGRAPHICLIB_LIBRARY}"
+  INTERFACE_INCLUDE_DIRECTORIES "${GEOGRAPHICLIB_INCLUDE_DIR}")
 
 if(GROVE_BUILD_TESTS)
   find_package(GTest REQUIRED)

@@ -4,10 +4,15 @@ add_library(grove_core
   config.cc
   error.cc
   file_io.cc
+  geodesy.cc
+  nmea.cc
+  parallel.cc
   plucker.cc
   png.cc
   pose.cc
   rng.cc
+  tum.cc
 )
 target_include_directories(grove_core PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(grove_core PUBLIC Eigen3::Eigen yaml-cpp PRIVATE PNG::PNG)
+target_link_libraries(grove_core PUBLIC Eigen3::Eigen yaml-cpp Threads::Threads
+                                 PRIVATE PNG::PNG GeographicLib::GeographicLib)

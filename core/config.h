@@ -51,6 +51,9 @@ class FieldVisitor {
   virtual void Section(std::string_view key, const std::function<void(FieldVisitor&)>& fields) = 0;
   // A check across fields; reported at `key` of the current section when `ok` is false.
   virtual void Require(bool ok, std::string_view key, std::string_view message) = 0;
+  // True while values are being read in: a preset read first may then fill the defaults of
+  // the fields after it, which the file can still override.
+  virtual bool Reading() const { return false; }
 };
 
 // Reads a mapping node; collects every problem instead of stopping at the first.
@@ -72,6 +75,7 @@ class YamlReader final : public FieldVisitor {
   void IntegerInterval(std::string_view key, IntInterval& value, int min, int max) override;
   void Section(std::string_view key, const std::function<void(FieldVisitor&)>& fields) override;
   void Require(bool ok, std::string_view key, std::string_view message) override;
+  bool Reading() const override { return true; }
 
   // Reports keys of this mapping that no field read, with a "did you mean" suggestion.
   void ReportUnknownKeys();

@@ -7,7 +7,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(g++ cmake ninja-build pkg-config
-          libeigen3-dev libyaml-cpp-dev libtinygltf-dev nlohmann-json3-dev libqhull-dev libpng-dev)
+          libeigen3-dev libyaml-cpp-dev libtinygltf-dev nlohmann-json3-dev libqhull-dev libpng-dev
+          libembree-dev libgeographiclib-dev)
 with_tests=0
 if [[ "${1:-}" == "--test" ]]; then
   with_tests=1

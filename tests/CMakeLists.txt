@@ -14,11 +14,14 @@ endfunction()
 
 grove_test(core_test
   SOURCES core/config_test.cc core/file_io_test.cc core/plucker_test.cc core/png_test.cc
-          core/pose_test.cc core/rng_test.cc
+          core/pose_test.cc core/rng_test.cc core/tum_test.cc
   LIBS grove_core)
 grove_test(scenes_test
   SOURCES scenes/crown_test.cc scenes/gltf_test.cc scenes/grove_test.cc
   LIBS grove_scenes TinyGLTF::TinyGLTF)
+grove_test(sensors_test
+  SOURCES sensors/gps_test.cc sensors/ladar_test.cc sensors/ray_test.cc
+  LIBS grove_sensors)
 grove_test(app_test
   SOURCES app/cli_test.cc app/scenario_test.cc
   LIBS grove_app)

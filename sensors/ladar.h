@@ -1,0 +1,98 @@
+// LADAR: a 2D line scanner (the dissertation's 180°, 180 beams, 5 Hz, 81 m) or a multi-channel
+// spinning 3D scanner. Each beam has its own timestamp and is cast from the sensor's pose at
+// that instant; noise, dropout and a linear range calibration error are applied per beam from
+// its own random stream, so output does not depend on the thread count.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core/config.h"
+#include "core/pose.h"
+#include "core/rng.h"
+#include "sensors/embree_caster.h"
+
+namespace grove::sensors {
+
+struct LadarNoiseOptions {
+  double range_sigma_m = 0.01;       // constant part of the range σ
+  double range_sigma_per_m = 0.0;    // grows with range: σ += this · range
+  double incidence_sigma_m = 0.0;    // grows at grazing incidence: σ += this · (1/cos α − 1)
+  double dropout_probability = 0.0;  // a beam that returns nothing
+  double calibration_scale = 1.0;    // reported = scale · measured + offset (ch. 9's linear calibration)
+  double calibration_offset_m = 0.0;
+  void Visit(core::FieldVisitor& v);
+};
+
+// Ladar frame: x forward (the direction of travel), y left (along the rear axle), z up.
+// line_2d scans the y–z plane counter-clockwise from +y; spinning_3d turns about z from +x.
+struct LadarOptions {
+  std::string pattern = "line_2d";  // or spinning_3d
+  double fov_deg = 180.0;           // line_2d: the scanned field
+  double start_angle_deg = 0.0;     // line_2d: the first beam, from +y towards +z
+  int beams = 180;                  // line_2d: beams spread evenly over the field, both ends included
+  int channels = 16;                // spinning_3d
+  core::Interval vertical_fov_deg{-15.0, 15.0};  // spinning_3d: lowest and highest channel
+  int azimuth_steps = 1800;         // spinning_3d: firings per revolution
+  double rate_hz = 5.0;             // scans (revolutions) per second
+  double max_range_m = 81.0;        // no return reads as this
+  int threads = 0;                  // 0: all cores
+  LadarNoiseOptions noise;
+  void Visit(core::FieldVisitor& v);
+
+  int BeamsPerScan() const { return pattern == "line_2d" ? beams : channels * azimuth_steps; }
+};
+
+// One scan's beams in the ladar frame, with their time after the scan's start.
+struct BeamPattern {
+  std::vector<Eigen::Vector3d> directions;
+  std::vector<double> time_offsets_s;
+  std::vector<double> angles_rad;      // line_2d: scan angle; spinning_3d: azimuth
+  std::vector<double> elevations_rad;  // spinning_3d only (0 for line_2d)
+};
+BeamPattern MakeBeamPattern(const LadarOptions& options);
+
+// One beam as measured and as it truly was.
+struct BeamRecord {
+  double t_s = 0.0;
+  int scan = 0;
+  int beam = 0;
+  double angle_rad = 0.0;
+  double elevation_rad = 0.0;
+  double range_m = 0.0;        // reported: noisy, calibrated; max_range_m when nothing returned
+  double clean_range_m = 0.0;  // true range to the surface hit; max_range_m when nothing there
+  std::uint32_t id = 0;        // what the beam hit (0: nothing within range)
+  Ray ray;                     // the beam's true world ray
+};
+
+// The reported range of one beam (`hit` false: nothing within range). Draws exactly two numbers.
+double NoisyRange(const LadarOptions& options, bool hit, double clean_range_m, double cos_incidence,
+                  core::Rng& rng);
+
+using PoseAtTime = std::function<core::Rigid3d(double t_s)>;
+
+// Simulates `scans` scans starting at t0 + k / rate_hz with the true pose world_from_ladar(t);
+// `sink` receives each scan's beams in order.
+void SimulateLadar(const LadarOptions& options, const EmbreeCaster& caster, std::uint64_t seed,
+                   const PoseAtTime& world_from_ladar, double t0_s, int scans,
+                   const std::function<void(std::span<const BeamRecord>)>& sink);
+
+// Collects the run-folder files of a simulation: ladar/scans.csv, truth/ladar_clean.csv and
+// truth/ladar_poses.tum (world_from_ladar at each scan's start).
+class LadarRecorder {
+ public:
+  explicit LadarRecorder(const LadarOptions& options);
+  void Add(std::span<const BeamRecord> scan, const core::Rigid3d& world_from_ladar_at_start);
+  const std::string& scans_csv() const { return scans_; }
+  const std::string& clean_csv() const { return clean_; }
+  const std::string& poses_tum() const { return poses_; }
+
+ private:
+  bool with_elevation_;
+  std::string scans_, clean_, poses_;
+};
+
+}  // namespace grove::sensors
