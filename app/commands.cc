@@ -40,8 +40,10 @@ against the ground truth only a simulator knows.
 
 commands:
   validate FILE          check a scenario; print every problem as FILE:LINE:COL: key: message
-  run [FILE] [--out DIR] build the scenario into a new run folder (default scenario:
-                         scenarios/quickstart.yaml)
+  run [FILE] [--out DIR] run every stage the scenario asks for into a new run folder
+                         (default scenario: scenarios/quickstart.yaml)
+  scan FILE [--out DIR]  the grove, then the LADAR and GPS carried along the scenario's
+                         straight `scan:` pass
 
 Run 'grove COMMAND --help' for a command's options.
 exit codes: 0 ok, 2 bad input, 1 run-time failure
@@ -59,8 +61,22 @@ constexpr const char* kRunHelp = R"(usage: grove run [FILE] [--out DIR]
 Runs a scenario (default scenarios/quickstart.yaml) into a new run folder:
   scenario.yaml   the resolved scenario (every default, the seed, the program version)
   truth/          grove.glb, canopies.csv, fruits.csv, ids.yaml
+  ladar/, gps/     when the scenario's scan: section is enabled (see 'grove scan --help')
 The folder is results/<name>/<UTC time>-<hash>/ unless --out names one; an existing folder is
 never reused. The run folder's path is the last line of standard output.
+)";
+
+constexpr const char* kScanHelp = R"(usage: grove scan FILE [--out DIR]
+
+Builds the scenario's grove, then carries its LADAR (sensors.ladar) and GPS (sensors.gps) along
+the straight pass of its scan: section (start_x_m, start_y_m, start_z_m, yaw_deg, speed_mps,
+duration_s), as `grove run` does when scan.enabled is true. Writes, besides scenario.yaml and
+truth/ of the grove:
+  ladar/scans.csv         t_s, scan, beam, angle_rad, range_m (no return = max range)
+  gps/fixes.nmea          GGA + RMC
+  truth/ladar_clean.csv   t_s, scan, beam, range_m, id, ox_m, oy_m, oz_m, dx, dy, dz
+  truth/ladar_poses.tum   world_from_ladar at each scan's start
+  truth/vehicle_path.tum  the carrier's true path at 20 Hz
 )";
 
 class UsageError : public std::runtime_error {
@@ -120,28 +136,42 @@ int Validate(const std::vector<std::string>& args) {
   return 0;
 }
 
-int Run(const std::vector<std::string>& args) {
+struct RunArgs {
   std::optional<std::string> file, out;
+};
+
+RunArgs ParseRunArgs(const std::string& command, const std::vector<std::string>& args) {
+  RunArgs r;
   for (size_t i = 0; i < args.size(); ++i) {
-    if (IsHelp(args[i])) {
-      std::cout << kRunHelp;
-      return 0;
-    }
     if (args[i] == "--out") {
       if (i + 1 >= args.size()) throw UsageError("--out needs a folder");
-      out = args[++i];
+      r.out = args[++i];
     } else if (args[i].rfind("--", 0) == 0) {
-      throw UsageError("unknown option '" + args[i] + "' for run");
-    } else if (!file) {
-      file = args[i];
+      throw UsageError("unknown option '" + args[i] + "' for " + command);
+    } else if (!r.file) {
+      r.file = args[i];
     } else {
-      throw UsageError("run takes one FILE");
+      throw UsageError(command + " takes one FILE");
     }
   }
+  return r;
+}
+
+// `grove run` and `grove scan`: every stage the scenario asks for, into one new run folder.
+int Run(const std::string& command, const std::vector<std::string>& args) {
+  for (const std::string& a : args) {
+    if (IsHelp(a)) {
+      std::cout << (command == "scan" ? kScanHelp : kRunHelp);
+      return 0;
+    }
+  }
+  const RunArgs parsed = ParseRunArgs(command, args);
+  if (command == "scan" && !parsed.file) throw UsageError("scan takes a FILE");
   const auto start = std::chrono::steady_clock::now();
-  const Scenario scenario = LoadScenario(file ? fs::path(*file) : DefaultScenario());
+  Scenario scenario = LoadScenario(parsed.file ? fs::path(*parsed.file) : DefaultScenario());
+  if (command == "scan") scenario.scan.enabled = true;
   const std::string resolved = ResolvedScenarioYaml(scenario);
-  core::RunFolder run(out ? fs::path(*out) : DefaultRunPath(scenario, resolved));
+  core::RunFolder run(parsed.out ? fs::path(*parsed.out) : DefaultRunPath(scenario, resolved));
 
   Progress progress;
   const scenes::Grove grove = scenes::BuildGrove(scenario.grove, scenario.seed, [&](int done, int total) {
@@ -150,14 +180,22 @@ int Run(const std::vector<std::string>& args) {
   progress.Done();
   core::WriteFileAtomic(run.dir() / "scenario.yaml", resolved);
   scenes::WriteGroveTruth(grove, run.dir());
+  std::string sensed;
+  if (scenario.scan.enabled) {
+    const ScanSummary s = RunScanPass(scenario.scan, scenario.sensors, grove, scenario.seed, run.dir());
+    char text[160];
+    std::snprintf(text, sizeof(text), "; ladar %d scans, %ld of %ld beams returned; gps %d fixes", s.scans,
+                  s.returns, s.beams, s.fixes);
+    sensed = text;
+  }
   run.Commit();
 
   long leaves = 0;
   for (const auto& t : grove.trees) leaves += t.leaves;
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::fprintf(stderr, "grove run: %s: %zu trees, %ld leaves, %zu fruit (%d not placed), %zu triangles in %.2f s\n",
-               scenario.name.c_str(), grove.trees.size(), leaves, grove.fruits.size(),
-               grove.fruit_placement_failures, grove.TriangleCount(), seconds);
+  std::fprintf(stderr, "grove %s: %s: %zu trees, %ld leaves, %zu fruit (%d not placed), %zu triangles%s; %.2f s\n",
+               command.c_str(), scenario.name.c_str(), grove.trees.size(), leaves, grove.fruits.size(),
+               grove.fruit_placement_failures, grove.TriangleCount(), sensed.c_str(), seconds);
   std::cout << run.final_path().string() << std::endl;
   return 0;
 }
@@ -178,7 +216,7 @@ int Main(int argc, char** argv) {
     const std::string command = args[0];
     const std::vector<std::string> rest(args.begin() + 1, args.end());
     if (command == "validate") return Validate(rest);
-    if (command == "run") return Run(rest);
+    if (command == "run" || command == "scan") return Run(command, rest);
     throw UsageError("unknown command '" + command + "'; see 'grove --help'");
   } catch (const UsageError& e) {
     std::cerr << "grove: " << e.what() << "\n";

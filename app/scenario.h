@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <string>
 
+#include "app/scan_pass.h"
 #include "core/config.h"
 #include "scenes/grove_options.h"
 
@@ -15,6 +16,8 @@ struct Scenario {
   std::string name = "scenario";  // defaults to the file's stem when loaded from a file
   std::uint64_t seed = 1;
   scenes::GroveOptions grove;
+  SensorsOptions sensors;
+  ScanOptions scan;
 
   void Visit(core::FieldVisitor& v);
 };

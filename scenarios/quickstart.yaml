@@ -11,3 +11,15 @@ grove:
   leaves: {area_density_m2_per_m3: 4.0, leaf_length_m: 0.07, shell_depth_m: 0.3}
   fruit: {per_tree: 60, ripe_fraction: 0.7, radius_m: [0.035, 0.045]}
   light: {sun_elevation_deg: 50, sun_azimuth_deg: 135, shadows: true}
+sensors:
+  ladar: {pattern: line_2d, fov_deg: 180, beams: 180, rate_hz: 5, max_range_m: 81,
+          noise: {range_sigma_m: 0.01}}
+  gps: {preset: rtk, rate_hz: 1}
+scan:   # the LADAR and GPS along the alley beside the row, until the vehicle exists
+  enabled: true
+  start_x_m: -2.0
+  start_y_m: -2.0
+  start_z_m: 0.8
+  yaw_deg: 0
+  speed_mps: 0.4
+  duration_s: 30

@@ -34,6 +34,12 @@ const BadScenario kBadScenarios[] = {
     {"unknown model", "grove:\n  canopy: {model: gausian_crown}\n",
      "bad.yaml:2:19: grove.canopy.model: 'gausian_crown' is not one of: gaussian_crown, height_field "
      "(did you mean 'gaussian_crown'?)"},
+    {"bad ladar setting", "sensors:\n  ladar: {beams: 0}\n",
+     "bad.yaml:2:18: sensors.ladar.beams: value 0 is out of range [1, 100000]"},
+    {"bad gps preset", "sensors:\n  gps:\n    preset: rtkk\n",
+     "bad.yaml:3:13: sensors.gps.preset: 'rtkk' is not one of: rtk, dgps, standalone, custom (did you mean 'rtk'?)"},
+    {"bad ladar noise", "sensors: {ladar: {noise: {dropout_probability: -0.1}}}\n",
+     "bad.yaml:1:48: sensors.ladar.noise.dropout_probability: value -0.1 is out of range [0, 1]"},
     {"empty file", "", "bad.yaml:1:1: the scenario is empty; expected a mapping such as 'name: my_run'"},
     {"not a mapping", "- 1\n- 2\n", "bad.yaml:1:1: a scenario is a mapping of keys to values"},
     {"missing file", nullptr, "bad.yaml: cannot open: No such file or directory"},
@@ -116,6 +122,27 @@ TEST(CliTest, RunWithoutAFileRunsTheQuickstart) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out, "q\n");
   EXPECT_NE(r.err.find("grove run: quickstart: 3 trees"), std::string::npos) << r.err;
+}
+
+TEST(CliTest, ScanOutputDoesNotDependOnTheThreadCount) {
+  ScratchDir dir;
+  const std::string grove = "grove: {trees_per_row: 2, leaves: {area_density_m2_per_m3: 0.5}}\n"
+                            "scan: {duration_s: 4, speed_mps: 1.0}\n";
+  Write(dir.path() / "one.yaml", "name: s\n" + grove + "sensors: {ladar: {threads: 1, noise: {dropout_probability: 0.1}}}\n");
+  Write(dir.path() / "two.yaml", "name: s\n" + grove + "sensors: {ladar: {threads: 2, noise: {dropout_probability: 0.1}}}\n");
+  const auto a = RunGrove("scan one.yaml --out a", dir.path());
+  const auto b = RunGrove("scan two.yaml --out b", dir.path());
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  EXPECT_NE(a.err.find("ladar 20 scans"), std::string::npos) << a.err;
+  for (const char* f : {"ladar/scans.csv", "gps/fixes.nmea", "truth/ladar_clean.csv", "truth/ladar_poses.tum",
+                        "truth/vehicle_path.tum"}) {
+    std::ifstream fa(dir.path() / "a" / f), fb(dir.path() / "b" / f);
+    const std::string ta((std::istreambuf_iterator<char>(fa)), {}), tb((std::istreambuf_iterator<char>(fb)), {});
+    EXPECT_FALSE(ta.empty()) << f;
+    EXPECT_EQ(ta, tb) << f;
+  }
+  EXPECT_EQ(RunGrove("scan", dir.path()).err, "grove: scan takes a FILE\n");
 }
 
 TEST(CliTest, HelpVersionAndUsageErrors) {

@@ -29,12 +29,16 @@ TEST(QuickstartTest, RunFolderIsCompleteValidAndReproducible) {
   ASSERT_EQ(a.exit_code, 0) << a.err;
   ASSERT_EQ(b.exit_code, 0) << b.err;
   EXPECT_EQ(a.out, "a\n");
-  for (const char* f : {"scenario.yaml", "truth/grove.glb", "truth/canopies.csv", "truth/fruits.csv", "truth/ids.yaml"}) {
+  for (const char* f : {"scenario.yaml", "truth/grove.glb", "truth/canopies.csv", "truth/fruits.csv", "truth/ids.yaml",
+                        "ladar/scans.csv", "gps/fixes.nmea", "truth/ladar_clean.csv", "truth/ladar_poses.tum",
+                        "truth/vehicle_path.tum"}) {
     EXPECT_TRUE(fs::exists(dir.path() / "a" / f)) << f;
     EXPECT_EQ(Slurp(dir.path() / "a" / f), Slurp(dir.path() / "b" / f)) << f;
   }
   EXPECT_EQ(Lines(Slurp(dir.path() / "a/truth/canopies.csv")), 1u + 3u);  // header + 3 trees
   EXPECT_GT(Lines(Slurp(dir.path() / "a/truth/fruits.csv")), 1u + 150u);
+  EXPECT_EQ(Lines(Slurp(dir.path() / "a/ladar/scans.csv")), 1u + 150u * 180u);  // 30 s at 5 Hz
+  EXPECT_EQ(Lines(Slurp(dir.path() / "a/gps/fixes.nmea")), 2u * 31u);            // GGA + RMC at 1 Hz
   // The resolved scenario runs again to the same grove.
   const auto c = testing::RunGrove("run a/scenario.yaml --out c", dir.path());
   ASSERT_EQ(c.exit_code, 0) << c.err;

@@ -1,0 +1,45 @@
+// `grove scan`: the LADAR and the GPS carried along a straight line at constant speed, so the
+// sensors can be used before the vehicle exists (the platform issue replaces this carrier).
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "core/config.h"
+#include "scenes/grove.h"
+#include "sensors/gps.h"
+#include "sensors/ladar.h"
+
+namespace grove::app {
+
+struct SensorsOptions {
+  sensors::LadarOptions ladar;
+  sensors::GpsOptions gps;
+  void Visit(core::FieldVisitor& v);
+};
+
+// The sensor carrier: ladar x along the travel direction, z up, from `start` at constant speed.
+struct ScanOptions {
+  bool enabled = false;  // `grove run` makes the pass only when true; `grove scan` always
+  double start_x_m = -2.0;
+  double start_y_m = -2.0;
+  double start_z_m = 0.8;
+  double yaw_deg = 0.0;   // travel direction, counter-clockwise from east (x)
+  double speed_mps = 0.4;  // below 1 mile/h, as in the dissertation's field runs
+  double duration_s = 10.0;
+  void Visit(core::FieldVisitor& v);
+};
+
+struct ScanSummary {
+  int scans = 0;
+  long beams = 0;
+  long returns = 0;  // beams that hit something within range
+  int fixes = 0;
+};
+
+// Writes ladar/scans.csv, gps/fixes.nmea, truth/ladar_clean.csv, truth/ladar_poses.tum and
+// truth/vehicle_path.tum under `run_dir`.
+ScanSummary RunScanPass(const ScanOptions& scan, const SensorsOptions& sensors, const scenes::Grove& grove,
+                        std::uint64_t seed, const std::filesystem::path& run_dir);
+
+}  // namespace grove::app
