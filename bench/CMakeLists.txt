@@ -1,2 +1,5 @@
 add_executable(grove_bench grove_bench.cc)
 target_link_libraries(grove_bench PRIVATE grove_scenes benchmark::benchmark)
+
+add_executable(ladar_bench ladar_bench.cc)
+target_link_libraries(ladar_bench PRIVATE grove_sensors benchmark::benchmark)

@@ -26,11 +26,14 @@ std::uint64_t SplitMix64(std::uint64_t x) {
   return x ^ (x >> 31);
 }
 
+std::uint64_t Rng::StreamKey(std::uint64_t seed, std::string_view component) {
+  return SplitMix64(SplitMix64(seed) ^ Fnv1a64(component));
+}
+
+Rng Rng::Stream(std::uint64_t key, std::uint64_t index) { return Rng(SplitMix64(key ^ index)); }
+
 Rng Rng::Stream(std::uint64_t seed, std::string_view component, std::uint64_t index) {
-  std::uint64_t key = SplitMix64(seed);
-  key = SplitMix64(key ^ Fnv1a64(component));
-  key = SplitMix64(key ^ index);
-  return Rng(key);
+  return Stream(StreamKey(seed, component), index);
 }
 
 Rng::Rng(std::uint64_t seed) {

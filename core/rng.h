@@ -12,6 +12,10 @@ namespace grove::core {
 class Rng {
  public:
   static Rng Stream(std::uint64_t seed, std::string_view component, std::uint64_t index = 0);
+  // The same streams, with the (seed, component) part hashed once for many indices:
+  // Stream(seed, c, i) equals Stream(StreamKey(seed, c), i).
+  static std::uint64_t StreamKey(std::uint64_t seed, std::string_view component);
+  static Rng Stream(std::uint64_t key, std::uint64_t index);
   explicit Rng(std::uint64_t seed);
 
   std::uint64_t NextU64();

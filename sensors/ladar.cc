@@ -16,7 +16,7 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kDegToRad = kPi / 180.0;
 constexpr std::array<std::string_view, 2> kPatterns = {"line_2d", "spinning_3d"};
-constexpr int kScansPerBlock = 8;    // scans traced together before they go to the sink
+constexpr size_t kBeamsPerBlock = 1 << 16;  // beams traced together before they go to the sink
 constexpr size_t kBeamsPerTask = 512;
 
 }  // namespace
@@ -75,9 +75,8 @@ BeamPattern MakeBeamPattern(const LadarOptions& o) {
 }
 
 double NoisyRange(const LadarOptions& o, bool hit, double clean_range_m, double cos_incidence, core::Rng& rng) {
-  const double u = rng.Uniform();
+  if (!hit || rng.Uniform() < o.noise.dropout_probability) return o.max_range_m;
   const double z = rng.Normal();
-  if (!hit || u < o.noise.dropout_probability) return o.max_range_m;
   const LadarNoiseOptions& n = o.noise;
   const double sigma = n.range_sigma_m + n.range_sigma_per_m * clean_range_m +
                        n.incidence_sigma_m * (1.0 / std::max(cos_incidence, 0.05) - 1.0);
@@ -91,13 +90,15 @@ void SimulateLadar(const LadarOptions& o, const EmbreeCaster& caster, std::uint6
   const BeamPattern pattern = MakeBeamPattern(o);
   const size_t per_scan = pattern.directions.size();
   const int threads = core::ResolveThreads(o.threads);
+  const std::uint64_t stream_key = core::Rng::StreamKey(seed, "sensors.ladar");
   std::vector<BeamRecord> block;
   std::vector<Ray> rays;
   std::vector<RayHit> hits;
-  for (int first = 0; first < scans; first += kScansPerBlock) {
-    const int count = std::min(kScansPerBlock, scans - first);
+  const int scans_per_block = static_cast<int>(std::max<size_t>(1, kBeamsPerBlock / per_scan));
+  for (int first = 0; first < scans; first += scans_per_block) {
+    const int count = std::min(scans_per_block, scans - first);
     const size_t n = per_scan * count;
-    block.assign(n, BeamRecord{});
+    block.resize(n);  // every record is written in full below
     rays.resize(n);
     hits.resize(n);
     core::ParallelFor(n, kBeamsPerTask, threads, [&](size_t begin, size_t end) {
@@ -120,8 +121,7 @@ void SimulateLadar(const LadarOptions& o, const EmbreeCaster& caster, std::uint6
       for (size_t i = begin; i < end; ++i) {
         BeamRecord& r = block[i];
         const RayHit& h = hits[i];
-        core::Rng rng = core::Rng::Stream(seed, "sensors.ladar",
-                                          static_cast<std::uint64_t>(r.scan) * per_scan + r.beam);
+        core::Rng rng = core::Rng::Stream(stream_key, static_cast<std::uint64_t>(r.scan) * per_scan + r.beam);
         r.id = h.id;
         r.clean_range_m = h.hit() ? h.range_m : o.max_range_m;
         const double cos_incidence = h.hit() ? std::abs(h.normal.dot(r.ray.direction)) : 1.0;

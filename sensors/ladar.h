@@ -68,7 +68,8 @@ struct BeamRecord {
   Ray ray;                     // the beam's true world ray
 };
 
-// The reported range of one beam (`hit` false: nothing within range). Draws exactly two numbers.
+// The reported range of one beam (`hit` false: nothing within range), drawing from the beam's
+// own stream: a uniform for the dropout, then a normal for the noise of a return.
 double NoisyRange(const LadarOptions& options, bool hit, double clean_range_m, double cos_incidence,
                   core::Rng& rng);
 

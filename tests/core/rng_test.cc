@@ -13,9 +13,11 @@ TEST(RngTest, StreamsAreReproducibleAndIndependent) {
   Rng other_index = Rng::Stream(7, "scenes.tree", 4);
   Rng other_name = Rng::Stream(7, "scenes.leaves", 3);
   Rng other_seed = Rng::Stream(8, "scenes.tree", 3);
+  Rng keyed = Rng::Stream(Rng::StreamKey(7, "scenes.tree"), 3);
   for (int i = 0; i < 100; ++i) {
     const std::uint64_t x = a.NextU64();
     EXPECT_EQ(x, b.NextU64());
+    EXPECT_EQ(x, keyed.NextU64());
     EXPECT_NE(x, other_index.NextU64());
     EXPECT_NE(x, other_name.NextU64());
     EXPECT_NE(x, other_seed.NextU64());
