@@ -3,6 +3,8 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
+#include <numbers>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
@@ -44,6 +46,8 @@ commands:
                          (default scenario: scenarios/quickstart.yaml)
   scan FILE [--out DIR]  the grove, then the LADAR and GPS carried along the scenario's
                          straight `scan:` pass
+  render FILE --pose x,y,z,roll,pitch,yaw [--pose ...] [--out DIR]
+                         camera stills of the scenario's grove
 
 Run 'grove COMMAND --help' for a command's options.
 exit codes: 0 ok, 2 bad input, 1 run-time failure
@@ -64,6 +68,20 @@ Runs a scenario (default scenarios/quickstart.yaml) into a new run folder:
   ladar/, gps/     when the scenario's scan: section is enabled (see 'grove scan --help')
 The folder is results/<name>/<UTC time>-<hash>/ unless --out names one; an existing folder is
 never reused. The run folder's path is the last line of standard output.
+)";
+
+constexpr const char* kRenderHelp = R"(usage: grove render FILE --pose x,y,z,roll,pitch,yaw [--pose ...] [--out DIR]
+
+Renders stills of the scenario's grove with its camera (sensors.camera). A pose is the camera's
+position in metres (world ENU) and its roll, pitch and yaw in degrees: with zero angles it looks
+east, level; pitch > 0 tilts it down; yaw turns it counter-clockwise. Writes, besides
+scenario.yaml and truth/ of the grove:
+  camera/intrinsics.yaml  width, height, fx, fy, cx, cy, skew, distortion [k1 k2 p1 p2 k3]
+  camera/NNNNNN.png       frames as the camera delivers them (distorted, noisy)
+  camera/poses.tum        poses as reported (here: exact)
+  truth/depth/NNNNNN.png  16-bit depth along the optical axis, mm (0 = no surface)
+  truth/ids/NNNNNN.png    RGBA8, the 32-bit id little-endian (R = low byte), 0 = sky
+  truth/camera_poses.tum  true world_from_camera per frame
 )";
 
 constexpr const char* kScanHelp = R"(usage: grove scan FILE [--out DIR]
@@ -138,7 +156,25 @@ int Validate(const std::vector<std::string>& args) {
 
 struct RunArgs {
   std::optional<std::string> file, out;
+  std::vector<core::Rigid3d> poses;  // render: world_from_camera of each still
 };
+
+// "x,y,z,roll,pitch,yaw" in metres and degrees (see core::WorldFromCameraLooking).
+core::Rigid3d ParsePose(const std::string& text) {
+  std::vector<double> v;
+  size_t start = 0;
+  while (start <= text.size()) {
+    const size_t comma = std::min(text.find(',', start), text.size());
+    const std::string field = text.substr(start, comma - start);
+    char* end = nullptr;
+    const double x = std::strtod(field.c_str(), &end);
+    if (field.empty() || *end != '\0' || !std::isfinite(x)) v.clear(), start = text.size() + 1;
+    else v.push_back(x), start = comma + 1;
+  }
+  if (v.size() != 6) throw UsageError("--pose needs x,y,z,roll,pitch,yaw (metres, degrees), got '" + text + "'");
+  const double deg = std::numbers::pi / 180.0;
+  return core::WorldFromCameraLooking(Eigen::Vector3d(v[0], v[1], v[2]), v[3] * deg, v[4] * deg, v[5] * deg);
+}
 
 RunArgs ParseRunArgs(const std::string& command, const std::vector<std::string>& args) {
   RunArgs r;
@@ -146,6 +182,9 @@ RunArgs ParseRunArgs(const std::string& command, const std::vector<std::string>&
     if (args[i] == "--out") {
       if (i + 1 >= args.size()) throw UsageError("--out needs a folder");
       r.out = args[++i];
+    } else if (args[i] == "--pose" && command == "render") {
+      if (i + 1 >= args.size()) throw UsageError("--pose needs x,y,z,roll,pitch,yaw");
+      r.poses.push_back(ParsePose(args[++i]));
     } else if (args[i].rfind("--", 0) == 0) {
       throw UsageError("unknown option '" + args[i] + "' for " + command);
     } else if (!r.file) {
@@ -161,15 +200,17 @@ RunArgs ParseRunArgs(const std::string& command, const std::vector<std::string>&
 int Run(const std::string& command, const std::vector<std::string>& args) {
   for (const std::string& a : args) {
     if (IsHelp(a)) {
-      std::cout << (command == "scan" ? kScanHelp : kRunHelp);
+      std::cout << (command == "scan" ? kScanHelp : command == "render" ? kRenderHelp : kRunHelp);
       return 0;
     }
   }
   const RunArgs parsed = ParseRunArgs(command, args);
-  if (command == "scan" && !parsed.file) throw UsageError("scan takes a FILE");
+  if (command != "run" && !parsed.file) throw UsageError(command + " takes a FILE");
+  if (command == "render" && parsed.poses.empty()) throw UsageError("render needs at least one --pose");
   const auto start = std::chrono::steady_clock::now();
   Scenario scenario = LoadScenario(parsed.file ? fs::path(*parsed.file) : DefaultScenario());
   if (command == "scan") scenario.scan.enabled = true;
+  if (command == "render") scenario.scan.enabled = false;  // stills only
   const std::string resolved = ResolvedScenarioYaml(scenario);
   core::RunFolder run(parsed.out ? fs::path(*parsed.out) : DefaultRunPath(scenario, resolved));
 
@@ -187,6 +228,11 @@ int Run(const std::string& command, const std::vector<std::string>& args) {
     std::snprintf(text, sizeof(text), "; ladar %d scans, %ld of %ld beams returned; gps %d fixes", s.scans,
                   s.returns, s.beams, s.fixes);
     sensed = text;
+    if (s.frames > 0) sensed += "; camera " + std::to_string(s.frames) + " frames";
+  }
+  if (command == "render") {
+    RenderStills(scenario.sensors.camera, grove, scenario.seed, parsed.poses, run.dir());
+    sensed += "; camera " + std::to_string(parsed.poses.size()) + " stills";
   }
   run.Commit();
 
@@ -216,7 +262,7 @@ int Main(int argc, char** argv) {
     const std::string command = args[0];
     const std::vector<std::string> rest(args.begin() + 1, args.end());
     if (command == "validate") return Validate(rest);
-    if (command == "run" || command == "scan") return Run(command, rest);
+    if (command == "run" || command == "scan" || command == "render") return Run(command, rest);
     throw UsageError("unknown command '" + command + "'; see 'grove --help'");
   } catch (const UsageError& e) {
     std::cerr << "grove: " << e.what() << "\n";

@@ -5,12 +5,22 @@
 
 #include "core/file_io.h"
 #include "core/tum.h"
+#include "sensors/camera_recorder.h"
 #include "sensors/embree_caster.h"
 #include "sensors/ray_geometry.h"
 
 namespace grove::app {
+namespace {
+
+// Frames from true poses, `frame_period_s` apart; the robot reports the true poses here.
+void RenderFrames(const sensors::CameraOptions& camera, const scenes::Grove& grove, std::uint64_t seed,
+                  const std::vector<core::Rigid3d>& world_from_camera, double frame_period_s,
+                  const std::filesystem::path& run_dir);
+
+}  // namespace
 
 void SensorsOptions::Visit(core::FieldVisitor& v) {
+  v.Section("camera", [&](core::FieldVisitor& s) { camera.Visit(s); });
   v.Section("ladar", [&](core::FieldVisitor& s) { ladar.Visit(s); });
   v.Section("gps", [&](core::FieldVisitor& s) { gps.Visit(s); });
 }
@@ -23,6 +33,7 @@ void ScanOptions::Visit(core::FieldVisitor& v) {
   v.Real("yaw_deg", yaw_deg, -360.0, 360.0);
   v.Real("speed_mps", speed_mps, 0.0, 30.0);
   v.Real("duration_s", duration_s, 0.0, 3600.0);
+  v.Boolean("camera", camera);
 }
 
 ScanSummary RunScanPass(const ScanOptions& scan, const SensorsOptions& sensors, const scenes::Grove& grove,
@@ -60,7 +71,38 @@ ScanSummary RunScanPass(const ScanOptions& scan, const SensorsOptions& sensors, 
   core::WriteFileAtomic(run_dir / "truth/ladar_poses.tum", recorder.poses_tum());
   core::WriteFileAtomic(run_dir / "gps/fixes.nmea", sensors::FormatNmea(fixes));
   core::WriteFileAtomic(run_dir / "truth/vehicle_path.tum", path);
+
+  if (scan.camera) {
+    std::vector<core::Rigid3d> poses;
+    for (long k = 0; k / sensors.camera.fps <= scan.duration_s + 1e-9; ++k) {
+      const core::Rigid3d carrier = world_from_ladar(k / sensors.camera.fps);
+      poses.push_back(core::WorldFromCameraLooking(carrier.translation, 0.0, 0.0, yaw + std::numbers::pi / 2));
+    }
+    RenderFrames(sensors.camera, grove, seed, poses, 1.0 / sensors.camera.fps, run_dir);
+    summary.frames = static_cast<int>(poses.size());
+  }
   return summary;
+}
+
+namespace {
+
+void RenderFrames(const sensors::CameraOptions& camera, const scenes::Grove& grove, std::uint64_t seed,
+                  const std::vector<core::Rigid3d>& world_from_camera, double frame_period_s,
+                  const std::filesystem::path& run_dir) {
+  sensors::CameraRenderer renderer(grove, camera);
+  sensors::CameraRecorder recorder(run_dir, renderer.model());
+  for (size_t i = 0; i < world_from_camera.size(); ++i) {
+    const sensors::CameraFrame frame = renderer.Render(world_from_camera[i], seed, i);
+    recorder.Add(static_cast<int>(i), i * frame_period_s, frame, world_from_camera[i], world_from_camera[i]);
+  }
+  recorder.Finish();
+}
+
+}  // namespace
+
+void RenderStills(const sensors::CameraOptions& camera, const scenes::Grove& grove, std::uint64_t seed,
+                  const std::vector<core::Rigid3d>& world_from_camera, const std::filesystem::path& run_dir) {
+  RenderFrames(camera, grove, seed, world_from_camera, 1.0 / camera.fps, run_dir);
 }
 
 }  // namespace grove::app

@@ -7,12 +7,15 @@
 
 #include "core/config.h"
 #include "scenes/grove.h"
+#include "sensors/camera.h"
 #include "sensors/gps.h"
 #include "sensors/ladar.h"
 
 namespace grove::app {
 
+// The scenario's sensors: section.
 struct SensorsOptions {
+  sensors::CameraOptions camera;
   sensors::LadarOptions ladar;
   sensors::GpsOptions gps;
   void Visit(core::FieldVisitor& v);
@@ -27,6 +30,7 @@ struct ScanOptions {
   double yaw_deg = 0.0;   // travel direction, counter-clockwise from east (x)
   double speed_mps = 0.4;  // below 1 mile/h, as in the dissertation's field runs
   double duration_s = 10.0;
+  bool camera = false;  // also frames at sensors.camera.fps, the camera looking left of the travel
   void Visit(core::FieldVisitor& v);
 };
 
@@ -35,11 +39,16 @@ struct ScanSummary {
   long beams = 0;
   long returns = 0;  // beams that hit something within range
   int fixes = 0;
+  int frames = 0;
 };
 
-// Writes ladar/scans.csv, gps/fixes.nmea, truth/ladar_clean.csv, truth/ladar_poses.tum and
-// truth/vehicle_path.tum under `run_dir`.
+// Writes ladar/scans.csv, gps/fixes.nmea, truth/ladar_clean.csv, truth/ladar_poses.tum,
+// truth/vehicle_path.tum and, with scan.camera, the camera's files under `run_dir`.
 ScanSummary RunScanPass(const ScanOptions& scan, const SensorsOptions& sensors, const scenes::Grove& grove,
                         std::uint64_t seed, const std::filesystem::path& run_dir);
+
+// Renders stills from the given true poses (the robot reports them exactly) into `run_dir`.
+void RenderStills(const sensors::CameraOptions& camera, const scenes::Grove& grove, std::uint64_t seed,
+                  const std::vector<core::Rigid3d>& world_from_camera, const std::filesystem::path& run_dir);
 
 }  // namespace grove::app

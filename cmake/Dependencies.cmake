@@ -7,6 +7,14 @@ find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
 find_package(embree 3 REQUIRED)
 
+# OSMesa (Mesa's off-screen OpenGL). No libGL may be linked: it would shadow OSMesa's entry points.
+find_library(OSMESA_LIBRARY OSMesa REQUIRED)
+find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
+add_library(OSMesa::OSMesa UNKNOWN IMPORTED)
+set_target_properties(OSMesa::OSMesa PROPERTIES
+  IMPORTED_LOCATION "${OSMESA_LIBRARY}"
+  INTERFACE_INCLUDE_DIRECTORIES "${OSMESA_INCLUDE_DIR}")
+
 # GeographicLib ships only a Find module outside CMake's path: wrap the library in a target.
 find_library(GEOGRAPHICLIB_LIBRARY GeographicLib REQUIRED)
 find_path(GEOGRAPHICLIB_INCLUDE_DIR GeographicLib/LocalCartesian.hpp REQUIRED)

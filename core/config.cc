@@ -435,10 +435,13 @@ void Validator::Require(bool ok, std::string_view key, std::string_view message)
 // ---------------------------------------------------------------------------------------------
 
 std::string FormatReal(double value) {
-  char buffer[64];
-  auto [ptr, ec] = std::to_chars(buffer, buffer + sizeof(buffer), value);
-  if (ec != std::errc()) return "nan";
-  return std::string(buffer, ptr);
+  // Plain decimals read best ("100000", "0.000001"); exponents only for extreme magnitudes.
+  char buffer[512];
+  auto [ptr, ec] = std::to_chars(buffer, buffer + sizeof(buffer), value, std::chars_format::fixed);
+  if (ec == std::errc() && ptr - buffer <= 20) return std::string(buffer, ptr);
+  auto [gptr, gec] = std::to_chars(buffer, buffer + sizeof(buffer), value);
+  if (gec != std::errc()) return "nan";
+  return std::string(buffer, gptr);
 }
 
 int EditDistance(std::string_view a, std::string_view b) {

@@ -9,6 +9,15 @@ Rigid3d Rigid3d::FromRollPitchYaw(double roll, double pitch, double yaw, const E
   return Rigid3d(r, t);
 }
 
+Rigid3d WorldFromCameraLooking(const Eigen::Vector3d& position, double roll, double pitch, double yaw) {
+  Eigen::Matrix3d body_from_camera;
+  body_from_camera.col(0) = -Eigen::Vector3d::UnitY();  // image right
+  body_from_camera.col(1) = -Eigen::Vector3d::UnitZ();  // image down
+  body_from_camera.col(2) = Eigen::Vector3d::UnitX();   // optical axis
+  const Rigid3d body = Rigid3d::FromRollPitchYaw(roll, pitch, yaw, position);
+  return Rigid3d(body.rotation * Eigen::Quaterniond(body_from_camera), position);
+}
+
 Rigid3d Rigid3d::Inverse() const {
   const Eigen::Quaterniond r_inv = rotation.conjugate();
   return Rigid3d(r_inv, -(r_inv * translation));

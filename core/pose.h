@@ -20,6 +20,12 @@ struct Rigid3d {
   Eigen::Vector3d operator*(const Eigen::Vector3d& p) const { return rotation * p + translation; }
 };
 
+// world_from_camera of an OpenCV camera (x right, y down, z forward) at `position`: with zero
+// angles it looks along world x (east), image right is world −y, image down world −z; then
+// roll turns it about its optical axis, pitch tilts it down (positive) and yaw turns its
+// heading counter-clockwise from east: R = Rz(yaw) Ry(pitch) Rx(roll) R_body_from_camera.
+Rigid3d WorldFromCameraLooking(const Eigen::Vector3d& position, double roll, double pitch, double yaw);
+
 // a_from_c = a_from_b * b_from_c.
 Rigid3d operator*(const Rigid3d& a_from_b, const Rigid3d& b_from_c);
 

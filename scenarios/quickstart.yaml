@@ -12,11 +12,13 @@ grove:
   fruit: {per_tree: 60, ripe_fraction: 0.7, radius_m: [0.035, 0.045]}
   light: {sun_elevation_deg: 50, sun_azimuth_deg: 135, shadows: true}
 sensors:
+  camera: {preset: dissertation_table_8_1, image_noise_sigma: 2.0, fps: 0.5}
   ladar: {pattern: line_2d, fov_deg: 180, beams: 180, rate_hz: 5, max_range_m: 81,
           noise: {range_sigma_m: 0.01}}
   gps: {preset: rtk, rate_hz: 1}
-scan:   # the LADAR and GPS along the alley beside the row, until the vehicle exists
+scan:   # the sensors along the alley beside the row, until the vehicle exists
   enabled: true
+  camera: true   # frames looking left, at the row
   start_x_m: -2.0
   start_y_m: -2.0
   start_z_m: 0.8

@@ -1,8 +1,11 @@
 add_library(grove_sensors
+  camera.cc
+  camera_recorder.cc
   embree_caster.cc
+  gl_api.cc
   gps.cc
   ladar.cc
   plucker_caster.cc
   ray_geometry.cc
 )
-target_link_libraries(grove_sensors PUBLIC grove_core grove_scenes PRIVATE embree)
+target_link_libraries(grove_sensors PUBLIC grove_core grove_scenes PRIVATE embree OSMesa::OSMesa)

@@ -20,7 +20,7 @@ grove_test(scenes_test
   SOURCES scenes/crown_test.cc scenes/gltf_test.cc scenes/grove_test.cc
   LIBS grove_scenes TinyGLTF::TinyGLTF)
 grove_test(sensors_test
-  SOURCES sensors/gps_test.cc sensors/ladar_test.cc sensors/ray_test.cc
+  SOURCES sensors/camera_test.cc sensors/gps_test.cc sensors/ladar_test.cc sensors/ray_test.cc
   LIBS grove_sensors)
 grove_test(app_test
   SOURCES app/cli_test.cc app/scenario_test.cc

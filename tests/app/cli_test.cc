@@ -40,6 +40,12 @@ const BadScenario kBadScenarios[] = {
      "bad.yaml:3:13: sensors.gps.preset: 'rtkk' is not one of: rtk, dgps, standalone, custom (did you mean 'rtk'?)"},
     {"bad ladar noise", "sensors: {ladar: {noise: {dropout_probability: -0.1}}}\n",
      "bad.yaml:1:48: sensors.ladar.noise.dropout_probability: value -0.1 is out of range [0, 1]"},
+    {"camera fx not positive", "sensors:\n  camera: {fx: 0}\n",
+     "bad.yaml:2:16: sensors.camera.fx: value 0 is out of range [1, 100000]"},
+    {"principal point outside", "sensors:\n  camera:\n    cx: 700\n",
+     "bad.yaml:3:9: sensors.camera.cx: the principal point must lie inside the image: cx in [0, width]"},
+    {"camera width zero", "sensors: {camera: {preset: custom, width: 0}}\n",
+     "bad.yaml:1:43: sensors.camera.width: value 0 is out of range [1, 8192]"},
     {"empty file", "", "bad.yaml:1:1: the scenario is empty; expected a mapping such as 'name: my_run'"},
     {"not a mapping", "- 1\n- 2\n", "bad.yaml:1:1: a scenario is a mapping of keys to values"},
     {"missing file", nullptr, "bad.yaml: cannot open: No such file or directory"},
@@ -143,6 +149,26 @@ TEST(CliTest, ScanOutputDoesNotDependOnTheThreadCount) {
     EXPECT_EQ(ta, tb) << f;
   }
   EXPECT_EQ(RunGrove("scan", dir.path()).err, "grove: scan takes a FILE\n");
+}
+
+TEST(CliTest, RenderWritesStillsWithTheirTruth) {
+  ScratchDir dir;
+  Write(dir.path() / "r.yaml",
+        "grove: {trees_per_row: 1, leaves: {area_density_m2_per_m3: 1}}\n"
+        "sensors: {camera: {preset: dissertation_table_7_1}}\n");
+  const auto r = RunGrove("render r.yaml --pose 0,-3,1.2,0,10,90 --pose 1,-3,1.2,0,0,100 --out s", dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("camera 2 stills"), std::string::npos) << r.err;
+  for (const char* f : {"camera/000000.png", "camera/000001.png", "camera/intrinsics.yaml", "camera/poses.tum",
+                        "truth/depth/000001.png", "truth/ids/000001.png", "truth/camera_poses.tum"}) {
+    EXPECT_TRUE(fs::exists(dir.path() / "s" / f)) << f;
+  }
+  EXPECT_FALSE(fs::exists(dir.path() / "s/ladar"));
+  const auto bad = RunGrove("render r.yaml --pose 1,2,3 --out t", dir.path());
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_EQ(bad.err, "grove: --pose needs x,y,z,roll,pitch,yaw (metres, degrees), got '1,2,3'\n");
+  EXPECT_FALSE(fs::exists(dir.path() / "t"));
+  EXPECT_EQ(RunGrove("render r.yaml --out t", dir.path()).err, "grove: render needs at least one --pose\n");
 }
 
 TEST(CliTest, HelpVersionAndUsageErrors) {

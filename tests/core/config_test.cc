@@ -158,6 +158,9 @@ TEST(ConfigTest, FormatRealIsShortestRoundTrip) {
   EXPECT_EQ(FormatReal(0.1), "0.1");
   EXPECT_EQ(FormatReal(4.0), "4");
   EXPECT_EQ(FormatReal(-82.35), "-82.35");
+  EXPECT_EQ(FormatReal(100000.0), "100000");
+  EXPECT_EQ(FormatReal(1e-6), "0.000001");
+  EXPECT_EQ(FormatReal(1e300), "1e+300");
   EXPECT_EQ(EditDistance("rows", "rowz"), 1);
   EXPECT_EQ(EditDistance("", "abc"), 3);
 }

@@ -30,6 +30,17 @@ TEST(PoseTest, RollPitchYawOrder) {
   EXPECT_TRUE((Rigid3d::FromRollPitchYaw(q, 0, 0, Vector3d::Zero()) * Vector3d::UnitY()).isApprox(Vector3d::UnitZ(), 1e-12));
 }
 
+TEST(PoseTest, CameraLookingConvention) {
+  const Vector3d at(1, 2, 3);
+  const Rigid3d level = WorldFromCameraLooking(at, 0, 0, 0);
+  EXPECT_TRUE((level.rotation * Vector3d::UnitZ()).isApprox(Vector3d::UnitX(), 1e-12));   // looks east
+  EXPECT_TRUE((level.rotation * Vector3d::UnitX()).isApprox(-Vector3d::UnitY(), 1e-12));  // right is south
+  EXPECT_TRUE((level.rotation * Vector3d::UnitY()).isApprox(-Vector3d::UnitZ(), 1e-12));  // down is down
+  const Rigid3d north_down = WorldFromCameraLooking(at, 0, std::numbers::pi / 6, std::numbers::pi / 2);
+  EXPECT_TRUE((north_down.rotation * Vector3d::UnitZ()).isApprox(Vector3d(0, std::cos(std::numbers::pi / 6), -0.5), 1e-12));
+  EXPECT_TRUE(north_down.translation.isApprox(at));
+}
+
 TEST(PoseTest, InterpolateHitsEndsAndHalfway) {
   const Rigid3d a = Rigid3d::FromRollPitchYaw(0, 0, 0, Vector3d(0, 0, 0));
   const Rigid3d b = Rigid3d::FromRollPitchYaw(0, 0, 1.0, Vector3d(2, 4, 6));

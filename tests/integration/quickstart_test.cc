@@ -31,7 +31,9 @@ TEST(QuickstartTest, RunFolderIsCompleteValidAndReproducible) {
   EXPECT_EQ(a.out, "a\n");
   for (const char* f : {"scenario.yaml", "truth/grove.glb", "truth/canopies.csv", "truth/fruits.csv", "truth/ids.yaml",
                         "ladar/scans.csv", "gps/fixes.nmea", "truth/ladar_clean.csv", "truth/ladar_poses.tum",
-                        "truth/vehicle_path.tum"}) {
+                        "truth/vehicle_path.tum", "camera/intrinsics.yaml", "camera/000000.png",
+                        "camera/000015.png", "camera/poses.tum", "truth/camera_poses.tum",
+                        "truth/depth/000015.png", "truth/ids/000015.png"}) {
     EXPECT_TRUE(fs::exists(dir.path() / "a" / f)) << f;
     EXPECT_EQ(Slurp(dir.path() / "a" / f), Slurp(dir.path() / "b" / f)) << f;
   }

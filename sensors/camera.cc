@@ -1,0 +1,708 @@
+#include "sensors/camera.h"
+
+#include "sensors/gl_api.h"  // before any other GL header: it asks for the prototypes
+#include <GL/osmesa.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdlib>
+#include <numbers>
+
+#include "core/error.h"
+#include "core/rng.h"
+
+namespace grove::sensors {
+namespace {
+
+constexpr std::array<std::string_view, 3> kPresets = {"dissertation_table_8_1", "dissertation_table_7_1", "custom"};
+constexpr float kSky[4] = {0.62f, 0.76f, 0.92f, 1.0f};
+constexpr float kAmbient = 0.35f;
+
+constexpr const char* kSceneVertex = R"(#version 330 core
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+layout(location = 2) in vec2 a_uv;
+layout(location = 3) in uint a_id;
+uniform mat4 u_view_proj;
+uniform mat4 u_view;
+uniform mat4 u_light_view_proj;
+out vec3 v_normal;
+out vec3 v_world;
+out vec2 v_uv;
+out vec4 v_light;
+out float v_depth;
+flat out uint v_id;
+void main() {
+  vec4 world = vec4(a_position, 1.0);
+  gl_Position = u_view_proj * world;
+  v_depth = (u_view * world).z;
+  v_light = u_light_view_proj * world;
+  v_normal = a_normal;
+  v_world = a_position;
+  v_uv = a_uv;
+  v_id = a_id;
+}
+)";
+
+constexpr const char* kSceneFragment = R"(#version 330 core
+in vec3 v_normal;
+in vec3 v_world;
+in vec2 v_uv;
+in vec4 v_light;
+in float v_depth;
+flat in uint v_id;
+uniform vec4 u_color;
+uniform int u_textured;
+uniform int u_alpha_test;
+uniform int u_shadows;
+uniform sampler2D u_texture;
+uniform sampler2DShadow u_shadow_map;
+uniform vec3 u_sun;
+uniform vec3 u_camera;
+uniform float u_ambient;
+layout(location = 0) out vec4 o_color;
+layout(location = 1) out uint o_id;
+layout(location = 2) out float o_depth;
+void main() {
+  if (u_alpha_test != 0) {  // the nearest texel of level 0, exactly as the LADAR tests it
+    ivec2 size = textureSize(u_texture, 0);
+    ivec2 texel = clamp(ivec2(floor(v_uv * vec2(size))), ivec2(0), size - 1);
+    if (texelFetch(u_texture, texel, 0).a < 0.5) discard;
+  }
+  vec3 base = u_textured != 0 ? texture(u_texture, v_uv).rgb : u_color.rgb;
+  vec3 n = normalize(v_normal);
+  if (dot(n, u_camera - v_world) < 0.0) n = -n;  // leaves are two-sided: light the side we see
+  float lit = 1.0;
+  if (u_shadows != 0) {
+    vec3 l = v_light.xyz / v_light.w * 0.5 + 0.5;
+    lit = texture(u_shadow_map, vec3(l.xy, l.z - 0.0015));
+  }
+  float diffuse = max(dot(n, u_sun), 0.0) * lit;
+  o_color = vec4(base * (u_ambient + (1.0 - u_ambient) * diffuse), 1.0);
+  o_id = v_id;
+  o_depth = v_depth;
+}
+)";
+
+constexpr const char* kShadowVertex = R"(#version 330 core
+layout(location = 0) in vec3 a_position;
+layout(location = 2) in vec2 a_uv;
+uniform mat4 u_light_view_proj;
+out vec2 v_uv;
+void main() { gl_Position = u_light_view_proj * vec4(a_position, 1.0); v_uv = a_uv; }
+)";
+
+constexpr const char* kShadowFragment = R"(#version 330 core
+in vec2 v_uv;
+uniform int u_alpha_test;
+uniform sampler2D u_texture;
+void main() {
+  if (u_alpha_test != 0) {
+    ivec2 size = textureSize(u_texture, 0);
+    ivec2 texel = clamp(ivec2(floor(v_uv * vec2(size))), ivec2(0), size - 1);
+    if (texelFetch(u_texture, texel, 0).a < 0.5) discard;
+  }
+}
+)";
+
+constexpr const char* kRawFragment = R"(#version 330 core
+layout(location = 0) out vec4 o_color;
+void main() { o_color = vec4(1.0); }
+)";
+
+struct Vertex {
+  float position[3];
+  float normal[3];
+  float uv[2];
+  std::uint32_t id;
+};
+
+struct DrawPart {
+  GLuint vao = 0, vbo = 0, ibo = 0;
+  GLsizei indices = 0;
+  Eigen::Vector3f lo, hi;  // bounding box
+  scenes::Material material;
+};
+
+Eigen::Matrix4f ToFloat(const Eigen::Matrix4d& m) { return m.cast<float>(); }
+
+// OpenCV camera frame → clip space for intrinsics (fx, fy, cx, cy, skew) on a w×h target whose
+// row 0 is the image's top row (so readback needs no flip).
+Eigen::Matrix4d Projection(double fx, double fy, double cx, double cy, double skew, int w, int h, double n, double f) {
+  Eigen::Matrix4d p = Eigen::Matrix4d::Zero();
+  p(0, 0) = 2.0 * fx / w;
+  p(0, 1) = 2.0 * skew / w;
+  p(0, 2) = (2.0 * cx + 1.0) / w - 1.0;
+  p(1, 1) = 2.0 * fy / h;
+  p(1, 2) = (2.0 * cy + 1.0) / h - 1.0;
+  p(2, 2) = (f + n) / (f - n);
+  p(2, 3) = -2.0 * f * n / (f - n);
+  p(3, 2) = 1.0;
+  return p;
+}
+
+}  // namespace
+
+void CameraOptions::ApplyPreset() {
+  core::CameraModel m;
+  if (preset == "dissertation_table_8_1") {
+    m = core::CameraModel::DissertationTable8_1();
+  } else if (preset == "dissertation_table_7_1") {
+    m = core::CameraModel::DissertationTable7_1();
+  } else {
+    return;
+  }
+  width = m.width;
+  height = m.height;
+  fx = m.fx;
+  fy = m.fy;
+  cx = m.cx;
+  cy = m.cy;
+  skew = m.skew;
+  k1 = m.distortion[0];
+  k2 = m.distortion[1];
+  p1 = m.distortion[2];
+  p2 = m.distortion[3];
+  k3 = m.distortion[4];
+}
+
+void CameraOptions::Visit(core::FieldVisitor& v) {
+  v.Choice("preset", preset, kPresets);
+  if (v.Reading()) ApplyPreset();
+  v.Integer("width", width, 1, 8192);
+  v.Integer("height", height, 1, 8192);
+  v.Real("fx", fx, 1.0, 1e5);
+  v.Real("fy", fy, 1.0, 1e5);
+  v.Real("cx", cx, -1e5, 1e5);
+  v.Real("cy", cy, -1e5, 1e5);
+  v.Require(cx >= 0.0 && cx <= width, "cx", "the principal point must lie inside the image: cx in [0, width]");
+  v.Require(cy >= 0.0 && cy <= height, "cy", "the principal point must lie inside the image: cy in [0, height]");
+  v.Real("skew", skew, -1e4, 1e4);
+  v.Real("k1", k1, -10.0, 10.0);
+  v.Real("k2", k2, -10.0, 10.0);
+  v.Real("p1", p1, -1.0, 1.0);
+  v.Real("p2", p2, -1.0, 1.0);
+  v.Real("k3", k3, -10.0, 10.0);
+  v.Real("image_noise_sigma", image_noise_sigma, 0.0, 100.0);
+  v.Real("exposure_gain", exposure_gain, 0.01, 100.0);
+  v.Boolean("auto_exposure", auto_exposure);
+  v.Real("target_mean_level", target_mean_level, 1.0, 254.0);
+  v.Real("fps", fps, 0.01, 1000.0);
+  v.Real("exposure_s", exposure_s, 0.0, 1.0);
+  v.Boolean("motion_blur", motion_blur);
+  v.Integer("blur_samples", blur_samples, 2, 64);
+  v.Integer("render_threads", render_threads, 0, 64);
+  v.Real("oversample", oversample, 1.0, 4.0);
+  v.Real("near_m", near_m, 0.001, 10.0);
+  v.Real("far_m", far_m, 1.0, 100000.0);
+  v.Require(far_m > near_m, "far_m", "far_m must exceed near_m");
+  v.Integer("shadow_map_size", shadow_map_size, 256, 8192);
+}
+
+core::CameraModel CameraOptions::Model() const {
+  core::CameraModel m;
+  m.width = width;
+  m.height = height;
+  m.fx = fx;
+  m.fy = fy;
+  m.cx = cx;
+  m.cy = cy;
+  m.skew = skew;
+  m.distortion = {k1, k2, p1, p2, k3};
+  return m;
+}
+
+// ---------------------------------------------------------------------------------------------
+
+struct CameraRenderer::Impl {
+  CameraOptions options;
+  core::CameraModel model;
+  OSMesaContext context = nullptr;
+  std::vector<unsigned char> dummy;
+  gl::Api g;
+  GLuint scene_program = 0, shadow_program = 0, raw_program = 0;
+  GLuint leaf_texture = 0, ground_texture = 0, shadow_texture = 0;
+  GLuint fbo = 0, color_tex = 0, id_tex = 0, depth_tex = 0, zbuffer = 0, shadow_fbo = 0;
+  std::vector<DrawPart> parts;
+  Eigen::Matrix4f light_view_proj = Eigen::Matrix4f::Identity();
+  Eigen::Vector3f sun;
+  bool shadows = true;
+  // The undistorted render target and, when the lens distorts, where each delivered pixel's
+  // ray falls in it.
+  int rw = 0, rh = 0;
+  double rfx = 0, rfy = 0, rcx = 0, rcy = 0, rskew = 0;
+  std::vector<float> remap;  // 2 per delivered pixel; empty without distortion
+  // Readback buffers.
+  std::vector<std::uint8_t> color;
+  std::vector<std::uint32_t> ids;
+  std::vector<float> depth;
+
+  GLuint Compile(GLenum type, const char* source) {
+    const GLuint s = g.glCreateShader(type);
+    g.glShaderSource(s, 1, &source, nullptr);
+    g.glCompileShader(s);
+    GLint ok = 0;
+    g.glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+      char log[2048];
+      g.glGetShaderInfoLog(s, sizeof(log), nullptr, log);
+      throw core::RuntimeError(std::string("camera shader: ") + log);
+    }
+    return s;
+  }
+
+  GLuint Link(const char* vertex, const char* fragment) {
+    const GLuint p = g.glCreateProgram();
+    const GLuint vs = Compile(GL_VERTEX_SHADER, vertex), fs = Compile(GL_FRAGMENT_SHADER, fragment);
+    g.glAttachShader(p, vs);
+    g.glAttachShader(p, fs);
+    g.glLinkProgram(p);
+    g.glDeleteShader(vs);
+    g.glDeleteShader(fs);
+    GLint ok = 0;
+    g.glGetProgramiv(p, GL_LINK_STATUS, &ok);
+    if (!ok) {
+      char log[2048];
+      g.glGetProgramInfoLog(p, sizeof(log), nullptr, log);
+      throw core::RuntimeError(std::string("camera program: ") + log);
+    }
+    return p;
+  }
+
+  GLuint Texture(const core::Image& image, GLint wrap, bool mipmaps) {
+    GLuint t = 0;
+    g.glGenTextures(1, &t);
+    g.glBindTexture(GL_TEXTURE_2D, t);
+    g.glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    const GLenum format = image.channels == 4 ? GL_RGBA : GL_RGB;
+    g.glTexImage2D(GL_TEXTURE_2D, 0, image.channels == 4 ? GL_RGBA8 : GL_RGB8, image.width, image.height, 0, format,
+                   GL_UNSIGNED_BYTE, image.data.data());
+    g.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, wrap);
+    g.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, wrap);
+    g.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    g.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, mipmaps ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
+    if (mipmaps) g.glGenerateMipmap(GL_TEXTURE_2D);
+    return t;
+  }
+
+  GLuint Target(GLint internal, GLenum format, GLenum type, int w, int h) {
+    GLuint t = 0;
+    g.glGenTextures(1, &t);
+    g.glBindTexture(GL_TEXTURE_2D, t);
+    g.glTexImage2D(GL_TEXTURE_2D, 0, internal, w, h, 0, format, type, nullptr);
+    g.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    g.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    return t;
+  }
+
+  void Upload(const scenes::Grove& grove) {
+    for (const scenes::Part& part : grove.parts) {
+      const scenes::Mesh& m = part.mesh;
+      if (m.TriangleCount() == 0) continue;
+      std::vector<Vertex> vertices(m.VertexCount());
+      DrawPart d;
+      d.material = part.material;
+      d.lo = d.hi = m.positions[0];
+      for (size_t i = 0; i < m.VertexCount(); ++i) {
+        Vertex& v = vertices[i];
+        for (int k = 0; k < 3; ++k) {
+          v.position[k] = m.positions[i][k];
+          v.normal[k] = m.normals[i][k];
+        }
+        v.uv[0] = m.uvs.empty() ? 0.0f : m.uvs[i].x();
+        v.uv[1] = m.uvs.empty() ? 0.0f : m.uvs[i].y();
+        v.id = m.ids[i];
+        d.lo = d.lo.cwiseMin(m.positions[i]);
+        d.hi = d.hi.cwiseMax(m.positions[i]);
+      }
+      g.glGenVertexArrays(1, &d.vao);
+      g.glBindVertexArray(d.vao);
+      g.glGenBuffers(1, &d.vbo);
+      g.glBindBuffer(GL_ARRAY_BUFFER, d.vbo);
+      g.glBufferData(GL_ARRAY_BUFFER, vertices.size() * sizeof(Vertex), vertices.data(), GL_STATIC_DRAW);
+      g.glGenBuffers(1, &d.ibo);
+      g.glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, d.ibo);
+      g.glBufferData(GL_ELEMENT_ARRAY_BUFFER, m.triangles.size() * 12, m.triangles.data(), GL_STATIC_DRAW);
+      g.glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, position)));
+      g.glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, normal)));
+      g.glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, uv)));
+      g.glVertexAttribIPointer(3, 1, GL_UNSIGNED_INT, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, id)));
+      for (GLuint a = 0; a < 4; ++a) g.glEnableVertexAttribArray(a);
+      d.indices = static_cast<GLsizei>(m.triangles.size() * 3);
+      parts.push_back(d);
+    }
+    g.glBindVertexArray(0);
+  }
+
+  // An orthographic view from the sun over the whole grove, for the shadow map.
+  void PrepareShadows(const scenes::Grove& grove) {
+    const scenes::LightOptions& light = grove.options.light;
+    const double el = light.sun_elevation_deg * std::numbers::pi / 180.0;
+    const double az = light.sun_azimuth_deg * std::numbers::pi / 180.0;  // clockwise from north
+    const Eigen::Vector3d to_sun(std::sin(az) * std::cos(el), std::cos(az) * std::cos(el), std::sin(el));
+    sun = to_sun.cast<float>();
+    shadows = light.shadows && light.sun_elevation_deg > 0.0;
+    Eigen::Vector3f lo = parts.empty() ? Eigen::Vector3f::Zero() : parts[0].lo, hi = parts.empty() ? lo : parts[0].hi;
+    for (const DrawPart& p : parts) {
+      if (p.material == scenes::Material::kGround) continue;  // it only receives shadows
+      lo = lo.cwiseMin(p.lo);
+      hi = hi.cwiseMax(p.hi);
+    }
+    lo.z() = std::min(lo.z(), 0.0f);
+    const Eigen::Vector3d center = (0.5 * (lo + hi)).cast<double>();
+    const double radius = 0.5 * (hi - lo).cast<double>().norm() + 1.0;
+    // Light frame: z towards the sun, x horizontal.
+    const Eigen::Vector3d z = to_sun;
+    const Eigen::Vector3d x = (std::abs(z.z()) > 0.999 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitZ().cross(z)).normalized();
+    const Eigen::Vector3d y = z.cross(x);
+    Eigen::Matrix4d view = Eigen::Matrix4d::Identity();
+    view.block<1, 3>(0, 0) = x.transpose();
+    view.block<1, 3>(1, 0) = y.transpose();
+    view.block<1, 3>(2, 0) = z.transpose();
+    view.block<3, 1>(0, 3) = -view.block<3, 3>(0, 0) * center;
+    Eigen::Matrix4d ortho = Eigen::Matrix4d::Identity();
+    ortho(0, 0) = ortho(1, 1) = 1.0 / radius;
+    ortho(2, 2) = -1.0 / radius;  // nearer the sun = smaller depth
+    light_view_proj = ToFloat(ortho * view);
+    if (!shadows) return;
+    const int size = options.shadow_map_size;
+    shadow_texture = Target(GL_DEPTH_COMPONENT24, GL_DEPTH_COMPONENT, GL_FLOAT, size, size);
+    g.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    g.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    g.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+    g.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+    g.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    g.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    g.glGenFramebuffers(1, &shadow_fbo);
+    g.glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo);
+    g.glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, shadow_texture, 0);
+    g.glDrawBuffer(GL_NONE);
+    g.glReadBuffer(GL_NONE);
+    if (g.glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+      throw core::RuntimeError("camera: shadow framebuffer incomplete");
+    }
+    g.glViewport(0, 0, size, size);
+    const float one = 1.0f;
+    g.glClearBufferfv(GL_DEPTH, 0, &one);
+    g.glEnable(GL_DEPTH_TEST);
+    g.glDepthFunc(GL_LESS);
+    g.glEnable(GL_POLYGON_OFFSET_FILL);
+    g.glPolygonOffset(1.5f, 2.0f);
+    g.glUseProgram(shadow_program);
+    g.glUniformMatrix4fv(g.glGetUniformLocation(shadow_program, "u_light_view_proj"), 1, GL_FALSE, light_view_proj.data());
+    g.glUniform1i(g.glGetUniformLocation(shadow_program, "u_texture"), 0);
+    g.glActiveTexture(GL_TEXTURE0);
+    g.glBindTexture(GL_TEXTURE_2D, leaf_texture);
+    for (const DrawPart& p : parts) {
+      if (p.material == scenes::Material::kGround) continue;
+      g.glUniform1i(g.glGetUniformLocation(shadow_program, "u_alpha_test"), p.material == scenes::Material::kLeaf);
+      g.glBindVertexArray(p.vao);
+      g.glDrawElements(GL_TRIANGLES, p.indices, GL_UNSIGNED_INT, nullptr);
+    }
+    g.glDisable(GL_POLYGON_OFFSET_FILL);
+    g.glFinish();
+  }
+
+  // The undistorted target that covers every delivered pixel's ray, and the remap into it.
+  void PlanTarget() {
+    if (!model.HasDistortion()) {
+      rw = model.width;
+      rh = model.height;
+      rfx = model.fx, rfy = model.fy, rcx = model.cx, rcy = model.cy, rskew = model.skew;
+      return;
+    }
+    double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
+    std::vector<Eigen::Vector2d> undistorted(static_cast<size_t>(model.width) * model.height);
+    for (int v = 0; v < model.height; ++v) {
+      for (int u = 0; u < model.width; ++u) {
+        const std::optional<Eigen::Vector2d> x = model.Undistort(model.PixelToNormalized(Eigen::Vector2d(u, v)));
+        if (!x) throw core::RuntimeError("camera: the lens model cannot be inverted at pixel (" + std::to_string(u) + ", " + std::to_string(v) + ")");
+        undistorted[static_cast<size_t>(v) * model.width + u] = *x;
+        x0 = std::min(x0, x->x()), x1 = std::max(x1, x->x());
+        y0 = std::min(y0, x->y()), y1 = std::max(y1, x->y());
+      }
+    }
+    double scale = options.oversample;
+    GLint max_size = 4096;
+    g.glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
+    max_size = std::min(max_size, 8192);
+    const double need = std::max((x1 - x0) * model.fx, (y1 - y0) * model.fy) + 8.0;
+    scale = std::min(scale, (max_size - 8.0) / need * scale / scale);
+    rfx = scale * model.fx;
+    rfy = scale * model.fy;
+    rskew = 0.0;
+    rcx = -x0 * rfx + 2.0;
+    rcy = -y0 * rfy + 2.0;
+    rw = static_cast<int>(std::ceil((x1 - x0) * rfx)) + 5;
+    rh = static_cast<int>(std::ceil((y1 - y0) * rfy)) + 5;
+    remap.resize(undistorted.size() * 2);
+    for (size_t i = 0; i < undistorted.size(); ++i) {
+      remap[2 * i] = static_cast<float>(rfx * undistorted[i].x() + rcx);
+      remap[2 * i + 1] = static_cast<float>(rfy * undistorted[i].y() + rcy);
+    }
+  }
+
+  void MakeFramebuffer() {
+    color_tex = Target(GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, rw, rh);
+    id_tex = Target(GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, rw, rh);
+    depth_tex = Target(GL_R32F, GL_RED, GL_FLOAT, rw, rh);
+    zbuffer = Target(GL_DEPTH_COMPONENT24, GL_DEPTH_COMPONENT, GL_FLOAT, rw, rh);
+    g.glGenFramebuffers(1, &fbo);
+    g.glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    g.glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, color_tex, 0);
+    g.glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, id_tex, 0);
+    g.glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT2, GL_TEXTURE_2D, depth_tex, 0);
+    g.glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, zbuffer, 0);
+    const GLenum buffers[3] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2};
+    g.glDrawBuffers(3, buffers);
+    if (g.glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+      throw core::RuntimeError("camera: framebuffer incomplete");
+    }
+    color.resize(static_cast<size_t>(rw) * rh * 4);
+    ids.resize(static_cast<size_t>(rw) * rh);
+    depth.resize(static_cast<size_t>(rw) * rh);
+  }
+
+  // World → clip for the render target, and the frustum test on a part's box.
+  Eigen::Matrix4d ViewProj(const core::Rigid3d& world_from_camera, Eigen::Matrix4d* view) const {
+    *view = world_from_camera.Inverse().ToMatrix();
+    return Projection(rfx, rfy, rcx, rcy, rskew, rw, rh, options.near_m, options.far_m) * *view;
+  }
+
+  static bool Visible(const Eigen::Matrix4f& vp, const DrawPart& p) {
+    // Outside when all 8 corners lie beyond one clip plane.
+    for (int plane = 0; plane < 6; ++plane) {
+      const int axis = plane / 2;
+      const float sign = plane % 2 ? -1.0f : 1.0f;
+      bool all_out = true;
+      for (int c = 0; c < 8 && all_out; ++c) {
+        const Eigen::Vector4f corner((c & 1 ? p.hi : p.lo).x(), (c & 2 ? p.hi : p.lo).y(), (c & 4 ? p.hi : p.lo).z(), 1.0f);
+        const Eigen::Vector4f clip = vp * corner;
+        all_out = sign * clip[axis] > clip.w();
+      }
+      if (all_out) return false;
+    }
+    return true;
+  }
+
+  // Draws the scene into the framebuffer for one camera pose.
+  void Draw(const core::Rigid3d& world_from_camera) {
+    Eigen::Matrix4d view;
+    const Eigen::Matrix4f vp = ToFloat(ViewProj(world_from_camera, &view));
+    const Eigen::Matrix4f view_f = ToFloat(view);
+    g.glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    g.glViewport(0, 0, rw, rh);
+    const float one = 1.0f, zero_f[4] = {0, 0, 0, 0};
+    const GLuint zero_u[4] = {0, 0, 0, 0};
+    g.glClearBufferfv(GL_COLOR, 0, kSky);
+    g.glClearBufferuiv(GL_COLOR, 1, zero_u);
+    g.glClearBufferfv(GL_COLOR, 2, zero_f);
+    g.glClearBufferfv(GL_DEPTH, 0, &one);
+    g.glEnable(GL_DEPTH_TEST);
+    g.glDepthFunc(GL_LESS);
+    g.glUseProgram(scene_program);
+    auto loc = [&](const char* name) { return g.glGetUniformLocation(scene_program, name); };
+    g.glUniformMatrix4fv(loc("u_view_proj"), 1, GL_FALSE, vp.data());
+    g.glUniformMatrix4fv(loc("u_view"), 1, GL_FALSE, view_f.data());
+    g.glUniformMatrix4fv(loc("u_light_view_proj"), 1, GL_FALSE, light_view_proj.data());
+    g.glUniform3fv(loc("u_sun"), 1, sun.data());
+    const Eigen::Vector3f camera = world_from_camera.translation.cast<float>();
+    g.glUniform3fv(loc("u_camera"), 1, camera.data());
+    g.glUniform1f(loc("u_ambient"), kAmbient);
+    g.glUniform1i(loc("u_shadows"), shadows ? 1 : 0);
+    g.glUniform1i(loc("u_texture"), 0);
+    g.glUniform1i(loc("u_shadow_map"), 1);
+    g.glActiveTexture(GL_TEXTURE1);
+    g.glBindTexture(GL_TEXTURE_2D, shadow_texture);
+    for (const DrawPart& p : parts) {
+      if (!Visible(vp, p)) continue;
+      float color[4] = {1, 1, 1, 1};
+      GLuint texture = 0;
+      switch (p.material) {
+        case scenes::Material::kGround: texture = ground_texture; break;
+        case scenes::Material::kLeaf: texture = leaf_texture; break;
+        case scenes::Material::kTrunk: color[0] = 0.33f, color[1] = 0.24f, color[2] = 0.16f; break;
+        case scenes::Material::kRipeFruit: color[0] = 0.95f, color[1] = 0.45f, color[2] = 0.04f; break;
+        case scenes::Material::kUnripeFruit: color[0] = 0.30f, color[1] = 0.50f, color[2] = 0.08f; break;
+        case scenes::Material::kEnvelope: color[0] = 0.18f, color[1] = 0.38f, color[2] = 0.11f; break;
+      }
+      g.glActiveTexture(GL_TEXTURE0);
+      g.glBindTexture(GL_TEXTURE_2D, texture);
+      g.glUniform1i(loc("u_textured"), texture != 0);
+      g.glUniform1i(loc("u_alpha_test"), p.material == scenes::Material::kLeaf);
+      g.glUniform4fv(loc("u_color"), 1, color);
+      g.glBindVertexArray(p.vao);
+      g.glDrawElements(GL_TRIANGLES, p.indices, GL_UNSIGNED_INT, nullptr);
+    }
+  }
+
+  void ReadBack(bool with_truth) {
+    g.glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    g.glReadBuffer(GL_COLOR_ATTACHMENT0);
+    g.glReadPixels(0, 0, rw, rh, GL_RGBA, GL_UNSIGNED_BYTE, color.data());
+    if (!with_truth) return;
+    g.glReadBuffer(GL_COLOR_ATTACHMENT1);
+    g.glReadPixels(0, 0, rw, rh, GL_RED_INTEGER, GL_UNSIGNED_INT, ids.data());
+    g.glReadBuffer(GL_COLOR_ATTACHMENT2);
+    g.glReadPixels(0, 0, rw, rh, GL_RED, GL_FLOAT, depth.data());
+  }
+};
+
+CameraRenderer::CameraRenderer(const scenes::Grove& grove, const CameraOptions& options) : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.options = options;
+  m.model = options.Model();
+  if (options.render_threads > 0) {  // read by llvmpipe when the context is created
+    ::setenv("LP_NUM_THREADS", std::to_string(options.render_threads).c_str(), 1);
+  }
+  const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
+                            OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
+  m.context = OSMesaCreateContextAttribs(attributes, nullptr);
+  if (!m.context) throw core::RuntimeError("camera: OSMesa cannot create an OpenGL 3.3 core context");
+  m.dummy.resize(4 * 4 * 4);
+  if (!OSMesaMakeCurrent(m.context, m.dummy.data(), GL_UNSIGNED_BYTE, 4, 4)) {
+    throw core::RuntimeError("camera: OSMesa cannot make its context current");
+  }
+  m.g = gl::Load();
+  if (m.g.glGetString(GL_VERSION) == nullptr) throw core::RuntimeError("camera: glGetString returned NULL (is libGL linked before OSMesa?)");
+  m.scene_program = m.Link(kSceneVertex, kSceneFragment);
+  m.shadow_program = m.Link(kShadowVertex, kShadowFragment);
+  m.raw_program = m.Link(kShadowVertex, kRawFragment);
+  m.leaf_texture = m.Texture(grove.leaf_atlas, GL_CLAMP_TO_EDGE, true);
+  m.ground_texture = m.Texture(grove.ground_texture, GL_REPEAT, true);
+  m.Upload(grove);
+  m.PrepareShadows(grove);
+  m.PlanTarget();
+  m.MakeFramebuffer();
+  if (m.g.glGetError() != GL_NO_ERROR) throw core::RuntimeError("camera: OpenGL reported an error while setting up");
+}
+
+CameraRenderer::~CameraRenderer() {
+  if (impl_->context) OSMesaDestroyContext(impl_->context);
+}
+
+const core::CameraModel& CameraRenderer::model() const { return impl_->model; }
+
+std::string CameraRenderer::gl_renderer() const {
+  return reinterpret_cast<const char*>(impl_->g.glGetString(GL_RENDERER));
+}
+
+CameraFrame CameraRenderer::Render(const core::Rigid3d& world_from_camera, std::uint64_t seed, std::uint64_t frame_index,
+                                   std::span<const core::Rigid3d> exposure_poses) {
+  Impl& m = *impl_;
+  const int w = m.model.width, h = m.model.height;
+  const size_t pixels = static_cast<size_t>(w) * h;
+  const size_t rpixels = static_cast<size_t>(m.rw) * m.rh;
+  // Linear colour of the undistorted target: the blur average or the one render.
+  std::vector<float> linear(rpixels * 3, 0.0f);
+  const bool blur = m.options.motion_blur && exposure_poses.size() >= 2;
+  if (blur) {
+    for (const core::Rigid3d& pose : exposure_poses) {
+      m.Draw(pose);
+      m.ReadBack(false);
+      for (size_t i = 0; i < rpixels; ++i) {
+        for (int c = 0; c < 3; ++c) linear[3 * i + c] += m.color[4 * i + c] / float(exposure_poses.size());
+      }
+    }
+  }
+  m.Draw(world_from_camera);
+  m.ReadBack(true);
+  if (!blur) {
+    for (size_t i = 0; i < rpixels; ++i) {
+      for (int c = 0; c < 3; ++c) linear[3 * i + c] = m.color[4 * i + c];
+    }
+  }
+
+  CameraFrame frame;
+  frame.rgb = core::Image::Make(w, h, 3);
+  frame.depth_m.assign(pixels, 0.0f);
+  frame.ids.assign(pixels, 0);
+  std::vector<float> value(pixels * 3);
+  if (m.remap.empty()) {
+    for (size_t i = 0; i < pixels; ++i) {
+      for (int c = 0; c < 3; ++c) value[3 * i + c] = linear[3 * i + c];
+      frame.depth_m[i] = m.depth[i];
+      frame.ids[i] = m.ids[i];
+    }
+  } else {
+    for (size_t i = 0; i < pixels; ++i) {
+      const float x = m.remap[2 * i], y = m.remap[2 * i + 1];
+      // Depth and id: the sample nearest the pixel's ray (never blended across objects).
+      const int nx = std::clamp(static_cast<int>(std::lround(x)), 0, m.rw - 1);
+      const int ny = std::clamp(static_cast<int>(std::lround(y)), 0, m.rh - 1);
+      frame.depth_m[i] = m.depth[static_cast<size_t>(ny) * m.rw + nx];
+      frame.ids[i] = m.ids[static_cast<size_t>(ny) * m.rw + nx];
+      // Colour: bilinear.
+      const int x0 = std::clamp(static_cast<int>(std::floor(x)), 0, m.rw - 2);
+      const int y0 = std::clamp(static_cast<int>(std::floor(y)), 0, m.rh - 2);
+      const float fx = std::clamp(x - x0, 0.0f, 1.0f), fy = std::clamp(y - y0, 0.0f, 1.0f);
+      for (int c = 0; c < 3; ++c) {
+        auto at = [&](int xx, int yy) { return linear[3 * (static_cast<size_t>(yy) * m.rw + xx) + c]; };
+        value[3 * i + c] = (at(x0, y0) * (1 - fx) + at(x0 + 1, y0) * fx) * (1 - fy) +
+                           (at(x0, y0 + 1) * (1 - fx) + at(x0 + 1, y0 + 1) * fx) * fy;
+      }
+    }
+  }
+  double gain = m.options.exposure_gain;
+  if (m.options.auto_exposure) {
+    double mean = 0.0;
+    for (float v : value) mean += v;
+    mean /= static_cast<double>(value.size());
+    gain *= std::clamp(m.options.target_mean_level / std::max(mean, 1.0), 0.25, 4.0);
+  }
+  core::Rng rng = core::Rng::Stream(seed, "sensors.camera", frame_index);
+  const double sigma = m.options.image_noise_sigma;
+  for (size_t i = 0; i < value.size(); ++i) {
+    const double noisy = gain * value[i] + (sigma > 0.0 ? sigma * rng.Normal() : 0.0);
+    frame.rgb.data[i] = static_cast<std::uint8_t>(std::clamp(std::lround(noisy), 0L, 255L));
+  }
+  return frame;
+}
+
+size_t CameraRenderer::RenderRaw(const core::Rigid3d& world_from_camera) {
+  Impl& m = *impl_;
+  Eigen::Matrix4d view;
+  const Eigen::Matrix4f vp = ToFloat(m.ViewProj(world_from_camera, &view));
+  m.g.glBindFramebuffer(GL_FRAMEBUFFER, m.fbo);
+  m.g.glViewport(0, 0, m.rw, m.rh);
+  const float one = 1.0f;
+  m.g.glClearBufferfv(GL_COLOR, 0, kSky);
+  m.g.glClearBufferfv(GL_DEPTH, 0, &one);
+  m.g.glEnable(GL_DEPTH_TEST);
+  m.g.glUseProgram(m.raw_program);
+  m.g.glUniformMatrix4fv(m.g.glGetUniformLocation(m.raw_program, "u_light_view_proj"), 1, GL_FALSE, vp.data());
+  size_t triangles = 0;
+  for (const DrawPart& p : m.parts) {
+    m.g.glBindVertexArray(p.vao);
+    m.g.glDrawElements(GL_TRIANGLES, p.indices, GL_UNSIGNED_INT, nullptr);
+    triangles += p.indices / 3;
+  }
+  m.ReadBack(false);
+  return triangles;
+}
+
+core::Image DepthToMillimetres(const std::vector<float>& depth_m, int width, int height) {
+  core::Image image = core::Image::Make(width, height, 1, 16);
+  auto* out = reinterpret_cast<std::uint16_t*>(image.data.data());
+  for (size_t i = 0; i < depth_m.size(); ++i) {
+    const double mm = std::round(static_cast<double>(depth_m[i]) * 1000.0);
+    out[i] = depth_m[i] > 0.0f ? static_cast<std::uint16_t>(std::clamp(mm, 1.0, 65535.0)) : 0;
+  }
+  return image;
+}
+
+core::Image IdsToRgba(const std::vector<std::uint32_t>& ids, int width, int height) {
+  core::Image image = core::Image::Make(width, height, 4);
+  for (size_t i = 0; i < ids.size(); ++i) {
+    for (int b = 0; b < 4; ++b) image.data[4 * i + b] = static_cast<std::uint8_t>(ids[i] >> (8 * b));
+  }
+  return image;
+}
+
+std::uint32_t IdFromRgba(const std::uint8_t* p) {
+  return static_cast<std::uint32_t>(p[0]) | (static_cast<std::uint32_t>(p[1]) << 8) |
+         (static_cast<std::uint32_t>(p[2]) << 16) | (static_cast<std::uint32_t>(p[3]) << 24);
+}
+
+}  // namespace grove::sensors

@@ -1,0 +1,89 @@
+// The camera: frames of the grove rendered headless with OpenGL 3.3 core through OSMesa — RGB
+// as the camera delivers it (lens distortion, noise, exposure, optional motion blur) with the
+// metric depth and 32-bit instance id of what every delivered pixel shows.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core/camera_model.h"
+#include "core/config.h"
+#include "core/png.h"
+#include "core/pose.h"
+#include "scenes/grove.h"
+
+namespace grove::sensors {
+
+struct CameraOptions {
+  // dissertation_table_8_1 (640×480, the calibrated lens), dissertation_table_7_1 (320×240,
+  // 460 px, no distortion) or custom; a preset fills the intrinsics below, which may be overridden.
+  std::string preset = "dissertation_table_8_1";
+  int width = 640;
+  int height = 480;
+  double fx = 747.01;
+  double fy = 742.74;
+  double cx = 276.89;
+  double cy = 240.18;
+  double skew = 0.0;
+  double k1 = -0.6717, k2 = 0.8389, p1 = -0.0047, p2 = 0.0148, k3 = 0.0;  // Bouguet's kc
+  double image_noise_sigma = 2.0;  // Gaussian grey-level noise per channel (0…255 scale)
+  double exposure_gain = 1.0;      // multiplies the linear image before noise
+  bool auto_exposure = false;      // scale each frame so its mean grey level is target_mean_level
+  double target_mean_level = 110.0;
+  double fps = 1.0;
+  double exposure_s = 0.01;
+  bool motion_blur = false;        // average blur_samples renders over the exposure
+  int blur_samples = 4;
+  int render_threads = 0;          // llvmpipe threads; 0: all cores
+  double oversample = 1.5;         // render resolution over the delivered one, for distortion
+  double near_m = 0.05;
+  double far_m = 200.0;
+  int shadow_map_size = 2048;
+  void Visit(core::FieldVisitor& v);
+  void ApplyPreset();
+  core::CameraModel Model() const;
+};
+
+// One delivered frame, rows top to bottom.
+struct CameraFrame {
+  core::Image rgb;                 // RGB8, distorted and noisy
+  std::vector<float> depth_m;      // along the optical axis; 0: no surface (sky)
+  std::vector<std::uint32_t> ids;  // DESIGN.md's ids; 0: sky
+};
+
+class CameraRenderer {
+ public:
+  // Uploads the grove (`light` from its options); throws core::RuntimeError when OpenGL fails.
+  // One renderer per thread at a time: its OSMesa context is current on the creating thread.
+  CameraRenderer(const scenes::Grove& grove, const CameraOptions& options);
+  ~CameraRenderer();
+  CameraRenderer(const CameraRenderer&) = delete;
+  CameraRenderer& operator=(const CameraRenderer&) = delete;
+
+  // Renders what the camera at world_from_camera delivers; `frame_index` keys the noise stream.
+  // With motion blur, `exposure_poses` (the camera over the exposure) are averaged for the RGB;
+  // depth and ids come from world_from_camera.
+  CameraFrame Render(const core::Rigid3d& world_from_camera, std::uint64_t seed, std::uint64_t frame_index,
+                     std::span<const core::Rigid3d> exposure_poses = {});
+
+  // The same geometry drawn with a trivial shader and only the colour read back: the raw cost
+  // the renderer is measured against. Returns the number of triangles drawn.
+  size_t RenderRaw(const core::Rigid3d& world_from_camera);
+
+  const core::CameraModel& model() const;
+  std::string gl_renderer() const;  // e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// 16-bit depth PNG in mm (0 = none, clamped at 65 535) and the RGBA-packed id PNG (R = low byte).
+core::Image DepthToMillimetres(const std::vector<float>& depth_m, int width, int height);
+core::Image IdsToRgba(const std::vector<std::uint32_t>& ids, int width, int height);
+std::uint32_t IdFromRgba(const std::uint8_t* rgba);
+
+}  // namespace grove::sensors

@@ -1,0 +1,253 @@
+// The camera against analytic ground truth: every delivered pixel's ray is back-projected
+// through the lens model and intersected with the known geometry by hand.
+#include "sensors/camera.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/ids.h"
+#include "sensors/camera_recorder.h"
+#include "sensors/ray_geometry.h"
+
+namespace grove::sensors {
+namespace {
+
+using Eigen::Vector3d;
+
+constexpr std::uint32_t kQuadId = core::MakeId(core::IdClass::kTrunk, 1, 1);
+constexpr std::uint32_t kLeafId = core::MakeId(core::IdClass::kLeaf, 1, 7);
+
+// A quad centred at `center` spanned by half-axes u, v (normal u × v), uv over [0, 1]².
+scenes::Mesh Quad(const Vector3d& center, const Vector3d& u, const Vector3d& v, std::uint32_t id,
+                  float v0 = 0.0f, float v1 = 1.0f) {
+  scenes::Mesh m;
+  for (const Vector3d& p : std::initializer_list<Vector3d>{center - u - v, center + u - v, center + u + v, center - u + v}) {
+    m.positions.push_back(p.cast<float>());
+  }
+  m.uvs = {{0.0f, v0}, {1.0f, v0}, {1.0f, v1}, {0.0f, v1}};
+  m.ids.assign(4, id);
+  m.triangles = {{0, 1, 2}, {0, 2, 3}};
+  m.ComputeNormals();
+  return m;
+}
+
+// A scene of hand-made parts: no ground, no shadows.
+scenes::Grove SceneOf(std::vector<scenes::Part> parts) {
+  scenes::Grove g = scenes::BuildGrove([] {
+    scenes::GroveOptions o;
+    o.trees_per_row = 1;
+    o.leaves.area_density_m2_per_m3 = 0.01;
+    return o;
+  }(), 1);  // for its textures
+  g.parts = std::move(parts);
+  g.options.light.shadows = false;
+  return g;
+}
+
+CameraOptions Camera(bool distorted) {
+  CameraOptions o;
+  o.preset = distorted ? "dissertation_table_8_1" : "custom";
+  if (!distorted) {
+    o.width = 320;
+    o.height = 240;
+    o.fx = o.fy = 400;
+    o.cx = 150.5;
+    o.cy = 110.25;
+    o.k1 = o.k2 = o.p1 = o.p2 = o.k3 = 0.0;
+  } else {
+    o.ApplyPreset();
+  }
+  o.image_noise_sigma = 0.0;
+  return o;
+}
+
+// The camera looks along world +y from the origin (image right = +x, down = −z).
+core::Rigid3d LookNorth() { return core::WorldFromCameraLooking(Vector3d::Zero(), 0, 0, M_PI / 2); }
+
+struct Expected {
+  std::uint32_t id = 0;
+  double depth = 0;
+  double edge_px = 1e9;  // distance of the hit to the quad's border, in pixels at that depth
+};
+
+// What the pixel's ray meets on a quad facing the camera at distance `y` with half-size (a, b).
+Expected Analytic(const core::CameraModel& m, int u, int v, double y, double x0, double z0, double a, double b,
+                  std::uint32_t id) {
+  Expected e;
+  const auto ray_cam = m.BackProject(Eigen::Vector2d(u, v));
+  if (!ray_cam) return e;
+  const Vector3d ray = LookNorth().rotation * *ray_cam;
+  if (ray.y() <= 0) return e;
+  const Vector3d hit = ray * (y / ray.y());
+  const double dx = std::abs(hit.x() - x0), dz = std::abs(hit.z() - z0);
+  const double px_per_m = m.fx / y;
+  e.edge_px = std::min(a - dx, b - dz) * px_per_m;
+  if (dx <= a && dz <= b) {
+    e.id = id;
+    e.depth = y;  // along the optical axis (world y)
+  }
+  return e;
+}
+
+void CheckQuad(bool distorted, double distance) {
+  const double a = 0.1 * distance, b = 0.07 * distance, x0 = 0.03 * distance, z0 = -0.02 * distance;
+  scenes::Part quad{"quad", scenes::Material::kTrunk, core::IdClass::kTrunk, 1,
+                    Quad(Vector3d(x0, distance, z0), Vector3d(a, 0, 0), Vector3d(0, 0, b), kQuadId)};
+  const scenes::Grove scene = SceneOf({quad});
+  CameraRenderer renderer(scene, Camera(distorted));
+  const core::CameraModel& m = renderer.model();
+  const CameraFrame f = renderer.Render(LookNorth(), 1, 0);
+  int interior = 0, wrong = 0;
+  double sum_u = 0, sum_v = 0, n = 0, sum_u_true = 0, sum_v_true = 0, n_true = 0, worst_depth = 0;
+  for (int v = 0; v < m.height; ++v) {
+    for (int u = 0; u < m.width; ++u) {
+      const size_t i = static_cast<size_t>(v) * m.width + u;
+      const Expected e = Analytic(m, u, v, distance, x0, z0, a, b, kQuadId);
+      if (f.ids[i] == kQuadId) sum_u += u, sum_v += v, ++n;
+      if (e.id == kQuadId) sum_u_true += u, sum_v_true += v, ++n_true;
+      if (std::abs(e.edge_px) < 1.0) continue;  // within a pixel of the border
+      ++interior;
+      if (f.ids[i] != e.id) ++wrong;
+      if (e.id) worst_depth = std::max(worst_depth, std::abs(f.depth_m[i] - e.depth));
+      if (!e.id) {
+        ASSERT_EQ(f.depth_m[i], 0.0f);
+      }
+    }
+  }
+  EXPECT_GT(n_true, 500);
+  EXPECT_EQ(wrong, 0) << "of " << interior << " interior pixels";
+  // The rendered silhouette sits where the lens model puts it.
+  EXPECT_NEAR(sum_u / n, sum_u_true / n_true, 0.25);
+  EXPECT_NEAR(sum_v / n, sum_v_true / n_true, 0.25);
+  if (distance <= 1.0) {
+    EXPECT_LT(worst_depth, 1e-3);
+  }
+  EXPECT_LT(worst_depth, 1e-3 * distance);
+}
+
+TEST(CameraTest, QuadAtOneMetreWithoutDistortion) { CheckQuad(false, 1.0); }
+TEST(CameraTest, QuadAtOneMetreThroughTheDissertationLens) { CheckQuad(true, 1.0); }
+TEST(CameraTest, QuadAtTwentyMetres) { CheckQuad(false, 20.0); }
+
+TEST(CameraTest, ProjectedPointsLandWhereTheLensModelPutsThem) {
+  // Small spheres at known points: each silhouette's centroid against the centroid of the
+  // pixels whose rays meet the sphere analytically.
+  for (bool distorted : {false, true}) {
+    std::vector<scenes::Part> parts;
+    std::vector<Vector3d> centers = {{0.0, 2.0, 0.0}, {0.45, 2.0, 0.3}, {-0.5, 2.5, -0.35}, {0.6, 3.0, -0.5}};
+    const double r = 0.03;
+    for (size_t k = 0; k < centers.size(); ++k) {
+      scenes::Mesh s = scenes::UnitIcosphere(6);
+      for (auto& p : s.positions) p = (centers[k] + r * p.cast<double>()).cast<float>();
+      s.ids.assign(s.positions.size(), core::MakeId(core::IdClass::kFruit, 1, static_cast<std::uint32_t>(k + 1)));
+      parts.push_back({"s", scenes::Material::kRipeFruit, core::IdClass::kFruit, 1, s});
+    }
+    const scenes::Grove scene = SceneOf(parts);
+    CameraRenderer renderer(scene, Camera(distorted));
+    const core::CameraModel& m = renderer.model();
+    const CameraFrame f = renderer.Render(LookNorth(), 1, 0);
+    for (size_t k = 0; k < centers.size(); ++k) {
+      const std::uint32_t id = core::MakeId(core::IdClass::kFruit, 1, static_cast<std::uint32_t>(k + 1));
+      const RaySphere sphere{centers[k], r, id};
+      double su = 0, sv = 0, n = 0, tu = 0, tv = 0, tn = 0;
+      for (int v = 0; v < m.height; ++v) {
+        for (int u = 0; u < m.width; ++u) {
+          if (f.ids[static_cast<size_t>(v) * m.width + u] == id) su += u, sv += v, ++n;
+          const auto ray = m.BackProject(Eigen::Vector2d(u, v));
+          if (ray && std::isfinite(RangeToSphere(Ray{Vector3d::Zero(), LookNorth().rotation * *ray, 100}, sphere))) {
+            tu += u, tv += v, ++tn;
+          }
+        }
+      }
+      ASSERT_GT(tn, 20) << k;
+      EXPECT_NEAR(su / n, tu / tn, 0.25) << "sphere " << k << (distorted ? " distorted" : "");
+      EXPECT_NEAR(sv / n, tv / tn, 0.25) << "sphere " << k << (distorted ? " distorted" : "");
+      // And the centroid is within a pixel of the centre's projection.
+      const Eigen::Vector2d c = *m.Project(LookNorth().Inverse() * centers[k]);
+      EXPECT_NEAR(su / n, c.x(), 1.0);
+      EXPECT_NEAR(sv / n, c.y(), 1.0);
+    }
+  }
+}
+
+TEST(CameraTest, ALeafsIdMaskFollowsItsAlphaShape) {
+  // One leaf quad (the first atlas tile) filling much of the view at 0.5 m.
+  const double d = 0.5;
+  scenes::Part leaf{"leaf", scenes::Material::kLeaf, core::IdClass::kLeaf, 1,
+                    Quad(Vector3d(0, d, 0), Vector3d(0.12, 0, 0), Vector3d(0, 0, 0.06), kLeafId, 0.0f, 0.25f)};
+  const scenes::Grove scene = SceneOf({leaf});
+  CameraRenderer renderer(scene, Camera(false));
+  const core::CameraModel& m = renderer.model();
+  const CameraFrame f = renderer.Render(LookNorth(), 1, 0);
+  RayGeometry g;
+  g.surfaces = {{&scene.parts[0].mesh, &scene.leaf_atlas}};
+  int leaf_pixels = 0, transparent = 0, agree = 0, total = 0;
+  for (int v = 0; v < m.height; ++v) {
+    for (int u = 0; u < m.width; ++u) {
+      const Expected e = Analytic(m, u, v, d, 0, 0, 0.12, 0.06, kLeafId);
+      if (!e.id) continue;
+      // The LADAR's alpha test at the same point decides what the pixel should show.
+      const Vector3d ray = LookNorth().rotation * *m.BackProject(Eigen::Vector2d(u, v));
+      const Vector3d hit = ray * (d / ray.y());
+      const double s = (hit.x() + 0.12) / 0.24, t = (hit.z() + 0.06) / 0.12;  // quad coordinates
+      // Triangle 0 = (v0, v1, v2): barycentric from (s, t).
+      const bool first = s >= t;
+      const double bu = first ? s - t : s, bv = first ? t : t - s;
+      const bool opaque = first ? g.Opaque(0, 0, bu, bv) : g.Opaque(0, 1, s, t - s);
+      (void)bu;
+      const bool rendered = f.ids[static_cast<size_t>(v) * m.width + u] == kLeafId;
+      ++total;
+      agree += rendered == opaque;
+      leaf_pixels += rendered;
+      transparent += !rendered;
+    }
+  }
+  EXPECT_GT(leaf_pixels, 3000);
+  EXPECT_GT(transparent, 1000);  // the quad's corners are see-through
+  EXPECT_GT(agree, 0.99 * total) << agree << " of " << total;
+}
+
+TEST(CameraTest, RenderingTwiceIsByteIdenticalAndNoiseHasItsSigma) {
+  scenes::GroveOptions o;
+  o.trees_per_row = 1;
+  o.leaves.area_density_m2_per_m3 = 1.0;
+  const scenes::Grove grove = scenes::BuildGrove(o, 3);
+  CameraOptions c = Camera(true);
+  c.image_noise_sigma = 3.0;
+  CameraRenderer renderer(grove, c);
+  const core::Rigid3d pose = core::WorldFromCameraLooking(Vector3d(0, -3, 1.2), 0, 0.1, M_PI / 2);
+  const CameraFrame a = renderer.Render(pose, 5, 2), b = renderer.Render(pose, 5, 2);
+  EXPECT_EQ(a.rgb.data, b.rgb.data);
+  EXPECT_EQ(a.ids, b.ids);
+  EXPECT_EQ(a.depth_m, b.depth_m);
+  c.image_noise_sigma = 0.0;
+  CameraRenderer clean(grove, c);
+  const CameraFrame z = clean.Render(pose, 5, 2);
+  double sum2 = 0;
+  int n = 0;
+  for (size_t i = 0; i < z.rgb.data.size(); ++i) {
+    if (z.rgb.data[i] < 20 || z.rgb.data[i] > 235) continue;  // away from clipping
+    sum2 += std::pow(double(a.rgb.data[i]) - z.rgb.data[i], 2);
+    ++n;
+  }
+  EXPECT_NEAR(std::sqrt(sum2 / n), std::sqrt(9.0 + 1.0 / 12.0), 0.1);  // σ plus rounding
+  EXPECT_NE(renderer.Render(pose, 5, 3).rgb.data, a.rgb.data);        // a new frame, new noise
+}
+
+TEST(CameraTest, DepthAndIdImagesRoundTripThroughTheirPngs) {
+  const std::vector<float> depth = {0.0f, 1.0006f, 20.0f, 70.0f};
+  const core::Image mm = DepthToMillimetres(depth, 2, 2);
+  const auto* d = reinterpret_cast<const std::uint16_t*>(mm.data.data());
+  EXPECT_EQ(d[0], 0);
+  EXPECT_EQ(d[1], 1001);
+  EXPECT_EQ(d[2], 20000);
+  EXPECT_EQ(d[3], 65535);
+  const std::vector<std::uint32_t> ids = {0u, kLeafId, kQuadId, 0xfedcba98u};
+  const core::Image rgba = IdsToRgba(ids, 2, 2);
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(IdFromRgba(&rgba.data[4 * i]), ids[i]);
+  EXPECT_EQ(rgba.data[4], kLeafId & 0xff);  // R is the low byte
+}
+
+}  // namespace
+}  // namespace grove::sensors
