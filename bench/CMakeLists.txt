@@ -3,3 +3,6 @@ target_link_libraries(grove_bench PRIVATE grove_scenes benchmark::benchmark)
 
 add_executable(ladar_bench ladar_bench.cc)
 target_link_libraries(ladar_bench PRIVATE grove_sensors benchmark::benchmark)
+
+add_executable(camera_bench camera_bench.cc)
+target_link_libraries(camera_bench PRIVATE grove_sensors benchmark::benchmark)

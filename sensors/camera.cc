@@ -10,6 +10,7 @@
 #include <numbers>
 
 #include "core/error.h"
+#include "core/parallel.h"
 #include "core/rng.h"
 
 namespace grove::sensors {
@@ -28,7 +29,6 @@ uniform mat4 u_view_proj;
 uniform mat4 u_view;
 uniform mat4 u_light_view_proj;
 out vec3 v_normal;
-out vec3 v_world;
 out vec2 v_uv;
 out vec4 v_light;
 out float v_depth;
@@ -39,7 +39,6 @@ void main() {
   v_depth = (u_view * world).z;
   v_light = u_light_view_proj * world;
   v_normal = a_normal;
-  v_world = a_position;
   v_uv = a_uv;
   v_id = a_id;
 }
@@ -47,7 +46,6 @@ void main() {
 
 constexpr const char* kSceneFragment = R"(#version 330 core
 in vec3 v_normal;
-in vec3 v_world;
 in vec2 v_uv;
 in vec4 v_light;
 in float v_depth;
@@ -59,7 +57,6 @@ uniform int u_shadows;
 uniform sampler2D u_texture;
 uniform sampler2DShadow u_shadow_map;
 uniform vec3 u_sun;
-uniform vec3 u_camera;
 uniform float u_ambient;
 layout(location = 0) out vec4 o_color;
 layout(location = 1) out uint o_id;
@@ -72,7 +69,9 @@ void main() {
   }
   vec3 base = u_textured != 0 ? texture(u_texture, v_uv).rgb : u_color.rgb;
   vec3 n = normalize(v_normal);
-  if (dot(n, u_camera - v_world) < 0.0) n = -n;  // leaves are two-sided: light the side we see
+  // Leaves are two-sided: light the side we see. The projection flips y (image row 0 first), so
+  // a face turned towards the camera is rasterised clockwise: it is the back face to GL.
+  if (gl_FrontFacing) n = -n;
   float lit = 1.0;
   if (u_shadows != 0) {
     vec3 l = v_light.xyz / v_light.w * 0.5 + 0.5;
@@ -118,14 +117,39 @@ struct Vertex {
   std::uint32_t id;
 };
 
+// A chunk of one part's triangles (its vertex array shared with the part's other chunks),
+// culled against the view frustum on its own box.
 struct DrawPart {
-  GLuint vao = 0, vbo = 0, ibo = 0;
+  GLuint vao = 0;
+  GLsizei first = 0;    // into the part's index buffer, in indices
   GLsizei indices = 0;
   Eigen::Vector3f lo, hi;  // bounding box
   scenes::Material material;
 };
 
+constexpr float kChunkSize_m = 1.0f;  // grid cell that groups a part's triangles for culling
+
 Eigen::Matrix4f ToFloat(const Eigen::Matrix4d& m) { return m.cast<float>(); }
+
+// The standard normal's quantiles at (k + ½) / n: drawing an index uniformly gives a normal
+// variate to within the table's resolution (σ 0.99998 and tails to 4.3σ for n = 65536), at a
+// fraction of the cost of Box–Muller for the millions of values a frame's noise needs.
+std::vector<float> NormalQuantiles(int n) {
+  std::vector<float> table(n);
+  for (int k = 0; k < n; ++k) {
+    const double p = (k + 0.5) / n;
+    double z = 0.0;  // Newton on Φ(z) = p
+    for (int iter = 0; iter < 60; ++iter) {
+      const double cdf = 0.5 * std::erfc(-z / std::sqrt(2.0));
+      const double pdf = std::exp(-0.5 * z * z) / std::sqrt(2.0 * std::numbers::pi);
+      const double step = (cdf - p) / pdf;
+      z -= std::clamp(step, -1.0, 1.0);
+      if (std::abs(step) < 1e-13) break;
+    }
+    table[k] = static_cast<float>(z);
+  }
+  return table;
+}
 
 // OpenCV camera frame → clip space for intrinsics (fx, fy, cx, cy, skew) on a w×h target whose
 // row 0 is the image's top row (so readback needs no flip).
@@ -225,6 +249,7 @@ struct CameraRenderer::Impl {
   GLuint leaf_texture = 0, ground_texture = 0, shadow_texture = 0;
   GLuint fbo = 0, color_tex = 0, id_tex = 0, depth_tex = 0, zbuffer = 0, shadow_fbo = 0;
   std::vector<DrawPart> parts;
+  size_t triangles_drawn = 0;
   Eigen::Matrix4f light_view_proj = Eigen::Matrix4f::Identity();
   Eigen::Vector3f sun;
   bool shadows = true;
@@ -233,6 +258,8 @@ struct CameraRenderer::Impl {
   int rw = 0, rh = 0;
   double rfx = 0, rfy = 0, rcx = 0, rcy = 0, rskew = 0;
   std::vector<float> remap;  // 2 per delivered pixel; empty without distortion
+  std::vector<float> normal_table;  // N(0, 1) quantiles at (k + ½) / 65536, for image noise
+  int threads = 1;                  // for the CPU side: remap and noise
   // Readback buffers.
   std::vector<std::uint8_t> color;
   std::vector<std::uint32_t> ids;
@@ -301,9 +328,6 @@ struct CameraRenderer::Impl {
       const scenes::Mesh& m = part.mesh;
       if (m.TriangleCount() == 0) continue;
       std::vector<Vertex> vertices(m.VertexCount());
-      DrawPart d;
-      d.material = part.material;
-      d.lo = d.hi = m.positions[0];
       for (size_t i = 0; i < m.VertexCount(); ++i) {
         Vertex& v = vertices[i];
         for (int k = 0; k < 3; ++k) {
@@ -313,26 +337,60 @@ struct CameraRenderer::Impl {
         v.uv[0] = m.uvs.empty() ? 0.0f : m.uvs[i].x();
         v.uv[1] = m.uvs.empty() ? 0.0f : m.uvs[i].y();
         v.id = m.ids[i];
-        d.lo = d.lo.cwiseMin(m.positions[i]);
-        d.hi = d.hi.cwiseMax(m.positions[i]);
       }
-      g.glGenVertexArrays(1, &d.vao);
-      g.glBindVertexArray(d.vao);
-      g.glGenBuffers(1, &d.vbo);
-      g.glBindBuffer(GL_ARRAY_BUFFER, d.vbo);
+      // Triangles grouped by the grid cell of their centroid, each cell one chunk.
+      struct Keyed {
+        std::array<int, 3> cell;
+        size_t triangle;
+      };
+      std::vector<Keyed> keyed(m.TriangleCount());
+      for (size_t t = 0; t < m.TriangleCount(); ++t) {
+        const auto& tri = m.triangles[t];
+        const Eigen::Vector3f c = (m.positions[tri[0]] + m.positions[tri[1]] + m.positions[tri[2]]) / 3.0f;
+        keyed[t] = {{static_cast<int>(std::floor(c.x() / kChunkSize_m)), static_cast<int>(std::floor(c.y() / kChunkSize_m)),
+                     static_cast<int>(std::floor(c.z() / kChunkSize_m))}, t};
+      }
+      std::stable_sort(keyed.begin(), keyed.end(), [](const Keyed& a, const Keyed& b) { return a.cell < b.cell; });
+      std::vector<std::uint32_t> indices;
+      indices.reserve(m.TriangleCount() * 3);
+      GLuint vao = 0, buffers[2] = {0, 0};
+      g.glGenVertexArrays(1, &vao);
+      for (size_t k = 0; k < keyed.size();) {
+        DrawPart d;
+        d.vao = vao;
+        d.material = part.material;
+        d.first = static_cast<GLsizei>(indices.size());
+        d.lo = d.hi = m.positions[m.triangles[keyed[k].triangle][0]];
+        const auto cell = keyed[k].cell;
+        for (; k < keyed.size() && keyed[k].cell == cell; ++k) {
+          for (std::uint32_t i : m.triangles[keyed[k].triangle]) {
+            indices.push_back(i);
+            d.lo = d.lo.cwiseMin(m.positions[i]);
+            d.hi = d.hi.cwiseMax(m.positions[i]);
+          }
+        }
+        d.indices = static_cast<GLsizei>(indices.size()) - d.first;
+        parts.push_back(d);
+      }
+      g.glBindVertexArray(vao);
+      g.glGenBuffers(2, buffers);
+      g.glBindBuffer(GL_ARRAY_BUFFER, buffers[0]);
       g.glBufferData(GL_ARRAY_BUFFER, vertices.size() * sizeof(Vertex), vertices.data(), GL_STATIC_DRAW);
-      g.glGenBuffers(1, &d.ibo);
-      g.glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, d.ibo);
-      g.glBufferData(GL_ELEMENT_ARRAY_BUFFER, m.triangles.size() * 12, m.triangles.data(), GL_STATIC_DRAW);
+      g.glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, buffers[1]);
+      g.glBufferData(GL_ELEMENT_ARRAY_BUFFER, indices.size() * 4, indices.data(), GL_STATIC_DRAW);
       g.glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, position)));
       g.glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, normal)));
       g.glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, uv)));
       g.glVertexAttribIPointer(3, 1, GL_UNSIGNED_INT, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, id)));
       for (GLuint a = 0; a < 4; ++a) g.glEnableVertexAttribArray(a);
-      d.indices = static_cast<GLsizei>(m.triangles.size() * 3);
-      parts.push_back(d);
     }
     g.glBindVertexArray(0);
+  }
+
+  void DrawChunk(const DrawPart& p) const {
+    g.glBindVertexArray(p.vao);
+    g.glDrawElements(GL_TRIANGLES, p.indices, GL_UNSIGNED_INT,
+                     reinterpret_cast<void*>(static_cast<std::uintptr_t>(p.first) * sizeof(std::uint32_t)));
   }
 
   // An orthographic view from the sun over the whole grove, for the shadow map.
@@ -397,8 +455,7 @@ struct CameraRenderer::Impl {
     for (const DrawPart& p : parts) {
       if (p.material == scenes::Material::kGround) continue;
       g.glUniform1i(g.glGetUniformLocation(shadow_program, "u_alpha_test"), p.material == scenes::Material::kLeaf);
-      g.glBindVertexArray(p.vao);
-      g.glDrawElements(GL_TRIANGLES, p.indices, GL_UNSIGNED_INT, nullptr);
+      DrawChunk(p);
     }
     g.glDisable(GL_POLYGON_OFFSET_FILL);
     g.glFinish();
@@ -507,16 +564,16 @@ struct CameraRenderer::Impl {
     g.glUniformMatrix4fv(loc("u_view"), 1, GL_FALSE, view_f.data());
     g.glUniformMatrix4fv(loc("u_light_view_proj"), 1, GL_FALSE, light_view_proj.data());
     g.glUniform3fv(loc("u_sun"), 1, sun.data());
-    const Eigen::Vector3f camera = world_from_camera.translation.cast<float>();
-    g.glUniform3fv(loc("u_camera"), 1, camera.data());
     g.glUniform1f(loc("u_ambient"), kAmbient);
     g.glUniform1i(loc("u_shadows"), shadows ? 1 : 0);
     g.glUniform1i(loc("u_texture"), 0);
     g.glUniform1i(loc("u_shadow_map"), 1);
     g.glActiveTexture(GL_TEXTURE1);
     g.glBindTexture(GL_TEXTURE_2D, shadow_texture);
+    triangles_drawn = 0;
     for (const DrawPart& p : parts) {
       if (!Visible(vp, p)) continue;
+      triangles_drawn += p.indices / 3;
       float color[4] = {1, 1, 1, 1};
       GLuint texture = 0;
       switch (p.material) {
@@ -532,8 +589,7 @@ struct CameraRenderer::Impl {
       g.glUniform1i(loc("u_textured"), texture != 0);
       g.glUniform1i(loc("u_alpha_test"), p.material == scenes::Material::kLeaf);
       g.glUniform4fv(loc("u_color"), 1, color);
-      g.glBindVertexArray(p.vao);
-      g.glDrawElements(GL_TRIANGLES, p.indices, GL_UNSIGNED_INT, nullptr);
+      DrawChunk(p);
     }
   }
 
@@ -565,6 +621,8 @@ CameraRenderer::CameraRenderer(const scenes::Grove& grove, const CameraOptions& 
     throw core::RuntimeError("camera: OSMesa cannot make its context current");
   }
   m.g = gl::Load();
+  m.threads = core::ResolveThreads(options.render_threads);
+  m.normal_table = NormalQuantiles(1 << 16);
   if (m.g.glGetString(GL_VERSION) == nullptr) throw core::RuntimeError("camera: glGetString returned NULL (is libGL linked before OSMesa?)");
   m.scene_program = m.Link(kSceneVertex, kSceneFragment);
   m.shadow_program = m.Link(kShadowVertex, kShadowFragment);
@@ -584,6 +642,8 @@ CameraRenderer::~CameraRenderer() {
 
 const core::CameraModel& CameraRenderer::model() const { return impl_->model; }
 
+size_t CameraRenderer::last_triangles_drawn() const { return impl_->triangles_drawn; }
+
 std::string CameraRenderer::gl_renderer() const {
   return reinterpret_cast<const char*>(impl_->g.glGetString(GL_RENDERER));
 }
@@ -592,71 +652,81 @@ CameraFrame CameraRenderer::Render(const core::Rigid3d& world_from_camera, std::
                                    std::span<const core::Rigid3d> exposure_poses) {
   Impl& m = *impl_;
   const int w = m.model.width, h = m.model.height;
-  const size_t pixels = static_cast<size_t>(w) * h;
   const size_t rpixels = static_cast<size_t>(m.rw) * m.rh;
-  // Linear colour of the undistorted target: the blur average or the one render.
-  std::vector<float> linear(rpixels * 3, 0.0f);
+  // With motion blur the colour is the mean of renders over the exposure; depth and ids come
+  // from the frame's own pose.
   const bool blur = m.options.motion_blur && exposure_poses.size() >= 2;
+  std::vector<float> blurred;
   if (blur) {
+    blurred.assign(rpixels * 4, 0.0f);
     for (const core::Rigid3d& pose : exposure_poses) {
       m.Draw(pose);
       m.ReadBack(false);
-      for (size_t i = 0; i < rpixels; ++i) {
-        for (int c = 0; c < 3; ++c) linear[3 * i + c] += m.color[4 * i + c] / float(exposure_poses.size());
-      }
+      for (size_t i = 0; i < rpixels * 4; ++i) blurred[i] += m.color[i];
     }
+    for (float& v : blurred) v /= static_cast<float>(exposure_poses.size());
   }
   m.Draw(world_from_camera);
   m.ReadBack(true);
-  if (!blur) {
-    for (size_t i = 0; i < rpixels; ++i) {
-      for (int c = 0; c < 3; ++c) linear[3 * i + c] = m.color[4 * i + c];
-    }
-  }
+  const auto source = [&](size_t index4) -> float { return blur ? blurred[index4] : m.color[index4]; };
 
   CameraFrame frame;
   frame.rgb = core::Image::Make(w, h, 3);
-  frame.depth_m.assign(pixels, 0.0f);
-  frame.ids.assign(pixels, 0);
-  std::vector<float> value(pixels * 3);
-  if (m.remap.empty()) {
-    for (size_t i = 0; i < pixels; ++i) {
-      for (int c = 0; c < 3; ++c) value[3 * i + c] = linear[3 * i + c];
-      frame.depth_m[i] = m.depth[i];
-      frame.ids[i] = m.ids[i];
-    }
-  } else {
-    for (size_t i = 0; i < pixels; ++i) {
-      const float x = m.remap[2 * i], y = m.remap[2 * i + 1];
-      // Depth and id: the sample nearest the pixel's ray (never blended across objects).
-      const int nx = std::clamp(static_cast<int>(std::lround(x)), 0, m.rw - 1);
-      const int ny = std::clamp(static_cast<int>(std::lround(y)), 0, m.rh - 1);
-      frame.depth_m[i] = m.depth[static_cast<size_t>(ny) * m.rw + nx];
-      frame.ids[i] = m.ids[static_cast<size_t>(ny) * m.rw + nx];
-      // Colour: bilinear.
-      const int x0 = std::clamp(static_cast<int>(std::floor(x)), 0, m.rw - 2);
-      const int y0 = std::clamp(static_cast<int>(std::floor(y)), 0, m.rh - 2);
-      const float fx = std::clamp(x - x0, 0.0f, 1.0f), fy = std::clamp(y - y0, 0.0f, 1.0f);
-      for (int c = 0; c < 3; ++c) {
-        auto at = [&](int xx, int yy) { return linear[3 * (static_cast<size_t>(yy) * m.rw + xx) + c]; };
-        value[3 * i + c] = (at(x0, y0) * (1 - fx) + at(x0 + 1, y0) * fx) * (1 - fy) +
-                           (at(x0, y0 + 1) * (1 - fx) + at(x0 + 1, y0 + 1) * fx) * fy;
+  frame.depth_m.assign(static_cast<size_t>(w) * h, 0.0f);
+  frame.ids.assign(static_cast<size_t>(w) * h, 0);
+  // Clean linear colour per delivered pixel: the render itself, or through the lens remap
+  // (colour bilinear; depth and id from the sample nearest the pixel's ray, never blended).
+  std::vector<float> clean(static_cast<size_t>(w) * h * 3);
+  core::ParallelFor(static_cast<size_t>(h), 16, m.threads, [&](size_t row_begin, size_t row_end) {
+    for (size_t v = row_begin; v < row_end; ++v) {
+      for (int u = 0; u < w; ++u) {
+        const size_t i = v * w + u;
+        if (m.remap.empty()) {
+          for (int c = 0; c < 3; ++c) clean[3 * i + c] = source(4 * i + c);
+          frame.depth_m[i] = m.depth[i];
+          frame.ids[i] = m.ids[i];
+          continue;
+        }
+        const float x = m.remap[2 * i], y = m.remap[2 * i + 1];
+        const int nx = std::clamp(static_cast<int>(std::lround(x)), 0, m.rw - 1);
+        const int ny = std::clamp(static_cast<int>(std::lround(y)), 0, m.rh - 1);
+        frame.depth_m[i] = m.depth[static_cast<size_t>(ny) * m.rw + nx];
+        frame.ids[i] = m.ids[static_cast<size_t>(ny) * m.rw + nx];
+        const int x0 = std::clamp(static_cast<int>(std::floor(x)), 0, m.rw - 2);
+        const int y0 = std::clamp(static_cast<int>(std::floor(y)), 0, m.rh - 2);
+        const float fx = std::clamp(x - x0, 0.0f, 1.0f), fy = std::clamp(y - y0, 0.0f, 1.0f);
+        const size_t a = 4 * (static_cast<size_t>(y0) * m.rw + x0), b = a + 4 * m.rw;
+        for (int c = 0; c < 3; ++c) {
+          clean[3 * i + c] = (source(a + c) * (1 - fx) + source(a + 4 + c) * fx) * (1 - fy) +
+                             (source(b + c) * (1 - fx) + source(b + 4 + c) * fx) * fy;
+        }
       }
     }
-  }
+  });
   double gain = m.options.exposure_gain;
   if (m.options.auto_exposure) {
     double mean = 0.0;
-    for (float v : value) mean += v;
-    mean /= static_cast<double>(value.size());
+    for (float v : clean) mean += v;
+    mean /= static_cast<double>(clean.size());
     gain *= std::clamp(m.options.target_mean_level / std::max(mean, 1.0), 0.25, 4.0);
   }
-  core::Rng rng = core::Rng::Stream(seed, "sensors.camera", frame_index);
+  // Grey-level noise, one random stream per image row so any thread count gives the same bytes.
   const double sigma = m.options.image_noise_sigma;
-  for (size_t i = 0; i < value.size(); ++i) {
-    const double noisy = gain * value[i] + (sigma > 0.0 ? sigma * rng.Normal() : 0.0);
-    frame.rgb.data[i] = static_cast<std::uint8_t>(std::clamp(std::lround(noisy), 0L, 255L));
-  }
+  const std::uint64_t key = core::Rng::StreamKey(seed, "sensors.camera");
+  const float* normals = m.normal_table.data();
+  core::ParallelFor(static_cast<size_t>(h), 16, m.threads, [&](size_t row_begin, size_t row_end) {
+    for (size_t v = row_begin; v < row_end; ++v) {
+      core::Rng rng = core::Rng::Stream(key, frame_index * static_cast<std::uint64_t>(h) + v);
+      for (size_t i = v * w; i < (v + 1) * w; ++i) {
+        const std::uint64_t bits = sigma > 0.0 ? rng.NextU64() : 0;
+        for (int c = 0; c < 3; ++c) {
+          const double z = sigma > 0.0 ? normals[(bits >> (16 * c)) & 0xffff] : 0.0;
+          const double noisy = gain * clean[3 * i + c] + sigma * z;
+          frame.rgb.data[3 * i + c] = static_cast<std::uint8_t>(std::clamp(std::lround(noisy), 0L, 255L));
+        }
+      }
+    }
+  });
   return frame;
 }
 
@@ -672,14 +742,14 @@ size_t CameraRenderer::RenderRaw(const core::Rigid3d& world_from_camera) {
   m.g.glEnable(GL_DEPTH_TEST);
   m.g.glUseProgram(m.raw_program);
   m.g.glUniformMatrix4fv(m.g.glGetUniformLocation(m.raw_program, "u_light_view_proj"), 1, GL_FALSE, vp.data());
-  size_t triangles = 0;
+  m.triangles_drawn = 0;
   for (const DrawPart& p : m.parts) {
-    m.g.glBindVertexArray(p.vao);
-    m.g.glDrawElements(GL_TRIANGLES, p.indices, GL_UNSIGNED_INT, nullptr);
-    triangles += p.indices / 3;
+    if (!Impl::Visible(vp, p)) continue;
+    m.DrawChunk(p);
+    m.triangles_drawn += p.indices / 3;
   }
   m.ReadBack(false);
-  return triangles;
+  return m.triangles_drawn;
 }
 
 core::Image DepthToMillimetres(const std::vector<float>& depth_m, int width, int height) {

@@ -37,8 +37,8 @@ struct CameraOptions {
   double exposure_s = 0.01;
   bool motion_blur = false;        // average blur_samples renders over the exposure
   int blur_samples = 4;
-  int render_threads = 0;          // llvmpipe threads; 0: all cores
-  double oversample = 1.5;         // render resolution over the delivered one, for distortion
+  int render_threads = 0;          // llvmpipe threads and the CPU side's; 0: all cores
+  double oversample = 2.0;         // render resolution over the delivered one, for distortion
   double near_m = 0.05;
   double far_m = 200.0;
   int shadow_map_size = 2048;
@@ -69,11 +69,12 @@ class CameraRenderer {
   CameraFrame Render(const core::Rigid3d& world_from_camera, std::uint64_t seed, std::uint64_t frame_index,
                      std::span<const core::Rigid3d> exposure_poses = {});
 
-  // The same geometry drawn with a trivial shader and only the colour read back: the raw cost
-  // the renderer is measured against. Returns the number of triangles drawn.
+  // The same visible geometry drawn with a trivial shader and only the colour read back: the raw
+  // cost the renderer is measured against. Returns the number of triangles drawn.
   size_t RenderRaw(const core::Rigid3d& world_from_camera);
 
   const core::CameraModel& model() const;
+  size_t last_triangles_drawn() const;  // after frustum culling, in the last Render or RenderRaw
   std::string gl_renderer() const;  // e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
 
  private:

@@ -1,0 +1,162 @@
+// Camera frames/s (RGB + depth + ids, distorted and noisy) at 640×480 (Table 8-1) and 320×240
+// (Table 7-1) on a view of ≥ 200k triangles, against the raw cost of drawing and reading back
+// the same visible geometry with a trivial shader, measured in the same run. llvmpipe reads its
+// thread count once per process, so the thread count is a flag, and the two-process figure
+// spawns two 1-thread copies of this program:
+//   camera_bench --lp_threads=1 | --lp_threads=2 | --two_processes
+#include <benchmark/benchmark.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <map>
+#include <memory>
+#include <numbers>
+#include <string>
+
+#include "scenes/grove.h"
+#include "sensors/camera.h"
+
+extern char** environ;
+
+namespace grove::sensors {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+const scenes::Grove& BenchGrove() {
+  static const scenes::Grove grove = [] {
+    scenes::GroveOptions o;
+    o.rows = 2;
+    o.trees_per_row = 4;
+    return scenes::BuildGrove(o, 3);
+  }();
+  return grove;
+}
+
+CameraOptions Camera(int width) {
+  CameraOptions o;
+  o.preset = width == 640 ? "dissertation_table_8_1" : "dissertation_table_7_1";
+  o.ApplyPreset();
+  return o;
+}
+
+// From the alley between the rows, looking down it at an angle: most of the grove in view.
+core::Rigid3d View() {
+  return core::WorldFromCameraLooking(Eigen::Vector3d(-3.0, 1.0, 1.6), 0, 8 * std::numbers::pi / 180, 0.25);
+}
+
+CameraRenderer& RendererFor(int width) {
+  static std::map<int, std::unique_ptr<CameraRenderer>> renderers;
+  auto& r = renderers[width];
+  if (!r) r = std::make_unique<CameraRenderer>(BenchGrove(), Camera(width));
+  return *r;
+}
+
+void BM_Frame(benchmark::State& state) {
+  const int width = static_cast<int>(state.range(0));
+  CameraRenderer& r = RendererFor(width);
+  r.Render(View(), 1, 0);  // warm up: shader compilation, first-touch buffers
+  double frame_s = 0, raw_s = 0;
+  std::uint64_t index = 0;
+  size_t triangles = 0;
+  for (auto _ : state) {
+    const auto t0 = Clock::now();
+    benchmark::DoNotOptimize(r.Render(View(), 1, ++index));
+    triangles = r.last_triangles_drawn();
+    const auto t1 = Clock::now();
+    r.RenderRaw(View());
+    const auto t2 = Clock::now();
+    frame_s += std::chrono::duration<double>(t1 - t0).count();
+    raw_s += std::chrono::duration<double>(t2 - t1).count();
+    state.SetIterationTime(std::chrono::duration<double>(t1 - t0).count());
+  }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["fps"] = n / frame_s;
+  state.counters["raw_fps"] = n / raw_s;
+  state.counters["vs_raw"] = raw_s / frame_s;
+  state.counters["triangles_in_view"] = static_cast<double>(triangles);
+  const char* threads = std::getenv("LP_NUM_THREADS");
+  state.counters["lp_threads"] = threads ? std::atof(threads) : 0;
+}
+
+BENCHMARK(BM_Frame)->Arg(640)->Arg(320)->UseManualTime()->Unit(benchmark::kMillisecond)->MinTime(3.0);
+
+// A child of --two_processes: renders `frames` frames and prints its wall time.
+int RunChild(int width, int frames) {
+  CameraRenderer& r = RendererFor(width);
+  r.Render(View(), 1, 0);
+  const auto t0 = Clock::now();
+  for (int i = 1; i <= frames; ++i) r.Render(View(), 1, i);
+  std::printf("%.6f\n", std::chrono::duration<double>(Clock::now() - t0).count());
+  return 0;
+}
+
+int RunTwoProcesses() {
+  for (int width : {640, 320}) {
+    const int frames = width == 640 ? 30 : 80;
+    pid_t pids[2];
+    int pipes[2][2];
+    const auto t0 = Clock::now();
+    for (int k = 0; k < 2; ++k) {
+      if (pipe(pipes[k]) != 0) return 1;
+      posix_spawn_file_actions_t actions;
+      posix_spawn_file_actions_init(&actions);
+      posix_spawn_file_actions_adddup2(&actions, pipes[k][1], STDOUT_FILENO);
+      const std::string child = "--child=" + std::to_string(width) + "," + std::to_string(frames);
+      char* argv[] = {const_cast<char*>("/proc/self/exe"), const_cast<char*>(child.c_str()), nullptr};
+      std::vector<std::string> env_strings = {"LP_NUM_THREADS=1"};
+      for (char** e = environ; *e; ++e) {
+        if (std::strncmp(*e, "LP_NUM_THREADS=", 15) != 0) env_strings.push_back(*e);
+      }
+      std::vector<char*> env;
+      for (auto& s : env_strings) env.push_back(s.data());
+      env.push_back(nullptr);
+      if (posix_spawn(&pids[k], "/proc/self/exe", &actions, nullptr, argv, env.data()) != 0) return 1;
+      posix_spawn_file_actions_destroy(&actions);
+      close(pipes[k][1]);
+    }
+    double child_s[2] = {0, 0};
+    for (int k = 0; k < 2; ++k) {
+      char text[64] = {0};
+      const ssize_t n = read(pipes[k][0], text, sizeof(text) - 1);
+      if (n > 0) child_s[k] = std::atof(text);
+      close(pipes[k][0]);
+      waitpid(pids[k], nullptr, 0);
+    }
+    const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+    std::printf("two 1-thread processes, %dx%d: %.1f fps together (each %.1f and %.1f fps; %.2f s wall with set-up)\n",
+                width, width * 3 / 4, frames / child_s[0] + frames / child_s[1], frames / child_s[0],
+                frames / child_s[1], wall);
+  }
+  return 0;
+}
+
+}  // namespace
+}  // namespace grove::sensors
+
+int main(int argc, char** argv) {
+  std::vector<char*> rest;
+  for (int i = 0; i < argc; ++i) {
+    if (std::strncmp(argv[i], "--lp_threads=", 13) == 0) {
+      ::setenv("LP_NUM_THREADS", argv[i] + 13, 1);
+    } else if (std::strcmp(argv[i], "--two_processes") == 0) {
+      return grove::sensors::RunTwoProcesses();
+    } else if (std::strncmp(argv[i], "--child=", 8) == 0) {
+      int width = 0, frames = 0;
+      std::sscanf(argv[i] + 8, "%d,%d", &width, &frames);
+      return grove::sensors::RunChild(width, frames);
+    } else {
+      rest.push_back(argv[i]);
+    }
+  }
+  int count = static_cast<int>(rest.size());
+  benchmark::Initialize(&count, rest.data());
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
