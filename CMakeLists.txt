@@ -28,6 +28,7 @@ include(cmake/Dependencies.cmake)
 add_subdirectory(core)
 add_subdirectory(scenes)
 add_subdirectory(sensors)
+add_subdirectory(sim)
 add_subdirectory(app)
 
 if(GROVE_BUILD_TESTS)

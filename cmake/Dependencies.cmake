@@ -7,6 +7,9 @@ find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
 find_package(embree 3 REQUIRED)
 
+find_package(mujoco REQUIRED)
+# Debian's mujoco target lists /usr/include/libqhull_r/ (libqhull-dev, installed) as an include dir.
+
 # OSMesa (Mesa's off-screen OpenGL). No libGL may be linked: it would shadow OSMesa's entry points.
 find_library(OSMESA_LIBRARY OSMesa REQUIRED)
 find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)

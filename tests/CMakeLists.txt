@@ -22,6 +22,9 @@ grove_test(scenes_test
 grove_test(sensors_test
   SOURCES sensors/camera_test.cc sensors/gps_test.cc sensors/ladar_test.cc sensors/ray_test.cc
   LIBS grove_sensors)
+grove_test(sim_test
+  SOURCES sim/arm_test.cc
+  LIBS grove_sim mujoco::mujoco)
 grove_test(app_test
   SOURCES app/cli_test.cc app/scenario_test.cc
   LIBS grove_app)
