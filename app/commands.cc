@@ -20,6 +20,7 @@
 #include "core/version.h"
 #include "scenes/grove.h"
 #include "scenes/truth_writer.h"
+#include "sim/simulate.h"
 
 namespace grove::app {
 namespace {
@@ -229,6 +230,29 @@ int Run(const std::string& command, const std::vector<std::string>& args) {
                   s.returns, s.beams, s.fixes);
     sensed = text;
     if (s.frames > 0) sensed += "; camera " + std::to_string(s.frames) + " frames";
+  }
+  if (command == "run" && scenario.platform.type != "none") {
+    sim::SimulationInputs inputs;
+    inputs.grove = &grove;
+    inputs.platform = scenario.platform;
+    inputs.camera = scenario.sensors.camera;
+    inputs.ladar = scenario.sensors.ladar;
+    inputs.gps = scenario.sensors.gps;
+    inputs.seed = scenario.seed;
+    const sim::SimulationSummary s = sim::Simulate(inputs, run.dir());
+    char text[256];
+    std::snprintf(text, sizeof(text), "; %s %.1f s simulated: camera %d frames", scenario.platform.type.c_str(),
+                  s.simulated_s, s.frames);
+    sensed += text;
+    if (s.shots_planned > 0) {
+      std::snprintf(text, sizeof(text), " (%d of %d shots unreachable)", s.shots_unreachable, s.shots_planned);
+      sensed += text;
+    }
+    if (s.scans > 0) {
+      std::snprintf(text, sizeof(text), ", ladar %d scans (%ld of %ld beams returned), gps %d fixes", s.scans,
+                    s.returns, s.beams, s.fixes);
+      sensed += text;
+    }
   }
   if (command == "render") {
     RenderStills(scenario.sensors.camera, grove, scenario.seed, parsed.poses, run.dir());

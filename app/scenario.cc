@@ -14,6 +14,7 @@ void Scenario::Visit(core::FieldVisitor& v) {
   v.Name("name", name);
   v.Seed("seed", seed);
   v.Section("grove", [&](core::FieldVisitor& s) { grove.Visit(s); });
+  v.Section("platform", [&](core::FieldVisitor& s) { platform.Visit(s); });
   v.Section("sensors", [&](core::FieldVisitor& s) { sensors.Visit(s); });
   v.Section("scan", [&](core::FieldVisitor& s) { scan.Visit(s); });
 }

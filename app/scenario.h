@@ -9,6 +9,7 @@
 #include "app/scan_pass.h"
 #include "core/config.h"
 #include "scenes/grove_options.h"
+#include "sim/platform_options.h"
 
 namespace grove::app {
 
@@ -16,6 +17,7 @@ struct Scenario {
   std::string name = "scenario";  // defaults to the file's stem when loaded from a file
   std::uint64_t seed = 1;
   scenes::GroveOptions grove;
+  sim::PlatformOptions platform;
   SensorsOptions sensors;
   ScanOptions scan;
 

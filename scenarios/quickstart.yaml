@@ -1,27 +1,29 @@
-# The quickstart: a small grove, built end to end in seconds.
+# The quickstart: a small grove, the scouting vehicle down the alley beside it with its camera,
+# LADAR and GPS, into one run folder — in seconds.
 name: quickstart
 seed: 7
 grove:
   rows: 1
   trees_per_row: 3
   tree_spacing_m: 4.0
-  row_spacing_m: 4.0
+  row_spacing_m: 6.0       # alleys 6 m apart: the vehicle drives 3 m from the trunks
   origin: {lat_deg: 29.64, lon_deg: -82.35, alt_m: 30}
   canopy: {model: gaussian_crown, height_m: [1.5, 3.0], radius_m: [1.0, 1.8], bumps: [3, 8]}
   leaves: {area_density_m2_per_m3: 4.0, leaf_length_m: 0.07, shell_depth_m: 0.3}
   fruit: {per_tree: 60, ripe_fraction: 0.7, radius_m: [0.035, 0.045]}
   light: {sun_elevation_deg: 50, sun_azimuth_deg: 135, shadows: true}
+platform:
+  type: vehicle
+  vehicle:
+    path: alley
+    first_alley: 0        # south of the row, y = −3 m
+    speed_mps: 0.8
+    start_margin_m: 1.0
+    duration_s: 15
+    vibration: {amplitude_m: 0.01, frequency_hz: 2.0}
+    camera_mount: {z_m: 0.8, yaw_deg: 90}   # looking left, at the row
 sensors:
-  camera: {preset: dissertation_table_8_1, image_noise_sigma: 2.0, fps: 0.5}
+  camera: {preset: dissertation_table_8_1, image_noise_sigma: 2.0, fps: 1}
   ladar: {pattern: line_2d, fov_deg: 180, beams: 180, rate_hz: 5, max_range_m: 81,
           noise: {range_sigma_m: 0.01}}
   gps: {preset: rtk, rate_hz: 1}
-scan:   # the sensors along the alley beside the row, until the vehicle exists
-  enabled: true
-  camera: true   # frames looking left, at the row
-  start_x_m: -2.0
-  start_y_m: -2.0
-  start_z_m: 0.8
-  yaw_deg: 0
-  speed_mps: 0.4
-  duration_s: 30

@@ -1,5 +1,10 @@
 add_library(grove_sim
   arm.cc
+  arm_path.cc
+  platform_options.cc
+  pose_track.cc
+  simulate.cc
+  vehicle.cc
 )
 target_link_libraries(grove_sim PUBLIC grove_core grove_scenes grove_sensors PRIVATE mujoco::mujoco)
 target_compile_definitions(grove_sim PRIVATE GROVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -23,13 +23,13 @@ grove_test(sensors_test
   SOURCES sensors/camera_test.cc sensors/gps_test.cc sensors/ladar_test.cc sensors/ray_test.cc
   LIBS grove_sensors)
 grove_test(sim_test
-  SOURCES sim/arm_test.cc
+  SOURCES sim/arm_test.cc sim/platform_test.cc
   LIBS grove_sim mujoco::mujoco)
 grove_test(app_test
   SOURCES app/cli_test.cc app/scenario_test.cc
   LIBS grove_app)
 add_dependencies(app_test grove)
 grove_test(integration_test
-  SOURCES integration/quickstart_test.cc
+  SOURCES integration/platform_test.cc integration/quickstart_test.cc
   LIBS grove_app)
 add_dependencies(integration_test grove)

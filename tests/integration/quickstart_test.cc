@@ -39,8 +39,8 @@ TEST(QuickstartTest, RunFolderIsCompleteValidAndReproducible) {
   }
   EXPECT_EQ(Lines(Slurp(dir.path() / "a/truth/canopies.csv")), 1u + 3u);  // header + 3 trees
   EXPECT_GT(Lines(Slurp(dir.path() / "a/truth/fruits.csv")), 1u + 150u);
-  EXPECT_EQ(Lines(Slurp(dir.path() / "a/ladar/scans.csv")), 1u + 150u * 180u);  // 30 s at 5 Hz
-  EXPECT_EQ(Lines(Slurp(dir.path() / "a/gps/fixes.nmea")), 2u * 31u);            // GGA + RMC at 1 Hz
+  EXPECT_EQ(Lines(Slurp(dir.path() / "a/ladar/scans.csv")), 1u + 75u * 180u);  // 15 s at 5 Hz
+  EXPECT_EQ(Lines(Slurp(dir.path() / "a/gps/fixes.nmea")), 2u * 16u);           // GGA + RMC at 1 Hz
   // The resolved scenario runs again to the same grove.
   const auto c = testing::RunGrove("run a/scenario.yaml --out c", dir.path());
   ASSERT_EQ(c.exit_code, 0) << c.err;

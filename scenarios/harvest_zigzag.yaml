@@ -1,0 +1,23 @@
+# The dissertation's outdoor harvest experiment (ch. 8): the R1207-like arm on its trailer scans
+# one canopy patch in a zigzag of 75 stop-and-shoot images with the calibrated camera (Table 8-1).
+name: harvest_zigzag
+seed: 7
+grove:
+  rows: 1
+  trees_per_row: 3
+  tree_spacing_m: 4.0
+  row_spacing_m: 6.0
+  canopy: {height_m: [2.2, 2.8], radius_m: [1.2, 1.5]}
+platform:
+  type: arm
+  arm:
+    base_x_m: 4.0         # facing tree 2, south of it
+    base_y_m: -3.0
+    base_z_m: 0.5         # the arm's plate on the trailer deck
+    base_yaw_deg: 90
+    camera_mount: {x_m: 0.0, y_m: 0.05, z_m: 0.04}   # beside the flange centre
+    path: {tree: 2, width_m: 0.8, height_m: 0.6, shots: 75, standoff_m: 0.38, stop_s: 3,
+           max_step_in: 10, joint_speed_rad_s: 0.6}
+    reported_pose_error: {position_m: 0.0, rotation_deg: 0.0}
+sensors:
+  camera: {preset: dissertation_table_8_1, image_noise_sigma: 2.0}

@@ -1,0 +1,81 @@
+// The scenario's platform: section — the harvesting arm on its trailer, or the scouting vehicle.
+#pragma once
+
+#include <string>
+
+#include "core/config.h"
+
+namespace grove::sim {
+
+struct MountOptions {  // a sensor's pose on its carrier (metres; degrees)
+  double x_m = 0.0, y_m = 0.0, z_m = 0.0;
+  double roll_deg = 0.0, pitch_deg = 0.0, yaw_deg = 0.0;
+  void Visit(core::FieldVisitor& v);
+};
+
+// What the robot reports of its camera pose: true pose ⊕ error. A bias is drawn once per run
+// (random direction, the given size); noise afresh for every frame (σ per axis).
+struct ReportedPoseErrorOptions {
+  double position_m = 0.0;        // σ of the per-frame position noise, per axis
+  double rotation_deg = 0.0;      // σ of the per-frame rotation noise, per axis
+  double bias_position_m = 0.0;   // size of the constant position offset
+  double bias_rotation_deg = 0.0; // size of the constant rotation offset
+  void Visit(core::FieldVisitor& v);
+};
+
+struct ZigzagOptions {  // the dissertation's stop-and-shoot scan of one canopy patch (ch. 8)
+  int tree = 1;                  // the canopy scanned
+  double width_m = 0.8;          // patch size on the plane the camera moves in
+  double height_m = 0.6;
+  double center_height_m = 0.0;  // 0: the crown's middle height
+  double standoff_m = 0.38;      // camera to the canopy's outer surface (15 in)
+  int shots = 75;
+  double stop_s = 3.0;           // standing still at each shot; the frame is taken mid-stop
+  double max_step_in = 10.0;     // longest move between shots; longer moves get extra shots
+  double joint_speed_rad_s = 0.6;
+  void Visit(core::FieldVisitor& v);
+};
+
+struct ArmOptions {
+  double base_x_m = 0.0, base_y_m = -3.0, base_yaw_deg = 90.0;  // the trailer on the ground
+  double base_z_m = 0.5;  // the arm's mounting plate above the ground (the trailer's deck)
+  MountOptions camera_mount;  // flange_from_camera; zero: on the flange, looking along it
+  ZigzagOptions path;
+  ReportedPoseErrorOptions reported_pose_error;
+  void Visit(core::FieldVisitor& v);
+};
+
+struct VibrationOptions {
+  double amplitude_m = 0.0;          // vertical, sinusoidal
+  double frequency_hz = 2.0;
+  double roll_amplitude_deg = 0.0;   // sway
+  double yaw_amplitude_deg = 0.0;
+  double sway_frequency_hz = 0.5;
+  void Visit(core::FieldVisitor& v);
+};
+
+struct VehicleOptions {
+  std::string path = "alley";  // alley: one straight alley; serpentine: every second alley
+  int first_alley = 0;         // alley k runs between rows k − 1 and k (0: south of row 0)
+  int alleys = 1;              // serpentine: how many alleys it drives
+  double speed_mps = 0.4;      // below 1 mile/h, as in the dissertation's field runs
+  double start_margin_m = 3.0; // beyond the row's ends
+  double wheelbase_m = 1.6;
+  double lookahead_m = 1.5;    // pure pursuit
+  double axle_height_m = 0.5;
+  double duration_s = 0.0;     // 0: until the path ends
+  VibrationOptions vibration;
+  MountOptions ladar_mount{0.0, 0.0, 0.3, 0.0, 0.0, 0.0};   // on the rear axle (ch. 9)
+  MountOptions camera_mount{0.0, 0.0, 0.8, 0.0, 0.0, 90.0}; // yaw 90: facing the left row
+  ReportedPoseErrorOptions reported_pose_error;
+  void Visit(core::FieldVisitor& v);
+};
+
+struct PlatformOptions {
+  std::string type = "none";  // none, arm, vehicle
+  ArmOptions arm;
+  VehicleOptions vehicle;
+  void Visit(core::FieldVisitor& v);
+};
+
+}  // namespace grove::sim

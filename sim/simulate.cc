@@ -1,0 +1,185 @@
+#include "sim/simulate.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "core/error.h"
+#include "core/file_io.h"
+#include "core/rng.h"
+#include "core/tum.h"
+#include "sensors/camera_recorder.h"
+#include "sensors/embree_caster.h"
+#include "sensors/ray_geometry.h"
+#include "sim/arm.h"
+#include "sim/arm_path.h"
+#include "sim/vehicle.h"
+
+namespace grove::sim {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+double Since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+Eigen::Vector3d RandomDirection(core::Rng& rng) {
+  Eigen::Vector3d v(rng.Normal(), rng.Normal(), rng.Normal());
+  return v.norm() > 1e-12 ? Eigen::Vector3d(v.normalized()) : Eigen::Vector3d::UnitX();
+}
+
+// A carrier-mounted camera: zero angles look along the carrier's x, level.
+core::Rigid3d CameraMount(const MountOptions& m) {
+  return core::WorldFromCameraLooking(Eigen::Vector3d(m.x_m, m.y_m, m.z_m), m.roll_deg * kDeg, m.pitch_deg * kDeg,
+                                      m.yaw_deg * kDeg);
+}
+
+core::Rigid3d SensorMount(const MountOptions& m) {
+  return core::Rigid3d::FromRollPitchYaw(m.roll_deg * kDeg, m.pitch_deg * kDeg, m.yaw_deg * kDeg,
+                                         Eigen::Vector3d(m.x_m, m.y_m, m.z_m));
+}
+
+// Frames at `times`, posed by `pose_at`, with exposure poses for motion blur.
+int RecordCamera(const SimulationInputs& in, const ReportedPoseModel& reported, const std::vector<double>& times,
+                 const std::function<core::Rigid3d(double)>& pose_at, const std::filesystem::path& run_dir) {
+  sensors::CameraRenderer renderer(*in.grove, in.camera);
+  sensors::CameraRecorder recorder(run_dir, renderer.model());
+  std::vector<core::Rigid3d> exposure;
+  for (size_t i = 0; i < times.size(); ++i) {
+    const double t = times[i];
+    exposure.clear();
+    if (in.camera.motion_blur) {
+      for (int k = 0; k < in.camera.blur_samples; ++k) {
+        exposure.push_back(pose_at(t + in.camera.exposure_s * ((k + 0.5) / in.camera.blur_samples - 0.5)));
+      }
+    }
+    const core::Rigid3d truth = pose_at(t);
+    const sensors::CameraFrame frame = renderer.Render(truth, in.seed, i, exposure);
+    recorder.Add(static_cast<int>(i), t, frame, truth, reported.Report(truth, i));
+  }
+  recorder.Finish();
+  return static_cast<int>(times.size());
+}
+
+SimulationSummary SimulateArm(const SimulationInputs& in, const std::filesystem::path& dir) {
+  SimulationSummary summary;
+  const ArmOptions& o = in.platform.arm;
+  auto t0 = Clock::now();
+  const ArmModel arm(ArmModel::DefaultModelPath(), SensorMount(o.camera_mount));
+  const ArmTrajectory plan = ArmTrajectory::Plan(o, arm, *in.grove);
+  summary.simulated_s = plan.duration_s();
+  const auto world_from_camera = [&](double t) { return plan.world_from_base() * arm.CameraPose(plan.JointsAt(t)); };
+  std::vector<double> captures;
+  std::string shots = "shot,reached,ik_position_error_m,capture_t_s,tx,ty,tz\n", joints = "t_s,q1,q2,q3,q4,q5,q6,q7\n";
+  char line[256];
+  for (size_t i = 0; i < plan.shots().size(); ++i) {
+    const Shot& s = plan.shots()[i];
+    ++summary.shots_planned;
+    summary.shots_unreachable += !s.reached;
+    const Eigen::Vector3d& p = s.world_from_camera.translation;
+    std::snprintf(line, sizeof(line), "%zu,%d,%.6f,%.6f,%.6f,%.6f,%.6f\n", i, s.reached ? 1 : 0, s.position_error_m,
+                  s.capture_t_s, p.x(), p.y(), p.z());
+    shots += line;
+    if (!s.reached) continue;
+    captures.push_back(s.capture_t_s);
+    std::snprintf(line, sizeof(line), "%.6f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f\n", s.capture_t_s, s.q[0], s.q[1], s.q[2],
+                  s.q[3], s.q[4], s.q[5], s.q[6]);
+    joints += line;
+  }
+  // The true camera path on the clock.
+  std::string path = "# true world_from_camera on the clock: t tx ty tz qx qy qz qw\n";
+  for (long k = 0; k * in.step_s <= summary.simulated_s + 1e-9; k += 5) path += core::TumLine(k * in.step_s, world_from_camera(k * in.step_s));
+  core::WriteFileAtomic(dir / "arm/shots.csv", shots);
+  core::WriteFileAtomic(dir / "arm/joints.csv", joints);
+  core::WriteFileAtomic(dir / "truth/arm_camera_path.tum", path);
+  summary.platform_s = Since(t0);
+  t0 = Clock::now();
+  const ReportedPoseModel reported(o.reported_pose_error, in.seed);
+  summary.frames = RecordCamera(in, reported, captures, world_from_camera, dir);
+  summary.camera_s = Since(t0);
+  return summary;
+}
+
+SimulationSummary SimulateVehicle(const SimulationInputs& in, const std::filesystem::path& dir) {
+  SimulationSummary summary;
+  const VehicleOptions& o = in.platform.vehicle;
+  auto t0 = Clock::now();
+  const PoseTrack track = DriveVehicle(o, PlanVehiclePath(o, in.grove->options), in.step_s);
+  summary.simulated_s = track.end_s();
+  std::string path = "# true rear-axle path, world_from_vehicle: t tx ty tz qx qy qz qw\n";
+  for (size_t k = 0; k < track.times().size(); k += 5) path += core::TumLine(track.times()[k], track.poses()[k]);
+  core::WriteFileAtomic(dir / "truth/vehicle_path.tum", path);
+  summary.platform_s = Since(t0);
+
+  // LADAR on the rear axle.
+  t0 = Clock::now();
+  const core::Rigid3d vehicle_from_ladar = SensorMount(o.ladar_mount);
+  const sensors::PoseAtTime world_from_ladar = [&](double t) { return track.At(t) * vehicle_from_ladar; };
+  const sensors::RayGeometry geometry = sensors::RayGeometry::FromGrove(*in.grove);
+  const sensors::EmbreeCaster caster(geometry);
+  sensors::LadarRecorder ladar(in.ladar);
+  summary.scans = static_cast<int>(std::floor(summary.simulated_s * in.ladar.rate_hz + 1e-9));
+  sensors::SimulateLadar(in.ladar, caster, in.seed, world_from_ladar, 0.0, summary.scans,
+                         [&](std::span<const sensors::BeamRecord> beams) {
+                           ladar.Add(beams, world_from_ladar(beams.front().t_s));
+                           for (const auto& b : beams) summary.returns += b.id != 0;
+                           summary.beams += static_cast<long>(beams.size());
+                         });
+  core::WriteFileAtomic(dir / "ladar/scans.csv", ladar.scans_csv());
+  core::WriteFileAtomic(dir / "truth/ladar_clean.csv", ladar.clean_csv());
+  core::WriteFileAtomic(dir / "truth/ladar_poses.tum", ladar.poses_tum());
+  summary.ladar_s = Since(t0);
+
+  // GPS: the antenna reports the LADAR's position, as in the dissertation's set-up.
+  t0 = Clock::now();
+  const scenes::OriginOptions& origin = in.grove->options.origin;
+  const core::LocalFrame frame(core::Geodetic{origin.lat_deg, origin.lon_deg, origin.alt_m});
+  const auto fixes = sensors::SimulateGps(in.gps, frame, [&](double t) { return world_from_ladar(t).translation; }, 0.0,
+                                          summary.simulated_s, in.seed);
+  summary.fixes = static_cast<int>(fixes.size());
+  core::WriteFileAtomic(dir / "gps/fixes.nmea", sensors::FormatNmea(fixes));
+  summary.gps_s = Since(t0);
+
+  // The camera, facing the canopy.
+  t0 = Clock::now();
+  const core::Rigid3d vehicle_from_camera = CameraMount(o.camera_mount);
+  std::vector<double> times;
+  for (long k = 0; k / in.camera.fps <= summary.simulated_s + 1e-9; ++k) times.push_back(k / in.camera.fps);
+  const ReportedPoseModel reported(o.reported_pose_error, in.seed);
+  summary.frames = RecordCamera(in, reported, times, [&](double t) { return track.At(t) * vehicle_from_camera; }, dir);
+  summary.camera_s = Since(t0);
+  return summary;
+}
+
+}  // namespace
+
+ReportedPoseModel::ReportedPoseModel(const ReportedPoseErrorOptions& options, std::uint64_t seed)
+    : options_(options), seed_(seed) {
+  core::Rng rng = core::Rng::Stream(seed, "sim.reported_pose.bias");
+  const Eigen::Vector3d offset = options.bias_position_m * RandomDirection(rng);
+  const Eigen::Vector3d axis = RandomDirection(rng);
+  bias_ = core::Rigid3d(Eigen::Quaterniond(Eigen::AngleAxisd(options.bias_rotation_deg * kDeg, axis)), offset);
+}
+
+core::Rigid3d ReportedPoseModel::Report(const core::Rigid3d& truth, std::uint64_t frame) const {
+  core::Rng rng = core::Rng::Stream(seed_, "sim.reported_pose.noise", frame);
+  const Eigen::Vector3d dp(rng.Normal(), rng.Normal(), rng.Normal());
+  const Eigen::Vector3d dr(rng.Normal(), rng.Normal(), rng.Normal());
+  const Eigen::Vector3d rotation = options_.rotation_deg * kDeg * dr;
+  const core::Rigid3d noise(
+      rotation.norm() > 0 ? Eigen::Quaterniond(Eigen::AngleAxisd(rotation.norm(), rotation.normalized()))
+                          : Eigen::Quaterniond::Identity(),
+      options_.position_m * dp);
+  // Errors in the world frame: the position offsets add, the rotations compose on the left.
+  const core::Rigid3d error = noise * bias_;
+  return core::Rigid3d(error.rotation * truth.rotation, truth.translation + error.translation);
+}
+
+SimulationSummary Simulate(const SimulationInputs& in, const std::filesystem::path& run_dir) {
+  if (in.platform.type == "arm") return SimulateArm(in, run_dir);
+  if (in.platform.type == "vehicle") return SimulateVehicle(in, run_dir);
+  return SimulationSummary{};
+}
+
+}  // namespace grove::sim

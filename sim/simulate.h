@@ -1,0 +1,55 @@
+// The simulation loop: the platform moves on a fixed-step clock, each sensor samples the true
+// pose on its own schedule, and everything is written to the run folder as DESIGN.md's
+// Recording (the robot's view) beside truth/.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+#include "scenes/grove.h"
+#include "sensors/camera.h"
+#include "sensors/gps.h"
+#include "sensors/ladar.h"
+#include "sim/platform_options.h"
+
+namespace grove::sim {
+
+struct SimulationInputs {
+  const scenes::Grove* grove = nullptr;
+  PlatformOptions platform;
+  sensors::CameraOptions camera;
+  sensors::LadarOptions ladar;
+  sensors::GpsOptions gps;
+  std::uint64_t seed = 1;
+  double step_s = 0.01;  // the clock
+};
+
+struct SimulationSummary {
+  double simulated_s = 0.0;
+  int frames = 0;
+  int scans = 0;
+  long beams = 0;
+  long returns = 0;
+  int fixes = 0;
+  int shots_planned = 0;
+  int shots_unreachable = 0;
+  double camera_s = 0.0, ladar_s = 0.0, gps_s = 0.0, platform_s = 0.0;  // wall time per part
+};
+
+// Runs the platform of inputs.platform (not "none") into `run_dir`.
+SimulationSummary Simulate(const SimulationInputs& inputs, const std::filesystem::path& run_dir);
+
+// The reported pose: true ⊕ (a bias drawn once from `bias_rng`, then noise drawn per frame).
+class ReportedPoseModel {
+ public:
+  ReportedPoseModel(const ReportedPoseErrorOptions& options, std::uint64_t seed);
+  core::Rigid3d Report(const core::Rigid3d& true_world_from_camera, std::uint64_t frame) const;
+
+ private:
+  ReportedPoseErrorOptions options_;
+  std::uint64_t seed_;
+  core::Rigid3d bias_;  // applied in the camera frame
+};
+
+}  // namespace grove::sim

@@ -1,0 +1,135 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sim/arm_path.h"
+#include "sim/simulate.h"
+#include "sim/vehicle.h"
+
+namespace grove::sim {
+namespace {
+
+scenes::GroveOptions Rows(int rows, int trees) {
+  scenes::GroveOptions g;
+  g.rows = rows;
+  g.trees_per_row = trees;
+  g.row_spacing_m = 6.0;
+  g.leaves.area_density_m2_per_m3 = 0.2;
+  g.fruit.per_tree = 5;
+  return g;
+}
+
+TEST(VehicleTest, AlleyIsTheCentreLineBesideTheRow) {
+  VehicleOptions o;
+  o.first_alley = 1;
+  const auto path = PlanVehiclePath(o, Rows(2, 5));
+  ASSERT_GT(path.size(), 100u);
+  for (const auto& p : path) EXPECT_DOUBLE_EQ(p.y(), 3.0);  // between rows 0 (y 0) and 1 (y 6)
+  EXPECT_NEAR(path.front().x(), -3.0 - 1.8, 1e-12);
+  EXPECT_NEAR(path.back().x(), 16.0 + 3.0 + 1.8, 1e-12);
+}
+
+TEST(VehicleTest, SerpentineDrivesEverySecondAlleyInTurn) {
+  VehicleOptions o;
+  o.path = "serpentine";
+  o.alleys = 3;
+  const auto path = PlanVehiclePath(o, Rows(6, 3));
+  // Alleys 0, 2, 4 at y = −3, 9, 21: east, west, east.
+  std::vector<double> ys;
+  for (const auto& p : path) {
+    if (ys.empty() || std::abs(p.y() - ys.back()) > 1e-9) {
+      if (std::abs(std::fmod(p.y() + 3.0, 12.0)) < 1e-9) ys.push_back(p.y());
+    }
+  }
+  ASSERT_EQ(ys.size(), 3u);
+  EXPECT_DOUBLE_EQ(ys[0], -3.0);
+  EXPECT_DOUBLE_EQ(ys[1], 9.0);
+  EXPECT_DOUBLE_EQ(ys[2], 21.0);
+  EXPECT_LT(path.back().x(), path.front().x() + 1e-9 + 100);  // it ends at the east end of alley 4
+  EXPECT_GT(path.back().x(), 8.0);
+}
+
+TEST(VehicleTest, TheCarFollowsTheAlleyAtItsSpeed) {
+  VehicleOptions o;
+  o.speed_mps = 0.4;
+  const auto path = PlanVehiclePath(o, Rows(1, 4));
+  const PoseTrack track = DriveVehicle(o, path, 0.01);
+  const double length = (path.back() - path.front()).norm();
+  EXPECT_NEAR(track.end_s(), length / 0.4, 0.05);
+  for (size_t k = 0; k < track.poses().size(); k += 50) {
+    EXPECT_NEAR(track.poses()[k].translation.y(), -3.0, 0.01);  // cross-track error
+    EXPECT_NEAR(track.poses()[k].translation.z(), 0.5, 1e-12);
+  }
+  // Vibration moves the axle up and down by its amplitude.
+  o.vibration.amplitude_m = 0.02;
+  const PoseTrack shaky = DriveVehicle(o, path, 0.01);
+  double lo = 1e9, hi = -1e9;
+  for (const auto& p : shaky.poses()) lo = std::min(lo, p.translation.z()), hi = std::max(hi, p.translation.z());
+  EXPECT_NEAR(hi - lo, 0.04, 1e-3);
+}
+
+TEST(ArmPathTest, ZigzagStopsAndShootsWithinTheLimits) {
+  scenes::GroveOptions g = Rows(1, 1);
+  g.canopy.height_m = {2.5, 2.5};
+  g.canopy.radius_m = {1.3, 1.3};
+  const scenes::Grove grove = scenes::BuildGrove(g, 3);
+  ArmOptions o;
+  o.base_x_m = 0.0;
+  o.base_y_m = -2.6;  // about 0.6 m behind the patch: every shot within reach
+  o.path.tree = 1;
+  o.path.shots = 12;
+  o.path.stop_s = 2.0;
+  const ArmModel arm(ArmModel::DefaultModelPath(), core::Rigid3d());
+  const ArmTrajectory plan = ArmTrajectory::Plan(o, arm, grove);
+  ASSERT_GE(plan.shots().size(), 12u);
+  double previous_capture = -1e9;
+  for (size_t i = 0; i < plan.shots().size(); ++i) {
+    const Shot& s = plan.shots()[i];
+    ASSERT_TRUE(s.reached) << i;
+    // The trajectory passes through every shot, standing still around the capture.
+    for (double dt : {-0.99, 0.0, 0.99}) {
+      EXPECT_LT((plan.JointsAt(s.capture_t_s + dt) - s.q).norm(), 1e-12) << i;
+    }
+    EXPECT_LT((plan.world_from_base() * arm.CameraPose(s.q)).translation.x() - s.world_from_camera.translation.x(), 1e-3);
+    EXPECT_GT(s.capture_t_s, previous_capture + 2.0);
+    previous_capture = s.capture_t_s;
+    if (i > 0) {
+      EXPECT_LE((s.world_from_camera.translation - plan.shots()[i - 1].world_from_camera.translation).norm(),
+                10 * 0.0254 + 1e-9);
+    }
+  }
+  for (double t = 0; t < plan.duration_s(); t += 0.05) EXPECT_TRUE(arm.WithinLimits(plan.JointsAt(t))) << t;
+  // A tree that is not there is an input error naming its key.
+  o.path.tree = 9;
+  try {
+    ArmTrajectory::Plan(o, arm, grove);
+    FAIL();
+  } catch (const core::InputError& e) {
+    EXPECT_STREQ(e.what(), "platform.arm.path.tree: tree 9 is not in the grove");
+  }
+}
+
+TEST(ReportedPoseTest, NoiseHasItsSigmaAndBiasItsSize) {
+  ReportedPoseErrorOptions o;
+  o.position_m = 0.01;
+  o.rotation_deg = 0.5;
+  const ReportedPoseModel model(o, 4);
+  const core::Rigid3d truth = core::Rigid3d::FromRollPitchYaw(0.1, 0.2, 0.3, Eigen::Vector3d(1, 2, 3));
+  double s2 = 0, r2 = 0;
+  const int n = 20000;
+  for (int i = 0; i < n; ++i) {
+    const core::Rigid3d r = model.Report(truth, i);
+    s2 += (r.translation - truth.translation).squaredNorm();
+    r2 += std::pow(r.rotation.angularDistance(truth.rotation), 2);
+  }
+  EXPECT_NEAR(std::sqrt(s2 / (3 * n)), 0.01, 0.0003);
+  EXPECT_NEAR(std::sqrt(r2 / (3 * n)), 0.5 * M_PI / 180, 0.0003);
+  ReportedPoseErrorOptions b;
+  b.bias_position_m = 0.076;  // the 3 in the dissertation measured
+  const ReportedPoseModel biased(b, 4);
+  EXPECT_NEAR((biased.Report(truth, 0).translation - truth.translation).norm(), 0.076, 1e-12);
+  EXPECT_EQ(biased.Report(truth, 0).translation, biased.Report(truth, 7).translation);  // constant
+}
+
+}  // namespace
+}  // namespace grove::sim
