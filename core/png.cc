@@ -74,7 +74,7 @@ std::vector<std::uint8_t> EncodePng(const Image& image) {
   png_set_write_fn(png, &out, AppendBytes, nullptr);
   png_set_IHDR(png, info, image.width, image.height, image.bit_depth, color_type, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  png_set_compression_level(png, 6);
+  png_set_compression_level(png, 2);  // fast: frames are written at camera rate
   png_write_info(png, info);
   for (int y = 0; y < image.height; ++y) {
     const std::uint8_t* src = image.data.data() + row_bytes * y;

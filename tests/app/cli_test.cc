@@ -46,6 +46,10 @@ const BadScenario kBadScenarios[] = {
      "bad.yaml:3:9: sensors.camera.cx: the principal point must lie inside the image: cx in [0, width]"},
     {"camera width zero", "sensors: {camera: {preset: custom, width: 0}}\n",
      "bad.yaml:1:43: sensors.camera.width: value 0 is out of range [1, 8192]"},
+    {"unknown platform", "platform: {type: tractor}\n",
+     "bad.yaml:1:18: platform.type: 'tractor' is not one of: none, arm, vehicle"},
+    {"vehicle speed zero", "platform:\n  vehicle: {speed_mps: 0}\n",
+     "bad.yaml:2:24: platform.vehicle.speed_mps: value 0 is out of range [0.01, 10]"},
     {"empty file", "", "bad.yaml:1:1: the scenario is empty; expected a mapping such as 'name: my_run'"},
     {"not a mapping", "- 1\n- 2\n", "bad.yaml:1:1: a scenario is a mapping of keys to values"},
     {"missing file", nullptr, "bad.yaml: cannot open: No such file or directory"},
@@ -169,6 +173,16 @@ TEST(CliTest, RenderWritesStillsWithTheirTruth) {
   EXPECT_EQ(bad.err, "grove: --pose needs x,y,z,roll,pitch,yaw (metres, degrees), got '1,2,3'\n");
   EXPECT_FALSE(fs::exists(dir.path() / "t"));
   EXPECT_EQ(RunGrove("render r.yaml --out t", dir.path()).err, "grove: render needs at least one --pose\n");
+}
+
+TEST(CliTest, AnArmScanOfATreeThatIsNotThereStopsTheRunAndLeavesNothing) {
+  ScratchDir dir;  // the grove decides which trees exist, so this is found when the run builds it
+  Write(dir.path() / "a.yaml", "grove: {trees_per_row: 1}\nplatform: {type: arm, arm: {path: {tree: 5}}}\n");
+  const auto r = RunGrove("run a.yaml --out out", dir.path());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "platform.arm.path.tree: tree 5 is not in the grove\n");
+  EXPECT_FALSE(fs::exists(dir.path() / "out"));
+  for (const auto& e : fs::directory_iterator(dir.path())) EXPECT_EQ(e.path().filename(), "a.yaml");
 }
 
 TEST(CliTest, HelpVersionAndUsageErrors) {
