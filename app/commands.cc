@@ -239,7 +239,9 @@ int Run(const std::string& command, const std::vector<std::string>& args) {
     inputs.ladar = scenario.sensors.ladar;
     inputs.gps = scenario.sensors.gps;
     inputs.seed = scenario.seed;
+    inputs.progress = [&](const char* what, int done, int total) { progress.Update(what, done, total); };
     const sim::SimulationSummary s = sim::Simulate(inputs, run.dir());
+    progress.Done();
     char text[256];
     std::snprintf(text, sizeof(text), "; %s %.1f s simulated: camera %d frames", scenario.platform.type.c_str(),
                   s.simulated_s, s.frames);

@@ -55,6 +55,7 @@ int RecordCamera(const SimulationInputs& in, const ReportedPoseModel& reported, 
       }
     }
     const core::Rigid3d truth = pose_at(t);
+    if (in.progress) in.progress("camera frames", static_cast<int>(i), static_cast<int>(times.size()));
     const sensors::CameraFrame frame = renderer.Render(truth, in.seed, i, exposure);
     recorder.Add(static_cast<int>(i), t, frame, truth, reported.Report(truth, i));
   }

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <string>
 
 #include "scenes/grove.h"
@@ -23,6 +24,8 @@ struct SimulationInputs {
   sensors::GpsOptions gps;
   std::uint64_t seed = 1;
   double step_s = 0.01;  // the clock
+  // Hears (what, done, total) as frames are rendered; optional.
+  std::function<void(const char*, int, int)> progress;
 };
 
 struct SimulationSummary {
