@@ -38,7 +38,7 @@ struct CameraOptions {
   bool motion_blur = false;        // average blur_samples renders over the exposure
   int blur_samples = 4;
   int render_threads = 0;          // llvmpipe threads and the CPU side's; 0: all cores
-  double oversample = 2.0;         // render resolution over the delivered one, for distortion
+  double oversample = 1.5;         // render resolution over the delivered one, for distortion
   double near_m = 0.05;
   double far_m = 200.0;
   int shadow_map_size = 2048;

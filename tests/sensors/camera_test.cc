@@ -71,55 +71,71 @@ struct Expected {
   double edge_px = 1e9;  // distance of the hit to the quad's border, in pixels at that depth
 };
 
-// What the pixel's ray meets on a quad facing the camera at distance `y` with half-size (a, b).
-Expected Analytic(const core::CameraModel& m, int u, int v, double y, double x0, double z0, double a, double b,
+// What the pixel's ray meets on the quad centred at `c` with half-axes `a`, `b` (orthogonal).
+Expected Analytic(const core::CameraModel& m, int u, int v, const Vector3d& c, const Vector3d& a, const Vector3d& b,
                   std::uint32_t id) {
   Expected e;
   const auto ray_cam = m.BackProject(Eigen::Vector2d(u, v));
   if (!ray_cam) return e;
   const Vector3d ray = LookNorth().rotation * *ray_cam;
-  if (ray.y() <= 0) return e;
-  const Vector3d hit = ray * (y / ray.y());
-  const double dx = std::abs(hit.x() - x0), dz = std::abs(hit.z() - z0);
-  const double px_per_m = m.fx / y;
-  e.edge_px = std::min(a - dx, b - dz) * px_per_m;
-  if (dx <= a && dz <= b) {
+  const Vector3d n = a.cross(b);
+  if (std::abs(ray.dot(n)) < 1e-12) return e;
+  const double t = c.dot(n) / ray.dot(n);
+  if (t <= 0) return e;
+  const Vector3d hit = t * ray;
+  const double s = (hit - c).dot(a) / a.squaredNorm(), r = (hit - c).dot(b) / b.squaredNorm();  // −1…1 inside
+  const double px_per_m = m.fx / hit.y();
+  e.edge_px = std::min((1 - std::abs(s)) * a.norm(), (1 - std::abs(r)) * b.norm()) * px_per_m;
+  if (std::abs(s) <= 1 && std::abs(r) <= 1) {
     e.id = id;
-    e.depth = y;  // along the optical axis (world y)
+    e.depth = hit.y();  // along the optical axis (world y)
   }
   return e;
 }
 
+// A quad at `distance`, turned 35° about the vertical so its depth changes across the image.
 void CheckQuad(bool distorted, double distance) {
-  const double a = 0.1 * distance, b = 0.07 * distance, x0 = 0.03 * distance, z0 = -0.02 * distance;
-  scenes::Part quad{"quad", scenes::Material::kTrunk, core::IdClass::kTrunk, 1,
-                    Quad(Vector3d(x0, distance, z0), Vector3d(a, 0, 0), Vector3d(0, 0, b), kQuadId)};
+  const double turn = 35.0 * M_PI / 180.0;
+  const Vector3d c(0.03 * distance, distance, -0.02 * distance);
+  const Vector3d a = 0.1 * distance * Vector3d(std::cos(turn), std::sin(turn), 0), b(0, 0, 0.07 * distance);
+  scenes::Part quad{"quad", scenes::Material::kTrunk, core::IdClass::kTrunk, 1, Quad(c, a, b, kQuadId)};
   const scenes::Grove scene = SceneOf({quad});
   CameraRenderer renderer(scene, Camera(distorted));
   const core::CameraModel& m = renderer.model();
   const CameraFrame f = renderer.Render(LookNorth(), 1, 0);
   int interior = 0, wrong = 0;
-  double sum_u = 0, sum_v = 0, n = 0, sum_u_true = 0, sum_v_true = 0, n_true = 0, worst_depth = 0;
+  double sum_u = 0, sum_v = 0, n = 0, sum_u_true = 0, sum_v_true = 0, n_true = 0, worst_depth = 0, depth_span = 0;
+  double nearest = 1e9, farthest = 0;
   for (int v = 0; v < m.height; ++v) {
     for (int u = 0; u < m.width; ++u) {
       const size_t i = static_cast<size_t>(v) * m.width + u;
-      const Expected e = Analytic(m, u, v, distance, x0, z0, a, b, kQuadId);
+      const Expected e = Analytic(m, u, v, c, a, b, kQuadId);
       if (f.ids[i] == kQuadId) sum_u += u, sum_v += v, ++n;
       if (e.id == kQuadId) sum_u_true += u, sum_v_true += v, ++n_true;
       if (std::abs(e.edge_px) < 1.0) continue;  // within a pixel of the border
       ++interior;
       if (f.ids[i] != e.id) ++wrong;
-      if (e.id) worst_depth = std::max(worst_depth, std::abs(f.depth_m[i] - e.depth));
-      if (!e.id) {
+      if (e.id) {
+        worst_depth = std::max(worst_depth, std::abs(f.depth_m[i] - e.depth));
+        nearest = std::min(nearest, e.depth), farthest = std::max(farthest, e.depth);
+      } else {
         ASSERT_EQ(f.depth_m[i], 0.0f);
       }
     }
   }
+  depth_span = farthest - nearest;
+  std::printf("quad at %.0f m%s: centroid off by (%.3f, %.3f) px; depth error %.2e m over a %.2f m span\n", distance,
+              distorted ? " distorted" : "", sum_u / n - sum_u_true / n_true, sum_v / n - sum_v_true / n_true,
+              worst_depth, depth_span);
   EXPECT_GT(n_true, 500);
+  EXPECT_GT(depth_span, 0.05 * distance);
   EXPECT_EQ(wrong, 0) << "of " << interior << " interior pixels";
-  // The rendered silhouette sits where the lens model puts it.
-  EXPECT_NEAR(sum_u / n, sum_u_true / n_true, 0.25);
-  EXPECT_NEAR(sum_v / n, sum_v_true / n_true, 0.25);
+  // The rendered silhouette sits where the lens model puts it, to the render's sampling: through
+  // the lens an edge is quantised at the undistorted render's pixels, 1 / oversample delivered
+  // pixels apart, and along a long straight edge that error does not average out.
+  const double tolerance = distorted ? 0.5 / Camera(true).oversample : 0.25;
+  EXPECT_NEAR(sum_u / n, sum_u_true / n_true, tolerance);
+  EXPECT_NEAR(sum_v / n, sum_v_true / n_true, tolerance);
   if (distance <= 1.0) {
     EXPECT_LT(worst_depth, 1e-3);
   }
@@ -161,6 +177,7 @@ TEST(CameraTest, ProjectedPointsLandWhereTheLensModelPutsThem) {
         }
       }
       ASSERT_GT(tn, 20) << k;
+      std::printf("sphere %zu%s: centroid off by (%.3f, %.3f) px\n", k, distorted ? " distorted" : "", su / n - tu / tn, sv / n - tv / tn);
       EXPECT_NEAR(su / n, tu / tn, 0.25) << "sphere " << k << (distorted ? " distorted" : "");
       EXPECT_NEAR(sv / n, tv / tn, 0.25) << "sphere " << k << (distorted ? " distorted" : "");
       // And the centroid is within a pixel of the centre's projection.
@@ -185,7 +202,7 @@ TEST(CameraTest, ALeafsIdMaskFollowsItsAlphaShape) {
   int leaf_pixels = 0, transparent = 0, agree = 0, total = 0;
   for (int v = 0; v < m.height; ++v) {
     for (int u = 0; u < m.width; ++u) {
-      const Expected e = Analytic(m, u, v, d, 0, 0, 0.12, 0.06, kLeafId);
+      const Expected e = Analytic(m, u, v, Vector3d(0, d, 0), Vector3d(0.12, 0, 0), Vector3d(0, 0, 0.06), kLeafId);
       if (!e.id) continue;
       // The LADAR's alpha test at the same point decides what the pixel should show.
       const Vector3d ray = LookNorth().rotation * *m.BackProject(Eigen::Vector2d(u, v));
