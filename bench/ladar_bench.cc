@@ -26,7 +26,7 @@ struct World {
   std::unique_ptr<EmbreeCaster> caster;
 };
 
-// Two rows; trees_per_row 16 gives ~1.05M triangles (fruit are spheres), 1 gives ~86k.
+// Two rows; trees_per_row 17 gives ~1.05M triangles (fruit are spheres), 1 gives ~86k.
 const World& GetWorld(int trees_per_row) {
   static std::map<int, std::unique_ptr<World>> worlds;
   auto& w = worlds[trees_per_row];
@@ -53,7 +53,7 @@ LadarOptions Pattern(int channels) {
   return o;
 }
 
-// Down the alley between the rows at 0.15 m/s: 2000 line scans at 5 Hz cover the 64 m row.
+// Down the alley between the rows at 0.15 m/s: 2000 line scans at 5 Hz cover the 68 m row.
 core::Rigid3d Pose(double t) {
   return core::Rigid3d(Eigen::Quaterniond::Identity(), Eigen::Vector3d(1.0 + 0.15 * t, 2.0, 1.2));
 }
@@ -72,7 +72,7 @@ std::vector<Ray> RaysOf(const LadarOptions& o, int scans) {
 
 void BM_Ladar(benchmark::State& state) {
   const int channels = static_cast<int>(state.range(0));  // 0: the 2D line scanner
-  const World& w = GetWorld(16);
+  const World& w = GetWorld(17);
   const LadarOptions o = Pattern(channels);
   const int scans = channels == 0 ? 2000 : channels == 16 ? 12 : 3;
   const std::vector<Ray> rays = RaysOf(o, scans);
