@@ -232,13 +232,7 @@ int Run(const std::string& command, const std::vector<std::string>& args) {
     if (s.frames > 0) sensed += "; camera " + std::to_string(s.frames) + " frames";
   }
   if (command == "run" && scenario.platform.type != "none") {
-    sim::SimulationInputs inputs;
-    inputs.grove = &grove;
-    inputs.platform = scenario.platform;
-    inputs.camera = scenario.sensors.camera;
-    inputs.ladar = scenario.sensors.ladar;
-    inputs.gps = scenario.sensors.gps;
-    inputs.seed = scenario.seed;
+    sim::SimulationInputs inputs = SimulationInputsOf(scenario, grove);
     inputs.progress = [&](const char* what, int done, int total) { progress.Update(what, done, total); };
     const sim::SimulationSummary s = sim::Simulate(inputs, run.dir());
     progress.Done();

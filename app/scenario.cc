@@ -54,6 +54,17 @@ Scenario LoadScenario(const std::filesystem::path& file) {
   return ParseScenario(core::ReadFile(file), file.string(), bad_stem.empty() ? stem : "");
 }
 
+sim::SimulationInputs SimulationInputsOf(const Scenario& scenario, const scenes::Grove& grove) {
+  sim::SimulationInputs inputs;
+  inputs.grove = &grove;
+  inputs.platform = scenario.platform;
+  inputs.camera = scenario.sensors.camera;
+  inputs.ladar = scenario.sensors.ladar;
+  inputs.gps = scenario.sensors.gps;
+  inputs.seed = scenario.seed;
+  return inputs;
+}
+
 std::string ResolvedScenarioYaml(const Scenario& scenario) {
   Scenario copy = scenario;
   YAML::Emitter out;

@@ -10,6 +10,7 @@
 #include "core/config.h"
 #include "scenes/grove_options.h"
 #include "sim/platform_options.h"
+#include "sim/simulate.h"
 
 namespace grove::app {
 
@@ -31,6 +32,9 @@ Scenario LoadScenario(const std::filesystem::path& file);
 // scenario that has no `name:`.
 Scenario ParseScenario(const std::string& text, const std::string& file,
                        const std::string& default_name = "");
+
+// What the simulation loop needs of a scenario, over its built grove.
+sim::SimulationInputs SimulationInputsOf(const Scenario& scenario, const scenes::Grove& grove);
 
 // The scenario with every default filled in, the seed and the program version.
 std::string ResolvedScenarioYaml(const Scenario& scenario);

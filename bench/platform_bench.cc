@@ -19,13 +19,7 @@ namespace fs = std::filesystem;
 void RunScenario(benchmark::State& state, const char* file) {
   const app::Scenario scenario = app::LoadScenario(fs::path(GROVE_SOURCE_DIR) / "scenarios" / file);
   const scenes::Grove grove = scenes::BuildGrove(scenario.grove, scenario.seed);
-  sim::SimulationInputs in;
-  in.grove = &grove;
-  in.platform = scenario.platform;
-  in.camera = scenario.sensors.camera;
-  in.ladar = scenario.sensors.ladar;
-  in.gps = scenario.sensors.gps;
-  in.seed = scenario.seed;
+  const sim::SimulationInputs in = app::SimulationInputsOf(scenario, grove);
   const fs::path out = fs::temp_directory_path() / ("grove_platform_bench_" + std::to_string(::getpid()));
   sim::SimulationSummary s;
   double wall = 0;

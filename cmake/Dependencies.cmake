@@ -1,4 +1,16 @@
 # All third-party packages, each from Debian (scripts/install-deps.sh).
+
+# A library Debian ships without a CMake package, as an imported target.
+function(grove_import_library target library header)
+  string(MAKE_C_IDENTIFIER "${target}" id)
+  find_library(${id}_LIBRARY ${library} REQUIRED)
+  find_path(${id}_INCLUDE_DIR ${header} REQUIRED)
+  add_library(${target} UNKNOWN IMPORTED GLOBAL)
+  set_target_properties(${target} PROPERTIES
+    IMPORTED_LOCATION "${${id}_LIBRARY}"
+    INTERFACE_INCLUDE_DIRECTORIES "${${id}_INCLUDE_DIR}")
+endfunction()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(TinyGLTF REQUIRED)
@@ -6,25 +18,12 @@ find_package(Qhull REQUIRED)
 find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
 find_package(embree 3 REQUIRED)
-
+# Debian's mujoco target lists /usr/include/libqhull_r/ as an include dir: libqhull-dev provides it.
 find_package(mujoco REQUIRED)
-# Debian's mujoco target lists /usr/include/libqhull_r/ (libqhull-dev, installed) as an include dir.
-
+# GeographicLib ships only a Find module outside CMake's path.
+grove_import_library(GeographicLib::GeographicLib GeographicLib GeographicLib/LocalCartesian.hpp)
 # OSMesa (Mesa's off-screen OpenGL). No libGL may be linked: it would shadow OSMesa's entry points.
-find_library(OSMESA_LIBRARY OSMesa REQUIRED)
-find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
-add_library(OSMesa::OSMesa UNKNOWN IMPORTED)
-set_target_properties(OSMesa::OSMesa PROPERTIES
-  IMPORTED_LOCATION "${OSMESA_LIBRARY}"
-  INTERFACE_INCLUDE_DIRECTORIES "${OSMESA_INCLUDE_DIR}")
-
-# GeographicLib ships only a Find module outside CMake's path: wrap the library in a target.
-find_library(GEOGRAPHICLIB_LIBRARY GeographicLib REQUIRED)
-find_path(GEOGRAPHICLIB_INCLUDE_DIR GeographicLib/LocalCartesian.hpp REQUIRED)
-add_library(GeographicLib::GeographicLib UNKNOWN IMPORTED)
-set_target_properties(GeographicLib::GeographicLib PROPERTIES
-  IMPORTED_LOCATION "${GEOGRAPHICLIB_LIBRARY}"
-  INTERFACE_INCLUDE_DIRECTORIES "${GEOGRAPHICLIB_INCLUDE_DIR}")
+grove_import_library(OSMesa::OSMesa OSMesa GL/osmesa.h)
 
 if(GROVE_BUILD_TESTS)
   find_package(GTest REQUIRED)
