@@ -29,6 +29,7 @@ add_subdirectory(core)
 add_subdirectory(scenes)
 add_subdirectory(sensors)
 add_subdirectory(sim)
+add_subdirectory(algos)
 add_subdirectory(app)
 
 if(GROVE_BUILD_TESTS)

@@ -25,6 +25,9 @@ grove_test(sensors_test
 grove_test(sim_test
   SOURCES sim/arm_test.cc sim/platform_test.cc
   LIBS grove_sim mujoco::mujoco)
+grove_test(algos_test
+  SOURCES algos/recon_test.cc
+  LIBS grove_algos)
 grove_test(app_test
   SOURCES app/cli_test.cc app/scenario_test.cc
   LIBS grove_app)

@@ -1,0 +1,182 @@
+// The dissertation's reconstruction methods on synthetic correspondences with known answers.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <Eigen/Geometry>
+
+#include "algos/recon/eight_point.h"
+#include "algos/recon/plucker_triangulation.h"
+#include "algos/recon/ransac.h"
+#include "core/plucker.h"
+#include "core/rng.h"
+
+namespace grove::algos {
+namespace {
+
+using Eigen::Matrix3d;
+using Eigen::Vector2d;
+using Eigen::Vector3d;
+
+Matrix3d RandomRotation(core::Rng& rng, double max_angle) {
+  const Vector3d axis = Vector3d(rng.Normal(), rng.Normal(), rng.Normal()).normalized();
+  return Eigen::AngleAxisd(rng.Uniform(-max_angle, max_angle), axis).toRotationMatrix();
+}
+
+struct Scene {
+  Matrix3d r;
+  Vector3d t;  // x2 = R x1 + T
+  std::vector<Vector3d> points;  // in camera 1
+  std::vector<Vector2d> x1, x2;
+};
+
+// Points in front of both cameras, projected exactly.
+Scene MakeScene(const Matrix3d& r, const Vector3d& t, int n, core::Rng& rng, bool planar = false) {
+  Scene s{r, t, {}, {}, {}};
+  for (int attempt = 0; static_cast<int>(s.points.size()) < n && attempt < 100000; ++attempt) {
+    Vector3d p(rng.Uniform(-2, 2), rng.Uniform(-2, 2), rng.Uniform(2, 6));
+    if (planar) p.z() = 4.0 + 0.2 * p.x() - 0.1 * p.y();
+    const Vector3d q = r * p + t;
+    if (p.z() < 0.5 || q.z() < 0.5) continue;
+    s.points.push_back(p);
+    s.x1.push_back(p.hnormalized());
+    s.x2.push_back(q.hnormalized());
+  }
+  return s;
+}
+
+TEST(EightPointTest, ExactWithoutNoiseWithAndWithoutHartleyNormalization) {
+  core::Rng rng(1);
+  for (bool hartley : {true, false}) {
+    for (int trial = 0; trial < 20; ++trial) {
+      const Matrix3d r = RandomRotation(rng, 0.4);
+      const Vector3d t = Vector3d(rng.Normal(), rng.Normal(), 0.3 * rng.Normal()).normalized() * 0.3;
+      const Scene s = MakeScene(r, t, 8 + trial * 5, rng);
+      EightPointOptions o;
+      o.hartley_normalization = hartley;
+      o.baseline_m = t.norm();
+      const EightPointResult e = EightPoint(s.x1, s.x2, o);
+      ASSERT_TRUE(e.ok()) << trial;
+      EXPECT_LT((e.rotation - r).norm(), 1e-9);
+      EXPECT_LT((e.translation - t).norm(), 1e-9);
+      for (size_t j = 0; j < s.points.size(); ++j) EXPECT_LT((e.points_in_camera1[j] - s.points[j]).norm(), 1e-9 * s.points[j].norm());
+      EXPECT_LT(e.structure_residual, 1e-7);  // the sum of squares cancels to ~1e-16
+      EXPECT_EQ(e.positive_depths[e.chosen], static_cast<int>(s.points.size()));
+    }
+  }
+}
+
+TEST(EightPointTest, EachCandidateIsChosenExactlyWhenItIsTheTruth) {
+  core::Rng rng(2);
+  const Matrix3d r0 = RandomRotation(rng, 0.3);
+  // Motion mostly along the optical axis, so that every one of the four motions below keeps
+  // points in front of both cameras (a sideways twisted pair would look away from the scene).
+  const Vector3d t0 = Vector3d(0.05, 0.03, 0.5);
+  // The four motions sharing one essential matrix up to sign: (R, ±T) and the twisted pair.
+  const Matrix3d twist = Eigen::AngleAxisd(M_PI, t0.normalized()).toRotationMatrix();
+  const std::pair<Matrix3d, Vector3d> truths[4] = {{r0, t0}, {r0, -t0}, {twist * r0, t0}, {twist * r0, -t0}};
+  for (const auto& [r, t] : truths) {
+    const Scene s = MakeScene(r, t, 40, rng);
+    ASSERT_EQ(s.points.size(), 40u);
+    const EightPointResult e = EightPoint(s.x1, s.x2, {});
+    ASSERT_TRUE(e.ok());
+    EXPECT_LT((e.rotation - r).norm(), 1e-8);
+    EXPECT_LT((e.translation.normalized() - t.normalized()).norm(), 1e-8);
+    // Only the chosen candidate has every point in front of both cameras.
+    for (int k = 0; k < 4; ++k) {
+      if (k == e.chosen) {
+        EXPECT_EQ(e.positive_depths[k], 40);
+      } else {
+        EXPECT_LT(e.positive_depths[k], 40);
+      }
+    }
+  }
+}
+
+TEST(EightPointTest, PureRotationAndPlanarScenesAreDegenerate) {
+  core::Rng rng(3);
+  const Scene rotation_only = MakeScene(RandomRotation(rng, 0.3), Vector3d::Zero(), 30, rng);
+  EXPECT_EQ(EightPoint(rotation_only.x1, rotation_only.x2, {}).status, EightPointStatus::kDegenerate);
+  const Scene planar = MakeScene(RandomRotation(rng, 0.3), Vector3d(0.3, 0.1, 0.0), 30, rng, true);
+  EXPECT_EQ(EightPoint(planar.x1, planar.x2, {}).status, EightPointStatus::kDegenerate);
+  EXPECT_EQ(EightPoint(planar.x1, {}, {}).status, EightPointStatus::kTooFewPoints);
+  const std::vector<Vector2d> seven(7, Vector2d(0.1, 0.2));
+  EXPECT_EQ(EightPoint(seven, seven, {}).status, EightPointStatus::kTooFewPoints);
+}
+
+TEST(EightPointTest, StructureMatchesTheDenseNullVectorOfM) {
+  core::Rng rng(4);
+  Scene s = MakeScene(RandomRotation(rng, 0.3), Vector3d(0.25, -0.05, 0.03), 12, rng);
+  for (auto& x : s.x2) x += Vector2d(rng.Normal(), rng.Normal()) * 2e-3;  // noise: M has no exact null vector
+  const Structure fast = *SolveStructure(s.x1, s.x2, s.r, s.t);
+  // Eq 2-35 built densely, its smallest right singular vector.
+  const size_t n = s.x1.size();
+  Eigen::MatrixXd m = Eigen::MatrixXd::Zero(3 * n, n + 1);
+  for (size_t j = 0; j < n; ++j) {
+    const Vector3d x2 = s.x2[j].homogeneous();
+    Matrix3d hat;
+    hat << 0, -x2.z(), x2.y(), x2.z(), 0, -x2.x(), -x2.y(), x2.x(), 0;
+    m.block<3, 1>(3 * j, j) = hat * s.r * s.x1[j].homogeneous();
+    m.block<3, 1>(3 * j, n) = hat * s.t;
+  }
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(m, Eigen::ComputeFullV);
+  Eigen::VectorXd v = svd.matrixV().col(n);
+  v /= v[n];  // γ = 1
+  for (size_t j = 0; j < n; ++j) EXPECT_NEAR(fast.depths[j], v[j], 1e-9 * std::abs(v[j]));
+  EXPECT_NEAR(fast.residual, svd.singularValues()[n] * std::sqrt(1.0 + 0.0), 1e-6);
+}
+
+TEST(EightPointTest, RansacWithFortyPercentOutliersFindsTheExactInlierMask) {
+  core::Rng rng(5);
+  Scene s = MakeScene(RandomRotation(rng, 0.3), Vector3d(0.3, 0.02, 0.05), 100, rng);
+  std::vector<char> truth(100, 1);
+  for (int i = 0; i < 40; ++i) {  // 40 % replaced by random matches far from their epipolar lines
+    const int j = 60 + i;
+    truth[j] = 0;
+    s.x2[j] += Vector2d(rng.Uniform(0.05, 0.2) * (rng.Bernoulli(0.5) ? 1 : -1), rng.Uniform(0.05, 0.2));
+  }
+  RansacOptions ransac;
+  ransac.max_residual = 1e-6;
+  ransac.seed = 3;
+  std::vector<char> mask;
+  const EightPointResult e = EightPointRansac(s.x1, s.x2, {}, ransac, &mask);
+  ASSERT_TRUE(e.ok());
+  EXPECT_EQ(mask, truth);
+  EXPECT_LT((e.rotation - s.r).norm(), 1e-9);
+}
+
+TEST(PluckerTriangulationTest, ExactWithoutNoiseAndTheCommonNormalMidpointWithIt) {
+  core::Rng rng(6);
+  for (int trial = 0; trial < 100; ++trial) {
+    const core::Rigid3d c1(Eigen::Quaterniond(RandomRotation(rng, 0.5)), Vector3d(rng.Normal(), rng.Normal(), 0));
+    const core::Rigid3d c2(Eigen::Quaterniond(RandomRotation(rng, 0.5)), c1.translation + Vector3d(0.3, 0.1, 0.05));
+    const Vector3d world = c1 * Vector3d(rng.Uniform(-0.5, 0.5), rng.Uniform(-0.5, 0.5), rng.Uniform(0.8, 2.0));
+    const Vector3d p1 = c1.Inverse() * world, p2 = c2.Inverse() * world;
+    if (p2.z() <= 0.1) continue;
+    const TriangulatedPoint q = TriangulatePlucker(c1, p1.hnormalized(), c2, p2.hnormalized());
+    ASSERT_TRUE(q.ok());
+    EXPECT_LT((q.point - world).norm(), 1e-9);
+    EXPECT_LT(q.gap_m, 1e-9);
+    // With noise the rays miss: the result is the midpoint of their closest points.
+    const Vector2d noisy = p2.hnormalized() + Vector2d(3e-3, -2e-3);
+    const TriangulatedPoint m = TriangulatePlucker(c1, p1.hnormalized(), c2, noisy);
+    const auto l1 = *core::LineThroughPoints(c1.translation, c1 * p1.hnormalized().homogeneous());
+    const auto l2 = *core::LineThroughPoints(c2.translation, c2 * noisy.homogeneous());
+    const core::ClosestPoints cp = *core::ClosestPointsBetweenLines(l1, l2);
+    EXPECT_LT((m.point - 0.5 * (cp.on_first + cp.on_second)).norm(), 1e-12);
+    EXPECT_NEAR(m.gap_m, cp.distance, 1e-12);
+    EXPECT_GT(m.gap_m, 0.0);
+  }
+}
+
+TEST(PluckerTriangulationTest, NearParallelRaysAndPointsBehindAreReported) {
+  const core::Rigid3d c1, c2(Eigen::Quaterniond::Identity(), Vector3d(0.001, 0, 0));
+  // The same pixel from two centres 1 mm apart: parallel rays.
+  EXPECT_EQ(TriangulatePlucker(c1, Vector2d(0.1, 0.1), c2, Vector2d(0.1, 0.1)).status,
+            TriangulationStatus::kNearParallel);
+  const core::Rigid3d c3(Eigen::Quaterniond::Identity(), Vector3d(1, 0, 0));
+  // Rays that diverge meet only behind the cameras.
+  EXPECT_EQ(TriangulatePlucker(c1, Vector2d(-0.2, 0), c3, Vector2d(0.2, 0)).status, TriangulationStatus::kBehindCamera);
+}
+
+}  // namespace
+}  // namespace grove::algos
