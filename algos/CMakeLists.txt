@@ -1,5 +1,8 @@
 add_library(grove_algos
   recon/eight_point.cc
+  recon/opencv_baselines.cc
   recon/plucker_triangulation.cc
 )
-target_link_libraries(grove_algos PUBLIC grove_core)
+# Only the OpenCV modules used: opencv_world-style ${OpenCV_LIBS} would pull in highgui's libGL.
+target_link_libraries(grove_algos PUBLIC grove_core PRIVATE opencv_core opencv_calib3d)
+target_include_directories(grove_algos PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -10,3 +10,6 @@ target_link_libraries(camera_bench PRIVATE grove_sensors benchmark::benchmark)
 add_executable(platform_bench platform_bench.cc)
 target_link_libraries(platform_bench PRIVATE grove_app benchmark::benchmark)
 target_compile_definitions(platform_bench PRIVATE GROVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(recon_bench recon_bench.cc)
+target_link_libraries(recon_bench PRIVATE grove_algos benchmark::benchmark)

@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 
 #include "algos/recon/eight_point.h"
+#include "algos/recon/opencv_baselines.h"
 #include "algos/recon/plucker_triangulation.h"
 #include "algos/recon/ransac.h"
 #include "core/plucker.h"
@@ -176,6 +177,43 @@ TEST(PluckerTriangulationTest, NearParallelRaysAndPointsBehindAreReported) {
   const core::Rigid3d c3(Eigen::Quaterniond::Identity(), Vector3d(1, 0, 0));
   // Rays that diverge meet only behind the cameras.
   EXPECT_EQ(TriangulatePlucker(c1, Vector2d(-0.2, 0), c3, Vector2d(0.2, 0)).status, TriangulationStatus::kBehindCamera);
+}
+
+TEST(OpenCvBaselineTest, DltTriangulationIsExactWithoutNoise) {
+  core::Rng rng(7);
+  const core::Rigid3d c1(Eigen::Quaterniond(RandomRotation(rng, 0.3)), Vector3d(0.1, 0.2, 0.0));
+  const core::Rigid3d c2(Eigen::Quaterniond(RandomRotation(rng, 0.3)), Vector3d(0.4, 0.25, 0.05));
+  std::vector<Vector2d> a, b;
+  std::vector<Vector3d> world;
+  for (int i = 0; i < 50; ++i) {
+    const Vector3d w = c1 * Vector3d(rng.Uniform(-0.4, 0.4), rng.Uniform(-0.4, 0.4), rng.Uniform(1, 2));
+    const Vector3d p2 = c2.Inverse() * w;
+    if (p2.z() < 0.2) continue;
+    world.push_back(w);
+    a.push_back((c1.Inverse() * w).hnormalized());
+    b.push_back(p2.hnormalized());
+  }
+  const auto points = TriangulateDlt(c1, a, c2, b);
+  for (size_t i = 0; i < world.size(); ++i) {
+    ASSERT_TRUE(points[i]);
+    EXPECT_LT((*points[i] - world[i]).norm(), 1e-9);
+    // The dissertation's Plücker lines agree.
+    EXPECT_LT((TriangulatePlucker(c1, a[i], c2, b[i]).point - world[i]).norm(), 1e-9);
+  }
+}
+
+TEST(OpenCvBaselineTest, FivePointRecoversTheMotionAmongOutliers) {
+  core::Rng rng(8);
+  Scene s = MakeScene(RandomRotation(rng, 0.3), Vector3d(0.3, 0.05, 0.05), 80, rng);
+  for (int j = 56; j < 80; ++j) s.x2[j] += Vector2d(0.1, -0.08);  // 30 % outliers
+  const FivePointResult f = FivePointOpenCv(s.x1, s.x2, 1e-4, s.t.norm(), 3);
+  ASSERT_TRUE(f.ok);
+  EXPECT_LT((f.rotation - s.r).norm(), 1e-6);
+  EXPECT_LT((f.translation - s.t).norm(), 1e-6);
+  int inliers = 0;
+  for (int j = 0; j < 80; ++j) inliers += f.inlier_mask[j];
+  EXPECT_EQ(inliers, 56);
+  for (int j = 0; j < 56; ++j) EXPECT_LT((f.points_in_camera1[j] - s.points[j]).norm(), 1e-5 * s.points[j].norm());
 }
 
 }  // namespace
