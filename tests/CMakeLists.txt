@@ -33,6 +33,6 @@ grove_test(app_test
   LIBS grove_app)
 add_dependencies(app_test grove)
 grove_test(integration_test
-  SOURCES integration/platform_test.cc integration/quickstart_test.cc
-  LIBS grove_app)
+  SOURCES integration/link_order_test.cc integration/platform_test.cc integration/quickstart_test.cc
+  LIBS grove_app grove_algos)
 add_dependencies(integration_test grove)
