@@ -1,8 +1,9 @@
 add_library(grove_algos
+  features/matching.cc
   recon/eight_point.cc
   recon/opencv_baselines.cc
   recon/plucker_triangulation.cc
 )
 # Only the OpenCV modules used: opencv_world-style ${OpenCV_LIBS} would pull in highgui's libGL.
-target_link_libraries(grove_algos PUBLIC grove_core PRIVATE opencv_core opencv_calib3d)
+target_link_libraries(grove_algos PUBLIC grove_core PRIVATE opencv_core opencv_imgproc opencv_features2d opencv_video opencv_calib3d)
 target_include_directories(grove_algos PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -1,0 +1,101 @@
+#include "algos/features/matching.h"
+
+#include <opencv2/core.hpp>
+#include <opencv2/features2d.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/video/tracking.hpp>
+
+#include <algorithm>
+
+#include "core/error.h"
+
+namespace grove::algos {
+namespace {
+
+cv::Mat Grey(const core::Image& image) {
+  if (image.bit_depth != 8 || (image.channels != 1 && image.channels != 3)) {
+    throw core::RuntimeError("MatchFrames: expected an 8-bit grey or RGB image");
+  }
+  cv::Mat m(image.height, image.width, image.channels == 3 ? CV_8UC3 : CV_8UC1,
+            const_cast<std::uint8_t*>(image.data.data()));
+  if (image.channels == 1) return m.clone();
+  cv::Mat grey;
+  cv::cvtColor(m, grey, cv::COLOR_RGB2GRAY);
+  return grey;
+}
+
+double Median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
+  std::nth_element(v.begin(), mid, v.end());
+  return *mid;
+}
+
+std::vector<Match> TrackHarris(const cv::Mat& a, const cv::Mat& b, const MatchingOptions& o) {
+  std::vector<cv::Point2f> corners;
+  cv::goodFeaturesToTrack(a, corners, o.max_features, o.harris_quality, o.harris_min_distance_px, cv::noArray(), 3,
+                          /*useHarrisDetector=*/true, 0.04);
+  std::vector<Match> out;
+  if (corners.empty()) return out;
+  std::vector<cv::Point2f> tracked;
+  std::vector<unsigned char> status;
+  std::vector<float> error;
+  cv::calcOpticalFlowPyrLK(a, b, corners, tracked, status, error, cv::Size(o.lk_window_px, o.lk_window_px), 3);
+  for (size_t i = 0; i < corners.size(); ++i) {
+    if (status[i]) out.push_back({{corners[i].x, corners[i].y}, {tracked[i].x, tracked[i].y}});
+  }
+  return out;
+}
+
+std::vector<Match> MatchDescriptors(const cv::Mat& a, const cv::Mat& b, const MatchingOptions& o) {
+  cv::Ptr<cv::Feature2D> detector;
+  int norm = cv::NORM_L2;
+  if (o.features == "sift") {
+    detector = cv::SIFT::create(o.max_features);
+  } else if (o.features == "orb") {
+    detector = cv::ORB::create(o.max_features);
+    norm = cv::NORM_HAMMING;
+  } else if (o.features == "akaze") {
+    detector = cv::AKAZE::create();
+    norm = cv::NORM_HAMMING;
+  } else {
+    throw core::RuntimeError("MatchFrames: unknown features '" + o.features + "'");
+  }
+  std::vector<cv::KeyPoint> ka, kb;
+  cv::Mat da, db;
+  detector->detectAndCompute(a, cv::noArray(), ka, da);
+  detector->detectAndCompute(b, cv::noArray(), kb, db);
+  std::vector<Match> out;
+  if (da.empty() || db.empty()) return out;
+  cv::BFMatcher matcher(norm);
+  std::vector<std::vector<cv::DMatch>> knn;
+  matcher.knnMatch(da, db, knn, 2);
+  for (const auto& m : knn) {
+    if (m.size() == 2 && m[0].distance < o.ratio * m[1].distance) {
+      const cv::Point2f p = ka[m[0].queryIdx].pt, q = kb[m[0].trainIdx].pt;
+      out.push_back({{p.x, p.y}, {q.x, q.y}});
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<Match> MatchFrames(const core::Image& frame1, const core::Image& frame2, const MatchingOptions& options) {
+  const cv::Mat a = Grey(frame1), b = Grey(frame2);
+  return options.features == "harris" ? TrackHarris(a, b, options) : MatchDescriptors(a, b, options);
+}
+
+std::vector<char> DominantFlowInliers(const std::vector<Match>& matches, double k, double min_px) {
+  std::vector<double> fx, fy;
+  for (const Match& m : matches) fx.push_back(m.p2.x() - m.p1.x()), fy.push_back(m.p2.y() - m.p1.y());
+  const Eigen::Vector2d dominant(Median(fx), Median(fy));
+  std::vector<double> deviation;
+  for (const Match& m : matches) deviation.push_back((m.p2 - m.p1 - dominant).norm());
+  const double limit = std::max(min_px, k * Median(deviation));
+  std::vector<char> keep(matches.size());
+  for (size_t i = 0; i < matches.size(); ++i) keep[i] = deviation[i] <= limit;
+  return keep;
+}
+
+}  // namespace grove::algos

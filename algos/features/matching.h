@@ -1,0 +1,36 @@
+// Correspondences between two frames: Harris corners (count and minimum distance, the
+// dissertation's default) tracked by pyramidal Lucas–Kanade, or SIFT / ORB / AKAZE descriptors
+// matched with Lowe's ratio test; then the dissertation's outlier rule (ch. 8): optical-flow
+// vectors that differ greatly from the dominant flow are discarded. SURF, which the dissertation
+// preferred, is absent from Debian's OpenCV (no xfeatures2d).
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "core/png.h"
+
+namespace grove::algos {
+
+struct MatchingOptions {
+  std::string features = "harris";  // harris, sift, orb, akaze
+  int max_features = 1500;
+  double harris_quality = 0.01;     // relative to the strongest corner
+  double harris_min_distance_px = 8.0;
+  double ratio = 0.8;               // Lowe's ratio test for descriptors
+  int lk_window_px = 21;            // Harris: Lucas–Kanade window
+};
+
+struct Match {
+  Eigen::Vector2d p1, p2;  // pixel coordinates in each frame (as delivered: distorted)
+};
+
+// Frames as RGB8 or grey images of the same size.
+std::vector<Match> MatchFrames(const core::Image& frame1, const core::Image& frame2, const MatchingOptions& options);
+
+// The dominant flow is the component-wise median of p2 − p1; a match is kept when its flow lies
+// within max(min_px, k · median deviation) of it.
+std::vector<char> DominantFlowInliers(const std::vector<Match>& matches, double k = 3.0, double min_px = 3.0);
+
+}  // namespace grove::algos
