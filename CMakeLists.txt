@@ -30,6 +30,7 @@ add_subdirectory(scenes)
 add_subdirectory(sensors)
 add_subdirectory(sim)
 add_subdirectory(algos)
+add_subdirectory(eval)
 add_subdirectory(app)
 
 if(GROVE_BUILD_TESTS)

@@ -20,6 +20,7 @@
 #include "core/version.h"
 #include "scenes/grove.h"
 #include "scenes/truth_writer.h"
+#include "eval/recon_score.h"
 #include "sim/simulate.h"
 
 namespace grove::app {
@@ -247,6 +248,20 @@ int Run(const std::string& command, const std::vector<std::string>& args) {
     if (s.scans > 0) {
       std::snprintf(text, sizeof(text), ", ladar %d scans (%ld of %ld beams returned), gps %d fixes", s.scans,
                     s.returns, s.beams, s.fixes);
+      sensed += text;
+    }
+  }
+  if (scenario.pipeline.reconstruct.enabled && std::filesystem::exists(run.dir() / "camera/poses.tum")) {
+    // The algorithms see the robot's log only; scoring alone reads truth/.
+    const core::CameraRecording recording = core::LoadCameraRecording(run.dir());
+    const auto results = algos::ReconstructPairs(recording, scenario.pipeline.reconstruct, scenario.seed);
+    const auto scores = eval::ScoreReconstruction(results, run.dir());
+    eval::WriteReconMetrics(scores, run.dir() / "metrics.json");
+    const auto plucker = scores.find("plucker");
+    if (plucker != scores.end()) {
+      char text[160];
+      std::snprintf(text, sizeof(text), "; recon plucker %.4f m rms over %d points (8-point %.4f m)",
+                    plucker->second.rms_error_m, plucker->second.points, scores.at("eight_point_ransac").rms_error_m);
       sensed += text;
     }
   }

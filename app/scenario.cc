@@ -8,6 +8,10 @@
 
 namespace grove::app {
 
+void PipelineOptions::Visit(core::FieldVisitor& v) {
+  v.Section("reconstruct", [&](core::FieldVisitor& s) { reconstruct.Visit(s); });
+}
+
 void Scenario::Visit(core::FieldVisitor& v) {
   std::string program_version = core::kVersion;  // written for the record; ignored on reading
   v.Name("program_version", program_version);
@@ -17,6 +21,7 @@ void Scenario::Visit(core::FieldVisitor& v) {
   v.Section("platform", [&](core::FieldVisitor& s) { platform.Visit(s); });
   v.Section("sensors", [&](core::FieldVisitor& s) { sensors.Visit(s); });
   v.Section("scan", [&](core::FieldVisitor& s) { scan.Visit(s); });
+  v.Section("pipeline", [&](core::FieldVisitor& s) { pipeline.Visit(s); });
 }
 
 Scenario ParseScenario(const std::string& text, const std::string& file,

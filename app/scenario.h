@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <string>
 
+#include "algos/recon/two_view_pipeline.h"
 #include "app/scan_pass.h"
 #include "core/config.h"
 #include "scenes/grove_options.h"
@@ -14,6 +15,12 @@
 
 namespace grove::app {
 
+// The scenario's pipeline: section — the algorithms run on the Recording.
+struct PipelineOptions {
+  algos::ReconstructOptions reconstruct;
+  void Visit(core::FieldVisitor& v);
+};
+
 struct Scenario {
   std::string name = "scenario";  // defaults to the file's stem when loaded from a file
   std::uint64_t seed = 1;
@@ -21,6 +28,7 @@ struct Scenario {
   sim::PlatformOptions platform;
   SensorsOptions sensors;
   ScanOptions scan;
+  PipelineOptions pipeline;
 
   void Visit(core::FieldVisitor& v);
 };

@@ -11,6 +11,7 @@ add_library(grove_core
   plucker.cc
   png.cc
   pose.cc
+  recording.cc
   rng.cc
   tum.cc
 )

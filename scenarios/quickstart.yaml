@@ -1,5 +1,6 @@
 # The quickstart: a small grove, the scouting vehicle down the alley beside it with its camera,
-# LADAR and GPS, into one run folder — in seconds.
+# LADAR and GPS, into one run folder; then every reconstruction method on its frame pairs, scored
+# against the truth into metrics.json — in seconds.
 name: quickstart
 seed: 7
 grove:
@@ -23,7 +24,9 @@ platform:
     vibration: {amplitude_m: 0.01, frequency_hz: 2.0}
     camera_mount: {z_m: 0.8, yaw_deg: 90}   # looking left, at the row
 sensors:
-  camera: {preset: dissertation_table_8_1, image_noise_sigma: 2.0, fps: 1}
+  camera: {preset: dissertation_table_8_1, image_noise_sigma: 2.0, fps: 4}
   ladar: {pattern: line_2d, fov_deg: 180, beams: 180, rate_hz: 5, max_range_m: 81,
           noise: {range_sigma_m: 0.01}}
   gps: {preset: rtk, rate_hz: 1}
+pipeline:
+  reconstruct: {enabled: true, features: harris, pixel_noise_px: 0, integer_pixels: false}

@@ -25,26 +25,29 @@ TEST(QuickstartTest, RunFolderIsCompleteValidAndReproducible) {
   testing::ScratchDir dir;
   const std::string scenario = "'" GROVE_SOURCE_DIR "/scenarios/quickstart.yaml'";
   const auto a = testing::RunGrove("run " + scenario + " --out a", dir.path());
-  const auto b = testing::RunGrove("run " + scenario + " --out b", dir.path());
   ASSERT_EQ(a.exit_code, 0) << a.err;
-  ASSERT_EQ(b.exit_code, 0) << b.err;
   EXPECT_EQ(a.out, "a\n");
+  // The resolved scenario runs again to the same bytes: same scenario and seed, same output.
+  const auto c = testing::RunGrove("run a/scenario.yaml --out c", dir.path());
+  ASSERT_EQ(c.exit_code, 0) << c.err;
   for (const char* f : {"scenario.yaml", "truth/grove.glb", "truth/canopies.csv", "truth/fruits.csv", "truth/ids.yaml",
                         "ladar/scans.csv", "gps/fixes.nmea", "truth/ladar_clean.csv", "truth/ladar_poses.tum",
                         "truth/vehicle_path.tum", "camera/intrinsics.yaml", "camera/000000.png",
-                        "camera/000015.png", "camera/poses.tum", "truth/camera_poses.tum",
-                        "truth/depth/000015.png", "truth/ids/000015.png"}) {
+                        "camera/000060.png", "camera/poses.tum", "truth/camera_poses.tum",
+                        "truth/depth/000060.png", "truth/ids/000060.png", "metrics.json"}) {
     EXPECT_TRUE(fs::exists(dir.path() / "a" / f)) << f;
-    EXPECT_EQ(Slurp(dir.path() / "a" / f), Slurp(dir.path() / "b" / f)) << f;
+    EXPECT_EQ(Slurp(dir.path() / "a" / f), Slurp(dir.path() / "c" / f)) << f;
   }
   EXPECT_EQ(Lines(Slurp(dir.path() / "a/truth/canopies.csv")), 1u + 3u);  // header + 3 trees
   EXPECT_GT(Lines(Slurp(dir.path() / "a/truth/fruits.csv")), 1u + 150u);
   EXPECT_EQ(Lines(Slurp(dir.path() / "a/ladar/scans.csv")), 1u + 75u * 180u);  // 15 s at 5 Hz
   EXPECT_EQ(Lines(Slurp(dir.path() / "a/gps/fixes.nmea")), 2u * 16u);           // GGA + RMC at 1 Hz
-  // The resolved scenario runs again to the same grove.
-  const auto c = testing::RunGrove("run a/scenario.yaml --out c", dir.path());
-  ASSERT_EQ(c.exit_code, 0) << c.err;
-  EXPECT_EQ(Slurp(dir.path() / "a/truth/grove.glb"), Slurp(dir.path() / "c/truth/grove.glb"));
+  const std::string metrics = Slurp(dir.path() / "a/metrics.json");
+  for (const char* key : {"\"plucker\"", "\"dlt\"", "\"eight_point\"", "\"eight_point_ransac\"", "\"opencv_5pt\"",
+                          "\"rms_error_m\"", "\"reconstructed_fraction\""}) {
+    EXPECT_NE(metrics.find(key), std::string::npos) << key;
+  }
+  EXPECT_EQ(metrics.find("nan"), std::string::npos);
   const std::string report = testing::ValidateGltf(dir.path() / "a/truth/grove.glb");
   EXPECT_NE(report.find("\"errors\":0,\"warnings\":0,"), std::string::npos) << report;
 }

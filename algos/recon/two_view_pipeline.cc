@@ -1,0 +1,124 @@
+#include "algos/recon/two_view_pipeline.h"
+
+#include <array>
+#include <cmath>
+
+#include "algos/recon/eight_point.h"
+#include "algos/recon/opencv_baselines.h"
+#include "algos/recon/plucker_triangulation.h"
+#include "core/file_io.h"
+#include "core/png.h"
+#include "core/rng.h"
+
+namespace grove::algos {
+namespace {
+
+constexpr std::array<std::string_view, 4> kFeatures = {"harris", "sift", "orb", "akaze"};
+
+}  // namespace
+
+void ReconstructOptions::Visit(core::FieldVisitor& v) {
+  v.Boolean("enabled", enabled);
+  v.Choice("features", features, kFeatures);
+  v.Real("pixel_noise_px", pixel_noise_px, 0.0, 50.0);
+  v.Boolean("integer_pixels", integer_pixels);
+  v.Real("ransac_threshold_px", ransac_threshold_px, 0.01, 100.0);
+  v.Integer("max_pairs", max_pairs, 0, 100000);
+}
+
+std::map<std::string, core::MethodResult> ReconstructPairs(const core::CameraRecording& rec, const ReconstructOptions& o,
+                                                      std::uint64_t seed) {
+  std::map<std::string, core::MethodResult> out;
+  for (const char* name : {"plucker", "dlt", "eight_point", "eight_point_ransac", "opencv_5pt"}) out[name];
+  const core::CameraModel& camera = rec.intrinsics;
+  const double threshold = o.ransac_threshold_px / camera.fx;  // in normalized units
+  MatchingOptions matching;
+  matching.features = o.features;
+  const int pairs = static_cast<int>(rec.frames.size()) - 1;
+  core::Image next;
+  for (int k = 0; k < pairs && (o.max_pairs == 0 || k < o.max_pairs); ++k) {
+    const core::Image a = k == 0 ? core::DecodePng(core::ReadFile(rec.frames[k])) : next;
+    next = core::DecodePng(core::ReadFile(rec.frames[k + 1]));
+    std::vector<Match> matches = MatchFrames(a, next, matching);
+    const std::vector<char> keep = DominantFlowInliers(matches);
+    // The feature coordinates as the experiment asks: noisy and/or rounded.
+    core::Rng rng = core::Rng::Stream(seed, "algos.recon.pixel_noise", static_cast<std::uint64_t>(k));
+    std::vector<Eigen::Vector2d> pixels, x1, x2;
+    for (size_t i = 0; i < matches.size(); ++i) {
+      if (!keep[i]) continue;
+      Eigen::Vector2d p = matches[i].p1, q = matches[i].p2;
+      if (o.pixel_noise_px > 0) {
+        p += o.pixel_noise_px * Eigen::Vector2d(rng.Normal(), rng.Normal());
+        q += o.pixel_noise_px * Eigen::Vector2d(rng.Normal(), rng.Normal());
+      }
+      if (o.integer_pixels) p = p.array().round(), q = q.array().round();
+      const auto u = camera.Undistort(camera.PixelToNormalized(p)), w = camera.Undistort(camera.PixelToNormalized(q));
+      if (!u || !w) continue;
+      pixels.push_back(p);
+      x1.push_back(*u);
+      x2.push_back(*w);
+    }
+    const core::Rigid3d& world_from_1 = rec.reported_poses[k].pose;
+    const core::Rigid3d& world_from_2 = rec.reported_poses[k + 1].pose;
+    const auto add = [&](core::MethodResult& m, size_t i, const Eigen::Vector3d& world) {
+      m.points.push_back({k, pixels[i], world});
+    };
+    // Plücker lines from the reported poses, one correspondence at a time.
+    core::MethodResult& plucker = out["plucker"];
+    plucker.attempted += static_cast<int>(x1.size());
+    for (size_t i = 0; i < x1.size(); ++i) {
+      const TriangulatedPoint t = TriangulatePlucker(world_from_1, x1[i], world_from_2, x2[i]);
+      if (t.ok()) {
+        add(plucker, i, t.point);
+      } else {
+        ++plucker.failures[t.status == TriangulationStatus::kNearParallel ? "near_parallel" : "behind_camera"];
+      }
+    }
+    // DLT from the same poses.
+    core::MethodResult& dlt = out["dlt"];
+    dlt.attempted += static_cast<int>(x1.size());
+    const auto dlt_points = TriangulateDlt(world_from_1, x1, world_from_2, x2);
+    for (size_t i = 0; i < x1.size(); ++i) {
+      if (dlt_points[i]) add(dlt, i, *dlt_points[i]); else ++dlt.failures["at_infinity"];
+    }
+    // The 8-point algorithm: motion from the images, scale from the reported baseline.
+    const double baseline = (world_from_2.translation - world_from_1.translation).norm();
+    EightPointOptions eight;
+    eight.baseline_m = baseline;
+    RansacOptions ransac;
+    ransac.max_residual = threshold;
+    ransac.seed = seed + static_cast<std::uint64_t>(k);
+    for (const char* name : {"eight_point", "eight_point_ransac"}) {
+      core::MethodResult& m = out[name];
+      m.attempted += static_cast<int>(x1.size());
+      std::vector<char> inliers(x1.size(), 1);
+      const EightPointResult r = std::string(name) == "eight_point" ? EightPoint(x1, x2, eight)
+                                                                    : EightPointRansac(x1, x2, eight, ransac, &inliers);
+      if (!r.ok()) {
+        ++m.failures[r.status == EightPointStatus::kTooFewPoints ? "too_few_points"
+                     : r.status == EightPointStatus::kDegenerate ? "degenerate"
+                                                                 : "no_positive_depth"];
+        continue;
+      }
+      size_t next_point = 0;
+      for (size_t i = 0; i < x1.size(); ++i) {
+        if (!inliers[i]) continue;
+        add(m, i, world_from_1 * r.points_in_camera1[next_point++]);
+      }
+    }
+    // OpenCV's 5-point with the same scale.
+    core::MethodResult& five = out["opencv_5pt"];
+    five.attempted += static_cast<int>(x1.size());
+    const FivePointResult f = FivePointOpenCv(x1, x2, threshold, baseline, static_cast<int>(seed + k));
+    if (!f.ok) {
+      ++five.failures["no_solution"];
+    } else {
+      for (size_t i = 0; i < x1.size(); ++i) {
+        if (f.inlier_mask[i] && f.points_in_camera1[i].z() > 0) add(five, i, world_from_1 * f.points_in_camera1[i]);
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace grove::algos

@@ -1,0 +1,64 @@
+#include "core/recording.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstdio>
+
+#include "core/error.h"
+#include "core/file_io.h"
+
+namespace grove::core {
+
+CameraModel ReadIntrinsics(const std::filesystem::path& file) {
+  YAML::Node n;
+  try {
+    n = YAML::Load(ReadFile(file));
+  } catch (const YAML::Exception& e) {
+    throw InputError(Problem{file.string(), e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + e.msg});
+  }
+  CameraModel m;
+  auto number = [&](const char* key) {
+    const YAML::Node v = n[key];
+    try {
+      return v.as<double>();
+    } catch (const YAML::Exception&) {
+      throw InputError(Problem{file.string(), v.IsDefined() ? v.Mark().line + 1 : 0, 0, key, "missing or not a number"});
+    }
+  };
+  m.width = static_cast<int>(number("width"));
+  m.height = static_cast<int>(number("height"));
+  m.fx = number("fx");
+  m.fy = number("fy");
+  m.cx = number("cx");
+  m.cy = number("cy");
+  m.skew = number("skew");
+  const YAML::Node k = n["distortion"];
+  if (!k.IsSequence() || k.size() != 5) {
+    throw InputError(Problem{file.string(), 0, 0, "distortion", "expected a list of five: k1 k2 p1 p2 k3"});
+  }
+  for (int i = 0; i < 5; ++i) m.distortion[i] = k[i].as<double>();
+  if (m.width <= 0 || m.height <= 0 || m.fx <= 0 || m.fy <= 0) {
+    throw InputError(Problem{file.string(), 0, 0, "", "width, height, fx and fy must be positive"});
+  }
+  return m;
+}
+
+CameraRecording LoadCameraRecording(const std::filesystem::path& run_dir) {
+  CameraRecording r;
+  r.intrinsics = ReadIntrinsics(run_dir / "camera/intrinsics.yaml");
+  const std::filesystem::path poses = run_dir / "camera/poses.tum";
+  r.reported_poses = ParseTum(ReadFile(poses), poses.string());
+  for (size_t i = 0; i < r.reported_poses.size(); ++i) {
+    char name[32];
+    std::snprintf(name, sizeof(name), "%06d.png", static_cast<int>(i));
+    const std::filesystem::path frame = run_dir / "camera" / name;
+    if (!std::filesystem::exists(frame)) {
+      throw InputError(Problem{frame.string(), 0, 0, "", "missing: camera/poses.tum lists " +
+                                                            std::to_string(r.reported_poses.size()) + " frames"});
+    }
+    r.frames.push_back(frame);
+  }
+  return r;
+}
+
+}  // namespace grove::core

@@ -1,0 +1,5 @@
+add_library(grove_eval
+  metrics_json.cc
+  recon_score.cc
+)
+target_link_libraries(grove_eval PUBLIC grove_core)

@@ -1,0 +1,60 @@
+// The reconstruction chain on a Recording with known geometry: the bare textured ground seen from
+// above while the camera slides sideways. Every method's vertices are scored against the truth.
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+#include "algos/recon/two_view_pipeline.h"
+#include "core/recording.h"
+#include "eval/recon_score.h"
+#include "scenes/grove.h"
+#include "sensors/camera.h"
+#include "sensors/camera_recorder.h"
+#include "support/test_support.h"
+
+namespace grove {
+namespace {
+
+TEST(ReconPipelineTest, GroundFromAboveIsReconstructedToMillimetres) {
+  testing::ScratchDir dir;
+  scenes::GroveOptions g;
+  g.trees_per_row = 1;
+  g.missing_fraction = 1.0;        // no trees: the ground alone
+  g.ground.texture_tile_m = 1.5;   // one soil tile spans the view: no repeats to mismatch
+  const scenes::Grove grove = scenes::BuildGrove(g, 5);
+  sensors::CameraOptions c;
+  c.preset = "dissertation_table_8_1";
+  c.ApplyPreset();
+  c.image_noise_sigma = 1.0;
+  sensors::CameraRenderer renderer(grove, c);
+  sensors::CameraRecorder recorder(dir.path(), renderer.model());
+  for (int k = 0; k < 4; ++k) {  // 1.2 m up, looking straight down, 8 cm apart
+    const core::Rigid3d pose =
+        core::WorldFromCameraLooking(Eigen::Vector3d(0.08 * k, 0.0, 1.2), 0.0, std::numbers::pi / 2, 0.0);
+    recorder.Add(k, k, renderer.Render(pose, 1, static_cast<std::uint64_t>(k)), pose, pose);
+  }
+  recorder.Finish();
+  const core::CameraRecording recording = core::LoadCameraRecording(dir.path());
+  ASSERT_EQ(recording.frames.size(), 4u);
+  algos::ReconstructOptions o;
+  o.features = "harris";  // the dissertation's default; the smooth soil has too little contrast for SIFT
+  const auto results = algos::ReconstructPairs(recording, o, 1);
+  const auto scores = eval::ScoreReconstruction(results, dir.path());
+  for (const auto& [name, s] : scores) {
+    std::printf("%-20s %4d points, median %.4f m, rms %.4f m\n", name.c_str(), s.points, s.median_error_m, s.rms_error_m);
+  }
+  // Known poses: Plücker lines and DLT land on the ground to millimetres (a 0.1 px tracking
+  // error is 2.4 mm of depth at 1.2 m over an 8 cm baseline).
+  EXPECT_GT(scores.at("plucker").points, 1000);
+  EXPECT_GT(scores.at("plucker").reconstructed_fraction, 0.95);
+  EXPECT_LT(scores.at("plucker").median_error_m, 0.004);
+  EXPECT_LT(scores.at("dlt").median_error_m, 0.004);
+  // (A plane is degenerate for the 8-point algorithm; with image noise its Kronecker system is no
+  // longer rank-deficient, so it returns a wrong motion instead of a status — model selection
+  // against a homography is the fix, not yet built.)
+  eval::WriteReconMetrics(scores, dir.path() / "metrics.json");
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "metrics.json"));
+}
+
+}  // namespace
+}  // namespace grove
