@@ -169,45 +169,28 @@ Eigen::Matrix4d Projection(double fx, double fy, double cx, double cy, double sk
 }  // namespace
 
 void CameraOptions::ApplyPreset() {
-  core::CameraModel m;
-  if (preset == "dissertation_table_8_1") {
-    m = core::CameraModel::DissertationTable8_1();
-  } else if (preset == "dissertation_table_7_1") {
-    m = core::CameraModel::DissertationTable7_1();
-  } else {
-    return;
-  }
-  width = m.width;
-  height = m.height;
-  fx = m.fx;
-  fy = m.fy;
-  cx = m.cx;
-  cy = m.cy;
-  skew = m.skew;
-  k1 = m.distortion[0];
-  k2 = m.distortion[1];
-  p1 = m.distortion[2];
-  p2 = m.distortion[3];
-  k3 = m.distortion[4];
+  if (preset == "dissertation_table_8_1") intrinsics = core::CameraModel::DissertationTable8_1();
+  if (preset == "dissertation_table_7_1") intrinsics = core::CameraModel::DissertationTable7_1();
 }
 
 void CameraOptions::Visit(core::FieldVisitor& v) {
   v.Choice("preset", preset, kPresets);
   if (v.Reading()) ApplyPreset();
-  v.Integer("width", width, 1, 8192);
-  v.Integer("height", height, 1, 8192);
-  v.Real("fx", fx, 1.0, 1e5);
-  v.Real("fy", fy, 1.0, 1e5);
-  v.Real("cx", cx, -1e5, 1e5);
-  v.Real("cy", cy, -1e5, 1e5);
-  v.Require(cx >= 0.0 && cx <= width, "cx", "the principal point must lie inside the image: cx in [0, width]");
-  v.Require(cy >= 0.0 && cy <= height, "cy", "the principal point must lie inside the image: cy in [0, height]");
-  v.Real("skew", skew, -1e4, 1e4);
-  v.Real("k1", k1, -10.0, 10.0);
-  v.Real("k2", k2, -10.0, 10.0);
-  v.Real("p1", p1, -1.0, 1.0);
-  v.Real("p2", p2, -1.0, 1.0);
-  v.Real("k3", k3, -10.0, 10.0);
+  core::CameraModel& m = intrinsics;
+  v.Integer("width", m.width, 1, 8192);
+  v.Integer("height", m.height, 1, 8192);
+  v.Real("fx", m.fx, 1.0, 1e5);
+  v.Real("fy", m.fy, 1.0, 1e5);
+  v.Real("cx", m.cx, -1e5, 1e5);
+  v.Real("cy", m.cy, -1e5, 1e5);
+  v.Require(m.cx >= 0.0 && m.cx <= m.width, "cx", "the principal point must lie inside the image: cx in [0, width]");
+  v.Require(m.cy >= 0.0 && m.cy <= m.height, "cy", "the principal point must lie inside the image: cy in [0, height]");
+  v.Real("skew", m.skew, -1e4, 1e4);
+  v.Real("k1", m.distortion[0], -10.0, 10.0);
+  v.Real("k2", m.distortion[1], -10.0, 10.0);
+  v.Real("p1", m.distortion[2], -1.0, 1.0);
+  v.Real("p2", m.distortion[3], -1.0, 1.0);
+  v.Real("k3", m.distortion[4], -10.0, 10.0);
   v.Real("image_noise_sigma", image_noise_sigma, 0.0, 100.0);
   v.Real("exposure_gain", exposure_gain, 0.01, 100.0);
   v.Boolean("auto_exposure", auto_exposure);
@@ -224,18 +207,6 @@ void CameraOptions::Visit(core::FieldVisitor& v) {
   v.Integer("shadow_map_size", shadow_map_size, 256, 8192);
 }
 
-core::CameraModel CameraOptions::Model() const {
-  core::CameraModel m;
-  m.width = width;
-  m.height = height;
-  m.fx = fx;
-  m.fy = fy;
-  m.cx = cx;
-  m.cy = cy;
-  m.skew = skew;
-  m.distortion = {k1, k2, p1, p2, k3};
-  return m;
-}
 
 // ---------------------------------------------------------------------------------------------
 
@@ -608,7 +579,7 @@ struct CameraRenderer::Impl {
 CameraRenderer::CameraRenderer(const scenes::Grove& grove, const CameraOptions& options) : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   m.options = options;
-  m.model = options.Model();
+  m.model = options.intrinsics;
   if (options.render_threads > 0) {  // read by llvmpipe when the context is created
     ::setenv("LP_NUM_THREADS", std::to_string(options.render_threads).c_str(), 1);
   }

@@ -21,14 +21,8 @@ struct CameraOptions {
   // dissertation_table_8_1 (640×480, the calibrated lens), dissertation_table_7_1 (320×240,
   // 460 px, no distortion) or custom; a preset fills the intrinsics below, which may be overridden.
   std::string preset = "dissertation_table_8_1";
-  int width = 640;
-  int height = 480;
-  double fx = 747.01;
-  double fy = 742.74;
-  double cx = 276.89;
-  double cy = 240.18;
-  double skew = 0.0;
-  double k1 = -0.6717, k2 = 0.8389, p1 = -0.0047, p2 = 0.0148, k3 = 0.0;  // Bouguet's kc
+  // Scenario keys width, height, fx, fy, cx, cy, skew and k1, k2, p1, p2, k3 (Bouguet's kc).
+  core::CameraModel intrinsics = core::CameraModel::DissertationTable8_1();
   double image_noise_sigma = 2.0;  // Gaussian grey-level noise per channel (0…255 scale)
   double exposure_gain = 1.0;      // multiplies the linear image before noise
   bool auto_exposure = false;      // scale each frame so its mean grey level is target_mean_level
@@ -44,7 +38,6 @@ struct CameraOptions {
   int shadow_map_size = 2048;
   void Visit(core::FieldVisitor& v);
   void ApplyPreset();
-  core::CameraModel Model() const;
 };
 
 // One delivered frame, rows top to bottom.

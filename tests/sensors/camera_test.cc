@@ -49,12 +49,12 @@ CameraOptions Camera(bool distorted) {
   CameraOptions o;
   o.preset = distorted ? "dissertation_table_8_1" : "custom";
   if (!distorted) {
-    o.width = 320;
-    o.height = 240;
-    o.fx = o.fy = 400;
-    o.cx = 150.5;
-    o.cy = 110.25;
-    o.k1 = o.k2 = o.p1 = o.p2 = o.k3 = 0.0;
+    o.intrinsics.width = 320;
+    o.intrinsics.height = 240;
+    o.intrinsics.fx = o.intrinsics.fy = 400;
+    o.intrinsics.cx = 150.5;
+    o.intrinsics.cy = 110.25;
+    o.intrinsics.distortion = {0, 0, 0, 0, 0};
   } else {
     o.ApplyPreset();
   }
