@@ -227,8 +227,8 @@ int Run(const std::string& command, const std::vector<std::string>& args) {
   if (scenario.scan.enabled) {
     const ScanSummary s = RunScanPass(scenario.scan, scenario.sensors, grove, scenario.seed, run.dir());
     char text[160];
-    std::snprintf(text, sizeof(text), "; ladar %d scans, %ld of %ld beams returned; gps %d fixes", s.scans,
-                  s.returns, s.beams, s.fixes);
+    std::snprintf(text, sizeof(text), "; ladar %d scans, %ld of %ld beams returned; gps %d fixes", s.ladar.scans,
+                  s.ladar.returns, s.ladar.beams, s.fixes);
     sensed = text;
     if (s.frames > 0) sensed += "; camera " + std::to_string(s.frames) + " frames";
   }
@@ -245,9 +245,9 @@ int Run(const std::string& command, const std::vector<std::string>& args) {
       std::snprintf(text, sizeof(text), " (%d of %d shots unreachable)", s.shots_unreachable, s.shots_planned);
       sensed += text;
     }
-    if (s.scans > 0) {
-      std::snprintf(text, sizeof(text), ", ladar %d scans (%ld of %ld beams returned), gps %d fixes", s.scans,
-                    s.returns, s.beams, s.fixes);
+    if (s.ladar.scans > 0) {
+      std::snprintf(text, sizeof(text), ", ladar %d scans (%ld of %ld beams returned), gps %d fixes", s.ladar.scans,
+                    s.ladar.returns, s.ladar.beams, s.fixes);
       sensed += text;
     }
   }

@@ -7,19 +7,10 @@
 
 #include "core/config.h"
 #include "scenes/grove.h"
-#include "sensors/camera.h"
-#include "sensors/gps.h"
-#include "sensors/ladar.h"
+#include "sensors/sensor_options.h"
+#include "sim/recorders.h"
 
 namespace grove::app {
-
-// The scenario's sensors: section.
-struct SensorsOptions {
-  sensors::CameraOptions camera;
-  sensors::LadarOptions ladar;
-  sensors::GpsOptions gps;
-  void Visit(core::FieldVisitor& v);
-};
 
 // The sensor carrier: ladar x along the travel direction, z up, from `start` at constant speed.
 struct ScanOptions {
@@ -35,16 +26,14 @@ struct ScanOptions {
 };
 
 struct ScanSummary {
-  int scans = 0;
-  long beams = 0;
-  long returns = 0;  // beams that hit something within range
+  sim::LadarCounts ladar;
   int fixes = 0;
   int frames = 0;
 };
 
 // Writes ladar/scans.csv, gps/fixes.nmea, truth/ladar_clean.csv, truth/ladar_poses.tum,
 // truth/vehicle_path.tum and, with scan.camera, the camera's files under `run_dir`.
-ScanSummary RunScanPass(const ScanOptions& scan, const SensorsOptions& sensors, const scenes::Grove& grove,
+ScanSummary RunScanPass(const ScanOptions& scan, const sensors::SensorOptions& sensors, const scenes::Grove& grove,
                         std::uint64_t seed, const std::filesystem::path& run_dir);
 
 // Renders stills from the given true poses (the robot reports them exactly) into `run_dir`.

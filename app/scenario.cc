@@ -63,9 +63,7 @@ sim::SimulationInputs SimulationInputsOf(const Scenario& scenario, const scenes:
   sim::SimulationInputs inputs;
   inputs.grove = &grove;
   inputs.platform = scenario.platform;
-  inputs.camera = scenario.sensors.camera;
-  inputs.ladar = scenario.sensors.ladar;
-  inputs.gps = scenario.sensors.gps;
+  inputs.sensors = scenario.sensors;
   inputs.seed = scenario.seed;
   return inputs;
 }

@@ -26,7 +26,7 @@ struct Scenario {
   std::uint64_t seed = 1;
   scenes::GroveOptions grove;
   sim::PlatformOptions platform;
-  SensorsOptions sensors;
+  sensors::SensorOptions sensors;
   ScanOptions scan;
   PipelineOptions pipeline;
 

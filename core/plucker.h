@@ -22,8 +22,6 @@ struct Line {
 struct Plane {
   Eigen::Vector3d normal;
   double d = 0.0;
-
-  double SignedDistance(const Eigen::Vector3d& x) const { return (normal.dot(x) + d) / normal.norm(); }
 };
 
 struct ClosestPoints {

@@ -4,10 +4,26 @@
 
 #include <cstdio>
 
+#include "core/config.h"
 #include "core/error.h"
 #include "core/file_io.h"
 
 namespace grove::core {
+
+std::string IntrinsicsYaml(const CameraModel& m) {
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  out << YAML::Key << "model" << YAML::Value << "pinhole with Bouguet (OpenCV) distortion";
+  out << YAML::Key << "width" << YAML::Value << m.width << YAML::Key << "height" << YAML::Value << m.height;
+  for (const auto& [key, value] : {std::pair{"fx", m.fx}, {"fy", m.fy}, {"cx", m.cx}, {"cy", m.cy}, {"skew", m.skew}}) {
+    out << YAML::Key << key << YAML::Value << FormatReal(value);
+  }
+  out << YAML::Key << "distortion" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (double k : m.distortion) out << FormatReal(k);
+  out << YAML::EndSeq << YAML::Comment("k1 k2 p1 p2 k3");
+  out << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
 
 CameraModel ReadIntrinsics(const std::filesystem::path& file) {
   YAML::Node n;

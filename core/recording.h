@@ -20,7 +20,8 @@ struct CameraRecording {
 // Throws InputError naming the file and key for a missing or malformed part.
 CameraRecording LoadCameraRecording(const std::filesystem::path& run_dir);
 
-// camera/intrinsics.yaml as CameraRecording reads it.
+// camera/intrinsics.yaml: written by the camera, read back here.
+std::string IntrinsicsYaml(const CameraModel& model);
 CameraModel ReadIntrinsics(const std::filesystem::path& file);
 
 }  // namespace grove::core

@@ -42,15 +42,6 @@ double Mesh::EnclosedVolume() const {
   return volume / 6.0;
 }
 
-double Mesh::Area() const {
-  double area = 0.0;
-  for (const auto& t : triangles) {
-    const Eigen::Vector3d a = positions[t[0]].cast<double>();
-    area += 0.5 * (positions[t[1]].cast<double>() - a).cross(positions[t[2]].cast<double>() - a).norm();
-  }
-  return area;
-}
-
 namespace {
 
 Mesh BuildIcosphere(int level) {

@@ -24,8 +24,6 @@ struct Mesh {
   void ComputeNormals();
   // Volume enclosed by a closed, outward-facing mesh (divergence theorem), m³.
   double EnclosedVolume() const;
-  // Total area of the triangles, m².
-  double Area() const;
 };
 
 // A unit icosphere: the icosahedron subdivided `level` times, vertices projected on the sphere.

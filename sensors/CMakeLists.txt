@@ -7,5 +7,6 @@ add_library(grove_sensors
   ladar.cc
   plucker_caster.cc
   ray_geometry.cc
+  sensor_options.cc
 )
 target_link_libraries(grove_sensors PUBLIC grove_core grove_scenes PRIVATE embree OSMesa::OSMesa)

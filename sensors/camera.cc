@@ -456,7 +456,7 @@ struct CameraRenderer::Impl {
     g.glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
     max_size = std::min(max_size, 8192);
     const double need = std::max((x1 - x0) * model.fx, (y1 - y0) * model.fy) + 8.0;
-    scale = std::min(scale, (max_size - 8.0) / need * scale / scale);
+    scale = std::min(scale, (max_size - 8.0) / need);  // the target must fit the GL size limit
     rfx = scale * model.fx;
     rfy = scale * model.fy;
     rskew = 0.0;

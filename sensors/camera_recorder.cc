@@ -1,10 +1,8 @@
 #include "sensors/camera_recorder.h"
 
-#include <yaml-cpp/yaml.h>
-
 #include <cstdio>
 
-#include "core/config.h"
+#include "core/recording.h"
 #include "core/file_io.h"
 #include "core/tum.h"
 
@@ -18,21 +16,6 @@ std::string FrameName(int index) {
 }
 
 }  // namespace
-
-std::string IntrinsicsYaml(const core::CameraModel& m) {
-  YAML::Emitter out;
-  out << YAML::BeginMap;
-  out << YAML::Key << "model" << YAML::Value << "pinhole with Bouguet (OpenCV) distortion";
-  out << YAML::Key << "width" << YAML::Value << m.width << YAML::Key << "height" << YAML::Value << m.height;
-  for (const auto& [key, value] : {std::pair{"fx", m.fx}, {"fy", m.fy}, {"cx", m.cx}, {"cy", m.cy}, {"skew", m.skew}}) {
-    out << YAML::Key << key << YAML::Value << core::FormatReal(value);
-  }
-  out << YAML::Key << "distortion" << YAML::Value << YAML::Flow << YAML::BeginSeq;
-  for (double k : m.distortion) out << core::FormatReal(k);
-  out << YAML::EndSeq << YAML::Comment("k1 k2 p1 p2 k3");
-  out << YAML::EndMap;
-  return std::string(out.c_str()) + "\n";
-}
 
 CameraRecorder::CameraRecorder(std::filesystem::path run_dir, const core::CameraModel& model)
     : dir_(std::move(run_dir)), model_(model) {
@@ -51,7 +34,7 @@ void CameraRecorder::Add(int index, double t_s, const CameraFrame& frame, const 
 }
 
 void CameraRecorder::Finish() const {
-  core::WriteFileAtomic(dir_ / "camera/intrinsics.yaml", IntrinsicsYaml(model_));
+  core::WriteFileAtomic(dir_ / "camera/intrinsics.yaml", core::IntrinsicsYaml(model_));
   core::WriteFileAtomic(dir_ / "camera/poses.tum", reported_poses_);
   core::WriteFileAtomic(dir_ / "truth/camera_poses.tum", true_poses_);
 }

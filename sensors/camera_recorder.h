@@ -27,6 +27,4 @@ class CameraRecorder {
   std::string true_poses_, reported_poses_;
 };
 
-std::string IntrinsicsYaml(const core::CameraModel& model);
-
 }  // namespace grove::sensors

@@ -3,6 +3,7 @@ add_library(grove_sim
   arm_path.cc
   platform_options.cc
   pose_track.cc
+  recorders.cc
   simulate.cc
   vehicle.cc
 )

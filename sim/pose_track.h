@@ -12,9 +12,7 @@ class PoseTrack {
  public:
   void Add(double t_s, const core::Rigid3d& pose);  // t_s after the last one
   core::Rigid3d At(double t_s) const;
-  double start_s() const { return times_.empty() ? 0.0 : times_.front(); }
   double end_s() const { return times_.empty() ? 0.0 : times_.back(); }
-  bool empty() const { return times_.empty(); }
   const std::vector<double>& times() const { return times_; }
   const std::vector<core::Rigid3d>& poses() const { return poses_; }
 

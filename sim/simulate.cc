@@ -8,12 +8,9 @@
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/rng.h"
-#include "core/tum.h"
-#include "sensors/camera_recorder.h"
-#include "sensors/embree_caster.h"
-#include "sensors/ray_geometry.h"
 #include "sim/arm.h"
 #include "sim/arm_path.h"
+#include "sim/recorders.h"
 #include "sim/vehicle.h"
 
 namespace grove::sim {
@@ -38,29 +35,6 @@ core::Rigid3d CameraMount(const MountOptions& m) {
 core::Rigid3d SensorMount(const MountOptions& m) {
   return core::Rigid3d::FromRollPitchYaw(m.roll_deg * kDeg, m.pitch_deg * kDeg, m.yaw_deg * kDeg,
                                          Eigen::Vector3d(m.x_m, m.y_m, m.z_m));
-}
-
-// Frames at `times`, posed by `pose_at`, with exposure poses for motion blur.
-int RecordCamera(const SimulationInputs& in, const ReportedPoseModel& reported, const std::vector<double>& times,
-                 const std::function<core::Rigid3d(double)>& pose_at, const std::filesystem::path& run_dir) {
-  sensors::CameraRenderer renderer(*in.grove, in.camera);
-  sensors::CameraRecorder recorder(run_dir, renderer.model());
-  std::vector<core::Rigid3d> exposure;
-  for (size_t i = 0; i < times.size(); ++i) {
-    const double t = times[i];
-    exposure.clear();
-    if (in.camera.motion_blur) {
-      for (int k = 0; k < in.camera.blur_samples; ++k) {
-        exposure.push_back(pose_at(t + in.camera.exposure_s * ((k + 0.5) / in.camera.blur_samples - 0.5)));
-      }
-    }
-    const core::Rigid3d truth = pose_at(t);
-    if (in.progress) in.progress("camera frames", static_cast<int>(i), static_cast<int>(times.size()));
-    const sensors::CameraFrame frame = renderer.Render(truth, in.seed, i, exposure);
-    recorder.Add(static_cast<int>(i), t, frame, truth, reported.Report(truth, i));
-  }
-  recorder.Finish();
-  return static_cast<int>(times.size());
 }
 
 SimulationSummary SimulateArm(const SimulationInputs& in, const std::filesystem::path& dir) {
@@ -88,16 +62,15 @@ SimulationSummary SimulateArm(const SimulationInputs& in, const std::filesystem:
                   s.q[3], s.q[4], s.q[5], s.q[6]);
     joints += line;
   }
-  // The true camera path on the clock.
-  std::string path = "# true world_from_camera on the clock: t tx ty tz qx qy qz qw\n";
-  for (long k = 0; k * in.step_s <= summary.simulated_s + 1e-9; k += 5) path += core::TumLine(k * in.step_s, world_from_camera(k * in.step_s));
   core::WriteFileAtomic(dir / "arm/shots.csv", shots);
   core::WriteFileAtomic(dir / "arm/joints.csv", joints);
-  core::WriteFileAtomic(dir / "truth/arm_camera_path.tum", path);
+  WritePoseTrack(dir / "truth/arm_camera_path.tum", "true world_from_camera on the clock", world_from_camera,
+                 summary.simulated_s, 5 * in.step_s);
   summary.platform_s = Since(t0);
   t0 = Clock::now();
   const ReportedPoseModel reported(o.reported_pose_error, in.seed);
-  summary.frames = RecordCamera(in, reported, captures, world_from_camera, dir);
+  summary.frames = RecordCamera(in.sensors.camera, *in.grove, in.seed, captures, world_from_camera, &reported, dir,
+                                in.progress);
   summary.camera_s = Since(t0);
   return summary;
 }
@@ -108,47 +81,30 @@ SimulationSummary SimulateVehicle(const SimulationInputs& in, const std::filesys
   auto t0 = Clock::now();
   const PoseTrack track = DriveVehicle(o, PlanVehiclePath(o, in.grove->options), in.step_s);
   summary.simulated_s = track.end_s();
-  std::string path = "# true rear-axle path, world_from_vehicle: t tx ty tz qx qy qz qw\n";
-  for (size_t k = 0; k < track.times().size(); k += 5) path += core::TumLine(track.times()[k], track.poses()[k]);
-  core::WriteFileAtomic(dir / "truth/vehicle_path.tum", path);
+  const auto vehicle_at = [&](double t) { return track.At(t); };
+  WritePoseTrack(dir / "truth/vehicle_path.tum", "true rear-axle path, world_from_vehicle", vehicle_at,
+                 summary.simulated_s, 5 * in.step_s);
   summary.platform_s = Since(t0);
 
   // LADAR on the rear axle.
   t0 = Clock::now();
   const core::Rigid3d vehicle_from_ladar = SensorMount(o.ladar_mount);
   const sensors::PoseAtTime world_from_ladar = [&](double t) { return track.At(t) * vehicle_from_ladar; };
-  const sensors::RayGeometry geometry = sensors::RayGeometry::FromGrove(*in.grove);
-  const sensors::EmbreeCaster caster(geometry);
-  sensors::LadarRecorder ladar(in.ladar);
-  summary.scans = static_cast<int>(std::floor(summary.simulated_s * in.ladar.rate_hz + 1e-9));
-  sensors::SimulateLadar(in.ladar, caster, in.seed, world_from_ladar, 0.0, summary.scans,
-                         [&](std::span<const sensors::BeamRecord> beams) {
-                           ladar.Add(beams, world_from_ladar(beams.front().t_s));
-                           for (const auto& b : beams) summary.returns += b.id != 0;
-                           summary.beams += static_cast<long>(beams.size());
-                         });
-  core::WriteFileAtomic(dir / "ladar/scans.csv", ladar.scans_csv());
-  core::WriteFileAtomic(dir / "truth/ladar_clean.csv", ladar.clean_csv());
-  core::WriteFileAtomic(dir / "truth/ladar_poses.tum", ladar.poses_tum());
+  summary.ladar = RecordLadar(in.sensors.ladar, *in.grove, in.seed, world_from_ladar, summary.simulated_s, dir);
   summary.ladar_s = Since(t0);
 
   // GPS: the antenna reports the LADAR's position, as in the dissertation's set-up.
   t0 = Clock::now();
-  const scenes::OriginOptions& origin = in.grove->options.origin;
-  const core::LocalFrame frame(core::Geodetic{origin.lat_deg, origin.lon_deg, origin.alt_m});
-  const auto fixes = sensors::SimulateGps(in.gps, frame, [&](double t) { return world_from_ladar(t).translation; }, 0.0,
-                                          summary.simulated_s, in.seed);
-  summary.fixes = static_cast<int>(fixes.size());
-  core::WriteFileAtomic(dir / "gps/fixes.nmea", sensors::FormatNmea(fixes));
+  summary.fixes = RecordGps(in.sensors.gps, *in.grove, in.seed, [&](double t) { return world_from_ladar(t).translation; },
+                            summary.simulated_s, dir);
   summary.gps_s = Since(t0);
 
   // The camera, facing the canopy.
   t0 = Clock::now();
   const core::Rigid3d vehicle_from_camera = CameraMount(o.camera_mount);
-  std::vector<double> times;
-  for (long k = 0; k / in.camera.fps <= summary.simulated_s + 1e-9; ++k) times.push_back(k / in.camera.fps);
   const ReportedPoseModel reported(o.reported_pose_error, in.seed);
-  summary.frames = RecordCamera(in, reported, times, [&](double t) { return track.At(t) * vehicle_from_camera; }, dir);
+  summary.frames = RecordCamera(in.sensors.camera, *in.grove, in.seed, ScheduleTimes(in.sensors.camera.fps, summary.simulated_s),
+                                [&](double t) { return track.At(t) * vehicle_from_camera; }, &reported, dir, in.progress);
   summary.camera_s = Since(t0);
   return summary;
 }

@@ -9,9 +9,7 @@
 #include <string>
 
 #include "scenes/grove.h"
-#include "sensors/camera.h"
-#include "sensors/gps.h"
-#include "sensors/ladar.h"
+#include "sensors/sensor_options.h"
 #include "sim/platform_options.h"
 
 namespace grove::sim {
@@ -19,21 +17,23 @@ namespace grove::sim {
 struct SimulationInputs {
   const scenes::Grove* grove = nullptr;
   PlatformOptions platform;
-  sensors::CameraOptions camera;
-  sensors::LadarOptions ladar;
-  sensors::GpsOptions gps;
+  sensors::SensorOptions sensors;
   std::uint64_t seed = 1;
   double step_s = 0.01;  // the clock
   // Hears (what, done, total) as frames are rendered; optional.
   std::function<void(const char*, int, int)> progress;
 };
 
+struct LadarCounts {
+  int scans = 0;
+  long beams = 0;
+  long returns = 0;  // beams that hit something within range
+};
+
 struct SimulationSummary {
   double simulated_s = 0.0;
   int frames = 0;
-  int scans = 0;
-  long beams = 0;
-  long returns = 0;
+  LadarCounts ladar;
   int fixes = 0;
   int shots_planned = 0;
   int shots_unreachable = 0;

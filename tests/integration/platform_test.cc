@@ -1,7 +1,6 @@
 // Platform Recordings end to end: the truth they carry agrees with their own frames, and the
 // same scenario and seed give the same bytes.
 #include <gtest/gtest.h>
-#include <yaml-cpp/yaml.h>
 
 #include <filesystem>
 #include <fstream>
@@ -10,6 +9,7 @@
 #include "core/camera_model.h"
 #include "core/file_io.h"
 #include "core/png.h"
+#include "core/recording.h"
 #include "core/tum.h"
 #include "sensors/camera.h"
 #include "support/test_support.h"
@@ -51,27 +51,6 @@ sensors:
   gps: {preset: dgps}
 )";
 
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-core::CameraModel ReadIntrinsics(const fs::path& file) {
-  const YAML::Node n = YAML::LoadFile(file.string());
-  core::CameraModel m;
-  m.width = n["width"].as<int>();
-  m.height = n["height"].as<int>();
-  m.fx = n["fx"].as<double>();
-  m.fy = n["fy"].as<double>();
-  m.cx = n["cx"].as<double>();
-  m.cy = n["cy"].as<double>();
-  m.skew = n["skew"].as<double>();
-  for (int i = 0; i < 5; ++i) m.distortion[i] = n["distortion"][i].as<double>();
-  return m;
-}
-
 TEST(PlatformTest, HarvestFramesAgreeWithTheFruitTruthAndRepeatByteForByte) {
   testing::ScratchDir dir;
   std::ofstream(dir.path() / "h.yaml") << kHarvest;
@@ -80,7 +59,7 @@ TEST(PlatformTest, HarvestFramesAgreeWithTheFruitTruthAndRepeatByteForByte) {
   // 2 rows of 4 shots; the 0.4 m climb between the rows exceeds 10 in, so one shot is added.
   EXPECT_NE(a.err.find("camera 9 frames (0 of 9 shots unreachable)"), std::string::npos) << a.err;
   const fs::path run = dir.path() / "a";
-  const core::CameraModel model = ReadIntrinsics(run / "camera/intrinsics.yaml");
+  const core::CameraModel model = core::ReadIntrinsics(run / "camera/intrinsics.yaml");
   const auto poses = core::ParseTum(core::ReadFile(run / "truth/camera_poses.tum"), "camera_poses.tum");
   const auto reported = core::ParseTum(core::ReadFile(run / "camera/poses.tum"), "poses.tum");
   ASSERT_EQ(poses.size(), 9u);
@@ -130,7 +109,7 @@ TEST(PlatformTest, HarvestFramesAgreeWithTheFruitTruthAndRepeatByteForByte) {
   ASSERT_EQ(b.exit_code, 0) << b.err;
   for (const char* f : {"camera/000005.png", "camera/poses.tum", "truth/camera_poses.tum", "truth/ids/000005.png",
                         "truth/depth/000005.png", "arm/shots.csv", "arm/joints.csv", "truth/grove.glb"}) {
-    EXPECT_EQ(Slurp(run / f), Slurp(dir.path() / "b" / f)) << f;
+    EXPECT_EQ(core::ReadFile(run / f), core::ReadFile(dir.path() / "b" / f)) << f;
   }
 }
 

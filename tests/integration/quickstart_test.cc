@@ -5,19 +5,13 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/file_io.h"
 #include "support/test_support.h"
 
 namespace grove {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 size_t Lines(const std::string& text) { return static_cast<size_t>(std::count(text.begin(), text.end(), '\n')); }
 
@@ -36,13 +30,13 @@ TEST(QuickstartTest, RunFolderIsCompleteValidAndReproducible) {
                         "camera/000060.png", "camera/poses.tum", "truth/camera_poses.tum",
                         "truth/depth/000060.png", "truth/ids/000060.png", "metrics.json"}) {
     EXPECT_TRUE(fs::exists(dir.path() / "a" / f)) << f;
-    EXPECT_EQ(Slurp(dir.path() / "a" / f), Slurp(dir.path() / "c" / f)) << f;
+    EXPECT_EQ(core::ReadFile(dir.path() / "a" / f), core::ReadFile(dir.path() / "c" / f)) << f;
   }
-  EXPECT_EQ(Lines(Slurp(dir.path() / "a/truth/canopies.csv")), 1u + 3u);  // header + 3 trees
-  EXPECT_GT(Lines(Slurp(dir.path() / "a/truth/fruits.csv")), 1u + 150u);
-  EXPECT_EQ(Lines(Slurp(dir.path() / "a/ladar/scans.csv")), 1u + 75u * 180u);  // 15 s at 5 Hz
-  EXPECT_EQ(Lines(Slurp(dir.path() / "a/gps/fixes.nmea")), 2u * 16u);           // GGA + RMC at 1 Hz
-  const std::string metrics = Slurp(dir.path() / "a/metrics.json");
+  EXPECT_EQ(Lines(core::ReadFile(dir.path() / "a/truth/canopies.csv")), 1u + 3u);  // header + 3 trees
+  EXPECT_GT(Lines(core::ReadFile(dir.path() / "a/truth/fruits.csv")), 1u + 150u);
+  EXPECT_EQ(Lines(core::ReadFile(dir.path() / "a/ladar/scans.csv")), 1u + 75u * 180u);  // 15 s at 5 Hz
+  EXPECT_EQ(Lines(core::ReadFile(dir.path() / "a/gps/fixes.nmea")), 2u * 16u);           // GGA + RMC at 1 Hz
+  const std::string metrics = core::ReadFile(dir.path() / "a/metrics.json");
   for (const char* key : {"\"plucker\"", "\"dlt\"", "\"eight_point\"", "\"eight_point_ransac\"", "\"opencv_5pt\"",
                           "\"rms_error_m\"", "\"reconstructed_fraction\""}) {
     EXPECT_NE(metrics.find(key), std::string::npos) << key;

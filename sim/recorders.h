@@ -1,0 +1,42 @@
+// Each sensor recorded along a known true trajectory into the run folder, as DESIGN.md lays it
+// out. Shared by the platforms' simulation loop and the straight `grove scan` pass.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "scenes/grove.h"
+#include "sensors/camera.h"
+#include "sensors/gps.h"
+#include "sensors/ladar.h"
+#include "sim/simulate.h"
+
+namespace grove::sim {
+
+// ladar/scans.csv, truth/ladar_clean.csv, truth/ladar_poses.tum: every whole scan in duration_s.
+LadarCounts RecordLadar(const sensors::LadarOptions& ladar, const scenes::Grove& grove, std::uint64_t seed,
+                        const sensors::PoseAtTime& world_from_ladar, double duration_s,
+                        const std::filesystem::path& run_dir);
+
+// gps/fixes.nmea for the antenna path over [0, duration_s]; returns the number of fixes.
+int RecordGps(const sensors::GpsOptions& gps, const scenes::Grove& grove, std::uint64_t seed,
+              const sensors::PositionAtTime& antenna_enu, double duration_s, const std::filesystem::path& run_dir);
+
+// Frames at `times` posed by the true world_from_camera `pose_at` (also sampled over the exposure
+// for motion blur), reported through `reported` (nullptr: exactly). camera/ and truth/ files.
+int RecordCamera(const sensors::CameraOptions& camera, const scenes::Grove& grove, std::uint64_t seed,
+                 const std::vector<double>& times, const std::function<core::Rigid3d(double)>& pose_at,
+                 const ReportedPoseModel* reported, const std::filesystem::path& run_dir,
+                 const std::function<void(const char*, int, int)>& progress = {});
+
+// k / rate_hz for every k with k / rate_hz ≤ duration_s.
+std::vector<double> ScheduleTimes(double rate_hz, double duration_s);
+
+// A TUM file of `pose_at` every `step_s` over [0, duration_s], under a comment `header`.
+void WritePoseTrack(const std::filesystem::path& file, const std::string& header,
+                    const std::function<core::Rigid3d(double)>& pose_at, double duration_s, double step_s);
+
+}  // namespace grove::sim
