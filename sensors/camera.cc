@@ -235,6 +235,7 @@ struct CameraRenderer::Impl {
   std::vector<std::uint8_t> color;
   std::vector<std::uint32_t> ids;
   std::vector<float> depth;
+  std::vector<float> clean;  // the delivered frame before exposure and noise, 3 per pixel
 
   GLuint Compile(GLenum type, const char* source) {
     const GLuint s = g.glCreateShader(type);
@@ -647,7 +648,8 @@ CameraFrame CameraRenderer::Render(const core::Rigid3d& world_from_camera, std::
   frame.ids.assign(static_cast<size_t>(w) * h, 0);
   // Clean linear colour per delivered pixel: the render itself, or through the lens remap
   // (colour bilinear; depth and id from the sample nearest the pixel's ray, never blended).
-  std::vector<float> clean(static_cast<size_t>(w) * h * 3);
+  std::vector<float>& clean = m.clean;  // reused: a fresh 3.7 MB buffer a frame costs page faults
+  clean.resize(static_cast<size_t>(w) * h * 3);
   core::ParallelFor(static_cast<size_t>(h), 16, m.threads, [&](size_t row_begin, size_t row_end) {
     for (size_t v = row_begin; v < row_end; ++v) {
       for (int u = 0; u < w; ++u) {
