@@ -1,5 +1,6 @@
 #include "app/commands.h"
 
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -10,9 +11,13 @@
 #include <filesystem>
 #include <iostream>
 #include <optional>
+#include <thread>
 #include <string>
 #include <vector>
 
+#include "app/pipeline.h"
+#include "app/progress.h"
+#include "app/sweep.h"
 #include "app/scenario.h"
 #include "core/error.h"
 #include "core/file_io.h"
@@ -20,7 +25,6 @@
 #include "core/version.h"
 #include "scenes/grove.h"
 #include "scenes/truth_writer.h"
-#include "eval/recon_score.h"
 #include "sim/simulate.h"
 
 namespace grove::app {
@@ -50,6 +54,10 @@ commands:
                          straight `scan:` pass
   render FILE --pose x,y,z,roll,pitch,yaw [--pose ...] [--out DIR]
                          camera stills of the scenario's grove
+  sweep FILE [-j N] [--out DIR]
+                         every point of the scenario's sweep: section, resumable, into
+                         summary.csv
+  figures DIR            matplotlib figures (PNG, SVG) of a run or sweep folder
 
 Run 'grove COMMAND --help' for a command's options.
 exit codes: 0 ok, 2 bad input, 1 run-time failure
@@ -99,33 +107,33 @@ truth/ of the grove:
   truth/vehicle_path.tum  the carrier's true path at 20 Hz
 )";
 
+constexpr const char* kSweepHelp = R"(usage: grove sweep FILE [-j N] [--out DIR]
+
+Runs the cartesian product of the scenario's sweep: section (dotted keys to lists of values),
+each point as 'grove run' would, in up to N parallel processes (default: the number of cores).
+The sweep folder (default results/<name>/sweep) holds
+  <id>/          one run folder per point, named by the hash of its resolved scenario
+  summary.csv    point, status, the swept parameters and every metric, one row per point
+  logs/<id>.log  each point's output
+A point counts as done when its metrics.json exists; running the sweep again skips those and
+redoes the rest, so an interrupted sweep resumes where it stopped. Exit 1 if a point failed.
+)";
+
+constexpr const char* kFiguresHelp = R"(usage: grove figures DIR
+
+Draws the figures of a sweep folder (its summary.csv: each method's median 3D error against every
+swept parameter, and reconstruction views at both ends of its range) or of a run folder (its
+metrics.json and recon/vertices.csv) into DIR/figures/ as PNG and SVG, with matplotlib
+(/usr/bin/python3, Debian's python3-matplotlib). They are made from those files alone: anyone with
+the folder can redraw them.
+)";
+
 class UsageError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
 
 bool IsHelp(const std::string& arg) { return arg == "--help" || arg == "-h"; }
-
-// Shows progress on stderr only when it is a terminal.
-class Progress {
- public:
-  Progress() : enabled_(::isatty(STDERR_FILENO) == 1) {}
-  ~Progress() { Done(); }
-  void Update(const std::string& what, int done, int total) {
-    if (!enabled_) return;
-    std::fprintf(stderr, "\r%s %d/%d", what.c_str(), done, total);
-    std::fflush(stderr);
-    shown_ = true;
-  }
-  void Done() {
-    if (shown_) std::fprintf(stderr, "\r\033[K");
-    shown_ = false;
-  }
-
- private:
-  bool enabled_;
-  bool shown_ = false;
-};
 
 std::string UtcStamp() {
   const std::time_t now = std::time(nullptr);
@@ -152,7 +160,7 @@ int Validate(const std::vector<std::string>& args) {
     return 0;
   }
   if (args.size() != 1) throw UsageError("validate takes exactly one FILE");
-  LoadScenario(args[0]);
+  if (!LoadScenario(args[0]).sweep.empty()) ExpandSweep(args[0]);  // every point a valid scenario
   return 0;
 }
 
@@ -251,20 +259,7 @@ int Run(const std::string& command, const std::vector<std::string>& args) {
       sensed += text;
     }
   }
-  if (scenario.pipeline.reconstruct.enabled && std::filesystem::exists(run.dir() / "camera/poses.tum")) {
-    // The algorithms see the robot's log only; scoring alone reads truth/.
-    const core::CameraRecording recording = core::LoadCameraRecording(run.dir());
-    const auto results = algos::ReconstructPairs(recording, scenario.pipeline.reconstruct, scenario.seed);
-    const auto scores = eval::ScoreReconstruction(results, run.dir());
-    eval::WriteReconMetrics(scores, run.dir() / "metrics.json");
-    const auto plucker = scores.find("plucker");
-    if (plucker != scores.end()) {
-      char text[160];
-      std::snprintf(text, sizeof(text), "; recon plucker %.4f m rms over %d points (8-point %.4f m)",
-                    plucker->second.rms_error_m, plucker->second.points, scores.at("eight_point_ransac").rms_error_m);
-      sensed += text;
-    }
-  }
+  if (command != "render") sensed += RunPipeline(scenario, run.dir());
   if (command == "render") {
     RenderStills(scenario.sensors.camera, grove, scenario.seed, parsed.poses, run.dir());
     sensed += "; camera " + std::to_string(parsed.poses.size()) + " stills";
@@ -279,6 +274,77 @@ int Run(const std::string& command, const std::vector<std::string>& args) {
                grove.fruit_placement_failures, grove.TriangleCount(), sensed.c_str(), seconds);
   std::cout << run.final_path().string() << std::endl;
   return 0;
+}
+
+int Sweep(const std::vector<std::string>& args) {
+  std::optional<std::string> file, out;
+  int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  for (size_t i = 0; i < args.size(); ++i) {
+    if (IsHelp(args[i])) {
+      std::cout << kSweepHelp;
+      return 0;
+    }
+    if (args[i] == "--out") {
+      if (i + 1 >= args.size()) throw UsageError("--out needs a folder");
+      out = args[++i];
+    } else if (args[i] == "-j" || args[i] == "--jobs") {
+      char* end = nullptr;
+      const long n = i + 1 < args.size() ? std::strtol(args[i + 1].c_str(), &end, 10) : 0;
+      if (i + 1 >= args.size() || *end != '\0' || n < 1 || n > 256) {
+        throw UsageError("-j needs a number of processes from 1 to 256");
+      }
+      jobs = static_cast<int>(n), ++i;
+    } else if (args[i].rfind("-", 0) == 0) {
+      throw UsageError("unknown option '" + args[i] + "' for sweep");
+    } else if (!file) {
+      file = args[i];
+    } else {
+      throw UsageError("sweep takes one FILE");
+    }
+  }
+  if (!file) throw UsageError("sweep takes a FILE");
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<SweepPoint> points = ExpandSweep(*file);
+  const Scenario scenario = LoadScenario(*file);
+  const fs::path dir = out ? fs::path(*out) : fs::path("results") / scenario.name / "sweep";
+  const SweepReport r = RunSweep(points, dir, jobs, fs::read_symlink("/proc/self/exe").string());
+  for (const std::string& f : r.failures) std::fprintf(stderr, "grove sweep: point %s\n", f.c_str());
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::fprintf(stderr, "grove sweep: %s: %d points: %d already done, %d run, %d failed; %d at a time; %.2f s\n",
+               scenario.name.c_str(), r.points, r.already_done, r.ran, r.failed, jobs, seconds);
+  std::cout << (dir / "summary.csv").string() << std::endl;
+  return r.failed > 0 ? 1 : 0;
+}
+
+// The figure script beside the binary (copied there by the build), else in the source tree.
+fs::path FiguresScript() {
+  const fs::path beside = fs::read_symlink("/proc/self/exe").parent_path() / "grove_figures.py";
+  if (fs::exists(beside)) return beside;
+  return fs::path(GROVE_SOURCE_DIR) / "scripts/grove_figures.py";
+}
+
+int Figures(const std::vector<std::string>& args) {
+  if (args.size() == 1 && IsHelp(args[0])) {
+    std::cout << kFiguresHelp;
+    return 0;
+  }
+  if (args.size() != 1) throw UsageError("figures takes exactly one DIR");
+  const fs::path dir = args[0];
+  if (!fs::exists(dir / "summary.csv") && !fs::exists(dir / "metrics.json")) {
+    throw core::InputError(core::Problem{dir.string(), 0, 0, "",
+                                         "neither a sweep folder (summary.csv) nor a run folder (metrics.json)"});
+  }
+  const std::string script = FiguresScript().string(), python = "/usr/bin/python3";
+  const pid_t pid = ::fork();
+  if (pid < 0) throw core::RuntimeError("grove figures: cannot start " + python);
+  if (pid == 0) {
+    ::execl(python.c_str(), "python3", script.c_str(), dir.c_str(), static_cast<char*>(nullptr));
+    std::fprintf(stderr, "grove figures: cannot run %s (install python3 and python3-matplotlib)\n", python.c_str());
+    ::_exit(127);
+  }
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? 0 : 1;
 }
 
 }  // namespace
@@ -298,6 +364,8 @@ int Main(int argc, char** argv) {
     const std::vector<std::string> rest(args.begin() + 1, args.end());
     if (command == "validate") return Validate(rest);
     if (command == "run" || command == "scan" || command == "render") return Run(command, rest);
+    if (command == "sweep") return Sweep(rest);
+    if (command == "figures") return Figures(rest);
     throw UsageError("unknown command '" + command + "'; see 'grove --help'");
   } catch (const UsageError& e) {
     std::cerr << "grove: " << e.what() << "\n";

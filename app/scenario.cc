@@ -24,6 +24,52 @@ void Scenario::Visit(core::FieldVisitor& v) {
   v.Section("pipeline", [&](core::FieldVisitor& s) { pipeline.Visit(s); });
 }
 
+namespace {
+
+core::Problem ProblemAt(const std::string& file, const YAML::Node& node, const std::string& key,
+                        const std::string& message) {
+  return core::Problem{file, node.Mark().line + 1, node.Mark().column + 1, key, message};
+}
+
+// The sweep: section's shape: a mapping of dotted keys to non-empty lists. Whether each value
+// suits its key is checked when the points are made (ExpandSweep).
+std::vector<SweepAxis> ReadSweepAxes(const YAML::Node& sweep, const std::string& file,
+                                     std::vector<core::Problem>* problems) {
+  std::vector<SweepAxis> axes;
+  if (!sweep.IsMap()) {
+    problems->push_back(ProblemAt(file, sweep, "sweep", "expected a mapping of dotted keys to lists of values"));
+    return axes;
+  }
+  for (const auto& entry : sweep) {
+    SweepAxis axis;
+    axis.key = entry.first.Scalar();
+    axis.line = entry.first.Mark().line + 1;
+    axis.column = entry.first.Mark().column + 1;
+    const std::string where = "sweep." + axis.key;
+    if (axis.key.empty() || axis.key == "sweep" || axis.key.rfind("sweep.", 0) == 0) {
+      problems->push_back(ProblemAt(file, entry.first, where, "not a key a sweep can vary"));
+      continue;
+    }
+    if (!entry.second.IsSequence() || entry.second.size() == 0) {
+      problems->push_back(ProblemAt(file, entry.second, where, "expected a non-empty list of values, e.g. [0, 1, 2]"));
+      continue;
+    }
+    for (const auto& value : entry.second) {
+      YAML::Emitter out;
+      out << YAML::Flow << value;
+      axis.values.push_back(out.c_str());
+      axis.value_marks.emplace_back(value.Mark().line + 1, value.Mark().column + 1);
+    }
+    for (const SweepAxis& other : axes) {
+      if (other.key == axis.key) problems->push_back(ProblemAt(file, entry.first, where, "listed twice"));
+    }
+    axes.push_back(std::move(axis));
+  }
+  return axes;
+}
+
+}  // namespace
+
 Scenario ParseScenario(const std::string& text, const std::string& file,
                        const std::string& default_name) {
   YAML::Node root;
@@ -44,6 +90,11 @@ Scenario ParseScenario(const std::string& text, const std::string& file,
   Scenario scenario;
   if (!default_name.empty()) scenario.name = default_name;
   std::vector<core::Problem> problems;
+  if (root["sweep"]) {
+    scenario.sweep = ReadSweepAxes(root["sweep"], file, &problems);
+    root = YAML::Clone(root);
+    root.remove("sweep");
+  }
   core::YamlReader reader(root, file, "", &problems);
   scenario.Visit(reader);
   reader.ReportUnknownKeys();

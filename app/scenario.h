@@ -1,10 +1,12 @@
 // A scenario file: its name and seed and one section per stage, every key defaulted and
-// range-checked. Later stages add their sections (platform, sensors, pipeline, sweep) here.
+// range-checked, and the optional sweep: of dotted keys to lists of values.
 #pragma once
 
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "algos/recon/two_view_pipeline.h"
 #include "app/scan_pass.h"
@@ -21,6 +23,15 @@ struct PipelineOptions {
   void Visit(core::FieldVisitor& v);
 };
 
+// One key of a scenario's `sweep:` section: a dotted key path and the values it takes, each as
+// YAML text (a scalar such as 0.5 or a flow sequence such as [1.0, 1.5]).
+struct SweepAxis {
+  std::string key;
+  std::vector<std::string> values;
+  int line = 0, column = 0;  // where the key stands in the file
+  std::vector<std::pair<int, int>> value_marks;  // line, column of each value
+};
+
 struct Scenario {
   std::string name = "scenario";  // defaults to the file's stem when loaded from a file
   std::uint64_t seed = 1;
@@ -29,6 +40,7 @@ struct Scenario {
   sensors::SensorOptions sensors;
   ScanOptions scan;
   PipelineOptions pipeline;
+  std::vector<SweepAxis> sweep;  // read by 'grove sweep'; never part of a resolved scenario
 
   void Visit(core::FieldVisitor& v);
 };

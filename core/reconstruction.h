@@ -9,10 +9,16 @@
 
 namespace grove::core {
 
+// A correspondence between a frame and the next, in delivered (distorted) pixel coordinates.
+struct PixelMatch {
+  Eigen::Vector2d p1, p2;
+};
+
 struct ReconstructedPoint {
-  int frame = 0;                                   // the frame the pixel belongs to
-  Eigen::Vector2d pixel = Eigen::Vector2d::Zero(); // as delivered (distorted)
-  Eigen::Vector3d world = Eigen::Vector3d::Zero(); // the estimate, world frame
+  int frame = 0;                                    // the pair's first frame (the second is frame + 1)
+  Eigen::Vector2d pixel = Eigen::Vector2d::Zero();  // the feature as detected in `frame` (before any
+  Eigen::Vector2d pixel2 = Eigen::Vector2d::Zero(); //   experiment noise) and its match in frame + 1
+  Eigen::Vector3d world = Eigen::Vector3d::Zero();  // the estimate, world frame
 };
 
 struct MethodResult {

@@ -1,4 +1,5 @@
 add_library(grove_eval
+  camera_truth.cc
   metrics_json.cc
   recon_score.cc
 )

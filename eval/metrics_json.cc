@@ -1,10 +1,38 @@
 // The one translation unit that includes nlohmann/json.
 #include <nlohmann/json.hpp>
 
+#include "core/error.h"
 #include "core/file_io.h"
+#include "eval/metrics_json.h"
 #include "eval/recon_score.h"
 
 namespace grove::eval {
+namespace {
+
+void Flatten(const nlohmann::ordered_json& node, const std::string& prefix,
+             std::vector<std::pair<std::string, std::string>>* out) {
+  if (node.is_object() || node.is_array()) {
+    size_t index = 0;
+    for (auto it = node.begin(); it != node.end(); ++it, ++index) {
+      const std::string key = node.is_object() ? it.key() : std::to_string(index);
+      Flatten(*it, prefix.empty() ? key : prefix + "." + key, out);
+    }
+  } else {
+    out->emplace_back(prefix, node.is_string() ? node.get<std::string>() : node.dump());
+  }
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, std::string>> FlattenMetrics(const std::string& text, const std::string& file) {
+  const nlohmann::ordered_json root = nlohmann::ordered_json::parse(text, nullptr, /*allow_exceptions=*/false);
+  if (!root.is_object()) {
+    throw core::InputError(core::Problem{file, 0, 0, "", "not a JSON object (metrics.json as 'grove run' writes it)"});
+  }
+  std::vector<std::pair<std::string, std::string>> out;
+  Flatten(root, "", &out);
+  return out;
+}
 
 void WriteReconMetrics(const std::map<std::string, ReconScore>& scores, const std::filesystem::path& file) {
   nlohmann::ordered_json recon = nlohmann::ordered_json::object();
@@ -14,6 +42,14 @@ void WriteReconMetrics(const std::map<std::string, ReconScore>& scores, const st
     m["median_error_m"] = s.median_error_m;
     m["p95_error_m"] = s.p95_error_m;
     m["rms_error_in"] = s.rms_error_m / 0.0254;  // for comparison with the dissertation
+    m["median_error_in"] = s.median_error_m / 0.0254;
+    m["aligned_rms_error_m"] = s.aligned_rms_error_m;
+    m["aligned_median_error_m"] = s.aligned_median_error_m;
+    m["aligned_pairs"] = s.aligned_pairs;
+    m["reprojection_rms_px"] = s.reprojection_rms_px;
+    m["behind_true_camera"] = s.behind_true_camera;
+    m["fruit_points"] = s.fruit_points;
+    m["fruit_median_error_m"] = s.fruit_median_error_m;
     m["reconstructed_fraction"] = s.reconstructed_fraction;
     m["points"] = s.points;
     m["attempted"] = s.attempted;

@@ -1,13 +1,13 @@
 #include "eval/recon_score.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
 #include "core/file_io.h"
-#include "core/png.h"
-#include "core/recording.h"
-#include "core/tum.h"
+#include "core/ids.h"
+#include "eval/camera_truth.h"
 
 namespace grove::eval {
 namespace {
@@ -19,53 +19,106 @@ double Quantile(std::vector<double> v, double q) {
   return v[i];
 }
 
+double Rms(const std::vector<double>& v) {
+  double sum2 = 0.0;
+  for (double e : v) sum2 += e * e;
+  return v.empty() ? 0.0 : std::sqrt(sum2 / static_cast<double>(v.size()));
+}
+
+double Finite(double e) { return std::isfinite(e) ? e : 1e9; }
+
+// Per pair: the similarity that maps the estimates onto the truth, then the residuals.
+std::vector<double> AlignedErrors(const std::vector<ScoredVertex>& vertices, int* aligned_pairs) {
+  std::map<int, std::vector<const ScoredVertex*>> by_pair;
+  for (const ScoredVertex& v : vertices) by_pair[v.frame].push_back(&v);
+  std::vector<double> errors;
+  for (const auto& [frame, group] : by_pair) {
+    if (group.size() < 4) continue;
+    Eigen::Matrix3Xd src(3, group.size()), dst(3, group.size());
+    bool finite = true;
+    for (size_t i = 0; i < group.size(); ++i) {
+      src.col(static_cast<Eigen::Index>(i)) = group[i]->estimate;
+      dst.col(static_cast<Eigen::Index>(i)) = group[i]->truth;
+      finite = finite && group[i]->estimate.allFinite() && group[i]->estimate.norm() < 1e6;
+    }
+    const Eigen::Vector3d mean = src.rowwise().mean();
+    if (!finite || (src.colwise() - mean).norm() < 1e-9) continue;  // collapsed: no similarity
+    const Eigen::Matrix4d t = Eigen::umeyama(src, dst, /*with_scaling=*/true);
+    if (!t.allFinite()) continue;
+    ++*aligned_pairs;
+    for (Eigen::Index i = 0; i < src.cols(); ++i) {
+      errors.push_back(Finite((t.topLeftCorner<3, 3>() * src.col(i) + t.topRightCorner<3, 1>() - dst.col(i)).norm()));
+    }
+  }
+  return errors;
+}
+
 }  // namespace
 
 std::map<std::string, ReconScore> ScoreReconstruction(const std::map<std::string, core::MethodResult>& results,
-                                                      const std::filesystem::path& run_dir) {
-  const core::CameraModel camera = core::ReadIntrinsics(run_dir / "camera/intrinsics.yaml");
-  const std::filesystem::path poses_file = run_dir / "truth/camera_poses.tum";
-  const auto truth_poses = core::ParseTum(core::ReadFile(poses_file), poses_file.string());
-  std::map<int, core::Image> depths;  // by frame, loaded once
-  auto depth_of = [&](int frame) -> core::Image& {
-    auto it = depths.find(frame);
-    if (it == depths.end()) {
-      char name[32];
-      std::snprintf(name, sizeof(name), "%06d.png", frame);
-      it = depths.emplace(frame, core::DecodePng(core::ReadFile(run_dir / "truth/depth" / name))).first;
-    }
-    return it->second;
-  };
+                                                      CameraTruth& truth) {
   std::map<std::string, ReconScore> scores;
   for (const auto& [name, result] : results) {
     ReconScore s;
     s.attempted = result.attempted;
     s.failures = result.failures;
-    std::vector<double> errors;
+    std::vector<double> errors, fruit_errors, reprojection;
     for (const core::ReconstructedPoint& p : result.points) {
-      core::Image& depth = depth_of(p.frame);
-      const int u = std::clamp(static_cast<int>(std::lround(p.pixel.x())), 0, depth.width - 1);
-      const int v = std::clamp(static_cast<int>(std::lround(p.pixel.y())), 0, depth.height - 1);
-      const double z = *depth.Pixel16(u, v) / 1000.0;
-      const auto ray = camera.BackProject(p.pixel);
-      if (z <= 0.0 || !ray) {
+      if (!p.world.allFinite()) {
+        ++s.failures["non_finite"];
+        continue;
+      }
+      const auto point = truth.PointAt(p.frame, p.pixel);
+      if (!point) {
         ++s.no_truth;
         continue;
       }
-      const Eigen::Vector3d truth = truth_poses[static_cast<size_t>(p.frame)].pose * (*ray * (z / ray->z()));
-      const double e = (p.world - truth).norm();
-      errors.push_back(std::isfinite(e) ? e : 1e9);
+      ScoredVertex v{p.frame, truth.IdAt(p.frame, p.pixel), p.world, *point, Finite((p.world - *point).norm())};
+      errors.push_back(v.error_m);
+      if (core::ClassOfId(v.id) == core::IdClass::kFruit) fruit_errors.push_back(v.error_m);
+      for (int view = 0; view < 2; ++view) {
+        const auto seen = truth.camera().Project(truth.WorldFromCamera(p.frame + view).Inverse() * p.world);
+        if (!seen) {
+          ++s.behind_true_camera;
+          break;
+        }
+        reprojection.push_back(Finite((*seen - (view == 0 ? p.pixel : p.pixel2)).norm()));
+      }
+      s.vertices.push_back(v);
     }
     s.points = static_cast<int>(errors.size());
-    double sum2 = 0.0;
-    for (double e : errors) sum2 += e * e;
-    s.rms_error_m = errors.empty() ? 0.0 : std::sqrt(sum2 / errors.size());
+    s.rms_error_m = Rms(errors);
     s.median_error_m = Quantile(errors, 0.5);
     s.p95_error_m = Quantile(errors, 0.95);
+    const std::vector<double> aligned = AlignedErrors(s.vertices, &s.aligned_pairs);
+    s.aligned_rms_error_m = Rms(aligned);
+    s.aligned_median_error_m = Quantile(aligned, 0.5);
+    s.reprojection_rms_px = Rms(reprojection);
+    s.fruit_points = static_cast<int>(fruit_errors.size());
+    s.fruit_median_error_m = Quantile(fruit_errors, 0.5);
     s.reconstructed_fraction = s.attempted > 0 ? static_cast<double>(result.points.size()) / s.attempted : 0.0;
-    scores[name] = s;
+    scores[name] = std::move(s);
   }
   return scores;
+}
+
+std::map<std::string, ReconScore> ScoreReconstruction(const std::map<std::string, core::MethodResult>& results,
+                                                      const std::filesystem::path& run_dir) {
+  CameraTruth truth(run_dir);
+  return ScoreReconstruction(results, truth);
+}
+
+void WriteReconVertices(const std::map<std::string, ReconScore>& scores, const std::filesystem::path& file) {
+  std::string text = "method,frame,id,x_m,y_m,z_m,true_x_m,true_y_m,true_z_m,error_m\n";
+  char line[320];
+  for (const auto& [name, s] : scores) {
+    for (const ScoredVertex& v : s.vertices) {
+      std::snprintf(line, sizeof(line), "%s,%d,%u,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", name.c_str(), v.frame, v.id,
+                    v.estimate.x(), v.estimate.y(), v.estimate.z(), v.truth.x(), v.truth.y(), v.truth.z(), v.error_m);
+      text += line;
+    }
+  }
+  core::WriteFileAtomic(file, text);
 }
 
 }  // namespace grove::eval

@@ -2,13 +2,25 @@
 // point is where its source pixel's ray meets the true depth, seen from the true camera pose.
 #pragma once
 
+#include <Eigen/Core>
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "core/reconstruction.h"
 
 namespace grove::eval {
+
+class CameraTruth;
+
+struct ScoredVertex {
+  int frame = 0;
+  std::uint32_t id = 0;   // what the source pixel sees (core/ids.h)
+  Eigen::Vector3d estimate, truth;
+  double error_m = 0.0;
+};
 
 struct ReconScore {
   int points = 0;                   // vertices scored
@@ -17,15 +29,31 @@ struct ReconScore {
   double rms_error_m = 0.0;
   double median_error_m = 0.0;
   double p95_error_m = 0.0;
+  // Each pair's vertices after the similarity (Umeyama) that best maps them onto their truth:
+  // the shape error alone, without the scale and pose the method got wrong.
+  double aligned_rms_error_m = 0.0;
+  double aligned_median_error_m = 0.0;
+  int aligned_pairs = 0;            // pairs with ≥ 4 vertices, aligned
+  // Vertices projected by the true cameras into both frames of their pair, against the pixels as
+  // detected and matched: image-space error in px.
+  double reprojection_rms_px = 0.0;
+  int behind_true_camera = 0;       // vertices with no reprojection (behind a true camera)
+  int fruit_points = 0;             // vertices whose pixel sees fruit
+  double fruit_median_error_m = 0.0;
   double reconstructed_fraction = 0.0;  // points / attempted
   std::map<std::string, int> failures;
+  std::vector<ScoredVertex> vertices;
 };
 
-// Reads truth/camera_poses.tum, truth/depth/ and camera/intrinsics.yaml under `run_dir`.
+std::map<std::string, ReconScore> ScoreReconstruction(const std::map<std::string, core::MethodResult>& results,
+                                                      CameraTruth& truth);
+// Reads camera/intrinsics.yaml, truth/camera_poses.tum, truth/depth/ and truth/ids/ under `run_dir`.
 std::map<std::string, ReconScore> ScoreReconstruction(const std::map<std::string, core::MethodResult>& results,
                                                       const std::filesystem::path& run_dir);
 
 // Writes metrics.json: {"recon": {method: {…_m, …}}} with every key carrying its unit.
 void WriteReconMetrics(const std::map<std::string, ReconScore>& scores, const std::filesystem::path& file);
+// Writes every scored vertex: method, frame, id, estimate, truth, error (recon/vertices.csv).
+void WriteReconVertices(const std::map<std::string, ReconScore>& scores, const std::filesystem::path& file);
 
 }  // namespace grove::eval

@@ -7,6 +7,27 @@
 
 namespace grove::scenes {
 
+// Möller–Trumbore on every triangle.
+std::optional<double> FirstHit(const Mesh& mesh, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction) {
+  std::optional<double> nearest;
+  for (const auto& t : mesh.triangles) {
+    const Eigen::Vector3d a = mesh.positions[t[0]].cast<double>(), e1 = mesh.positions[t[1]].cast<double>() - a,
+                          e2 = mesh.positions[t[2]].cast<double>() - a;
+    const Eigen::Vector3d p = direction.cross(e2);
+    const double det = e1.dot(p);
+    if (std::abs(det) < 1e-12) continue;
+    const Eigen::Vector3d s = origin - a;
+    const double u = s.dot(p) / det;
+    if (u < 0.0 || u > 1.0) continue;
+    const Eigen::Vector3d q = s.cross(e1);
+    const double v = direction.dot(q) / det;
+    if (v < 0.0 || u + v > 1.0) continue;
+    const double dist = e2.dot(q) / det;
+    if (dist > 0.0 && (!nearest || dist < *nearest)) nearest = dist;
+  }
+  return nearest;
+}
+
 void Mesh::Append(const Mesh& other) {
   const auto offset = static_cast<std::uint32_t>(positions.size());
   positions.insert(positions.end(), other.positions.begin(), other.positions.end());

@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace grove::scenes {
@@ -29,5 +30,9 @@ struct Mesh {
 // A unit icosphere: the icosahedron subdivided `level` times, vertices projected on the sphere.
 // Its triangulation is the spherical Delaunay triangulation of its vertices.
 Mesh UnitIcosphere(int level);
+
+// The distance along the unit `direction` from `origin` to the nearest triangle in front of it
+// (either side facing), or nullopt. A linear scan: for planning, not for sensors.
+std::optional<double> FirstHit(const Mesh& mesh, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction);
 
 }  // namespace grove::scenes

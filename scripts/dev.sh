@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The two entry points of the README, each installing what is missing first:
-#   scripts/dev.sh quickstart   build the `grove` command and run scenarios/quickstart.yaml
+#   scripts/dev.sh quickstart   build the `grove` command, run scenarios/quickstart.yaml, draw its figures
 #   scripts/dev.sh test         build everything and run the whole test suite
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -20,7 +20,9 @@ case "$mode" in
     scripts/install-deps.sh
     configure -DGROVE_BUILD_TESTS=OFF -DGROVE_BUILD_BENCHMARKS=OFF
     cmake --build "$build_dir" -j "$jobs" --target grove
-    "$build_dir/app/grove" run scenarios/quickstart.yaml
+    run_dir=$("$build_dir/app/grove" run scenarios/quickstart.yaml | tail -n 1)
+    "$build_dir/app/grove" figures "$run_dir"
+    echo "$run_dir"
     ;;
   test)
     scripts/install-deps.sh --test

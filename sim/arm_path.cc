@@ -49,6 +49,13 @@ ArmTrajectory ArmTrajectory::Plan(const ArmOptions& o, const ArmModel& arm, cons
       points.push_back(Eigen::Vector3d(center_xy.x(), center_xy.y(), center_z) + u * left + v * Eigen::Vector3d::UnitZ());
     }
   }
+  // Each grid point moved along the viewing direction to `standoff` from the envelope it faces (the
+  // dissertation's 15 in camera range); one that looks past the crown stays on the plane.
+  const scenes::Mesh envelope = tree->crown->Surface(4);
+  for (Eigen::Vector3d& p : points) {
+    const auto hit = scenes::FirstHit(envelope, p, Eigen::Vector3d(d.x(), d.y(), 0.0));
+    if (hit && *hit > o.path.standoff_m) p += (*hit - o.path.standoff_m) * Eigen::Vector3d(d.x(), d.y(), 0.0);
+  }
   // No move longer than max_step: extra shots in between.
   const double max_step = o.path.max_step_in * kInch;
   std::vector<Eigen::Vector3d> stops;

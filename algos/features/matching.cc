@@ -31,10 +31,15 @@ double Median(std::vector<double> v) {
   return *mid;
 }
 
-std::vector<Match> TrackHarris(const cv::Mat& a, const cv::Mat& b, const MatchingOptions& o) {
+std::vector<cv::Point2f> HarrisCorners(const cv::Mat& grey, const MatchingOptions& o) {
   std::vector<cv::Point2f> corners;
-  cv::goodFeaturesToTrack(a, corners, o.max_features, o.harris_quality, o.harris_min_distance_px, cv::noArray(), 3,
+  cv::goodFeaturesToTrack(grey, corners, o.max_features, o.harris_quality, o.harris_min_distance_px, cv::noArray(), 3,
                           /*useHarrisDetector=*/true, 0.04);
+  return corners;
+}
+
+std::vector<Match> TrackHarris(const cv::Mat& a, const cv::Mat& b, const MatchingOptions& o) {
+  std::vector<cv::Point2f> corners = HarrisCorners(a, o);
   std::vector<Match> out;
   if (corners.empty()) return out;
   std::vector<cv::Point2f> tracked;
@@ -80,6 +85,12 @@ std::vector<Match> MatchDescriptors(const cv::Mat& a, const cv::Mat& b, const Ma
 }
 
 }  // namespace
+
+std::vector<Eigen::Vector2d> DetectCorners(const core::Image& frame, const MatchingOptions& options) {
+  std::vector<Eigen::Vector2d> out;
+  for (const cv::Point2f& c : HarrisCorners(Grey(frame), options)) out.emplace_back(c.x, c.y);
+  return out;
+}
 
 std::vector<Match> MatchFrames(const core::Image& frame1, const core::Image& frame2, const MatchingOptions& options) {
   const cv::Mat a = Grey(frame1), b = Grey(frame2);

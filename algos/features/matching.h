@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/png.h"
+#include "core/reconstruction.h"
 
 namespace grove::algos {
 
@@ -22,9 +23,10 @@ struct MatchingOptions {
   int lk_window_px = 21;            // Harris: Lucas–Kanade window
 };
 
-struct Match {
-  Eigen::Vector2d p1, p2;  // pixel coordinates in each frame (as delivered: distorted)
-};
+using Match = core::PixelMatch;  // pixel coordinates in each frame (as delivered: distorted)
+
+// Harris corners of one frame (count, quality and minimum distance of the options).
+std::vector<Eigen::Vector2d> DetectCorners(const core::Image& frame, const MatchingOptions& options);
 
 // Frames as RGB8 or grey images of the same size.
 std::vector<Match> MatchFrames(const core::Image& frame1, const core::Image& frame2, const MatchingOptions& options);

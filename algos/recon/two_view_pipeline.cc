@@ -6,6 +6,7 @@
 #include "algos/recon/eight_point.h"
 #include "algos/recon/opencv_baselines.h"
 #include "algos/recon/plucker_triangulation.h"
+#include "core/error.h"
 #include "core/file_io.h"
 #include "core/png.h"
 #include "core/rng.h"
@@ -13,7 +14,8 @@
 namespace grove::algos {
 namespace {
 
-constexpr std::array<std::string_view, 4> kFeatures = {"harris", "sift", "orb", "akaze"};
+constexpr std::array<std::string_view, 5> kFeatures = {"harris", "sift", "orb", "akaze", "truth"};
+constexpr std::array<std::string_view, 2> kNoise = {"gaussian", "uniform"};
 
 }  // namespace
 
@@ -21,13 +23,18 @@ void ReconstructOptions::Visit(core::FieldVisitor& v) {
   v.Boolean("enabled", enabled);
   v.Choice("features", features, kFeatures);
   v.Real("pixel_noise_px", pixel_noise_px, 0.0, 50.0);
+  v.Choice("pixel_noise", pixel_noise, kNoise);
   v.Boolean("integer_pixels", integer_pixels);
   v.Real("ransac_threshold_px", ransac_threshold_px, 0.01, 100.0);
   v.Integer("max_pairs", max_pairs, 0, 100000);
+  v.Integer("truth_grid_px", truth_grid_px, 2, 256);
 }
 
 std::map<std::string, core::MethodResult> ReconstructPairs(const core::CameraRecording& rec, const ReconstructOptions& o,
-                                                      std::uint64_t seed) {
+                                                      std::uint64_t seed, const PairMatcher& matcher) {
+  if (o.features == "truth" && !matcher) {
+    throw core::RuntimeError("ReconstructPairs: features 'truth' needs the caller's matcher");
+  }
   std::map<std::string, core::MethodResult> out;
   for (const char* name : {"plucker", "dlt", "eight_point", "eight_point_ransac", "opencv_5pt"}) out[name];
   const core::CameraModel& camera = rec.intrinsics;
@@ -35,33 +42,36 @@ std::map<std::string, core::MethodResult> ReconstructPairs(const core::CameraRec
   MatchingOptions matching;
   matching.features = o.features;
   const int pairs = static_cast<int>(rec.frames.size()) - 1;
+  const bool uniform = o.pixel_noise == "uniform";
   core::Image next;
   for (int k = 0; k < pairs && (o.max_pairs == 0 || k < o.max_pairs); ++k) {
     const core::Image a = k == 0 ? core::DecodePng(core::ReadFile(rec.frames[k])) : next;
     next = core::DecodePng(core::ReadFile(rec.frames[k + 1]));
-    std::vector<Match> matches = MatchFrames(a, next, matching);
+    std::vector<Match> matches = matcher ? matcher(k, a, next) : MatchFrames(a, next, matching);
     const std::vector<char> keep = DominantFlowInliers(matches);
     // The feature coordinates as the experiment asks: noisy and/or rounded.
     core::Rng rng = core::Rng::Stream(seed, "algos.recon.pixel_noise", static_cast<std::uint64_t>(k));
-    std::vector<Eigen::Vector2d> pixels, x1, x2;
+    std::vector<Match> detected;  // as matched, before the experiment's noise
+    std::vector<Eigen::Vector2d> x1, x2;
     for (size_t i = 0; i < matches.size(); ++i) {
       if (!keep[i]) continue;
       Eigen::Vector2d p = matches[i].p1, q = matches[i].p2;
       if (o.pixel_noise_px > 0) {
-        p += o.pixel_noise_px * Eigen::Vector2d(rng.Normal(), rng.Normal());
-        q += o.pixel_noise_px * Eigen::Vector2d(rng.Normal(), rng.Normal());
+        const auto draw = [&] { return uniform ? rng.Uniform(-1.0, 1.0) : rng.Normal(); };
+        p += o.pixel_noise_px * Eigen::Vector2d(draw(), draw());
+        q += o.pixel_noise_px * Eigen::Vector2d(draw(), draw());
       }
       if (o.integer_pixels) p = p.array().round(), q = q.array().round();
       const auto u = camera.Undistort(camera.PixelToNormalized(p)), w = camera.Undistort(camera.PixelToNormalized(q));
       if (!u || !w) continue;
-      pixels.push_back(p);
+      detected.push_back(matches[i]);
       x1.push_back(*u);
       x2.push_back(*w);
     }
     const core::Rigid3d& world_from_1 = rec.reported_poses[k].pose;
     const core::Rigid3d& world_from_2 = rec.reported_poses[k + 1].pose;
     const auto add = [&](core::MethodResult& m, size_t i, const Eigen::Vector3d& world) {
-      m.points.push_back({k, pixels[i], world});
+      m.points.push_back({k, detected[i].p1, detected[i].p2, world});
     };
     // Plücker lines from the reported poses, one correspondence at a time.
     core::MethodResult& plucker = out["plucker"];

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -17,17 +18,24 @@ namespace grove::algos {
 
 struct ReconstructOptions {
   bool enabled = false;
-  std::string features = "sift";       // harris, sift, orb, akaze
-  double pixel_noise_px = 0.0;         // Gaussian noise added to the matched feature coordinates
+  std::string features = "sift";       // harris, sift, orb, akaze, or truth (matches from the caller)
+  double pixel_noise_px = 0.0;         // noise added to the matched feature coordinates: σ, or the
+  std::string pixel_noise = "gaussian";  // half-width for uniform (the dissertation's ±4 px)
   bool integer_pixels = false;         // round feature coordinates (the dissertation's experiment)
   double ransac_threshold_px = 1.0;    // Sampson distance for the RANSAC variants
   int max_pairs = 0;                   // 0: every consecutive pair
+  int truth_grid_px = 12;              // features: truth — candidate pixels on a grid this fine
   void Visit(core::FieldVisitor& v);
 };
 
+// Where pair k's correspondences (frame k with k + 1) come from when they are not matched here:
+// the truth-correspondence control is wired in by the app, since algos never read truth/.
+using PairMatcher = std::function<std::vector<Match>(int k, const core::Image& frame_k, const core::Image& frame_k1)>;
+
 // Keys: plucker, dlt, eight_point, eight_point_ransac, opencv_5pt. Each vertex is tied to its
-// pixel in its pair's first frame.
+// pixels in its pair. `matcher` replaces MatchFrames (required for features: truth).
 std::map<std::string, core::MethodResult> ReconstructPairs(const core::CameraRecording& recording,
-                                                      const ReconstructOptions& options, std::uint64_t seed);
+                                                      const ReconstructOptions& options, std::uint64_t seed,
+                                                      const PairMatcher& matcher = {});
 
 }  // namespace grove::algos

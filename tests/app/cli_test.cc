@@ -53,6 +53,9 @@ const BadScenario kBadScenarios[] = {
     {"empty file", "", "bad.yaml:1:1: the scenario is empty; expected a mapping such as 'name: my_run'"},
     {"not a mapping", "- 1\n- 2\n", "bad.yaml:1:1: a scenario is a mapping of keys to values"},
     {"missing file", nullptr, "bad.yaml: cannot open: No such file or directory"},
+    {"sweep not a mapping", "sweep: [1, 2]\n", "bad.yaml:1:8: sweep: expected a mapping of dotted keys to lists of values"},
+    {"sweep value not a list", "sweep:\n  seed: 3\n",
+     "bad.yaml:2:9: sweep.seed: expected a non-empty list of values, e.g. [0, 1, 2]"},
 };
 
 void PrintTo(const BadScenario& c, std::ostream* os) { *os << c.label; }
@@ -79,6 +82,42 @@ INSTANTIATE_TEST_SUITE_P(Table, BadScenarioTest, ::testing::ValuesIn(kBadScenari
                            for (char& ch : name) if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
                            return name;
                          });
+
+// A sweep value that no point could run: 'validate' and 'sweep' name the value, and the sweep
+// writes nothing. ('run' runs the scenario itself and leaves sweep: to 'grove sweep'.)
+TEST(CliTest, BadSweepValuesAreNamedWhereTheyStand) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"sweep:\n  pipeline.reconstruct.pixel_noise_px: [0, 100]\n",
+       "bad.yaml:2:44: sweep.pipeline.reconstruct.pixel_noise_px: value 100 is out of range [0, 50]\n"},
+      {"sweep:\n  grove.rowz: [1]\n", "bad.yaml:2:16: sweep.grove.rowz: unknown key 'rowz' (did you mean 'rows'?)\n"},
+      {"sweep:\n  seed.x: [1]\n", "bad.yaml:2:12: sweep.seed.x: seed: expected an integer, got a mapping\n"},
+      {"sweep:\n  grove.rows: [1, 99]\n  seed: [1, 2]\n",
+       "bad.yaml:2:19: sweep.grove.rows: value 99 is out of range [1, 64] (at the point grove.rows=99, seed=1)\n"},
+  };
+  for (const auto& [yaml, expected] : cases) {
+    ScratchDir dir;
+    Write(dir.path() / "bad.yaml", yaml);
+    for (const std::string command : {"validate bad.yaml", "sweep bad.yaml --out out", "sweep bad.yaml"}) {
+      const auto r = RunGrove(command, dir.path());
+      EXPECT_EQ(r.exit_code, 2) << command;
+      EXPECT_EQ(r.err, expected) << command;
+      EXPECT_FALSE(fs::exists(dir.path() / "out"));
+      EXPECT_FALSE(fs::exists(dir.path() / "results"));
+    }
+  }
+  ScratchDir dir;
+  for (const auto& [args, expected] : std::vector<std::pair<std::string, std::string>>{
+           {"sweep", "grove: sweep takes a FILE\n"},
+           {"sweep s.yaml -j 0", "grove: -j needs a number of processes from 1 to 256\n"},
+           {"sweep s.yaml -j", "grove: -j needs a number of processes from 1 to 256\n"},
+           {"sweep s.yaml --fast", "grove: unknown option '--fast' for sweep\n"},
+           {"figures", "grove: figures takes exactly one DIR\n"},
+           {"figures nowhere", "nowhere: neither a sweep folder (summary.csv) nor a run folder (metrics.json)\n"}}) {
+    const auto r = RunGrove(args, dir.path());
+    EXPECT_EQ(r.exit_code, 2) << args;
+    EXPECT_EQ(r.err, expected) << args;
+  }
+}
 
 TEST(CliTest, ValidatePrintsEveryProblem) {
   ScratchDir dir;

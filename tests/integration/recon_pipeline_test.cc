@@ -2,10 +2,12 @@
 // above while the camera slides sideways. Every method's vertices are scored against the truth.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <numbers>
 
 #include "algos/recon/two_view_pipeline.h"
 #include "core/recording.h"
+#include "eval/camera_truth.h"
 #include "eval/recon_score.h"
 #include "scenes/grove.h"
 #include "sensors/camera.h"
@@ -54,6 +56,47 @@ TEST(ReconPipelineTest, GroundFromAboveIsReconstructedToMillimetres) {
   // against a homography is the fix, not yet built.)
   eval::WriteReconMetrics(scores, dir.path() / "metrics.json");
   EXPECT_TRUE(std::filesystem::exists(dir.path() / "metrics.json"));
+
+  // The truth-correspondence control: a pixel grid matched by the true geometry. Without noise
+  // every method is exact (the truth is the same 16-bit depth the matches came from).
+  eval::CameraTruth truth(dir.path());
+  std::vector<Eigen::Vector2d> grid;
+  for (int v = 6; v < 480; v += 12) {
+    for (int u = 6; u < 640; u += 12) grid.emplace_back(u, v);
+  }
+  o.features = "truth";
+  const auto exact = algos::ReconstructPairs(recording, o, 1, [&](int k, const core::Image&, const core::Image&) {
+    return eval::TrueMatches(truth, k, grid);
+  });
+  const auto exact_scores = eval::ScoreReconstruction(exact, truth);
+  for (const char* m : {"plucker", "dlt", "opencv_5pt"}) {
+    EXPECT_GT(exact_scores.at(m).points, 3 * 1500) << m;  // 3 pairs, most of the 2120-pixel grid
+    EXPECT_LT(exact_scores.at(m).rms_error_m, 1e-9) << m;
+    EXPECT_LT(exact_scores.at(m).reprojection_rms_px, 1e-6) << m;
+  }
+  // An exact plane is the 8-point algorithm's degenerate case (its Kronecker system has a
+  // null space of more than one dimension): a status per pair, no vertices.
+  for (const char* m : {"eight_point", "eight_point_ransac"}) {
+    EXPECT_EQ(exact_scores.at(m).points, 0) << m;
+    EXPECT_EQ(exact.at(m).failures.at("degenerate"), 3) << m;
+  }
+
+  // A similarity applied to exact vertices: large raw error, none after the Umeyama alignment.
+  std::map<std::string, core::MethodResult> moved = {{"plucker", exact.at("plucker")}};
+  const Eigen::Quaterniond turn(Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()));
+  for (core::ReconstructedPoint& p : moved.at("plucker").points) p.world = 1.3 * (turn * p.world) + Eigen::Vector3d(0.5, -0.2, 0.1);
+  const eval::ReconScore s = eval::ScoreReconstruction(moved, truth).at("plucker");
+  EXPECT_GT(s.median_error_m, 0.1);
+  EXPECT_LT(s.aligned_rms_error_m, 1e-9);
+  EXPECT_EQ(s.aligned_pairs, 3);
+  // A missing truth/ file is named.
+  std::filesystem::remove(dir.path() / "truth/camera_poses.tum");
+  try {
+    eval::CameraTruth missing(dir.path());
+    FAIL();
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("truth/camera_poses.tum"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

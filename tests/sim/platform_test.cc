@@ -75,7 +75,7 @@ TEST(ArmPathTest, ZigzagStopsAndShootsWithinTheLimits) {
   const scenes::Grove grove = scenes::BuildGrove(g, 3);
   ArmOptions o;
   o.base_x_m = 0.0;
-  o.base_y_m = -2.6;  // about 0.6 m behind the patch: every shot within reach
+  o.base_y_m = -2.3;  // about 0.6 m behind the patch: every shot within reach
   o.path.tree = 1;
   o.path.shots = 12;
   o.path.stop_s = 2.0;
@@ -99,6 +99,14 @@ TEST(ArmPathTest, ZigzagStopsAndShootsWithinTheLimits) {
     }
   }
   for (double t = 0; t < plan.duration_s(); t += 0.05) EXPECT_TRUE(arm.WithinLimits(plan.JointsAt(t))) << t;
+  // The zigzag's grid shots (first, last) face the envelope from the standoff along the optical axis.
+  const scenes::Mesh envelope = grove.trees[0].crown->Surface(4);
+  for (const Shot* s : {&plan.shots().front(), &plan.shots().back()}) {
+    const auto hit = scenes::FirstHit(envelope, s->world_from_camera.translation,
+                                      s->world_from_camera.rotation * Eigen::Vector3d::UnitZ());
+    ASSERT_TRUE(hit);
+    EXPECT_NEAR(*hit, o.path.standoff_m, 1e-6);
+  }
   // A tree that is not there is an input error naming its key.
   o.path.tree = 9;
   try {

@@ -1,0 +1,16 @@
+// The scenario's pipeline: stages on a finished Recording. The algorithms read the robot's log
+// only; scoring alone reads truth/ (and the truth-correspondence control, wired in here).
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "app/scenario.h"
+
+namespace grove::app {
+
+// Runs every enabled stage on the Recording in `run_dir`, writes metrics.json and recon/, and
+// returns a summary for the command's one-line report (empty when nothing ran).
+std::string RunPipeline(const Scenario& scenario, const std::filesystem::path& run_dir);
+
+}  // namespace grove::app

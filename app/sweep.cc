@@ -1,0 +1,239 @@
+#include "app/sweep.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <thread>
+
+#include "app/progress.h"
+
+#include "core/error.h"
+#include "core/file_io.h"
+#include "core/rng.h"
+#include "eval/metrics_json.h"
+
+namespace grove::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Sets the dotted `key` of `root` to `value`, making the sections on the way.
+void SetDotted(YAML::Node root, const std::string& key, const YAML::Node& value) {
+  std::vector<std::string> parts;
+  for (size_t start = 0;;) {
+    const size_t dot = key.find('.', start);
+    parts.push_back(key.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  YAML::Node node = root;
+  std::string path;
+  for (size_t i = 0; i + 1 < parts.size(); ++i) {
+    path += (i ? "." : "") + parts[i];
+    if (!node[parts[i]]) node[parts[i]] = YAML::Node(YAML::NodeType::Map);
+    YAML::Node next = node[parts[i]];
+    if (!next.IsMap()) throw std::invalid_argument("'" + path + "' is not a section");
+    node.reset(next);
+  }
+  node[parts.back()] = value;
+}
+
+std::string CsvField(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return quoted + "\"";
+}
+
+}  // namespace
+
+std::vector<SweepPoint> ExpandSweep(const fs::path& file) {
+  const Scenario base = LoadScenario(file);
+  YAML::Node root = YAML::Load(core::ReadFile(file));
+  root.remove("sweep");
+  if (!root["name"]) root["name"] = base.name;  // the stem names a point too
+  // Every combination, the first key slowest.
+  std::vector<std::vector<size_t>> combos(1);
+  for (const SweepAxis& axis : base.sweep) {
+    std::vector<std::vector<size_t>> next;
+    for (const auto& c : combos) {
+      for (size_t i = 0; i < axis.values.size(); ++i) {
+        next.push_back(c);
+        next.back().push_back(i);
+      }
+    }
+    combos = std::move(next);
+  }
+  std::vector<SweepPoint> points;
+  std::vector<core::Problem> problems;
+  std::map<std::string, bool> reported;  // one problem per axis value
+  for (const auto& combo : combos) {
+    YAML::Node point = YAML::Clone(root);
+    SweepPoint p;
+    int fault_axis = -1;  // the axis whose value is at fault, when one is
+    std::string fault;
+    for (size_t a = 0; a < combo.size(); ++a) {
+      const SweepAxis& axis = base.sweep[a];
+      p.params.emplace_back(axis.key, axis.values[combo[a]]);
+      if (fault_axis >= 0) continue;
+      try {
+        SetDotted(point, axis.key, YAML::Load(axis.values[combo[a]]));
+      } catch (const std::exception& e) {
+        fault_axis = static_cast<int>(a), fault = e.what();
+      }
+    }
+    YAML::Emitter out;
+    out << point;
+    p.scenario_yaml = std::string(out.c_str()) + "\n";
+    if (fault_axis < 0) {
+      try {
+        const Scenario s = ParseScenario(p.scenario_yaml, file.string());
+        char id[17];
+        std::snprintf(id, sizeof(id), "%016llx",
+                      static_cast<unsigned long long>(core::Fnv1a64(ResolvedScenarioYaml(s))));
+        p.id = id;
+      } catch (const core::InputError& e) {
+        // Blame the axis whose key the problem names (or a section of it), else the first.
+        const core::Problem& first = e.problems().front();
+        fault_axis = 0;
+        for (size_t a = 0; a < base.sweep.size(); ++a) {
+          const std::string& key = base.sweep[a].key;
+          if (first.key == key || first.key.rfind(key + ".", 0) == 0 || key.rfind(first.key + ".", 0) == 0) {
+            fault_axis = static_cast<int>(a);
+          }
+        }
+        fault = (first.key.empty() || first.key == base.sweep[static_cast<size_t>(fault_axis)].key ? ""
+                                                                                                    : first.key + ": ") +
+                first.message;
+      }
+    }
+    if (fault_axis >= 0) {
+      const SweepAxis& axis = base.sweep[static_cast<size_t>(fault_axis)];
+      const auto& [line, column] = axis.value_marks[combo[static_cast<size_t>(fault_axis)]];
+      std::string message = fault;
+      if (combo.size() > 1) {
+        std::string where;
+        for (const auto& [k, v] : p.params) where += (where.empty() ? "" : ", ") + k + "=" + v;
+        message += " (at the point " + where + ")";
+      }
+      if (!reported[fault]) problems.push_back(core::Problem{file.string(), line, column, "sweep." + axis.key, message});
+      reported[fault] = true;
+      continue;
+    }
+    points.push_back(std::move(p));
+  }
+  if (!problems.empty()) throw core::InputError(std::move(problems));
+  return points;
+}
+
+bool PointDone(const fs::path& point_dir) { return fs::exists(point_dir / "metrics.json"); }
+
+void WriteSweepSummary(const std::vector<SweepPoint>& points, const fs::path& sweep_dir) {
+  std::vector<std::string> metric_keys;
+  std::map<std::string, bool> known;
+  std::vector<std::map<std::string, std::string>> rows;
+  for (const SweepPoint& p : points) {
+    std::map<std::string, std::string> row;
+    const fs::path metrics = sweep_dir / p.id / "metrics.json";
+    if (PointDone(sweep_dir / p.id)) {
+      for (const auto& [key, value] : eval::FlattenMetrics(core::ReadFile(metrics), metrics.string())) {
+        if (!known[key]) metric_keys.push_back(key), known[key] = true;
+        row[key] = value;
+      }
+    }
+    rows.push_back(std::move(row));
+  }
+  std::string text = "point,status";
+  const std::vector<std::pair<std::string, std::string>> no_params;
+  const auto& params = points.empty() ? no_params : points.front().params;
+  for (const auto& [key, value] : params) text += "," + CsvField(key);
+  for (const std::string& key : metric_keys) text += "," + CsvField(key);
+  text += "\n";
+  for (size_t i = 0; i < points.size(); ++i) {
+    text += points[i].id + (PointDone(sweep_dir / points[i].id) ? ",done" : ",missing");
+    for (const auto& [key, value] : points[i].params) text += "," + CsvField(value);
+    for (const std::string& key : metric_keys) {
+      const auto it = rows[i].find(key);
+      text += "," + (it == rows[i].end() ? std::string() : CsvField(it->second));
+    }
+    text += "\n";
+  }
+  core::WriteFileAtomic(sweep_dir / "summary.csv", text);
+}
+
+SweepReport RunSweep(const std::vector<SweepPoint>& points, const fs::path& sweep_dir, int jobs,
+                     const std::string& program) {
+  SweepReport report;
+  report.points = static_cast<int>(points.size());
+  fs::create_directories(sweep_dir / ".inputs");
+  fs::create_directories(sweep_dir / "logs");
+  std::vector<const SweepPoint*> pending;
+  for (const SweepPoint& p : points) {
+    if (PointDone(sweep_dir / p.id)) {
+      ++report.already_done;
+      continue;
+    }
+    // What an interrupted run left: an unfinished folder, staging folders of killed processes.
+    fs::remove_all(sweep_dir / p.id);
+    for (const auto& entry : fs::directory_iterator(sweep_dir)) {
+      if (entry.path().filename().string().rfind("." + p.id + ".partial-", 0) == 0) fs::remove_all(entry.path());
+    }
+    core::WriteFileAtomic(sweep_dir / ".inputs" / (p.id + ".yaml"), p.scenario_yaml);
+    if (std::find_if(pending.begin(), pending.end(), [&](const SweepPoint* q) { return q->id == p.id; }) == pending.end()) {
+      pending.push_back(&p);
+    }
+  }
+  // Each process renders with its share of the cores unless the user chose (llvmpipe's threads).
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  const std::string render_threads = std::to_string(std::max(1u, cores / static_cast<unsigned>(std::max(1, jobs))));
+  std::map<pid_t, const SweepPoint*> running;
+  Progress progress;
+  size_t next = 0;
+  int finished = 0;
+  while (next < pending.size() || !running.empty()) {
+    while (next < pending.size() && static_cast<int>(running.size()) < jobs) {
+      const SweepPoint* p = pending[next++];
+      const std::string input = (sweep_dir / ".inputs" / (p->id + ".yaml")).string();
+      const std::string out = (sweep_dir / p->id).string(), log = (sweep_dir / "logs" / (p->id + ".log")).string();
+      const pid_t pid = ::fork();
+      if (pid < 0) throw core::RuntimeError("grove sweep: cannot start a process");
+      if (pid == 0) {
+        const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        if (fd >= 0) ::dup2(fd, STDOUT_FILENO), ::dup2(fd, STDERR_FILENO), ::close(fd);
+        ::setenv("LP_NUM_THREADS", render_threads.c_str(), /*overwrite=*/0);
+        ::execl(program.c_str(), "grove", "run", input.c_str(), "--out", out.c_str(), static_cast<char*>(nullptr));
+        ::_exit(127);
+      }
+      running[pid] = p;
+    }
+    int status = 0;
+    const pid_t pid = ::wait(&status);
+    if (pid < 0) break;
+    const auto it = running.find(pid);
+    if (it == running.end()) continue;
+    const SweepPoint* p = it->second;
+    running.erase(it);
+    ++report.ran;
+    const bool exited_ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+    if (!exited_ok || !PointDone(sweep_dir / p->id)) {
+      ++report.failed;
+      const std::string why = !WIFEXITED(status) ? "killed by signal " + std::to_string(WTERMSIG(status))
+                              : !exited_ok        ? "exit code " + std::to_string(WEXITSTATUS(status))
+                                                  : "wrote no metrics.json (no pipeline stage enabled?)";
+      report.failures.push_back(p->id + ": " + why + " (see logs/" + p->id + ".log)");
+    }
+    progress.Update("sweep points", ++finished, static_cast<int>(pending.size()));
+  }
+  progress.Done();
+  WriteSweepSummary(points, sweep_dir);
+  return report;
+}
+
+}  // namespace grove::app

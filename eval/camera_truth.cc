@@ -1,0 +1,89 @@
+#include "eval/camera_truth.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "core/error.h"
+#include "core/file_io.h"
+#include "core/recording.h"
+
+namespace grove::eval {
+namespace {
+
+core::Image& Frame(std::map<int, core::Image>& cache, const std::filesystem::path& folder, int frame) {
+  auto it = cache.find(frame);
+  if (it == cache.end()) {
+    char name[32];
+    std::snprintf(name, sizeof(name), "%06d.png", frame);
+    it = cache.emplace(frame, core::DecodePng(core::ReadFile(folder / name))).first;
+  }
+  return it->second;
+}
+
+// The nearest pixel centre, or nullopt outside the image.
+std::optional<std::pair<int, int>> PixelOf(const core::Image& image, const Eigen::Vector2d& pixel) {
+  const long u = std::lround(pixel.x()), v = std::lround(pixel.y());
+  if (!std::isfinite(pixel.x()) || !std::isfinite(pixel.y()) || u < 0 || v < 0 || u >= image.width ||
+      v >= image.height) {
+    return std::nullopt;
+  }
+  return std::make_pair(static_cast<int>(u), static_cast<int>(v));
+}
+
+}  // namespace
+
+CameraTruth::CameraTruth(const std::filesystem::path& run_dir)
+    : run_dir_(run_dir), camera_(core::ReadIntrinsics(run_dir / "camera/intrinsics.yaml")) {
+  const std::filesystem::path file = run_dir / "truth/camera_poses.tum";
+  poses_ = core::ParseTum(core::ReadFile(file), file.string());
+}
+
+const core::Rigid3d& CameraTruth::WorldFromCamera(int frame) const {
+  if (frame < 0 || frame >= frames()) {
+    throw core::RuntimeError("truth/camera_poses.tum has no frame " + std::to_string(frame));
+  }
+  return poses_[static_cast<size_t>(frame)].pose;
+}
+
+std::optional<Eigen::Vector3d> CameraTruth::PointAt(int frame, const Eigen::Vector2d& pixel) {
+  core::Image& depth = Frame(depth_, run_dir_ / "truth/depth", frame);
+  const auto uv = PixelOf(depth, pixel);
+  if (!uv) return std::nullopt;
+  const double z = *depth.Pixel16(uv->first, uv->second) / 1000.0;
+  // The ray through the pixel centre: the depth was rendered there.
+  const auto ray = camera_.BackProject(Eigen::Vector2d(uv->first, uv->second));
+  if (z <= 0.0 || !ray) return std::nullopt;
+  return WorldFromCamera(frame) * (*ray * (z / ray->z()));
+}
+
+std::uint32_t CameraTruth::IdAt(int frame, const Eigen::Vector2d& pixel) {
+  core::Image& ids = Frame(ids_, run_dir_ / "truth/ids", frame);
+  const auto uv = PixelOf(ids, pixel);
+  if (!uv) return 0;
+  const std::uint8_t* p = ids.Pixel8(uv->first, uv->second);
+  return static_cast<std::uint32_t>(p[0]) | static_cast<std::uint32_t>(p[1]) << 8 |
+         static_cast<std::uint32_t>(p[2]) << 16 | static_cast<std::uint32_t>(p[3]) << 24;
+}
+
+std::vector<core::PixelMatch> TrueMatches(CameraTruth& truth, int frame, const std::vector<Eigen::Vector2d>& candidates) {
+  std::vector<core::PixelMatch> out;
+  const core::Rigid3d camera2_from_world = truth.WorldFromCamera(frame + 1).Inverse();
+  for (const Eigen::Vector2d& c : candidates) {
+    const Eigen::Vector2d p1 = c.array().round();
+    const auto world = truth.PointAt(frame, p1);
+    if (!world) continue;
+    const Eigen::Vector3d in2 = camera2_from_world * *world;
+    const auto p2 = truth.camera().Project(in2);
+    if (!p2) continue;
+    // Visible in frame 2: the depth there is this surface's (16-bit mm, a 1 cm + 2 % band).
+    const auto seen = truth.PointAt(frame + 1, *p2);
+    if (!seen) continue;
+    const double seen_z = (camera2_from_world * *seen).z();
+    if (std::abs(seen_z - in2.z()) > 0.01 + 0.02 * in2.z()) continue;
+    out.push_back({p1, *p2});
+  }
+  return out;
+}
+
+}  // namespace grove::eval

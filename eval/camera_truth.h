@@ -1,0 +1,45 @@
+// The camera side of a Recording's truth/: true poses, depth and ids per frame, loaded on demand.
+// What only a simulator knows about each pixel: the surface point it sees and what that is.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <vector>
+
+#include "core/camera_model.h"
+#include "core/png.h"
+#include "core/reconstruction.h"
+#include "core/tum.h"
+
+namespace grove::eval {
+
+class CameraTruth {
+ public:
+  // Reads camera/intrinsics.yaml and truth/camera_poses.tum under `run_dir`; depth and ids later.
+  explicit CameraTruth(const std::filesystem::path& run_dir);
+
+  const core::CameraModel& camera() const { return camera_; }
+  int frames() const { return static_cast<int>(poses_.size()); }
+  const core::Rigid3d& WorldFromCamera(int frame) const;
+  // The world point seen at the nearest pixel centre, or nullopt for sky / outside the image.
+  std::optional<Eigen::Vector3d> PointAt(int frame, const Eigen::Vector2d& pixel);
+  // The 32-bit id at the nearest pixel centre (0 = sky or outside).
+  std::uint32_t IdAt(int frame, const Eigen::Vector2d& pixel);
+
+ private:
+  std::filesystem::path run_dir_;
+  core::CameraModel camera_;
+  std::vector<core::StampedPose> poses_;
+  std::map<int, core::Image> depth_, ids_;
+};
+
+// The truth-correspondence control: each candidate pixel of `frame` (rounded to its pixel centre)
+// that sees a surface, carried by the true depth and poses into `frame + 1` where that surface is
+// visible there too (not occluded, inside the image). The algorithms get these as matches, so a
+// sweep can separate the reconstruction method from the matcher.
+std::vector<core::PixelMatch> TrueMatches(CameraTruth& truth, int frame, const std::vector<Eigen::Vector2d>& candidates);
+
+}  // namespace grove::eval

@@ -1,0 +1,35 @@
+# The dissertation's comparison (ch. 8): the 8-point algorithm, which recovers the motion from the
+# images, against Plücker-line triangulation from the arm's reported poses, with noise on the
+# feature coordinates, integer rounding and an error in the reported pose. The harvest arm scans a
+# 0.4 m × 0.3 m canopy patch from 15 in (0.38 m) in 20 stop-and-shoot images 10 cm apart.
+#
+# Correspondences come from the truth (features: truth): a pixel grid matched by the true geometry,
+# so every error below is the method's, not the matcher's. Run with
+#   grove sweep scenarios/eight_point_vs_plucker.yaml && grove figures results/eight_point_vs_plucker/sweep
+name: eight_point_vs_plucker
+seed: 7
+grove:
+  rows: 1
+  trees_per_row: 1
+  canopy: {height_m: [2.4, 2.4], radius_m: [1.35, 1.35]}
+  leaves: {area_density_m2_per_m3: 8.0, shell_depth_m: 0.3}   # a closed outer canopy at 15 in
+platform:
+  type: arm
+  arm:
+    base_x_m: 0.0
+    base_y_m: -2.9
+    base_z_m: 0.5
+    base_yaw_deg: 90
+    camera_mount: {x_m: 0.0, y_m: 0.05, z_m: 0.04}
+    path: {tree: 1, width_m: 0.4, height_m: 0.3, shots: 20, standoff_m: 0.38, stop_s: 3,
+           max_step_in: 10, joint_speed_rad_s: 0.6}
+    reported_pose_error: {position_m: 0.0, rotation_deg: 0.0}
+sensors:
+  camera: {preset: dissertation_table_8_1, image_noise_sigma: 2.0}
+pipeline:
+  reconstruct: {enabled: true, features: truth, truth_grid_px: 12, pixel_noise: uniform,
+                pixel_noise_px: 0, integer_pixels: false}
+sweep:
+  pipeline.reconstruct.pixel_noise_px: [0, 0.5, 1, 2, 4]        # ± px, uniform (the dissertation's ±4 px)
+  pipeline.reconstruct.integer_pixels: [false, true]           # the round-off experiment
+  platform.arm.reported_pose_error.position_m: [0, 0.01, 0.03, 0.076]   # 0.076 m = the 3 in measured

@@ -1,0 +1,141 @@
+// A harvest sweep end to end through the command: a small arm Recording per point, reconstructed
+// from truth correspondences and scored; summary.csv, resuming, a failing point, the figures.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "core/file_io.h"
+#include "eval/metrics_json.h"
+#include "support/test_support.h"
+
+namespace grove {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kSweep = R"(name: sweep_small
+seed: 3
+grove:
+  rows: 1
+  trees_per_row: 1
+  canopy: {height_m: [2.4, 2.4], radius_m: [1.35, 1.35]}
+  leaves: {area_density_m2_per_m3: 8.0}
+platform:
+  type: arm
+  arm: {base_x_m: 0, base_y_m: -2.9, base_z_m: 0.5, base_yaw_deg: 90,
+        path: {tree: 1, width_m: 0.2, height_m: 0.1, shots: 4, stop_s: 1}}
+sensors:
+  camera: {preset: dissertation_table_8_1}
+pipeline:
+  reconstruct: {enabled: true, features: truth, truth_grid_px: 16, pixel_noise: uniform}
+sweep:
+  pipeline.reconstruct.pixel_noise_px: [0, 2]
+)";
+
+std::map<std::string, double> Metrics(const fs::path& file) {
+  std::map<std::string, double> out;
+  for (const auto& [key, value] : eval::FlattenMetrics(core::ReadFile(file), file.string())) {
+    out[key] = std::strtod(value.c_str(), nullptr);
+  }
+  return out;
+}
+
+std::vector<std::vector<std::string>> Csv(const fs::path& file) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(core::ReadFile(file));
+  for (std::string line; std::getline(in, line);) {
+    rows.emplace_back();
+    std::istringstream fields(line);
+    for (std::string f; std::getline(fields, f, ',');) rows.back().push_back(f);
+  }
+  return rows;
+}
+
+TEST(SweepTest, HarvestSweepScoresResumesAndDraws) {
+  testing::ScratchDir dir;
+  std::ofstream(dir.path() / "s.yaml") << kSweep;
+  const auto first = testing::RunGrove("sweep s.yaml -j 2 --out sw", dir.path());
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  EXPECT_EQ(first.out, "sw/summary.csv\n");
+  EXPECT_NE(first.err.find("sweep_small: 2 points: 0 already done, 2 run, 0 failed; 2 at a time"), std::string::npos)
+      << first.err;
+  const auto rows = Csv(dir.path() / "sw/summary.csv");
+  ASSERT_EQ(rows.size(), 3u);
+  ASSERT_GE(rows[0].size(), 4u);
+  EXPECT_EQ(rows[0][0], "point");
+  EXPECT_EQ(rows[0][1], "status");
+  EXPECT_EQ(rows[0][2], "pipeline.reconstruct.pixel_noise_px");
+  EXPECT_EQ(rows[0][3], "recon.dlt.rms_error_m");
+  EXPECT_EQ(rows[1][1], "done");
+  EXPECT_EQ(rows[1][2], "0");
+  EXPECT_EQ(rows[2][2], "2");
+  const std::string exact_id = rows[1][0], noisy_id = rows[2][0];
+  EXPECT_EQ(exact_id.size(), 16u);
+  EXPECT_NE(exact_id, noisy_id);
+
+  // The harvest Recording, reconstructed and scored: exact without noise, every method; with ±2 px
+  // the methods with known poses stay at millimetres (the range is about 0.45 m).
+  const auto exact = Metrics(dir.path() / "sw" / exact_id / "metrics.json");
+  for (const char* m : {"plucker", "dlt", "eight_point", "eight_point_ransac", "opencv_5pt"}) {
+    EXPECT_LT(exact.at(std::string("recon.") + m + ".rms_error_m"), 1e-9) << m;
+    EXPECT_GT(exact.at(std::string("recon.") + m + ".points"), 300) << m;
+  }
+  const auto noisy = Metrics(dir.path() / "sw" / noisy_id / "metrics.json");
+  EXPECT_GT(noisy.at("recon.plucker.median_error_m"), 1e-4);
+  EXPECT_LT(noisy.at("recon.plucker.median_error_m"), 0.02);
+  EXPECT_EQ(noisy.at("recon.plucker.reconstructed_fraction"), 1.0);
+  EXPECT_GT(noisy.at("recon.plucker.reprojection_rms_px"), 0.5);
+
+  // Nothing to do the second time; a point whose metrics are gone (and a killed run's staging
+  // folder) is redone alone, to the same bytes, at another process count.
+  const auto again = testing::RunGrove("sweep s.yaml --out sw", dir.path());
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_NE(again.err.find("2 points: 2 already done, 0 run, 0 failed"), std::string::npos) << again.err;
+  const std::string before = core::ReadFile(dir.path() / "sw" / noisy_id / "metrics.json");
+  fs::remove(dir.path() / "sw" / noisy_id / "metrics.json");
+  fs::create_directories(dir.path() / "sw" / ("." + noisy_id + ".partial-99999"));
+  const auto resumed = testing::RunGrove("sweep s.yaml -j 1 --out sw", dir.path());
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_NE(resumed.err.find("2 points: 1 already done, 1 run, 0 failed; 1 at a time"), std::string::npos)
+      << resumed.err;
+  EXPECT_EQ(core::ReadFile(dir.path() / "sw" / noisy_id / "metrics.json"), before);
+  EXPECT_FALSE(fs::exists(dir.path() / "sw" / ("." + noisy_id + ".partial-99999")));
+
+  // Figures from the files alone, the same SVG bytes each time.
+  const auto figures = testing::RunGrove("figures sw", dir.path());
+  ASSERT_EQ(figures.exit_code, 0) << figures.err;
+  for (const char* f : {"error_vs_pixel_noise_px.png", "error_vs_pixel_noise_px.svg", "reconstruction_pixel_noise_px.png",
+                        "reconstruction_pixel_noise_px.svg"}) {
+    EXPECT_TRUE(fs::exists(dir.path() / "sw/figures" / f)) << f;
+  }
+  EXPECT_EQ(core::ReadFile(dir.path() / "sw/figures/error_vs_pixel_noise_px.png").substr(1, 3), "PNG");
+  const std::string svg = core::ReadFile(dir.path() / "sw/figures/error_vs_pixel_noise_px.svg");
+  ASSERT_EQ(testing::RunGrove("figures sw", dir.path()).exit_code, 0);
+  EXPECT_EQ(core::ReadFile(dir.path() / "sw/figures/error_vs_pixel_noise_px.svg"), svg);
+  const auto run_figures = testing::RunGrove("figures sw/" + exact_id, dir.path());
+  ASSERT_EQ(run_figures.exit_code, 0) << run_figures.err;
+  EXPECT_TRUE(fs::exists(dir.path() / "sw" / exact_id / "figures/recon_errors.svg"));
+  EXPECT_TRUE(fs::exists(dir.path() / "sw" / exact_id / "figures/reconstruction.png"));
+}
+
+TEST(SweepTest, APointThatFailsIsReportedAndLeftMissing) {
+  testing::ScratchDir dir;
+  std::string yaml = kSweep;
+  yaml.replace(yaml.find("pipeline.reconstruct.pixel_noise_px: [0, 2]"), 44, "platform.arm.path.tree: [7]");
+  std::ofstream(dir.path() / "s.yaml") << yaml;
+  const auto r = testing::RunGrove("sweep s.yaml --out sw", dir.path());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find(": exit code 2 (see logs/"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("1 points: 0 already done, 1 run, 1 failed"), std::string::npos) << r.err;
+  const auto rows = Csv(dir.path() / "sw/summary.csv");
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[1][1], "missing");
+  const std::string log = core::ReadFile(dir.path() / "sw/logs" / (rows[1][0] + ".log"));
+  EXPECT_NE(log.find("platform.arm.path.tree: tree 7 is not in the grove"), std::string::npos) << log;
+}
+
+}  // namespace
+}  // namespace grove
