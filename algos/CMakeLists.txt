@@ -1,6 +1,7 @@
 add_library(grove_algos
   features/matching.cc
   recon/eight_point.cc
+  recon/interest_points.cc
   recon/opencv_baselines.cc
   recon/plucker_triangulation.cc
   recon/two_view_pipeline.cc

@@ -24,11 +24,12 @@ std::string RunPipeline(const Scenario& scenario, const std::filesystem::path& r
     }
     matcher = [&truth, grid](int k, const core::Image&, const core::Image&) { return eval::TrueMatches(truth, k, grid); };
   }
-  const auto results = algos::ReconstructPairs(recording, options, scenario.seed, matcher);
+  std::map<std::string, int> events;
+  const auto results = algos::ReconstructPairs(recording, options, scenario.seed, matcher, &events);
   const auto scores = eval::ScoreReconstruction(results, truth);
   std::filesystem::create_directories(run_dir / "recon");
   eval::WriteReconVertices(scores, run_dir / "recon/vertices.csv");
-  eval::WriteReconMetrics(scores, run_dir / "metrics.json");
+  eval::WriteReconMetrics(scores, run_dir / "metrics.json", events);
   char text[200];
   std::snprintf(text, sizeof(text), "; recon (%s) median error plucker %.4f m, 8-point %.4f m over %d / %d vertices",
                 options.features.c_str(), scores.at("plucker").median_error_m,

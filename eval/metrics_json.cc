@@ -34,7 +34,8 @@ std::vector<std::pair<std::string, std::string>> FlattenMetrics(const std::strin
   return out;
 }
 
-void WriteReconMetrics(const std::map<std::string, ReconScore>& scores, const std::filesystem::path& file) {
+void WriteReconMetrics(const std::map<std::string, ReconScore>& scores, const std::filesystem::path& file,
+                       const std::map<std::string, int>& interest_point_events) {
   nlohmann::ordered_json recon = nlohmann::ordered_json::object();
   for (const auto& [name, s] : scores) {
     nlohmann::ordered_json m;
@@ -61,6 +62,11 @@ void WriteReconMetrics(const std::map<std::string, ReconScore>& scores, const st
   }
   nlohmann::ordered_json root;
   root["recon"] = recon;
+  if (!interest_point_events.empty()) {
+    nlohmann::ordered_json events = nlohmann::ordered_json::object();
+    for (const auto& [name, n] : interest_point_events) events[name] = n;
+    root["interest_points"] = events;
+  }
   core::WriteFileAtomic(file, root.dump(2) + "\n");
 }
 

@@ -27,28 +27,43 @@ double Rms(const std::vector<double>& v) {
 
 double Finite(double e) { return std::isfinite(e) ? e : 1e9; }
 
-// Per pair: the similarity that maps the estimates onto the truth, then the residuals.
+// Per pair: the similarity that maps the estimates onto the truth, then the residuals. The fit is
+// trimmed (refit on the residuals within twice their median, a few rounds) so that a handful of
+// wild vertices cannot bend the similarity that the rest agree on.
 std::vector<double> AlignedErrors(const std::vector<ScoredVertex>& vertices, int* aligned_pairs) {
   std::map<int, std::vector<const ScoredVertex*>> by_pair;
   for (const ScoredVertex& v : vertices) by_pair[v.frame].push_back(&v);
   std::vector<double> errors;
   for (const auto& [frame, group] : by_pair) {
     if (group.size() < 4) continue;
-    Eigen::Matrix3Xd src(3, group.size()), dst(3, group.size());
     bool finite = true;
-    for (size_t i = 0; i < group.size(); ++i) {
-      src.col(static_cast<Eigen::Index>(i)) = group[i]->estimate;
-      dst.col(static_cast<Eigen::Index>(i)) = group[i]->truth;
-      finite = finite && group[i]->estimate.allFinite() && group[i]->estimate.norm() < 1e6;
+    for (const ScoredVertex* v : group) finite = finite && v->estimate.allFinite() && v->estimate.norm() < 1e6;
+    if (!finite) continue;
+    std::vector<char> use(group.size(), 1);
+    Eigen::Matrix4d t = Eigen::Matrix4d::Identity();
+    std::vector<double> residuals(group.size());
+    bool fitted = false;
+    for (int round = 0; round < 4; ++round) {
+      const auto n = static_cast<Eigen::Index>(std::count(use.begin(), use.end(), 1));
+      if (n < 4) break;
+      Eigen::Matrix3Xd src(3, n), dst(3, n);
+      Eigen::Index c = 0;
+      for (size_t i = 0; i < group.size(); ++i) {
+        if (use[i]) src.col(c) = group[i]->estimate, dst.col(c) = group[i]->truth, ++c;
+      }
+      if ((src.colwise() - src.rowwise().mean()).norm() < 1e-9) break;  // collapsed: no similarity
+      const Eigen::Matrix4d next = Eigen::umeyama(src, dst, /*with_scaling=*/true);
+      if (!next.allFinite()) break;
+      t = next, fitted = true;
+      for (size_t i = 0; i < group.size(); ++i) {
+        residuals[i] = (t.topLeftCorner<3, 3>() * group[i]->estimate + t.topRightCorner<3, 1>() - group[i]->truth).norm();
+      }
+      const double limit = 2.0 * Quantile(residuals, 0.5);
+      for (size_t i = 0; i < group.size(); ++i) use[i] = residuals[i] <= limit;
     }
-    const Eigen::Vector3d mean = src.rowwise().mean();
-    if (!finite || (src.colwise() - mean).norm() < 1e-9) continue;  // collapsed: no similarity
-    const Eigen::Matrix4d t = Eigen::umeyama(src, dst, /*with_scaling=*/true);
-    if (!t.allFinite()) continue;
+    if (!fitted) continue;
     ++*aligned_pairs;
-    for (Eigen::Index i = 0; i < src.cols(); ++i) {
-      errors.push_back(Finite((t.topLeftCorner<3, 3>() * src.col(i) + t.topRightCorner<3, 1>() - dst.col(i)).norm()));
-    }
+    for (double r : residuals) errors.push_back(Finite(r));
   }
   return errors;
 }

@@ -51,8 +51,10 @@ std::map<std::string, ReconScore> ScoreReconstruction(const std::map<std::string
 std::map<std::string, ReconScore> ScoreReconstruction(const std::map<std::string, core::MethodResult>& results,
                                                       const std::filesystem::path& run_dir);
 
-// Writes metrics.json: {"recon": {method: {…_m, …}}} with every key carrying its unit.
-void WriteReconMetrics(const std::map<std::string, ReconScore>& scores, const std::filesystem::path& file);
+// Writes metrics.json: {"recon": {method: {…_m, …}}} with every key carrying its unit, and the
+// interest-point manager's event counts as {"interest_points": {event: n}} when there are any.
+void WriteReconMetrics(const std::map<std::string, ReconScore>& scores, const std::filesystem::path& file,
+                       const std::map<std::string, int>& interest_point_events = {});
 // Writes every scored vertex: method, frame, id, estimate, truth, error (recon/vertices.csv).
 void WriteReconVertices(const std::map<std::string, ReconScore>& scores, const std::filesystem::path& file);
 

@@ -92,6 +92,23 @@ std::vector<Eigen::Vector2d> DetectCorners(const core::Image& frame, const Match
   return out;
 }
 
+std::vector<std::optional<Eigen::Vector2d>> TrackPoints(const core::Image& frame1, const core::Image& frame2,
+                                                        const std::vector<Eigen::Vector2d>& points,
+                                                        const MatchingOptions& o) {
+  std::vector<std::optional<Eigen::Vector2d>> out(points.size());
+  if (points.empty()) return out;
+  std::vector<cv::Point2f> from, to;
+  for (const Eigen::Vector2d& p : points) from.emplace_back(static_cast<float>(p.x()), static_cast<float>(p.y()));
+  std::vector<unsigned char> status;
+  std::vector<float> error;
+  cv::calcOpticalFlowPyrLK(Grey(frame1), Grey(frame2), from, to, status, error, cv::Size(o.lk_window_px, o.lk_window_px),
+                           3);
+  for (size_t i = 0; i < points.size(); ++i) {
+    if (status[i]) out[i] = Eigen::Vector2d(to[i].x, to[i].y);
+  }
+  return out;
+}
+
 std::vector<Match> MatchFrames(const core::Image& frame1, const core::Image& frame2, const MatchingOptions& options) {
   const cv::Mat a = Grey(frame1), b = Grey(frame2);
   return options.features == "harris" ? TrackHarris(a, b, options) : MatchDescriptors(a, b, options);

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,11 @@ using Match = core::PixelMatch;  // pixel coordinates in each frame (as delivere
 
 // Harris corners of one frame (count, quality and minimum distance of the options).
 std::vector<Eigen::Vector2d> DetectCorners(const core::Image& frame, const MatchingOptions& options);
+
+// Pyramidal Lucas–Kanade from frame1 to frame2 for each point; nullopt where the tracker lost it.
+std::vector<std::optional<Eigen::Vector2d>> TrackPoints(const core::Image& frame1, const core::Image& frame2,
+                                                        const std::vector<Eigen::Vector2d>& points,
+                                                        const MatchingOptions& options);
 
 // Frames as RGB8 or grey images of the same size.
 std::vector<Match> MatchFrames(const core::Image& frame1, const core::Image& frame2, const MatchingOptions& options);

@@ -2,8 +2,10 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include "algos/recon/eight_point.h"
+#include "algos/recon/interest_points.h"
 #include "algos/recon/opencv_baselines.h"
 #include "algos/recon/plucker_triangulation.h"
 #include "core/error.h"
@@ -28,10 +30,14 @@ void ReconstructOptions::Visit(core::FieldVisitor& v) {
   v.Real("ransac_threshold_px", ransac_threshold_px, 0.01, 100.0);
   v.Integer("max_pairs", max_pairs, 0, 100000);
   v.Integer("truth_grid_px", truth_grid_px, 2, 256);
+  v.Boolean("manage_points", manage_points);
+  v.Real("max_reprojection_px", max_reprojection_px, 0.01, 1000.0);
+  v.Require(!manage_points || features == "harris", "manage_points", "needs features: harris (points tracked by Lucas–Kanade)");
 }
 
 std::map<std::string, core::MethodResult> ReconstructPairs(const core::CameraRecording& rec, const ReconstructOptions& o,
-                                                      std::uint64_t seed, const PairMatcher& matcher) {
+                                                      std::uint64_t seed, const PairMatcher& matcher,
+                                                      std::map<std::string, int>* interest_point_events) {
   if (o.features == "truth" && !matcher) {
     throw core::RuntimeError("ReconstructPairs: features 'truth' needs the caller's matcher");
   }
@@ -43,15 +49,39 @@ std::map<std::string, core::MethodResult> ReconstructPairs(const core::CameraRec
   matching.features = o.features;
   const int pairs = static_cast<int>(rec.frames.size()) - 1;
   const bool uniform = o.pixel_noise == "uniform";
+  InterestPointOptions managed;
+  managed.width = camera.width, managed.height = camera.height;
+  managed.min_distance_px = matching.harris_min_distance_px;
+  managed.max_reprojection_px = o.max_reprojection_px;
+  InterestPointManager manager(managed);
   core::Image next;
   for (int k = 0; k < pairs && (o.max_pairs == 0 || k < o.max_pairs); ++k) {
     const core::Image a = k == 0 ? core::DecodePng(core::ReadFile(rec.frames[k])) : next;
     next = core::DecodePng(core::ReadFile(rec.frames[k + 1]));
-    std::vector<Match> matches = matcher ? matcher(k, a, next) : MatchFrames(a, next, matching);
+    std::vector<Match> matches;
+    std::vector<int> match_ids;  // the manager's ids, with manage_points
+    if (o.manage_points) {
+      if (k == 0) manager.Select(0, DetectCorners(a, matching));
+      std::vector<int> ids;
+      std::vector<Eigen::Vector2d> from;
+      for (const auto& [id, p] : manager.interest_points()) ids.push_back(id), from.push_back(p.pixel);
+      const auto to = TrackPoints(a, next, from, matching);
+      std::map<int, Eigen::Vector2d> tracked;
+      for (size_t i = 0; i < ids.size(); ++i) {
+        if (to[i]) tracked[ids[i]] = *to[i];
+      }
+      manager.Track(k + 1, tracked);
+      for (size_t i = 0; i < ids.size(); ++i) {
+        if (to[i] && manager.interest_points().count(ids[i])) matches.push_back({from[i], *to[i]}), match_ids.push_back(ids[i]);
+      }
+    } else {
+      matches = matcher ? matcher(k, a, next) : MatchFrames(a, next, matching);
+    }
     const std::vector<char> keep = DominantFlowInliers(matches);
     // The feature coordinates as the experiment asks: noisy and/or rounded.
     core::Rng rng = core::Rng::Stream(seed, "algos.recon.pixel_noise", static_cast<std::uint64_t>(k));
-    std::vector<Match> detected;  // as matched, before the experiment's noise
+    std::vector<Match> detected, measured;  // as matched; as the experiment delivers them
+    std::vector<int> detected_ids;
     std::vector<Eigen::Vector2d> x1, x2;
     for (size_t i = 0; i < matches.size(); ++i) {
       if (!keep[i]) continue;
@@ -65,6 +95,8 @@ std::map<std::string, core::MethodResult> ReconstructPairs(const core::CameraRec
       const auto u = camera.Undistort(camera.PixelToNormalized(p)), w = camera.Undistort(camera.PixelToNormalized(q));
       if (!u || !w) continue;
       detected.push_back(matches[i]);
+      measured.push_back({p, q});
+      if (o.manage_points) detected_ids.push_back(match_ids[i]);
       x1.push_back(*u);
       x2.push_back(*w);
     }
@@ -83,6 +115,20 @@ std::map<std::string, core::MethodResult> ReconstructPairs(const core::CameraRec
       } else {
         ++plucker.failures[t.status == TriangulationStatus::kNearParallel ? "near_parallel" : "behind_camera"];
       }
+    }
+    if (o.manage_points) {
+      // The robot's own check: each Plücker vertex reprojected by the reported poses into both
+      // views, against the pixels it was made from; then new points for the ones gone.
+      std::map<int, double> reprojection;
+      for (size_t i = 0; i < x1.size(); ++i) {
+        const TriangulatedPoint t = TriangulatePlucker(world_from_1, x1[i], world_from_2, x2[i]);
+        const auto r1 = camera.Project(world_from_1.Inverse() * t.point);
+        const auto r2 = camera.Project(world_from_2.Inverse() * t.point);
+        reprojection[detected_ids[i]] = t.ok() && r1 && r2 ? std::max((*r1 - measured[i].p1).norm(), (*r2 - measured[i].p2).norm())
+                                                           : std::numeric_limits<double>::infinity();
+      }
+      manager.Reproject(k + 1, reprojection);
+      manager.Select(k + 1, DetectCorners(next, matching));
     }
     // DLT from the same poses.
     core::MethodResult& dlt = out["dlt"];
@@ -127,6 +173,12 @@ std::map<std::string, core::MethodResult> ReconstructPairs(const core::CameraRec
         if (f.inlier_mask[i] && f.points_in_camera1[i].z() > 0) add(five, i, world_from_1 * f.points_in_camera1[i]);
       }
     }
+  }
+  if (interest_point_events && o.manage_points) {
+    static const char* const kNames[] = {"selected",          "removed_lost", "removed_overlap", "removed_edge",
+                                         "removed_reprojection", "candidate",  "base_selected",   "base_removed"};
+    for (const char* name : kNames) (*interest_point_events)[name] = 0;
+    for (const PointEventRecord& e : manager.events()) ++(*interest_point_events)[kNames[static_cast<int>(e.event)]];
   }
   return out;
 }

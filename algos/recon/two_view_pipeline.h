@@ -25,6 +25,10 @@ struct ReconstructOptions {
   double ransac_threshold_px = 1.0;    // Sampson distance for the RANSAC variants
   int max_pairs = 0;                   // 0: every consecutive pair
   int truth_grid_px = 12;              // features: truth — candidate pixels on a grid this fine
+  // features: harris — track one managed point set through the sequence (the dissertation's
+  // interest-point manager, Fig 8-3) instead of detecting afresh in every pair.
+  bool manage_points = false;
+  double max_reprojection_px = 4.84;   // manage_points: its removal threshold (0.015 in on the CCD)
   void Visit(core::FieldVisitor& v);
 };
 
@@ -33,9 +37,11 @@ struct ReconstructOptions {
 using PairMatcher = std::function<std::vector<Match>(int k, const core::Image& frame_k, const core::Image& frame_k1)>;
 
 // Keys: plucker, dlt, eight_point, eight_point_ransac, opencv_5pt. Each vertex is tied to its
-// pixels in its pair. `matcher` replaces MatchFrames (required for features: truth).
+// pixels in its pair. `matcher` replaces MatchFrames (required for features: truth). With
+// manage_points, `interest_point_events` (if given) receives the manager's event counts by name.
 std::map<std::string, core::MethodResult> ReconstructPairs(const core::CameraRecording& recording,
                                                       const ReconstructOptions& options, std::uint64_t seed,
-                                                      const PairMatcher& matcher = {});
+                                                      const PairMatcher& matcher = {},
+                                                      std::map<std::string, int>* interest_point_events = nullptr);
 
 }  // namespace grove::algos

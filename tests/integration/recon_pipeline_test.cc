@@ -30,14 +30,14 @@ TEST(ReconPipelineTest, GroundFromAboveIsReconstructedToMillimetres) {
   c.image_noise_sigma = 1.0;
   sensors::CameraRenderer renderer(grove, c);
   sensors::CameraRecorder recorder(dir.path(), renderer.model());
-  for (int k = 0; k < 4; ++k) {  // 1.2 m up, looking straight down, 8 cm apart
+  for (int k = 0; k < 7; ++k) {  // 1.2 m up, looking straight down, 8 cm apart
     const core::Rigid3d pose =
         core::WorldFromCameraLooking(Eigen::Vector3d(0.08 * k, 0.0, 1.2), 0.0, std::numbers::pi / 2, 0.0);
     recorder.Add(k, k, renderer.Render(pose, 1, static_cast<std::uint64_t>(k)), pose, pose);
   }
   recorder.Finish();
   const core::CameraRecording recording = core::LoadCameraRecording(dir.path());
-  ASSERT_EQ(recording.frames.size(), 4u);
+  ASSERT_EQ(recording.frames.size(), 7u);
   algos::ReconstructOptions o;
   o.features = "harris";  // the dissertation's default; the smooth soil has too little contrast for SIFT
   const auto results = algos::ReconstructPairs(recording, o, 1);
@@ -57,6 +57,19 @@ TEST(ReconPipelineTest, GroundFromAboveIsReconstructedToMillimetres) {
   eval::WriteReconMetrics(scores, dir.path() / "metrics.json");
   EXPECT_TRUE(std::filesystem::exists(dir.path() / "metrics.json"));
 
+  // The same with one managed point set tracked through the sequence (Fig 8-3): points leave
+  // through the edge the flow moves them toward and are topped up; accuracy stays at millimetres.
+  algos::ReconstructOptions managed = o;
+  managed.manage_points = true;
+  std::map<std::string, int> events;
+  const auto tracked = eval::ScoreReconstruction(algos::ReconstructPairs(recording, managed, 1, {}, &events), dir.path());
+  EXPECT_GT(tracked.at("plucker").points, 350);  // of 300 kept, many lost at 50 px of flow a frame
+  EXPECT_LT(tracked.at("plucker").median_error_m, 0.004);
+  EXPECT_GT(events.at("selected"), 600);
+  EXPECT_GT(events.at("removed_edge"), 0);
+  EXPECT_GT(events.at("candidate"), 200);
+  EXPECT_GE(events.at("base_selected"), 8);  // once 4 reprojection samples have converged
+
   // The truth-correspondence control: a pixel grid matched by the true geometry. Without noise
   // every method is exact (the truth is the same 16-bit depth the matches came from).
   eval::CameraTruth truth(dir.path());
@@ -70,7 +83,7 @@ TEST(ReconPipelineTest, GroundFromAboveIsReconstructedToMillimetres) {
   });
   const auto exact_scores = eval::ScoreReconstruction(exact, truth);
   for (const char* m : {"plucker", "dlt", "opencv_5pt"}) {
-    EXPECT_GT(exact_scores.at(m).points, 3 * 1500) << m;  // 3 pairs, most of the 2120-pixel grid
+    EXPECT_GT(exact_scores.at(m).points, 6 * 1500) << m;  // 6 pairs, most of the 2120-pixel grid
     EXPECT_LT(exact_scores.at(m).rms_error_m, 1e-9) << m;
     EXPECT_LT(exact_scores.at(m).reprojection_rms_px, 1e-6) << m;
   }
@@ -78,7 +91,7 @@ TEST(ReconPipelineTest, GroundFromAboveIsReconstructedToMillimetres) {
   // null space of more than one dimension): a status per pair, no vertices.
   for (const char* m : {"eight_point", "eight_point_ransac"}) {
     EXPECT_EQ(exact_scores.at(m).points, 0) << m;
-    EXPECT_EQ(exact.at(m).failures.at("degenerate"), 3) << m;
+    EXPECT_EQ(exact.at(m).failures.at("degenerate"), 6) << m;
   }
 
   // A similarity applied to exact vertices: large raw error, none after the Umeyama alignment.
@@ -88,7 +101,7 @@ TEST(ReconPipelineTest, GroundFromAboveIsReconstructedToMillimetres) {
   const eval::ReconScore s = eval::ScoreReconstruction(moved, truth).at("plucker");
   EXPECT_GT(s.median_error_m, 0.1);
   EXPECT_LT(s.aligned_rms_error_m, 1e-9);
-  EXPECT_EQ(s.aligned_pairs, 3);
+  EXPECT_EQ(s.aligned_pairs, 6);
   // A missing truth/ file is named.
   std::filesystem::remove(dir.path() / "truth/camera_poses.tum");
   try {
