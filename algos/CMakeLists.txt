@@ -3,6 +3,7 @@ add_library(grove_algos
   recon/eight_point.cc
   recon/interest_points.cc
   recon/opencv_baselines.cc
+  recon/surface_grid.cc
   recon/plucker_triangulation.cc
   recon/two_view_pipeline.cc
 )

@@ -2,7 +2,9 @@
 
 #include <cstdio>
 
+#include "algos/recon/surface_grid.h"
 #include "core/file_io.h"
+#include "core/ply.h"
 #include "core/recording.h"
 #include "eval/camera_truth.h"
 #include "eval/recon_score.h"
@@ -29,6 +31,12 @@ std::string RunPipeline(const Scenario& scenario, const std::filesystem::path& r
   const auto scores = eval::ScoreReconstruction(results, truth);
   std::filesystem::create_directories(run_dir / "recon");
   eval::WriteReconVertices(scores, run_dir / "recon/vertices.csv");
+  for (const auto& [method, result] : results) {
+    if (result.surface.nu == 0) continue;
+    std::vector<Eigen::Vector3d> vertices;
+    const auto triangles = algos::GridTriangles(result.surface, &vertices);
+    core::WritePlyMesh(run_dir / "recon" / ("surface_" + method + ".ply"), vertices, triangles);
+  }
   eval::WriteReconMetrics(scores, run_dir / "metrics.json", events);
   char text[200];
   std::snprintf(text, sizeof(text), "; recon (%s) median error plucker %.4f m, 8-point %.4f m over %d / %d vertices",

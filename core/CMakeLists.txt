@@ -9,6 +9,7 @@ add_library(grove_core
   nmea.cc
   parallel.cc
   plucker.cc
+  ply.cc
   png.cc
   pose.cc
   recording.cc

@@ -49,6 +49,9 @@ void WriteReconMetrics(const std::map<std::string, ReconScore>& scores, const st
     m["aligned_pairs"] = s.aligned_pairs;
     m["reprojection_rms_px"] = s.reprojection_rms_px;
     m["behind_true_camera"] = s.behind_true_camera;
+    m["surface_rms_error_m"] = s.surface_rms_error_m;
+    m["surface_median_error_m"] = s.surface_median_error_m;
+    m["surface_cells"] = s.surface_cells;
     m["fruit_points"] = s.fruit_points;
     m["fruit_median_error_m"] = s.fruit_median_error_m;
     m["reconstructed_fraction"] = s.reconstructed_fraction;

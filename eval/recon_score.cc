@@ -68,6 +68,21 @@ std::vector<double> AlignedErrors(const std::vector<ScoredVertex>& vertices, int
   return errors;
 }
 
+// Cell by cell: the estimated grid's depth against the median depth of the true points there.
+std::vector<double> SurfaceErrors(const core::SurfaceGrid& g, const std::vector<ScoredVertex>& vertices) {
+  std::vector<double> errors;
+  if (g.nu == 0 || g.nv == 0) return errors;
+  std::map<size_t, std::vector<double>> truth;
+  for (const ScoredVertex& v : vertices) {
+    int i = 0, j = 0;
+    if (g.CellOf(v.truth, &i, &j)) truth[g.Index(i, j)].push_back((v.truth - g.origin).dot(g.w));
+  }
+  for (const auto& [cell, depths] : truth) {
+    if (g.defined[cell]) errors.push_back(Finite(std::abs(g.depth[cell] - Quantile(depths, 0.5))));
+  }
+  return errors;
+}
+
 }  // namespace
 
 std::map<std::string, ReconScore> ScoreReconstruction(const std::map<std::string, core::MethodResult>& results,
@@ -109,6 +124,10 @@ std::map<std::string, ReconScore> ScoreReconstruction(const std::map<std::string
     s.aligned_rms_error_m = Rms(aligned);
     s.aligned_median_error_m = Quantile(aligned, 0.5);
     s.reprojection_rms_px = Rms(reprojection);
+    const std::vector<double> surface = SurfaceErrors(result.surface, s.vertices);
+    s.surface_rms_error_m = Rms(surface);
+    s.surface_median_error_m = Quantile(surface, 0.5);
+    s.surface_cells = static_cast<int>(surface.size());
     s.fruit_points = static_cast<int>(fruit_errors.size());
     s.fruit_median_error_m = Quantile(fruit_errors, 0.5);
     s.reconstructed_fraction = s.attempted > 0 ? static_cast<double>(result.points.size()) / s.attempted : 0.0;

@@ -38,6 +38,11 @@ struct ReconScore {
   // detected and matched: image-space error in px.
   double reprojection_rms_px = 0.0;
   int behind_true_camera = 0;       // vertices with no reprojection (behind a true camera)
+  // The method's surface grid against the same grid of the true points of its vertices: the
+  // depth difference in every cell both define.
+  double surface_rms_error_m = 0.0;
+  double surface_median_error_m = 0.0;
+  int surface_cells = 0;
   int fruit_points = 0;             // vertices whose pixel sees fruit
   double fruit_median_error_m = 0.0;
   double reconstructed_fraction = 0.0;  // points / attempted

@@ -8,6 +8,7 @@
 #include "algos/recon/interest_points.h"
 #include "algos/recon/opencv_baselines.h"
 #include "algos/recon/plucker_triangulation.h"
+#include "algos/recon/surface_grid.h"
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/png.h"
@@ -32,6 +33,7 @@ void ReconstructOptions::Visit(core::FieldVisitor& v) {
   v.Integer("truth_grid_px", truth_grid_px, 2, 256);
   v.Boolean("manage_points", manage_points);
   v.Real("max_reprojection_px", max_reprojection_px, 0.01, 1000.0);
+  v.Real("surface_cell_m", surface_cell_m, 0.0, 10.0);
   v.Require(!manage_points || features == "harris", "manage_points", "needs features: harris (points tracked by Lucas–Kanade)");
 }
 
@@ -172,6 +174,18 @@ std::map<std::string, core::MethodResult> ReconstructPairs(const core::CameraRec
       for (size_t i = 0; i < x1.size(); ++i) {
         if (f.inlier_mask[i] && f.points_in_camera1[i].z() > 0) add(five, i, world_from_1 * f.points_in_camera1[i]);
       }
+    }
+  }
+  if (o.surface_cell_m > 0) {
+    // The grid faces the way the cameras looked, on average, as reported.
+    Eigen::Vector3d view = Eigen::Vector3d::Zero();
+    for (const core::StampedPose& p : rec.reported_poses) view += p.pose.rotation * Eigen::Vector3d::UnitZ();
+    SurfaceGridOptions grid;
+    grid.cell_m = o.surface_cell_m;
+    for (auto& [name, m] : out) {
+      std::vector<Eigen::Vector3d> world;
+      for (const core::ReconstructedPoint& p : m.points) world.push_back(p.world);
+      m.surface = FitSurfaceGrid(world, view, grid);
     }
   }
   if (interest_point_events && o.manage_points) {

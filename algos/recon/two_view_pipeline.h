@@ -29,6 +29,7 @@ struct ReconstructOptions {
   // interest-point manager, Fig 8-3) instead of detecting afresh in every pair.
   bool manage_points = false;
   double max_reprojection_px = 4.84;   // manage_points: its removal threshold (0.015 in on the CCD)
+  double surface_cell_m = 0.02;        // each method's vertices resampled on a grid (Fig 8-29); 0: none
   void Visit(core::FieldVisitor& v);
 };
 

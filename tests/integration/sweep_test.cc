@@ -82,7 +82,14 @@ TEST(SweepTest, HarvestSweepScoresResumesAndDraws) {
   for (const char* m : {"plucker", "dlt", "eight_point", "eight_point_ransac", "opencv_5pt"}) {
     EXPECT_LT(exact.at(std::string("recon.") + m + ".rms_error_m"), 1e-9) << m;
     EXPECT_GT(exact.at(std::string("recon.") + m + ".points"), 300) << m;
+    // The surface grid of exact vertices is the grid of their truth (but for the odd vertex that
+    // 1e-13 m puts on the other side of a cell border, where the depth may jump).
+    EXPECT_LT(exact.at(std::string("recon.") + m + ".surface_median_error_m"), 1e-9) << m;
+    EXPECT_LT(exact.at(std::string("recon.") + m + ".surface_rms_error_m"), 0.005) << m;
+    EXPECT_GT(exact.at(std::string("recon.") + m + ".surface_cells"), 50) << m;
   }
+  EXPECT_EQ(core::ReadFile(dir.path() / "sw" / exact_id / "recon/surface_plucker.ply").substr(0, 21),
+            "ply\nformat ascii 1.0\n");
   const auto noisy = Metrics(dir.path() / "sw" / noisy_id / "metrics.json");
   EXPECT_GT(noisy.at("recon.plucker.median_error_m"), 1e-4);
   EXPECT_LT(noisy.at("recon.plucker.median_error_m"), 0.02);
