@@ -1,5 +1,6 @@
 add_library(grove_algos
   features/matching.cc
+  recon/bundle_adjustment.cc
   recon/eight_point.cc
   recon/interest_points.cc
   recon/opencv_baselines.cc
@@ -8,5 +9,5 @@ add_library(grove_algos
   recon/two_view_pipeline.cc
 )
 # Only the OpenCV modules used: opencv_world-style ${OpenCV_LIBS} would pull in highgui's libGL.
-target_link_libraries(grove_algos PUBLIC grove_core PRIVATE opencv_core opencv_imgproc opencv_features2d opencv_video opencv_calib3d)
+target_link_libraries(grove_algos PUBLIC grove_core PRIVATE opencv_core opencv_imgproc opencv_features2d opencv_video opencv_calib3d Ceres::ceres)
 target_include_directories(grove_algos PRIVATE ${OpenCV_INCLUDE_DIRS})

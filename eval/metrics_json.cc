@@ -48,6 +48,7 @@ void WriteReconMetrics(const std::map<std::string, ReconScore>& scores, const st
     m["aligned_median_error_m"] = s.aligned_median_error_m;
     m["aligned_pairs"] = s.aligned_pairs;
     m["reprojection_rms_px"] = s.reprojection_rms_px;
+    m["reprojection_median_px"] = s.reprojection_median_px;
     m["behind_true_camera"] = s.behind_true_camera;
     m["surface_rms_error_m"] = s.surface_rms_error_m;
     m["surface_median_error_m"] = s.surface_median_error_m;

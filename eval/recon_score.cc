@@ -124,6 +124,7 @@ std::map<std::string, ReconScore> ScoreReconstruction(const std::map<std::string
     s.aligned_rms_error_m = Rms(aligned);
     s.aligned_median_error_m = Quantile(aligned, 0.5);
     s.reprojection_rms_px = Rms(reprojection);
+    s.reprojection_median_px = Quantile(reprojection, 0.5);
     const std::vector<double> surface = SurfaceErrors(result.surface, s.vertices);
     s.surface_rms_error_m = Rms(surface);
     s.surface_median_error_m = Quantile(surface, 0.5);

@@ -37,6 +37,7 @@ struct ReconScore {
   // Vertices projected by the true cameras into both frames of their pair, against the pixels as
   // detected and matched: image-space error in px.
   double reprojection_rms_px = 0.0;
+  double reprojection_median_px = 0.0;
   int behind_true_camera = 0;       // vertices with no reprojection (behind a true camera)
   // The method's surface grid against the same grid of the true points of its vertices: the
   // depth difference in every cell both define.

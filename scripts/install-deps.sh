@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 
 packages=(g++ cmake ninja-build pkg-config
           libeigen3-dev libyaml-cpp-dev libtinygltf-dev nlohmann-json3-dev libqhull-dev libpng-dev
-          libembree-dev libgeographiclib-dev libosmesa6-dev libmujoco-dev libopencv-dev
+          libembree-dev libgeographiclib-dev libosmesa6-dev libmujoco-dev libopencv-dev libceres-dev
           python3-matplotlib)  # grove figures
 with_tests=0
 if [[ "${1:-}" == "--test" ]]; then

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "algos/recon/bundle_adjustment.h"
 #include "algos/recon/eight_point.h"
 #include "algos/recon/interest_points.h"
 #include "algos/recon/opencv_baselines.h"
@@ -34,6 +35,7 @@ void ReconstructOptions::Visit(core::FieldVisitor& v) {
   v.Boolean("manage_points", manage_points);
   v.Real("max_reprojection_px", max_reprojection_px, 0.01, 1000.0);
   v.Real("surface_cell_m", surface_cell_m, 0.0, 10.0);
+  v.Boolean("bundle_adjust", bundle_adjust);
   v.Require(!manage_points || features == "harris", "manage_points", "needs features: harris (points tracked by Lucas–Kanade)");
 }
 
@@ -45,6 +47,7 @@ std::map<std::string, core::MethodResult> ReconstructPairs(const core::CameraRec
   }
   std::map<std::string, core::MethodResult> out;
   for (const char* name : {"plucker", "dlt", "eight_point", "eight_point_ransac", "opencv_5pt"}) out[name];
+  if (o.bundle_adjust) out["bundle_adjusted"];
   const core::CameraModel& camera = rec.intrinsics;
   const double threshold = o.ransac_threshold_px / camera.fx;  // in normalized units
   MatchingOptions matching;
@@ -110,12 +113,33 @@ std::map<std::string, core::MethodResult> ReconstructPairs(const core::CameraRec
     // Plücker lines from the reported poses, one correspondence at a time.
     core::MethodResult& plucker = out["plucker"];
     plucker.attempted += static_cast<int>(x1.size());
+    std::vector<size_t> triangulated;  // which correspondences Plücker reconstructed
+    std::vector<Eigen::Vector3d> plucker_points;
     for (size_t i = 0; i < x1.size(); ++i) {
       const TriangulatedPoint t = TriangulatePlucker(world_from_1, x1[i], world_from_2, x2[i]);
       if (t.ok()) {
         add(plucker, i, t.point);
+        triangulated.push_back(i), plucker_points.push_back(t.point);
       } else {
         ++plucker.failures[t.status == TriangulationStatus::kNearParallel ? "near_parallel" : "behind_camera"];
+      }
+    }
+    if (o.bundle_adjust) {
+      // Bundle adjustment from the Plücker points: points and the second camera's motion refined.
+      core::MethodResult& ba = out["bundle_adjusted"];
+      ba.attempted += static_cast<int>(x1.size());
+      std::vector<Eigen::Vector2d> y1, y2;
+      for (size_t i : triangulated) y1.push_back(x1[i]), y2.push_back(x2[i]);
+      BundleAdjustOptions bo;
+      bo.focal_px = camera.fx;
+      const BundleAdjustResult r = BundleAdjustPair(world_from_1, world_from_2, y1, y2, plucker_points, bo);
+      if (triangulated.size() < x1.size()) ba.failures["not_triangulated"] += static_cast<int>(x1.size() - triangulated.size());
+      if (!r.ok && !triangulated.empty()) {
+        ba.failures["solver_failed"] += static_cast<int>(triangulated.size());
+      } else {
+        for (size_t j = 0; j < triangulated.size(); ++j) {
+          if (r.in_front[j]) add(ba, triangulated[j], r.points[j]); else ++ba.failures["behind_camera"];
+        }
       }
     }
     if (o.manage_points) {

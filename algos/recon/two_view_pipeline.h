@@ -30,6 +30,7 @@ struct ReconstructOptions {
   bool manage_points = false;
   double max_reprojection_px = 4.84;   // manage_points: its removal threshold (0.015 in on the CCD)
   double surface_cell_m = 0.02;        // each method's vertices resampled on a grid (Fig 8-29); 0: none
+  bool bundle_adjust = true;           // also bundle_adjusted: Ceres from the Plücker points
   void Visit(core::FieldVisitor& v);
 };
 
@@ -37,7 +38,7 @@ struct ReconstructOptions {
 // the truth-correspondence control is wired in by the app, since algos never read truth/.
 using PairMatcher = std::function<std::vector<Match>(int k, const core::Image& frame_k, const core::Image& frame_k1)>;
 
-// Keys: plucker, dlt, eight_point, eight_point_ransac, opencv_5pt. Each vertex is tied to its
+// Keys: plucker, dlt, eight_point, eight_point_ransac, opencv_5pt (and bundle_adjusted). Each vertex is tied to its
 // pixels in its pair. `matcher` replaces MatchFrames (required for features: truth). With
 // manage_points, `interest_point_events` (if given) receives the manager's event counts by name.
 std::map<std::string, core::MethodResult> ReconstructPairs(const core::CameraRecording& recording,

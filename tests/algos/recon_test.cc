@@ -4,6 +4,7 @@
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
 
+#include "algos/recon/bundle_adjustment.h"
 #include "algos/recon/eight_point.h"
 #include "algos/recon/opencv_baselines.h"
 #include "algos/recon/plucker_triangulation.h"
@@ -214,6 +215,53 @@ TEST(OpenCvBaselineTest, FivePointRecoversTheMotionAmongOutliers) {
   for (int j = 0; j < 80; ++j) inliers += f.inlier_mask[j];
   EXPECT_EQ(inliers, 56);
   for (int j = 0; j < 56; ++j) EXPECT_LT((f.points_in_camera1[j] - s.points[j]).norm(), 1e-5 * s.points[j].norm());
+}
+
+}  // namespace
+}  // namespace grove::algos
+
+namespace grove::algos {
+namespace {
+
+// Bundle adjustment from perturbed points and a perturbed second camera returns to the exact
+// scene (exact observations); with the poses held, the points alone come back.
+TEST(BundleAdjustTest, PerturbedPointsAndMotionReturnToTheExactScene) {
+  core::Rng rng(5);
+  const Matrix3d r = RandomRotation(rng, 0.2);
+  const Vector3d t(0.3, 0.05, -0.02);
+  const Scene s = MakeScene(r, t, 60, rng);
+  const core::Rigid3d world_from_1(Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Vector3d::UnitZ())), Vector3d(1, 2, 3));
+  const core::Rigid3d c2_from_c1(Eigen::Quaterniond(r), t);
+  const core::Rigid3d world_from_2 = world_from_1 * c2_from_c1.Inverse();
+  std::vector<Vector3d> truth, start;
+  for (const Vector3d& p : s.points) {
+    truth.push_back(world_from_1 * p);
+    start.push_back(truth.back() + 0.01 * Vector3d(rng.Normal(), rng.Normal(), rng.Normal()));
+  }
+  // The reported second camera: turned by 0.5° and shifted sideways by 1 cm.
+  const core::Rigid3d nudge(Eigen::Quaterniond(Eigen::AngleAxisd(0.5 * M_PI / 180, Vector3d(0, 1, 0))),
+                            Vector3d(0.0, 0.01, 0.0));
+  const core::Rigid3d reported_2 = world_from_2 * nudge;
+  BundleAdjustOptions o;
+  o.focal_px = 800;
+  o.max_iterations = 100;
+  const BundleAdjustResult full = BundleAdjustPair(world_from_1, reported_2, s.x1, s.x2, start, o);
+  ASSERT_TRUE(full.ok);
+  EXPECT_GT(full.initial_rms_px, 1.0);
+  EXPECT_LT(full.final_rms_px, 1e-6);
+  // The baseline length is kept; with the reported one 0.1 % longer, the scene is that much bigger.
+  const double scale = (reported_2.translation - world_from_1.translation).norm() / t.norm();
+  for (size_t i = 0; i < truth.size(); ++i) {
+    ASSERT_TRUE(full.in_front[i]);
+    const Vector3d expected = world_from_1 * (scale * s.points[i]);
+    EXPECT_LT((full.points[i] - expected).norm(), 1e-6) << i;
+  }
+  EXPECT_LT((full.world_from_camera2.rotation.toRotationMatrix() - world_from_2.rotation.toRotationMatrix()).norm(), 1e-7);
+  o.refine_pose = false;
+  const BundleAdjustResult points_only = BundleAdjustPair(world_from_1, world_from_2, s.x1, s.x2, start, o);
+  ASSERT_TRUE(points_only.ok);
+  for (size_t i = 0; i < truth.size(); ++i) EXPECT_LT((points_only.points[i] - truth[i]).norm(), 1e-6) << i;
+  EXPECT_FALSE(BundleAdjustPair(world_from_1, world_from_2, {}, {}, {}, o).ok);
 }
 
 }  // namespace

@@ -68,7 +68,7 @@ TEST(SweepTest, HarvestSweepScoresResumesAndDraws) {
   EXPECT_EQ(rows[0][0], "point");
   EXPECT_EQ(rows[0][1], "status");
   EXPECT_EQ(rows[0][2], "pipeline.reconstruct.pixel_noise_px");
-  EXPECT_EQ(rows[0][3], "recon.dlt.rms_error_m");
+  EXPECT_EQ(rows[0][3], "recon.bundle_adjusted.rms_error_m");  // metrics in metrics.json order
   EXPECT_EQ(rows[1][1], "done");
   EXPECT_EQ(rows[1][2], "0");
   EXPECT_EQ(rows[2][2], "2");
@@ -79,7 +79,7 @@ TEST(SweepTest, HarvestSweepScoresResumesAndDraws) {
   // The harvest Recording, reconstructed and scored: exact without noise, every method; with ±2 px
   // the methods with known poses stay at millimetres (the range is about 0.45 m).
   const auto exact = Metrics(dir.path() / "sw" / exact_id / "metrics.json");
-  for (const char* m : {"plucker", "dlt", "eight_point", "eight_point_ransac", "opencv_5pt"}) {
+  for (const char* m : {"plucker", "dlt", "eight_point", "eight_point_ransac", "opencv_5pt", "bundle_adjusted"}) {
     EXPECT_LT(exact.at(std::string("recon.") + m + ".rms_error_m"), 1e-9) << m;
     EXPECT_GT(exact.at(std::string("recon.") + m + ".points"), 300) << m;
     // The surface grid of exact vertices is the grid of their truth (but for the odd vertex that
