@@ -4,7 +4,9 @@
 
 #include <Eigen/Dense>
 #include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace grove::algos {
 namespace {
@@ -27,6 +29,74 @@ Eigen::Matrix3d NormalizingTransform(const std::vector<Eigen::Vector2d>& x) {
   Eigen::Matrix3d t;
   t << s, 0, -s * centroid.x(), 0, s, -s * centroid.y(), 0, 0, 1;
   return t;
+}
+
+// The homography x2 ~ H x1 by the normalized DLT (two rows per correspondence, SVD).
+std::optional<Eigen::Matrix3d> FitHomography(const std::vector<Eigen::Vector2d>& x1, const std::vector<Eigen::Vector2d>& x2) {
+  const Eigen::Matrix3d t1 = NormalizingTransform(x1), t2 = NormalizingTransform(x2);
+  Eigen::MatrixXd a(2 * x1.size(), 9);
+  for (size_t i = 0; i < x1.size(); ++i) {
+    const Eigen::Vector3d p = t1 * x1[i].homogeneous(), q = t2 * x2[i].homogeneous();
+    const auto r = static_cast<Eigen::Index>(2 * i);
+    a.row(r) << 0, 0, 0, -q.z() * p.transpose(), q.y() * p.transpose();
+    a.row(r + 1) << q.z() * p.transpose(), 0, 0, 0, -q.x() * p.transpose();
+  }
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(a, Eigen::ComputeFullV);
+  const Eigen::VectorXd h = svd.matrixV().col(8);
+  Eigen::Matrix3d hn;
+  hn << h(0), h(1), h(2), h(3), h(4), h(5), h(6), h(7), h(8);
+  const Eigen::Matrix3d hm = t2.inverse() * hn * t1;
+  if (!hm.allFinite() || std::abs(hm.determinant()) < 1e-15) return std::nullopt;
+  return hm;
+}
+
+// Torr's GRIC: Σ min(e²/σ², λ3 (r − d)) + λ1 d n + λ2 k, with r = 4 (two image points), λ1 = ln r,
+// λ2 = ln(r n), λ3 = 2; d the model's dimension (E: 3, H: 2) and k its parameters (E: 5, H: 8).
+double Gric(const std::vector<double>& squared_errors, double sigma2, int d, int k) {
+  const double n = static_cast<double>(squared_errors.size()), r = 4.0;
+  double sum = 0.0;
+  for (double e2 : squared_errors) sum += std::min(e2 / sigma2, 2.0 * (r - d));
+  return sum + std::log(r) * d * n + std::log(r * n) * k;
+}
+
+// Whether a homography (a plane), or a pure rotation, explains the correspondences at least as well
+// as the essential matrix does, by GRIC with the noise level estimated from E's residuals
+// (robustly: 1.4826 × median). E overfits a pure turn through its free translation, so the turn
+// is a model of its own, with 3 parameters instead of the homography's 8.
+bool HomographyPreferred(const std::vector<Eigen::Vector2d>& x1, const std::vector<Eigen::Vector2d>& x2,
+                         const Eigen::Matrix3d& essential) {
+  const std::optional<Eigen::Matrix3d> h = FitHomography(x1, x2);
+  if (!h) return false;
+  const Eigen::Matrix3d h_inv = h->inverse();
+  std::vector<double> e_errors, h_errors, magnitudes;
+  for (size_t i = 0; i < x1.size(); ++i) {
+    const double sampson = SampsonDistance(essential, x1[i], x2[i]);
+    e_errors.push_back(sampson * sampson);
+    magnitudes.push_back(sampson);
+    const double forward = ((*h * x1[i].homogeneous()).hnormalized() - x2[i]).squaredNorm();
+    const double backward = ((h_inv * x2[i].homogeneous()).hnormalized() - x1[i]).squaredNorm();
+    // Half the mean transfer error: with noise σ in both images that is χ²(2) σ², the optimal
+    // 2-dof residual, as Sampson's distance is the optimal 1-dof one (χ²(1) σ²).
+    h_errors.push_back(0.25 * (forward + backward));
+  }
+  std::nth_element(magnitudes.begin(), magnitudes.begin() + static_cast<std::ptrdiff_t>(magnitudes.size() / 2),
+                   magnitudes.end());
+  const double sigma = std::max(1.4826 * magnitudes[magnitudes.size() / 2], 1e-12);
+  // A pure turn is the homography H = R (3 parameters): Kabsch on the bearing vectors.
+  Eigen::Matrix3d cross = Eigen::Matrix3d::Zero();
+  for (size_t i = 0; i < x1.size(); ++i) cross += x2[i].homogeneous().normalized() * x1[i].homogeneous().normalized().transpose();
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(cross, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix3d flip = Eigen::Matrix3d::Identity();
+  flip(2, 2) = (svd.matrixU() * svd.matrixV().transpose()).determinant() < 0 ? -1.0 : 1.0;
+  const Eigen::Matrix3d turn = svd.matrixU() * flip * svd.matrixV().transpose();
+  std::vector<double> r_errors;
+  for (size_t i = 0; i < x1.size(); ++i) {
+    const double forward = ((turn * x1[i].homogeneous()).hnormalized() - x2[i]).squaredNorm();
+    const double backward = ((turn.transpose() * x2[i].homogeneous()).hnormalized() - x1[i]).squaredNorm();
+    r_errors.push_back(0.25 * (forward + backward));
+  }
+  const double s2 = sigma * sigma;
+  return std::min(Gric(h_errors, s2, 2, 8), Gric(r_errors, s2, 2, 3)) <= Gric(e_errors, s2, 3, 5);
 }
 
 // λ1, λ2 > 0 for x2 λ2 = λ1 R x1 + T, by least squares on [R x1, −x2] [λ1 λ2]ᵀ = −T.
@@ -147,6 +217,10 @@ EightPointResult EightPoint(const std::vector<Eigen::Vector2d>& x1, const std::v
     return result;
   }
   result.essential = *e;
+  if (options.model_selection && HomographyPreferred(x1, x2, *e)) {
+    result.status = EightPointStatus::kPlanarOrRotation;
+    return result;
+  }
   const auto candidates = EssentialCandidates(*e);
   int best = -1;
   for (int k = 0; k < 4; ++k) {

@@ -20,12 +20,15 @@ enum class EightPointStatus {
   kDegenerate,      // the epipolar system has a null space of more than one dimension: the
                     // points are coplanar, the camera only turned (no baseline), or too few in general
   kNoPositiveDepth, // no candidate puts the points in front of both cameras
+  kPlanarOrRotation,  // with noise: a homography explains the correspondences as well as E does
+                      // (Torr's GRIC), so the points are coplanar or the camera only turned
 };
 
 struct EightPointOptions {
   bool hartley_normalization = true;   // centre and scale the coordinates before the SVD
   std::optional<double> baseline_m;    // |T| in metres, e.g. from the arm's reported motion; unit without
   double degeneracy_ratio = 1e-7;      // σ8 / σ1 of the Kronecker system below which it is degenerate
+  bool model_selection = true;         // refuse scenes a homography explains as well (GRIC)
 };
 
 struct EightPointResult {

@@ -178,8 +178,9 @@ std::map<std::string, core::MethodResult> ReconstructPairs(const core::CameraRec
                                                                     : EightPointRansac(x1, x2, eight, ransac, &inliers);
       if (!r.ok()) {
         ++m.failures[r.status == EightPointStatus::kTooFewPoints ? "too_few_points"
-                     : r.status == EightPointStatus::kDegenerate ? "degenerate"
-                                                                 : "no_positive_depth"];
+                     : r.status == EightPointStatus::kDegenerate       ? "degenerate"
+                     : r.status == EightPointStatus::kPlanarOrRotation ? "planar_or_rotation"
+                                                                       : "no_positive_depth"];
         continue;
       }
       size_t next_point = 0;

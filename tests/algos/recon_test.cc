@@ -105,6 +105,31 @@ TEST(EightPointTest, PureRotationAndPlanarScenesAreDegenerate) {
   EXPECT_EQ(EightPoint(seven, seven, {}).status, EightPointStatus::kTooFewPoints);
 }
 
+// With noise the Kronecker system is full rank, so rank alone no longer flags a plane or a turn;
+// model selection (GRIC, E against a homography) does, and leaves general scenes alone.
+TEST(EightPointTest, NoisyPlanesAndTurnsAreRefusedByModelSelection) {
+  core::Rng rng(4);
+  const auto noisy = [&](Scene s) {
+    for (auto* xs : {&s.x1, &s.x2}) {
+      for (Vector2d& x : *xs) x += (1.0 / 800) * Vector2d(rng.Normal(), rng.Normal());  // 1 px at f = 800
+    }
+    return s;
+  };
+  int general_ok = 0;
+  for (int trial = 0; trial < 10; ++trial) {
+    const Scene planar = noisy(MakeScene(RandomRotation(rng, 0.3), Vector3d(0.3, 0.1, 0.0), 200, rng, true));
+    EXPECT_EQ(EightPoint(planar.x1, planar.x2, {}).status, EightPointStatus::kPlanarOrRotation) << trial;
+    const Scene turn = noisy(MakeScene(RandomRotation(rng, 0.3), Vector3d::Zero(), 200, rng));
+    EXPECT_EQ(EightPoint(turn.x1, turn.x2, {}).status, EightPointStatus::kPlanarOrRotation) << trial;
+    const Scene general = noisy(MakeScene(RandomRotation(rng, 0.3), Vector3d(0.3, 0.1, 0.0), 200, rng));
+    general_ok += EightPoint(general.x1, general.x2, {}).ok();
+    EightPointOptions off;
+    off.model_selection = false;
+    EXPECT_TRUE(EightPoint(planar.x1, planar.x2, off).ok()) << "without it the plane returns a (wrong) motion";
+  }
+  EXPECT_EQ(general_ok, 10);
+}
+
 TEST(EightPointTest, StructureMatchesTheDenseNullVectorOfM) {
   core::Rng rng(4);
   Scene s = MakeScene(RandomRotation(rng, 0.3), Vector3d(0.25, -0.05, 0.03), 12, rng);

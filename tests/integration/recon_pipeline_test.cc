@@ -51,9 +51,12 @@ TEST(ReconPipelineTest, GroundFromAboveIsReconstructedToMillimetres) {
   EXPECT_GT(scores.at("plucker").reconstructed_fraction, 0.95);
   EXPECT_LT(scores.at("plucker").median_error_m, 0.004);
   EXPECT_LT(scores.at("dlt").median_error_m, 0.004);
-  // (A plane is degenerate for the 8-point algorithm; with image noise its Kronecker system is no
-  // longer rank-deficient, so it returns a wrong motion instead of a status — model selection
-  // against a homography is the fix, not yet built.)
+  // A plane is degenerate for the 8-point algorithm; with image noise its Kronecker system is no
+  // longer rank-deficient, and model selection (GRIC against a homography) refuses every pair.
+  for (const char* m : {"eight_point", "eight_point_ransac"}) {
+    EXPECT_EQ(scores.at(m).points, 0) << m;
+    EXPECT_EQ(results.at(m).failures.at("planar_or_rotation"), 6) << m;
+  }
   eval::WriteReconMetrics(scores, dir.path() / "metrics.json");
   EXPECT_TRUE(std::filesystem::exists(dir.path() / "metrics.json"));
 
