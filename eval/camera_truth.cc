@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <sstream>
 
 #include "core/error.h"
 #include "core/file_io.h"
@@ -64,6 +65,25 @@ std::uint32_t CameraTruth::IdAt(int frame, const Eigen::Vector2d& pixel) {
   const std::uint8_t* p = ids.Pixel8(uv->first, uv->second);
   return static_cast<std::uint32_t>(p[0]) | static_cast<std::uint32_t>(p[1]) << 8 |
          static_cast<std::uint32_t>(p[2]) << 16 | static_cast<std::uint32_t>(p[3]) << 24;
+}
+
+const std::map<std::uint32_t, CameraTruth::Fruit>& CameraTruth::Fruits() {
+  if (fruits_) return *fruits_;
+  fruits_.emplace();
+  const std::filesystem::path file = run_dir_ / "truth/fruits.csv";
+  std::istringstream in(core::ReadFile(file));
+  std::string line;
+  std::getline(in, line);  // id,tree,x_m,y_m,z_m,radius_m,ripe
+  for (int n = 2; std::getline(in, line); ++n) {
+    unsigned long id = 0;
+    int tree = 0;
+    double x = 0, y = 0, z = 0, r = 0;
+    if (std::sscanf(line.c_str(), "%lu,%d,%lf,%lf,%lf,%lf", &id, &tree, &x, &y, &z, &r) != 6) {
+      throw core::InputError(core::Problem{file.string(), n, 0, "", "expected id,tree,x_m,y_m,z_m,radius_m,ripe"});
+    }
+    (*fruits_)[static_cast<std::uint32_t>(id)] = Fruit{Eigen::Vector3d(x, y, z), r};
+  }
+  return *fruits_;
 }
 
 std::vector<core::PixelMatch> TrueMatches(CameraTruth& truth, int frame, const std::vector<Eigen::Vector2d>& candidates) {

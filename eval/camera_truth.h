@@ -29,11 +29,19 @@ class CameraTruth {
   // The 32-bit id at the nearest pixel centre (0 = sky or outside).
   std::uint32_t IdAt(int frame, const Eigen::Vector2d& pixel);
 
+  struct Fruit {
+    Eigen::Vector3d center;
+    double radius_m = 0.0;
+  };
+  // truth/fruits.csv by id, read on first use (InputError naming file and line if malformed).
+  const std::map<std::uint32_t, Fruit>& Fruits();
+
  private:
   std::filesystem::path run_dir_;
   core::CameraModel camera_;
   std::vector<core::StampedPose> poses_;
   std::map<int, core::Image> depth_, ids_;
+  std::optional<std::map<std::uint32_t, Fruit>> fruits_;
 };
 
 // The truth-correspondence control: each candidate pixel of `frame` (rounded to its pixel centre)

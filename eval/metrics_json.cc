@@ -55,6 +55,8 @@ void WriteReconMetrics(const std::map<std::string, ReconScore>& scores, const st
     m["surface_cells"] = s.surface_cells;
     m["fruit_points"] = s.fruit_points;
     m["fruit_median_error_m"] = s.fruit_median_error_m;
+    m["fruits_reconstructed"] = s.fruits_reconstructed;
+    m["fruit_sphere_median_error_m"] = s.fruit_sphere_median_error_m;
     m["reconstructed_fraction"] = s.reconstructed_fraction;
     m["points"] = s.points;
     m["attempted"] = s.attempted;

@@ -92,7 +92,8 @@ std::map<std::string, ReconScore> ScoreReconstruction(const std::map<std::string
     ReconScore s;
     s.attempted = result.attempted;
     s.failures = result.failures;
-    std::vector<double> errors, fruit_errors, reprojection;
+    std::vector<double> errors, fruit_errors, reprojection, sphere_errors;
+    std::map<std::uint32_t, int> fruits_seen;
     for (const core::ReconstructedPoint& p : result.points) {
       if (!p.world.allFinite()) {
         ++s.failures["non_finite"];
@@ -105,7 +106,14 @@ std::map<std::string, ReconScore> ScoreReconstruction(const std::map<std::string
       }
       ScoredVertex v{p.frame, truth.IdAt(p.frame, p.pixel), p.world, *point, Finite((p.world - *point).norm())};
       errors.push_back(v.error_m);
-      if (core::ClassOfId(v.id) == core::IdClass::kFruit) fruit_errors.push_back(v.error_m);
+      if (core::ClassOfId(v.id) == core::IdClass::kFruit) {
+        fruit_errors.push_back(v.error_m);
+        const auto fruit = truth.Fruits().find(v.id);
+        if (fruit != truth.Fruits().end()) {
+          ++fruits_seen[v.id];
+          sphere_errors.push_back(Finite(std::abs((p.world - fruit->second.center).norm() - fruit->second.radius_m)));
+        }
+      }
       for (int view = 0; view < 2; ++view) {
         const auto seen = truth.camera().Project(truth.WorldFromCamera(p.frame + view).Inverse() * p.world);
         if (!seen) {
@@ -131,6 +139,8 @@ std::map<std::string, ReconScore> ScoreReconstruction(const std::map<std::string
     s.surface_cells = static_cast<int>(surface.size());
     s.fruit_points = static_cast<int>(fruit_errors.size());
     s.fruit_median_error_m = Quantile(fruit_errors, 0.5);
+    s.fruits_reconstructed = static_cast<int>(fruits_seen.size());
+    s.fruit_sphere_median_error_m = Quantile(sphere_errors, 0.5);
     s.reconstructed_fraction = s.attempted > 0 ? static_cast<double>(result.points.size()) / s.attempted : 0.0;
     scores[name] = std::move(s);
   }

@@ -46,6 +46,8 @@ struct ReconScore {
   int surface_cells = 0;
   int fruit_points = 0;             // vertices whose pixel sees fruit
   double fruit_median_error_m = 0.0;
+  int fruits_reconstructed = 0;     // distinct fruit with a vertex
+  double fruit_sphere_median_error_m = 0.0;  // those vertices' distance to their fruit's sphere (fruits.csv)
   double reconstructed_fraction = 0.0;  // points / attempted
   std::map<std::string, int> failures;
   std::vector<ScoredVertex> vertices;

@@ -23,6 +23,7 @@ grove:
   trees_per_row: 1
   canopy: {height_m: [2.4, 2.4], radius_m: [1.35, 1.35]}
   leaves: {area_density_m2_per_m3: 8.0}
+  fruit: {per_tree: 400}  # some in view of the small patch
 platform:
   type: arm
   arm: {base_x_m: 0, base_y_m: -2.9, base_z_m: 0.5, base_yaw_deg: 90,
@@ -88,6 +89,9 @@ TEST(SweepTest, HarvestSweepScoresResumesAndDraws) {
     EXPECT_LT(exact.at(std::string("recon.") + m + ".surface_rms_error_m"), 0.005) << m;
     EXPECT_GT(exact.at(std::string("recon.") + m + ".surface_cells"), 50) << m;
   }
+  // Fruit vertices lie on their fruit's sphere of truth/fruits.csv (to its 24-segment mesh).
+  EXPECT_GT(exact.at("recon.plucker.fruits_reconstructed"), 0);
+  EXPECT_LT(exact.at("recon.plucker.fruit_sphere_median_error_m"), 0.002);
   EXPECT_EQ(core::ReadFile(dir.path() / "sw" / exact_id / "recon/surface_plucker.ply").substr(0, 21),
             "ply\nformat ascii 1.0\n");
   const auto noisy = Metrics(dir.path() / "sw" / noisy_id / "metrics.json");
