@@ -6,6 +6,7 @@ add_library(grove_core
   error.cc
   file_io.cc
   geodesy.cc
+  hull.cc
   nmea.cc
   parallel.cc
   plucker.cc
@@ -18,4 +19,4 @@ add_library(grove_core
 )
 target_include_directories(grove_core PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(grove_core PUBLIC Eigen3::Eigen yaml-cpp Threads::Threads
-                                 PRIVATE PNG::PNG GeographicLib::GeographicLib)
+                                 PRIVATE PNG::PNG GeographicLib::GeographicLib Qhull::qhull_r)

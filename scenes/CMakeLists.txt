@@ -3,9 +3,8 @@ add_library(grove_scenes
   gltf_export.cc
   grove.cc
   grove_options.cc
-  hull.cc
   mesh.cc
   textures.cc
   truth_writer.cc
 )
-target_link_libraries(grove_scenes PUBLIC grove_core PRIVATE TinyGLTF::TinyGLTF Qhull::qhull_r)
+target_link_libraries(grove_scenes PUBLIC grove_core PRIVATE TinyGLTF::TinyGLTF)

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "scenes/hull.h"
+#include "core/hull.h"
 
 namespace grove::scenes {
 namespace {
@@ -63,7 +63,7 @@ double Crown::HullVolume() const {
     std::vector<Eigen::Vector3d> points;
     points.reserve(m.positions.size());
     for (const auto& p : m.positions) points.push_back(p.cast<double>());
-    return ConvexHullVolume(points).value_or(0.0);
+    return core::ConvexHullVolume(points).value_or(0.0);
   };
   const double coarse = sampled(4), fine = sampled(5);
   return fine + (fine - coarse) / 3.0;  // halving the spacing quarters the shortfall
@@ -242,7 +242,7 @@ Mesh HeightFieldCrown::Build(int level, bool with_base) const {
     for (int j = 0; j < sectors; ++j) footprint.push_back(polar(i, j));
   }
   for (const auto& p : footprint) top.positions.push_back(at(p, bottom_z_ + HeightAt(p)));
-  top.triangles = DelaunayTriangles(footprint);
+  top.triangles = core::DelaunayTriangles(footprint);
   top.ComputeNormals();
 
   // Rim wall from the base up to the top's outer ring.

@@ -24,6 +24,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 plt.rcParams["svg.hashsalt"] = "virtual-grove"  # byte-identical SVGs from the same data
+FLOOR_M = 1e-6  # errors below 1 µm (exact up to rounding) are drawn at 1 µm on the log scale
 SCENARIO_SECTIONS = ("name", "seed", "grove", "platform", "sensors", "scan", "pipeline")
 METHOD_ORDER = ("plucker", "dlt", "bundle_adjusted", "eight_point", "eight_point_ransac", "opencv_5pt")
 LABELS = {"plucker": "Plücker lines", "dlt": "DLT (OpenCV)", "eight_point": "8-point",
@@ -111,17 +112,14 @@ def sweep_figures(folder):
         line = [r for r in rows if all(r[q] == first[q] for q in others)]
         line.sort(key=lambda r: as_axis_value(r[p]))
         fig, ax = plt.subplots(figsize=(6, 4))
-        positive = True
         for m in methods:
             xs = [as_axis_value(r[p]) for r in line]
             ys = [number(r.get(f"recon.{m}.median_error_m", "")) for r in line]
-            pts = [(x, y) for x, y in zip(xs, ys) if y is not None]
-            positive = positive and all(y > 0 for _, y in pts)
+            pts = [(x, max(y, FLOOR_M)) for x, y in zip(xs, ys) if y is not None]
             ax.plot([x for x, _ in pts], [y for _, y in pts], marker="o", label=LABELS.get(m, m))
-        if positive:
-            ax.set_yscale("log")
+        ax.set_yscale("log")
         ax.set_xlabel(p)
-        ax.set_ylabel("median 3D error (m)")
+        ax.set_ylabel("median 3D error (m; < 1 µm drawn at 1 µm)")
         fixed = ", ".join(f"{q.split('.')[-1]}={first[q]}" for q in others)
         ax.set_title(f"3D error vs {p.split('.')[-1]}" + (f"\n({fixed})" if fixed else ""), fontsize=9)
         ax.grid(True, which="both", alpha=0.3)
@@ -151,7 +149,7 @@ def run_figures(folder):
     fig, ax = plt.subplots(figsize=(7, 4))
     width = 0.27
     for i, key in enumerate(("median_error_m", "rms_error_m", "aligned_median_error_m")):
-        ys = [max(recon[m].get(key, 0.0), 1e-12) for m in methods]
+        ys = [max(recon[m].get(key, 0.0), FLOOR_M) for m in methods]
         ax.bar([j + (i - 1) * width for j in range(len(methods))], ys, width, label=key)
     ax.set_xticks(range(len(methods)), [LABELS.get(m, m) for m in methods], rotation=20, fontsize=8)
     ax.set_yscale("log")

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "scenes/hull.h"
+#include "core/hull.h"
 
 namespace grove::scenes {
 namespace {
@@ -103,9 +103,9 @@ TEST(CrownTest, HullOfASampledSphereApproachesItsVolume) {
   std::vector<Vector3d> points;
   for (const auto& p : sphere.positions) points.push_back(2.0 * p.cast<double>());
   const double analytic = 4.0 / 3.0 * kPi * 8.0;
-  EXPECT_NEAR(*ConvexHullVolume(points) / analytic, 1.0, 1e-3);
-  EXPECT_FALSE(ConvexHullVolume({Vector3d(0, 0, 0), Vector3d(1, 0, 0), Vector3d(0, 1, 0), Vector3d(1, 1, 0)}));
-  EXPECT_FALSE(ConvexHullVolume({Vector3d(0, 0, 0)}));
+  EXPECT_NEAR(*core::ConvexHullVolume(points) / analytic, 1.0, 1e-3);
+  EXPECT_FALSE(core::ConvexHullVolume({Vector3d(0, 0, 0), Vector3d(1, 0, 0), Vector3d(0, 1, 0), Vector3d(1, 1, 0)}));
+  EXPECT_FALSE(core::ConvexHullVolume({Vector3d(0, 0, 0)}));
 }
 
 TEST(CrownTest, GaussLegendreIntegratesPolynomialsExactly) {

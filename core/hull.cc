@@ -1,13 +1,14 @@
-#include "scenes/hull.h"
+#include "core/hull.h"
 
 extern "C" {
 #include <libqhull_r/qhull_ra.h>
 }
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cstdio>
 
-namespace grove::scenes {
+namespace grove::core {
 
 namespace {
 
@@ -79,4 +80,39 @@ std::vector<std::array<std::uint32_t, 3>> DelaunayTriangles(const std::vector<Ei
   return triangles;
 }
 
-}  // namespace grove::scenes
+std::vector<std::array<std::uint32_t, 4>> DelaunayTetrahedra(const std::vector<Eigen::Vector3d>& points) {
+  std::vector<std::array<std::uint32_t, 4>> tetrahedra;
+  if (points.size() < 4) return tetrahedra;
+  std::vector<coordT> coords;
+  coords.reserve(points.size() * 3);
+  for (const auto& p : points) coords.insert(coords.end(), {p.x(), p.y(), p.z()});
+  const auto n = static_cast<std::uint32_t>(points.size());
+  RunQhull(3, coords, "qhull d Qt Qbb Qz", [&](qhT* qh) {
+    facetT* facet;
+    FORALLfacets {
+      if (facet->upperdelaunay) continue;
+      std::array<std::uint32_t, 4> t{};
+      int k = 0;
+      bool finite = true;
+      vertexT *vertex, **vertexp;
+      FOREACHvertex_(facet->vertices) {
+        const int id = qh_pointid(qh, vertex->point);
+        if (id < 0 || static_cast<std::uint32_t>(id) >= n || k >= 4) {
+          finite = false;
+          break;
+        }
+        t[k++] = static_cast<std::uint32_t>(id);
+      }
+      if (!finite || k != 4) continue;
+      const Eigen::Vector3d& o = points[t[0]];
+      const double det = (points[t[1]] - o).cross(points[t[2]] - o).dot(points[t[3]] - o);
+      if (det == 0.0) continue;  // flat (Qt's triangulated coplanar facets)
+      if (det < 0) std::swap(t[2], t[3]);
+      tetrahedra.push_back(t);
+    }
+  });
+  std::sort(tetrahedra.begin(), tetrahedra.end());  // independent of Qhull's facet order
+  return tetrahedra;
+}
+
+}  // namespace grove::core

@@ -1,4 +1,5 @@
-// Convex hulls and Delaunay triangulations (Qhull).
+// Convex hulls and Delaunay triangulations in 2D and 3D (Qhull), shared by the grove's truth
+// (scenes) and the volumetry (algos).
 #pragma once
 
 #include <Eigen/Core>
@@ -7,7 +8,7 @@
 #include <optional>
 #include <vector>
 
-namespace grove::scenes {
+namespace grove::core {
 
 // nullopt when the points span no volume (fewer than 4, coplanar).
 std::optional<double> ConvexHullVolume(const std::vector<Eigen::Vector3d>& points);
@@ -16,4 +17,8 @@ std::optional<double> ConvexHullVolume(const std::vector<Eigen::Vector3d>& point
 // `points`. Empty when the points span no area.
 std::vector<std::array<std::uint32_t, 3>> DelaunayTriangles(const std::vector<Eigen::Vector2d>& points);
 
-}  // namespace grove::scenes
+// The Delaunay tetrahedralisation of 3D points, each tetrahedron positively oriented, indices
+// into `points`. Empty when the points span no volume.
+std::vector<std::array<std::uint32_t, 4>> DelaunayTetrahedra(const std::vector<Eigen::Vector3d>& points);
+
+}  // namespace grove::core
