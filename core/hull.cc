@@ -87,7 +87,9 @@ std::vector<std::array<std::uint32_t, 4>> DelaunayTetrahedra(const std::vector<E
   coords.reserve(points.size() * 3);
   for (const auto& p : points) coords.insert(coords.end(), {p.x(), p.y(), p.z()});
   const auto n = static_cast<std::uint32_t>(points.size());
-  RunQhull(3, coords, "qhull d Qt Qbb Qz", [&](qhT* qh) {
+  // QJ: joggle the input instead of triangulating degenerate facets (rings, spheres and scan
+  // planes of samples are common here and make Qt crawl); the volumes move by ~1e-11.
+  RunQhull(3, coords, "qhull d QJ Qbb", [&](qhT* qh) {
     facetT* facet;
     FORALLfacets {
       if (facet->upperdelaunay) continue;

@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <cstdio>
 
 #include "core/config.h"
@@ -9,6 +10,33 @@
 #include "core/file_io.h"
 
 namespace grove::core {
+
+std::vector<LadarBeam> LoadLadarScans(const std::filesystem::path& file) {
+  const std::string text = ReadFile(file);
+  std::vector<LadarBeam> beams;
+  size_t start = text.find('\n');
+  const std::string header = text.substr(0, start);
+  const bool with_elevation = header.find("elevation_rad") != std::string::npos;
+  if (header.rfind("t_s,scan,beam,angle_rad,range_m", 0) != 0) {
+    throw InputError(Problem{file.string(), 1, 1, "", "expected the header t_s,scan,beam,angle_rad,range_m[,elevation_rad]"});
+  }
+  for (int line = 2; start != std::string::npos && start + 1 < text.size(); ++line) {
+    const size_t end = text.find('\n', start + 1);
+    const std::string row = text.substr(start + 1, end == std::string::npos ? std::string::npos : end - start - 1);
+    start = end;
+    if (row.empty()) continue;
+    LadarBeam b;
+    int used = 0;
+    const int fields = std::sscanf(row.c_str(), "%lf,%d,%d,%lf,%lf%n", &b.t_s, &b.scan, &b.beam, &b.angle_rad, &b.range_m, &used);
+    bool ok = fields == 5;
+    if (ok && with_elevation) ok = std::sscanf(row.c_str() + used, ",%lf", &b.elevation_rad) == 1;
+    if (!ok || !std::isfinite(b.range_m) || b.range_m < 0) {
+      throw InputError(Problem{file.string(), line, 1, "", "malformed row '" + row + "'"});
+    }
+    beams.push_back(b);
+  }
+  return beams;
+}
 
 std::string IntrinsicsYaml(const CameraModel& m) {
   YAML::Emitter out;

@@ -20,6 +20,17 @@ struct CameraRecording {
 // Throws InputError naming the file and key for a missing or malformed part.
 CameraRecording LoadCameraRecording(const std::filesystem::path& run_dir);
 
+// One row of ladar/scans.csv.
+struct LadarBeam {
+  double t_s = 0.0;
+  int scan = 0, beam = 0;
+  double angle_rad = 0.0, elevation_rad = 0.0, range_m = 0.0;
+};
+
+// ladar/scans.csv (t_s, scan, beam, angle_rad, range_m [, elevation_rad]). Throws InputError
+// naming the file and line of a malformed row.
+std::vector<LadarBeam> LoadLadarScans(const std::filesystem::path& file);
+
 // camera/intrinsics.yaml: written by the camera, read back here.
 std::string IntrinsicsYaml(const CameraModel& model);
 CameraModel ReadIntrinsics(const std::filesystem::path& file);

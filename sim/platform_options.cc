@@ -60,6 +60,7 @@ void VehicleOptions::Visit(core::FieldVisitor& v) {
   v.Choice("path", path, kVehiclePaths);
   v.Integer("first_alley", first_alley, 0, 64);
   v.Integer("alleys", alleys, 1, 64);
+  v.Integer("alley_step", alley_step, 1, 2);
   v.Real("speed_mps", speed_mps, 0.01, 10.0);
   v.Real("start_margin_m", start_margin_m, 0.0, 100.0);
   v.Real("wheelbase_m", wheelbase_m, 0.3, 10.0);

@@ -58,6 +58,7 @@ struct VehicleOptions {
   std::string path = "alley";  // alley: one straight alley; serpentine: every second alley
   int first_alley = 0;         // alley k runs between rows k − 1 and k (0: south of row 0)
   int alleys = 1;              // serpentine: how many alleys it drives
+  int alley_step = 2;          // serpentine: 2 every second alley (the dissertation's), 1 every alley
   double speed_mps = 0.4;      // below 1 mile/h, as in the dissertation's field runs
   double start_margin_m = 3.0; // beyond the row's ends
   double wheelbase_m = 1.6;

@@ -35,12 +35,12 @@ std::vector<Eigen::Vector2d> PlanVehiclePath(const VehicleOptions& o, const scen
   std::vector<Eigen::Vector2d> path;
   const int alleys = o.path == "alley" ? 1 : o.alleys;
   for (int i = 0; i < alleys; ++i) {
-    const double y = alley_y(o.first_alley + 2 * i);
+    const double y = alley_y(o.first_alley + o.alley_step * i);
     const bool eastward = i % 2 == 0;
     const Eigen::Vector2d a(eastward ? x0 : x1, y), b(eastward ? x1 : x0, y);
     AppendLine(&path, a, b);
-    if (i + 1 < alleys) {  // a U-turn two alleys over, around the row end
-      const Eigen::Vector2d center(b.x(), y + g.row_spacing_m);
+    if (i + 1 < alleys) {  // a U-turn alley_step alleys over, around the row end
+      const Eigen::Vector2d center(b.x(), y + 0.5 * o.alley_step * g.row_spacing_m);
       AppendTurn(&path, center, b, eastward ? +1 : -1);
     }
   }

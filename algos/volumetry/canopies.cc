@@ -1,0 +1,105 @@
+#include "algos/volumetry/canopies.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <tuple>
+
+#include "core/hull.h"
+
+namespace grove::algos {
+namespace {
+
+int Find(std::vector<int>& parent, int i) {
+  while (parent[i] != i) i = parent[i] = parent[parent[i]];
+  return i;
+}
+
+// The circumradius of a tetrahedron, or infinity when it is flat.
+double Circumradius(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c, const Eigen::Vector3d& d) {
+  Eigen::Matrix3d m;
+  m.row(0) = (b - a).transpose(), m.row(1) = (c - a).transpose(), m.row(2) = (d - a).transpose();
+  const Eigen::Vector3d rhs(0.5 * (b - a).squaredNorm(), 0.5 * (c - a).squaredNorm(), 0.5 * (d - a).squaredNorm());
+  const double det = m.determinant();
+  if (std::abs(det) < 1e-18) return std::numeric_limits<double>::infinity();
+  return m.inverse().operator*(rhs).norm();
+}
+
+}  // namespace
+
+std::vector<std::vector<int>> EuclideanClusters(const std::vector<Eigen::Vector3d>& points, const ClusterOptions& o) {
+  const double r = o.radius_m, r2 = r * r;
+  std::map<std::tuple<long, long, long>, std::vector<int>> cells;
+  const auto cell = [&](const Eigen::Vector3d& p) {
+    return std::make_tuple(static_cast<long>(std::floor(p.x() / r)), static_cast<long>(std::floor(p.y() / r)),
+                           static_cast<long>(std::floor(p.z() / r)));
+  };
+  for (int i = 0; i < static_cast<int>(points.size()); ++i) cells[cell(points[i])].push_back(i);
+  std::vector<int> parent(points.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  for (const auto& [key, members] : cells) {
+    const auto [cx, cy, cz] = key;
+    for (long dx = -1; dx <= 1; ++dx) {
+      for (long dy = -1; dy <= 1; ++dy) {
+        for (long dz = -1; dz <= 1; ++dz) {
+          const auto other = cells.find({cx + dx, cy + dy, cz + dz});
+          if (other == cells.end() || other->first < key) continue;  // each pair of cells once
+          for (int i : members) {
+            for (int j : other->second) {
+              if ((other->first == key && j <= i) || (points[i] - points[j]).squaredNorm() > r2) continue;
+              const int a = Find(parent, i), b = Find(parent, j);
+              if (a != b) parent[std::max(a, b)] = std::min(a, b);
+            }
+          }
+        }
+      }
+    }
+  }
+  std::map<int, std::vector<int>> groups;
+  for (int i = 0; i < static_cast<int>(points.size()); ++i) groups[Find(parent, i)].push_back(i);
+  std::vector<std::vector<int>> out;
+  for (auto& [root, members] : groups) {
+    if (static_cast<int>(members.size()) >= o.min_points) out.push_back(std::move(members));
+  }
+  std::stable_sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.size() > b.size(); });
+  return out;
+}
+
+std::vector<std::vector<int>> AssignToTrees(const std::vector<Eigen::Vector3d>& points,
+                                            const std::vector<Eigen::Vector2d>& trees, double max_distance_m) {
+  std::vector<std::vector<int>> out(trees.size());
+  for (int i = 0; i < static_cast<int>(points.size()); ++i) {
+    int best = -1;
+    double best_d = max_distance_m;
+    for (int t = 0; t < static_cast<int>(trees.size()); ++t) {
+      const double d = (points[i].head<2>() - trees[t]).norm();
+      if (d <= best_d) best = t, best_d = d;
+    }
+    if (best >= 0) out[best].push_back(i);
+  }
+  return out;
+}
+
+CanopyMeasure MeasureCanopy(const std::vector<Eigen::Vector3d>& points, const GroundPlane& ground, double alpha_m) {
+  CanopyMeasure m;
+  m.points = static_cast<int>(points.size());
+  if (points.size() < 4) return m;
+  for (const Eigen::Vector3d& p : points) {
+    m.centroid += p;
+    m.height_m = std::max(m.height_m, ground.Height(p));
+  }
+  m.centroid /= static_cast<double>(points.size());
+  for (const auto& t : core::DelaunayTetrahedra(points)) {
+    const Eigen::Vector3d &a = points[t[0]], &b = points[t[1]], &c = points[t[2]], &d = points[t[3]];
+    const double v = std::abs((b - a).cross(c - a).dot(d - a)) / 6.0;  // eq A-19
+    m.delaunay_m3 += v;
+    if (Circumradius(a, b, c, d) <= alpha_m) m.alpha_shape_m3 += v;
+  }
+  m.convex_hull_m3 = core::ConvexHullVolume(points).value_or(0.0);
+  m.ok = m.convex_hull_m3 > 0.0;
+  return m;
+}
+
+}  // namespace grove::algos

@@ -1,0 +1,163 @@
+// Volumetry on synthetic ground truth: a spline through exact fixes, a known path and ranges,
+// ground on synthetic terrain, two crowns apart and touching, volumes of a sphere and a box.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <numbers>
+
+#include "algos/volumetry/canopies.h"
+#include "algos/volumetry/gps_path.h"
+#include "algos/volumetry/point_cloud.h"
+#include "core/rng.h"
+
+namespace grove::algos {
+namespace {
+
+using Eigen::Vector2d;
+using Eigen::Vector3d;
+
+// A vehicle on a circle of radius 10 m at 1 m/s, fixes at 1 Hz.
+Vector3d OnCircle(double t) { return Vector3d(10.0 * std::sin(t / 10.0), 10.0 - 10.0 * std::cos(t / 10.0), 0.8); }
+
+std::vector<TimedFix> Fixes(double sigma, std::uint64_t seed) {
+  core::Rng rng(seed);
+  std::vector<TimedFix> fixes;
+  for (int k = 0; k <= 60; ++k) {
+    fixes.push_back({static_cast<double>(k), OnCircle(k) + sigma * Vector3d(rng.Normal(), rng.Normal(), 0.0), 4});
+  }
+  return fixes;
+}
+
+TEST(GpsPathTest, ASplineThroughExactFixesFollowsThePathWithinACentimetre) {
+  const GpsPath path(Fixes(0.0, 1), 0.0);
+  EXPECT_EQ(path.alpha(), 0.0);
+  double worst = 0.0, worst_heading = 0.0;
+  for (double t = 0.5; t < 59.5; t += 0.1) {
+    worst = std::max(worst, (path.Position(t) - OnCircle(t)).norm());
+    const double truth = t / 10.0;  // the tangent turns at 0.1 rad/s from east
+    // (Within 2 s of the ends the natural spline's straight ends bend the tangent by ~0.01 rad.)
+    if (t > 2 && t < 58) {
+      worst_heading = std::max(worst_heading, std::abs(std::remainder(path.Heading(t) - truth, 2 * std::numbers::pi)));
+    }
+  }
+  EXPECT_LT(worst, 0.01);
+  EXPECT_LT(worst_heading, 0.003);  // rad (0.17°)
+  // The spline's derivative is its own: compare with a difference quotient.
+  const SmoothingSpline s({0, 1, 2.5, 3, 5}, {0, 2, 1, 4, 3}, 0.3);
+  for (double t : {0.2, 1.7, 2.9, 4.4}) EXPECT_NEAR(s.Derivative(t), (s(t + 1e-6) - s(t - 1e-6)) / 2e-6, 1e-6);
+}
+
+TEST(GpsPathTest, SmoothingMatchesTheFixNoiseAndBeatsTheRawFixes) {
+  const std::vector<TimedFix> noisy = Fixes(0.5, 2);
+  const GpsPath path(noisy, 0.5);
+  EXPECT_NEAR(path.residual_rms_m(), 0.5, 1e-3);
+  double raw2 = 0.0, spline2 = 0.0;
+  for (const TimedFix& f : noisy) {
+    raw2 += (f.enu - OnCircle(f.t_s)).head<2>().squaredNorm();
+    spline2 += (path.Position(f.t_s) - OnCircle(f.t_s)).head<2>().squaredNorm();
+  }
+  EXPECT_LT(spline2, 0.5 * raw2);
+}
+
+TEST(GpsPathTest, EquationNineThreeAndAKnownPathPutKnownRangesOnKnownPoints) {
+  // Eq 9-3 with only γ is the passive turn about z: its transpose turns x towards y.
+  EXPECT_LT((RotationYxz(0, 0, 0.3).transpose() - Eigen::AngleAxisd(0.3, Vector3d::UnitZ()).toRotationMatrix()).norm(), 1e-15);
+  const Eigen::Matrix3d r = RotationYxz(0.2, -0.4, 1.1);
+  EXPECT_LT((r * r.transpose() - Eigen::Matrix3d::Identity()).norm(), 1e-15);
+  // Northward along x = 2 at 1 m/s: heading 90°. A line scanner on the axle, beam at 0 (+y, the
+  // vehicle's left = west) and at 90° (up).
+  std::vector<TimedFix> fixes;
+  for (int k = 0; k <= 10; ++k) fixes.push_back({1.0 * k, Vector3d(2.0, k, 0.8), 4});
+  const GpsPath path(fixes, 0.0);
+  const std::vector<core::LadarBeam> beams = {{3.25, 0, 0, 0.0, 0.0, 1.5},
+                                              {4.5, 1, 90, std::numbers::pi / 2, 0.0, 2.0},
+                                              {5.0, 2, 3, 0.3, 0.0, 81.0}};  // no return
+  const auto cloud = Georeference(beams, path, Eigen::Matrix3d::Identity(), 81.0, false);
+  ASSERT_EQ(cloud.size(), 2u);
+  EXPECT_LT((cloud[0].world - Vector3d(0.5, 3.25, 0.8)).norm(), 1e-12);
+  EXPECT_LT((cloud[1].world - Vector3d(2.0, 4.5, 2.8)).norm(), 1e-12);
+  EXPECT_EQ(cloud[1].beam, 90);
+}
+
+TEST(GroundTest, APlaneFitsSlopedTerrainAndTheCutKeepsWhatStandsOnIt) {
+  core::Rng rng(3);
+  std::vector<CloudPoint> cloud;
+  for (int i = 0; i < 4000; ++i) {  // ground sloping 5 % east, 1 cm noise
+    const double x = rng.Uniform(-10, 10), y = rng.Uniform(-10, 10);
+    cloud.push_back({Vector3d(x, y, 0.05 * x + 0.01 * rng.Normal()), 0.0, 0, 0});
+  }
+  for (int i = 0; i < 1500; ++i) {  // a box of returns 0.5 to 2 m above it
+    const double x = rng.Uniform(-1, 1), y = rng.Uniform(-1, 1);
+    cloud.push_back({Vector3d(x, y, 0.05 * x + rng.Uniform(0.5, 2.0)), 0.0, 1, 0});
+  }
+  const GroundPlane g = FitGround(cloud, GroundOptions{});
+  EXPECT_GT(g.inliers, 1000);
+  EXPECT_NEAR(g.Height(Vector3d(4, 3, 0.2)), 0.0, 0.005);
+  EXPECT_NEAR(g.Height(Vector3d(-6, 0, 0.7)), 1.0, 0.005);
+  const auto above = AboveGround(cloud, g, 0.2);
+  EXPECT_EQ(above.size(), 1500u);
+  for (const CloudPoint& p : above) EXPECT_EQ(p.scan, 1);
+}
+
+// Points on a sphere's surface and inside a box.
+std::vector<Vector3d> Sphere(const Vector3d& c, double r, int n, core::Rng& rng) {
+  std::vector<Vector3d> out;
+  for (int i = 0; i < n; ++i) out.push_back(c + r * Vector3d(rng.Normal(), rng.Normal(), rng.Normal()).normalized());
+  return out;
+}
+
+TEST(CanopyTest, TwoCrownsAMetreApartAreTwoAndTouchingOnesAreOne) {
+  core::Rng rng(4);
+  for (const auto& [gap, expected] : {std::pair{1.0, 2u}, std::pair{0.0, 1u}}) {
+    std::vector<Vector3d> points = Sphere(Vector3d(0, 0, 2), 1.5, 3000, rng);
+    const auto other = Sphere(Vector3d(3.0 + gap, 0, 2), 1.5, 3000, rng);
+    points.insert(points.end(), other.begin(), other.end());
+    const auto groups = EuclideanClusters(points, ClusterOptions{});
+    ASSERT_EQ(groups.size(), expected) << gap;
+    if (expected == 2u) {
+      for (int i : groups[0]) EXPECT_EQ(i < 3000, groups[0][0] < 3000);
+    }
+  }
+  // With a planting map the touching pair is split again.
+  std::vector<Vector3d> touching = Sphere(Vector3d(0, 0, 2), 1.5, 500, rng);
+  const auto other = Sphere(Vector3d(3.0, 0, 2), 1.5, 500, rng);
+  touching.insert(touching.end(), other.begin(), other.end());
+  const auto by_tree = AssignToTrees(touching, {Vector2d(0, 0), Vector2d(3, 0), Vector2d(20, 0)}, 2.0);
+  EXPECT_EQ(by_tree[0].size(), 500u);
+  EXPECT_EQ(by_tree[1].size(), 500u);
+  EXPECT_TRUE(by_tree[2].empty());
+}
+
+TEST(CanopyTest, TetrahedraAndHullVolumesOfASphereAndABoxAreWithinAPercent) {
+  core::Rng rng(5);
+  const double r = 1.2;
+  const CanopyMeasure sphere = MeasureCanopy(Sphere(Vector3d(0, 0, 2), r, 20000, rng), GroundPlane{}, 10.0);
+  const double analytic = 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  ASSERT_TRUE(sphere.ok);
+  EXPECT_NEAR(sphere.delaunay_m3 / analytic, 1.0, 0.01);
+  EXPECT_NEAR(sphere.convex_hull_m3 / analytic, 1.0, 0.01);
+  EXPECT_NEAR(sphere.delaunay_m3, sphere.convex_hull_m3, 1e-9 * analytic);  // the same solid
+  EXPECT_NEAR(sphere.height_m, 3.2, 0.01);
+  std::vector<Vector3d> box;
+  for (int i = 0; i < 20000; ++i) box.emplace_back(rng.Uniform(0, 2), rng.Uniform(0, 1), rng.Uniform(0, 0.5));
+  const CanopyMeasure b = MeasureCanopy(box, GroundPlane{}, 10.0);
+  EXPECT_NEAR(b.delaunay_m3, 1.0, 0.01);
+  EXPECT_NEAR(b.convex_hull_m3, 1.0, 0.01);
+  // A concave solid: two cubes joined by a thin bar. The hull fills the gap, the alpha shape not.
+  std::vector<Vector3d> dumbbell;
+  for (int i = 0; i < 6000; ++i) {
+    const double x = rng.Uniform(0, 1), y = rng.Uniform(0, 1), z = rng.Uniform(0, 1);
+    dumbbell.emplace_back(x, y, z);
+    dumbbell.emplace_back(x + 3.0, y, z);
+  }
+  for (int i = 0; i < 2000; ++i) dumbbell.emplace_back(rng.Uniform(1, 3), 0.5 + 0.05 * rng.Uniform(), 0.5 + 0.05 * rng.Uniform());
+  const CanopyMeasure d = MeasureCanopy(dumbbell, GroundPlane{}, 0.3);
+  EXPECT_NEAR(d.convex_hull_m3, 4.0, 0.05);
+  EXPECT_LT(d.alpha_shape_m3, 2.1);
+  EXPECT_GT(d.alpha_shape_m3, 1.9);
+  EXPECT_FALSE(MeasureCanopy({Vector3d(0, 0, 0)}, GroundPlane{}, 1.0).ok);
+}
+
+}  // namespace
+}  // namespace grove::algos
