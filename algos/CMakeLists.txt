@@ -8,8 +8,10 @@ add_library(grove_algos
   recon/plucker_triangulation.cc
   recon/two_view_pipeline.cc
   volumetry/canopies.cc
+  volumetry/gis.cc
   volumetry/gps_path.cc
   volumetry/point_cloud.cc
+  volumetry/volumetry.cc
 )
 # Only the OpenCV modules used: opencv_world-style ${OpenCV_LIBS} would pull in highgui's libGL.
 target_link_libraries(grove_algos PUBLIC grove_core PRIVATE opencv_core opencv_imgproc opencv_features2d opencv_video opencv_calib3d Ceres::ceres)

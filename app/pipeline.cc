@@ -1,19 +1,32 @@
 #include "app/pipeline.h"
 
 #include <cstdio>
+#include <optional>
 
 #include "algos/recon/surface_grid.h"
+#include "algos/volumetry/gis.h"
+#include "algos/volumetry/volumetry.h"
 #include "core/file_io.h"
+#include "core/nmea.h"
 #include "core/ply.h"
 #include "core/recording.h"
 #include "eval/camera_truth.h"
+#include "eval/metrics_json.h"
 #include "eval/recon_score.h"
+#include "eval/volumetry_score.h"
 
 namespace grove::app {
+namespace {
 
-std::string RunPipeline(const Scenario& scenario, const std::filesystem::path& run_dir) {
+namespace fs = std::filesystem;
+
+struct ReconStage {
+  std::map<std::string, eval::ReconScore> scores;
+  std::map<std::string, int> events;
+};
+
+ReconStage Reconstruct(const Scenario& scenario, const fs::path& run_dir) {
   const algos::ReconstructOptions& options = scenario.pipeline.reconstruct;
-  if (!options.enabled || !std::filesystem::exists(run_dir / "camera/poses.tum")) return "";
   const core::CameraRecording recording = core::LoadCameraRecording(run_dir);
   eval::CameraTruth truth(run_dir);
   algos::PairMatcher matcher;
@@ -26,24 +39,136 @@ std::string RunPipeline(const Scenario& scenario, const std::filesystem::path& r
     }
     matcher = [&truth, grid](int k, const core::Image&, const core::Image&) { return eval::TrueMatches(truth, k, grid); };
   }
-  std::map<std::string, int> events;
-  const auto results = algos::ReconstructPairs(recording, options, scenario.seed, matcher, &events);
-  const auto scores = eval::ScoreReconstruction(results, truth);
-  std::filesystem::create_directories(run_dir / "recon");
-  eval::WriteReconVertices(scores, run_dir / "recon/vertices.csv");
+  ReconStage stage;
+  const auto results = algos::ReconstructPairs(recording, options, scenario.seed, matcher, &stage.events);
+  stage.scores = eval::ScoreReconstruction(results, truth);
+  fs::create_directories(run_dir / "recon");
+  eval::WriteReconVertices(stage.scores, run_dir / "recon/vertices.csv");
   for (const auto& [method, result] : results) {
     if (result.surface.nu == 0) continue;
     std::vector<Eigen::Vector3d> vertices;
     const auto triangles = algos::GridTriangles(result.surface, &vertices);
     core::WritePlyMesh(run_dir / "recon" / ("surface_" + method + ".ply"), vertices, triangles);
   }
-  eval::WriteReconMetrics(scores, run_dir / "metrics.json", events);
-  char text[200];
-  std::snprintf(text, sizeof(text), "; recon (%s) median error plucker %.4f m, 8-point %.4f m over %d / %d vertices",
-                options.features.c_str(), scores.at("plucker").median_error_m,
-                scores.at("eight_point_ransac").median_error_m, scores.at("plucker").points,
-                scores.at("eight_point_ransac").points);
-  return text;
+  return stage;
+}
+
+// The planting map a grower would have: the scenario's nominal grid, without the jitter.
+std::vector<Eigen::Vector2d> PlantingMap(const scenes::GroveOptions& g) {
+  std::vector<Eigen::Vector2d> trees;
+  for (int row = 0; row < g.rows; ++row) {
+    for (int i = 0; i < g.trees_per_row; ++i) trees.emplace_back(i * g.tree_spacing_m, row * g.row_spacing_m);
+  }
+  return trees;
+}
+
+eval::VolumetryScore Volumetry(const Scenario& scenario, const fs::path& run_dir) {
+  const algos::VolumetryOptions& options = scenario.pipeline.volumetry;
+  const scenes::OriginOptions& origin = scenario.grove.origin;
+  const core::LocalFrame frame(core::Geodetic{origin.lat_deg, origin.lon_deg, origin.alt_m});
+  algos::VolumetryInputs in;
+  in.beams = core::LoadLadarScans(run_dir / "ladar/scans.csv");
+  const fs::path nmea = run_dir / "gps/fixes.nmea";
+  in.fixes = algos::FixesInFrame(core::ParseNmea(core::ReadFile(nmea), nmea.string()), frame,
+                                 scenario.sensors.gps.utc_start_unix_s);
+  if (scenario.platform.type == "vehicle") {  // the mounting, as the scenario gives it
+    const sim::MountOptions& m = scenario.platform.vehicle.ladar_mount;
+    const double deg = 3.14159265358979323846 / 180.0;
+    in.vehicle_from_ladar =
+        core::Rigid3d::FromRollPitchYaw(m.roll_deg * deg, m.pitch_deg * deg, m.yaw_deg * deg, Eigen::Vector3d::Zero())
+            .rotation.toRotationMatrix();
+    in.ladar_height_m = scenario.platform.vehicle.axle_height_m + m.z_m;
+  } else {
+    in.ladar_height_m = scenario.scan.start_z_m;  // the scan pass carries the LADAR at this height
+  }
+  in.max_range_m = scenario.sensors.ladar.max_range_m;
+  in.spinning = scenario.sensors.ladar.pattern == "spinning_3d";
+  in.planting_map = PlantingMap(scenario.grove);
+  const algos::VolumetryResult r = algos::RunVolumetry(in, options);
+
+  // The cloud, labelled by canopy (−1: ground or clutter).
+  std::vector<double> canopy_of_above(r.above.size(), -1.0);
+  for (size_t c = 0; c < r.canopies.size(); ++c) {
+    for (int i : r.canopies[c].members) canopy_of_above[static_cast<size_t>(i)] = static_cast<double>(c);
+  }
+  std::vector<Eigen::Vector3d> xyz;
+  std::vector<core::PlyProperty> props = {{"scan", {}}, {"beam", {}}, {"t_s", {}}, {"canopy", {}}};
+  size_t next_above = 0;
+  for (const algos::CloudPoint& p : r.cloud) {
+    xyz.push_back(p.world);
+    props[0].values.push_back(p.scan), props[1].values.push_back(p.beam), props[2].values.push_back(p.t_s);
+    // `above` keeps the cloud's order: walk both together.
+    const bool is_above = next_above < r.above.size() && r.above[next_above].t_s == p.t_s &&
+                          r.above[next_above].beam == p.beam && r.above[next_above].scan == p.scan;
+    props[3].values.push_back(is_above ? canopy_of_above[next_above++] : -1.0);
+  }
+  core::WritePlyPoints(run_dir / "ladar/points.ply", xyz, props);
+
+  std::vector<eval::MeasuredCanopy> measured;
+  std::vector<algos::GisPoint> gis;
+  std::vector<Eigen::Vector2d> at;
+  std::vector<double> volumes;
+  for (const algos::Canopy& c : r.canopies) {
+    eval::MeasuredCanopy m;
+    for (int i : c.members) m.points_xy.push_back(r.above[static_cast<size_t>(i)].world.head<2>());
+    m.volume_m3 = {{"delaunay", c.measure.delaunay_m3},
+                   {"convex_hull", c.measure.convex_hull_m3},
+                   {"alpha_shape", c.measure.alpha_shape_m3}};
+    m.height_m = c.measure.height_m;
+    measured.push_back(std::move(m));
+    gis.push_back({c.measure.centroid.head<2>(),
+                   {{"delaunay_m3", c.measure.delaunay_m3}, {"convex_hull_m3", c.measure.convex_hull_m3},
+                    {"alpha_shape_m3", c.measure.alpha_shape_m3}, {"height_m", c.measure.height_m},
+                    {"points", c.measure.points}}});
+    at.push_back(c.measure.centroid.head<2>());
+    volumes.push_back(c.measure.convex_hull_m3);
+  }
+  fs::create_directories(run_dir / "volumetry");
+  core::WriteFileAtomic(run_dir / "volumetry/canopies.geojson", algos::PointsGeoJson(gis, frame));
+  const algos::IdwRaster raster = algos::MakeIdwRaster(at, volumes, frame, options.raster_cell_m);
+  const auto png = core::EncodePng(raster.image);
+  core::WriteFileAtomic(run_dir / "volumetry/volume_variability.png", std::string(png.begin(), png.end()));
+  core::WriteFileAtomic(run_dir / "volumetry/volume_variability.pgw", raster.world_file);
+  core::WriteFileAtomic(run_dir / "volumetry/volume_variability.png.aux.xml", algos::kWgs84AuxXml);
+
+  std::vector<eval::TimedPosition> fixes;
+  for (const algos::TimedFix& f : in.fixes) fixes.push_back({f.t_s, f.enu});
+  eval::VolumetryScore score = eval::ScoreVolumetry(measured, fixes, [&](double t) { return r.path.Position(t); }, run_dir);
+  core::WriteFileAtomic(run_dir / "volumetry/canopies.csv", eval::CanopyTableCsv(score));
+  return score;
+}
+
+}  // namespace
+
+std::string RunPipeline(const Scenario& scenario, const fs::path& run_dir) {
+  std::string summary;
+  char text[256];
+  eval::MetricsSections sections;
+  std::optional<ReconStage> recon;
+  if (scenario.pipeline.reconstruct.enabled && fs::exists(run_dir / "camera/poses.tum")) {
+    recon = Reconstruct(scenario, run_dir);
+    sections.recon = &recon->scores;
+    sections.interest_points = &recon->events;
+    const auto& s = recon->scores;
+    std::snprintf(text, sizeof(text), "; recon (%s) median error plucker %.4f m, 8-point %.4f m over %d / %d vertices",
+                  scenario.pipeline.reconstruct.features.c_str(), s.at("plucker").median_error_m,
+                  s.at("eight_point_ransac").median_error_m, s.at("plucker").points, s.at("eight_point_ransac").points);
+    summary += text;
+  }
+  std::optional<eval::VolumetryScore> volumetry;
+  if (scenario.pipeline.volumetry.enabled && fs::exists(run_dir / "ladar/scans.csv") &&
+      fs::exists(run_dir / "gps/fixes.nmea")) {
+    volumetry = Volumetry(scenario, run_dir);
+    sections.volumetry = &*volumetry;
+    const auto hull = volumetry->volume_error_pct.find("convex_hull");
+    std::snprintf(text, sizeof(text), "; volumetry %d canopies for %d trees (%d found, %d merged, %d split), hull volume error %.1f %%, height %.3f m",
+                  volumetry->canopies, volumetry->trees, volumetry->trees_found, volumetry->trees_merged,
+                  volumetry->trees_split, hull == volumetry->volume_error_pct.end() ? 0.0 : hull->second,
+                  volumetry->height_error_m);
+    summary += text;
+  }
+  if (sections.recon || sections.volumetry) eval::WriteMetrics(sections, run_dir / "metrics.json");
+  return summary;
 }
 
 }  // namespace grove::app

@@ -10,6 +10,7 @@ namespace grove::app {
 
 void PipelineOptions::Visit(core::FieldVisitor& v) {
   v.Section("reconstruct", [&](core::FieldVisitor& s) { reconstruct.Visit(s); });
+  v.Section("volumetry", [&](core::FieldVisitor& s) { volumetry.Visit(s); });
 }
 
 void Scenario::Visit(core::FieldVisitor& v) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "algos/recon/two_view_pipeline.h"
+#include "algos/volumetry/volumetry.h"
 #include "app/scan_pass.h"
 #include "core/config.h"
 #include "scenes/grove_options.h"
@@ -20,6 +21,7 @@ namespace grove::app {
 // The scenario's pipeline: section — the algorithms run on the Recording.
 struct PipelineOptions {
   algos::ReconstructOptions reconstruct;
+  algos::VolumetryOptions volumetry;
   void Visit(core::FieldVisitor& v);
 };
 

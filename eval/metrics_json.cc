@@ -5,6 +5,7 @@
 #include "core/file_io.h"
 #include "eval/metrics_json.h"
 #include "eval/recon_score.h"
+#include "eval/volumetry_score.h"
 
 namespace grove::eval {
 namespace {
@@ -34,46 +35,73 @@ std::vector<std::pair<std::string, std::string>> FlattenMetrics(const std::strin
   return out;
 }
 
-void WriteReconMetrics(const std::map<std::string, ReconScore>& scores, const std::filesystem::path& file,
-                       const std::map<std::string, int>& interest_point_events) {
-  nlohmann::ordered_json recon = nlohmann::ordered_json::object();
-  for (const auto& [name, s] : scores) {
-    nlohmann::ordered_json m;
-    m["rms_error_m"] = s.rms_error_m;
-    m["median_error_m"] = s.median_error_m;
-    m["p95_error_m"] = s.p95_error_m;
-    m["rms_error_in"] = s.rms_error_m / 0.0254;  // for comparison with the dissertation
-    m["median_error_in"] = s.median_error_m / 0.0254;
-    m["aligned_rms_error_m"] = s.aligned_rms_error_m;
-    m["aligned_median_error_m"] = s.aligned_median_error_m;
-    m["aligned_pairs"] = s.aligned_pairs;
-    m["reprojection_rms_px"] = s.reprojection_rms_px;
-    m["reprojection_median_px"] = s.reprojection_median_px;
-    m["behind_true_camera"] = s.behind_true_camera;
-    m["surface_rms_error_m"] = s.surface_rms_error_m;
-    m["surface_median_error_m"] = s.surface_median_error_m;
-    m["surface_cells"] = s.surface_cells;
-    m["fruit_points"] = s.fruit_points;
-    m["fruit_median_error_m"] = s.fruit_median_error_m;
-    m["fruits_reconstructed"] = s.fruits_reconstructed;
-    m["fruit_sphere_median_error_m"] = s.fruit_sphere_median_error_m;
-    m["reconstructed_fraction"] = s.reconstructed_fraction;
-    m["points"] = s.points;
-    m["attempted"] = s.attempted;
-    m["no_truth"] = s.no_truth;
-    nlohmann::ordered_json failures = nlohmann::ordered_json::object();
-    for (const auto& [cause, n] : s.failures) failures[cause] = n;
-    m["failures"] = failures;
-    recon[name] = m;
+void WriteMetrics(const MetricsSections& sections, const std::filesystem::path& file) {
+  nlohmann::ordered_json root = nlohmann::ordered_json::object();
+  if (sections.recon) {
+    nlohmann::ordered_json recon = nlohmann::ordered_json::object();
+    for (const auto& [name, s] : *sections.recon) {
+      nlohmann::ordered_json m;
+      m["rms_error_m"] = s.rms_error_m;
+      m["median_error_m"] = s.median_error_m;
+      m["p95_error_m"] = s.p95_error_m;
+      m["rms_error_in"] = s.rms_error_m / 0.0254;  // for comparison with the dissertation
+      m["median_error_in"] = s.median_error_m / 0.0254;
+      m["aligned_rms_error_m"] = s.aligned_rms_error_m;
+      m["aligned_median_error_m"] = s.aligned_median_error_m;
+      m["aligned_pairs"] = s.aligned_pairs;
+      m["reprojection_rms_px"] = s.reprojection_rms_px;
+      m["reprojection_median_px"] = s.reprojection_median_px;
+      m["behind_true_camera"] = s.behind_true_camera;
+      m["surface_rms_error_m"] = s.surface_rms_error_m;
+      m["surface_median_error_m"] = s.surface_median_error_m;
+      m["surface_cells"] = s.surface_cells;
+      m["fruit_points"] = s.fruit_points;
+      m["fruit_median_error_m"] = s.fruit_median_error_m;
+      m["fruits_reconstructed"] = s.fruits_reconstructed;
+      m["fruit_sphere_median_error_m"] = s.fruit_sphere_median_error_m;
+      m["reconstructed_fraction"] = s.reconstructed_fraction;
+      m["points"] = s.points;
+      m["attempted"] = s.attempted;
+      m["no_truth"] = s.no_truth;
+      nlohmann::ordered_json failures = nlohmann::ordered_json::object();
+      for (const auto& [cause, n] : s.failures) failures[cause] = n;
+      m["failures"] = failures;
+      recon[name] = m;
+    }
+    root["recon"] = recon;
   }
-  nlohmann::ordered_json root;
-  root["recon"] = recon;
-  if (!interest_point_events.empty()) {
+  if (sections.interest_points && !sections.interest_points->empty()) {
     nlohmann::ordered_json events = nlohmann::ordered_json::object();
-    for (const auto& [name, n] : interest_point_events) events[name] = n;
+    for (const auto& [name, n] : *sections.interest_points) events[name] = n;
     root["interest_points"] = events;
   }
+  if (sections.volumetry) {
+    const VolumetryScore& v = *sections.volumetry;
+    nlohmann::ordered_json m;
+    const auto by_method = [](const std::map<std::string, double>& values) {
+      nlohmann::ordered_json o = nlohmann::ordered_json::object();
+      for (const auto& [method, x] : values) o[method] = x;
+      return o;
+    };
+    m["volume_error_pct"] = by_method(v.volume_error_pct);
+    m["volume_error_pct_vs_hull"] = by_method(v.volume_error_pct_vs_hull);
+    m["volume_error_pct_vs_envelope"] = by_method(v.volume_error_pct_vs_envelope);
+    m["height_error_m"] = v.height_error_m;
+    m["trees"] = v.trees;
+    m["canopies"] = v.canopies;
+    m["trees_found"] = v.trees_found;
+    m["trees_merged"] = v.trees_merged;
+    m["trees_split"] = v.trees_split;
+    m["canopies_scored"] = v.scored;
+    m["path_ate_m"] = {{"raw", v.path_ate_raw_m}, {"spline", v.path_ate_spline_m}};
+    root["volumetry"] = m;
+  }
   core::WriteFileAtomic(file, root.dump(2) + "\n");
+}
+
+void WriteReconMetrics(const std::map<std::string, ReconScore>& scores, const std::filesystem::path& file,
+                       const std::map<std::string, int>& interest_point_events) {
+  WriteMetrics(MetricsSections{&scores, &interest_point_events, nullptr}, file);
 }
 
 }  // namespace grove::eval

@@ -2,11 +2,27 @@
 // as JSON text, in file order — what summary.csv and the figures are made of.
 #pragma once
 
+#include <filesystem>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace grove::eval {
+
+struct ReconScore;
+struct VolumetryScore;
+
+// What a run measured, by stage; absent stages are left out of metrics.json.
+struct MetricsSections {
+  const std::map<std::string, ReconScore>* recon = nullptr;
+  const std::map<std::string, int>* interest_points = nullptr;
+  const VolumetryScore* volumetry = nullptr;
+};
+
+// Writes metrics.json: {"recon": {method: {…}}, "interest_points": {…}, "volumetry": {…}}, every
+// key carrying its unit.
+void WriteMetrics(const MetricsSections& sections, const std::filesystem::path& file);
 
 // Throws InputError naming `file` when `text` is not a JSON object.
 std::vector<std::pair<std::string, std::string>> FlattenMetrics(const std::string& text, const std::string& file);

@@ -13,7 +13,7 @@ packages=(g++ cmake ninja-build pkg-config
 with_tests=0
 if [[ "${1:-}" == "--test" ]]; then
   with_tests=1
-  packages+=(libgtest-dev libbenchmark-dev)
+  packages+=(libgtest-dev libbenchmark-dev gdal-bin)  # gdal-bin: ogrinfo/gdalinfo check the GIS layers
   command -v node >/dev/null 2>&1 || packages+=(nodejs)
   command -v npm >/dev/null 2>&1 || packages+=(npm)
 fi

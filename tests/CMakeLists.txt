@@ -34,6 +34,6 @@ grove_test(app_test
 add_dependencies(app_test grove)
 grove_test(integration_test
   SOURCES integration/link_order_test.cc integration/platform_test.cc integration/quickstart_test.cc
-          integration/recon_pipeline_test.cc integration/sweep_test.cc
+          integration/recon_pipeline_test.cc integration/sweep_test.cc integration/volumetry_test.cc
   LIBS grove_app grove_algos grove_eval)
 add_dependencies(integration_test grove)

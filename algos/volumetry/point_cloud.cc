@@ -70,6 +70,15 @@ GroundPlane FitGround(const std::vector<CloudPoint>& cloud, const GroundOptions&
   return best;
 }
 
+GroundPlane GroundBelowPath(const std::vector<double>& path_z, double ladar_height_m) {
+  GroundPlane g;
+  if (path_z.empty()) return g;
+  std::vector<double> z = path_z;
+  std::nth_element(z.begin(), z.begin() + static_cast<std::ptrdiff_t>(z.size() / 2), z.end());
+  g.d = z[z.size() / 2] - ladar_height_m;
+  return g;
+}
+
 std::vector<CloudPoint> AboveGround(const std::vector<CloudPoint>& cloud, const GroundPlane& ground, double cut_m) {
   std::vector<CloudPoint> out;
   for (const CloudPoint& p : cloud) {

@@ -24,7 +24,9 @@ std::vector<CloudPoint> Georeference(const std::vector<core::LadarBeam>& beams, 
                                      const Eigen::Matrix3d& vehicle_from_ladar_rotation, double max_range_m,
                                      bool spinning);
 
-// The ground as a plane n·p = d with n up.
+// The ground as a plane n·p = d with n up. A line scanner on the axle that scans sideways and up
+// never sees the ground: then the ground is where the LADAR's known mounting height puts it
+// (the dissertation's flat grove), below the GPS path.
 struct GroundPlane {
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
   double d = 0.0;
@@ -43,6 +45,9 @@ struct GroundOptions {
 // RANSAC over the returns in the lowest 30 % of heights (of the whole cloud), refined by least
 // squares on the inliers.
 GroundPlane FitGround(const std::vector<CloudPoint>& cloud, const GroundOptions& options);
+
+// The level plane `ladar_height_m` below the path's median height.
+GroundPlane GroundBelowPath(const std::vector<double>& path_z, double ladar_height_m);
 
 // The returns more than cut_m above the ground.
 std::vector<CloudPoint> AboveGround(const std::vector<CloudPoint>& cloud, const GroundPlane& ground, double cut_m);

@@ -1,0 +1,58 @@
+// The scouting vehicle's volumetry (dissertation ch. 9), end to end on what the robot logged:
+// GPS fixes → path spline → every return to the world → ground out → canopies grouped → each
+// canopy's volume (three definitions) and height.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "algos/volumetry/canopies.h"
+#include "algos/volumetry/gps_path.h"
+#include "algos/volumetry/point_cloud.h"
+#include "core/config.h"
+
+namespace grove::algos {
+
+struct VolumetryOptions {
+  bool enabled = false;
+  double fix_sigma_m = -1.0;        // the spline's target residual; < 0: each fix's nominal σ by quality
+  std::string grouping = "cluster"; // cluster, or planting_map (the grove's nominal planting grid)
+  double cluster_radius_m = 0.35;
+  int min_points = 30;
+  double planting_map_radius_m = 2.0;  // planting_map: farthest a return may lie from its tree
+  std::string ground = "mounting";  // mounting: the LADAR's known height below the path; ransac: a
+                                    // plane fitted to the returns (a LADAR that sees the ground)
+  double ground_cut_m = 0.2;        // the dissertation's height cut
+  double alpha_m = 1.0;             // the alpha shape's largest circumradius
+  double raster_cell_m = 0.5;       // the variability map's pixel
+  void Visit(core::FieldVisitor& v);
+};
+
+struct VolumetryInputs {
+  std::vector<core::LadarBeam> beams;
+  std::vector<TimedFix> fixes;
+  Eigen::Matrix3d vehicle_from_ladar = Eigen::Matrix3d::Identity();  // the mounting rotation
+  double max_range_m = 81.0;
+  bool spinning = false;
+  double ladar_height_m = 0.8;      // above the ground (axle height + mounting), for ground: mounting
+  std::vector<Eigen::Vector2d> planting_map;  // planted tree positions, for grouping: planting_map
+};
+
+struct Canopy {
+  CanopyMeasure measure;
+  std::vector<int> members;   // indices into VolumetryResult::above
+  int planted = -1;           // planting_map: the tree's index in the map
+};
+
+struct VolumetryResult {
+  GpsPath path;
+  std::vector<CloudPoint> cloud;   // every return, in the world
+  GroundPlane ground;
+  std::vector<CloudPoint> above;   // above the height cut
+  std::vector<Canopy> canopies;
+};
+
+VolumetryResult RunVolumetry(const VolumetryInputs& inputs, const VolumetryOptions& options);
+
+}  // namespace grove::algos

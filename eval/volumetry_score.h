@@ -1,0 +1,55 @@
+// Scoring the volumetry against the true canopies (truth/canopies.csv) and the true LADAR path
+// (truth/ladar_poses.tum): which trees each measured canopy holds (found, merged, split), the
+// volume error of each definition against the truth of the same definition (convex hull) and
+// against the envelope, the height error, and the path error of the raw fixes and the spline.
+#pragma once
+
+#include <Eigen/Core>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace grove::eval {
+
+struct MeasuredCanopy {
+  std::vector<Eigen::Vector2d> points_xy;     // its returns, for telling which trees it holds
+  std::map<std::string, double> volume_m3;    // by method: delaunay, convex_hull, alpha_shape
+  double height_m = 0.0;
+};
+
+struct CanopyRow {  // one measured canopy against its tree (tree = -1: none or several)
+  int canopy = 0, tree = -1, trees_held = 0;
+  std::map<std::string, double> volume_m3;
+  double true_hull_m3 = 0.0, true_envelope_m3 = 0.0, height_m = 0.0, true_height_m = 0.0;
+};
+
+struct VolumetryScore {
+  int trees = 0, canopies = 0;
+  int trees_found = 0;    // held by at least one canopy
+  int trees_merged = 0;   // sharing a canopy with another tree
+  int trees_split = 0;    // held by two canopies or more
+  std::map<std::string, double> volume_error_pct;              // vs the same definition
+  std::map<std::string, double> volume_error_pct_vs_hull;      // mean |V − hull| / hull
+  std::map<std::string, double> volume_error_pct_vs_envelope;  // mean |V − envelope| / envelope
+  double height_error_m = 0.0;  // mean |h − true h| over the one-to-one canopies
+  int scored = 0;               // one-to-one canopies
+  double path_ate_raw_m = 0.0, path_ate_spline_m = 0.0;
+  std::vector<CanopyRow> rows;
+};
+
+struct TimedPosition {
+  double t_s = 0.0;
+  Eigen::Vector3d p;
+};
+
+// `fixes`: the raw GPS positions in the grove's frame; `spline`: the fitted path.
+VolumetryScore ScoreVolumetry(const std::vector<MeasuredCanopy>& canopies, const std::vector<TimedPosition>& fixes,
+                              const std::function<Eigen::Vector3d(double)>& spline,
+                              const std::filesystem::path& run_dir);
+
+// volumetry/canopies.csv: the per-canopy table (Table 9-1's columns and the truth beside them).
+std::string CanopyTableCsv(const VolumetryScore& score);
+
+}  // namespace grove::eval

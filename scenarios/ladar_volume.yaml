@@ -1,0 +1,35 @@
+# The dissertation's LADAR volumetry (ch. 9): the scouting vehicle drives every alley of two rows
+# (serpentine) with the 2D LADAR on its rear axle (180°, 180 beams, 5 Hz, 81 m) and the GPS
+# antenna on the LADAR; each canopy's volume and height come from the returns, grouped
+# automatically, and are scored against the true canopies.
+#   grove run scenarios/ladar_volume.yaml                  one run (rtk)
+#   grove sweep scenarios/ladar_volume.yaml                the GPS presets, speeds and vibration
+name: ladar_volume
+seed: 11
+grove:
+  rows: 2
+  trees_per_row: 4
+  tree_spacing_m: 4.0     # the dissertation's 4 m pitch
+  row_spacing_m: 6.0
+  canopy: {height_m: [1.8, 2.8], radius_m: [1.0, 1.5]}
+platform:
+  type: vehicle
+  vehicle:
+    path: serpentine
+    first_alley: 0
+    alleys: 3
+    alley_step: 1         # every alley: each row is seen from both sides
+    speed_mps: 0.8
+    start_margin_m: 2.0
+    vibration: {amplitude_m: 0.01, frequency_hz: 2.0}
+    ladar_mount: {z_m: -0.25}   # low on the frame, 0.25 m above the ground: it sees the crowns' skirts
+sensors:
+  camera: {preset: dissertation_table_7_1, fps: 0.05}   # a frame now and then; the LADAR is the sensor here
+  ladar: {pattern: line_2d, fov_deg: 180, beams: 180, rate_hz: 5, max_range_m: 81}
+  gps: {preset: rtk, rate_hz: 1}
+pipeline:
+  volumetry: {enabled: true, grouping: cluster}
+sweep:
+  sensors.gps.preset: [rtk, dgps, standalone]
+  platform.vehicle.speed_mps: [0.4, 0.8]
+  platform.vehicle.vibration.amplitude_m: [0.0, 0.03]

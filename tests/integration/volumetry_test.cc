@@ -1,0 +1,86 @@
+// The LADAR volumetry end to end through the command: a small vehicle Recording down both sides
+// of one row, processed from ladar/ and gps/ alone and scored against the true canopies; its GIS
+// layers opened by GDAL.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+#include "core/file_io.h"
+#include "eval/metrics_json.h"
+#include "support/test_support.h"
+
+namespace grove {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kScenario = R"(name: volume_small
+seed: 11
+grove:
+  rows: 1
+  trees_per_row: 2
+  tree_spacing_m: 4.0
+  row_spacing_m: 6.0
+  canopy: {height_m: [2.0, 2.6], radius_m: [1.1, 1.4]}
+platform:
+  type: vehicle
+  vehicle: {path: serpentine, first_alley: 0, alleys: 2, alley_step: 1, speed_mps: 0.6,
+            start_margin_m: 1.0, ladar_mount: {z_m: -0.25}}
+sensors:
+  camera: {preset: dissertation_table_7_1, fps: 0.05}
+  ladar: {rate_hz: 5}
+  gps: {preset: rtk}
+pipeline:
+  volumetry: {enabled: true}
+)";
+
+std::string Shell(const std::string& command) {
+  std::string out;
+  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
+  if (!pipe) return out;
+  char buffer[4096];
+  for (size_t n; (n = std::fread(buffer, 1, sizeof(buffer), pipe)) > 0;) out.append(buffer, n);
+  ::pclose(pipe);
+  return out;
+}
+
+TEST(VolumetryTest, BothSidesOfARowGiveEachCanopysVolumeAndHeight) {
+  testing::ScratchDir dir;
+  std::ofstream(dir.path() / "v.yaml") << kScenario;
+  const auto r = testing::RunGrove("run v.yaml --out run", dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("; volumetry 2 canopies for 2 trees (2 found, 0 merged, 0 split)"), std::string::npos) << r.err;
+  std::map<std::string, double> m;
+  const fs::path metrics = dir.path() / "run/metrics.json";
+  for (const auto& [key, value] : eval::FlattenMetrics(core::ReadFile(metrics), metrics.string())) {
+    m[key] = std::strtod(value.c_str(), nullptr);
+  }
+  EXPECT_EQ(m.at("volumetry.trees_found"), 2);
+  EXPECT_EQ(m.at("volumetry.canopies_scored"), 2);
+  EXPECT_LT(m.at("volumetry.volume_error_pct.convex_hull"), 15.0);
+  EXPECT_NEAR(m.at("volumetry.volume_error_pct.delaunay"), m.at("volumetry.volume_error_pct.convex_hull"), 1e-3);
+  EXPECT_LT(m.at("volumetry.height_error_m"), 0.1);
+  EXPECT_LT(m.at("volumetry.path_ate_m.spline"), 0.05);
+  EXPECT_GT(m.at("volumetry.path_ate_m.raw"), 0.0);
+  // The cloud as PLY with its per-return properties, the table, the GIS layers.
+  const std::string ply = core::ReadFile(dir.path() / "run/ladar/points.ply");
+  EXPECT_EQ(ply.rfind("ply\nformat ascii 1.0\n", 0), 0u);
+  for (const char* p : {"property int scan", "property int beam", "property double t_s", "property int canopy"}) {
+    EXPECT_NE(ply.find(p), std::string::npos) << p;
+  }
+  EXPECT_EQ(core::ReadFile(dir.path() / "run/volumetry/canopies.csv").rfind("canopy,tree,trees_held,delaunay_m3,", 0), 0u);
+  const std::string ogr = Shell("ogrinfo -ro -al -so '" + (dir.path() / "run/volumetry/canopies.geojson").string() + "'");
+  EXPECT_NE(ogr.find("Geometry: Point"), std::string::npos) << ogr;
+  EXPECT_NE(ogr.find("Feature Count: 2"), std::string::npos) << ogr;
+  EXPECT_NE(ogr.find("convex_hull_m3: Real"), std::string::npos) << ogr;
+  EXPECT_NE(ogr.find("WGS 84"), std::string::npos) << ogr;
+  const std::string gdal = Shell("gdalinfo '" + (dir.path() / "run/volumetry/volume_variability.png").string() + "'");
+  EXPECT_NE(gdal.find("WGS 84"), std::string::npos) << gdal;
+  EXPECT_NE(gdal.find("Pixel Size = (0.0000"), std::string::npos) << gdal;
+}
+
+}  // namespace
+}  // namespace grove
