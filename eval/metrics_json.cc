@@ -86,7 +86,7 @@ void WriteMetrics(const MetricsSections& sections, const std::filesystem::path& 
     m["volume_error_pct"] = by_method(v.volume_error_pct);
     m["volume_error_pct_vs_hull"] = by_method(v.volume_error_pct_vs_hull);
     m["volume_error_pct_vs_envelope"] = by_method(v.volume_error_pct_vs_envelope);
-    m["height_error_m"] = v.height_error_m;
+    if (v.scored > 0) m["height_error_m"] = v.height_error_m;  // errors only where a canopy was scored
     m["trees"] = v.trees;
     m["canopies"] = v.canopies;
     m["trees_found"] = v.trees_found;

@@ -33,7 +33,7 @@ struct VolumetryScore {
   std::map<std::string, double> volume_error_pct;              // vs the same definition
   std::map<std::string, double> volume_error_pct_vs_hull;      // mean |V − hull| / hull
   std::map<std::string, double> volume_error_pct_vs_envelope;  // mean |V − envelope| / envelope
-  double height_error_m = 0.0;  // mean |h − true h| over the one-to-one canopies
+  double height_error_m = 0.0;  // mean |h − true h| over the one-to-one canopies (scored > 0)
   int scored = 0;               // one-to-one canopies
   double path_ate_raw_m = 0.0, path_ate_spline_m = 0.0;
   std::vector<CanopyRow> rows;

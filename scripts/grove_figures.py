@@ -48,9 +48,19 @@ def number(text):
     return value if math.isfinite(value) else None
 
 
-def methods_of(columns):
-    found = {c.split(".")[1] for c in columns if c.startswith("recon.") and c.endswith(".median_error_m")}
-    return [m for m in METHOD_ORDER if m in found] + sorted(found - set(METHOD_ORDER))
+# What a sweep's figures plot against each parameter: (file name, column pattern, axis label, log).
+FAMILIES = (("error", "recon.{}.median_error_m", "median 3D error (m; < 1 µm drawn at 1 µm)", True),
+            ("volume_error", "volumetry.volume_error_pct.{}", "mean |volume error| (%)", False))
+VOLUME_METHODS = ("delaunay", "convex_hull", "alpha_shape")
+LABELS.update({"delaunay": "Delaunay tetrahedra (A-19)", "convex_hull": "convex hull", "alpha_shape": "alpha shape"})
+
+
+def methods_of(columns, pattern="recon.{}.median_error_m"):
+    prefix, suffix = pattern.split("{}")
+    found = {c[len(prefix):len(c) - len(suffix)] for c in columns
+             if c.startswith(prefix) and c.endswith(suffix) and "." not in c[len(prefix):len(c) - len(suffix)]}
+    order = METHOD_ORDER + VOLUME_METHODS
+    return [m for m in order if m in found] + sorted(found - set(order))
 
 
 def as_axis_value(text):
@@ -101,41 +111,105 @@ def sweep_figures(folder):
     if not rows:
         sys.exit(f"{folder}/summary.csv: no finished point to draw")
     params = [c for c in columns if c.split(".")[0] in SCENARIO_SECTIONS]
-    methods = methods_of(columns)
     out_dir = os.path.join(folder, "figures")
     first = {p: rows[0][p] for p in params}
     for p in params:
-        values = sorted({r[p] for r in rows}, key=lambda v: (as_axis_value(v) is None, as_axis_value(v) or 0.0, v))
-        if len(values) < 2 or any(as_axis_value(v) is None for v in values):
+        values = list(dict.fromkeys(r[p] for r in rows))  # first-seen order: the sweep's own
+        if len(values) < 2:
             continue
+        numeric = all(as_axis_value(v) is not None for v in values)
+        if numeric:
+            values.sort(key=as_axis_value)
+        position = {v: (as_axis_value(v) if numeric else i) for i, v in enumerate(values)}
         others = [q for q in params if q != p]
-        line = [r for r in rows if all(r[q] == first[q] for q in others)]
-        line.sort(key=lambda r: as_axis_value(r[p]))
-        fig, ax = plt.subplots(figsize=(6, 4))
-        for m in methods:
-            xs = [as_axis_value(r[p]) for r in line]
-            ys = [number(r.get(f"recon.{m}.median_error_m", "")) for r in line]
-            pts = [(x, max(y, FLOOR_M)) for x, y in zip(xs, ys) if y is not None]
-            ax.plot([x for x, _ in pts], [y for _, y in pts], marker="o", label=LABELS.get(m, m))
-        ax.set_yscale("log")
-        ax.set_xlabel(p)
-        ax.set_ylabel("median 3D error (m; < 1 µm drawn at 1 µm)")
+        line = sorted((r for r in rows if all(r[q] == first[q] for q in others)), key=lambda r: position[r[p]])
         fixed = ", ".join(f"{q.split('.')[-1]}={first[q]}" for q in others)
-        ax.set_title(f"3D error vs {p.split('.')[-1]}" + (f"\n({fixed})" if fixed else ""), fontsize=9)
-        ax.grid(True, which="both", alpha=0.3)
-        ax.legend(fontsize=8)
-        fig.tight_layout()
-        save(fig, out_dir, "error_vs_" + p.split(".")[-1])
+        short = p.split(".")[-1]
+        for name, pattern, label, log in FAMILIES:
+            methods = methods_of(columns, pattern)
+            if not methods:
+                continue
+            fig, ax = plt.subplots(figsize=(6, 4))
+            for m in methods:
+                pts = [(position[r[p]], number(r.get(pattern.format(m), ""))) for r in line]
+                pts = [(x, max(y, FLOOR_M) if log else y) for x, y in pts if y is not None]
+                ax.plot([x for x, _ in pts], [y for _, y in pts], marker="o", label=LABELS.get(m, m))
+            if log:
+                ax.set_yscale("log")
+            if not numeric:
+                ax.set_xticks(range(len(values)), values)
+            ax.set_xlabel(p)
+            ax.set_ylabel(label)
+            ax.set_title(f"{label.split(' (')[0]} vs {short}" + (f"\n({fixed})" if fixed else ""), fontsize=9)
+            ax.grid(True, which="both", alpha=0.3)
+            ax.legend(fontsize=8)
+            fig.tight_layout()
+            save(fig, out_dir, f"{name}_vs_{short}")
         # The reconstruction at both ends of this parameter's range.
-        ends = [line[0], line[-1]]
-        fig, axes = plt.subplots(1, 2, figsize=(11, 4.8))
-        shown = [m for m in ("plucker", "eight_point") if m in methods] or methods[:2]
-        for ax, r in zip(axes, ends):
-            vertices = os.path.join(folder, r["point"], "recon", "vertices.csv")
-            if os.path.exists(vertices):
-                reconstruction_view(ax, vertices, shown, f"{p.split('.')[-1]} = {r[p]}")
+        recon_methods = methods_of(columns)
+        if recon_methods:
+            fig, axes = plt.subplots(1, 2, figsize=(11, 4.8))
+            shown = [m for m in ("plucker", "eight_point") if m in recon_methods] or recon_methods[:2]
+            for ax, r in zip(axes, (line[0], line[-1])):
+                vertices = os.path.join(folder, r["point"], "recon", "vertices.csv")
+                if os.path.exists(vertices):
+                    reconstruction_view(ax, vertices, shown, f"{short} = {r[p]}")
+            fig.tight_layout()
+            save(fig, out_dir, "reconstruction_" + short)
+
+
+def read_ply_points(path):
+    """x, y and the canopy label of an ASCII PLY cloud as 'grove run' writes it."""
+    with open(path) as f:
+        names = []
+        for line in f:
+            if line.startswith("property"):
+                names.append(line.split()[-1])
+            if line.startswith("end_header"):
+                break
+        ix, iy, ic = names.index("x"), names.index("y"), names.index("canopy") if "canopy" in names else -1
+        xs, ys, cs = [], [], []
+        for line in f:
+            v = line.split()
+            xs.append(float(v[ix])), ys.append(float(v[iy])), cs.append(int(v[ic]) if ic >= 0 else -1)
+    return xs, ys, cs
+
+
+def volumetry_figures(folder, out_dir):
+    """The cloud seen from above, coloured by canopy, over the true canopies; the variability map."""
+    cloud = os.path.join(folder, "ladar", "points.ply")
+    truth = os.path.join(folder, "truth", "canopies.csv")
+    if not os.path.exists(cloud):
+        return
+    xs, ys, cs = read_ply_points(cloud)
+    fig, ax = plt.subplots(figsize=(8, 5))
+    step = max(1, len(xs) // 60000)
+    ground = [i for i in range(0, len(xs), step) if cs[i] < 0]
+    labelled = [i for i in range(0, len(xs), step) if cs[i] >= 0]
+    ax.scatter([xs[i] for i in ground], [ys[i] for i in ground], s=0.3, c="0.75", label="ground / clutter")
+    ax.scatter([xs[i] for i in labelled], [ys[i] for i in labelled], s=0.3, c=[cs[i] % 10 for i in labelled],
+               cmap="tab10", vmin=0, vmax=9)
+    if os.path.exists(truth):
+        with open(truth, newline="") as f:
+            for r in csv.DictReader(f):
+                ax.add_patch(plt.Circle((float(r["x_m"]), float(r["y_m"])), float(r["footprint_radius_m"]),
+                                        fill=False, color="k", lw=0.8))
+    ax.set_aspect("equal")
+    ax.set_xlabel("x east (m)")
+    ax.set_ylabel("y north (m)")
+    ax.set_title("LADAR returns by canopy (colour) over the true footprints (circles)", fontsize=9)
+    fig.tight_layout()
+    save(fig, out_dir, "volumetry_cloud")
+    raster = os.path.join(folder, "volumetry", "volume_variability.png")
+    if os.path.exists(raster):
+        image = plt.imread(raster)
+        fig, ax = plt.subplots(figsize=(7, 4))
+        shown = ax.imshow(image, cmap="viridis", vmin=1 / 255, vmax=1)
+        shown.cmap.set_under("white")
+        ax.set_title("canopy volume variability (IDW of the convex-hull volumes; white: no data)", fontsize=9)
+        ax.set_xticks([]), ax.set_yticks([])
         fig.tight_layout()
-        save(fig, out_dir, "reconstruction_" + p.split(".")[-1])
+        save(fig, out_dir, "volume_variability")
 
 
 def run_figures(folder):
@@ -144,8 +218,10 @@ def run_figures(folder):
     recon = metrics.get("recon", {})
     methods = [m for m in METHOD_ORDER if m in recon] + sorted(set(recon) - set(METHOD_ORDER))
     out_dir = os.path.join(folder, "figures")
+    if "volumetry" in metrics:
+        volumetry_figures(folder, out_dir)
     if not methods:
-        sys.exit(f"{folder}/metrics.json: no recon metrics to draw")
+        return
     fig, ax = plt.subplots(figsize=(7, 4))
     width = 0.27
     for i, key in enumerate(("median_error_m", "rms_error_m", "aligned_median_error_m")):

@@ -80,6 +80,11 @@ TEST(VolumetryTest, BothSidesOfARowGiveEachCanopysVolumeAndHeight) {
   const std::string gdal = Shell("gdalinfo '" + (dir.path() / "run/volumetry/volume_variability.png").string() + "'");
   EXPECT_NE(gdal.find("WGS 84"), std::string::npos) << gdal;
   EXPECT_NE(gdal.find("Pixel Size = (0.0000"), std::string::npos) << gdal;
+  // Its figures, from those files alone.
+  const auto figures = testing::RunGrove("figures run", dir.path());
+  ASSERT_EQ(figures.exit_code, 0) << figures.err;
+  EXPECT_TRUE(fs::exists(dir.path() / "run/figures/volumetry_cloud.png"));
+  EXPECT_TRUE(fs::exists(dir.path() / "run/figures/volume_variability.svg"));
 }
 
 }  // namespace
