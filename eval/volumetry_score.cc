@@ -13,7 +13,7 @@ namespace grove::eval {
 namespace {
 
 struct TrueCanopy {
-  int tree = 0;
+  int tree = 0, row = -1;
   Eigen::Vector2d xy;
   double top_m = 0.0, envelope_m3 = 0.0, hull_m3 = 0.0;
 };
@@ -26,9 +26,10 @@ std::vector<TrueCanopy> ReadCanopies(const std::filesystem::path& file) {
   for (int n = 2; std::getline(in, line); ++n) {
     unsigned long id = 0;
     TrueCanopy c;
-    double x = 0, y = 0, z = 0, h = 0;
-    if (std::sscanf(line.c_str(), "%lu,%d,%lf,%lf,%lf,%lf,%lf,%lf", &id, &c.tree, &x, &y, &z, &h, &c.envelope_m3,
-                    &c.hull_m3) != 8) {
+    double x = 0, y = 0, z = 0, h = 0, area = 0, radius = 0;
+    const int fields = std::sscanf(line.c_str(), "%lu,%d,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%d", &id, &c.tree, &x, &y, &z,
+                                   &h, &c.envelope_m3, &c.hull_m3, &area, &radius, &c.row);
+    if (fields < 8) {
       throw core::InputError(core::Problem{file.string(), n, 0, "", "expected id,tree,x_m,y_m,z_base_m,height_m,volume_m3,hull_volume_m3,…"});
     }
     c.xy = Eigen::Vector2d(x, y);
@@ -99,7 +100,7 @@ VolumetryScore ScoreVolumetry(const std::vector<MeasuredCanopy>& canopies, const
     row.height_m = canopies[c].height_m;
     if (held[c].size() == 1 && holders[static_cast<size_t>(held[c][0])] == 1) {
       const TrueCanopy& t = truth[static_cast<size_t>(held[c][0])];
-      row.tree = t.tree, row.true_hull_m3 = t.hull_m3, row.true_envelope_m3 = t.envelope_m3, row.true_height_m = t.top_m;
+      row.tree = t.tree, row.row = t.row, row.true_hull_m3 = t.hull_m3, row.true_envelope_m3 = t.envelope_m3, row.true_height_m = t.top_m;
       for (const auto& [method, v] : canopies[c].volume_m3) {
         measured[method].push_back(v), hull[method].push_back(t.hull_m3), envelope[method].push_back(t.envelope_m3);
       }
@@ -130,11 +131,11 @@ VolumetryScore ScoreVolumetry(const std::vector<MeasuredCanopy>& canopies, const
 }
 
 std::string CanopyTableCsv(const VolumetryScore& s) {
-  std::string out = "canopy,tree,trees_held,delaunay_m3,convex_hull_m3,alpha_shape_m3,height_m,true_hull_m3,true_envelope_m3,true_height_m\n";
+  std::string out = "canopy,row,tree,trees_held,delaunay_m3,convex_hull_m3,alpha_shape_m3,height_m,true_hull_m3,true_envelope_m3,true_height_m\n";
   char line[320];
   for (const CanopyRow& r : s.rows) {
     const auto v = [&](const char* m) { const auto it = r.volume_m3.find(m); return it == r.volume_m3.end() ? 0.0 : it->second; };
-    std::snprintf(line, sizeof(line), "%d,%d,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f\n", r.canopy, r.tree, r.trees_held,
+    std::snprintf(line, sizeof(line), "%d,%d,%d,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f\n", r.canopy, r.row, r.tree, r.trees_held,
                   v("delaunay"), v("convex_hull"), v("alpha_shape"), r.height_m, r.true_hull_m3, r.true_envelope_m3,
                   r.true_height_m);
     out += line;

@@ -20,7 +20,7 @@ struct MeasuredCanopy {
 };
 
 struct CanopyRow {  // one measured canopy against its tree (tree = -1: none or several)
-  int canopy = 0, tree = -1, trees_held = 0;
+  int canopy = 0, row = -1, tree = -1, trees_held = 0;
   std::map<std::string, double> volume_m3;
   double true_hull_m3 = 0.0, true_envelope_m3 = 0.0, height_m = 0.0, true_height_m = 0.0;
 };

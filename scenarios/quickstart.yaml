@@ -1,6 +1,6 @@
 # The quickstart: a small grove, the scouting vehicle down the alley beside it with its camera,
-# LADAR and GPS, into one run folder; then every reconstruction method on its frame pairs, scored
-# against the truth into metrics.json — in seconds.
+# LADAR and GPS, into one run folder; then every reconstruction method on its frame pairs and the
+# LADAR volumetry of the row's south side, scored against the truth into metrics.json — in seconds.
 name: quickstart
 seed: 7
 grove:
@@ -30,3 +30,4 @@ sensors:
   gps: {preset: rtk, rate_hz: 1}
 pipeline:
   reconstruct: {enabled: true, features: harris, pixel_noise_px: 0, integer_pixels: false}
+  volumetry: {enabled: true}   # one side of the row only: the hull misses the far half

@@ -28,7 +28,8 @@ TEST(QuickstartTest, RunFolderIsCompleteValidAndReproducible) {
                         "ladar/scans.csv", "gps/fixes.nmea", "truth/ladar_clean.csv", "truth/ladar_poses.tum",
                         "truth/vehicle_path.tum", "camera/intrinsics.yaml", "camera/000000.png",
                         "camera/000060.png", "camera/poses.tum", "truth/camera_poses.tum",
-                        "truth/depth/000060.png", "truth/ids/000060.png", "metrics.json"}) {
+                        "truth/depth/000060.png", "truth/ids/000060.png", "metrics.json", "ladar/points.ply",
+                        "volumetry/canopies.csv", "volumetry/canopies.geojson", "recon/vertices.csv"}) {
     EXPECT_TRUE(fs::exists(dir.path() / "a" / f)) << f;
     EXPECT_EQ(core::ReadFile(dir.path() / "a" / f), core::ReadFile(dir.path() / "c" / f)) << f;
   }
@@ -38,7 +39,8 @@ TEST(QuickstartTest, RunFolderIsCompleteValidAndReproducible) {
   EXPECT_EQ(Lines(core::ReadFile(dir.path() / "a/gps/fixes.nmea")), 2u * 16u);           // GGA + RMC at 1 Hz
   const std::string metrics = core::ReadFile(dir.path() / "a/metrics.json");
   for (const char* key : {"\"plucker\"", "\"dlt\"", "\"eight_point\"", "\"eight_point_ransac\"", "\"opencv_5pt\"",
-                          "\"rms_error_m\"", "\"reconstructed_fraction\""}) {
+                          "\"rms_error_m\"", "\"reconstructed_fraction\"", "\"bundle_adjusted\"", "\"volumetry\"",
+                          "\"trees_found\"", "\"path_ate_m\""}) {
     EXPECT_NE(metrics.find(key), std::string::npos) << key;
   }
   EXPECT_EQ(metrics.find("nan"), std::string::npos);

@@ -71,7 +71,7 @@ TEST(VolumetryTest, BothSidesOfARowGiveEachCanopysVolumeAndHeight) {
   for (const char* p : {"property int scan", "property int beam", "property double t_s", "property int canopy"}) {
     EXPECT_NE(ply.find(p), std::string::npos) << p;
   }
-  EXPECT_EQ(core::ReadFile(dir.path() / "run/volumetry/canopies.csv").rfind("canopy,tree,trees_held,delaunay_m3,", 0), 0u);
+  EXPECT_EQ(core::ReadFile(dir.path() / "run/volumetry/canopies.csv").rfind("canopy,row,tree,trees_held,delaunay_m3,", 0), 0u);
   const std::string ogr = Shell("ogrinfo -ro -al -so '" + (dir.path() / "run/volumetry/canopies.geojson").string() + "'");
   EXPECT_NE(ogr.find("Geometry: Point"), std::string::npos) << ogr;
   EXPECT_NE(ogr.find("Feature Count: 2"), std::string::npos) << ogr;
@@ -80,6 +80,14 @@ TEST(VolumetryTest, BothSidesOfARowGiveEachCanopysVolumeAndHeight) {
   const std::string gdal = Shell("gdalinfo '" + (dir.path() / "run/volumetry/volume_variability.png").string() + "'");
   EXPECT_NE(gdal.find("WGS 84"), std::string::npos) << gdal;
   EXPECT_NE(gdal.find("Pixel Size = (0.0000"), std::string::npos) << gdal;
+  // Grouped by the planting map instead: the same two trees.
+  std::string by_map = kScenario;
+  by_map.replace(by_map.find("volumetry: {enabled: true}"), 26, "volumetry: {enabled: true, grouping: planting_map}");
+  std::ofstream(dir.path() / "m.yaml") << by_map;
+  const auto mapped = testing::RunGrove("run m.yaml --out mapped", dir.path());
+  ASSERT_EQ(mapped.exit_code, 0) << mapped.err;
+  EXPECT_NE(mapped.err.find("; volumetry 2 canopies for 2 trees (2 found, 0 merged, 0 split)"), std::string::npos)
+      << mapped.err;
   // Its figures, from those files alone.
   const auto figures = testing::RunGrove("figures run", dir.path());
   ASSERT_EQ(figures.exit_code, 0) << figures.err;
