@@ -7,6 +7,8 @@ add_library(grove_algos
   recon/surface_grid.cc
   recon/plucker_triangulation.cc
   recon/two_view_pipeline.cc
+  tracking/active_mesh.cc
+  tracking/sequence_tracking.cc
   volumetry/canopies.cc
   volumetry/gis.cc
   volumetry/gps_path.cc

@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "algos/recon/surface_grid.h"
+#include "algos/tracking/sequence_tracking.h"
 #include "algos/volumetry/gis.h"
 #include "algos/volumetry/volumetry.h"
 #include "core/file_io.h"
@@ -13,6 +14,7 @@
 #include "eval/camera_truth.h"
 #include "eval/metrics_json.h"
 #include "eval/recon_score.h"
+#include "eval/tracking_score.h"
 #include "eval/volumetry_score.h"
 
 namespace grove::app {
@@ -138,6 +140,33 @@ eval::VolumetryScore Volumetry(const Scenario& scenario, const fs::path& run_dir
   return score;
 }
 
+std::map<std::string, eval::TrackingScore> Track(const Scenario& scenario, const fs::path& run_dir) {
+  const core::CameraRecording recording = core::LoadCameraRecording(run_dir);
+  const std::vector<algos::TrackerRun> runs = algos::TrackSequence(recording, scenario.pipeline.tracking, scenario.seed);
+  eval::CameraTruth truth(run_dir);
+  std::map<std::string, eval::TrackingScore> scores;
+  std::string timing = "tracker,ms_per_frame\n", lifetimes = "tracker,lifetime_frames\n";
+  std::string by_age = "tracker,frames_since_start,mean_endpoint_error_px\n";
+  for (const algos::TrackerRun& run : runs) {
+    std::vector<eval::TrackToScore> tracks;
+    for (const algos::FeatureTrack& t : run.tracks) tracks.push_back({t.first_frame, t.positions});
+    const eval::TrackingScore& s = scores[run.tracker] = eval::ScoreTracks(tracks, truth);
+    char line[96];
+    std::snprintf(line, sizeof(line), "%s,%.3f\n", run.tracker.c_str(), run.ms_per_frame);
+    timing += line;
+    for (int l : s.lifetimes) lifetimes += run.tracker + "," + std::to_string(l) + "\n";
+    for (size_t k = 1; k < s.error_by_age.size(); ++k) {
+      std::snprintf(line, sizeof(line), "%s,%zu,%.4f\n", run.tracker.c_str(), k, s.error_by_age[k]);
+      by_age += line;
+    }
+  }
+  fs::create_directories(run_dir / "tracking");
+  core::WriteFileAtomic(run_dir / "tracking/timing.csv", timing);  // wall time: not in metrics.json
+  core::WriteFileAtomic(run_dir / "tracking/lifetimes.csv", lifetimes);
+  core::WriteFileAtomic(run_dir / "tracking/error_by_age.csv", by_age);  // Figs 6-4, 6-14: error vs frame
+  return scores;
+}
+
 }  // namespace
 
 std::string RunPipeline(const Scenario& scenario, const fs::path& run_dir) {
@@ -167,7 +196,16 @@ std::string RunPipeline(const Scenario& scenario, const fs::path& run_dir) {
                   volumetry->height_error_m);
     summary += text;
   }
-  if (sections.recon || sections.volumetry) eval::WriteMetrics(sections, run_dir / "metrics.json");
+  std::optional<std::map<std::string, eval::TrackingScore>> tracking;
+  if (scenario.pipeline.tracking.enabled && fs::exists(run_dir / "camera/poses.tum")) {
+    tracking = Track(scenario, run_dir);
+    sections.tracking = &*tracking;
+    for (const auto& [tracker, t] : *tracking) {
+      std::snprintf(text, sizeof(text), "; %s %.2f px over %d features", tracker.c_str(), t.endpoint_error_px, t.features);
+      summary += text;
+    }
+  }
+  if (sections.recon || sections.volumetry || sections.tracking) eval::WriteMetrics(sections, run_dir / "metrics.json");
   return summary;
 }
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "algos/recon/two_view_pipeline.h"
+#include "algos/tracking/sequence_tracking.h"
 #include "algos/volumetry/volumetry.h"
 #include "app/scan_pass.h"
 #include "core/config.h"
@@ -22,6 +23,7 @@ namespace grove::app {
 struct PipelineOptions {
   algos::ReconstructOptions reconstruct;
   algos::VolumetryOptions volumetry;
+  algos::TrackingOptions tracking;
   void Visit(core::FieldVisitor& v);
 };
 

@@ -2,6 +2,7 @@ add_library(grove_eval
   camera_truth.cc
   metrics_json.cc
   recon_score.cc
+  tracking_score.cc
   volumetry_score.cc
 )
 target_link_libraries(grove_eval PUBLIC grove_core)

@@ -58,6 +58,20 @@ std::optional<Eigen::Vector3d> CameraTruth::PointAt(int frame, const Eigen::Vect
   return WorldFromCamera(frame) * (*ray * (z / ray->z()));
 }
 
+std::optional<Eigen::Vector3d> CameraTruth::FrontPointNear(int frame, const Eigen::Vector2d& pixel, int radius) {
+  std::optional<Eigen::Vector3d> best;
+  double best_z = 0.0;
+  const Eigen::Vector3d centre = WorldFromCamera(frame).translation;
+  const Eigen::Vector2d c = pixel.array().round();
+  for (int dv = -radius; dv <= radius; ++dv) {
+    for (int du = -radius; du <= radius; ++du) {
+      const auto p = PointAt(frame, c + Eigen::Vector2d(du, dv));
+      if (p && (!best || (*p - centre).norm() < best_z)) best = p, best_z = (*p - centre).norm();
+    }
+  }
+  return best;
+}
+
 std::uint32_t CameraTruth::IdAt(int frame, const Eigen::Vector2d& pixel) {
   core::Image& ids = Frame(ids_, run_dir_ / "truth/ids", frame);
   const auto uv = PixelOf(ids, pixel);
@@ -86,22 +100,28 @@ const std::map<std::uint32_t, CameraTruth::Fruit>& CameraTruth::Fruits() {
   return *fruits_;
 }
 
+std::optional<TrueProjection> ProjectTrue(CameraTruth& truth, const Eigen::Vector3d& world, int frame) {
+  const core::Rigid3d camera_from_world = truth.WorldFromCamera(frame).Inverse();
+  const Eigen::Vector3d in_camera = camera_from_world * world;
+  const auto pixel = truth.camera().Project(in_camera);
+  if (!pixel || pixel->x() < -0.5 || pixel->y() < -0.5 || pixel->x() > truth.camera().width - 0.5 ||
+      pixel->y() > truth.camera().height - 0.5) {
+    return std::nullopt;
+  }
+  // Visible: the depth there is this surface's (16-bit mm, a 1 cm + 2 % band).
+  const auto seen = truth.PointAt(frame, *pixel);
+  const bool visible = seen && std::abs((camera_from_world * *seen).z() - in_camera.z()) <= 0.01 + 0.02 * in_camera.z();
+  return TrueProjection{*pixel, visible};
+}
+
 std::vector<core::PixelMatch> TrueMatches(CameraTruth& truth, int frame, const std::vector<Eigen::Vector2d>& candidates) {
   std::vector<core::PixelMatch> out;
-  const core::Rigid3d camera2_from_world = truth.WorldFromCamera(frame + 1).Inverse();
   for (const Eigen::Vector2d& c : candidates) {
     const Eigen::Vector2d p1 = c.array().round();
     const auto world = truth.PointAt(frame, p1);
     if (!world) continue;
-    const Eigen::Vector3d in2 = camera2_from_world * *world;
-    const auto p2 = truth.camera().Project(in2);
-    if (!p2) continue;
-    // Visible in frame 2: the depth there is this surface's (16-bit mm, a 1 cm + 2 % band).
-    const auto seen = truth.PointAt(frame + 1, *p2);
-    if (!seen) continue;
-    const double seen_z = (camera2_from_world * *seen).z();
-    if (std::abs(seen_z - in2.z()) > 0.01 + 0.02 * in2.z()) continue;
-    out.push_back({p1, *p2});
+    const auto p2 = ProjectTrue(truth, *world, frame + 1);
+    if (p2 && p2->visible) out.push_back({p1, p2->pixel});
   }
   return out;
 }

@@ -26,6 +26,9 @@ class CameraTruth {
   const core::Rigid3d& WorldFromCamera(int frame) const;
   // The world point seen at the nearest pixel centre, or nullopt for sky / outside the image.
   std::optional<Eigen::Vector3d> PointAt(int frame, const Eigen::Vector2d& pixel);
+  // The nearest surface (smallest depth) among the pixel centres within `radius` px: a corner on
+  // a silhouette belongs to the surface in front, which is what a tracker follows.
+  std::optional<Eigen::Vector3d> FrontPointNear(int frame, const Eigen::Vector2d& pixel, int radius = 1);
   // The 32-bit id at the nearest pixel centre (0 = sky or outside).
   std::uint32_t IdAt(int frame, const Eigen::Vector2d& pixel);
 
@@ -43,6 +46,14 @@ class CameraTruth {
   std::map<int, core::Image> depth_, ids_;
   std::optional<std::map<std::uint32_t, Fruit>> fruits_;
 };
+
+// Where a world point appears in `frame` (nullopt: behind the camera or outside the image), and
+// whether it is visible there or hidden behind something nearer (the true depth, 1 cm + 2 %).
+struct TrueProjection {
+  Eigen::Vector2d pixel;
+  bool visible = false;
+};
+std::optional<TrueProjection> ProjectTrue(CameraTruth& truth, const Eigen::Vector3d& world, int frame);
 
 // The truth-correspondence control: each candidate pixel of `frame` (rounded to its pixel centre)
 // that sees a surface, carried by the true depth and poses into `frame + 1` where that surface is

@@ -5,6 +5,7 @@
 #include "core/file_io.h"
 #include "eval/metrics_json.h"
 #include "eval/recon_score.h"
+#include "eval/tracking_score.h"
 #include "eval/volumetry_score.h"
 
 namespace grove::eval {
@@ -95,6 +96,23 @@ void WriteMetrics(const MetricsSections& sections, const std::filesystem::path& 
     m["canopies_scored"] = v.scored;
     m["path_ate_m"] = {{"raw", v.path_ate_raw_m}, {"spline", v.path_ate_spline_m}};
     root["volumetry"] = m;
+  }
+  if (sections.tracking) {
+    nlohmann::ordered_json tracking = nlohmann::ordered_json::object();
+    for (const auto& [tracker, t] : *sections.tracking) {
+      nlohmann::ordered_json m;
+      m["endpoint_error_px"] = t.endpoint_error_px;
+      m["median_error_px"] = t.median_error_px;
+      m["p95_error_px"] = t.p95_error_px;
+      m["drift_px"] = t.drift_px;
+      m["mean_lifetime_frames"] = t.mean_lifetime_frames;
+      m["features"] = t.features;
+      m["no_truth"] = t.no_truth;
+      m["occluded_frames"] = t.occluded_frames;
+      m["held_through_occlusion"] = t.held_through_occlusion;
+      tracking[tracker] = m;
+    }
+    root["tracking"] = tracking;
   }
   core::WriteFileAtomic(file, root.dump(2) + "\n");
 }

@@ -11,6 +11,7 @@
 namespace grove::eval {
 
 struct ReconScore;
+struct TrackingScore;
 struct VolumetryScore;
 
 // What a run measured, by stage; absent stages are left out of metrics.json.
@@ -18,10 +19,12 @@ struct MetricsSections {
   const std::map<std::string, ReconScore>* recon = nullptr;
   const std::map<std::string, int>* interest_points = nullptr;
   const VolumetryScore* volumetry = nullptr;
+  const std::map<std::string, TrackingScore>* tracking = nullptr;  // by tracker
 };
 
-// Writes metrics.json: {"recon": {method: {…}}, "interest_points": {…}, "volumetry": {…}}, every
-// key carrying its unit.
+// Writes metrics.json: {"recon": {method: {…}}, "interest_points": {…}, "volumetry": {…},
+// "tracking": {tracker: {…}}}, every key carrying its unit. Only what is deterministic goes in
+// (timings do not: same scenario and seed give the same bytes).
 void WriteMetrics(const MetricsSections& sections, const std::filesystem::path& file);
 
 // Throws InputError naming `file` when `text` is not a JSON object.

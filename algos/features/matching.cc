@@ -31,15 +31,32 @@ double Median(std::vector<double> v) {
   return *mid;
 }
 
-std::vector<cv::Point2f> HarrisCorners(const cv::Mat& grey, const MatchingOptions& o) {
+cv::Mat SkyMat(const core::Image& image) {
+  cv::Mat rgb(image.height, image.width, CV_8UC3, const_cast<std::uint8_t*>(image.data.data())), hsv, sky;
+  cv::cvtColor(rgb, hsv, cv::COLOR_RGB2HSV);
+  cv::inRange(hsv, cv::Scalar(90, 0, 120), cv::Scalar(135, 255, 255), sky);  // OpenCV hue is 0–180
+  return sky;
+}
+
+// Where corners may lie: everywhere, or off the sky and its margin.
+cv::Mat CornerMask(const core::Image& image, const MatchingOptions& o) {
+  if (!o.mask_sky || image.channels != 3) return cv::Mat();
+  cv::Mat sky = SkyMat(image), grown, allowed;
+  const int r = std::max(0, o.sky_margin_px);
+  cv::dilate(sky, grown, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * r + 1, 2 * r + 1)));
+  cv::bitwise_not(grown, allowed);
+  return allowed;
+}
+
+std::vector<cv::Point2f> HarrisCorners(const cv::Mat& grey, const MatchingOptions& o, const cv::Mat& mask = cv::Mat()) {
   std::vector<cv::Point2f> corners;
-  cv::goodFeaturesToTrack(grey, corners, o.max_features, o.harris_quality, o.harris_min_distance_px, cv::noArray(), 3,
-                          /*useHarrisDetector=*/true, 0.04);
+  cv::goodFeaturesToTrack(grey, corners, o.max_features, o.harris_quality, o.harris_min_distance_px,
+                          mask, 3, /*useHarrisDetector=*/true, 0.04);  // an empty mask masks nothing
   return corners;
 }
 
-std::vector<Match> TrackHarris(const cv::Mat& a, const cv::Mat& b, const MatchingOptions& o) {
-  std::vector<cv::Point2f> corners = HarrisCorners(a, o);
+std::vector<Match> TrackHarris(const cv::Mat& a, const cv::Mat& b, const MatchingOptions& o, const cv::Mat& mask) {
+  std::vector<cv::Point2f> corners = HarrisCorners(a, o, mask);
   std::vector<Match> out;
   if (corners.empty()) return out;
   std::vector<cv::Point2f> tracked;
@@ -88,7 +105,15 @@ std::vector<Match> MatchDescriptors(const cv::Mat& a, const cv::Mat& b, const Ma
 
 std::vector<Eigen::Vector2d> DetectCorners(const core::Image& frame, const MatchingOptions& options) {
   std::vector<Eigen::Vector2d> out;
-  for (const cv::Point2f& c : HarrisCorners(Grey(frame), options)) out.emplace_back(c.x, c.y);
+  for (const cv::Point2f& c : HarrisCorners(Grey(frame), options, CornerMask(frame, options))) out.emplace_back(c.x, c.y);
+  return out;
+}
+
+core::Image SkyMask(const core::Image& frame) {
+  if (frame.bit_depth != 8 || frame.channels != 3) throw core::RuntimeError("SkyMask: expected an RGB8 image");
+  const cv::Mat sky = SkyMat(frame);
+  core::Image out = core::Image::Make(frame.width, frame.height, 1);
+  std::copy(sky.data, sky.data + sky.total(), out.data.begin());
   return out;
 }
 
@@ -111,7 +136,8 @@ std::vector<std::optional<Eigen::Vector2d>> TrackPoints(const core::Image& frame
 
 std::vector<Match> MatchFrames(const core::Image& frame1, const core::Image& frame2, const MatchingOptions& options) {
   const cv::Mat a = Grey(frame1), b = Grey(frame2);
-  return options.features == "harris" ? TrackHarris(a, b, options) : MatchDescriptors(a, b, options);
+  return options.features == "harris" ? TrackHarris(a, b, options, CornerMask(frame1, options))
+                                      : MatchDescriptors(a, b, options);
 }
 
 std::vector<char> DominantFlowInliers(const std::vector<Match>& matches, double k, double min_px) {

@@ -22,17 +22,25 @@ struct MatchingOptions {
   double harris_min_distance_px = 8.0;
   double ratio = 0.8;               // Lowe's ratio test for descriptors
   int lk_window_px = 21;            // Harris: Lucas–Kanade window
+  // No corners where the frame shows sky (HSV: blue hue, bright) nor within sky_margin_px of it:
+  // a leaf's silhouette against the sky is a strong corner with no surface behind it.
+  bool mask_sky = false;
+  int sky_margin_px = 4;
 };
 
 using Match = core::PixelMatch;  // pixel coordinates in each frame (as delivered: distorted)
 
-// Harris corners of one frame (count, quality and minimum distance of the options).
+// Harris corners of one frame (count, quality and minimum distance of the options), off the sky
+// when mask_sky is set.
 std::vector<Eigen::Vector2d> DetectCorners(const core::Image& frame, const MatchingOptions& options);
 
 // Pyramidal Lucas–Kanade from frame1 to frame2 for each point; nullopt where the tracker lost it.
 std::vector<std::optional<Eigen::Vector2d>> TrackPoints(const core::Image& frame1, const core::Image& frame2,
                                                         const std::vector<Eigen::Vector2d>& points,
                                                         const MatchingOptions& options);
+
+// 255 where an RGB8 frame shows sky-like colour (hue 180–270°, value > 47 %), else 0.
+core::Image SkyMask(const core::Image& frame);
 
 // Frames as RGB8 or grey images of the same size.
 std::vector<Match> MatchFrames(const core::Image& frame1, const core::Image& frame2, const MatchingOptions& options);

@@ -29,6 +29,7 @@ void ReconstructOptions::Visit(core::FieldVisitor& v) {
   v.Real("pixel_noise_px", pixel_noise_px, 0.0, 50.0);
   v.Choice("pixel_noise", pixel_noise, kNoise);
   v.Boolean("integer_pixels", integer_pixels);
+  v.Boolean("mask_sky", mask_sky);
   v.Real("ransac_threshold_px", ransac_threshold_px, 0.01, 100.0);
   v.Integer("max_pairs", max_pairs, 0, 100000);
   v.Integer("truth_grid_px", truth_grid_px, 2, 256);
@@ -52,6 +53,7 @@ std::map<std::string, core::MethodResult> ReconstructPairs(const core::CameraRec
   const double threshold = o.ransac_threshold_px / camera.fx;  // in normalized units
   MatchingOptions matching;
   matching.features = o.features;
+  matching.mask_sky = o.mask_sky;
   const int pairs = static_cast<int>(rec.frames.size()) - 1;
   const bool uniform = o.pixel_noise == "uniform";
   InterestPointOptions managed;

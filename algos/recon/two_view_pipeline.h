@@ -22,6 +22,7 @@ struct ReconstructOptions {
   double pixel_noise_px = 0.0;         // noise added to the matched feature coordinates: σ, or the
   std::string pixel_noise = "gaussian";  // half-width for uniform (the dissertation's ±4 px)
   bool integer_pixels = false;         // round feature coordinates (the dissertation's experiment)
+  bool mask_sky = true;                // harris: no corners on or beside the sky
   double ransac_threshold_px = 1.0;    // Sampson distance for the RANSAC variants
   int max_pairs = 0;                   // 0: every consecutive pair
   int truth_grid_px = 12;              // features: truth — candidate pixels on a grid this fine

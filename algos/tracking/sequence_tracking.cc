@@ -1,0 +1,141 @@
+#include "algos/tracking/sequence_tracking.h"
+
+#include <array>
+#include <chrono>
+#include <map>
+
+#include "algos/features/matching.h"
+#include "algos/recon/interest_points.h"
+#include "core/error.h"
+#include "core/file_io.h"
+#include "core/png.h"
+#include "core/rng.h"
+
+namespace grove::algos {
+namespace {
+
+constexpr std::array<std::string_view, 3> kTrackers = {"all", "lk", "active_mesh"};
+
+using Clock = std::chrono::steady_clock;
+
+// The experiment's view of a measurement: dropped, or with noise.
+std::optional<Eigen::Vector2d> Perturb(const std::optional<Eigen::Vector2d>& m, const TrackingOptions& o, core::Rng& rng) {
+  const double u = rng.Uniform();
+  const Eigen::Vector2d n(rng.Normal(), rng.Normal());
+  if (!m || u < o.dropout) return std::nullopt;
+  return o.noise_px > 0 ? std::optional<Eigen::Vector2d>(*m + o.noise_px * n) : m;
+}
+
+bool Inside(const Eigen::Vector2d& p, const core::CameraModel& c) {
+  return p.x() >= 0 && p.y() >= 0 && p.x() <= c.width - 1.0 && p.y() <= c.height - 1.0;
+}
+
+TrackerRun TrackLk(const std::vector<core::Image>& frames, const core::CameraModel& camera, const TrackingOptions& o,
+                   std::uint64_t seed) {
+  TrackerRun run{"lk", {}, 0.0};
+  MatchingOptions matching;
+  matching.max_features = o.features;
+  matching.mask_sky = o.mask_sky;
+  InterestPointOptions io;
+  io.width = camera.width, io.height = camera.height, io.target_points = o.features;
+  InterestPointManager manager(io);
+  std::map<int, size_t> track_of;  // manager id → track
+  double seconds = 0.0;
+  const auto add = [&](int frame, const std::vector<int>& ids) {
+    for (int id : ids) {
+      track_of[id] = run.tracks.size();
+      run.tracks.push_back({frame, {manager.interest_points().at(id).pixel}, {TrackState::kTracked}});
+    }
+  };
+  auto t0 = Clock::now();
+  add(0, manager.Select(0, DetectCorners(frames[0], matching)));
+  seconds += std::chrono::duration<double>(Clock::now() - t0).count();
+  for (size_t k = 1; k < frames.size(); ++k) {
+    core::Rng rng = core::Rng::Stream(seed, "algos.tracking.lk", k);
+    t0 = Clock::now();
+    std::vector<int> ids;
+    std::vector<Eigen::Vector2d> from;
+    for (const auto& [id, p] : manager.interest_points()) ids.push_back(id), from.push_back(p.pixel);
+    const auto to = TrackPoints(frames[k - 1], frames[k], from, matching);
+    std::map<int, Eigen::Vector2d> tracked;
+    for (size_t i = 0; i < ids.size(); ++i) {
+      const auto m = Perturb(to[i], o, rng);
+      if (m) tracked[ids[i]] = *m;
+    }
+    manager.Track(static_cast<int>(k), tracked);
+    for (const auto& [id, p] : manager.interest_points()) {
+      FeatureTrack& t = run.tracks[track_of.at(id)];
+      t.positions.push_back(p.pixel), t.states.push_back(TrackState::kTracked);
+    }
+    add(static_cast<int>(k), manager.Select(static_cast<int>(k), DetectCorners(frames[k], matching)));
+    seconds += std::chrono::duration<double>(Clock::now() - t0).count();
+  }
+  run.ms_per_frame = frames.size() > 1 ? 1000.0 * seconds / static_cast<double>(frames.size() - 1) : 0.0;
+  return run;
+}
+
+TrackerRun TrackActiveMesh(const std::vector<core::Image>& frames, const core::CameraModel& camera,
+                           const TrackingOptions& o, std::uint64_t seed) {
+  TrackerRun run{"active_mesh", {}, 0.0};
+  MatchingOptions matching;
+  matching.max_features = o.features;
+  matching.mask_sky = o.mask_sky;
+  auto t0 = Clock::now();
+  const std::vector<Eigen::Vector2d> start = DetectCorners(frames[0], matching);
+  ActiveMesh mesh(start);
+  double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  for (const Eigen::Vector2d& p : start) run.tracks.push_back({0, {p}, {TrackState::kTracked}});
+  std::vector<char> alive(start.size(), 1);
+  for (size_t k = 1; k < frames.size(); ++k) {
+    core::Rng rng = core::Rng::Stream(seed, "algos.tracking.active_mesh", k);
+    t0 = Clock::now();
+    // Lucas–Kanade measures every node from where the mesh put it.
+    const auto to = TrackPoints(frames[k - 1], frames[k], mesh.positions(), matching);
+    std::vector<std::optional<Eigen::Vector2d>> measured(start.size());
+    for (size_t i = 0; i < start.size(); ++i) measured[i] = alive[i] ? Perturb(to[i], o, rng) : std::nullopt;
+    mesh.Step(measured);
+    for (size_t i = 0; i < start.size(); ++i) {
+      if (!alive[i]) continue;
+      const Eigen::Vector2d& p = mesh.positions()[i];
+      if (mesh.states()[i] == TrackState::kLost || !Inside(p, camera)) {
+        alive[i] = 0;
+        continue;
+      }
+      run.tracks[i].positions.push_back(p), run.tracks[i].states.push_back(mesh.states()[i]);
+    }
+    seconds += std::chrono::duration<double>(Clock::now() - t0).count();
+  }
+  run.ms_per_frame = frames.size() > 1 ? 1000.0 * seconds / static_cast<double>(frames.size() - 1) : 0.0;
+  return run;
+}
+
+}  // namespace
+
+void TrackingOptions::Visit(core::FieldVisitor& v) {
+  v.Boolean("enabled", enabled);
+  v.Choice("trackers", trackers, kTrackers);
+  v.Integer("features", features, 3, 100000);
+  v.Boolean("mask_sky", mask_sky);
+  v.Real("noise_px", noise_px, 0.0, 100.0);
+  v.Real("dropout", dropout, 0.0, 1.0);
+  v.Integer("first_frame", first_frame, 0, 1000000);
+  v.Integer("max_frames", max_frames, 0, 1000000);
+}
+
+std::vector<TrackerRun> TrackSequence(const core::CameraRecording& rec, const TrackingOptions& o, std::uint64_t seed) {
+  std::vector<core::Image> frames;
+  for (size_t k = static_cast<size_t>(o.first_frame);
+       k < rec.frames.size() && (o.max_frames == 0 || static_cast<int>(frames.size()) < o.max_frames); ++k) {
+    frames.push_back(core::DecodePng(core::ReadFile(rec.frames[k])));
+  }
+  std::vector<TrackerRun> runs;
+  if (frames.empty()) return runs;
+  if (o.trackers != "active_mesh") runs.push_back(TrackLk(frames, rec.intrinsics, o, seed));
+  if (o.trackers != "lk") runs.push_back(TrackActiveMesh(frames, rec.intrinsics, o, seed));
+  for (TrackerRun& run : runs) {
+    for (FeatureTrack& t : run.tracks) t.first_frame += o.first_frame;  // the Recording's frame numbers
+  }
+  return runs;
+}
+
+}  // namespace grove::algos

@@ -1,0 +1,59 @@
+#include "eval/tracking_score.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "eval/camera_truth.h"
+
+namespace grove::eval {
+
+TrackingScore ScoreTracks(const std::vector<TrackToScore>& tracks, CameraTruth& truth) {
+  TrackingScore s;
+  std::vector<double> errors, age_sum;
+  std::vector<int> age_count;
+  double drift = 0.0, lifetime = 0.0;
+  int drifts = 0;
+  for (const TrackToScore& t : tracks) {
+    if (t.positions.empty()) continue;
+    const auto world = truth.FrontPointNear(t.first_frame, t.positions.front());
+    if (!world) {
+      ++s.no_truth;
+      continue;
+    }
+    ++s.features;
+    s.lifetimes.push_back(static_cast<int>(t.positions.size()));
+    lifetime += static_cast<double>(t.positions.size());
+    double last = -1.0;
+    for (size_t k = 1; k < t.positions.size(); ++k) {
+      const int frame = t.first_frame + static_cast<int>(k);
+      if (frame >= truth.frames()) break;
+      const auto p = ProjectTrue(truth, *world, frame);
+      if (!p) continue;
+      const double e = (t.positions[k] - p->pixel).norm();
+      if (p->visible) {
+        errors.push_back(std::isfinite(e) ? e : 1e9);
+        last = errors.back();
+        if (age_sum.size() <= k) age_sum.resize(k + 1, 0.0), age_count.resize(k + 1, 0);
+        age_sum[k] += last, ++age_count[k];
+      } else {
+        ++s.occluded_frames;
+        s.held_through_occlusion += e <= 3.0;
+      }
+    }
+    if (last >= 0) drift += last, ++drifts;
+  }
+  if (!errors.empty()) {
+    double sum = 0.0;
+    for (double e : errors) sum += e;
+    s.endpoint_error_px = sum / static_cast<double>(errors.size());
+    std::sort(errors.begin(), errors.end());
+    s.median_error_px = errors[errors.size() / 2];
+    s.p95_error_px = errors[std::min(errors.size() - 1, static_cast<size_t>(0.95 * (errors.size() - 1) + 0.5))];
+  }
+  s.drift_px = drifts ? drift / drifts : 0.0;
+  for (size_t k = 0; k < age_sum.size(); ++k) s.error_by_age.push_back(age_count[k] ? age_sum[k] / age_count[k] : 0.0);
+  s.mean_lifetime_frames = s.features ? lifetime / s.features : 0.0;
+  return s;
+}
+
+}  // namespace grove::eval

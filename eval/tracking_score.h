@@ -1,0 +1,38 @@
+// Scoring trackers against the true motion of each feature: the world point under its first
+// pixel (the front-most surface within a pixel: a corner on a silhouette is the front leaf's),
+// projected into every later frame with its visibility there. Per
+// tracker: endpoint error (px) over every tracked frame, the drift at the end of each track,
+// feature lifetimes, and how many occluded frames a feature was held through within 3 px.
+#pragma once
+
+#include <Eigen/Core>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace grove::eval {
+
+class CameraTruth;
+
+struct TrackToScore {
+  int first_frame = 0;
+  std::vector<Eigen::Vector2d> positions;  // one per frame from first_frame
+};
+
+struct TrackingScore {
+  int features = 0;            // tracks scored (their first pixel sees a surface)
+  int no_truth = 0;            // tracks that start on the sky
+  double endpoint_error_px = 0.0;  // mean over every (feature, frame) with the point in view and visible
+  double median_error_px = 0.0;
+  double p95_error_px = 0.0;
+  double drift_px = 0.0;       // mean error at each track's last frame
+  double mean_lifetime_frames = 0.0;
+  int occluded_frames = 0;     // (feature, frame) pairs where the point is hidden
+  int held_through_occlusion = 0;  // … and the tracker's estimate is within 3 px of it
+  std::vector<int> lifetimes;  // per track, frames alive (the Fig 6-1 histogram)
+  std::vector<double> error_by_age;  // mean endpoint error k frames after a track's start (k = index)
+};
+
+TrackingScore ScoreTracks(const std::vector<TrackToScore>& tracks, CameraTruth& truth);
+
+}  // namespace grove::eval

@@ -1,0 +1,31 @@
+# The dissertation's tracker experiment (ch. 6) on rendered frames instead of virtual point sets:
+# the scouting vehicle's camera (Table 7-1, 10 fps) along a row, Lucas–Kanade with feature
+# management and the active mesh, with measurement noise and per-frame dropout on their inputs.
+# Scored against each feature's true motion (true depth and poses, occlusion known).
+#   grove sweep scenarios/tracking_occlusion.yaml && grove figures results/tracking_occlusion/sweep
+name: tracking_occlusion
+seed: 5
+grove:
+  rows: 1
+  trees_per_row: 3
+  tree_spacing_m: 4.0
+  row_spacing_m: 6.0
+  canopy: {height_m: [2.2, 2.8], radius_m: [1.2, 1.6]}
+  leaves: {area_density_m2_per_m3: 6.0}
+platform:
+  type: vehicle
+  vehicle:
+    path: alley
+    first_alley: 0
+    speed_mps: 0.4
+    start_margin_m: 0.0
+    duration_s: 10
+    camera_mount: {z_m: 1.2, yaw_deg: 90}   # looking left at the row
+sensors:
+  camera: {preset: dissertation_table_7_1, fps: 10, image_noise_sigma: 1.0}
+pipeline:
+  tracking: {enabled: true, trackers: all, features: 300, noise_px: 0, dropout: 0,
+             first_frame: 30}   # from where the first canopy fills the view
+sweep:
+  pipeline.tracking.dropout: [0, 0.05, 0.1, 0.2, 0.3]
+  pipeline.tracking.noise_px: [0, 1, 2, 4]
