@@ -50,16 +50,18 @@ def number(text):
 
 # What a sweep's figures plot against each parameter: (file name, column pattern, axis label, log).
 FAMILIES = (("error", "recon.{}.median_error_m", "median 3D error (m; < 1 µm drawn at 1 µm)", True),
-            ("volume_error", "volumetry.volume_error_pct.{}", "mean |volume error| (%)", False))
+            ("volume_error", "volumetry.volume_error_pct.{}", "mean |volume error| (%)", False),
+            ("tracking_error", "tracking.{}.endpoint_error_px", "mean endpoint error (px)", False))
 VOLUME_METHODS = ("delaunay", "convex_hull", "alpha_shape")
-LABELS.update({"delaunay": "Delaunay tetrahedra (A-19)", "convex_hull": "convex hull", "alpha_shape": "alpha shape"})
+LABELS.update({"delaunay": "Delaunay tetrahedra (A-19)", "convex_hull": "convex hull", "alpha_shape": "alpha shape",
+               "lk": "Lucas–Kanade", "active_mesh": "active mesh"})
 
 
 def methods_of(columns, pattern="recon.{}.median_error_m"):
     prefix, suffix = pattern.split("{}")
     found = {c[len(prefix):len(c) - len(suffix)] for c in columns
              if c.startswith(prefix) and c.endswith(suffix) and "." not in c[len(prefix):len(c) - len(suffix)]}
-    order = METHOD_ORDER + VOLUME_METHODS
+    order = METHOD_ORDER + VOLUME_METHODS + ("lk", "active_mesh")
     return [m for m in order if m in found] + sorted(found - set(order))
 
 
@@ -212,6 +214,40 @@ def volumetry_figures(folder, out_dir):
         save(fig, out_dir, "volume_variability")
 
 
+def tracking_figures(folder, out_dir):
+    """Endpoint error against the frames since detection (Figs 6-4, 6-14) and the lifetimes (Fig 6-1)."""
+    by_age = os.path.join(folder, "tracking", "error_by_age.csv")
+    if os.path.exists(by_age):
+        series = {}
+        with open(by_age, newline="") as f:
+            for r in csv.DictReader(f):
+                series.setdefault(r["tracker"], []).append((int(r["frames_since_start"]), float(r["mean_endpoint_error_px"])))
+        fig, ax = plt.subplots(figsize=(6, 4))
+        for tracker, pts in series.items():
+            ax.plot([k for k, _ in pts], [e for _, e in pts], label=LABELS.get(tracker, tracker))
+        ax.set_xlabel("frames since the feature was detected")
+        ax.set_ylabel("mean endpoint error (px)")
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=8)
+        fig.tight_layout()
+        save(fig, out_dir, "tracking_error_by_age")
+    lifetimes = os.path.join(folder, "tracking", "lifetimes.csv")
+    if os.path.exists(lifetimes):
+        values = {}
+        with open(lifetimes, newline="") as f:
+            for r in csv.DictReader(f):
+                values.setdefault(r["tracker"], []).append(int(r["lifetime_frames"]))
+        fig, ax = plt.subplots(figsize=(6, 4))
+        top = max(max(v) for v in values.values())
+        for tracker, v in values.items():
+            ax.hist(v, bins=range(1, top + 2), alpha=0.6, label=LABELS.get(tracker, tracker))
+        ax.set_xlabel("lifetime (frames)")
+        ax.set_ylabel("features")
+        ax.legend(fontsize=8)
+        fig.tight_layout()
+        save(fig, out_dir, "tracking_lifetimes")
+
+
 def run_figures(folder):
     with open(os.path.join(folder, "metrics.json")) as f:
         metrics = json.load(f)
@@ -220,6 +256,8 @@ def run_figures(folder):
     out_dir = os.path.join(folder, "figures")
     if "volumetry" in metrics:
         volumetry_figures(folder, out_dir)
+    if "tracking" in metrics:
+        tracking_figures(folder, out_dir)
     if not methods:
         return
     fig, ax = plt.subplots(figsize=(7, 4))
