@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <optional>
 
+#include "algos/detection/fruit_detection.h"
 #include "algos/recon/surface_grid.h"
 #include "algos/tracking/sequence_tracking.h"
 #include "algos/volumetry/gis.h"
@@ -12,6 +13,7 @@
 #include "core/ply.h"
 #include "core/recording.h"
 #include "eval/camera_truth.h"
+#include "eval/detection_score.h"
 #include "eval/metrics_json.h"
 #include "eval/recon_score.h"
 #include "eval/tracking_score.h"
@@ -167,6 +169,31 @@ std::map<std::string, eval::TrackingScore> Track(const Scenario& scenario, const
   return scores;
 }
 
+eval::DetectionReport Detect(const Scenario& scenario, const fs::path& run_dir) {
+  const algos::DetectionOptions& o = scenario.pipeline.detection;
+  const core::CameraRecording recording = core::LoadCameraRecording(run_dir);
+  eval::CameraTruth truth(run_dir);
+  eval::DetectionReport report;
+  algos::LeafDetectionOptions leaves;
+  algos::FruitDetectionOptions fruit;
+  std::vector<eval::FrameFruit> by_shape, by_colour;
+  double patches = 0.0;
+  for (size_t k = 0; k < recording.frames.size(); k += static_cast<size_t>(o.every_nth_frame)) {
+    const core::Image frame = core::DecodePng(core::ReadFile(recording.frames[k]));
+    if (report.frames == 0) leaves.segment_size_px = o.segment_size_px > 0 ? o.segment_size_px : algos::AutoSegmentSize(frame);
+    const std::vector<algos::Patch> found = algos::DetectLeaves(frame, leaves);
+    patches += static_cast<double>(found.size());
+    by_shape.push_back({static_cast<int>(k), algos::FruitByShape(found, fruit)});
+    by_colour.push_back({static_cast<int>(k), algos::FruitByColour(frame, fruit)});
+    ++report.frames;
+  }
+  report.segment_size_px = leaves.segment_size_px;
+  report.leaf_patches_per_frame = report.frames ? patches / report.frames : 0.0;
+  report.fruit["shape"] = eval::ScoreFruitDetections(by_shape, truth);
+  report.fruit["colour"] = eval::ScoreFruitDetections(by_colour, truth);
+  return report;
+}
+
 }  // namespace
 
 std::string RunPipeline(const Scenario& scenario, const fs::path& run_dir) {
@@ -205,7 +232,19 @@ std::string RunPipeline(const Scenario& scenario, const fs::path& run_dir) {
       summary += text;
     }
   }
-  if (sections.recon || sections.volumetry || sections.tracking) eval::WriteMetrics(sections, run_dir / "metrics.json");
+  std::optional<eval::DetectionReport> detection;
+  if (scenario.pipeline.detection.enabled && fs::exists(run_dir / "camera/poses.tum")) {
+    detection = Detect(scenario, run_dir);
+    sections.detection = &*detection;
+    const auto& shape = detection->fruit.at("shape");
+    const auto& colour = detection->fruit.at("colour");
+    std::snprintf(text, sizeof(text), "; fruit recall ripe/unripe %.2f/%.2f by shape, %.2f/%.2f by colour",
+                  shape.recall_ripe, shape.recall_unripe, colour.recall_ripe, colour.recall_unripe);
+    summary += text;
+  }
+  if (sections.recon || sections.volumetry || sections.tracking || sections.detection) {
+    eval::WriteMetrics(sections, run_dir / "metrics.json");
+  }
   return summary;
 }
 

@@ -12,6 +12,7 @@ void PipelineOptions::Visit(core::FieldVisitor& v) {
   v.Section("reconstruct", [&](core::FieldVisitor& s) { reconstruct.Visit(s); });
   v.Section("volumetry", [&](core::FieldVisitor& s) { volumetry.Visit(s); });
   v.Section("tracking", [&](core::FieldVisitor& s) { tracking.Visit(s); });
+  v.Section("detection", [&](core::FieldVisitor& s) { detection.Visit(s); });
 }
 
 void Scenario::Visit(core::FieldVisitor& v) {

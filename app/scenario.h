@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "algos/detection/fruit_detection.h"
 #include "algos/recon/two_view_pipeline.h"
 #include "algos/tracking/sequence_tracking.h"
 #include "algos/volumetry/volumetry.h"
@@ -24,6 +25,7 @@ struct PipelineOptions {
   algos::ReconstructOptions reconstruct;
   algos::VolumetryOptions volumetry;
   algos::TrackingOptions tracking;
+  algos::DetectionOptions detection;
   void Visit(core::FieldVisitor& v);
 };
 

@@ -1,6 +1,7 @@
 add_library(grove_eval
   camera_truth.cc
   metrics_json.cc
+  detection_score.cc
   recon_score.cc
   tracking_score.cc
   volumetry_score.cc

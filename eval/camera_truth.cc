@@ -92,10 +92,11 @@ const std::map<std::uint32_t, CameraTruth::Fruit>& CameraTruth::Fruits() {
     unsigned long id = 0;
     int tree = 0;
     double x = 0, y = 0, z = 0, r = 0;
-    if (std::sscanf(line.c_str(), "%lu,%d,%lf,%lf,%lf,%lf", &id, &tree, &x, &y, &z, &r) != 6) {
+    int ripe = 1;
+    if (std::sscanf(line.c_str(), "%lu,%d,%lf,%lf,%lf,%lf,%d", &id, &tree, &x, &y, &z, &r, &ripe) != 7) {
       throw core::InputError(core::Problem{file.string(), n, 0, "", "expected id,tree,x_m,y_m,z_m,radius_m,ripe"});
     }
-    (*fruits_)[static_cast<std::uint32_t>(id)] = Fruit{Eigen::Vector3d(x, y, z), r};
+    (*fruits_)[static_cast<std::uint32_t>(id)] = Fruit{Eigen::Vector3d(x, y, z), r, ripe != 0};
   }
   return *fruits_;
 }

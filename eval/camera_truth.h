@@ -35,6 +35,7 @@ class CameraTruth {
   struct Fruit {
     Eigen::Vector3d center;
     double radius_m = 0.0;
+    bool ripe = true;
   };
   // truth/fruits.csv by id, read on first use (InputError naming file and line if malformed).
   const std::map<std::uint32_t, Fruit>& Fruits();

@@ -4,6 +4,7 @@
 #include "core/error.h"
 #include "core/file_io.h"
 #include "eval/metrics_json.h"
+#include "eval/detection_score.h"
 #include "eval/recon_score.h"
 #include "eval/tracking_score.h"
 #include "eval/volumetry_score.h"
@@ -113,6 +114,25 @@ void WriteMetrics(const MetricsSections& sections, const std::filesystem::path& 
       tracking[tracker] = m;
     }
     root["tracking"] = tracking;
+  }
+  if (sections.detection) {
+    const DetectionReport& d = *sections.detection;
+    const auto fruit = [](const FruitDetectionScore& f) {
+      nlohmann::ordered_json m;
+      m["fruit_recall"] = {{"ripe", f.recall_ripe}, {"unripe", f.recall_unripe}};
+      m["fruit_precision"] = f.precision;
+      m["visible"] = {{"ripe", f.visible_ripe}, {"unripe", f.visible_unripe}};
+      m["detections"] = f.detections;
+      return m;
+    };
+    nlohmann::ordered_json m = d.fruit.count("shape") ? fruit(d.fruit.at("shape")) : nlohmann::ordered_json::object();
+    for (const auto& [name, f] : d.fruit) {
+      if (name != "shape") m[name] = fruit(f);
+    }
+    m["leaf_patches_per_frame"] = d.leaf_patches_per_frame;
+    m["frames"] = d.frames;
+    m["segment_size_px"] = d.segment_size_px;
+    root["detection"] = m;
   }
   core::WriteFileAtomic(file, root.dump(2) + "\n");
 }

@@ -10,6 +10,7 @@
 
 namespace grove::eval {
 
+struct DetectionReport;
 struct ReconScore;
 struct TrackingScore;
 struct VolumetryScore;
@@ -20,6 +21,7 @@ struct MetricsSections {
   const std::map<std::string, int>* interest_points = nullptr;
   const VolumetryScore* volumetry = nullptr;
   const std::map<std::string, TrackingScore>* tracking = nullptr;  // by tracker
+  const DetectionReport* detection = nullptr;
 };
 
 // Writes metrics.json: {"recon": {method: {…}}, "interest_points": {…}, "volumetry": {…},

@@ -63,5 +63,45 @@ TEST(TrackingTest, TrackersOnARenderedSequenceAreScoredAgainstTheTrueMotion) {
   EXPECT_EQ(core::ReadFile(dir.path() / "b/metrics.json"), core::ReadFile(metrics));
 }
 
+constexpr const char* kDetection = R"(name: detection_small
+seed: 9
+grove:
+  rows: 1
+  trees_per_row: 1
+  canopy: {height_m: [2.4, 2.4], radius_m: [1.35, 1.35]}
+  leaves: {area_density_m2_per_m3: 8.0}
+  fruit: {per_tree: 250, ripe_fraction: 0.5}
+platform:
+  type: arm
+  arm: {base_x_m: 0.0, base_y_m: -2.9, base_z_m: 0.5, base_yaw_deg: 90,
+        path: {tree: 1, width_m: 0.6, height_m: 0.4, shots: 12, standoff_m: 0.38, stop_s: 1}}
+sensors:
+  camera: {preset: dissertation_table_8_1}
+pipeline:
+  detection: {enabled: true}
+)";
+
+// Fruit detection on the arm's frames, scored by the fruit each frame truly shows: the colour
+// detector finds ripe fruit and never green ones; leaf detection's round patches find both.
+TEST(DetectionTest, FruitIsScoredAgainstTheFruitEachFrameShows) {
+  testing::ScratchDir dir;
+  std::ofstream(dir.path() / "d.yaml") << kDetection;
+  const auto r = testing::RunGrove("run d.yaml --out a", dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::map<std::string, double> m;
+  const fs::path metrics = dir.path() / "a/metrics.json";
+  for (const auto& [key, value] : eval::FlattenMetrics(core::ReadFile(metrics), metrics.string())) {
+    m[key] = std::strtod(value.c_str(), nullptr);
+  }
+  EXPECT_GT(m.at("detection.visible.ripe"), 3);
+  EXPECT_GT(m.at("detection.visible.unripe"), 3);
+  EXPECT_GT(m.at("detection.colour.fruit_recall.ripe"), 0.5);
+  EXPECT_EQ(m.at("detection.colour.fruit_recall.unripe"), 0.0);
+  EXPECT_GT(m.at("detection.colour.fruit_precision"), 0.8);
+  EXPECT_GT(m.at("detection.fruit_recall.unripe"), 0.3);  // by shape: colour-blind
+  EXPECT_GT(m.at("detection.leaf_patches_per_frame"), 50);
+  EXPECT_GE(m.at("detection.segment_size_px"), 1);
+}
+
 }  // namespace
 }  // namespace grove
