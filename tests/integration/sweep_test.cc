@@ -9,6 +9,7 @@
 
 #include "core/file_io.h"
 #include "eval/metrics_json.h"
+#include "support/metrics.h"
 #include "support/test_support.h"
 
 namespace grove {
@@ -35,14 +36,6 @@ pipeline:
 sweep:
   pipeline.reconstruct.pixel_noise_px: [0, 2]
 )";
-
-std::map<std::string, double> Metrics(const fs::path& file) {
-  std::map<std::string, double> out;
-  for (const auto& [key, value] : eval::FlattenMetrics(core::ReadFile(file), file.string())) {
-    out[key] = std::strtod(value.c_str(), nullptr);
-  }
-  return out;
-}
 
 std::vector<std::vector<std::string>> Csv(const fs::path& file) {
   std::vector<std::vector<std::string>> rows;
@@ -79,7 +72,7 @@ TEST(SweepTest, HarvestSweepScoresResumesAndDraws) {
 
   // The harvest Recording, reconstructed and scored: exact without noise, every method; with ±2 px
   // the methods with known poses stay at millimetres (the range is about 0.45 m).
-  const auto exact = Metrics(dir.path() / "sw" / exact_id / "metrics.json");
+  const auto exact = testing::ReadMetrics(dir.path() / "sw" / exact_id / "metrics.json");
   for (const char* m : {"plucker", "dlt", "eight_point", "eight_point_ransac", "opencv_5pt", "bundle_adjusted"}) {
     EXPECT_LT(exact.at(std::string("recon.") + m + ".rms_error_m"), 1e-9) << m;
     EXPECT_GT(exact.at(std::string("recon.") + m + ".points"), 300) << m;
@@ -94,7 +87,7 @@ TEST(SweepTest, HarvestSweepScoresResumesAndDraws) {
   EXPECT_LT(exact.at("recon.plucker.fruit_sphere_median_error_m"), 0.002);
   EXPECT_EQ(core::ReadFile(dir.path() / "sw" / exact_id / "recon/surface_plucker.ply").substr(0, 21),
             "ply\nformat ascii 1.0\n");
-  const auto noisy = Metrics(dir.path() / "sw" / noisy_id / "metrics.json");
+  const auto noisy = testing::ReadMetrics(dir.path() / "sw" / noisy_id / "metrics.json");
   EXPECT_GT(noisy.at("recon.plucker.median_error_m"), 1e-4);
   EXPECT_LT(noisy.at("recon.plucker.median_error_m"), 0.02);
   EXPECT_EQ(noisy.at("recon.plucker.reconstructed_fraction"), 1.0);

@@ -9,6 +9,7 @@
 
 #include "core/file_io.h"
 #include "eval/metrics_json.h"
+#include "support/metrics.h"
 #include "support/test_support.h"
 
 namespace grove {
@@ -34,11 +35,8 @@ TEST(TrackingTest, TrackersOnARenderedSequenceAreScoredAgainstTheTrueMotion) {
   std::ofstream(dir.path() / "t.yaml") << kScenario;
   const auto a = testing::RunGrove("run t.yaml --out a", dir.path());
   ASSERT_EQ(a.exit_code, 0) << a.err;
-  std::map<std::string, double> m;
   const fs::path metrics = dir.path() / "a/metrics.json";
-  for (const auto& [key, value] : eval::FlattenMetrics(core::ReadFile(metrics), metrics.string())) {
-    m[key] = std::strtod(value.c_str(), nullptr);
-  }
+  const std::map<std::string, double> m = testing::ReadMetrics(metrics);
   for (const char* t : {"lk", "active_mesh"}) {
     const std::string k = std::string("tracking.") + t + ".";
     EXPECT_GT(m.at(k + "features"), 50) << t;
@@ -88,11 +86,8 @@ TEST(DetectionTest, FruitIsScoredAgainstTheFruitEachFrameShows) {
   std::ofstream(dir.path() / "d.yaml") << kDetection;
   const auto r = testing::RunGrove("run d.yaml --out a", dir.path());
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  std::map<std::string, double> m;
   const fs::path metrics = dir.path() / "a/metrics.json";
-  for (const auto& [key, value] : eval::FlattenMetrics(core::ReadFile(metrics), metrics.string())) {
-    m[key] = std::strtod(value.c_str(), nullptr);
-  }
+  const std::map<std::string, double> m = testing::ReadMetrics(metrics);
   EXPECT_GT(m.at("detection.visible.ripe"), 3);
   EXPECT_GT(m.at("detection.visible.unripe"), 3);
   EXPECT_GT(m.at("detection.colour.fruit_recall.ripe"), 0.5);

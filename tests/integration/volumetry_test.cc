@@ -10,6 +10,7 @@
 
 #include "core/file_io.h"
 #include "eval/metrics_json.h"
+#include "support/metrics.h"
 #include "support/test_support.h"
 
 namespace grove {
@@ -53,11 +54,8 @@ TEST(VolumetryTest, BothSidesOfARowGiveEachCanopysVolumeAndHeight) {
   const auto r = testing::RunGrove("run v.yaml --out run", dir.path());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("; volumetry 2 canopies for 2 trees (2 found, 0 merged, 0 split)"), std::string::npos) << r.err;
-  std::map<std::string, double> m;
   const fs::path metrics = dir.path() / "run/metrics.json";
-  for (const auto& [key, value] : eval::FlattenMetrics(core::ReadFile(metrics), metrics.string())) {
-    m[key] = std::strtod(value.c_str(), nullptr);
-  }
+  const std::map<std::string, double> m = testing::ReadMetrics(metrics);
   EXPECT_EQ(m.at("volumetry.trees_found"), 2);
   EXPECT_EQ(m.at("volumetry.canopies_scored"), 2);
   EXPECT_LT(m.at("volumetry.volume_error_pct.convex_hull"), 15.0);
