@@ -51,17 +51,19 @@ def number(text):
 # What a sweep's figures plot against each parameter: (file name, column pattern, axis label, log).
 FAMILIES = (("error", "recon.{}.median_error_m", "median 3D error (m; < 1 µm drawn at 1 µm)", True),
             ("volume_error", "volumetry.volume_error_pct.{}", "mean |volume error| (%)", False),
-            ("tracking_error", "tracking.{}.endpoint_error_px", "mean endpoint error (px)", False))
+            ("tracking_error", "tracking.{}.endpoint_error_px", "mean endpoint error (px)", False),
+            ("fruit_recall_shape", "detection.fruit_recall.{}", "fruit recall, leaf patches by shape", False),
+            ("fruit_recall_colour", "detection.colour.fruit_recall.{}", "fruit recall, by colour", False))
 VOLUME_METHODS = ("delaunay", "convex_hull", "alpha_shape")
 LABELS.update({"delaunay": "Delaunay tetrahedra (A-19)", "convex_hull": "convex hull", "alpha_shape": "alpha shape",
-               "lk": "Lucas–Kanade", "active_mesh": "active mesh"})
+               "lk": "Lucas–Kanade", "active_mesh": "active mesh", "ripe": "ripe", "unripe": "unripe (green)"})
 
 
 def methods_of(columns, pattern="recon.{}.median_error_m"):
     prefix, suffix = pattern.split("{}")
     found = {c[len(prefix):len(c) - len(suffix)] for c in columns
              if c.startswith(prefix) and c.endswith(suffix) and "." not in c[len(prefix):len(c) - len(suffix)]}
-    order = METHOD_ORDER + VOLUME_METHODS + ("lk", "active_mesh")
+    order = METHOD_ORDER + VOLUME_METHODS + ("lk", "active_mesh", "ripe", "unripe")
     return [m for m in order if m in found] + sorted(found - set(order))
 
 
