@@ -9,6 +9,7 @@ add_library(grove_algos
   recon/plucker_triangulation.cc
   recon/two_view_pipeline.cc
   tracking/active_mesh.cc
+  tracking/active_tree.cc
   tracking/sequence_tracking.cc
   volumetry/canopies.cc
   volumetry/gis.cc

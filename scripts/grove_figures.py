@@ -56,14 +56,14 @@ FAMILIES = (("error", "recon.{}.median_error_m", "median 3D error (m; < 1 µm dr
             ("fruit_recall_colour", "detection.colour.fruit_recall.{}", "fruit recall, by colour", False))
 VOLUME_METHODS = ("delaunay", "convex_hull", "alpha_shape")
 LABELS.update({"delaunay": "Delaunay tetrahedra (A-19)", "convex_hull": "convex hull", "alpha_shape": "alpha shape",
-               "lk": "Lucas–Kanade", "active_mesh": "active mesh", "ripe": "ripe", "unripe": "unripe (green)"})
+               "lk": "Lucas–Kanade", "active_mesh": "active mesh", "active_tree": "multilayered active tree", "ripe": "ripe", "unripe": "unripe (green)"})
 
 
 def methods_of(columns, pattern="recon.{}.median_error_m"):
     prefix, suffix = pattern.split("{}")
     found = {c[len(prefix):len(c) - len(suffix)] for c in columns
              if c.startswith(prefix) and c.endswith(suffix) and "." not in c[len(prefix):len(c) - len(suffix)]}
-    order = METHOD_ORDER + VOLUME_METHODS + ("lk", "active_mesh", "ripe", "unripe")
+    order = METHOD_ORDER + VOLUME_METHODS + ("lk", "active_mesh", "active_tree", "ripe", "unripe")
     return [m for m in order if m in found] + sorted(found - set(order))
 
 

@@ -6,6 +6,7 @@
 #include <opencv2/video/tracking.hpp>
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/error.h"
 
@@ -106,6 +107,26 @@ std::vector<Match> MatchDescriptors(const cv::Mat& a, const cv::Mat& b, const Ma
 std::vector<Eigen::Vector2d> DetectCorners(const core::Image& frame, const MatchingOptions& options) {
   std::vector<Eigen::Vector2d> out;
   for (const cv::Point2f& c : HarrisCorners(Grey(frame), options, CornerMask(frame, options))) out.emplace_back(c.x, c.y);
+  return out;
+}
+
+std::vector<std::vector<Eigen::Vector2d>> PyramidCorners(const core::Image& frame, const MatchingOptions& options,
+                                                         int layers) {
+  std::vector<std::vector<Eigen::Vector2d>> out;
+  cv::Mat grey = Grey(frame), mask = CornerMask(frame, options);
+  MatchingOptions o = options;
+  for (int l = 0; l < layers; ++l) {
+    std::vector<Eigen::Vector2d> corners;
+    const double scale = std::ldexp(1.0, l);
+    for (const cv::Point2f& c : HarrisCorners(grey, o, mask)) corners.emplace_back(c.x * scale, c.y * scale);
+    out.push_back(std::move(corners));
+    cv::Mat down_grey, down_mask;
+    cv::pyrDown(grey, down_grey);
+    if (!mask.empty()) cv::resize(mask, down_mask, down_grey.size(), 0, 0, cv::INTER_NEAREST);
+    grey = down_grey, mask = down_mask;
+    o.max_features = std::max(4, o.max_features / 4);
+    o.harris_min_distance_px = std::max(2.0, o.harris_min_distance_px / 2);
+  }
   return out;
 }
 

@@ -39,6 +39,11 @@ std::vector<std::optional<Eigen::Vector2d>> TrackPoints(const core::Image& frame
                                                         const std::vector<Eigen::Vector2d>& points,
                                                         const MatchingOptions& options);
 
+// Harris corners on each layer of a Gaussian pyramid (layer l at 1/2^l resolution, max_features /
+// 4^l of them), in full-resolution pixels; layer 0 first.
+std::vector<std::vector<Eigen::Vector2d>> PyramidCorners(const core::Image& frame, const MatchingOptions& options,
+                                                         int layers);
+
 // 255 where an RGB8 frame shows sky-like colour (hue 180–270°, value > 47 %), else 0.
 core::Image SkyMask(const core::Image& frame);
 

@@ -3,6 +3,8 @@
 #include <array>
 #include <chrono>
 #include <map>
+#include <optional>
+#include <type_traits>
 
 #include "algos/features/matching.h"
 #include "algos/recon/interest_points.h"
@@ -14,7 +16,7 @@
 namespace grove::algos {
 namespace {
 
-constexpr std::array<std::string_view, 3> kTrackers = {"all", "lk", "active_mesh"};
+constexpr std::array<std::string_view, 4> kTrackers = {"all", "lk", "active_mesh", "active_tree"};
 
 using Clock = std::chrono::steady_clock;
 
@@ -74,34 +76,44 @@ TrackerRun TrackLk(const std::vector<core::Image>& frames, const core::CameraMod
   return run;
 }
 
-TrackerRun TrackActiveMesh(const std::vector<core::Image>& frames, const core::CameraModel& camera,
-                           const TrackingOptions& o, std::uint64_t seed) {
-  TrackerRun run{"active_mesh", {}, 0.0};
+// A fixed node set moved by `Model` (ActiveMesh or ActiveTree) from Lucas–Kanade's measurements.
+template <class Model>
+TrackerRun TrackNodes(const std::string& name, const std::vector<core::Image>& frames, const core::CameraModel& camera,
+                      const TrackingOptions& o, std::uint64_t seed) {
+  TrackerRun run{name, {}, 0.0};
   MatchingOptions matching;
   matching.max_features = o.features;
   matching.mask_sky = o.mask_sky;
   auto t0 = Clock::now();
-  const std::vector<Eigen::Vector2d> start = DetectCorners(frames[0], matching);
-  ActiveMesh mesh(start);
+  std::vector<Eigen::Vector2d> start;
+  std::optional<Model> model;
+  if constexpr (std::is_same_v<Model, ActiveTree>) {
+    const auto layers = PyramidCorners(frames[0], matching, o.tree_layers);
+    for (const auto& l : layers) start.insert(start.end(), l.begin(), l.end());
+    model.emplace(layers);
+  } else {
+    start = DetectCorners(frames[0], matching);
+    model.emplace(start);
+  }
   double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   for (const Eigen::Vector2d& p : start) run.tracks.push_back({0, {p}, {TrackState::kTracked}});
   std::vector<char> alive(start.size(), 1);
   for (size_t k = 1; k < frames.size(); ++k) {
-    core::Rng rng = core::Rng::Stream(seed, "algos.tracking.active_mesh", k);
+    core::Rng rng = core::Rng::Stream(seed, "algos.tracking." + name, k);
     t0 = Clock::now();
-    // Lucas–Kanade measures every node from where the mesh put it.
-    const auto to = TrackPoints(frames[k - 1], frames[k], mesh.positions(), matching);
+    // Lucas–Kanade measures every node from where the model put it.
+    const auto to = TrackPoints(frames[k - 1], frames[k], model->positions(), matching);
     std::vector<std::optional<Eigen::Vector2d>> measured(start.size());
     for (size_t i = 0; i < start.size(); ++i) measured[i] = alive[i] ? Perturb(to[i], o, rng) : std::nullopt;
-    mesh.Step(measured);
+    model->Step(measured);
     for (size_t i = 0; i < start.size(); ++i) {
       if (!alive[i]) continue;
-      const Eigen::Vector2d& p = mesh.positions()[i];
-      if (mesh.states()[i] == TrackState::kLost || !Inside(p, camera)) {
+      const Eigen::Vector2d& p = model->positions()[i];
+      if (model->states()[i] == TrackState::kLost || !Inside(p, camera)) {
         alive[i] = 0;
         continue;
       }
-      run.tracks[i].positions.push_back(p), run.tracks[i].states.push_back(mesh.states()[i]);
+      run.tracks[i].positions.push_back(p), run.tracks[i].states.push_back(model->states()[i]);
     }
     seconds += std::chrono::duration<double>(Clock::now() - t0).count();
   }
@@ -116,6 +128,7 @@ void TrackingOptions::Visit(core::FieldVisitor& v) {
   v.Choice("trackers", trackers, kTrackers);
   v.Integer("features", features, 3, 100000);
   v.Boolean("mask_sky", mask_sky);
+  v.Integer("tree_layers", tree_layers, 1, 6);
   v.Real("noise_px", noise_px, 0.0, 100.0);
   v.Real("dropout", dropout, 0.0, 1.0);
   v.Integer("first_frame", first_frame, 0, 1000000);
@@ -130,8 +143,13 @@ std::vector<TrackerRun> TrackSequence(const core::CameraRecording& rec, const Tr
   }
   std::vector<TrackerRun> runs;
   if (frames.empty()) return runs;
-  if (o.trackers != "active_mesh") runs.push_back(TrackLk(frames, rec.intrinsics, o, seed));
-  if (o.trackers != "lk") runs.push_back(TrackActiveMesh(frames, rec.intrinsics, o, seed));
+  if (o.trackers == "all" || o.trackers == "lk") runs.push_back(TrackLk(frames, rec.intrinsics, o, seed));
+  if (o.trackers == "all" || o.trackers == "active_mesh") {
+    runs.push_back(TrackNodes<ActiveMesh>("active_mesh", frames, rec.intrinsics, o, seed));
+  }
+  if (o.trackers == "all" || o.trackers == "active_tree") {
+    runs.push_back(TrackNodes<ActiveTree>("active_tree", frames, rec.intrinsics, o, seed));
+  }
   for (TrackerRun& run : runs) {
     for (FeatureTrack& t : run.tracks) t.first_frame += o.first_frame;  // the Recording's frame numbers
   }

@@ -1,7 +1,7 @@
 // Trackers run over a camera Recording's frames (what the dissertation left as future work):
 // pyramidal Lucas–Kanade with the ch. 6/8 feature management (lost and edge-bound features
-// deleted, new ones added farthest from the rest to keep the count), and the active mesh fed by
-// Lucas–Kanade's measurements. Measurement noise and per-frame dropout are experiment knobs
+// deleted, new ones added farthest from the rest to keep the count), and the active mesh and the
+// multilayered active tree fed by Lucas–Kanade's measurements. Measurement noise and per-frame dropout are experiment knobs
 // applied to the trackers' inputs.
 #pragma once
 
@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "algos/tracking/active_mesh.h"
+#include "algos/tracking/active_tree.h"
 #include "core/config.h"
 #include "core/recording.h"
 
@@ -18,7 +19,8 @@ namespace grove::algos {
 
 struct TrackingOptions {
   bool enabled = false;
-  std::string trackers = "all";  // all, lk or active_mesh
+  std::string trackers = "all";  // all, lk, active_mesh or active_tree
+  int tree_layers = 3;           // active_tree: pyramid layers
   int features = 300;          // Harris corners kept (and, for lk, topped up to)
   bool mask_sky = true;        // no corners on or beside the sky (their surface is unknown)
   double noise_px = 0.0;       // Gaussian noise on every measurement (σ, px)

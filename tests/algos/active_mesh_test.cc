@@ -1,5 +1,6 @@
 // The active mesh on synthetic point sets with known motion (the dissertation's Fig 6-3 set-up).
 #include "algos/tracking/active_mesh.h"
+#include "algos/tracking/active_tree.h"
 
 #include <gtest/gtest.h>
 
@@ -92,6 +93,59 @@ TEST(ActiveMeshTest, NoisyFlowDriftsLessThanAChainedFeatureAndIsolatedNodesAreLo
   // With nothing measured, every node is lost.
   mesh.Step(std::vector<std::optional<Vector2d>>(start.size()));
   for (TrackState s : mesh.states()) EXPECT_EQ(s, TrackState::kLost);
+}
+
+}  // namespace
+}  // namespace grove::algos
+
+namespace grove::algos {
+namespace {
+
+// Three layers as a pyramid gives them: many fine features, fewer coarse ones.
+std::vector<std::vector<Eigen::Vector2d>> Layers(std::uint64_t seed) {
+  return {Scatter(240, seed), Scatter(60, seed + 1), Scatter(15, seed + 2)};
+}
+
+TEST(ActiveTreeTest, EachFeatureHangsFromTheNearestFeatureOfTheLayerAbove) {
+  const auto layers = Layers(7);
+  const ActiveTree tree(layers);
+  ASSERT_EQ(tree.size(), 315u);
+  for (size_t i = 0; i < tree.size(); ++i) {
+    const int l = tree.layers()[i];
+    if (l == 2) {
+      EXPECT_EQ(tree.parents()[i], -1);
+      continue;
+    }
+    const int p = tree.parents()[i];
+    ASSERT_GE(p, 0);
+    EXPECT_EQ(tree.layers()[p], l + 1);
+    for (const Vector2d& other : layers[l + 1]) {
+      EXPECT_LE((tree.positions()[p] - tree.positions()[i]).norm(), (other - tree.positions()[i]).norm() + 1e-12);
+    }
+  }
+}
+
+TEST(ActiveTreeTest, FollowsTheSinusoidAndHoldsHiddenNodesOnTheTruePath) {
+  const auto layers = Layers(8);
+  ActiveTree tree(layers);
+  std::vector<Vector2d> start;
+  for (const auto& l : layers) start.insert(start.end(), l.begin(), l.end());
+  int held = 0;
+  for (int k = 1; k <= 40; ++k) {
+    std::vector<std::optional<Vector2d>> measured;
+    for (size_t i = 0; i < start.size(); ++i) {
+      const bool hidden = k >= 10 && k <= 25 && i % 7 == 0 && tree.layers()[i] < 2;  // lower nodes only
+      measured.emplace_back(hidden ? std::nullopt : std::optional<Vector2d>(start[i] + Shift(k)));
+    }
+    tree.Step(measured);
+    for (size_t i = 0; i < start.size(); ++i) {
+      held += tree.states()[i] == TrackState::kHeld;
+      ASSERT_LT((tree.positions()[i] - (start[i] + Shift(k))).norm(), 1e-9) << k << " " << i;
+    }
+  }
+  EXPECT_GT(held, 0);
+  tree.Step(std::vector<std::optional<Vector2d>>(start.size()));
+  for (TrackState s : tree.states()) EXPECT_EQ(s, TrackState::kLost);
 }
 
 }  // namespace

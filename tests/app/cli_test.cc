@@ -60,7 +60,7 @@ const BadScenario kBadScenarios[] = {
     {"managed points without harris", "pipeline:\n  reconstruct: {features: sift, manage_points: true}\n",
      "bad.yaml:2:48: pipeline.reconstruct.manage_points: needs features: harris (points tracked by Lucas–Kanade)"},
     {"unknown tracker", "pipeline:\n  tracking: {trackers: klt}\n",
-     "bad.yaml:2:24: pipeline.tracking.trackers: 'klt' is not one of: all, lk, active_mesh (did you mean 'all'?)"},
+     "bad.yaml:2:24: pipeline.tracking.trackers: 'klt' is not one of: all, lk, active_mesh, active_tree (did you mean 'all'?)"},
     {"sweep not a mapping", "sweep: [1, 2]\n", "bad.yaml:1:8: sweep: expected a mapping of dotted keys to lists of values"},
     {"sweep value not a list", "sweep:\n  seed: 3\n",
      "bad.yaml:2:9: sweep.seed: expected a non-empty list of values, e.g. [0, 1, 2]"},

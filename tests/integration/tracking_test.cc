@@ -37,7 +37,7 @@ TEST(TrackingTest, TrackersOnARenderedSequenceAreScoredAgainstTheTrueMotion) {
   ASSERT_EQ(a.exit_code, 0) << a.err;
   const fs::path metrics = dir.path() / "a/metrics.json";
   const std::map<std::string, double> m = testing::ReadMetrics(metrics);
-  for (const char* t : {"lk", "active_mesh"}) {
+  for (const char* t : {"lk", "active_mesh", "active_tree"}) {
     const std::string k = std::string("tracking.") + t + ".";
     EXPECT_GT(m.at(k + "features"), 50) << t;
     EXPECT_EQ(m.at(k + "no_truth"), 0) << t;  // the sky mask
@@ -54,6 +54,7 @@ TEST(TrackingTest, TrackersOnARenderedSequenceAreScoredAgainstTheTrueMotion) {
   ASSERT_NE(row, std::string::npos) << by_age;
   EXPECT_LT(std::strtod(by_age.c_str() + row + 6, nullptr), 2.5);
   EXPECT_GT(m.at("tracking.active_mesh.held_through_occlusion"), 0);
+  EXPECT_GT(m.at("tracking.active_tree.held_through_occlusion"), 0);
   EXPECT_EQ(core::ReadFile(dir.path() / "a/tracking/timing.csv").rfind("tracker,ms_per_frame\nlk,", 0), 0u);
   // Same scenario, same seed: the same metrics (timings stay out of metrics.json).
   const auto b = testing::RunGrove("run t.yaml --out b", dir.path());
