@@ -13,3 +13,6 @@ target_compile_definitions(platform_bench PRIVATE GROVE_SOURCE_DIR="${PROJECT_SO
 
 add_executable(recon_bench recon_bench.cc)
 target_link_libraries(recon_bench PRIVATE grove_algos benchmark::benchmark)
+
+add_executable(tracking_bench tracking_bench.cc)
+target_link_libraries(tracking_bench PRIVATE grove_algos benchmark::benchmark)
