@@ -1,4 +1,5 @@
 add_library(grove_algos
+  detection/enhancement.cc
   detection/fruit_detection.cc
   features/matching.cc
   recon/bundle_adjustment.cc

@@ -1,9 +1,12 @@
 #include "app/pipeline.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <optional>
 
+#include "algos/detection/enhancement.h"
 #include "algos/detection/fruit_detection.h"
+#include "algos/features/matching.h"
 #include "algos/recon/surface_grid.h"
 #include "algos/tracking/sequence_tracking.h"
 #include "algos/volumetry/gis.h"
@@ -185,9 +188,19 @@ eval::DetectionReport Detect(const Scenario& scenario, const fs::path& run_dir) 
     patches += static_cast<double>(found.size());
     by_shape.push_back({static_cast<int>(k), algos::FruitByShape(found, fruit)});
     by_colour.push_back({static_cast<int>(k), algos::FruitByColour(frame, fruit)});
+    for (std::string_view method : algos::kEnhancements) {  // Harris corners after each enhancement
+      const auto corners = algos::DetectCorners(algos::Enhance(frame, method), algos::MatchingOptions{});
+      auto& e = report.enhancement[std::string(method)];
+      e.corners_per_frame += static_cast<double>(corners.size());
+      e.coverage += algos::GridCoverage(corners, frame.width, frame.height);
+    }
     ++report.frames;
   }
   report.segment_size_px = leaves.segment_size_px;
+  for (auto& [method, e] : report.enhancement) {
+    e.corners_per_frame /= std::max(1, report.frames);
+    e.coverage /= std::max(1, report.frames);
+  }
   report.leaf_patches_per_frame = report.frames ? patches / report.frames : 0.0;
   report.fruit["shape"] = eval::ScoreFruitDetections(by_shape, truth);
   report.fruit["colour"] = eval::ScoreFruitDetections(by_colour, truth);

@@ -31,6 +31,11 @@ struct DetectionReport {
   double leaf_patches_per_frame = 0.0;
   int frames = 0;
   int segment_size_px = 0;  // the one used (chosen automatically when the scenario says 0)
+  struct Enhancement {
+    double corners_per_frame = 0.0;
+    double coverage = 0.0;   // mean share of a 4 × 4 grid holding a corner
+  };
+  std::map<std::string, Enhancement> enhancement;  // by method (algos/detection/enhancement.h)
 };
 
 FruitDetectionScore ScoreFruitDetections(const std::vector<FrameFruit>& frames, CameraTruth& truth,

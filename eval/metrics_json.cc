@@ -132,6 +132,11 @@ void WriteMetrics(const MetricsSections& sections, const std::filesystem::path& 
     m["leaf_patches_per_frame"] = d.leaf_patches_per_frame;
     m["frames"] = d.frames;
     m["segment_size_px"] = d.segment_size_px;
+    nlohmann::ordered_json enhancement = nlohmann::ordered_json::object();
+    for (const auto& [name, e] : d.enhancement) {
+      enhancement[name] = {{"corners_per_frame", e.corners_per_frame}, {"coverage", e.coverage}};
+    }
+    if (!d.enhancement.empty()) m["enhancement"] = enhancement;
     root["detection"] = m;
   }
   core::WriteFileAtomic(file, root.dump(2) + "\n");

@@ -1,7 +1,9 @@
 # The dissertation's leaf and fruit detection (ch. 5) on the harvest arm's frames: leaf detection's
 # patches (sharpen, large opening, watershed, the brightest quarter, small opening) with fruit
 # among them by shape — so green fruit count too — against an orange-colour detector, scored by
-# the fruit each frame truly shows (≥ 30 % of the projected disk). Half the fruit is unripe.
+# the fruit each frame truly shows (≥ 30 % of the projected disk). Half the fruit is unripe. Also
+# the corners each enhancement (none, equalize, hsv_value, sharpen, emboss) yields, front-lit and
+# backlit.
 name: leaf_detection
 seed: 9
 grove:
@@ -24,3 +26,4 @@ pipeline:
   detection: {enabled: true, segment_size_px: 0}
 sweep:
   pipeline.detection.segment_size_px: [0, 3, 5, 7, 10, 14]
+  grove.light.sun_azimuth_deg: [180, 0]   # behind the camera (south), and backlit (north, behind the tree)

@@ -1,5 +1,7 @@
 // Leaf and fruit detection on synthetic images with known centres.
+#include "algos/detection/enhancement.h"
 #include "algos/detection/fruit_detection.h"
+#include "algos/features/matching.h"
 
 #include <gtest/gtest.h>
 
@@ -59,6 +61,51 @@ TEST(FruitDetectionTest, OrangeDisksAreFoundByColourAndRoundPatchesByShape) {
   const auto round = FruitByShape({disk, leaf}, FruitDetectionOptions{});
   ASSERT_EQ(round.size(), 1u);
   EXPECT_EQ(round[0], disk.centre);
+}
+
+}  // namespace
+}  // namespace grove::algos
+
+namespace grove::algos {
+namespace {
+
+// A checker texture, its right half in deep shadow (a backlit canopy's dark side).
+core::Image Backlit() {
+  core::Image img = core::Image::Make(320, 240, 3);
+  for (int y = 0; y < img.height; ++y) {
+    for (int x = 0; x < img.width; ++x) {
+      const bool white = ((x / 12) + (y / 12)) % 2 == 0;
+      const double level = (white ? 200.0 : 40.0) * (x < 160 ? 1.0 : 0.08);
+      std::uint8_t* p = img.Pixel8(x, y);
+      p[0] = p[1] = p[2] = static_cast<std::uint8_t>(level);
+    }
+  }
+  return img;
+}
+
+TEST(EnhancementTest, EqualisationSpreadsCornersIntoTheShadowAndEachMethodIsDefined) {
+  const core::Image img = Backlit();
+  const auto plain = DetectCorners(Enhance(img, "none"), MatchingOptions{});
+  const auto equalised = DetectCorners(Enhance(img, "equalize"), MatchingOptions{});
+  EXPECT_LT(GridCoverage(plain, 320, 240), 0.6);       // the shadowed half gives (almost) none
+  EXPECT_GT(GridCoverage(equalised, 320, 240), 0.9);   // equalised, both halves do
+  for (std::string_view m : kEnhancements) {
+    const core::Image e = Enhance(img, m);
+    EXPECT_EQ(e.channels, 1) << m;
+    EXPECT_EQ(e.width, 320) << m;
+  }
+  // The emboss kernel sums to 1: a flat image stays as it is.
+  core::Image flat = core::Image::Make(8, 8, 3);
+  std::fill(flat.data.begin(), flat.data.end(), 90);
+  EXPECT_EQ(*Enhance(flat, "emboss").Pixel8(4, 4), 90);
+  EXPECT_EQ(*Enhance(flat, "none").Pixel8(4, 4), 90);
+  try {
+    Enhance(flat, "clahe");
+    FAIL();
+  } catch (const std::exception& e) {
+    EXPECT_STREQ(e.what(), "Enhance: unknown method 'clahe'");
+  }
+  EXPECT_EQ(GridCoverage({{1, 1}, {100, 1}, {1, 100}, {319, 239}}, 320, 240), 4.0 / 16.0);
 }
 
 }  // namespace

@@ -97,6 +97,12 @@ TEST(DetectionTest, FruitIsScoredAgainstTheFruitEachFrameShows) {
   EXPECT_GT(m.at("detection.fruit_recall.unripe"), 0.3);  // by shape: colour-blind
   EXPECT_GT(m.at("detection.leaf_patches_per_frame"), 50);
   EXPECT_GE(m.at("detection.segment_size_px"), 1);
+  for (const char* e : {"none", "equalize", "hsv_value", "sharpen", "emboss"}) {
+    const std::string k = std::string("detection.enhancement.") + e + ".";
+    EXPECT_GT(m.at(k + "corners_per_frame"), 10) << e;
+    EXPECT_GT(m.at(k + "coverage"), 0.0) << e;
+    EXPECT_LE(m.at(k + "coverage"), 1.0) << e;
+  }
 }
 
 }  // namespace
