@@ -7,23 +7,14 @@
 
 #include "core/file_io.h"
 #include "core/ids.h"
+#include "core/statistics.h"
 #include "eval/camera_truth.h"
 
 namespace grove::eval {
 namespace {
 
-double Quantile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  const size_t i = std::min(v.size() - 1, static_cast<size_t>(std::floor(q * (v.size() - 1) + 0.5)));
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(i), v.end());
-  return v[i];
-}
-
-double Rms(const std::vector<double>& v) {
-  double sum2 = 0.0;
-  for (double e : v) sum2 += e * e;
-  return v.empty() ? 0.0 : std::sqrt(sum2 / static_cast<double>(v.size()));
-}
+using core::Quantile;
+using core::Rms;
 
 double Finite(double e) { return std::isfinite(e) ? e : 1e9; }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/statistics.h"
 #include "eval/camera_truth.h"
 
 namespace grove::eval {
@@ -46,9 +47,8 @@ TrackingScore ScoreTracks(const std::vector<TrackToScore>& tracks, CameraTruth& 
     double sum = 0.0;
     for (double e : errors) sum += e;
     s.endpoint_error_px = sum / static_cast<double>(errors.size());
-    std::sort(errors.begin(), errors.end());
-    s.median_error_px = errors[errors.size() / 2];
-    s.p95_error_px = errors[std::min(errors.size() - 1, static_cast<size_t>(0.95 * (errors.size() - 1) + 0.5))];
+    s.median_error_px = core::Quantile(errors, 0.5);
+    s.p95_error_px = core::Quantile(errors, 0.95);
   }
   s.drift_px = drifts ? drift / drifts : 0.0;
   for (size_t k = 0; k < age_sum.size(); ++k) s.error_by_age.push_back(age_count[k] ? age_sum[k] / age_count[k] : 0.0);

@@ -4,17 +4,10 @@
 #include <cmath>
 #include <limits>
 
+#include "core/statistics.h"
+
 namespace grove::algos {
-namespace {
-
-double Median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
-  std::nth_element(v.begin(), mid, v.end());
-  return *mid;
-}
-
-}  // namespace
+using core::Median;
 
 double InterestPointManager::Stability(const std::deque<double>& samples) {
   if (samples.size() < 2) return std::numeric_limits<double>::infinity();

@@ -5,16 +5,10 @@
 #include <cmath>
 #include <map>
 
+#include "core/statistics.h"
+
 namespace grove::algos {
-namespace {
-
-double Quantile(std::vector<double> v, double q) {
-  const size_t i = std::min(v.size() - 1, static_cast<size_t>(std::floor(q * (v.size() - 1) + 0.5)));
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(i), v.end());
-  return v[i];
-}
-
-}  // namespace
+using core::Quantile;
 
 core::SurfaceGrid FitSurfaceGrid(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& view_direction,
                                  const SurfaceGridOptions& o) {

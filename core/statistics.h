@@ -1,0 +1,28 @@
+// Order statistics of samples, shared by the algorithms and their scoring.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <utility>
+#include <vector>
+
+namespace grove::core {
+
+// The sample at rank round(q · (n − 1)) (0 for no samples); q = 0.5 is the (upper) median.
+inline double Quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  const size_t i = std::min(v.size() - 1, static_cast<size_t>(std::floor(q * static_cast<double>(v.size() - 1) + 0.5)));
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(i), v.end());
+  return v[i];
+}
+
+inline double Median(std::vector<double> v) { return Quantile(std::move(v), 0.5); }
+
+inline double Rms(const std::vector<double>& v) {
+  double sum2 = 0.0;
+  for (double e : v) sum2 += e * e;
+  return v.empty() ? 0.0 : std::sqrt(sum2 / static_cast<double>(v.size()));
+}
+
+}  // namespace grove::core
