@@ -80,6 +80,21 @@ TEST(ReconPipelineTest, GroundFromAboveIsReconstructedToMillimetres) {
   for (int v = 6; v < 480; v += 12) {
     for (int u = 6; u < 640; u += 12) grid.emplace_back(u, v);
   }
+  // True flow against an analytic plane: each grid pixel's ray through the lens meets the ground
+  // z = 0, and that point through the lens of the next camera is where TrueMatches puts it (the
+  // camera looks straight down from 1.2 m, so the 16-bit millimetre depth it reads is exact).
+  const auto flow = eval::TrueMatches(truth, 0, grid);
+  ASSERT_GT(flow.size(), 1500u);
+  double worst = 0.0;
+  for (const core::PixelMatch& m : flow) {
+    const core::Rigid3d& a = truth.WorldFromCamera(0);
+    const Eigen::Vector3d ray = a.rotation * *truth.camera().BackProject(m.p1);
+    const Eigen::Vector3d ground = a.translation + ray * (-a.translation.z() / ray.z());
+    const auto expected = truth.camera().Project(truth.WorldFromCamera(1).Inverse() * ground);
+    ASSERT_TRUE(expected);
+    worst = std::max(worst, (*expected - m.p2).norm());
+  }
+  EXPECT_LT(worst, 1e-9);  // px
   o.features = "truth";
   const auto exact = algos::ReconstructPairs(recording, o, 1, [&](int k, const core::Image&, const core::Image&) {
     return eval::TrueMatches(truth, k, grid);
