@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <numbers>
 #include <optional>
 
 #include "algos/detection/enhancement.h"
@@ -27,15 +28,23 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// The camera side of a Recording, read once for every camera stage: what the robot logged, and
+// the truth (depth and ids, loaded per frame on first use) that scores them.
+struct CameraSide {
+  explicit CameraSide(const fs::path& run_dir) : recording(core::LoadCameraRecording(run_dir)), truth(run_dir) {}
+  core::CameraRecording recording;
+  eval::CameraTruth truth;
+};
+
 struct ReconStage {
   std::map<std::string, eval::ReconScore> scores;
   std::map<std::string, int> events;
 };
 
-ReconStage Reconstruct(const Scenario& scenario, const fs::path& run_dir) {
+ReconStage Reconstruct(const Scenario& scenario, const fs::path& run_dir, CameraSide& camera) {
   const algos::ReconstructOptions& options = scenario.pipeline.reconstruct;
-  const core::CameraRecording recording = core::LoadCameraRecording(run_dir);
-  eval::CameraTruth truth(run_dir);
+  const core::CameraRecording& recording = camera.recording;
+  eval::CameraTruth& truth = camera.truth;
   algos::PairMatcher matcher;
   if (options.features == "truth") {
     // Pixels on a grid, each matched by the true geometry instead of a tracker.
@@ -80,7 +89,7 @@ eval::VolumetryScore Volumetry(const Scenario& scenario, const fs::path& run_dir
                                  scenario.sensors.gps.utc_start_unix_s);
   if (scenario.platform.type == "vehicle") {  // the mounting, as the scenario gives it
     const sim::MountOptions& m = scenario.platform.vehicle.ladar_mount;
-    const double deg = 3.14159265358979323846 / 180.0;
+    const double deg = std::numbers::pi / 180.0;
     in.vehicle_from_ladar =
         core::Rigid3d::FromRollPitchYaw(m.roll_deg * deg, m.pitch_deg * deg, m.yaw_deg * deg, Eigen::Vector3d::Zero())
             .rotation.toRotationMatrix();
@@ -94,20 +103,17 @@ eval::VolumetryScore Volumetry(const Scenario& scenario, const fs::path& run_dir
   const algos::VolumetryResult r = algos::RunVolumetry(in, options);
 
   // The cloud, labelled by canopy (−1: ground or clutter).
-  std::vector<double> canopy_of_above(r.above.size(), -1.0);
+  std::vector<double> canopy_of(r.cloud.size(), -1.0);
   for (size_t c = 0; c < r.canopies.size(); ++c) {
-    for (int i : r.canopies[c].members) canopy_of_above[static_cast<size_t>(i)] = static_cast<double>(c);
+    for (int i : r.canopies[c].members) canopy_of[static_cast<size_t>(i)] = static_cast<double>(c);
   }
   std::vector<Eigen::Vector3d> xyz;
   std::vector<core::PlyProperty> props = {{"scan", {}}, {"beam", {}}, {"t_s", {}}, {"canopy", {}}};
-  size_t next_above = 0;
-  for (const algos::CloudPoint& p : r.cloud) {
+  for (size_t i = 0; i < r.cloud.size(); ++i) {
+    const algos::CloudPoint& p = r.cloud[i];
     xyz.push_back(p.world);
     props[0].values.push_back(p.scan), props[1].values.push_back(p.beam), props[2].values.push_back(p.t_s);
-    // `above` keeps the cloud's order: walk both together.
-    const bool is_above = next_above < r.above.size() && r.above[next_above].t_s == p.t_s &&
-                          r.above[next_above].beam == p.beam && r.above[next_above].scan == p.scan;
-    props[3].values.push_back(is_above ? canopy_of_above[next_above++] : -1.0);
+    props[3].values.push_back(canopy_of[i]);
   }
   core::WritePlyPoints(run_dir / "ladar/points.ply", xyz, props);
 
@@ -117,7 +123,7 @@ eval::VolumetryScore Volumetry(const Scenario& scenario, const fs::path& run_dir
   std::vector<double> volumes;
   for (const algos::Canopy& c : r.canopies) {
     eval::MeasuredCanopy m;
-    for (int i : c.members) m.points_xy.push_back(r.above[static_cast<size_t>(i)].world.head<2>());
+    for (int i : c.members) m.points_xy.push_back(r.cloud[static_cast<size_t>(i)].world.head<2>());
     m.volume_m3 = {{"delaunay", c.measure.delaunay_m3},
                    {"convex_hull", c.measure.convex_hull_m3},
                    {"alpha_shape", c.measure.alpha_shape_m3}};
@@ -145,10 +151,10 @@ eval::VolumetryScore Volumetry(const Scenario& scenario, const fs::path& run_dir
   return score;
 }
 
-std::map<std::string, eval::TrackingScore> Track(const Scenario& scenario, const fs::path& run_dir) {
-  const core::CameraRecording recording = core::LoadCameraRecording(run_dir);
+std::map<std::string, eval::TrackingScore> Track(const Scenario& scenario, const fs::path& run_dir, CameraSide& camera) {
+  const core::CameraRecording& recording = camera.recording;
   const std::vector<algos::TrackerRun> runs = algos::TrackSequence(recording, scenario.pipeline.tracking, scenario.seed);
-  eval::CameraTruth truth(run_dir);
+  eval::CameraTruth& truth = camera.truth;
   std::map<std::string, eval::TrackingScore> scores;
   std::string timing = "tracker,ms_per_frame\n", lifetimes = "tracker,lifetime_frames\n";
   std::string by_age = "tracker,frames_since_start,mean_endpoint_error_px\n";
@@ -172,10 +178,10 @@ std::map<std::string, eval::TrackingScore> Track(const Scenario& scenario, const
   return scores;
 }
 
-eval::DetectionReport Detect(const Scenario& scenario, const fs::path& run_dir) {
+eval::DetectionReport Detect(const Scenario& scenario, CameraSide& camera) {
   const algos::DetectionOptions& o = scenario.pipeline.detection;
-  const core::CameraRecording recording = core::LoadCameraRecording(run_dir);
-  eval::CameraTruth truth(run_dir);
+  const core::CameraRecording& recording = camera.recording;
+  eval::CameraTruth& truth = camera.truth;
   eval::DetectionReport report;
   algos::LeafDetectionOptions leaves;
   algos::FruitDetectionOptions fruit;
@@ -213,9 +219,13 @@ std::string RunPipeline(const Scenario& scenario, const fs::path& run_dir) {
   std::string summary;
   char text[256];
   eval::MetricsSections sections;
+  const bool has_camera = fs::exists(run_dir / "camera/poses.tum");
+  const PipelineOptions& p = scenario.pipeline;
+  std::optional<CameraSide> camera;
+  if (has_camera && (p.reconstruct.enabled || p.tracking.enabled || p.detection.enabled)) camera.emplace(run_dir);
   std::optional<ReconStage> recon;
-  if (scenario.pipeline.reconstruct.enabled && fs::exists(run_dir / "camera/poses.tum")) {
-    recon = Reconstruct(scenario, run_dir);
+  if (p.reconstruct.enabled && camera) {
+    recon = Reconstruct(scenario, run_dir, *camera);
     sections.recon = &recon->scores;
     sections.interest_points = &recon->events;
     const auto& s = recon->scores;
@@ -237,8 +247,8 @@ std::string RunPipeline(const Scenario& scenario, const fs::path& run_dir) {
     summary += text;
   }
   std::optional<std::map<std::string, eval::TrackingScore>> tracking;
-  if (scenario.pipeline.tracking.enabled && fs::exists(run_dir / "camera/poses.tum")) {
-    tracking = Track(scenario, run_dir);
+  if (p.tracking.enabled && camera) {
+    tracking = Track(scenario, run_dir, *camera);
     sections.tracking = &*tracking;
     for (const auto& [tracker, t] : *tracking) {
       std::snprintf(text, sizeof(text), "; %s %.2f px over %d features", tracker.c_str(), t.endpoint_error_px, t.features);
@@ -246,8 +256,8 @@ std::string RunPipeline(const Scenario& scenario, const fs::path& run_dir) {
     }
   }
   std::optional<eval::DetectionReport> detection;
-  if (scenario.pipeline.detection.enabled && fs::exists(run_dir / "camera/poses.tum")) {
-    detection = Detect(scenario, run_dir);
+  if (p.detection.enabled && camera) {
+    detection = Detect(scenario, *camera);
     sections.detection = &*detection;
     const auto& shape = detection->fruit.at("shape");
     const auto& colour = detection->fruit.at("colour");

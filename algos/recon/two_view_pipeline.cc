@@ -117,8 +117,9 @@ std::map<std::string, core::MethodResult> ReconstructPairs(const core::CameraRec
     plucker.attempted += static_cast<int>(x1.size());
     std::vector<size_t> triangulated;  // which correspondences Plücker reconstructed
     std::vector<Eigen::Vector3d> plucker_points;
+    std::vector<TriangulatedPoint> lines(x1.size());  // every correspondence's result, for the manager
     for (size_t i = 0; i < x1.size(); ++i) {
-      const TriangulatedPoint t = TriangulatePlucker(world_from_1, x1[i], world_from_2, x2[i]);
+      const TriangulatedPoint& t = lines[i] = TriangulatePlucker(world_from_1, x1[i], world_from_2, x2[i]);
       if (t.ok()) {
         add(plucker, i, t.point);
         triangulated.push_back(i), plucker_points.push_back(t.point);
@@ -149,7 +150,7 @@ std::map<std::string, core::MethodResult> ReconstructPairs(const core::CameraRec
       // views, against the pixels it was made from; then new points for the ones gone.
       std::map<int, double> reprojection;
       for (size_t i = 0; i < x1.size(); ++i) {
-        const TriangulatedPoint t = TriangulatePlucker(world_from_1, x1[i], world_from_2, x2[i]);
+        const TriangulatedPoint& t = lines[i];
         const auto r1 = camera.Project(world_from_1.Inverse() * t.point);
         const auto r2 = camera.Project(world_from_2.Inverse() * t.point);
         reprojection[detected_ids[i]] = t.ok() && r1 && r2 ? std::max((*r1 - measured[i].p1).norm(), (*r2 - measured[i].p2).norm())

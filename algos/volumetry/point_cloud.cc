@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "core/rng.h"
 
@@ -36,7 +37,7 @@ GroundPlane FitGround(const std::vector<CloudPoint>& cloud, const GroundOptions&
   }
   if (low.size() < 3) return best;
   core::Rng rng = core::Rng::Stream(o.seed, "algos.volumetry.ground", 0);
-  const double cos_tilt = std::cos(o.max_tilt_deg * 3.14159265358979323846 / 180.0);
+  const double cos_tilt = std::cos(o.max_tilt_deg * std::numbers::pi / 180.0);
   int best_count = 0;
   GroundPlane candidate;
   for (int it = 0; it < o.ransac_iterations; ++it) {
@@ -79,10 +80,10 @@ GroundPlane GroundBelowPath(const std::vector<double>& path_z, double ladar_heig
   return g;
 }
 
-std::vector<CloudPoint> AboveGround(const std::vector<CloudPoint>& cloud, const GroundPlane& ground, double cut_m) {
-  std::vector<CloudPoint> out;
-  for (const CloudPoint& p : cloud) {
-    if (ground.Height(p.world) > cut_m) out.push_back(p);
+std::vector<int> AboveGround(const std::vector<CloudPoint>& cloud, const GroundPlane& ground, double cut_m) {
+  std::vector<int> out;
+  for (size_t i = 0; i < cloud.size(); ++i) {
+    if (ground.Height(cloud[i].world) > cut_m) out.push_back(static_cast<int>(i));
   }
   return out;
 }

@@ -49,7 +49,7 @@ GroundPlane FitGround(const std::vector<CloudPoint>& cloud, const GroundOptions&
 // The level plane `ladar_height_m` below the path's median height.
 GroundPlane GroundBelowPath(const std::vector<double>& path_z, double ladar_height_m);
 
-// The returns more than cut_m above the ground.
-std::vector<CloudPoint> AboveGround(const std::vector<CloudPoint>& cloud, const GroundPlane& ground, double cut_m);
+// The indices of the returns more than cut_m above the ground, in the cloud's order.
+std::vector<int> AboveGround(const std::vector<CloudPoint>& cloud, const GroundPlane& ground, double cut_m);
 
 }  // namespace grove::algos

@@ -37,7 +37,7 @@ VolumetryResult RunVolumetry(const VolumetryInputs& in, const VolumetryOptions& 
   }
   r.above = AboveGround(r.cloud, r.ground, o.ground_cut_m);
   std::vector<Eigen::Vector3d> points;
-  for (const CloudPoint& p : r.above) points.push_back(p.world);
+  for (int i : r.above) points.push_back(r.cloud[static_cast<size_t>(i)].world);
   std::vector<std::vector<int>> groups;
   if (o.grouping == "planting_map") {
     groups = AssignToTrees(points, in.planting_map, o.planting_map_radius_m);
@@ -47,8 +47,9 @@ VolumetryResult RunVolumetry(const VolumetryInputs& in, const VolumetryOptions& 
   for (size_t g = 0; g < groups.size(); ++g) {
     if (static_cast<int>(groups[g].size()) < o.min_points) continue;
     std::vector<Eigen::Vector3d> members;
-    for (int i : groups[g]) members.push_back(points[static_cast<size_t>(i)]);
-    Canopy c{MeasureCanopy(members, r.ground, o.alpha_m), groups[g], o.grouping == "planting_map" ? static_cast<int>(g) : -1};
+    std::vector<int> in_cloud;
+    for (int i : groups[g]) members.push_back(points[static_cast<size_t>(i)]), in_cloud.push_back(r.above[static_cast<size_t>(i)]);
+    Canopy c{MeasureCanopy(members, r.ground, o.alpha_m), in_cloud, o.grouping == "planting_map" ? static_cast<int>(g) : -1};
     if (c.measure.ok) r.canopies.push_back(std::move(c));
   }
   return r;

@@ -41,7 +41,7 @@ struct VolumetryInputs {
 
 struct Canopy {
   CanopyMeasure measure;
-  std::vector<int> members;   // indices into VolumetryResult::above
+  std::vector<int> members;   // indices into VolumetryResult::cloud
   int planted = -1;           // planting_map: the tree's index in the map
 };
 
@@ -49,7 +49,7 @@ struct VolumetryResult {
   GpsPath path;
   std::vector<CloudPoint> cloud;   // every return, in the world
   GroundPlane ground;
-  std::vector<CloudPoint> above;   // above the height cut
+  std::vector<int> above;          // the returns above the height cut (indices into cloud)
   std::vector<Canopy> canopies;
 };
 

@@ -97,7 +97,7 @@ TEST(GroundTest, APlaneFitsSlopedTerrainAndTheCutKeepsWhatStandsOnIt) {
   EXPECT_NEAR(g.Height(Vector3d(-6, 0, 0.7)), 1.0, 0.005);
   const auto above = AboveGround(cloud, g, 0.2);
   EXPECT_EQ(above.size(), 1500u);
-  for (const CloudPoint& p : above) EXPECT_EQ(p.scan, 1);
+  for (int i : above) EXPECT_EQ(cloud[static_cast<size_t>(i)].scan, 1);
 }
 
 // Points on a sphere's surface and inside a box.
