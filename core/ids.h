@@ -5,7 +5,8 @@
 
 namespace grove::core {
 
-enum class IdClass : std::uint32_t { kNothing = 0, kGround = 1, kTrunk = 2, kLeaf = 3, kFruit = 4 };
+enum class IdClass : std::uint32_t { kNothing = 0, kGround = 1, kTrunk = 2, kLeaf = 3, kFruit = 4, kOccluder = 5 };
+// kOccluder: a swaying branch (scenes/occluders.h); its number takes the tree bits.
 
 inline constexpr std::uint32_t kMaxTree = 0xfff;        // 12 bits
 inline constexpr std::uint32_t kMaxInstance = 0xffff;   // 16 bits

@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "core/file_io.h"
+#include "core/ids.h"
 #include "core/recording.h"
 
 namespace grove::eval {
@@ -58,18 +59,49 @@ std::optional<Eigen::Vector3d> CameraTruth::PointAt(int frame, const Eigen::Vect
   return WorldFromCamera(frame) * (*ray * (z / ray->z()));
 }
 
-std::optional<Eigen::Vector3d> CameraTruth::FrontPointNear(int frame, const Eigen::Vector2d& pixel, int radius) {
-  std::optional<Eigen::Vector3d> best;
+std::optional<CameraTruth::Surface> CameraTruth::FrontSurfaceNear(int frame, const Eigen::Vector2d& pixel, int radius) {
+  std::optional<Surface> best;
   double best_z = 0.0;
   const Eigen::Vector3d centre = WorldFromCamera(frame).translation;
   const Eigen::Vector2d c = pixel.array().round();
   for (int dv = -radius; dv <= radius; ++dv) {
     for (int du = -radius; du <= radius; ++du) {
-      const auto p = PointAt(frame, c + Eigen::Vector2d(du, dv));
-      if (p && (!best || (*p - centre).norm() < best_z)) best = p, best_z = (*p - centre).norm();
+      const Eigen::Vector2d at = c + Eigen::Vector2d(du, dv);
+      const auto p = PointAt(frame, at);
+      if (p && (!best || (*p - centre).norm() < best_z)) best = Surface{*p, IdAt(frame, at)}, best_z = (*p - centre).norm();
     }
   }
   return best;
+}
+
+Eigen::Vector3d CameraTruth::Carry(const Eigen::Vector3d& world, std::uint32_t id, int from, int to) {
+  if (core::ClassOfId(id) != core::IdClass::kOccluder || from == to) return world;
+  const int occluder = static_cast<int>(core::TreeOfId(id));
+  return OccluderPose(to, occluder) * (OccluderPose(from, occluder).Inverse() * world);
+}
+
+const core::Rigid3d& CameraTruth::OccluderPose(int frame, int occluder) {
+  const std::filesystem::path file = run_dir_ / "truth/occluder_poses.csv";
+  if (!occluder_poses_) {
+    occluder_poses_.emplace();
+    std::istringstream in(core::ReadFile(file));
+    std::string line;
+    std::getline(in, line);  // frame,occluder,t_s,tx,ty,tz,qx,qy,qz,qw
+    for (int n = 2; std::getline(in, line); ++n) {
+      int f = 0, o = 0;
+      double t = 0, x = 0, y = 0, z = 0, qx = 0, qy = 0, qz = 0, qw = 1;
+      if (std::sscanf(line.c_str(), "%d,%d,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf", &f, &o, &t, &x, &y, &z, &qx, &qy, &qz, &qw) != 10) {
+        throw core::InputError(core::Problem{file.string(), n, 0, "", "expected frame,occluder,t_s,tx,ty,tz,qx,qy,qz,qw"});
+      }
+      (*occluder_poses_)[{f, o}] = core::Rigid3d(Eigen::Quaterniond(qw, qx, qy, qz), Eigen::Vector3d(x, y, z));
+    }
+  }
+  const auto it = occluder_poses_->find({frame, occluder});
+  if (it == occluder_poses_->end()) {
+    throw core::RuntimeError(file.string() + " has no pose of occluder " + std::to_string(occluder) + " in frame " +
+                             std::to_string(frame));
+  }
+  return it->second;
 }
 
 std::uint32_t CameraTruth::IdAt(int frame, const Eigen::Vector2d& pixel) {
@@ -121,7 +153,7 @@ std::vector<core::PixelMatch> TrueMatches(CameraTruth& truth, int frame, const s
     const Eigen::Vector2d p1 = c.array().round();
     const auto world = truth.PointAt(frame, p1);
     if (!world) continue;
-    const auto p2 = ProjectTrue(truth, *world, frame + 1);
+    const auto p2 = ProjectTrue(truth, truth.Carry(*world, truth.IdAt(frame, p1), frame, frame + 1), frame + 1);
     if (p2 && p2->visible) out.push_back({p1, p2->pixel});
   }
   return out;

@@ -28,7 +28,15 @@ class CameraTruth {
   std::optional<Eigen::Vector3d> PointAt(int frame, const Eigen::Vector2d& pixel);
   // The nearest surface (smallest depth) among the pixel centres within `radius` px: a corner on
   // a silhouette belongs to the surface in front, which is what a tracker follows.
-  std::optional<Eigen::Vector3d> FrontPointNear(int frame, const Eigen::Vector2d& pixel, int radius = 1);
+  struct Surface {
+    Eigen::Vector3d world;
+    std::uint32_t id = 0;
+  };
+  std::optional<Surface> FrontSurfaceNear(int frame, const Eigen::Vector2d& pixel, int radius = 1);
+  // Where the surface point `world` of object `id`, seen in frame `from`, is in frame `to`: the
+  // same point for the grove, moved with its occluder's pose (truth/occluder_poses.csv) for a
+  // swaying occluder.
+  Eigen::Vector3d Carry(const Eigen::Vector3d& world, std::uint32_t id, int from, int to);
   // The 32-bit id at the nearest pixel centre (0 = sky or outside).
   std::uint32_t IdAt(int frame, const Eigen::Vector2d& pixel);
 
@@ -46,6 +54,8 @@ class CameraTruth {
   std::vector<core::StampedPose> poses_;
   std::map<int, core::Image> depth_, ids_;
   std::optional<std::map<std::uint32_t, Fruit>> fruits_;
+  std::optional<std::map<std::pair<int, int>, core::Rigid3d>> occluder_poses_;  // (frame, occluder)
+  const core::Rigid3d& OccluderPose(int frame, int occluder);
 };
 
 // Where a world point appears in `frame` (nullopt: behind the camera or outside the image), and
@@ -57,7 +67,8 @@ struct TrueProjection {
 std::optional<TrueProjection> ProjectTrue(CameraTruth& truth, const Eigen::Vector3d& world, int frame);
 
 // The truth-correspondence control: each candidate pixel of `frame` (rounded to its pixel centre)
-// that sees a surface, carried by the true depth and poses into `frame + 1` where that surface is
+// that sees a surface, carried by the true depth and poses (its occluder's too) into `frame + 1`
+// where that surface is
 // visible there too (not occluded, inside the image). The algorithms get these as matches, so a
 // sweep can separate the reconstruction method from the matcher.
 std::vector<core::PixelMatch> TrueMatches(CameraTruth& truth, int frame, const std::vector<Eigen::Vector2d>& candidates);

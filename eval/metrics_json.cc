@@ -111,6 +111,10 @@ void WriteMetrics(const MetricsSections& sections, const std::filesystem::path& 
       m["no_truth"] = t.no_truth;
       m["occluded_frames"] = t.occluded_frames;
       m["held_through_occlusion"] = t.held_through_occlusion;
+      if (t.occluded_frames > 0) m["held_fraction"] = static_cast<double>(t.held_through_occlusion) / t.occluded_frames;
+      m["hidden_by_occluder"] = t.hidden_by_occluder;
+      m["held_through_occluder"] = t.held_through_occluder;
+      m["on_occluder"] = t.on_occluder;
       tracking[tracker] = m;
     }
     root["tracking"] = tracking;

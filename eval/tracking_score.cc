@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/ids.h"
 #include "core/statistics.h"
 #include "eval/camera_truth.h"
 
@@ -16,19 +17,20 @@ TrackingScore ScoreTracks(const std::vector<TrackToScore>& tracks, CameraTruth& 
   int drifts = 0;
   for (const TrackToScore& t : tracks) {
     if (t.positions.empty()) continue;
-    const auto world = truth.FrontPointNear(t.first_frame, t.positions.front());
-    if (!world) {
+    const auto surface = truth.FrontSurfaceNear(t.first_frame, t.positions.front());
+    if (!surface) {
       ++s.no_truth;
       continue;
     }
     ++s.features;
+    s.on_occluder += core::ClassOfId(surface->id) == core::IdClass::kOccluder;
     s.lifetimes.push_back(static_cast<int>(t.positions.size()));
     lifetime += static_cast<double>(t.positions.size());
     double last = -1.0;
     for (size_t k = 1; k < t.positions.size(); ++k) {
       const int frame = t.first_frame + static_cast<int>(k);
       if (frame >= truth.frames()) break;
-      const auto p = ProjectTrue(truth, *world, frame);
+      const auto p = ProjectTrue(truth, truth.Carry(surface->world, surface->id, t.first_frame, frame), frame);
       if (!p) continue;
       const double e = (t.positions[k] - p->pixel).norm();
       if (p->visible) {
@@ -39,6 +41,10 @@ TrackingScore ScoreTracks(const std::vector<TrackToScore>& tracks, CameraTruth& 
       } else {
         ++s.occluded_frames;
         s.held_through_occlusion += e <= 3.0;
+        if (core::ClassOfId(truth.IdAt(frame, p->pixel)) == core::IdClass::kOccluder) {
+          ++s.hidden_by_occluder;
+          s.held_through_occluder += e <= 3.0;
+        }
       }
     }
     if (last >= 0) drift += last, ++drifts;

@@ -1,6 +1,7 @@
 // Scoring trackers against the true motion of each feature: the world point under its first
 // pixel (the front-most surface within a pixel: a corner on a silhouette is the front leaf's),
-// projected into every later frame with its visibility there. Per
+// carried with its body (a swaying occluder moves), projected into every later frame with its
+// visibility there. Per
 // tracker: endpoint error (px) over every tracked frame, the drift at the end of each track,
 // feature lifetimes, and how many occluded frames a feature was held through within 3 px.
 #pragma once
@@ -29,6 +30,9 @@ struct TrackingScore {
   double mean_lifetime_frames = 0.0;
   int occluded_frames = 0;     // (feature, frame) pairs where the point is hidden
   int held_through_occlusion = 0;  // … and the tracker's estimate is within 3 px of it
+  int hidden_by_occluder = 0;      // occluded frames where a swaying occluder is what hides it
+  int held_through_occluder = 0;   // … and the estimate is within 3 px
+  int on_occluder = 0;             // tracks that start on a swaying occluder (scored as it moves)
   std::vector<int> lifetimes;  // per track, frames alive (the Fig 6-1 histogram)
   std::vector<double> error_by_age;  // mean endpoint error k frames after a track's start (k = index)
 };

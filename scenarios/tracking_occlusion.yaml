@@ -1,6 +1,8 @@
 # The dissertation's tracker experiment (ch. 6) on rendered frames instead of virtual point sets:
 # the scouting vehicle's camera (Table 7-1, 10 fps) along a row, Lucas–Kanade with feature
-# management and the active mesh, with measurement noise and per-frame dropout on their inputs.
+# management, the active mesh and the active tree, with measurement noise and per-frame dropout on
+# their inputs, and with leafy branches swaying between the camera and the row (occlusion as
+# geometry: the branches move on their own and hide the canopy behind them).
 # Scored against each feature's true motion (true depth and poses, occlusion known).
 #   grove sweep scenarios/tracking_occlusion.yaml && grove figures results/tracking_occlusion/sweep
 name: tracking_occlusion
@@ -12,6 +14,8 @@ grove:
   row_spacing_m: 6.0
   canopy: {height_m: [2.2, 2.8], radius_m: [1.2, 1.6]}
   leaves: {area_density_m2_per_m3: 6.0}
+  occluders: {spacing_m: 0, offset_m: 2.2, pivot_height_m: 2.0, length_m: 0.8, sway_amplitude_deg: 10,
+              sway_period_s: 2.0}
 platform:
   type: vehicle
   vehicle:
@@ -29,3 +33,4 @@ pipeline:
 sweep:
   pipeline.tracking.dropout: [0, 0.05, 0.1, 0.2, 0.3]
   pipeline.tracking.noise_px: [0, 1, 2, 4]
+  grove.occluders.spacing_m: [0, 1.2]   # none, or a branch every 1.2 m on each side of the row

@@ -4,6 +4,8 @@ add_library(grove_scenes
   grove.cc
   grove_options.cc
   mesh.cc
+  occluders.cc
+  plant_parts.cc
   textures.cc
   truth_writer.cc
 )

@@ -24,6 +24,7 @@ const char* ClassName(core::IdClass c) {
     case core::IdClass::kTrunk: return "trunk";
     case core::IdClass::kLeaf: return "leaf";
     case core::IdClass::kFruit: return "fruit";
+    case core::IdClass::kOccluder: return "occluder";
     default: return "nothing";
   }
 }
@@ -171,13 +172,20 @@ tinygltf::Material MakeMaterial(Material kind, int leaf_texture, int ground_text
   return m;
 }
 
-tinygltf::Value PartExtras(const Part& part) {
+tinygltf::Value PartExtras(const Part& part, const Grove& grove) {
   tinygltf::Value::Object extras;
   extras["class"] = tinygltf::Value(std::string(ClassName(part.id_class)));
   extras["class_id"] = tinygltf::Value(static_cast<int>(part.id_class));
   extras["tree"] = tinygltf::Value(part.tree);
-  extras["id_base"] = tinygltf::Value(static_cast<int>(core::MakeId(part.id_class, part.tree, 0)));
+  const int number = part.occluder != 0 ? part.occluder : part.tree;
+  extras["id_base"] = tinygltf::Value(static_cast<int>(core::MakeId(part.id_class, static_cast<std::uint32_t>(number), 0)));
   extras["instance_attribute"] = tinygltf::Value(std::string("_INSTANCE"));
+  if (part.occluder != 0) {  // the mesh is the rest pose; truth/occluder_poses.csv moves it per frame
+    const OccluderTruth& o = grove.occluders[part.occluder - 1];
+    extras["occluder"] = tinygltf::Value(part.occluder);
+    extras["pivot"] = tinygltf::Value(tinygltf::Value::Array{tinygltf::Value(o.pivot.x()), tinygltf::Value(o.pivot.y()),
+                                                             tinygltf::Value(o.pivot.z())});
+  }
   return tinygltf::Value(extras);
 }
 
@@ -212,7 +220,7 @@ std::string ExportGlb(const Grove& grove) {
     tinygltf::Node node;
     node.name = part.name;
     node.mesh = b.AddMesh(part, material_index(part.material));
-    node.extras = PartExtras(part);
+    node.extras = PartExtras(part, grove);
     const int index = b.AddNode(std::move(node));
     if (part.tree == 0) {
       scene.nodes.push_back(index);

@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "core/error.h"
 #include "core/rng.h"
+#include "scenes/plant_parts.h"
 #include "scenes/textures.h"
 
 namespace grove::scenes {
@@ -18,14 +20,6 @@ constexpr double kPi = std::numbers::pi;
 constexpr double kDegToRad = kPi / 180.0;
 constexpr int kFruitLevel = 2;      // fruit sphere subdivisions (320 triangles)
 constexpr int kFruitTries = 100;    // placement attempts before a fruit is given up
-
-Vector3d RandomUnitVector(core::Rng& rng) {
-  Vector3d v;
-  do {
-    v = {rng.Normal(), rng.Normal(), rng.Normal()};
-  } while (v.squaredNorm() < 1e-12);
-  return v.normalized();
-}
 
 // Samples points on a surface mesh uniformly by area.
 class SurfaceSampler {
@@ -87,53 +81,7 @@ Vector3d LeafNormal(const LeafOptions& o, const Vector3d& outward, core::Rng& rn
   return n.dot(outward) < 0.0 ? Vector3d(-n) : n;
 }
 
-void AppendLeafQuad(const Vector3d& center, const Vector3d& normal, const Vector3d& axis,
-                    double length, int variant, std::uint32_t id, Mesh* mesh) {
-  const Vector3d a = axis * (0.5 * length);
-  const Vector3d b = normal.cross(axis) * (0.25 * length);  // tiles are twice as long as wide
-  const float v0 = static_cast<float>(variant) / kLeafVariants;
-  const float v1 = static_cast<float>(variant + 1) / kLeafVariants;
-  const auto base = static_cast<std::uint32_t>(mesh->positions.size());
-  const Vector3d corners[4] = {center - a - b, center + a - b, center + a + b, center - a + b};
-  const Eigen::Vector2f uvs[4] = {{0.0f, v0}, {1.0f, v0}, {1.0f, v1}, {0.0f, v1}};
-  for (int i = 0; i < 4; ++i) {
-    mesh->positions.push_back(corners[i].cast<float>());
-    mesh->normals.push_back(normal.cast<float>());
-    mesh->uvs.push_back(uvs[i]);
-    mesh->ids.push_back(id);
-  }
-  mesh->triangles.push_back({base, base + 1, base + 2});
-  mesh->triangles.push_back({base, base + 2, base + 3});
-}
 
-Mesh MakeTrunk(const Vector3d& foot, double radius, double top_z, int sides, std::uint32_t id) {
-  Mesh m;
-  for (int j = 0; j < sides; ++j) {
-    const double phi = 2.0 * kPi * j / sides;
-    const Vector3f radial(static_cast<float>(std::cos(phi)), static_cast<float>(std::sin(phi)), 0.0f);
-    const Vector3d offset = radius * radial.cast<double>();
-    m.positions.push_back((foot + offset).cast<float>());
-    m.positions.push_back((foot + offset + Vector3d(0, 0, top_z - foot.z())).cast<float>());
-    m.normals.push_back(radial);
-    m.normals.push_back(radial);
-  }
-  for (int j = 0; j < sides; ++j) {
-    const std::uint32_t b0 = 2 * j, t0 = b0 + 1, b1 = 2 * ((j + 1) % sides), t1 = b1 + 1;
-    m.triangles.push_back({b0, b1, t1});
-    m.triangles.push_back({b0, t1, t0});
-  }
-  // Top cap, facing up.
-  const auto cap = static_cast<std::uint32_t>(m.positions.size());
-  m.positions.push_back(Vector3d(foot.x(), foot.y(), top_z).cast<float>());
-  for (int j = 0; j < sides; ++j) m.positions.push_back(m.positions[2 * j + 1]);
-  m.normals.resize(m.positions.size(), Vector3f::UnitZ());
-  for (int j = 0; j < sides; ++j) {
-    m.triangles.push_back({cap, cap + 1 + static_cast<std::uint32_t>(j),
-                           cap + 1 + static_cast<std::uint32_t>((j + 1) % sides)});
-  }
-  m.ids.assign(m.positions.size(), id);
-  return m;
-}
 
 std::shared_ptr<const Crown> MakeCrown(const CanopyOptions& o, const Vector2d& xy, double radius,
                                        double skirt, double height, core::Rng& rng) {
@@ -212,7 +160,7 @@ Grove BuildGrove(const GroveOptions& o, std::uint64_t seed, const ProgressFn& pr
       // Trunk: from the ground to the crown's middle height.
       const double trunk_top = skirt + 0.5 * (crown.TopZ() - skirt);
       Part trunk{TreeName(tree) + "/trunk", Material::kTrunk, core::IdClass::kTrunk, tree,
-                 MakeTrunk(truth.base, trunk_radius, trunk_top, o.trunk.sides,
+                 MakeUprightCylinder(truth.base, trunk_radius, trunk_top, o.trunk.sides,
                            core::MakeId(core::IdClass::kTrunk, tree, 1))};
 
       // Leaves in the shell under the envelope.
@@ -298,6 +246,19 @@ Grove BuildGrove(const GroveOptions& o, std::uint64_t seed, const ProgressFn& pr
       any_tree = true;
       grove.trees.push_back(std::move(truth));
     }
+  }
+
+  // Occluders hang into the alleys along the rows' extent.
+  grove.occluders = PlaceOccluders(o.occluders, o.rows, o.row_spacing_m, x_min - reach, x_max + reach, seed);
+  for (const OccluderTruth& occluder : grove.occluders) {
+    char name[32];
+    std::snprintf(name, sizeof(name), "occluder_%04d", occluder.number);
+    Part stick{std::string(name) + "/stick", Material::kTrunk, core::IdClass::kOccluder, 0, OccluderStick(occluder),
+               occluder.number};
+    Part leaves{std::string(name) + "/leaves", Material::kLeaf, core::IdClass::kOccluder, 0,
+                OccluderLeaves(occluder, o.occluders.leaves, o.leaves.leaf_length_m, seed), occluder.number};
+    grove.parts.push_back(std::move(stick));
+    if (leaves.mesh.TriangleCount() > 0) grove.parts.push_back(std::move(leaves));
   }
 
   // Ground: one textured rectangle under the whole grove.

@@ -14,6 +14,7 @@
 #include "scenes/crown.h"
 #include "scenes/grove_options.h"
 #include "scenes/mesh.h"
+#include "scenes/occluders.h"
 
 namespace grove::scenes {
 
@@ -24,8 +25,9 @@ struct Part {
   std::string name;  // e.g. "tree_0003/leaves"
   Material material = Material::kGround;
   core::IdClass id_class = core::IdClass::kNothing;
-  int tree = 0;  // 0 for the ground
+  int tree = 0;  // 0 for the ground and the occluders
   Mesh mesh;
+  int occluder = 0;  // 1-based into Grove::occluders: built in its rest pose, moved by OccluderPose
 };
 
 struct TreeTruth {
@@ -58,6 +60,7 @@ struct Grove {
   std::vector<Part> parts;
   std::vector<TreeTruth> trees;
   std::vector<FruitTruth> fruits;
+  std::vector<OccluderTruth> occluders;  // by number − 1
   core::Image leaf_atlas;   // RGBA, alpha-tested
   core::Image ground_texture;  // RGB, repeats every options.ground.texture_tile_m
   int fruit_placement_failures = 0;  // fruit that found no free spot in the shell

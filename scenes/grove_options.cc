@@ -82,6 +82,7 @@ void GroveOptions::Visit(core::FieldVisitor& v) {
   v.Section("fruit", [&](core::FieldVisitor& s) { fruit.Visit(s); });
   v.Section("ground", [&](core::FieldVisitor& s) { ground.Visit(s); });
   v.Section("light", [&](core::FieldVisitor& s) { light.Visit(s); });
+  v.Section("occluders", [&](core::FieldVisitor& s) { occluders.Visit(s); });
 }
 
 }  // namespace grove::scenes

@@ -1,10 +1,11 @@
-// The `grove:` section of a scenario: layout, canopies, leaves, fruit, ground and light.
+// The `grove:` section of a scenario: layout, canopies, leaves, fruit, ground, light and occluders.
 // Rows run along world x (east), one after another along y (north); tree 1 stands at the origin.
 #pragma once
 
 #include <string>
 
 #include "core/config.h"
+#include "scenes/occluders.h"
 
 namespace grove::scenes {
 
@@ -79,6 +80,7 @@ struct GroveOptions {
   FruitOptions fruit;
   GroundOptions ground;
   LightOptions light;
+  OccluderOptions occluders;
   void Visit(core::FieldVisitor& v);
 };
 

@@ -52,6 +52,7 @@ def number(text):
 FAMILIES = (("error", "recon.{}.median_error_m", "median 3D error (m; < 1 µm drawn at 1 µm)", True),
             ("volume_error", "volumetry.volume_error_pct.{}", "mean |volume error| (%)", False),
             ("tracking_error", "tracking.{}.endpoint_error_px", "mean endpoint error (px)", False),
+            ("tracking_held", "tracking.{}.held_fraction", "share of hidden frames held within 3 px", False),
             ("fruit_recall_shape", "detection.fruit_recall.{}", "fruit recall, leaf patches by shape", False),
             ("fruit_recall_colour", "detection.colour.fruit_recall.{}", "fruit recall, by colour", False))
 VOLUME_METHODS = ("delaunay", "convex_hull", "alpha_shape")

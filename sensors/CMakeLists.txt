@@ -5,6 +5,7 @@ add_library(grove_sensors
   gl_api.cc
   gps.cc
   ladar.cc
+  occluder_caster.cc
   plucker_caster.cc
   ray_geometry.cc
   sensor_options.cc

@@ -25,6 +25,7 @@ layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec2 a_uv;
 layout(location = 3) in uint a_id;
+uniform mat4 u_model;  // world_from_rest of a swaying occluder; the identity for the grove
 uniform mat4 u_view_proj;
 uniform mat4 u_view;
 uniform mat4 u_light_view_proj;
@@ -34,11 +35,11 @@ out vec4 v_light;
 out float v_depth;
 flat out uint v_id;
 void main() {
-  vec4 world = vec4(a_position, 1.0);
+  vec4 world = u_model * vec4(a_position, 1.0);
   gl_Position = u_view_proj * world;
   v_depth = (u_view * world).z;
   v_light = u_light_view_proj * world;
-  v_normal = a_normal;
+  v_normal = mat3(u_model) * a_normal;
   v_uv = a_uv;
   v_id = a_id;
 }
@@ -123,8 +124,9 @@ struct DrawPart {
   GLuint vao = 0;
   GLsizei first = 0;    // into the part's index buffer, in indices
   GLsizei indices = 0;
-  Eigen::Vector3f lo, hi;  // bounding box
+  Eigen::Vector3f lo, hi;  // bounding box (of every pose, for an occluder)
   scenes::Material material;
+  int occluder = 0;  // 1-based into the grove's occluders; 0: static
 };
 
 constexpr float kChunkSize_m = 1.0f;  // grid cell that groups a part's triangles for culling
@@ -220,6 +222,7 @@ struct CameraRenderer::Impl {
   GLuint leaf_texture = 0, ground_texture = 0, shadow_texture = 0;
   GLuint fbo = 0, color_tex = 0, id_tex = 0, depth_tex = 0, zbuffer = 0, shadow_fbo = 0;
   std::vector<DrawPart> parts;
+  std::vector<scenes::OccluderTruth> occluders;
   size_t triangles_drawn = 0;
   Eigen::Matrix4f light_view_proj = Eigen::Matrix4f::Identity();
   Eigen::Vector3f sun;
@@ -310,7 +313,8 @@ struct CameraRenderer::Impl {
         v.uv[1] = m.uvs.empty() ? 0.0f : m.uvs[i].y();
         v.id = m.ids[i];
       }
-      // Triangles grouped by the grid cell of their centroid, each cell one chunk.
+      // Triangles grouped by the grid cell of their centroid, each cell one chunk; an occluder is
+      // one chunk, whose box holds it in any pose (a ball about its pivot).
       struct Keyed {
         std::array<int, 3> cell;
         size_t triangle;
@@ -321,6 +325,7 @@ struct CameraRenderer::Impl {
         const Eigen::Vector3f c = (m.positions[tri[0]] + m.positions[tri[1]] + m.positions[tri[2]]) / 3.0f;
         keyed[t] = {{static_cast<int>(std::floor(c.x() / kChunkSize_m)), static_cast<int>(std::floor(c.y() / kChunkSize_m)),
                      static_cast<int>(std::floor(c.z() / kChunkSize_m))}, t};
+        if (part.occluder != 0) keyed[t].cell = {0, 0, 0};
       }
       std::stable_sort(keyed.begin(), keyed.end(), [](const Keyed& a, const Keyed& b) { return a.cell < b.cell; });
       std::vector<std::uint32_t> indices;
@@ -342,6 +347,13 @@ struct CameraRenderer::Impl {
           }
         }
         d.indices = static_cast<GLsizei>(indices.size()) - d.first;
+        if (part.occluder != 0) {
+          const Eigen::Vector3f pivot = grove.occluders[part.occluder - 1].pivot.cast<float>();
+          const float reach = (d.lo - pivot).cwiseAbs().cwiseMax((d.hi - pivot).cwiseAbs()).norm();
+          d.lo = pivot - Eigen::Vector3f::Constant(reach);
+          d.hi = pivot + Eigen::Vector3f::Constant(reach);
+          d.occluder = part.occluder;
+        }
         parts.push_back(d);
       }
       g.glBindVertexArray(vao);
@@ -375,7 +387,7 @@ struct CameraRenderer::Impl {
     shadows = light.shadows && light.sun_elevation_deg > 0.0;
     Eigen::Vector3f lo = parts.empty() ? Eigen::Vector3f::Zero() : parts[0].lo, hi = parts.empty() ? lo : parts[0].hi;
     for (const DrawPart& p : parts) {
-      if (p.material == scenes::Material::kGround) continue;  // it only receives shadows
+      if (p.material == scenes::Material::kGround || p.occluder != 0) continue;  // they only receive shadows
       lo = lo.cwiseMin(p.lo);
       hi = hi.cwiseMax(p.hi);
     }
@@ -425,7 +437,8 @@ struct CameraRenderer::Impl {
     g.glActiveTexture(GL_TEXTURE0);
     g.glBindTexture(GL_TEXTURE_2D, leaf_texture);
     for (const DrawPart& p : parts) {
-      if (p.material == scenes::Material::kGround) continue;
+      // The map is drawn once: the ground and the swaying occluders receive shadows, never cast them.
+      if (p.material == scenes::Material::kGround || p.occluder != 0) continue;
       g.glUniform1i(g.glGetUniformLocation(shadow_program, "u_alpha_test"), p.material == scenes::Material::kLeaf);
       DrawChunk(p);
     }
@@ -515,8 +528,8 @@ struct CameraRenderer::Impl {
     return true;
   }
 
-  // Draws the scene into the framebuffer for one camera pose.
-  void Draw(const core::Rigid3d& world_from_camera) {
+  // Draws the scene into the framebuffer for one camera pose, the occluders posed at `time_s`.
+  void Draw(const core::Rigid3d& world_from_camera, double time_s) {
     Eigen::Matrix4d view;
     const Eigen::Matrix4f vp = ToFloat(ViewProj(world_from_camera, &view));
     const Eigen::Matrix4f view_f = ToFloat(view);
@@ -542,10 +555,16 @@ struct CameraRenderer::Impl {
     g.glUniform1i(loc("u_shadow_map"), 1);
     g.glActiveTexture(GL_TEXTURE1);
     g.glBindTexture(GL_TEXTURE_2D, shadow_texture);
+    const Eigen::Matrix4f identity = Eigen::Matrix4f::Identity();
+    g.glUniformMatrix4fv(loc("u_model"), 1, GL_FALSE, identity.data());
     triangles_drawn = 0;
     for (const DrawPart& p : parts) {
       if (!Visible(vp, p)) continue;
       triangles_drawn += p.indices / 3;
+      if (p.occluder != 0) {
+        const Eigen::Matrix4f model = ToFloat(scenes::OccluderPose(occluders[p.occluder - 1], time_s).ToMatrix());
+        g.glUniformMatrix4fv(loc("u_model"), 1, GL_FALSE, model.data());
+      }
       float color[4] = {1, 1, 1, 1};
       GLuint texture = 0;
       switch (p.material) {
@@ -562,6 +581,7 @@ struct CameraRenderer::Impl {
       g.glUniform1i(loc("u_alpha_test"), p.material == scenes::Material::kLeaf);
       g.glUniform4fv(loc("u_color"), 1, color);
       DrawChunk(p);
+      if (p.occluder != 0) g.glUniformMatrix4fv(loc("u_model"), 1, GL_FALSE, identity.data());
     }
   }
 
@@ -601,6 +621,7 @@ CameraRenderer::CameraRenderer(const scenes::Grove& grove, const CameraOptions& 
   m.raw_program = m.Link(kShadowVertex, kRawFragment);
   m.leaf_texture = m.Texture(grove.leaf_atlas, GL_CLAMP_TO_EDGE, true);
   m.ground_texture = m.Texture(grove.ground_texture, GL_REPEAT, true);
+  m.occluders = grove.occluders;
   m.Upload(grove);
   m.PrepareShadows(grove);
   m.PlanTarget();
@@ -621,7 +642,7 @@ std::string CameraRenderer::gl_renderer() const {
 }
 
 CameraFrame CameraRenderer::Render(const core::Rigid3d& world_from_camera, std::uint64_t seed, std::uint64_t frame_index,
-                                   std::span<const core::Rigid3d> exposure_poses) {
+                                   std::span<const core::Rigid3d> exposure_poses, double time_s) {
   Impl& m = *impl_;
   const int w = m.model.width, h = m.model.height;
   const size_t rpixels = static_cast<size_t>(m.rw) * m.rh;
@@ -632,13 +653,13 @@ CameraFrame CameraRenderer::Render(const core::Rigid3d& world_from_camera, std::
   if (blur) {
     blurred.assign(rpixels * 4, 0.0f);
     for (const core::Rigid3d& pose : exposure_poses) {
-      m.Draw(pose);
+      m.Draw(pose, time_s);
       m.ReadBack(false);
       for (size_t i = 0; i < rpixels * 4; ++i) blurred[i] += m.color[i];
     }
     for (float& v : blurred) v /= static_cast<float>(exposure_poses.size());
   }
-  m.Draw(world_from_camera);
+  m.Draw(world_from_camera, time_s);
   m.ReadBack(true);
   const auto source = [&](size_t index4) -> float { return blur ? blurred[index4] : m.color[index4]; };
 

@@ -56,11 +56,12 @@ class CameraRenderer {
   CameraRenderer(const CameraRenderer&) = delete;
   CameraRenderer& operator=(const CameraRenderer&) = delete;
 
-  // Renders what the camera at world_from_camera delivers; `frame_index` keys the noise stream.
-  // With motion blur, `exposure_poses` (the camera over the exposure) are averaged for the RGB;
-  // depth and ids come from world_from_camera.
+  // Renders what the camera at world_from_camera delivers at `time_s` (which poses the grove's
+  // swaying occluders); `frame_index` keys the noise stream. With motion blur, `exposure_poses`
+  // (the camera over the exposure) are averaged for the RGB; depth and ids come from
+  // world_from_camera. The occluders keep their pose at `time_s` over the exposure.
   CameraFrame Render(const core::Rigid3d& world_from_camera, std::uint64_t seed, std::uint64_t frame_index,
-                     std::span<const core::Rigid3d> exposure_poses = {});
+                     std::span<const core::Rigid3d> exposure_poses = {}, double time_s = 0.0);
 
   // The same visible geometry drawn with a trivial shader and only the colour read back: the raw
   // cost the renderer is measured against. Returns the number of triangles drawn.

@@ -86,7 +86,7 @@ double NoisyRange(const LadarOptions& o, bool hit, double clean_range_m, double 
 
 void SimulateLadar(const LadarOptions& o, const EmbreeCaster& caster, std::uint64_t seed,
                    const PoseAtTime& world_from_ladar, double t0_s, int scans,
-                   const std::function<void(std::span<const BeamRecord>)>& sink) {
+                   const std::function<void(std::span<const BeamRecord>)>& sink, const OccluderCaster* occluders) {
   const BeamPattern pattern = MakeBeamPattern(o);
   const size_t per_scan = pattern.directions.size();
   const int threads = core::ResolveThreads(o.threads);
@@ -94,6 +94,7 @@ void SimulateLadar(const LadarOptions& o, const EmbreeCaster& caster, std::uint6
   std::vector<BeamRecord> block;
   std::vector<Ray> rays;
   std::vector<RayHit> hits;
+  std::vector<double> times;
   const int scans_per_block = static_cast<int>(std::max<size_t>(1, kBeamsPerBlock / per_scan));
   for (int first = 0; first < scans; first += scans_per_block) {
     const int count = std::min(scans_per_block, scans - first);
@@ -101,6 +102,7 @@ void SimulateLadar(const LadarOptions& o, const EmbreeCaster& caster, std::uint6
     block.resize(n);  // every record is written in full below
     rays.resize(n);
     hits.resize(n);
+    times.resize(n);
     core::ParallelFor(n, kBeamsPerTask, threads, [&](size_t begin, size_t end) {
       for (size_t i = begin; i < end; ++i) {
         const int scan = first + static_cast<int>(i / per_scan);
@@ -109,7 +111,7 @@ void SimulateLadar(const LadarOptions& o, const EmbreeCaster& caster, std::uint6
         const core::Rigid3d pose = world_from_ladar(t);
         rays[i] = Ray{pose.translation, pose.rotation * pattern.directions[beam], o.max_range_m};
         BeamRecord& r = block[i];
-        r.t_s = t;
+        r.t_s = times[i] = t;
         r.scan = scan;
         r.beam = static_cast<int>(beam);
         r.angle_rad = pattern.angles_rad[beam];
@@ -118,6 +120,11 @@ void SimulateLadar(const LadarOptions& o, const EmbreeCaster& caster, std::uint6
       }
       caster.Trace(std::span<const Ray>(rays.data() + begin, end - begin),
                    std::span<RayHit>(hits.data() + begin, end - begin));
+      if (occluders && !occluders->empty()) {
+        occluders->Trace(std::span<const Ray>(rays.data() + begin, end - begin),
+                         std::span<const double>(times.data() + begin, end - begin),
+                         std::span<RayHit>(hits.data() + begin, end - begin));
+      }
       for (size_t i = begin; i < end; ++i) {
         BeamRecord& r = block[i];
         const RayHit& h = hits[i];

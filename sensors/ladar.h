@@ -14,6 +14,7 @@
 #include "core/pose.h"
 #include "core/rng.h"
 #include "sensors/embree_caster.h"
+#include "sensors/occluder_caster.h"
 
 namespace grove::sensors {
 
@@ -76,10 +77,12 @@ double NoisyRange(const LadarOptions& options, bool hit, double clean_range_m, d
 using PoseAtTime = std::function<core::Rigid3d(double t_s)>;
 
 // Simulates `scans` scans starting at t0 + k / rate_hz with the true pose world_from_ladar(t);
-// `sink` receives each scan's beams in order.
+// `sink` receives each scan's beams in order. `occluders` (optional) adds the swaying ones,
+// each beam meeting them where they are at its own time.
 void SimulateLadar(const LadarOptions& options, const EmbreeCaster& caster, std::uint64_t seed,
                    const PoseAtTime& world_from_ladar, double t0_s, int scans,
-                   const std::function<void(std::span<const BeamRecord>)>& sink);
+                   const std::function<void(std::span<const BeamRecord>)>& sink,
+                   const OccluderCaster* occluders = nullptr);
 
 // Collects the run-folder files of a simulation: ladar/scans.csv, truth/ladar_clean.csv and
 // truth/ladar_poses.tum (world_from_ladar at each scan's start).

@@ -11,6 +11,7 @@ RayGeometry RayGeometry::FromGrove(const scenes::Grove& grove) {
   RayGeometry g;
   for (const scenes::Part& part : grove.parts) {
     if (part.id_class == core::IdClass::kFruit) continue;  // traced as exact spheres below
+    if (part.occluder != 0) continue;                      // they move: OccluderCaster
     RaySurface s;
     s.mesh = &part.mesh;
     if (part.material == scenes::Material::kLeaf) s.alpha_texture = &grove.leaf_atlas;

@@ -29,7 +29,8 @@ struct RayGeometry {
   std::vector<RaySurface> surfaces;
   std::vector<RaySphere> spheres;
 
-  // The grove as the sensors see it: every part but the fruit meshes, and the fruit as spheres.
+  // The static grove as the sensors see it: every part but the fruit meshes and the swaying
+  // occluders (sensors/occluder_caster.h), and the fruit as spheres.
   static RayGeometry FromGrove(const scenes::Grove& grove);
 
   // Whether triangle `triangle` of surface `surface` is solid at barycentric (u, v), where the

@@ -1,5 +1,6 @@
 #include "sim/recorders.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/file_io.h"
@@ -7,6 +8,7 @@
 #include "core/tum.h"
 #include "sensors/camera_recorder.h"
 #include "sensors/embree_caster.h"
+#include "sensors/occluder_caster.h"
 #include "sensors/ray_geometry.h"
 
 namespace grove::sim {
@@ -16,6 +18,7 @@ LadarCounts RecordLadar(const sensors::LadarOptions& ladar, const scenes::Grove&
                         const std::filesystem::path& run_dir) {
   const sensors::RayGeometry geometry = sensors::RayGeometry::FromGrove(grove);
   const sensors::EmbreeCaster caster(geometry);
+  const sensors::OccluderCaster occluders(grove);
   sensors::LadarRecorder recorder(ladar);
   LadarCounts counts;
   counts.scans = static_cast<int>(std::floor(duration_s * ladar.rate_hz + 1e-9));
@@ -24,7 +27,8 @@ LadarCounts RecordLadar(const sensors::LadarOptions& ladar, const scenes::Grove&
                            recorder.Add(beams, world_from_ladar(beams.front().t_s));
                            for (const auto& b : beams) counts.returns += b.id != 0;
                            counts.beams += static_cast<long>(beams.size());
-                         });
+                         },
+                         &occluders);
   core::WriteFileAtomic(run_dir / "ladar/scans.csv", recorder.scans_csv());
   core::WriteFileAtomic(run_dir / "truth/ladar_clean.csv", recorder.clean_csv());
   core::WriteFileAtomic(run_dir / "truth/ladar_poses.tum", recorder.poses_tum());
@@ -47,6 +51,7 @@ int RecordCamera(const sensors::CameraOptions& camera, const scenes::Grove& grov
   sensors::CameraRenderer renderer(grove, camera);
   sensors::CameraRecorder recorder(run_dir, renderer.model());
   std::vector<core::Rigid3d> exposure;
+  std::string occluder_poses = "frame,occluder,t_s,tx,ty,tz,qx,qy,qz,qw\n";  // world_from_rest
   for (size_t i = 0; i < times.size(); ++i) {
     const double t = times[i];
     exposure.clear();
@@ -57,10 +62,16 @@ int RecordCamera(const sensors::CameraOptions& camera, const scenes::Grove& grov
     }
     const core::Rigid3d truth = pose_at(t);
     if (progress) progress("camera frames", static_cast<int>(i), static_cast<int>(times.size()));
-    const sensors::CameraFrame frame = renderer.Render(truth, seed, i, exposure);
+    const sensors::CameraFrame frame = renderer.Render(truth, seed, i, exposure, t);
     recorder.Add(static_cast<int>(i), t, frame, truth, reported ? reported->Report(truth, i) : truth);
+    for (const scenes::OccluderTruth& o : grove.occluders) {
+      std::string line = core::TumLine(t, scenes::OccluderPose(o, t));
+      std::replace(line.begin(), line.end(), ' ', ',');
+      occluder_poses += std::to_string(i) + ',' + std::to_string(o.number) + ',' + line;
+    }
   }
   recorder.Finish();
+  if (!grove.occluders.empty()) core::WriteFileAtomic(run_dir / "truth/occluder_poses.csv", occluder_poses);
   return static_cast<int>(times.size());
 }
 

@@ -3,11 +3,15 @@
 // active mesh holds features through frames where they are hidden, and the metrics repeat.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
 
+#include "core/error.h"
 #include "core/file_io.h"
+#include "core/ids.h"
+#include "eval/camera_truth.h"
 #include "eval/metrics_json.h"
 #include "support/metrics.h"
 #include "support/test_support.h"
@@ -60,6 +64,76 @@ TEST(TrackingTest, TrackersOnARenderedSequenceAreScoredAgainstTheTrueMotion) {
   const auto b = testing::RunGrove("run t.yaml --out b", dir.path());
   ASSERT_EQ(b.exit_code, 0) << b.err;
   EXPECT_EQ(core::ReadFile(dir.path() / "b/metrics.json"), core::ReadFile(metrics));
+}
+
+constexpr const char* kOccluded = R"(name: tracking_occluded
+seed: 5
+grove: {rows: 1, trees_per_row: 2, row_spacing_m: 6.0, canopy: {height_m: [2.2, 2.8], radius_m: [1.2, 1.6]},
+        occluders: {spacing_m: 0.8, offset_m: 2.2, sway_amplitude_deg: 15}}
+platform:
+  type: vehicle
+  vehicle: {path: alley, first_alley: 0, speed_mps: 0.4, start_margin_m: 0.0, duration_s: 4.0,
+            camera_mount: {z_m: 1.2, yaw_deg: 90}}
+sensors:
+  camera: {preset: dissertation_table_7_1, fps: 10, image_noise_sigma: 1.0}
+pipeline:
+  tracking: {enabled: true, features: 200, first_frame: 10}
+)";
+
+// Swaying branches between the camera and the row: their ids and per-frame poses are truth, a
+// point on a branch carried by its pose lands on the same branch in the next frame, the trackers
+// are scored through the frames the branches hide, and a malformed pose file names its line.
+TEST(TrackingTest, SwayingOccludersAreGeometryWithTheirOwnTruth) {
+  testing::ScratchDir dir;
+  std::ofstream(dir.path() / "o.yaml") << kOccluded;
+  const auto r = testing::RunGrove("run o.yaml --out a", dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const fs::path run = dir.path() / "a";
+  eval::CameraTruth truth(run);
+  const std::string poses = core::ReadFile(run / "truth/occluder_poses.csv");
+  const long lines = std::count(poses.begin(), poses.end(), '\n');
+  ASSERT_GT(lines, truth.frames());
+  EXPECT_EQ((lines - 1) % truth.frames(), 0) << "one pose per occluder per frame";
+  int on_branch = 0, carried = 0, landed = 0;
+  for (int frame = 10; frame + 1 < truth.frames(); ++frame) {
+    for (int v = 2; v < truth.camera().height; v += 4) {
+      for (int u = 2; u < truth.camera().width; u += 4) {
+        const Eigen::Vector2d pixel(u, v);
+        const std::uint32_t id = truth.IdAt(frame, pixel);
+        if (core::ClassOfId(id) != core::IdClass::kOccluder) continue;
+        ++on_branch;
+        const auto world = truth.PointAt(frame, pixel);
+        ASSERT_TRUE(world);
+        const auto next = eval::ProjectTrue(truth, truth.Carry(*world, id, frame, frame + 1), frame + 1);
+        if (!next || !next->visible) continue;
+        ++carried;
+        landed += core::TreeOfId(truth.IdAt(frame + 1, next->pixel)) == core::TreeOfId(id);
+      }
+    }
+  }
+  EXPECT_GT(on_branch, 200);
+  EXPECT_GT(carried, 0.7 * on_branch);
+  EXPECT_GT(landed, 0.97 * carried) << landed << " of " << carried;
+  const std::map<std::string, double> m = testing::ReadMetrics(run / "metrics.json");
+  for (const char* t : {"lk", "active_mesh", "active_tree"}) {
+    const std::string k = std::string("tracking.") + t + ".";
+    EXPECT_GT(m.at(k + "hidden_by_occluder"), 0) << t;
+    EXPECT_LE(m.at(k + "hidden_by_occluder"), m.at(k + "occluded_frames")) << t;
+    EXPECT_LE(m.at(k + "held_through_occluder"), m.at(k + "hidden_by_occluder")) << t;
+    EXPECT_NEAR(m.at(k + "held_fraction"), m.at(k + "held_through_occlusion") / m.at(k + "occluded_frames"), 1e-12);
+  }
+  EXPECT_GT(m.at("tracking.lk.on_occluder"), 0);
+
+  // A malformed pose file is named with its line.
+  std::ofstream(run / "truth/occluder_poses.csv") << "frame,occluder,t_s,tx,ty,tz,qx,qy,qz,qw\n0,1,0,1,2\n";
+  eval::CameraTruth broken(run);
+  try {
+    broken.Carry(Eigen::Vector3d::Zero(), core::MakeId(core::IdClass::kOccluder, 1, 0), 0, 1);
+    FAIL();
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("occluder_poses.csv:2: expected frame,occluder,t_s,tx,ty,tz,qx,qy,qz,qw"),
+              std::string::npos) << e.what();
+  }
 }
 
 constexpr const char* kDetection = R"(name: detection_small

@@ -18,6 +18,8 @@ GroveOptions TinyGrove() {
   o.leaves.area_density_m2_per_m3 = 0.5;
   o.fruit.per_tree = 10;
   o.canopy.render_envelope = true;
+  o.occluders.spacing_m = 3.0;
+  o.occluders.leaves = 5;
   return o;
 }
 
@@ -42,6 +44,7 @@ TEST(GltfTest, RoundTripKeepsGeometryIdsAndExtras) {
       << err;
   EXPECT_TRUE(warn.empty()) << warn;
   EXPECT_EQ(model.meshes.size(), grove.parts.size());
+  EXPECT_FALSE(grove.occluders.empty());
   EXPECT_EQ(model.images.size(), 2u);
   for (size_t i = 0; i < grove.parts.size(); ++i) {
     const Part& part = grove.parts[i];
@@ -60,6 +63,10 @@ TEST(GltfTest, RoundTripKeepsGeometryIdsAndExtras) {
     ASSERT_NE(node, nullptr);
     const auto id_base = static_cast<std::uint32_t>(node->extras.Get("id_base").GetNumberAsInt());
     EXPECT_EQ(node->extras.Get("tree").GetNumberAsInt(), part.tree);
+    if (part.occluder != 0) {
+      EXPECT_EQ(node->extras.Get("occluder").GetNumberAsInt(), part.occluder);
+      EXPECT_EQ(node->extras.Get("pivot").Get(2).GetNumberAsDouble(), grove.occluders[part.occluder - 1].pivot.z());
+    }
     const std::vector<float> instance = ReadFloats(model, prim.attributes.at("_INSTANCE"));
     for (size_t k = 0; k < part.mesh.VertexCount(); ++k) {
       ASSERT_EQ(id_base + static_cast<std::uint32_t>(instance[k]), part.mesh.ids[k]) << part.name;

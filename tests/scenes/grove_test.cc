@@ -168,3 +168,77 @@ TEST(GroveTest, EnvelopeAndHeightFieldModelsBuild) {
 
 }  // namespace
 }  // namespace grove::scenes
+
+namespace grove::scenes {
+namespace {
+
+TEST(OccluderTest, A_BranchSwingsAboutItsFixedPivotByItsAmplitude) {
+  OccluderTruth o;
+  o.pivot = {1.0, 2.0, 2.5};
+  o.length_m = 0.8;
+  o.amplitude_rad[0] = 0.3;
+  o.amplitude_rad[1] = 0.1;
+  o.period_s[0] = 2.0;
+  o.period_s[1] = 3.0;
+  const Eigen::Vector3d tip = o.pivot - Eigen::Vector3d(0, 0, o.length_m);
+  for (double t : {0.0, 0.37, 1.2, 5.0}) {
+    EXPECT_LT((OccluderPose(o, t) * o.pivot - o.pivot).norm(), 1e-12) << t;
+    EXPECT_NEAR((OccluderPose(o, t) * tip - o.pivot).norm(), o.length_m, 1e-12) << t;
+  }
+  // At a quarter of the period, phase 0: the full swing about y (the tip moves along −x)…
+  o.amplitude_rad[1] = 0.0;
+  const Eigen::Vector3d quarter = OccluderPose(o, 0.5) * tip;
+  EXPECT_NEAR(quarter.x(), 1.0 - 0.8 * std::sin(0.3), 1e-12);
+  EXPECT_NEAR(quarter.y(), 2.0, 1e-12);
+  EXPECT_NEAR(quarter.z(), 2.5 - 0.8 * std::cos(0.3), 1e-12);
+  // … and back at rest after half of it.
+  EXPECT_LT((OccluderPose(o, 1.0) * tip - tip).norm(), 1e-12);
+}
+
+TEST(OccluderTest, BranchesLineBothSidesOfEachRowWithTheirOwnIds) {
+  GroveOptions o = SmallGrove();
+  o.occluders.spacing_m = 1.5;
+  o.occluders.leaves = 10;
+  const Grove g = BuildGrove(o, 4);
+  ASSERT_FALSE(g.occluders.empty());
+  EXPECT_EQ(g.occluders.size() % 4, 0u);  // 2 rows × 2 sides, the same count each
+  std::map<int, int> parts;
+  for (const Part& p : g.parts) {
+    if (p.occluder == 0) continue;
+    EXPECT_EQ(p.id_class, core::IdClass::kOccluder);
+    ++parts[p.occluder];
+    for (std::uint32_t id : p.mesh.ids) {
+      EXPECT_EQ(core::ClassOfId(id), core::IdClass::kOccluder);
+      EXPECT_EQ(core::TreeOfId(id), static_cast<std::uint32_t>(p.occluder));
+      EXPECT_LE(core::InstanceOfId(id), 10u);
+    }
+  }
+  for (const OccluderTruth& t : g.occluders) {
+    EXPECT_EQ(parts[t.number], 2) << t.number;  // its stick and its leaves
+    const double offset = std::fmod(std::abs(t.pivot.y()), o.row_spacing_m);
+    EXPECT_TRUE(std::abs(offset - 2.2) < 1e-9 || std::abs(offset - (o.row_spacing_m - 2.2)) < 1e-9) << t.pivot.y();
+    EXPECT_EQ(t.pivot.z(), 2.0);
+  }
+  // Adding occluders leaves the trees as they were.
+  const Grove plain = BuildGrove(SmallGrove(), 4);
+  EXPECT_EQ(CanopiesCsv(plain), CanopiesCsv(g));
+  EXPECT_EQ(FruitsCsv(plain), FruitsCsv(g));
+}
+
+TEST(OccluderTest, TooManyOccludersForTheIdSchemeIsAnInputErrorWithItsKey) {
+  GroveOptions o = SmallGrove();
+  o.trees_per_row = 2;
+  o.rows = 30;  // 2 × 30 × ~80 branches
+  o.leaves.area_density_m2_per_m3 = 0.0;
+  o.fruit.per_tree = 0;
+  o.occluders.spacing_m = 0.1;
+  try {
+    BuildGrove(o, 1);
+    FAIL();
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("grove.occluders.spacing_m: the grove would need"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace grove::scenes

@@ -1,5 +1,6 @@
 // The camera against analytic ground truth: every delivered pixel's ray is back-projected
-// through the lens model and intersected with the known geometry by hand.
+// through the lens model and intersected with the known geometry by hand (a swaying occluder's
+// in its rest frame at the frame's time, and the LADAR's beams likewise).
 #include "sensors/camera.h"
 
 #include <gtest/gtest.h>
@@ -8,6 +9,7 @@
 
 #include "core/ids.h"
 #include "sensors/camera_recorder.h"
+#include "sensors/occluder_caster.h"
 #include "sensors/ray_geometry.h"
 
 namespace grove::sensors {
@@ -223,6 +225,80 @@ TEST(CameraTest, ALeafsIdMaskFollowsItsAlphaShape) {
   EXPECT_GT(leaf_pixels, 3000);
   EXPECT_GT(transparent, 1000);  // the quad's corners are see-through
   EXPECT_GT(agree, 0.99 * total) << agree << " of " << total;
+}
+
+// A swaying occluder: a quad hanging from its pivot 2 m in front of the camera, swung by 0.35 rad
+// about world y. Each pixel's ray is taken into the quad's rest frame at the frame's time.
+constexpr std::uint32_t kBranchId = core::MakeId(core::IdClass::kOccluder, 1, 0);
+
+scenes::Grove SwayingQuad() {
+  scenes::Part quad{"occluder_0001/stick", scenes::Material::kTrunk, core::IdClass::kOccluder, 0,
+                    Quad(Vector3d(0, 2, 0), Vector3d(0.05, 0, 0), Vector3d(0, 0, 0.3), kBranchId), 1};
+  scenes::Grove scene = SceneOf({quad});
+  scenes::OccluderTruth o;
+  o.number = 1;
+  o.pivot = {0.0, 2.0, 0.3};
+  o.length_m = 0.6;
+  o.amplitude_rad[0] = 0.35;
+  o.period_s[0] = o.period_s[1] = 4.0;
+  scene.occluders = {o};
+  return scene;
+}
+
+TEST(OccluderTest, TheCameraSeesAnOccluderWhereItsPoseAtTheFrameTimePutsIt) {
+  const scenes::Grove scene = SwayingQuad();
+  CameraRenderer renderer(scene, Camera(false));
+  const core::CameraModel& m = renderer.model();
+  std::vector<std::uint32_t> previous;
+  for (double t : {0.0, 1.0, 2.6}) {
+    const CameraFrame f = renderer.Render(LookNorth(), 1, 0, {}, t);
+    const core::Rigid3d rest_from_world = scenes::OccluderPose(scene.occluders[0], t).Inverse();
+    int inside = 0, wrong = 0;
+    double worst_depth = 0.0;
+    for (int v = 0; v < m.height; ++v) {
+      for (int u = 0; u < m.width; ++u) {
+        const Vector3d ray = LookNorth().rotation * *m.BackProject(Eigen::Vector2d(u, v));
+        const Vector3d o = rest_from_world * Vector3d::Zero(), d = rest_from_world.rotation * ray;
+        const double along = (2.0 - o.y()) / d.y();
+        const Vector3d hit = o + along * d;
+        const double margin_px = std::min(0.05 - std::abs(hit.x()), 0.3 - std::abs(hit.z())) * m.fx / 2.0;
+        const size_t i = static_cast<size_t>(v) * m.width + u;
+        if (std::abs(margin_px) < 1.0) continue;  // the edge's own pixels
+        const bool expect = margin_px > 0;
+        wrong += (f.ids[i] == kBranchId) != expect;
+        if (expect) {
+          ++inside;
+          worst_depth = std::max(worst_depth, std::abs(f.depth_m[i] - (along * ray).y()));
+        }
+      }
+    }
+    EXPECT_GT(inside, 1500) << t;
+    EXPECT_EQ(wrong, 0) << t;
+    EXPECT_LT(worst_depth, 1e-3) << t;
+    EXPECT_NE(f.ids, previous) << t;  // it moved
+    previous = f.ids;
+  }
+}
+
+TEST(OccluderTest, LadarBeamsMeetAnOccluderWhereItIsAtTheirOwnTime) {
+  const scenes::Grove scene = SwayingQuad();
+  const OccluderCaster caster(scene);
+  const Vector3d centre = scenes::OccluderPose(scene.occluders[0], 1.0) * Vector3d(0, 2, 0);
+  const Ray ray{Vector3d::Zero(), centre.normalized(), 81.0};
+  const Ray rays[2] = {ray, ray};
+  const double times[2] = {1.0, 0.0};  // swung out to the centre; hanging straight down, 10 cm away
+  RayHit hits[2];
+  caster.Trace(rays, times, hits);
+  EXPECT_EQ(hits[0].id, kBranchId);
+  EXPECT_NEAR(hits[0].range_m, centre.norm(), 1e-6);
+  EXPECT_NEAR(std::abs(hits[0].normal.y()), 1.0, 1e-9);
+  EXPECT_FALSE(hits[1].hit());
+  // A nearer hit already there stays.
+  RayHit nearer[2];
+  nearer[0].range_m = 1.0;
+  nearer[0].id = 42;
+  caster.Trace(std::span<const Ray>(rays, 1), std::span<const double>(times, 1), std::span<RayHit>(nearer, 1));
+  EXPECT_EQ(nearer[0].id, 42u);
 }
 
 TEST(CameraTest, RenderingTwiceIsByteIdenticalAndNoiseHasItsSigma) {
