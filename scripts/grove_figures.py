@@ -48,13 +48,16 @@ def number(text):
     return value if math.isfinite(value) else None
 
 
-# What a sweep's figures plot against each parameter: (file name, column pattern, axis label, log).
+# What a sweep's figures plot against each parameter: (file name, column pattern with {} for the
+# method, or a list of (legend, column), axis label, log).
 FAMILIES = (("error", "recon.{}.median_error_m", "median 3D error (m; < 1 µm drawn at 1 µm)", True),
             ("volume_error", "volumetry.volume_error_pct.{}", "mean |volume error| (%)", False),
             ("tracking_error", "tracking.{}.endpoint_error_px", "mean endpoint error (px)", False),
             ("tracking_held", "tracking.{}.held_fraction", "share of hidden frames held within 3 px", False),
             ("fruit_recall_shape", "detection.fruit_recall.{}", "fruit recall, leaf patches by shape", False),
-            ("fruit_recall_colour", "detection.colour.fruit_recall.{}", "fruit recall, by colour", False))
+            ("fruit_recall_colour", "detection.colour.fruit_recall.{}", "fruit recall, by colour", False),
+            ("fruit_precision", (("leaf patches by shape", "detection.fruit_precision"),
+                                 ("by colour", "detection.colour.fruit_precision")), "fruit precision", False))
 VOLUME_METHODS = ("delaunay", "convex_hull", "alpha_shape")
 LABELS.update({"delaunay": "Delaunay tetrahedra (A-19)", "convex_hull": "convex hull", "alpha_shape": "alpha shape",
                "lk": "Lucas–Kanade", "active_mesh": "active mesh", "active_tree": "multilayered active tree", "ripe": "ripe", "unripe": "unripe (green)"})
@@ -131,14 +134,17 @@ def sweep_figures(folder):
         fixed = ", ".join(f"{q.split('.')[-1]}={first[q]}" for q in others)
         short = p.split(".")[-1]
         for name, pattern, label, log in FAMILIES:
-            methods = methods_of(columns, pattern)
-            if not methods:
+            if isinstance(pattern, str):
+                series = [(LABELS.get(m, m), pattern.format(m)) for m in methods_of(columns, pattern)]
+            else:
+                series = [(title, column) for title, column in pattern if column in columns]
+            if not series:
                 continue
             fig, ax = plt.subplots(figsize=(6, 4))
-            for m in methods:
-                pts = [(position[r[p]], number(r.get(pattern.format(m), ""))) for r in line]
+            for title, column in series:
+                pts = [(position[r[p]], number(r.get(column, ""))) for r in line]
                 pts = [(x, max(y, FLOOR_M) if log else y) for x, y in pts if y is not None]
-                ax.plot([x for x, _ in pts], [y for _, y in pts], marker="o", label=LABELS.get(m, m))
+                ax.plot([x for x, _ in pts], [y for _, y in pts], marker="o", label=title)
             if log:
                 ax.set_yscale("log")
             if not numeric:
