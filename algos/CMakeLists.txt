@@ -2,6 +2,9 @@ add_library(grove_algos
   detection/enhancement.cc
   detection/fruit_detection.cc
   features/matching.cc
+  mosaic/crop_edge.cc
+  mosaic/opencv_stitcher.cc
+  mosaic/sequence_mosaic.cc
   recon/bundle_adjustment.cc
   recon/eight_point.cc
   recon/interest_points.cc
@@ -19,5 +22,5 @@ add_library(grove_algos
   volumetry/volumetry.cc
 )
 # Only the OpenCV modules used: opencv_world-style ${OpenCV_LIBS} would pull in highgui's libGL.
-target_link_libraries(grove_algos PUBLIC grove_core PRIVATE opencv_core opencv_imgproc opencv_features2d opencv_video opencv_calib3d Ceres::ceres)
+target_link_libraries(grove_algos PUBLIC grove_core PRIVATE opencv_core opencv_imgproc opencv_features2d opencv_video opencv_calib3d opencv_stitching Ceres::ceres)
 target_include_directories(grove_algos PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -8,6 +8,7 @@
 #include "algos/detection/enhancement.h"
 #include "algos/detection/fruit_detection.h"
 #include "algos/features/matching.h"
+#include "algos/mosaic/sequence_mosaic.h"
 #include "algos/recon/surface_grid.h"
 #include "algos/tracking/sequence_tracking.h"
 #include "algos/volumetry/gis.h"
@@ -19,6 +20,7 @@
 #include "eval/camera_truth.h"
 #include "eval/detection_score.h"
 #include "eval/metrics_json.h"
+#include "eval/mosaic_score.h"
 #include "eval/recon_score.h"
 #include "eval/tracking_score.h"
 #include "eval/volumetry_score.h"
@@ -213,6 +215,39 @@ eval::DetectionReport Detect(const Scenario& scenario, CameraSide& camera) {
   return report;
 }
 
+// The mosaics (mosaic/<method>.png, the crop edge's tiles under mosaic/crop_edge_tiles/), each
+// method's path beside the true one (mosaic/path.csv) and their scores.
+std::map<std::string, eval::MosaicScore> Mosaic(const Scenario& scenario, const fs::path& run_dir, CameraSide& camera) {
+  const fs::path dir = run_dir / "mosaic";
+  fs::create_directories(dir);
+  const std::vector<algos::MosaicRun> runs = algos::MosaicSequence(camera.recording, scenario.pipeline.mosaic, dir / "crop_edge_tiles");
+  std::map<std::string, eval::MosaicScore> scores;
+  std::string paths = "method,frame,x_px,y_px,true_x_px,true_y_px\n", timing = "method,ms_per_frame\n";
+  char line[160];
+  for (const algos::MosaicRun& run : runs) {
+    const eval::TrueImagePath truth = eval::TrueImagePathOf(camera.truth, run.frames);
+    eval::MosaicScore& s = scores[run.method] = eval::ScoreMosaicPath(run.centres, truth, camera.recording.intrinsics.fx);
+    s.status = run.status;
+    s.lost_pairs = run.lost_pairs;
+    s.tiles = run.tiles;
+    if (run.status == "ok") {
+      const auto png = core::EncodePng(run.mosaic);
+      core::WriteFileAtomic(dir / (run.method + ".png"), std::string(png.begin(), png.end()));
+    }
+    for (size_t k = 0; k < run.centres.size() && k < truth.centres.size(); ++k) {
+      const Eigen::Vector2d est = run.centres[k] + truth.centres[0] - run.centres[0];
+      std::snprintf(line, sizeof(line), "%s,%d,%.3f,%.3f,%.3f,%.3f\n", run.method.c_str(), run.frames[k], est.x(), est.y(),
+                    truth.centres[k].x(), truth.centres[k].y());
+      paths += line;
+    }
+    std::snprintf(line, sizeof(line), "%s,%.3f\n", run.method.c_str(), run.ms_per_frame);
+    timing += line;
+  }
+  core::WriteFileAtomic(dir / "path.csv", paths);  // Fig 7-8
+  core::WriteFileAtomic(dir / "timing.csv", timing);  // wall time: not in metrics.json
+  return scores;
+}
+
 }  // namespace
 
 std::string RunPipeline(const Scenario& scenario, const fs::path& run_dir) {
@@ -222,7 +257,9 @@ std::string RunPipeline(const Scenario& scenario, const fs::path& run_dir) {
   const bool has_camera = fs::exists(run_dir / "camera/poses.tum");
   const PipelineOptions& p = scenario.pipeline;
   std::optional<CameraSide> camera;
-  if (has_camera && (p.reconstruct.enabled || p.tracking.enabled || p.detection.enabled)) camera.emplace(run_dir);
+  if (has_camera && (p.reconstruct.enabled || p.tracking.enabled || p.detection.enabled || p.mosaic.enabled)) {
+    camera.emplace(run_dir);
+  }
   std::optional<ReconStage> recon;
   if (p.reconstruct.enabled && camera) {
     recon = Reconstruct(scenario, run_dir, *camera);
@@ -265,7 +302,20 @@ std::string RunPipeline(const Scenario& scenario, const fs::path& run_dir) {
                   shape.recall_ripe, shape.recall_unripe, colour.recall_ripe, colour.recall_unripe);
     summary += text;
   }
-  if (sections.recon || sections.volumetry || sections.tracking || sections.detection) {
+  std::optional<std::map<std::string, eval::MosaicScore>> mosaic;
+  if (p.mosaic.enabled && camera) {
+    mosaic = Mosaic(scenario, run_dir, *camera);
+    sections.mosaic = &*mosaic;
+    for (const auto& [method, m] : *mosaic) {
+      if (m.has_path) {
+        std::snprintf(text, sizeof(text), "; mosaic %s path error %.1f px", method.c_str(), m.path_error_px);
+      } else {
+        std::snprintf(text, sizeof(text), "; mosaic %s %s", method.c_str(), m.status.c_str());
+      }
+      summary += text;
+    }
+  }
+  if (sections.recon || sections.volumetry || sections.tracking || sections.detection || sections.mosaic) {
     eval::WriteMetrics(sections, run_dir / "metrics.json");
   }
   return summary;

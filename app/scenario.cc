@@ -13,6 +13,7 @@ void PipelineOptions::Visit(core::FieldVisitor& v) {
   v.Section("volumetry", [&](core::FieldVisitor& s) { volumetry.Visit(s); });
   v.Section("tracking", [&](core::FieldVisitor& s) { tracking.Visit(s); });
   v.Section("detection", [&](core::FieldVisitor& s) { detection.Visit(s); });
+  v.Section("mosaic", [&](core::FieldVisitor& s) { mosaic.Visit(s); });
 }
 
 void Scenario::Visit(core::FieldVisitor& v) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "algos/detection/fruit_detection.h"
+#include "algos/mosaic/sequence_mosaic.h"
 #include "algos/recon/two_view_pipeline.h"
 #include "algos/tracking/sequence_tracking.h"
 #include "algos/volumetry/volumetry.h"
@@ -26,6 +27,7 @@ struct PipelineOptions {
   algos::VolumetryOptions volumetry;
   algos::TrackingOptions tracking;
   algos::DetectionOptions detection;
+  algos::MosaicOptions mosaic;
   void Visit(core::FieldVisitor& v);
 };
 

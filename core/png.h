@@ -18,6 +18,7 @@ struct Image {
 
   static Image Make(int width, int height, int channels, int bit_depth = 8);
   std::uint8_t* Pixel8(int x, int y) { return &data[(static_cast<size_t>(y) * width + x) * channels]; }
+  const std::uint8_t* Pixel8(int x, int y) const { return &data[(static_cast<size_t>(y) * width + x) * channels]; }
   std::uint16_t* Pixel16(int x, int y);
 };
 

@@ -2,12 +2,14 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
 #include "core/config.h"
 #include "core/error.h"
 #include "core/file_io.h"
+#include "core/png.h"
 
 namespace grove::core {
 
@@ -85,6 +87,15 @@ CameraModel ReadIntrinsics(const std::filesystem::path& file) {
     throw InputError(Problem{file.string(), 0, 0, "", "width, height, fx and fy must be positive"});
   }
   return m;
+}
+
+std::vector<Image> LoadFrames(const CameraRecording& recording, int first, int count) {
+  std::vector<Image> frames;
+  for (size_t k = static_cast<size_t>(std::max(first, 0));
+       k < recording.frames.size() && (count == 0 || static_cast<int>(frames.size()) < count); ++k) {
+    frames.push_back(DecodePng(ReadFile(recording.frames[k])));
+  }
+  return frames;
 }
 
 CameraRecording LoadCameraRecording(const std::filesystem::path& run_dir) {

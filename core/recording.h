@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/camera_model.h"
+#include "core/png.h"
 #include "core/tum.h"
 
 namespace grove::core {
@@ -19,6 +20,9 @@ struct CameraRecording {
 
 // Throws InputError naming the file and key for a missing or malformed part.
 CameraRecording LoadCameraRecording(const std::filesystem::path& run_dir);
+
+// Frames [first, first + count) decoded (count 0: to the end; fewer where the Recording ends).
+std::vector<Image> LoadFrames(const CameraRecording& recording, int first, int count);
 
 // One row of ladar/scans.csv.
 struct LadarBeam {

@@ -5,6 +5,7 @@
 #include "core/file_io.h"
 #include "eval/metrics_json.h"
 #include "eval/detection_score.h"
+#include "eval/mosaic_score.h"
 #include "eval/recon_score.h"
 #include "eval/tracking_score.h"
 #include "eval/volumetry_score.h"
@@ -142,6 +143,25 @@ void WriteMetrics(const MetricsSections& sections, const std::filesystem::path& 
     }
     if (!d.enhancement.empty()) m["enhancement"] = enhancement;
     root["detection"] = m;
+  }
+  if (sections.mosaic) {
+    nlohmann::ordered_json mosaic = nlohmann::ordered_json::object();
+    for (const auto& [method, s] : *sections.mosaic) {
+      nlohmann::ordered_json m;
+      m["status"] = s.status;
+      m["frames"] = s.frames;
+      m["lost_pairs"] = s.lost_pairs;
+      if (s.has_path) {
+        m["path_error_px"] = s.path_error_px;
+        m["final_path_error_px"] = s.final_path_error_px;
+        m["path_error_m"] = s.path_error_m;
+        m["drift_px_per_10m"] = s.drift_px_per_10m;
+        m["vertical_deviation_px_per_10m"] = s.vertical_deviation_px_per_10m;
+      }
+      if (method == "crop_edge") m["tiles"] = s.tiles;
+      mosaic[method] = m;
+    }
+    root["mosaic"] = mosaic;
   }
   core::WriteFileAtomic(file, root.dump(2) + "\n");
 }

@@ -11,6 +11,7 @@
 namespace grove::eval {
 
 struct DetectionReport;
+struct MosaicScore;
 struct ReconScore;
 struct TrackingScore;
 struct VolumetryScore;
@@ -22,6 +23,7 @@ struct MetricsSections {
   const VolumetryScore* volumetry = nullptr;
   const std::map<std::string, TrackingScore>* tracking = nullptr;  // by tracker
   const DetectionReport* detection = nullptr;
+  const std::map<std::string, MosaicScore>* mosaic = nullptr;  // by method
 };
 
 // Writes metrics.json: {"recon": {method: {…}}, "interest_points": {…}, "volumetry": {…},

@@ -56,9 +56,14 @@ FAMILIES = (("error", "recon.{}.median_error_m", "median 3D error (m; < 1 µm dr
             ("tracking_held", "tracking.{}.held_fraction", "share of hidden frames held within 3 px", False),
             ("fruit_recall_shape", "detection.fruit_recall.{}", "fruit recall, leaf patches by shape", False),
             ("fruit_recall_colour", "detection.colour.fruit_recall.{}", "fruit recall, by colour", False),
+            ("mosaic_path_error", "mosaic.{}.path_error_px", "mean camera-path error (px)", False),
+            ("mosaic_drift", "mosaic.{}.drift_px_per_10m", "vertical drift against the truth (px per 10 m)", False),
             ("fruit_precision", (("leaf patches by shape", "detection.fruit_precision"),
                                  ("by colour", "detection.colour.fruit_precision")), "fruit precision", False))
 VOLUME_METHODS = ("delaunay", "convex_hull", "alpha_shape")
+MOSAIC_METHODS = ("crop_edge", "homography_chain", "opencv_scans")
+LABELS.update({"crop_edge": "crop edge (ch. 7)", "homography_chain": "homography chain",
+               "opencv_scans": "OpenCV Stitcher (SCANS)"})
 LABELS.update({"delaunay": "Delaunay tetrahedra (A-19)", "convex_hull": "convex hull", "alpha_shape": "alpha shape",
                "lk": "Lucas–Kanade", "active_mesh": "active mesh", "active_tree": "multilayered active tree", "ripe": "ripe", "unripe": "unripe (green)"})
 
@@ -67,7 +72,7 @@ def methods_of(columns, pattern="recon.{}.median_error_m"):
     prefix, suffix = pattern.split("{}")
     found = {c[len(prefix):len(c) - len(suffix)] for c in columns
              if c.startswith(prefix) and c.endswith(suffix) and "." not in c[len(prefix):len(c) - len(suffix)]}
-    order = METHOD_ORDER + VOLUME_METHODS + ("lk", "active_mesh", "active_tree", "ripe", "unripe")
+    order = METHOD_ORDER + VOLUME_METHODS + ("lk", "active_mesh", "active_tree", "ripe", "unripe") + MOSAIC_METHODS
     return [m for m in order if m in found] + sorted(found - set(order))
 
 
@@ -257,6 +262,41 @@ def tracking_figures(folder, out_dir):
         save(fig, out_dir, "tracking_lifetimes")
 
 
+def mosaic_figures(folder, out_dir, metrics):
+    """The mosaics one above the other (Fig 7-9) and each method's path against the true one (Fig 7-8)."""
+    shown = [m for m in MOSAIC_METHODS if os.path.exists(os.path.join(folder, "mosaic", m + ".png"))]
+    if shown:
+        fig, axes = plt.subplots(len(shown), 1, figsize=(11, 2.4 * len(shown)), squeeze=False)
+        for ax, m in zip(axes[:, 0], shown):
+            ax.imshow(plt.imread(os.path.join(folder, "mosaic", m + ".png")))
+            score = metrics.get(m, {})
+            note = f" — path error {score['path_error_px']:.1f} px" if "path_error_px" in score else ""
+            ax.set_title(LABELS.get(m, m) + note, fontsize=9)
+            ax.set_xticks([]), ax.set_yticks([])
+        fig.tight_layout()
+        save(fig, out_dir, "mosaics")
+    path_csv = os.path.join(folder, "mosaic", "path.csv")
+    if os.path.exists(path_csv):
+        paths = {}
+        with open(path_csv, newline="") as f:
+            for r in csv.DictReader(f):
+                paths.setdefault(r["method"], []).append(r)
+        if paths:
+            fig, ax = plt.subplots(figsize=(8, 3.5))
+            first = next(iter(paths.values()))
+            ax.plot([float(r["true_x_px"]) for r in first], [float(r["true_y_px"]) for r in first], "k-", lw=2, label="truth")
+            for m, rows in paths.items():
+                ax.plot([float(r["x_px"]) for r in rows], [float(r["y_px"]) for r in rows], label=LABELS.get(m, m))
+            ax.invert_yaxis()
+            ax.set_xlabel("x (mosaic px)")
+            ax.set_ylabel("y (mosaic px)")
+            ax.set_title("camera path: each method against the true image motion", fontsize=9)
+            ax.grid(True, alpha=0.3)
+            ax.legend(fontsize=8)
+            fig.tight_layout()
+            save(fig, out_dir, "mosaic_path")
+
+
 def run_figures(folder):
     with open(os.path.join(folder, "metrics.json")) as f:
         metrics = json.load(f)
@@ -267,6 +307,8 @@ def run_figures(folder):
         volumetry_figures(folder, out_dir)
     if "tracking" in metrics:
         tracking_figures(folder, out_dir)
+    if "mosaic" in metrics:
+        mosaic_figures(folder, out_dir, metrics["mosaic"])
     if not methods:
         return
     fig, ax = plt.subplots(figsize=(7, 4))

@@ -26,14 +26,14 @@ grove_test(sim_test
   SOURCES sim/arm_test.cc sim/platform_test.cc
   LIBS grove_sim mujoco::mujoco)
 grove_test(algos_test
-  SOURCES algos/active_mesh_test.cc algos/detection_test.cc algos/interest_points_test.cc algos/matching_test.cc algos/recon_test.cc algos/surface_grid_test.cc algos/volumetry_test.cc
-  LIBS grove_algos)
+  SOURCES algos/active_mesh_test.cc algos/detection_test.cc algos/interest_points_test.cc algos/matching_test.cc algos/mosaic_test.cc algos/recon_test.cc algos/surface_grid_test.cc algos/volumetry_test.cc
+  LIBS grove_algos grove_eval)
 grove_test(app_test
   SOURCES app/cli_test.cc app/scenario_test.cc
   LIBS grove_app)
 add_dependencies(app_test grove)
 grove_test(integration_test
-  SOURCES integration/link_order_test.cc integration/platform_test.cc integration/quickstart_test.cc
+  SOURCES integration/link_order_test.cc integration/mosaic_test.cc integration/platform_test.cc integration/quickstart_test.cc
           integration/recon_pipeline_test.cc integration/sweep_test.cc integration/tracking_test.cc integration/volumetry_test.cc
   LIBS grove_app grove_algos grove_eval)
 add_dependencies(integration_test grove)

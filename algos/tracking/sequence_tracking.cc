@@ -136,11 +136,7 @@ void TrackingOptions::Visit(core::FieldVisitor& v) {
 }
 
 std::vector<TrackerRun> TrackSequence(const core::CameraRecording& rec, const TrackingOptions& o, std::uint64_t seed) {
-  std::vector<core::Image> frames;
-  for (size_t k = static_cast<size_t>(o.first_frame);
-       k < rec.frames.size() && (o.max_frames == 0 || static_cast<int>(frames.size()) < o.max_frames); ++k) {
-    frames.push_back(core::DecodePng(core::ReadFile(rec.frames[k])));
-  }
+  const std::vector<core::Image> frames = core::LoadFrames(rec, o.first_frame, o.max_frames);
   std::vector<TrackerRun> runs;
   if (frames.empty()) return runs;
   if (o.trackers == "all" || o.trackers == "lk") runs.push_back(TrackLk(frames, rec.intrinsics, o, seed));

@@ -1,0 +1,187 @@
+#include "algos/mosaic/sequence_mosaic.h"
+
+#include <opencv2/calib3d.hpp>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+
+#include "algos/features/matching.h"
+#include "algos/mosaic/crop_edge.h"
+#include "core/file_io.h"
+
+namespace grove::algos {
+namespace {
+
+constexpr std::array<std::string_view, 4> kMethods = {"all", "crop_edge", "homography_chain", "opencv_scans"};
+constexpr double kMaxMosaicPx = 40000.0;  // a chain that grows beyond this has diverged
+
+using Clock = std::chrono::steady_clock;
+
+double MsSince(Clock::time_point start, size_t frames) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count() / std::max<size_t>(frames, 1);
+}
+
+MosaicRun CropEdgeRun(const std::vector<core::Image>& frames, int first, const MosaicOptions& o,
+                      const std::filesystem::path& folder) {
+  MosaicRun run;
+  run.method = "crop_edge";
+  const auto start = Clock::now();
+  std::filesystem::create_directories(folder);
+  TiledMosaic mosaic(o.tile_width, o.tile_height, folder);
+  const int w = frames[0].width, h = frames[0].height;
+  const Eigen::Vector2d centre((w - 1) / 2.0, (h - 1) / 2.0);
+  Eigen::Vector2d offset = Eigen::Vector2d::Zero(), shift = Eigen::Vector2d::Zero();
+  Eigen::Vector2i placed = Eigen::Vector2i::Zero();
+  for (size_t k = 0; k < frames.size(); ++k) {
+    std::optional<Eigen::Vector2d> previous;
+    if (k > 0) {
+      const auto measured = FrameShift(frames[k - 1], frames[k], o.features);
+      if (measured) shift = *measured;  // else: the last motion again
+      run.lost_pairs += !measured;
+      offset -= shift;  // the content moved by `shift`: the camera by its negative
+    }
+    const Eigen::Vector2i at(static_cast<int>(std::lround(offset.x())), static_cast<int>(std::lround(offset.y())));
+    if (k > 0) previous = centre + (placed - at).cast<double>();
+    mosaic.Paste(frames[k], at, CropAlpha(w, h, previous, o.blend_px));
+    placed = at;
+    run.frames.push_back(first + static_cast<int>(k));
+    run.centres.push_back(offset + centre);
+  }
+  mosaic.Finish();
+  run.tiles = mosaic.tiles_written();
+  run.ms_per_frame = MsSince(start, frames.size());
+  std::tie(run.mosaic, run.origin) = JoinTiles(folder, o.tile_width, o.tile_height);
+  return run;
+}
+
+cv::Mat AsMat(const core::Image& image) {
+  return cv::Mat(image.height, image.width, image.channels == 4 ? CV_8UC4 : CV_8UC3, const_cast<std::uint8_t*>(image.data.data()));
+}
+
+MosaicRun HomographyChainRun(const std::vector<core::Image>& frames, int first, const MosaicOptions& o) {
+  MosaicRun run;
+  run.method = "homography_chain";
+  const auto start = Clock::now();
+  const int w = frames[0].width, h = frames[0].height;
+  MatchingOptions m;
+  m.max_features = o.features;
+  std::vector<cv::Matx33d> to_mosaic(frames.size(), cv::Matx33d::eye());  // frame k → frame 0
+  for (size_t k = 1; k < frames.size(); ++k) {
+    const std::vector<Eigen::Vector2d> corners = DetectCorners(frames[k - 1], m);
+    const auto tracked = TrackPoints(frames[k - 1], frames[k], corners, m);
+    std::vector<cv::Point2f> from, to;
+    for (size_t i = 0; i < corners.size(); ++i) {
+      if (!tracked[i]) continue;
+      to.emplace_back(static_cast<float>(corners[i].x()), static_cast<float>(corners[i].y()));
+      from.emplace_back(static_cast<float>(tracked[i]->x()), static_cast<float>(tracked[i]->y()));
+    }
+    cv::Mat hk;
+    if (from.size() >= 8) hk = cv::findHomography(from, to, cv::RANSAC, 3.0);
+    if (hk.empty()) {  // keep the last motion
+      ++run.lost_pairs;
+      to_mosaic[k] = to_mosaic[k - 1] * (k >= 2 ? to_mosaic[k - 2].inv() * to_mosaic[k - 1] : cv::Matx33d::eye());
+      continue;
+    }
+    to_mosaic[k] = to_mosaic[k - 1] * cv::Matx33d(hk);
+  }
+  // The canvas: every warped frame corner.
+  double x0 = 0, y0 = 0, x1 = w, y1 = h;
+  const std::array<cv::Vec3d, 4> corners = {cv::Vec3d(0, 0, 1), cv::Vec3d(w, 0, 1), cv::Vec3d(w, h, 1), cv::Vec3d(0, h, 1)};
+  std::vector<std::array<double, 4>> boxes;
+  for (size_t k = 0; k < frames.size(); ++k) {
+    std::array<double, 4> box = {1e18, 1e18, -1e18, -1e18};
+    for (const cv::Vec3d& c : corners) {
+      const cv::Vec3d p = to_mosaic[k] * c;
+      if (!(p[2] > 1e-9)) {
+        box = {std::nan(""), 0, 0, 0};
+        break;
+      }
+      box[0] = std::min(box[0], p[0] / p[2]), box[1] = std::min(box[1], p[1] / p[2]);
+      box[2] = std::max(box[2], p[0] / p[2]), box[3] = std::max(box[3], p[1] / p[2]);
+    }
+    if (!std::isfinite(box[0]) || box[2] - box[0] > kMaxMosaicPx || box[3] - box[1] > kMaxMosaicPx) {
+      run.status = "diverged at frame " + std::to_string(first + static_cast<int>(k));
+      run.ms_per_frame = MsSince(start, frames.size());
+      return run;
+    }
+    boxes.push_back(box);
+    x0 = std::min(x0, box[0]), y0 = std::min(y0, box[1]), x1 = std::max(x1, box[2]), y1 = std::max(y1, box[3]);
+  }
+  if (x1 - x0 > kMaxMosaicPx || y1 - y0 > kMaxMosaicPx) {
+    run.status = "diverged: the mosaic would span " + std::to_string(static_cast<long>(x1 - x0)) + " px";
+    run.ms_per_frame = MsSince(start, frames.size());
+    return run;
+  }
+  run.origin = {static_cast<int>(std::floor(x0)), static_cast<int>(std::floor(y0))};
+  run.mosaic = core::Image::Make(static_cast<int>(std::ceil(x1)) - run.origin.x() + 1,
+                                 static_cast<int>(std::ceil(y1)) - run.origin.y() + 1, 4);
+  cv::Mat canvas = AsMat(run.mosaic);
+  const cv::Mat white(h, w, CV_8UC1, cv::Scalar(255));
+  for (size_t k = 0; k < frames.size(); ++k) {
+    // Each frame warped into its own box of the canvas, then laid over what is there.
+    const int bx = static_cast<int>(std::floor(boxes[k][0])) - run.origin.x();
+    const int by = static_cast<int>(std::floor(boxes[k][1])) - run.origin.y();
+    const int bw = std::min(canvas.cols - bx, static_cast<int>(std::ceil(boxes[k][2] - boxes[k][0])) + 2);
+    const int bh = std::min(canvas.rows - by, static_cast<int>(std::ceil(boxes[k][3] - boxes[k][1])) + 2);
+    const cv::Matx33d shift(1, 0, -(bx + run.origin.x()), 0, 1, -(by + run.origin.y()), 0, 0, 1);
+    cv::Mat warped, mask;
+    cv::warpPerspective(AsMat(frames[k]), warped, cv::Mat(shift * to_mosaic[k]), cv::Size(bw, bh), cv::INTER_LINEAR,
+                        cv::BORDER_CONSTANT);
+    cv::warpPerspective(white, mask, cv::Mat(shift * to_mosaic[k]), cv::Size(bw, bh), cv::INTER_NEAREST, cv::BORDER_CONSTANT);
+    cv::Mat roi = canvas(cv::Rect(bx, by, bw, bh));
+    cv::Mat rgba;
+    cv::cvtColor(warped, rgba, cv::COLOR_RGB2RGBA);
+    rgba.copyTo(roi, mask);
+    const cv::Vec3d c = to_mosaic[k] * cv::Vec3d((w - 1) / 2.0, (h - 1) / 2.0, 1.0);
+    run.frames.push_back(first + static_cast<int>(k));
+    run.centres.emplace_back(c[0] / c[2], c[1] / c[2]);
+  }
+  run.ms_per_frame = MsSince(start, frames.size());
+  return run;
+}
+
+MosaicRun OpenCvScansRun(const std::vector<core::Image>& frames, int first, const MosaicOptions& o) {
+  MosaicRun run;
+  run.method = "opencv_scans";
+  const auto start = Clock::now();
+  std::vector<core::Image> subset;
+  for (size_t k = 0; k < frames.size(); k += static_cast<size_t>(o.stitch_every)) {
+    subset.push_back(frames[k]);
+    run.frames.push_back(first + static_cast<int>(k));
+  }
+  run.mosaic = StitchScans(subset, &run.status);
+  run.ms_per_frame = MsSince(start, frames.size());
+  return run;
+}
+
+}  // namespace
+
+void MosaicOptions::Visit(core::FieldVisitor& v) {
+  v.Boolean("enabled", enabled);
+  v.Choice("methods", methods, kMethods);
+  v.Integer("features", features, 8, 100000);
+  v.Real("blend_px", blend_px, 0.0, 200.0);
+  v.Integer("tile_width", tile_width, 16, 16384);
+  v.Integer("tile_height", tile_height, 16, 16384);
+  v.Integer("first_frame", first_frame, 0, 1000000);
+  v.Integer("max_frames", max_frames, 0, 1000000);
+  v.Integer("stitch_every", stitch_every, 1, 1000);
+}
+
+std::vector<MosaicRun> MosaicSequence(const core::CameraRecording& rec, const MosaicOptions& o,
+                                      const std::filesystem::path& tile_folder) {
+  const std::vector<core::Image> frames = core::LoadFrames(rec, o.first_frame, o.max_frames);
+  std::vector<MosaicRun> runs;
+  if (frames.size() < 2) return runs;
+  const bool all = o.methods == "all";
+  if (all || o.methods == "crop_edge") runs.push_back(CropEdgeRun(frames, o.first_frame, o, tile_folder));
+  if (all || o.methods == "homography_chain") runs.push_back(HomographyChainRun(frames, o.first_frame, o));
+  if (all || o.methods == "opencv_scans") runs.push_back(OpenCvScansRun(frames, o.first_frame, o));
+  return runs;
+}
+
+}  // namespace grove::algos
