@@ -11,7 +11,6 @@
 
 #include "algos/features/matching.h"
 #include "algos/mosaic/crop_edge.h"
-#include "core/file_io.h"
 
 namespace grove::algos {
 namespace {

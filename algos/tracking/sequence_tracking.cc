@@ -9,7 +9,6 @@
 #include "algos/features/matching.h"
 #include "algos/recon/interest_points.h"
 #include "core/error.h"
-#include "core/file_io.h"
 #include "core/png.h"
 #include "core/rng.h"
 
