@@ -6,7 +6,6 @@
 #include <chrono>
 #include <cmath>
 
-#include "algos/mosaic/crop_edge.h"
 #include "algos/mosaic/sequence_mosaic.h"
 #include "core/rng.h"
 
@@ -44,18 +43,7 @@ std::vector<core::Image> Frames(int n) {
 
 double CropEdgeSeconds(const std::vector<core::Image>& frames) {
   const auto start = Clock::now();
-  TiledMosaic mosaic(640, 480);
-  Eigen::Vector2d at(159.5, 119.5);
-  Eigen::Vector2i placed(0, 0);
-  for (size_t k = 0; k < frames.size(); ++k) {
-    std::optional<Eigen::Vector2d> previous;
-    if (k > 0) at -= FrameShift(frames[k - 1], frames[k]).value_or(Eigen::Vector2d::Zero());
-    const Eigen::Vector2i origin(static_cast<int>(std::lround(at.x() - 159.5)), static_cast<int>(std::lround(at.y() - 119.5)));
-    if (k > 0) previous = Eigen::Vector2d(159.5, 119.5) + (placed - origin).cast<double>();
-    mosaic.Paste(frames[k], origin, CropAlpha(320, 240, previous, 8.0));
-    placed = origin;
-  }
-  benchmark::DoNotOptimize(mosaic.Whole());
+  benchmark::DoNotOptimize(CropEdgeMosaic(frames, 0, MosaicOptions{}, {}));  // tiles kept in memory
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 

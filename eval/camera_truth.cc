@@ -61,6 +61,7 @@ std::optional<Eigen::Vector3d> CameraTruth::PointAt(int frame, const Eigen::Vect
 
 std::optional<CameraTruth::Surface> CameraTruth::FrontSurfaceNear(int frame, const Eigen::Vector2d& pixel, int radius) {
   std::optional<Surface> best;
+  Eigen::Vector2d best_pixel;
   double best_z = 0.0;
   const Eigen::Vector3d centre = WorldFromCamera(frame).translation;
   const Eigen::Vector2d c = pixel.array().round();
@@ -68,9 +69,10 @@ std::optional<CameraTruth::Surface> CameraTruth::FrontSurfaceNear(int frame, con
     for (int du = -radius; du <= radius; ++du) {
       const Eigen::Vector2d at = c + Eigen::Vector2d(du, dv);
       const auto p = PointAt(frame, at);
-      if (p && (!best || (*p - centre).norm() < best_z)) best = Surface{*p, IdAt(frame, at)}, best_z = (*p - centre).norm();
+      if (p && (!best || (*p - centre).norm() < best_z)) best = Surface{*p, 0}, best_pixel = at, best_z = (*p - centre).norm();
     }
   }
+  if (best) best->id = IdAt(frame, best_pixel);
   return best;
 }
 

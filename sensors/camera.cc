@@ -555,15 +555,16 @@ struct CameraRenderer::Impl {
     g.glUniform1i(loc("u_shadow_map"), 1);
     g.glActiveTexture(GL_TEXTURE1);
     g.glBindTexture(GL_TEXTURE_2D, shadow_texture);
-    const Eigen::Matrix4f identity = Eigen::Matrix4f::Identity();
-    g.glUniformMatrix4fv(loc("u_model"), 1, GL_FALSE, identity.data());
+    int posed = -1;  // whose pose u_model holds: 0 the static grove, k occluder k
     triangles_drawn = 0;
     for (const DrawPart& p : parts) {
       if (!Visible(vp, p)) continue;
       triangles_drawn += p.indices / 3;
-      if (p.occluder != 0) {
-        const Eigen::Matrix4f model = ToFloat(scenes::OccluderPose(occluders[p.occluder - 1], time_s).ToMatrix());
+      if (p.occluder != posed) {
+        const Eigen::Matrix4f model = p.occluder == 0 ? Eigen::Matrix4f::Identity()
+                                                      : ToFloat(scenes::OccluderPose(occluders[p.occluder - 1], time_s).ToMatrix());
         g.glUniformMatrix4fv(loc("u_model"), 1, GL_FALSE, model.data());
+        posed = p.occluder;
       }
       float color[4] = {1, 1, 1, 1};
       GLuint texture = 0;
@@ -581,7 +582,6 @@ struct CameraRenderer::Impl {
       g.glUniform1i(loc("u_alpha_test"), p.material == scenes::Material::kLeaf);
       g.glUniform4fv(loc("u_color"), 1, color);
       DrawChunk(p);
-      if (p.occluder != 0) g.glUniformMatrix4fv(loc("u_model"), 1, GL_FALSE, identity.data());
     }
   }
 

@@ -24,12 +24,15 @@ double MsSince(Clock::time_point start, size_t frames) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count() / std::max<size_t>(frames, 1);
 }
 
-MosaicRun CropEdgeRun(const std::vector<core::Image>& frames, int first, const MosaicOptions& o,
-                      const std::filesystem::path& folder) {
+}  // namespace
+
+MosaicRun CropEdgeMosaic(const std::vector<core::Image>& frames, int first, const MosaicOptions& o,
+                         const std::filesystem::path& folder) {
   MosaicRun run;
   run.method = "crop_edge";
+  if (frames.empty()) return run;
   const auto start = Clock::now();
-  std::filesystem::create_directories(folder);
+  if (!folder.empty()) std::filesystem::create_directories(folder);
   TiledMosaic mosaic(o.tile_width, o.tile_height, folder);
   const int w = frames[0].width, h = frames[0].height;
   const Eigen::Vector2d centre((w - 1) / 2.0, (h - 1) / 2.0);
@@ -53,9 +56,11 @@ MosaicRun CropEdgeRun(const std::vector<core::Image>& frames, int first, const M
   mosaic.Finish();
   run.tiles = mosaic.tiles_written();
   run.ms_per_frame = MsSince(start, frames.size());
-  std::tie(run.mosaic, run.origin) = JoinTiles(folder, o.tile_width, o.tile_height);
+  std::tie(run.mosaic, run.origin) = mosaic.Whole();
   return run;
 }
+
+namespace {
 
 cv::Mat AsMat(const core::Image& image) {
   return cv::Mat(image.height, image.width, image.channels == 4 ? CV_8UC4 : CV_8UC3, const_cast<std::uint8_t*>(image.data.data()));
@@ -69,6 +74,7 @@ MosaicRun HomographyChainRun(const std::vector<core::Image>& frames, int first, 
   MatchingOptions m;
   m.max_features = o.features;
   std::vector<cv::Matx33d> to_mosaic(frames.size(), cv::Matx33d::eye());  // frame k → frame 0
+  cv::Matx33d step = cv::Matx33d::eye();  // frame k → frame k − 1, the last one measured
   for (size_t k = 1; k < frames.size(); ++k) {
     const std::vector<Eigen::Vector2d> corners = DetectCorners(frames[k - 1], m);
     const auto tracked = TrackPoints(frames[k - 1], frames[k], corners, m);
@@ -80,12 +86,12 @@ MosaicRun HomographyChainRun(const std::vector<core::Image>& frames, int first, 
     }
     cv::Mat hk;
     if (from.size() >= 8) hk = cv::findHomography(from, to, cv::RANSAC, 3.0);
-    if (hk.empty()) {  // keep the last motion
-      ++run.lost_pairs;
-      to_mosaic[k] = to_mosaic[k - 1] * (k >= 2 ? to_mosaic[k - 2].inv() * to_mosaic[k - 1] : cv::Matx33d::eye());
-      continue;
+    if (hk.empty()) {
+      ++run.lost_pairs;  // the last motion again
+    } else {
+      step = cv::Matx33d(hk);
     }
-    to_mosaic[k] = to_mosaic[k - 1] * cv::Matx33d(hk);
+    to_mosaic[k] = to_mosaic[k - 1] * step;
   }
   // The canvas: every warped frame corner.
   double x0 = 0, y0 = 0, x1 = w, y1 = h;
@@ -177,7 +183,7 @@ std::vector<MosaicRun> MosaicSequence(const core::CameraRecording& rec, const Mo
   std::vector<MosaicRun> runs;
   if (frames.size() < 2) return runs;
   const bool all = o.methods == "all";
-  if (all || o.methods == "crop_edge") runs.push_back(CropEdgeRun(frames, o.first_frame, o, tile_folder));
+  if (all || o.methods == "crop_edge") runs.push_back(CropEdgeMosaic(frames, o.first_frame, o, tile_folder));
   if (all || o.methods == "homography_chain") runs.push_back(HomographyChainRun(frames, o.first_frame, o));
   if (all || o.methods == "opencv_scans") runs.push_back(OpenCvScansRun(frames, o.first_frame, o));
   return runs;

@@ -45,6 +45,13 @@ struct MosaicRun {
 std::vector<MosaicRun> MosaicSequence(const core::CameraRecording& recording, const MosaicOptions& options,
                                       const std::filesystem::path& tile_folder);
 
+// The crop-edge method alone on decoded frames (Recording frame numbers from `first_frame`):
+// each frame's shift measured from the last (the last motion again where it cannot be), pasted
+// at the rounded accumulated offset with its crop alpha. Tiles go to `tile_folder`; with an empty
+// one the mosaic stays in memory.
+MosaicRun CropEdgeMosaic(const std::vector<core::Image>& frames, int first_frame, const MosaicOptions& options,
+                         const std::filesystem::path& tile_folder);
+
 // OpenCV's Stitcher (SCANS) on RGB8 frames: the panorama (RGBA, alpha from its mask), or the
 // failure in `status`.
 core::Image StitchScans(const std::vector<core::Image>& frames, std::string* status);

@@ -2,6 +2,7 @@
 // 320×240 window moved by known offsets, the crop edge on known centre pairs, and the tiles
 // joined back into the mosaic they were cut from.
 #include "algos/mosaic/crop_edge.h"
+#include "algos/mosaic/sequence_mosaic.h"
 
 #include <gtest/gtest.h>
 
@@ -48,39 +49,29 @@ core::Image Window(const core::Image& strip, int x0, int y0, int w, int h) {
 TEST(MosaicTest, A_PlanarStripTranslatedByKnownOffsetsIsMosaickedExactly) {
   core::Image strip = Strip(1400, 300);
   testing::ScratchDir dir;
-  TiledMosaic mosaic(640, 480, dir.path());
   std::vector<Eigen::Vector2i> offsets;
   for (int k = 0; k < 60; ++k) offsets.emplace_back(10 + 17 * k, 30 + static_cast<int>(std::lround(6 * std::sin(0.4 * k))));
-  std::vector<Eigen::Vector2d> true_centres, centres;
-  Eigen::Vector2d at(159.5, 119.5);
-  Eigen::Vector2i placed(0, 0);
   std::vector<core::Image> frames;
   for (const auto& o : offsets) frames.push_back(Window(strip, o.x(), o.y(), 320, 240));
+  const MosaicRun run = CropEdgeMosaic(frames, 0, MosaicOptions{}, dir.path());
+  ASSERT_EQ(run.centres.size(), frames.size());
+  EXPECT_EQ(run.lost_pairs, 0);
+  std::vector<Eigen::Vector2d> true_centres;
   double worst_shift = 0.0;
   for (size_t k = 0; k < frames.size(); ++k) {
-    std::optional<Eigen::Vector2d> previous;
-    if (k > 0) {
-      const auto shift = FrameShift(frames[k - 1], frames[k]);
-      ASSERT_TRUE(shift) << k;
-      const Eigen::Vector2d truth = -(offsets[k] - offsets[k - 1]).cast<double>();
-      worst_shift = std::max(worst_shift, (*shift - truth).norm());
-      at -= *shift;
-    }
-    const Eigen::Vector2i origin(static_cast<int>(std::lround(at.x() - 159.5)), static_cast<int>(std::lround(at.y() - 119.5)));
-    if (k > 0) previous = Eigen::Vector2d(159.5, 119.5) + (placed - origin).cast<double>();
-    mosaic.Paste(frames[k], origin, CropAlpha(320, 240, previous, 8.0));
-    placed = origin;
-    centres.push_back(at);
     true_centres.push_back((offsets[k] - offsets[0]).cast<double>() + Eigen::Vector2d(159.5, 119.5));
+    if (k > 0) {
+      const Eigen::Vector2d moved = run.centres[k] - run.centres[k - 1];
+      worst_shift = std::max(worst_shift, (moved - (offsets[k] - offsets[k - 1]).cast<double>()).norm());
+    }
   }
   EXPECT_LT(worst_shift, 0.1);
   eval::TrueImagePath path;
   path.centres = true_centres;
   for (size_t k = 0; k < offsets.size(); ++k) path.travel_m.push_back(0.01 * k);
-  const eval::MosaicScore score = eval::ScoreMosaicPath(centres, path, 460.0);
+  const eval::MosaicScore score = eval::ScoreMosaicPath(run.centres, path, 460.0);
   EXPECT_LT(score.path_error_px, 0.5);
-  mosaic.Finish();
-  EXPECT_GT(mosaic.tiles_written(), 1);
+  EXPECT_GT(run.tiles, 1);
   // The joined mosaic against the strip where it was placed.
   const auto [image, origin] = JoinTiles(dir.path(), 640, 480);
   core::Image truth = core::Image::Make(image.width, image.height, 4), seen = truth;
