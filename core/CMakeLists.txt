@@ -8,6 +8,7 @@ add_library(grove_core
   geodesy.cc
   hull.cc
   nmea.cc
+  panorama.cc
   parallel.cc
   plucker.cc
   ply.cc

@@ -4,8 +4,11 @@ add_library(grove_eval
   mosaic_score.cc
   detection_score.cc
   image_similarity.cc
+  panorama_score.cc
   recon_score.cc
   tracking_score.cc
   volumetry_score.cc
 )
-target_link_libraries(grove_eval PUBLIC grove_core)
+# OpenCV only for registering a mosaic onto the true panorama (panorama_score.cc).
+target_link_libraries(grove_eval PUBLIC grove_core PRIVATE opencv_core opencv_imgproc)
+target_include_directories(grove_eval PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -158,6 +158,23 @@ void WriteMetrics(const MetricsSections& sections, const std::filesystem::path& 
         m["drift_px_per_10m"] = s.drift_px_per_10m;
         m["vertical_deviation_px_per_10m"] = s.vertical_deviation_px_per_10m;
       }
+      if (s.seam_discord >= 0.0) m["seam_discord"] = s.seam_discord;
+      if (method == "crop_edge_gps") m["level_deg"] = s.level_deg;
+      if (s.panorama) {
+        const PanoramaScore& p = *s.panorama;
+        m["registration"] = p.status;
+        if (p.status == "ok") {
+          m["ssim"] = p.ssim;
+          m["psnr_db"] = p.psnr_db;
+          m["registration_landmarks"] = p.landmarks;
+          m["registration_residual_px"] = p.residual_px;
+          m["registration_scale"] = p.scale;
+          m["registration_aspect"] = p.aspect;
+          m["registration_rotation_deg"] = p.rotation_deg;
+          m["registration_shear_deg"] = p.shear_deg;
+          m["canopy_compared"] = p.canopy_compared;
+        }
+      }
       if (method == "crop_edge") m["tiles"] = s.tiles;
       mosaic[method] = m;
     }

@@ -1,5 +1,7 @@
 #include "eval/mosaic_score.h"
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 
 #include "core/ids.h"
@@ -56,21 +58,22 @@ TrueImagePath TrueImagePathOf(CameraTruth& truth, const std::vector<int>& frames
   return path;
 }
 
-MosaicScore ScoreMosaicPath(const std::vector<Eigen::Vector2d>& centres, const TrueImagePath& path, double fx) {
+MosaicScore ScoreMosaicPath(const std::vector<Eigen::Vector2d>& centres, const TrueImagePath& path, double fx,
+                            double level_rad) {
   MosaicScore s;
   s.frames = static_cast<int>(path.centres.size());
   if (centres.size() != path.centres.size() || centres.empty()) return s;
   s.has_path = true;
-  const Eigen::Vector2d shift = path.centres[0] - centres[0];
+  const Eigen::Matrix2d unturn = Eigen::Rotation2Dd(level_rad).toRotationMatrix();
   std::vector<double> vertical_error, vertical;
   double sum = 0.0;
   for (size_t k = 0; k < centres.size(); ++k) {
-    const Eigen::Vector2d est = centres[k] + shift;
+    const Eigen::Vector2d est = path.centres[0] + unturn * (centres[k] - centres[0]);
     const double e = (est - path.centres[k]).norm();
     sum += e;
     s.final_path_error_px = e;
     vertical_error.push_back(est.y() - path.centres[k].y());
-    vertical.push_back(est.y() - path.centres[0].y());
+    vertical.push_back(centres[k].y() - centres[0].y());
   }
   s.path_error_px = sum / static_cast<double>(centres.size());
   s.path_error_m = fx > 0.0 ? s.path_error_px * path.depth_m / fx : 0.0;

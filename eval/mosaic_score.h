@@ -7,8 +7,11 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "eval/panorama_score.h"
 
 namespace grove::eval {
 
@@ -34,10 +37,16 @@ struct MosaicScore {
   double drift_px_per_10m = 0.0;     // slope of the vertical error against the travel, × 10 m
   double vertical_deviation_px_per_10m = 0.0;  // slope of the estimated path's own y
   int tiles = 0;
+  double seam_discord = -1.0;  // the method's own (algos::MosaicRun); negative: not known
+  double level_deg = 0.0;      // crop_edge_gps: the roll it took out
+  std::optional<PanoramaScore> panorama;  // against truth/panorama.*, when the run has one
 };
 
 // `centres` (one per frame of `path`, in mosaic pixels; empty when the method gives none) are
-// compared after moving the first onto the true path's first.
-MosaicScore ScoreMosaicPath(const std::vector<Eigen::Vector2d>& centres, const TrueImagePath& path, double fx);
+// compared after moving the first onto the true path's first. A mosaic levelled by `level_rad`
+// (frames and path turned by −level_rad, crop_edge_gps) is turned back for the comparison; its
+// vertical deviation is its own, level one.
+MosaicScore ScoreMosaicPath(const std::vector<Eigen::Vector2d>& centres, const TrueImagePath& path, double fx,
+                            double level_rad = 0.0);
 
 }  // namespace grove::eval

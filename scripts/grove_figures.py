@@ -58,11 +58,15 @@ FAMILIES = (("error", "recon.{}.median_error_m", "median 3D error (m; < 1 µm dr
             ("fruit_recall_colour", "detection.colour.fruit_recall.{}", "fruit recall, by colour", False),
             ("mosaic_path_error", "mosaic.{}.path_error_px", "mean camera-path error (px)", False),
             ("mosaic_drift", "mosaic.{}.drift_px_per_10m", "vertical drift against the truth (px per 10 m)", False),
+            ("mosaic_deviation", "mosaic.{}.vertical_deviation_px_per_10m", "the mosaic's own vertical deviation (px per 10 m)", False),
+            ("mosaic_ssim", "mosaic.{}.ssim", "SSIM against the true panorama (canopy)", False),
+            ("mosaic_psnr", "mosaic.{}.psnr_db", "PSNR against the true panorama (dB, canopy)", False),
+            ("mosaic_seam_discord", "mosaic.{}.seam_discord", "grey-level discord along the seams", False),
             ("fruit_precision", (("leaf patches by shape", "detection.fruit_precision"),
                                  ("by colour", "detection.colour.fruit_precision")), "fruit precision", False))
 VOLUME_METHODS = ("delaunay", "convex_hull", "alpha_shape")
-MOSAIC_METHODS = ("crop_edge", "homography_chain", "opencv_scans")
-LABELS.update({"crop_edge": "crop edge (ch. 7)", "homography_chain": "homography chain",
+MOSAIC_METHODS = ("crop_edge", "crop_edge_gps", "homography_chain", "opencv_scans")
+LABELS.update({"crop_edge": "crop edge (ch. 7)", "crop_edge_gps": "crop edge, levelled by GPS", "homography_chain": "homography chain",
                "opencv_scans": "OpenCV Stitcher (SCANS)"})
 LABELS.update({"delaunay": "Delaunay tetrahedra (A-19)", "convex_hull": "convex hull", "alpha_shape": "alpha shape",
                "lk": "Lucas–Kanade", "active_mesh": "active mesh", "active_tree": "multilayered active tree", "ripe": "ripe", "unripe": "unripe (green)"})
@@ -262,16 +266,44 @@ def tracking_figures(folder, out_dir):
         save(fig, out_dir, "tracking_lifetimes")
 
 
+def mosaic_note(score):
+    parts = []
+    if "path_error_px" in score:
+        parts.append(f"path error {score['path_error_px']:.1f} px")
+    if "ssim" in score:
+        parts.append(f"SSIM {score['ssim']:.3f}, PSNR {score['psnr_db']:.1f} dB")
+    elif score.get("registration", "ok") != "ok":
+        parts.append(score["registration"])
+    if "seam_discord" in score:
+        parts.append(f"seam discord {score['seam_discord']:.1f}")
+    return " — " + "; ".join(parts) if parts else ""
+
+
 def mosaic_figures(folder, out_dir, metrics):
-    """The mosaics one above the other (Fig 7-9) and each method's path against the true one (Fig 7-8)."""
+    """The true panorama above each method's mosaic registered onto it (Fig 7-9), the mosaics as
+    made, and each method's path against the true one (Fig 7-8)."""
+    truth = os.path.join(folder, "truth", "panorama.png")
+    registered = [m for m in MOSAIC_METHODS if os.path.exists(os.path.join(folder, "mosaic", "registered", m + ".png"))]
+    if os.path.exists(truth):
+        rows = [("true panorama (pushbroom along the path)", truth)]
+        rows += [(LABELS.get(m, m) + mosaic_note(metrics.get(m, {})), os.path.join(folder, "mosaic", "registered", m + ".png"))
+                 for m in registered]
+        rows += [(LABELS.get(m, m) + mosaic_note(metrics.get(m, {})), None)
+                 for m in MOSAIC_METHODS if m in metrics and m not in registered]
+        fig, axes = plt.subplots(len(rows), 1, figsize=(11, 2.0 * len(rows)), squeeze=False)
+        for ax, (title, image) in zip(axes[:, 0], rows):
+            if image:
+                ax.imshow(plt.imread(image))
+            ax.set_title(title, fontsize=9)
+            ax.set_xticks([]), ax.set_yticks([])
+        fig.tight_layout()
+        save(fig, out_dir, "mosaics_on_truth")
     shown = [m for m in MOSAIC_METHODS if os.path.exists(os.path.join(folder, "mosaic", m + ".png"))]
     if shown:
         fig, axes = plt.subplots(len(shown), 1, figsize=(11, 2.4 * len(shown)), squeeze=False)
         for ax, m in zip(axes[:, 0], shown):
             ax.imshow(plt.imread(os.path.join(folder, "mosaic", m + ".png")))
-            score = metrics.get(m, {})
-            note = f" — path error {score['path_error_px']:.1f} px" if "path_error_px" in score else ""
-            ax.set_title(LABELS.get(m, m) + note, fontsize=9)
+            ax.set_title(LABELS.get(m, m) + mosaic_note(metrics.get(m, {})), fontsize=9)
             ax.set_xticks([]), ax.set_yticks([])
         fig.tight_layout()
         save(fig, out_dir, "mosaics")

@@ -3,6 +3,8 @@
 #include "sensors/gl_api.h"  // before any other GL header: it asks for the prototypes
 #include <GL/osmesa.h>
 
+#include <Eigen/QR>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -29,6 +31,8 @@ uniform mat4 u_model;  // world_from_rest of a swaying occluder; the identity fo
 uniform mat4 u_view_proj;
 uniform mat4 u_view;
 uniform mat4 u_light_view_proj;
+uniform int u_pushbroom;  // 1: clip x replaced by u_push_x's map of view x (then times w)
+uniform vec2 u_push_x;
 out vec3 v_normal;
 out vec2 v_uv;
 out vec4 v_light;
@@ -36,8 +40,10 @@ out float v_depth;
 flat out uint v_id;
 void main() {
   vec4 world = u_model * vec4(a_position, 1.0);
+  vec4 view = u_view * world;
   gl_Position = u_view_proj * world;
-  v_depth = (u_view * world).z;
+  if (u_pushbroom != 0) gl_Position.x = (u_push_x.x * view.x + u_push_x.y) * gl_Position.w;
+  v_depth = view.z;
   v_light = u_light_view_proj * world;
   v_normal = mat3(u_model) * a_normal;
   v_uv = a_uv;
@@ -127,7 +133,45 @@ struct DrawPart {
   Eigen::Vector3f lo, hi;  // bounding box (of every pose, for an occluder)
   scenes::Material material;
   int occluder = 0;  // 1-based into the grove's occluders; 0: static
+  enum Views : std::uint8_t { kEveryView, kNotPushbroom, kPushbroomOnly } views = kEveryView;
 };
+
+constexpr float kPushbroomGroundCell_m = 0.1f;
+
+// A flat mesh's bounding rectangle (x, y) as a grid of `cell`-sized squares at its height, with
+// its (affine) texture coordinates, normal and id.
+scenes::Mesh Tessellate(const scenes::Mesh& flat, float cell) {
+  Eigen::Vector3f lo = flat.positions[0], hi = lo;
+  for (const auto& p : flat.positions) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  // uv = A · (x, y, 1), exact for the rectangle's affine texture map.
+  Eigen::MatrixXd xy(flat.VertexCount(), 3), uv(flat.VertexCount(), 2);
+  for (size_t i = 0; i < flat.VertexCount(); ++i) {
+    xy.row(i) << flat.positions[i].x(), flat.positions[i].y(), 1.0;
+    if (!flat.uvs.empty()) uv.row(i) << flat.uvs[i].x(), flat.uvs[i].y();
+  }
+  const Eigen::MatrixXd a = flat.uvs.empty() ? Eigen::MatrixXd::Zero(3, 2) : Eigen::MatrixXd(xy.colPivHouseholderQr().solve(uv));
+  const int nx = std::max(1, static_cast<int>(std::ceil((hi.x() - lo.x()) / cell)));
+  const int ny = std::max(1, static_cast<int>(std::ceil((hi.y() - lo.y()) / cell)));
+  scenes::Mesh grid;
+  for (int j = 0; j <= ny; ++j) {
+    for (int i = 0; i <= nx; ++i) {
+      const float x = lo.x() + (hi.x() - lo.x()) * i / nx, y = lo.y() + (hi.y() - lo.y()) * j / ny;
+      grid.positions.emplace_back(x, y, lo.z());
+      grid.normals.push_back(flat.normals[0]);
+      const Eigen::Vector2d t = (Eigen::RowVector3d(x, y, 1.0) * a).transpose();
+      if (!flat.uvs.empty()) grid.uvs.push_back(t.cast<float>());
+      grid.ids.push_back(flat.ids[0]);
+    }
+  }
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      const std::uint32_t v = static_cast<std::uint32_t>(j * (nx + 1) + i), up = v + nx + 1;
+      grid.triangles.push_back({v, v + 1, up + 1});
+      grid.triangles.push_back({v, up + 1, up});
+    }
+  }
+  return grid;
+}
 
 constexpr float kChunkSize_m = 1.0f;  // grid cell that groups a part's triangles for culling
 
@@ -220,7 +264,14 @@ struct CameraRenderer::Impl {
   gl::Api g;
   GLuint scene_program = 0, shadow_program = 0, raw_program = 0;
   GLuint leaf_texture = 0, ground_texture = 0, shadow_texture = 0;
-  GLuint fbo = 0, color_tex = 0, id_tex = 0, depth_tex = 0, zbuffer = 0, shadow_fbo = 0;
+  GLuint shadow_fbo = 0;
+  // A framebuffer: colour, id and depth attachments and a z-buffer.
+  struct Target {
+    GLuint fbo = 0, color_tex = 0, id_tex = 0, depth_tex = 0, zbuffer = 0;
+    int w = 0, h = 0;
+  };
+  Target frame_target;  // rw × rh, the perspective frames'
+  Target ortho_target;  // made on the first orthographic strip
   std::vector<DrawPart> parts;
   std::vector<scenes::OccluderTruth> occluders;
   size_t triangles_drawn = 0;
@@ -288,7 +339,7 @@ struct CameraRenderer::Impl {
     return t;
   }
 
-  GLuint Target(GLint internal, GLenum format, GLenum type, int w, int h) {
+  GLuint Target2D(GLint internal, GLenum format, GLenum type, int w, int h) {
     GLuint t = 0;
     g.glGenTextures(1, &t);
     g.glBindTexture(GL_TEXTURE_2D, t);
@@ -300,8 +351,21 @@ struct CameraRenderer::Impl {
 
   void Upload(const scenes::Grove& grove) {
     for (const scenes::Part& part : grove.parts) {
-      const scenes::Mesh& m = part.mesh;
-      if (m.TriangleCount() == 0) continue;
+      if (part.mesh.TriangleCount() == 0) continue;
+      if (part.material != scenes::Material::kGround) {
+        UploadPart(grove, part, part.mesh, DrawPart::kEveryView);
+        continue;
+      }
+      // The ground's few large triangles for the frames; a fine grid of it for the pushbroom,
+      // whose map from the view is not projective and bends only small triangles little.
+      UploadPart(grove, part, part.mesh, DrawPart::kNotPushbroom);
+      UploadPart(grove, part, Tessellate(part.mesh, kPushbroomGroundCell_m), DrawPart::kPushbroomOnly);
+    }
+    g.glBindVertexArray(0);
+  }
+
+  void UploadPart(const scenes::Grove& grove, const scenes::Part& part, const scenes::Mesh& m, DrawPart::Views views) {
+    {
       std::vector<Vertex> vertices(m.VertexCount());
       for (size_t i = 0; i < m.VertexCount(); ++i) {
         Vertex& v = vertices[i];
@@ -335,6 +399,7 @@ struct CameraRenderer::Impl {
       for (size_t k = 0; k < keyed.size();) {
         DrawPart d;
         d.vao = vao;
+        d.views = views;
         d.material = part.material;
         d.first = static_cast<GLsizei>(indices.size());
         d.lo = d.hi = m.positions[m.triangles[keyed[k].triangle][0]];
@@ -368,7 +433,6 @@ struct CameraRenderer::Impl {
       g.glVertexAttribIPointer(3, 1, GL_UNSIGNED_INT, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, id)));
       for (GLuint a = 0; a < 4; ++a) g.glEnableVertexAttribArray(a);
     }
-    g.glBindVertexArray(0);
   }
 
   void DrawChunk(const DrawPart& p) const {
@@ -409,7 +473,7 @@ struct CameraRenderer::Impl {
     light_view_proj = ToFloat(ortho * view);
     if (!shadows) return;
     const int size = options.shadow_map_size;
-    shadow_texture = Target(GL_DEPTH_COMPONENT24, GL_DEPTH_COMPONENT, GL_FLOAT, size, size);
+    shadow_texture = Target2D(GL_DEPTH_COMPONENT24, GL_DEPTH_COMPONENT, GL_FLOAT, size, size);
     g.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     g.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     g.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
@@ -485,33 +549,28 @@ struct CameraRenderer::Impl {
     }
   }
 
-  void MakeFramebuffer() {
-    color_tex = Target(GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, rw, rh);
-    id_tex = Target(GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, rw, rh);
-    depth_tex = Target(GL_R32F, GL_RED, GL_FLOAT, rw, rh);
-    zbuffer = Target(GL_DEPTH_COMPONENT24, GL_DEPTH_COMPONENT, GL_FLOAT, rw, rh);
-    g.glGenFramebuffers(1, &fbo);
-    g.glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-    g.glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, color_tex, 0);
-    g.glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, id_tex, 0);
-    g.glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT2, GL_TEXTURE_2D, depth_tex, 0);
-    g.glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, zbuffer, 0);
+  Target MakeTarget(int w, int h) {
+    Target t;
+    t.w = w, t.h = h;
+    t.color_tex = Target2D(GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, w, h);
+    t.id_tex = Target2D(GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, w, h);
+    t.depth_tex = Target2D(GL_R32F, GL_RED, GL_FLOAT, w, h);
+    t.zbuffer = Target2D(GL_DEPTH_COMPONENT24, GL_DEPTH_COMPONENT, GL_FLOAT, w, h);
+    g.glGenFramebuffers(1, &t.fbo);
+    g.glBindFramebuffer(GL_FRAMEBUFFER, t.fbo);
+    g.glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, t.color_tex, 0);
+    g.glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, t.id_tex, 0);
+    g.glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT2, GL_TEXTURE_2D, t.depth_tex, 0);
+    g.glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, t.zbuffer, 0);
     const GLenum buffers[3] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2};
     g.glDrawBuffers(3, buffers);
     if (g.glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
       throw core::RuntimeError("camera: framebuffer incomplete");
     }
-    color.resize(static_cast<size_t>(rw) * rh * 4);
-    ids.resize(static_cast<size_t>(rw) * rh);
-    depth.resize(static_cast<size_t>(rw) * rh);
+    return t;
   }
 
-  // World → clip for the render target, and the frustum test on a part's box.
-  Eigen::Matrix4d ViewProj(const core::Rigid3d& world_from_camera, Eigen::Matrix4d* view) const {
-    *view = world_from_camera.Inverse().ToMatrix();
-    return Projection(rfx, rfy, rcx, rcy, rskew, rw, rh, options.near_m, options.far_m) * *view;
-  }
-
+  // The frustum test on a part's box.
   static bool Visible(const Eigen::Matrix4f& vp, const DrawPart& p) {
     // Outside when all 8 corners lie beyond one clip plane.
     for (int plane = 0; plane < 6; ++plane) {
@@ -528,13 +587,22 @@ struct CameraRenderer::Impl {
     return true;
   }
 
-  // Draws the scene into the framebuffer for one camera pose, the occluders posed at `time_s`.
-  void Draw(const core::Rigid3d& world_from_camera, double time_s) {
-    Eigen::Matrix4d view;
-    const Eigen::Matrix4f vp = ToFloat(ViewProj(world_from_camera, &view));
+  // A pushbroom's x: NDC x = scale · (view x) + offset; culled on `cull`, clip space whose x is
+  // that and whose other axes never cull.
+  struct Pushbroom {
+    float scale = 0.0f, offset = 0.0f;
+    Eigen::Matrix4f cull;
+  };
+
+  // Draws the scene into `target` through world → clip `proj`·`view` (view: world → camera), the
+  // occluders posed at `time_s`, or left out; with `pushbroom`, its x instead, and no ground.
+  void Draw(const Eigen::Matrix4d& proj, const Eigen::Matrix4d& view, const Target& target, double time_s,
+            bool with_occluders = true, const Pushbroom* pushbroom = nullptr) {
+    const Eigen::Matrix4f vp = ToFloat(proj * view);
+    const Eigen::Matrix4f& cull = pushbroom ? pushbroom->cull : vp;
     const Eigen::Matrix4f view_f = ToFloat(view);
-    g.glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-    g.glViewport(0, 0, rw, rh);
+    g.glBindFramebuffer(GL_FRAMEBUFFER, target.fbo);
+    g.glViewport(0, 0, target.w, target.h);
     const float one = 1.0f, zero_f[4] = {0, 0, 0, 0};
     const GLuint zero_u[4] = {0, 0, 0, 0};
     g.glClearBufferfv(GL_COLOR, 0, kSky);
@@ -548,6 +616,8 @@ struct CameraRenderer::Impl {
     g.glUniformMatrix4fv(loc("u_view_proj"), 1, GL_FALSE, vp.data());
     g.glUniformMatrix4fv(loc("u_view"), 1, GL_FALSE, view_f.data());
     g.glUniformMatrix4fv(loc("u_light_view_proj"), 1, GL_FALSE, light_view_proj.data());
+    g.glUniform1i(loc("u_pushbroom"), pushbroom ? 1 : 0);
+    if (pushbroom) g.glUniform2f(loc("u_push_x"), pushbroom->scale, pushbroom->offset);
     g.glUniform3fv(loc("u_sun"), 1, sun.data());
     g.glUniform1f(loc("u_ambient"), kAmbient);
     g.glUniform1i(loc("u_shadows"), shadows ? 1 : 0);
@@ -558,7 +628,8 @@ struct CameraRenderer::Impl {
     int posed = -1;  // whose pose u_model holds: 0 the static grove, k occluder k
     triangles_drawn = 0;
     for (const DrawPart& p : parts) {
-      if (!Visible(vp, p)) continue;
+      if (p.views == (pushbroom ? DrawPart::kNotPushbroom : DrawPart::kPushbroomOnly)) continue;
+      if ((p.occluder != 0 && !with_occluders) || !Visible(cull, p)) continue;
       triangles_drawn += p.indices / 3;
       if (p.occluder != posed) {
         const Eigen::Matrix4f model = p.occluder == 0 ? Eigen::Matrix4f::Identity()
@@ -585,15 +656,25 @@ struct CameraRenderer::Impl {
     }
   }
 
-  void ReadBack(bool with_truth) {
+  // The target just drawn into color, ids and depth (w·h each, row 0 the image's top).
+  void ReadBack(const Target& t, bool with_truth) {
+    const size_t n = static_cast<size_t>(t.w) * t.h;
+    color.resize(n * 4);
     g.glPixelStorei(GL_PACK_ALIGNMENT, 1);
     g.glReadBuffer(GL_COLOR_ATTACHMENT0);
-    g.glReadPixels(0, 0, rw, rh, GL_RGBA, GL_UNSIGNED_BYTE, color.data());
+    g.glReadPixels(0, 0, t.w, t.h, GL_RGBA, GL_UNSIGNED_BYTE, color.data());
     if (!with_truth) return;
+    ids.resize(n);
+    depth.resize(n);
     g.glReadBuffer(GL_COLOR_ATTACHMENT1);
-    g.glReadPixels(0, 0, rw, rh, GL_RED_INTEGER, GL_UNSIGNED_INT, ids.data());
+    g.glReadPixels(0, 0, t.w, t.h, GL_RED_INTEGER, GL_UNSIGNED_INT, ids.data());
     g.glReadBuffer(GL_COLOR_ATTACHMENT2);
-    g.glReadPixels(0, 0, rw, rh, GL_RED, GL_FLOAT, depth.data());
+    g.glReadPixels(0, 0, t.w, t.h, GL_RED, GL_FLOAT, depth.data());
+  }
+
+  // A frame pose's view and the perspective projection of the render target.
+  Eigen::Matrix4d FrameProjection() const {
+    return Projection(rfx, rfy, rcx, rcy, rskew, rw, rh, options.near_m, options.far_m);
   }
 };
 
@@ -625,7 +706,7 @@ CameraRenderer::CameraRenderer(const scenes::Grove& grove, const CameraOptions& 
   m.Upload(grove);
   m.PrepareShadows(grove);
   m.PlanTarget();
-  m.MakeFramebuffer();
+  m.frame_target = m.MakeTarget(m.rw, m.rh);
   if (m.g.glGetError() != GL_NO_ERROR) throw core::RuntimeError("camera: OpenGL reported an error while setting up");
 }
 
@@ -653,14 +734,14 @@ CameraFrame CameraRenderer::Render(const core::Rigid3d& world_from_camera, std::
   if (blur) {
     blurred.assign(rpixels * 4, 0.0f);
     for (const core::Rigid3d& pose : exposure_poses) {
-      m.Draw(pose, time_s);
-      m.ReadBack(false);
+      m.Draw(m.FrameProjection(), pose.Inverse().ToMatrix(), m.frame_target, time_s);
+      m.ReadBack(m.frame_target, false);
       for (size_t i = 0; i < rpixels * 4; ++i) blurred[i] += m.color[i];
     }
     for (float& v : blurred) v /= static_cast<float>(exposure_poses.size());
   }
-  m.Draw(world_from_camera, time_s);
-  m.ReadBack(true);
+  m.Draw(m.FrameProjection(), world_from_camera.Inverse().ToMatrix(), m.frame_target, time_s);
+  m.ReadBack(m.frame_target, true);
   const auto source = [&](size_t index4) -> float { return blur ? blurred[index4] : m.color[index4]; };
 
   CameraFrame frame;
@@ -724,11 +805,64 @@ CameraFrame CameraRenderer::Render(const core::Rigid3d& world_from_camera, std::
   return frame;
 }
 
+CameraFrame CameraRenderer::RenderPanorama(const core::PanoramaView& view) {
+  Impl& m = *impl_;
+  GLint max_size = 4096;
+  m.g.glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
+  const int strip = std::min<int>(max_size, 4096);
+  if (view.height > strip) {
+    throw core::RuntimeError("camera: a panorama may be at most " + std::to_string(strip) + " px high");
+  }
+  const int sw = std::min(view.width, strip);
+  if (m.ortho_target.w != sw || m.ortho_target.h != view.height) m.ortho_target = m.MakeTarget(sw, view.height);
+  CameraFrame frame;
+  frame.rgb = core::Image::Make(view.width, view.height, 3);
+  frame.depth_m.assign(static_cast<size_t>(view.width) * view.height, 0.0f);
+  frame.ids.assign(frame.depth_m.size(), 0);
+  const Eigen::Matrix4d world_to_view = view.world_from_view.Inverse().ToMatrix();
+  const double s = view.px_per_m, n = m.options.near_m, f = m.options.far_m, h = view.height;
+  for (int c0 = 0; c0 < view.width; c0 += sw) {
+    // The strip's columns [c0, c0 + sw): NDC x = 2 (x − xa)/(xb − xa) − 1; row 0 (NDC y = −1) the top.
+    const double xa = view.x0_m + c0 / s, xb = view.x0_m + (c0 + sw) / s;
+    Eigen::Matrix4d proj = Eigen::Matrix4d::Zero();
+    proj(0, 0) = 2.0 / (xb - xa), proj(0, 3) = -(xb + xa) / (xb - xa);
+    Impl::Pushbroom push;
+    if (view.pushbroom()) {  // NDC y = 2 s (y d / z − y0)/h − 1, perspective depth
+      proj(1, 1) = 2.0 * s * view.depth_m / h, proj(1, 2) = -(2.0 * s * view.y0_m + h) / h;
+      proj(2, 2) = (f + n) / (f - n), proj(2, 3) = -2.0 * f * n / (f - n);
+      proj(3, 2) = 1.0;
+      push.scale = static_cast<float>(proj(0, 0)), push.offset = static_cast<float>(proj(0, 3));
+      Eigen::Matrix4d cull = Eigen::Matrix4d::Zero();
+      cull.row(0) = proj.row(0);
+      cull(3, 3) = 1.0;
+      push.cull = ToFloat(cull * world_to_view);
+    } else {  // NDC y = 2 s (y − y0)/h − 1, depth linear
+      proj(1, 1) = 2.0 * s / h, proj(1, 3) = -(2.0 * s * view.y0_m + h) / h;
+      proj(2, 2) = 2.0 / (f - n), proj(2, 3) = -(f + n) / (f - n);
+      proj(3, 3) = 1.0;
+    }
+    m.Draw(proj, world_to_view, m.ortho_target, 0.0, false, view.pushbroom() ? &push : nullptr);
+    m.ReadBack(m.ortho_target, true);
+    const int cols = std::min(sw, view.width - c0);
+    for (int v = 0; v < view.height; ++v) {
+      for (int u = 0; u < cols; ++u) {
+        const size_t from = static_cast<size_t>(v) * sw + u, to = static_cast<size_t>(v) * view.width + c0 + u;
+        for (int c = 0; c < 3; ++c) {
+          const double level = m.options.exposure_gain * m.color[4 * from + c];
+          frame.rgb.data[3 * to + c] = static_cast<std::uint8_t>(std::clamp(std::lround(level), 0L, 255L));
+        }
+        frame.depth_m[to] = m.depth[from];
+        frame.ids[to] = m.ids[from];
+      }
+    }
+  }
+  return frame;
+}
+
 size_t CameraRenderer::RenderRaw(const core::Rigid3d& world_from_camera) {
   Impl& m = *impl_;
-  Eigen::Matrix4d view;
-  const Eigen::Matrix4f vp = ToFloat(m.ViewProj(world_from_camera, &view));
-  m.g.glBindFramebuffer(GL_FRAMEBUFFER, m.fbo);
+  const Eigen::Matrix4f vp = ToFloat(m.FrameProjection() * world_from_camera.Inverse().ToMatrix());
+  m.g.glBindFramebuffer(GL_FRAMEBUFFER, m.frame_target.fbo);
   m.g.glViewport(0, 0, m.rw, m.rh);
   const float one = 1.0f;
   m.g.glClearBufferfv(GL_COLOR, 0, kSky);
@@ -738,11 +872,11 @@ size_t CameraRenderer::RenderRaw(const core::Rigid3d& world_from_camera) {
   m.g.glUniformMatrix4fv(m.g.glGetUniformLocation(m.raw_program, "u_light_view_proj"), 1, GL_FALSE, vp.data());
   m.triangles_drawn = 0;
   for (const DrawPart& p : m.parts) {
-    if (!Impl::Visible(vp, p)) continue;
+    if (p.views == DrawPart::kPushbroomOnly || !Impl::Visible(vp, p)) continue;
     m.DrawChunk(p);
     m.triangles_drawn += p.indices / 3;
   }
-  m.ReadBack(false);
+  m.ReadBack(m.frame_target, false);
   return m.triangles_drawn;
 }
 

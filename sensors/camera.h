@@ -11,6 +11,7 @@
 
 #include "core/camera_model.h"
 #include "core/config.h"
+#include "core/panorama.h"
 #include "core/png.h"
 #include "core/pose.h"
 #include "scenes/grove.h"
@@ -62,6 +63,12 @@ class CameraRenderer {
   // world_from_camera. The occluders keep their pose at `time_s` over the exposure.
   CameraFrame Render(const core::Rigid3d& world_from_camera, std::uint64_t seed, std::uint64_t frame_index,
                      std::span<const core::Rigid3d> exposure_poses = {}, double time_s = 0.0);
+
+  // The static grove through a panorama's projection (core/panorama.h): clean colour
+  // (exposure_gain, no lens, no noise), depth along the view's z and ids; drawn in strips of at
+  // most 4096 columns. The swaying occluders are left out. Throws core::RuntimeError above 4096
+  // rows.
+  CameraFrame RenderPanorama(const core::PanoramaView& view);
 
   // The same visible geometry drawn with a trivial shader and only the colour read back: the raw
   // cost the renderer is measured against. Returns the number of triangles drawn.

@@ -20,7 +20,7 @@ namespace grove::sensors::gl {
   X(glCreateShader) X(glShaderSource) X(glCompileShader) X(glGetShaderiv) X(glGetShaderInfoLog)   \
   X(glCreateProgram) X(glAttachShader) X(glLinkProgram) X(glGetProgramiv) X(glGetProgramInfoLog)  \
   X(glUseProgram) X(glDeleteShader) X(glDeleteProgram) X(glGetUniformLocation)                    \
-  X(glUniformMatrix4fv) X(glUniform3fv) X(glUniform4fv) X(glUniform1i) X(glUniform1f) X(glDrawElements)
+  X(glUniformMatrix4fv) X(glUniform3fv) X(glUniform4fv) X(glUniform1i) X(glUniform1f) X(glUniform2f) X(glDrawElements)
 
 struct Api {
 #define GROVE_GL_DECLARE(name) decltype(&::name) name = nullptr;

@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include <Eigen/Eigenvalues>
+
 #include "core/file_io.h"
 #include "core/geodesy.h"
+#include "core/ids.h"
 #include "core/tum.h"
 #include "sensors/camera_recorder.h"
 #include "sensors/embree_caster.h"
@@ -47,8 +50,10 @@ int RecordGps(const sensors::GpsOptions& gps, const scenes::Grove& grove, std::u
 int RecordCamera(const sensors::CameraOptions& camera, const scenes::Grove& grove, std::uint64_t seed,
                  const std::vector<double>& times, const std::function<core::Rigid3d(double)>& pose_at,
                  const ReportedPoseModel* reported, const std::filesystem::path& run_dir,
-                 const std::function<void(const char*, int, int)>& progress) {
+                 const std::function<void(const char*, int, int)>& progress, bool panorama) {
   sensors::CameraRenderer renderer(grove, camera);
+  std::vector<core::Rigid3d> true_poses;
+  std::vector<float> canopy_depths;  // a sample of every frame's, for the panorama's scale
   sensors::CameraRecorder recorder(run_dir, renderer.model());
   std::vector<core::Rigid3d> exposure;
   std::string occluder_poses = "frame,occluder,t_s,tx,ty,tz,qx,qy,qz,qw\n";  // world_from_rest
@@ -64,6 +69,13 @@ int RecordCamera(const sensors::CameraOptions& camera, const scenes::Grove& grov
     if (progress) progress("camera frames", static_cast<int>(i), static_cast<int>(times.size()));
     const sensors::CameraFrame frame = renderer.Render(truth, seed, i, exposure, t);
     recorder.Add(static_cast<int>(i), t, frame, truth, reported ? reported->Report(truth, i) : truth);
+    true_poses.push_back(truth);
+    for (size_t p = 0; panorama && p < frame.ids.size(); p += 7) {
+      const core::IdClass c = core::ClassOfId(frame.ids[p]);
+      if (c == core::IdClass::kLeaf || c == core::IdClass::kFruit || c == core::IdClass::kTrunk) {
+        canopy_depths.push_back(frame.depth_m[p]);
+      }
+    }
     for (const scenes::OccluderTruth& o : grove.occluders) {
       std::string line = core::TumLine(t, scenes::OccluderPose(o, t));
       std::replace(line.begin(), line.end(), ' ', ',');
@@ -71,8 +83,63 @@ int RecordCamera(const sensors::CameraOptions& camera, const scenes::Grove& grov
     }
   }
   recorder.Finish();
+  if (panorama && !canopy_depths.empty()) {
+    const auto mid = canopy_depths.begin() + canopy_depths.size() / 2;
+    std::nth_element(canopy_depths.begin(), mid, canopy_depths.end());
+    if (const auto view = PanoramaAlongPath(true_poses, renderer.model(), *mid)) {
+      if (progress) progress("true panorama", 0, 1);
+      const sensors::CameraFrame pano = renderer.RenderPanorama(*view);
+      core::WriteFileAtomic(run_dir / "truth/panorama.png", core::EncodePng(pano.rgb));
+      core::WriteFileAtomic(run_dir / "truth/panorama_ids.png", core::EncodePng(sensors::IdsToRgba(pano.ids, view->width, view->height)));
+      core::WriteFileAtomic(run_dir / "truth/panorama.yaml", core::PanoramaYaml(*view));
+    }
+  }
   if (!grove.occluders.empty()) core::WriteFileAtomic(run_dir / "truth/occluder_poses.csv", occluder_poses);
   return static_cast<int>(times.size());
+}
+
+std::optional<core::PanoramaView> PanoramaAlongPath(const std::vector<core::Rigid3d>& poses,
+                                                    const core::CameraModel& model, double depth_m) {
+  if (poses.size() < 2 || !(depth_m > 0.0)) return std::nullopt;
+  const Eigen::Vector3d p0 = poses.front().translation, travel = poses.back().translation - p0;
+  if (travel.norm() < 0.05) return std::nullopt;
+  // The travel: the positions' principal direction (vibration at the ends does not tilt it), signed
+  // from the first to the last.
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const core::Rigid3d& p : poses) mean += p.translation;
+  mean /= static_cast<double>(poses.size());
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  for (const core::Rigid3d& p : poses) scatter += (p.translation - mean) * (p.translation - mean).transpose();
+  Eigen::Vector3d x = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scatter).eigenvectors().col(2);
+  if (x.dot(travel) < 0.0) x = -x;
+  Eigen::Vector3d axis = Eigen::Vector3d::Zero();
+  for (const core::Rigid3d& p : poses) {
+    const Eigen::Vector3d d = p.translation - p0;
+    if ((d - x * x.dot(d)).norm() > std::max(0.25, 0.05 * travel.norm())) return std::nullopt;  // not a straight pass
+    axis += p.rotation * Eigen::Vector3d::UnitZ();
+  }
+  if (axis.norm() < 0.9 * static_cast<double>(poses.size())) return std::nullopt;  // the camera turned on the way
+  axis -= x * x.dot(axis);
+  if (axis.norm() < 1e-6) return std::nullopt;  // looking along the travel: no face to unroll
+  const Eigen::Vector3d z = axis.normalized(), y = z.cross(x);
+  Eigen::Matrix3d r;
+  r << x, y, z;
+  core::PanoramaView view;
+  view.world_from_view = core::Rigid3d(Eigen::Quaterniond(r), p0);
+  view.depth_m = depth_m;
+  view.px_per_m = model.fx / depth_m;
+  const double s = view.px_per_m;
+  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+  for (const core::Rigid3d& p : poses) {
+    const Eigen::Vector3d d = p.translation - p0;
+    x0 = std::min(x0, x.dot(d) - (model.cx + 0.5) / s), x1 = std::max(x1, x.dot(d) + (model.width - model.cx - 0.5) / s);
+    y0 = std::min(y0, y.dot(d) - (model.cy + 0.5) / s), y1 = std::max(y1, y.dot(d) + (model.height - model.cy - 0.5) / s);
+  }
+  view.x0_m = x0, view.y0_m = y0;
+  view.width = static_cast<int>(std::ceil((x1 - x0) * s));
+  view.height = static_cast<int>(std::ceil((y1 - y0) * s));
+  if (view.width > (1 << 20) || view.height > 4096) return std::nullopt;  // beyond what one PNG strip holds
+  return view;
 }
 
 std::vector<double> ScheduleTimes(double rate_hz, double duration_s) {

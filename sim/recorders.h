@@ -5,9 +5,11 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "core/panorama.h"
 #include "scenes/grove.h"
 #include "sensors/camera.h"
 #include "sensors/gps.h"
@@ -26,11 +28,22 @@ int RecordGps(const sensors::GpsOptions& gps, const scenes::Grove& grove, std::u
               const sensors::PositionAtTime& antenna_enu, double duration_s, const std::filesystem::path& run_dir);
 
 // Frames at `times` posed by the true world_from_camera `pose_at` (also sampled over the exposure
-// for motion blur), reported through `reported` (nullptr: exactly). camera/ and truth/ files.
+// for motion blur), reported through `reported` (nullptr: exactly). camera/ and truth/ files; with
+// `panorama`, also the true orthographic panorama of the canopy face along the path
+// (truth/panorama.png, panorama_ids.png and panorama.yaml; see PanoramaAlongPath).
 int RecordCamera(const sensors::CameraOptions& camera, const scenes::Grove& grove, std::uint64_t seed,
                  const std::vector<double>& times, const std::function<core::Rigid3d(double)>& pose_at,
                  const ReportedPoseModel* reported, const std::filesystem::path& run_dir,
-                 const std::function<void(const char*, int, int)>& progress = {});
+                 const std::function<void(const char*, int, int)>& progress = {}, bool panorama = false);
+
+// The orthographic view of the canopy face that a camera travelling through `world_from_camera`
+// (in order) sees: x along the travel (the positions' principal direction), z the mean optical axis made
+// orthogonal to it, origin the first position; at fx / `depth_m` pixels per metre, covering every
+// frame's footprint at that depth. nullopt unless the pass is straight (every position within
+// max(0.25 m, 5 % of the travel) of that line, the optical axes within about 25° of their mean)
+// and at least 5 cm long.
+std::optional<core::PanoramaView> PanoramaAlongPath(const std::vector<core::Rigid3d>& world_from_camera,
+                                                    const core::CameraModel& model, double depth_m);
 
 // k / rate_hz for every k with k / rate_hz ≤ duration_s.
 std::vector<double> ScheduleTimes(double rate_hz, double duration_s);

@@ -104,7 +104,8 @@ SimulationSummary SimulateVehicle(const SimulationInputs& in, const std::filesys
   const core::Rigid3d vehicle_from_camera = CameraMount(o.camera_mount);
   const ReportedPoseModel reported(o.reported_pose_error, in.seed);
   summary.frames = RecordCamera(in.sensors.camera, *in.grove, in.seed, ScheduleTimes(in.sensors.camera.fps, summary.simulated_s),
-                                [&](double t) { return track.At(t) * vehicle_from_camera; }, &reported, dir, in.progress);
+                                [&](double t) { return track.At(t) * vehicle_from_camera; }, &reported, dir, in.progress,
+                                /*panorama=*/true);
   summary.camera_s = Since(t0);
   return summary;
 }

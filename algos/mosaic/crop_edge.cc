@@ -93,6 +93,45 @@ std::vector<float> CropAlpha(int width, int height, const std::optional<Eigen::V
   return alpha;
 }
 
+namespace {
+
+double Luma(const core::Image& image, int u, int v) {
+  const std::uint8_t* p = &image.data[(static_cast<size_t>(v) * image.width + u) * image.channels];
+  return image.channels >= 3 ? 0.299 * p[0] + 0.587 * p[1] + 0.114 * p[2] : p[0];
+}
+
+}  // namespace
+
+void AddSeamDiscord(const core::Image& previous, const core::Image& current, const Eigen::Matrix3d& current_to_previous,
+                    const std::vector<Eigen::Vector2i>& seam, double* sum, long* count) {
+  for (const Eigen::Vector2i& p : seam) {
+    const Eigen::Vector3d q = current_to_previous * Eigen::Vector3d(p.x(), p.y(), 1.0);
+    if (!(q.z() > 1e-12)) continue;
+    const double x = q.x() / q.z(), y = q.y() / q.z();
+    if (!(x >= 0.0 && y >= 0.0 && x <= previous.width - 1.0 && y <= previous.height - 1.0)) continue;
+    const int x0 = std::min(static_cast<int>(x), previous.width - 2), y0 = std::min(static_cast<int>(y), previous.height - 2);
+    const double fx = x - x0, fy = y - y0;
+    const double there = (Luma(previous, x0, y0) * (1 - fx) + Luma(previous, x0 + 1, y0) * fx) * (1 - fy) +
+                         (Luma(previous, x0, y0 + 1) * (1 - fx) + Luma(previous, x0 + 1, y0 + 1) * fx) * fy;
+    *sum += std::abs(Luma(current, p.x(), p.y()) - there);
+    ++*count;
+  }
+}
+
+std::vector<Eigen::Vector2i> CropSeamPixels(int width, int height, const Eigen::Vector2d& previous_centre, double blend_px) {
+  std::vector<Eigen::Vector2i> seam;
+  const Eigen::Vector2d c = Centre(width, height), d = c - previous_centre;
+  if (d.norm() < 1e-9) return seam;
+  const Eigen::Vector2d n = d.normalized(), mid = 0.5 * (c + previous_centre);
+  const double half = std::max(0.5 * blend_px, 1.0);
+  for (int v = 0; v < height; ++v) {
+    for (int u = 0; u < width; ++u) {
+      if (std::abs(n.dot(Eigen::Vector2d(u, v) - mid)) <= half) seam.emplace_back(u, v);
+    }
+  }
+  return seam;
+}
+
 TiledMosaic::TiledMosaic(int tile_width, int tile_height, std::filesystem::path folder)
     : tile_w_(tile_width), tile_h_(tile_height), folder_(std::move(folder)) {
   if (tile_w_ <= 0 || tile_h_ <= 0) throw core::RuntimeError("TiledMosaic: tiles must have a positive size");
@@ -111,7 +150,8 @@ TiledMosaic::Tile& TiledMosaic::TileAt(int row, int col) {
   return live_.emplace(key, std::move(t)).first->second;
 }
 
-void TiledMosaic::Paste(const core::Image& frame, const Eigen::Vector2i& origin, const std::vector<float>& alpha) {
+void TiledMosaic::Paste(const core::Image& frame, const Eigen::Vector2i& origin, const std::vector<float>& alpha,
+                        const std::vector<std::uint8_t>* valid) {
   const int c0 = FloorDiv(origin.x(), tile_w_), c1 = FloorDiv(origin.x() + frame.width - 1, tile_w_);
   const int r0 = FloorDiv(origin.y(), tile_h_), r1 = FloorDiv(origin.y() + frame.height - 1, tile_h_);
   for (int row = r0; row <= r1; ++row) {
@@ -122,6 +162,7 @@ void TiledMosaic::Paste(const core::Image& frame, const Eigen::Vector2i& origin,
       const int v0 = std::max(0, ty - origin.y()), v1 = std::min(frame.height, ty + tile_h_ - origin.y());
       for (int v = v0; v < v1; ++v) {
         for (int u = u0; u < u1; ++u) {
+          if (valid && !(*valid)[static_cast<size_t>(v) * frame.width + u]) continue;
           std::uint8_t* out = tile.Pixel8(origin.x() + u - tx, origin.y() + v - ty);
           const std::uint8_t* in = &frame.data[(static_cast<size_t>(v) * frame.width + u) * frame.channels];
           const float a = out[3] == 0 ? 1.0f : alpha[static_cast<size_t>(v) * frame.width + u];

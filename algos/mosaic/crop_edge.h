@@ -7,6 +7,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -37,6 +39,16 @@ std::optional<std::pair<Eigen::Vector2d, Eigen::Vector2d>> CropEdge(int width, i
 std::vector<float> CropAlpha(int width, int height, const std::optional<Eigen::Vector2d>& previous_centre,
                              double blend_px);
 
+// The parallax discord along a seam: the grey levels (luma, 0…255) of `current` at `seam` pixels
+// against `previous` at current_to_previous(pixel), bilinear, where that falls inside it. Adds
+// the absolute differences to `sum` and their number to `count`.
+void AddSeamDiscord(const core::Image& previous, const core::Image& current, const Eigen::Matrix3d& current_to_previous,
+                    const std::vector<Eigen::Vector2i>& seam, double* sum, long* count);
+
+// The pixels of a w×h frame on its crop edge's blend ramp (CropAlpha with `previous_centre`, at
+// least a pixel either side of the edge).
+std::vector<Eigen::Vector2i> CropSeamPixels(int width, int height, const Eigen::Vector2d& previous_centre, double blend_px);
+
 // A mosaic kept as fixed-size tiles in mosaic pixels: tile (row, col) covers x in
 // [col·tile_width, (col + 1)·tile_width) and y likewise, numbered like a matrix (Fig 7-6 A) so
 // tiles join without recomputation. With a `folder`, whenever the live tiles span more than twice
@@ -48,7 +60,9 @@ class TiledMosaic {
   TiledMosaic(int tile_width, int tile_height, std::filesystem::path folder = {});
   // Blends `frame` (RGB8) in with its top-left corner at mosaic pixel `origin`: where nothing was
   // pasted yet the frame's pixel is taken whole, elsewhere mixed by `alpha` (CropAlpha's layout).
-  void Paste(const core::Image& frame, const Eigen::Vector2i& origin, const std::vector<float>& alpha);
+  // With `valid` (same layout), only the frame's pixels marked non-zero are pasted.
+  void Paste(const core::Image& frame, const Eigen::Vector2i& origin, const std::vector<float>& alpha,
+             const std::vector<std::uint8_t>* valid = nullptr);
   // Writes every tile still in memory (with a folder); the tile file names, sorted.
   std::vector<std::string> Finish();
   // The whole mosaic (RGBA, bounding box of the tiles) and its top-left in mosaic pixels.

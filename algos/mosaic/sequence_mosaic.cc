@@ -8,6 +8,8 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <numbers>
+#include <Eigen/Geometry>
 
 #include "algos/features/matching.h"
 #include "algos/mosaic/crop_edge.h"
@@ -15,8 +17,9 @@
 namespace grove::algos {
 namespace {
 
-constexpr std::array<std::string_view, 4> kMethods = {"all", "crop_edge", "homography_chain", "opencv_scans"};
+constexpr std::array<std::string_view, 5> kMethods = {"all", "crop_edge", "crop_edge_gps", "homography_chain", "opencv_scans"};
 constexpr double kMaxMosaicPx = 40000.0;  // a chain that grows beyond this has diverged
+constexpr int kBorderPx = 4;              // a chained frame's seam band
 
 using Clock = std::chrono::steady_clock;
 
@@ -27,33 +30,68 @@ double MsSince(Clock::time_point start, size_t frames) {
 }  // namespace
 
 MosaicRun CropEdgeMosaic(const std::vector<core::Image>& frames, int first, const MosaicOptions& o,
-                         const std::filesystem::path& folder) {
+                         const std::filesystem::path& folder, double level_rad) {
   MosaicRun run;
   run.method = "crop_edge";
+  run.level_deg = level_rad * 180.0 / std::numbers::pi;
   if (frames.empty()) return run;
   const auto start = Clock::now();
   if (!folder.empty()) std::filesystem::create_directories(folder);
   TiledMosaic mosaic(o.tile_width, o.tile_height, folder);
   const int w = frames[0].width, h = frames[0].height;
   const Eigen::Vector2d centre((w - 1) / 2.0, (h - 1) / 2.0);
+  // Levelling: frame pixel p → centre + turn · (p − centre), and each measured shift turned alike.
+  const Eigen::Matrix2d turn = Eigen::Rotation2Dd(-level_rad).toRotationMatrix();
+  cv::Mat to_level(2, 3, CV_64F);
+  for (int r = 0; r < 2; ++r) {
+    for (int c = 0; c < 2; ++c) to_level.at<double>(r, c) = turn(r, c);
+    to_level.at<double>(r, 2) = (centre - turn * centre)[r];
+  }
+  std::vector<std::uint8_t> valid;  // the turned frame's own pixels (one pixel in from its edge)
+  if (level_rad != 0.0) {
+    const cv::Mat ones(h, w, CV_8UC1, cv::Scalar(1));
+    cv::Mat turned;
+    cv::warpAffine(ones, turned, to_level, ones.size(), cv::INTER_NEAREST, cv::BORDER_CONSTANT, cv::Scalar(0));
+    cv::erode(turned, turned, cv::Mat::ones(3, 3, CV_8UC1));
+    valid.assign(turned.data, turned.data + static_cast<size_t>(w) * h);
+  }
+  std::vector<core::Image> levelled;  // the last two turned frames (for the seam discord)
   Eigen::Vector2d offset = Eigen::Vector2d::Zero(), shift = Eigen::Vector2d::Zero();
   Eigen::Vector2i placed = Eigen::Vector2i::Zero();
+  double discord = 0.0;
+  long discord_n = 0;
   for (size_t k = 0; k < frames.size(); ++k) {
     std::optional<Eigen::Vector2d> previous;
     if (k > 0) {
       const auto measured = FrameShift(frames[k - 1], frames[k], o.features);
-      if (measured) shift = *measured;  // else: the last motion again
+      if (measured) shift = turn * *measured;  // else: the last motion again
       run.lost_pairs += !measured;
       offset -= shift;  // the content moved by `shift`: the camera by its negative
     }
     const Eigen::Vector2i at(static_cast<int>(std::lround(offset.x())), static_cast<int>(std::lround(offset.y())));
     if (k > 0) previous = centre + (placed - at).cast<double>();
-    mosaic.Paste(frames[k], at, CropAlpha(w, h, previous, o.blend_px));
+    const core::Image* frame = &frames[k];
+    if (level_rad != 0.0) {
+      if (levelled.size() == 2) levelled.erase(levelled.begin());
+      levelled.push_back(core::Image::Make(w, h, 3));
+      const cv::Mat in(h, w, CV_8UC3, const_cast<std::uint8_t*>(frames[k].data.data()));
+      cv::Mat out(h, w, CV_8UC3, levelled.back().data.data());
+      cv::warpAffine(in, out, to_level, in.size(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+      frame = &levelled.back();
+    }
+    if (k > 0) {
+      const core::Image& last = level_rad != 0.0 ? levelled.front() : frames[k - 1];
+      Eigen::Matrix3d to_previous = Eigen::Matrix3d::Identity();
+      to_previous.block<2, 1>(0, 2) = (at - placed).cast<double>();
+      AddSeamDiscord(last, *frame, to_previous, CropSeamPixels(w, h, *previous, o.blend_px), &discord, &discord_n);
+    }
+    mosaic.Paste(*frame, at, CropAlpha(w, h, previous, o.blend_px), valid.empty() ? nullptr : &valid);
     placed = at;
     run.frames.push_back(first + static_cast<int>(k));
     run.centres.push_back(offset + centre);
   }
   mosaic.Finish();
+  if (discord_n > 0) run.seam_discord = discord / static_cast<double>(discord_n);
   run.tiles = mosaic.tiles_written();
   run.ms_per_frame = MsSince(start, frames.size());
   std::tie(run.mosaic, run.origin) = mosaic.Whole();
@@ -75,6 +113,14 @@ MosaicRun HomographyChainRun(const std::vector<core::Image>& frames, int first, 
   m.max_features = o.features;
   std::vector<cv::Matx33d> to_mosaic(frames.size(), cv::Matx33d::eye());  // frame k → frame 0
   cv::Matx33d step = cv::Matx33d::eye();  // frame k → frame k − 1, the last one measured
+  std::vector<Eigen::Vector2i> border;     // the pixels within kBorderPx of a frame's edge
+  for (int v = 0; v < h; ++v) {
+    for (int u = 0; u < w; ++u) {
+      if (std::min({u, v, w - 1 - u, h - 1 - v}) < kBorderPx) border.emplace_back(u, v);
+    }
+  }
+  double discord = 0.0;
+  long discord_n = 0;
   for (size_t k = 1; k < frames.size(); ++k) {
     const std::vector<Eigen::Vector2d> corners = DetectCorners(frames[k - 1], m);
     const auto tracked = TrackPoints(frames[k - 1], frames[k], corners, m);
@@ -92,7 +138,14 @@ MosaicRun HomographyChainRun(const std::vector<core::Image>& frames, int first, 
       step = cv::Matx33d(hk);
     }
     to_mosaic[k] = to_mosaic[k - 1] * step;
+    // The seam: the new frame's border band, laid over the last frame.
+    Eigen::Matrix3d to_previous;
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) to_previous(r, c) = step(r, c);
+    }
+    AddSeamDiscord(frames[k - 1], frames[k], to_previous, border, &discord, &discord_n);
   }
+  if (discord_n > 0) run.seam_discord = discord / static_cast<double>(discord_n);
   // The canvas: every warped frame corner.
   double x0 = 0, y0 = 0, x1 = w, y1 = h;
   const std::array<cv::Vec3d, 4> corners = {cv::Vec3d(0, 0, 1), cv::Vec3d(w, 0, 1), cv::Vec3d(w, h, 1), cv::Vec3d(0, h, 1)};
@@ -177,13 +230,59 @@ void MosaicOptions::Visit(core::FieldVisitor& v) {
   v.Integer("stitch_every", stitch_every, 1, 1000);
 }
 
+std::optional<double> GpsLevelAngle(const std::vector<Eigen::Vector2d>& centres, const std::vector<double>& times,
+                                    const std::vector<TrackPoint>& track) {
+  if (centres.size() < 2 || times.size() != centres.size() || track.size() < 2) return std::nullopt;
+  if (times.front() < track.front().t_s || times.back() > track.back().t_s) return std::nullopt;
+  // The flow path's slope: y − y0 against x − x0, least squares through the first centre.
+  double sxx = 0.0, sxy = 0.0;
+  for (const Eigen::Vector2d& c : centres) {
+    const Eigen::Vector2d d = c - centres.front();
+    sxx += d.x() * d.x(), sxy += d.x() * d.y();
+  }
+  if (std::abs(centres.back().x() - centres.front().x()) < 50.0 || sxx <= 0.0) return std::nullopt;
+  const double flow_angle = std::atan(sxy / sxx);
+  // The track at the frames' times (linear between points), its climb against the travel.
+  std::vector<Eigen::Vector3d> at;
+  size_t j = 0;
+  for (double t : times) {
+    while (j + 2 < track.size() && track[j + 1].t_s < t) ++j;
+    const double span = track[j + 1].t_s - track[j].t_s;
+    const double f = span > 0.0 ? std::clamp((t - track[j].t_s) / span, 0.0, 1.0) : 0.0;
+    at.push_back(track[j].enu + f * (track[j + 1].enu - track[j].enu));
+  }
+  Eigen::Vector2d heading = (at.back() - at.front()).head<2>();
+  if (heading.norm() < 0.5) return std::nullopt;
+  heading.normalize();
+  double sss = 0.0, ssh = 0.0;
+  for (const Eigen::Vector3d& p : at) {
+    const double s = heading.dot((p - at.front()).head<2>()), h = p.z() - at.front().z();
+    sss += s * s, ssh += s * h;
+  }
+  const double climb = std::atan(ssh / sss);
+  // Image x along the travel or against it: the climb turns the path by ∓climb.
+  const double travel_sign = centres.back().x() > centres.front().x() ? 1.0 : -1.0;
+  return flow_angle - (-travel_sign * climb);
+}
+
 std::vector<MosaicRun> MosaicSequence(const core::CameraRecording& rec, const MosaicOptions& o,
-                                      const std::filesystem::path& tile_folder) {
+                                      const std::filesystem::path& tile_folder, const std::vector<TrackPoint>& track) {
   const std::vector<core::Image> frames = core::LoadFrames(rec, o.first_frame, o.max_frames);
   std::vector<MosaicRun> runs;
   if (frames.size() < 2) return runs;
   const bool all = o.methods == "all";
-  if (all || o.methods == "crop_edge") runs.push_back(CropEdgeMosaic(frames, o.first_frame, o, tile_folder));
+  if (all || o.methods == "crop_edge" || o.methods == "crop_edge_gps") {
+    MosaicRun plain = CropEdgeMosaic(frames, o.first_frame, o, o.methods == "crop_edge_gps" ? "" : tile_folder);
+    if (all || o.methods == "crop_edge_gps") {
+      std::vector<double> times;
+      for (int f : plain.frames) times.push_back(rec.reported_poses.at(static_cast<size_t>(f)).t_s);
+      if (const auto level = GpsLevelAngle(plain.centres, times, track)) {
+        runs.push_back(CropEdgeMosaic(frames, o.first_frame, o, {}, *level));
+        runs.back().method = "crop_edge_gps";
+      }
+    }
+    if (o.methods != "crop_edge_gps") runs.insert(runs.begin(), std::move(plain));
+  }
   if (all || o.methods == "homography_chain") runs.push_back(HomographyChainRun(frames, o.first_frame, o));
   if (all || o.methods == "opencv_scans") runs.push_back(OpenCvScansRun(frames, o.first_frame, o));
   return runs;

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,7 +18,7 @@ namespace grove::algos {
 
 struct MosaicOptions {
   bool enabled = false;
-  std::string methods = "all";  // all, crop_edge, homography_chain or opencv_scans
+  std::string methods = "all";  // all, crop_edge, crop_edge_gps, homography_chain or opencv_scans
   int features = 300;           // Harris corners per frame for the flow
   double blend_px = 8.0;        // crop edge: width of the seam's alpha ramp
   int tile_width = 640;         // Table 7-1: the mosaic image is 640×480
@@ -37,20 +38,43 @@ struct MosaicRun {
   Eigen::Vector2i origin = Eigen::Vector2i::Zero();  // the image's top-left in mosaic pixels
   int lost_pairs = 0;                   // neighbours whose motion could not be measured
   int tiles = 0;                        // crop edge: tiles written
+  // Mean grey-level discord between neighbouring frames along the seams this method cut (the
+  // crop edge's ramp; a chained frame's border), as the method placed them: parallax plus
+  // misregistration. Negative: not known (the Stitcher's seams are its own).
+  double seam_discord = -1.0;
+  double level_deg = 0.0;               // crop_edge_gps: the turn applied to frames and path
   double ms_per_frame = 0.0;            // wall time, decoding excluded
 };
 
+// A position of the vehicle on the Recording's clock, in a local east-north-up frame (its GPS
+// fixes; any point of the rigid vehicle: only the direction of travel and the climb are used).
+struct TrackPoint {
+  double t_s = 0.0;
+  Eigen::Vector3d enu = Eigen::Vector3d::Zero();
+};
+
 // Runs the chosen methods over frames [first_frame, first_frame + max_frames). The crop-edge
-// tiles go to `tile_folder` (r<row>_c<col>.png), which is created.
+// tiles go to `tile_folder` (r<row>_c<col>.png), which is created. crop_edge_gps runs (with "all"
+// too) only with a `track` of at least two points over the frames' times.
 std::vector<MosaicRun> MosaicSequence(const core::CameraRecording& recording, const MosaicOptions& options,
-                                      const std::filesystem::path& tile_folder);
+                                      const std::filesystem::path& tile_folder, const std::vector<TrackPoint>& track = {});
 
 // The crop-edge method alone on decoded frames (Recording frame numbers from `first_frame`):
 // each frame's shift measured from the last (the last motion again where it cannot be), pasted
 // at the rounded accumulated offset with its crop alpha. Tiles go to `tile_folder`; with an empty
-// one the mosaic stays in memory.
+// one the mosaic stays in memory. Named crop_edge. With `level_rad`, every frame is turned by −level_rad about its
+// centre and the path with it (crop_edge_gps; image y down, positive turns clockwise on screen).
 MosaicRun CropEdgeMosaic(const std::vector<core::Image>& frames, int first_frame, const MosaicOptions& options,
-                         const std::filesystem::path& tile_folder);
+                         const std::filesystem::path& tile_folder, double level_rad = 0.0);
+
+// The drift correction from GPS (ch. 7: a camera whose image x is not parallel to its travel
+// makes the mosaic climb or sink, Fig 7-13): the angle of the flow path `centres` (mosaic px, at
+// `times`) against the image x axis, less the angle the track climbs at over the same times (a
+// level camera climbing by h over a travel d sees its path turn by −atan(h/d)): the camera's roll
+// against the travel, which levels the mosaic. nullopt when the track does not span the frames
+// or the path or the travel is shorter than 0.5 m / 50 px.
+std::optional<double> GpsLevelAngle(const std::vector<Eigen::Vector2d>& centres, const std::vector<double>& times,
+                                    const std::vector<TrackPoint>& track);
 
 // OpenCV's Stitcher (SCANS) on RGB8 frames: the panorama (RGBA, alpha from its mask), or the
 // failure in `status`.

@@ -6,11 +6,14 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 
 #include "core/rng.h"
 #include "eval/image_similarity.h"
+#include "core/ids.h"
 #include "eval/mosaic_score.h"
+#include "eval/panorama_score.h"
 #include "support/test_support.h"
 
 namespace grove::algos {
@@ -66,6 +69,9 @@ TEST(MosaicTest, A_PlanarStripTranslatedByKnownOffsetsIsMosaickedExactly) {
     }
   }
   EXPECT_LT(worst_shift, 0.1);
+  // A plane has no parallax and the shifts are whole pixels: the seams agree to the pixel.
+  EXPECT_GE(run.seam_discord, 0.0);
+  EXPECT_LT(run.seam_discord, 0.5);
   eval::TrueImagePath path;
   path.centres = true_centres;
   for (size_t k = 0; k < offsets.size(); ++k) path.travel_m.push_back(0.01 * k);
@@ -175,6 +181,133 @@ TEST(MosaicTest, PathScoresSeeAConstantOffsetAsNoErrorAndAVerticalDriftAsItsSlop
   EXPECT_NEAR(s.final_path_error_px, 3.0 * 0.95, 1e-9);
   EXPECT_NEAR(s.path_error_m, s.path_error_px * 2.0 / 400.0, 1e-12);
   EXPECT_FALSE(eval::ScoreMosaicPath({}, path, 400.0).has_path);
+}
+
+TEST(MosaicTest, SeamDiscordIsTheGreyLevelDifferenceWhereTheFramesMeet) {
+  const core::Image a = Window(Strip(400, 300), 20, 20, 160, 120);
+  core::Image b = a;
+  for (auto& v : b.data) v = static_cast<std::uint8_t>(std::min(255, v + 10));
+  const std::vector<Eigen::Vector2i> seam = CropSeamPixels(160, 120, Eigen::Vector2d(99.5, 59.5), 6.0);
+  EXPECT_EQ(seam.size(), 120u * 6u);  // |x − 89.5| ≤ 3 on every row
+  double sum = 0.0;
+  long n = 0;
+  AddSeamDiscord(a, a, Eigen::Matrix3d::Identity(), seam, &sum, &n);
+  EXPECT_EQ(sum, 0.0);
+  EXPECT_EQ(n, 720);
+  sum = 0.0, n = 0;
+  AddSeamDiscord(a, b, Eigen::Matrix3d::Identity(), seam, &sum, &n);
+  double clipped = 0;  // where a channel was already above 245
+  for (const auto& p : seam) {
+    const std::uint8_t* pa = a.Pixel8(p.x(), p.y());
+    const std::uint8_t* pb = b.Pixel8(p.x(), p.y());
+    clipped += 10.0 - (0.299 * (pb[0] - pa[0]) + 0.587 * (pb[1] - pa[1]) + 0.114 * (pb[2] - pa[2]));
+  }
+  EXPECT_NEAR(sum / n, 10.0 - clipped / n, 1e-9);
+  // Mapped off the previous frame: nothing compared.
+  Eigen::Matrix3d away = Eigen::Matrix3d::Identity();
+  away(0, 2) = 1000.0;
+  sum = 0.0, n = 0;
+  AddSeamDiscord(a, b, away, seam, &sum, &n);
+  EXPECT_EQ(n, 0);
+}
+
+TEST(MosaicTest, LevellingTurnsThePathAndTheGpsAngleIsTheRollAgainstTheTravel) {
+  const core::Image strip = Strip(1400, 300);
+  std::vector<core::Image> frames;
+  for (int k = 0; k < 20; ++k) frames.push_back(Window(strip, 10 + 15 * k, 30, 320, 240));
+  const MosaicRun plain = CropEdgeMosaic(frames, 0, MosaicOptions{}, {});
+  const MosaicRun level = CropEdgeMosaic(frames, 0, MosaicOptions{}, {}, 0.05);
+  ASSERT_EQ(level.centres.size(), plain.centres.size());
+  EXPECT_NEAR(level.level_deg, 0.05 * 180.0 / M_PI, 1e-12);
+  const Eigen::Matrix2d turn = Eigen::Rotation2Dd(-0.05).toRotationMatrix();
+  for (size_t k = 0; k < plain.centres.size(); ++k) {
+    const Eigen::Vector2d expected = turn * (plain.centres[k] - plain.centres[0]);
+    EXPECT_LT((level.centres[k] - level.centres[0] - expected).norm(), 1e-9) << k;
+  }
+  // The levelled path scores like the plain one once turned back, and runs level itself.
+  eval::TrueImagePath path;
+  for (size_t k = 0; k < frames.size(); ++k) {
+    path.centres.emplace_back(159.5 + 15.0 * k, 119.5);
+    path.travel_m.push_back(0.03 * k);
+  }
+  const eval::MosaicScore a = eval::ScoreMosaicPath(plain.centres, path, 460.0);
+  const eval::MosaicScore b = eval::ScoreMosaicPath(level.centres, path, 460.0, 0.05);
+  EXPECT_NEAR(a.path_error_px, b.path_error_px, 1e-9);
+  EXPECT_NEAR(b.vertical_deviation_px_per_10m, 15.0 / 0.03 * 10.0 * std::sin(-0.05), 1.0);
+
+  // GPS: a path climbing at 0.03 rad in the image under a level track is a 0.03 rad roll; a level
+  // camera climbing 2 % sees its path turn by −atan(0.02) and needs no levelling.
+  std::vector<Eigen::Vector2d> rolled, climbing;
+  std::vector<double> times;
+  for (int k = 0; k < 50; ++k) {
+    rolled.emplace_back(8.0 * k, 8.0 * k * std::tan(0.03));
+    climbing.emplace_back(8.0 * k, -8.0 * k * 0.02);
+    times.push_back(0.1 * k);
+  }
+  std::vector<TrackPoint> flat, up;
+  for (int s = 0; s <= 6; ++s) {
+    flat.push_back({1.0 * s, Eigen::Vector3d(0.3 * s, 0.4 * s, 2.0)});        // north-east, level
+    up.push_back({1.0 * s, Eigen::Vector3d(0.3 * s, 0.4 * s, 2.0 + 0.01 * s)});  // 2 % over 0.5 m/s
+  }
+  EXPECT_NEAR(*GpsLevelAngle(rolled, times, flat), 0.03, 1e-9);
+  EXPECT_NEAR(*GpsLevelAngle(climbing, times, up), 0.0, 1e-9);
+  EXPECT_FALSE(GpsLevelAngle(rolled, times, {flat.begin(), flat.begin() + 3}));  // ends before the frames
+  EXPECT_FALSE(GpsLevelAngle(rolled, times, {}));
+}
+
+// A true panorama of strip texture (canopy everywhere) and landmarks cut from it, as if frames had
+// shown exactly its patches.
+eval::TruePanorama StripPanorama(std::vector<eval::PanoramaLandmark>* landmarks) {
+  eval::TruePanorama t;
+  t.rgb = Strip(900, 200);
+  t.view.width = 900, t.view.height = 200;
+  t.ids.assign(900 * 200, core::MakeId(core::IdClass::kLeaf, 1, 1));
+  for (int x0 = 40; x0 + 160 <= 700; x0 += 60) {
+    for (int y0 : {20, 60, 100}) {
+      eval::PanoramaLandmark l;
+      l.patch = Window(t.rgb, x0, y0, 160, 80);
+      l.truth_px = Eigen::Vector2d(x0 + 79.5, y0 + 39.5);
+      landmarks->push_back(std::move(l));
+    }
+  }
+  return t;
+}
+
+TEST(PanoramaScoreTest, AMosaicThatIsThePanoramaShiftedRegistersExactly) {
+  std::vector<eval::PanoramaLandmark> landmarks;
+  const eval::TruePanorama truth = StripPanorama(&landmarks);
+  // The mosaic: the panorama's [37, 737) × [11, 191) with a border of nothing around it.
+  core::Image mosaic = core::Image::Make(760, 220, 4);
+  for (int y = 0; y < 180; ++y) {
+    for (int x = 0; x < 700; ++x) {
+      std::copy(truth.rgb.Pixel8(x + 37, y + 11), truth.rgb.Pixel8(x + 37, y + 11) + 3, mosaic.Pixel8(x + 20, y + 15));
+      mosaic.Pixel8(x + 20, y + 15)[3] = 255;
+    }
+  }
+  core::Image registered;
+  const eval::PanoramaScore s = eval::ScoreAgainstPanorama(mosaic, landmarks, truth, &registered);
+  ASSERT_EQ(s.status, "ok");
+  EXPECT_EQ(s.landmarks, static_cast<int>(landmarks.size()));
+  EXPECT_LT(s.residual_px, 0.3);
+  EXPECT_NEAR(s.scale, 1.0, 2e-3);
+  EXPECT_NEAR(s.aspect, 1.0, 2e-3);
+  EXPECT_NEAR(s.rotation_deg, 0.0, 0.05);
+  EXPECT_NEAR(s.shear_deg, 0.0, 0.1);
+  EXPECT_GT(s.ssim, 0.95);
+  EXPECT_GT(s.psnr_db, 25.0);
+  EXPECT_NEAR(s.canopy_compared, (700.0 - 6) * (180 - 6) / (900.0 * 200), 0.01);
+  EXPECT_EQ(registered.width, 900);
+
+  // Something else altogether: no landmark is found, and nothing is scored.
+  core::Image other = core::Image::Make(760, 220, 4);
+  const core::Image texture = Strip(760, 220);
+  for (size_t i = 0; i < 760u * 220u; ++i) {
+    std::copy(&texture.data[3 * i], &texture.data[3 * i] + 3, &other.data[4 * i]);
+    other.data[4 * i + 3] = 255;
+  }
+  const eval::PanoramaScore none = eval::ScoreAgainstPanorama(other, landmarks, truth);
+  EXPECT_EQ(none.status.rfind("not registered", 0), 0u) << none.status;
+  EXPECT_EQ(none.ssim, 0.0);
 }
 
 }  // namespace

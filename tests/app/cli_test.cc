@@ -66,7 +66,7 @@ const BadScenario kBadScenarios[] = {
     {"occluder below the ground", "grove:\n  occluders: {length_m: 2.5}\n",
      "bad.yaml:2:25: grove.occluders.length_m: length_m must be shorter than pivot_height_m (the tip stays above the ground)"},
     {"unknown mosaic method", "pipeline:\n  mosaic: {methods: panorama}\n",
-     "bad.yaml:2:21: pipeline.mosaic.methods: 'panorama' is not one of: all, crop_edge, homography_chain, opencv_scans"},
+     "bad.yaml:2:21: pipeline.mosaic.methods: 'panorama' is not one of: all, crop_edge, crop_edge_gps, homography_chain, opencv_scans"},
     {"sweep not a mapping", "sweep: [1, 2]\n", "bad.yaml:1:8: sweep: expected a mapping of dotted keys to lists of values"},
     {"sweep value not a list", "sweep:\n  seed: 3\n",
      "bad.yaml:2:9: sweep.seed: expected a non-empty list of values, e.g. [0, 1, 2]"},

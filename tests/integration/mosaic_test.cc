@@ -2,6 +2,7 @@
 // joined into its mosaic, the paths scored against the true image motion, and the metrics repeat.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -48,6 +49,25 @@ TEST(MosaicStageTest, EveryMethodMosaicsTheRowAndItsPathIsScored) {
     EXPECT_TRUE(fs::exists(run / "mosaic" / (std::string(method) + ".png"))) << method;
   }
   EXPECT_GT(m.at("mosaic.crop_edge.tiles"), 2);
+  // The true panorama, and every mosaic registered onto it and compared.
+  for (const char* file : {"truth/panorama.png", "truth/panorama_ids.png", "truth/panorama.yaml"}) {
+    EXPECT_TRUE(fs::exists(run / file)) << file;
+  }
+  for (const char* method : {"crop_edge", "crop_edge_gps", "homography_chain", "opencv_scans"}) {
+    const std::string k = std::string("mosaic.") + method + ".";
+    ASSERT_TRUE(m.count(k + "ssim")) << method << " was not registered";
+    EXPECT_GT(m.at(k + "ssim"), 0.05) << method;
+    EXPECT_LT(m.at(k + "ssim"), 0.9) << method;  // a 3-D canopy's parallax: never the truth
+    EXPECT_GT(m.at(k + "psnr_db"), 8.0) << method;
+    EXPECT_GE(m.at(k + "registration_landmarks"), 6) << method;
+    EXPECT_NEAR(m.at(k + "registration_scale"), 1.0, 0.35) << method;
+    EXPECT_TRUE(fs::exists(run / "mosaic/registered" / (std::string(method) + ".png"))) << method;
+  }
+  EXPECT_GT(m.at("mosaic.crop_edge.seam_discord"), 0.0);
+  EXPECT_EQ(m.count("mosaic.opencv_scans.seam_discord"), 0u);
+  // The camera is level against its level travel: GPS finds next to nothing to take out.
+  EXPECT_LT(std::abs(m.at("mosaic.crop_edge_gps.level_deg")), 0.5);
+  EXPECT_NEAR(m.at("mosaic.crop_edge_gps.path_error_px"), m.at("mosaic.crop_edge.path_error_px"), 1e-9);
   EXPECT_EQ(m.at("mosaic.opencv_scans.frames"), 11);  // every 4th frame
   // The crop edge's tiles join into its mosaic.
   const auto [joined, origin] = algos::JoinTiles(run / "mosaic/crop_edge_tiles", 200, 160);

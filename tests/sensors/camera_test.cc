@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 #include "core/ids.h"
@@ -327,6 +328,86 @@ TEST(CameraTest, RenderingTwiceIsByteIdenticalAndNoiseHasItsSigma) {
   EXPECT_NEAR(std::sqrt(sum2 / n), std::sqrt(9.0 + 1.0 / 12.0), 0.1);  // σ plus rounding
   EXPECT_NE(renderer.Render(pose, 5, 3).rgb.data, a.rgb.data);        // a new frame, new noise
 }
+
+// Two quads facing the view at depths 2 m and 4 m over a ground plane 0.4 m below it, through a
+// panorama of depth_m = 2: in the orthographic view both keep their size; in the pushbroom the far
+// one's rows shrink by 2/4 (perspective across the travel) and the ground is met where the
+// pushbroom's ray for its row comes down to it.
+void CheckPanorama(const std::string& projection) {
+  constexpr std::uint32_t kNear = core::MakeId(core::IdClass::kTrunk, 1, 1), kFar = core::MakeId(core::IdClass::kTrunk, 2, 1);
+  constexpr std::uint32_t kGround = core::MakeId(core::IdClass::kGround, 0, 0);
+  const core::Rigid3d world_from_view = LookNorth();  // view x = world x, y = −world z, z = world y
+  struct Box {
+    double x0, x1, y0, y1, z;
+    std::uint32_t id;
+  };
+  const std::array<Box, 2> boxes = {Box{0.2, 0.8, -0.2, 0.2, 2.0, kNear}, Box{1.2, 1.8, -0.3, 0.3, 4.0, kFar}};
+  std::vector<scenes::Part> parts;
+  for (const Box& b : boxes) {
+    const Vector3d c(0.5 * (b.x0 + b.x1), b.z, -0.5 * (b.y0 + b.y1));
+    parts.push_back({"quad", scenes::Material::kTrunk, core::IdClass::kTrunk, 1,
+                     Quad(c, Vector3d(0.5 * (b.x1 - b.x0), 0, 0), Vector3d(0, 0, 0.5 * (b.y1 - b.y0)), b.id)});
+  }
+  parts.push_back({"ground", scenes::Material::kGround, core::IdClass::kGround, 0,
+                   Quad(Vector3d(0, 5, -0.4), Vector3d(6, 0, 0), Vector3d(0, 5, 0), kGround)});
+  const scenes::Grove scene = SceneOf(parts);
+  CameraRenderer renderer(scene, Camera(false));
+  core::PanoramaView view;
+  view.projection = projection;
+  view.world_from_view = world_from_view;
+  view.px_per_m = 100.0;
+  view.depth_m = 2.0;
+  view.x0_m = -1.0, view.y0_m = -0.5;
+  view.width = 300, view.height = 100;
+  const CameraFrame f = renderer.RenderPanorama(view);
+  ASSERT_EQ(f.rgb.width, 300);
+  ASSERT_EQ(f.rgb.height, 100);
+  const bool push = view.pushbroom();
+  int checked = 0, wrong = 0, ground = 0;
+  double worst_depth = 0.0, worst_ground = 0.0;
+  for (int v = 0; v < view.height; ++v) {
+    for (int u = 0; u < view.width; ++u) {
+      const size_t i = static_cast<size_t>(v) * view.width + u;
+      const double x = view.x0_m + (u + 0.5) / view.px_per_m, row = view.y0_m + (v + 0.5) / view.px_per_m;
+      std::uint32_t expected = 0;
+      double depth = 0.0, margin = 1e9;
+      for (const Box& b : boxes) {
+        const double y = push ? row * b.z / view.depth_m : row;  // the view y this pixel meets at b.z
+        const double m = std::min({x - b.x0, b.x1 - x, y - b.y0, b.y1 - y}) * view.px_per_m * (push ? view.depth_m / b.z : 1.0);
+        if (m > -1.0 && m < 1.0) margin = std::min(margin, std::abs(m));
+        if (m > 0 && (expected == 0 || b.z < depth)) expected = b.id, depth = b.z;
+      }
+      if (margin < 1.0) continue;  // within a pixel of a quad's border
+      if (expected == 0 && f.ids[i] == kGround) {  // the ground, 0.4 m down
+        ++ground;
+        const double z = push ? 0.4 * view.depth_m / row : 0.0;
+        if (push) worst_ground = std::max(worst_ground, std::abs(f.depth_m[i] - z) / z);
+        continue;
+      }
+      ++checked;
+      if (f.ids[i] != expected) ++wrong;
+      if (expected) worst_depth = std::max(worst_depth, std::abs(f.depth_m[i] - depth));
+    }
+  }
+  EXPECT_GT(checked, 15000);
+  EXPECT_EQ(wrong, 0) << "of " << checked;
+  EXPECT_LT(worst_depth, 1e-3);
+  // The orthographic view looks level over the ground; the pushbroom's lower rows come down to it.
+  if (push) {
+    EXPECT_GT(ground, 5000);
+    EXPECT_LT(worst_ground, 0.01);
+  } else {
+    EXPECT_EQ(ground, 0);
+  }
+  // PanoramaView::Project agrees with the render: the far quad's top-left corner.
+  const auto corner = view.Project(world_from_view * Vector3d(1.2, -0.3, 4.0));
+  ASSERT_TRUE(corner.has_value());
+  EXPECT_NEAR(corner->x(), (1.2 + 1.0) * 100 - 0.5, 1e-9);
+  EXPECT_NEAR(corner->y(), ((push ? -0.15 : -0.3) + 0.5) * 100 - 0.5, 1e-9);
+}
+
+TEST(CameraTest, APushbroomPanoramaShrinksFarRowsAndComesDownToTheGround) { CheckPanorama("pushbroom"); }
+TEST(CameraTest, AnOrthographicPanoramaKeepsEveryDepthsSize) { CheckPanorama("orthographic"); }
 
 TEST(CameraTest, DepthAndIdImagesRoundTripThroughTheirPngs) {
   const std::vector<float> depth = {0.0f, 1.0006f, 20.0f, 70.0f};

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "sim/arm_path.h"
+#include "sim/recorders.h"
 #include "sim/simulate.h"
 #include "sim/vehicle.h"
 
@@ -137,6 +138,36 @@ TEST(ReportedPoseTest, NoiseHasItsSigmaAndBiasItsSize) {
   const ReportedPoseModel biased(b, 4);
   EXPECT_NEAR((biased.Report(truth, 0).translation - truth.translation).norm(), 0.076, 1e-12);
   EXPECT_EQ(biased.Report(truth, 0).translation, biased.Report(truth, 7).translation);  // constant
+}
+
+TEST(PanoramaTest, AStraightPassUnrollsAlongItsTravelAndATurnGivesNone) {
+  core::CameraModel model = core::CameraModel::DissertationTable7_1();  // 320×240, 460 px
+  std::vector<core::Rigid3d> poses;
+  for (int k = 0; k <= 40; ++k) {  // east along y = −3 at 1.9 m, looking north, 1 cm of bounce
+    poses.push_back(core::WorldFromCameraLooking(Eigen::Vector3d(0.05 * k, -3.0, 1.9 + 0.01 * std::sin(k)), 0, 0, M_PI / 2));
+  }
+  const auto view = PanoramaAlongPath(poses, model, 2.3);
+  ASSERT_TRUE(view.has_value());
+  const Eigen::Matrix3d r = view->world_from_view.rotation.toRotationMatrix();
+  EXPECT_LT((r.col(0) - Eigen::Vector3d::UnitX()).norm(), 2e-4);   // x along the travel, the bounce aside
+  EXPECT_LT((r.col(2) - Eigen::Vector3d::UnitY()).norm(), 1e-9);   // looking at the row
+  EXPECT_LT((r.col(1) + Eigen::Vector3d::UnitZ()).norm(), 2e-4);   // y down
+  EXPECT_DOUBLE_EQ(view->px_per_m, 460.0 / 2.3);
+  // Every frame's footprint at 2.3 m: 2 m of travel plus a frame's width, the bounce's height more.
+  EXPECT_NEAR(view->width, 2.0 * 460.0 / 2.3 + 320.0, 1.0);
+  EXPECT_GE(view->height, 240);
+  EXPECT_LE(view->height, 240 + 2 * 0.01 * 460.0 / 2.3 + 1);
+  // The first frame's centre ray lands where that frame's centre is.
+  const auto centre = view->Project(poses[0] * Eigen::Vector3d((159.5 - model.cx) / model.fx * 2.3, (119.5 - model.cy) / model.fy * 2.3, 2.3));
+  ASSERT_TRUE(centre.has_value());
+  EXPECT_NEAR(centre->x(), 159.5, 1e-6);
+  // A pass that turns back (a serpentine's headland) has no single face to unroll.
+  std::vector<core::Rigid3d> turning = poses;
+  for (int k = 0; k <= 40; ++k) {
+    turning.push_back(core::WorldFromCameraLooking(Eigen::Vector3d(2.0 - 0.05 * k, 3.0, 1.9), 0, 0, -M_PI / 2));
+  }
+  EXPECT_FALSE(PanoramaAlongPath(turning, model, 2.3).has_value());
+  EXPECT_FALSE(PanoramaAlongPath({poses[0], poses[0]}, model, 2.3).has_value());
 }
 
 }  // namespace
