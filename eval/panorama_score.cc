@@ -26,6 +26,8 @@ constexpr double kMinCorrelation = 0.7; // a weaker best match is taken for not 
 constexpr int kMinLandmarks = 6;
 constexpr double kInlierPx = 12.0;      // a landmark this near the affine map agrees with it
 constexpr int kEdgePx = 3;              // a mosaic's border pixels are interpolated: not compared
+constexpr double kMaxAspect = 2.0;      // a fitted map stretching one axis over the other beyond this,
+constexpr double kMaxShearDeg = 30.0;   // or shearing beyond this, is degenerate
 constexpr double kMinCanopy = 0.25;     // a registration onto less of the canopy is taken for a false one
 
 bool IsCanopy(std::uint32_t id) {
@@ -206,6 +208,15 @@ PanoramaScore ScoreAgainstPanorama(const core::Image& mosaic, const std::vector<
   score.aspect = ax.norm() / std::max(ay.norm(), 1e-12);
   score.rotation_deg = std::atan2(ax.y(), ax.x()) * kDeg;
   score.shear_deg = std::acos(std::clamp(ax.normalized().dot(ay.normalized()), -1.0, 1.0)) * kDeg - 90.0;
+  // Landmarks (nearly) on one line leave the map's other axis to chance: a squashed or sheared
+  // map is that, not a registration.
+  if (score.aspect < 1.0 / kMaxAspect || score.aspect > kMaxAspect || std::abs(score.shear_deg) > kMaxShearDeg) {
+    char text[112];
+    std::snprintf(text, sizeof(text), "not registered: the landmarks fit only a degenerate map (aspect %.2f, shear %.0f deg)",
+                  score.aspect, score.shear_deg);
+    score.status = text;
+    return score;
+  }
   // The mosaic on the panorama; compared where it was pasted (eroded off its border) on canopy.
   const cv::Mat rgba(mosaic.height, mosaic.width, CV_8UC4, const_cast<std::uint8_t*>(mosaic.data.data()));
   cv::Mat map(2, 3, CV_64F), warped, coverage;
