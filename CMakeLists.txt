@@ -31,6 +31,7 @@ add_subdirectory(sensors)
 add_subdirectory(sim)
 add_subdirectory(algos)
 add_subdirectory(eval)
+add_subdirectory(importers)
 add_subdirectory(app)
 
 if(GROVE_BUILD_TESTS)

@@ -1,6 +1,11 @@
 #include "core/geodesy.h"
 
 #include <GeographicLib/LocalCartesian.hpp>
+#include <GeographicLib/UTMUPS.hpp>
+
+#include <cstdio>
+
+#include "core/error.h"
 
 namespace grove::core {
 
@@ -34,6 +39,38 @@ Eigen::Vector3d LocalFrame::ToEnu(const Geodetic& g) const {
   Eigen::Vector3d p;
   impl_->frame.Forward(g.lat_deg, g.lon_deg, g.alt_m, p.x(), p.y(), p.z());
   return p;
+}
+
+Geodetic FromUtm(const Utm& u, double alt_m) {
+  Geodetic g;
+  g.alt_m = alt_m;
+  try {
+    GeographicLib::UTMUPS::Reverse(u.zone, u.north, u.easting_m, u.northing_m, g.lat_deg, g.lon_deg);
+  } catch (const GeographicLib::GeographicErr& e) {
+    char where[96];
+    std::snprintf(where, sizeof(where), "UTM zone %d%c, E %.3f m, N %.3f m: ", u.zone, u.north ? 'N' : 'S', u.easting_m,
+                  u.northing_m);
+    throw InputError(Problem{"", 0, 0, "", where + std::string(e.what())});
+  }
+  return g;
+}
+
+Utm ToUtm(const Geodetic& g, int zone, bool north) {
+  Utm u;
+  u.zone = zone;
+  u.north = north;
+  double gamma = 0.0, k = 0.0;
+  int z = 0;
+  bool n = north;
+  try {
+    GeographicLib::UTMUPS::Forward(g.lat_deg, g.lon_deg, z, n, u.easting_m, u.northing_m, gamma, k, zone);
+  } catch (const GeographicLib::GeographicErr& e) {
+    throw InputError(Problem{"", 0, 0, "", std::string("UTM: ") + e.what()});
+  }
+  if (n != north) {  // the other hemisphere's false northing
+    u.northing_m += north ? -10000000.0 : 10000000.0;
+  }
+  return u;
 }
 
 }  // namespace grove::core

@@ -29,4 +29,16 @@ class LocalFrame {
   std::unique_ptr<Impl> impl_;
 };
 
+// A Universal Transverse Mercator position (WGS84).
+struct Utm {
+  int zone = 31;       // 1…60
+  bool north = true;   // the hemisphere
+  double easting_m = 0.0, northing_m = 0.0;
+};
+
+// UTM ↔ WGS84 (GeographicLib's UTMUPS, Krüger's series: nanometre-exact). A position outside the
+// zone's valid range throws InputError naming the coordinates.
+Geodetic FromUtm(const Utm& utm, double alt_m);
+Utm ToUtm(const Geodetic& g, int zone, bool north);
+
 }  // namespace grove::core

@@ -1,0 +1,82 @@
+#include "importers/gnss_track.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "core/error.h"
+#include "core/file_io.h"
+
+namespace grove::importers {
+
+double TimeOfDaySeconds(double hhmmss) {
+  if (!(hhmmss >= 0.0 && hhmmss < 240000.0)) return -1.0;
+  const int hh = static_cast<int>(hhmmss / 10000.0);
+  const int mm = static_cast<int>(hhmmss / 100.0) % 100;
+  const double ss = hhmmss - hh * 10000.0 - mm * 100.0;
+  if (mm >= 60 || ss >= 60.0 + 1e-9) return -1.0;
+  return hh * 3600.0 + mm * 60.0 + ss;
+}
+
+std::vector<TrackRow> ParseGnssTrack(const std::string& text, const std::string& file, double max_gap_s) {
+  std::vector<TrackRow> rows;
+  size_t begin = 0;
+  int line = 0;
+  while (begin < text.size()) {
+    size_t end = text.find('\n', begin);
+    if (end == std::string::npos) end = text.size();
+    std::string s = text.substr(begin, end - begin);
+    begin = end + 1;
+    ++line;
+    if (!s.empty() && s.back() == '\r') s.pop_back();
+    if (s.find_first_not_of(" \t") == std::string::npos) continue;  // blank
+    double v[6];
+    int count = 0;
+    const char* p = s.c_str();
+    while (true) {
+      while (*p == ' ' || *p == '\t') ++p;
+      if (*p == '\0') break;
+      char* after = nullptr;
+      const double x = std::strtod(p, &after);
+      const int column = static_cast<int>(p - s.c_str()) + 1;
+      if (after == p || !(*after == '\0' || *after == ' ' || *after == '\t') || !std::isfinite(x)) {
+        throw core::InputError(core::Problem{file, line, column, "", "expected a number"});
+      }
+      if (count < 6) v[count] = x;
+      ++count;
+      p = after;
+    }
+    if (count != 6) {
+      throw core::InputError(core::Problem{file, line, 1, "", "expected 6 columns (utc hhmmss.ss, local s, easting m, northing m, "
+                                                              "altitude m, time s), found " + std::to_string(count)});
+    }
+    TrackRow r;
+    r.line = line;
+    r.utc_time_of_day_s = TimeOfDaySeconds(v[0]);
+    if (r.utc_time_of_day_s < 0.0) throw core::InputError(core::Problem{file, line, 1, "", "the first column is not a UTC time hhmmss.ss"});
+    r.easting_m = v[2], r.northing_m = v[3], r.altitude_m = v[4];
+    if (!rows.empty()) {
+      const double dt = r.utc_time_of_day_s - rows.back().utc_time_of_day_s;
+      char text_dt[160];
+      if (!(dt > 0.0)) {
+        std::snprintf(text_dt, sizeof(text_dt), "the time %.2f s of day does not follow line %d's %.2f s", r.utc_time_of_day_s,
+                      rows.back().line, rows.back().utc_time_of_day_s);
+        throw core::InputError(core::Problem{file, line, 1, "", text_dt});
+      }
+      if (dt > max_gap_s) {
+        std::snprintf(text_dt, sizeof(text_dt), "a gap of %.2f s after line %d (at most %.2f s allowed): the track has lost its fixes",
+                      dt, rows.back().line, max_gap_s);
+        throw core::InputError(core::Problem{file, line, 1, "", text_dt});
+      }
+    }
+    rows.push_back(r);
+  }
+  if (rows.empty()) throw core::InputError(core::Problem{file, 0, 0, "", "the track holds no fixes"});
+  return rows;
+}
+
+std::vector<TrackRow> ReadGnssTrack(const std::filesystem::path& file, double max_gap_s) {
+  return ParseGnssTrack(core::ReadFile(file), file.string(), max_gap_s);
+}
+
+}  // namespace grove::importers

@@ -1,0 +1,211 @@
+// The real-log readers on bytes built by hand (a VLP-16 packet, a pcap capture, a survey track),
+// on the shared real files where the checkout has them, and the UTM conversion's round trip.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+
+#include "core/error.h"
+#include "core/geodesy.h"
+#include "importers/gnss_track.h"
+#include "importers/pcap.h"
+#include "importers/vlp16.h"
+
+namespace grove::importers {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+void Put16(std::vector<std::uint8_t>& p, size_t at, std::uint16_t v) {
+  p[at] = v & 0xff;
+  p[at + 1] = v >> 8;
+}
+
+// Blocks at 100.00°, 100.40°, … (0.40° a block); laser l of sequence s at (1 + l + 16 s) m,
+// reflectivity l; stamped 1,234,567 µs past the hour; strongest return.
+std::vector<std::uint8_t> Packet(std::uint8_t mode = 0x37) {
+  std::vector<std::uint8_t> p(kVlp16PacketBytes, 0);
+  for (int b = 0; b < 12; ++b) {
+    const size_t at = 100 * static_cast<size_t>(b);
+    Put16(p, at, 0xeeff);
+    Put16(p, at + 2, static_cast<std::uint16_t>(10000 + 40 * b));
+    for (int k = 0; k < 32; ++k) {
+      Put16(p, at + 4 + 3 * k, static_cast<std::uint16_t>((1.0 + k) / 0.002 + 0.5));
+      p[at + 4 + 3 * k + 2] = static_cast<std::uint8_t>(k % 16);
+    }
+  }
+  const std::uint32_t stamp = 1234567;
+  for (int i = 0; i < 4; ++i) p[1200 + i] = static_cast<std::uint8_t>(stamp >> (8 * i));
+  p[1204] = mode;
+  p[1205] = 0x22;
+  return p;
+}
+
+TEST(Vlp16Test, AHandBuiltPacketDecodesToItsFirings) {
+  const auto p = Packet();
+  const std::vector<Vlp16Firing> f = DecodeVlp16(p, 104.80, "test packet");
+  ASSERT_EQ(f.size(), 12u * 32u);
+  // Block 3, second sequence, laser 5: 100 + 3·0.4 + 0.4·(55.296 + 5·2.304)/110.592 degrees.
+  const Vlp16Firing& x = f[3 * 32 + 16 + 5];
+  EXPECT_EQ(x.laser, 5);
+  EXPECT_NEAR(x.azimuth_rad, (101.2 + 0.4 * (55.296 + 5 * 2.304) / 110.592) * kDeg, 1e-12);
+  EXPECT_NEAR(x.elevation_rad, 5.0 * kDeg, 1e-15);
+  EXPECT_NEAR(x.range_m, 1.0 + 21, 1e-12);
+  EXPECT_EQ(x.reflectivity, 5);
+  EXPECT_NEAR(x.t_past_hour_s, (1234567 + (2 * 3 + 1) * 55.296 + 5 * 2.304) * 1e-6, 1e-12);
+  EXPECT_FALSE(x.last_return);
+  // The last block turns towards the next packet's first azimuth (104.80°: 0.40° again).
+  EXPECT_NEAR(f[11 * 32 + 16].azimuth_rad, (104.4 + 0.2) * kDeg, 1e-12);
+  EXPECT_NEAR(DecodeVlp16(p, -1.0, "test")[11 * 32 + 16].azimuth_rad, (104.4 + 0.2) * kDeg, 1e-12);  // as the one before
+  // The laser ids' vertical angles: −15°, 1°, −13°, 3° … 15°.
+  EXPECT_NEAR(f[0].elevation_rad, -15 * kDeg, 1e-15);
+  EXPECT_NEAR(f[15].elevation_rad, 15 * kDeg, 1e-15);
+  // Dual return: blocks 2k and 2k + 1 are the same firings, the even one the last return.
+  const auto dual = DecodeVlp16(Packet(0x39), -1.0, "dual");
+  EXPECT_EQ(dual[2 * 32].t_past_hour_s, dual[3 * 32].t_past_hour_s);
+  EXPECT_TRUE(dual[2 * 32].last_return);
+  EXPECT_FALSE(dual[3 * 32].last_return);
+  EXPECT_NEAR(dual[2 * 32 + 16].azimuth_rad, (100.8 + 0.8 / 2) * kDeg, 1e-12);  // gap to block 4
+}
+
+TEST(Vlp16Test, AMalformedPacketIsNamed) {
+  const auto expect = [](std::vector<std::uint8_t> p, const std::string& message) {
+    try {
+      DecodeVlp16(p, -1.0, "cap.pcap: record 7");
+      ADD_FAILURE() << "accepted: " << message;
+    } catch (const core::InputError& e) {
+      EXPECT_EQ(std::string(e.what()), "cap.pcap: record 7: " + message);
+    }
+  };
+  expect(std::vector<std::uint8_t>(512), "a VLP-16 data packet has 1206 bytes, not 512");
+  auto flag = Packet();
+  flag[500] = 0;
+  expect(flag, "block 5 does not start with the flag 0xFFEE");
+  auto azimuth = Packet();
+  Put16(azimuth, 202, 36000);
+  expect(azimuth, "block 2: azimuth 36000 beyond 35999 (0.01°)");
+  auto product = Packet();
+  product[1205] = 0x28;
+  expect(product, "factory bytes 0x37 0x28: not a VLP-16 (0x22) in strongest, last or dual mode");
+}
+
+// A pcap file: global header, then (stamp, payload) records of Ethernet + IPv4 + UDP.
+std::string Pcap(const std::vector<std::pair<std::uint16_t, std::vector<std::uint8_t>>>& udp, bool add_arp) {
+  std::string out;
+  const auto u32 = [&](std::uint32_t v) { for (int i = 0; i < 4; ++i) out.push_back(static_cast<char>(v >> (8 * i))); };
+  const auto u16 = [&](std::uint16_t v) { out.push_back(static_cast<char>(v)), out.push_back(static_cast<char>(v >> 8)); };
+  u32(0xa1b2c3d4), u16(2), u16(4), u32(0), u32(0), u32(65535), u32(1);
+  int k = 0;
+  for (const auto& [port, payload] : udp) {
+    std::string frame(14, '\0');
+    frame[12] = 0x08;  // IPv4
+    std::string ip(20, '\0');
+    ip[0] = 0x45, ip[9] = 17;
+    std::string header(8, '\0');
+    header[0] = 0x09, header[1] = 0x40;                                       // source port 2368
+    header[2] = static_cast<char>(port >> 8), header[3] = static_cast<char>(port & 0xff);
+    const size_t length = payload.size() + 8;
+    header[4] = static_cast<char>(length >> 8), header[5] = static_cast<char>(length & 0xff);
+    const std::string packet = frame + ip + header + std::string(payload.begin(), payload.end());
+    u32(1533110593 + k), u32(250000), u32(static_cast<std::uint32_t>(packet.size())), u32(static_cast<std::uint32_t>(packet.size()));
+    out += packet;
+    ++k;
+  }
+  if (add_arp) {
+    std::string frame(42, '\0');
+    frame[12] = 0x08, frame[13] = 0x06;
+    u32(1533110600), u32(0), u32(42), u32(42);
+    out += frame;
+  }
+  return out;
+}
+
+TEST(PcapTest, UdpDatagramsComeOutWithTheirPortsAndOtherRecordsAreCounted) {
+  const std::string bytes = Pcap({{2368, Packet()}, {8308, std::vector<std::uint8_t>(512, 7)}}, true);
+  const PcapContents c = ParsePcap(bytes, "cap.pcap");
+  EXPECT_EQ(c.records, 3);
+  EXPECT_EQ(c.not_udp, 1);
+  ASSERT_EQ(c.datagrams.size(), 2u);
+  EXPECT_EQ(c.datagrams[0].destination_port, kVlp16DataPort);
+  EXPECT_EQ(c.datagrams[0].source_port, 2368);
+  EXPECT_EQ(c.datagrams[0].payload, Packet());
+  EXPECT_NEAR(c.datagrams[0].capture_unix_s, 1533110593.25, 1e-6);
+  EXPECT_EQ(c.datagrams[1].destination_port, kVlp16PositionPort);
+  EXPECT_EQ(c.datagrams[1].payload.size(), 512u);
+  // Cut inside the second record: named with its number and offset.
+  const size_t second = 24 + 16 + 14 + 20 + 8 + kVlp16PacketBytes;
+  try {
+    ParsePcap(bytes.substr(0, second + 100), "cap.pcap");
+    FAIL() << "accepted a truncated capture";
+  } catch (const core::InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "cap.pcap: record 1 at byte " + std::to_string(second) + ": truncated: 554 bytes announced, 84 left");
+  }
+  EXPECT_THROW(ParsePcap("\x0a\x0d\x0d\x0a" + std::string(40, '\0'), "ng.pcapng"), core::InputError);  // pcapng
+  EXPECT_THROW(ParsePcap("short", "s.pcap"), core::InputError);
+}
+
+std::filesystem::path SharedRealData() { return std::filesystem::path(GROVE_SOURCE_DIR) / "../shared/realdata"; }
+
+TEST(PcapTest, TheSharedOrchardCaptureHolds1516DataAnd291PositionPackets) {
+  const auto file = SharedRealData() / "mtls-apple-orchard/velodyne_data_20frames_sample.pcap";
+  if (!std::filesystem::exists(file)) GTEST_SKIP() << "no " << file << " in this checkout";
+  const PcapContents c = ReadPcap(file);
+  int data = 0, position = 0, firings_with_return = 0;
+  for (size_t i = 0; i < c.datagrams.size(); ++i) {
+    const UdpDatagram& d = c.datagrams[i];
+    if (d.destination_port == kVlp16PositionPort) ++position;
+    if (d.destination_port != kVlp16DataPort) continue;
+    ++data;
+    for (const Vlp16Firing& f : DecodeVlp16(d.payload, -1.0, "packet")) firings_with_return += f.range_m > 0.0;
+  }
+  EXPECT_EQ(data, 1516);
+  EXPECT_EQ(position, 291);
+  EXPECT_EQ(c.not_udp, 0);
+  EXPECT_GT(firings_with_return, 1516 * 384 / 2);
+}
+
+TEST(GnssTrackTest, ATrackIsReadAndItsGapsAndBadLinesAreNamed) {
+  const std::string good = "80150.95000000\t100204.86\t288334.55\t4615913.838\t283.908\t100204.94\n"
+                           "80151.10000000\t100205.01\t288334.56\t4615913.839\t283.910\t100205.14\n";
+  const auto rows = ParseGnssTrack(good, "t.txt", 1.0);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_NEAR(rows[0].utc_time_of_day_s, 8 * 3600 + 1 * 60 + 50.95, 1e-9);
+  EXPECT_EQ(rows[1].line, 2);
+  EXPECT_DOUBLE_EQ(rows[1].northing_m, 4615913.839);
+  const auto error = [](const std::string& text) {
+    try {
+      ParseGnssTrack(text, "t.txt", 1.0);
+    } catch (const core::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(error(good + "80153.10\t0\t1\t2\t3\t4\n"), "t.txt:3:1: a gap of 2.00 s after line 2 (at most 1.00 s allowed): the track has lost its fixes");
+  EXPECT_EQ(error(good + "80151.10\t0\t1\t2\t3\t4\n"), "t.txt:3:1: the time 28911.10 s of day does not follow line 2's 28911.10 s");
+  EXPECT_EQ(error("80150.95\t1\t2\t3\t4\n"), "t.txt:1:1: expected 6 columns (utc hhmmss.ss, local s, easting m, northing m, altitude m, time s), found 5");
+  EXPECT_EQ(error("80150.95\t1\tx2\t3\t4\t5\n"), "t.txt:1:12: expected a number");
+  EXPECT_EQ(error("80170.95\t1\t2\t3\t4\t5\n"), "t.txt:1:1: the first column is not a UTC time hhmmss.ss");
+  EXPECT_EQ(error("\n\n"), "t.txt: the track holds no fixes");
+}
+
+TEST(GeodesyTest, UtmAndEnuRoundTripWithinAMillimetre) {
+  const core::Utm first{31, true, 288334.55, 4615913.838};  // the orchard track's first fix
+  const core::Geodetic g = core::FromUtm(first, 283.908);
+  EXPECT_NEAR(g.lat_deg, 41.67, 0.05);  // near Lleida
+  EXPECT_NEAR(g.lon_deg, 0.44, 0.1);
+  const core::LocalFrame frame(g);
+  for (const Eigen::Vector3d p : {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(120.5, -75.25, 3.0), Eigen::Vector3d(-400, 900, -2)}) {
+    const core::Geodetic q = frame.ToGeodetic(p);
+    const core::Utm u = core::ToUtm(q, 31, true);
+    const core::Geodetic back = core::FromUtm(u, q.alt_m);
+    EXPECT_LT((frame.ToEnu(back) - p).norm(), 1e-3) << p.transpose();
+  }
+  const core::Utm same = core::ToUtm(g, 31, true);
+  EXPECT_NEAR(same.easting_m, first.easting_m, 1e-6);
+  EXPECT_NEAR(same.northing_m, first.northing_m, 1e-6);
+  EXPECT_THROW(core::FromUtm({31, true, -5e6, 4615913.838}, 0), core::InputError);
+}
+
+}  // namespace
+}  // namespace grove::importers
