@@ -17,6 +17,28 @@ void WriteFileAtomic(const std::filesystem::path& path, const std::vector<std::u
 // Reads a whole file. Throws InputError (naming the file) when it cannot be read.
 std::string ReadFile(const std::filesystem::path& path);
 
+// The lines of a text one at a time, numbered from 1, without their "\n" or "\r\n".
+class LineCursor {
+ public:
+  explicit LineCursor(std::string_view text) : text_(text) {}
+  bool Next(std::string_view* line) {
+    if (start_ >= text_.size()) return false;
+    size_t end = text_.find('\n', start_);
+    if (end == std::string_view::npos) end = text_.size();
+    *line = text_.substr(start_, end - start_);
+    if (!line->empty() && line->back() == '\r') line->remove_suffix(1);
+    start_ = end + 1;
+    ++number_;
+    return true;
+  }
+  int number() const { return number_; }
+
+ private:
+  std::string_view text_;
+  size_t start_ = 0;
+  int number_ = 0;
+};
+
 // A run folder built under a hidden staging name and renamed into place by Commit(), so a
 // crashed or interrupted run never leaves a folder that looks complete. An existing folder is
 // never reused or overwritten. Destroying an uncommitted RunFolder deletes the staging folder.

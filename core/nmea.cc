@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "core/error.h"
+#include "core/file_io.h"
 
 namespace grove::core {
 namespace {
@@ -144,17 +145,11 @@ std::vector<GnssFix> ParseNmea(std::string_view text, const std::string& file) {
   std::map<long, size_t> by_centisecond;  // time of day → index in fixes
   struct Rmc { double day_s; long days; double speed, course; };
   std::vector<Rmc> rmcs;
-  int line_number = 0;
-  size_t start = 0;
-  while (start < text.size()) {
-    size_t end = text.find('\n', start);
-    if (end == std::string_view::npos) end = text.size();
-    std::string_view line = text.substr(start, end - start);
-    start = end + 1;
-    ++line_number;
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+  LineCursor lines(text);
+  std::string_view line;
+  while (lines.Next(&line)) {
     if (line.empty()) continue;
-    const LineReader r(file, line_number);
+    const LineReader r(file, lines.number());
     const size_t star = line.rfind('*');
     if (line[0] != '$' || star == std::string_view::npos || star + 3 != line.size()) {
       r.Fail("not an NMEA sentence ($…*HH)");

@@ -5,6 +5,7 @@
 #include <cstdlib>
 
 #include "core/error.h"
+#include "core/file_io.h"
 
 namespace grove::core {
 
@@ -18,14 +19,11 @@ std::string TumLine(double t_s, const Rigid3d& pose) {
 
 std::vector<StampedPose> ParseTum(std::string_view text, const std::string& file) {
   std::vector<StampedPose> poses;
-  int line_number = 0;
-  size_t start = 0;
-  while (start < text.size()) {
-    size_t end = text.find('\n', start);
-    if (end == std::string_view::npos) end = text.size();
-    const std::string line(text.substr(start, end - start));
-    start = end + 1;
-    ++line_number;
+  LineCursor lines(text);
+  std::string_view view;
+  while (lines.Next(&view)) {
+    const std::string line(view);
+    const int line_number = lines.number();
     const size_t first = line.find_first_not_of(" \t\r");
     if (first == std::string::npos || line[first] == '#') continue;
     double v[8];

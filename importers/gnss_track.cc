@@ -20,15 +20,11 @@ double TimeOfDaySeconds(double hhmmss) {
 
 std::vector<TrackRow> ParseGnssTrack(const std::string& text, const std::string& file, double max_gap_s) {
   std::vector<TrackRow> rows;
-  size_t begin = 0;
-  int line = 0;
-  while (begin < text.size()) {
-    size_t end = text.find('\n', begin);
-    if (end == std::string::npos) end = text.size();
-    std::string s = text.substr(begin, end - begin);
-    begin = end + 1;
-    ++line;
-    if (!s.empty() && s.back() == '\r') s.pop_back();
+  core::LineCursor lines(text);
+  std::string_view view;
+  while (lines.Next(&view)) {
+    const std::string s(view);
+    const int line = lines.number();
     if (s.find_first_not_of(" \t") == std::string::npos) continue;  // blank
     double v[6];
     int count = 0;
