@@ -23,6 +23,7 @@
 #include "core/file_io.h"
 #include "core/rng.h"
 #include "core/version.h"
+#include "importers/velodyne_import.h"
 #include "scenes/grove.h"
 #include "scenes/truth_writer.h"
 #include "sim/simulate.h"
@@ -58,6 +59,8 @@ commands:
                          every point of the scenario's sweep: section, resumable, into
                          summary.csv
   figures DIR            matplotlib figures (PNG, SVG) of a run or sweep folder
+  import velodyne-pcap PCAP --gnss TRACK [--offset x,y,z] [--utm-zone 31N] [--out DIR]
+                         a real VLP-16 capture and its survey track into a Recording
 
 Run 'grove COMMAND --help' for a command's options.
 exit codes: 0 ok, 2 bad input, 1 run-time failure
@@ -126,6 +129,25 @@ swept parameter, and reconstruction views at both ends of its range) or of a run
 metrics.json and recon/vertices.csv) into DIR/figures/ as PNG and SVG, with matplotlib
 (/usr/bin/python3, Debian's python3-matplotlib). They are made from those files alone: anyone with
 the folder can redraw them.
+)";
+
+constexpr const char* kImportHelp = R"(usage: grove import velodyne-pcap PCAP --gnss TRACK [--offset x,y,z] [--utm-zone ZONE]
+                                   [--max-gap S] [--out DIR]
+
+Makes a Recording of a real log, for the algorithms to read as they read a simulated one:
+  ladar/scans.csv  every VLP-16 return (data packets on UDP port 2368; position packets skipped),
+                   each firing with its own azimuth and time, on the track's clock (t = 0 at its
+                   first fix), azimuth counter-clockwise from the sensor's forward axis
+  gps/fixes.nmea   the track (text: UTC hhmmss.ss, local s, UTM easting, northing, altitude, s),
+                   UTM → WGS84, moved from the antenna to the LiDAR, as GGA + RMC
+  import.yaml      what was read and assumed: counts, the UTM zone, the offset, the origin and
+                   the clock's UTC start (sensors.gps.utc_start_unix_s for a scenario)
+Options:
+  --offset x,y,z   antenna → LiDAR in metres, in the vehicle's frame (x along the travel, y left,
+                   z up); default 0,0,0
+  --utm-zone ZONE  the track's UTM zone and hemisphere, e.g. 31N (default) or 19S
+  --max-gap S      the longest gap allowed between track fixes (default 2 s)
+  --out DIR        the Recording's folder (default results/import/<pcap name>); never overwritten
 )";
 
 class UsageError : public std::runtime_error {
@@ -276,6 +298,76 @@ int Run(const std::string& command, const std::vector<std::string>& args) {
   return 0;
 }
 
+int Import(const std::vector<std::string>& args) {
+  for (const std::string& a : args) {
+    if (IsHelp(a)) {
+      std::cout << kImportHelp;
+      return 0;
+    }
+  }
+  if (args.empty() || args[0] != "velodyne-pcap") throw UsageError("import knows one format: velodyne-pcap; see 'grove import --help'");
+  importers::VelodyneImportOptions o;
+  std::optional<std::string> pcap, out;
+  for (size_t i = 1; i < args.size(); ++i) {
+    const auto value = [&](const char* what) -> const std::string& {
+      if (i + 1 >= args.size()) throw UsageError(args[i] + " needs " + what);
+      return args[++i];
+    };
+    if (args[i] == "--gnss") {
+      o.track = value("a track file");
+    } else if (args[i] == "--out") {
+      out = value("a folder");
+    } else if (args[i] == "--offset") {
+      const std::string text = value("x,y,z in metres");
+      double x = 0, y = 0, z = 0;
+      char extra = 0;
+      if (std::sscanf(text.c_str(), "%lf,%lf,%lf%c", &x, &y, &z, &extra) != 3 || !std::isfinite(x + y + z) ||
+          std::abs(x) > 100 || std::abs(y) > 100 || std::abs(z) > 100) {
+        throw UsageError("--offset needs x,y,z in metres, each within ±100, got '" + text + "'");
+      }
+      o.antenna_to_lidar_m = Eigen::Vector3d(x, y, z);
+    } else if (args[i] == "--utm-zone") {
+      const std::string text = value("a zone such as 31N");
+      int zone = 0;
+      char hemisphere = 0, extra = 0;
+      if (std::sscanf(text.c_str(), "%d%c%c", &zone, &hemisphere, &extra) != 2 || zone < 1 || zone > 60 ||
+          (hemisphere != 'N' && hemisphere != 'S')) {
+        throw UsageError("--utm-zone needs a zone 1…60 and N or S, e.g. 31N, got '" + text + "'");
+      }
+      o.utm_zone = zone;
+      o.north = hemisphere == 'N';
+    } else if (args[i] == "--max-gap") {
+      const std::string text = value("seconds");
+      char* end = nullptr;
+      o.max_gap_s = std::strtod(text.c_str(), &end);
+      if (end == text.c_str() || *end != '\0' || !(o.max_gap_s > 0.0 && o.max_gap_s <= 3600.0)) {
+        throw UsageError("--max-gap needs seconds in (0, 3600], got '" + text + "'");
+      }
+    } else if (!args[i].empty() && args[i][0] == '-') {
+      throw UsageError("unknown option '" + args[i] + "' for import velodyne-pcap");
+    } else if (!pcap) {
+      pcap = args[i];
+    } else {
+      throw UsageError("import velodyne-pcap takes one PCAP");
+    }
+  }
+  if (!pcap) throw UsageError("import velodyne-pcap needs a PCAP file");
+  if (o.track.empty()) throw UsageError("import velodyne-pcap needs --gnss TRACK");
+  o.pcap = *pcap;
+  const auto start = std::chrono::steady_clock::now();
+  core::RunFolder run(out ? fs::path(*out) : fs::path("results/import") / o.pcap.stem());
+  const importers::VelodyneImportSummary s = importers::ImportVelodynePcap(o, run.dir());
+  run.Commit();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::fprintf(stderr,
+               "grove import: %s: %d data packets (%d position packets skipped), %ld returns of %ld firings in %d "
+               "rotations over %.2f s (%ld outside the track); %d fixes; %.2f s\n",
+               o.pcap.filename().c_str(), s.data_packets, s.position_packets, s.returns, s.firings, s.scans, s.duration_s,
+               s.outside_track, s.fixes, seconds);
+  std::cout << run.final_path().string() << std::endl;
+  return 0;
+}
+
 int Sweep(const std::vector<std::string>& args) {
   std::optional<std::string> file, out;
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -366,6 +458,7 @@ int Main(int argc, char** argv) {
     if (command == "run" || command == "scan" || command == "render") return Run(command, rest);
     if (command == "sweep") return Sweep(rest);
     if (command == "figures") return Figures(rest);
+    if (command == "import") return Import(rest);
     throw UsageError("unknown command '" + command + "'; see 'grove --help'");
   } catch (const UsageError& e) {
     std::cerr << "grove: " << e.what() << "\n";

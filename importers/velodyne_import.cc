@@ -1,0 +1,158 @@
+#include "importers/velodyne_import.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <vector>
+
+#include "core/error.h"
+#include "core/file_io.h"
+#include "core/nmea.h"
+#include "importers/gnss_track.h"
+#include "importers/pcap.h"
+#include "importers/vlp16.h"
+
+namespace grove::importers {
+namespace {
+
+constexpr double kHour_s = 3600.0, kDay_s = 86400.0;
+constexpr double kHeadingWindow_s = 1.0;  // the track's heading: its displacement over ±this
+constexpr double kMinSpeed_mps = 0.05;    // slower, the heading is kept from before
+
+struct TrackFix {
+  double unix_s;
+  Eigen::Vector3d enu;  // about the first fix (the antenna's)
+};
+
+}  // namespace
+
+VelodyneImportSummary ImportVelodynePcap(const VelodyneImportOptions& o, const std::filesystem::path& dir) {
+  VelodyneImportSummary s;
+  const PcapContents capture = ReadPcap(o.pcap);
+  std::vector<const UdpDatagram*> data;
+  for (const UdpDatagram& d : capture.datagrams) {
+    if (d.destination_port == kVlp16DataPort && d.payload.size() == kVlp16PacketBytes) {
+      data.push_back(&d);
+    } else if (d.destination_port == kVlp16PositionPort) {
+      ++s.position_packets;
+    } else {
+      ++s.other_records;
+    }
+  }
+  s.other_records += capture.not_udp;
+  s.data_packets = static_cast<int>(data.size());
+  if (data.empty()) throw core::InputError(core::Problem{o.pcap.string(), 0, 0, "", "no VLP-16 data packets (UDP port 2368, 1206 bytes)"});
+
+  // The track on the capture's UTC date; across midnight the day moves on.
+  const std::vector<TrackRow> rows = ReadGnssTrack(o.track, o.max_gap_s);
+  const double midnight = std::floor(data.front()->capture_unix_s / kDay_s) * kDay_s;
+  const core::Geodetic antenna0 = core::FromUtm({o.utm_zone, o.north, rows[0].easting_m, rows[0].northing_m}, rows[0].altitude_m);
+  const core::LocalFrame antenna_frame(antenna0);
+  std::vector<TrackFix> track;
+  double day = midnight;
+  for (size_t i = 0; i < rows.size(); ++i) {
+    if (i > 0 && rows[i].utc_time_of_day_s < rows[i - 1].utc_time_of_day_s) day += kDay_s;
+    core::Geodetic g;
+    try {
+      g = core::FromUtm({o.utm_zone, o.north, rows[i].easting_m, rows[i].northing_m}, rows[i].altitude_m);
+    } catch (const core::InputError& e) {
+      throw core::InputError(core::Problem{o.track.string(), rows[i].line, 3, "", e.problems().front().message});
+    }
+    track.push_back({day + rows[i].utc_time_of_day_s, antenna_frame.ToEnu(g)});
+  }
+  // The LiDAR's position: the antenna's, plus the offset turned by the heading over the ground.
+  std::vector<core::GnssFix> fixes;
+  double heading = 0.0;  // counter-clockwise from east
+  for (size_t i = 0; i < track.size(); ++i) {
+    size_t a = i, b = i;
+    while (a > 0 && track[i].unix_s - track[a - 1].unix_s <= kHeadingWindow_s) --a;
+    while (b + 1 < track.size() && track[b + 1].unix_s - track[i].unix_s <= kHeadingWindow_s) ++b;
+    const Eigen::Vector2d moved = (track[b].enu - track[a].enu).head<2>();
+    const double span = track[b].unix_s - track[a].unix_s;
+    const double speed = span > 0.0 ? moved.norm() / span : 0.0;
+    if (speed >= kMinSpeed_mps) heading = std::atan2(moved.y(), moved.x());
+    const Eigen::Vector3d forward(std::cos(heading), std::sin(heading), 0.0), left(-std::sin(heading), std::cos(heading), 0.0);
+    const Eigen::Vector3d lidar = track[i].enu + o.antenna_to_lidar_m.x() * forward + o.antenna_to_lidar_m.y() * left +
+                                  o.antenna_to_lidar_m.z() * Eigen::Vector3d::UnitZ();
+    core::GnssFix f;
+    f.unix_time_s = track[i].unix_s;
+    f.has_date = true;
+    f.position = antenna_frame.ToGeodetic(lidar);
+    f.quality = 4;  // the survey receiver's RTK solution; the export says nothing of it
+    f.speed_mps = speed;
+    f.course_deg = std::fmod(450.0 - heading * 180.0 / std::numbers::pi, 360.0);
+    fixes.push_back(f);
+  }
+  s.fixes = static_cast<int>(fixes.size());
+  s.origin = fixes.front().position;
+  s.utc_start_unix_s = fixes.front().unix_time_s;
+  std::string nmea;
+  for (const core::GnssFix& f : fixes) nmea += core::FormatGga(f) + core::FormatRmc(f);
+
+  // Every return, on the Recording's clock, in the ladar frame (x forward, y left, z up; the
+  // azimuth counter-clockwise from +x): the VLP-16's α clockwise from its +y is 90° − α.
+  std::string scans = "t_s,scan,beam,angle_rad,range_m,elevation_rad\n";
+  char line[160];
+  int scan = 0, beam = 0;
+  double last_azimuth = -1.0, first_t = 0.0, last_t = 0.0;
+  bool any = false;
+  for (size_t k = 0; k < data.size(); ++k) {
+    const UdpDatagram& d = *data[k];
+    const double next = k + 1 < data.size() ? Vlp16FirstAzimuthDeg(data[k + 1]->payload) : -1.0;
+    const std::vector<Vlp16Firing> firings =
+        DecodeVlp16(d.payload, next, o.pcap.string() + ": record " + std::to_string(d.record));
+    // The hour the sensor's stamp belongs to: the one that puts it nearest the host's clock.
+    const double past_hour = firings.front().t_past_hour_s;
+    const double hour = std::round((d.capture_unix_s - past_hour) / kHour_s) * kHour_s;
+    for (const Vlp16Firing& f : firings) {
+      ++s.firings;
+      if (f.azimuth_rad < last_azimuth - std::numbers::pi) ++scan, beam = 0;  // wrapped: a new rotation
+      last_azimuth = f.azimuth_rad;
+      if (!(f.range_m > 0.0)) continue;
+      const double unix = hour + f.t_past_hour_s;
+      if (unix < fixes.front().unix_time_s || unix > fixes.back().unix_time_s) {
+        ++s.outside_track;
+        continue;
+      }
+      const double t = unix - s.utc_start_unix_s;
+      double angle = std::numbers::pi / 2 - f.azimuth_rad;
+      if (angle < 0.0) angle += 2.0 * std::numbers::pi;
+      const int n = std::snprintf(line, sizeof(line), "%.6f,%d,%d,%.9f,%.3f,%.9f\n", t, scan, beam++, angle, f.range_m, f.elevation_rad);
+      scans.append(line, static_cast<size_t>(n));
+      ++s.returns;
+      if (!any) first_t = t;
+      any = true;
+      last_t = t;
+    }
+  }
+  if (!any) {
+    throw core::InputError(core::Problem{o.pcap.string(), 0, 0, "", "no LiDAR return falls inside the track's time span (" +
+                                                                        o.track.string() + ")"});
+  }
+  s.scans = scan + 1;
+  s.duration_s = last_t - first_t;
+
+  char yaml[1400];
+  std::snprintf(yaml, sizeof(yaml),
+                "# What `grove import velodyne-pcap` read and assumed.\n"
+                "source: {pcap: '%s', track: '%s'}\n"
+                "sensor: {model: VLP-16, pattern: spinning_3d, beams_per_firing: 16}\n"
+                "utm: {zone: %d, hemisphere: %s}\n"
+                "antenna_to_lidar_m: [%.3f, %.3f, %.3f]   # vehicle frame: x along the travel, y left, z up\n"
+                "origin: {lat_deg: %.10f, lon_deg: %.10f, alt_m: %.4f}   # the first fix, at the LiDAR\n"
+                "utc_start_unix_s: %.3f   # the Recording's t = 0\n"
+                "counts: {data_packets: %d, position_packets: %d, other_records: %d, firings: %ld, returns: %ld,\n"
+                "         outside_track: %ld, scans: %d, fixes: %d}\n"
+                "lidar_span_s: [%.6f, %.6f]\n",
+                o.pcap.string().c_str(), o.track.string().c_str(), o.utm_zone, o.north ? "north" : "south",
+                o.antenna_to_lidar_m.x(), o.antenna_to_lidar_m.y(), o.antenna_to_lidar_m.z(), s.origin.lat_deg, s.origin.lon_deg,
+                s.origin.alt_m, s.utc_start_unix_s, s.data_packets, s.position_packets, s.other_records, s.firings, s.returns,
+                s.outside_track, s.scans, s.fixes, first_t, last_t);
+  core::WriteFileAtomic(dir / "ladar/scans.csv", scans);
+  core::WriteFileAtomic(dir / "gps/fixes.nmea", nmea);
+  core::WriteFileAtomic(dir / "import.yaml", yaml);
+  return s;
+}
+
+}  // namespace grove::importers

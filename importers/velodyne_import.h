@@ -1,0 +1,41 @@
+// A VLP-16 capture and a survey receiver's track made into a Recording that the volumetry reads
+// exactly as it reads a simulated one: ladar/scans.csv (every return, on the track's clock, in
+// the project's spinning-scanner convention) and gps/fixes.nmea (the track, moved from the antenna
+// to the LiDAR, as GGA + RMC), with import.yaml saying what was read and assumed.
+#pragma once
+
+#include <Eigen/Core>
+#include <filesystem>
+#include <string>
+
+#include "core/geodesy.h"
+
+namespace grove::importers {
+
+struct VelodyneImportOptions {
+  std::filesystem::path pcap, track;
+  // From the GNSS antenna to the LiDAR, in the vehicle's frame (x along the travel, y left, z up).
+  Eigen::Vector3d antenna_to_lidar_m = Eigen::Vector3d::Zero();
+  int utm_zone = 31;
+  bool north = true;
+  double max_gap_s = 2.0;  // a longer gap between track fixes is an error
+};
+
+struct VelodyneImportSummary {
+  int data_packets = 0, position_packets = 0, other_records = 0;
+  long firings = 0, returns = 0;     // returns: firings with a distance, written
+  long outside_track = 0;            // returns before the track's first fix or after its last
+  int scans = 0;                     // rotations (a scan ends where the azimuth wraps)
+  int fixes = 0;
+  double utc_start_unix_s = 0.0;     // the Recording's clock: t = unix − this (the first fix)
+  double duration_s = 0.0;           // of the LiDAR data on that clock
+  core::Geodetic origin;             // the first fix (moved to the LiDAR)
+};
+
+// Writes ladar/scans.csv, gps/fixes.nmea and import.yaml under `recording_dir` (files written
+// atomically). The capture's UTC date is the capturing host's; the LiDAR's time past the hour is
+// placed in the hour nearest the host's stamp. Throws InputError for unreadable or malformed
+// inputs, or a capture that holds no VLP-16 data or does not overlap the track.
+VelodyneImportSummary ImportVelodynePcap(const VelodyneImportOptions& options, const std::filesystem::path& recording_dir);
+
+}  // namespace grove::importers

@@ -1,0 +1,143 @@
+// `grove import velodyne-pcap` end to end: a hand-built capture and survey track become a
+// Recording whose returns, clock and GPS fixes (moved from the antenna to the LiDAR) are where
+// the bytes put them; bad inputs exit 2 with their file named and nothing written; and the shared
+// orchard log imports whole where the checkout has it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+
+#include "algos/volumetry/gps_path.h"
+#include "core/file_io.h"
+#include "core/geodesy.h"
+#include "core/nmea.h"
+#include "core/recording.h"
+#include "support/test_support.h"
+#include "support/vlp16_bytes.h"
+
+namespace grove {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr double kHourUnix = 1533110400.0;  // 2018-08-01 08:00:00 UTC
+
+// Three data packets 1.3 ms apart from 1.234567 s past 08:00 and a position packet, captured by a
+// host whose clock reads 08:00:01 and on.
+void WriteCapture(const fs::path& file) {
+  std::ofstream(file, std::ios::binary) << testing::Pcap({{2368, testing::Packet(0x37, 1234567)},
+                                                          {8308, std::vector<std::uint8_t>(512, 0)},
+                                                          {2368, testing::Packet(0x37, 1235867)},
+                                                          {2368, testing::Packet(0x37, 1237167)}},
+                                                         false, static_cast<std::uint32_t>(kHourUnix + 1));
+}
+
+// Driving east at 1 m/s from (E 288334.55, N 4615913.838), a fix every 0.2 s from 08:00:00.
+std::string Track(int fixes, double gap_after = -1.0) {
+  std::string text;
+  double t = 0.0;
+  for (int k = 0; k < fixes; ++k) {
+    char line[160];
+    std::snprintf(line, sizeof(line), "%.2f\t%.3f\t%.3f\t%.3f\t%.3f\t%.3f\n", 80000.0 + t, t, 288334.55 + t, 4615913.838, 283.9, t);
+    text += line;
+    t += (gap_after >= 0 && std::abs(t - gap_after) < 1e-9) ? 3.0 : 0.2;
+  }
+  return text;
+}
+
+TEST(ImportTest, AHandBuiltCaptureBecomesARecordingOnTheTracksClock) {
+  testing::ScratchDir dir;
+  WriteCapture(dir.path() / "cap.pcap");
+  std::ofstream(dir.path() / "track.txt") << Track(16);
+  const auto r = testing::RunGrove("import velodyne-pcap cap.pcap --gnss track.txt --offset 0,0.30,0.06 --out rec", dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const fs::path rec = dir.path() / "rec";
+  EXPECT_EQ(r.out, "rec\n");
+  const std::string yaml = core::ReadFile(rec / "import.yaml");
+  EXPECT_NE(yaml.find("counts: {data_packets: 3, position_packets: 1, other_records: 0, firings: 1152, returns: 1152,"), std::string::npos) << yaml;
+  EXPECT_NE(yaml.find("utc_start_unix_s: 1533110400.000"), std::string::npos) << yaml;
+  // Every return, on the track's clock (t = 0 at 08:00:00), azimuth turned to the project's frame.
+  const std::vector<core::LadarBeam> beams = core::LoadLadarScans(rec / "ladar/scans.csv");
+  ASSERT_EQ(beams.size(), 1152u);
+  EXPECT_NEAR(beams[0].t_s, 1.234567, 1e-6);
+  EXPECT_NEAR(beams[0].angle_rad, (360.0 - 10.0) * std::numbers::pi / 180.0, 1e-9);  // α = 100°: 90° − α
+  EXPECT_NEAR(beams[0].elevation_rad, -15.0 * std::numbers::pi / 180.0, 1e-9);
+  EXPECT_NEAR(beams[0].range_m, 1.0, 1e-9);
+  EXPECT_NEAR(beams[384 + 16 + 5].t_s, 1.235867 + (16 * 0 + 55.296 + 5 * 2.304) * 1e-6, 1e-6);
+  // The fixes: the LiDAR 0.30 m left of the antenna and 6 cm up. The track drives along UTM
+  // easting, which here (2.5° west of zone 31's meridian) runs 1.7° off true east.
+  const std::string nmea = core::ReadFile(rec / "gps/fixes.nmea");
+  const auto fixes = core::ParseNmea(nmea, "fixes.nmea");
+  ASSERT_EQ(fixes.size(), 16u);
+  EXPECT_NEAR(fixes[0].unix_time_s, kHourUnix, 1e-6);
+  const core::LocalFrame frame(fixes[0].position);
+  const auto enu = algos::FixesInFrame(fixes, frame, kHourUnix);
+  const Eigen::Vector3d a0 = frame.ToEnu(core::FromUtm({31, true, 288334.55, 4615913.838}, 283.9));
+  const Eigen::Vector3d a5 = frame.ToEnu(core::FromUtm({31, true, 288335.55, 4615913.838}, 283.9));
+  EXPECT_LT((enu[5].enu - enu[0].enu - (a5 - a0)).norm(), 1e-4);  // the LiDAR moves as the antenna does
+  const Eigen::Vector2d forward = (a5 - a0).head<2>().normalized(), left(-forward.y(), forward.x());
+  const Eigen::Vector3d offset = enu[0].enu - a0;
+  EXPECT_NEAR(offset.head<2>().dot(left), 0.30, 1e-4);
+  EXPECT_NEAR(offset.head<2>().dot(forward), 0.0, 1e-4);
+  EXPECT_NEAR(offset.z(), 0.06, 1e-4);
+  EXPECT_NEAR(std::atan2(forward.y(), forward.x()) * 180.0 / std::numbers::pi, 1.69, 0.02);  // the grid convergence
+  EXPECT_NEAR(fixes[3].course_deg, 90.0 - std::atan2(forward.y(), forward.x()) * 180.0 / std::numbers::pi, 0.01);
+}
+
+TEST(ImportTest, BadInputsExit2NamingTheirFileAndWriteNothing) {
+  testing::ScratchDir dir;
+  WriteCapture(dir.path() / "cap.pcap");
+  const std::string capture = core::ReadFile(dir.path() / "cap.pcap");
+  std::ofstream(dir.path() / "cut.pcap", std::ios::binary) << capture.substr(0, 24 + 16 + 1248 + 100);
+  std::ofstream(dir.path() / "track.txt") << Track(16);
+  std::ofstream(dir.path() / "gap.txt") << Track(16, 1.0);
+  std::ofstream(dir.path() / "late.txt") << "80100.00\t0\t288334.55\t4615913.838\t283.9\t0\n"
+                                           "80100.20\t0\t288334.75\t4615913.838\t283.9\t0\n";
+  std::ofstream(dir.path() / "short.txt") << "80000.00\t0\t288334.55\t4615913.838\t283.9\n";
+  const std::pair<std::string, std::string> cases[] = {
+      {"import velodyne-pcap cut.pcap --gnss track.txt --out rec",
+       "cut.pcap: record 1 at byte 1288: truncated: 554 bytes announced, 84 left"},
+      {"import velodyne-pcap cap.pcap --gnss gap.txt --out rec",
+       "gap.txt:7:1: a gap of 3.00 s after line 6 (at most 2.00 s allowed): the track has lost its fixes"},
+      {"import velodyne-pcap cap.pcap --gnss late.txt --out rec",
+       "cap.pcap: no LiDAR return falls inside the track's time span (late.txt)"},
+      {"import velodyne-pcap cap.pcap --gnss short.txt --out rec",
+       "short.txt:1:1: expected 6 columns (utc hhmmss.ss, local s, easting m, northing m, altitude m, time s), found 5"},
+      {"import velodyne-pcap track.txt --gnss track.txt --out rec", "track.txt: not a classic pcap file (magic number unknown; pcapng is not read)"},
+      {"import velodyne-pcap nowhere.pcap --gnss track.txt --out rec", "nowhere.pcap: cannot open: No such file or directory"},
+      {"import velodyne-pcap cap.pcap --gnss track.txt --utm-zone 61N --out rec",
+       "grove: --utm-zone needs a zone 1…60 and N or S, e.g. 31N, got '61N'"},
+      {"import velodyne-pcap cap.pcap --gnss track.txt --offset 0,0.3 --out rec",
+       "grove: --offset needs x,y,z in metres, each within ±100, got '0,0.3'"},
+      {"import velodyne-pcap cap.pcap --out rec", "grove: import velodyne-pcap needs --gnss TRACK"},
+      {"import lms200 scans.csv", "grove: import knows one format: velodyne-pcap; see 'grove import --help'"},
+  };
+  for (const auto& [command, expected] : cases) {
+    const auto r = testing::RunGrove(command, dir.path());
+    EXPECT_EQ(r.exit_code, 2) << command;
+    EXPECT_EQ(r.err.substr(0, r.err.find('\n')), expected) << command;
+    EXPECT_TRUE(r.out.empty()) << command;
+    EXPECT_FALSE(fs::exists(dir.path() / "rec")) << command;
+    EXPECT_FALSE(fs::exists(dir.path() / "results")) << command;
+  }
+}
+
+TEST(ImportTest, TheSharedOrchardLogImportsWhole) {
+  const fs::path data = fs::path(GROVE_SOURCE_DIR) / "../shared/realdata/mtls-apple-orchard";
+  if (!fs::exists(data / "velodyne_data_20frames_sample.pcap")) GTEST_SKIP() << "no " << data << " in this checkout";
+  testing::ScratchDir dir;
+  const auto r = testing::RunGrove("import velodyne-pcap " + (data / "velodyne_data_20frames_sample.pcap").string() + " --gnss " +
+                                       (data / "GNSS_Track_data_sample.txt").string() + " --offset 0,0.30,0.06 --out rec",
+                                   dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string yaml = core::ReadFile(dir.path() / "rec/import.yaml");
+  EXPECT_NE(yaml.find("data_packets: 1516, position_packets: 291, other_records: 0, firings: 582144"), std::string::npos) << yaml;
+  EXPECT_NE(yaml.find("outside_track: 0"), std::string::npos) << yaml;
+  EXPECT_EQ(core::LoadLadarScans(dir.path() / "rec/ladar/scans.csv").size(), 403495u);
+}
+
+}  // namespace
+}  // namespace grove
