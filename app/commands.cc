@@ -23,6 +23,7 @@
 #include "core/file_io.h"
 #include "core/rng.h"
 #include "core/version.h"
+#include "importers/sick_scans.h"
 #include "importers/velodyne_import.h"
 #include "scenes/grove.h"
 #include "scenes/truth_writer.h"
@@ -61,6 +62,8 @@ commands:
   figures DIR            matplotlib figures (PNG, SVG) of a run or sweep folder
   import velodyne-pcap PCAP --gnss TRACK [--offset x,y,z] [--utm-zone 31N] [--out DIR]
                          a real VLP-16 capture and its survey track into a Recording
+  import sick-scans CSV [--out DIR]
+                         real SICK LMS-200 scans along a row into a Recording
 
 Run 'grove COMMAND --help' for a command's options.
 exit codes: 0 ok, 2 bad input, 1 run-time failure
@@ -133,6 +136,7 @@ the folder can redraw them.
 
 constexpr const char* kImportHelp = R"(usage: grove import velodyne-pcap PCAP --gnss TRACK [--offset x,y,z] [--utm-zone ZONE]
                                    [--max-gap S] [--out DIR]
+       grove import sick-scans CSV [--out DIR]
 
 Makes a Recording of a real log, for the algorithms to read as they read a simulated one:
   ladar/scans.csv  every VLP-16 return (data packets on UDP port 2368; position packets skipped),
@@ -148,6 +152,11 @@ Options:
   --utm-zone ZONE  the track's UTM zone and hemisphere, e.g. 31N (default) or 19S
   --max-gap S      the longest gap allowed between track fixes (default 2 s)
   --out DIR        the Recording's folder (default results/import/<pcap name>); never overwritten
+
+sick-scans: SICK LMS-200 scans along a row (x mm from the scanner, y mm height, z m along the
+row; 8191 mm along a beam = no return) as a line_2d LADAR: ladar/scans.csv (t_s = the scan's
+number: the log has no clock), odometry/positions.csv (the scanner's logged positions along +x,
+instead of GPS) and import.yaml. --out as above (default results/import/<csv name>).
 )";
 
 class UsageError : public std::runtime_error {
@@ -298,6 +307,30 @@ int Run(const std::string& command, const std::vector<std::string>& args) {
   return 0;
 }
 
+int ImportSick(const std::vector<std::string>& args) {
+  std::optional<std::string> csv, out;
+  for (size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--out") {
+      if (i + 1 >= args.size()) throw UsageError("--out needs a folder");
+      out = args[++i];
+    } else if (!args[i].empty() && args[i][0] == '-') {
+      throw UsageError("unknown option '" + args[i] + "' for import sick-scans");
+    } else if (!csv) {
+      csv = args[i];
+    } else {
+      throw UsageError("import sick-scans takes one CSV");
+    }
+  }
+  if (!csv) throw UsageError("import sick-scans needs a CSV file");
+  core::RunFolder run(out ? fs::path(*out) : fs::path("results/import") / fs::path(*csv).stem());
+  const importers::SickImportSummary s = importers::ImportSickScans(*csv, run.dir());
+  run.Commit();
+  std::fprintf(stderr, "grove import: %s: %d scans of %d beams (%ld returns) over %.2f m of row\n",
+               fs::path(*csv).filename().c_str(), s.scans, s.beams_per_scan, s.returns, s.row_length_m);
+  std::cout << run.final_path().string() << std::endl;
+  return 0;
+}
+
 int Import(const std::vector<std::string>& args) {
   for (const std::string& a : args) {
     if (IsHelp(a)) {
@@ -305,7 +338,10 @@ int Import(const std::vector<std::string>& args) {
       return 0;
     }
   }
-  if (args.empty() || args[0] != "velodyne-pcap") throw UsageError("import knows one format: velodyne-pcap; see 'grove import --help'");
+  if (!args.empty() && args[0] == "sick-scans") return ImportSick({args.begin() + 1, args.end()});
+  if (args.empty() || args[0] != "velodyne-pcap") {
+    throw UsageError("import knows two formats: velodyne-pcap and sick-scans; see 'grove import --help'");
+  }
   importers::VelodyneImportOptions o;
   std::optional<std::string> pcap, out;
   for (size_t i = 1; i < args.size(); ++i) {

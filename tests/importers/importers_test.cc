@@ -7,9 +7,11 @@
 #include <numbers>
 
 #include "core/error.h"
+#include "core/file_io.h"
 #include "core/geodesy.h"
 #include "importers/gnss_track.h"
 #include "importers/pcap.h"
+#include "importers/sick_scans.h"
 #include "importers/vlp16.h"
 #include "support/vlp16_bytes.h"
 
@@ -136,6 +138,42 @@ TEST(GnssTrackTest, ATrackIsReadAndItsGapsAndBadLinesAreNamed) {
   EXPECT_EQ(error("80150.95\t1\tx2\t3\t4\t5\n"), "t.txt:1:12: expected a number");
   EXPECT_EQ(error("80170.95\t1\t2\t3\t4\t5\n"), "t.txt:1:1: the first column is not a UTC time hhmmss.ss");
   EXPECT_EQ(error("\n\n"), "t.txt: the track holds no fixes");
+}
+
+TEST(SickScansTest, ScansGroupByPositionAndTheNoReturnReadingIsKept) {
+  // Two scans of three beams: down (out of range), level at 2 m, up at (0.3, 0.4) m.
+  const std::string text = "0,-8191,0.5\n2000,0,0.5\n300,400,0.5\n214,-8188,0.75\n1500,0,0.75\n0,8191,0.75\n";
+  const std::vector<SickScan> scans = ParseSickScans(text, "s.csv");
+  ASSERT_EQ(scans.size(), 2u);
+  EXPECT_EQ(scans[0].along_row_m, 0.5);
+  EXPECT_EQ(scans[1].first_line, 4);
+  EXPECT_EQ(scans[0].range_m[0], kSickNoReturn_m);
+  EXPECT_NEAR(scans[0].angle_rad[0], -M_PI / 2, 1e-12);
+  EXPECT_NEAR(scans[0].range_m[1], 2.0, 1e-12);
+  EXPECT_NEAR(scans[0].range_m[2], 0.5, 1e-12);
+  EXPECT_NEAR(scans[0].angle_rad[2], std::atan2(0.4, 0.3), 1e-12);
+  EXPECT_EQ(scans[1].range_m[0], kSickNoReturn_m);  // 8191 mm along an oblique beam, rounded
+  EXPECT_EQ(scans[1].range_m[2], kSickNoReturn_m);
+  const auto error = [](const std::string& t) {
+    try {
+      ParseSickScans(t, "s.csv");
+    } catch (const core::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(error("1,2\n"), "s.csv:1:3: expected three comma-separated numbers: x mm, y mm, z m");
+  EXPECT_EQ(error("1,2,3,4\n"), "s.csv:1:7: more than three columns");  // at the fourth
+  EXPECT_EQ(error("1,2,0.5\n1,2,0.25\n"), "s.csv:2: the position 0.250000 m steps back along the row from 0.500000 m");
+  EXPECT_EQ(error("1,2,0.5\n1,2,0.5\n1,2,0.75\n1,2,1.0\n1,2,1.0\n"), "s.csv:3: this scan has 1 beams, the first 2");
+  EXPECT_EQ(error("1,2,0.5\n1,2,0.5\n1,2,0.75\n"), "s.csv:3: this scan has 1 beams, the first 2");
+  EXPECT_EQ(error(""), "s.csv: no scans");
+  const auto shared = SharedRealData() / "protolidar-vineyard-2d/scans.csv";
+  if (std::filesystem::exists(shared)) {
+    const auto real = ParseSickScans(core::ReadFile(shared), shared.string());
+    EXPECT_EQ(real.size(), 28u);
+    EXPECT_EQ(real.front().range_m.size(), 361u);
+  }
 }
 
 TEST(GeodesyTest, UtmAndEnuRoundTripWithinAMillimetre) {

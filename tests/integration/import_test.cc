@@ -113,7 +113,7 @@ TEST(ImportTest, BadInputsExit2NamingTheirFileAndWriteNothing) {
       {"import velodyne-pcap cap.pcap --gnss track.txt --offset 0,0.3 --out rec",
        "grove: --offset needs x,y,z in metres, each within ±100, got '0,0.3'"},
       {"import velodyne-pcap cap.pcap --out rec", "grove: import velodyne-pcap needs --gnss TRACK"},
-      {"import lms200 scans.csv", "grove: import knows one format: velodyne-pcap; see 'grove import --help'"},
+      {"import lms200 scans.csv", "grove: import knows two formats: velodyne-pcap and sick-scans; see 'grove import --help'"},
   };
   for (const auto& [command, expected] : cases) {
     const auto r = testing::RunGrove(command, dir.path());
@@ -123,6 +123,28 @@ TEST(ImportTest, BadInputsExit2NamingTheirFileAndWriteNothing) {
     EXPECT_FALSE(fs::exists(dir.path() / "rec")) << command;
     EXPECT_FALSE(fs::exists(dir.path() / "results")) << command;
   }
+}
+
+TEST(ImportTest, SickScansBecomeALine2dRecordingWithTheirPositions) {
+  testing::ScratchDir dir;
+  std::ofstream(dir.path() / "s.csv") << "0,-8191,0.5\n2000,0,0.5\n300,400,0.5\n0,-8191,0.75\n1500,0,0.75\n0,8191,0.75\n";
+  const auto r = testing::RunGrove("import sick-scans s.csv --out rec", dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto beams = core::LoadLadarScans(dir.path() / "rec/ladar/scans.csv");
+  ASSERT_EQ(beams.size(), 6u);
+  EXPECT_EQ(beams[4].scan, 1);
+  EXPECT_EQ(beams[4].beam, 1);
+  EXPECT_NEAR(beams[4].range_m, 1.5, 1e-9);
+  EXPECT_NEAR(beams[4].angle_rad, 0.0, 1e-12);
+  EXPECT_EQ(beams[4].t_s, 1.0);
+  EXPECT_EQ(core::ReadFile(dir.path() / "rec/odometry/positions.csv"), "t_s,x_m,y_m,z_m\n0.000000,0.500000,0,0\n1.000000,0.750000,0,0\n");
+  EXPECT_NE(core::ReadFile(dir.path() / "rec/import.yaml").find("counts: {scans: 2, beams_per_scan: 3, returns: 3}"), std::string::npos);
+  // A bad file: exit 2, the line named, nothing written.
+  std::ofstream(dir.path() / "bad.csv") << "0,-8191,0.5\n2000,0\n";
+  const auto bad = testing::RunGrove("import sick-scans bad.csv --out bad", dir.path());
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_EQ(bad.err, "bad.csv:2:6: expected three comma-separated numbers: x mm, y mm, z m\n");
+  EXPECT_FALSE(fs::exists(dir.path() / "bad"));
 }
 
 TEST(ImportTest, TheSharedOrchardLogImportsWhole) {

@@ -1,0 +1,99 @@
+#include "importers/sick_scans.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "core/error.h"
+#include "core/file_io.h"
+
+namespace grove::importers {
+namespace {
+
+constexpr double kNoReturnMm = 8190.0;  // 8191 mm read along the beam, each coordinate rounded to the mm
+
+}  // namespace
+
+std::vector<SickScan> ParseSickScans(const std::string& text, const std::string& file) {
+  std::vector<SickScan> scans;
+  core::LineCursor lines(text);
+  std::string_view view;
+  while (lines.Next(&view)) {
+    const std::string s(view);
+    if (s.find_first_not_of(" \t") == std::string::npos) continue;
+    double v[3];
+    const char* p = s.c_str();
+    for (int i = 0; i < 3; ++i) {
+      char* end = nullptr;
+      v[i] = std::strtod(p, &end);
+      const bool separated = i < 2 ? *end == ',' : (*end == '\0' || *end == ' ' || *end == '\t' || *end == ',');
+      if (end == p || !separated || !std::isfinite(v[i])) {
+        throw core::InputError(core::Problem{file, lines.number(), static_cast<int>(p - s.c_str()) + 1, "",
+                                             "expected three comma-separated numbers: x mm, y mm, z m"});
+      }
+      p = end + (i < 2 ? 1 : 0);
+    }
+    while (*p == ' ' || *p == '\t') ++p;
+    if (*p == ',') ++p;
+    if (*p != '\0') throw core::InputError(core::Problem{file, lines.number(), static_cast<int>(p - s.c_str()) + 1, "", "more than three columns"});
+    if (scans.empty() || v[2] != scans.back().along_row_m) {
+      if (!scans.empty() && v[2] < scans.back().along_row_m) {
+        char text_z[128];
+        std::snprintf(text_z, sizeof(text_z), "the position %.6f m steps back along the row from %.6f m", v[2], scans.back().along_row_m);
+        throw core::InputError(core::Problem{file, lines.number(), 0, "", text_z});
+      }
+      if (scans.size() >= 2 && scans.back().range_m.size() != scans.front().range_m.size()) {
+        throw core::InputError(core::Problem{file, scans.back().first_line, 0, "", "this scan has " +
+                                             std::to_string(scans.back().range_m.size()) + " beams, the first " +
+                                             std::to_string(scans.front().range_m.size())});
+      }
+      scans.push_back({v[2], {}, {}, lines.number()});
+    }
+    SickScan& scan = scans.back();
+    const bool none = std::hypot(v[0], v[1]) >= kNoReturnMm;
+    scan.angle_rad.push_back(std::atan2(v[1], v[0]));
+    scan.range_m.push_back(none ? kSickNoReturn_m : std::hypot(v[0], v[1]) * 1e-3);
+  }
+  if (scans.empty()) throw core::InputError(core::Problem{file, 0, 0, "", "no scans"});
+  if (scans.size() >= 2 && scans.back().range_m.size() != scans.front().range_m.size()) {
+    throw core::InputError(core::Problem{file, scans.back().first_line, 0, "", "this scan has " +
+                                         std::to_string(scans.back().range_m.size()) + " beams, the first " +
+                                         std::to_string(scans.front().range_m.size())});
+  }
+  return scans;
+}
+
+SickImportSummary ImportSickScans(const std::filesystem::path& csv, const std::filesystem::path& dir) {
+  const std::vector<SickScan> scans = ParseSickScans(core::ReadFile(csv), csv.string());
+  SickImportSummary s;
+  s.scans = static_cast<int>(scans.size());
+  s.beams_per_scan = static_cast<int>(scans.front().range_m.size());
+  s.row_length_m = scans.back().along_row_m - scans.front().along_row_m;
+  std::string out = "t_s,scan,beam,angle_rad,range_m\n", positions = "t_s,x_m,y_m,z_m\n";
+  char line[128];
+  for (size_t k = 0; k < scans.size(); ++k) {
+    const double t = static_cast<double>(k);  // no clock in the log: a scan a second
+    for (size_t b = 0; b < scans[k].range_m.size(); ++b) {
+      const int n = std::snprintf(line, sizeof(line), "%.6f,%zu,%zu,%.9f,%.4f\n", t, k, b, scans[k].angle_rad[b], scans[k].range_m[b]);
+      out.append(line, static_cast<size_t>(n));
+      s.returns += scans[k].range_m[b] < kSickNoReturn_m;
+    }
+    const int n = std::snprintf(line, sizeof(line), "%.6f,%.6f,0,0\n", t, scans[k].along_row_m);
+    positions.append(line, static_cast<size_t>(n));
+  }
+  char yaml[600];
+  std::snprintf(yaml, sizeof(yaml),
+                "# What `grove import sick-scans` read and assumed.\n"
+                "source: {csv: '%s'}\n"
+                "sensor: {model: LMS-200, pattern: line_2d, no_return_m: %.3f}\n"
+                "counts: {scans: %d, beams_per_scan: %d, returns: %ld}\n"
+                "row_length_m: %.6f\n"
+                "clock: a scan a second (the log has none); positions from the log, along +x\n",
+                csv.string().c_str(), kSickNoReturn_m, s.scans, s.beams_per_scan, s.returns, s.row_length_m);
+  core::WriteFileAtomic(dir / "ladar/scans.csv", out);
+  core::WriteFileAtomic(dir / "odometry/positions.csv", positions);
+  core::WriteFileAtomic(dir / "import.yaml", yaml);
+  return s;
+}
+
+}  // namespace grove::importers
