@@ -237,6 +237,34 @@ RunArgs ParseRunArgs(const std::string& command, const std::vector<std::string>&
   return r;
 }
 
+// `grove run` of a real log (platform.type recording): the log imported into the run folder in
+// place of a simulation (no grove, no truth/), then the pipeline on it.
+int RunRecording(const Scenario& scenario, const std::string& resolved, core::RunFolder& run,
+                 std::chrono::steady_clock::time_point start) {
+  const RecordingSourceOptions& r = scenario.recording;
+  core::WriteFileAtomic(run.dir() / "scenario.yaml", resolved);
+  char text[256];
+  if (r.format == "velodyne_pcap") {
+    importers::VelodyneImportOptions o;
+    o.pcap = r.pcap, o.track = r.gnss;
+    o.antenna_to_lidar_m = Eigen::Vector3d(r.offset_x_m, r.offset_y_m, r.offset_z_m);
+    o.utm_zone = r.utm_zone, o.north = r.utm_north, o.max_gap_s = r.max_gap_s;
+    const importers::VelodyneImportSummary s = importers::ImportVelodynePcap(o, run.dir());
+    std::snprintf(text, sizeof(text), "VLP-16 log: %ld returns in %d rotations over %.2f s, %d fixes", s.returns, s.scans,
+                  s.duration_s, s.fixes);
+  } else {
+    const importers::SickImportSummary s = importers::ImportSickScans(r.csv, run.dir());
+    std::snprintf(text, sizeof(text), "LMS-200 log: %d scans of %d beams (%ld returns) over %.2f m", s.scans, s.beams_per_scan,
+                  s.returns, s.row_length_m);
+  }
+  const std::string sensed = text + RunPipeline(scenario, run.dir());
+  run.Commit();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::fprintf(stderr, "grove run: %s: %s; %.2f s\n", scenario.name.c_str(), sensed.c_str(), seconds);
+  std::cout << run.final_path().string() << std::endl;
+  return 0;
+}
+
 // `grove run` and `grove scan`: every stage the scenario asks for, into one new run folder.
 int Run(const std::string& command, const std::vector<std::string>& args) {
   for (const std::string& a : args) {
@@ -255,6 +283,7 @@ int Run(const std::string& command, const std::vector<std::string>& args) {
   const std::string resolved = ResolvedScenarioYaml(scenario);
   core::RunFolder run(parsed.out ? fs::path(*parsed.out) : DefaultRunPath(scenario, resolved));
 
+  if (command == "run" && scenario.platform.type == "recording") return RunRecording(scenario, resolved, run, start);
   Progress progress;
   const scenes::Grove grove = scenes::BuildGrove(scenario.grove, scenario.seed, [&](int done, int total) {
     progress.Update("building trees", done, total);

@@ -5,6 +5,8 @@
 #include <numbers>
 #include <optional>
 
+#include <yaml-cpp/yaml.h>
+
 #include "algos/detection/enhancement.h"
 #include "algos/detection/fruit_detection.h"
 #include "algos/features/matching.h"
@@ -80,16 +82,49 @@ std::vector<Eigen::Vector2d> PlantingMap(const scenes::GroveOptions& g) {
   return trees;
 }
 
+// The local frame's origin and the clock's UTC start: an imported log's (import.yaml), else the
+// scenario's.
+std::pair<core::Geodetic, double> FrameAndClock(const Scenario& scenario, const fs::path& run_dir) {
+  const scenes::OriginOptions& o = scenario.grove.origin;
+  std::pair<core::Geodetic, double> out{core::Geodetic{o.lat_deg, o.lon_deg, o.alt_m}, scenario.sensors.gps.utc_start_unix_s};
+  const fs::path file = run_dir / "import.yaml";
+  if (!fs::exists(file)) return out;
+  try {
+    const YAML::Node n = YAML::Load(core::ReadFile(file));
+    if (n["origin"]) out.first = {n["origin"]["lat_deg"].as<double>(), n["origin"]["lon_deg"].as<double>(), n["origin"]["alt_m"].as<double>()};
+    if (n["utc_start_unix_s"]) out.second = n["utc_start_unix_s"].as<double>();
+  } catch (const YAML::Exception& e) {
+    throw core::InputError(core::Problem{file.string(), e.mark.line + 1, e.mark.column + 1, "", "malformed: " + e.msg});
+  }
+  return out;
+}
+
+// odometry/positions.csv (t_s, x_m, y_m, z_m in the local frame): a log's positions instead of GPS.
+std::vector<algos::TimedFix> OdometryFixes(const fs::path& file) {
+  std::vector<algos::TimedFix> fixes;
+  core::LineCursor lines(core::ReadFile(file));
+  std::string_view line;
+  while (lines.Next(&line)) {
+    if (lines.number() == 1 || line.empty()) continue;  // the header
+    algos::TimedFix f;
+    if (std::sscanf(std::string(line).c_str(), "%lf,%lf,%lf,%lf", &f.t_s, &f.enu.x(), &f.enu.y(), &f.enu.z()) != 4) {
+      throw core::InputError(core::Problem{file.string(), lines.number(), 1, "", "expected t_s,x_m,y_m,z_m"});
+    }
+    fixes.push_back(f);
+  }
+  return fixes;
+}
+
 eval::VolumetryScore Volumetry(const Scenario& scenario, const fs::path& run_dir) {
   const algos::VolumetryOptions& options = scenario.pipeline.volumetry;
-  const scenes::OriginOptions& origin = scenario.grove.origin;
-  const core::LocalFrame frame(core::Geodetic{origin.lat_deg, origin.lon_deg, origin.alt_m});
+  const auto [origin, utc_start] = FrameAndClock(scenario, run_dir);
+  const core::LocalFrame frame(origin);
   algos::VolumetryInputs in;
   in.beams = core::LoadLadarScans(run_dir / "ladar/scans.csv");
   const fs::path nmea = run_dir / "gps/fixes.nmea";
-  in.fixes = algos::FixesInFrame(core::ParseNmea(core::ReadFile(nmea), nmea.string()), frame,
-                                 scenario.sensors.gps.utc_start_unix_s);
-  if (scenario.platform.type == "vehicle") {  // the mounting, as the scenario gives it
+  in.fixes = fs::exists(nmea) ? algos::FixesInFrame(core::ParseNmea(core::ReadFile(nmea), nmea.string()), frame, utc_start)
+                              : OdometryFixes(run_dir / "odometry/positions.csv");
+  if (scenario.platform.type == "vehicle" || scenario.platform.type == "recording") {  // the mounting, as given
     const sim::MountOptions& m = scenario.platform.vehicle.ladar_mount;
     const double deg = std::numbers::pi / 180.0;
     in.vehicle_from_ladar =
@@ -298,9 +333,14 @@ std::string RunPipeline(const Scenario& scenario, const fs::path& run_dir) {
   }
   std::optional<eval::VolumetryScore> volumetry;
   if (scenario.pipeline.volumetry.enabled && fs::exists(run_dir / "ladar/scans.csv") &&
-      fs::exists(run_dir / "gps/fixes.nmea")) {
+      (fs::exists(run_dir / "gps/fixes.nmea") || fs::exists(run_dir / "odometry/positions.csv"))) {
     volumetry = Volumetry(scenario, run_dir);
     sections.volumetry = &*volumetry;
+  }
+  if (volumetry && !volumetry->has_truth) {
+    std::snprintf(text, sizeof(text), "; volumetry %d canopies (a real log: nothing to score)", volumetry->canopies);
+    summary += text;
+  } else if (volumetry) {
     const auto hull = volumetry->volume_error_pct.find("convex_hull");
     std::snprintf(text, sizeof(text), "; volumetry %d canopies for %d trees (%d found, %d merged, %d split), hull volume error %.1f %%, height %.3f m",
                   volumetry->canopies, volumetry->trees, volumetry->trees_found, volumetry->trees_merged,

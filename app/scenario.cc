@@ -2,6 +2,9 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <array>
+#include <tuple>
+
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/version.h"
@@ -16,6 +19,20 @@ void PipelineOptions::Visit(core::FieldVisitor& v) {
   v.Section("mosaic", [&](core::FieldVisitor& s) { mosaic.Visit(s); });
 }
 
+void RecordingSourceOptions::Visit(core::FieldVisitor& v) {
+  static constexpr std::array<std::string_view, 2> kFormats = {"velodyne_pcap", "sick_scans"};
+  v.Choice("format", format, kFormats);
+  v.Path("pcap", pcap);
+  v.Path("gnss", gnss);
+  v.Path("csv", csv);
+  v.Real("offset_x_m", offset_x_m, -100.0, 100.0);
+  v.Real("offset_y_m", offset_y_m, -100.0, 100.0);
+  v.Real("offset_z_m", offset_z_m, -100.0, 100.0);
+  v.Integer("utm_zone", utm_zone, 1, 60);
+  v.Boolean("utm_north", utm_north);
+  v.Real("max_gap_s", max_gap_s, 0.001, 3600.0);
+}
+
 void Scenario::Visit(core::FieldVisitor& v) {
   std::string program_version = core::kVersion;  // written for the record; ignored on reading
   v.Name("program_version", program_version);
@@ -26,6 +43,14 @@ void Scenario::Visit(core::FieldVisitor& v) {
   v.Section("sensors", [&](core::FieldVisitor& s) { sensors.Visit(s); });
   v.Section("scan", [&](core::FieldVisitor& s) { scan.Visit(s); });
   v.Section("pipeline", [&](core::FieldVisitor& s) { pipeline.Visit(s); });
+  v.Section("recording", [&](core::FieldVisitor& s) {
+    recording.Visit(s);
+    if (platform.type != "recording") return;
+    const bool pcap = recording.format == "velodyne_pcap";
+    s.Require(!pcap || !recording.pcap.empty(), "pcap", "platform.type recording with format velodyne_pcap needs the capture's path");
+    s.Require(!pcap || !recording.gnss.empty(), "gnss", "platform.type recording with format velodyne_pcap needs the track's path");
+    s.Require(pcap || !recording.csv.empty(), "csv", "platform.type recording with format sick_scans needs the scans' path");
+  });
 }
 
 namespace {
@@ -111,7 +136,22 @@ Scenario LoadScenario(const std::filesystem::path& file) {
   std::string stem = file.stem().string();
   std::vector<core::Problem> bad_stem;
   core::Validator(&bad_stem).Name("name", stem);
-  return ParseScenario(core::ReadFile(file), file.string(), bad_stem.empty() ? stem : "");
+  Scenario scenario = ParseScenario(core::ReadFile(file), file.string(), bad_stem.empty() ? stem : "");
+  // A real log's paths are the scenario file's; the files it needs must be there.
+  RecordingSourceOptions& r = scenario.recording;
+  std::vector<core::Problem> missing;
+  const bool pcap = r.format == "velodyne_pcap";
+  for (auto [key, path, needed] : {std::tuple{"pcap", &r.pcap, pcap}, std::tuple{"gnss", &r.gnss, pcap}, std::tuple{"csv", &r.csv, !pcap}}) {
+    if (path->empty()) continue;
+    if (std::filesystem::path(*path).is_relative()) {
+      *path = std::filesystem::absolute(file.parent_path() / *path).lexically_normal().string();
+    }
+    if (needed && scenario.platform.type == "recording" && !std::filesystem::exists(*path)) {
+      missing.push_back(core::Problem{file.string(), 0, 0, std::string("recording.") + key, "no such file: " + *path});
+    }
+  }
+  if (!missing.empty()) throw core::InputError(std::move(missing));
+  return scenario;
 }
 
 sim::SimulationInputs SimulationInputsOf(const Scenario& scenario, const scenes::Grove& grove) {

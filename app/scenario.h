@@ -31,6 +31,19 @@ struct PipelineOptions {
   void Visit(core::FieldVisitor& v);
 };
 
+// The scenario's recording: section — a real log that `platform.type: recording` imports into the
+// run folder instead of simulating (importers/), so the pipeline runs on it unchanged. Relative
+// paths are the scenario file's.
+struct RecordingSourceOptions {
+  std::string format = "velodyne_pcap";  // velodyne_pcap (pcap + gnss) or sick_scans (csv)
+  std::string pcap, gnss, csv;
+  double offset_x_m = 0.0, offset_y_m = 0.0, offset_z_m = 0.0;  // antenna → LiDAR, vehicle frame
+  int utm_zone = 31;
+  bool utm_north = true;
+  double max_gap_s = 2.0;
+  void Visit(core::FieldVisitor& v);
+};
+
 // One key of a scenario's `sweep:` section: a dotted key path and the values it takes, each as
 // YAML text (a scalar such as 0.5 or a flow sequence such as [1.0, 1.5]).
 struct SweepAxis {
@@ -48,6 +61,7 @@ struct Scenario {
   sensors::SensorOptions sensors;
   ScanOptions scan;
   PipelineOptions pipeline;
+  RecordingSourceOptions recording;
   std::vector<SweepAxis> sweep;  // read by 'grove sweep'; never part of a resolved scenario
 
   void Visit(core::FieldVisitor& v);

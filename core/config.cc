@@ -64,6 +64,14 @@ std::optional<std::string> CheckOrder(T lo, T hi) {
   return std::nullopt;
 }
 
+std::optional<std::string> CheckPath(const std::string& value) {
+  if (value.size() > 4096) return "a path may have at most 4096 characters";
+  for (char c : value) {
+    if (c == '\0' || c == '\n' || c == '\r') return "a path may not hold a NUL or a line break";
+  }
+  return std::nullopt;
+}
+
 std::optional<std::string> CheckName(const std::string& value) {
   if (value.empty() || value.size() > 64) return "a name needs 1 to 64 characters";
   for (char c : value) {
@@ -259,6 +267,14 @@ void YamlReader::Name(std::string_view key, std::string& value) {
   value = *text;
 }
 
+void YamlReader::Path(std::string_view key, std::string& value) {
+  YAML::Node v;
+  const std::optional<std::string> text = impl_->Scalar(key, &v, "a file's path");
+  if (!text) return;
+  if (auto bad = CheckPath(*text)) return impl_->Report(v.Mark(), key, *bad);
+  value = *text;
+}
+
 void YamlReader::Choice(std::string_view key, std::string& value,
                         std::span<const std::string_view> allowed) {
   YAML::Node v;
@@ -362,6 +378,10 @@ void YamlWriter::Name(std::string_view key, std::string& value) {
   *out_ << YAML::Key << std::string(key) << YAML::Value << value;
 }
 
+void YamlWriter::Path(std::string_view key, std::string& value) {
+  *out_ << YAML::Key << std::string(key) << YAML::Value << YAML::SingleQuoted << value;
+}
+
 void YamlWriter::Choice(std::string_view key, std::string& value,
                         std::span<const std::string_view>) {
   *out_ << YAML::Key << std::string(key) << YAML::Value << value;
@@ -402,6 +422,10 @@ void Validator::Integer(std::string_view key, int& value, int min, int max) {
 
 void Validator::Name(std::string_view key, std::string& value) {
   if (auto bad = CheckName(value)) Fail(key, *bad);
+}
+
+void Validator::Path(std::string_view key, std::string& value) {
+  if (auto bad = CheckPath(value)) Fail(key, *bad);
 }
 
 void Validator::Choice(std::string_view key, std::string& value,

@@ -42,6 +42,8 @@ class FieldVisitor {
   virtual void Boolean(std::string_view key, bool& value) = 0;
   // Free text matching [A-Za-z0-9_.-]+ (it may become a folder name).
   virtual void Name(std::string_view key, std::string& value) = 0;
+  // A file's path as written (empty: none given); relative paths are the reader's to resolve.
+  virtual void Path(std::string_view key, std::string& value) = 0;
   virtual void Choice(std::string_view key, std::string& value,
                       std::span<const std::string_view> allowed) = 0;
   // [lo, hi] with min <= lo <= hi <= max; a single number means lo = hi.
@@ -69,6 +71,7 @@ class YamlReader final : public FieldVisitor {
   void Seed(std::string_view key, std::uint64_t& value) override;
   void Boolean(std::string_view key, bool& value) override;
   void Name(std::string_view key, std::string& value) override;
+  void Path(std::string_view key, std::string& value) override;
   void Choice(std::string_view key, std::string& value,
               std::span<const std::string_view> allowed) override;
   void RealInterval(std::string_view key, Interval& value, double min, double max) override;
@@ -95,6 +98,7 @@ class YamlWriter final : public FieldVisitor {
   void Seed(std::string_view key, std::uint64_t& value) override;
   void Boolean(std::string_view key, bool& value) override;
   void Name(std::string_view key, std::string& value) override;
+  void Path(std::string_view key, std::string& value) override;
   void Choice(std::string_view key, std::string& value,
               std::span<const std::string_view> allowed) override;
   void RealInterval(std::string_view key, Interval& value, double min, double max) override;
@@ -117,6 +121,7 @@ class Validator final : public FieldVisitor {
   void Seed(std::string_view, std::uint64_t&) override {}
   void Boolean(std::string_view, bool&) override {}
   void Name(std::string_view key, std::string& value) override;
+  void Path(std::string_view key, std::string& value) override;
   void Choice(std::string_view key, std::string& value,
               std::span<const std::string_view> allowed) override;
   void RealInterval(std::string_view key, Interval& value, double min, double max) override;

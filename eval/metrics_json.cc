@@ -1,6 +1,8 @@
 // The one translation unit that includes nlohmann/json.
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+
 #include "core/error.h"
 #include "core/file_io.h"
 #include "eval/metrics_json.h"
@@ -79,6 +81,27 @@ void WriteMetrics(const MetricsSections& sections, const std::filesystem::path& 
     root["interest_points"] = events;
   }
   if (sections.volumetry) {
+    const VolumetryScore& v = *sections.volumetry;
+    nlohmann::ordered_json m;
+    if (!v.has_truth) {  // a real log: what was measured, nothing scored
+      m["canopies"] = v.canopies;
+      std::vector<double> heights;
+      std::map<std::string, double> total;
+      for (const CanopyRow& r : v.rows) {
+        heights.push_back(r.height_m);
+        for (const auto& [method, x] : r.volume_m3) total[method] += x;
+      }
+      if (!heights.empty()) {
+        std::sort(heights.begin(), heights.end());
+        m["height_m"] = {{"min", heights.front()}, {"median", heights[heights.size() / 2]}, {"max", heights.back()}};
+      }
+      nlohmann::ordered_json volumes = nlohmann::ordered_json::object();
+      for (const auto& [method, x] : total) volumes[method] = x;
+      m["total_volume_m3"] = volumes;
+      root["volumetry"] = m;
+    }
+  }
+  if (sections.volumetry && sections.volumetry->has_truth) {
     const VolumetryScore& v = *sections.volumetry;
     nlohmann::ordered_json m;
     const auto by_method = [](const std::map<std::string, double>& values) {

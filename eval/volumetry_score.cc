@@ -61,7 +61,8 @@ VolumetryScore ScoreVolumetry(const std::vector<MeasuredCanopy>& canopies, const
                               const std::function<Eigen::Vector3d(double)>& spline,
                               const std::filesystem::path& run_dir) {
   VolumetryScore s;
-  const std::vector<TrueCanopy> truth = ReadCanopies(run_dir / "truth/canopies.csv");
+  s.has_truth = std::filesystem::exists(run_dir / "truth/canopies.csv");
+  const std::vector<TrueCanopy> truth = s.has_truth ? ReadCanopies(run_dir / "truth/canopies.csv") : std::vector<TrueCanopy>{};
   s.trees = static_cast<int>(truth.size());
   s.canopies = static_cast<int>(canopies.size());
   // Which trees each canopy holds: those nearest to at least a fifth of its returns.
@@ -119,7 +120,7 @@ VolumetryScore ScoreVolumetry(const std::vector<MeasuredCanopy>& canopies, const
   s.height_error_m = s.scored ? height_sum / s.scored : 0.0;
   // Path errors against the true LADAR positions.
   const std::filesystem::path poses_file = run_dir / "truth/ladar_poses.tum";
-  const auto poses = core::ParseTum(core::ReadFile(poses_file), poses_file.string());
+  const auto poses = s.has_truth ? core::ParseTum(core::ReadFile(poses_file), poses_file.string()) : std::vector<core::StampedPose>{};
   if (!poses.empty()) {
     double raw2 = 0.0, spline2 = 0.0;
     for (const TimedPosition& f : fixes) raw2 += (f.p - TrueAt(poses, f.t_s)).squaredNorm();

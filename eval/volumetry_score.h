@@ -26,6 +26,7 @@ struct CanopyRow {  // one measured canopy against its tree (tree = -1: none or 
 };
 
 struct VolumetryScore {
+  bool has_truth = true;  // false for a real log (no truth/): only the measured canopies
   int trees = 0, canopies = 0;
   int trees_found = 0;    // held by at least one canopy
   int trees_merged = 0;   // sharing a canopy with another tree
@@ -44,7 +45,8 @@ struct TimedPosition {
   Eigen::Vector3d p;
 };
 
-// `fixes`: the raw GPS positions in the grove's frame; `spline`: the fitted path.
+// `fixes`: the raw GPS positions in the grove's frame; `spline`: the fitted path. Without
+// truth/canopies.csv (a real log) the canopies are listed as measured and nothing is scored.
 VolumetryScore ScoreVolumetry(const std::vector<MeasuredCanopy>& canopies, const std::vector<TimedPosition>& fixes,
                               const std::function<Eigen::Vector3d(double)>& spline,
                               const std::filesystem::path& run_dir);

@@ -5,7 +5,7 @@
 namespace grove::sim {
 namespace {
 
-constexpr std::array<std::string_view, 3> kTypes = {"none", "arm", "vehicle"};
+constexpr std::array<std::string_view, 4> kTypes = {"none", "arm", "vehicle", "recording"};
 constexpr std::array<std::string_view, 2> kVehiclePaths = {"alley", "serpentine"};
 
 }  // namespace

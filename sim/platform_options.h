@@ -73,7 +73,7 @@ struct VehicleOptions {
 };
 
 struct PlatformOptions {
-  std::string type = "none";  // none, arm, vehicle
+  std::string type = "none";  // none, arm, vehicle, or recording (a real log: the scenario's recording:)
   ArmOptions arm;
   VehicleOptions vehicle;
   void Visit(core::FieldVisitor& v);

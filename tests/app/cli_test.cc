@@ -47,7 +47,7 @@ const BadScenario kBadScenarios[] = {
     {"camera width zero", "sensors: {camera: {preset: custom, width: 0}}\n",
      "bad.yaml:1:43: sensors.camera.width: value 0 is out of range [1, 8192]"},
     {"unknown platform", "platform: {type: tractor}\n",
-     "bad.yaml:1:18: platform.type: 'tractor' is not one of: none, arm, vehicle"},
+     "bad.yaml:1:18: platform.type: 'tractor' is not one of: none, arm, vehicle, recording"},
     {"vehicle speed zero", "platform:\n  vehicle: {speed_mps: 0}\n",
      "bad.yaml:2:24: platform.vehicle.speed_mps: value 0 is out of range [0.01, 10]"},
     {"empty file", "", "bad.yaml:1:1: the scenario is empty; expected a mapping such as 'name: my_run'"},
@@ -67,6 +67,8 @@ const BadScenario kBadScenarios[] = {
      "bad.yaml:2:25: grove.occluders.length_m: length_m must be shorter than pivot_height_m (the tip stays above the ground)"},
     {"unknown mosaic method", "pipeline:\n  mosaic: {methods: panorama}\n",
      "bad.yaml:2:21: pipeline.mosaic.methods: 'panorama' is not one of: all, crop_edge, crop_edge_gps, homography_chain, opencv_scans"},
+    {"a recording without its log", "platform: {type: recording}\n",
+     "bad.yaml: recording.pcap: platform.type recording with format velodyne_pcap needs the capture's path"},
     {"sweep not a mapping", "sweep: [1, 2]\n", "bad.yaml:1:8: sweep: expected a mapping of dotted keys to lists of values"},
     {"sweep value not a list", "sweep:\n  seed: 3\n",
      "bad.yaml:2:9: sweep.seed: expected a non-empty list of values, e.g. [0, 1, 2]"},
@@ -96,6 +98,20 @@ INSTANTIATE_TEST_SUITE_P(Table, BadScenarioTest, ::testing::ValuesIn(kBadScenari
                            for (char& ch : name) if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
                            return name;
                          });
+
+// A real log that is not there: named, with its path resolved from the scenario's folder, by
+// validate as by run, and nothing written.
+TEST(CliTest, ARecordingsMissingLogIsNamedWithItsResolvedPath) {
+  ScratchDir dir;
+  fs::create_directories(dir.path() / "s");
+  Write(dir.path() / "s/real.yaml", "platform: {type: recording}\nrecording: {format: sick_scans, csv: ../logs/row.csv}\n");
+  for (const std::string command : {"validate s/real.yaml", "run s/real.yaml --out out"}) {
+    const auto r = RunGrove(command, dir.path());
+    EXPECT_EQ(r.exit_code, 2) << command;
+    EXPECT_EQ(r.err, "s/real.yaml: recording.csv: no such file: " + (dir.path() / "logs/row.csv").string() + "\n") << command;
+    EXPECT_FALSE(fs::exists(dir.path() / "out"));
+  }
+}
 
 // A sweep value that no point could run: 'validate' and 'sweep' name the value, and the sweep
 // writes nothing. ('run' runs the scenario itself and leaves sweep: to 'grove sweep'.)

@@ -15,6 +15,7 @@
 #include "core/geodesy.h"
 #include "core/nmea.h"
 #include "core/recording.h"
+#include "support/metrics.h"
 #include "support/test_support.h"
 #include "support/vlp16_bytes.h"
 
@@ -145,6 +146,46 @@ TEST(ImportTest, SickScansBecomeALine2dRecordingWithTheirPositions) {
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_EQ(bad.err, "bad.csv:2:6: expected three comma-separated numbers: x mm, y mm, z m\n");
   EXPECT_FALSE(fs::exists(dir.path() / "bad"));
+}
+
+// A hedge 1.5 m to the scanner's left, from 0.3 m to 1.5 m above the ground, the scanner 1 m up,
+// scanned every 0.2 m along 3.8 m of row: each beam meets the hedge, the ground or nothing.
+std::string HedgeScans() {
+  std::string text;
+  char line[96];
+  for (int k = 0; k < 20; ++k) {
+    for (int b = 0; b <= 60; ++b) {
+      const double a = (-60.0 + 2.0 * b) * std::numbers::pi / 180.0;
+      const double z_at_hedge = 1.5 * std::tan(a);
+      double r = 8.191;
+      if (z_at_hedge >= -0.7 && z_at_hedge <= 0.5) {
+        r = 1.5 / std::cos(a);
+      } else if (a < 0) {
+        r = 1.0 / std::sin(-a);
+      }
+      std::snprintf(line, sizeof(line), "%.0f,%.0f,%.6f\n", 1000 * r * std::cos(a), 1000 * r * std::sin(a), 0.2 * k);
+      text += line;
+    }
+  }
+  return text;
+}
+
+TEST(ImportTest, ARecordingScenarioRunsTheVolumetryOnTheImportedLogUnchanged) {
+  testing::ScratchDir dir;
+  fs::create_directories(dir.path() / "logs");
+  std::ofstream(dir.path() / "logs/hedge.csv") << HedgeScans();
+  std::ofstream(dir.path() / "hedge.yaml")
+      << "name: hedge\nplatform: {type: recording}\nrecording: {format: sick_scans, csv: logs/hedge.csv}\n"
+         "sensors: {ladar: {pattern: line_2d, max_range_m: 8.0}}\n"
+         "pipeline: {volumetry: {enabled: true, grouping: cluster, ground: ransac, min_points: 20}}\n";
+  const auto r = testing::RunGrove("run hedge.yaml --out run", dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_FALSE(fs::exists(dir.path() / "run/truth"));  // a real log has none
+  const auto m = testing::ReadMetrics(dir.path() / "run/metrics.json");
+  EXPECT_EQ(m.at("volumetry.canopies"), 1);
+  EXPECT_NEAR(m.at("volumetry.height_m.max"), 1.5, 0.05);  // the hedge's top above the fitted ground
+  EXPECT_EQ(m.count("volumetry.volume_error_pct.convex_hull"), 0u);  // nothing to score
+  EXPECT_NE(r.err.find("volumetry 1 canopies (a real log: nothing to score)"), std::string::npos) << r.err;
 }
 
 TEST(ImportTest, TheSharedOrchardLogImportsWhole) {
