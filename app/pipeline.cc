@@ -184,6 +184,9 @@ eval::VolumetryScore Volumetry(const Scenario& scenario, const fs::path& run_dir
   std::vector<eval::TimedPosition> fixes;
   for (const algos::TimedFix& f : in.fixes) fixes.push_back({f.t_s, f.enu});
   eval::VolumetryScore score = eval::ScoreVolumetry(measured, fixes, [&](double t) { return r.path.Position(t); }, run_dir);
+  std::vector<double> times;
+  for (const algos::CloudPoint& p : r.cloud) times.push_back(p.t_s);
+  score.cloud = eval::CheckCloud(xyz, times, r.ground.normal, r.ground.d);
   core::WriteFileAtomic(run_dir / "volumetry/canopies.csv", eval::CanopyTableCsv(score));
   return score;
 }

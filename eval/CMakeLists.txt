@@ -1,5 +1,6 @@
 add_library(grove_eval
   camera_truth.cc
+  cloud_checks.cc
   metrics_json.cc
   mosaic_score.cc
   detection_score.cc

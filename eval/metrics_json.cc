@@ -101,6 +101,16 @@ void WriteMetrics(const MetricsSections& sections, const std::filesystem::path& 
       root["volumetry"] = m;
     }
   }
+  if (sections.volumetry) {  // the cloud's own geometry, real log or simulated
+    const CloudChecks& c = sections.volumetry->cloud;
+    nlohmann::ordered_json m;
+    m["ground_points"] = c.ground_points;
+    m["ground_rms_m"] = c.ground_rms_m;
+    m["ground_tilt_deg"] = c.ground_tilt_deg;
+    m["compared_points"] = c.compared_points;
+    if (c.halves_agreement_m) m["halves_agreement_m"] = *c.halves_agreement_m;
+    root["real"] = m;
+  }
   if (sections.volumetry && sections.volumetry->has_truth) {
     const VolumetryScore& v = *sections.volumetry;
     nlohmann::ordered_json m;

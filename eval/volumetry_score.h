@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "eval/cloud_checks.h"
+
 namespace grove::eval {
 
 struct MeasuredCanopy {
@@ -38,6 +40,7 @@ struct VolumetryScore {
   int scored = 0;               // one-to-one canopies
   double path_ate_raw_m = 0.0, path_ate_spline_m = 0.0;
   std::vector<CanopyRow> rows;
+  CloudChecks cloud;      // the cloud's own geometry (no truth needed): metrics' real.
 };
 
 struct TimedPosition {

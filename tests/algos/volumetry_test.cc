@@ -10,6 +10,7 @@
 #include "algos/volumetry/gps_path.h"
 #include "algos/volumetry/point_cloud.h"
 #include "core/rng.h"
+#include "eval/cloud_checks.h"
 
 namespace grove::algos {
 namespace {
@@ -157,6 +158,43 @@ TEST(CanopyTest, TetrahedraAndHullVolumesOfASphereAndABoxAreWithinAPercent) {
   EXPECT_LT(d.alpha_shape_m3, 2.1);
   EXPECT_GT(d.alpha_shape_m3, 1.9);
   EXPECT_FALSE(MeasureCanopy({Vector3d(0, 0, 0)}, GroundPlane{}, 1.0).ok);
+}
+
+TEST(CloudChecksTest, GroundFlatnessAndTheHalvesAgreementHaveTheirKnownValues) {
+  // A ground tilted 2° about x with 1 cm of noise, and a wall at y = 3 seen twice: the second time
+  // (t ≥ 1) 4 cm further back, as a wrong clock or offset would put it.
+  core::Rng rng = core::Rng::Stream(5, "test.cloud_checks");
+  const double tilt = 2.0 * std::numbers::pi / 180.0;
+  const Vector3d normal(0.0, -std::sin(tilt), std::cos(tilt));
+  std::vector<Vector3d> points;
+  std::vector<double> times;
+  for (int i = 0; i < 4000; ++i) {
+    const double x = rng.Uniform(-5, 5), y = rng.Uniform(-2, 2);
+    const Vector3d on(x, y, y * std::tan(tilt));
+    points.push_back(on + 0.01 * rng.Normal() * normal);
+    times.push_back(i % 2 ? 0.5 : 1.5);
+  }
+  for (int half = 0; half < 2; ++half) {
+    for (int i = 0; i < 3000; ++i) {
+      points.emplace_back(rng.Uniform(-2, 2), 3.0 + 0.04 * half, rng.Uniform(0.5, 2.5));
+      times.push_back(half ? 1.5 : 0.5);
+    }
+  }
+  const eval::CloudChecks c = eval::CheckCloud(points, times, normal, 0.0);
+  EXPECT_EQ(c.ground_points, 4000);
+  EXPECT_NEAR(c.ground_rms_m, 0.01, 0.0015);
+  EXPECT_NEAR(c.ground_tilt_deg, 2.0, 1e-9);
+  ASSERT_TRUE(c.halves_agreement_m.has_value());
+  EXPECT_GT(c.compared_points, 3000);
+  // The wall's halves 4 cm apart; the ground's agree to its noise: the median lies between.
+  EXPECT_GT(*c.halves_agreement_m, 0.005);
+  EXPECT_LT(*c.halves_agreement_m, 0.045);
+  // The wall alone: its halves' 4 cm, exactly.
+  const std::vector<Vector3d> wall(points.begin() + 4000, points.end());
+  const std::vector<double> wall_times(times.begin() + 4000, times.end());
+  EXPECT_NEAR(*eval::CheckCloud(wall, wall_times, normal, 0.0).halves_agreement_m, 0.04, 1e-9);
+  // Too few points near one another: no agreement figure.
+  EXPECT_FALSE(eval::CheckCloud({Vector3d(0, 0, 0), Vector3d(5, 5, 5)}, {0.0, 1.0}, Vector3d::UnitZ(), 0.0).halves_agreement_m);
 }
 
 }  // namespace
