@@ -178,8 +178,8 @@ def sweep_figures(folder):
             save(fig, out_dir, "reconstruction_" + short)
 
 
-def read_ply_points(path):
-    """x, y and the canopy label of an ASCII PLY cloud as 'grove run' writes it."""
+def read_ply_points(path, with_z=False):
+    """x, y (and z) and the canopy label of an ASCII PLY cloud as 'grove run' writes it."""
     with open(path) as f:
         names = []
         for line in f:
@@ -187,12 +187,14 @@ def read_ply_points(path):
                 names.append(line.split()[-1])
             if line.startswith("end_header"):
                 break
-        ix, iy, ic = names.index("x"), names.index("y"), names.index("canopy") if "canopy" in names else -1
-        xs, ys, cs = [], [], []
+        ix, iy, iz = names.index("x"), names.index("y"), names.index("z")
+        ic = names.index("canopy") if "canopy" in names else -1
+        xs, ys, zs, cs = [], [], [], []
         for line in f:
             v = line.split()
-            xs.append(float(v[ix])), ys.append(float(v[iy])), cs.append(int(v[ic]) if ic >= 0 else -1)
-    return xs, ys, cs
+            xs.append(float(v[ix])), ys.append(float(v[iy])), zs.append(float(v[iz]))
+            cs.append(int(v[ic]) if ic >= 0 else -1)
+    return (xs, ys, zs, cs) if with_z else (xs, ys, cs)
 
 
 def volumetry_figures(folder, out_dir):
@@ -201,15 +203,17 @@ def volumetry_figures(folder, out_dir):
     truth = os.path.join(folder, "truth", "canopies.csv")
     if not os.path.exists(cloud):
         return
-    xs, ys, cs = read_ply_points(cloud)
-    fig, ax = plt.subplots(figsize=(8, 5))
+    xs, ys, zs, cs = read_ply_points(cloud, with_z=True)
     step = max(1, len(xs) // 60000)
     ground = [i for i in range(0, len(xs), step) if cs[i] < 0]
     labelled = [i for i in range(0, len(xs), step) if cs[i] >= 0]
+    # Top view, and the side view along the cloud's longest horizontal direction.
+    fig, (ax, side) = plt.subplots(2, 1, figsize=(8, 8), gridspec_kw={"height_ratios": [3, 2]})
     ax.scatter([xs[i] for i in ground], [ys[i] for i in ground], s=0.3, c="0.75", label="ground / clutter")
     ax.scatter([xs[i] for i in labelled], [ys[i] for i in labelled], s=0.3, c=[cs[i] % 10 for i in labelled],
                cmap="tab10", vmin=0, vmax=9)
-    if os.path.exists(truth):
+    has_truth = os.path.exists(truth)
+    if has_truth:
         with open(truth, newline="") as f:
             for r in csv.DictReader(f):
                 ax.add_patch(plt.Circle((float(r["x_m"]), float(r["y_m"])), float(r["footprint_radius_m"]),
@@ -217,7 +221,20 @@ def volumetry_figures(folder, out_dir):
     ax.set_aspect("equal")
     ax.set_xlabel("x east (m)")
     ax.set_ylabel("y north (m)")
-    ax.set_title("LADAR returns by canopy (colour) over the true footprints (circles)", fontsize=9)
+    ax.set_title("LADAR returns by canopy (colour)" + (" over the true footprints (circles)" if has_truth else
+                                                       " — a real log: no truth"), fontsize=9)
+    n = len(xs)
+    mx, my = sum(xs) / max(n, 1), sum(ys) / max(n, 1)
+    sxx = sum((x - mx) ** 2 for x in xs[::step]); syy = sum((y - my) ** 2 for y in ys[::step])
+    sxy = sum((x - mx) * (y - my) for x, y in zip(xs[::step], ys[::step]))
+    angle = 0.5 * math.atan2(2 * sxy, sxx - syy)
+    along = [(xs[i] - mx) * math.cos(angle) + (ys[i] - my) * math.sin(angle) for i in range(n)]
+    side.scatter([along[i] for i in ground], [zs[i] for i in ground], s=0.3, c="0.75")
+    side.scatter([along[i] for i in labelled], [zs[i] for i in labelled], s=0.3, c=[cs[i] % 10 for i in labelled],
+                 cmap="tab10", vmin=0, vmax=9)
+    side.set_aspect("equal")
+    side.set_xlabel("along the cloud's longest direction (m)")
+    side.set_ylabel("z up (m)")
     fig.tight_layout()
     save(fig, out_dir, "volumetry_cloud")
     raster = os.path.join(folder, "volumetry", "volume_variability.png")
