@@ -188,6 +188,20 @@ TEST(ImportTest, ARecordingScenarioRunsTheVolumetryOnTheImportedLogUnchanged) {
   EXPECT_NE(r.err.find("volumetry 1 canopies (a real log: nothing to score)"), std::string::npos) << r.err;
 }
 
+TEST(ImportTest, TheShippedRealScenariosValidateAndTheVineyardRowRuns) {
+  const fs::path data = fs::path(GROVE_SOURCE_DIR) / "../shared/realdata";
+  if (!fs::exists(data / "protolidar-vineyard-2d/scans.csv")) GTEST_SKIP() << "no " << data << " in this checkout";
+  testing::ScratchDir dir;
+  const std::string scenarios = std::string(GROVE_SOURCE_DIR) + "/scenarios/";
+  EXPECT_EQ(testing::RunGrove("validate " + scenarios + "real_mtls_orchard.yaml", dir.path()).exit_code, 0);
+  const auto r = testing::RunGrove("run " + scenarios + "real_protolidar_row.yaml --out row", dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto m = testing::ReadMetrics(dir.path() / "row/metrics.json");
+  EXPECT_EQ(m.at("volumetry.canopies"), 1);                  // one vine hedge
+  EXPECT_NEAR(m.at("volumetry.height_m.max"), 1.25, 0.05);   // as measured on the shared log
+  EXPECT_GT(m.at("real.ground_points"), 1000);
+}
+
 TEST(ImportTest, TheSharedOrchardLogImportsWhole) {
   const fs::path data = fs::path(GROVE_SOURCE_DIR) / "../shared/realdata/mtls-apple-orchard";
   if (!fs::exists(data / "velodyne_data_20frames_sample.pcap")) GTEST_SKIP() << "no " << data << " in this checkout";
