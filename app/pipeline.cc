@@ -165,6 +165,7 @@ eval::VolumetryScore Volumetry(const Scenario& scenario, const fs::path& run_dir
                    {"convex_hull", c.measure.convex_hull_m3},
                    {"alpha_shape", c.measure.alpha_shape_m3}};
     m.height_m = c.measure.height_m;
+    m.width_m = c.measure.width_m;
     measured.push_back(std::move(m));
     gis.push_back({c.measure.centroid.head<2>(),
                    {{"delaunay_m3", c.measure.delaunay_m3}, {"convex_hull_m3", c.measure.convex_hull_m3},

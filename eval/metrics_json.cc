@@ -85,15 +85,19 @@ void WriteMetrics(const MetricsSections& sections, const std::filesystem::path& 
     nlohmann::ordered_json m;
     if (!v.has_truth) {  // a real log: what was measured, nothing scored
       m["canopies"] = v.canopies;
-      std::vector<double> heights;
+      std::vector<double> heights, widths;
       std::map<std::string, double> total;
       for (const CanopyRow& r : v.rows) {
-        heights.push_back(r.height_m);
+        heights.push_back(r.height_m), widths.push_back(r.width_m);
         for (const auto& [method, x] : r.volume_m3) total[method] += x;
       }
+      const auto spread = [](std::vector<double> x) {
+        std::sort(x.begin(), x.end());
+        return nlohmann::ordered_json{{"min", x.front()}, {"median", x[x.size() / 2]}, {"max", x.back()}};
+      };
       if (!heights.empty()) {
-        std::sort(heights.begin(), heights.end());
-        m["height_m"] = {{"min", heights.front()}, {"median", heights[heights.size() / 2]}, {"max", heights.back()}};
+        m["height_m"] = spread(heights);
+        m["width_m"] = spread(widths);
       }
       nlohmann::ordered_json volumes = nlohmann::ordered_json::object();
       for (const auto& [method, x] : total) volumes[method] = x;

@@ -99,6 +99,7 @@ VolumetryScore ScoreVolumetry(const std::vector<MeasuredCanopy>& canopies, const
     row.trees_held = static_cast<int>(held[c].size());
     row.volume_m3 = canopies[c].volume_m3;
     row.height_m = canopies[c].height_m;
+    row.width_m = canopies[c].width_m;
     if (held[c].size() == 1 && holders[static_cast<size_t>(held[c][0])] == 1) {
       const TrueCanopy& t = truth[static_cast<size_t>(held[c][0])];
       row.tree = t.tree, row.row = t.row, row.true_hull_m3 = t.hull_m3, row.true_envelope_m3 = t.envelope_m3, row.true_height_m = t.top_m;
@@ -132,13 +133,13 @@ VolumetryScore ScoreVolumetry(const std::vector<MeasuredCanopy>& canopies, const
 }
 
 std::string CanopyTableCsv(const VolumetryScore& s) {
-  std::string out = "canopy,row,tree,trees_held,delaunay_m3,convex_hull_m3,alpha_shape_m3,height_m,true_hull_m3,true_envelope_m3,true_height_m\n";
+  std::string out = "canopy,row,tree,trees_held,delaunay_m3,convex_hull_m3,alpha_shape_m3,height_m,true_hull_m3,true_envelope_m3,true_height_m,width_m\n";
   char line[320];
   for (const CanopyRow& r : s.rows) {
     const auto v = [&](const char* m) { const auto it = r.volume_m3.find(m); return it == r.volume_m3.end() ? 0.0 : it->second; };
-    std::snprintf(line, sizeof(line), "%d,%d,%d,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f\n", r.canopy, r.row, r.tree, r.trees_held,
+    std::snprintf(line, sizeof(line), "%d,%d,%d,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f\n", r.canopy, r.row, r.tree, r.trees_held,
                   v("delaunay"), v("convex_hull"), v("alpha_shape"), r.height_m, r.true_hull_m3, r.true_envelope_m3,
-                  r.true_height_m);
+                  r.true_height_m, r.width_m);
     out += line;
   }
   return out;

@@ -18,13 +18,14 @@ namespace grove::eval {
 struct MeasuredCanopy {
   std::vector<Eigen::Vector2d> points_xy;     // its returns, for telling which trees it holds
   std::map<std::string, double> volume_m3;    // by method: delaunay, convex_hull, alpha_shape
-  double height_m = 0.0;
+  double height_m = 0.0, width_m = 0.0;
 };
 
 struct CanopyRow {  // one measured canopy against its tree (tree = -1: none or several)
   int canopy = 0, row = -1, tree = -1, trees_held = 0;
   std::map<std::string, double> volume_m3;
   double true_hull_m3 = 0.0, true_envelope_m3 = 0.0, height_m = 0.0, true_height_m = 0.0;
+  double width_m = 0.0;  // across the canopy's long axis (5–95 %)
 };
 
 struct VolumetryScore {

@@ -1,5 +1,6 @@
 #include "algos/volumetry/canopies.h"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
@@ -8,6 +9,7 @@
 #include <tuple>
 
 #include "core/hull.h"
+#include "core/statistics.h"
 
 namespace grove::algos {
 namespace {
@@ -91,6 +93,21 @@ CanopyMeasure MeasureCanopy(const std::vector<Eigen::Vector3d>& points, const Gr
     m.height_m = std::max(m.height_m, ground.Height(p));
   }
   m.centroid /= static_cast<double>(points.size());
+  // The footprint's axes (principal directions of x, y) and the spread along each.
+  Eigen::Matrix2d scatter = Eigen::Matrix2d::Zero();
+  for (const Eigen::Vector3d& p : points) {
+    const Eigen::Vector2d d = (p - m.centroid).head<2>();
+    scatter += d * d.transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> axes(scatter);
+  std::vector<double> along, across;
+  for (const Eigen::Vector3d& p : points) {
+    const Eigen::Vector2d d = (p - m.centroid).head<2>();
+    along.push_back(axes.eigenvectors().col(1).dot(d));
+    across.push_back(axes.eigenvectors().col(0).dot(d));
+  }
+  m.length_m = core::Quantile(along, 0.95) - core::Quantile(along, 0.05);
+  m.width_m = core::Quantile(across, 0.95) - core::Quantile(across, 0.05);
   for (const auto& t : core::DelaunayTetrahedra(points)) {
     const Eigen::Vector3d &a = points[t[0]], &b = points[t[1]], &c = points[t[2]], &d = points[t[3]];
     const double v = std::abs((b - a).cross(c - a).dot(d - a)) / 6.0;  // eq A-19

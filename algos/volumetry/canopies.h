@@ -33,6 +33,7 @@ struct CanopyMeasure {
   double convex_hull_m3 = 0.0;  // Qhull's hull volume
   double alpha_shape_m3 = 0.0;  // Σ over tetrahedra with circumradius ≤ alpha_m
   double height_m = 0.0;        // the highest return above the ground
+  double length_m = 0.0, width_m = 0.0;  // horizontal spread (5–95 %) along and across its long axis
   bool ok = false;              // false: fewer than 4 points or no volume
 };
 
