@@ -271,7 +271,7 @@ struct CameraRenderer::Impl {
     int w = 0, h = 0;
   };
   Target frame_target;  // rw × rh, the perspective frames'
-  Target ortho_target;  // made on the first orthographic strip
+  Target panorama_target;  // made on the first panorama strip
   std::vector<DrawPart> parts;
   std::vector<scenes::OccluderTruth> occluders;
   size_t triangles_drawn = 0;
@@ -814,7 +814,7 @@ CameraFrame CameraRenderer::RenderPanorama(const core::PanoramaView& view) {
     throw core::RuntimeError("camera: a panorama may be at most " + std::to_string(strip) + " px high");
   }
   const int sw = std::min(view.width, strip);
-  if (m.ortho_target.w != sw || m.ortho_target.h != view.height) m.ortho_target = m.MakeTarget(sw, view.height);
+  if (m.panorama_target.w != sw || m.panorama_target.h != view.height) m.panorama_target = m.MakeTarget(sw, view.height);
   CameraFrame frame;
   frame.rgb = core::Image::Make(view.width, view.height, 3);
   frame.depth_m.assign(static_cast<size_t>(view.width) * view.height, 0.0f);
@@ -841,8 +841,8 @@ CameraFrame CameraRenderer::RenderPanorama(const core::PanoramaView& view) {
       proj(2, 2) = 2.0 / (f - n), proj(2, 3) = -(f + n) / (f - n);
       proj(3, 3) = 1.0;
     }
-    m.Draw(proj, world_to_view, m.ortho_target, 0.0, false, view.pushbroom() ? &push : nullptr);
-    m.ReadBack(m.ortho_target, true);
+    m.Draw(proj, world_to_view, m.panorama_target, 0.0, false, view.pushbroom() ? &push : nullptr);
+    m.ReadBack(m.panorama_target, true);
     const int cols = std::min(sw, view.width - c0);
     for (int v = 0; v < view.height; ++v) {
       for (int u = 0; u < cols; ++u) {

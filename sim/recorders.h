@@ -41,7 +41,7 @@ int RecordCamera(const sensors::CameraOptions& camera, const scenes::Grove& grov
 // orthogonal to it, origin the first position; at fx / `depth_m` pixels per metre, covering every
 // frame's footprint at that depth. nullopt unless the pass is straight (every position within
 // max(0.25 m, 5 % of the travel) of that line, the optical axes within about 25° of their mean)
-// and at least 5 cm long.
+// and at least 5 cm long, and the panorama at most 4096 px high.
 std::optional<core::PanoramaView> PanoramaAlongPath(const std::vector<core::Rigid3d>& world_from_camera,
                                                     const core::CameraModel& model, double depth_m);
 
