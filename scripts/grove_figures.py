@@ -296,6 +296,18 @@ def mosaic_note(score):
     return " — " + "; ".join(parts) if parts else ""
 
 
+def image_rows(rows, row_height, out_dir, name):
+    """Images one above the other, each under its title ((title, path or None) rows)."""
+    fig, axes = plt.subplots(len(rows), 1, figsize=(11, row_height * len(rows)), squeeze=False)
+    for ax, (title, image) in zip(axes[:, 0], rows):
+        if image:
+            ax.imshow(plt.imread(image))
+        ax.set_title(title, fontsize=9)
+        ax.set_xticks([]), ax.set_yticks([])
+    fig.tight_layout()
+    save(fig, out_dir, name)
+
+
 def mosaic_figures(folder, out_dir, metrics):
     """The true panorama above each method's mosaic registered onto it (Fig 7-9), the mosaics as
     made, and each method's path against the true one (Fig 7-8)."""
@@ -307,23 +319,11 @@ def mosaic_figures(folder, out_dir, metrics):
                  for m in registered]
         rows += [(LABELS.get(m, m) + mosaic_note(metrics.get(m, {})), None)
                  for m in MOSAIC_METHODS if m in metrics and m not in registered]
-        fig, axes = plt.subplots(len(rows), 1, figsize=(11, 2.0 * len(rows)), squeeze=False)
-        for ax, (title, image) in zip(axes[:, 0], rows):
-            if image:
-                ax.imshow(plt.imread(image))
-            ax.set_title(title, fontsize=9)
-            ax.set_xticks([]), ax.set_yticks([])
-        fig.tight_layout()
-        save(fig, out_dir, "mosaics_on_truth")
+        image_rows(rows, 2.0, out_dir, "mosaics_on_truth")
     shown = [m for m in MOSAIC_METHODS if os.path.exists(os.path.join(folder, "mosaic", m + ".png"))]
     if shown:
-        fig, axes = plt.subplots(len(shown), 1, figsize=(11, 2.4 * len(shown)), squeeze=False)
-        for ax, m in zip(axes[:, 0], shown):
-            ax.imshow(plt.imread(os.path.join(folder, "mosaic", m + ".png")))
-            ax.set_title(LABELS.get(m, m) + mosaic_note(metrics.get(m, {})), fontsize=9)
-            ax.set_xticks([]), ax.set_yticks([])
-        fig.tight_layout()
-        save(fig, out_dir, "mosaics")
+        image_rows([(LABELS.get(m, m) + mosaic_note(metrics.get(m, {})), os.path.join(folder, "mosaic", m + ".png"))
+                    for m in shown], 2.4, out_dir, "mosaics")
     path_csv = os.path.join(folder, "mosaic", "path.csv")
     if os.path.exists(path_csv):
         paths = {}
