@@ -182,7 +182,7 @@ TEST(GeodesyTest, UtmAndEnuRoundTripWithinAMillimetre) {
   EXPECT_NEAR(g.lat_deg, 41.67, 0.05);  // near Lleida
   EXPECT_NEAR(g.lon_deg, 0.44, 0.1);
   const core::LocalFrame frame(g);
-  for (const Eigen::Vector3d p : {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(120.5, -75.25, 3.0), Eigen::Vector3d(-400, 900, -2)}) {
+  for (const Eigen::Vector3d& p : {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(120.5, -75.25, 3.0), Eigen::Vector3d(-400, 900, -2)}) {
     const core::Geodetic q = frame.ToGeodetic(p);
     const core::Utm u = core::ToUtm(q, 31, true);
     const core::Geodetic back = core::FromUtm(u, q.alt_m);
