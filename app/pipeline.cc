@@ -102,7 +102,8 @@ std::pair<core::Geodetic, double> FrameAndClock(const Scenario& scenario, const 
 // odometry/positions.csv (t_s, x_m, y_m, z_m in the local frame): a log's positions instead of GPS.
 std::vector<algos::TimedFix> OdometryFixes(const fs::path& file) {
   std::vector<algos::TimedFix> fixes;
-  core::LineCursor lines(core::ReadFile(file));
+  const std::string text = core::ReadFile(file);
+  core::LineCursor lines(text);
   std::string_view line;
   while (lines.Next(&line)) {
     if (lines.number() == 1 || line.empty()) continue;  // the header

@@ -21,6 +21,7 @@ std::string ReadFile(const std::filesystem::path& path);
 class LineCursor {
  public:
   explicit LineCursor(std::string_view text) : text_(text) {}
+  explicit LineCursor(std::string&&) = delete;  // the text must outlive the cursor
   bool Next(std::string_view* line) {
     if (start_ >= text_.size()) return false;
     size_t end = text_.find('\n', start_);

@@ -2,6 +2,8 @@
 # The two entry points of the README, each installing what is missing first:
 #   scripts/dev.sh quickstart   build the `grove` command, run scenarios/quickstart.yaml, draw its figures
 #   scripts/dev.sh test         build everything and run the whole test suite
+#   scripts/dev.sh sanitize     the whole test suite again under AddressSanitizer + UBSan, in
+#                               build-asan/ (about 15 min to build on 2 cores; not part of CI yet)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -30,8 +32,19 @@ case "$mode" in
     cmake --build "$build_dir" -j "$jobs"
     ctest --test-dir "$build_dir" --output-on-failure -j "$jobs"
     ;;
+  sanitize)
+    scripts/install-deps.sh --test
+    flags="-fsanitize=address,undefined -fno-omit-frame-pointer -O1"
+    cmake -S . -B "${GROVE_BUILD_DIR:-build-asan}" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGROVE_WERROR="$werror" \
+      -DGROVE_BUILD_TESTS=ON -DGROVE_BUILD_BENCHMARKS=OFF "-DCMAKE_CXX_FLAGS=$flags" "-DCMAKE_C_FLAGS=$flags" \
+      "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined" >/dev/null
+    cmake --build "${GROVE_BUILD_DIR:-build-asan}" -j "$jobs"
+    # Leaks are not checked: the OpenGL (llvmpipe) and Embree libraries keep theirs until exit.
+    ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+      ctest --test-dir "${GROVE_BUILD_DIR:-build-asan}" --output-on-failure -j "$jobs"
+    ;;
   *)
-    echo "usage: scripts/dev.sh quickstart|test" >&2
+    echo "usage: scripts/dev.sh quickstart|test|sanitize" >&2
     exit 2
     ;;
 esac
