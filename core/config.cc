@@ -64,6 +64,16 @@ std::optional<std::string> CheckOrder(T lo, T hi) {
   return std::nullopt;
 }
 
+}  // namespace
+
+std::string YamlQuoted(std::string_view text) {
+  YAML::Emitter out;
+  out << YAML::SingleQuoted << std::string(text);
+  return out.c_str();
+}
+
+namespace {
+
 std::optional<std::string> CheckPath(const std::string& value) {
   if (value.size() > 4096) return "a path may have at most 4096 characters";
   for (char c : value) {

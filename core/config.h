@@ -58,6 +58,9 @@ class FieldVisitor {
   virtual bool Reading() const { return false; }
 };
 
+// `text` as a single-quoted YAML scalar (quotes doubled), for a hand-written YAML line.
+std::string YamlQuoted(std::string_view text);
+
 // Reads a mapping node; collects every problem instead of stopping at the first.
 class YamlReader final : public FieldVisitor {
  public:

@@ -17,5 +17,10 @@ constexpr std::uint32_t MakeId(IdClass c, std::uint32_t tree, std::uint32_t inst
 constexpr IdClass ClassOfId(std::uint32_t id) { return static_cast<IdClass>(id >> 28); }
 constexpr std::uint32_t TreeOfId(std::uint32_t id) { return (id >> 16) & kMaxTree; }
 constexpr std::uint32_t InstanceOfId(std::uint32_t id) { return id & kMaxInstance; }
+// A tree's own surface — leaf, fruit or trunk: the canopy face, not the ground or an occluder.
+constexpr bool IsCanopyId(std::uint32_t id) {
+  const IdClass c = ClassOfId(id);
+  return c == IdClass::kLeaf || c == IdClass::kFruit || c == IdClass::kTrunk;
+}
 
 }  // namespace grove::core

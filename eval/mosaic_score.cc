@@ -39,8 +39,7 @@ TrueImagePath TrueImagePathOf(CameraTruth& truth, const std::vector<int>& frames
       travel += (truth.WorldFromCamera(frames[k]).translation - truth.WorldFromCamera(frames[k - 1]).translation).norm();
       std::vector<Eigen::Vector2d> canopy;  // the canopy face: not the ground, not an occluder
       for (const Eigen::Vector2d& g : grid) {
-        const core::IdClass c = core::ClassOfId(truth.IdAt(frames[k - 1], g));
-        if (c == core::IdClass::kLeaf || c == core::IdClass::kFruit || c == core::IdClass::kTrunk) canopy.push_back(g);
+        if (core::IsCanopyId(truth.IdAt(frames[k - 1], g))) canopy.push_back(g);
       }
       const std::vector<core::PixelMatch> matches = TrueMatches(truth, frames[k - 1], canopy);
       std::vector<double> dx, dy;

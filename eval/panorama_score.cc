@@ -30,11 +30,6 @@ constexpr double kMaxAspect = 2.0;      // a fitted map stretching one axis over
 constexpr double kMaxShearDeg = 30.0;   // or shearing beyond this, is degenerate
 constexpr double kMinCanopy = 0.25;     // a registration onto less of the canopy is taken for a false one
 
-bool IsCanopy(std::uint32_t id) {
-  const core::IdClass c = core::ClassOfId(id);
-  return c == core::IdClass::kLeaf || c == core::IdClass::kFruit || c == core::IdClass::kTrunk;
-}
-
 cv::Mat Grey(const core::Image& image) {
   const cv::Mat in(image.height, image.width, image.channels == 4 ? CV_8UC4 : CV_8UC3, const_cast<std::uint8_t*>(image.data.data()));
   cv::Mat grey;
@@ -231,7 +226,7 @@ PanoramaScore ScoreAgainstPanorama(const core::Image& mosaic, const std::vector<
   std::vector<std::uint8_t> mask(static_cast<size_t>(w) * h, 0);
   size_t canopy = 0, compared = 0;
   for (size_t i = 0; i < mask.size(); ++i) {
-    if (!IsCanopy(truth.ids[i])) continue;
+    if (!core::IsCanopyId(truth.ids[i])) continue;
     ++canopy;
     mask[i] = coverage.data[i] != 0;
     compared += mask[i];

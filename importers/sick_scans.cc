@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "core/config.h"
 #include "core/error.h"
 #include "core/file_io.h"
 
@@ -81,18 +82,17 @@ SickImportSummary ImportSickScans(const std::filesystem::path& csv, const std::f
     const int n = std::snprintf(line, sizeof(line), "%.6f,%.6f,0,0\n", t, scans[k].along_row_m);
     positions.append(line, static_cast<size_t>(n));
   }
-  char yaml[600];
+  char yaml[512];  // numbers only: the path goes in quoted, whatever its length
   std::snprintf(yaml, sizeof(yaml),
-                "# What `grove import sick-scans` read and assumed.\n"
-                "source: {csv: '%s'}\n"
                 "sensor: {model: LMS-200, pattern: line_2d, no_return_m: %.3f}\n"
                 "counts: {scans: %d, beams_per_scan: %d, returns: %ld}\n"
                 "row_length_m: %.6f\n"
                 "clock: a scan a second (the log has none); positions from the log, along +x\n",
-                csv.string().c_str(), kSickNoReturn_m, s.scans, s.beams_per_scan, s.returns, s.row_length_m);
+                kSickNoReturn_m, s.scans, s.beams_per_scan, s.returns, s.row_length_m);
   core::WriteFileAtomic(dir / "ladar/scans.csv", out);
   core::WriteFileAtomic(dir / "odometry/positions.csv", positions);
-  core::WriteFileAtomic(dir / "import.yaml", yaml);
+  core::WriteFileAtomic(dir / "import.yaml", "# What `grove import sick-scans` read and assumed.\nsource: {csv: " +
+                                                core::YamlQuoted(csv.string()) + "}\n" + yaml);
   return s;
 }
 

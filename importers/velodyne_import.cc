@@ -6,6 +6,7 @@
 #include <numbers>
 #include <vector>
 
+#include "core/config.h"
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/nmea.h"
@@ -133,10 +134,8 @@ VelodyneImportSummary ImportVelodynePcap(const VelodyneImportOptions& o, const s
   s.scans = scan + 1;
   s.duration_s = last_t - first_t;
 
-  char yaml[1400];
+  char yaml[1024];  // numbers only: the paths go in quoted, whatever their length
   std::snprintf(yaml, sizeof(yaml),
-                "# What `grove import velodyne-pcap` read and assumed.\n"
-                "source: {pcap: '%s', track: '%s'}\n"
                 "sensor: {model: VLP-16, pattern: spinning_3d, beams_per_firing: 16}\n"
                 "utm: {zone: %d, hemisphere: %s}\n"
                 "antenna_to_lidar_m: [%.3f, %.3f, %.3f]   # vehicle frame: x along the travel, y left, z up\n"
@@ -145,13 +144,15 @@ VelodyneImportSummary ImportVelodynePcap(const VelodyneImportOptions& o, const s
                 "counts: {data_packets: %d, position_packets: %d, other_records: %d, firings: %ld, returns: %ld,\n"
                 "         outside_track: %ld, scans: %d, fixes: %d}\n"
                 "lidar_span_s: [%.6f, %.6f]\n",
-                o.pcap.string().c_str(), o.track.string().c_str(), o.utm_zone, o.north ? "north" : "south",
+                o.utm_zone, o.north ? "north" : "south",
                 o.antenna_to_lidar_m.x(), o.antenna_to_lidar_m.y(), o.antenna_to_lidar_m.z(), s.origin.lat_deg, s.origin.lon_deg,
                 s.origin.alt_m, s.utc_start_unix_s, s.data_packets, s.position_packets, s.other_records, s.firings, s.returns,
                 s.outside_track, s.scans, s.fixes, first_t, last_t);
   core::WriteFileAtomic(dir / "ladar/scans.csv", scans);
   core::WriteFileAtomic(dir / "gps/fixes.nmea", nmea);
-  core::WriteFileAtomic(dir / "import.yaml", yaml);
+  core::WriteFileAtomic(dir / "import.yaml", "# What `grove import velodyne-pcap` read and assumed.\nsource: {pcap: " +
+                                                core::YamlQuoted(o.pcap.string()) + ", track: " +
+                                                core::YamlQuoted(o.track.string()) + "}\n" + yaml);
   return s;
 }
 

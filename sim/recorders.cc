@@ -71,10 +71,7 @@ int RecordCamera(const sensors::CameraOptions& camera, const scenes::Grove& grov
     recorder.Add(static_cast<int>(i), t, frame, truth, reported ? reported->Report(truth, i) : truth);
     true_poses.push_back(truth);
     for (size_t p = 0; panorama && p < frame.ids.size(); p += 7) {
-      const core::IdClass c = core::ClassOfId(frame.ids[p]);
-      if (c == core::IdClass::kLeaf || c == core::IdClass::kFruit || c == core::IdClass::kTrunk) {
-        canopy_depths.push_back(frame.depth_m[p]);
-      }
+      if (core::IsCanopyId(frame.ids[p])) canopy_depths.push_back(frame.depth_m[p]);
     }
     for (const scenes::OccluderTruth& o : grove.occluders) {
       std::string line = core::TumLine(t, scenes::OccluderPose(o, t));

@@ -29,8 +29,20 @@ double MsSince(Clock::time_point start, size_t frames) {
 
 }  // namespace
 
-MosaicRun CropEdgeMosaic(const std::vector<core::Image>& frames, int first, const MosaicOptions& o,
-                         const std::filesystem::path& folder, double level_rad) {
+namespace {
+
+// Frame k's content shift from frame k − 1 (none for frame 0, or where it could not be measured).
+using Shifts = std::vector<std::optional<Eigen::Vector2d>>;
+
+Shifts MeasureShifts(const std::vector<core::Image>& frames, int features) {
+  Shifts shifts(frames.size());
+  for (size_t k = 1; k < frames.size(); ++k) shifts[k] = FrameShift(frames[k - 1], frames[k], features);
+  return shifts;
+}
+
+// The crop-edge mosaic of frames whose shifts are measured; ms_per_frame counts the pasting only.
+MosaicRun CropEdgeFromShifts(const std::vector<core::Image>& frames, const Shifts& shifts, int first, const MosaicOptions& o,
+                             const std::filesystem::path& folder, double level_rad) {
   MosaicRun run;
   run.method = "crop_edge";
   run.level_deg = level_rad * 180.0 / std::numbers::pi;
@@ -63,7 +75,7 @@ MosaicRun CropEdgeMosaic(const std::vector<core::Image>& frames, int first, cons
   for (size_t k = 0; k < frames.size(); ++k) {
     std::optional<Eigen::Vector2d> previous;
     if (k > 0) {
-      const auto measured = FrameShift(frames[k - 1], frames[k], o.features);
+      const std::optional<Eigen::Vector2d>& measured = shifts[k];
       if (measured) shift = turn * *measured;  // else: the last motion again
       run.lost_pairs += !measured;
       offset -= shift;  // the content moved by `shift`: the camera by its negative
@@ -95,6 +107,16 @@ MosaicRun CropEdgeMosaic(const std::vector<core::Image>& frames, int first, cons
   run.tiles = mosaic.tiles_written();
   run.ms_per_frame = MsSince(start, frames.size());
   std::tie(run.mosaic, run.origin) = mosaic.Whole();
+  return run;
+}
+
+}  // namespace
+
+MosaicRun CropEdgeMosaic(const std::vector<core::Image>& frames, int first, const MosaicOptions& o,
+                         const std::filesystem::path& folder, double level_rad) {
+  const auto start = Clock::now();
+  MosaicRun run = CropEdgeFromShifts(frames, MeasureShifts(frames, o.features), first, o, folder, level_rad);
+  run.ms_per_frame = MsSince(start, frames.size());
   return run;
 }
 
@@ -272,13 +294,19 @@ std::vector<MosaicRun> MosaicSequence(const core::CameraRecording& rec, const Mo
   if (frames.size() < 2) return runs;
   const bool all = o.methods == "all";
   if (all || o.methods == "crop_edge" || o.methods == "crop_edge_gps") {
-    MosaicRun plain = CropEdgeMosaic(frames, o.first_frame, o, o.methods == "crop_edge_gps" ? "" : tile_folder);
+    // One measurement of the flow for both: the levelled mosaic turns the same shifts.
+    const auto start = Clock::now();
+    const Shifts shifts = MeasureShifts(frames, o.features);
+    const double measure_ms = MsSince(start, frames.size());
+    MosaicRun plain = CropEdgeFromShifts(frames, shifts, o.first_frame, o, o.methods == "crop_edge_gps" ? "" : tile_folder, 0.0);
+    plain.ms_per_frame += measure_ms;
     if (all || o.methods == "crop_edge_gps") {
       std::vector<double> times;
       for (int f : plain.frames) times.push_back(rec.reported_poses.at(static_cast<size_t>(f)).t_s);
       if (const auto level = GpsLevelAngle(plain.centres, times, track)) {
-        runs.push_back(CropEdgeMosaic(frames, o.first_frame, o, {}, *level));
+        runs.push_back(CropEdgeFromShifts(frames, shifts, o.first_frame, o, {}, *level));
         runs.back().method = "crop_edge_gps";
+        runs.back().ms_per_frame += measure_ms;
       }
     }
     if (o.methods != "crop_edge_gps") runs.insert(runs.begin(), std::move(plain));
