@@ -3,12 +3,16 @@
 #include <yaml-cpp/yaml.h>
 
 #include <fcntl.h>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <deque>
 #include <map>
 #include <thread>
 
@@ -43,6 +47,28 @@ void SetDotted(YAML::Node root, const std::string& key, const YAML::Node& value)
     node.reset(next);
   }
   node[parts.back()] = value;
+}
+
+// The claim on a point: an exclusive flock, released by the kernel when the last process holding
+// its descriptor ends (flock works across the nodes of an NFS share on Linux). -1 when another
+// process holds it.
+int TryClaim(const fs::path& lock) {
+  const int fd = ::open(lock.c_str(), O_RDWR | O_CREAT, 0644);
+  if (fd < 0) throw core::RuntimeError(lock.string() + ": cannot open: " + std::strerror(errno));
+  if (::flock(fd, LOCK_EX | LOCK_NB) == 0) return fd;
+  const int why = errno;
+  ::close(fd);
+  if (why == EWOULDBLOCK) return -1;
+  throw core::RuntimeError(lock.string() + ": cannot lock: " + std::strerror(why));
+}
+
+// Blocks until nobody holds the claim, and lets it go again.
+void WaitForClaim(const fs::path& lock) {
+  const int fd = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd < 0) throw core::RuntimeError(lock.string() + ": cannot open: " + std::strerror(errno));
+  while (::flock(fd, LOCK_EX) != 0 && errno == EINTR) {
+  }
+  ::close(fd);
 }
 
 std::string CsvField(const std::string& text) {
@@ -168,50 +194,84 @@ void WriteSweepSummary(const std::vector<SweepPoint>& points, const fs::path& sw
   core::WriteFileAtomic(sweep_dir / "summary.csv", text);
 }
 
+std::vector<std::string> PointCommand(const std::string& program, const fs::path& sweep_dir, const std::string& id) {
+  return {program, "run", (sweep_dir / ".inputs" / (id + ".yaml")).string(), "--out", (sweep_dir / id).string()};
+}
+
 SweepReport RunSweep(const std::vector<SweepPoint>& points, const fs::path& sweep_dir, int jobs,
-                     const std::string& program) {
+                     const std::string& program, bool write_summary) {
   SweepReport report;
   report.points = static_cast<int>(points.size());
   fs::create_directories(sweep_dir / ".inputs");
+  fs::create_directories(sweep_dir / ".claims");
   fs::create_directories(sweep_dir / "logs");
-  std::vector<const SweepPoint*> pending;
+  std::deque<const SweepPoint*> queue;
   for (const SweepPoint& p : points) {
     if (PointDone(sweep_dir / p.id)) {
       ++report.already_done;
       continue;
     }
-    // What an interrupted run left: an unfinished folder, staging folders of killed processes.
-    fs::remove_all(sweep_dir / p.id);
-    for (const auto& entry : fs::directory_iterator(sweep_dir)) {
-      if (entry.path().filename().string().rfind("." + p.id + ".partial-", 0) == 0) fs::remove_all(entry.path());
-    }
     core::WriteFileAtomic(sweep_dir / ".inputs" / (p.id + ".yaml"), p.scenario_yaml);
-    if (std::find_if(pending.begin(), pending.end(), [&](const SweepPoint* q) { return q->id == p.id; }) == pending.end()) {
-      pending.push_back(&p);
+    if (std::find_if(queue.begin(), queue.end(), [&](const SweepPoint* q) { return q->id == p.id; }) == queue.end()) {
+      queue.push_back(&p);
     }
   }
   // Each process renders with its share of the cores unless the user chose (llvmpipe's threads).
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
   const std::string render_threads = std::to_string(std::max(1u, cores / static_cast<unsigned>(std::max(1, jobs))));
+  const int total = static_cast<int>(queue.size());
   std::map<pid_t, const SweepPoint*> running;
+  std::vector<const SweepPoint*> held_elsewhere;  // claimed by another runner when we came to them
   Progress progress;
-  size_t next = 0;
   int finished = 0;
-  while (next < pending.size() || !running.empty()) {
-    while (next < pending.size() && static_cast<int>(running.size()) < jobs) {
-      const SweepPoint* p = pending[next++];
-      const std::string input = (sweep_dir / ".inputs" / (p->id + ".yaml")).string();
-      const std::string out = (sweep_dir / p->id).string(), log = (sweep_dir / "logs" / (p->id + ".log")).string();
+  const auto claim_path = [&](const SweepPoint& p) { return sweep_dir / ".claims" / (p.id + ".lock"); };
+  while (!queue.empty() || !running.empty() || !held_elsewhere.empty()) {
+    while (!queue.empty() && static_cast<int>(running.size()) < jobs) {
+      const SweepPoint* p = queue.front();
+      queue.pop_front();
+      const int claim = TryClaim(claim_path(*p));
+      if (claim < 0) {
+        held_elsewhere.push_back(p);
+        continue;
+      }
+      if (PointDone(sweep_dir / p->id)) {  // finished by another runner before we claimed it
+        ::close(claim);
+        ++report.by_others;
+        progress.Update("sweep points", ++finished, total);
+        continue;
+      }
+      // Under the claim nobody else works on the point: what is there was left by a killed run
+      // (an unfinished folder, staging folders).
+      fs::remove_all(sweep_dir / p->id);
+      for (const auto& entry : fs::directory_iterator(sweep_dir)) {
+        if (entry.path().filename().string().rfind("." + p->id + ".partial-", 0) == 0) fs::remove_all(entry.path());
+      }
+      const std::vector<std::string> command = PointCommand(program, sweep_dir, p->id);
+      const std::string log = (sweep_dir / "logs" / (p->id + ".log")).string();
       const pid_t pid = ::fork();
       if (pid < 0) throw core::RuntimeError("grove sweep: cannot start a process");
-      if (pid == 0) {
+      if (pid == 0) {  // keeps the claim's descriptor open through exec: the point's process holds it
         const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
         if (fd >= 0) ::dup2(fd, STDOUT_FILENO), ::dup2(fd, STDERR_FILENO), ::close(fd);
         ::setenv("LP_NUM_THREADS", render_threads.c_str(), /*overwrite=*/0);
-        ::execl(program.c_str(), "grove", "run", input.c_str(), "--out", out.c_str(), static_cast<char*>(nullptr));
+        std::vector<char*> argv;
+        for (const std::string& a : command) argv.push_back(const_cast<char*>(a.c_str()));
+        argv.push_back(nullptr);
+        ::execv(program.c_str(), argv.data());
         ::_exit(127);
       }
+      ::close(claim);
       running[pid] = p;
+    }
+    if (running.empty()) {
+      if (held_elsewhere.empty()) break;
+      // Only points another runner holds are left: wait until it lets one go, then look again
+      // (it finished the point, or it was killed and the point is ours to run).
+      const SweepPoint* p = held_elsewhere.front();
+      held_elsewhere.erase(held_elsewhere.begin());
+      WaitForClaim(claim_path(*p));
+      queue.push_back(p);
+      continue;
     }
     int status = 0;
     const pid_t pid = ::wait(&status);
@@ -229,10 +289,10 @@ SweepReport RunSweep(const std::vector<SweepPoint>& points, const fs::path& swee
                                                   : "wrote no metrics.json (no pipeline stage enabled?)";
       report.failures.push_back(p->id + ": " + why + " (see logs/" + p->id + ".log)");
     }
-    progress.Update("sweep points", ++finished, static_cast<int>(pending.size()));
+    progress.Update("sweep points", ++finished, total);
   }
   progress.Done();
-  WriteSweepSummary(points, sweep_dir);
+  if (write_summary) WriteSweepSummary(points, sweep_dir);
   return report;
 }
 

@@ -22,7 +22,8 @@ struct SweepPoint {
 // without sweep: is one point. Throws InputError naming the sweep key and value at fault.
 std::vector<SweepPoint> ExpandSweep(const std::filesystem::path& file);
 
-// Whether a point's folder holds a finished run (its metrics.json is written last).
+// Whether a point's folder holds a finished run. A run folder is written under a staging name and
+// renamed into place whole, metrics.json last: a killed run leaves no folder that looks done.
 bool PointDone(const std::filesystem::path& point_dir);
 
 // summary.csv of the points under `sweep_dir`: point, status, the parameters, then every metric
@@ -31,12 +32,21 @@ void WriteSweepSummary(const std::vector<SweepPoint>& points, const std::filesys
 
 struct SweepReport {
   int points = 0, already_done = 0, ran = 0, failed = 0;
+  int by_others = 0;                  // finished meanwhile by another runner on the same folder
   std::vector<std::string> failures;  // "id: why (see logs/id.log)"
 };
 
-// Runs every point not done yet as `program run POINT --out sweep_dir/ID`, at most `jobs` at a
-// time, then writes summary.csv.
+// Runs every point not done yet as `program run sweep_dir/.inputs/ID.yaml --out sweep_dir/ID`
+// (the per-point command, the same on a cluster), at most `jobs` at a time, then writes
+// summary.csv unless `write_summary` is false. A point is run under its claim, an exclusive
+// lock on sweep_dir/.claims/ID.lock that the point's process holds until it ends, however it
+// ends: runners started on the same folder share the points, each point run by one of them, and
+// a runner waits for the points another holds before it summarises.
 SweepReport RunSweep(const std::vector<SweepPoint>& points, const std::filesystem::path& sweep_dir, int jobs,
-                     const std::string& program);
+                     const std::string& program, bool write_summary = true);
+
+// The per-point command line: `program run INPUT --out POINT_DIR`.
+std::vector<std::string> PointCommand(const std::string& program, const std::filesystem::path& sweep_dir,
+                                      const std::string& id);
 
 }  // namespace grove::app

@@ -13,7 +13,8 @@ packages=(g++ cmake ninja-build pkg-config
 with_tests=0
 if [[ "${1:-}" == "--test" ]]; then
   with_tests=1
-  packages+=(libgtest-dev libbenchmark-dev gdal-bin)  # gdal-bin: ogrinfo/gdalinfo check the GIS layers
+  packages+=(libgtest-dev libbenchmark-dev gdal-bin  # gdal-bin: ogrinfo/gdalinfo check the GIS layers
+             slurmctld slurmd slurm-client munge)  # a one-node Slurm for the sweep test
   command -v node >/dev/null 2>&1 || packages+=(nodejs)
   command -v npm >/dev/null 2>&1 || packages+=(npm)
 fi

@@ -37,6 +37,12 @@ grove_test(app_test
 add_dependencies(app_test grove)
 grove_test(integration_test
   SOURCES integration/import_test.cc integration/link_order_test.cc integration/mosaic_test.cc integration/platform_test.cc integration/quickstart_test.cc
-          integration/recon_pipeline_test.cc integration/sweep_test.cc integration/tracking_test.cc integration/volumetry_test.cc
+          integration/recon_pipeline_test.cc integration/sweep_resume_test.cc integration/sweep_test.cc integration/tracking_test.cc integration/volumetry_test.cc
   LIBS grove_app grove_algos grove_eval grove_importers)
 add_dependencies(integration_test grove)
+
+# A real one-node Slurm on localhost (root and Debian's Slurm packages; skipped without them
+# outside CI). Label: slurm.
+add_test(NAME slurm_sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_sweep_test.sh $<TARGET_FILE:grove>
+         ${PROJECT_SOURCE_DIR})
+set_tests_properties(slurm_sweep PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 300)
