@@ -17,6 +17,7 @@
 
 #include "app/pipeline.h"
 #include "app/progress.h"
+#include "app/report.h"
 #include "app/slurm.h"
 #include "app/sweep.h"
 #include "app/scenario.h"
@@ -61,6 +62,9 @@ commands:
                          every point of the scenario's sweep: section, resumable, into
                          summary.csv; on this machine or as a Slurm job array
   figures DIR            matplotlib figures (PNG, SVG) of a run or sweep folder
+  report DIR... [--out DIR]
+                         one Markdown + HTML page of the headline numbers and figures of
+                         every run and sweep folder at or under the DIRs
   import velodyne-pcap PCAP --gnss TRACK [--offset x,y,z] [--utm-zone 31N] [--out DIR]
                          a real VLP-16 capture and its survey track into a Recording
   import sick-scans CSV [--out DIR]
@@ -151,6 +155,19 @@ swept parameter, and reconstruction views at both ends of its range) or of a run
 metrics.json and recon/vertices.csv) into DIR/figures/ as PNG and SVG, with matplotlib
 (/usr/bin/python3, Debian's python3-matplotlib). They are made from those files alone: anyone with
 the folder can redraw them.
+)";
+
+constexpr const char* kReportHelp = R"(usage: grove report DIR... [--out DIR]
+
+Finds the run folders (metrics.json) and sweep folders (summary.csv) at or under each DIR (four
+levels down at most; a sweep's points count as the sweep) and writes, into --out (default
+results/report),
+  report.md     Markdown: per run, its scenario and a table of headline numbers per stage
+                (reconstruction, volume, tracking, detection, mosaicing; a row per method);
+                per sweep, a row per point with its parameters and each method's headline
+  report.html   the same as one HTML page
+Each folder's figures/*.png (from 'grove figures') are linked, relative to the report. The
+report is made from the folders alone, the same bytes each time.
 )";
 
 constexpr const char* kImportHelp = R"(usage: grove import velodyne-pcap PCAP --gnss TRACK [--offset x,y,z] [--utm-zone ZONE]
@@ -567,6 +584,30 @@ int Sweep(const std::vector<std::string>& args) {
   return r.failed > 0 ? 1 : 0;
 }
 
+int Report(const std::vector<std::string>& args) {
+  std::vector<fs::path> dirs;
+  fs::path out = fs::path("results") / "report";
+  for (size_t i = 0; i < args.size(); ++i) {
+    if (IsHelp(args[i])) {
+      std::cout << kReportHelp;
+      return 0;
+    }
+    if (args[i] == "--out") {
+      if (i + 1 >= args.size()) throw UsageError("--out needs a folder");
+      out = args[++i];
+    } else if (args[i].rfind("-", 0) == 0) {
+      throw UsageError("unknown option '" + args[i] + "' for report");
+    } else {
+      dirs.push_back(args[i]);
+    }
+  }
+  if (dirs.empty()) throw UsageError("report takes one or more DIRs");
+  const ReportFiles r = WriteReport(FindResultFolders(dirs), out);
+  std::fprintf(stderr, "grove report: %d runs, %d sweeps\n", r.runs, r.sweeps);
+  std::cout << r.markdown.string() << "\n" << r.html.string() << std::endl;
+  return 0;
+}
+
 // The figure script beside the binary (copied there by the build), else in the source tree.
 fs::path FiguresScript() {
   const fs::path beside = fs::read_symlink("/proc/self/exe").parent_path() / "grove_figures.py";
@@ -617,6 +658,7 @@ int Main(int argc, char** argv) {
     if (command == "run" || command == "scan" || command == "render") return Run(command, rest);
     if (command == "sweep") return Sweep(rest);
     if (command == "figures") return Figures(rest);
+    if (command == "report") return Report(rest);
     if (command == "import") return Import(rest);
     throw UsageError("unknown command '" + command + "'; see 'grove --help'");
   } catch (const UsageError& e) {

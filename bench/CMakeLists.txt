@@ -19,3 +19,8 @@ target_link_libraries(tracking_bench PRIVATE grove_algos benchmark::benchmark)
 
 add_executable(mosaic_bench mosaic_bench.cc)
 target_link_libraries(mosaic_bench PRIVATE grove_algos benchmark::benchmark)
+
+add_executable(sweep_bench sweep_bench.cc)
+target_link_libraries(sweep_bench PRIVATE benchmark::benchmark)
+target_compile_definitions(sweep_bench PRIVATE GROVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GROVE_BINARY="$<TARGET_FILE:grove>")
+add_dependencies(sweep_bench grove)

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The two entry points of the README, each installing what is missing first:
-#   scripts/dev.sh quickstart   build the `grove` command, run scenarios/quickstart.yaml, draw its figures
+#   scripts/dev.sh quickstart   build the `grove` command, run scenarios/quickstart.yaml, draw its
+#                               figures and its results page (<run>/report/report.{md,html})
 #   scripts/dev.sh test         build everything and run the whole test suite
 #   scripts/dev.sh sanitize     the whole test suite again under AddressSanitizer + UBSan, in
 #                               build-asan/ (about 15 min to build on 2 cores; not part of CI yet)
@@ -24,6 +25,7 @@ case "$mode" in
     cmake --build "$build_dir" -j "$jobs" --target grove
     run_dir=$("$build_dir/app/grove" run scenarios/quickstart.yaml | tail -n 1)
     "$build_dir/app/grove" figures "$run_dir"
+    "$build_dir/app/grove" report "$run_dir" --out "$run_dir/report" >/dev/null
     echo "$run_dir"
     ;;
   test)

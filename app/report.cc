@@ -1,0 +1,421 @@
+#include "app/report.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <optional>
+#include <sstream>
+
+#include "core/error.h"
+#include "core/file_io.h"
+#include "core/version.h"
+#include "eval/metrics_json.h"
+
+namespace grove::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A table of headline measures: each column a dotted key with one '*' standing for the row (a
+// method, a tracker, a detector). A '*' followed by '.' may also match nothing: that row is
+// named `bare_row` (the detector whose keys stand directly under detection.).
+struct TableSpec {
+  std::string title;
+  std::vector<std::pair<std::string, std::string>> columns;  // label, key pattern
+  std::string bare_row;
+};
+
+const std::vector<TableSpec>& HeadlineTables() {
+  static const std::vector<TableSpec> tables = {
+      {"3-D reconstruction",
+       {{"median error (m)", "recon.*.median_error_m"},
+        {"RMS error (m)", "recon.*.rms_error_m"},
+        {"reconstructed", "recon.*.reconstructed_fraction"},
+        {"reprojection RMS (px)", "recon.*.reprojection_rms_px"}},
+       ""},
+      {"Canopy volume",
+       {{"volume error (%)", "volumetry.volume_error_pct.*"},
+        {"vs hull (%)", "volumetry.volume_error_pct_vs_hull.*"},
+        {"vs envelope (%)", "volumetry.volume_error_pct_vs_envelope.*"},
+        {"total volume (m³)", "volumetry.total_volume_m3.*"}},
+       ""},
+      {"Feature tracking",
+       {{"median error (px)", "tracking.*.median_error_px"},
+        {"drift (px)", "tracking.*.drift_px"},
+        {"held through occlusion", "tracking.*.held_fraction"}},
+       ""},
+      {"Fruit detection",
+       {{"recall, ripe", "detection.*.fruit_recall.ripe"},
+        {"recall, unripe", "detection.*.fruit_recall.unripe"},
+        {"precision", "detection.*.fruit_precision"}},
+       "shape"},
+      {"Mosaicing",
+       {{"SSIM", "mosaic.*.ssim"},
+        {"PSNR (dB)", "mosaic.*.psnr_db"},
+        {"seam discord", "mosaic.*.seam_discord"},
+        {"drift (px/10 m)", "mosaic.*.drift_px_per_10m"},
+        {"registration", "mosaic.*.registration"}},
+       ""},
+  };
+  return tables;
+}
+
+// Headline numbers that stand alone.
+const std::vector<std::pair<std::string, std::string>>& HeadlineScalars() {
+  static const std::vector<std::pair<std::string, std::string>> scalars = {
+      {"tree height error (m)", "volumetry.height_error_m"},
+      {"trees", "volumetry.trees"},
+      {"trees found", "volumetry.trees_found"},
+      {"trees merged", "volumetry.trees_merged"},
+      {"trees split", "volumetry.trees_split"},
+      {"canopies", "volumetry.canopies"},
+      {"median canopy height (m)", "volumetry.height_m.median"},
+      {"median canopy width (m)", "volumetry.width_m.median"},
+      {"vehicle path ATE, raw (m)", "volumetry.path_ate_m.raw"},
+      {"vehicle path ATE, spline (m)", "volumetry.path_ate_m.spline"},
+      {"ground RMS (m)", "real.ground_rms_m"},
+      {"ground tilt (°)", "real.ground_tilt_deg"},
+      {"agreement of the two halves (m)", "real.halves_agreement_m"},
+  };
+  return scalars;
+}
+
+// The row `key` belongs to under `pattern`, if it does.
+std::optional<std::string> MatchRow(const std::string& pattern, const std::string& key, const std::string& bare_row) {
+  const size_t star = pattern.find('*');
+  const std::string head = pattern.substr(0, star), tail = pattern.substr(star + 1);
+  if (key.size() < head.size() + tail.size() || key.compare(0, head.size(), head) != 0 ||
+      key.compare(key.size() - tail.size(), tail.size(), tail) != 0) {
+    if (!bare_row.empty() && tail.size() > 1 && tail[0] == '.' && key == head + tail.substr(1)) return bare_row;
+    return std::nullopt;
+  }
+  const std::string row = key.substr(head.size(), key.size() - head.size() - tail.size());
+  if (row.empty() || row.find('.') != std::string::npos) return std::nullopt;
+  return row;
+}
+
+std::string Number(const std::string& value) {
+  char* end = nullptr;
+  const double x = std::strtod(value.c_str(), &end);
+  if (value.empty() || *end != '\0') return value;  // text: a status
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.4g", x);
+  return text;
+}
+
+// The document, before it is Markdown or HTML.
+struct Table {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+};
+struct Section {
+  std::string title;
+  std::vector<std::pair<std::string, std::string>> facts;  // label, value
+  std::vector<std::pair<std::string, Table>> tables;       // caption, table
+  std::vector<fs::path> figures;                           // relative to the report
+};
+
+using Metrics = std::vector<std::pair<std::string, std::string>>;
+
+std::string Lookup(const Metrics& m, const std::string& key) {
+  for (const auto& [k, v] : m) {
+    if (k == key) return v;
+  }
+  return "";
+}
+
+// The headline tables of one run's metrics: one row per method, those with a value.
+std::vector<std::pair<std::string, Table>> RunTables(const Metrics& metrics) {
+  std::vector<std::pair<std::string, Table>> tables;
+  for (const TableSpec& spec : HeadlineTables()) {
+    std::vector<std::string> rows;
+    std::map<std::string, std::map<size_t, std::string>> cells;
+    for (const auto& [key, value] : metrics) {
+      for (size_t c = 0; c < spec.columns.size(); ++c) {
+        if (const auto row = MatchRow(spec.columns[c].second, key, spec.bare_row)) {
+          if (std::find(rows.begin(), rows.end(), *row) == rows.end()) rows.push_back(*row);
+          cells[*row][c] = Number(value);
+        }
+      }
+    }
+    if (rows.empty()) continue;
+    Table t;
+    t.header.push_back("");
+    for (const auto& [label, pattern] : spec.columns) t.header.push_back(label);
+    for (const std::string& row : rows) {
+      t.rows.push_back({row});
+      for (size_t c = 0; c < spec.columns.size(); ++c) {
+        const auto it = cells[row].find(c);
+        t.rows.back().push_back(it == cells[row].end() ? "–" : it->second);
+      }
+    }
+    tables.emplace_back(spec.title, std::move(t));
+  }
+  Table scalars;
+  scalars.header = {"", "value"};
+  for (const auto& [label, key] : HeadlineScalars()) {
+    if (const std::string v = Lookup(metrics, key); !v.empty()) scalars.rows.push_back({label, Number(v)});
+  }
+  if (!scalars.rows.empty()) tables.emplace_back("Other headline numbers", std::move(scalars));
+  return tables;
+}
+
+std::vector<std::string> CsvRow(const std::string& line) {
+  std::vector<std::string> fields(1);
+  bool quoted = false;
+  for (size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+      fields.back() += '"', ++i;
+    } else if (c == '"') {
+      quoted = !quoted;
+    } else if (c == ',' && !quoted) {
+      fields.emplace_back();
+    } else {
+      fields.back() += c;
+    }
+  }
+  return fields;
+}
+
+bool IsMetricKey(const std::string& key) {
+  for (const char* family : {"recon.", "volumetry.", "tracking.", "detection.", "mosaic.", "real.", "interest_points."}) {
+    if (key.rfind(family, 0) == 0) return true;
+  }
+  return false;
+}
+
+// What a run folder's scenario.yaml says of it.
+std::vector<std::pair<std::string, std::string>> ScenarioFacts(const fs::path& run) {
+  std::vector<std::pair<std::string, std::string>> facts;
+  const fs::path file = run / "scenario.yaml";
+  if (!fs::exists(file)) return facts;
+  try {
+    const YAML::Node s = YAML::Load(core::ReadFile(file));
+    if (s["name"]) facts.emplace_back("scenario", s["name"].as<std::string>());
+    if (s["seed"]) facts.emplace_back("seed", s["seed"].as<std::string>());
+    if (s["platform"] && s["platform"]["type"]) facts.emplace_back("platform", s["platform"]["type"].as<std::string>());
+  } catch (const YAML::Exception& e) {
+    throw core::InputError(core::Problem{file.string(), e.mark.line + 1, e.mark.column + 1, "", e.msg});
+  }
+  return facts;
+}
+
+std::vector<fs::path> Figures(const fs::path& folder, const fs::path& out_dir) {
+  std::vector<fs::path> figures;
+  if (!fs::is_directory(folder / "figures")) return figures;
+  for (const auto& entry : fs::directory_iterator(folder / "figures")) {
+    if (entry.path().extension() == ".png") figures.push_back(fs::relative(fs::absolute(entry.path()), out_dir));
+  }
+  std::sort(figures.begin(), figures.end());
+  return figures;
+}
+
+Section RunSection(const fs::path& run, const fs::path& out_dir) {
+  Section s;
+  s.facts = ScenarioFacts(run);
+  s.title = (s.facts.empty() ? run.filename().string() : s.facts.front().second) + " — run";
+  s.facts.emplace_back("folder", run.string());
+  const fs::path file = run / "metrics.json";
+  s.tables = RunTables(eval::FlattenMetrics(core::ReadFile(file), file.string()));
+  s.figures = Figures(run, out_dir);
+  return s;
+}
+
+Section SweepSection(const fs::path& sweep, const fs::path& out_dir) {
+  const fs::path file = sweep / "summary.csv";
+  const std::string text = core::ReadFile(file);
+  core::LineCursor lines(text);
+  std::string_view line;
+  std::vector<std::vector<std::string>> rows;
+  while (lines.Next(&line)) {
+    if (!line.empty()) rows.push_back(CsvRow(std::string(line)));
+  }
+  if (rows.empty() || rows[0].size() < 2 || rows[0][0] != "point" || rows[0][1] != "status") {
+    throw core::InputError(core::Problem{file.string(), 1, 1, "", "not a summary.csv of 'grove sweep' (point,status,…)"});
+  }
+  for (size_t r = 1; r < rows.size(); ++r) {
+    if (rows[r].size() != rows[0].size()) {
+      throw core::InputError(core::Problem{file.string(), static_cast<int>(r + 1), 0, "",
+                                           "has " + std::to_string(rows[r].size()) + " fields, the header " +
+                                               std::to_string(rows[0].size())});
+    }
+  }
+  const std::vector<std::string>& header = rows[0];
+  std::vector<size_t> params;
+  for (size_t c = 2; c < header.size() && !IsMetricKey(header[c]); ++c) params.push_back(c);
+  Section s;
+  int done = 0;
+  for (size_t r = 1; r < rows.size(); ++r) done += rows[r][1] == "done" ? 1 : 0;
+  for (size_t r = 1; r < rows.size() && s.facts.empty(); ++r) {
+    if (rows[r][1] == "done") s.facts = ScenarioFacts(sweep / rows[r][0]);
+  }
+  s.title = (s.facts.empty() ? sweep.filename().string() : s.facts.front().second) + " — sweep";
+  s.facts.emplace_back("folder", sweep.string());
+  s.facts.emplace_back("points", std::to_string(done) + " done of " + std::to_string(rows.size() - 1));
+  std::string swept;
+  for (size_t c : params) swept += (swept.empty() ? "" : ", ") + header[c];
+  if (!swept.empty()) s.facts.emplace_back("swept", swept);
+
+  // One column per method and table: the table's first measure (the headline of headlines).
+  std::vector<std::pair<std::string, size_t>> columns;
+  for (const TableSpec& spec : HeadlineTables()) {
+    for (size_t c = 2; c < header.size(); ++c) {
+      if (const auto row = MatchRow(spec.columns.front().second, header[c], spec.bare_row)) {
+        columns.emplace_back(*row + ": " + spec.columns.front().first, c);
+      }
+    }
+  }
+  for (const auto& [label, key] : HeadlineScalars()) {
+    const auto it = std::find(header.begin(), header.end(), key);
+    if (it != header.end()) columns.emplace_back(label, static_cast<size_t>(it - header.begin()));
+  }
+  Table t;
+  for (size_t c : params) t.header.push_back(header[c]);
+  for (const auto& [label, c] : columns) t.header.push_back(label);
+  for (size_t r = 1; r < rows.size(); ++r) {
+    std::vector<std::string> row;
+    for (size_t c : params) row.push_back(rows[r][c]);
+    for (const auto& [label, c] : columns) row.push_back(rows[r][c].empty() ? "–" : Number(rows[r][c]));
+    t.rows.push_back(std::move(row));
+  }
+  s.tables.emplace_back("Headline numbers by point (every metric is in summary.csv)", std::move(t));
+  s.figures = Figures(sweep, out_dir);
+  return s;
+}
+
+std::string MarkdownCell(const std::string& text) {
+  std::string out;
+  for (char c : text) out += c == '|' ? std::string("\\|") : std::string(1, c);
+  return out;
+}
+
+std::string Markdown(const std::vector<Section>& sections) {
+  std::ostringstream md;
+  md << "# Virtual Grove results\n\nMade by `grove report` (grove " << core::kVersion
+     << ") from the run and sweep folders alone.\n";
+  for (const Section& s : sections) {
+    md << "\n## " << s.title << "\n\n";
+    for (const auto& [label, value] : s.facts) md << "- " << label << ": `" << value << "`\n";
+    for (const auto& [caption, t] : s.tables) {
+      md << "\n**" << caption << "**\n\n|";
+      for (const std::string& h : t.header) md << " " << MarkdownCell(h) << " |";
+      md << "\n|";
+      for (size_t c = 0; c < t.header.size(); ++c) md << (c == 0 ? " --- |" : " ---: |");
+      md << "\n";
+      for (const auto& row : t.rows) {
+        md << "|";
+        for (const std::string& cell : row) md << " " << MarkdownCell(cell) << " |";
+        md << "\n";
+      }
+    }
+    if (s.tables.empty()) md << "\nNo headline metrics in this folder.\n";
+    if (!s.figures.empty()) md << "\n";
+    for (const fs::path& f : s.figures) md << "![" << f.stem().string() << "](" << f.string() << ")\n";
+  }
+  return md.str();
+}
+
+std::string Html(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::string HtmlPage(const std::vector<Section>& sections) {
+  std::ostringstream h;
+  h << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>Virtual Grove results</title>\n"
+    << "<style>body{font-family:sans-serif;max-width:72em;margin:2em auto;padding:0 1em}"
+    << "table{border-collapse:collapse;margin:.5em 0}th,td{border:1px solid #ccc;padding:.2em .5em}"
+    << "td{text-align:right}td:first-child{text-align:left}figure{display:inline-block;margin:.5em}"
+    << "img{max-width:34em}code{background:#f4f4f4}</style>\n</head>\n<body>\n"
+    << "<h1>Virtual Grove results</h1>\n<p>Made by <code>grove report</code> (grove " << core::kVersion
+    << ") from the run and sweep folders alone.</p>\n";
+  for (const Section& s : sections) {
+    h << "<h2>" << Html(s.title) << "</h2>\n<ul>\n";
+    for (const auto& [label, value] : s.facts) h << "<li>" << Html(label) << ": <code>" << Html(value) << "</code></li>\n";
+    h << "</ul>\n";
+    for (const auto& [caption, t] : s.tables) {
+      h << "<table>\n<caption>" << Html(caption) << "</caption>\n<tr>";
+      for (const std::string& c : t.header) h << "<th>" << Html(c) << "</th>";
+      h << "</tr>\n";
+      for (const auto& row : t.rows) {
+        h << "<tr>";
+        for (const std::string& cell : row) h << "<td>" << Html(cell) << "</td>";
+        h << "</tr>\n";
+      }
+      h << "</table>\n";
+    }
+    if (s.tables.empty()) h << "<p>No headline metrics in this folder.</p>\n";
+    for (const fs::path& f : s.figures) {
+      h << "<figure><img src=\"" << Html(f.string()) << "\" alt=\"" << Html(f.stem().string()) << "\"><figcaption>"
+        << Html(f.stem().string()) << "</figcaption></figure>\n";
+    }
+  }
+  h << "</body>\n</html>\n";
+  return h.str();
+}
+
+void Collect(const fs::path& dir, int depth, std::vector<fs::path>* found) {
+  if (fs::exists(dir / "summary.csv") || fs::exists(dir / "metrics.json")) {
+    found->push_back(dir);
+    return;
+  }
+  if (depth == 0) return;
+  std::vector<fs::path> children;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    if (entry.is_directory() && entry.path().filename().string().rfind(".", 0) != 0) children.push_back(entry.path());
+  }
+  std::sort(children.begin(), children.end());
+  for (const fs::path& child : children) Collect(child, depth - 1, found);
+}
+
+}  // namespace
+
+std::vector<fs::path> FindResultFolders(const std::vector<fs::path>& dirs) {
+  std::vector<fs::path> found;
+  std::vector<core::Problem> problems;
+  for (const fs::path& dir : dirs) {
+    if (!fs::is_directory(dir)) {
+      problems.push_back(core::Problem{dir.string(), 0, 0, "", "is not a folder"});
+      continue;
+    }
+    const size_t before = found.size();
+    Collect(dir, /*depth=*/4, &found);
+    if (found.size() == before) {
+      problems.push_back(core::Problem{dir.string(), 0, 0, "",
+                                       "holds no run folder (metrics.json) or sweep folder (summary.csv)"});
+    }
+  }
+  if (!problems.empty()) throw core::InputError(std::move(problems));
+  return found;
+}
+
+ReportFiles WriteReport(const std::vector<fs::path>& folders, const fs::path& out_dir) {
+  ReportFiles r;
+  const fs::path out = fs::absolute(out_dir).lexically_normal();
+  std::vector<Section> sections;
+  for (const fs::path& folder : folders) {
+    const bool sweep = fs::exists(folder / "summary.csv");
+    sections.push_back(sweep ? SweepSection(folder, out) : RunSection(folder, out));
+    ++(sweep ? r.sweeps : r.runs);
+  }
+  r.markdown = out_dir / "report.md", r.html = out_dir / "report.html";
+  const std::string markdown = Markdown(sections), html = HtmlPage(sections);  // both made before either is written
+  core::WriteFileAtomic(r.markdown, markdown);
+  core::WriteFileAtomic(r.html, html);
+  return r;
+}
+
+}  // namespace grove::app

@@ -1,0 +1,26 @@
+// `grove report`: one Markdown and one HTML page of the headline numbers and figures of run and
+// sweep folders, made from the folders alone (metrics.json, summary.csv, scenario.yaml,
+// figures/*.png), the same bytes each time: a paper's results section, regenerated.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace grove::app {
+
+// The run folders (metrics.json) and sweep folders (summary.csv) at or under each of `dirs`, in
+// the order given and by name below each; a sweep's point folders are its own, not listed again.
+// Throws InputError naming an argument under which there is neither.
+std::vector<std::filesystem::path> FindResultFolders(const std::vector<std::filesystem::path>& dirs);
+
+struct ReportFiles {
+  std::filesystem::path markdown, html;
+  int runs = 0, sweeps = 0;
+};
+
+// Writes out_dir/report.md and out_dir/report.html of `folders` (from FindResultFolders); the
+// figures are linked relative to out_dir, not copied.
+ReportFiles WriteReport(const std::vector<std::filesystem::path>& folders, const std::filesystem::path& out_dir);
+
+}  // namespace grove::app
