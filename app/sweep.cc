@@ -3,11 +3,13 @@
 #include <yaml-cpp/yaml.h>
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -69,6 +71,22 @@ void WaitForClaim(const fs::path& lock) {
   while (::flock(fd, LOCK_EX) != 0 && errno == EINTR) {
   }
   ::close(fd);
+}
+
+// Removes what WriteFileAtomic of a killed process left in `dir` (NAME.tmp-PID): files whose
+// process is gone from this machine and that nobody touched for a minute (a live process on
+// another node of a shared file system writes its file in well under that).
+void RemoveStaleTemporaries(const fs::path& dir) {
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    const size_t at = name.rfind(".tmp-");
+    if (at == std::string::npos || !entry.is_regular_file(ec)) continue;
+    const pid_t pid = static_cast<pid_t>(std::atol(name.c_str() + at + 5));
+    const bool alive = pid > 0 && (::kill(pid, 0) == 0 || errno == EPERM);
+    const auto age = fs::file_time_type::clock::now() - entry.last_write_time(ec);
+    if (!alive && !ec && age > std::chrono::minutes(1)) fs::remove(entry.path(), ec);
+  }
 }
 
 std::string CsvField(const std::string& text) {
@@ -205,6 +223,8 @@ SweepReport RunSweep(const std::vector<SweepPoint>& points, const fs::path& swee
   fs::create_directories(sweep_dir / ".inputs");
   fs::create_directories(sweep_dir / ".claims");
   fs::create_directories(sweep_dir / "logs");
+  RemoveStaleTemporaries(sweep_dir);
+  RemoveStaleTemporaries(sweep_dir / ".inputs");
   std::deque<const SweepPoint*> queue;
   for (const SweepPoint& p : points) {
     if (PointDone(sweep_dir / p.id)) {

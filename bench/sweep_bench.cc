@@ -97,6 +97,7 @@ void BM_SweepLocal(benchmark::State& state) {
     const double speedup = OneProcess().elapsed_s / t.elapsed_s;
     state.counters["speedup_vs_1"] = speedup;
     state.counters["per_added_core"] = (speedup - 1.0) / (jobs - 1);  // 1.0: perfect scaling
+    state.counters["efficiency"] = speedup / jobs;                    // the usual parallel efficiency
     // What running side by side costs each point (memory, caches), the runner aside.
     state.counters["point_slowdown"] = t.points_s / OneProcess().points_s;
   }
