@@ -12,13 +12,31 @@ endif()
 option(GROVE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(GROVE_BUILD_BENCHMARKS "Build the Google Benchmark suites" ON)
 option(GROVE_WERROR "Treat warnings as errors (CI)" OFF)
+option(GROVE_BUILD_FUZZERS "Build the libFuzzer targets (clang; every library under ASan + UBSan)" OFF)
 
 add_compile_options(-Wall -Wextra)
 # g++ 12 reports -Wrestrict false positives inside std::string's operator+ at -O2/-O3
 # (GCC bug 105329); nothing in our code triggers the real diagnostic.
-add_compile_options(-Wno-restrict)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-Wno-restrict)
+endif()
 if(GROVE_WERROR)
   add_compile_options(-Werror)
+endif()
+
+option(GROVE_SANITIZE "AddressSanitizer + UndefinedBehaviorSanitizer on everything (scripts/dev.sh sanitize)" OFF)
+if(GROVE_SANITIZE OR GROVE_BUILD_FUZZERS)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-fsanitize=float-cast-overflow)  # clang has it in undefined; gcc does not
+  endif()
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(GROVE_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "GROVE_BUILD_FUZZERS needs clang (CXX=clang++); see scripts/dev.sh fuzz")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)  # libFuzzer's coverage, in every library
 endif()
 
 # Every find_package of the project lives here.
@@ -40,4 +58,8 @@ if(GROVE_BUILD_TESTS)
 endif()
 if(GROVE_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(GROVE_BUILD_FUZZERS)
+  enable_testing()
+  add_subdirectory(fuzz)
 endif()

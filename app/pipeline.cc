@@ -230,7 +230,7 @@ eval::DetectionReport Detect(const Scenario& scenario, CameraSide& camera) {
   std::vector<eval::FrameFruit> by_shape, by_colour;
   double patches = 0.0;
   for (size_t k = 0; k < recording.frames.size(); k += static_cast<size_t>(o.every_nth_frame)) {
-    const core::Image frame = core::DecodePng(core::ReadFile(recording.frames[k]));
+    const core::Image frame = core::ReadPng(recording.frames[k]);
     if (report.frames == 0) leaves.segment_size_px = o.segment_size_px > 0 ? o.segment_size_px : algos::AutoSegmentSize(frame);
     const std::vector<algos::Patch> found = algos::DetectLeaves(frame, leaves);
     patches += static_cast<double>(found.size());

@@ -39,7 +39,17 @@ void Scenario::Visit(core::FieldVisitor& v) {
   v.Name("name", name);
   v.Seed("seed", seed);
   v.Section("grove", [&](core::FieldVisitor& s) { grove.Visit(s); });
-  v.Section("platform", [&](core::FieldVisitor& s) { platform.Visit(s); });
+  v.Section("platform", [&](core::FieldVisitor& s) {
+    platform.Visit(s);
+    if (platform.type != "vehicle") return;
+    // The alleys are numbered 0 (before the first row) to rows (after the last).
+    const sim::VehicleOptions& o = platform.vehicle;
+    const int last = o.first_alley + (o.path == "serpentine" ? o.alley_step * (o.alleys - 1) : 0);
+    s.Require(last <= grove.rows, "vehicle.first_alley",
+              "the path's last alley " + std::to_string(last) + " is outside the grove: its " +
+                  std::to_string(grove.rows) + " rows have alleys 0 (before the first row) to " +
+                  std::to_string(grove.rows) + " (after the last)");
+  });
   v.Section("sensors", [&](core::FieldVisitor& s) { sensors.Visit(s); });
   v.Section("scan", [&](core::FieldVisitor& s) { scan.Visit(s); });
   v.Section("pipeline", [&](core::FieldVisitor& s) { pipeline.Visit(s); });

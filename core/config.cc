@@ -337,7 +337,22 @@ void YamlReader::Section(std::string_view key, const std::function<void(FieldVis
 
 void YamlReader::Require(bool ok, std::string_view key, std::string_view message) {
   if (ok) return;
-  YAML::Node v = impl_->Lookup(key);
+  // A dotted key (a field of a subsection) is found by walking the maps, without marking it seen.
+  YAML::Node v;
+  v.reset(impl_->node);  // (yaml-cpp: operator= would assign into the tree; reset rebinds)
+  for (size_t begin = 0; v.IsDefined();) {
+    const size_t dot = key.find('.', begin);
+    const std::string part(key.substr(begin, dot == std::string_view::npos ? std::string_view::npos : dot - begin));
+    YAML::Node next(YAML::NodeType::Undefined);
+    if (v.IsMap()) {
+      for (auto it = v.begin(); it != v.end(); ++it) {
+        if (it->first.IsScalar() && it->first.Scalar() == part) next.reset(it->second);
+      }
+    }
+    v.reset(next);
+    if (dot == std::string_view::npos) break;
+    begin = dot + 1;
+  }
   impl_->Report(v.IsDefined() ? v.Mark() : impl_->node.Mark(), key, std::string(message));
 }
 

@@ -73,10 +73,16 @@ class LineReader {
   double Number(std::string_view field, const char* what) const {
     double v = 0;
     auto [p, ec] = std::from_chars(field.data(), field.data() + field.size(), v);
-    if (ec != std::errc() || p != field.data() + field.size() || field.empty()) {
+    if (ec != std::errc() || p != field.data() + field.size() || field.empty() || !std::isfinite(v)) {
       Fail(std::string("malformed ") + what + " '" + std::string(field) + "'");
     }
     return v;
+  }
+  // A whole number in [0, max] (fix quality, satellites, date parts).
+  int Count(std::string_view field, const char* what, int max) const {
+    const double v = Number(field, what);
+    if (!(v >= 0 && v <= max) || v != std::floor(v)) Fail(std::string("malformed ") + what + " '" + std::string(field) + "'");
+    return static_cast<int>(v);
   }
   // ddmm.mmmm + hemisphere → signed degrees.
   double Coordinate(std::string_view value, std::string_view hemisphere, int degree_digits,
@@ -95,8 +101,9 @@ class LineReader {
   }
   double SecondsOfDay(std::string_view field) const {
     if (field.size() < 6) Fail("malformed UTC time '" + std::string(field) + "'");
-    return Number(field.substr(0, 2), "UTC hour") * 3600.0 + Number(field.substr(2, 2), "UTC minute") * 60.0 +
-           Number(field.substr(4), "UTC second");
+    const double second = Number(field.substr(4), "UTC second");
+    if (!(second >= 0 && second < 61)) Fail("malformed UTC second '" + std::string(field.substr(4)) + "'");
+    return Count(field.substr(0, 2), "UTC hour", 23) * 3600.0 + Count(field.substr(2, 2), "UTC minute", 59) * 60.0 + second;
   }
 
  private:
@@ -164,14 +171,14 @@ std::vector<GnssFix> ParseNmea(std::string_view text, const std::string& file) {
     const std::string_view type = f[0].substr(2);
     if (type == "GGA") {
       if (f.size() < 15) r.Fail("GGA needs 15 fields, has " + std::to_string(f.size()));
-      const int quality = f[6].empty() ? 0 : static_cast<int>(r.Number(f[6], "fix quality"));
+      const int quality = f[6].empty() ? 0 : r.Count(f[6], "fix quality", 9);
       if (quality == 0 || f[2].empty()) continue;
       GnssFix fix;
       fix.unix_time_s = r.SecondsOfDay(f[1]);
       fix.position.lat_deg = r.Coordinate(f[2], f[3], 2, "latitude");
       fix.position.lon_deg = r.Coordinate(f[4], f[5], 3, "longitude");
       fix.quality = quality;
-      fix.satellites = f[7].empty() ? 0 : static_cast<int>(r.Number(f[7], "satellite count"));
+      fix.satellites = f[7].empty() ? 0 : r.Count(f[7], "satellite count", 999);
       fix.hdop = f[8].empty() ? 0.0 : r.Number(f[8], "HDOP");
       fix.position.alt_m = r.Number(f[9], "altitude") + (f[11].empty() ? 0.0 : r.Number(f[11], "geoid separation"));
       by_centisecond[std::lround(fix.unix_time_s * 100.0)] = fixes.size();
@@ -179,9 +186,9 @@ std::vector<GnssFix> ParseNmea(std::string_view text, const std::string& file) {
     } else if (type == "RMC") {
       if (f.size() < 10) r.Fail("RMC needs at least 10 fields, has " + std::to_string(f.size()));
       if (f[2] != "A" || f[9].size() != 6) continue;
-      const int day = static_cast<int>(r.Number(f[9].substr(0, 2), "date"));
-      const int month = static_cast<int>(r.Number(f[9].substr(2, 2), "date"));
-      const int year = 2000 + static_cast<int>(r.Number(f[9].substr(4, 2), "date"));
+      const int day = r.Count(f[9].substr(0, 2), "date", 99);
+      const int month = r.Count(f[9].substr(2, 2), "date", 99);
+      const int year = 2000 + r.Count(f[9].substr(4, 2), "date", 99);
       if (day < 1 || day > 31 || month < 1 || month > 12) r.Fail("malformed date '" + std::string(f[9]) + "'");
       rmcs.push_back({r.SecondsOfDay(f[1]), DaysFromCivil(year, month, day),
                       f[7].empty() ? 0.0 : r.Number(f[7], "speed") / kKnotsPerMps,

@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "core/error.h"
+#include "core/file_io.h"
 
 namespace grove::core {
 namespace {
@@ -35,6 +36,14 @@ void ReadBytes(png_structp png, png_bytep out, png_size_t size) {
   std::memcpy(out, cursor->bytes.data() + cursor->offset, size);
   cursor->offset += size;
 }
+
+// libpng's error and warning handlers: keep the error's text (the error pointer is a
+// std::string) and jump back to DecodePng's setjmp; warnings are of no use to a caller.
+[[noreturn]] void KeepError(png_structp png, png_const_charp message) {
+  *static_cast<std::string*>(png_get_error_ptr(png)) = message;
+  png_longjmp(png, 1);
+}
+void IgnoreWarning(png_structp, png_const_charp) {}
 
 }  // namespace
 
@@ -95,22 +104,37 @@ std::vector<std::uint8_t> EncodePng(const Image& image) {
   return out;
 }
 
-Image DecodePng(std::string_view bytes) {
+Image DecodePng(std::string_view bytes, const std::string& file) {
   if (bytes.size() < 8 || png_sig_cmp(reinterpret_cast<png_const_bytep>(bytes.data()), 0, 8) != 0) {
-    throw InputError(Problem{"", 0, 0, "", "not a PNG file"});
+    throw InputError(Problem{file, 0, 0, "", "not a PNG file"});
   }
-  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  if (bytes.size() >= 24 && bytes.substr(12, 4) == "IHDR") {  // refused before libpng allocates
+    const auto be32 = [&](size_t at) {
+      std::uint32_t v = 0;
+      for (size_t i = 0; i < 4; ++i) v = (v << 8) | static_cast<std::uint8_t>(bytes[at + i]);
+      return v;
+    };
+    if (be32(16) > kMaxPngSide || be32(20) > kMaxPngSide) {
+      throw InputError(Problem{file, 0, 0, "", std::to_string(be32(16)) + " x " + std::to_string(be32(20)) +
+                                                   " pixels: larger than " + std::to_string(kMaxPngSide) + " a side"});
+    }
+  }
+  std::string complaint;  // libpng's error message, kept for ours
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &complaint, KeepError, IgnoreWarning);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (!info) {
     png_destroy_read_struct(&png, nullptr, nullptr);
     throw RuntimeError("DecodePng: out of memory");
   }
+  // Everything with a destructor lives before setjmp: libpng's errors longjmp back over the rest.
   Image image;
+  std::vector<std::uint8_t> row;
   ReadCursor cursor{bytes, 0};
   if (setjmp(png_jmpbuf(png))) {
     png_destroy_read_struct(&png, &info, nullptr);
-    throw InputError(Problem{"", 0, 0, "", "corrupt PNG file"});
+    throw InputError(Problem{file, 0, 0, "", "corrupt PNG file: " + complaint});
   }
+  png_set_user_limits(png, kMaxPngSide, kMaxPngSide);
   png_set_read_fn(png, &cursor, ReadBytes);
   png_read_info(png, info);
   png_set_expand(png);  // palettes and low bit depths to 8 bits
@@ -120,7 +144,7 @@ Image DecodePng(std::string_view bytes) {
                       static_cast<int>(png_get_image_height(png, info)),
                       png_get_channels(png, info), bit_depth);
   const size_t row_bytes = png_get_rowbytes(png, info);
-  std::vector<std::uint8_t> row(row_bytes);
+  row.resize(row_bytes);
   for (int y = 0; y < image.height; ++y) {
     png_read_row(png, row.data(), nullptr);
     std::uint8_t* dst = image.data.data() + row_bytes * y;
@@ -136,5 +160,7 @@ Image DecodePng(std::string_view bytes) {
   png_destroy_read_struct(&png, &info, nullptr);
   return image;
 }
+
+Image ReadPng(const std::filesystem::path& file) { return DecodePng(ReadFile(file), file.string()); }
 
 }  // namespace grove::core

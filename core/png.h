@@ -2,6 +2,8 @@
 #pragma once
 
 #include <cstdint>
+#include <filesystem>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -24,7 +26,11 @@ struct Image {
 
 // Throws RuntimeError on an invalid image.
 std::vector<std::uint8_t> EncodePng(const Image& image);
-// Throws InputError on bytes that are not a PNG.
-Image DecodePng(std::string_view bytes);
+// Throws InputError naming `file` and libpng's complaint on bytes that are not a whole PNG, or
+// one larger than kMaxPngSide pixels a side.
+inline constexpr int kMaxPngSide = 32768;
+Image DecodePng(std::string_view bytes, const std::string& file = "");
+// DecodePng of a file's bytes.
+Image ReadPng(const std::filesystem::path& file);
 
 }  // namespace grove::core

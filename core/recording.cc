@@ -14,13 +14,16 @@
 namespace grove::core {
 
 std::vector<LadarBeam> LoadLadarScans(const std::filesystem::path& file) {
-  const std::string text = ReadFile(file);
+  return ParseLadarScans(ReadFile(file), file.string());
+}
+
+std::vector<LadarBeam> ParseLadarScans(const std::string& text, const std::string& file) {
   std::vector<LadarBeam> beams;
   size_t start = text.find('\n');
   const std::string header = text.substr(0, start);
   const bool with_elevation = header.find("elevation_rad") != std::string::npos;
   if (header.rfind("t_s,scan,beam,angle_rad,range_m", 0) != 0) {
-    throw InputError(Problem{file.string(), 1, 1, "", "expected the header t_s,scan,beam,angle_rad,range_m[,elevation_rad]"});
+    throw InputError(Problem{file, 1, 1, "", "expected the header t_s,scan,beam,angle_rad,range_m[,elevation_rad]"});
   }
   for (int line = 2; start != std::string::npos && start + 1 < text.size(); ++line) {
     const size_t end = text.find('\n', start + 1);
@@ -32,8 +35,10 @@ std::vector<LadarBeam> LoadLadarScans(const std::filesystem::path& file) {
     const int fields = std::sscanf(row.c_str(), "%lf,%d,%d,%lf,%lf%n", &b.t_s, &b.scan, &b.beam, &b.angle_rad, &b.range_m, &used);
     bool ok = fields == 5;
     if (ok && with_elevation) ok = std::sscanf(row.c_str() + used, ",%lf", &b.elevation_rad) == 1;
-    if (!ok || !std::isfinite(b.range_m) || b.range_m < 0) {
-      throw InputError(Problem{file.string(), line, 1, "", "malformed row '" + row + "'"});
+    ok = ok && std::isfinite(b.t_s) && std::isfinite(b.angle_rad) && std::isfinite(b.elevation_rad) && b.scan >= 0 &&
+         b.beam >= 0 && std::isfinite(b.range_m) && b.range_m >= 0;
+    if (!ok) {
+      throw InputError(Problem{file, line, 1, "", "malformed row '" + row + "'"});
     }
     beams.push_back(b);
   }
@@ -55,24 +60,38 @@ std::string IntrinsicsYaml(const CameraModel& m) {
   return std::string(out.c_str()) + "\n";
 }
 
-CameraModel ReadIntrinsics(const std::filesystem::path& file) {
+CameraModel ReadIntrinsics(const std::filesystem::path& file) { return ParseIntrinsics(ReadFile(file), file.string()); }
+
+CameraModel ParseIntrinsics(const std::string& text, const std::string& file) {
   YAML::Node n;
   try {
-    n = YAML::Load(ReadFile(file));
+    n = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw InputError(Problem{file.string(), e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + e.msg});
+    throw InputError(Problem{file, e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + e.msg});
   }
+  if (!n.IsMap()) throw InputError(Problem{file, 1, 1, "", "expected a map of width, height, fx, fy, cx, cy, skew, distortion"});
   CameraModel m;
-  auto number = [&](const char* key) {
-    const YAML::Node v = n[key];
+  auto finite = [&](const YAML::Node& v, const std::string& key) {
+    double x = 0;
     try {
-      return v.as<double>();
+      x = v.as<double>();
     } catch (const YAML::Exception&) {
-      throw InputError(Problem{file.string(), v.IsDefined() ? v.Mark().line + 1 : 0, 0, key, "missing or not a number"});
+      throw InputError(Problem{file, v.IsDefined() ? v.Mark().line + 1 : 0, 0, key, "missing or not a number"});
     }
+    if (!std::isfinite(x)) throw InputError(Problem{file, v.Mark().line + 1, 0, key, "must be a finite number"});
+    return x;
   };
-  m.width = static_cast<int>(number("width"));
-  m.height = static_cast<int>(number("height"));
+  auto number = [&](const char* key) { return finite(n[key], key); };
+  // Image sides in pixels, and focal lengths: positive, and small enough for an int image.
+  auto side = [&](const char* key) {
+    const double x = number(key);
+    if (!(x >= 1 && x <= 100000) || x != std::floor(x)) {
+      throw InputError(Problem{file, n[key].Mark().line + 1, 0, key, "must be a whole number of pixels in [1, 100000]"});
+    }
+    return static_cast<int>(x);
+  };
+  m.width = side("width");
+  m.height = side("height");
   m.fx = number("fx");
   m.fy = number("fy");
   m.cx = number("cx");
@@ -80,11 +99,11 @@ CameraModel ReadIntrinsics(const std::filesystem::path& file) {
   m.skew = number("skew");
   const YAML::Node k = n["distortion"];
   if (!k.IsSequence() || k.size() != 5) {
-    throw InputError(Problem{file.string(), 0, 0, "distortion", "expected a list of five: k1 k2 p1 p2 k3"});
+    throw InputError(Problem{file, 0, 0, "distortion", "expected a list of five: k1 k2 p1 p2 k3"});
   }
-  for (int i = 0; i < 5; ++i) m.distortion[i] = k[i].as<double>();
-  if (m.width <= 0 || m.height <= 0 || m.fx <= 0 || m.fy <= 0) {
-    throw InputError(Problem{file.string(), 0, 0, "", "width, height, fx and fy must be positive"});
+  for (int i = 0; i < 5; ++i) m.distortion[i] = finite(k[i], "distortion[" + std::to_string(i) + "]");
+  if (!(m.fx > 0) || !(m.fy > 0)) {
+    throw InputError(Problem{file, 0, 0, m.fx > 0 ? "fy" : "fx", "must be positive (pixels)"});
   }
   return m;
 }
@@ -93,7 +112,7 @@ std::vector<Image> LoadFrames(const CameraRecording& recording, int first, int c
   std::vector<Image> frames;
   for (size_t k = static_cast<size_t>(std::max(first, 0));
        k < recording.frames.size() && (count == 0 || static_cast<int>(frames.size()) < count); ++k) {
-    frames.push_back(DecodePng(ReadFile(recording.frames[k])));
+    frames.push_back(ReadPng(recording.frames[k]));
   }
   return frames;
 }

@@ -34,9 +34,11 @@ struct LadarBeam {
 // ladar/scans.csv (t_s, scan, beam, angle_rad, range_m [, elevation_rad]). Throws InputError
 // naming the file and line of a malformed row.
 std::vector<LadarBeam> LoadLadarScans(const std::filesystem::path& file);
+std::vector<LadarBeam> ParseLadarScans(const std::string& text, const std::string& file);
 
 // camera/intrinsics.yaml: written by the camera, read back here.
 std::string IntrinsicsYaml(const CameraModel& model);
 CameraModel ReadIntrinsics(const std::filesystem::path& file);
+CameraModel ParseIntrinsics(const std::string& text, const std::string& file);
 
 }  // namespace grove::core

@@ -18,7 +18,7 @@ core::Image& Frame(std::map<int, core::Image>& cache, const std::filesystem::pat
   if (it == cache.end()) {
     char name[32];
     std::snprintf(name, sizeof(name), "%06d.png", frame);
-    it = cache.emplace(frame, core::DecodePng(core::ReadFile(folder / name))).first;
+    it = cache.emplace(frame, core::ReadPng(folder / name)).first;
   }
   return it->second;
 }

@@ -70,7 +70,7 @@ TruePanorama LoadTruePanorama(const std::filesystem::path& run_dir) {
   t.view = core::ReadPanoramaYaml(run_dir / "truth/panorama.yaml");
   const auto load = [&](const char* name, int channels) {
     const std::filesystem::path file = run_dir / "truth" / name;
-    core::Image image = core::DecodePng(core::ReadFile(file));
+    core::Image image = core::ReadPng(file);
     if (image.width != t.view.width || image.height != t.view.height || image.channels != channels || image.bit_depth != 8) {
       throw core::InputError(core::Problem{file.string(), 0, 0, "", "expected " + std::to_string(t.view.width) + "×" +
                                                                         std::to_string(t.view.height) + " 8-bit with " +

@@ -22,6 +22,9 @@ std::vector<SickScan> ParseSickScans(const std::string& text, const std::string&
   while (lines.Next(&view)) {
     const std::string s(view);
     if (s.find_first_not_of(" \t") == std::string::npos) continue;
+    if (s.find('\0') != std::string::npos) {
+      throw core::InputError(core::Problem{file, lines.number(), static_cast<int>(s.find('\0')) + 1, "", "a NUL byte: not a text line"});
+    }
     double v[3];
     const char* p = s.c_str();
     for (int i = 0; i < 3; ++i) {
@@ -37,6 +40,10 @@ std::vector<SickScan> ParseSickScans(const std::string& text, const std::string&
     while (*p == ' ' || *p == '\t') ++p;
     if (*p == ',') ++p;
     if (*p != '\0') throw core::InputError(core::Problem{file, lines.number(), static_cast<int>(p - s.c_str()) + 1, "", "more than three columns"});
+    if (v[0] < 0) {  // the scanner sweeps one side, from straight down to straight up
+      throw core::InputError(core::Problem{file, lines.number(), 1, "", "x, the horizontal distance from the scanner, is negative"});
+    }
+    if (v[0] == 0) v[0] = 0;  // -0 too: straight down or up, not behind
     if (scans.empty() || v[2] != scans.back().along_row_m) {
       if (!scans.empty() && v[2] < scans.back().along_row_m) {
         char text_z[128];

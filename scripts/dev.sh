@@ -3,8 +3,12 @@
 #   scripts/dev.sh quickstart   build the `grove` command, run scenarios/quickstart.yaml, draw its
 #                               figures and its results page (<run>/report/report.{md,html})
 #   scripts/dev.sh test         build everything and run the whole test suite
-#   scripts/dev.sh sanitize     the whole test suite again under AddressSanitizer + UBSan, in
-#                               build-asan/ (about 15 min to build on 2 cores; not part of CI yet)
+#   scripts/dev.sh sanitize     the whole test suite again under AddressSanitizer + UBSan (clang),
+#                               in build-asan/
+#   scripts/dev.sh fuzz [SECONDS [RUNS]]
+#                               every libFuzzer target (fuzz/) for SECONDS each (default 20) or
+#                               RUNS executions, in build-fuzz/ (clang, ASan + UBSan); crashes
+#                               land in build-fuzz/fuzz/crashes/NAME/
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -35,18 +39,29 @@ case "$mode" in
     ctest --test-dir "$build_dir" --output-on-failure -j "$jobs"
     ;;
   sanitize)
-    scripts/install-deps.sh --test
-    flags="-fsanitize=address,undefined -fno-omit-frame-pointer -O1"
-    cmake -S . -B "${GROVE_BUILD_DIR:-build-asan}" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGROVE_WERROR="$werror" \
-      -DGROVE_BUILD_TESTS=ON -DGROVE_BUILD_BENCHMARKS=OFF "-DCMAKE_CXX_FLAGS=$flags" "-DCMAKE_C_FLAGS=$flags" \
-      "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined" >/dev/null
-    cmake --build "${GROVE_BUILD_DIR:-build-asan}" -j "$jobs"
-    # Leaks are not checked: the OpenGL (llvmpipe) and Embree libraries keep theirs until exit.
-    ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-      ctest --test-dir "${GROVE_BUILD_DIR:-build-asan}" --output-on-failure -j "$jobs"
+    # clang: its -fsanitize=undefined also checks float-to-int casts. Leaks are checked too,
+    # except inside the OpenGL (llvmpipe) and Embree libraries (scripts/lsan.supp).
+    scripts/install-deps.sh --test --fuzz
+    dir=${GROVE_BUILD_DIR:-build-asan}
+    CC=clang CXX=clang++ cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+      "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -gline-tables-only" "-DCMAKE_C_FLAGS_RELEASE=-O1 -gline-tables-only" \
+      -DGROVE_WERROR="$werror" -DGROVE_SANITIZE=ON -DGROVE_BUILD_TESTS=ON -DGROVE_BUILD_BENCHMARKS=OFF >/dev/null
+    cmake --build "$dir" -j "$jobs"
+    ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS="suppressions=$PWD/scripts/lsan.supp:print_suppressions=0" \
+      UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+      ctest --test-dir "$dir" --output-on-failure -j "$jobs" ${GROVE_SANITIZE_CTEST_ARGS:-}
+    ;;
+  fuzz)
+    scripts/install-deps.sh --fuzz
+    dir=${GROVE_BUILD_DIR:-build-fuzz}
+    CC=clang CXX=clang++ cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -gline-tables-only" \
+      "-DCMAKE_C_FLAGS_RELEASE=-O1 -gline-tables-only" -DGROVE_WERROR="$werror" -DGROVE_BUILD_FUZZERS=ON \
+      -DGROVE_BUILD_TESTS=OFF -DGROVE_BUILD_BENCHMARKS=OFF "-DGROVE_FUZZ_SECONDS=${2:-20}" "-DGROVE_FUZZ_RUNS=${3:-0}" >/dev/null
+    cmake --build "$dir" -j "$jobs" --target fuzzers
+    ctest --test-dir "$dir" -L fuzz --output-on-failure -j "$jobs"
     ;;
   *)
-    echo "usage: scripts/dev.sh quickstart|test|sanitize" >&2
+    echo "usage: scripts/dev.sh quickstart|test|sanitize|fuzz" >&2
     exit 2
     ;;
 esac

@@ -3,6 +3,8 @@
 #   scripts/install-deps.sh          build and run
 #   scripts/install-deps.sh --test   also the test and benchmark tools (GoogleTest, Google
 #                                    Benchmark, Node.js and the Khronos glTF validator)
+#   scripts/install-deps.sh --fuzz   also clang and its libFuzzer + sanitizer runtimes (both flags
+#                                    may be given)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -10,14 +12,21 @@ packages=(g++ cmake ninja-build pkg-config
           libeigen3-dev libyaml-cpp-dev libtinygltf-dev nlohmann-json3-dev libqhull-dev libpng-dev
           libembree-dev libgeographiclib-dev libosmesa6-dev libmujoco-dev libopencv-dev libceres-dev
           python3-matplotlib)  # grove figures
-with_tests=0
-if [[ "${1:-}" == "--test" ]]; then
-  with_tests=1
+with_tests=0 with_clang=0
+for arg in "$@"; do
+  case "$arg" in
+    --test) with_tests=1 ;;
+    --fuzz) with_clang=1 ;;
+    *) echo "usage: scripts/install-deps.sh [--test] [--fuzz]" >&2; exit 2 ;;
+  esac
+done
+if [[ $with_tests -eq 1 ]]; then
   packages+=(libgtest-dev libbenchmark-dev gdal-bin  # gdal-bin: ogrinfo/gdalinfo check the GIS layers
              slurmctld slurmd slurm-client munge)  # a one-node Slurm for the sweep test
   command -v node >/dev/null 2>&1 || packages+=(nodejs)
   command -v npm >/dev/null 2>&1 || packages+=(npm)
 fi
+[[ $with_clang -eq 1 ]] && packages+=(clang libclang-rt-14-dev)  # the sanitizer and fuzz builds
 
 as_root() { if [[ $(id -u) -eq 0 ]]; then "$@"; else sudo "$@"; fi; }
 

@@ -32,8 +32,8 @@ grove_test(importers_test
   SOURCES importers/importers_test.cc
   LIBS grove_importers)
 grove_test(app_test
-  SOURCES app/cli_test.cc app/report_test.cc app/scenario_test.cc
-  LIBS grove_app)
+  SOURCES app/bad_input_test.cc app/cli_test.cc app/report_test.cc app/scenario_test.cc
+  LIBS grove_app grove_eval)
 add_dependencies(app_test grove)
 grove_test(integration_test
   SOURCES integration/import_test.cc integration/link_order_test.cc integration/mosaic_test.cc integration/platform_test.cc integration/quickstart_test.cc

@@ -143,7 +143,7 @@ TiledMosaic::Tile& TiledMosaic::TileAt(int row, int col) {
   if (it != live_.end()) return it->second;
   Tile t;
   if (on_disk_.count(key)) {
-    t.rgba = core::DecodePng(core::ReadFile(folder_ / TileName(row, col)));
+    t.rgba = core::ReadPng(folder_ / TileName(row, col));
   } else {
     t.rgba = core::Image::Make(tile_w_, tile_h_, 4);
   }
@@ -231,7 +231,7 @@ std::pair<core::Image, Eigen::Vector2i> TiledMosaic::Whole() {
   std::map<std::pair<int, int>, core::Image> tiles;
   for (const auto& [key, tile] : live_) tiles[key] = tile.rgba;
   for (const auto& key : on_disk_) {
-    if (!tiles.count(key)) tiles[key] = core::DecodePng(core::ReadFile(folder_ / TileName(key.first, key.second)));
+    if (!tiles.count(key)) tiles[key] = core::ReadPng(folder_ / TileName(key.first, key.second));
   }
   return Assemble(tiles, tile_w_, tile_h_);
 }
@@ -244,7 +244,7 @@ std::pair<core::Image, Eigen::Vector2i> JoinTiles(const std::filesystem::path& f
     if (std::sscanf(name.c_str(), "r%d_c%d.png%n", &row, &col, &used) != 2 || used != static_cast<int>(name.size())) {
       continue;  // not a tile
     }
-    core::Image image = core::DecodePng(core::ReadFile(entry.path()));
+    core::Image image = core::ReadPng(entry.path());
     if (image.width != tile_width || image.height != tile_height || image.channels != 4) {
       throw core::InputError(core::Problem{entry.path().string(), 0, 0, "",
                                            "a tile must be " + std::to_string(tile_width) + "×" + std::to_string(tile_height) + " RGBA"});

@@ -93,8 +93,9 @@ std::vector<int> InterestPointManager::Select(int frame, const std::vector<Eigen
   std::vector<Eigen::Vector2d> taken;
   for (const auto& [distance, i] : by_distance) {
     if (static_cast<int>(cf_.size()) >= options_.target_points) break;
+    const Eigen::Vector2d& c = candidates[i];  // (clang 14 cannot capture a structured binding)
     const bool clear = std::all_of(taken.begin(), taken.end(), [&](const Eigen::Vector2d& t) {
-      return (t - candidates[i]).norm() >= options_.min_distance_px;
+      return (t - c).norm() >= options_.min_distance_px;
     });
     if (!clear) continue;
     const int id = next_id_++;

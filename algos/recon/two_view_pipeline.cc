@@ -63,8 +63,8 @@ std::map<std::string, core::MethodResult> ReconstructPairs(const core::CameraRec
   InterestPointManager manager(managed);
   core::Image next;
   for (int k = 0; k < pairs && (o.max_pairs == 0 || k < o.max_pairs); ++k) {
-    const core::Image a = k == 0 ? core::DecodePng(core::ReadFile(rec.frames[k])) : next;
-    next = core::DecodePng(core::ReadFile(rec.frames[k + 1]));
+    const core::Image a = k == 0 ? core::ReadPng(rec.frames[k]) : next;
+    next = core::ReadPng(rec.frames[k + 1]);
     std::vector<Match> matches;
     std::vector<int> match_ids;  // the manager's ids, with manage_points
     if (o.manage_points) {

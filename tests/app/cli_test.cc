@@ -69,6 +69,13 @@ const BadScenario kBadScenarios[] = {
      "bad.yaml:2:21: pipeline.mosaic.methods: 'panorama' is not one of: all, crop_edge, crop_edge_gps, homography_chain, opencv_scans"},
     {"a recording without its log", "platform: {type: recording}\n",
      "bad.yaml: recording.pcap: platform.type recording with format velodyne_pcap needs the capture's path"},
+    {"vehicle alley outside the grove", "grove: {rows: 2}\nplatform:\n  type: vehicle\n  vehicle: {first_alley: 3}\n",
+     "bad.yaml:4:26: platform.vehicle.first_alley: the path's last alley 3 is outside the grove: its 2 rows have "
+     "alleys 0 (before the first row) to 2 (after the last)"},
+    {"serpentine past the last alley",
+     "grove: {rows: 3}\nplatform:\n  type: vehicle\n  vehicle: {path: serpentine, first_alley: 1, alleys: 3}\n",
+     "bad.yaml:4:44: platform.vehicle.first_alley: the path's last alley 5 is outside the grove: its 3 rows have "
+     "alleys 0 (before the first row) to 3 (after the last)"},
     {"sweep not a mapping", "sweep: [1, 2]\n", "bad.yaml:1:8: sweep: expected a mapping of dotted keys to lists of values"},
     {"sweep value not a list", "sweep:\n  seed: 3\n",
      "bad.yaml:2:9: sweep.seed: expected a non-empty list of values, e.g. [0, 1, 2]"},

@@ -71,7 +71,7 @@ TEST(MosaicStageTest, EveryMethodMosaicsTheRowAndItsPathIsScored) {
   EXPECT_EQ(m.at("mosaic.opencv_scans.frames"), 11);  // every 4th frame
   // The crop edge's tiles join into its mosaic.
   const auto [joined, origin] = algos::JoinTiles(run / "mosaic/crop_edge_tiles", 200, 160);
-  const core::Image whole = core::DecodePng(core::ReadFile(run / "mosaic/crop_edge.png"));
+  const core::Image whole = core::ReadPng(run / "mosaic/crop_edge.png");
   EXPECT_EQ(joined.data, whole.data);
   const std::string path = core::ReadFile(run / "mosaic/path.csv");
   EXPECT_EQ(path.rfind("method,frame,x_px,y_px,true_x_px,true_y_px\ncrop_edge,10,", 0), 0u) << path.substr(0, 80);

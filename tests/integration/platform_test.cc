@@ -84,8 +84,8 @@ TEST(PlatformTest, HarvestFramesAgreeWithTheFruitTruthAndRepeatByteForByte) {
   for (size_t k = 0; k < poses.size(); ++k) {
     char name[32];
     std::snprintf(name, sizeof(name), "%06d.png", static_cast<int>(k));
-    const core::Image ids = core::DecodePng(core::ReadFile(run / "truth/ids" / name));
-    const core::Image depth = core::DecodePng(core::ReadFile(run / "truth/depth" / name));
+    const core::Image ids = core::ReadPng(run / "truth/ids" / name);
+    const core::Image depth = core::ReadPng(run / "truth/depth" / name);
     reported_offset += (reported[k].pose.translation - poses[k].pose.translation).norm();
     const core::Rigid3d camera_from_world = poses[k].pose.Inverse();
     for (const Fruit& f : list) {

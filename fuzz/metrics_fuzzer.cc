@@ -1,0 +1,8 @@
+// eval::FlattenMetrics: metrics.json of a run folder, as summary.csv and grove report read it.
+#include "eval/metrics_json.h"
+#include "fuzz/fuzz_support.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {
+  grove::fuzz::Refuses([&] { grove::eval::FlattenMetrics(grove::fuzz::Text(data, size), "metrics.json"); });
+  return 0;
+}
