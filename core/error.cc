@@ -22,7 +22,21 @@ std::string Problem::ToString() const {
   }
   if (!text.empty()) text.append(": ");
   if (!key.empty()) text.append(key).append(": ");
-  return text.append(message);
+  text.append(message);
+  // Control bytes of the input (a stray NUL, an escape) shown as \xNN, so that the line on the
+  // terminal is the line in the file.
+  std::string shown;
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u >= 0x20 && u != 0x7f) {
+      shown.push_back(c);
+    } else {
+      static const char kHex[] = "0123456789abcdef";
+      shown.append("\\x").push_back(kHex[u >> 4]);
+      shown.push_back(kHex[u & 15]);
+    }
+  }
+  return shown;
 }
 
 InputError::InputError(std::vector<Problem> problems)

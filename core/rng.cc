@@ -84,4 +84,17 @@ double Rng::Normal() {
   return radius * std::cos(angle);
 }
 
+Eigen::Vector2d NormalVector2(Rng& rng) {
+  const double y = rng.Normal();
+  const double x = rng.Normal();
+  return {x, y};
+}
+
+Eigen::Vector3d NormalVector3(Rng& rng) {
+  const double z = rng.Normal();
+  const double y = rng.Normal();
+  const double x = rng.Normal();
+  return {x, y, z};
+}
+
 }  // namespace grove::core

@@ -2,6 +2,7 @@
 // (scenario seed, component name, work-item index), never by thread or time.
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <string_view>
 
@@ -31,6 +32,13 @@ class Rng {
   bool has_spare_normal_ = false;
   double spare_normal_ = 0.0;
 };
+
+// Vectors of standard normals, drawn in a fixed order: the last component first. (Written as
+// Vector3d(rng.Normal(), rng.Normal(), rng.Normal()) the order would be the compiler's: g++
+// evaluates such arguments right to left, clang left to right, and a clang build drew other noise
+// from the same seed. Last first is what every g++ build drew, so their runs reproduce.)
+Eigen::Vector2d NormalVector2(Rng& rng);
+Eigen::Vector3d NormalVector3(Rng& rng);
 
 // FNV-1a of a byte string (stable across platforms and runs).
 std::uint64_t Fnv1a64(std::string_view bytes);

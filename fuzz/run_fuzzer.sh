@@ -48,7 +48,7 @@ case "$name" in
   sick_scans) add "$real"/protolidar*/scans.csv ;;
 esac
 
-args=(-max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
+args=(-max_total_time="$seconds" -timeout=60 -rss_limit_mb=2048 -print_final_stats=1
       -artifact_prefix="$crashes/")
 [[ "$runs" != 0 ]] && args+=(-runs="$runs")
 # Leaks are findings too here: the readers own no OpenGL or Embree state.

@@ -3,8 +3,9 @@
 #   scripts/dev.sh quickstart   build the `grove` command, run scenarios/quickstart.yaml, draw its
 #                               figures and its results page (<run>/report/report.{md,html})
 #   scripts/dev.sh test         build everything and run the whole test suite
-#   scripts/dev.sh sanitize     the whole test suite again under AddressSanitizer + UBSan (clang),
-#                               in build-asan/
+#   scripts/dev.sh sanitize [--trimmed]
+#                               the whole test suite again under AddressSanitizer + UBSan (clang),
+#                               in build-asan/; --trimmed leaves out the long end-to-end tests (CI)
 #   scripts/dev.sh fuzz [SECONDS [RUNS]]
 #                               every libFuzzer target (fuzz/) for SECONDS each (default 20) or
 #                               RUNS executions, in build-fuzz/ (clang, ASan + UBSan); crashes
@@ -41,6 +42,14 @@ case "$mode" in
   sanitize)
     # clang: its -fsanitize=undefined also checks float-to-int casts. Leaks are checked too,
     # except inside the OpenGL (llvmpipe) and Embree libraries (scripts/lsan.supp).
+    # --trimmed (CI): every unit test and the small end-to-end ones (the CLI's, the import's, the
+    # reconstruction pipeline's); left out are those that run whole scenarios — the quickstart
+    # (200 s under the sanitizers, 27 s without), tracking, detection, mosaic, volumetry,
+    # platform, sweeps and Slurm.
+    trim=()
+    if [[ "${2:-}" == "--trimmed" ]]; then
+      trim=(-LE slurm -E "^(QuickstartTest|SweepResumeTest|SweepSlurmTest|SweepTest|TrackingTest|MosaicStageTest|VolumetryTest)[.]|^(CliTest[.]RunWithoutAFile|DetectionTest[.]Fruit|PlatformTest[.](Harvest|Scouting))")
+    fi
     scripts/install-deps.sh --test --fuzz
     dir=${GROVE_BUILD_DIR:-build-asan}
     CC=clang CXX=clang++ cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release \
@@ -49,7 +58,7 @@ case "$mode" in
     cmake --build "$dir" -j "$jobs"
     ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS="suppressions=$PWD/scripts/lsan.supp:print_suppressions=0" \
       UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-      ctest --test-dir "$dir" --output-on-failure -j "$jobs" ${GROVE_SANITIZE_CTEST_ARGS:-}
+      ctest --test-dir "$dir" --output-on-failure -j "$jobs" "${trim[@]}"
     ;;
   fuzz)
     scripts/install-deps.sh --fuzz

@@ -22,7 +22,8 @@ for arg in "$@"; do
 done
 if [[ $with_tests -eq 1 ]]; then
   packages+=(libgtest-dev libbenchmark-dev gdal-bin  # gdal-bin: ogrinfo/gdalinfo check the GIS layers
-             slurmctld slurmd slurm-client munge)  # a one-node Slurm for the sweep test
+             slurmctld slurmd slurm-client munge  # a one-node Slurm for the sweep test
+             python3-yaml)  # scripts/audit.py
   command -v node >/dev/null 2>&1 || packages+=(nodejs)
   command -v npm >/dev/null 2>&1 || packages+=(npm)
 fi

@@ -66,16 +66,17 @@ std::vector<GpsSample> SimulateGps(const GpsOptions& o, const core::LocalFrame& 
   const double dt = 1.0 / o.rate_hz;
   const double phi = std::exp(-dt / o.bias_correlation_s);
   const double drive = o.bias_sigma_m * std::sqrt(1.0 - phi * phi);
-  Eigen::Vector3d bias(o.bias_sigma_m * rng.Normal(), o.bias_sigma_m * rng.Normal(), o.bias_sigma_m * rng.Normal());
+  Eigen::Vector3d bias = o.bias_sigma_m * core::NormalVector3(rng);
   std::vector<GpsSample> out;
   for (long k = 0;; ++k) {
     const double t = t0_s + k * dt;
     if (t > t1_s + 1e-9) break;
-    if (k > 0) bias = phi * bias + drive * Eigen::Vector3d(rng.Normal(), rng.Normal(), rng.Normal());
-    const Eigen::Vector3d white(o.horizontal_sigma_m * rng.Normal(), o.horizontal_sigma_m * rng.Normal(),
-                                o.vertical_sigma_m * rng.Normal());
+    if (k > 0) bias = phi * bias + drive * core::NormalVector3(rng);
+    const Eigen::Vector3d white =
+        core::NormalVector3(rng).cwiseProduct(Eigen::Vector3d(o.horizontal_sigma_m, o.horizontal_sigma_m, o.vertical_sigma_m));
     const bool jump = rng.Bernoulli(o.multipath_probability);
-    const Eigen::Vector3d multipath(o.multipath_jump_m * rng.Normal(), o.multipath_jump_m * rng.Normal(), 0.0);
+    const Eigen::Vector2d jump_2d = o.multipath_jump_m * core::NormalVector2(rng);
+    const Eigen::Vector3d multipath(jump_2d.x(), jump_2d.y(), 0.0);
     GpsSample s;
     s.t_s = t;
     s.true_enu = antenna_enu(t);

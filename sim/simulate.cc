@@ -22,7 +22,7 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 double Since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 Eigen::Vector3d RandomDirection(core::Rng& rng) {
-  Eigen::Vector3d v(rng.Normal(), rng.Normal(), rng.Normal());
+  const Eigen::Vector3d v = core::NormalVector3(rng);
   return v.norm() > 1e-12 ? Eigen::Vector3d(v.normalized()) : Eigen::Vector3d::UnitX();
 }
 
@@ -122,8 +122,8 @@ ReportedPoseModel::ReportedPoseModel(const ReportedPoseErrorOptions& options, st
 
 core::Rigid3d ReportedPoseModel::Report(const core::Rigid3d& truth, std::uint64_t frame) const {
   core::Rng rng = core::Rng::Stream(seed_, "sim.reported_pose.noise", frame);
-  const Eigen::Vector3d dp(rng.Normal(), rng.Normal(), rng.Normal());
-  const Eigen::Vector3d dr(rng.Normal(), rng.Normal(), rng.Normal());
+  const Eigen::Vector3d dp = core::NormalVector3(rng);
+  const Eigen::Vector3d dr = core::NormalVector3(rng);
   const Eigen::Vector3d rotation = options_.rotation_deg * kDeg * dr;
   const core::Rigid3d noise(
       rotation.norm() > 0 ? Eigen::Quaterniond(Eigen::AngleAxisd(rotation.norm(), rotation.normalized()))

@@ -64,7 +64,11 @@ RansacReport<typename Estimator::Model> Ransac(const Estimator& estimator,
         report.inlier_mask = mask;
         const double inlier_share = static_cast<double>(count) / n;
         const double miss = 1.0 - std::pow(inlier_share, static_cast<double>(k));
-        needed = miss <= 0.0 ? 0 : static_cast<int>(std::ceil(std::log(1.0 - options.confidence) / std::log(miss)));
+        // Trials for `confidence` of one all-inlier sample; a few inliers may need more than an int
+        // holds (found by UBSan): capped at max_trials in floating point, before the cast.
+        const double trials = miss <= 0.0 ? 0.0 : std::ceil(std::log(1.0 - options.confidence) / std::log(miss));
+        needed = std::isfinite(trials) && trials >= 0.0 ? static_cast<int>(std::min<double>(trials, options.max_trials))
+                                                        : options.max_trials;
       }
     }
   }

@@ -22,7 +22,7 @@ using Clock = std::chrono::steady_clock;
 // The experiment's view of a measurement: dropped, or with noise.
 std::optional<Eigen::Vector2d> Perturb(const std::optional<Eigen::Vector2d>& m, const TrackingOptions& o, core::Rng& rng) {
   const double u = rng.Uniform();
-  const Eigen::Vector2d n(rng.Normal(), rng.Normal());
+  const Eigen::Vector2d n = core::NormalVector2(rng);
   if (!m || u < o.dropout) return std::nullopt;
   return o.noise_px > 0 ? std::optional<Eigen::Vector2d>(*m + o.noise_px * n) : m;
 }

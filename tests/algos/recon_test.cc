@@ -152,6 +152,32 @@ TEST(EightPointTest, StructureMatchesTheDenseNullVectorOfM) {
   EXPECT_NEAR(fast.residual, svd.singularValues()[n] * std::sqrt(1.0 + 0.0), 1e-6);
 }
 
+// A model is one of the data, its inliers the data equal to it; eight samples a model, as the
+// 8-point algorithm's.
+struct PickEstimator {
+  using Datum = double;
+  using Model = double;
+  static constexpr size_t kMinNumSamples = 8;
+  std::vector<double> Estimate(const std::vector<double>& samples) const { return {samples[0]}; }
+  double Residual(double model, double datum) const { return std::abs(model - datum); }
+};
+
+// With 1 % inliers the adaptive trial count (about 1e16) does not fit an int: RANSAC must run
+// to max_trials, not stop at min_trials (its cast overflowed to a negative count; found by UBSan).
+TEST(RansacTest, FewInliersRunToMaxTrialsInsteadOfOverflowingTheTrialCount) {
+  std::vector<double> data;
+  for (int i = 0; i < 95; ++i) data.push_back(10.0 + i);  // each its own model of one inlier
+  for (int i = 0; i < 5; ++i) data.push_back(1.0);
+  RansacOptions options;
+  options.min_trials = 10;
+  options.max_trials = 200;
+  const auto report = Ransac(PickEstimator{}, data, options);
+  EXPECT_EQ(report.trials, 200);
+  ASSERT_TRUE(report.success);
+  EXPECT_EQ(report.model, 1.0);
+  EXPECT_EQ(report.num_inliers, 5u);
+}
+
 TEST(EightPointTest, RansacWithFortyPercentOutliersFindsTheExactInlierMask) {
   core::Rng rng(5);
   Scene s = MakeScene(RandomRotation(rng, 0.3), Vector3d(0.3, 0.02, 0.05), 100, rng);

@@ -76,6 +76,8 @@ const BadScenario kBadScenarios[] = {
      "grove: {rows: 3}\nplatform:\n  type: vehicle\n  vehicle: {path: serpentine, first_alley: 1, alleys: 3}\n",
      "bad.yaml:4:44: platform.vehicle.first_alley: the path's last alley 5 is outside the grove: its 3 rows have "
      "alleys 0 (before the first row) to 3 (after the last)"},
+    {"control byte in a key (shown escaped)", "grove:\n  r\x02ows: 2\n",
+     "bad.yaml:2:3: grove.r\\x02ows: unknown key 'r\\x02ows' (did you mean 'rows'?)"},
     {"sweep not a mapping", "sweep: [1, 2]\n", "bad.yaml:1:8: sweep: expected a mapping of dotted keys to lists of values"},
     {"sweep value not a list", "sweep:\n  seed: 3\n",
      "bad.yaml:2:9: sweep.seed: expected a non-empty list of values, e.g. [0, 1, 2]"},
