@@ -1,6 +1,7 @@
 #include "app/pipeline.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <numbers>
 #include <optional>
@@ -108,8 +109,9 @@ std::vector<algos::TimedFix> OdometryFixes(const fs::path& file) {
   while (lines.Next(&line)) {
     if (lines.number() == 1 || line.empty()) continue;  // the header
     algos::TimedFix f;
-    if (std::sscanf(std::string(line).c_str(), "%lf,%lf,%lf,%lf", &f.t_s, &f.enu.x(), &f.enu.y(), &f.enu.z()) != 4) {
-      throw core::InputError(core::Problem{file.string(), lines.number(), 1, "", "expected t_s,x_m,y_m,z_m"});
+    if (std::sscanf(std::string(line).c_str(), "%lf,%lf,%lf,%lf", &f.t_s, &f.enu.x(), &f.enu.y(), &f.enu.z()) != 4 ||
+        !std::isfinite(f.t_s) || !f.enu.allFinite()) {
+      throw core::InputError(core::Problem{file.string(), lines.number(), 1, "", "expected four finite numbers t_s,x_m,y_m,z_m"});
     }
     fixes.push_back(f);
   }

@@ -13,6 +13,7 @@
 
 #include "core/error.h"
 #include "core/nmea.h"
+#include "core/panorama.h"
 #include "core/png.h"
 #include "core/recording.h"
 #include "core/tum.h"
@@ -68,6 +69,21 @@ const auto kNmea = [](const std::string& t) { core::ParseNmea(t, "gps/fixes.nmea
 const auto kTum = [](const std::string& t) { core::ParseTum(t, "truth/poses.tum"); };
 const auto kPng = [](const std::string& t) { core::DecodePng(t, "camera/frame_000000.png"); };
 const auto kMetrics = [](const std::string& t) { eval::FlattenMetrics(t, "metrics.json"); };
+// truth/panorama.yaml is read from a file: written into a scratch folder, named by its place there.
+const auto kPanorama = [](const std::string& t) {
+  testing::ScratchDir dir;
+  fs::create_directories(dir.path() / "truth");
+  std::ofstream(dir.path() / "truth/panorama.yaml") << t;
+  const fs::path cwd = fs::current_path();
+  fs::current_path(dir.path());
+  try {
+    core::ReadPanoramaYaml("truth/panorama.yaml");
+  } catch (...) {
+    fs::current_path(cwd);
+    throw;
+  }
+  fs::current_path(cwd);
+};
 
 const std::string kIntrinsicsOk = "width: 640\nheight: 480\nfx: 800\nfy: 800\ncx: 320\ncy: 240\nskew: 0\n";
 const std::string kDistortion = "distortion: [0, 0, 0, 0, 0]\n";
@@ -118,6 +134,9 @@ const BadFile kBadFiles[] = {
     // Found by fuzz/png_fuzzer: libpng's error jumped back over the row buffer (a leak, and
     // undefined behaviour); the error itself was always right.
     {"png: corrupt image data", kPng, Regression("png/longjmp_over_row"), "camera/frame_000000.png: corrupt PNG file: IDAT: CRC error"},
+    {"panorama: not a mapping", kPanorama, "- 1\n", "truth/panorama.yaml:1:1: expected a mapping of the panorama's fields"},
+    {"panorama: zero scale", kPanorama, "px_per_m: 0\n", "truth/panorama.yaml:1:11: px_per_m: value 0 is out of range [0.001, 1000000]"},
+    {"panorama: unknown key", kPanorama, "widht: 10\n", "truth/panorama.yaml:1:1: widht: unknown key 'widht' (did you mean 'width'?)"},
     {"metrics: truncated JSON", kMetrics, "{\"recon\": {\"median_mm\": 4", "metrics.json: not a JSON object (metrics.json as 'grove run' writes it)"},
     {"metrics: an array", kMetrics, "[1, 2]", "metrics.json: not a JSON object (metrics.json as 'grove run' writes it)"},
 };

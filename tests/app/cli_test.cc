@@ -76,6 +76,11 @@ const BadScenario kBadScenarios[] = {
      "grove: {rows: 3}\nplatform:\n  type: vehicle\n  vehicle: {path: serpentine, first_alley: 1, alleys: 3}\n",
      "bad.yaml:4:44: platform.vehicle.first_alley: the path's last alley 5 is outside the grove: its 3 rows have "
      "alleys 0 (before the first row) to 3 (after the last)"},
+    {"scan: not a boolean", "scan: {enabled: sometimes}\n",
+     "bad.yaml:1:17: scan.enabled: expected true or false, got 'sometimes'"},
+    {"scan: negative speed", "scan:\n  speed_mps: -1\n", "bad.yaml:2:14: scan.speed_mps: value -1 is out of range [0, 30]"},
+    {"seed: negative", "seed: -3\n", "bad.yaml:1:7: seed: expected an integer in [0, 18446744073709551615], got '-3'"},
+    {"name: a mapping", "name: {a: 1}\n", "bad.yaml:1:7: name: expected a name, got a mapping"},
     {"control byte in a key (shown escaped)", "grove:\n  r\x02ows: 2\n",
      "bad.yaml:2:3: grove.r\\x02ows: unknown key 'r\\x02ows' (did you mean 'rows'?)"},
     {"sweep not a mapping", "sweep: [1, 2]\n", "bad.yaml:1:8: sweep: expected a mapping of dotted keys to lists of values"},
