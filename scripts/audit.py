@@ -6,7 +6,7 @@
 For each scenario:
   determinism  the scenario (its sweep: left out) is run three times: with one thread for the LiDAR
                and the renderer, with two, and with two again; the three metrics.json must be
-               byte-identical.
+               byte-identical (a run without algorithms: every file of its Recording).
   finite       no metrics.json of those runs, and no metrics.json or summary.csv of the scenario's
                full sweep (grove sweep -j 2), holds NaN or Inf: a degenerate case is a counted
                failure or a status, never a non-finite number.
@@ -14,6 +14,7 @@ Prints one line per scenario and a summary; exit status 1 when any check fails, 
 A scenario whose real log is not next to the checkout is skipped, and said so.
 """
 import argparse
+import hashlib
 import os
 import re
 import shutil
@@ -44,6 +45,27 @@ def non_finite_files(folder):
                 if NON_FINITE.search(unquoted):
                     bad.append(os.path.relpath(path, folder))
     return bad
+
+
+def run_digest(run_dir):
+    """What must repeat of a run: its metrics.json, or for a run without algorithms (a Recording
+    only) every file but scenario.yaml (which names the thread counts)."""
+    metrics = os.path.join(run_dir, 'metrics.json')
+    if os.path.exists(metrics):
+        with open(metrics, 'rb') as f:
+            return 'metrics.json', f.read()
+    digest = hashlib.sha256()
+    for root, dirs, files in os.walk(run_dir):
+        dirs.sort()
+        for name in sorted(files):
+            path = os.path.join(root, name)
+            rel = os.path.relpath(path, run_dir)
+            if rel == 'scenario.yaml':
+                continue
+            digest.update(rel.encode() + b'\0')
+            with open(path, 'rb') as f:
+                digest.update(f.read())
+    return 'the recording (every file)', digest.hexdigest()
 
 
 def variant(scenario_file, threads, folder):
@@ -90,10 +112,9 @@ def audit(grove, scenario_file, out, sweeps):
         if run([grove, 'run', path, '--out', run_dir], log) != 0:
             problems.append('run %d (%d threads) failed; see %s' % (k + 1, threads, log))
             continue
-        with open(os.path.join(run_dir, 'metrics.json'), 'rb') as f:
-            metrics.append(f.read())
+        metrics.append(run_digest(run_dir))
     if len(metrics) == 3 and not (metrics[0] == metrics[1] == metrics[2]):
-        problems.append('metrics.json differs between 1 thread, 2 threads and 2 threads again')
+        problems.append('%s differs between 1 thread, 2 threads and 2 threads again' % metrics[0][0])
     points = ''
     with open(scenario_file, encoding='utf-8') as f:
         has_sweep = 'sweep' in (yaml.safe_load(f) or {})
@@ -115,7 +136,7 @@ def audit(grove, scenario_file, out, sweeps):
     seconds = time.monotonic() - start
     if problems:
         return name, 'FAIL', '; '.join(problems), seconds
-    return name, 'ok', '3 runs byte-identical, all finite' + points, seconds
+    return name, 'ok', '3 runs byte-identical (%s), all finite' % metrics[0][0] + points, seconds
 
 
 def main():
