@@ -134,7 +134,6 @@ Image DecodePng(std::string_view bytes, const std::string& file) {
     png_destroy_read_struct(&png, &info, nullptr);
     throw InputError(Problem{file, 0, 0, "", "corrupt PNG file: " + complaint});
   }
-  png_set_user_limits(png, kMaxPngSide, kMaxPngSide);
   png_set_read_fn(png, &cursor, ReadBytes);
   png_read_info(png, info);
   png_set_expand(png);  // palettes and low bit depths to 8 bits

@@ -17,6 +17,13 @@ constexpr double kNoReturnMm = 8190.0;  // 8191 mm read along the beam, each coo
 
 std::vector<SickScan> ParseSickScans(const std::string& text, const std::string& file) {
   std::vector<SickScan> scans;
+  // Every scan has the first scan's beam count (checked as each scan ends).
+  const auto check_last_scan = [&] {
+    if (scans.size() < 2 || scans.back().range_m.size() == scans.front().range_m.size()) return;
+    throw core::InputError(core::Problem{file, scans.back().first_line, 0, "", "this scan has " +
+                                         std::to_string(scans.back().range_m.size()) + " beams, the first " +
+                                         std::to_string(scans.front().range_m.size())});
+  };
   core::LineCursor lines(text);
   std::string_view view;
   while (lines.Next(&view)) {
@@ -50,11 +57,7 @@ std::vector<SickScan> ParseSickScans(const std::string& text, const std::string&
         std::snprintf(text_z, sizeof(text_z), "the position %.6f m steps back along the row from %.6f m", v[2], scans.back().along_row_m);
         throw core::InputError(core::Problem{file, lines.number(), 0, "", text_z});
       }
-      if (scans.size() >= 2 && scans.back().range_m.size() != scans.front().range_m.size()) {
-        throw core::InputError(core::Problem{file, scans.back().first_line, 0, "", "this scan has " +
-                                             std::to_string(scans.back().range_m.size()) + " beams, the first " +
-                                             std::to_string(scans.front().range_m.size())});
-      }
+      check_last_scan();
       scans.push_back({v[2], {}, {}, lines.number()});
     }
     SickScan& scan = scans.back();
@@ -63,11 +66,7 @@ std::vector<SickScan> ParseSickScans(const std::string& text, const std::string&
     scan.range_m.push_back(none ? kSickNoReturn_m : std::hypot(v[0], v[1]) * 1e-3);
   }
   if (scans.empty()) throw core::InputError(core::Problem{file, 0, 0, "", "no scans"});
-  if (scans.size() >= 2 && scans.back().range_m.size() != scans.front().range_m.size()) {
-    throw core::InputError(core::Problem{file, scans.back().first_line, 0, "", "this scan has " +
-                                         std::to_string(scans.back().range_m.size()) + " beams, the first " +
-                                         std::to_string(scans.front().range_m.size())});
-  }
+  check_last_scan();
   return scans;
 }
 
