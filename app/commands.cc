@@ -67,7 +67,7 @@ commands:
                          every run and sweep folder at or under the DIRs
   import velodyne-pcap PCAP --gnss TRACK [--offset x,y,z] [--utm-zone 31N] [--out DIR]
                          a real VLP-16 capture and its survey track into a Recording
-  import sick-scans CSV [--out DIR]
+  import sick-scans CSV [--row-spacing M] [--out DIR]
                          real SICK LMS-200 scans along a row into a Recording
 
 Run 'grove COMMAND --help' for a command's options.
@@ -172,7 +172,7 @@ report is made from the folders alone, the same bytes each time.
 
 constexpr const char* kImportHelp = R"(usage: grove import velodyne-pcap PCAP --gnss TRACK [--offset x,y,z] [--utm-zone ZONE]
                                    [--max-gap S] [--out DIR]
-       grove import sick-scans CSV [--out DIR]
+       grove import sick-scans CSV [--row-spacing M] [--out DIR]
 
 Makes a Recording of a real log, for the algorithms to read as they read a simulated one:
   ladar/scans.csv  every VLP-16 return (data packets on UDP port 2368; position packets skipped),
@@ -193,6 +193,9 @@ sick-scans: SICK LMS-200 scans along a row (x mm from the scanner, y mm height, 
 row; 8191 mm along a beam = no return) as a line_2d LADAR: ladar/scans.csv (t_s = the scan's
 number: the log has no clock), odometry/positions.csv (the scanner's logged positions along +x,
 instead of GPS) and import.yaml. --out as above (default results/import/<csv name>).
+  --row-spacing M  the rows' spacing, the scanner driving the alley's centre: it stands at
+                   y = -M/2 with the row's line at y = 0, and returns further than M from it (past
+                   the far alley's centre: the next row, through gaps) are dropped as no return
 )";
 
 class UsageError : public std::runtime_error {
@@ -289,7 +292,7 @@ int RunRecording(const Scenario& scenario, const std::string& resolved, core::Ru
     std::snprintf(text, sizeof(text), "VLP-16 log: %ld returns in %d rotations over %.2f s, %d fixes", s.returns, s.scans,
                   s.duration_s, s.fixes);
   } else {
-    const importers::SickImportSummary s = importers::ImportSickScans(r.csv, run.dir());
+    const importers::SickImportSummary s = importers::ImportSickScans(r.csv, run.dir(), r.row_spacing_m);
     std::snprintf(text, sizeof(text), "LMS-200 log: %d scans of %d beams (%ld returns) over %.2f m", s.scans, s.beams_per_scan,
                   s.returns, s.row_length_m);
   }
@@ -374,10 +377,19 @@ int Run(const std::string& command, const std::vector<std::string>& args) {
 
 int ImportSick(const std::vector<std::string>& args) {
   std::optional<std::string> csv, out;
+  double row_spacing_m = 0.0;
   for (size_t i = 0; i < args.size(); ++i) {
     if (args[i] == "--out") {
       if (i + 1 >= args.size()) throw UsageError("--out needs a folder");
       out = args[++i];
+    } else if (args[i] == "--row-spacing") {
+      if (i + 1 >= args.size()) throw UsageError("--row-spacing needs metres");
+      const std::string text = args[++i];
+      char* end = nullptr;
+      row_spacing_m = std::strtod(text.c_str(), &end);
+      if (end == text.c_str() || *end != '\0' || !(row_spacing_m > 0.0 && row_spacing_m <= 50.0)) {
+        throw UsageError("--row-spacing needs metres in (0, 50], got '" + text + "'");
+      }
     } else if (!args[i].empty() && args[i][0] == '-') {
       throw UsageError("unknown option '" + args[i] + "' for import sick-scans");
     } else if (!csv) {
@@ -388,7 +400,7 @@ int ImportSick(const std::vector<std::string>& args) {
   }
   if (!csv) throw UsageError("import sick-scans needs a CSV file");
   core::RunFolder run(out ? fs::path(*out) : fs::path("results/import") / fs::path(*csv).stem());
-  const importers::SickImportSummary s = importers::ImportSickScans(*csv, run.dir());
+  const importers::SickImportSummary s = importers::ImportSickScans(*csv, run.dir(), row_spacing_m);
   run.Commit();
   std::fprintf(stderr, "grove import: %s: %d scans of %d beams (%ld returns) over %.2f m of row\n",
                fs::path(*csv).filename().c_str(), s.scans, s.beams_per_scan, s.returns, s.row_length_m);

@@ -190,7 +190,12 @@ eval::VolumetryScore Volumetry(const Scenario& scenario, const fs::path& run_dir
   eval::VolumetryScore score = eval::ScoreVolumetry(measured, fixes, [&](double t) { return r.path.Position(t); }, run_dir);
   std::vector<double> times;
   for (const algos::CloudPoint& p : r.cloud) times.push_back(p.t_s);
-  score.cloud = eval::CheckCloud(xyz, times, r.ground.normal, r.ground.d);
+  eval::CloudCheckOptions checks;
+  checks.trunks = in.spinning;
+  std::vector<double> path_t;
+  std::vector<Eigen::Vector3d> path_xyz;  // the smoothed path at the fixes: passes from its heading
+  for (const algos::TimedFix& f : in.fixes) path_t.push_back(f.t_s), path_xyz.push_back(r.path.Position(f.t_s));
+  score.cloud = eval::CheckCloud(xyz, times, r.ground.normal, r.ground.d, checks, eval::SplitPasses(path_t, path_xyz));
   core::WriteFileAtomic(run_dir / "volumetry/canopies.csv", eval::CanopyTableCsv(score));
   return score;
 }

@@ -78,7 +78,9 @@ const std::vector<std::pair<std::string, std::string>>& HeadlineScalars() {
       {"vehicle path ATE, spline (m)", "volumetry.path_ate_m.spline"},
       {"ground RMS (m)", "real.ground_rms_m"},
       {"ground tilt (°)", "real.ground_tilt_deg"},
+      {"trunk tilt, median (°)", "real.trunk_tilt_deg"},
       {"agreement of the two halves (m)", "real.halves_agreement_m"},
+      {"agreement of the passes (m)", "real.pass_agreement_m"},
   };
   return scalars;
 }

@@ -41,6 +41,7 @@ struct RecordingSourceOptions {
   int utm_zone = 31;
   bool utm_north = true;
   double max_gap_s = 2.0;
+  double row_spacing_m = 0.0;  // sick_scans: the alley's width, the scanner at its centre (0: not known)
   void Visit(core::FieldVisitor& v);
 };
 

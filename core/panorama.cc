@@ -30,6 +30,7 @@ void PanoramaView::Visit(FieldVisitor& v) {
     p.Real("qy", q.y(), -1.0, 1.0);
     p.Real("qz", q.z(), -1.0, 1.0);
     p.Real("qw", q.w(), -1.0, 1.0);
+    p.Require(!p.Reading() || q.norm() > 1e-6, "qw", "the rotation qx, qy, qz, qw is zero; allowed: a unit quaternion");
     if (p.Reading()) q.normalize();
   });
 }
@@ -56,17 +57,20 @@ std::string PanoramaYaml(const PanoramaView& view) {
 }
 
 PanoramaView ReadPanoramaYaml(const std::filesystem::path& file) {
-  const std::string text = ReadFile(file);
+  return ParsePanoramaYaml(ReadFile(file), file.string());
+}
+
+PanoramaView ParsePanoramaYaml(const std::string& text, const std::string& file) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw InputError(Problem{file.string(), e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + e.msg});
+    throw InputError(Problem{file, e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + e.msg});
   }
-  if (!root.IsMap()) throw InputError(Problem{file.string(), 1, 1, "", "expected a mapping of the panorama's fields"});
+  if (!root.IsMap()) throw InputError(Problem{file, 1, 1, "", "expected a mapping of the panorama's fields"});
   std::vector<Problem> problems;
   PanoramaView view;
-  YamlReader reader(root, file.string(), "", &problems);
+  YamlReader reader(root, file, "", &problems);
   view.Visit(reader);
   reader.ReportUnknownKeys();
   if (!problems.empty()) throw InputError(std::move(problems));

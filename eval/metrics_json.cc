@@ -111,8 +111,13 @@ void WriteMetrics(const MetricsSections& sections, const std::filesystem::path& 
     m["ground_points"] = c.ground_points;
     m["ground_rms_m"] = c.ground_rms_m;
     m["ground_tilt_deg"] = c.ground_tilt_deg;
+    if (c.trunks) m["trunks"] = *c.trunks;
+    if (c.trunk_tilt_deg) m["trunk_tilt_deg"] = *c.trunk_tilt_deg;
     m["compared_points"] = c.compared_points;
     if (c.halves_agreement_m) m["halves_agreement_m"] = *c.halves_agreement_m;
+    m["passes"] = c.passes;
+    if (c.passes >= 2) m["pass_compared_points"] = c.pass_compared_points;
+    if (c.pass_agreement_m) m["pass_agreement_m"] = *c.pass_agreement_m;
     root["real"] = m;
   }
   if (sections.volumetry && sections.volumetry->has_truth) {

@@ -70,7 +70,7 @@ std::vector<SickScan> ParseSickScans(const std::string& text, const std::string&
   return scans;
 }
 
-SickImportSummary ImportSickScans(const std::filesystem::path& csv, const std::filesystem::path& dir) {
+SickImportSummary ImportSickScans(const std::filesystem::path& csv, const std::filesystem::path& dir, double row_spacing_m) {
   const std::vector<SickScan> scans = ParseSickScans(core::ReadFile(csv), csv.string());
   SickImportSummary s;
   s.scans = static_cast<int>(scans.size());
@@ -78,23 +78,34 @@ SickImportSummary ImportSickScans(const std::filesystem::path& csv, const std::f
   s.row_length_m = scans.back().along_row_m - scans.front().along_row_m;
   std::string out = "t_s,scan,beam,angle_rad,range_m\n", positions = "t_s,x_m,y_m,z_m\n";
   char line[128];
+  char scanner_y[32] = "0";  // the alley's centre with a row spacing, else the log's line
+  if (row_spacing_m > 0) std::snprintf(scanner_y, sizeof(scanner_y), "%.6f", -0.5 * row_spacing_m);
   for (size_t k = 0; k < scans.size(); ++k) {
     const double t = static_cast<double>(k);  // no clock in the log: a scan a second
     for (size_t b = 0; b < scans[k].range_m.size(); ++b) {
-      const int n = std::snprintf(line, sizeof(line), "%.6f,%zu,%zu,%.9f,%.4f\n", t, k, b, scans[k].angle_rad[b], scans[k].range_m[b]);
+      double range = scans[k].range_m[b];
+      const bool beyond = row_spacing_m > 0 && range < kSickNoReturn_m && range * std::cos(scans[k].angle_rad[b]) > row_spacing_m;
+      if (beyond) range = kSickNoReturn_m, ++s.beyond_row;
+      const int n = std::snprintf(line, sizeof(line), "%.6f,%zu,%zu,%.9f,%.4f\n", t, k, b, scans[k].angle_rad[b], range);
       out.append(line, static_cast<size_t>(n));
-      s.returns += scans[k].range_m[b] < kSickNoReturn_m;
+      s.returns += range < kSickNoReturn_m;
     }
-    const int n = std::snprintf(line, sizeof(line), "%.6f,%.6f,0,0\n", t, scans[k].along_row_m);
+    const int n = std::snprintf(line, sizeof(line), "%.6f,%.6f,%s,0\n", t, scans[k].along_row_m, scanner_y);
     positions.append(line, static_cast<size_t>(n));
   }
-  char yaml[512];  // numbers only: the path goes in quoted, whatever its length
-  std::snprintf(yaml, sizeof(yaml),
-                "sensor: {model: LMS-200, pattern: line_2d, no_return_m: %.3f}\n"
-                "counts: {scans: %d, beams_per_scan: %d, returns: %ld}\n"
-                "row_length_m: %.6f\n"
-                "clock: a scan a second (the log has none); positions from the log, along +x\n",
-                kSickNoReturn_m, s.scans, s.beams_per_scan, s.returns, s.row_length_m);
+  char yaml[768];  // numbers only: the path goes in quoted, whatever its length
+  const int used = std::snprintf(yaml, sizeof(yaml),
+                                 "sensor: {model: LMS-200, pattern: line_2d, no_return_m: %.3f}\n"
+                                 "counts: {scans: %d, beams_per_scan: %d, returns: %ld, beyond_row: %ld}\n"
+                                 "row_length_m: %.6f\n"
+                                 "clock: a scan a second (the log has none); positions from the log, along +x\n",
+                                 kSickNoReturn_m, s.scans, s.beams_per_scan, s.returns, s.beyond_row, s.row_length_m);
+  if (row_spacing_m > 0) {
+    std::snprintf(yaml + used, sizeof(yaml) - static_cast<size_t>(used),
+                  "row_spacing_m: %.6f  # the scanner at the alley's centre, y = %.6f; the row's line at y = 0; "
+                  "returns past the far alley's centre (beyond_row) dropped\n",
+                  row_spacing_m, -0.5 * row_spacing_m);
+  }
   core::WriteFileAtomic(dir / "ladar/scans.csv", out);
   core::WriteFileAtomic(dir / "odometry/positions.csv", positions);
   core::WriteFileAtomic(dir / "import.yaml", "# What `grove import sick-scans` read and assumed.\nsource: {csv: " +

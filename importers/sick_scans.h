@@ -26,13 +26,18 @@ std::vector<SickScan> ParseSickScans(const std::string& text, const std::string&
 
 struct SickImportSummary {
   int scans = 0, beams_per_scan = 0;
-  long returns = 0;  // beams short of the no-return reading
+  long returns = 0;  // beams short of the no-return reading (and, with a row spacing, of the gate)
+  long beyond_row = 0;  // returns past the far alley's centre, dropped with a row spacing
   double row_length_m = 0.0;
 };
 
 // ladar/scans.csv (a line_2d scanner: the y–z plane, angle from +y, the canopy on the left; t_s =
 // the scan's number, the log having no clock), odometry/positions.csv (t_s, x_m, y_m, z_m: the
 // scanner moving along +x by its logged positions) and import.yaml under `recording_dir`.
-SickImportSummary ImportSickScans(const std::filesystem::path& csv, const std::filesystem::path& recording_dir);
+// row_spacing_m > 0: the scanner drove the alley's centre, so it stands at y = −spacing/2 with the
+// row's line at y = 0, and a return further than the spacing from it (past the far alley's
+// centre: the next row, seen through gaps) is dropped as no return.
+SickImportSummary ImportSickScans(const std::filesystem::path& csv, const std::filesystem::path& recording_dir,
+                                  double row_spacing_m = 0.0);
 
 }  // namespace grove::importers

@@ -9,6 +9,8 @@ platform:
 recording:
   format: sick_scans
   csv: ../../shared/realdata/protolidar-vineyard-2d/scans.csv
+  # row_spacing_m: M would put the scanner at the alley's centre (the row's line at y = 0) and drop
+  # the returns past the far alley's centre; the log does not give its rows' spacing.
 sensors:
   ladar: {pattern: line_2d, max_range_m: 8.0}
 pipeline:

@@ -11,7 +11,9 @@ grove:
   trees_per_row: 6
   tree_spacing_m: 1.2       # a fruit wall: the crowns touch
   row_spacing_m: 3.6
-  canopy: {height_m: [2.8, 3.4], radius_m: [0.7, 0.9]}
+  # Clear trunks to 0.8–1 m, as in a trained apple orchard, so that the trunk check (real.trunks,
+  # real.trunk_tilt_deg: the returns 0.2–0.8 m up) finds trunks here as it does in the real log.
+  canopy: {height_m: [2.8, 3.4], radius_m: [0.7, 0.9], skirt_height_m: [0.8, 1.0]}
 platform:
   type: vehicle
   vehicle:

@@ -33,11 +33,14 @@ write('nmea', 'bad_checksum.nmea', '$GPGGA,120000.00,2824.1234,N,08145.6789,W,4,
 write('tum', 'poses.tum', '# t tx ty tz qx qy qz qw\n0.0 1 2 3 0 0 0 1\n0.2 1.1 2 3 0 0 0.0998334 0.9950042\n'
       '0.4 1.2 2.1 3 0.5 0.5 0.5 0.5\n')
 
-# ladar/scans.csv (selector byte 0) and camera/intrinsics.yaml (selector byte 1).
+# ladar/scans.csv (selector byte 0), camera/intrinsics.yaml (1) and truth/panorama.yaml (2).
 write('recording', 'scans.csv', '\0t_s,scan,beam,angle_rad,range_m\n0,0,0,-1.5708,4.25\n0,0,1,-1.5533,4.3\n0.2,1,0,-1.5708,81\n')
 write('recording', 'scans_elevation.csv', '\0t_s,scan,beam,angle_rad,range_m,elevation_rad\n0,0,0,0.1,7.5,-0.26\n')
 write('recording', 'intrinsics.yaml', '\1width: 640\nheight: 480\nfx: 800.5\nfy: 801\ncx: 320\ncy: 240\nskew: 0\n'
       'distortion: [-0.2, 0.05, 0.001, -0.002, 0]  # k1 k2 p1 p2 k3\n')
+write('recording', 'panorama.yaml', '\2projection: pushbroom\npx_per_m: 412.5\ndepth_m: 1.94\nx0_m: -0.6\ny0_m: -1.2\n'
+      'width: 1649\nheight: 990\nworld_from_view:\n  tx: 2\n  ty: -1.5\n  tz: 1.2\n'
+      '  qx: 0.5\n  qy: -0.5\n  qz: 0.5\n  qw: -0.5\n')
 
 
 def png(width, height, color_type, bit_depth, pixel):

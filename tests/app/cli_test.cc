@@ -69,6 +69,8 @@ const BadScenario kBadScenarios[] = {
      "bad.yaml:2:21: pipeline.mosaic.methods: 'panorama' is not one of: all, crop_edge, crop_edge_gps, homography_chain, opencv_scans"},
     {"a recording without its log", "platform: {type: recording}\n",
      "bad.yaml: recording.pcap: platform.type recording with format velodyne_pcap needs the capture's path"},
+    {"a row spacing below zero", "recording: {format: sick_scans, row_spacing_m: -1}\n",
+     "bad.yaml:1:48: recording.row_spacing_m: value -1 is out of range [0, 50]"},
     {"vehicle alley outside the grove", "grove: {rows: 2}\nplatform:\n  type: vehicle\n  vehicle: {first_alley: 3}\n",
      "bad.yaml:4:26: platform.vehicle.first_alley: the path's last alley 3 is outside the grove: its 2 rows have "
      "alleys 0 (before the first row) to 2 (after the last)"},

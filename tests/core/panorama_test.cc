@@ -77,5 +77,22 @@ TEST(PanoramaTest, AFieldOutOfRangeIsNamedWithItsFileLineAndRange) {
   EXPECT_THROW(ReadPanoramaYaml(dir.path() / "q.yaml"), InputError);
 }
 
+TEST(PanoramaTest, AZeroRotationIsRefused) {
+  std::string text = PanoramaYaml(Example());
+  for (const char* key : {"qx: ", "qy: ", "qz: ", "qw: "}) {
+    const size_t at = text.find(key) + 4;
+    text.replace(at, text.find('\n', at) - at, "0");
+  }
+  try {
+    ParsePanoramaYaml(text, "p.yaml");
+    FAIL() << "accepted a zero quaternion";
+  } catch (const InputError& e) {
+    const size_t line = std::count(text.begin(), text.begin() + text.find("qw: "), '\n') + 1;
+    EXPECT_EQ(std::string(e.what()), "p.yaml:" + std::to_string(line) +
+                                         ":7: world_from_view.qw: the rotation qx, qy, qz, qw is zero; "
+                                         "allowed: a unit quaternion");
+  }
+}
+
 }  // namespace
 }  // namespace grove::core

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <numbers>
 
 #include "core/error.h"
@@ -13,6 +14,7 @@
 #include "importers/pcap.h"
 #include "importers/sick_scans.h"
 #include "importers/vlp16.h"
+#include "support/test_support.h"
 #include "support/vlp16_bytes.h"
 
 namespace grove::importers {
@@ -174,6 +176,28 @@ TEST(SickScansTest, ScansGroupByPositionAndTheNoReturnReadingIsKept) {
     EXPECT_EQ(real.size(), 28u);
     EXPECT_EQ(real.front().range_m.size(), 361u);
   }
+}
+
+TEST(SickScansTest, ARowSpacingPutsTheScannerAtTheAlleysCentreAndDropsTheNextRow) {
+  // One scan: the canopy level at 1 m, a return 3 m out (past the far alley's centre at 2.2 m),
+  // one 2.4 m along a beam 30° down (2.08 m across: kept), and no return straight down.
+  testing::ScratchDir dir;
+  std::ofstream(dir.path() / "row.csv") << "1000,0,0.5\n3000,0,0.5\n2078,-1200,0.5\n0,-8191,0.5\n";
+  const SickImportSummary s = ImportSickScans(dir.path() / "row.csv", dir.path() / "rec", 2.2);
+  EXPECT_EQ(s.returns, 2);
+  EXPECT_EQ(s.beyond_row, 1);
+  EXPECT_EQ(core::ReadFile(dir.path() / "rec/odometry/positions.csv"), "t_s,x_m,y_m,z_m\n0.000000,0.500000,-1.100000,0\n");
+  const std::string scans = core::ReadFile(dir.path() / "rec/ladar/scans.csv");
+  EXPECT_NE(scans.find("0.000000,0,1,0.000000000,8.1910\n"), std::string::npos) << scans;  // dropped
+  EXPECT_NE(scans.find("0.000000,0,0,0.000000000,1.0000\n"), std::string::npos) << scans;
+  const std::string yaml = core::ReadFile(dir.path() / "rec/import.yaml");
+  EXPECT_NE(yaml.find("counts: {scans: 1, beams_per_scan: 4, returns: 2, beyond_row: 1}"), std::string::npos) << yaml;
+  EXPECT_NE(yaml.find("row_spacing_m: 2.200000"), std::string::npos) << yaml;
+  // Without a spacing every return stays and the scanner is at y = 0.
+  const SickImportSummary all = ImportSickScans(dir.path() / "row.csv", dir.path() / "all");
+  EXPECT_EQ(all.returns, 3);
+  EXPECT_EQ(all.beyond_row, 0);
+  EXPECT_EQ(core::ReadFile(dir.path() / "all/odometry/positions.csv"), "t_s,x_m,y_m,z_m\n0.000000,0.500000,0,0\n");
 }
 
 TEST(GeodesyTest, UtmAndEnuRoundTripWithinAMillimetre) {
