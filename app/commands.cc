@@ -375,6 +375,18 @@ int Run(const std::string& command, const std::vector<std::string>& args) {
   return 0;
 }
 
+// The number an option's `text` gives, in (0, max]; else a UsageError naming the option and range.
+double PositiveOption(const std::string& option, const std::string& text, const char* unit, double max) {
+  char* end = nullptr;
+  const double x = std::strtod(text.c_str(), &end);
+  if (end == text.c_str() || *end != '\0' || !(x > 0.0 && x <= max)) {
+    char range[48];
+    std::snprintf(range, sizeof(range), "%g", max);
+    throw UsageError(option + " needs " + unit + " in (0, " + range + "], got '" + text + "'");
+  }
+  return x;
+}
+
 int ImportSick(const std::vector<std::string>& args) {
   std::optional<std::string> csv, out;
   double row_spacing_m = 0.0;
@@ -384,12 +396,7 @@ int ImportSick(const std::vector<std::string>& args) {
       out = args[++i];
     } else if (args[i] == "--row-spacing") {
       if (i + 1 >= args.size()) throw UsageError("--row-spacing needs metres");
-      const std::string text = args[++i];
-      char* end = nullptr;
-      row_spacing_m = std::strtod(text.c_str(), &end);
-      if (end == text.c_str() || *end != '\0' || !(row_spacing_m > 0.0 && row_spacing_m <= 50.0)) {
-        throw UsageError("--row-spacing needs metres in (0, 50], got '" + text + "'");
-      }
+      row_spacing_m = PositiveOption("--row-spacing", args[++i], "metres", 50.0);
     } else if (!args[i].empty() && args[i][0] == '-') {
       throw UsageError("unknown option '" + args[i] + "' for import sick-scans");
     } else if (!csv) {
@@ -450,12 +457,7 @@ int Import(const std::vector<std::string>& args) {
       o.utm_zone = zone;
       o.north = hemisphere == 'N';
     } else if (args[i] == "--max-gap") {
-      const std::string text = value("seconds");
-      char* end = nullptr;
-      o.max_gap_s = std::strtod(text.c_str(), &end);
-      if (end == text.c_str() || *end != '\0' || !(o.max_gap_s > 0.0 && o.max_gap_s <= 3600.0)) {
-        throw UsageError("--max-gap needs seconds in (0, 3600], got '" + text + "'");
-      }
+      o.max_gap_s = PositiveOption("--max-gap", value("seconds"), "seconds", 3600.0);
     } else if (!args[i].empty() && args[i][0] == '-') {
       throw UsageError("unknown option '" + args[i] + "' for import velodyne-pcap");
     } else if (!pcap) {
