@@ -1,6 +1,7 @@
 // Camera frames/s (RGB + depth + ids, distorted and noisy) at 640×480 (Table 8-1) and 320×240
 // (Table 7-1) on a view of ≥ 200k triangles, against the raw cost of drawing and reading back
-// the same visible geometry with a trivial shader, measured in the same run. llvmpipe reads its
+// the same visible geometry with a trivial shader (with and without the leaves' alpha test),
+// measured in the same run. llvmpipe reads its
 // thread count once per process, so the thread count is a flag, and the two-process figure
 // spawns two 1-thread copies of this program:
 //   camera_bench --lp_threads=1 | --lp_threads=2 | --two_processes
@@ -62,7 +63,9 @@ void BM_Frame(benchmark::State& state) {
   const int width = static_cast<int>(state.range(0));
   CameraRenderer& r = RendererFor(width);
   r.Render(View(), 1, 0);  // warm up: shader compilation, first-touch buffers
-  double frame_s = 0, raw_s = 0;
+  r.RenderRaw(View());
+  r.RenderRaw(View(), true);
+  double frame_s = 0, raw_s = 0, raw_alpha_s = 0;
   std::uint64_t index = 0;
   size_t triangles = 0;
   for (auto _ : state) {
@@ -72,14 +75,21 @@ void BM_Frame(benchmark::State& state) {
     const auto t1 = Clock::now();
     r.RenderRaw(View());
     const auto t2 = Clock::now();
+    r.RenderRaw(View(), true);
+    const auto t3 = Clock::now();
     frame_s += std::chrono::duration<double>(t1 - t0).count();
     raw_s += std::chrono::duration<double>(t2 - t1).count();
+    raw_alpha_s += std::chrono::duration<double>(t3 - t2).count();
     state.SetIterationTime(std::chrono::duration<double>(t1 - t0).count());
   }
   const double n = static_cast<double>(state.iterations());
   state.counters["fps"] = n / frame_s;
+  // The baseline: leaves drawn as whole quads. And the least that draws the leaves'
+  // visible shape: the same with their alpha test.
   state.counters["raw_fps"] = n / raw_s;
   state.counters["vs_raw"] = raw_s / frame_s;
+  state.counters["raw_alpha_fps"] = n / raw_alpha_s;
+  state.counters["vs_raw_alpha"] = raw_alpha_s / frame_s;
   state.counters["triangles_in_view"] = static_cast<double>(triangles);
   const char* threads = std::getenv("LP_NUM_THREADS");
   state.counters["lp_threads"] = threads ? std::atof(threads) : 0;

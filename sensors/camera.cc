@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <numbers>
+#include <optional>
 
 #include "core/error.h"
 #include "core/parallel.h"
@@ -22,76 +23,86 @@ constexpr std::array<std::string_view, 3> kPresets = {"dissertation_table_8_1", 
 constexpr float kSky[4] = {0.62f, 0.76f, 0.92f, 1.0f};
 constexpr float kAmbient = 0.35f;
 
-constexpr const char* kSceneVertex = R"(#version 330 core
+// The scene's shaders, compiled for each way a surface is shaded (ALPHA_TEST and TEXTURED for
+// leaves, TEXTURED for the ground, neither for solid colours), so that no fragment branches on
+// its material; and each again with PUSHBROOM defined for the pushbroom panorama. Everything per
+// vertex that can be folded into a uniform is (llvmpipe shades vertices on one thread), and the
+// fragment's depth along the view axis comes from gl_FragCoord instead of a varying.
+// Every fragment shader's first lines: a leaf's alpha test.
+constexpr const char* kFragmentLibrary = R"(
+// The nearest texel of level 0, exactly as the LADAR tests it.
+bool Transparent(sampler2D t, vec2 uv) {
+  ivec2 size = textureSize(t, 0);
+  ivec2 texel = clamp(ivec2(floor(uv * vec2(size))), ivec2(0), size - 1);
+  return texelFetch(t, texel, 0).a < 0.5;
+}
+)";
+
+constexpr const char* kSceneVertex = R"(
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec2 a_uv;
 layout(location = 3) in uint a_id;
-uniform mat4 u_model;  // world_from_rest of a swaying occluder; the identity for the grove
-uniform mat4 u_view_proj;
-uniform mat4 u_view;
-uniform mat4 u_light_view_proj;
-uniform int u_pushbroom;  // 1: clip x replaced by u_push_x's map of view x (then times w)
-uniform vec2 u_push_x;
-out vec3 v_normal;
+uniform mat4 u_clip_from_model;   // projection · view · world_from_model (a swaying occluder's pose)
+uniform mat4 u_light_from_model;  // the sun's orthographic clip space (its w is 1)
+uniform vec3 u_sun_in_model;      // towards the sun, in the model's frame
+#ifdef PUSHBROOM
+uniform vec4 u_view_x_from_model;  // the view's x of a model point
+uniform vec2 u_push_x;             // clip x = (scale · view x + offset) · w
+#endif
 out vec2 v_uv;
-out vec4 v_light;
-out float v_depth;
+out vec3 v_light;
+out float v_sun;  // cosine of the sun on the normal's side
 flat out uint v_id;
 void main() {
-  vec4 world = u_model * vec4(a_position, 1.0);
-  vec4 view = u_view * world;
-  gl_Position = u_view_proj * world;
-  if (u_pushbroom != 0) gl_Position.x = (u_push_x.x * view.x + u_push_x.y) * gl_Position.w;
-  v_depth = view.z;
-  v_light = u_light_view_proj * world;
-  v_normal = mat3(u_model) * a_normal;
+  vec4 p = vec4(a_position, 1.0);
+  gl_Position = u_clip_from_model * p;
+#ifdef PUSHBROOM
+  gl_Position.x = (u_push_x.x * dot(u_view_x_from_model, p) + u_push_x.y) * gl_Position.w;
+#endif
+  v_light = (u_light_from_model * p).xyz * 0.5 + 0.5;
+  v_sun = dot(a_normal, u_sun_in_model);
   v_uv = a_uv;
   v_id = a_id;
 }
 )";
 
-constexpr const char* kSceneFragment = R"(#version 330 core
-in vec3 v_normal;
+constexpr const char* kSceneFragment = R"(
 in vec2 v_uv;
-in vec4 v_light;
-in float v_depth;
+in vec3 v_light;
+in float v_sun;
 flat in uint v_id;
 uniform vec4 u_color;
-uniform int u_textured;
-uniform int u_alpha_test;
 uniform int u_shadows;
+uniform int u_linear_depth;  // 1: window z is linear in view z over [near, far] (orthographic)
+uniform vec2 u_near_far;
 uniform sampler2D u_texture;
 uniform sampler2DShadow u_shadow_map;
-uniform vec3 u_sun;
 uniform float u_ambient;
 layout(location = 0) out vec4 o_color;
 layout(location = 1) out uint o_id;
 layout(location = 2) out float o_depth;
 void main() {
-  if (u_alpha_test != 0) {  // the nearest texel of level 0, exactly as the LADAR tests it
-    ivec2 size = textureSize(u_texture, 0);
-    ivec2 texel = clamp(ivec2(floor(v_uv * vec2(size))), ivec2(0), size - 1);
-    if (texelFetch(u_texture, texel, 0).a < 0.5) discard;
-  }
-  vec3 base = u_textured != 0 ? texture(u_texture, v_uv).rgb : u_color.rgb;
-  vec3 n = normalize(v_normal);
+#ifdef ALPHA_TEST
+  if (Transparent(u_texture, v_uv)) discard;
+#endif
+#ifdef TEXTURED
+  vec3 base = texture(u_texture, v_uv).rgb;
+#else
+  vec3 base = u_color.rgb;
+#endif
   // Leaves are two-sided: light the side we see. The projection flips y (image row 0 first), so
   // a face turned towards the camera is rasterised clockwise: it is the back face to GL.
-  if (gl_FrontFacing) n = -n;
-  float lit = 1.0;
-  if (u_shadows != 0) {
-    vec3 l = v_light.xyz / v_light.w * 0.5 + 0.5;
-    lit = texture(u_shadow_map, vec3(l.xy, l.z - 0.0015));
-  }
-  float diffuse = max(dot(n, u_sun), 0.0) * lit;
+  float diffuse = max(gl_FrontFacing ? -v_sun : v_sun, 0.0);
+  if (u_shadows != 0) diffuse *= texture(u_shadow_map, vec3(v_light.xy, v_light.z - 0.0015));
   o_color = vec4(base * (u_ambient + (1.0 - u_ambient) * diffuse), 1.0);
   o_id = v_id;
-  o_depth = v_depth;
+  // A perspective w is the view's z.
+  o_depth = u_linear_depth != 0 ? mix(u_near_far.x, u_near_far.y, gl_FragCoord.z) : 1.0 / gl_FragCoord.w;
 }
 )";
 
-constexpr const char* kShadowVertex = R"(#version 330 core
+constexpr const char* kShadowVertex = R"(
 layout(location = 0) in vec3 a_position;
 layout(location = 2) in vec2 a_uv;
 uniform mat4 u_light_view_proj;
@@ -99,22 +110,26 @@ out vec2 v_uv;
 void main() { gl_Position = u_light_view_proj * vec4(a_position, 1.0); v_uv = a_uv; }
 )";
 
-constexpr const char* kShadowFragment = R"(#version 330 core
+constexpr const char* kShadowFragment = R"(
 in vec2 v_uv;
 uniform int u_alpha_test;
 uniform sampler2D u_texture;
 void main() {
-  if (u_alpha_test != 0) {
-    ivec2 size = textureSize(u_texture, 0);
-    ivec2 texel = clamp(ivec2(floor(v_uv * vec2(size))), ivec2(0), size - 1);
-    if (texelFetch(u_texture, texel, 0).a < 0.5) discard;
-  }
+  if (u_alpha_test != 0 && Transparent(u_texture, v_uv)) discard;
 }
 )";
 
-constexpr const char* kRawFragment = R"(#version 330 core
+// The raw cost's: white, with ALPHA_TEST the leaves' alpha test and nothing else.
+constexpr const char* kRawFragment = R"(
+in vec2 v_uv;
+uniform sampler2D u_texture;
 layout(location = 0) out vec4 o_color;
-void main() { o_color = vec4(1.0); }
+void main() {
+#ifdef ALPHA_TEST
+  if (Transparent(u_texture, v_uv)) discard;
+#endif
+  o_color = vec4(1.0);
+}
 )";
 
 struct Vertex {
@@ -262,7 +277,9 @@ struct CameraRenderer::Impl {
   OSMesaContext context = nullptr;
   std::vector<unsigned char> dummy;
   gl::Api g;
-  GLuint scene_program = 0, shadow_program = 0, raw_program = 0;
+  enum Shading { kAlphaTested, kTextured, kSolid };
+  GLuint scene_programs[2][3] = {};  // [pushbroom][Shading]
+  GLuint shadow_program = 0, raw_programs[2] = {};  // [alpha-tested]
   GLuint leaf_texture = 0, ground_texture = 0, shadow_texture = 0;
   GLuint shadow_fbo = 0;
   // A framebuffer: colour, id and depth attachments and a z-buffer.
@@ -282,18 +299,25 @@ struct CameraRenderer::Impl {
   // ray falls in it.
   int rw = 0, rh = 0;
   double rfx = 0, rfy = 0, rcx = 0, rcy = 0, rskew = 0;
-  std::vector<float> remap;  // 2 per delivered pixel; empty without distortion
+  // Where a delivered pixel's truth and colour come from in the target: depth and id from the
+  // sample nearest its ray, never blended; colour bilinear in the 2 × 2 block at `corner`.
+  struct Tap {
+    std::uint32_t nearest, corner;
+    float fx, fy;  // weights of the block's right column and lower row
+  };
+  std::vector<Tap> taps;  // per delivered pixel, rows top to bottom
   std::vector<float> normal_table;  // N(0, 1) quantiles at (k + ½) / 65536, for image noise
   int threads = 1;                  // for the CPU side: remap and noise
   // Readback buffers.
   std::vector<std::uint8_t> color;
   std::vector<std::uint32_t> ids;
   std::vector<float> depth;
-  std::vector<float> clean;  // the delivered frame before exposure and noise, 3 per pixel
 
-  GLuint Compile(GLenum type, const char* source) {
+  // `source` after the #version line, `defines` and, in a fragment shader, the library.
+  GLuint Compile(GLenum type, const char* source, const char* defines) {
     const GLuint s = g.glCreateShader(type);
-    g.glShaderSource(s, 1, &source, nullptr);
+    const char* sources[4] = {"#version 330 core\n", defines, type == GL_FRAGMENT_SHADER ? kFragmentLibrary : "", source};
+    g.glShaderSource(s, 4, sources, nullptr);
     g.glCompileShader(s);
     GLint ok = 0;
     g.glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
@@ -305,9 +329,9 @@ struct CameraRenderer::Impl {
     return s;
   }
 
-  GLuint Link(const char* vertex, const char* fragment) {
+  GLuint Link(const char* vertex, const char* fragment, const char* defines = "") {
     const GLuint p = g.glCreateProgram();
-    const GLuint vs = Compile(GL_VERTEX_SHADER, vertex), fs = Compile(GL_FRAGMENT_SHADER, fragment);
+    const GLuint vs = Compile(GL_VERTEX_SHADER, vertex, defines), fs = Compile(GL_FRAGMENT_SHADER, fragment, defines);
     g.glAttachShader(p, vs);
     g.glAttachShader(p, fs);
     g.glLinkProgram(p);
@@ -361,6 +385,9 @@ struct CameraRenderer::Impl {
       UploadPart(grove, part, part.mesh, DrawPart::kNotPushbroom);
       UploadPart(grove, part, Tessellate(part.mesh, kPushbroomGroundCell_m), DrawPart::kPushbroomOnly);
     }
+    std::stable_sort(parts.begin(), parts.end(), [](const DrawPart& a, const DrawPart& b) {
+      return std::pair(a.occluder, a.material) < std::pair(b.occluder, b.material);
+    });
     g.glBindVertexArray(0);
   }
 
@@ -510,42 +537,53 @@ struct CameraRenderer::Impl {
     g.glFinish();
   }
 
-  // The undistorted target that covers every delivered pixel's ray, and the remap into it.
+  // The undistorted target that covers every delivered pixel's ray, and each pixel's taps in it.
   void PlanTarget() {
+    const size_t pixels = static_cast<size_t>(model.width) * model.height;
+    std::vector<Eigen::Vector2f> at(pixels);  // where each delivered pixel's ray falls in the target
     if (!model.HasDistortion()) {
-      rw = model.width;
-      rh = model.height;
+      rw = std::max(model.width, 2);  // at least 2 × 2, for the bilinear taps
+      rh = std::max(model.height, 2);
       rfx = model.fx, rfy = model.fy, rcx = model.cx, rcy = model.cy, rskew = model.skew;
-      return;
-    }
-    double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
-    std::vector<Eigen::Vector2d> undistorted(static_cast<size_t>(model.width) * model.height);
-    for (int v = 0; v < model.height; ++v) {
-      for (int u = 0; u < model.width; ++u) {
-        const std::optional<Eigen::Vector2d> x = model.Undistort(model.PixelToNormalized(Eigen::Vector2d(u, v)));
-        if (!x) throw core::RuntimeError("camera: the lens model cannot be inverted at pixel (" + std::to_string(u) + ", " + std::to_string(v) + ")");
-        undistorted[static_cast<size_t>(v) * model.width + u] = *x;
-        x0 = std::min(x0, x->x()), x1 = std::max(x1, x->x());
-        y0 = std::min(y0, x->y()), y1 = std::max(y1, x->y());
+      for (size_t i = 0; i < pixels; ++i) at[i] = Eigen::Vector2f(i % model.width, i / model.width);
+    } else {
+      double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
+      std::vector<Eigen::Vector2d> undistorted(pixels);
+      for (int v = 0; v < model.height; ++v) {
+        for (int u = 0; u < model.width; ++u) {
+          const std::optional<Eigen::Vector2d> x = model.Undistort(model.PixelToNormalized(Eigen::Vector2d(u, v)));
+          if (!x) throw core::RuntimeError("camera: the lens model cannot be inverted at pixel (" + std::to_string(u) + ", " + std::to_string(v) + ")");
+          undistorted[static_cast<size_t>(v) * model.width + u] = *x;
+          x0 = std::min(x0, x->x()), x1 = std::max(x1, x->x());
+          y0 = std::min(y0, x->y()), y1 = std::max(y1, x->y());
+        }
+      }
+      double scale = options.oversample;
+      GLint max_size = 4096;
+      g.glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
+      max_size = std::min(max_size, 8192);
+      const double need = std::max((x1 - x0) * model.fx, (y1 - y0) * model.fy) + 8.0;
+      scale = std::min(scale, (max_size - 8.0) / need);  // the target must fit the GL size limit
+      rfx = scale * model.fx;
+      rfy = scale * model.fy;
+      rskew = 0.0;
+      rcx = -x0 * rfx + 2.0;
+      rcy = -y0 * rfy + 2.0;
+      rw = static_cast<int>(std::ceil((x1 - x0) * rfx)) + 5;
+      rh = static_cast<int>(std::ceil((y1 - y0) * rfy)) + 5;
+      for (size_t i = 0; i < pixels; ++i) {
+        at[i] = Eigen::Vector2f(static_cast<float>(rfx * undistorted[i].x() + rcx), static_cast<float>(rfy * undistorted[i].y() + rcy));
       }
     }
-    double scale = options.oversample;
-    GLint max_size = 4096;
-    g.glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
-    max_size = std::min(max_size, 8192);
-    const double need = std::max((x1 - x0) * model.fx, (y1 - y0) * model.fy) + 8.0;
-    scale = std::min(scale, (max_size - 8.0) / need);  // the target must fit the GL size limit
-    rfx = scale * model.fx;
-    rfy = scale * model.fy;
-    rskew = 0.0;
-    rcx = -x0 * rfx + 2.0;
-    rcy = -y0 * rfy + 2.0;
-    rw = static_cast<int>(std::ceil((x1 - x0) * rfx)) + 5;
-    rh = static_cast<int>(std::ceil((y1 - y0) * rfy)) + 5;
-    remap.resize(undistorted.size() * 2);
-    for (size_t i = 0; i < undistorted.size(); ++i) {
-      remap[2 * i] = static_cast<float>(rfx * undistorted[i].x() + rcx);
-      remap[2 * i + 1] = static_cast<float>(rfy * undistorted[i].y() + rcy);
+    taps.resize(pixels);
+    for (size_t i = 0; i < pixels; ++i) {
+      const float x = at[i].x(), y = at[i].y();
+      const int nx = std::clamp(static_cast<int>(std::lround(x)), 0, rw - 1);
+      const int ny = std::clamp(static_cast<int>(std::lround(y)), 0, rh - 1);
+      const int x0 = std::clamp(static_cast<int>(std::floor(x)), 0, rw - 2);
+      const int y0 = std::clamp(static_cast<int>(std::floor(y)), 0, rh - 2);
+      taps[i] = {static_cast<std::uint32_t>(ny * rw + nx), static_cast<std::uint32_t>(y0 * rw + x0),
+                 std::clamp(x - x0, 0.0f, 1.0f), std::clamp(y - y0, 0.0f, 1.0f)};
     }
   }
 
@@ -600,7 +638,6 @@ struct CameraRenderer::Impl {
             bool with_occluders = true, const Pushbroom* pushbroom = nullptr) {
     const Eigen::Matrix4f vp = ToFloat(proj * view);
     const Eigen::Matrix4f& cull = pushbroom ? pushbroom->cull : vp;
-    const Eigen::Matrix4f view_f = ToFloat(view);
     g.glBindFramebuffer(GL_FRAMEBUFFER, target.fbo);
     g.glViewport(0, 0, target.w, target.h);
     const float one = 1.0f, zero_f[4] = {0, 0, 0, 0};
@@ -611,47 +648,65 @@ struct CameraRenderer::Impl {
     g.glClearBufferfv(GL_DEPTH, 0, &one);
     g.glEnable(GL_DEPTH_TEST);
     g.glDepthFunc(GL_LESS);
-    g.glUseProgram(scene_program);
-    auto loc = [&](const char* name) { return g.glGetUniformLocation(scene_program, name); };
-    g.glUniformMatrix4fv(loc("u_view_proj"), 1, GL_FALSE, vp.data());
-    g.glUniformMatrix4fv(loc("u_view"), 1, GL_FALSE, view_f.data());
-    g.glUniformMatrix4fv(loc("u_light_view_proj"), 1, GL_FALSE, light_view_proj.data());
-    g.glUniform1i(loc("u_pushbroom"), pushbroom ? 1 : 0);
-    if (pushbroom) g.glUniform2f(loc("u_push_x"), pushbroom->scale, pushbroom->offset);
-    g.glUniform3fv(loc("u_sun"), 1, sun.data());
-    g.glUniform1f(loc("u_ambient"), kAmbient);
-    g.glUniform1i(loc("u_shadows"), shadows ? 1 : 0);
-    g.glUniform1i(loc("u_texture"), 0);
-    g.glUniform1i(loc("u_shadow_map"), 1);
+    // Uniforms that hold for the whole view, in each program; the rest as the draw goes.
+    for (GLuint program : scene_programs[pushbroom != nullptr]) {
+      g.glUseProgram(program);
+      const auto loc = [&](const char* name) { return g.glGetUniformLocation(program, name); };
+      if (pushbroom) g.glUniform2f(loc("u_push_x"), pushbroom->scale, pushbroom->offset);
+      g.glUniform1f(loc("u_ambient"), kAmbient);
+      g.glUniform1i(loc("u_shadows"), shadows ? 1 : 0);
+      g.glUniform1i(loc("u_linear_depth"), proj(3, 3) != 0.0);
+      g.glUniform2f(loc("u_near_far"), static_cast<float>(options.near_m), static_cast<float>(options.far_m));
+      g.glUniform1i(loc("u_texture"), 0);
+      g.glUniform1i(loc("u_shadow_map"), 1);
+    }
     g.glActiveTexture(GL_TEXTURE1);
     g.glBindTexture(GL_TEXTURE_2D, shadow_texture);
-    int posed = -1;  // whose pose u_model holds: 0 the static grove, k occluder k
+    g.glActiveTexture(GL_TEXTURE0);
+    std::optional<scenes::Material> material;  // whose program, colour and texture are bound
+    GLuint program = 0;
+    int posed = -1;  // whose pose the bound program's model uniforms hold: 0 the grove, k occluder k
+    const auto loc = [&](const char* name) { return g.glGetUniformLocation(program, name); };
     triangles_drawn = 0;
     for (const DrawPart& p : parts) {
       if (p.views == (pushbroom ? DrawPart::kNotPushbroom : DrawPart::kPushbroomOnly)) continue;
       if ((p.occluder != 0 && !with_occluders) || !Visible(cull, p)) continue;
       triangles_drawn += p.indices / 3;
+      if (p.material != material) {
+        const Shading shading = p.material == scenes::Material::kLeaf     ? kAlphaTested
+                                : p.material == scenes::Material::kGround ? kTextured
+                                                                          : kSolid;
+        if (scene_programs[pushbroom != nullptr][shading] != program) {
+          program = scene_programs[pushbroom != nullptr][shading];
+          g.glUseProgram(program);
+          posed = -1;
+        }
+        float color[4] = {1, 1, 1, 1};
+        switch (p.material) {
+          case scenes::Material::kGround: g.glBindTexture(GL_TEXTURE_2D, ground_texture); break;
+          case scenes::Material::kLeaf: g.glBindTexture(GL_TEXTURE_2D, leaf_texture); break;
+          case scenes::Material::kTrunk: color[0] = 0.33f, color[1] = 0.24f, color[2] = 0.16f; break;
+          case scenes::Material::kRipeFruit: color[0] = 0.95f, color[1] = 0.45f, color[2] = 0.04f; break;
+          case scenes::Material::kUnripeFruit: color[0] = 0.30f, color[1] = 0.50f, color[2] = 0.08f; break;
+          case scenes::Material::kEnvelope: color[0] = 0.18f, color[1] = 0.38f, color[2] = 0.11f; break;
+        }
+        if (shading == kSolid) g.glUniform4fv(loc("u_color"), 1, color);
+        material = p.material;
+      }
       if (p.occluder != posed) {
-        const Eigen::Matrix4f model = p.occluder == 0 ? Eigen::Matrix4f::Identity()
-                                                      : ToFloat(scenes::OccluderPose(occluders[p.occluder - 1], time_s).ToMatrix());
-        g.glUniformMatrix4fv(loc("u_model"), 1, GL_FALSE, model.data());
+        const Eigen::Matrix4d model = p.occluder == 0 ? Eigen::Matrix4d::Identity()
+                                                      : scenes::OccluderPose(occluders[p.occluder - 1], time_s).ToMatrix();
+        const Eigen::Matrix4f clip = ToFloat(proj * view * model), light = light_view_proj * ToFloat(model);
+        const Eigen::Vector3f sun_in_model = ToFloat(model).topLeftCorner<3, 3>().transpose() * sun;
+        g.glUniformMatrix4fv(loc("u_clip_from_model"), 1, GL_FALSE, clip.data());
+        g.glUniformMatrix4fv(loc("u_light_from_model"), 1, GL_FALSE, light.data());
+        g.glUniform3fv(loc("u_sun_in_model"), 1, sun_in_model.data());
+        if (pushbroom) {
+          const Eigen::Vector4f view_x = ToFloat(view * model).row(0).transpose();
+          g.glUniform4fv(loc("u_view_x_from_model"), 1, view_x.data());
+        }
         posed = p.occluder;
       }
-      float color[4] = {1, 1, 1, 1};
-      GLuint texture = 0;
-      switch (p.material) {
-        case scenes::Material::kGround: texture = ground_texture; break;
-        case scenes::Material::kLeaf: texture = leaf_texture; break;
-        case scenes::Material::kTrunk: color[0] = 0.33f, color[1] = 0.24f, color[2] = 0.16f; break;
-        case scenes::Material::kRipeFruit: color[0] = 0.95f, color[1] = 0.45f, color[2] = 0.04f; break;
-        case scenes::Material::kUnripeFruit: color[0] = 0.30f, color[1] = 0.50f, color[2] = 0.08f; break;
-        case scenes::Material::kEnvelope: color[0] = 0.18f, color[1] = 0.38f, color[2] = 0.11f; break;
-      }
-      g.glActiveTexture(GL_TEXTURE0);
-      g.glBindTexture(GL_TEXTURE_2D, texture);
-      g.glUniform1i(loc("u_textured"), texture != 0);
-      g.glUniform1i(loc("u_alpha_test"), p.material == scenes::Material::kLeaf);
-      g.glUniform4fv(loc("u_color"), 1, color);
       DrawChunk(p);
     }
   }
@@ -670,6 +725,55 @@ struct CameraRenderer::Impl {
     g.glReadPixels(0, 0, t.w, t.h, GL_RED_INTEGER, GL_UNSIGNED_INT, ids.data());
     g.glReadBuffer(GL_COLOR_ATTACHMENT2);
     g.glReadPixels(0, 0, t.w, t.h, GL_RED, GL_FLOAT, depth.data());
+  }
+
+  // The delivered frame from the target just read back, its colour `rgba` (the readback, or the
+  // mean over a blurred exposure): through the taps, then exposure and grey-level noise.
+  template <typename T>
+  void Deliver(const T* rgba, std::uint64_t seed, std::uint64_t frame_index, CameraFrame& frame) const {
+    const int w = model.width, h = model.height;
+    const size_t down = 4 * static_cast<size_t>(rw);
+    const auto clean = [&](const Tap& t, int c) {
+      const size_t a = 4 * static_cast<size_t>(t.corner) + c, b = a + down;
+      return (static_cast<float>(rgba[a]) * (1 - t.fx) + static_cast<float>(rgba[a + 4]) * t.fx) * (1 - t.fy) +
+             (static_cast<float>(rgba[b]) * (1 - t.fx) + static_cast<float>(rgba[b + 4]) * t.fx) * t.fy;
+    };
+    double gain = options.exposure_gain;
+    if (options.auto_exposure) {  // row sums, added in row order: the same mean for any thread count
+      std::vector<double> row_sum(h, 0.0);
+      core::ParallelFor(static_cast<size_t>(h), 16, threads, [&](size_t row_begin, size_t row_end) {
+        for (size_t v = row_begin; v < row_end; ++v) {
+          for (size_t i = v * w; i < (v + 1) * w; ++i) {
+            for (int c = 0; c < 3; ++c) row_sum[v] += clean(taps[i], c);
+          }
+        }
+      });
+      double mean = 0.0;
+      for (double s : row_sum) mean += s;
+      mean /= 3.0 * w * h;
+      gain *= std::clamp(options.target_mean_level / std::max(mean, 1.0), 0.25, 4.0);
+    }
+    // One random stream per image row, so any thread count gives the same bytes.
+    const double sigma = options.image_noise_sigma;
+    const std::uint64_t key = core::Rng::StreamKey(seed, "sensors.camera");
+    const float* normals = normal_table.data();
+    core::ParallelFor(static_cast<size_t>(h), 16, threads, [&](size_t row_begin, size_t row_end) {
+      for (size_t v = row_begin; v < row_end; ++v) {
+        core::Rng rng = core::Rng::Stream(key, frame_index * static_cast<std::uint64_t>(h) + v);
+        for (size_t i = v * w; i < (v + 1) * w; ++i) {
+          const Tap& t = taps[i];
+          frame.depth_m[i] = depth[t.nearest];
+          frame.ids[i] = ids[t.nearest];
+          const std::uint64_t bits = sigma > 0.0 ? rng.NextU64() : 0;
+          for (int c = 0; c < 3; ++c) {
+            const double z = sigma > 0.0 ? normals[(bits >> (16 * c)) & 0xffff] : 0.0;
+            // Rounded half away from zero as std::lround, without its library call.
+            const double level = std::clamp(gain * clean(t, c) + sigma * z, 0.0, 255.0);
+            frame.rgb.data[3 * i + c] = static_cast<std::uint8_t>(level + 0.5);
+          }
+        }
+      }
+    });
   }
 
   // A frame pose's view and the perspective projection of the render target.
@@ -697,9 +801,17 @@ CameraRenderer::CameraRenderer(const scenes::Grove& grove, const CameraOptions& 
   m.threads = core::ResolveThreads(options.render_threads);
   m.normal_table = NormalQuantiles(1 << 16);
   if (m.g.glGetString(GL_VERSION) == nullptr) throw core::RuntimeError("camera: glGetString returned NULL (is libGL linked before OSMesa?)");
-  m.scene_program = m.Link(kSceneVertex, kSceneFragment);
+  for (int pushbroom = 0; pushbroom < 2; ++pushbroom) {
+    for (int shading = 0; shading < 3; ++shading) {
+      const std::string defines = std::string(pushbroom ? "#define PUSHBROOM\n" : "") +
+                                  (shading == Impl::kAlphaTested ? "#define ALPHA_TEST\n" : "") +
+                                  (shading != Impl::kSolid ? "#define TEXTURED\n" : "");
+      m.scene_programs[pushbroom][shading] = m.Link(kSceneVertex, kSceneFragment, defines.c_str());
+    }
+  }
   m.shadow_program = m.Link(kShadowVertex, kShadowFragment);
-  m.raw_program = m.Link(kShadowVertex, kRawFragment);
+  m.raw_programs[0] = m.Link(kShadowVertex, kRawFragment);
+  m.raw_programs[1] = m.Link(kShadowVertex, kRawFragment, "#define ALPHA_TEST\n");
   m.leaf_texture = m.Texture(grove.leaf_atlas, GL_CLAMP_TO_EDGE, true);
   m.ground_texture = m.Texture(grove.ground_texture, GL_REPEAT, true);
   m.occluders = grove.occluders;
@@ -742,66 +854,15 @@ CameraFrame CameraRenderer::Render(const core::Rigid3d& world_from_camera, std::
   }
   m.Draw(m.FrameProjection(), world_from_camera.Inverse().ToMatrix(), m.frame_target, time_s);
   m.ReadBack(m.frame_target, true);
-  const auto source = [&](size_t index4) -> float { return blur ? blurred[index4] : m.color[index4]; };
-
   CameraFrame frame;
   frame.rgb = core::Image::Make(w, h, 3);
-  frame.depth_m.assign(static_cast<size_t>(w) * h, 0.0f);
-  frame.ids.assign(static_cast<size_t>(w) * h, 0);
-  // Clean linear colour per delivered pixel: the render itself, or through the lens remap
-  // (colour bilinear; depth and id from the sample nearest the pixel's ray, never blended).
-  std::vector<float>& clean = m.clean;  // reused: a fresh 3.7 MB buffer a frame costs page faults
-  clean.resize(static_cast<size_t>(w) * h * 3);
-  core::ParallelFor(static_cast<size_t>(h), 16, m.threads, [&](size_t row_begin, size_t row_end) {
-    for (size_t v = row_begin; v < row_end; ++v) {
-      for (int u = 0; u < w; ++u) {
-        const size_t i = v * w + u;
-        if (m.remap.empty()) {
-          for (int c = 0; c < 3; ++c) clean[3 * i + c] = source(4 * i + c);
-          frame.depth_m[i] = m.depth[i];
-          frame.ids[i] = m.ids[i];
-          continue;
-        }
-        const float x = m.remap[2 * i], y = m.remap[2 * i + 1];
-        const int nx = std::clamp(static_cast<int>(std::lround(x)), 0, m.rw - 1);
-        const int ny = std::clamp(static_cast<int>(std::lround(y)), 0, m.rh - 1);
-        frame.depth_m[i] = m.depth[static_cast<size_t>(ny) * m.rw + nx];
-        frame.ids[i] = m.ids[static_cast<size_t>(ny) * m.rw + nx];
-        const int x0 = std::clamp(static_cast<int>(std::floor(x)), 0, m.rw - 2);
-        const int y0 = std::clamp(static_cast<int>(std::floor(y)), 0, m.rh - 2);
-        const float fx = std::clamp(x - x0, 0.0f, 1.0f), fy = std::clamp(y - y0, 0.0f, 1.0f);
-        const size_t a = 4 * (static_cast<size_t>(y0) * m.rw + x0), b = a + 4 * m.rw;
-        for (int c = 0; c < 3; ++c) {
-          clean[3 * i + c] = (source(a + c) * (1 - fx) + source(a + 4 + c) * fx) * (1 - fy) +
-                             (source(b + c) * (1 - fx) + source(b + 4 + c) * fx) * fy;
-        }
-      }
-    }
-  });
-  double gain = m.options.exposure_gain;
-  if (m.options.auto_exposure) {
-    double mean = 0.0;
-    for (float v : clean) mean += v;
-    mean /= static_cast<double>(clean.size());
-    gain *= std::clamp(m.options.target_mean_level / std::max(mean, 1.0), 0.25, 4.0);
+  frame.depth_m.resize(static_cast<size_t>(w) * h);
+  frame.ids.resize(frame.depth_m.size());
+  if (blur) {
+    m.Deliver(blurred.data(), seed, frame_index, frame);
+  } else {
+    m.Deliver(m.color.data(), seed, frame_index, frame);
   }
-  // Grey-level noise, one random stream per image row so any thread count gives the same bytes.
-  const double sigma = m.options.image_noise_sigma;
-  const std::uint64_t key = core::Rng::StreamKey(seed, "sensors.camera");
-  const float* normals = m.normal_table.data();
-  core::ParallelFor(static_cast<size_t>(h), 16, m.threads, [&](size_t row_begin, size_t row_end) {
-    for (size_t v = row_begin; v < row_end; ++v) {
-      core::Rng rng = core::Rng::Stream(key, frame_index * static_cast<std::uint64_t>(h) + v);
-      for (size_t i = v * w; i < (v + 1) * w; ++i) {
-        const std::uint64_t bits = sigma > 0.0 ? rng.NextU64() : 0;
-        for (int c = 0; c < 3; ++c) {
-          const double z = sigma > 0.0 ? normals[(bits >> (16 * c)) & 0xffff] : 0.0;
-          const double noisy = gain * clean[3 * i + c] + sigma * z;
-          frame.rgb.data[3 * i + c] = static_cast<std::uint8_t>(std::clamp(std::lround(noisy), 0L, 255L));
-        }
-      }
-    }
-  });
   return frame;
 }
 
@@ -859,7 +920,7 @@ CameraFrame CameraRenderer::RenderPanorama(const core::PanoramaView& view) {
   return frame;
 }
 
-size_t CameraRenderer::RenderRaw(const core::Rigid3d& world_from_camera) {
+size_t CameraRenderer::RenderRaw(const core::Rigid3d& world_from_camera, bool alpha_test) {
   Impl& m = *impl_;
   const Eigen::Matrix4f vp = ToFloat(m.FrameProjection() * world_from_camera.Inverse().ToMatrix());
   m.g.glBindFramebuffer(GL_FRAMEBUFFER, m.frame_target.fbo);
@@ -868,11 +929,19 @@ size_t CameraRenderer::RenderRaw(const core::Rigid3d& world_from_camera) {
   m.g.glClearBufferfv(GL_COLOR, 0, kSky);
   m.g.glClearBufferfv(GL_DEPTH, 0, &one);
   m.g.glEnable(GL_DEPTH_TEST);
-  m.g.glUseProgram(m.raw_program);
-  m.g.glUniformMatrix4fv(m.g.glGetUniformLocation(m.raw_program, "u_light_view_proj"), 1, GL_FALSE, vp.data());
+  for (GLuint program : m.raw_programs) {
+    m.g.glUseProgram(program);
+    m.g.glUniformMatrix4fv(m.g.glGetUniformLocation(program, "u_light_view_proj"), 1, GL_FALSE, vp.data());
+    m.g.glUniform1i(m.g.glGetUniformLocation(program, "u_texture"), 0);
+  }
+  m.g.glActiveTexture(GL_TEXTURE0);
+  m.g.glBindTexture(GL_TEXTURE_2D, m.leaf_texture);
+  GLuint program = 0;
   m.triangles_drawn = 0;
   for (const DrawPart& p : m.parts) {
     if (p.views == DrawPart::kPushbroomOnly || !Impl::Visible(vp, p)) continue;
+    const GLuint wanted = m.raw_programs[alpha_test && p.material == scenes::Material::kLeaf];
+    if (wanted != program) m.g.glUseProgram(program = wanted);
     m.DrawChunk(p);
     m.triangles_drawn += p.indices / 3;
   }

@@ -71,8 +71,9 @@ class CameraRenderer {
   CameraFrame RenderPanorama(const core::PanoramaView& view);
 
   // The same visible geometry drawn with a trivial shader and only the colour read back: the raw
-  // cost the renderer is measured against. Returns the number of triangles drawn.
-  size_t RenderRaw(const core::Rigid3d& world_from_camera);
+  // cost the renderer is measured against. With `alpha_test`, the leaves' alpha test too, the
+  // least that draws their visible shape. Returns the number of triangles drawn.
+  size_t RenderRaw(const core::Rigid3d& world_from_camera, bool alpha_test = false);
 
   const core::CameraModel& model() const;
   size_t last_triangles_drawn() const;  // after frustum culling, in the last Render or RenderRaw
