@@ -23,17 +23,24 @@ CameraRecorder::CameraRecorder(std::filesystem::path run_dir, const core::Camera
   reported_poses_ = "# world_from_camera as the robot reports it: t tx ty tz qx qy qz qw\n";
 }
 
-void CameraRecorder::Add(int index, double t_s, const CameraFrame& frame, const core::Rigid3d& true_pose,
-                         const core::Rigid3d& reported_pose) {
-  const std::string name = FrameName(index);
-  core::WriteFileAtomic(dir_ / "camera" / name, core::EncodePng(frame.rgb));
-  core::WriteFileAtomic(dir_ / "truth/depth" / name, core::EncodePng(DepthToMillimetres(frame.depth_m, model_.width, model_.height)));
-  core::WriteFileAtomic(dir_ / "truth/ids" / name, core::EncodePng(IdsToRgba(frame.ids, model_.width, model_.height)));
-  true_poses_ += core::TumLine(t_s, true_pose);
-  reported_poses_ += core::TumLine(t_s, reported_pose);
+CameraRecorder::~CameraRecorder() {
+  if (writing_.valid()) writing_.wait();
 }
 
-void CameraRecorder::Finish() const {
+void CameraRecorder::Add(int index, double t_s, CameraFrame frame, const core::Rigid3d& true_pose,
+                         const core::Rigid3d& reported_pose) {
+  if (writing_.valid()) writing_.get();  // one frame in flight: rethrows its error
+  true_poses_ += core::TumLine(t_s, true_pose);
+  reported_poses_ += core::TumLine(t_s, reported_pose);
+  writing_ = std::async(std::launch::async, [this, name = FrameName(index), frame = std::move(frame)] {
+    core::WriteFileAtomic(dir_ / "camera" / name, core::EncodePng(frame.rgb));
+    core::WriteFileAtomic(dir_ / "truth/depth" / name, core::EncodePng(DepthToMillimetres(frame.depth_m, model_.width, model_.height)));
+    core::WriteFileAtomic(dir_ / "truth/ids" / name, core::EncodePng(IdsToRgba(frame.ids, model_.width, model_.height)));
+  });
+}
+
+void CameraRecorder::Finish() {
+  if (writing_.valid()) writing_.get();
   core::WriteFileAtomic(dir_ / "camera/intrinsics.yaml", core::IntrinsicsYaml(model_));
   core::WriteFileAtomic(dir_ / "camera/poses.tum", reported_poses_);
   core::WriteFileAtomic(dir_ / "truth/camera_poses.tum", true_poses_);

@@ -67,12 +67,12 @@ int RecordCamera(const sensors::CameraOptions& camera, const scenes::Grove& grov
     }
     const core::Rigid3d truth = pose_at(t);
     if (progress) progress("camera frames", static_cast<int>(i), static_cast<int>(times.size()));
-    const sensors::CameraFrame frame = renderer.Render(truth, seed, i, exposure, t);
-    recorder.Add(static_cast<int>(i), t, frame, truth, reported ? reported->Report(truth, i) : truth);
-    true_poses.push_back(truth);
+    sensors::CameraFrame frame = renderer.Render(truth, seed, i, exposure, t);
     for (size_t p = 0; panorama && p < frame.ids.size(); p += 7) {
       if (core::IsCanopyId(frame.ids[p])) canopy_depths.push_back(frame.depth_m[p]);
     }
+    recorder.Add(static_cast<int>(i), t, std::move(frame), truth, reported ? reported->Report(truth, i) : truth);
+    true_poses.push_back(truth);
     for (const scenes::OccluderTruth& o : grove.occluders) {
       std::string line = core::TumLine(t, scenes::OccluderPose(o, t));
       std::replace(line.begin(), line.end(), ' ', ',');

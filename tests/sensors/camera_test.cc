@@ -7,11 +7,13 @@
 
 #include <array>
 #include <cmath>
+#include <fstream>
 
 #include "core/ids.h"
 #include "sensors/camera_recorder.h"
 #include "sensors/occluder_caster.h"
 #include "sensors/ray_geometry.h"
+#include "support/test_support.h"
 
 namespace grove::sensors {
 namespace {
@@ -421,6 +423,52 @@ TEST(CameraTest, DepthAndIdImagesRoundTripThroughTheirPngs) {
   const core::Image rgba = IdsToRgba(ids, 2, 2);
   for (int i = 0; i < 4; ++i) EXPECT_EQ(IdFromRgba(&rgba.data[4 * i]), ids[i]);
   EXPECT_EQ(rgba.data[4], kLeafId & 0xff);  // R is the low byte
+}
+
+// A 2 × 2 frame whose pixels are `level`.
+CameraFrame FlatFrame(std::uint8_t level) {
+  CameraFrame f;
+  f.rgb = core::Image::Make(2, 2, 3);
+  std::fill(f.rgb.data.begin(), f.rgb.data.end(), level);
+  f.depth_m.assign(4, 1.0f);
+  f.ids.assign(4, kLeafId);
+  return f;
+}
+
+core::CameraModel TinyModel() {
+  core::CameraModel m = core::CameraModel::DissertationTable7_1();
+  m.width = 2, m.height = 2, m.cx = 1, m.cy = 1;
+  return m;
+}
+
+TEST(CameraRecorderTest, EveryFrameIsWrittenWhenFinishReturns) {
+  testing::ScratchDir dir;
+  CameraRecorder recorder(dir.path(), TinyModel());
+  for (int k = 0; k < 5; ++k) recorder.Add(k, 0.1 * k, FlatFrame(static_cast<std::uint8_t>(10 * k)), {}, {});
+  recorder.Finish();
+  for (int k = 0; k < 5; ++k) {
+    const std::string name = "00000" + std::to_string(k) + ".png";
+    const core::Image rgb = core::ReadPng(dir.path() / "camera" / name);
+    EXPECT_EQ(rgb.data, FlatFrame(static_cast<std::uint8_t>(10 * k)).rgb.data) << name;
+    EXPECT_TRUE(std::filesystem::exists(dir.path() / "truth/depth" / name));
+    EXPECT_TRUE(std::filesystem::exists(dir.path() / "truth/ids" / name));
+  }
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "camera/intrinsics.yaml"));
+}
+
+TEST(CameraRecorderTest, AFrameThatCannotBeWrittenFailsTheRecordingWithItsPath) {
+  testing::ScratchDir dir;
+  std::ofstream(dir.path() / "camera") << "a file where the folder should be";
+  CameraRecorder recorder(dir.path(), TinyModel());
+  recorder.Add(0, 0.0, FlatFrame(1), {}, {});  // written after the call returns
+  try {
+    recorder.Add(1, 0.1, FlatFrame(2), {}, {});
+    recorder.Finish();
+    FAIL() << "expected an error";
+  } catch (const core::RuntimeError& e) {
+    EXPECT_EQ(std::string(e.what()), (dir.path() / "camera/000000.png").string() + ": cannot create: Not a directory");
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "camera/poses.tum"));
 }
 
 }  // namespace
