@@ -80,30 +80,32 @@ void WriteMetrics(const MetricsSections& sections, const std::filesystem::path& 
     for (const auto& [name, n] : *sections.interest_points) events[name] = n;
     root["interest_points"] = events;
   }
-  if (sections.volumetry) {
-    const VolumetryScore& v = *sections.volumetry;
-    nlohmann::ordered_json m;
-    if (!v.has_truth) {  // a real log: what was measured, nothing scored
-      m["canopies"] = v.canopies;
-      std::vector<double> heights, widths;
-      std::map<std::string, double> total;
-      for (const CanopyRow& r : v.rows) {
-        heights.push_back(r.height_m), widths.push_back(r.width_m);
-        for (const auto& [method, x] : r.volume_m3) total[method] += x;
-      }
-      const auto spread = [](std::vector<double> x) {
-        std::sort(x.begin(), x.end());
-        return nlohmann::ordered_json{{"min", x.front()}, {"median", x[x.size() / 2]}, {"max", x.back()}};
-      };
-      if (!heights.empty()) {
-        m["height_m"] = spread(heights);
-        m["width_m"] = spread(widths);
-      }
-      nlohmann::ordered_json volumes = nlohmann::ordered_json::object();
-      for (const auto& [method, x] : total) volumes[method] = x;
-      m["total_volume_m3"] = volumes;
-      root["volumetry"] = m;
+  // What was measured, real log or simulated: the canopies' height and width as {min, median,
+  // max} and each method's total volume.
+  const auto measured = [](const VolumetryScore& v, nlohmann::ordered_json& m) {
+    std::vector<double> heights, widths;
+    std::map<std::string, double> total;
+    for (const CanopyRow& r : v.rows) {
+      heights.push_back(r.height_m), widths.push_back(r.width_m);
+      for (const auto& [method, x] : r.volume_m3) total[method] += x;
     }
+    const auto spread = [](std::vector<double> x) {
+      std::sort(x.begin(), x.end());
+      return nlohmann::ordered_json{{"min", x.front()}, {"median", x[x.size() / 2]}, {"max", x.back()}};
+    };
+    if (!heights.empty()) {
+      m["height_m"] = spread(heights);
+      m["width_m"] = spread(widths);
+    }
+    nlohmann::ordered_json volumes = nlohmann::ordered_json::object();
+    for (const auto& [method, x] : total) volumes[method] = x;
+    m["total_volume_m3"] = volumes;
+  };
+  if (sections.volumetry && !sections.volumetry->has_truth) {  // a real log: nothing scored
+    nlohmann::ordered_json m;
+    m["canopies"] = sections.volumetry->canopies;
+    measured(*sections.volumetry, m);
+    root["volumetry"] = m;
   }
   if (sections.volumetry) {  // the cloud's own geometry, real log or simulated
     const CloudChecks& c = sections.volumetry->cloud;
@@ -139,6 +141,7 @@ void WriteMetrics(const MetricsSections& sections, const std::filesystem::path& 
     m["trees_split"] = v.trees_split;
     m["canopies_scored"] = v.scored;
     m["path_ate_m"] = {{"raw", v.path_ate_raw_m}, {"spline", v.path_ate_spline_m}};
+    measured(v, m);
     root["volumetry"] = m;
   }
   if (sections.tracking) {

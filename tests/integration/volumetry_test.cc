@@ -3,10 +3,14 @@
 // layers opened by GDAL.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "core/file_io.h"
 #include "eval/metrics_json.h"
@@ -69,7 +73,25 @@ TEST(VolumetryTest, BothSidesOfARowGiveEachCanopysVolumeAndHeight) {
   for (const char* p : {"property int scan", "property int beam", "property double t_s", "property int canopy"}) {
     EXPECT_NE(ply.find(p), std::string::npos) << p;
   }
-  EXPECT_EQ(core::ReadFile(dir.path() / "run/volumetry/canopies.csv").rfind("canopy,row,tree,trees_held,delaunay_m3,", 0), 0u);
+  const std::string table = core::ReadFile(dir.path() / "run/volumetry/canopies.csv");
+  EXPECT_EQ(table.rfind("canopy,row,tree,trees_held,delaunay_m3,convex_hull_m3,alpha_shape_m3,height_m,", 0), 0u);
+  // What was measured, summed and spread as on a real log, agrees with the table (4 decimals).
+  std::istringstream rows(table.substr(table.find('\n') + 1));
+  std::vector<double> heights;
+  double hull_total = 0.0;
+  for (std::string line; std::getline(rows, line);) {
+    std::vector<double> cells;
+    std::istringstream cell(line);
+    for (std::string c; std::getline(cell, c, ',');) cells.push_back(std::stod(c));
+    ASSERT_EQ(cells.size(), 12u) << line;
+    hull_total += cells[5];
+    heights.push_back(cells[7]);
+  }
+  ASSERT_EQ(heights.size(), 2u);
+  EXPECT_NEAR(m.at("volumetry.total_volume_m3.convex_hull"), hull_total, 1e-4);
+  EXPECT_NEAR(m.at("volumetry.height_m.min"), std::min(heights[0], heights[1]), 1e-4);
+  EXPECT_NEAR(m.at("volumetry.height_m.max"), std::max(heights[0], heights[1]), 1e-4);
+  EXPECT_GT(m.at("volumetry.width_m.median"), 1.5);  // crowns 1.1–1.4 m in radius
   const std::string ogr = Shell("ogrinfo -ro -al -so '" + (dir.path() / "run/volumetry/canopies.geojson").string() + "'");
   EXPECT_NE(ogr.find("Geometry: Point"), std::string::npos) << ogr;
   EXPECT_NE(ogr.find("Feature Count: 2"), std::string::npos) << ogr;
