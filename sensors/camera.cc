@@ -23,11 +23,6 @@ constexpr std::array<std::string_view, 3> kPresets = {"dissertation_table_8_1", 
 constexpr float kSky[4] = {0.62f, 0.76f, 0.92f, 1.0f};
 constexpr float kAmbient = 0.35f;
 
-// The scene's shaders, compiled for each way a surface is shaded (ALPHA_TEST and TEXTURED for
-// leaves, TEXTURED for the ground, neither for solid colours), so that no fragment branches on
-// its material; and each again with PUSHBROOM defined for the pushbroom panorama. Everything per
-// vertex that can be folded into a uniform is (llvmpipe shades vertices on one thread), and the
-// fragment's depth along the view axis comes from gl_FragCoord instead of a varying.
 // Every fragment shader's first lines: a leaf's alpha test.
 constexpr const char* kFragmentLibrary = R"(
 // The nearest texel of level 0, exactly as the LADAR tests it.
@@ -38,6 +33,11 @@ bool Transparent(sampler2D t, vec2 uv) {
 }
 )";
 
+// The scene's shaders, compiled for each way a surface is shaded (ALPHA_TEST and TEXTURED for
+// leaves, TEXTURED for the ground, neither for solid colours), so that no fragment branches on
+// its material; and each again with PUSHBROOM defined for the pushbroom panorama. Everything per
+// vertex that can be folded into a uniform is (llvmpipe shades vertices on one thread), and the
+// fragment's depth along the view axis comes from gl_FragCoord instead of a varying.
 constexpr const char* kSceneVertex = R"(
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
