@@ -1,9 +1,9 @@
 // Camera frames/s (RGB + depth + ids, distorted and noisy) at 640×480 (Table 8-1) and 320×240
 // (Table 7-1) on a view of ≥ 200k triangles, against the raw cost of drawing and reading back
 // the same visible geometry with a trivial shader (with and without the leaves' alpha test),
-// measured in the same run. llvmpipe reads its
-// thread count once per process, so the thread count is a flag, and the two-process figure
-// spawns two 1-thread copies of this program:
+// measured in the same run; and a recording's rate, frames rendered and written, against
+// rendering alone. llvmpipe reads its thread count once per process, so the thread count is a
+// flag, and the two-process figure spawns two 1-thread copies of this program:
 //   camera_bench --lp_threads=1 | --lp_threads=2 | --two_processes
 #include <benchmark/benchmark.h>
 #include <spawn.h>
@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <numbers>
@@ -21,6 +22,7 @@
 
 #include "scenes/grove.h"
 #include "sensors/camera.h"
+#include "sensors/camera_recorder.h"
 
 extern char** environ;
 
@@ -96,6 +98,43 @@ void BM_Frame(benchmark::State& state) {
 }
 
 BENCHMARK(BM_Frame)->Arg(640)->Arg(320)->UseManualTime()->Unit(benchmark::kMillisecond)->MinTime(3.0);
+
+// A recording's rate: frames rendered and their three PNGs written to a scratch run folder
+// (CameraRecorder encodes each beside the next render), against rendering alone in the same run.
+void BM_Recording(benchmark::State& state) {
+  const int width = static_cast<int>(state.range(0));
+  constexpr int kFrames = 8;
+  CameraRenderer& r = RendererFor(width);
+  r.Render(View(), 1, 0);
+  char pattern[] = "/tmp/camera_bench.XXXXXX";
+  const char* made = ::mkdtemp(pattern);
+  if (!made) {
+    state.SkipWithError("cannot make a scratch folder");
+    return;
+  }
+  const std::filesystem::path dir = made;
+  double record_s = 0, render_s = 0;
+  std::uint64_t index = 0;
+  for (auto _ : state) {
+    const auto t0 = Clock::now();
+    CameraRecorder recorder(dir, r.model());
+    for (int k = 0; k < kFrames; ++k) recorder.Add(k, k, r.Render(View(), 1, ++index), View(), View());
+    recorder.Finish();
+    const auto t1 = Clock::now();
+    for (int k = 0; k < kFrames; ++k) benchmark::DoNotOptimize(r.Render(View(), 1, ++index));
+    const auto t2 = Clock::now();
+    record_s += std::chrono::duration<double>(t1 - t0).count();
+    render_s += std::chrono::duration<double>(t2 - t1).count();
+    state.SetIterationTime(std::chrono::duration<double>(t1 - t0).count());
+  }
+  std::filesystem::remove_all(dir);
+  const double frames = static_cast<double>(state.iterations()) * kFrames;
+  state.counters["recording_fps"] = frames / record_s;
+  state.counters["render_fps"] = frames / render_s;
+  state.counters["vs_render"] = render_s / record_s;
+}
+
+BENCHMARK(BM_Recording)->Arg(640)->Arg(320)->UseManualTime()->Unit(benchmark::kMillisecond)->MinTime(3.0);
 
 // A child of --two_processes: renders `frames` frames and prints its wall time.
 int RunChild(int width, int frames) {
