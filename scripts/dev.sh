@@ -56,7 +56,11 @@ case "$mode" in
       "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -gline-tables-only" "-DCMAKE_C_FLAGS_RELEASE=-O1 -gline-tables-only" \
       -DGROVE_WERROR="$werror" -DGROVE_SANITIZE=ON -DGROVE_BUILD_TESTS=ON -DGROVE_BUILD_BENCHMARKS=OFF >/dev/null
     cmake --build "$dir" -j "$jobs"
-    ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS="suppressions=$PWD/scripts/lsan.supp:print_suppressions=0" \
+    # intercept_tls_get_addr=0: compiler-rt up to LLVM 16 takes a malloc'd dynamic-TLS block that
+    # happens to start 16 bytes past a page boundary for glibc 2.19's header, reads a bogus range
+    # from it and its leak tracer dies with signal 11 at exit (google/sanitizers#1322); static TLS,
+    # where the libraries linked at start-up keep theirs, is still scanned for roots.
+    ASAN_OPTIONS=detect_leaks=1:intercept_tls_get_addr=0 LSAN_OPTIONS="suppressions=$PWD/scripts/lsan.supp:print_suppressions=0" \
       UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
       ctest --test-dir "$dir" --output-on-failure -j "$jobs" "${trim[@]}"
     ;;

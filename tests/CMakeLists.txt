@@ -1,20 +1,15 @@
 include(GoogleTest)
 
-# grove_test(NAME SOURCES... LIBS libs... [NO_LEAK_CHECK])
-# NO_LEAK_CHECK: under GROVE_SANITIZE, AddressSanitizer and UBSan without LeakSanitizer.
+# grove_test(NAME SOURCES... LIBS libs...)
 function(grove_test name)
-  cmake_parse_arguments(ARG "NO_LEAK_CHECK" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES} support/test_support.cc)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     GROVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     GROVE_BINARY="$<TARGET_FILE:grove>")
-  set(environment "")
-  if(GROVE_SANITIZE AND ARG_NO_LEAK_CHECK)
-    set(environment "ASAN_OPTIONS=detect_leaks=0")
-  endif()
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT "${environment}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
 grove_test(core_test
@@ -32,11 +27,7 @@ grove_test(sim_test
   LIBS grove_sim mujoco::mujoco)
 grove_test(algos_test
   SOURCES algos/active_mesh_test.cc algos/detection_test.cc algos/interest_points_test.cc algos/matching_test.cc algos/mosaic_test.cc algos/recon_test.cc algos/surface_grid_test.cc algos/volumetry_test.cc
-  LIBS grove_algos grove_eval
-  # LeakSanitizer's tracer crashes (signal 11) walking this binary's thread-local storage at exit
-  # (clang 14, glibc 2.36; every run since 8117900), and without TLS roots (use_tls=0) it takes
-  # OpenCV's thread-local caches for leaks: this suite runs under ASan + UBSan, leaks unchecked.
-  NO_LEAK_CHECK)
+  LIBS grove_algos grove_eval)
 grove_test(importers_test
   SOURCES importers/importers_test.cc
   LIBS grove_importers)
