@@ -85,7 +85,7 @@ std::vector<std::uint8_t> EncodePng(const Image& image) {
   png_set_IHDR(png, info, image.width, image.height, image.bit_depth, color_type, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   // Fast, for frames written at camera rate: one filter (each byte less its left neighbour) and
-  // run-length matches, measured here 2.3× faster than level 2 with adaptive filters and 9 %
+  // run-length matches, measured here 2.5× faster than level 2 with adaptive filters and 9 %
   // smaller on the camera's frames, depth and ids.
   png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
   png_set_compression_strategy(png, Z_RLE);
