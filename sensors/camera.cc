@@ -385,6 +385,8 @@ struct CameraRenderer::Impl {
       UploadPart(grove, part, part.mesh, DrawPart::kNotPushbroom);
       UploadPart(grove, part, Tessellate(part.mesh, kPushbroomGroundCell_m), DrawPart::kPushbroomOnly);
     }
+    // Grouped by pose owner, then material: Draw rebinds programs, textures and model uniforms
+    // only where these change.
     std::stable_sort(parts.begin(), parts.end(), [](const DrawPart& a, const DrawPart& b) {
       return std::pair(a.occluder, a.material) < std::pair(b.occluder, b.material);
     });

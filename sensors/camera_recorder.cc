@@ -29,7 +29,7 @@ CameraRecorder::~CameraRecorder() {
 
 void CameraRecorder::Add(int index, double t_s, CameraFrame frame, const core::Rigid3d& true_pose,
                          const core::Rigid3d& reported_pose) {
-  if (writing_.valid()) writing_.get();  // one frame in flight: rethrows its error
+  WaitForWriting();  // one frame in flight
   true_poses_ += core::TumLine(t_s, true_pose);
   reported_poses_ += core::TumLine(t_s, reported_pose);
   writing_ = std::async(std::launch::async, [this, name = FrameName(index), frame = std::move(frame)] {
@@ -39,8 +39,12 @@ void CameraRecorder::Add(int index, double t_s, CameraFrame frame, const core::R
   });
 }
 
-void CameraRecorder::Finish() {
+void CameraRecorder::WaitForWriting() {
   if (writing_.valid()) writing_.get();
+}
+
+void CameraRecorder::Finish() {
+  WaitForWriting();
   core::WriteFileAtomic(dir_ / "camera/intrinsics.yaml", core::IntrinsicsYaml(model_));
   core::WriteFileAtomic(dir_ / "camera/poses.tum", reported_poses_);
   core::WriteFileAtomic(dir_ / "truth/camera_poses.tum", true_poses_);
