@@ -1,6 +1,7 @@
 add_library(grove_algos
   detection/enhancement.cc
   detection/fruit_detection.cc
+  features/guided_matching.cc
   features/matching.cc
   mosaic/crop_edge.cc
   mosaic/opencv_stitcher.cc

@@ -22,6 +22,7 @@
 #include "core/recording.h"
 #include "eval/camera_truth.h"
 #include "eval/detection_score.h"
+#include "eval/match_score.h"
 #include "eval/metrics_json.h"
 #include "eval/mosaic_score.h"
 #include "eval/recon_score.h"
@@ -42,30 +43,48 @@ struct CameraSide {
 };
 
 struct ReconStage {
-  std::map<std::string, eval::ReconScore> scores;
+  std::map<std::string, eval::ReconScore> scores, control;  // control: on the truth matches
+  std::map<std::string, eval::MatchScore> matches;          // each front end scored on its own
   std::map<std::string, int> events;
 };
+
+// Pixels on a grid, each matched by the true geometry instead of a front end.
+algos::PairMatcher TruthMatcher(const core::CameraModel& camera, int step, eval::CameraTruth& truth) {
+  std::vector<Eigen::Vector2d> grid;
+  for (int v = step / 2; v < camera.height; v += step) {
+    for (int u = step / 2; u < camera.width; u += step) grid.emplace_back(u, v);
+  }
+  return [&truth, grid](int k, const core::Image&, const core::Image&) { return eval::TrueMatches(truth, k, grid); };
+}
 
 ReconStage Reconstruct(const Scenario& scenario, const fs::path& run_dir, CameraSide& camera) {
   const algos::ReconstructOptions& options = scenario.pipeline.reconstruct;
   const core::CameraRecording& recording = camera.recording;
   eval::CameraTruth& truth = camera.truth;
-  algos::PairMatcher matcher;
-  if (options.features == "truth") {
-    // Pixels on a grid, each matched by the true geometry instead of a tracker.
-    std::vector<Eigen::Vector2d> grid;
-    const int step = options.truth_grid_px;
-    for (int v = step / 2; v < recording.intrinsics.height; v += step) {
-      for (int u = step / 2; u < recording.intrinsics.width; u += step) grid.emplace_back(u, v);
-    }
-    matcher = [&truth, grid](int k, const core::Image&, const core::Image&) { return eval::TrueMatches(truth, k, grid); };
-  }
+  const algos::PairMatcher truth_matcher = TruthMatcher(recording.intrinsics, options.truth_grid_px, truth);
   ReconStage stage;
-  const auto results = algos::ReconstructPairs(recording, options, scenario.seed, matcher, &stage.events);
-  stage.scores = eval::ScoreReconstruction(results, truth);
+  const algos::Reconstruction r =
+      algos::ReconstructPairs(recording, options, scenario.seed, options.features == "truth" ? truth_matcher : algos::PairMatcher{});
+  stage.events = r.interest_point_events;
+  stage.scores = eval::ScoreReconstruction(r.methods, truth);
+  for (const auto& [name, pairs] : r.front_ends) {
+    if (name == "truth") continue;  // exact by construction
+    std::vector<eval::PairMatchesToScore> scored;
+    for (const algos::FrontEndPair& p : pairs) scored.push_back({p.frame, p.corners, p.matches});
+    eval::MatchScore& m = stage.matches[name] = eval::ScoreMatches(scored, truth, options.truth_grid_px);
+    for (const algos::FrontEndPair& p : pairs) {
+      for (const auto& [cause, n] : p.rejects) m.rejects[cause] += n;
+    }
+  }
+  if (options.truth_control) {
+    algos::ReconstructOptions control = options;
+    control.features = "truth";
+    control.manage_points = false;
+    stage.control = eval::ScoreReconstruction(algos::ReconstructPairs(recording, control, scenario.seed, truth_matcher).methods, truth);
+  }
   fs::create_directories(run_dir / "recon");
   eval::WriteReconVertices(stage.scores, run_dir / "recon/vertices.csv");
-  for (const auto& [method, result] : results) {
+  for (const auto& [method, result] : r.methods) {
     if (result.surface.nu == 0) continue;
     std::vector<Eigen::Vector3d> vertices;
     const auto triangles = algos::GridTriangles(result.surface, &vertices);
@@ -336,12 +355,18 @@ std::string RunPipeline(const Scenario& scenario, const fs::path& run_dir) {
   if (p.reconstruct.enabled && camera) {
     recon = Reconstruct(scenario, run_dir, *camera);
     sections.recon = &recon->scores;
+    if (!recon->control.empty()) sections.recon_control = &recon->control;
+    if (!recon->matches.empty()) sections.recon_matches = &recon->matches;
     sections.interest_points = &recon->events;
     const auto& s = recon->scores;
-    std::snprintf(text, sizeof(text), "; recon (%s) median error plucker %.4f m, 8-point %.4f m over %d / %d vertices",
-                  scenario.pipeline.reconstruct.features.c_str(), s.at("plucker").median_error_m,
-                  s.at("eight_point_ransac").median_error_m, s.at("plucker").points, s.at("eight_point_ransac").points);
-    summary += text;
+    const auto mm = [](const std::optional<double>& e) {
+      char v[32];
+      std::snprintf(v, sizeof(v), "%.2f mm", e ? *e * 1000.0 : 0.0);
+      return e ? std::string(v) : std::string("n/a");
+    };
+    const eval::ReconScore &pl = s.at("plucker"), &ep = s.at("eight_point_ransac");
+    summary += "; recon median error plucker (" + pl.matches + ") " + mm(pl.median_error_m) + " over " + std::to_string(pl.points) +
+               " vertices, 8-point RANSAC (" + ep.matches + ") " + mm(ep.median_error_m) + " over " + std::to_string(ep.points);
   }
   std::optional<eval::VolumetryScore> volumetry;
   if (scenario.pipeline.volumetry.enabled && fs::exists(run_dir / "ladar/scans.csv") &&

@@ -30,11 +30,29 @@ struct TableSpec {
 
 const std::vector<TableSpec>& HeadlineTables() {
   static const std::vector<TableSpec> tables = {
-      {"3-D reconstruction",
+      {"3-D reconstruction (error against the truth; share > 1 in: the outliers)",
        {{"median error (m)", "recon.*.median_error_m"},
-        {"RMS error (m)", "recon.*.rms_error_m"},
-        {"reconstructed", "recon.*.reconstructed_fraction"},
-        {"reprojection RMS (px)", "recon.*.reprojection_rms_px"}},
+        {"p95 error (m)", "recon.*.p95_error_m"},
+        {"share > 1 in", "recon.*.outlier_share"},
+        {"n", "recon.*.points"},
+        {"RMS, best 95 % (m)", "recon.*.trimmed_rms_error_m"},
+        {"reprojection, 2nd view, median (px)", "recon.*.reprojection_second_median_px"},
+        {"matches", "recon.*.matches"}},
+       ""},
+      {"3-D reconstruction, truth-correspondence control (the same methods on exact matches)",
+       {{"median error (m)", "recon_control.*.median_error_m"},
+        {"p95 error (m)", "recon_control.*.p95_error_m"},
+        {"share > 1 in", "recon_control.*.outlier_share"},
+        {"n", "recon_control.*.points"}},
+       ""},
+      {"Feature matching (each front end against the true correspondences)",
+       {{"within 2 px", "recon_matches.*.within_2px"},
+        {"within 1 px", "recon_matches.*.within_1px"},
+        {"within 5 px", "recon_matches.*.within_5px"},
+        {"median error (px)", "recon_matches.*.median_error_px"},
+        {"matches", "recon_matches.*.matches"},
+        {"corners with a visible correspondence", "recon_matches.*.corners_visible"},
+        {"recall of the 12-px truth grid", "recon_matches.*.recall_2px"}},
        ""},
       {"Canopy volume",
        {{"volume error (%)", "volumetry.volume_error_pct.*"},
@@ -100,6 +118,7 @@ std::optional<std::string> MatchRow(const std::string& pattern, const std::strin
 }
 
 std::string Number(const std::string& value) {
+  if (value == "null") return "n/a";  // not measured
   char* end = nullptr;
   const double x = std::strtod(value.c_str(), &end);
   if (value.empty() || *end != '\0') return value;  // text: a status
@@ -184,7 +203,7 @@ std::vector<std::string> CsvRow(const std::string& line) {
 }
 
 bool IsMetricKey(const std::string& key) {
-  for (const char* family : {"recon.", "volumetry.", "tracking.", "detection.", "mosaic.", "real.", "interest_points."}) {
+  for (const char* family : {"recon.", "recon_control.", "recon_matches.", "volumetry.", "tracking.", "detection.", "mosaic.", "real.", "interest_points."}) {
     if (key.rfind(family, 0) == 0) return true;
   }
   return false;

@@ -47,6 +47,7 @@ struct SurfaceGrid {
 };
 
 struct MethodResult {
+  std::string matches;                  // the front end that gave its correspondences
   std::vector<ReconstructedPoint> points;
   SurfaceGrid surface;                  // the vertices resampled, when asked for
   int attempted = 0;                    // correspondences offered to the method

@@ -60,6 +60,36 @@ std::string IntrinsicsYaml(const CameraModel& m) {
   return std::string(out.c_str()) + "\n";
 }
 
+std::string PoseUncertaintyYaml(const PoseUncertainty& sigma) {
+  return "# sigma per axis of the per-frame error of camera/poses.tum, as the robot states it\n"
+         "position_sigma_m: " + FormatReal(sigma.position_m) + "\nrotation_sigma_deg: " + FormatReal(sigma.rotation_deg) + "\n";
+}
+
+PoseUncertainty ParsePoseUncertainty(const std::string& text, const std::string& file) {
+  YAML::Node n;
+  try {
+    n = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(Problem{file, e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + e.msg});
+  }
+  if (!n.IsMap()) throw InputError(Problem{file, 1, 1, "", "expected a map of position_sigma_m, rotation_sigma_deg"});
+  auto sigma = [&](const char* key, double most) {
+    const YAML::Node v = n[key];
+    const int line = v.IsDefined() ? v.Mark().line + 1 : 0;
+    double x = 0;
+    try {
+      x = v.as<double>();
+    } catch (const YAML::Exception&) {
+      throw InputError(Problem{file, line, 0, key, "missing or not a number"});
+    }
+    if (!(x >= 0 && x <= most)) {
+      throw InputError(Problem{file, line, 0, key, "must be a finite number in [0, " + FormatReal(most) + "]"});
+    }
+    return x;
+  };
+  return PoseUncertainty{sigma("position_sigma_m", 1.0), sigma("rotation_sigma_deg", 90.0)};
+}
+
 CameraModel ReadIntrinsics(const std::filesystem::path& file) { return ParseIntrinsics(ReadFile(file), file.string()); }
 
 CameraModel ParseIntrinsics(const std::string& text, const std::string& file) {
@@ -122,6 +152,8 @@ CameraRecording LoadCameraRecording(const std::filesystem::path& run_dir) {
   r.intrinsics = ReadIntrinsics(run_dir / "camera/intrinsics.yaml");
   const std::filesystem::path poses = run_dir / "camera/poses.tum";
   r.reported_poses = ParseTum(ReadFile(poses), poses.string());
+  const std::filesystem::path sigma = run_dir / "camera/pose_uncertainty.yaml";
+  if (std::filesystem::exists(sigma)) r.pose_uncertainty = ParsePoseUncertainty(ReadFile(sigma), sigma.string());
   for (size_t i = 0; i < r.reported_poses.size(); ++i) {
     char name[32];
     std::snprintf(name, sizeof(name), "%06d.png", static_cast<int>(i));

@@ -12,10 +12,18 @@
 
 namespace grove::core {
 
+// What the robot states about the error of each reported pose: σ per axis of the per-frame noise
+// (a constant bias, unknown to the robot, is not stated). Zero where the log states nothing.
+struct PoseUncertainty {
+  double position_m = 0.0;
+  double rotation_deg = 0.0;
+};
+
 struct CameraRecording {
   CameraModel intrinsics;                       // camera/intrinsics.yaml
   std::vector<std::filesystem::path> frames;    // camera/NNNNNN.png in order
   std::vector<StampedPose> reported_poses;      // camera/poses.tum, one per frame
+  PoseUncertainty pose_uncertainty;             // camera/pose_uncertainty.yaml, when the log has one
 };
 
 // Throws InputError naming the file and key for a missing or malformed part.
@@ -35,6 +43,12 @@ struct LadarBeam {
 // naming the file and line of a malformed row.
 std::vector<LadarBeam> LoadLadarScans(const std::filesystem::path& file);
 std::vector<LadarBeam> ParseLadarScans(const std::string& text, const std::string& file);
+
+// camera/pose_uncertainty.yaml (position_sigma_m, rotation_sigma_deg): written by the simulated
+// platform, read back here; InputError naming file, line and key for a missing, non-finite or
+// negative value.
+std::string PoseUncertaintyYaml(const PoseUncertainty& sigma);
+PoseUncertainty ParsePoseUncertainty(const std::string& text, const std::string& file);
 
 // camera/intrinsics.yaml: written by the camera, read back here.
 std::string IntrinsicsYaml(const CameraModel& model);

@@ -4,12 +4,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <optional>
 #include <utility>
 #include <vector>
 
 namespace grove::core {
 
-// The sample at rank round(q · (n − 1)) (0 for no samples); q = 0.5 is the (upper) median.
+// The sample at rank round(q · (n − 1)) (0 for no samples: scores use TryQuantile); q = 0.5 is
+// the (upper) median.
 inline double Quantile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
   const size_t i = std::min(v.size() - 1, static_cast<size_t>(std::floor(q * static_cast<double>(v.size() - 1) + 0.5)));
@@ -23,6 +25,16 @@ inline double Rms(const std::vector<double>& v) {
   double sum2 = 0.0;
   for (double e : v) sum2 += e * e;
   return v.empty() ? 0.0 : std::sqrt(sum2 / static_cast<double>(v.size()));
+}
+
+// The same for scores, where no samples means "not measured": nullopt, never 0.
+inline std::optional<double> TryQuantile(const std::vector<double>& v, double q) {
+  if (v.empty()) return std::nullopt;
+  return Quantile(v, q);
+}
+inline std::optional<double> TryRms(const std::vector<double>& v) {
+  if (v.empty()) return std::nullopt;
+  return Rms(v);
 }
 
 }  // namespace grove::core

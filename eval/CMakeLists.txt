@@ -5,6 +5,7 @@ add_library(grove_eval
   mosaic_score.cc
   detection_score.cc
   image_similarity.cc
+  match_score.cc
   panorama_score.cc
   recon_score.cc
   tracking_score.cc

@@ -59,6 +59,16 @@ std::optional<Eigen::Vector3d> CameraTruth::PointAt(int frame, const Eigen::Vect
   return WorldFromCamera(frame) * (*ray * (z / ray->z()));
 }
 
+std::optional<Eigen::Vector3d> CameraTruth::PointThrough(int frame, const Eigen::Vector2d& pixel) {
+  core::Image& depth = Frame(depth_, run_dir_ / "truth/depth", frame);
+  const auto uv = PixelOf(depth, pixel);
+  if (!uv) return std::nullopt;
+  const double z = *depth.Pixel16(uv->first, uv->second) / 1000.0;
+  const auto ray = camera_.BackProject(pixel);
+  if (z <= 0.0 || !ray || ray->z() <= 0.0) return std::nullopt;
+  return WorldFromCamera(frame) * (*ray * (z / ray->z()));
+}
+
 std::optional<CameraTruth::Surface> CameraTruth::FrontSurfaceNear(int frame, const Eigen::Vector2d& pixel, int radius) {
   std::optional<Surface> best;
   Eigen::Vector2d best_pixel;

@@ -26,6 +26,9 @@ class CameraTruth {
   const core::Rigid3d& WorldFromCamera(int frame) const;
   // The world point seen at the nearest pixel centre, or nullopt for sky / outside the image.
   std::optional<Eigen::Vector3d> PointAt(int frame, const Eigen::Vector2d& pixel);
+  // The same depth on the ray through `pixel` itself rather than its pixel centre: where a
+  // sub-pixel feature's surface point is (the depth is taken as constant across the pixel).
+  std::optional<Eigen::Vector3d> PointThrough(int frame, const Eigen::Vector2d& pixel);
   // The nearest surface (smallest depth) among the pixel centres within `radius` px: a corner on
   // a silhouette belongs to the surface in front, which is what a tracker follows.
   struct Surface {

@@ -7,6 +7,7 @@
 #include "core/file_io.h"
 #include "eval/metrics_json.h"
 #include "eval/detection_score.h"
+#include "eval/match_score.h"
 #include "eval/mosaic_score.h"
 #include "eval/recon_score.h"
 #include "eval/tracking_score.h"
@@ -28,6 +29,9 @@ void Flatten(const nlohmann::ordered_json& node, const std::string& prefix,
   }
 }
 
+// A measure, or null where nothing was measured.
+nlohmann::ordered_json Value(const std::optional<double>& x) { return x ? nlohmann::ordered_json(*x) : nlohmann::ordered_json(); }
+
 }  // namespace
 
 std::vector<std::pair<std::string, std::string>> FlattenMetrics(const std::string& text, const std::string& file) {
@@ -42,38 +46,71 @@ std::vector<std::pair<std::string, std::string>> FlattenMetrics(const std::strin
 
 void WriteMetrics(const MetricsSections& sections, const std::filesystem::path& file) {
   nlohmann::ordered_json root = nlohmann::ordered_json::object();
-  if (sections.recon) {
-    nlohmann::ordered_json recon = nlohmann::ordered_json::object();
-    for (const auto& [name, s] : *sections.recon) {
+  const auto recon = [](const std::map<std::string, ReconScore>& scores) {
+    nlohmann::ordered_json out = nlohmann::ordered_json::object();
+    const auto inches = [](const std::optional<double>& m) { return m ? Value(*m / 0.0254) : Value(std::nullopt); };
+    for (const auto& [name, s] : scores) {
       nlohmann::ordered_json m;
-      m["rms_error_m"] = s.rms_error_m;
-      m["median_error_m"] = s.median_error_m;
-      m["p95_error_m"] = s.p95_error_m;
-      m["rms_error_in"] = s.rms_error_m / 0.0254;  // for comparison with the dissertation
-      m["median_error_in"] = s.median_error_m / 0.0254;
-      m["aligned_rms_error_m"] = s.aligned_rms_error_m;
-      m["aligned_median_error_m"] = s.aligned_median_error_m;
+      m["matches"] = s.matches;
+      m["points"] = s.points;
+      m["median_error_m"] = Value(s.median_error_m);
+      m["p90_error_m"] = Value(s.p90_error_m);
+      m["p95_error_m"] = Value(s.p95_error_m);
+      m["outlier_share"] = Value(s.outlier_share);  // error over 1 in
+      m["median_error_in"] = inches(s.median_error_m);  // for comparison with the dissertation
+      m["p95_error_in"] = inches(s.p95_error_m);
+      m["rms_error_m"] = Value(s.rms_error_m);
+      m["trimmed_rms_error_m"] = Value(s.trimmed_rms_error_m);
+      m["aligned_median_error_m"] = Value(s.aligned_median_error_m);
+      m["aligned_p95_error_m"] = Value(s.aligned_p95_error_m);
       m["aligned_pairs"] = s.aligned_pairs;
-      m["reprojection_rms_px"] = s.reprojection_rms_px;
-      m["reprojection_median_px"] = s.reprojection_median_px;
+      m["reprojection_first_median_px"] = Value(s.reprojection_first_median_px);
+      m["reprojection_first_p95_px"] = Value(s.reprojection_first_p95_px);
+      m["reprojection_second_median_px"] = Value(s.reprojection_second_median_px);
+      m["reprojection_second_p95_px"] = Value(s.reprojection_second_p95_px);
       m["behind_true_camera"] = s.behind_true_camera;
-      m["surface_rms_error_m"] = s.surface_rms_error_m;
-      m["surface_median_error_m"] = s.surface_median_error_m;
+      m["surface_median_error_m"] = Value(s.surface_median_error_m);
+      m["surface_p95_error_m"] = Value(s.surface_p95_error_m);
       m["surface_cells"] = s.surface_cells;
       m["fruit_points"] = s.fruit_points;
-      m["fruit_median_error_m"] = s.fruit_median_error_m;
+      m["fruit_median_error_m"] = Value(s.fruit_median_error_m);
       m["fruits_reconstructed"] = s.fruits_reconstructed;
-      m["fruit_sphere_median_error_m"] = s.fruit_sphere_median_error_m;
-      m["reconstructed_fraction"] = s.reconstructed_fraction;
-      m["points"] = s.points;
+      m["fruit_sphere_median_error_m"] = Value(s.fruit_sphere_median_error_m);
+      m["reconstructed_fraction"] = Value(s.reconstructed_fraction);
       m["attempted"] = s.attempted;
       m["no_truth"] = s.no_truth;
       nlohmann::ordered_json failures = nlohmann::ordered_json::object();
       for (const auto& [cause, n] : s.failures) failures[cause] = n;
       m["failures"] = failures;
-      recon[name] = m;
+      out[name] = m;
     }
-    root["recon"] = recon;
+    return out;
+  };
+  if (sections.recon) root["recon"] = recon(*sections.recon);
+  if (sections.recon_control) root["recon_control"] = recon(*sections.recon_control);
+  if (sections.recon_matches) {
+    nlohmann::ordered_json out = nlohmann::ordered_json::object();
+    for (const auto& [name, s] : *sections.recon_matches) {
+      nlohmann::ordered_json m;
+      m["pairs"] = s.pairs;
+      m["corners"] = s.corners;
+      m["matches"] = s.matches;
+      m["median_error_px"] = Value(s.median_error_px);
+      m["p95_error_px"] = Value(s.p95_error_px);
+      m["within_1px"] = Value(s.within_1px);
+      m["within_2px"] = Value(s.within_2px);
+      m["within_5px"] = Value(s.within_5px);
+      m["hidden"] = s.hidden;
+      m["no_truth"] = s.no_truth;
+      m["corners_visible"] = Value(s.corners_visible);
+      m["recall_2px"] = Value(s.recall_2px);
+      m["recall_cells"] = s.recall_cells;
+      nlohmann::ordered_json rejects = nlohmann::ordered_json::object();
+      for (const auto& [cause, n] : s.rejects) rejects[cause] = n;
+      m["rejects"] = rejects;
+      out[name] = m;
+    }
+    root["recon_matches"] = out;
   }
   if (sections.interest_points && !sections.interest_points->empty()) {
     nlohmann::ordered_json events = nlohmann::ordered_json::object();
@@ -228,9 +265,10 @@ void WriteMetrics(const MetricsSections& sections, const std::filesystem::path& 
   core::WriteFileAtomic(file, root.dump(2) + "\n");
 }
 
-void WriteReconMetrics(const std::map<std::string, ReconScore>& scores, const std::filesystem::path& file,
-                       const std::map<std::string, int>& interest_point_events) {
-  WriteMetrics(MetricsSections{&scores, &interest_point_events, nullptr}, file);
+void WriteReconMetrics(const std::map<std::string, ReconScore>& scores, const std::filesystem::path& file) {
+  MetricsSections sections;
+  sections.recon = &scores;
+  WriteMetrics(sections, file);
 }
 
 }  // namespace grove::eval

@@ -11,6 +11,7 @@
 namespace grove::eval {
 
 struct DetectionReport;
+struct MatchScore;
 struct MosaicScore;
 struct ReconScore;
 struct TrackingScore;
@@ -19,6 +20,8 @@ struct VolumetryScore;
 // What a run measured, by stage; absent stages are left out of metrics.json.
 struct MetricsSections {
   const std::map<std::string, ReconScore>* recon = nullptr;
+  const std::map<std::string, ReconScore>* recon_control = nullptr;  // the same on the truth matches
+  const std::map<std::string, MatchScore>* recon_matches = nullptr;  // by front end
   const std::map<std::string, int>* interest_points = nullptr;
   const VolumetryScore* volumetry = nullptr;
   const std::map<std::string, TrackingScore>* tracking = nullptr;  // by tracker
@@ -26,8 +29,9 @@ struct MetricsSections {
   const std::map<std::string, MosaicScore>* mosaic = nullptr;  // by method
 };
 
-// Writes metrics.json: {"recon": {method: {…}}, "interest_points": {…}, "volumetry": {…},
-// "tracking": {tracker: {…}}}, every key carrying its unit. Only what is deterministic goes in
+// Writes metrics.json: {"recon": {method: {…}}, "recon_control": {method: {…}}, "recon_matches":
+// {front end: {…}}, "interest_points": {…}, "volumetry": {…}, "tracking": {tracker: {…}}, …},
+// every key carrying its unit; a measure without samples is null. Only what is deterministic goes in
 // (timings do not: same scenario and seed give the same bytes).
 void WriteMetrics(const MetricsSections& sections, const std::filesystem::path& file);
 

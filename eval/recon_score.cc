@@ -14,7 +14,8 @@ namespace grove::eval {
 namespace {
 
 using core::Quantile;
-using core::Rms;
+using core::TryQuantile;
+using core::TryRms;
 
 double Finite(double e) { return std::isfinite(e) ? e : 1e9; }
 
@@ -83,14 +84,16 @@ std::map<std::string, ReconScore> ScoreReconstruction(const std::map<std::string
     ReconScore s;
     s.attempted = result.attempted;
     s.failures = result.failures;
-    std::vector<double> errors, fruit_errors, reprojection, sphere_errors;
+    s.matches = result.matches;
+    std::vector<double> errors, fruit_errors, sphere_errors;
+    std::vector<double> reprojection[2];  // by view
     std::map<std::uint32_t, int> fruits_seen;
     for (const core::ReconstructedPoint& p : result.points) {
       if (!p.world.allFinite()) {
         ++s.failures["non_finite"];
         continue;
       }
-      const auto point = truth.PointAt(p.frame, p.pixel);
+      const auto point = truth.PointThrough(p.frame, p.pixel);
       if (!point) {
         ++s.no_truth;
         continue;
@@ -105,34 +108,46 @@ std::map<std::string, ReconScore> ScoreReconstruction(const std::map<std::string
           sphere_errors.push_back(Finite(std::abs((p.world - fruit->second.center).norm() - fruit->second.radius_m)));
         }
       }
-      for (int view = 0; view < 2; ++view) {
-        const auto seen = truth.camera().Project(truth.WorldFromCamera(p.frame + view).Inverse() * p.world);
-        if (!seen) {
-          ++s.behind_true_camera;
-          break;
-        }
-        reprojection.push_back(Finite((*seen - (view == 0 ? p.pixel : p.pixel2)).norm()));
+      const auto first = truth.camera().Project(truth.WorldFromCamera(p.frame).Inverse() * p.world);
+      const auto second = truth.camera().Project(truth.WorldFromCamera(p.frame + 1).Inverse() * p.world);
+      if (first && second) {
+        reprojection[0].push_back(Finite((*first - p.pixel).norm()));
+        reprojection[1].push_back(Finite((*second - p.pixel2).norm()));
+      } else {
+        ++s.behind_true_camera;
       }
       s.vertices.push_back(v);
     }
     s.points = static_cast<int>(errors.size());
-    s.rms_error_m = Rms(errors);
-    s.median_error_m = Quantile(errors, 0.5);
-    s.p95_error_m = Quantile(errors, 0.95);
+    s.median_error_m = TryQuantile(errors, 0.5);
+    s.p90_error_m = TryQuantile(errors, 0.9);
+    s.p95_error_m = TryQuantile(errors, 0.95);
+    s.rms_error_m = TryRms(errors);
+    if (!errors.empty()) {
+      const auto over = std::count_if(errors.begin(), errors.end(), [](double e) { return e > kOutlierErrorM; });
+      s.outlier_share = static_cast<double>(over) / static_cast<double>(errors.size());
+      std::vector<double> best;
+      for (double e : errors) {
+        if (e <= *s.p95_error_m) best.push_back(e);
+      }
+      s.trimmed_rms_error_m = TryRms(best);
+    }
     const std::vector<double> aligned = AlignedErrors(s.vertices, &s.aligned_pairs);
-    s.aligned_rms_error_m = Rms(aligned);
-    s.aligned_median_error_m = Quantile(aligned, 0.5);
-    s.reprojection_rms_px = Rms(reprojection);
-    s.reprojection_median_px = Quantile(reprojection, 0.5);
+    s.aligned_median_error_m = TryQuantile(aligned, 0.5);
+    s.aligned_p95_error_m = TryQuantile(aligned, 0.95);
+    s.reprojection_first_median_px = TryQuantile(reprojection[0], 0.5);
+    s.reprojection_first_p95_px = TryQuantile(reprojection[0], 0.95);
+    s.reprojection_second_median_px = TryQuantile(reprojection[1], 0.5);
+    s.reprojection_second_p95_px = TryQuantile(reprojection[1], 0.95);
     const std::vector<double> surface = SurfaceErrors(result.surface, s.vertices);
-    s.surface_rms_error_m = Rms(surface);
-    s.surface_median_error_m = Quantile(surface, 0.5);
+    s.surface_median_error_m = TryQuantile(surface, 0.5);
+    s.surface_p95_error_m = TryQuantile(surface, 0.95);
     s.surface_cells = static_cast<int>(surface.size());
     s.fruit_points = static_cast<int>(fruit_errors.size());
-    s.fruit_median_error_m = Quantile(fruit_errors, 0.5);
+    s.fruit_median_error_m = TryQuantile(fruit_errors, 0.5);
     s.fruits_reconstructed = static_cast<int>(fruits_seen.size());
-    s.fruit_sphere_median_error_m = Quantile(sphere_errors, 0.5);
-    s.reconstructed_fraction = s.attempted > 0 ? static_cast<double>(result.points.size()) / s.attempted : 0.0;
+    s.fruit_sphere_median_error_m = TryQuantile(sphere_errors, 0.5);
+    if (s.attempted > 0) s.reconstructed_fraction = static_cast<double>(result.points.size()) / s.attempted;
     scores[name] = std::move(s);
   }
   return scores;

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,36 +23,43 @@ struct ScoredVertex {
   double error_m = 0.0;
 };
 
+// The headline is robust: median, p90 and p95 of the 3-D error, the share of vertices off by more
+// than one inch, and n. RMS only beside its trimmed form. A measure with no samples is nullopt
+// (null in metrics.json, "n/a" in the report), never 0.
 struct ReconScore {
-  int points = 0;                   // vertices scored
+  std::string matches;              // the front end that gave the method its correspondences
+  int points = 0;                   // vertices scored (n)
   int attempted = 0;                // matches offered to the method
   int no_truth = 0;                 // vertices whose pixel shows sky in the true depth
-  double rms_error_m = 0.0;
-  double median_error_m = 0.0;
-  double p95_error_m = 0.0;
+  std::optional<double> median_error_m, p90_error_m, p95_error_m;
+  std::optional<double> outlier_share;        // vertices with an error over 1 in (0.0254 m)
+  std::optional<double> rms_error_m;
+  std::optional<double> trimmed_rms_error_m;  // RMS of the best 95 % (errors up to p95)
   // Each pair's vertices after the similarity (Umeyama) that best maps them onto their truth:
   // the shape error alone, without the scale and pose the method got wrong.
-  double aligned_rms_error_m = 0.0;
-  double aligned_median_error_m = 0.0;
+  std::optional<double> aligned_median_error_m, aligned_p95_error_m;
   int aligned_pairs = 0;            // pairs with ≥ 4 vertices, aligned
-  // Vertices projected by the true cameras into both frames of their pair, against the pixels as
-  // detected and matched: image-space error in px.
-  double reprojection_rms_px = 0.0;
-  double reprojection_median_px = 0.0;
-  int behind_true_camera = 0;       // vertices with no reprojection (behind a true camera)
+  // Vertices projected by the true cameras into each frame of their pair, against the pixels as
+  // detected and matched, view by view: the 8-point's and 5-point's vertices lie on the first
+  // view's ray by construction, so only the second view tests them.
+  std::optional<double> reprojection_first_median_px, reprojection_first_p95_px;
+  std::optional<double> reprojection_second_median_px, reprojection_second_p95_px;
+  int behind_true_camera = 0;       // vertices behind a true camera (no reprojection)
   // The method's surface grid against the same grid of the true points of its vertices: the
   // depth difference in every cell both define.
-  double surface_rms_error_m = 0.0;
-  double surface_median_error_m = 0.0;
+  std::optional<double> surface_median_error_m, surface_p95_error_m;
   int surface_cells = 0;
   int fruit_points = 0;             // vertices whose pixel sees fruit
-  double fruit_median_error_m = 0.0;
+  std::optional<double> fruit_median_error_m;
   int fruits_reconstructed = 0;     // distinct fruit with a vertex
-  double fruit_sphere_median_error_m = 0.0;  // those vertices' distance to their fruit's sphere (fruits.csv)
-  double reconstructed_fraction = 0.0;  // points / attempted
+  std::optional<double> fruit_sphere_median_error_m;  // those vertices' distance to their fruit's sphere (fruits.csv)
+  std::optional<double> reconstructed_fraction;       // points / attempted
   std::map<std::string, int> failures;
   std::vector<ScoredVertex> vertices;
 };
+
+// The error a vertex must exceed to count as an outlier (1 in, the dissertation's unit).
+inline constexpr double kOutlierErrorM = 0.0254;
 
 std::map<std::string, ReconScore> ScoreReconstruction(const std::map<std::string, core::MethodResult>& results,
                                                       CameraTruth& truth);
@@ -59,10 +67,8 @@ std::map<std::string, ReconScore> ScoreReconstruction(const std::map<std::string
 std::map<std::string, ReconScore> ScoreReconstruction(const std::map<std::string, core::MethodResult>& results,
                                                       const std::filesystem::path& run_dir);
 
-// Writes metrics.json: {"recon": {method: {…_m, …}}} with every key carrying its unit, and the
-// interest-point manager's event counts as {"interest_points": {event: n}} when there are any.
-void WriteReconMetrics(const std::map<std::string, ReconScore>& scores, const std::filesystem::path& file,
-                       const std::map<std::string, int>& interest_point_events = {});
+// Writes metrics.json with the recon section alone (see metrics_json.h).
+void WriteReconMetrics(const std::map<std::string, ReconScore>& scores, const std::filesystem::path& file);
 // Writes every scored vertex: method, frame, id, estimate, truth, error (recon/vertices.csv).
 void WriteReconVertices(const std::map<std::string, ReconScore>& scores, const std::filesystem::path& file);
 

@@ -21,3 +21,7 @@ platform:
     reported_pose_error: {position_m: 0.0, rotation_deg: 0.0}
 sensors:
   camera: {preset: dissertation_table_8_1, image_noise_sigma: 2.0}
+pipeline:
+  # The real front end: guided matching for the methods given the arm's reported motion, unguided
+  # for those that recover it; and every method again on the truth correspondences (the control).
+  reconstruct: {enabled: true, features: per_method, truth_control: true}

@@ -29,5 +29,7 @@ sensors:
           noise: {range_sigma_m: 0.01}}
   gps: {preset: rtk, rate_hz: 1}
 pipeline:
-  reconstruct: {enabled: true, features: harris, pixel_noise_px: 0, integer_pixels: false}
+  # the real front end (guided matching for the methods given the reported motion, unguided for
+  # those that recover it) beside the truth-correspondence control
+  reconstruct: {enabled: true, features: per_method, truth_control: true}
   volumetry: {enabled: true}   # one side of the row only: the hull misses the far half

@@ -8,6 +8,7 @@
 #include "core/file_io.h"
 #include "core/geodesy.h"
 #include "core/ids.h"
+#include "core/recording.h"
 #include "core/tum.h"
 #include "sensors/camera_recorder.h"
 #include "sensors/embree_caster.h"
@@ -80,6 +81,7 @@ int RecordCamera(const sensors::CameraOptions& camera, const scenes::Grove& grov
     }
   }
   recorder.Finish();
+  if (reported) core::WriteFileAtomic(run_dir / "camera/pose_uncertainty.yaml", core::PoseUncertaintyYaml(reported->Stated()));
   if (panorama && !canopy_depths.empty()) {
     const auto mid = canopy_depths.begin() + canopy_depths.size() / 2;
     std::nth_element(canopy_depths.begin(), mid, canopy_depths.end());

@@ -8,6 +8,7 @@
 #include <functional>
 #include <string>
 
+#include "core/recording.h"
 #include "scenes/grove.h"
 #include "sensors/sensor_options.h"
 #include "sim/platform_options.h"
@@ -48,6 +49,8 @@ class ReportedPoseModel {
  public:
   ReportedPoseModel(const ReportedPoseErrorOptions& options, std::uint64_t seed);
   core::Rigid3d Report(const core::Rigid3d& true_world_from_camera, std::uint64_t frame) const;
+  // What the robot states of its per-frame error (camera/pose_uncertainty.yaml); the bias is not stated.
+  core::PoseUncertainty Stated() const { return {options_.position_m, options_.rotation_deg}; }
 
  private:
   ReportedPoseErrorOptions options_;

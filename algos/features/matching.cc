@@ -1,5 +1,6 @@
 #include "algos/features/matching.h"
 
+#include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/features2d.hpp>
 #include <opencv2/imgproc.hpp>
@@ -48,7 +49,7 @@ cv::Mat CornerMask(const core::Image& image, const MatchingOptions& o) {
 std::vector<cv::Point2f> HarrisCorners(const cv::Mat& grey, const MatchingOptions& o, const cv::Mat& mask = cv::Mat()) {
   std::vector<cv::Point2f> corners;
   cv::goodFeaturesToTrack(grey, corners, o.max_features, o.harris_quality, o.harris_min_distance_px,
-                          mask, 3, /*useHarrisDetector=*/true, 0.04);  // an empty mask masks nothing
+                          mask, 3, o.use_harris, 0.04);  // an empty mask masks nothing
   return corners;
 }
 
@@ -155,6 +156,72 @@ std::vector<Match> MatchFrames(const core::Image& frame1, const core::Image& fra
   const cv::Mat a = Grey(frame1), b = Grey(frame2);
   return options.features == "harris" ? TrackHarris(a, b, options, CornerMask(frame1, options))
                                       : MatchDescriptors(a, b, options);
+}
+
+void UnguidedMatchingOptions::Visit(core::FieldVisitor& v) {
+  v.Integer("max_features", max_features, 8, 100000);
+  v.Real("ratio", ratio, 0.1, 1.0);
+  v.Real("fundamental_threshold_px", fundamental_threshold_px, 0.05, 100.0);
+}
+
+std::vector<Match> UnguidedMatches(const core::Image& frame1, const core::Image& frame2, const core::CameraModel& camera,
+                                   const UnguidedMatchingOptions& o, RejectCounts* rejects,
+                                   std::vector<Eigen::Vector2d>* keypoints1) {
+  RejectCounts local;
+  RejectCounts& count = rejects ? *rejects : local;
+  for (const char* key : {"ratio", "not_mutual", "fundamental"}) count[key] += 0;
+  std::vector<Match> out;
+  const cv::Ptr<cv::SIFT> sift = cv::SIFT::create(o.max_features);
+  std::vector<cv::KeyPoint> ka, kb;
+  cv::Mat da, db;
+  sift->detectAndCompute(Grey(frame1), cv::noArray(), ka, da);
+  sift->detectAndCompute(Grey(frame2), cv::noArray(), kb, db);
+  if (keypoints1) {
+    keypoints1->clear();
+    for (const cv::KeyPoint& k : ka) keypoints1->emplace_back(k.pt.x, k.pt.y);
+  }
+  if (da.rows < 2 || db.rows < 2) return out;
+  cv::BFMatcher matcher(cv::NORM_L2);
+  std::vector<std::vector<cv::DMatch>> forward, backward;
+  matcher.knnMatch(da, db, forward, 2);
+  matcher.knnMatch(db, da, backward, 2);
+  std::vector<Match> candidates;
+  std::vector<cv::Point2f> u1, u2;  // undistorted pixels, for the fundamental matrix
+  const auto ideal = [&](const cv::Point2f& p) -> std::optional<cv::Point2f> {
+    const auto x = camera.Undistort(camera.PixelToNormalized({p.x, p.y}));
+    if (!x) return std::nullopt;
+    const Eigen::Vector2d q(camera.fx * x->x() + camera.cx, camera.fy * x->y() + camera.cy);
+    return cv::Point2f(static_cast<float>(q.x()), static_cast<float>(q.y()));
+  };
+  for (const auto& m : forward) {
+    if (m.size() < 2 || !(m[0].distance < o.ratio * m[1].distance)) {
+      ++count["ratio"];
+      continue;
+    }
+    const auto& b = backward[static_cast<size_t>(m[0].trainIdx)];
+    if (b.empty() || b[0].trainIdx != m[0].queryIdx) {
+      ++count["not_mutual"];
+      continue;
+    }
+    const cv::Point2f p = ka[static_cast<size_t>(m[0].queryIdx)].pt, q = kb[static_cast<size_t>(m[0].trainIdx)].pt;
+    const auto ip = ideal(p), iq = ideal(q);
+    if (!ip || !iq) {
+      ++count["fundamental"];
+      continue;
+    }
+    candidates.push_back({{p.x, p.y}, {q.x, q.y}});
+    u1.push_back(*ip), u2.push_back(*iq);
+  }
+  if (candidates.size() < 8) {
+    count["fundamental"] += static_cast<int>(candidates.size());
+    return out;
+  }
+  std::vector<unsigned char> inliers;
+  const cv::Mat f = cv::findFundamentalMat(u1, u2, cv::USAC_MAGSAC, o.fundamental_threshold_px, 0.999, 10000, inliers);
+  for (size_t i = 0; i < candidates.size(); ++i) {
+    if (!f.empty() && i < inliers.size() && inliers[i]) out.push_back(candidates[i]); else ++count["fundamental"];
+  }
+  return out;
 }
 
 std::vector<char> DominantFlowInliers(const std::vector<Match>& matches, double k, double min_px) {

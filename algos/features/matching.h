@@ -6,10 +6,13 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "core/camera_model.h"
+#include "core/config.h"
 #include "core/png.h"
 #include "core/reconstruction.h"
 
@@ -20,6 +23,7 @@ struct MatchingOptions {
   int max_features = 1500;
   double harris_quality = 0.01;     // relative to the strongest corner
   double harris_min_distance_px = 8.0;
+  bool use_harris = true;           // false: Shi–Tomasi's smallest eigenvalue
   double ratio = 0.8;               // Lowe's ratio test for descriptors
   int lk_window_px = 21;            // Harris: Lucas–Kanade window
   // No corners where the frame shows sky (HSV: blue hue, bright) nor within sky_margin_px of it:
@@ -49,6 +53,24 @@ core::Image SkyMask(const core::Image& frame);
 
 // Frames as RGB8 or grey images of the same size.
 std::vector<Match> MatchFrames(const core::Image& frame1, const core::Image& frame2, const MatchingOptions& options);
+
+// Why a candidate got no match, counted by cause.
+using RejectCounts = std::map<std::string, int>;
+
+// Correspondences from the images alone, for the methods that recover the motion themselves:
+// SIFT descriptors matched both ways with Lowe's ratio test, kept when each is the other's best
+// (the mutual check), then gated by a robust fundamental matrix (MAGSAC++) on the undistorted
+// pixels, so that what no rigid motion explains is dropped. Rejects: ratio, not_mutual, fundamental;
+// `keypoints1`: every keypoint detected in frame 1.
+struct UnguidedMatchingOptions {
+  int max_features = 4000;
+  double ratio = 0.8;
+  double fundamental_threshold_px = 1.0;  // MAGSAC++'s largest inlier distance
+  void Visit(core::FieldVisitor& v);
+};
+std::vector<Match> UnguidedMatches(const core::Image& frame1, const core::Image& frame2, const core::CameraModel& camera,
+                                   const UnguidedMatchingOptions& options, RejectCounts* rejects = nullptr,
+                                   std::vector<Eigen::Vector2d>* keypoints1 = nullptr);
 
 // The dominant flow is the component-wise median of p2 − p1; a match is kept when its flow lies
 // within max(min_px, k · median deviation) of it.

@@ -1,5 +1,6 @@
 #include "algos/recon/two_view_pipeline.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -18,14 +19,61 @@
 namespace grove::algos {
 namespace {
 
-constexpr std::array<std::string_view, 5> kFeatures = {"harris", "sift", "orb", "akaze", "truth"};
+constexpr std::array<std::string_view, 8> kFeatures = {"per_method", "guided", "unguided", "harris",
+                                                        "sift",       "orb",    "akaze",    "truth"};
 constexpr std::array<std::string_view, 2> kNoise = {"gaussian", "uniform"};
+
+// The methods given the reported motion; the others recover it from the images.
+bool KnownMotion(std::string_view method) { return method == "plucker" || method == "dlt" || method == "bundle_adjusted"; }
+
+std::string FrontEndOf(const ReconstructOptions& o, std::string_view method) {
+  if (o.features != "per_method") return o.features;
+  return KnownMotion(method) ? "guided" : "unguided";
+}
+
+// One front end's matches for a pair as the experiment delivers them to the methods.
+struct Delivered {
+  std::vector<Match> detected, measured;  // as matched; with the experiment's noise and rounding
+  std::vector<int> ids;                   // the interest-point manager's, with manage_points
+  std::vector<Eigen::Vector2d> x1, x2;    // ideal normalized coordinates of `measured`
+};
+
+Delivered Deliver(const std::vector<Match>& matches, const std::vector<char>& keep, const std::vector<int>& ids,
+                  const ReconstructOptions& o, const core::CameraModel& camera, core::Rng& rng) {
+  Delivered d;
+  const bool uniform = o.pixel_noise == "uniform";
+  for (size_t i = 0; i < matches.size(); ++i) {
+    if (!keep[i]) continue;
+    Eigen::Vector2d p = matches[i].p1, q = matches[i].p2;
+    if (o.pixel_noise_px > 0) {
+      const auto draw = [&] { return uniform ? rng.Uniform(-1.0, 1.0) : rng.Normal(); };
+      p += o.pixel_noise_px * Eigen::Vector2d(draw(), draw());
+      q += o.pixel_noise_px * Eigen::Vector2d(draw(), draw());
+    }
+    if (o.integer_pixels) p = p.array().round(), q = q.array().round();
+    const auto u = camera.Undistort(camera.PixelToNormalized(p)), w = camera.Undistort(camera.PixelToNormalized(q));
+    if (!u || !w) continue;
+    d.detected.push_back(matches[i]);
+    d.measured.push_back({p, q});
+    if (!ids.empty()) d.ids.push_back(ids[i]);
+    d.x1.push_back(*u);
+    d.x2.push_back(*w);
+  }
+  return d;
+}
+
+// In front of a camera: positive depth along its axis.
+bool InFront(const core::Rigid3d& world_from_camera, const Eigen::Vector3d& world) {
+  return (world_from_camera.Inverse() * world).z() > 0.0;
+}
 
 }  // namespace
 
 void ReconstructOptions::Visit(core::FieldVisitor& v) {
   v.Boolean("enabled", enabled);
   v.Choice("features", features, kFeatures);
+  v.Section("guided", [&](core::FieldVisitor& s) { guided.Visit(s); });
+  v.Section("unguided", [&](core::FieldVisitor& s) { unguided.Visit(s); });
   v.Real("pixel_noise_px", pixel_noise_px, 0.0, 50.0);
   v.Choice("pixel_noise", pixel_noise, kNoise);
   v.Boolean("integer_pixels", integer_pixels);
@@ -37,25 +85,39 @@ void ReconstructOptions::Visit(core::FieldVisitor& v) {
   v.Real("max_reprojection_px", max_reprojection_px, 0.01, 1000.0);
   v.Real("surface_cell_m", surface_cell_m, 0.0, 10.0);
   v.Boolean("bundle_adjust", bundle_adjust);
+  v.Real("ba_max_reprojection_px", ba_max_reprojection_px, 0.01, 1000.0);
+  v.Boolean("truth_control", truth_control);
   v.Require(!manage_points || features == "harris", "manage_points", "needs features: harris (points tracked by Lucas–Kanade)");
+  v.Require(!truth_control || features != "truth", "truth_control", "is the truth features already: needs other features");
 }
 
-std::map<std::string, core::MethodResult> ReconstructPairs(const core::CameraRecording& rec, const ReconstructOptions& o,
-                                                      std::uint64_t seed, const PairMatcher& matcher,
-                                                      std::map<std::string, int>* interest_point_events) {
+double AddedNoiseSigmaPx(const ReconstructOptions& o) {
+  return o.pixel_noise == "uniform" ? o.pixel_noise_px / std::sqrt(3.0) : o.pixel_noise_px;
+}
+
+Reconstruction ReconstructPairs(const core::CameraRecording& rec, const ReconstructOptions& o, std::uint64_t seed,
+                                const PairMatcher& matcher) {
   if (o.features == "truth" && !matcher) {
     throw core::RuntimeError("ReconstructPairs: features 'truth' needs the caller's matcher");
   }
-  std::map<std::string, core::MethodResult> out;
-  for (const char* name : {"plucker", "dlt", "eight_point", "eight_point_ransac", "opencv_5pt"}) out[name];
-  if (o.bundle_adjust) out["bundle_adjusted"];
+  Reconstruction out;
+  std::vector<std::string> methods = {"plucker", "dlt", "eight_point", "eight_point_ransac", "opencv_5pt"};
+  if (o.bundle_adjust) methods.push_back("bundle_adjusted");
+  std::vector<std::string> front_ends;  // the ones some method needs, in a fixed order
+  for (const std::string& m : methods) {
+    out.methods[m].matches = FrontEndOf(o, m);
+    if (std::find(front_ends.begin(), front_ends.end(), out.methods[m].matches) == front_ends.end()) {
+      front_ends.push_back(out.methods[m].matches);
+    }
+  }
   const core::CameraModel& camera = rec.intrinsics;
-  const double threshold = o.ransac_threshold_px / camera.fx;  // in normalized units
+  const double noise_sigma = AddedNoiseSigmaPx(o);
+  const double threshold = std::max(o.ransac_threshold_px, 3.0 * noise_sigma) / camera.fx;  // normalized units
+  const double ba_bound_px = std::max(o.ba_max_reprojection_px, 3.0 * noise_sigma);
   MatchingOptions matching;
-  matching.features = o.features;
+  matching.features = o.features == "per_method" || o.features == "guided" || o.features == "unguided" ? "harris" : o.features;
   matching.mask_sky = o.mask_sky;
   const int pairs = static_cast<int>(rec.frames.size()) - 1;
-  const bool uniform = o.pixel_noise == "uniform";
   InterestPointOptions managed;
   managed.width = camera.width, managed.height = camera.height;
   managed.min_distance_px = matching.harris_min_distance_px;
@@ -65,83 +127,110 @@ std::map<std::string, core::MethodResult> ReconstructPairs(const core::CameraRec
   for (int k = 0; k < pairs && (o.max_pairs == 0 || k < o.max_pairs); ++k) {
     const core::Image a = k == 0 ? core::ReadPng(rec.frames[k]) : next;
     next = core::ReadPng(rec.frames[k + 1]);
-    std::vector<Match> matches;
-    std::vector<int> match_ids;  // the manager's ids, with manage_points
-    if (o.manage_points) {
-      if (k == 0) manager.Select(0, DetectCorners(a, matching));
-      std::vector<int> ids;
-      std::vector<Eigen::Vector2d> from;
-      for (const auto& [id, p] : manager.interest_points()) ids.push_back(id), from.push_back(p.pixel);
-      const auto to = TrackPoints(a, next, from, matching);
-      std::map<int, Eigen::Vector2d> tracked;
-      for (size_t i = 0; i < ids.size(); ++i) {
-        if (to[i]) tracked[ids[i]] = *to[i];
-      }
-      manager.Track(k + 1, tracked);
-      for (size_t i = 0; i < ids.size(); ++i) {
-        if (to[i] && manager.interest_points().count(ids[i])) matches.push_back({from[i], *to[i]}), match_ids.push_back(ids[i]);
-      }
-    } else {
-      matches = matcher ? matcher(k, a, next) : MatchFrames(a, next, matching);
-    }
-    const std::vector<char> keep = DominantFlowInliers(matches);
-    // The feature coordinates as the experiment asks: noisy and/or rounded.
-    core::Rng rng = core::Rng::Stream(seed, "algos.recon.pixel_noise", static_cast<std::uint64_t>(k));
-    std::vector<Match> detected, measured;  // as matched; as the experiment delivers them
-    std::vector<int> detected_ids;
-    std::vector<Eigen::Vector2d> x1, x2;
-    for (size_t i = 0; i < matches.size(); ++i) {
-      if (!keep[i]) continue;
-      Eigen::Vector2d p = matches[i].p1, q = matches[i].p2;
-      if (o.pixel_noise_px > 0) {
-        const auto draw = [&] { return uniform ? rng.Uniform(-1.0, 1.0) : rng.Normal(); };
-        p += o.pixel_noise_px * Eigen::Vector2d(draw(), draw());
-        q += o.pixel_noise_px * Eigen::Vector2d(draw(), draw());
-      }
-      if (o.integer_pixels) p = p.array().round(), q = q.array().round();
-      const auto u = camera.Undistort(camera.PixelToNormalized(p)), w = camera.Undistort(camera.PixelToNormalized(q));
-      if (!u || !w) continue;
-      detected.push_back(matches[i]);
-      measured.push_back({p, q});
-      if (o.manage_points) detected_ids.push_back(match_ids[i]);
-      x1.push_back(*u);
-      x2.push_back(*w);
-    }
     const core::Rigid3d& world_from_1 = rec.reported_poses[k].pose;
     const core::Rigid3d& world_from_2 = rec.reported_poses[k + 1].pose;
-    const auto add = [&](core::MethodResult& m, size_t i, const Eigen::Vector3d& world) {
-      m.points.push_back({k, detected[i].p1, detected[i].p2, world});
+    // Each front end's matches for this pair, as the methods receive them.
+    std::map<std::string, Delivered> delivered;
+    for (const std::string& name : front_ends) {
+      FrontEndPair pair;
+      pair.frame = k;
+      std::vector<int> ids;  // the manager's, with manage_points
+      std::vector<char> keep;
+      if (name == "truth") {
+        pair.matches = matcher(k, a, next);
+      } else if (name == "guided") {
+        pair.corners = GuidedCorners(a, o.guided, matching);
+        pair.matches = GuidedMatches(a, next, camera, world_from_1, world_from_2, rec.pose_uncertainty, pair.corners, o.guided,
+                                     &pair.rejects);
+      } else if (name == "unguided") {
+        pair.matches = UnguidedMatches(a, next, camera, o.unguided, &pair.rejects, &pair.corners);
+      } else if (o.manage_points) {
+        if (k == 0) manager.Select(0, DetectCorners(a, matching));
+        std::vector<int> all_ids;
+        std::vector<Eigen::Vector2d> from;
+        for (const auto& [id, p] : manager.interest_points()) all_ids.push_back(id), from.push_back(p.pixel);
+        const auto to = TrackPoints(a, next, from, matching);
+        std::map<int, Eigen::Vector2d> tracked;
+        for (size_t i = 0; i < all_ids.size(); ++i) {
+          if (to[i]) tracked[all_ids[i]] = *to[i];
+        }
+        manager.Track(k + 1, tracked);
+        pair.corners = from;
+        for (size_t i = 0; i < all_ids.size(); ++i) {
+          if (to[i] && manager.interest_points().count(all_ids[i])) pair.matches.push_back({from[i], *to[i]}), ids.push_back(all_ids[i]);
+        }
+      } else if (matcher) {
+        pair.matches = matcher(k, a, next);
+      } else {
+        pair.matches = MatchFrames(a, next, matching);
+      }
+      if (name == "truth" || name == "guided" || name == "unguided") {
+        keep.assign(pair.matches.size(), 1);  // their own gates replace the dominant-flow rule
+      } else {
+        keep = DominantFlowInliers(pair.matches);
+        pair.rejects["dominant_flow"] = static_cast<int>(std::count(keep.begin(), keep.end(), 0));
+        std::vector<Match> kept;
+        for (size_t i = 0; i < keep.size(); ++i) {
+          if (keep[i]) kept.push_back(pair.matches[i]);
+        }
+        // the front end's score sees what it delivers; the methods see the same
+        std::vector<int> kept_ids;
+        for (size_t i = 0; i < keep.size() && !ids.empty(); ++i) {
+          if (keep[i]) kept_ids.push_back(ids[i]);
+        }
+        pair.matches = std::move(kept), ids = std::move(kept_ids);
+        keep.assign(pair.matches.size(), 1);
+      }
+      core::Rng rng = core::Rng::Stream(seed, "algos.recon.pixel_noise." + name, static_cast<std::uint64_t>(k));
+      delivered[name] = Deliver(pair.matches, keep, ids, o, camera, rng);
+      out.front_ends[name].push_back(std::move(pair));
+    }
+    const auto add = [&](core::MethodResult& m, const Delivered& d, size_t i, const Eigen::Vector3d& world) {
+      m.points.push_back({k, d.detected[i].p1, d.detected[i].p2, world});
     };
     // Plücker lines from the reported poses, one correspondence at a time.
-    core::MethodResult& plucker = out["plucker"];
-    plucker.attempted += static_cast<int>(x1.size());
+    core::MethodResult& plucker = out.methods["plucker"];
+    const Delivered& dp = delivered[plucker.matches];
+    plucker.attempted += static_cast<int>(dp.x1.size());
     std::vector<size_t> triangulated;  // which correspondences Plücker reconstructed
     std::vector<Eigen::Vector3d> plucker_points;
-    std::vector<TriangulatedPoint> lines(x1.size());  // every correspondence's result, for the manager
-    for (size_t i = 0; i < x1.size(); ++i) {
-      const TriangulatedPoint& t = lines[i] = TriangulatePlucker(world_from_1, x1[i], world_from_2, x2[i]);
+    std::vector<TriangulatedPoint> lines(dp.x1.size());  // every correspondence's result, for the manager
+    for (size_t i = 0; i < dp.x1.size(); ++i) {
+      const TriangulatedPoint& t = lines[i] = TriangulatePlucker(world_from_1, dp.x1[i], world_from_2, dp.x2[i]);
       if (t.ok()) {
-        add(plucker, i, t.point);
+        add(plucker, dp, i, t.point);
         triangulated.push_back(i), plucker_points.push_back(t.point);
       } else {
         ++plucker.failures[t.status == TriangulationStatus::kNearParallel ? "near_parallel" : "behind_camera"];
       }
     }
     if (o.bundle_adjust) {
-      // Bundle adjustment from the Plücker points: points and the second camera's motion refined.
-      core::MethodResult& ba = out["bundle_adjusted"];
-      ba.attempted += static_cast<int>(x1.size());
+      // Bundle adjustment from the Plücker points (same matches): points and the second camera's
+      // motion refined; points whose reprojection stays above the bound are dropped and counted.
+      core::MethodResult& ba = out.methods["bundle_adjusted"];
+      ba.attempted += static_cast<int>(dp.x1.size());
       std::vector<Eigen::Vector2d> y1, y2;
-      for (size_t i : triangulated) y1.push_back(x1[i]), y2.push_back(x2[i]);
+      for (size_t i : triangulated) y1.push_back(dp.x1[i]), y2.push_back(dp.x2[i]);
       BundleAdjustOptions bo;
       bo.focal_px = camera.fx;
       const BundleAdjustResult r = BundleAdjustPair(world_from_1, world_from_2, y1, y2, plucker_points, bo);
-      if (triangulated.size() < x1.size()) ba.failures["not_triangulated"] += static_cast<int>(x1.size() - triangulated.size());
+      if (triangulated.size() < dp.x1.size()) ba.failures["not_triangulated"] += static_cast<int>(dp.x1.size() - triangulated.size());
       if (!r.ok && !triangulated.empty()) {
         ba.failures["solver_failed"] += static_cast<int>(triangulated.size());
       } else {
+        const core::Rigid3d c1_from_world = world_from_1.Inverse(), c2_from_world = r.world_from_camera2.Inverse();
         for (size_t j = 0; j < triangulated.size(); ++j) {
-          if (r.in_front[j]) add(ba, triangulated[j], r.points[j]); else ++ba.failures["behind_camera"];
+          if (!r.in_front[j]) {
+            ++ba.failures["behind_camera"];
+            continue;
+          }
+          const Eigen::Vector3d c1 = c1_from_world * r.points[j], c2 = c2_from_world * r.points[j];
+          const double e1 = camera.fx * (c1.hnormalized() - y1[j]).norm(), e2 = camera.fx * (c2.hnormalized() - y2[j]).norm();
+          if (!(std::max(e1, e2) <= ba_bound_px)) {
+            ++ba.failures["reprojection_above_bound"];
+            continue;
+          }
+          add(ba, dp, triangulated[j], r.points[j]);
         }
       }
     }
@@ -149,22 +238,29 @@ std::map<std::string, core::MethodResult> ReconstructPairs(const core::CameraRec
       // The robot's own check: each Plücker vertex reprojected by the reported poses into both
       // views, against the pixels it was made from; then new points for the ones gone.
       std::map<int, double> reprojection;
-      for (size_t i = 0; i < x1.size(); ++i) {
+      for (size_t i = 0; i < dp.x1.size(); ++i) {
         const TriangulatedPoint& t = lines[i];
         const auto r1 = camera.Project(world_from_1.Inverse() * t.point);
         const auto r2 = camera.Project(world_from_2.Inverse() * t.point);
-        reprojection[detected_ids[i]] = t.ok() && r1 && r2 ? std::max((*r1 - measured[i].p1).norm(), (*r2 - measured[i].p2).norm())
-                                                           : std::numeric_limits<double>::infinity();
+        reprojection[dp.ids[i]] = t.ok() && r1 && r2 ? std::max((*r1 - dp.measured[i].p1).norm(), (*r2 - dp.measured[i].p2).norm())
+                                                     : std::numeric_limits<double>::infinity();
       }
       manager.Reproject(k + 1, reprojection);
       manager.Select(k + 1, DetectCorners(next, matching));
     }
-    // DLT from the same poses.
-    core::MethodResult& dlt = out["dlt"];
-    dlt.attempted += static_cast<int>(x1.size());
-    const auto dlt_points = TriangulateDlt(world_from_1, x1, world_from_2, x2);
-    for (size_t i = 0; i < x1.size(); ++i) {
-      if (dlt_points[i]) add(dlt, i, *dlt_points[i]); else ++dlt.failures["at_infinity"];
+    // DLT from the same poses, kept only in front of both reported cameras (cheirality).
+    core::MethodResult& dlt = out.methods["dlt"];
+    const Delivered& dd = delivered[dlt.matches];
+    dlt.attempted += static_cast<int>(dd.x1.size());
+    const auto dlt_points = TriangulateDlt(world_from_1, dd.x1, world_from_2, dd.x2);
+    for (size_t i = 0; i < dd.x1.size(); ++i) {
+      if (!dlt_points[i]) {
+        ++dlt.failures["at_infinity"];
+      } else if (!InFront(world_from_1, *dlt_points[i]) || !InFront(world_from_2, *dlt_points[i])) {
+        ++dlt.failures["behind_camera"];
+      } else {
+        add(dlt, dd, i, *dlt_points[i]);
+      }
     }
     // The 8-point algorithm: motion from the images, scale from the reported baseline.
     const double baseline = (world_from_2.translation - world_from_1.translation).norm();
@@ -174,11 +270,12 @@ std::map<std::string, core::MethodResult> ReconstructPairs(const core::CameraRec
     ransac.max_residual = threshold;
     ransac.seed = seed + static_cast<std::uint64_t>(k);
     for (const char* name : {"eight_point", "eight_point_ransac"}) {
-      core::MethodResult& m = out[name];
-      m.attempted += static_cast<int>(x1.size());
-      std::vector<char> inliers(x1.size(), 1);
-      const EightPointResult r = std::string(name) == "eight_point" ? EightPoint(x1, x2, eight)
-                                                                    : EightPointRansac(x1, x2, eight, ransac, &inliers);
+      core::MethodResult& m = out.methods[name];
+      const Delivered& d = delivered[m.matches];
+      m.attempted += static_cast<int>(d.x1.size());
+      std::vector<char> inliers(d.x1.size(), 1);
+      const EightPointResult r = std::string(name) == "eight_point" ? EightPoint(d.x1, d.x2, eight)
+                                                                    : EightPointRansac(d.x1, d.x2, eight, ransac, &inliers);
       if (!r.ok()) {
         ++m.failures[r.status == EightPointStatus::kTooFewPoints ? "too_few_points"
                      : r.status == EightPointStatus::kDegenerate       ? "degenerate"
@@ -187,20 +284,21 @@ std::map<std::string, core::MethodResult> ReconstructPairs(const core::CameraRec
         continue;
       }
       size_t next_point = 0;
-      for (size_t i = 0; i < x1.size(); ++i) {
+      for (size_t i = 0; i < d.x1.size(); ++i) {
         if (!inliers[i]) continue;
-        add(m, i, world_from_1 * r.points_in_camera1[next_point++]);
+        add(m, d, i, world_from_1 * r.points_in_camera1[next_point++]);
       }
     }
     // OpenCV's 5-point with the same scale.
-    core::MethodResult& five = out["opencv_5pt"];
-    five.attempted += static_cast<int>(x1.size());
-    const FivePointResult f = FivePointOpenCv(x1, x2, threshold, baseline, static_cast<int>(seed + k));
+    core::MethodResult& five = out.methods["opencv_5pt"];
+    const Delivered& df = delivered[five.matches];
+    five.attempted += static_cast<int>(df.x1.size());
+    const FivePointResult f = FivePointOpenCv(df.x1, df.x2, threshold, baseline, static_cast<int>(seed + k));
     if (!f.ok) {
       ++five.failures["no_solution"];
     } else {
-      for (size_t i = 0; i < x1.size(); ++i) {
-        if (f.inlier_mask[i] && f.points_in_camera1[i].z() > 0) add(five, i, world_from_1 * f.points_in_camera1[i]);
+      for (size_t i = 0; i < df.x1.size(); ++i) {
+        if (f.inlier_mask[i] && f.points_in_camera1[i].z() > 0) add(five, df, i, world_from_1 * f.points_in_camera1[i]);
       }
     }
   }
@@ -210,17 +308,17 @@ std::map<std::string, core::MethodResult> ReconstructPairs(const core::CameraRec
     for (const core::StampedPose& p : rec.reported_poses) view += p.pose.rotation * Eigen::Vector3d::UnitZ();
     SurfaceGridOptions grid;
     grid.cell_m = o.surface_cell_m;
-    for (auto& [name, m] : out) {
+    for (auto& [name, m] : out.methods) {
       std::vector<Eigen::Vector3d> world;
       for (const core::ReconstructedPoint& p : m.points) world.push_back(p.world);
       m.surface = FitSurfaceGrid(world, view, grid);
     }
   }
-  if (interest_point_events && o.manage_points) {
+  if (o.manage_points) {
     static const char* const kNames[] = {"selected",          "removed_lost", "removed_overlap", "removed_edge",
                                          "removed_reprojection", "candidate",  "base_selected",   "base_removed"};
-    for (const char* name : kNames) (*interest_point_events)[name] = 0;
-    for (const PointEventRecord& e : manager.events()) ++(*interest_point_events)[kNames[static_cast<int>(e.event)]];
+    for (const char* name : kNames) out.interest_point_events[name] = 0;
+    for (const PointEventRecord& e : manager.events()) ++out.interest_point_events[kNames[static_cast<int>(e.event)]];
   }
   return out;
 }

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "algos/features/guided_matching.h"
 #include "algos/features/matching.h"
 #include "core/config.h"
 #include "core/reconstruction.h"
@@ -18,12 +19,22 @@ namespace grove::algos {
 
 struct ReconstructOptions {
   bool enabled = false;
-  std::string features = "sift";       // harris, sift, orb, akaze, or truth (matches from the caller)
+  // Where each method's correspondences come from. per_method, the real front end: guided matching
+  // (the reported motion predicts where a corner can go) for the methods given that motion —
+  // Plücker, DLT, bundle adjustment — and unguided matching (the images alone) for those that
+  // recover it — the 8-point algorithm and the 5-point. guided, unguided: every method the same
+  // matches (the shared control). harris, sift, orb, akaze: the earlier detect-and-track front end
+  // with the dissertation's dominant-flow rule. truth: matches from the caller (the control).
+  std::string features = "per_method";
+  GuidedMatchingOptions guided;
+  UnguidedMatchingOptions unguided;
   double pixel_noise_px = 0.0;         // noise added to the matched feature coordinates: σ, or the
   std::string pixel_noise = "gaussian";  // half-width for uniform (the dissertation's ±4 px)
   bool integer_pixels = false;         // round feature coordinates (the dissertation's experiment)
-  bool mask_sky = true;                // harris: no corners on or beside the sky
-  double ransac_threshold_px = 1.0;    // Sampson distance for the RANSAC variants
+  bool mask_sky = true;                // no corners on or beside the sky (Harris and guided)
+  // The RANSAC variants' inlier threshold (Sampson distance): this, or 3σ of the added pixel
+  // noise where that is larger, so that the threshold follows the noise.
+  double ransac_threshold_px = 1.0;
   int max_pairs = 0;                   // 0: every consecutive pair
   int truth_grid_px = 12;              // features: truth — candidate pixels on a grid this fine
   // features: harris — track one managed point set through the sequence (the dissertation's
@@ -32,19 +43,39 @@ struct ReconstructOptions {
   double max_reprojection_px = 4.84;   // manage_points: its removal threshold (0.015 in on the CCD)
   double surface_cell_m = 0.02;        // each method's vertices resampled on a grid (Fig 8-29); 0: none
   bool bundle_adjust = true;           // also bundle_adjusted: Ceres from the Plücker points
+  // Bundle adjustment drops the points whose reprojection in either view stays above this after
+  // the solve (counted as reprojection_above_bound), or above 3σ of the added noise where larger.
+  double ba_max_reprojection_px = 2.0;
+  bool truth_control = false;          // also every method on the truth correspondences (recon_control)
   void Visit(core::FieldVisitor& v);
 };
+
+// σ per axis of the noise the experiment adds to the feature coordinates (px): the Gaussian's σ,
+// or a uniform ±h's h/√3; 0 without noise.
+double AddedNoiseSigmaPx(const ReconstructOptions& options);
 
 // Where pair k's correspondences (frame k with k + 1) come from when they are not matched here:
 // the truth-correspondence control is wired in by the app, since algos never read truth/.
 using PairMatcher = std::function<std::vector<Match>(int k, const core::Image& frame_k, const core::Image& frame_k1)>;
 
-// Keys: plucker, dlt, eight_point, eight_point_ransac, opencv_5pt (and bundle_adjusted). Each vertex is tied to its
-// pixels in its pair. `matcher` replaces MatchFrames (required for features: truth). With
-// manage_points, `interest_point_events` (if given) receives the manager's event counts by name.
-std::map<std::string, core::MethodResult> ReconstructPairs(const core::CameraRecording& recording,
-                                                      const ReconstructOptions& options, std::uint64_t seed,
-                                                      const PairMatcher& matcher = {},
-                                                      std::map<std::string, int>* interest_point_events = nullptr);
+// One front end's output for pair k, for scoring the matcher on its own.
+struct FrontEndPair {
+  int frame = 0;                        // k: the pair is frame k with k + 1
+  std::vector<Eigen::Vector2d> corners; // what it tried to match in frame k (empty where unknown)
+  std::vector<Match> matches;           // what it accepted
+  RejectCounts rejects;
+};
+
+struct Reconstruction {
+  // Keys: plucker, dlt, eight_point, eight_point_ransac, opencv_5pt (and bundle_adjusted). Each
+  // vertex is tied to its pixels in its pair; `matches` names the front end it was given.
+  std::map<std::string, core::MethodResult> methods;
+  std::map<std::string, std::vector<FrontEndPair>> front_ends;  // by front end, pair by pair
+  std::map<std::string, int> interest_point_events;             // with manage_points, by event
+};
+
+// `matcher` replaces the front end (required for features: truth).
+Reconstruction ReconstructPairs(const core::CameraRecording& recording, const ReconstructOptions& options,
+                                std::uint64_t seed, const PairMatcher& matcher = {});
 
 }  // namespace grove::algos

@@ -39,7 +39,8 @@ TEST(QuickstartTest, RunFolderIsCompleteValidAndReproducible) {
   EXPECT_EQ(Lines(core::ReadFile(dir.path() / "a/gps/fixes.nmea")), 2u * 16u);           // GGA + RMC at 1 Hz
   const std::string metrics = core::ReadFile(dir.path() / "a/metrics.json");
   for (const char* key : {"\"plucker\"", "\"dlt\"", "\"eight_point\"", "\"eight_point_ransac\"", "\"opencv_5pt\"",
-                          "\"rms_error_m\"", "\"reconstructed_fraction\"", "\"bundle_adjusted\"", "\"volumetry\"",
+                          "\"median_error_m\"", "\"outlier_share\"", "\"recon_control\"", "\"recon_matches\"",
+                          "\"reconstructed_fraction\"", "\"bundle_adjusted\"", "\"volumetry\"",
                           "\"trees_found\"", "\"path_ate_m\""}) {
     EXPECT_NE(metrics.find(key), std::string::npos) << key;
   }

@@ -40,22 +40,27 @@ TEST(ReconPipelineTest, GroundFromAboveIsReconstructedToMillimetres) {
   ASSERT_EQ(recording.frames.size(), 7u);
   algos::ReconstructOptions o;
   o.features = "harris";  // the dissertation's default; the smooth soil has too little contrast for SIFT
-  const auto results = algos::ReconstructPairs(recording, o, 1);
+  const auto results = algos::ReconstructPairs(recording, o, 1).methods;
   const auto scores = eval::ScoreReconstruction(results, dir.path());
   for (const auto& [name, s] : scores) {
-    std::printf("%-20s %4d points, median %.4f m, rms %.4f m\n", name.c_str(), s.points, s.median_error_m, s.rms_error_m);
+    std::printf("%-20s %4d points, median %.4f m, p95 %.4f m\n", name.c_str(), s.points, s.median_error_m.value_or(-1),
+                s.p95_error_m.value_or(-1));
   }
   // Known poses: Plücker lines and DLT land on the ground to millimetres (a 0.1 px tracking
   // error is 2.4 mm of depth at 1.2 m over an 8 cm baseline).
   EXPECT_GT(scores.at("plucker").points, 1000);
   EXPECT_GT(scores.at("plucker").reconstructed_fraction, 0.95);
-  EXPECT_LT(scores.at("plucker").median_error_m, 0.004);
-  EXPECT_LT(scores.at("dlt").median_error_m, 0.004);
+  EXPECT_LT(*scores.at("plucker").median_error_m, 0.004);
+  EXPECT_LT(*scores.at("dlt").median_error_m, 0.004);
   // A plane is degenerate for the 8-point algorithm; with image noise its Kronecker system is no
   // longer rank-deficient, and model selection (GRIC against a homography) refuses every pair.
   for (const char* m : {"eight_point", "eight_point_ransac"}) {
     EXPECT_EQ(scores.at(m).points, 0) << m;
     EXPECT_EQ(results.at(m).failures.at("planar_or_rotation"), 6) << m;
+    // Nothing scored is not measured: null, never 0.
+    EXPECT_FALSE(scores.at(m).median_error_m) << m;
+    EXPECT_FALSE(scores.at(m).outlier_share) << m;
+    EXPECT_FALSE(scores.at(m).reprojection_second_median_px) << m;
   }
   eval::WriteReconMetrics(scores, dir.path() / "metrics.json");
   EXPECT_TRUE(std::filesystem::exists(dir.path() / "metrics.json"));
@@ -64,10 +69,11 @@ TEST(ReconPipelineTest, GroundFromAboveIsReconstructedToMillimetres) {
   // through the edge the flow moves them toward and are topped up; accuracy stays at millimetres.
   algos::ReconstructOptions managed = o;
   managed.manage_points = true;
-  std::map<std::string, int> events;
-  const auto tracked = eval::ScoreReconstruction(algos::ReconstructPairs(recording, managed, 1, {}, &events), dir.path());
+  const algos::Reconstruction managed_run = algos::ReconstructPairs(recording, managed, 1);
+  const std::map<std::string, int>& events = managed_run.interest_point_events;
+  const auto tracked = eval::ScoreReconstruction(managed_run.methods, dir.path());
   EXPECT_GT(tracked.at("plucker").points, 350);  // of 300 kept, many lost at 50 px of flow a frame
-  EXPECT_LT(tracked.at("plucker").median_error_m, 0.004);
+  EXPECT_LT(*tracked.at("plucker").median_error_m, 0.004);
   EXPECT_GT(events.at("selected"), 600);
   EXPECT_GT(events.at("removed_edge"), 0);
   EXPECT_GT(events.at("candidate"), 200);
@@ -98,12 +104,14 @@ TEST(ReconPipelineTest, GroundFromAboveIsReconstructedToMillimetres) {
   o.features = "truth";
   const auto exact = algos::ReconstructPairs(recording, o, 1, [&](int k, const core::Image&, const core::Image&) {
     return eval::TrueMatches(truth, k, grid);
-  });
+  }).methods;
   const auto exact_scores = eval::ScoreReconstruction(exact, truth);
   for (const char* m : {"plucker", "dlt", "opencv_5pt"}) {
     EXPECT_GT(exact_scores.at(m).points, 6 * 1500) << m;  // 6 pairs, most of the 2120-pixel grid
-    EXPECT_LT(exact_scores.at(m).rms_error_m, 1e-9) << m;
-    EXPECT_LT(exact_scores.at(m).reprojection_rms_px, 1e-6) << m;
+    EXPECT_LT(*exact_scores.at(m).rms_error_m, 1e-9) << m;
+    EXPECT_LT(*exact_scores.at(m).reprojection_first_p95_px, 1e-6) << m;
+    EXPECT_LT(*exact_scores.at(m).reprojection_second_p95_px, 1e-6) << m;
+    EXPECT_EQ(*exact_scores.at(m).outlier_share, 0.0) << m;
   }
   // An exact plane is the 8-point algorithm's degenerate case (its Kronecker system has a
   // null space of more than one dimension): a status per pair, no vertices.
@@ -117,8 +125,8 @@ TEST(ReconPipelineTest, GroundFromAboveIsReconstructedToMillimetres) {
   const Eigen::Quaterniond turn(Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()));
   for (core::ReconstructedPoint& p : moved.at("plucker").points) p.world = 1.3 * (turn * p.world) + Eigen::Vector3d(0.5, -0.2, 0.1);
   const eval::ReconScore s = eval::ScoreReconstruction(moved, truth).at("plucker");
-  EXPECT_GT(s.median_error_m, 0.1);
-  EXPECT_LT(s.aligned_rms_error_m, 1e-9);
+  EXPECT_GT(*s.median_error_m, 0.1);
+  EXPECT_LT(*s.aligned_p95_error_m, 1e-9);
   EXPECT_EQ(s.aligned_pairs, 6);
   // A missing truth/ file is named.
   std::filesystem::remove(dir.path() / "truth/camera_poses.tum");

@@ -62,7 +62,8 @@ TEST(SweepTest, HarvestSweepScoresResumesAndDraws) {
   EXPECT_EQ(rows[0][0], "point");
   EXPECT_EQ(rows[0][1], "status");
   EXPECT_EQ(rows[0][2], "pipeline.reconstruct.pixel_noise_px");
-  EXPECT_EQ(rows[0][3], "recon.bundle_adjusted.rms_error_m");  // metrics in metrics.json order
+  EXPECT_EQ(rows[0][3], "recon.bundle_adjusted.matches");  // metrics in metrics.json order
+  EXPECT_EQ(rows[1][3], "truth");
   EXPECT_EQ(rows[1][1], "done");
   EXPECT_EQ(rows[1][2], "0");
   EXPECT_EQ(rows[2][2], "2");
@@ -79,7 +80,7 @@ TEST(SweepTest, HarvestSweepScoresResumesAndDraws) {
     // The surface grid of exact vertices is the grid of their truth (but for the odd vertex that
     // 1e-13 m puts on the other side of a cell border, where the depth may jump).
     EXPECT_LT(exact.at(std::string("recon.") + m + ".surface_median_error_m"), 1e-9) << m;
-    EXPECT_LT(exact.at(std::string("recon.") + m + ".surface_rms_error_m"), 0.005) << m;
+    EXPECT_LT(exact.at(std::string("recon.") + m + ".surface_p95_error_m"), 0.005) << m;
     EXPECT_GT(exact.at(std::string("recon.") + m + ".surface_cells"), 50) << m;
   }
   // Fruit vertices lie on their fruit's sphere of truth/fruits.csv (to its 24-segment mesh).
@@ -91,7 +92,9 @@ TEST(SweepTest, HarvestSweepScoresResumesAndDraws) {
   EXPECT_GT(noisy.at("recon.plucker.median_error_m"), 1e-4);
   EXPECT_LT(noisy.at("recon.plucker.median_error_m"), 0.02);
   EXPECT_EQ(noisy.at("recon.plucker.reconstructed_fraction"), 1.0);
-  EXPECT_GT(noisy.at("recon.plucker.reprojection_rms_px"), 0.5);
+  // ±2 px in both views: the midpoint's reprojection into the second view is off by about a pixel.
+  EXPECT_GT(noisy.at("recon.plucker.reprojection_second_p95_px"), 0.5);
+  EXPECT_LT(noisy.at("recon.plucker.reprojection_second_median_px"), 2.0);
 
   // Nothing to do the second time; a point whose metrics are gone (and a killed run's staging
   // folder) is redone alone, to the same bytes, at another process count.

@@ -11,10 +11,14 @@
 
 namespace grove::testing {
 
+// Numbers only: a text (a front end's name, a status) or a null (not measured) has no entry, so
+// that .at() on it fails instead of reading 0.
 inline std::map<std::string, double> ReadMetrics(const std::filesystem::path& file) {
   std::map<std::string, double> out;
   for (const auto& [key, value] : eval::FlattenMetrics(core::ReadFile(file), file.string())) {
-    out[key] = std::strtod(value.c_str(), nullptr);
+    char* end = nullptr;
+    const double x = std::strtod(value.c_str(), &end);
+    if (!value.empty() && *end == '\0') out[key] = x;
   }
   return out;
 }
