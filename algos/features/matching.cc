@@ -160,18 +160,22 @@ std::vector<Match> MatchFrames(const core::Image& frame1, const core::Image& fra
 
 void UnguidedMatchingOptions::Visit(core::FieldVisitor& v) {
   v.Integer("max_features", max_features, 8, 100000);
+  v.Real("contrast_threshold", contrast_threshold, 1e-4, 1.0);
   v.Real("ratio", ratio, 0.1, 1.0);
   v.Real("fundamental_threshold_px", fundamental_threshold_px, 0.05, 100.0);
+  v.Boolean("densify", densify);
+  v.Integer("min_seed_matches", min_seed_matches, 8, 100000);
 }
 
 std::vector<Match> UnguidedMatches(const core::Image& frame1, const core::Image& frame2, const core::CameraModel& camera,
                                    const UnguidedMatchingOptions& o, RejectCounts* rejects,
-                                   std::vector<Eigen::Vector2d>* keypoints1) {
+                                   std::vector<Eigen::Vector2d>* keypoints1, Eigen::Matrix3d* fundamental) {
+  if (fundamental) fundamental->setZero();
   RejectCounts local;
   RejectCounts& count = rejects ? *rejects : local;
   for (const char* key : {"ratio", "not_mutual", "fundamental"}) count[key] += 0;
   std::vector<Match> out;
-  const cv::Ptr<cv::SIFT> sift = cv::SIFT::create(o.max_features);
+  const cv::Ptr<cv::SIFT> sift = cv::SIFT::create(o.max_features, 3, o.contrast_threshold);
   std::vector<cv::KeyPoint> ka, kb;
   cv::Mat da, db;
   sift->detectAndCompute(Grey(frame1), cv::noArray(), ka, da);
@@ -220,6 +224,11 @@ std::vector<Match> UnguidedMatches(const core::Image& frame1, const core::Image&
   const cv::Mat f = cv::findFundamentalMat(u1, u2, cv::USAC_MAGSAC, o.fundamental_threshold_px, 0.999, 10000, inliers);
   for (size_t i = 0; i < candidates.size(); ++i) {
     if (!f.empty() && i < inliers.size() && inliers[i]) out.push_back(candidates[i]); else ++count["fundamental"];
+  }
+  if (fundamental && f.rows == 3 && f.cols == 3) {
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) (*fundamental)(r, c) = f.at<double>(r, c);
+    }
   }
   return out;
 }

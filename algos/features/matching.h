@@ -64,13 +64,21 @@ using RejectCounts = std::map<std::string, int>;
 // `keypoints1`: every keypoint detected in frame 1.
 struct UnguidedMatchingOptions {
   int max_features = 4000;
+  double contrast_threshold = 0.01;       // SIFT's (OpenCV's default 0.04 finds little in a backlit canopy)
   double ratio = 0.8;
   double fundamental_threshold_px = 1.0;  // MAGSAC++'s largest inlier distance
+  // Then, as COLMAP's guided matching: the motion that the fundamental matrix implies (E = KᵀFK,
+  // unit baseline) guides a search of frame 1's corners as GuidedMatches does, over the depths its
+  // inliers span, so the methods get as many matches as the images support.
+  bool densify = true;
+  int min_seed_matches = 15;              // fewer inliers than this: no matches (too few to trust)
   void Visit(core::FieldVisitor& v);
 };
+// `fundamental`: the gate's matrix on the undistorted pixels (x̃2ᵀ F x̃1 = 0), zero where none.
 std::vector<Match> UnguidedMatches(const core::Image& frame1, const core::Image& frame2, const core::CameraModel& camera,
                                    const UnguidedMatchingOptions& options, RejectCounts* rejects = nullptr,
-                                   std::vector<Eigen::Vector2d>* keypoints1 = nullptr);
+                                   std::vector<Eigen::Vector2d>* keypoints1 = nullptr,
+                                   Eigen::Matrix3d* fundamental = nullptr);
 
 // The dominant flow is the component-wise median of p2 − p1; a match is kept when its flow lies
 // within max(min_px, k · median deviation) of it.

@@ -15,6 +15,7 @@
 #include "core/file_io.h"
 #include "core/png.h"
 #include "core/rng.h"
+#include "core/statistics.h"
 
 namespace grove::algos {
 namespace {
@@ -60,6 +61,51 @@ Delivered Deliver(const std::vector<Match>& matches, const std::vector<char>& ke
     d.x2.push_back(*w);
   }
   return d;
+}
+
+// Unguided matching densified (UnguidedMatchingOptions::densify): the motion of the fundamental
+// matrix's essential matrix — of its four factors the one that puts most seed matches in front of
+// both cameras — at unit baseline, searched as GuidedMatches does over 0.5× the nearest to 2× the
+// farthest seed depth, with a gate of the seeds' own epipolar spread. Too few seeds to trust a
+// motion: no matches at all (the methods report too_few_points rather than a guess).
+std::vector<Match> Densify(const core::Image& a, const core::Image& b, const core::CameraModel& camera,
+                           const std::vector<Match>& seeds, const Eigen::Matrix3d& f, const std::vector<Eigen::Vector2d>& corners,
+                           const ReconstructOptions& o, RejectCounts* rejects) {
+  if (static_cast<int>(seeds.size()) < o.unguided.min_seed_matches || f.isZero()) {
+    ++(*rejects)["densify_too_few_seeds"];
+    return {};
+  }
+  Eigen::Matrix3d k = Eigen::Matrix3d::Identity();
+  k(0, 0) = camera.fx, k(1, 1) = camera.fy, k(0, 2) = camera.cx, k(1, 2) = camera.cy;
+  const Eigen::Matrix3d essential = k.transpose() * f * k;
+  std::vector<Eigen::Vector2d> x1, x2;
+  for (const Match& m : seeds) {
+    const auto u = camera.Undistort(camera.PixelToNormalized(m.p1)), w = camera.Undistort(camera.PixelToNormalized(m.p2));
+    if (u && w) x1.push_back(*u), x2.push_back(*w);
+  }
+  core::Rigid3d best_pose;
+  std::vector<double> best_depths;
+  for (const auto& [r, t] : EssentialCandidates(essential)) {
+    const core::Rigid3d c2_from_c1(Eigen::Quaterniond(r), t);
+    const core::Rigid3d world_from_2 = c2_from_c1.Inverse();
+    std::vector<double> depths;
+    for (size_t i = 0; i < x1.size(); ++i) {
+      const TriangulatedPoint p = TriangulatePlucker(core::Rigid3d(), x1[i], world_from_2, x2[i]);
+      if (p.ok()) depths.push_back(p.point.z());
+    }
+    if (depths.size() > best_depths.size()) best_pose = world_from_2, best_depths = std::move(depths);
+  }
+  if (static_cast<int>(best_depths.size()) < o.unguided.min_seed_matches) {
+    ++(*rejects)["densify_no_motion"];
+    return {};
+  }
+  std::vector<double> spread;  // the seeds' distance to their epipolar lines, px
+  for (size_t i = 0; i < x1.size(); ++i) spread.push_back(camera.fx * SampsonDistance(essential, x1[i], x2[i]));
+  GuidedMatchingOptions g = o.guided;
+  const auto [near, far] = std::minmax_element(best_depths.begin(), best_depths.end());
+  g.near_m = 0.5 * *near, g.far_m = 2.0 * *far;
+  g.match_sigma_px = std::max(g.match_sigma_px, 1.4826 * core::Median(spread));
+  return GuidedMatches(a, b, camera, core::Rigid3d(), best_pose, core::PoseUncertainty{}, corners, g, rejects);
 }
 
 // In front of a camera: positive depth along its axis.
@@ -143,7 +189,12 @@ Reconstruction ReconstructPairs(const core::CameraRecording& rec, const Reconstr
         pair.matches = GuidedMatches(a, next, camera, world_from_1, world_from_2, rec.pose_uncertainty, pair.corners, o.guided,
                                      &pair.rejects);
       } else if (name == "unguided") {
-        pair.matches = UnguidedMatches(a, next, camera, o.unguided, &pair.rejects, &pair.corners);
+        Eigen::Matrix3d f;
+        pair.matches = UnguidedMatches(a, next, camera, o.unguided, &pair.rejects, &pair.corners, &f);
+        if (o.unguided.densify) {
+          pair.corners = GuidedCorners(a, o.guided, matching);
+          pair.matches = Densify(a, next, camera, pair.matches, f, pair.corners, o, &pair.rejects);
+        }
       } else if (o.manage_points) {
         if (k == 0) manager.Select(0, DetectCorners(a, matching));
         std::vector<int> all_ids;

@@ -65,6 +65,7 @@ struct BadFile {
 
 const auto kScans = [](const std::string& t) { core::ParseLadarScans(t, "ladar/scans.csv"); };
 const auto kIntrinsics = [](const std::string& t) { core::ParseIntrinsics(t, "camera/intrinsics.yaml"); };
+const auto kPoseSigma = [](const std::string& t) { core::ParsePoseUncertainty(t, "camera/pose_uncertainty.yaml"); };
 const auto kNmea = [](const std::string& t) { core::ParseNmea(t, "gps/fixes.nmea"); };
 const auto kTum = [](const std::string& t) { core::ParseTum(t, "truth/poses.tum"); };
 const auto kPng = [](const std::string& t) { core::DecodePng(t, "camera/frame_000000.png"); };
@@ -100,6 +101,13 @@ const BadFile kBadFiles[] = {
     {"intrinsics: YAML syntax", kIntrinsics, "width: [640\n", "camera/intrinsics.yaml:2:1: YAML syntax error: end of sequence flow not found"},
     {"intrinsics: not a map", kIntrinsics, "- 640\n", "camera/intrinsics.yaml:1:1: expected a map of width, height, fx, fy, cx, cy, skew, distortion"},
     {"intrinsics: missing key", kIntrinsics, "width: 640\n", "camera/intrinsics.yaml: height: missing or not a number"},
+    {"pose uncertainty: not a map", kPoseSigma, "- 1\n", "camera/pose_uncertainty.yaml:1:1: expected a map of position_sigma_m, rotation_sigma_deg"},
+    {"pose uncertainty: missing key", kPoseSigma, "position_sigma_m: 0.001\n",
+     "camera/pose_uncertainty.yaml: rotation_sigma_deg: missing or not a number"},
+    {"pose uncertainty: negative", kPoseSigma, "position_sigma_m: -0.001\nrotation_sigma_deg: 0\n",
+     "camera/pose_uncertainty.yaml:1: position_sigma_m: must be a finite number in [0, 1]"},
+    {"pose uncertainty: NaN", kPoseSigma, "position_sigma_m: 0\nrotation_sigma_deg: .nan\n",
+     "camera/pose_uncertainty.yaml:2: rotation_sigma_deg: must be a finite number in [0, 90]"},
     {"intrinsics: word for a number", kIntrinsics, "width: 640\nheight: tall\n", "camera/intrinsics.yaml:2: height: missing or not a number"},
     {"intrinsics: zero width", kIntrinsics, "width: 0\n" + kIntrinsicsOk.substr(11) + kDistortion,
      "camera/intrinsics.yaml:1: width: must be a whole number of pixels in [1, 100000]"},

@@ -8,6 +8,7 @@
 #include "algos/recon/two_view_pipeline.h"
 #include "core/recording.h"
 #include "eval/camera_truth.h"
+#include "eval/match_score.h"
 #include "eval/recon_score.h"
 #include "scenes/grove.h"
 #include "sensors/camera.h"
@@ -119,6 +120,51 @@ TEST(ReconPipelineTest, GroundFromAboveIsReconstructedToMillimetres) {
     EXPECT_EQ(exact_scores.at(m).points, 0) << m;
     EXPECT_EQ(exact.at(m).failures.at("degenerate"), 6) << m;
   }
+
+  // The matcher's own score against known errors: the exact flow is exact; moving every fourth
+  // match 3 px along x leaves 75 % within 1 and 2 px and all within 5 px; a match whose second
+  // pixel is right but whose first shows sky is not scored.
+  std::vector<eval::PairMatchesToScore> pairs = {{0, grid, flow}};
+  const eval::MatchScore exact_flow = eval::ScoreMatches(pairs, truth);
+  EXPECT_EQ(exact_flow.matches, static_cast<int>(flow.size()));
+  EXPECT_LT(*exact_flow.p95_error_px, 1e-9);
+  EXPECT_EQ(*exact_flow.within_1px, 1.0);
+  EXPECT_EQ(*exact_flow.corners_visible, static_cast<double>(flow.size()) / grid.size());
+  EXPECT_EQ(*exact_flow.recall_2px, 1.0);  // the grid's cells, each holding its own exact match
+  for (size_t i = 0; i < flow.size(); i += 4) pairs[0].matches[i].p2.x() += 3.0;
+  const eval::MatchScore moved_flow = eval::ScoreMatches(pairs, truth);
+  const double moved_share = static_cast<double>((flow.size() + 3) / 4) / flow.size();
+  EXPECT_NEAR(*moved_flow.within_2px, 1.0 - moved_share, 1e-12);
+  EXPECT_NEAR(*moved_flow.within_1px, 1.0 - moved_share, 1e-12);
+  EXPECT_EQ(*moved_flow.within_5px, 1.0);
+  EXPECT_NEAR(*moved_flow.p95_error_px, 3.0, 1e-9);
+  EXPECT_NEAR(*moved_flow.recall_2px, 1.0 - moved_share, 1e-12);
+  // Nothing to score: null, never 0.
+  const eval::MatchScore nothing = eval::ScoreMatches({{0, {}, {}}}, truth);
+  EXPECT_FALSE(nothing.median_error_px);
+  EXPECT_FALSE(nothing.within_2px);
+  EXPECT_FALSE(nothing.corners_visible);
+
+  // The 3-D score against known errors: every tenth exact vertex moved 5 cm (an outlier at over
+  // 1 in): the outlier share is that tenth, the median stays exact, p95 is the 5 cm.
+  std::map<std::string, core::MethodResult> spoiled = {{"plucker", exact.at("plucker")}};
+  auto& points = spoiled.at("plucker").points;
+  for (size_t i = 0; i < points.size(); i += 10) points[i].world.z() += 0.05;
+  const eval::ReconScore o10 = eval::ScoreReconstruction(spoiled, truth).at("plucker");
+  EXPECT_NEAR(*o10.outlier_share, static_cast<double>((points.size() + 9) / 10) / points.size(), 1e-12);
+  EXPECT_LT(*o10.median_error_m, 1e-9);
+  EXPECT_NEAR(*o10.p95_error_m, 0.05, 1e-9);
+  EXPECT_NEAR(*o10.rms_error_m, 0.05 * std::sqrt(*o10.outlier_share), 1e-9);
+  // Every fiftieth moved 1 m instead: the RMS is the outliers' (1 m · √0.02), the trimmed RMS (the
+  // best 95 %) and the p95 exact.
+  spoiled.at("plucker").points = exact.at("plucker").points;
+  for (size_t i = 0; i < points.size(); i += 50) points[i].world.z() += 1.0;
+  const eval::ReconScore o2 = eval::ScoreReconstruction(spoiled, truth).at("plucker");
+  const double share2 = static_cast<double>((points.size() + 49) / 50) / points.size();
+  EXPECT_NEAR(*o2.outlier_share, share2, 1e-12);
+  EXPECT_NEAR(*o2.rms_error_m, std::sqrt(share2), 1e-9);
+  EXPECT_LT(*o2.trimmed_rms_error_m, 1e-9);
+  EXPECT_LT(*o2.p95_error_m, 1e-9);
 
   // A similarity applied to exact vertices: large raw error, none after the Umeyama alignment.
   std::map<std::string, core::MethodResult> moved = {{"plucker", exact.at("plucker")}};
