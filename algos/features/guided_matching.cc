@@ -173,7 +173,8 @@ std::vector<core::PixelMatch> GuidedMatches(const core::Image& frame1, const cor
     sample_curve(32, &curve, &curve_depth);
     double length = 0.0;
     for (size_t i = 1; i < curve.size(); ++i) length += (curve[i] - curve[i - 1]).norm();
-    sample_curve(std::clamp(static_cast<int>(std::ceil(length)), 2, 4000), &curve, &curve_depth);
+    // (clamped as a double: a point grazing camera 2's plane projects arbitrarily far)
+    sample_curve(std::isfinite(length) ? static_cast<int>(std::clamp(std::ceil(length), 2.0, 4000.0)) : 4000, &curve, &curve_depth);
     samples.clear();
     for (size_t i = 0; i < curve.size(); ++i) {
       Eigen::Vector2d along = curve[std::min(i + 1, curve.size() - 1)] - curve[i > 0 ? i - 1 : 0];
@@ -181,6 +182,7 @@ std::vector<core::PixelMatch> GuidedMatches(const core::Image& frame1, const cor
       const Eigen::Vector2d across = Eigen::Vector2d(-along.y(), along.x()).normalized();
       for (double off = -std::floor(band / band_step) * band_step; off <= band + 1e-9; off += band_step) {
         const Eigen::Vector2d c = curve[i] + off * across;
+        if (!(std::abs(c.x()) < 1e6 && std::abs(c.y()) < 1e6)) continue;
         const int u = static_cast<int>(std::lround(c.x())), v = static_cast<int>(std::lround(c.y()));
         if (!correlate.Inside(u, v)) continue;
         samples.push_back({correlate.At(t, u, v), Eigen::Vector2d(u, v), curve_depth[i]});
