@@ -358,15 +358,20 @@ std::string RunPipeline(const Scenario& scenario, const fs::path& run_dir) {
     if (!recon->control.empty()) sections.recon_control = &recon->control;
     if (!recon->matches.empty()) sections.recon_matches = &recon->matches;
     sections.interest_points = &recon->events;
-    const auto& s = recon->scores;
-    const auto mm = [](const std::optional<double>& e) {
-      char v[32];
-      std::snprintf(v, sizeof(v), "%.2f mm", e ? *e * 1000.0 : 0.0);
-      return e ? std::string(v) : std::string("n/a");
+    // Each method's headline as metrics.json has it: median and p95 error, the share over 1 in, n.
+    const auto headline = [&](const char* label, const eval::ReconScore& m) {
+      const auto mm = [](const std::optional<double>& e) {
+        char v[32];
+        if (e) std::snprintf(v, sizeof(v), "%.2f", *e * 1000.0);
+        return e ? std::string(v) : std::string("n/a");
+      };
+      char share[32] = "n/a";
+      if (m.outlier_share) std::snprintf(share, sizeof(share), "%.1f %%", 100.0 * *m.outlier_share);
+      summary += std::string("; recon ") + label + " (" + m.matches + ") median " + mm(m.median_error_m) + " mm, p95 " +
+                 mm(m.p95_error_m) + " mm, " + share + " over 1 in, n " + std::to_string(m.points);
     };
-    const eval::ReconScore &pl = s.at("plucker"), &ep = s.at("eight_point_ransac");
-    summary += "; recon median error plucker (" + pl.matches + ") " + mm(pl.median_error_m) + " over " + std::to_string(pl.points) +
-               " vertices, 8-point RANSAC (" + ep.matches + ") " + mm(ep.median_error_m) + " over " + std::to_string(ep.points);
+    headline("plucker", recon->scores.at("plucker"));
+    headline("8-point RANSAC", recon->scores.at("eight_point_ransac"));
   }
   std::optional<eval::VolumetryScore> volumetry;
   if (scenario.pipeline.volumetry.enabled && fs::exists(run_dir / "ladar/scans.csv") &&

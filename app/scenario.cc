@@ -112,13 +112,7 @@ std::vector<SweepAxis> ReadSweepAxes(const YAML::Node& sweep, const std::string&
 
 Scenario ParseScenario(const std::string& text, const std::string& file,
                        const std::string& default_name) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw core::InputError(core::Problem{file, e.mark.line + 1, e.mark.column + 1, "",
-                                         "YAML syntax error: " + e.msg});
-  }
+  YAML::Node root = core::LoadYaml(text, file);
   if (!root.IsDefined() || root.IsNull()) {
     throw core::InputError(core::Problem{
         file, 1, 1, "", "the scenario is empty; expected a mapping such as 'name: my_run'"});

@@ -66,6 +66,14 @@ std::optional<std::string> CheckOrder(T lo, T hi) {
 
 }  // namespace
 
+YAML::Node LoadYaml(const std::string& text, const std::string& file) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(Problem{file, e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + e.msg});
+  }
+}
+
 std::string YamlQuoted(std::string_view text) {
   YAML::Emitter out;
   out << YAML::SingleQuoted << std::string(text);

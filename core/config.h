@@ -58,6 +58,9 @@ class FieldVisitor {
   virtual bool Reading() const { return false; }
 };
 
+// `text` parsed as YAML; InputError "FILE:LINE:COL: YAML syntax error: …" when it is not YAML.
+YAML::Node LoadYaml(const std::string& text, const std::string& file);
+
 // `text` as a single-quoted YAML scalar (quotes doubled), for a hand-written YAML line.
 std::string YamlQuoted(std::string_view text);
 

@@ -61,12 +61,7 @@ PanoramaView ReadPanoramaYaml(const std::filesystem::path& file) {
 }
 
 PanoramaView ParsePanoramaYaml(const std::string& text, const std::string& file) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(Problem{file, e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + e.msg});
-  }
+  const YAML::Node root = LoadYaml(text, file);
   if (!root.IsMap()) throw InputError(Problem{file, 1, 1, "", "expected a mapping of the panorama's fields"});
   std::vector<Problem> problems;
   PanoramaView view;

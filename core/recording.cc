@@ -60,30 +60,31 @@ std::string IntrinsicsYaml(const CameraModel& m) {
   return std::string(out.c_str()) + "\n";
 }
 
+namespace {
+
+// The number a YAML node holds; InputError "missing or not a number" naming `key` otherwise.
+double YamlNumber(const YAML::Node& v, const std::string& key, const std::string& file) {
+  try {
+    return v.as<double>();
+  } catch (const YAML::Exception&) {
+    throw InputError(Problem{file, v.IsDefined() ? v.Mark().line + 1 : 0, 0, key, "missing or not a number"});
+  }
+}
+
+}  // namespace
+
 std::string PoseUncertaintyYaml(const PoseUncertainty& sigma) {
   return "# sigma per axis of the per-frame error of camera/poses.tum, as the robot states it\n"
          "position_sigma_m: " + FormatReal(sigma.position_m) + "\nrotation_sigma_deg: " + FormatReal(sigma.rotation_deg) + "\n";
 }
 
 PoseUncertainty ParsePoseUncertainty(const std::string& text, const std::string& file) {
-  YAML::Node n;
-  try {
-    n = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(Problem{file, e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + e.msg});
-  }
+  const YAML::Node n = LoadYaml(text, file);
   if (!n.IsMap()) throw InputError(Problem{file, 1, 1, "", "expected a map of position_sigma_m, rotation_sigma_deg"});
   auto sigma = [&](const char* key, double most) {
-    const YAML::Node v = n[key];
-    const int line = v.IsDefined() ? v.Mark().line + 1 : 0;
-    double x = 0;
-    try {
-      x = v.as<double>();
-    } catch (const YAML::Exception&) {
-      throw InputError(Problem{file, line, 0, key, "missing or not a number"});
-    }
+    const double x = YamlNumber(n[key], key, file);
     if (!(x >= 0 && x <= most)) {
-      throw InputError(Problem{file, line, 0, key, "must be a finite number in [0, " + FormatReal(most) + "]"});
+      throw InputError(Problem{file, n[key].Mark().line + 1, 0, key, "must be a finite number in [0, " + FormatReal(most) + "]"});
     }
     return x;
   };
@@ -93,21 +94,11 @@ PoseUncertainty ParsePoseUncertainty(const std::string& text, const std::string&
 CameraModel ReadIntrinsics(const std::filesystem::path& file) { return ParseIntrinsics(ReadFile(file), file.string()); }
 
 CameraModel ParseIntrinsics(const std::string& text, const std::string& file) {
-  YAML::Node n;
-  try {
-    n = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(Problem{file, e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + e.msg});
-  }
+  const YAML::Node n = LoadYaml(text, file);
   if (!n.IsMap()) throw InputError(Problem{file, 1, 1, "", "expected a map of width, height, fx, fy, cx, cy, skew, distortion"});
   CameraModel m;
   auto finite = [&](const YAML::Node& v, const std::string& key) {
-    double x = 0;
-    try {
-      x = v.as<double>();
-    } catch (const YAML::Exception&) {
-      throw InputError(Problem{file, v.IsDefined() ? v.Mark().line + 1 : 0, 0, key, "missing or not a number"});
-    }
+    const double x = YamlNumber(v, key, file);
     if (!std::isfinite(x)) throw InputError(Problem{file, v.Mark().line + 1, 0, key, "must be a finite number"});
     return x;
   };

@@ -49,22 +49,20 @@ const core::Rigid3d& CameraTruth::WorldFromCamera(int frame) const {
 }
 
 std::optional<Eigen::Vector3d> CameraTruth::PointAt(int frame, const Eigen::Vector2d& pixel) {
-  core::Image& depth = Frame(depth_, run_dir_ / "truth/depth", frame);
-  const auto uv = PixelOf(depth, pixel);
-  if (!uv) return std::nullopt;
-  const double z = *depth.Pixel16(uv->first, uv->second) / 1000.0;
-  // The ray through the pixel centre: the depth was rendered there.
-  const auto ray = camera_.BackProject(Eigen::Vector2d(uv->first, uv->second));
-  if (z <= 0.0 || !ray) return std::nullopt;
-  return WorldFromCamera(frame) * (*ray * (z / ray->z()));
+  return SurfacePoint(frame, pixel, /*through_pixel=*/false);
 }
 
 std::optional<Eigen::Vector3d> CameraTruth::PointThrough(int frame, const Eigen::Vector2d& pixel) {
+  return SurfacePoint(frame, pixel, /*through_pixel=*/true);
+}
+
+std::optional<Eigen::Vector3d> CameraTruth::SurfacePoint(int frame, const Eigen::Vector2d& pixel, bool through_pixel) {
   core::Image& depth = Frame(depth_, run_dir_ / "truth/depth", frame);
   const auto uv = PixelOf(depth, pixel);
   if (!uv) return std::nullopt;
   const double z = *depth.Pixel16(uv->first, uv->second) / 1000.0;
-  const auto ray = camera_.BackProject(pixel);
+  // The depth was rendered at the pixel centre; the ray goes through it or through `pixel`.
+  const auto ray = camera_.BackProject(through_pixel ? pixel : Eigen::Vector2d(uv->first, uv->second));
   if (z <= 0.0 || !ray || ray->z() <= 0.0) return std::nullopt;
   return WorldFromCamera(frame) * (*ray * (z / ray->z()));
 }

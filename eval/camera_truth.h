@@ -52,6 +52,8 @@ class CameraTruth {
   const std::map<std::uint32_t, Fruit>& Fruits();
 
  private:
+  std::optional<Eigen::Vector3d> SurfacePoint(int frame, const Eigen::Vector2d& pixel, bool through_pixel);
+
   std::filesystem::path run_dir_;
   core::CameraModel camera_;
   std::vector<core::StampedPose> poses_;

@@ -10,6 +10,9 @@
 namespace grove::eval {
 namespace {
 
+// The error of a match without a true correspondence: it ranks last and is within no bound.
+constexpr double kWrong = 1e9;
+
 // Where the surface seen through `pixel` of `frame` is in frame + 1, when visible there.
 std::optional<Eigen::Vector2d> TrueCorrespondence(CameraTruth& truth, int frame, const Eigen::Vector2d& pixel, bool* sky) {
   const auto world = truth.PointThrough(frame, pixel);
@@ -49,11 +52,11 @@ MatchScore ScoreMatches(const std::vector<PairMatchesToScore>& pairs, CameraTrut
       }
       if (!expected) {
         ++s.hidden;
-        errors.push_back(std::numeric_limits<double>::infinity());
+        errors.push_back(kWrong);
         continue;
       }
       const double e = (m.p2 - *expected).norm();
-      errors.push_back(std::isfinite(e) ? e : std::numeric_limits<double>::infinity());
+      errors.push_back(std::isfinite(e) ? e : kWrong);
       if (e <= 2.0) {
         const int i = static_cast<int>(std::floor(m.p1.x() / grid_px)), j = static_cast<int>(std::floor(m.p1.y() / grid_px));
         if (i >= 0 && j >= 0 && i < columns) good_cells.insert(j * columns + i);
@@ -68,11 +71,8 @@ MatchScore ScoreMatches(const std::vector<PairMatchesToScore>& pairs, CameraTrut
     }
   }
   if (!errors.empty()) {
-    // A hidden match's error is infinite: it ranks last, and is never within a bound.
-    std::vector<double> finite_or_huge;
-    for (double e : errors) finite_or_huge.push_back(std::isfinite(e) ? e : 1e9);
-    s.median_error_px = core::Quantile(finite_or_huge, 0.5);
-    s.p95_error_px = core::Quantile(finite_or_huge, 0.95);
+    s.median_error_px = core::Quantile(errors, 0.5);
+    s.p95_error_px = core::Quantile(errors, 0.95);
     const auto share = [&](double bound) {
       return static_cast<double>(std::count_if(errors.begin(), errors.end(), [&](double e) { return e <= bound; })) /
              static_cast<double>(errors.size());

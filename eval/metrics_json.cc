@@ -29,6 +29,14 @@ void Flatten(const nlohmann::ordered_json& node, const std::string& prefix,
   }
 }
 
+// A map by name (a method, a cause, an event) as a JSON object in the map's order.
+template <class T>
+nlohmann::ordered_json ByName(const std::map<std::string, T>& values) {
+  nlohmann::ordered_json o = nlohmann::ordered_json::object();
+  for (const auto& [name, x] : values) o[name] = x;
+  return o;
+}
+
 // A measure, or null where nothing was measured.
 nlohmann::ordered_json Value(const std::optional<double>& x) { return x ? nlohmann::ordered_json(*x) : nlohmann::ordered_json(); }
 
@@ -79,9 +87,7 @@ void WriteMetrics(const MetricsSections& sections, const std::filesystem::path& 
       m["reconstructed_fraction"] = Value(s.reconstructed_fraction);
       m["attempted"] = s.attempted;
       m["no_truth"] = s.no_truth;
-      nlohmann::ordered_json failures = nlohmann::ordered_json::object();
-      for (const auto& [cause, n] : s.failures) failures[cause] = n;
-      m["failures"] = failures;
+      m["failures"] = ByName(s.failures);
       out[name] = m;
     }
     return out;
@@ -105,17 +111,13 @@ void WriteMetrics(const MetricsSections& sections, const std::filesystem::path& 
       m["corners_visible"] = Value(s.corners_visible);
       m["recall_2px"] = Value(s.recall_2px);
       m["recall_cells"] = s.recall_cells;
-      nlohmann::ordered_json rejects = nlohmann::ordered_json::object();
-      for (const auto& [cause, n] : s.rejects) rejects[cause] = n;
-      m["rejects"] = rejects;
+      m["rejects"] = ByName(s.rejects);
       out[name] = m;
     }
     root["recon_matches"] = out;
   }
   if (sections.interest_points && !sections.interest_points->empty()) {
-    nlohmann::ordered_json events = nlohmann::ordered_json::object();
-    for (const auto& [name, n] : *sections.interest_points) events[name] = n;
-    root["interest_points"] = events;
+    root["interest_points"] = ByName(*sections.interest_points);
   }
   // What was measured, real log or simulated: the canopies' height and width as {min, median,
   // max} and each method's total volume.
@@ -134,9 +136,7 @@ void WriteMetrics(const MetricsSections& sections, const std::filesystem::path& 
       m["height_m"] = spread(heights);
       m["width_m"] = spread(widths);
     }
-    nlohmann::ordered_json volumes = nlohmann::ordered_json::object();
-    for (const auto& [method, x] : total) volumes[method] = x;
-    m["total_volume_m3"] = volumes;
+    m["total_volume_m3"] = ByName(total);
   };
   if (sections.volumetry && !sections.volumetry->has_truth) {  // a real log: nothing scored
     nlohmann::ordered_json m;
@@ -162,14 +162,9 @@ void WriteMetrics(const MetricsSections& sections, const std::filesystem::path& 
   if (sections.volumetry && sections.volumetry->has_truth) {
     const VolumetryScore& v = *sections.volumetry;
     nlohmann::ordered_json m;
-    const auto by_method = [](const std::map<std::string, double>& values) {
-      nlohmann::ordered_json o = nlohmann::ordered_json::object();
-      for (const auto& [method, x] : values) o[method] = x;
-      return o;
-    };
-    m["volume_error_pct"] = by_method(v.volume_error_pct);
-    m["volume_error_pct_vs_hull"] = by_method(v.volume_error_pct_vs_hull);
-    m["volume_error_pct_vs_envelope"] = by_method(v.volume_error_pct_vs_envelope);
+    m["volume_error_pct"] = ByName(v.volume_error_pct);
+    m["volume_error_pct_vs_hull"] = ByName(v.volume_error_pct_vs_hull);
+    m["volume_error_pct_vs_envelope"] = ByName(v.volume_error_pct_vs_envelope);
     if (v.scored > 0) m["height_error_m"] = v.height_error_m;  // errors only where a canopy was scored
     m["trees"] = v.trees;
     m["canopies"] = v.canopies;

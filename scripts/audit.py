@@ -4,9 +4,9 @@
   scripts/audit.py [--grove build/app/grove] [--out DIR] [--only NAME ...] [--no-sweeps]
 
 For each scenario:
-  determinism  the scenario (its sweep: left out) is run three times: with one thread for the LiDAR
-               and the renderer, with two, and with two again; the three metrics.json must be
-               byte-identical (a run without algorithms: every file of its Recording).
+  determinism  the scenario (its sweep: left out) is run three times: with one thread for the LiDAR,
+               the renderer and the guided matcher, with two, and with two again; the three
+               metrics.json must be byte-identical (a run without algorithms: every file of its Recording).
   finite       no metrics.json of those runs, and no metrics.json or summary.csv of the scenario's
                full sweep (grove sweep -j 2), holds NaN or Inf: a degenerate case is a counted
                failure or a status, never a non-finite number.
@@ -78,6 +78,8 @@ def variant(scenario_file, threads, folder):
     sensors = doc.setdefault('sensors', {})
     sensors.setdefault('ladar', {})['threads'] = threads
     sensors.setdefault('camera', {})['render_threads'] = threads
+    pipeline = doc.setdefault('pipeline', {})
+    pipeline.setdefault('reconstruct', {}).setdefault('guided', {})['threads'] = threads
     recording = doc.get('recording', {})
     for key in ('pcap', 'gnss', 'csv'):
         if key in recording and not os.path.isabs(recording[key]):

@@ -8,22 +8,13 @@
 #include <cmath>
 #include <numbers>
 
+#include "algos/features/opencv_image.h"
 #include "core/error.h"
+#include "core/parallel.h"
 #include "core/statistics.h"
 
 namespace grove::algos {
 namespace {
-
-cv::Mat Grey8(const core::Image& image) {
-  if (image.bit_depth != 8 || (image.channels != 1 && image.channels != 3)) {
-    throw core::RuntimeError("GuidedMatches: expected an 8-bit grey or RGB image");
-  }
-  cv::Mat m(image.height, image.width, image.channels == 3 ? CV_8UC3 : CV_8UC1, const_cast<std::uint8_t*>(image.data.data()));
-  if (image.channels == 1) return m.clone();
-  cv::Mat grey;
-  cv::cvtColor(m, grey, cv::COLOR_RGB2GRAY);
-  return grey;
-}
 
 // One candidate position of the search and its correlation.
 struct Peak {
@@ -40,6 +31,7 @@ class Correlator {
     grey2.convertTo(image_, CV_32F);
     cv::integral(grey2, sum_, squares_, CV_64F, CV_64F);
   }
+  const cv::Mat& image() const { return image_; }  // frame 2 as float
   bool Inside(int u, int v) const { return u - r_ >= 0 && v - r_ >= 0 && u + r_ < image_.cols && v + r_ < image_.rows; }
   double At(const std::vector<float>& t, int u, int v) const {
     const int x0 = u - r_, y0 = v - r_, x1 = u + r_ + 1, y1 = v + r_ + 1;
@@ -85,6 +77,7 @@ void GuidedMatchingOptions::Visit(core::FieldVisitor& v) {
   v.Real("match_sigma_px", match_sigma_px, 0.01, 100.0);
   v.Real("gate_sigmas", gate_sigmas, 0.5, 100.0);
   v.Real("max_band_px", max_band_px, 0.0, 200.0);
+  v.Integer("threads", threads, 0, 256);
 }
 
 std::vector<Eigen::Vector2d> GuidedCorners(const core::Image& frame, const GuidedMatchingOptions& o, const MatchingOptions& sky) {
@@ -115,7 +108,7 @@ std::vector<core::PixelMatch> GuidedMatches(const core::Image& frame1, const cor
   }
   std::vector<core::PixelMatch> out;
   if (corners.empty()) return out;
-  const cv::Mat g1 = Grey8(frame1), g2 = Grey8(frame2);
+  const cv::Mat g1 = GreyMat(frame1, "GuidedMatches"), g2 = GreyMat(frame2, "GuidedMatches");
   if (g1.size() != g2.size()) throw core::RuntimeError("GuidedMatches: the frames differ in size");
   cv::Mat f1;
   g1.convertTo(f1, CV_32F);
@@ -129,85 +122,88 @@ std::vector<core::PixelMatch> GuidedMatches(const core::Image& frame1, const cor
   const double band = std::min(o.max_band_px, EpipolarGatePx(o, sigma, camera.fx, o.near_m));
   const double band_step = band <= 3.0 ? 1.0 : 2.0;
   const int side = o.patch_px;
+  const double inv_near = 1.0 / o.near_m, inv_far = 1.0 / o.far_m;
 
-  std::vector<cv::Point2f> from, guess;
-  std::vector<double> guess_depth;
-  std::vector<float> t(static_cast<size_t>(side * side));
-  std::vector<Peak> samples;
-  std::vector<Eigen::Vector2d> curve;
-  std::vector<double> curve_depth;
-  for (const Eigen::Vector2d& p : corners) {
-    const auto ray = camera.BackProject(p);
-    if (!ray || ray->z() <= 0) {
-      ++count["outside_segment"];
-      continue;
-    }
-    // The template: frame 1's patch at the corner, zero mean and unit norm.
-    cv::Mat patch;
-    cv::getRectSubPix(f1, cv::Size(side, side), cv::Point2f(static_cast<float>(p.x()), static_cast<float>(p.y())), patch, CV_32F);
-    const double mean = cv::mean(patch)[0];
-    double norm = 0.0;
-    for (int j = 0; j < side; ++j) {
-      for (int i = 0; i < side; ++i) {
-        const double d = patch.at<float>(j, i) - mean;
-        t[static_cast<size_t>(j * side + i)] = static_cast<float>(d);
-        norm += d * d;
-      }
-    }
-    if (norm < 1e-6) {
-      ++count["low_ncc"];
-      continue;
-    }
-    for (float& x : t) x = static_cast<float>(x / std::sqrt(norm));
-    // The segment, sampled uniformly in inverse depth about a pixel apart.
-    const double inv_near = 1.0 / o.near_m, inv_far = 1.0 / o.far_m;
-    const auto sample_curve = [&](int steps, std::vector<Eigen::Vector2d>* pixels, std::vector<double>* depths) {
-      pixels->clear(), depths->clear();
-      for (int i = 0; i <= steps; ++i) {
-        const double inverse = inv_far + (inv_near - inv_far) * i / steps;
-        if (const auto q = camera.Project(c2_from_c1 * (*ray * (1.0 / inverse / ray->z())))) {
-          pixels->push_back(*q), depths->push_back(1.0 / inverse);
+  // Each corner's search is independent: blocks of corners on `threads` threads, each corner's
+  // outcome in its own slot, collected in corner order (the same bytes whatever the count).
+  struct Outcome {
+    const char* reject = nullptr;  // the cause, or null with `best` found
+    Peak best;
+  };
+  std::vector<Outcome> outcomes(corners.size());
+  core::ParallelFor(corners.size(), 64, core::ResolveThreads(o.threads), [&](size_t begin, size_t end) {
+    std::vector<float> t(static_cast<size_t>(side * side));
+    std::vector<Peak> samples;
+    std::vector<Eigen::Vector2d> curve;
+    std::vector<double> curve_depth;
+    for (size_t c = begin; c < end; ++c) outcomes[c] = [&]() -> Outcome {
+      const Eigen::Vector2d& p = corners[c];
+      const auto ray = camera.BackProject(p);
+      if (!ray || ray->z() <= 0) return {"outside_segment", {}};
+      // The template: frame 1's patch at the corner, zero mean and unit norm.
+      cv::Mat patch;
+      cv::getRectSubPix(f1, cv::Size(side, side), cv::Point2f(static_cast<float>(p.x()), static_cast<float>(p.y())), patch, CV_32F);
+      const double mean = cv::mean(patch)[0];
+      double norm = 0.0;
+      for (int j = 0; j < side; ++j) {
+        for (int i = 0; i < side; ++i) {
+          const double d = patch.at<float>(j, i) - mean;
+          t[static_cast<size_t>(j * side + i)] = static_cast<float>(d);
+          norm += d * d;
         }
       }
-    };
-    sample_curve(32, &curve, &curve_depth);
-    double length = 0.0;
-    for (size_t i = 1; i < curve.size(); ++i) length += (curve[i] - curve[i - 1]).norm();
-    // (clamped as a double: a point grazing camera 2's plane projects arbitrarily far)
-    sample_curve(std::isfinite(length) ? static_cast<int>(std::clamp(std::ceil(length), 2.0, 4000.0)) : 4000, &curve, &curve_depth);
-    samples.clear();
-    for (size_t i = 0; i < curve.size(); ++i) {
-      Eigen::Vector2d along = curve[std::min(i + 1, curve.size() - 1)] - curve[i > 0 ? i - 1 : 0];
-      if (along.norm() < 1e-9) along = Eigen::Vector2d(1, 0);
-      const Eigen::Vector2d across = Eigen::Vector2d(-along.y(), along.x()).normalized();
-      for (double off = -std::floor(band / band_step) * band_step; off <= band + 1e-9; off += band_step) {
-        const Eigen::Vector2d c = curve[i] + off * across;
-        if (!(std::abs(c.x()) < 1e6 && std::abs(c.y()) < 1e6)) continue;
-        const int u = static_cast<int>(std::lround(c.x())), v = static_cast<int>(std::lround(c.y()));
-        if (!correlate.Inside(u, v)) continue;
-        samples.push_back({correlate.At(t, u, v), Eigen::Vector2d(u, v), curve_depth[i]});
+      if (norm < 1e-6) return {"low_ncc", {}};
+      for (float& x : t) x = static_cast<float>(x / std::sqrt(norm));
+      // The segment, sampled uniformly in inverse depth about a pixel apart.
+      const auto sample_curve = [&](int steps) {
+        curve.clear(), curve_depth.clear();
+        for (int i = 0; i <= steps; ++i) {
+          const double inverse = inv_far + (inv_near - inv_far) * i / steps;
+          if (const auto q = camera.Project(c2_from_c1 * (*ray * (1.0 / inverse / ray->z())))) {
+            curve.push_back(*q), curve_depth.push_back(1.0 / inverse);
+          }
+        }
+      };
+      sample_curve(32);
+      double length = 0.0;
+      for (size_t i = 1; i < curve.size(); ++i) length += (curve[i] - curve[i - 1]).norm();
+      // (clamped as a double: a point grazing camera 2's plane projects arbitrarily far)
+      sample_curve(std::isfinite(length) ? static_cast<int>(std::clamp(std::ceil(length), 2.0, 4000.0)) : 4000);
+      samples.clear();
+      for (size_t i = 0; i < curve.size(); ++i) {
+        Eigen::Vector2d along = curve[std::min(i + 1, curve.size() - 1)] - curve[i > 0 ? i - 1 : 0];
+        if (along.norm() < 1e-9) along = Eigen::Vector2d(1, 0);
+        const Eigen::Vector2d across = Eigen::Vector2d(-along.y(), along.x()).normalized();
+        for (double off = -std::floor(band / band_step) * band_step; off <= band + 1e-9; off += band_step) {
+          const Eigen::Vector2d q = curve[i] + off * across;
+          if (!(std::abs(q.x()) < 1e6 && std::abs(q.y()) < 1e6)) continue;
+          const int u = static_cast<int>(std::lround(q.x())), v = static_cast<int>(std::lround(q.y()));
+          if (!correlate.Inside(u, v)) continue;
+          samples.push_back({correlate.At(t, u, v), Eigen::Vector2d(u, v), curve_depth[i]});
+        }
       }
-    }
-    if (samples.empty()) {
-      ++count["outside_segment"];
+      if (samples.empty()) return {"outside_segment", {}};
+      const Peak best = *std::max_element(samples.begin(), samples.end(), [](const Peak& a, const Peak& b) { return a.ncc < b.ncc; });
+      double second = -2.0;
+      for (const Peak& x : samples) {
+        if ((x.at - best.at).norm() > o.peak_separation_px) second = std::max(second, x.ncc);
+      }
+      if (best.ncc < o.min_ncc) return {"low_ncc", {}};
+      if (second > best.ncc - o.uniqueness) return {"ambiguous", {}};
+      return {nullptr, best};
+    }();
+  });
+  std::vector<cv::Point2f> from, guess;
+  std::vector<double> guess_depth;
+  for (size_t c = 0; c < corners.size(); ++c) {
+    const Outcome& r = outcomes[c];
+    if (r.reject) {
+      ++count[r.reject];
       continue;
     }
-    const Peak best = *std::max_element(samples.begin(), samples.end(), [](const Peak& a, const Peak& b) { return a.ncc < b.ncc; });
-    double second = -2.0;
-    for (const Peak& s : samples) {
-      if ((s.at - best.at).norm() > o.peak_separation_px) second = std::max(second, s.ncc);
-    }
-    if (best.ncc < o.min_ncc) {
-      ++count["low_ncc"];
-      continue;
-    }
-    if (second > best.ncc - o.uniqueness) {
-      ++count["ambiguous"];
-      continue;
-    }
-    from.emplace_back(static_cast<float>(p.x()), static_cast<float>(p.y()));
-    guess.emplace_back(static_cast<float>(best.at.x()), static_cast<float>(best.at.y()));
-    guess_depth.push_back(best.depth_m);
+    from.emplace_back(static_cast<float>(corners[c].x()), static_cast<float>(corners[c].y()));
+    guess.emplace_back(static_cast<float>(r.best.at.x()), static_cast<float>(r.best.at.y()));
+    guess_depth.push_back(r.best.depth_m);
   }
   if (from.empty()) return out;
   // Sub-pixel refinement from the peak, and the way back.
@@ -224,8 +220,6 @@ std::vector<core::PixelMatch> GuidedMatches(const core::Image& frame1, const cor
   };
   std::vector<Candidate> refined;
   const int q = side / 2 + 1;  // quadrant side: the quadrants share the centre row and column
-  cv::Mat g2f;
-  g2.convertTo(g2f, CV_32F);
   for (size_t i = 0; i < from.size(); ++i) {
     const Eigen::Vector2d p1(from[i].x, from[i].y), p2(to[i].x, to[i].y), g(guess[i].x, guess[i].y), b(back[i].x, back[i].y);
     if (!status[i] || !status_back[i] || !p2.allFinite()) {
@@ -254,7 +248,7 @@ std::vector<core::PixelMatch> GuidedMatches(const core::Image& frame1, const cor
     // The residual of the two patches, gain and offset matched, over the patch and per quadrant.
     cv::Mat a, c;
     cv::getRectSubPix(f1, cv::Size(side, side), from[i], a, CV_32F);
-    cv::getRectSubPix(g2f, cv::Size(side, side), to[i], c, CV_32F);
+    cv::getRectSubPix(correlate.image(), cv::Size(side, side), to[i], c, CV_32F);
     cv::Scalar ma, sa, mc, sc;
     cv::meanStdDev(a, ma, sa);
     cv::meanStdDev(c, mc, sc);

@@ -45,6 +45,7 @@ struct GuidedMatchingOptions {
   double match_sigma_px = 0.5;   // σ of a refined match's own error (the gate's floor)
   double gate_sigmas = 3.0;      // the epipolar gate's half-width in σ
   double max_band_px = 24.0;     // the search band's half-width across the curve is capped here
+  int threads = 0;               // for the corners' searches; 0: every core (results do not depend on it)
   void Visit(core::FieldVisitor& v);
 };
 

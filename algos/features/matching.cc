@@ -9,15 +9,15 @@
 #include <algorithm>
 #include <cmath>
 
+#include "algos/features/opencv_image.h"
 #include "core/error.h"
 #include "core/statistics.h"
 
 namespace grove::algos {
-namespace {
 
-cv::Mat Grey(const core::Image& image) {
+cv::Mat GreyMat(const core::Image& image, const char* who) {
   if (image.bit_depth != 8 || (image.channels != 1 && image.channels != 3)) {
-    throw core::RuntimeError("MatchFrames: expected an 8-bit grey or RGB image");
+    throw core::RuntimeError(std::string(who) + ": expected an 8-bit grey or RGB image");
   }
   cv::Mat m(image.height, image.width, image.channels == 3 ? CV_8UC3 : CV_8UC1,
             const_cast<std::uint8_t*>(image.data.data()));
@@ -26,6 +26,10 @@ cv::Mat Grey(const core::Image& image) {
   cv::cvtColor(m, grey, cv::COLOR_RGB2GRAY);
   return grey;
 }
+
+namespace {
+
+cv::Mat Grey(const core::Image& image) { return GreyMat(image, "MatchFrames"); }
 
 using core::Median;
 
@@ -169,8 +173,8 @@ void UnguidedMatchingOptions::Visit(core::FieldVisitor& v) {
 
 std::vector<Match> UnguidedMatches(const core::Image& frame1, const core::Image& frame2, const core::CameraModel& camera,
                                    const UnguidedMatchingOptions& o, RejectCounts* rejects,
-                                   std::vector<Eigen::Vector2d>* keypoints1, Eigen::Matrix3d* fundamental) {
-  if (fundamental) fundamental->setZero();
+                                   std::vector<Eigen::Vector2d>* keypoints1, Eigen::Matrix3d* essential) {
+  if (essential) essential->setZero();
   RejectCounts local;
   RejectCounts& count = rejects ? *rejects : local;
   for (const char* key : {"ratio", "not_mutual", "fundamental"}) count[key] += 0;
@@ -194,7 +198,7 @@ std::vector<Match> UnguidedMatches(const core::Image& frame1, const core::Image&
   const auto ideal = [&](const cv::Point2f& p) -> std::optional<cv::Point2f> {
     const auto x = camera.Undistort(camera.PixelToNormalized({p.x, p.y}));
     if (!x) return std::nullopt;
-    const Eigen::Vector2d q(camera.fx * x->x() + camera.cx, camera.fy * x->y() + camera.cy);
+    const Eigen::Vector2d q = camera.NormalizedToPixel(*x);
     return cv::Point2f(static_cast<float>(q.x()), static_cast<float>(q.y()));
   };
   for (const auto& m : forward) {
@@ -225,10 +229,13 @@ std::vector<Match> UnguidedMatches(const core::Image& frame1, const core::Image&
   for (size_t i = 0; i < candidates.size(); ++i) {
     if (!f.empty() && i < inliers.size() && inliers[i]) out.push_back(candidates[i]); else ++count["fundamental"];
   }
-  if (fundamental && f.rows == 3 && f.cols == 3) {
+  if (essential && f.rows == 3 && f.cols == 3) {
+    Eigen::Matrix3d fundamental, k;  // k: NormalizedToPixel as a matrix
     for (int r = 0; r < 3; ++r) {
-      for (int c = 0; c < 3; ++c) (*fundamental)(r, c) = f.at<double>(r, c);
+      for (int c = 0; c < 3; ++c) fundamental(r, c) = f.at<double>(r, c);
     }
+    k << camera.fx, camera.skew, camera.cx, 0, camera.fy, camera.cy, 0, 0, 1;
+    *essential = k.transpose() * fundamental * k;
   }
   return out;
 }

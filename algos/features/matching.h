@@ -74,11 +74,12 @@ struct UnguidedMatchingOptions {
   int min_seed_matches = 15;              // fewer inliers than this: no matches (too few to trust)
   void Visit(core::FieldVisitor& v);
 };
-// `fundamental`: the gate's matrix on the undistorted pixels (x̃2ᵀ F x̃1 = 0), zero where none.
+// `essential`: the gate's fundamental matrix in ideal normalized coordinates, E = KᵀFK
+// (x2ᵀ E x1 = 0), zero where there is none.
 std::vector<Match> UnguidedMatches(const core::Image& frame1, const core::Image& frame2, const core::CameraModel& camera,
                                    const UnguidedMatchingOptions& options, RejectCounts* rejects = nullptr,
                                    std::vector<Eigen::Vector2d>* keypoints1 = nullptr,
-                                   Eigen::Matrix3d* fundamental = nullptr);
+                                   Eigen::Matrix3d* essential = nullptr);
 
 // The dominant flow is the component-wise median of p2 − p1; a match is kept when its flow lies
 // within max(min_px, k · median deviation) of it.

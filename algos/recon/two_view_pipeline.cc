@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "algos/recon/bundle_adjustment.h"
 #include "algos/recon/eight_point.h"
@@ -39,12 +40,11 @@ struct Delivered {
   std::vector<Eigen::Vector2d> x1, x2;    // ideal normalized coordinates of `measured`
 };
 
-Delivered Deliver(const std::vector<Match>& matches, const std::vector<char>& keep, const std::vector<int>& ids,
-                  const ReconstructOptions& o, const core::CameraModel& camera, core::Rng& rng) {
+Delivered Deliver(const std::vector<Match>& matches, const std::vector<int>& ids, const ReconstructOptions& o,
+                  const core::CameraModel& camera, core::Rng& rng) {
   Delivered d;
   const bool uniform = o.pixel_noise == "uniform";
   for (size_t i = 0; i < matches.size(); ++i) {
-    if (!keep[i]) continue;
     Eigen::Vector2d p = matches[i].p1, q = matches[i].p2;
     if (o.pixel_noise_px > 0) {
       const auto draw = [&] { return uniform ? rng.Uniform(-1.0, 1.0) : rng.Normal(); };
@@ -64,20 +64,17 @@ Delivered Deliver(const std::vector<Match>& matches, const std::vector<char>& ke
 }
 
 // Unguided matching densified (UnguidedMatchingOptions::densify): the motion of the fundamental
-// matrix's essential matrix — of its four factors the one that puts most seed matches in front of
+// matrix's essential matrix (as UnguidedMatches gives it) — of its four factors the one that puts most seed matches in front of
 // both cameras — at unit baseline, searched as GuidedMatches does over 0.5× the nearest to 2× the
 // farthest seed depth, with a gate of the seeds' own epipolar spread. Too few seeds to trust a
 // motion: no matches at all (the methods report too_few_points rather than a guess).
 std::vector<Match> Densify(const core::Image& a, const core::Image& b, const core::CameraModel& camera,
-                           const std::vector<Match>& seeds, const Eigen::Matrix3d& f, const std::vector<Eigen::Vector2d>& corners,
-                           const ReconstructOptions& o, RejectCounts* rejects) {
-  if (static_cast<int>(seeds.size()) < o.unguided.min_seed_matches || f.isZero()) {
+                           const std::vector<Match>& seeds, const Eigen::Matrix3d& essential,
+                           const std::vector<Eigen::Vector2d>& corners, const ReconstructOptions& o, RejectCounts* rejects) {
+  if (static_cast<int>(seeds.size()) < o.unguided.min_seed_matches || essential.isZero()) {
     ++(*rejects)["densify_too_few_seeds"];
     return {};
   }
-  Eigen::Matrix3d k = Eigen::Matrix3d::Identity();
-  k(0, 0) = camera.fx, k(1, 1) = camera.fy, k(0, 2) = camera.cx, k(1, 2) = camera.cy;
-  const Eigen::Matrix3d essential = k.transpose() * f * k;
   std::vector<Eigen::Vector2d> x1, x2;
   for (const Match& m : seeds) {
     const auto u = camera.Undistort(camera.PixelToNormalized(m.p1)), w = camera.Undistort(camera.PixelToNormalized(m.p2));
@@ -177,23 +174,28 @@ Reconstruction ReconstructPairs(const core::CameraRecording& rec, const Reconstr
     const core::Rigid3d& world_from_2 = rec.reported_poses[k + 1].pose;
     // Each front end's matches for this pair, as the methods receive them.
     std::map<std::string, Delivered> delivered;
+    std::optional<std::vector<Eigen::Vector2d>> corners;  // frame k's, shared by guided and densified
+    const auto guided_corners = [&]() -> const std::vector<Eigen::Vector2d>& {
+      if (!corners) corners = GuidedCorners(a, o.guided, matching);
+      return *corners;
+    };
     for (const std::string& name : front_ends) {
       FrontEndPair pair;
       pair.frame = k;
       std::vector<int> ids;  // the manager's, with manage_points
-      std::vector<char> keep;
       if (name == "truth") {
         pair.matches = matcher(k, a, next);
       } else if (name == "guided") {
-        pair.corners = GuidedCorners(a, o.guided, matching);
+        pair.corners = guided_corners();
         pair.matches = GuidedMatches(a, next, camera, world_from_1, world_from_2, rec.pose_uncertainty, pair.corners, o.guided,
                                      &pair.rejects);
       } else if (name == "unguided") {
-        Eigen::Matrix3d f;
-        pair.matches = UnguidedMatches(a, next, camera, o.unguided, &pair.rejects, &pair.corners, &f);
+        Eigen::Matrix3d essential;
+        pair.matches = UnguidedMatches(a, next, camera, o.unguided, &pair.rejects, o.unguided.densify ? nullptr : &pair.corners,
+                                       &essential);
         if (o.unguided.densify) {
-          pair.corners = GuidedCorners(a, o.guided, matching);
-          pair.matches = Densify(a, next, camera, pair.matches, f, pair.corners, o, &pair.rejects);
+          pair.corners = guided_corners();
+          pair.matches = Densify(a, next, camera, pair.matches, essential, pair.corners, o, &pair.rejects);
         }
       } else if (o.manage_points) {
         if (k == 0) manager.Select(0, DetectCorners(a, matching));
@@ -215,25 +217,22 @@ Reconstruction ReconstructPairs(const core::CameraRecording& rec, const Reconstr
       } else {
         pair.matches = MatchFrames(a, next, matching);
       }
-      if (name == "truth" || name == "guided" || name == "unguided") {
-        keep.assign(pair.matches.size(), 1);  // their own gates replace the dominant-flow rule
-      } else {
-        keep = DominantFlowInliers(pair.matches);
-        pair.rejects["dominant_flow"] = static_cast<int>(std::count(keep.begin(), keep.end(), 0));
+      if (name != "truth" && name != "guided" && name != "unguided") {
+        // The earlier front ends: the dissertation's dominant-flow rule. The others have their own
+        // gates. The front end's score sees what it delivers, as the methods do.
+        const std::vector<char> keep = DominantFlowInliers(pair.matches);
         std::vector<Match> kept;
-        for (size_t i = 0; i < keep.size(); ++i) {
-          if (keep[i]) kept.push_back(pair.matches[i]);
-        }
-        // the front end's score sees what it delivers; the methods see the same
         std::vector<int> kept_ids;
-        for (size_t i = 0; i < keep.size() && !ids.empty(); ++i) {
-          if (keep[i]) kept_ids.push_back(ids[i]);
+        for (size_t i = 0; i < keep.size(); ++i) {
+          if (!keep[i]) continue;
+          kept.push_back(pair.matches[i]);
+          if (!ids.empty()) kept_ids.push_back(ids[i]);
         }
+        pair.rejects["dominant_flow"] = static_cast<int>(pair.matches.size() - kept.size());
         pair.matches = std::move(kept), ids = std::move(kept_ids);
-        keep.assign(pair.matches.size(), 1);
       }
       core::Rng rng = core::Rng::Stream(seed, "algos.recon.pixel_noise." + name, static_cast<std::uint64_t>(k));
-      delivered[name] = Deliver(pair.matches, keep, ids, o, camera, rng);
+      delivered[name] = Deliver(pair.matches, ids, o, camera, rng);
       out.front_ends[name].push_back(std::move(pair));
     }
     const auto add = [&](core::MethodResult& m, const Delivered& d, size_t i, const Eigen::Vector3d& world) {

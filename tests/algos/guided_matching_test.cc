@@ -119,7 +119,7 @@ TEST(GuidedMatchingTest, GateWidthFromTheStatedUncertainty) {
   // 1 cm per axis at 1 m, fx 1000: 1000·√2·0.01 = 14.142 px; 3·√(0.25 + 200) = 42.4529 px.
   EXPECT_NEAR(EpipolarGatePx(o, {0.01, 0.0}, 1000.0, 1.0), 42.4529, 1e-4);
   // … half as wide in px at twice the depth, and 0.1° of rotation is 1000·√2·0.001745 = 2.468 px: 3·√(0.25 + 6.092).
-  EXPECT_NEAR(EpipolarGatePx(o, {0.01, 0.0}, 1000.0, 2.0), 3.0 * std::sqrt(0.25 + 50.0), 1e-9);
+  EXPECT_NEAR(EpipolarGatePx(o, {0.01, 0.0}, 1000.0, 2.0), 21.2662, 1e-4);  // 3·√(0.25 + 50)
   EXPECT_NEAR(EpipolarGatePx(o, {0.0, 0.1}, 1000.0, 1.0), 7.5552, 1e-3);
 }
 
