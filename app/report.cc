@@ -122,6 +122,8 @@ std::string Number(const std::string& value) {
   char* end = nullptr;
   const double x = std::strtod(value.c_str(), &end);
   if (value.empty() || *end != '\0') return value;  // text: a status
+  // A count as it is (12099, not 1.21e+04); a measure to four significant digits.
+  if (value.find_first_not_of("-0123456789") == std::string::npos) return value;
   char text[32];
   std::snprintf(text, sizeof(text), "%.4g", x);
   return text;

@@ -118,6 +118,16 @@ TEST(ReportTest, HeadlineTablesOfARunAndASweep) {
   EXPECT_EQ(core::ReadFile(dir.path() / "rep/report.html"), html);
 }
 
+TEST(ReportTest, CountsKeepEveryDigit) {
+  testing::ScratchDir dir;
+  Write(dir.path() / "run/metrics.json", R"({"recon": {"plucker": {"median_error_m": 0.000634219, "points": 12099}}})");
+  ASSERT_EQ(testing::RunGrove("report run --out rep", dir.path()).exit_code, 0);
+  // A count as written; a measure to four significant digits.
+  EXPECT_NE(core::ReadFile(dir.path() / "rep/report.md").find("| plucker | 0.0006342 | – | – | 12099 | – | – | – |"),
+            std::string::npos)
+      << core::ReadFile(dir.path() / "rep/report.md");
+}
+
 TEST(ReportTest, BadFoldersAreNamedAndNothingIsWritten) {
   testing::ScratchDir dir;
   MakeFolders(dir.path());
