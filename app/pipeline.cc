@@ -80,6 +80,7 @@ ReconStage Reconstruct(const Scenario& scenario, const fs::path& run_dir, Camera
     algos::ReconstructOptions control = options;
     control.features = "truth";
     control.manage_points = false;
+    control.tracks = false;  // the truth matcher gives pairs, not chains: no track control (yet)
     stage.control = eval::ScoreReconstruction(algos::ReconstructPairs(recording, control, scenario.seed, truth_matcher).methods, truth);
   }
   fs::create_directories(run_dir / "recon");

@@ -37,6 +37,7 @@ const std::vector<TableSpec>& HeadlineTables() {
         {"n", "recon.*.points"},
         {"RMS, best 95 % (m)", "recon.*.trimmed_rms_error_m"},
         {"reprojection, 2nd view, median (px)", "recon.*.reprojection_second_median_px"},
+        {"views per point, median", "recon.*.median_views"},
         {"matches", "recon.*.matches"}},
        ""},
       {"3-D reconstruction, truth-correspondence control (the same methods on exact matches)",

@@ -20,6 +20,7 @@ struct ReconstructedPoint {
   Eigen::Vector2d pixel = Eigen::Vector2d::Zero();  // the feature as detected in `frame` (before any
   Eigen::Vector2d pixel2 = Eigen::Vector2d::Zero(); //   experiment noise) and its match in frame + 1
   Eigen::Vector3d world = Eigen::Vector3d::Zero();  // the estimate, world frame
+  int views = 2;                                    // frames it was triangulated from (a track: frame, frame + 1, …)
 };
 
 // A surface resampled on a regular grid across the viewing direction w (Fig 8-29): cell (i, j)'s

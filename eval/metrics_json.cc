@@ -85,6 +85,8 @@ void WriteMetrics(const MetricsSections& sections, const std::filesystem::path& 
       m["fruits_reconstructed"] = s.fruits_reconstructed;
       m["fruit_sphere_median_error_m"] = Value(s.fruit_sphere_median_error_m);
       m["reconstructed_fraction"] = Value(s.reconstructed_fraction);
+      m["median_views"] = Value(s.median_views);
+      m["max_views"] = s.max_views;
       m["attempted"] = s.attempted;
       m["no_truth"] = s.no_truth;
       m["failures"] = ByName(s.failures);

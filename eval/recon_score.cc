@@ -85,7 +85,7 @@ std::map<std::string, ReconScore> ScoreReconstruction(const std::map<std::string
     s.attempted = result.attempted;
     s.failures = result.failures;
     s.matches = result.matches;
-    std::vector<double> errors, fruit_errors, sphere_errors;
+    std::vector<double> errors, fruit_errors, sphere_errors, views;
     std::vector<double> reprojection[2];  // by view
     std::map<std::uint32_t, int> fruits_seen;
     for (const core::ReconstructedPoint& p : result.points) {
@@ -98,8 +98,10 @@ std::map<std::string, ReconScore> ScoreReconstruction(const std::map<std::string
         ++s.no_truth;
         continue;
       }
-      ScoredVertex v{p.frame, truth.IdAt(p.frame, p.pixel), p.world, *point, Finite((p.world - *point).norm())};
+      ScoredVertex v{p.frame, truth.IdAt(p.frame, p.pixel), p.world, *point, Finite((p.world - *point).norm()), p.views};
       errors.push_back(v.error_m);
+      views.push_back(p.views);
+      s.max_views = std::max(s.max_views, p.views);
       if (core::ClassOfId(v.id) == core::IdClass::kFruit) {
         fruit_errors.push_back(v.error_m);
         const auto fruit = truth.Fruits().find(v.id);
@@ -147,6 +149,7 @@ std::map<std::string, ReconScore> ScoreReconstruction(const std::map<std::string
     s.fruit_median_error_m = TryQuantile(fruit_errors, 0.5);
     s.fruits_reconstructed = static_cast<int>(fruits_seen.size());
     s.fruit_sphere_median_error_m = TryQuantile(sphere_errors, 0.5);
+    s.median_views = TryQuantile(views, 0.5);
     if (s.attempted > 0) s.reconstructed_fraction = static_cast<double>(result.points.size()) / s.attempted;
     scores[name] = std::move(s);
   }
@@ -160,12 +163,12 @@ std::map<std::string, ReconScore> ScoreReconstruction(const std::map<std::string
 }
 
 void WriteReconVertices(const std::map<std::string, ReconScore>& scores, const std::filesystem::path& file) {
-  std::string text = "method,frame,id,x_m,y_m,z_m,true_x_m,true_y_m,true_z_m,error_m\n";
+  std::string text = "method,frame,id,x_m,y_m,z_m,true_x_m,true_y_m,true_z_m,error_m,views\n";
   char line[320];
   for (const auto& [name, s] : scores) {
     for (const ScoredVertex& v : s.vertices) {
-      std::snprintf(line, sizeof(line), "%s,%d,%u,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", name.c_str(), v.frame, v.id,
-                    v.estimate.x(), v.estimate.y(), v.estimate.z(), v.truth.x(), v.truth.y(), v.truth.z(), v.error_m);
+      std::snprintf(line, sizeof(line), "%s,%d,%u,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%d\n", name.c_str(), v.frame, v.id,
+                    v.estimate.x(), v.estimate.y(), v.estimate.z(), v.truth.x(), v.truth.y(), v.truth.z(), v.error_m, v.views);
       text += line;
     }
   }

@@ -21,6 +21,7 @@ struct ScoredVertex {
   std::uint32_t id = 0;   // what the source pixel sees (core/ids.h)
   Eigen::Vector3d estimate, truth;
   double error_m = 0.0;
+  int views = 2;          // frames it was triangulated from
 };
 
 // The headline is robust: median, p90 and p95 of the 3-D error, the share of vertices off by more
@@ -54,6 +55,9 @@ struct ReconScore {
   int fruits_reconstructed = 0;     // distinct fruit with a vertex
   std::optional<double> fruit_sphere_median_error_m;  // those vertices' distance to their fruit's sphere (fruits.csv)
   std::optional<double> reconstructed_fraction;       // points / attempted
+  // The views each vertex was triangulated from: 2 for a pair, more for a track.
+  std::optional<double> median_views;
+  int max_views = 0;
   std::map<std::string, int> failures;
   std::vector<ScoredVertex> vertices;
 };

@@ -24,4 +24,4 @@ sensors:
 pipeline:
   # The real front end: guided matching for the methods given the arm's reported motion, unguided
   # for those that recover it; and every method again on the truth correspondences (the control).
-  reconstruct: {enabled: true, features: per_method, truth_control: true}
+  reconstruct: {enabled: true, features: per_method, truth_control: true, tracks: true}

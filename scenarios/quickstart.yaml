@@ -30,7 +30,8 @@ sensors:
   gps: {preset: rtk, rate_hz: 1}
 pipeline:
   # the real front end (guided matching for the methods given the reported motion, unguided for
-  # those that recover it) beside the truth-correspondence control
-  reconstruct: {enabled: true, features: per_method, truth_control: true,
+  # those that recover it) beside the truth-correspondence control; the guided matches also
+  # chained into tracks, each triangulated from all its views (plucker_tracks)
+  reconstruct: {enabled: true, features: per_method, truth_control: true, tracks: true,
                 guided: {near_m: 1.0, far_m: 20.0}}   # the row seen from the alley
   volumetry: {enabled: true}   # one side of the row only: the hull misses the far half

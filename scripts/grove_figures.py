@@ -4,7 +4,8 @@
 usage: grove_figures.py DIR
 
 A sweep folder (summary.csv): for every swept parameter, each method's median 3D error against
-it (the other parameters at their first value), and the reconstruction views (true vs
+it (the other parameters at their first value); with two or more, each pair of them as a family
+of curves (the real front end and the truth control apart); and the reconstruction views (true vs
 reconstructed vertices) at the parameter's smallest and largest value. A run folder
 (metrics.json): each method's errors, and its reconstruction view. Writes DIR/figures/*.png, *.svg.
 """
@@ -26,8 +27,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 plt.rcParams["svg.hashsalt"] = "virtual-grove"  # byte-identical SVGs from the same data
 FLOOR_M = 1e-6  # errors below 1 µm (exact up to rounding) are drawn at 1 µm on the log scale
 SCENARIO_SECTIONS = ("name", "seed", "grove", "platform", "sensors", "scan", "pipeline")
-METHOD_ORDER = ("plucker", "dlt", "bundle_adjusted", "eight_point", "eight_point_ransac", "opencv_5pt")
-LABELS = {"plucker": "Plücker lines", "dlt": "DLT (OpenCV)", "eight_point": "8-point",
+METHOD_ORDER = ("plucker", "plucker_tracks", "dlt", "bundle_adjusted", "eight_point", "eight_point_ransac", "opencv_5pt")
+LABELS = {"plucker": "Plücker lines", "plucker_tracks": "Plücker lines, N-view tracks", "dlt": "DLT (OpenCV)", "eight_point": "8-point",
           "eight_point_ransac": "8-point + RANSAC", "opencv_5pt": "5-point (OpenCV)",
           "bundle_adjusted": "bundle adjusted"}
 
@@ -120,6 +121,96 @@ def reconstruction_view(ax, vertices_csv, methods, title):
     ax.legend(markerscale=4, fontsize=7, loc="upper right")
 
 
+# Swept keys drawn in the unit a reader expects: (axis label, factor from the key's own unit).
+PARAMETERS = {"pipeline.reconstruct.pixel_noise_px": ("feature noise (px: uniform ± or Gaussian σ)", 1.0),
+              "pipeline.reconstruct.max_matches_per_pair": ("correspondences per pair", 1.0),
+              "platform.arm.reported_pose_error.position_m": ("per-frame pose error (mm: σ, or the bound)", 1000.0),
+              "platform.arm.reported_pose_error.bias_position_m": ("reported-pose bias (in)", 1.0 / 0.0254)}
+M_TO_IN = 1.0 / 0.0254
+GRID_METRICS = (("median_error_m", "median 3D error (in)", M_TO_IN, True),
+                ("aligned_median_error_m", "median after per-pair alignment (in)", M_TO_IN, True),
+                ("outlier_share", "share of points off by > 1 in", 1.0, False))
+GRID_METHODS = ("plucker", "plucker_tracks", "eight_point", "eight_point_ransac")
+FIG_8_11_IN = 6.3264  # the dissertation's 8-point error at ±4 px from 15 in
+
+
+def parameter_label(key):
+    return PARAMETERS.get(key, (key, 1.0))
+
+
+def sweep_grid_figures(folder, rows, columns, params, out_dir):
+    """Two swept parameters at once: each metric against one, a line for each value of the other,
+    a column per method; the real front end (recon) and the truth control (recon_control) apart.
+    With more parameters, the rest sit at their first value (said in the title)."""
+    first = {p: rows[0][p] for p in params}
+    for p in params:
+        for q in params:
+            values_p = list(dict.fromkeys(r[p] for r in rows))
+            values_q = list(dict.fromkeys(r[q] for r in rows))
+            if q == p or len(values_p) < 2 or not 2 <= len(values_q) <= 8:
+                continue
+            if not all(as_axis_value(v) is not None for v in values_p):
+                continue
+            others = [o for o in params if o not in (p, q)]
+            subset = [r for r in rows if all(r[o] == first[o] for o in others)]
+            xs = [as_axis_value(v) for v in values_p]
+            spans_decades = min(xs) > 0 and max(xs) >= 20 * min(xs)  # e.g. 8 … 1000 correspondences
+            label_p, scale_p = parameter_label(p)
+            label_q, scale_q = parameter_label(q)
+            for section, title in (("recon", "the run's front end"), ("recon_control", "truth-correspondence control")):
+                methods = [m for m in GRID_METHODS if f"{section}.{m}.median_error_m" in columns]
+                if not methods:
+                    continue
+                fig, axes = plt.subplots(len(GRID_METRICS), len(methods), figsize=(3.6 * len(methods), 2.9 * len(GRID_METRICS)),
+                                         squeeze=False, sharex=True)
+                for j, m in enumerate(methods):
+                    matches = next((r.get(f"{section}.{m}.matches", "") for r in subset if r.get(f"{section}.{m}.matches")), "")
+                    for i, (key, ylabel, factor, log) in enumerate(GRID_METRICS):
+                        ax = axes[i][j]
+                        column = f"{section}.{m}.{key}"
+                        drawn = []
+                        for v in sorted(values_q, key=lambda x: as_axis_value(x) if as_axis_value(x) is not None else 0):
+                            line = sorted((r for r in subset if r[q] == v), key=lambda r: as_axis_value(r[p]))
+                            pts = [(as_axis_value(r[p]) * scale_p, number(r.get(column, ""))) for r in line]
+                            pts = [(x, max(y * factor, FLOOR_M * factor) if log else y * factor) for x, y in pts if y is not None]
+                            q_value = as_axis_value(v)
+                            legend = f"{q_value * scale_q:g}" if q_value is not None else v
+                            ax.plot([x for x, _ in pts], [y for _, y in pts], marker="o", ms=3, label=legend)
+                            drawn += [y for _, y in pts]
+                        if log:
+                            ax.set_yscale("log")
+                            if drawn and max(drawn) < 1.5 * min(drawn):  # flat: a decade each side, not ticks at 1e-6
+                                ax.set_ylim(min(drawn) / 10, max(drawn) * 10)
+                        if spans_decades:
+                            ax.set_xscale("log")
+                        if key == "median_error_m" and m.startswith("eight_point") and "pipeline.reconstruct.pixel_noise_px" in params:
+                            ax.axhline(FIG_8_11_IN, color="0.3", ls="--", lw=0.8)
+                            ax.annotate("Fig 8-11: 6.33 in at ±4 px", (0.02, FIG_8_11_IN), xycoords=("axes fraction", "data"),
+                                        fontsize=6, va="bottom")
+                        if key == "median_error_m" and p.endswith("bias_position_m"):
+                            xs = sorted(x * scale_p for x in (as_axis_value(v) for v in values_p) if x > 0)
+                            ax.plot(xs, xs, color="0.3", ls="--", lw=0.8)
+                            ax.annotate("error = the bias", (xs[-1], xs[-1]), fontsize=6, ha="right", va="bottom")
+                        if i == 0:
+                            ax.set_title(f"{LABELS.get(m, m)}" + (f" ({matches})" if matches else ""), fontsize=9)
+                        if j == 0:
+                            ax.set_ylabel(ylabel, fontsize=8)
+                        if i == len(GRID_METRICS) - 1:
+                            ax.set_xlabel(label_p, fontsize=8)
+                        ax.tick_params(labelsize=7)
+                        ax.grid(True, which="both", alpha=0.3)
+                axes[-1][-1].legend(title=label_q, fontsize=6, title_fontsize=6, loc="best")
+                n = [number(r.get(f"{section}.{methods[0]}.points", "")) for r in subset]
+                n = [x for x in n if x is not None]
+                fixed = ", ".join(f"{parameter_label(o)[0]} = {first[o]}" for o in others)
+                fig.suptitle(f"{title}: " + ", ".join(GRID_METRICS[i][1].split(" (")[0] for i in range(len(GRID_METRICS))) +
+                             f" vs {label_p.split(' (')[0]}, by {label_q.split(' (')[0]}" +
+                             (f"\n(n per point: {int(min(n))}–{int(max(n))} for {LABELS.get(methods[0], methods[0])})" if n else "") +
+                             (f"\n({fixed})" if fixed else "") + "; errors under 1 µm (exact) drawn at 1 µm", fontsize=9)
+                fig.tight_layout()
+                save(fig, out_dir, f"{section}_vs_{p.split('.')[-1]}_by_{q.split('.')[-1]}")
+
+
 def sweep_figures(folder):
     with open(os.path.join(folder, "summary.csv"), newline="") as f:
         reader = csv.DictReader(f)
@@ -129,6 +220,8 @@ def sweep_figures(folder):
         sys.exit(f"{folder}/summary.csv: no finished point to draw")
     params = [c for c in columns if c.split(".")[0] in SCENARIO_SECTIONS]
     out_dir = os.path.join(folder, "figures")
+    if len(params) >= 2:
+        sweep_grid_figures(folder, rows, columns, params, out_dir)
     first = {p: rows[0][p] for p in params}
     for p in params:
         values = list(dict.fromkeys(r[p] for r in rows))  # first-seen order: the sweep's own
@@ -363,7 +456,8 @@ def run_figures(folder):
     fig, ax = plt.subplots(figsize=(7, 4))
     width = 0.27
     for i, key in enumerate(("median_error_m", "rms_error_m", "aligned_median_error_m")):
-        ys = [max(recon[m].get(key, 0.0), FLOOR_M) for m in methods]
+        # null (nothing measured) draws no bar, rather than the floor an exact result gets
+        ys = [max(recon[m][key], FLOOR_M) if recon[m].get(key) is not None else math.nan for m in methods]
         ax.bar([j + (i - 1) * width for j in range(len(methods))], ys, width, label=key)
     ax.set_xticks(range(len(methods)), [LABELS.get(m, m) for m in methods], rotation=20, fontsize=8)
     ax.set_yscale("log")

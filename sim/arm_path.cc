@@ -35,6 +35,10 @@ ArmTrajectory ArmTrajectory::Plan(const ArmOptions& o, const ArmModel& arm, cons
   const double center_z = o.path.center_height_m > 0 ? o.path.center_height_m
                                                      : 0.5 * (tree->crown->TopZ() + tree->base.z() + 0.4);
   const Eigen::Vector2d center_xy = tree_xy - d * (tree->footprint.radius_m + o.path.standoff_m);
+  if (o.reach_m > 0) {  // parked at the working distance: the base moves along d, the view stays
+    const Eigen::Vector2d parked = center_xy - d * o.reach_m;
+    plan.world_from_base_.translation.head<2>() = parked;
+  }
   const Eigen::Vector3d left(-d.y(), d.x(), 0.0);
   // A zigzag grid of about `shots` points, rows as many as the aspect asks.
   const int rows = std::max(1, static_cast<int>(std::lround(std::sqrt(o.path.shots * std::max(o.path.height_m, 1e-3) /
@@ -106,7 +110,7 @@ ArmTrajectory ArmTrajectory::Plan(const ArmOptions& o, const ArmModel& arm, cons
   if (!previous) {
     throw core::InputError(core::Problem{"", 0, 0, "platform.arm",
                                          "the arm reaches none of the scan's camera poses; move base_x_m/base_y_m "
-                                         "closer to the tree or lower path.standoff_m"});
+                                         "closer to the tree, lower path.standoff_m, or park at reach_m"});
   }
   return plan;
 }

@@ -20,6 +20,8 @@ void MountOptions::Visit(core::FieldVisitor& v) {
 }
 
 void ReportedPoseErrorOptions::Visit(core::FieldVisitor& v) {
+  static constexpr std::array<std::string_view, 2> kNoise = {"gaussian", "bounded"};
+  v.Choice("noise", noise, kNoise);
   v.Real("position_m", position_m, 0.0, 1.0);
   v.Real("rotation_deg", rotation_deg, 0.0, 30.0);
   v.Real("bias_position_m", bias_position_m, 0.0, 1.0);
@@ -43,6 +45,7 @@ void ArmOptions::Visit(core::FieldVisitor& v) {
   v.Real("base_y_m", base_y_m, -10000.0, 10000.0);
   v.Real("base_yaw_deg", base_yaw_deg, -360.0, 360.0);
   v.Real("base_z_m", base_z_m, 0.0, 5.0);
+  v.Real("reach_m", reach_m, 0.0, 3.0);
   v.Section("camera_mount", [&](core::FieldVisitor& s) { camera_mount.Visit(s); });
   v.Section("path", [&](core::FieldVisitor& s) { path.Visit(s); });
   v.Section("reported_pose_error", [&](core::FieldVisitor& s) { reported_pose_error.Visit(s); });

@@ -14,10 +14,13 @@ struct MountOptions {  // a sensor's pose on its carrier (metres; degrees)
 };
 
 // What the robot reports of its camera pose: true pose ⊕ error. A bias is drawn once per run
-// (random direction, the given size); noise afresh for every frame (σ per axis).
+// (random direction, the given size); noise afresh for every frame: Gaussian (σ per axis), or
+// bounded (uniform in a ball: no frame's error exceeds the size, as a measured maximum such as
+// the dissertation's "about 3 in" bounds it).
 struct ReportedPoseErrorOptions {
-  double position_m = 0.0;        // σ of the per-frame position noise, per axis
-  double rotation_deg = 0.0;      // σ of the per-frame rotation noise, per axis
+  std::string noise = "gaussian";  // gaussian | bounded
+  double position_m = 0.0;        // the per-frame position noise: σ per axis, or the ball's radius
+  double rotation_deg = 0.0;      // the per-frame rotation noise: σ per axis, or the largest angle
   double bias_position_m = 0.0;   // size of the constant position offset
   double bias_rotation_deg = 0.0; // size of the constant rotation offset
   void Visit(core::FieldVisitor& v);
@@ -39,6 +42,10 @@ struct ZigzagOptions {  // the dissertation's stop-and-shoot scan of one canopy 
 struct ArmOptions {
   double base_x_m = 0.0, base_y_m = -3.0, base_yaw_deg = 90.0;  // the trailer on the ground
   double base_z_m = 0.5;  // the arm's mounting plate above the ground (the trailer's deck)
+  // 0: the base stands at (base_x_m, base_y_m). Otherwise the trailer parks on the line from the
+  // scanned tree through that point, this far (horizontally) short of the patch's centre, as an
+  // operator parks at the arm's working distance from a canopy whose size they see.
+  double reach_m = 0.0;
   MountOptions camera_mount;  // flange_from_camera; zero: on the flange, looking along it
   ZigzagOptions path;
   ReportedPoseErrorOptions reported_pose_error;

@@ -120,10 +120,21 @@ ReportedPoseModel::ReportedPoseModel(const ReportedPoseErrorOptions& options, st
   bias_ = core::Rigid3d(Eigen::Quaterniond(Eigen::AngleAxisd(options.bias_rotation_deg * kDeg, axis)), offset);
 }
 
+core::PoseUncertainty ReportedPoseModel::Stated() const {
+  const double scale = options_.noise == "bounded" ? 1.0 / std::sqrt(5.0) : 1.0;
+  return {scale * options_.position_m, scale * options_.rotation_deg};
+}
+
 core::Rigid3d ReportedPoseModel::Report(const core::Rigid3d& truth, std::uint64_t frame) const {
   core::Rng rng = core::Rng::Stream(seed_, "sim.reported_pose.noise", frame);
-  const Eigen::Vector3d dp = core::NormalVector3(rng);
-  const Eigen::Vector3d dr = core::NormalVector3(rng);
+  // Per axis at unit σ, or uniform in the unit ball (a random direction, radius ∛u).
+  const auto draw = [&] {
+    if (options_.noise != "bounded") return core::NormalVector3(rng);
+    const Eigen::Vector3d direction = RandomDirection(rng);
+    return Eigen::Vector3d(std::cbrt(rng.Uniform()) * direction);
+  };
+  const Eigen::Vector3d dp = draw();
+  const Eigen::Vector3d dr = draw();
   const Eigen::Vector3d rotation = options_.rotation_deg * kDeg * dr;
   const core::Rigid3d noise(
       rotation.norm() > 0 ? Eigen::Quaterniond(Eigen::AngleAxisd(rotation.norm(), rotation.normalized()))

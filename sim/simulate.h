@@ -49,8 +49,9 @@ class ReportedPoseModel {
  public:
   ReportedPoseModel(const ReportedPoseErrorOptions& options, std::uint64_t seed);
   core::Rigid3d Report(const core::Rigid3d& true_world_from_camera, std::uint64_t frame) const;
-  // What the robot states of its per-frame error (camera/pose_uncertainty.yaml); the bias is not stated.
-  core::PoseUncertainty Stated() const { return {options_.position_m, options_.rotation_deg}; }
+  // What the robot states of its per-frame error (camera/pose_uncertainty.yaml), σ per axis: a
+  // ball of radius r has r/√5; the bias is not stated.
+  core::PoseUncertainty Stated() const;
 
  private:
   ReportedPoseErrorOptions options_;

@@ -99,7 +99,7 @@ std::vector<core::PixelMatch> GuidedMatches(const core::Image& frame1, const cor
                                             const core::CameraModel& camera, const core::Rigid3d& world_from_1,
                                             const core::Rigid3d& world_from_2, const core::PoseUncertainty& sigma,
                                             const std::vector<Eigen::Vector2d>& corners, const GuidedMatchingOptions& o,
-                                            RejectCounts* rejects) {
+                                            RejectCounts* rejects, std::vector<size_t>* corner_of_match) {
   RejectCounts local;
   RejectCounts& count = rejects ? *rejects : local;
   for (const char* key : {"outside_segment", "low_ncc", "ambiguous", "lost_by_lk", "refinement_jump", "forward_backward",
@@ -107,6 +107,7 @@ std::vector<core::PixelMatch> GuidedMatches(const core::Image& frame1, const cor
     count[key] += 0;
   }
   std::vector<core::PixelMatch> out;
+  if (corner_of_match) corner_of_match->clear();
   if (corners.empty()) return out;
   const cv::Mat g1 = GreyMat(frame1, "GuidedMatches"), g2 = GreyMat(frame2, "GuidedMatches");
   if (g1.size() != g2.size()) throw core::RuntimeError("GuidedMatches: the frames differ in size");
@@ -195,6 +196,7 @@ std::vector<core::PixelMatch> GuidedMatches(const core::Image& frame1, const cor
   });
   std::vector<cv::Point2f> from, guess;
   std::vector<double> guess_depth;
+  std::vector<size_t> source;  // the corner of each search that found a peak
   for (size_t c = 0; c < corners.size(); ++c) {
     const Outcome& r = outcomes[c];
     if (r.reject) {
@@ -204,6 +206,7 @@ std::vector<core::PixelMatch> GuidedMatches(const core::Image& frame1, const cor
     from.emplace_back(static_cast<float>(corners[c].x()), static_cast<float>(corners[c].y()));
     guess.emplace_back(static_cast<float>(r.best.at.x()), static_cast<float>(r.best.at.y()));
     guess_depth.push_back(r.best.depth_m);
+    source.push_back(c);
   }
   if (from.empty()) return out;
   // Sub-pixel refinement from the peak, and the way back.
@@ -217,6 +220,7 @@ std::vector<core::PixelMatch> GuidedMatches(const core::Image& frame1, const cor
   struct Candidate {
     Eigen::Vector2d p1, p2;
     double patch_rms = 0.0, worst_quadrant_rms = 0.0;
+    size_t corner = 0;
   };
   std::vector<Candidate> refined;
   const int q = side / 2 + 1;  // quadrant side: the quadrants share the centre row and column
@@ -254,7 +258,7 @@ std::vector<core::PixelMatch> GuidedMatches(const core::Image& frame1, const cor
     cv::meanStdDev(c, mc, sc);
     const double gain = sc[0] > 1e-6 ? sa[0] / sc[0] : 1.0;
     cv::Mat r = a - ((c - mc[0]) * gain + ma[0]);
-    Candidate k{p1, p2, std::sqrt(cv::mean(r.mul(r))[0]), 0.0};
+    Candidate k{p1, p2, std::sqrt(cv::mean(r.mul(r))[0]), 0.0, source[i]};
     for (int qy = 0; qy < 2; ++qy) {
       for (int qx = 0; qx < 2; ++qx) {
         const cv::Mat part = r(cv::Rect(qx * (side - q), qy * (side - q), q, q));
@@ -272,6 +276,7 @@ std::vector<core::PixelMatch> GuidedMatches(const core::Image& frame1, const cor
       continue;
     }
     out.push_back({k.p1, k.p2});
+    if (corner_of_match) corner_of_match->push_back(k.corner);
   }
   return out;
 }

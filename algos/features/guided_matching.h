@@ -61,11 +61,13 @@ std::vector<Eigen::Vector2d> GuidedCorners(const core::Image& frame, const Guide
 
 // Frames as RGB8 or grey images of the camera's size; `corners` in frame 1's delivered pixels.
 // Rejects by cause: outside_segment, low_ncc, ambiguous, lost_by_lk, refinement_jump,
-// forward_backward, depth_edge, epipolar_gate.
+// forward_backward, depth_edge, epipolar_gate. `corner_of_match`, when given: the index in
+// `corners` of each match (what chains matches into tracks).
 std::vector<core::PixelMatch> GuidedMatches(const core::Image& frame1, const core::Image& frame2,
                                             const core::CameraModel& camera, const core::Rigid3d& world_from_1,
                                             const core::Rigid3d& world_from_2, const core::PoseUncertainty& sigma,
                                             const std::vector<Eigen::Vector2d>& corners,
-                                            const GuidedMatchingOptions& options, RejectCounts* rejects = nullptr);
+                                            const GuidedMatchingOptions& options, RejectCounts* rejects = nullptr,
+                                            std::vector<size_t>* corner_of_match = nullptr);
 
 }  // namespace grove::algos

@@ -58,7 +58,8 @@ void InterestPointManager::Track(int frame, const std::map<int, Eigen::Vector2d>
   for (int id : lost) Remove(frame, id, PointEvent::kRemovedLost);
   dominant_flow_ = Eigen::Vector2d(Median(fx), Median(fy));
   // The band is as thick as the fastest motion along the flow's direction.
-  const Eigen::Vector2d band_flow = fastest * dominant_flow_.cwiseSign();
+  const Eigen::Vector2d band_flow = options_.band_follows_flow ? Eigen::Vector2d(fastest * dominant_flow_.cwiseSign())
+                                                                : Eigen::Vector2d::Zero();
   std::vector<int> edge;
   for (const auto& [id, p] : cf_) {
     if (InEdgeBand(p.pixel, band_flow)) edge.push_back(id);

@@ -21,6 +21,10 @@ struct InterestPointOptions {
   int target_points = 300;           // CF is topped up to this many
   double min_distance_px = 8.0;      // closer points overlap: the younger is removed
   double edge_band_px = 8.0;         // the dissertation's edge thickness
+  // The band thickens to the fastest point's motion (video, where a point near the edge the flow
+  // moves toward leaves next frame). False for matchers that search each point afresh, which
+  // simply find no match for a point gone.
+  bool band_follows_flow = true;
   // The removal threshold is the dissertation's 0.015 in on the CCD (4 px = 0.0124 in there). Its
   // base threshold, 0.02 in (6.45 px), exceeds that, so every kept point would pass; the default
   // here is stricter: 1 px of drift + spread.

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <vector>
 
 #include "core/pose.h"
 
@@ -35,5 +36,13 @@ struct TriangulatedPoint {
 TriangulatedPoint TriangulatePlucker(const core::Rigid3d& world_from_camera1, const Eigen::Vector2d& xn1,
                                      const core::Rigid3d& world_from_camera2, const Eigen::Vector2d& xn2,
                                      const PluckerOptions& options = {});
+
+// The same from N ≥ 2 views (a track): the point nearest all N Plücker lines {S_i ; S0L_i} in the
+// least-squares sense, Σ |x × S_i − S0L_i|² minimal — for two lines the midpoint of their common
+// normal (8-8), so the two-view result is the N = 2 case. gap_m: the RMS distance to the lines;
+// angle_rad: the widest angle between any two rays (near-parallel below min_angle_deg); behind a
+// camera when the point lies behind any of them.
+TriangulatedPoint TriangulatePluckerViews(const std::vector<core::Rigid3d>& world_from_camera,
+                                          const std::vector<Eigen::Vector2d>& xn, const PluckerOptions& options = {});
 
 }  // namespace grove::algos

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <set>
 
 #include "algos/recon/bundle_adjustment.h"
 #include "algos/recon/eight_point.h"
@@ -26,7 +27,9 @@ constexpr std::array<std::string_view, 8> kFeatures = {"per_method", "guided", "
 constexpr std::array<std::string_view, 2> kNoise = {"gaussian", "uniform"};
 
 // The methods given the reported motion; the others recover it from the images.
-bool KnownMotion(std::string_view method) { return method == "plucker" || method == "dlt" || method == "bundle_adjusted"; }
+bool KnownMotion(std::string_view method) {
+  return method == "plucker" || method == "plucker_tracks" || method == "dlt" || method == "bundle_adjusted";
+}
 
 std::string FrontEndOf(const ReconstructOptions& o, std::string_view method) {
   if (o.features != "per_method") return o.features;
@@ -40,18 +43,23 @@ struct Delivered {
   std::vector<Eigen::Vector2d> x1, x2;    // ideal normalized coordinates of `measured`
 };
 
+// A pixel as the experiment measures it: the added noise, then the rounding.
+Eigen::Vector2d Measure(const Eigen::Vector2d& pixel, const ReconstructOptions& o, core::Rng& rng) {
+  Eigen::Vector2d p = pixel;
+  if (o.pixel_noise_px > 0) {
+    const auto draw = [&] { return o.pixel_noise == "uniform" ? rng.Uniform(-1.0, 1.0) : rng.Normal(); };
+    const double dx = draw();
+    p += o.pixel_noise_px * Eigen::Vector2d(dx, draw());
+  }
+  if (o.integer_pixels) p = p.array().round();
+  return p;
+}
+
 Delivered Deliver(const std::vector<Match>& matches, const std::vector<int>& ids, const ReconstructOptions& o,
                   const core::CameraModel& camera, core::Rng& rng) {
   Delivered d;
-  const bool uniform = o.pixel_noise == "uniform";
   for (size_t i = 0; i < matches.size(); ++i) {
-    Eigen::Vector2d p = matches[i].p1, q = matches[i].p2;
-    if (o.pixel_noise_px > 0) {
-      const auto draw = [&] { return uniform ? rng.Uniform(-1.0, 1.0) : rng.Normal(); };
-      p += o.pixel_noise_px * Eigen::Vector2d(draw(), draw());
-      q += o.pixel_noise_px * Eigen::Vector2d(draw(), draw());
-    }
-    if (o.integer_pixels) p = p.array().round(), q = q.array().round();
+    const Eigen::Vector2d p = Measure(matches[i].p1, o, rng), q = Measure(matches[i].p2, o, rng);
     const auto u = camera.Undistort(camera.PixelToNormalized(p)), w = camera.Undistort(camera.PixelToNormalized(q));
     if (!u || !w) continue;
     d.detected.push_back(matches[i]);
@@ -61,6 +69,58 @@ Delivered Deliver(const std::vector<Match>& matches, const std::vector<int>& ids
     d.x2.push_back(*w);
   }
   return d;
+}
+
+// A random subset of n of the matches, in their order (partial Fisher–Yates over the indices).
+Delivered Subset(const Delivered& d, int n, core::Rng& rng) {
+  if (n <= 0 || static_cast<size_t>(n) >= d.x1.size()) return d;
+  std::vector<size_t> index(d.x1.size());
+  for (size_t i = 0; i < index.size(); ++i) index[i] = i;
+  for (int i = 0; i < n; ++i) std::swap(index[static_cast<size_t>(i)], index[static_cast<size_t>(rng.UniformInt(i, static_cast<int>(index.size()) - 1))]);
+  index.resize(static_cast<size_t>(n));
+  std::sort(index.begin(), index.end());
+  Delivered out;
+  for (size_t i : index) {
+    out.detected.push_back(d.detected[i]), out.measured.push_back(d.measured[i]);
+    if (!d.ids.empty()) out.ids.push_back(d.ids[i]);
+    out.x1.push_back(d.x1[i]), out.x2.push_back(d.x2[i]);
+  }
+  return out;
+}
+
+// A point followed through consecutive frames by the guided matcher (tracks: true), view by view:
+// as matched, as the experiment measures it (its noise drawn once per view), and ideal normalized.
+struct Track {
+  int first_frame = 0;
+  std::vector<Eigen::Vector2d> detected, measured, x;
+  core::Rng rng{0};  // this track's noise stream
+  // Adds the next view; false where the measured pixel has no ray (the track ends before it).
+  bool Add(const Eigen::Vector2d& pixel, const ReconstructOptions& o, const core::CameraModel& camera) {
+    const Eigen::Vector2d p = Measure(pixel, o, rng);
+    const auto u = camera.Undistort(camera.PixelToNormalized(p));
+    if (!u) return false;
+    detected.push_back(pixel), measured.push_back(p), x.push_back(*u);
+    return true;
+  }
+  void DropLast() { detected.pop_back(), measured.pop_back(), x.pop_back(); }
+  std::vector<core::Rigid3d> Poses(const core::CameraRecording& rec) const {
+    std::vector<core::Rigid3d> poses;
+    for (size_t j = 0; j < x.size(); ++j) poses.push_back(rec.reported_poses[static_cast<size_t>(first_frame) + j].pose);
+    return poses;
+  }
+};
+
+// The largest distance (px) between a point projected by the reported poses and the track's
+// measured pixels; infinite where it does not project.
+double TrackReprojectionPx(const Track& t, const std::vector<core::Rigid3d>& poses, const Eigen::Vector3d& point,
+                           const core::CameraModel& camera) {
+  double worst = 0.0;
+  for (size_t j = 0; j < poses.size(); ++j) {
+    const auto r = camera.Project(poses[j].Inverse() * point);
+    if (!r) return std::numeric_limits<double>::infinity();
+    worst = std::max(worst, (*r - t.measured[j]).norm());
+  }
+  return worst;
 }
 
 // Unguided matching densified (UnguidedMatchingOptions::densify): the motion of the fundamental
@@ -122,7 +182,11 @@ void ReconstructOptions::Visit(core::FieldVisitor& v) {
   v.Boolean("integer_pixels", integer_pixels);
   v.Boolean("mask_sky", mask_sky);
   v.Real("ransac_threshold_px", ransac_threshold_px, 0.01, 100.0);
+  v.Boolean("eight_point_model_selection", eight_point_model_selection);
   v.Integer("max_pairs", max_pairs, 0, 100000);
+  v.Integer("max_matches_per_pair", max_matches_per_pair, 0, 1000000);
+  v.Require(max_matches_per_pair == 0 || max_matches_per_pair >= 8, "max_matches_per_pair",
+            "must be 0 (all) or at least 8 (the 8-point algorithm's minimum)");
   v.Integer("truth_grid_px", truth_grid_px, 2, 256);
   v.Boolean("manage_points", manage_points);
   v.Real("max_reprojection_px", max_reprojection_px, 0.01, 1000.0);
@@ -130,8 +194,11 @@ void ReconstructOptions::Visit(core::FieldVisitor& v) {
   v.Boolean("bundle_adjust", bundle_adjust);
   v.Real("ba_max_reprojection_px", ba_max_reprojection_px, 0.01, 1000.0);
   v.Boolean("truth_control", truth_control);
+  v.Boolean("tracks", tracks);
   v.Require(!manage_points || features == "harris", "manage_points", "needs features: harris (points tracked by Lucas–Kanade)");
   v.Require(!truth_control || features != "truth", "truth_control", "is the truth features already: needs other features");
+  v.Require(!tracks || features == "per_method" || features == "guided", "tracks",
+            "chains guided matches: needs features: per_method or guided");
 }
 
 double AddedNoiseSigmaPx(const ReconstructOptions& o) {
@@ -146,6 +213,7 @@ Reconstruction ReconstructPairs(const core::CameraRecording& rec, const Reconstr
   Reconstruction out;
   std::vector<std::string> methods = {"plucker", "dlt", "eight_point", "eight_point_ransac", "opencv_5pt"};
   if (o.bundle_adjust) methods.push_back("bundle_adjusted");
+  if (o.tracks) methods.push_back("plucker_tracks");
   std::vector<std::string> front_ends;  // the ones some method needs, in a fixed order
   for (const std::string& m : methods) {
     out.methods[m].matches = FrontEndOf(o, m);
@@ -166,6 +234,27 @@ Reconstruction ReconstructPairs(const core::CameraRecording& rec, const Reconstr
   managed.min_distance_px = matching.harris_min_distance_px;
   managed.max_reprojection_px = o.max_reprojection_px;
   InterestPointManager manager(managed);
+  // tracks: the guided matcher's corners are the manager's points, followed from frame to frame
+  // and topped up with new corners; each track is triangulated from all its views when it ends.
+  InterestPointOptions followed = managed;
+  followed.target_points = o.guided.max_corners;
+  followed.min_distance_px = o.guided.corner_min_distance_px;
+  followed.band_follows_flow = false;
+  InterestPointManager track_manager(followed);
+  std::map<int, Track> open_tracks;
+  size_t events_seen = 0;
+  core::MethodResult* tracked = o.tracks ? &out.methods["plucker_tracks"] : nullptr;
+  const auto close_track = [&](const Track& t) {
+    if (t.x.size() < 2) return;
+    ++tracked->attempted;
+    const TriangulatedPoint p = TriangulatePluckerViews(t.Poses(rec), t.x);
+    if (!p.ok()) {
+      ++tracked->failures[p.status == TriangulationStatus::kNearParallel ? "near_parallel" : "behind_camera"];
+      return;
+    }
+    tracked->points.push_back({t.first_frame, t.detected[0], t.detected[1], p.point, static_cast<int>(t.x.size())});
+  };
+  std::optional<std::vector<Eigen::Vector2d>> next_corners;  // frame k + 1's, once found
   core::Image next;
   for (int k = 0; k < pairs && (o.max_pairs == 0 || k < o.max_pairs); ++k) {
     const core::Image a = k == 0 ? core::ReadPng(rec.frames[k]) : next;
@@ -174,7 +263,8 @@ Reconstruction ReconstructPairs(const core::CameraRecording& rec, const Reconstr
     const core::Rigid3d& world_from_2 = rec.reported_poses[k + 1].pose;
     // Each front end's matches for this pair, as the methods receive them.
     std::map<std::string, Delivered> delivered;
-    std::optional<std::vector<Eigen::Vector2d>> corners;  // frame k's, shared by guided and densified
+    std::optional<std::vector<Eigen::Vector2d>> corners = std::move(next_corners);  // frame k's, shared
+    next_corners.reset();
     const auto guided_corners = [&]() -> const std::vector<Eigen::Vector2d>& {
       if (!corners) corners = GuidedCorners(a, o.guided, matching);
       return *corners;
@@ -186,9 +276,19 @@ Reconstruction ReconstructPairs(const core::CameraRecording& rec, const Reconstr
       if (name == "truth") {
         pair.matches = matcher(k, a, next);
       } else if (name == "guided") {
-        pair.corners = guided_corners();
+        std::vector<int> followed_ids;  // tracks: the manager's id of each corner
+        if (o.tracks) {
+          if (k == 0) track_manager.Select(0, guided_corners());
+          for (const auto& [id, p] : track_manager.interest_points()) followed_ids.push_back(id), pair.corners.push_back(p.pixel);
+        } else {
+          pair.corners = guided_corners();
+        }
+        std::vector<size_t> corner_of_match;
         pair.matches = GuidedMatches(a, next, camera, world_from_1, world_from_2, rec.pose_uncertainty, pair.corners, o.guided,
-                                     &pair.rejects);
+                                     &pair.rejects, &corner_of_match);
+        if (o.tracks) {
+          for (size_t c : corner_of_match) ids.push_back(followed_ids[c]);
+        }
       } else if (name == "unguided") {
         Eigen::Matrix3d essential;
         pair.matches = UnguidedMatches(a, next, camera, o.unguided, &pair.rejects, o.unguided.densify ? nullptr : &pair.corners,
@@ -234,6 +334,11 @@ Reconstruction ReconstructPairs(const core::CameraRecording& rec, const Reconstr
       core::Rng rng = core::Rng::Stream(seed, "algos.recon.pixel_noise." + name, static_cast<std::uint64_t>(k));
       delivered[name] = Deliver(pair.matches, ids, o, camera, rng);
       out.front_ends[name].push_back(std::move(pair));
+    }
+    const Delivered chained = o.tracks ? delivered["guided"] : Delivered{};  // before any subset
+    for (auto& [name, d] : delivered) {
+      core::Rng pick = core::Rng::Stream(seed, "algos.recon.subset." + name, static_cast<std::uint64_t>(k));
+      d = Subset(d, o.max_matches_per_pair, pick);
     }
     const auto add = [&](core::MethodResult& m, const Delivered& d, size_t i, const Eigen::Vector3d& world) {
       m.points.push_back({k, d.detected[i].p1, d.detected[i].p2, world});
@@ -284,6 +389,47 @@ Reconstruction ReconstructPairs(const core::CameraRecording& rec, const Reconstr
         }
       }
     }
+    if (o.tracks) {
+      // Each guided match extends its track (or opens one); the manager drops what it must (lost,
+      // overlapping, at the edge, or whose track no longer reprojects within its threshold: that
+      // last view is the bad link and is dropped); ended tracks are triangulated; new corners.
+      const Delivered& dg = chained;
+      std::map<int, Eigen::Vector2d> moved;
+      std::map<int, double> reprojection;
+      for (size_t i = 0; i < dg.ids.size(); ++i) {
+        const int id = dg.ids[i];
+        auto [it, fresh] = open_tracks.try_emplace(id);
+        Track& t = it->second;
+        if (fresh) {
+          t.first_frame = k;
+          t.rng = core::Rng::Stream(seed, "algos.recon.pixel_noise.track", static_cast<std::uint64_t>(id));
+          if (!t.Add(dg.detected[i].p1, o, camera)) continue;
+        }
+        if (!t.Add(dg.detected[i].p2, o, camera)) continue;
+        moved[id] = dg.detected[i].p2;
+        const std::vector<core::Rigid3d> poses = t.Poses(rec);
+        const TriangulatedPoint p = TriangulatePluckerViews(poses, t.x);
+        reprojection[id] = p.ok() ? TrackReprojectionPx(t, poses, p.point, camera) : std::numeric_limits<double>::infinity();
+      }
+      track_manager.Track(k + 1, moved);
+      track_manager.Reproject(k + 1, reprojection);
+      std::set<int> bad_link;
+      for (; events_seen < track_manager.events().size(); ++events_seen) {
+        const PointEventRecord& e = track_manager.events()[events_seen];
+        if (e.event == PointEvent::kRemovedReprojection) bad_link.insert(e.id);
+      }
+      for (auto it = open_tracks.begin(); it != open_tracks.end();) {
+        if (track_manager.interest_points().count(it->first)) {
+          ++it;
+          continue;
+        }
+        if (bad_link.count(it->first)) it->second.DropLast();
+        close_track(it->second);
+        it = open_tracks.erase(it);
+      }
+      next_corners = GuidedCorners(next, o.guided, matching);
+      track_manager.Select(k + 1, *next_corners);
+    }
     if (o.manage_points) {
       // The robot's own check: each Plücker vertex reprojected by the reported poses into both
       // views, against the pixels it was made from; then new points for the ones gone.
@@ -316,6 +462,7 @@ Reconstruction ReconstructPairs(const core::CameraRecording& rec, const Reconstr
     const double baseline = (world_from_2.translation - world_from_1.translation).norm();
     EightPointOptions eight;
     eight.baseline_m = baseline;
+    eight.model_selection = o.eight_point_model_selection;
     RansacOptions ransac;
     ransac.max_residual = threshold;
     ransac.seed = seed + static_cast<std::uint64_t>(k);
@@ -352,6 +499,7 @@ Reconstruction ReconstructPairs(const core::CameraRecording& rec, const Reconstr
       }
     }
   }
+  for (const auto& [id, t] : open_tracks) close_track(t);  // the tracks seen in the last frame
   if (o.surface_cell_m > 0) {
     // The grid faces the way the cameras looked, on average, as reported.
     Eigen::Vector3d view = Eigen::Vector3d::Zero();

@@ -35,7 +35,13 @@ struct ReconstructOptions {
   // The RANSAC variants' inlier threshold (Sampson distance): this, or 3σ of the added pixel
   // noise where that is larger, so that the threshold follows the noise.
   double ransac_threshold_px = 1.0;
+  // The 8-point variants refuse a pair that a homography explains as well (GRIC); false: the
+  // algorithm as the dissertation ran it, which has no such check.
+  bool eight_point_model_selection = true;
   int max_pairs = 0;                   // 0: every consecutive pair
+  // At most this many of each pair's matches for the pair methods (a random subset, the same for
+  // every method of a front end): the correspondences-per-pair experiment; 0: all. Tracks keep all.
+  int max_matches_per_pair = 0;
   int truth_grid_px = 12;              // features: truth — candidate pixels on a grid this fine
   // features: harris — track one managed point set through the sequence (the dissertation's
   // interest-point manager, Fig 8-3) instead of detecting afresh in every pair.
@@ -47,6 +53,10 @@ struct ReconstructOptions {
   // the solve (counted as reprojection_above_bound), or above 3σ of the added noise where larger.
   double ba_max_reprojection_px = 2.0;
   bool truth_control = false;          // also every method on the truth correspondences (recon_control)
+  // Also plucker_tracks: the guided matches chained through the interest-point manager (Fig 8-3)
+  // from frame to frame, each track triangulated from all its views (N Plücker lines). The
+  // guided matcher then searches the followed points and the manager's new corners.
+  bool tracks = false;
   void Visit(core::FieldVisitor& v);
 };
 
@@ -67,7 +77,8 @@ struct FrontEndPair {
 };
 
 struct Reconstruction {
-  // Keys: plucker, dlt, eight_point, eight_point_ransac, opencv_5pt (and bundle_adjusted). Each
+  // Keys: plucker, dlt, eight_point, eight_point_ransac, opencv_5pt (and bundle_adjusted,
+  // plucker_tracks). Each
   // vertex is tied to its pixels in its pair; `matches` names the front end it was given.
   std::map<std::string, core::MethodResult> methods;
   std::map<std::string, std::vector<FrontEndPair>> front_ends;  // by front end, pair by pair

@@ -87,6 +87,17 @@ TEST(GuidedMatchingTest, KnownMotionFindsTheTrueCorrespondencesOnTheEpipolarCurv
   const auto matches = GuidedMatches(s.a, s.b, s.camera, s.world_from_1, s.world_from_2, {}, corners, o, &rejects);
   const std::vector<double> e = s.Errors(matches);
   EXPECT_GT(matches.size(), 500u);
+  // Each match names the corner it came from (what chains matches into tracks).
+  std::vector<size_t> corner_of_match;
+  ASSERT_EQ(GuidedMatches(s.a, s.b, s.camera, s.world_from_1, s.world_from_2, {}, corners, o, nullptr, &corner_of_match).size(),
+            matches.size());
+  ASSERT_EQ(corner_of_match.size(), matches.size());
+  for (size_t i = 0; i < matches.size(); ++i) {
+    EXPECT_LT((matches[i].p1 - corners[corner_of_match[i]]).norm(), 1e-3) << i;
+    if (i > 0) {
+      EXPECT_LT(corner_of_match[i - 1], corner_of_match[i]);
+    }
+  }
   // Lucas–Kanade refines a translation only, while the lens changes the patch's scale by several
   // per cent over 177 px: a median of 0.2 px, none beyond a pixel.
   EXPECT_GT(Share(e, 0.5), 0.85);

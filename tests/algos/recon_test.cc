@@ -231,6 +231,56 @@ TEST(PluckerTriangulationTest, NearParallelRaysAndPointsBehindAreReported) {
   EXPECT_EQ(TriangulatePlucker(c1, Vector2d(-0.2, 0), c3, Vector2d(0.2, 0)).status, TriangulationStatus::kBehindCamera);
 }
 
+TEST(PluckerTriangulationTest, NViewsAreExactTheTwoViewCaseForTwoAndTheLeastSquaresPointWithNoise) {
+  core::Rng rng(8);
+  for (int trial = 0; trial < 50; ++trial) {
+    const Vector3d world(rng.Uniform(-0.3, 0.3), rng.Uniform(-0.3, 0.3), rng.Uniform(0.8, 1.5));
+    std::vector<core::Rigid3d> poses;
+    std::vector<Vector2d> exact, noisy;
+    for (int i = 0; i < 6; ++i) {  // centres 8 cm apart along x, each turned a little
+      poses.emplace_back(Eigen::Quaterniond(RandomRotation(rng, 0.1)), Vector3d(0.08 * i, 0.02 * rng.Normal(), 0));
+      const Vector2d x = (poses.back().Inverse() * world).hnormalized();
+      exact.push_back(x);
+      noisy.push_back(x + 2e-3 * Vector2d(rng.Normal(), rng.Normal()));
+    }
+    const TriangulatedPoint all = TriangulatePluckerViews(poses, exact);
+    ASSERT_TRUE(all.ok());
+    EXPECT_LT((all.point - world).norm(), 1e-9);
+    EXPECT_LT(all.gap_m, 1e-9);
+    // Two views: the common normal's midpoint, as TriangulatePlucker gives it.
+    const TriangulatedPoint two = TriangulatePluckerViews({poses[0], poses[3]}, {noisy[0], noisy[3]});
+    const TriangulatedPoint pair = TriangulatePlucker(poses[0], noisy[0], poses[3], noisy[3]);
+    ASSERT_TRUE(two.ok() && pair.ok());
+    EXPECT_LT((two.point - pair.point).norm(), 1e-12);
+    EXPECT_NEAR(two.angle_rad, pair.angle_rad, 1e-12);
+    // With noise: no step in any direction lowers the sum of squared distances to the six lines.
+    const TriangulatedPoint six = TriangulatePluckerViews(poses, noisy);
+    ASSERT_TRUE(six.ok());
+    const auto sum = [&](const Vector3d& x) {
+      double total = 0.0;
+      for (size_t i = 0; i < poses.size(); ++i) {
+        const auto l = *core::LineThroughPoints(poses[i].translation, poses[i] * noisy[i].homogeneous());
+        total += (x.cross(l.direction) - l.moment).squaredNorm();
+      }
+      return total;
+    };
+    EXPECT_NEAR(std::sqrt(sum(six.point) / 6.0), six.gap_m, 1e-12);
+    for (int axis = 0; axis < 3; ++axis) {
+      for (double step : {-1e-4, 1e-4}) EXPECT_GT(sum(six.point + step * Vector3d::Unit(axis)), sum(six.point));
+    }
+  }
+}
+
+TEST(PluckerTriangulationTest, NViewsReportParallelRaysPointsBehindAndMismatchedInput) {
+  const core::Rigid3d c1, c2(Eigen::Quaterniond::Identity(), Vector3d(0.001, 0, 0)), c3(Eigen::Quaterniond::Identity(), Vector3d(1, 0, 0));
+  EXPECT_EQ(TriangulatePluckerViews({c1, c2, c1}, {Vector2d(0.1, 0.1), Vector2d(0.1, 0.1), Vector2d(0.1, 0.1)}).status,
+            TriangulationStatus::kNearParallel);
+  EXPECT_EQ(TriangulatePluckerViews({c1, c3}, {Vector2d(-0.2, 0), Vector2d(0.2, 0)}).status, TriangulationStatus::kBehindCamera);
+  // One view, or views and pixels that do not pair up: nothing to triangulate.
+  EXPECT_FALSE(TriangulatePluckerViews({c1}, {Vector2d(0.1, 0)}).ok());
+  EXPECT_FALSE(TriangulatePluckerViews({c1, c3}, {Vector2d(0.1, 0)}).ok());
+}
+
 TEST(OpenCvBaselineTest, DltTriangulationIsExactWithoutNoise) {
   core::Rng rng(7);
   const core::Rigid3d c1(Eigen::Quaterniond(RandomRotation(rng, 0.3)), Vector3d(0.1, 0.2, 0.0));

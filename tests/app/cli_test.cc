@@ -59,6 +59,12 @@ const BadScenario kBadScenarios[] = {
      "bad.yaml:2:25: platform.vehicle.alley_step: value 3 is out of range [1, 2]"},
     {"managed points without harris", "pipeline:\n  reconstruct: {features: sift, manage_points: true}\n",
      "bad.yaml:2:48: pipeline.reconstruct.manage_points: needs features: harris (points tracked by Lucas–Kanade)"},
+    {"unknown pose noise", "platform:\n  arm: {reported_pose_error: {noise: uniform}}\n",
+     "bad.yaml:2:38: platform.arm.reported_pose_error.noise: 'uniform' is not one of: gaussian, bounded"},
+    {"too few matches per pair", "pipeline:\n  reconstruct: {max_matches_per_pair: 5}\n",
+     "bad.yaml:2:39: pipeline.reconstruct.max_matches_per_pair: must be 0 (all) or at least 8 (the 8-point algorithm's minimum)"},
+    {"tracks without guided matches", "pipeline:\n  reconstruct: {features: truth, tracks: true}\n",
+     "bad.yaml:2:42: pipeline.reconstruct.tracks: chains guided matches: needs features: per_method or guided"},
     {"unknown tracker", "pipeline:\n  tracking: {trackers: klt}\n",
      "bad.yaml:2:24: pipeline.tracking.trackers: 'klt' is not one of: all, lk, active_mesh, active_tree (did you mean 'all'?)"},
     {"occluder spacing too small", "grove:\n  occluders: {spacing_m: 0.05}\n",
@@ -182,6 +188,20 @@ TEST(CliTest, ValidScenarioValidatesSilently) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out, "");
   EXPECT_EQ(r.err, "");
+}
+
+// Every scenario the repository ships, sweeps included, validates (the real-log ones read their
+// logs from ../shared, which a clone may lack: issue 23 ships them).
+TEST(CliTest, EveryShippedScenarioValidates) {
+  int checked = 0;
+  for (const auto& entry : fs::directory_iterator(GROVE_SOURCE_DIR "/scenarios")) {
+    const std::string name = entry.path().filename().string();
+    if (entry.path().extension() != ".yaml" || name.rfind("real_", 0) == 0) continue;
+    const auto r = RunGrove("validate '" + entry.path().string() + "'", fs::current_path());
+    EXPECT_EQ(r.exit_code, 0) << name << ": " << r.err;
+    ++checked;
+  }
+  EXPECT_GE(checked, 12);
 }
 
 TEST(CliTest, RunRefusesAnExistingFolderAndLeavesItAlone) {

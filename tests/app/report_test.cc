@@ -24,7 +24,7 @@ void MakeFolders(const fs::path& root) {
   Write(root / "runs/b/scenario.yaml", "name: <alpha>\nseed: 4\nplatform:\n  type: arm\n");
   Write(root / "runs/b/metrics.json", R"({
   "recon": {"plucker": {"matches": "guided", "points": 9, "median_error_m": 0.25, "p95_error_m": 0.5,
-                        "outlier_share": 0, "trimmed_rms_error_m": 0.3, "reprojection_second_median_px": 0.125},
+                        "outlier_share": 0, "trimmed_rms_error_m": 0.3, "reprojection_second_median_px": 0.125, "median_views": 2},
             "eight_point": {"matches": "unguided", "points": 0, "median_error_m": null}},
   "detection": {"fruit_recall": {"ripe": 0.75, "unripe": 0.5}, "fruit_precision": 0.875,
                 "hsv": {"fruit_recall": {"ripe": 0.625}}},
@@ -62,10 +62,10 @@ TEST(ReportTest, HeadlineTablesOfARunAndASweep) {
 
 **3-D reconstruction (error against the truth; share > 1 in: the outliers)**
 
-|  | median error (m) | p95 error (m) | share > 1 in | n | RMS, best 95 % (m) | reprojection, 2nd view, median (px) | matches |
-| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |
-| plucker | 0.25 | 0.5 | 0 | 9 | 0.3 | 0.125 | guided |
-| eight_point | n/a | – | – | 0 | – | – | unguided |
+|  | median error (m) | p95 error (m) | share > 1 in | n | RMS, best 95 % (m) | reprojection, 2nd view, median (px) | views per point, median | matches |
+| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |
+| plucker | 0.25 | 0.5 | 0 | 9 | 0.3 | 0.125 | 2 | guided |
+| eight_point | n/a | – | – | 0 | – | – | – | unguided |
 
 **Fruit detection**
 
@@ -107,7 +107,7 @@ TEST(ReportTest, HeadlineTablesOfARunAndASweep) {
   const std::string html = core::ReadFile(dir.path() / "rep/report.html");
   EXPECT_EQ(html.rfind("<!DOCTYPE html>\n", 0), 0u);
   EXPECT_NE(html.find("<h2>&lt;alpha&gt; — run</h2>"), std::string::npos);
-  EXPECT_NE(html.find("<tr><td>plucker</td><td>0.25</td><td>0.5</td><td>0</td><td>9</td><td>0.3</td><td>0.125</td><td>guided</td></tr>"), std::string::npos);
+  EXPECT_NE(html.find("<tr><td>plucker</td><td>0.25</td><td>0.5</td><td>0</td><td>9</td><td>0.3</td><td>0.125</td><td>2</td><td>guided</td></tr>"), std::string::npos);
   EXPECT_NE(html.find("<img src=\"../runs/b/figures/recon_errors.png\""), std::string::npos);
   EXPECT_EQ(html.find("<alpha>"), std::string::npos);
   EXPECT_EQ(html.substr(html.size() - 8), "</html>\n");

@@ -80,6 +80,28 @@ TEST(ReconPipelineTest, GroundFromAboveIsReconstructedToMillimetres) {
   EXPECT_GT(events.at("candidate"), 200);
   EXPECT_GE(events.at("base_selected"), 8);  // once 4 reprojection samples have converged
 
+  // Guided matches chained into tracks (tracks: true): the flat ground leaves the frame only at
+  // its edges, so most points are followed through several of the 7 frames; each track's point,
+  // from all its views, is closer to the truth than the pairs' two-view points.
+  algos::ReconstructOptions chained = o;
+  chained.features = "guided";
+  chained.guided.near_m = 0.5, chained.guided.far_m = 3.0;
+  chained.tracks = true;
+  const auto chained_scores = eval::ScoreReconstruction(algos::ReconstructPairs(recording, chained, 1).methods, dir.path());
+  const eval::ReconScore& tracks = chained_scores.at("plucker_tracks");
+  const eval::ReconScore& pairs_of_tracks = chained_scores.at("plucker");
+  std::printf("tracks: %d points, median %.5f m, p95 %.5f m, %.1f views (max %d); pairs: %d points, median %.5f m, p95 %.5f m\n",
+              tracks.points, tracks.median_error_m.value_or(-1), tracks.p95_error_m.value_or(-1), tracks.median_views.value_or(-1),
+              tracks.max_views, pairs_of_tracks.points, pairs_of_tracks.median_error_m.value_or(-1),
+              pairs_of_tracks.p95_error_m.value_or(-1));
+  EXPECT_EQ(tracks.matches, "guided");
+  EXPECT_GT(tracks.points, 300);
+  EXPECT_GE(*tracks.median_views, 3.0);
+  EXPECT_EQ(tracks.max_views, 7);
+  EXPECT_EQ(*pairs_of_tracks.median_views, 2.0);
+  EXPECT_LT(*tracks.median_error_m, 0.9 * *pairs_of_tracks.median_error_m);
+  EXPECT_LT(*tracks.p95_error_m, *pairs_of_tracks.p95_error_m);
+
   // The truth-correspondence control: a pixel grid matched by the true geometry. Without noise
   // every method is exact (the truth is the same 16-bit depth the matches came from).
   eval::CameraTruth truth(dir.path());

@@ -108,6 +108,29 @@ TEST(ArmPathTest, ZigzagStopsAndShootsWithinTheLimits) {
     ASSERT_TRUE(hit);
     EXPECT_NEAR(*hit, o.path.standoff_m, 1e-6);
   }
+  // Parked from far away (reach_m) at this placement's own working distance: the base lands where
+  // it stood, on the line to the tree, and reaches the same shots.
+  ArmOptions far = o;
+  far.base_y_m = -6.0;
+  const double footprint = grove.trees[0].footprint.radius_m;
+  far.reach_m = -o.base_y_m - footprint - o.path.standoff_m;  // 0.32 m from the patch centre
+  const ArmTrajectory parked = ArmTrajectory::Plan(far, arm, grove);
+  EXPECT_NEAR(parked.world_from_base().translation.y(), o.base_y_m, 1e-12);
+  EXPECT_NEAR(parked.world_from_base().translation.x(), 0.0, 1e-12);
+  EXPECT_EQ(parked.world_from_base().translation.z(), o.base_z_m);
+  ASSERT_EQ(parked.shots().size(), plan.shots().size());
+  for (size_t i = 0; i < plan.shots().size(); ++i) {
+    EXPECT_TRUE(parked.shots()[i].reached) << i;
+    EXPECT_LT((parked.shots()[i].q - plan.shots()[i].q).norm(), 1e-9) << i;
+  }
+  far.reach_m = 0.0;  // … and without it, from 6 m, none: an input error that says what to change
+  try {
+    ArmTrajectory::Plan(far, arm, grove);
+    FAIL();
+  } catch (const core::InputError& e) {
+    EXPECT_STREQ(e.what(), "platform.arm: the arm reaches none of the scan's camera poses; move base_x_m/base_y_m closer to "
+                           "the tree, lower path.standoff_m, or park at reach_m");
+  }
   // A tree that is not there is an input error naming its key.
   o.path.tree = 9;
   try {
@@ -138,6 +161,32 @@ TEST(ReportedPoseTest, NoiseHasItsSigmaAndBiasItsSize) {
   const ReportedPoseModel biased(b, 4);
   EXPECT_NEAR((biased.Report(truth, 0).translation - truth.translation).norm(), 0.076, 1e-12);
   EXPECT_EQ(biased.Report(truth, 0).translation, biased.Report(truth, 7).translation);  // constant
+}
+
+TEST(ReportedPoseTest, BoundedNoiseFillsItsBallAndStatesItsSigma) {
+  ReportedPoseErrorOptions o;
+  o.noise = "bounded";
+  o.position_m = 0.038;  // half the 3 in: two frames differ by at most 3 in
+  o.rotation_deg = 0.5;
+  const ReportedPoseModel model(o, 4);
+  const core::Rigid3d truth = core::Rigid3d::FromRollPitchYaw(0.1, 0.2, 0.3, Eigen::Vector3d(1, 2, 3));
+  double s2 = 0, largest = 0, largest_angle = 0, inner = 0;
+  const int n = 20000;
+  for (int i = 0; i < n; ++i) {
+    const core::Rigid3d r = model.Report(truth, i);
+    const double d = (r.translation - truth.translation).norm();
+    s2 += d * d;
+    largest = std::max(largest, d);
+    largest_angle = std::max(largest_angle, r.rotation.angularDistance(truth.rotation));
+    inner += d <= 0.5 * o.position_m;
+  }
+  EXPECT_LE(largest, 0.038 + 1e-12);  // never beyond the bound …
+  EXPECT_GT(largest, 0.99 * 0.038);   // … and the ball is filled to it
+  EXPECT_LE(largest_angle, 0.5 * M_PI / 180 + 1e-12);
+  EXPECT_NEAR(inner / n, 1.0 / 8.0, 0.01);  // uniform in volume: an eighth within half the radius
+  EXPECT_NEAR(std::sqrt(s2 / (3 * n)), 0.038 / std::sqrt(5.0), 0.0003);  // σ per axis r/√5
+  EXPECT_NEAR(model.Stated().position_m, 0.038 / std::sqrt(5.0), 1e-15);
+  EXPECT_NEAR(model.Stated().rotation_deg, 0.5 / std::sqrt(5.0), 1e-15);
 }
 
 TEST(PanoramaTest, AStraightPassUnrollsAlongItsTravelAndATurnGivesNone) {
