@@ -11,8 +11,10 @@ grove:
 platform:
   type: arm
   arm:
-    base_x_m: 4.0         # facing tree 2, south of it
+    base_x_m: 4.0         # facing tree 2, south of it …
     base_y_m: -3.0
+    reach_m: 0.6          # … parked 0.6 m short of the patch's centre (the arm's working distance),
+                          # whatever the size of the canopy that the seed grows
     base_z_m: 0.5         # the arm's plate on the trailer deck
     base_yaw_deg: 90
     camera_mount: {x_m: 0.0, y_m: 0.05, z_m: 0.04}   # beside the flange centre

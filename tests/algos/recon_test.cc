@@ -231,6 +231,31 @@ TEST(PluckerTriangulationTest, NearParallelRaysAndPointsBehindAreReported) {
   EXPECT_EQ(TriangulatePlucker(c1, Vector2d(-0.2, 0), c3, Vector2d(0.2, 0)).status, TriangulationStatus::kBehindCamera);
 }
 
+// The depth error of two parallel cameras B apart, each feature off by σ px (Gaussian, per axis)
+// at focal f: to first order σ_Z = Z² / (f·B) · √2·σ (the disparity carries both views' noise).
+// Measured on the harvest geometry (f = 747 px, B = 10 cm) at 15 in and twice that, 1 and 2 px.
+TEST(PluckerTriangulationTest, DepthErrorScalesWithNoiseAsTheAnalyticStereoError) {
+  const double f = 747.0, baseline = 0.1;
+  const core::Rigid3d c1, c2(Eigen::Quaterniond::Identity(), Vector3d(baseline, 0, 0));
+  for (double depth : {0.38, 0.76}) {
+    for (double sigma : {1.0, 2.0}) {
+      core::Rng rng(static_cast<std::uint64_t>(100 * depth + sigma));
+      double squares = 0.0;
+      const int n = 20000;
+      for (int i = 0; i < n; ++i) {
+        const Vector3d world(rng.Uniform(-0.05, 0.15), rng.Uniform(-0.1, 0.1), depth);
+        const Vector2d x1 = world.hnormalized() + sigma / f * Vector2d(rng.Normal(), rng.Normal());
+        const Vector2d x2 = (c2.Inverse() * world).hnormalized() + sigma / f * Vector2d(rng.Normal(), rng.Normal());
+        const TriangulatedPoint p = TriangulatePlucker(c1, x1, c2, x2);
+        ASSERT_TRUE(p.ok());
+        squares += (p.point.z() - depth) * (p.point.z() - depth);
+      }
+      const double expected = depth * depth / (f * baseline) * std::sqrt(2.0) * sigma;
+      EXPECT_NEAR(std::sqrt(squares / n) / expected, 1.0, 0.03) << depth << " m, " << sigma << " px";
+    }
+  }
+}
+
 TEST(PluckerTriangulationTest, NViewsAreExactTheTwoViewCaseForTwoAndTheLeastSquaresPointWithNoise) {
   core::Rng rng(8);
   for (int trial = 0; trial < 50; ++trial) {
