@@ -256,13 +256,18 @@ eval::DetectionReport Detect(const Scenario& scenario, CameraSide& camera) {
   algos::FruitDetectionOptions fruit;
   std::vector<eval::FrameFruit> by_shape, by_colour;
   double patches = 0.0;
+  // Each frame front-lit or backlit by where the true camera looked (a log's own sun is unknown).
+  const bool simulated = scenario.platform.type != "recording";
+  const Eigen::Vector3d to_sun = scenario.grove.light.ToSun();
   for (size_t k = 0; k < recording.frames.size(); k += static_cast<size_t>(o.every_nth_frame)) {
     const core::Image frame = core::ReadPng(recording.frames[k]);
+    const std::string lighting =
+        simulated ? eval::LightingOf(truth.WorldFromCamera(static_cast<int>(k)).rotation * Eigen::Vector3d::UnitZ(), to_sun) : "";
     if (report.frames == 0) leaves.segment_size_px = o.segment_size_px > 0 ? o.segment_size_px : algos::AutoSegmentSize(frame);
     const std::vector<algos::Patch> found = algos::DetectLeaves(frame, leaves);
     patches += static_cast<double>(found.size());
-    by_shape.push_back({static_cast<int>(k), algos::FruitByShape(found, fruit)});
-    by_colour.push_back({static_cast<int>(k), algos::FruitByColour(frame, fruit)});
+    by_shape.push_back({static_cast<int>(k), lighting, algos::FruitByShape(found, fruit)});
+    by_colour.push_back({static_cast<int>(k), lighting, algos::FruitByColour(frame, fruit)});
     for (std::string_view method : algos::kEnhancements) {  // Harris corners after each enhancement
       const auto corners = algos::DetectCorners(algos::Enhance(frame, method), algos::MatchingOptions{});
       auto& e = report.enhancement[std::string(method)];
@@ -279,6 +284,10 @@ eval::DetectionReport Detect(const Scenario& scenario, CameraSide& camera) {
   report.leaf_patches_per_frame = report.frames ? patches / report.frames : 0.0;
   report.fruit["shape"] = eval::ScoreFruitDetections(by_shape, truth);
   report.fruit["colour"] = eval::ScoreFruitDetections(by_colour, truth);
+  const int width = recording.intrinsics.width, height = recording.intrinsics.height;
+  report.fruit["chance_shape"] = eval::ScoreFruitDetections(eval::ChanceDetections(by_shape, width, height, scenario.seed), truth);
+  report.fruit["chance_colour"] =
+      eval::ScoreFruitDetections(eval::ChanceDetections(by_colour, width, height, scenario.seed + 1), truth);
   return report;
 }
 
@@ -404,10 +413,12 @@ std::string RunPipeline(const Scenario& scenario, const fs::path& run_dir) {
   if (p.detection.enabled && camera) {
     detection = Detect(scenario, *camera);
     sections.detection = &*detection;
-    const auto& shape = detection->fruit.at("shape");
-    const auto& colour = detection->fruit.at("colour");
-    std::snprintf(text, sizeof(text), "; fruit recall ripe/unripe %.2f/%.2f by shape, %.2f/%.2f by colour",
-                  shape.recall_ripe, shape.recall_unripe, colour.recall_ripe, colour.recall_unripe);
+    const auto f1 = [&](const char* detector) {
+      const std::optional<double>& f = detection->fruit.at(detector).at("all").f1;
+      return f ? *f : std::nan("");
+    };
+    std::snprintf(text, sizeof(text), "; fruit F1 %.2f by shape (chance %.2f), %.2f by colour (chance %.2f)", f1("shape"),
+                  f1("chance_shape"), f1("colour"), f1("chance_colour"));
     summary += text;
   }
   std::optional<std::map<std::string, eval::MosaicScore>> mosaic;

@@ -20,12 +20,10 @@ namespace {
 namespace fs = std::filesystem;
 
 // A table of headline measures: each column a dotted key with one '*' standing for the row (a
-// method, a tracker, a detector). A '*' followed by '.' may also match nothing: that row is
-// named `bare_row` (the detector whose keys stand directly under detection.).
+// method, a tracker, a detector).
 struct TableSpec {
   std::string title;
   std::vector<std::pair<std::string, std::string>> columns;  // label, key pattern
-  std::string bare_row;
 };
 
 const std::vector<TableSpec>& HeadlineTables() {
@@ -38,14 +36,12 @@ const std::vector<TableSpec>& HeadlineTables() {
         {"RMS, best 95 % (m)", "recon.*.trimmed_rms_error_m"},
         {"reprojection, 2nd view, median (px)", "recon.*.reprojection_second_median_px"},
         {"views per point, median", "recon.*.median_views"},
-        {"matches", "recon.*.matches"}},
-       ""},
+        {"matches", "recon.*.matches"}}},
       {"3-D reconstruction, truth-correspondence control (the same methods on exact matches)",
        {{"median error (m)", "recon_control.*.median_error_m"},
         {"p95 error (m)", "recon_control.*.p95_error_m"},
         {"share > 1 in", "recon_control.*.outlier_share"},
-        {"n", "recon_control.*.points"}},
-       ""},
+        {"n", "recon_control.*.points"}}},
       {"Feature matching (each front end against the true correspondences)",
        {{"within 2 px", "recon_matches.*.within_2px"},
         {"within 1 px", "recon_matches.*.within_1px"},
@@ -53,31 +49,31 @@ const std::vector<TableSpec>& HeadlineTables() {
         {"median error (px)", "recon_matches.*.median_error_px"},
         {"matches", "recon_matches.*.matches"},
         {"corners with a visible correspondence", "recon_matches.*.corners_visible"},
-        {"recall of the 12-px truth grid", "recon_matches.*.recall_2px"}},
-       ""},
+        {"recall of the 12-px truth grid", "recon_matches.*.recall_2px"}}},
       {"Canopy volume",
        {{"volume error (%)", "volumetry.volume_error_pct.*"},
         {"vs hull (%)", "volumetry.volume_error_pct_vs_hull.*"},
         {"vs envelope (%)", "volumetry.volume_error_pct_vs_envelope.*"},
-        {"total volume (m³)", "volumetry.total_volume_m3.*"}},
-       ""},
+        {"total volume (m³)", "volumetry.total_volume_m3.*"}}},
       {"Feature tracking",
        {{"median error (px)", "tracking.*.median_error_px"},
         {"drift (px)", "tracking.*.drift_px"},
-        {"held through occlusion", "tracking.*.held_fraction"}},
-       ""},
-      {"Fruit detection",
-       {{"recall, ripe", "detection.*.fruit_recall.ripe"},
-        {"recall, unripe", "detection.*.fruit_recall.unripe"},
-        {"precision", "detection.*.fruit_precision"}},
-       "shape"},
+        {"held through occlusion", "tracking.*.held_fraction"}}},
+      {"Fruit detection (one to one; chance_*: as many detections per frame, uniform)",
+       {{"F1", "detection.*.all.f1"},
+        {"precision", "detection.*.all.precision"},
+        {"recall, ripe", "detection.*.all.ripe.recall"},
+        {"recall, unripe", "detection.*.all.unripe.recall"},
+        {"visible, ripe", "detection.*.all.ripe.visible"},
+        {"visible, unripe", "detection.*.all.unripe.visible"},
+        {"F1, front-lit", "detection.*.front_lit.f1"},
+        {"F1, backlit", "detection.*.backlit.f1"}}},
       {"Mosaicing",
        {{"SSIM", "mosaic.*.ssim"},
         {"PSNR (dB)", "mosaic.*.psnr_db"},
         {"seam discord", "mosaic.*.seam_discord"},
         {"drift (px/10 m)", "mosaic.*.drift_px_per_10m"},
-        {"registration", "mosaic.*.registration"}},
-       ""},
+        {"registration", "mosaic.*.registration"}}},
   };
   return tables;
 }
@@ -105,12 +101,11 @@ const std::vector<std::pair<std::string, std::string>>& HeadlineScalars() {
 }
 
 // The row `key` belongs to under `pattern`, if it does.
-std::optional<std::string> MatchRow(const std::string& pattern, const std::string& key, const std::string& bare_row) {
+std::optional<std::string> MatchRow(const std::string& pattern, const std::string& key) {
   const size_t star = pattern.find('*');
   const std::string head = pattern.substr(0, star), tail = pattern.substr(star + 1);
   if (key.size() < head.size() + tail.size() || key.compare(0, head.size(), head) != 0 ||
       key.compare(key.size() - tail.size(), tail.size(), tail) != 0) {
-    if (!bare_row.empty() && tail.size() > 1 && tail[0] == '.' && key == head + tail.substr(1)) return bare_row;
     return std::nullopt;
   }
   const std::string row = key.substr(head.size(), key.size() - head.size() - tail.size());
@@ -159,7 +154,7 @@ std::vector<std::pair<std::string, Table>> RunTables(const Metrics& metrics) {
     std::map<std::string, std::map<size_t, std::string>> cells;
     for (const auto& [key, value] : metrics) {
       for (size_t c = 0; c < spec.columns.size(); ++c) {
-        if (const auto row = MatchRow(spec.columns[c].second, key, spec.bare_row)) {
+        if (const auto row = MatchRow(spec.columns[c].second, key)) {
           if (std::find(rows.begin(), rows.end(), *row) == rows.end()) rows.push_back(*row);
           cells[*row][c] = Number(value);
         }
@@ -288,7 +283,7 @@ Section SweepSection(const fs::path& sweep, const fs::path& out_dir) {
   std::vector<std::pair<std::string, size_t>> columns;
   for (const TableSpec& spec : HeadlineTables()) {
     for (size_t c = 2; c < header.size(); ++c) {
-      if (const auto row = MatchRow(spec.columns.front().second, header[c], spec.bare_row)) {
+      if (const auto row = MatchRow(spec.columns.front().second, header[c])) {
         columns.emplace_back(*row + ": " + spec.columns.front().first, c);
       }
     }

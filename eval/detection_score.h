@@ -1,11 +1,17 @@
-// Scoring fruit detections against the fruit each frame truly shows: a fruit counts as visible
-// when at least 30 % of its projected disk carries its id in truth/ids. Recall per ripe and
-// unripe fruit (a visible fruit is found when a detection falls inside its projected disk),
-// precision as the share of detections whose pixel shows a fruit.
+// Scoring fruit detections against the fruit each frame truly shows, one to one. A fruit is
+// visible in a frame when at least min_visible_fraction (30 %) of its projected disk carries its
+// id in truth/ids. Each visible fruit is matched to at most one detection and each detection to
+// at most one fruit: pairs whose detection lies inside the fruit's projected disk, nearest first
+// (greedy by distance). A detection left over counts against precision unless it lies inside the
+// disk of a fruit that is hidden too much to count (ignored, as COCO ignores crowd regions).
+// Every figure is scored beside chance: the same number of detections per frame drawn uniformly
+// over the frame.
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,19 +21,43 @@ class CameraTruth;
 
 struct FrameFruit {
   int frame = 0;
+  std::string lighting;  // front_lit, backlit, or empty where unknown (scored under "all" only)
   std::vector<Eigen::Vector2d> detections;
 };
 
-struct FruitDetectionScore {
-  int visible_ripe = 0, visible_unripe = 0, found_ripe = 0, found_unripe = 0;
-  int detections = 0, on_fruit = 0;
-  double recall_ripe = 0.0, recall_unripe = 0.0, precision = 0.0;
+// One ripeness class. Precision: its matches over its matches plus every unmatched detection
+// (a detector names no class, so the false ones count against each). null where a count is 0.
+struct ClassDetectionScore {
+  int visible = 0, matched = 0;
+  std::optional<double> recall, precision, f1;
 };
 
-// What the detection stage reports: fruit by detector (shape: leaf detection's round patches, the
-// dissertation's colour-independent way; colour: the orange-blob baseline) and the leaf features.
+struct FruitDetectionScore {
+  int frames = 0, detections = 0;
+  int matched = 0;    // true positives, either class
+  int ignored = 0;    // unmatched, inside a fruit too hidden to count
+  int false_positives = 0;
+  std::optional<double> precision, recall, f1;  // both classes together
+  ClassDetectionScore ripe, unripe;
+};
+
+// Scores by lighting: "all", and "front_lit" / "backlit" for the frames that say so.
+std::map<std::string, FruitDetectionScore> ScoreFruitDetections(const std::vector<FrameFruit>& frames, CameraTruth& truth,
+                                                                double min_visible_fraction = 0.3);
+
+// Chance: as many detections per frame as `frames` has, uniform over the image, from
+// (seed, "eval.detection.chance", the frame's place in the list).
+std::vector<FrameFruit> ChanceDetections(const std::vector<FrameFruit>& frames, int width, int height, std::uint64_t seed);
+
+// Whether a camera looking along `view` (world frame) faces the sun: backlit when the angle
+// between its optical axis and the direction to the sun is under 90°.
+std::string LightingOf(const Eigen::Vector3d& view, const Eigen::Vector3d& to_sun);
+
+// What the detection stage reports: by detector (shape: leaf detection's round patches, the
+// dissertation's colour-independent way; colour: the orange-blob baseline; chance_shape,
+// chance_colour: chance at each one's detection count), then by lighting; and the leaf features.
 struct DetectionReport {
-  std::map<std::string, FruitDetectionScore> fruit;
+  std::map<std::string, std::map<std::string, FruitDetectionScore>> fruit;
   double leaf_patches_per_frame = 0.0;
   int frames = 0;
   int segment_size_px = 0;  // the one used (chosen automatically when the scenario says 0)
@@ -37,8 +67,5 @@ struct DetectionReport {
   };
   std::map<std::string, Enhancement> enhancement;  // by method (algos/detection/enhancement.h)
 };
-
-FruitDetectionScore ScoreFruitDetections(const std::vector<FrameFruit>& frames, CameraTruth& truth,
-                                         double min_visible_fraction = 0.3);
 
 }  // namespace grove::eval

@@ -203,15 +203,25 @@ void WriteMetrics(const MetricsSections& sections, const std::filesystem::path& 
     const DetectionReport& d = *sections.detection;
     const auto fruit = [](const FruitDetectionScore& f) {
       nlohmann::ordered_json m;
-      m["fruit_recall"] = {{"ripe", f.recall_ripe}, {"unripe", f.recall_unripe}};
-      m["fruit_precision"] = f.precision;
-      m["visible"] = {{"ripe", f.visible_ripe}, {"unripe", f.visible_unripe}};
+      m["precision"] = Value(f.precision);
+      m["recall"] = Value(f.recall);
+      m["f1"] = Value(f.f1);
+      for (const auto& [name, c] : {std::pair{"ripe", &f.ripe}, std::pair{"unripe", &f.unripe}}) {
+        m[name] = {{"visible", c->visible}, {"matched", c->matched}, {"precision", Value(c->precision)},
+                   {"recall", Value(c->recall)}, {"f1", Value(c->f1)}};
+      }
+      m["frames"] = f.frames;
       m["detections"] = f.detections;
+      m["matched"] = f.matched;
+      m["false_positives"] = f.false_positives;
+      m["ignored"] = f.ignored;
       return m;
     };
-    nlohmann::ordered_json m = d.fruit.count("shape") ? fruit(d.fruit.at("shape")) : nlohmann::ordered_json::object();
-    for (const auto& [name, f] : d.fruit) {
-      if (name != "shape") m[name] = fruit(f);
+    nlohmann::ordered_json m = nlohmann::ordered_json::object();
+    for (const auto& [name, by_lighting] : d.fruit) {
+      nlohmann::ordered_json cells = nlohmann::ordered_json::object();
+      for (const auto& [lighting, f] : by_lighting) cells[lighting] = fruit(f);
+      m[name] = cells;
     }
     m["leaf_patches_per_frame"] = d.leaf_patches_per_frame;
     m["frames"] = d.frames;

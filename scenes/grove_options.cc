@@ -1,6 +1,8 @@
 #include "scenes/grove_options.h"
 
 #include <array>
+#include <cmath>
+#include <numbers>
 
 #include "core/ids.h"
 
@@ -56,6 +58,12 @@ void FruitOptions::Visit(core::FieldVisitor& v) {
 void GroundOptions::Visit(core::FieldVisitor& v) {
   v.Real("margin_m", margin_m, 0.0, 200.0);
   v.Real("texture_tile_m", texture_tile_m, 0.05, 100.0);
+}
+
+Eigen::Vector3d LightOptions::ToSun() const {
+  const double el = sun_elevation_deg * std::numbers::pi / 180.0;
+  const double az = sun_azimuth_deg * std::numbers::pi / 180.0;  // clockwise from north
+  return {std::sin(az) * std::cos(el), std::cos(az) * std::cos(el), std::sin(el)};
 }
 
 void LightOptions::Visit(core::FieldVisitor& v) {

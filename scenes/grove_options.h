@@ -2,6 +2,7 @@
 // Rows run along world x (east), one after another along y (north); tree 1 stands at the origin.
 #pragma once
 
+#include <Eigen/Core>
 #include <string>
 
 #include "core/config.h"
@@ -61,6 +62,7 @@ struct LightOptions {  // read by the camera renderer
   double sun_elevation_deg = 50.0;
   double sun_azimuth_deg = 135.0;  // clockwise from north
   bool shadows = true;
+  Eigen::Vector3d ToSun() const;  // unit vector toward the sun (x east, y north, z up)
   void Visit(core::FieldVisitor& v);
 };
 

@@ -55,20 +55,22 @@ FAMILIES = (("error", "recon.{}.median_error_m", "median 3D error (m; < 1 µm dr
             ("volume_error", "volumetry.volume_error_pct.{}", "mean |volume error| (%)", False),
             ("tracking_error", "tracking.{}.endpoint_error_px", "mean endpoint error (px)", False),
             ("tracking_held", "tracking.{}.held_fraction", "share of hidden frames held within 3 px", False),
-            ("fruit_recall_shape", "detection.fruit_recall.{}", "fruit recall, leaf patches by shape", False),
-            ("fruit_recall_colour", "detection.colour.fruit_recall.{}", "fruit recall, by colour", False),
+            ("fruit_f1", "detection.{}.all.f1", "fruit F1, one to one (chance_*: uniform detections)", False),
+            ("fruit_recall_ripe", "detection.{}.all.ripe.recall", "ripe fruit recall", False),
+            ("fruit_recall_unripe", "detection.{}.all.unripe.recall", "unripe fruit recall", False),
             ("mosaic_path_error", "mosaic.{}.path_error_px", "mean camera-path error (px)", False),
             ("mosaic_drift", "mosaic.{}.drift_px_per_10m", "vertical drift against the truth (px per 10 m)", False),
             ("mosaic_deviation", "mosaic.{}.vertical_deviation_px_per_10m", "the mosaic's own vertical deviation (px per 10 m)", False),
             ("mosaic_ssim", "mosaic.{}.ssim", "SSIM against the true panorama (canopy)", False),
             ("mosaic_psnr", "mosaic.{}.psnr_db", "PSNR against the true panorama (dB, canopy)", False),
             ("mosaic_seam_discord", "mosaic.{}.seam_discord", "grey-level discord along the seams", False),
-            ("fruit_precision", (("leaf patches by shape", "detection.fruit_precision"),
-                                 ("by colour", "detection.colour.fruit_precision")), "fruit precision", False))
+            ("fruit_precision", "detection.{}.all.precision", "fruit precision, one to one", False))
 VOLUME_METHODS = ("delaunay", "convex_hull", "alpha_shape")
 MOSAIC_METHODS = ("crop_edge", "crop_edge_gps", "homography_chain", "opencv_scans")
 LABELS.update({"crop_edge": "crop edge (ch. 7)", "crop_edge_gps": "crop edge, levelled by GPS", "homography_chain": "homography chain",
                "opencv_scans": "OpenCV Stitcher (SCANS)"})
+LABELS.update({"shape": "leaf patches by shape (ch. 5)", "colour": "orange colour", "chance_shape": "chance (shape's count)",
+               "chance_colour": "chance (colour's count)"})
 LABELS.update({"delaunay": "Delaunay tetrahedra (A-19)", "convex_hull": "convex hull", "alpha_shape": "alpha shape",
                "lk": "Lucas–Kanade", "active_mesh": "active mesh", "active_tree": "multilayered active tree", "ripe": "ripe", "unripe": "unripe (green)"})
 

@@ -473,9 +473,7 @@ struct CameraRenderer::Impl {
   // An orthographic view from the sun over the whole grove, for the shadow map.
   void PrepareShadows(const scenes::Grove& grove) {
     const scenes::LightOptions& light = grove.options.light;
-    const double el = light.sun_elevation_deg * std::numbers::pi / 180.0;
-    const double az = light.sun_azimuth_deg * std::numbers::pi / 180.0;  // clockwise from north
-    const Eigen::Vector3d to_sun(std::sin(az) * std::cos(el), std::cos(az) * std::cos(el), std::sin(el));
+    const Eigen::Vector3d to_sun = light.ToSun();
     sun = to_sun.cast<float>();
     shadows = light.shadows && light.sun_elevation_deg > 0.0;
     Eigen::Vector3f lo = parts.empty() ? Eigen::Vector3f::Zero() : parts[0].lo, hi = parts.empty() ? lo : parts[0].hi;

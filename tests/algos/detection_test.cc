@@ -6,6 +6,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+
+#include "core/file_io.h"
+#include "core/recording.h"
+#include "core/tum.h"
+#include "eval/camera_truth.h"
+#include "eval/detection_score.h"
+#include "support/test_support.h"
 
 namespace grove::algos {
 namespace {
@@ -106,6 +114,107 @@ TEST(EnhancementTest, EqualisationSpreadsCornersIntoTheShadowAndEachMethodIsDefi
     EXPECT_STREQ(e.what(), "Enhance: unknown method 'clahe'");
   }
   EXPECT_EQ(GridCoverage({{1, 1}, {100, 1}, {1, 100}, {319, 239}}, 320, 240), 4.0 / 16.0);
+}
+
+// A truth folder drawn by hand: an ideal 640×480 camera (f 500 px) at the origin looking along
+// +z in both frames; fruit A (ripe) and B (unripe) 1 m ahead, 20 px in radius and wholly
+// visible; fruit C (ripe) mostly hidden (only a sliver of its disk carries its id).
+class DetectionTruth {
+ public:
+  static constexpr std::uint32_t kA = 1073807361, kB = 1073807362, kC = 1073807363;
+  DetectionTruth() {
+    namespace fs = std::filesystem;
+    fs::create_directories(dir.path() / "camera");
+    fs::create_directories(dir.path() / "truth/ids");
+    core::WriteFileAtomic(dir.path() / "camera/intrinsics.yaml", core::IntrinsicsYaml(core::CameraModel{}));
+    core::WriteFileAtomic(dir.path() / "truth/camera_poses.tum", core::TumLine(0.0, {}) + core::TumLine(1.0, {}));
+    core::WriteFileAtomic(dir.path() / "truth/fruits.csv",
+                          "id,tree,x_m,y_m,z_m,radius_m,ripe\n1073807361,1,-0.2,0,1,0.04,1\n"
+                          "1073807362,1,0.2,0,1,0.04,0\n1073807363,1,0,0.2,1,0.04,1\n");
+    core::Image ids = core::Image::Make(640, 480, 4);
+    const auto paint = [&](std::uint32_t id, const Eigen::Vector2d& c, double min_du) {
+      for (int v = 0; v < 480; ++v) {
+        for (int u = 0; u < 640; ++u) {
+          const Eigen::Vector2d d = Eigen::Vector2d(u, v) - c;
+          if (d.norm() > 20.0 || d.x() < min_du) continue;
+          for (int b = 0; b < 4; ++b) ids.Pixel8(u, v)[b] = static_cast<std::uint8_t>(id >> (8 * b));
+        }
+      }
+    };
+    paint(kA, a, -100), paint(kB, b, -100), paint(kC, c, 15.0);  // C: the sliver right of 15 px
+    for (const char* f : {"truth/ids/000000.png", "truth/ids/000001.png"}) core::WriteFileAtomic(dir.path() / f, core::EncodePng(ids));
+  }
+  testing::ScratchDir dir;
+  const Eigen::Vector2d a{219.5, 239.5}, b{419.5, 239.5}, c{319.5, 339.5};
+};
+
+// One to one: of two detections in B the nearer matches and the other is false; a detection in
+// the mostly hidden C is ignored; a backlit frame without detections has recall 0, precision null.
+TEST(FruitDetectionScoreTest, OneToOneMatchingWithKnownCounts) {
+  DetectionTruth t;
+  eval::CameraTruth truth(t.dir.path());
+  const std::vector<eval::FrameFruit> frames = {
+      {0, "front_lit", {t.a, t.b + Eigen::Vector2d(3, 0), t.b - Eigen::Vector2d(5, 0), t.c, Eigen::Vector2d(50, 50)}},
+      {1, "backlit", {}}};
+  const auto scores = eval::ScoreFruitDetections(frames, truth);
+  ASSERT_EQ(scores.size(), 3u);
+  const eval::FruitDetectionScore& front = scores.at("front_lit");
+  EXPECT_EQ(front.frames, 1);
+  EXPECT_EQ(front.detections, 5);
+  EXPECT_EQ(front.matched, 2);
+  EXPECT_EQ(front.false_positives, 2);
+  EXPECT_EQ(front.ignored, 1);
+  EXPECT_EQ(front.ripe.visible, 1);  // C shows too little to count
+  EXPECT_EQ(front.unripe.visible, 1);
+  EXPECT_DOUBLE_EQ(*front.precision, 0.5);
+  EXPECT_DOUBLE_EQ(*front.recall, 1.0);
+  EXPECT_DOUBLE_EQ(*front.f1, 2.0 / 3.0);
+  EXPECT_DOUBLE_EQ(*front.ripe.precision, 1.0 / 3.0);  // its match against every false detection
+  EXPECT_DOUBLE_EQ(*front.ripe.f1, 0.5);
+  const eval::FruitDetectionScore& back = scores.at("backlit");
+  EXPECT_EQ(back.detections, 0);
+  EXPECT_DOUBLE_EQ(*back.recall, 0.0);
+  EXPECT_FALSE(back.precision);  // 0/0 is not measured: null, never 0
+  EXPECT_FALSE(back.f1);
+  const eval::FruitDetectionScore& all = scores.at("all");
+  EXPECT_EQ(all.frames, 2);
+  EXPECT_EQ(all.ripe.visible, 2);
+  EXPECT_DOUBLE_EQ(*all.ripe.recall, 0.5);
+  EXPECT_DOUBLE_EQ(*all.ripe.f1, 0.4);
+  EXPECT_DOUBLE_EQ(*all.f1, 0.5);
+  // A frame whose lighting is unknown (a log) is scored under "all" only.
+  EXPECT_EQ(eval::ScoreFruitDetections({{0, "", {t.a}}}, truth).size(), 1u);
+}
+
+// Chance draws as many detections per frame, inside the image, the same for the same seed; on
+// this truth (two 20-px disks in 640×480) its recall is about the disks' share of the frame.
+TEST(FruitDetectionScoreTest, ChanceHasTheDetectorsCountsAndTheAreaShareAsRecall) {
+  DetectionTruth t;
+  eval::CameraTruth truth(t.dir.path());
+  std::vector<eval::FrameFruit> frames = {{0, "front_lit", std::vector<Eigen::Vector2d>(40)}, {1, "backlit", {}}};
+  const auto chance = eval::ChanceDetections(frames, 640, 480, 7);
+  ASSERT_EQ(chance.size(), 2u);
+  EXPECT_EQ(chance[0].detections.size(), 40u);
+  EXPECT_TRUE(chance[1].detections.empty());
+  EXPECT_EQ(chance[0].lighting, "front_lit");
+  for (const Eigen::Vector2d& d : chance[0].detections) {
+    EXPECT_TRUE(d.x() >= -0.5 && d.x() < 639.5 && d.y() >= -0.5 && d.y() < 479.5) << d.transpose();
+  }
+  EXPECT_EQ(eval::ChanceDetections(frames, 640, 480, 7)[0].detections, chance[0].detections);
+  EXPECT_NE(eval::ChanceDetections(frames, 640, 480, 8)[0].detections, chance[0].detections);
+  // Many frames of 40 uniform points: the chance of landing in a 20-px disk is π·20²/(640·480).
+  std::vector<eval::FrameFruit> many;
+  for (int k = 0; k < 400; ++k) many.push_back({k % 2, "", std::vector<Eigen::Vector2d>(40)});
+  const auto random = eval::ScoreFruitDetections(eval::ChanceDetections(many, 640, 480, 3), truth).at("all");
+  const double hit = 1.0 - std::pow(1.0 - M_PI * 400.0 / (640.0 * 480.0), 40.0);
+  EXPECT_NEAR(*random.recall, hit, 0.03);
+}
+
+TEST(FruitDetectionScoreTest, BacklitWhenTheCameraFacesTheSun) {
+  const Eigen::Vector3d north(0, 1, 0);
+  EXPECT_EQ(eval::LightingOf(north, Eigen::Vector3d(0, std::cos(0.5), std::sin(0.5))), "backlit");   // sun north, 29° up
+  EXPECT_EQ(eval::LightingOf(north, Eigen::Vector3d(0, -std::cos(0.5), std::sin(0.5))), "front_lit");  // sun south
+  EXPECT_EQ(eval::LightingOf(north, Eigen::Vector3d(1, 0, 0)), "front_lit");  // beside: not facing it
 }
 
 }  // namespace

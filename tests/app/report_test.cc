@@ -26,8 +26,10 @@ void MakeFolders(const fs::path& root) {
   "recon": {"plucker": {"matches": "guided", "points": 9, "median_error_m": 0.25, "p95_error_m": 0.5,
                         "outlier_share": 0, "trimmed_rms_error_m": 0.3, "reprojection_second_median_px": 0.125, "median_views": 2},
             "eight_point": {"matches": "unguided", "points": 0, "median_error_m": null}},
-  "detection": {"fruit_recall": {"ripe": 0.75, "unripe": 0.5}, "fruit_precision": 0.875,
-                "hsv": {"fruit_recall": {"ripe": 0.625}}},
+  "detection": {"shape": {"all": {"precision": 0.875, "recall": 0.625, "f1": 0.75, "ripe": {"recall": 0.75, "visible": 8},
+                                  "unripe": {"recall": 0.5, "visible": 8}},
+                          "backlit": {"f1": 0.5}},
+                "chance_shape": {"all": {"precision": 0.0625, "recall": 0.125, "f1": null}}},
   "mosaic": {"crop_edge": {"status": "ok", "ssim": 0.123456, "registration": "ok"},
              "homography_chain": {"status": "ok", "registration": "degenerate map"}},
   "volumetry": {"height_error_m": 0.0625, "trees": 3}
@@ -67,12 +69,12 @@ TEST(ReportTest, HeadlineTablesOfARunAndASweep) {
 | plucker | 0.25 | 0.5 | 0 | 9 | 0.3 | 0.125 | 2 | guided |
 | eight_point | n/a | – | – | 0 | – | – | – | unguided |
 
-**Fruit detection**
+**Fruit detection (one to one; chance_*: as many detections per frame, uniform)**
 
-|  | recall, ripe | recall, unripe | precision |
-| --- | ---: | ---: | ---: |
-| shape | 0.75 | 0.5 | 0.875 |
-| hsv | 0.625 | – | – |
+|  | F1 | precision | recall, ripe | recall, unripe | visible, ripe | visible, unripe | F1, front-lit | F1, backlit |
+| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |
+| shape | 0.75 | 0.875 | 0.75 | 0.5 | 8 | 8 | – | 0.5 |
+| chance_shape | n/a | 0.0625 | – | – | – | – | – | – |
 
 **Mosaicing**
 

@@ -163,12 +163,17 @@ TEST(DetectionTest, FruitIsScoredAgainstTheFruitEachFrameShows) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const fs::path metrics = dir.path() / "a/metrics.json";
   const std::map<std::string, double> m = testing::ReadMetrics(metrics);
-  EXPECT_GT(m.at("detection.visible.ripe"), 3);
-  EXPECT_GT(m.at("detection.visible.unripe"), 3);
-  EXPECT_GT(m.at("detection.colour.fruit_recall.ripe"), 0.5);
-  EXPECT_EQ(m.at("detection.colour.fruit_recall.unripe"), 0.0);
-  EXPECT_GT(m.at("detection.colour.fruit_precision"), 0.8);
-  EXPECT_GT(m.at("detection.fruit_recall.unripe"), 0.3);  // by shape: colour-blind
+  EXPECT_GT(m.at("detection.shape.all.ripe.visible"), 3);
+  EXPECT_GT(m.at("detection.shape.all.unripe.visible"), 3);
+  EXPECT_GT(m.at("detection.colour.all.ripe.recall"), 0.5);
+  EXPECT_EQ(m.at("detection.colour.all.unripe.recall"), 0.0);
+  EXPECT_GT(m.at("detection.colour.all.precision"), 0.5);
+  EXPECT_GT(m.at("detection.shape.all.unripe.recall"), 0.3);  // by shape: colour-blind
+  // The colour detector beats chance at its own detection count; the sun (south-east, 50° up)
+  // is behind the camera looking north: every frame front-lit.
+  EXPECT_GT(m.at("detection.colour.all.f1"), 2 * m.at("detection.chance_colour.all.f1"));
+  EXPECT_EQ(m.at("detection.shape.front_lit.frames"), m.at("detection.shape.all.frames"));
+  EXPECT_EQ(m.count("detection.shape.backlit.frames"), 0u);
   EXPECT_GT(m.at("detection.leaf_patches_per_frame"), 50);
   EXPECT_GE(m.at("detection.segment_size_px"), 1);
   for (const char* e : {"none", "equalize", "hsv_value", "sharpen", "emboss"}) {
