@@ -254,7 +254,9 @@ eval::DetectionReport Detect(const Scenario& scenario, CameraSide& camera) {
   eval::DetectionReport report;
   algos::LeafDetectionOptions leaves;
   algos::FruitDetectionOptions fruit;
-  std::vector<eval::FrameFruit> by_shape, by_colour;
+  // Table 5-1's fruit detection is every leaf-detection point (colour-blind, no shape test): a
+  // fruit counts as detected when a point falls on it; shape and colour are the testbed's filters.
+  std::vector<eval::FrameFruit> by_leaf_points, by_shape, by_colour;
   double patches = 0.0;
   // Each frame front-lit or backlit by where the true camera looked (a log's own sun is unknown).
   const bool simulated = scenario.platform.type != "recording";
@@ -266,6 +268,9 @@ eval::DetectionReport Detect(const Scenario& scenario, CameraSide& camera) {
     if (report.frames == 0) leaves.segment_size_px = o.segment_size_px > 0 ? o.segment_size_px : algos::AutoSegmentSize(frame);
     const std::vector<algos::Patch> found = algos::DetectLeaves(frame, leaves);
     patches += static_cast<double>(found.size());
+    std::vector<Eigen::Vector2d> points;
+    for (const algos::Patch& patch : found) points.push_back(patch.centre);
+    by_leaf_points.push_back({static_cast<int>(k), lighting, std::move(points)});
     by_shape.push_back({static_cast<int>(k), lighting, algos::FruitByShape(found, fruit)});
     by_colour.push_back({static_cast<int>(k), lighting, algos::FruitByColour(frame, fruit)});
     for (std::string_view method : algos::kEnhancements) {  // Harris corners after each enhancement
@@ -282,9 +287,12 @@ eval::DetectionReport Detect(const Scenario& scenario, CameraSide& camera) {
     e.coverage /= std::max(1, report.frames);
   }
   report.leaf_patches_per_frame = report.frames ? patches / report.frames : 0.0;
+  report.fruit["leaf_points"] = eval::ScoreFruitDetections(by_leaf_points, truth);
   report.fruit["shape"] = eval::ScoreFruitDetections(by_shape, truth);
   report.fruit["colour"] = eval::ScoreFruitDetections(by_colour, truth);
   const int width = recording.intrinsics.width, height = recording.intrinsics.height;
+  report.fruit["chance_leaf_points"] =
+      eval::ScoreFruitDetections(eval::ChanceDetections(by_leaf_points, width, height, scenario.seed + 2), truth);
   report.fruit["chance_shape"] = eval::ScoreFruitDetections(eval::ChanceDetections(by_shape, width, height, scenario.seed), truth);
   report.fruit["chance_colour"] =
       eval::ScoreFruitDetections(eval::ChanceDetections(by_colour, width, height, scenario.seed + 1), truth);

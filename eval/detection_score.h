@@ -53,9 +53,10 @@ std::vector<FrameFruit> ChanceDetections(const std::vector<FrameFruit>& frames, 
 // between its optical axis and the direction to the sun is under 90°.
 std::string LightingOf(const Eigen::Vector3d& view, const Eigen::Vector3d& to_sun);
 
-// What the detection stage reports: by detector (shape: leaf detection's round patches, the
-// dissertation's colour-independent way; colour: the orange-blob baseline; chance_shape,
-// chance_colour: chance at each one's detection count), then by lighting; and the leaf features.
+// What the detection stage reports: by detector (leaf_points: every leaf-detection point, the
+// dissertation's colour-blind fruit detection of Table 5-1; shape: those of round patches;
+// colour: the orange-blob baseline; chance_<detector>: chance at its detection count), then by
+// lighting; and the leaf features.
 struct DetectionReport {
   std::map<std::string, std::map<std::string, FruitDetectionScore>> fruit;
   double leaf_patches_per_frame = 0.0;

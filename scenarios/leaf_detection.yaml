@@ -3,7 +3,8 @@
 # among them by shape — so green fruit count too — against an orange-colour detector, scored by
 # the fruit each frame truly shows (≥ 30 % of the projected disk). Half the fruit is unripe. Also
 # the corners each enhancement (none, equalize, hsv_value, sharpen, emboss) yields, front-lit and
-# backlit.
+# backlit. This is the Table 5-1-sized case (about 7 ripe and 14 unripe visible instances over
+# 10 frames); scenarios/fruit_detection.yaml scores a sample of ~900.
 name: leaf_detection
 seed: 9
 grove:

@@ -69,7 +69,8 @@ VOLUME_METHODS = ("delaunay", "convex_hull", "alpha_shape")
 MOSAIC_METHODS = ("crop_edge", "crop_edge_gps", "homography_chain", "opencv_scans")
 LABELS.update({"crop_edge": "crop edge (ch. 7)", "crop_edge_gps": "crop edge, levelled by GPS", "homography_chain": "homography chain",
                "opencv_scans": "OpenCV Stitcher (SCANS)"})
-LABELS.update({"shape": "leaf patches by shape (ch. 5)", "colour": "orange colour", "chance_shape": "chance (shape's count)",
+LABELS.update({"leaf_points": "leaf-detection points (Table 5-1)", "chance_leaf_points": "chance (leaf points' count)",
+               "shape": "round leaf patches", "colour": "orange colour", "chance_shape": "chance (shape's count)",
                "chance_colour": "chance (colour's count)"})
 LABELS.update({"delaunay": "Delaunay tetrahedra (A-19)", "convex_hull": "convex hull", "alpha_shape": "alpha shape",
                "lk": "Lucas–Kanade", "active_mesh": "active mesh", "active_tree": "multilayered active tree", "ripe": "ripe", "unripe": "unripe (green)"})

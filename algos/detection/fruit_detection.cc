@@ -7,6 +7,7 @@
 #include <cmath>
 #include <map>
 
+#include "algos/features/matching.h"
 #include "core/error.h"
 
 namespace grove::algos {
@@ -30,26 +31,52 @@ cv::Mat SharpGrey(const cv::Mat& rgb) {
 }  // namespace
 
 int AutoSegmentSize(const core::Image& image) {
-  const cv::Mat grey = SharpGrey(Rgb(image));
+  // On the smoothed grey levels, not the sharpened: in a dark (backlit) frame the sensor's noise,
+  // which sharpening amplifies, is the finest texture, and an opening of 2 px removes half of it.
+  cv::Mat grey;
+  cv::cvtColor(Rgb(image), grey, cv::COLOR_RGB2GRAY);
+  cv::GaussianBlur(grey, grey, cv::Size(0, 0), 1.5);
+  // The canopy's texture alone: sky specks between backlit leaves are the brightest, smallest
+  // detail of the frame, and would set the size (2 px) if their variance counted. Sky pixels
+  // (and a 2-px margin) take the canopy's median and are left out of the variance.
+  const core::Image sky_image = SkyMask(image);
+  cv::Mat sky(image.height, image.width, CV_8U, const_cast<std::uint8_t*>(sky_image.data.data())), near_sky, canopy;
+  cv::dilate(sky, near_sky, Disk(2));
+  cv::bitwise_not(near_sky, canopy);
+  if (cv::countNonZero(canopy) < 100) return 30;  // (almost) all sky: no leaves to size
+  std::vector<std::uint8_t> levels;
+  for (int y = 0; y < grey.rows; ++y) {
+    for (int x = 0; x < grey.cols; ++x) {
+      if (canopy.at<std::uint8_t>(y, x)) levels.push_back(grey.at<std::uint8_t>(y, x));
+    }
+  }
+  std::nth_element(levels.begin(), levels.begin() + static_cast<std::ptrdiff_t>(levels.size() / 2), levels.end());
+  grey.setTo(levels[levels.size() / 2], near_sky);
   cv::Scalar mean, sd;
-  cv::meanStdDev(grey, mean, sd);
+  cv::meanStdDev(grey, mean, sd, canopy);
   const double total = sd[0] * sd[0];
   for (int r = 1; r <= 30; ++r) {
     cv::Mat opened;
     cv::morphologyEx(grey, opened, cv::MORPH_OPEN, Disk(r));
-    cv::meanStdDev(opened, mean, sd);
+    cv::meanStdDev(opened, mean, sd, canopy);
     if (sd[0] * sd[0] <= 0.5 * total) return r;
   }
   return 30;
 }
 
+// Ch. 5's leaf detection, step by step as Fig 5-6 draws it and segment_detect.m (Appendix) runs it.
 std::vector<Patch> DetectLeaves(const core::Image& image, const LeafDetectionOptions& o) {
   const cv::Mat rgb = Rgb(image);
+  // 1. "Image → Sharpness" (Fig 5-6): an unsharp mask of the grey levels.
   const cv::Mat grey = SharpGrey(rgb);
+  // 2. "Opening (Large Mask)", eq 5-1: A ∘ B = (A ⊗ B) ⊕ B with a disk of the segment size
+  //    (segment_detect.m: strel('disk', 8)); "with a large mask … inadequately small segment can be
+  //    avoided".
   const int r = o.segment_size_px > 0 ? o.segment_size_px : AutoSegmentSize(image);
   cv::Mat opened;
-  cv::morphologyEx(grey, opened, cv::MORPH_OPEN, Disk(r));  // eq 5-1
-  // Watershed from the opened image's regional maxima (one marker per bright plateau).
+  cv::morphologyEx(grey, opened, cv::MORPH_OPEN, Disk(r));
+  // 3. "Watershed Segmentation" of the opened image (segment_detect.m: watershed(−opened), so the
+  //    basins are its bright plateaus): flooded from one marker per regional maximum.
   cv::Mat dilated, peaks;
   cv::dilate(opened, dilated, Disk(r));
   cv::compare(opened, dilated, peaks, cv::CMP_GE);
@@ -58,7 +85,6 @@ std::vector<Patch> DetectLeaves(const core::Image& image, const LeafDetectionOpt
   cv::Mat opened3;
   cv::cvtColor(opened, opened3, cv::COLOR_GRAY2BGR);
   cv::watershed(opened3, markers);  // labels 1…n−1, −1 on the ridges
-  // Per segment: its pixels' grey levels, to find the brightest quarter.
   std::vector<std::vector<std::uint8_t>> levels(static_cast<size_t>(n));
   std::vector<cv::Rect> boxes(static_cast<size_t>(n), cv::Rect());
   for (int y = 0; y < markers.rows; ++y) {
@@ -69,13 +95,17 @@ std::vector<Patch> DetectLeaves(const core::Image& image, const LeafDetectionOpt
       boxes[l] |= cv::Rect(x, y, 1, 1);
     }
   }
+  // 4. "Selecting segment by threshold" (Fig 5-4): in each segment the opened image's intensity
+  //    patch, the threshold "increases from zero until an area of the binary image becomes a
+  //    quarter of the area of the segment" — the level that leaves under bright_fraction of it
+  //    brighter (segment_detect.m steps it by 1 % of the range; the quantile is that level
+  //    exactly). Too small segments and "thinner segments" (bounding-box side ratio) are skipped.
   std::vector<int> threshold(static_cast<size_t>(n), 256);
   for (int l = 1; l < n; ++l) {
     auto& v = levels[l];
     const cv::Rect& b = boxes[l];
     if (static_cast<int>(v.size()) < o.min_segment_px || b.width == 0 || b.height == 0) continue;
     if (std::max(b.width, b.height) > o.max_elongation * std::min(b.width, b.height)) continue;  // thin
-    // The threshold raised from 0 until the bright area is under the fraction: a quantile.
     const size_t k = static_cast<size_t>((1.0 - o.bright_fraction) * (v.size() - 1));
     std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
     threshold[l] = v[k] + 1;
@@ -84,38 +114,49 @@ std::vector<Patch> DetectLeaves(const core::Image& image, const LeafDetectionOpt
   for (int y = 0; y < markers.rows; ++y) {
     for (int x = 0; x < markers.cols; ++x) {
       const int l = markers.at<int>(y, x);
-      if (l > 0 && grey.at<std::uint8_t>(y, x) >= threshold[l]) bright.at<std::uint8_t>(y, x) = 255;
+      if (l > 0 && opened.at<std::uint8_t>(y, x) >= threshold[l]) bright.at<std::uint8_t>(y, x) = 255;
     }
   }
+  // 5. "Opening (Small Mask)" (Fig 5-5 B: "to reflect the actual image").
   cv::morphologyEx(bright, bright, cv::MORPH_OPEN, Disk(o.small_disk_px));
-  // Each remaining blob is a patch; its centre is the feature.
-  cv::Mat blobs, stats, centroids, hsv;
-  const int m = cv::connectedComponentsWithStats(bright, blobs, stats, centroids, 8, CV_32S);
+  // 6. "compute Center of segment" (Fig 5-5 A): one point per segment, the centroid of its
+  //    selected patch (segment_detect.m: regionprops(bw, 'Centroid') of the segment's binary image).
+  struct Sum {
+    double area = 0.0, x = 0.0, y = 0.0;
+    cv::Vec3d hsv{0, 0, 0};
+  };
+  std::vector<Sum> sums(static_cast<size_t>(n));
+  cv::Mat hsv;
   cv::cvtColor(rgb, hsv, cv::COLOR_RGB2HSV);
-  std::vector<cv::Vec3d> hsv_sum(static_cast<size_t>(m), cv::Vec3d(0, 0, 0));
-  for (int y = 0; y < blobs.rows; ++y) {
-    for (int x = 0; x < blobs.cols; ++x) {
-      const int b = blobs.at<int>(y, x);
-      if (b > 0) {
-        const cv::Vec3b p = hsv.at<cv::Vec3b>(y, x);
-        hsv_sum[b] += cv::Vec3d(p[0], p[1], p[2]);
-      }
+  for (int y = 0; y < markers.rows; ++y) {
+    for (int x = 0; x < markers.cols; ++x) {
+      const int l = markers.at<int>(y, x);
+      if (l <= 0 || !bright.at<std::uint8_t>(y, x)) continue;
+      Sum& s = sums[static_cast<size_t>(l)];
+      s.area += 1.0, s.x += x, s.y += y;
+      const cv::Vec3b p = hsv.at<cv::Vec3b>(y, x);
+      s.hsv += cv::Vec3d(p[0], p[1], p[2]);
     }
   }
   std::vector<Patch> out;
-  for (int b = 1; b < m; ++b) {
-    const double area = stats.at<int>(b, cv::CC_STAT_AREA);
-    cv::Mat one = blobs == b;
+  for (int l = 1; l < n; ++l) {
+    const Sum& s = sums[static_cast<size_t>(l)];
+    if (s.area <= 0.0) continue;
+    // The patch's shape (the testbed's fruit filter; ch. 5 has none): its outline's length
+    // summed over its pieces, for the circularity 4π area / perimeter².
+    const cv::Rect& box = boxes[static_cast<size_t>(l)];  // the segment's pixels lie inside its box
+    cv::Mat one = (markers(box) == l) & bright(box);
     std::vector<std::vector<cv::Point>> contours;
     cv::findContours(one, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
-    const double perimeter = contours.empty() ? 0.0 : cv::arcLength(contours[0], true);
+    double perimeter = 0.0;
+    for (const auto& c : contours) perimeter += cv::arcLength(c, true);
     Patch p;
-    p.centre = Eigen::Vector2d(centroids.at<double>(b, 0), centroids.at<double>(b, 1));
-    p.area_px = area;
-    p.circularity = perimeter > 0 ? std::min(1.0, 4.0 * CV_PI * area / (perimeter * perimeter)) : 0.0;
-    p.mean_hue_deg = 2.0 * hsv_sum[b][0] / area;  // OpenCV's hue is 0–180
-    p.mean_saturation = hsv_sum[b][1] / area / 255.0;
-    p.mean_value = hsv_sum[b][2] / area / 255.0;
+    p.centre = Eigen::Vector2d(s.x / s.area, s.y / s.area);
+    p.area_px = s.area;
+    p.circularity = perimeter > 0 ? std::min(1.0, 4.0 * CV_PI * s.area / (perimeter * perimeter)) : 0.0;
+    p.mean_hue_deg = 2.0 * s.hsv[0] / s.area;  // OpenCV's hue is 0–180
+    p.mean_saturation = s.hsv[1] / s.area / 255.0;
+    p.mean_value = s.hsv[2] / s.area / 255.0;
     out.push_back(p);
   }
   return out;

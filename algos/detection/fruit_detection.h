@@ -1,9 +1,10 @@
 // Feature and fruit detection (dissertation ch. 5). Leaf detection (Fig 5-6): sharpen → opening
-// with a large disk (5-1: erosion then dilation) → watershed → in each segment the threshold
-// raised from 0 until the bright area falls under a quarter of the segment → opening with a small
-// disk → the patch's centre. The large disk's radius is the segment-size factor the dissertation
-// left open; AutoSegmentSize picks it from the image. Fruit: leaf detection's patches classified
-// by shape alone (round, so green fruit count too), and a colour detector as the baseline.
+// with a large disk (5-1: erosion then dilation) → watershed → in each segment the opened image's
+// threshold raised from 0 until the bright area falls under a quarter of the segment → opening
+// with a small disk → one point per segment, its patch's centre. The large disk's radius is the
+// segment-size factor the dissertation left open (its code: 8 px); AutoSegmentSize picks it from
+// the image. Fruit: Table 5-1 counts a fruit detected when a leaf-detection point falls on it
+// (colour-blind); the testbed adds a shape filter (round patches) and a colour detector.
 #pragma once
 
 #include <Eigen/Core>
@@ -31,8 +32,9 @@ struct Patch {
 
 std::vector<Patch> DetectLeaves(const core::Image& rgb, const LeafDetectionOptions& options);
 
-// The segment-size factor from the image: the radius whose opening keeps half the grey level's
-// variance (texture finer than the leaves is what the opening should remove).
+// The segment-size factor from the image (ch. 5's future work: "varying the size of segment
+// iteratively"): the radius whose opening keeps half the canopy's grey-level variance (texture
+// finer than the leaves is what the opening should remove), sky left out.
 int AutoSegmentSize(const core::Image& rgb);
 
 struct FruitDetectionOptions {

@@ -5,11 +5,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
 #include "core/file_io.h"
 #include "core/recording.h"
+#include "core/rng.h"
 #include "core/tum.h"
 #include "eval/camera_truth.h"
 #include "eval/detection_score.h"
@@ -51,7 +53,57 @@ TEST(LeafDetectionTest, FindsTheCentreOfEachSyntheticLeaf) {
     EXPECT_EQ(near, 1) << c.transpose();
   }
   EXPECT_EQ(found.size(), centres.size());
-  EXPECT_GE(AutoSegmentSize(Canvas(centres, {})), 1);
+}
+
+// A canopy of overlapping leaves (ellipses 28 × 16 px, shaded, random brightness), front-lit; and
+// the same backlit: a third as bright, with sensor noise and sky specks between the leaves.
+core::Image LeafCanopy(bool backlit) {
+  core::Image img = core::Image::Make(320, 240, 3);
+  core::Rng rng(11);
+  std::vector<double> grey(320 * 240, 30.0);
+  for (int leaf = 0; leaf < 900; ++leaf) {
+    const double cx = rng.Uniform(0, 320), cy = rng.Uniform(0, 240), a = rng.Uniform(0, M_PI), b = rng.Uniform(90, 220);
+    for (int y = std::max(0, int(cy) - 15); y < std::min(240, int(cy) + 16); ++y) {
+      for (int x = std::max(0, int(cx) - 15); x < std::min(320, int(cx) + 16); ++x) {
+        const double dx = x - cx, dy = y - cy;
+        const double u = (dx * std::cos(a) + dy * std::sin(a)) / 14.0, v = (-dx * std::sin(a) + dy * std::cos(a)) / 8.0;
+        if (u * u + v * v <= 1.0) grey[static_cast<size_t>(y * 320 + x)] = b * (1.0 - 0.4 * (u * u + v * v));
+      }
+    }
+  }
+  for (int y = 0; y < 240; ++y) {
+    for (int x = 0; x < 320; ++x) {
+      double g = grey[static_cast<size_t>(y * 320 + x)];
+      if (backlit) g = g / 3.0 + 2.0 * rng.Normal();
+      std::uint8_t* p = img.Pixel8(x, y);
+      const auto c = [](double v) { return static_cast<std::uint8_t>(std::clamp(v, 0.0, 255.0)); };
+      p[0] = c(0.4 * g), p[1] = c(g), p[2] = c(0.3 * g);
+    }
+  }
+  if (backlit) {
+    for (int speck = 0; speck < 150; ++speck) {  // light-blue sky through 2 × 2 gaps
+      const int x = rng.UniformInt(0, 318), y = rng.UniformInt(0, 238);
+      for (int j = 0; j < 2; ++j) {
+        for (int i = 0; i < 2; ++i) {
+          std::uint8_t* p = img.Pixel8(x + i, y + j);
+          p[0] = 200, p[1] = 225, p[2] = 250;
+        }
+      }
+    }
+  }
+  return img;
+}
+
+// The segment size follows the leaves (16 px across), lit from the front or from behind: neither
+// the sky specks nor the noise of a dark frame set it.
+TEST(FruitDetectionTest, AutoSegmentSizeFollowsTheLeavesFrontLitAndBacklit) {
+  const int front = AutoSegmentSize(LeafCanopy(false)), back = AutoSegmentSize(LeafCanopy(true));
+  std::printf("segment size: front-lit %d px, backlit %d px\n", front, back);
+  EXPECT_GE(front, 4);
+  EXPECT_LE(front, 12);
+  EXPECT_GE(back, 4);
+  EXPECT_LE(back, 12);
+  EXPECT_LE(std::abs(front - back), std::max(2, front / 2));
 }
 
 TEST(FruitDetectionTest, OrangeDisksAreFoundByColourAndRoundPatchesByShape) {

@@ -168,13 +168,15 @@ TEST(DetectionTest, FruitIsScoredAgainstTheFruitEachFrameShows) {
   EXPECT_GT(m.at("detection.colour.all.ripe.recall"), 0.5);
   EXPECT_EQ(m.at("detection.colour.all.unripe.recall"), 0.0);
   EXPECT_GT(m.at("detection.colour.all.precision"), 0.5);
-  EXPECT_GT(m.at("detection.shape.all.unripe.recall"), 0.3);  // by shape: colour-blind
+  // Leaf detection's points are colour-blind: they land on green fruit that colour never finds.
+  EXPECT_GT(m.at("detection.leaf_points.all.unripe.recall"), 0.3);
+  EXPECT_GT(m.at("detection.shape.all.unripe.recall"), m.at("detection.colour.all.unripe.recall"));
   // The colour detector beats chance at its own detection count; the sun (south-east, 50° up)
   // is behind the camera looking north: every frame front-lit.
   EXPECT_GT(m.at("detection.colour.all.f1"), 2 * m.at("detection.chance_colour.all.f1"));
   EXPECT_EQ(m.at("detection.shape.front_lit.frames"), m.at("detection.shape.all.frames"));
   EXPECT_EQ(m.count("detection.shape.backlit.frames"), 0u);
-  EXPECT_GT(m.at("detection.leaf_patches_per_frame"), 50);
+  EXPECT_GT(m.at("detection.leaf_patches_per_frame"), 30);  // one a segment
   EXPECT_GE(m.at("detection.segment_size_px"), 1);
   for (const char* e : {"none", "equalize", "hsv_value", "sharpen", "emboss"}) {
     const std::string k = std::string("detection.enhancement.") + e + ".";
