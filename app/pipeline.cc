@@ -226,7 +226,7 @@ std::map<std::string, eval::TrackingScore> Track(const Scenario& scenario, const
   eval::CameraTruth& truth = camera.truth;
   std::map<std::string, eval::TrackingScore> scores;
   std::string timing = "tracker,ms_per_frame\n", lifetimes = "tracker,lifetime_frames\n";
-  std::string by_age = "tracker,frames_since_start,mean_endpoint_error_px\n";
+  std::string by_age = "tracker,frames_since_start,mean_endpoint_error_px,samples\n";  // ages with samples only
   for (const algos::TrackerRun& run : runs) {
     std::vector<eval::TrackToScore> tracks;
     for (const algos::FeatureTrack& t : run.tracks) tracks.push_back({t.first_frame, t.positions});
@@ -236,7 +236,8 @@ std::map<std::string, eval::TrackingScore> Track(const Scenario& scenario, const
     timing += line;
     for (int l : s.lifetimes) lifetimes += run.tracker + "," + std::to_string(l) + "\n";
     for (size_t k = 1; k < s.error_by_age.size(); ++k) {
-      std::snprintf(line, sizeof(line), "%s,%zu,%.4f\n", run.tracker.c_str(), k, s.error_by_age[k]);
+      if (!s.error_by_age[k]) continue;
+      std::snprintf(line, sizeof(line), "%s,%zu,%.4f,%d\n", run.tracker.c_str(), k, *s.error_by_age[k], s.samples_by_age[k]);
       by_age += line;
     }
   }

@@ -22,6 +22,16 @@ TrackingScore ScoreTracks(const std::vector<TrackToScore>& tracks, CameraTruth& 
       ++s.no_truth;
       continue;
     }
+    // The reference: the feature's own sub-pixel position, at the depth of the surface it lies on
+    // (the front-most within a pixel), not that neighbour pixel's centre.
+    const core::Rigid3d& first_pose = truth.WorldFromCamera(t.first_frame);
+    const auto ray = truth.camera().BackProject(t.positions.front());
+    const double depth = (first_pose.Inverse() * surface->world).z();
+    if (!ray || ray->z() <= 0.0 || !(depth > 0.0)) {
+      ++s.no_truth;
+      continue;
+    }
+    const Eigen::Vector3d start = first_pose * (*ray * (depth / ray->z()));
     ++s.features;
     s.on_occluder += core::ClassOfId(surface->id) == core::IdClass::kOccluder;
     s.lifetimes.push_back(static_cast<int>(t.positions.size()));
@@ -30,7 +40,7 @@ TrackingScore ScoreTracks(const std::vector<TrackToScore>& tracks, CameraTruth& 
     for (size_t k = 1; k < t.positions.size(); ++k) {
       const int frame = t.first_frame + static_cast<int>(k);
       if (frame >= truth.frames()) break;
-      const auto p = ProjectTrue(truth, truth.Carry(surface->world, surface->id, t.first_frame, frame), frame);
+      const auto p = ProjectTrue(truth, truth.Carry(start, surface->id, t.first_frame, frame), frame);
       if (!p) continue;
       const double e = (t.positions[k] - p->pixel).norm();
       if (p->visible) {
@@ -57,7 +67,10 @@ TrackingScore ScoreTracks(const std::vector<TrackToScore>& tracks, CameraTruth& 
     s.p95_error_px = core::Quantile(errors, 0.95);
   }
   s.drift_px = drifts ? drift / drifts : 0.0;
-  for (size_t k = 0; k < age_sum.size(); ++k) s.error_by_age.push_back(age_count[k] ? age_sum[k] / age_count[k] : 0.0);
+  for (size_t k = 0; k < age_sum.size(); ++k) {
+    s.error_by_age.push_back(age_count[k] ? std::optional<double>(age_sum[k] / age_count[k]) : std::nullopt);
+    s.samples_by_age.push_back(age_count[k]);
+  }
   s.mean_lifetime_frames = s.features ? lifetime / s.features : 0.0;
   return s;
 }

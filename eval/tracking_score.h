@@ -1,5 +1,6 @@
 // Scoring trackers against the true motion of each feature: the world point under its first
-// pixel (the front-most surface within a pixel: a corner on a silhouette is the front leaf's),
+// sub-pixel position, at the depth of the front-most surface within a pixel (a corner on a
+// silhouette is the front leaf's),
 // carried with its body (a swaying occluder moves), projected into every later frame with its
 // visibility there. Per
 // tracker: endpoint error (px) over every tracked frame, the drift at the end of each track,
@@ -8,6 +9,7 @@
 
 #include <Eigen/Core>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,7 +36,10 @@ struct TrackingScore {
   int held_through_occluder = 0;   // … and the estimate is within 3 px
   int on_occluder = 0;             // tracks that start on a swaying occluder (scored as it moves)
   std::vector<int> lifetimes;  // per track, frames alive (the Fig 6-1 histogram)
-  std::vector<double> error_by_age;  // mean endpoint error k frames after a track's start (k = index)
+  // Mean endpoint error k frames after a track's start (k = index) and its sample count; an age
+  // no track reached has no error (nullopt), not 0.
+  std::vector<std::optional<double>> error_by_age;
+  std::vector<int> samples_by_age;
 };
 
 TrackingScore ScoreTracks(const std::vector<TrackToScore>& tracks, CameraTruth& truth);

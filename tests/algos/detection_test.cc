@@ -15,6 +15,8 @@
 #include "core/tum.h"
 #include "eval/camera_truth.h"
 #include "eval/detection_score.h"
+#include "eval/tracking_score.h"
+#include "core/ids.h"
 #include "support/test_support.h"
 
 namespace grove::algos {
@@ -267,6 +269,60 @@ TEST(FruitDetectionScoreTest, BacklitWhenTheCameraFacesTheSun) {
   EXPECT_EQ(eval::LightingOf(north, Eigen::Vector3d(0, std::cos(0.5), std::sin(0.5))), "backlit");   // sun north, 29° up
   EXPECT_EQ(eval::LightingOf(north, Eigen::Vector3d(0, -std::cos(0.5), std::sin(0.5))), "front_lit");  // sun south
   EXPECT_EQ(eval::LightingOf(north, Eigen::Vector3d(1, 0, 0)), "front_lit");  // beside: not facing it
+}
+
+// Tracks scored against a hand-drawn truth: a leaf plane 1 m ahead of an ideal camera (f 500 px)
+// that moves 1 cm along x a frame, so a point's true pixel moves 5 px left a frame; in frame 1 a
+// nearer box (0.5 m) hides the pixels x ∈ [380, 420].
+TEST(TrackingScoreTest, EndpointErrorsDriftAndAgesAgainstKnownMotion) {
+  namespace fs = std::filesystem;
+  testing::ScratchDir dir;
+  fs::create_directories(dir.path() / "camera");
+  fs::create_directories(dir.path() / "truth/ids");
+  fs::create_directories(dir.path() / "truth/depth");
+  core::WriteFileAtomic(dir.path() / "camera/intrinsics.yaml", core::IntrinsicsYaml(core::CameraModel{}));
+  std::string poses;
+  for (int k = 0; k < 3; ++k) poses += core::TumLine(k, core::Rigid3d(Eigen::Quaterniond::Identity(), Eigen::Vector3d(0.01 * k, 0, 0)));
+  core::WriteFileAtomic(dir.path() / "truth/camera_poses.tum", poses);
+  const std::uint32_t leaf = core::MakeId(core::IdClass::kLeaf, 1, 7);
+  for (int k = 0; k < 3; ++k) {
+    core::Image depth = core::Image::Make(640, 480, 1, 16), ids = core::Image::Make(640, 480, 4);
+    for (int v = 0; v < 480; ++v) {
+      for (int u = 0; u < 640; ++u) {
+        *depth.Pixel16(u, v) = k == 1 && u >= 380 && u <= 420 ? 500 : 1000;
+        for (int b = 0; b < 4; ++b) ids.Pixel8(u, v)[b] = static_cast<std::uint8_t>(leaf >> (8 * b));
+      }
+    }
+    char name[32];
+    std::snprintf(name, sizeof(name), "%06d.png", k);
+    core::WriteFileAtomic(dir.path() / "truth/depth" / name, core::EncodePng(depth));
+    core::WriteFileAtomic(dir.path() / "truth/ids" / name, core::EncodePng(ids));
+  }
+  eval::CameraTruth truth(dir.path());
+  // A: 1 px then 3 px off the true motion; B (from frame 1): 2 px off; C: hidden by the box in
+  // frame 1 (no error at age 1), 4 px off in frame 2.
+  const std::vector<eval::TrackToScore> tracks = {
+      {0, {{300, 200}, {296, 200}, {293, 200}}},
+      {1, {{100, 100}, {95, 102}}},
+      {0, {{405, 300}, {400, 300}, {399, 300}}}};
+  const eval::TrackingScore s = eval::ScoreTracks(tracks, truth);
+  EXPECT_EQ(s.features, 3);
+  EXPECT_EQ(s.occluded_frames, 1);
+  EXPECT_EQ(s.held_through_occlusion, 1);  // C's estimate in frame 1 is where the point is, hidden
+  EXPECT_NEAR(s.endpoint_error_px, (1.0 + 3.0 + 2.0 + 4.0) / 4.0, 1e-6);
+  EXPECT_NEAR(s.median_error_px, 3.0, 1e-6);  // the upper median of {1, 2, 3, 4} (core::Quantile)
+  EXPECT_NEAR(s.drift_px, (3.0 + 2.0 + 4.0) / 3.0, 1e-6);  // each track's last error
+  EXPECT_EQ(s.lifetimes, (std::vector<int>{3, 2, 3}));
+  ASSERT_EQ(s.error_by_age.size(), 3u);
+  EXPECT_NEAR(*s.error_by_age[1], 1.5, 1e-6);
+  EXPECT_EQ(s.samples_by_age[1], 2);
+  EXPECT_NEAR(*s.error_by_age[2], 3.5, 1e-6);
+  // Only C reaches age 2 once A is dropped, and C has no visible frame at age 1: absent, not 0.
+  const eval::TrackingScore c = eval::ScoreTracks({tracks[2]}, truth);
+  ASSERT_EQ(c.error_by_age.size(), 3u);
+  EXPECT_FALSE(c.error_by_age[1]);
+  EXPECT_EQ(c.samples_by_age[1], 0);
+  EXPECT_NEAR(*c.error_by_age[2], 4.0, 1e-6);
 }
 
 }  // namespace
