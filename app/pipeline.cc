@@ -42,6 +42,10 @@ struct CameraSide {
   eval::CameraTruth truth;
 };
 
+struct TrackStage {
+  std::map<std::string, eval::TrackingScore> scores, common;  // common: on the pairs every node tracker holds
+};
+
 struct ReconStage {
   std::map<std::string, eval::ReconScore> scores, control;  // control: on the truth matches
   std::map<std::string, eval::MatchScore> matches;          // each front end scored on its own
@@ -220,32 +224,68 @@ eval::VolumetryScore Volumetry(const Scenario& scenario, const fs::path& run_dir
   return score;
 }
 
-std::map<std::string, eval::TrackingScore> Track(const Scenario& scenario, const fs::path& run_dir, CameraSide& camera) {
+// The trackers' scores (tracking.<tracker>; the active tree's first layer, the node set it shares
+// with lk_nodes and the mesh, apart from its upper layers) and, on the (feature, frame) pairs that
+// every node tracker still holds, the same trackers again (tracking_common.<tracker>).
+TrackStage Track(const Scenario& scenario, const fs::path& run_dir, CameraSide& camera) {
   const core::CameraRecording& recording = camera.recording;
   const std::vector<algos::TrackerRun> runs = algos::TrackSequence(recording, scenario.pipeline.tracking, scenario.seed);
   eval::CameraTruth& truth = camera.truth;
-  std::map<std::string, eval::TrackingScore> scores;
+  TrackStage stage;
   std::string timing = "tracker,ms_per_frame\n", lifetimes = "tracker,lifetime_frames\n";
   std::string by_age = "tracker,frames_since_start,mean_endpoint_error_px,samples\n";  // ages with samples only
+  const auto score = [&](const std::string& name, std::vector<eval::TrackToScore> tracks, const std::map<std::string, int>& rejects) {
+    eval::TrackingScore& s = stage.scores[name] = eval::ScoreTracks(tracks, truth);
+    s.rejects = rejects;
+    for (int l : s.lifetimes) lifetimes += name + "," + std::to_string(l) + "\n";
+    char line[128];
+    for (size_t k = 1; k < s.error_by_age.size(); ++k) {
+      if (!s.error_by_age[k]) continue;
+      std::snprintf(line, sizeof(line), "%s,%zu,%.4f,%d\n", name.c_str(), k, *s.error_by_age[k], s.samples_by_age[k]);
+      by_age += line;
+    }
+  };
+  std::vector<const algos::TrackerRun*> node_runs;  // those on the shared node set
   for (const algos::TrackerRun& run : runs) {
-    std::vector<eval::TrackToScore> tracks;
-    for (const algos::FeatureTrack& t : run.tracks) tracks.push_back({t.first_frame, t.positions});
-    const eval::TrackingScore& s = scores[run.tracker] = eval::ScoreTracks(tracks, truth);
     char line[96];
     std::snprintf(line, sizeof(line), "%s,%.3f\n", run.tracker.c_str(), run.ms_per_frame);
     timing += line;
-    for (int l : s.lifetimes) lifetimes += run.tracker + "," + std::to_string(l) + "\n";
-    for (size_t k = 1; k < s.error_by_age.size(); ++k) {
-      if (!s.error_by_age[k]) continue;
-      std::snprintf(line, sizeof(line), "%s,%zu,%.4f,%d\n", run.tracker.c_str(), k, *s.error_by_age[k], s.samples_by_age[k]);
-      by_age += line;
+    std::vector<eval::TrackToScore> first, upper;
+    for (size_t i = 0; i < run.tracks.size(); ++i) {
+      const algos::FeatureTrack& t = run.tracks[i];
+      (run.tracker == "active_tree" && static_cast<int>(i) >= run.first_layer_nodes ? upper : first).push_back({t.first_frame, t.positions});
+    }
+    score(run.tracker, std::move(first), run.rejects);
+    if (!upper.empty()) score(run.tracker + "_upper_layers", std::move(upper), {});
+    if (run.first_layer_nodes > 0) node_runs.push_back(&run);
+  }
+  // The common pairs: node i in frame k where every node tracker has it (they start from the same
+  // corners, in the same order: checked).
+  if (node_runs.size() >= 2) {
+    size_t nodes = static_cast<size_t>(node_runs.front()->first_layer_nodes);
+    for (const algos::TrackerRun* r : node_runs) nodes = std::min(nodes, static_cast<size_t>(r->first_layer_nodes));
+    bool same = true;
+    for (size_t i = 0; i < nodes && same; ++i) {
+      for (const algos::TrackerRun* r : node_runs) same = same && r->tracks[i].positions.front() == node_runs.front()->tracks[i].positions.front();
+    }
+    if (same) {
+      for (const algos::TrackerRun* r : node_runs) {
+        std::vector<eval::TrackToScore> tracks;
+        for (size_t i = 0; i < nodes; ++i) {
+          size_t length = r->tracks[i].positions.size();
+          for (const algos::TrackerRun* other : node_runs) length = std::min(length, other->tracks[i].positions.size());
+          const auto& p = r->tracks[i].positions;
+          tracks.push_back({r->tracks[i].first_frame, std::vector<Eigen::Vector2d>(p.begin(), p.begin() + static_cast<std::ptrdiff_t>(length))});
+        }
+        stage.common[r->tracker] = eval::ScoreTracks(tracks, truth);
+      }
     }
   }
   fs::create_directories(run_dir / "tracking");
   core::WriteFileAtomic(run_dir / "tracking/timing.csv", timing);  // wall time: not in metrics.json
   core::WriteFileAtomic(run_dir / "tracking/lifetimes.csv", lifetimes);
   core::WriteFileAtomic(run_dir / "tracking/error_by_age.csv", by_age);  // Figs 6-4, 6-14: error vs frame
-  return scores;
+  return stage;
 }
 
 eval::DetectionReport Detect(const Scenario& scenario, CameraSide& camera) {
@@ -409,11 +449,12 @@ std::string RunPipeline(const Scenario& scenario, const fs::path& run_dir) {
                   volumetry->height_error_m);
     summary += text;
   }
-  std::optional<std::map<std::string, eval::TrackingScore>> tracking;
+  std::optional<TrackStage> tracking;
   if (p.tracking.enabled && camera) {
     tracking = Track(scenario, run_dir, *camera);
-    sections.tracking = &*tracking;
-    for (const auto& [tracker, t] : *tracking) {
+    sections.tracking = &tracking->scores;
+    if (!tracking->common.empty()) sections.tracking_common = &tracking->common;
+    for (const auto& [tracker, t] : tracking->scores) {
       std::snprintf(text, sizeof(text), "; %s %.2f px over %d features", tracker.c_str(), t.endpoint_error_px, t.features);
       summary += text;
     }

@@ -57,8 +57,17 @@ const std::vector<TableSpec>& HeadlineTables() {
         {"total volume (m³)", "volumetry.total_volume_m3.*"}}},
       {"Feature tracking",
        {{"median error (px)", "tracking.*.median_error_px"},
+        {"p95 error (px)", "tracking.*.p95_error_px"},
         {"drift (px)", "tracking.*.drift_px"},
-        {"held through occlusion", "tracking.*.held_fraction"}}},
+        {"held through occlusion", "tracking.*.held_fraction"},
+        {"features", "tracking.*.features"},
+        {"rejected: forward–backward", "tracking.*.rejects.forward_backward"},
+        {"rejected: step", "tracking.*.rejects.step"}}},
+      {"Feature tracking on the common pairs (the same nodes in the same frames for every node tracker)",
+       {{"median error (px)", "tracking_common.*.median_error_px"},
+        {"p95 error (px)", "tracking_common.*.p95_error_px"},
+        {"drift (px)", "tracking_common.*.drift_px"},
+        {"features", "tracking_common.*.features"}}},
       {"Fruit detection (one to one; chance_*: as many detections per frame, uniform)",
        {{"F1", "detection.*.all.f1"},
         {"precision", "detection.*.all.precision"},
@@ -201,7 +210,7 @@ std::vector<std::string> CsvRow(const std::string& line) {
 }
 
 bool IsMetricKey(const std::string& key) {
-  for (const char* family : {"recon.", "recon_control.", "recon_matches.", "volumetry.", "tracking.", "detection.", "mosaic.", "real.", "interest_points."}) {
+  for (const char* family : {"recon.", "recon_control.", "recon_matches.", "volumetry.", "tracking.", "tracking_common.", "detection.", "mosaic.", "real.", "interest_points."}) {
     if (key.rfind(family, 0) == 0) return true;
   }
   return false;

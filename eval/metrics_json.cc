@@ -178,9 +178,9 @@ void WriteMetrics(const MetricsSections& sections, const std::filesystem::path& 
     measured(v, m);
     root["volumetry"] = m;
   }
-  if (sections.tracking) {
-    nlohmann::ordered_json tracking = nlohmann::ordered_json::object();
-    for (const auto& [tracker, t] : *sections.tracking) {
+  const auto tracking = [](const std::map<std::string, TrackingScore>& scores) {
+    nlohmann::ordered_json out = nlohmann::ordered_json::object();
+    for (const auto& [tracker, t] : scores) {
       nlohmann::ordered_json m;
       m["endpoint_error_px"] = t.endpoint_error_px;
       m["median_error_px"] = t.median_error_px;
@@ -195,10 +195,13 @@ void WriteMetrics(const MetricsSections& sections, const std::filesystem::path& 
       m["hidden_by_occluder"] = t.hidden_by_occluder;
       m["held_through_occluder"] = t.held_through_occluder;
       m["on_occluder"] = t.on_occluder;
-      tracking[tracker] = m;
+      if (!t.rejects.empty()) m["rejects"] = ByName(t.rejects);
+      out[tracker] = m;
     }
-    root["tracking"] = tracking;
-  }
+    return out;
+  };
+  if (sections.tracking) root["tracking"] = tracking(*sections.tracking);
+  if (sections.tracking_common) root["tracking_common"] = tracking(*sections.tracking_common);
   if (sections.detection) {
     const DetectionReport& d = *sections.detection;
     const auto fruit = [](const FruitDetectionScore& f) {

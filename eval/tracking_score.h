@@ -36,6 +36,7 @@ struct TrackingScore {
   int held_through_occluder = 0;   // … and the estimate is within 3 px
   int on_occluder = 0;             // tracks that start on a swaying occluder (scored as it moves)
   std::vector<int> lifetimes;  // per track, frames alive (the Fig 6-1 histogram)
+  std::map<std::string, int> rejects;  // the tracker's gated measurements by cause (set by the caller)
   // Mean endpoint error k frames after a track's start (k = index) and its sample count; an age
   // no track reached has no error (nullopt), not 0.
   std::vector<std::optional<double>> error_by_age;

@@ -15,7 +15,7 @@
 namespace grove::algos {
 namespace {
 
-constexpr std::array<std::string_view, 4> kTrackers = {"all", "lk", "active_mesh", "active_tree"};
+constexpr std::array<std::string_view, 5> kTrackers = {"all", "lk", "lk_nodes", "active_mesh", "active_tree"};
 
 using Clock = std::chrono::steady_clock;
 
@@ -27,13 +27,59 @@ std::optional<Eigen::Vector2d> Perturb(const std::optional<Eigen::Vector2d>& m, 
   return o.noise_px > 0 ? std::optional<Eigen::Vector2d>(*m + o.noise_px * n) : m;
 }
 
+// Lucas–Kanade from `from` in frame a to frame b, gated: tracked back to within the bound and no
+// farther than the largest step, or rejected (counted by cause).
+std::vector<std::optional<Eigen::Vector2d>> Measure(const core::Image& a, const core::Image& b, const std::vector<Eigen::Vector2d>& from,
+                                                    const MatchingOptions& matching, const TrackingOptions& o,
+                                                    std::map<std::string, int>* rejects) {
+  std::vector<std::optional<Eigen::Vector2d>> to = TrackPoints(a, b, from, matching);
+  if (!o.gate) return to;
+  std::vector<Eigen::Vector2d> forward;
+  std::vector<size_t> index;
+  for (size_t i = 0; i < to.size(); ++i) {
+    if (to[i]) forward.push_back(*to[i]), index.push_back(i);
+  }
+  const auto back = TrackPoints(b, a, forward, matching);
+  for (size_t j = 0; j < index.size(); ++j) {
+    const size_t i = index[j];
+    if (!back[j] || (*back[j] - from[i]).norm() > o.max_forward_backward_px) {
+      ++(*rejects)["forward_backward"], to[i].reset();
+    } else if ((*to[i] - from[i]).norm() > o.max_step_px) {
+      ++(*rejects)["step"], to[i].reset();
+    }
+  }
+  return to;
+}
+
+// Lucas–Kanade alone on a fixed node set: a node goes where it is measured, and is lost where
+// it is not (there is no model to hold it).
+class MeasuredOnly {
+ public:
+  explicit MeasuredOnly(const std::vector<Eigen::Vector2d>& start) : positions_(start), states_(start.size(), TrackState::kTracked) {}
+  const std::vector<Eigen::Vector2d>& positions() const { return positions_; }
+  const std::vector<TrackState>& states() const { return states_; }
+  void Step(const std::vector<std::optional<Eigen::Vector2d>>& measured) {
+    for (size_t i = 0; i < positions_.size(); ++i) {
+      if (measured[i]) {
+        positions_[i] = *measured[i];
+      } else {
+        states_[i] = TrackState::kLost;
+      }
+    }
+  }
+
+ private:
+  std::vector<Eigen::Vector2d> positions_;
+  std::vector<TrackState> states_;
+};
+
 bool Inside(const Eigen::Vector2d& p, const core::CameraModel& c) {
   return p.x() >= 0 && p.y() >= 0 && p.x() <= c.width - 1.0 && p.y() <= c.height - 1.0;
 }
 
 TrackerRun TrackLk(const std::vector<core::Image>& frames, const core::CameraModel& camera, const TrackingOptions& o,
                    std::uint64_t seed) {
-  TrackerRun run{"lk", {}, 0.0};
+  TrackerRun run{"lk", {}, 0, {{"forward_backward", 0}, {"step", 0}}, 0.0};
   MatchingOptions matching;
   matching.max_features = o.features;
   matching.mask_sky = o.mask_sky;
@@ -57,7 +103,7 @@ TrackerRun TrackLk(const std::vector<core::Image>& frames, const core::CameraMod
     std::vector<int> ids;
     std::vector<Eigen::Vector2d> from;
     for (const auto& [id, p] : manager.interest_points()) ids.push_back(id), from.push_back(p.pixel);
-    const auto to = TrackPoints(frames[k - 1], frames[k], from, matching);
+    const auto to = Measure(frames[k - 1], frames[k], from, matching, o, &run.rejects);
     std::map<int, Eigen::Vector2d> tracked;
     for (size_t i = 0; i < ids.size(); ++i) {
       const auto m = Perturb(to[i], o, rng);
@@ -79,7 +125,7 @@ TrackerRun TrackLk(const std::vector<core::Image>& frames, const core::CameraMod
 template <class Model>
 TrackerRun TrackNodes(const std::string& name, const std::vector<core::Image>& frames, const core::CameraModel& camera,
                       const TrackingOptions& o, std::uint64_t seed) {
-  TrackerRun run{name, {}, 0.0};
+  TrackerRun run{name, {}, 0, {{"forward_backward", 0}, {"step", 0}}, 0.0};
   MatchingOptions matching;
   matching.max_features = o.features;
   matching.mask_sky = o.mask_sky;
@@ -90,9 +136,11 @@ TrackerRun TrackNodes(const std::string& name, const std::vector<core::Image>& f
     const auto layers = PyramidCorners(frames[0], matching, o.tree_layers);
     for (const auto& l : layers) start.insert(start.end(), l.begin(), l.end());
     model.emplace(layers);
+    run.first_layer_nodes = layers.empty() ? 0 : static_cast<int>(layers[0].size());
   } else {
     start = DetectCorners(frames[0], matching);
     model.emplace(start);
+    run.first_layer_nodes = static_cast<int>(start.size());
   }
   double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   for (const Eigen::Vector2d& p : start) run.tracks.push_back({0, {p}, {TrackState::kTracked}});
@@ -101,7 +149,7 @@ TrackerRun TrackNodes(const std::string& name, const std::vector<core::Image>& f
     core::Rng rng = core::Rng::Stream(seed, "algos.tracking." + name, k);
     t0 = Clock::now();
     // Lucas–Kanade measures every node from where the model put it.
-    const auto to = TrackPoints(frames[k - 1], frames[k], model->positions(), matching);
+    const auto to = Measure(frames[k - 1], frames[k], model->positions(), matching, o, &run.rejects);
     std::vector<std::optional<Eigen::Vector2d>> measured(start.size());
     for (size_t i = 0; i < start.size(); ++i) measured[i] = alive[i] ? Perturb(to[i], o, rng) : std::nullopt;
     model->Step(measured);
@@ -130,6 +178,9 @@ void TrackingOptions::Visit(core::FieldVisitor& v) {
   v.Integer("tree_layers", tree_layers, 1, 6);
   v.Real("noise_px", noise_px, 0.0, 100.0);
   v.Real("dropout", dropout, 0.0, 1.0);
+  v.Boolean("gate", gate);
+  v.Real("max_forward_backward_px", max_forward_backward_px, 0.01, 100.0);
+  v.Real("max_step_px", max_step_px, 0.1, 10000.0);
   v.Integer("first_frame", first_frame, 0, 1000000);
   v.Integer("max_frames", max_frames, 0, 1000000);
 }
@@ -139,6 +190,9 @@ std::vector<TrackerRun> TrackSequence(const core::CameraRecording& rec, const Tr
   std::vector<TrackerRun> runs;
   if (frames.empty()) return runs;
   if (o.trackers == "all" || o.trackers == "lk") runs.push_back(TrackLk(frames, rec.intrinsics, o, seed));
+  if (o.trackers == "all" || o.trackers == "lk_nodes") {
+    runs.push_back(TrackNodes<MeasuredOnly>("lk_nodes", frames, rec.intrinsics, o, seed));
+  }
   if (o.trackers == "all" || o.trackers == "active_mesh") {
     runs.push_back(TrackNodes<ActiveMesh>("active_mesh", frames, rec.intrinsics, o, seed));
   }

@@ -66,7 +66,7 @@ const BadScenario kBadScenarios[] = {
     {"tracks without guided matches", "pipeline:\n  reconstruct: {features: truth, tracks: true}\n",
      "bad.yaml:2:42: pipeline.reconstruct.tracks: chains guided matches: needs features: per_method or guided"},
     {"unknown tracker", "pipeline:\n  tracking: {trackers: klt}\n",
-     "bad.yaml:2:24: pipeline.tracking.trackers: 'klt' is not one of: all, lk, active_mesh, active_tree (did you mean 'all'?)"},
+     "bad.yaml:2:24: pipeline.tracking.trackers: 'klt' is not one of: all, lk, lk_nodes, active_mesh, active_tree (did you mean 'all'?)"},
     {"occluder spacing too small", "grove:\n  occluders: {spacing_m: 0.05}\n",
      "bad.yaml:2:26: grove.occluders.spacing_m: spacing_m must be 0 (no occluders) or at least 0.1"},
     {"occluder below the ground", "grove:\n  occluders: {length_m: 2.5}\n",

@@ -41,14 +41,24 @@ TEST(TrackingTest, TrackersOnARenderedSequenceAreScoredAgainstTheTrueMotion) {
   ASSERT_EQ(a.exit_code, 0) << a.err;
   const fs::path metrics = dir.path() / "a/metrics.json";
   const std::map<std::string, double> m = testing::ReadMetrics(metrics);
-  for (const char* t : {"lk", "active_mesh", "active_tree"}) {
+  for (const char* t : {"lk", "lk_nodes", "active_mesh", "active_tree"}) {
     const std::string k = std::string("tracking.") + t + ".";
+    // The gate has work here: corners on leaf silhouettes that do not track back.
+    EXPECT_GT(m.at(k + "rejects.forward_backward"), 0) << t;
     EXPECT_GT(m.at(k + "features"), 50) << t;
     EXPECT_EQ(m.at(k + "no_truth"), 0) << t;  // the sky mask
     EXPECT_GT(m.at(k + "median_error_px"), 0.0) << t;
     EXPECT_LT(m.at(k + "median_error_px"), 20.0) << t;
     EXPECT_GT(m.at(k + "mean_lifetime_frames"), 1.0) << t;
   }
+  // The node trackers share frame 0's corners: the tree's upper layers are scored apart, and on
+  // the pairs all three hold, the tree's first layer follows the same measurements as LK alone.
+  EXPECT_EQ(m.at("tracking.lk_nodes.features"), m.at("tracking.active_mesh.features"));
+  EXPECT_EQ(m.at("tracking.active_tree.features"), m.at("tracking.active_mesh.features"));
+  EXPECT_GT(m.at("tracking.active_tree_upper_layers.features"), 0);
+  EXPECT_EQ(m.at("tracking_common.lk_nodes.features"), m.at("tracking_common.active_tree.features"));
+  EXPECT_NEAR(m.at("tracking_common.active_tree.median_error_px"), m.at("tracking_common.lk_nodes.median_error_px"),
+              0.1 * m.at("tracking_common.lk_nodes.median_error_px"));
   // One frame after detection Lucas–Kanade is within a couple of pixels of the true motion; it
   // then drifts (~0.5 px a frame here: corners on leaf silhouettes slide between the front and
   // the back surface), which is what error_by_age.csv shows.
