@@ -15,7 +15,7 @@ add_executable(recon_bench recon_bench.cc)
 target_link_libraries(recon_bench PRIVATE grove_algos benchmark::benchmark)
 
 add_executable(tracking_bench tracking_bench.cc)
-target_link_libraries(tracking_bench PRIVATE grove_algos benchmark::benchmark)
+target_link_libraries(tracking_bench PRIVATE grove_algos grove_sensors benchmark::benchmark)
 
 add_executable(mosaic_bench mosaic_bench.cc)
 target_link_libraries(mosaic_bench PRIVATE grove_algos benchmark::benchmark)

@@ -1,15 +1,22 @@
-// Trackers' own cost per frame (the image measurement left out): the active mesh against the
-// multilayered active tree for 100, 500 and 2000 features moving along the Fig 6-3 sinusoid with
-// 1 px noise, in the same run. The dissertation's target: the tree ≥ 10× faster than the mesh,
-// and real time (33 ms) at 30 fps with 500 features. Building each model is timed once, apart.
+// Trackers' cost per frame. BM_ActiveTreeVsActiveMesh: the models alone (the image measurement
+// left out), the active mesh against the multilayered active tree for 100, 500 and 2000 features
+// moving along the Fig 6-3 sinusoid with 1 px noise, in the same run. BM_TrackersEndToEnd: on
+// rendered canopy frames, each tracker's gated Lucas–Kanade measurement of its nodes plus its
+// model, and the model alone, for 100 and 300 corners. The dissertation's target: the tree ≥ 10×
+// faster than the mesh, and real time (33 ms) at 30 fps with 500 features.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
 #include <cmath>
+#include <numbers>
 
+#include "algos/features/matching.h"
 #include "algos/tracking/active_mesh.h"
 #include "algos/tracking/active_tree.h"
+#include "algos/tracking/sequence_tracking.h"
 #include "core/rng.h"
+#include "scenes/grove.h"
+#include "sensors/camera.h"
 
 namespace grove::algos {
 namespace {
@@ -60,6 +67,76 @@ void BM_ActiveTreeVsActiveMesh(benchmark::State& state) {
   state.counters["nodes"] = static_cast<double>(all.size());
 }
 BENCHMARK(BM_ActiveTreeVsActiveMesh)->Arg(100)->Arg(500)->Arg(2000)->Iterations(20)->UseManualTime()->Unit(benchmark::kMillisecond);
+
+// Eleven frames of a canopy from 1 m as the camera slides 2 cm a frame (the vehicle's view).
+const std::vector<core::Image>& Frames() {
+  static const std::vector<core::Image> frames = [] {
+    scenes::GroveOptions g;
+    g.rows = 1, g.trees_per_row = 1;
+    g.canopy.height_m = {2.4, 2.4}, g.canopy.radius_m = {1.35, 1.35};
+    const scenes::Grove grove = scenes::BuildGrove(g, 3);
+    sensors::CameraOptions c;
+    c.preset = "dissertation_table_7_1";
+    c.ApplyPreset();
+    c.image_noise_sigma = 1.0;
+    sensors::CameraRenderer renderer(grove, c);
+    std::vector<core::Image> out;
+    for (int k = 0; k <= 10; ++k) {
+      const core::Rigid3d pose = core::WorldFromCameraLooking(Eigen::Vector3d(0.02 * k, -2.4, 1.4), 0.0, 0.0, std::numbers::pi / 2);
+      out.push_back(renderer.Render(pose, 1, static_cast<std::uint64_t>(k)).rgb);
+    }
+    return out;
+  }();
+  return frames;
+}
+
+// Over the frames: seconds per frame measuring the model's nodes (gated LK) and stepping it.
+template <class Model>
+std::pair<double, double> MeasureAndStep(Model& model) {
+  const std::vector<core::Image>& frames = Frames();
+  TrackingOptions o;
+  std::map<std::string, int> rejects;
+  double measure_s = 0.0, model_s = 0.0;
+  for (size_t k = 1; k < frames.size(); ++k) {
+    auto t0 = Clock::now();
+    const auto measured = MeasureGated(frames[k - 1], frames[k], model.positions(), o, &rejects);
+    auto t1 = Clock::now();
+    model.Step(measured);
+    auto t2 = Clock::now();
+    measure_s += std::chrono::duration<double>(t1 - t0).count();
+    model_s += std::chrono::duration<double>(t2 - t1).count();
+  }
+  const double frames_stepped = static_cast<double>(frames.size() - 1);
+  return {measure_s / frames_stepped, model_s / frames_stepped};
+}
+
+void BM_TrackersEndToEnd(benchmark::State& state) {
+  MatchingOptions m;
+  m.max_features = static_cast<int>(state.range(0));
+  const auto layers = PyramidCorners(Frames()[0], m, 3);  // layer 0: the mesh's nodes
+  std::vector<Eigen::Vector2d> all;
+  for (const auto& l : layers) all.insert(all.end(), l.begin(), l.end());
+  double mesh_measure = 0, mesh_model = 0, tree_measure = 0, tree_model = 0;
+  int rounds = 0;
+  for (auto _ : state) {
+    ActiveMesh mesh(layers[0]);
+    ActiveTree tree(layers);
+    const auto [mm, ms] = MeasureAndStep(mesh);
+    const auto [tm, ts] = MeasureAndStep(tree);
+    mesh_measure += mm, mesh_model += ms, tree_measure += tm, tree_model += ts;
+    ++rounds;
+    state.SetIterationTime((tm + ts));
+  }
+  state.counters["mesh_model_ms"] = 1e3 * mesh_model / rounds;
+  state.counters["tree_model_ms"] = 1e3 * tree_model / rounds;
+  state.counters["mesh_end_to_end_ms"] = 1e3 * (mesh_measure + mesh_model) / rounds;
+  state.counters["tree_end_to_end_ms"] = 1e3 * (tree_measure + tree_model) / rounds;
+  state.counters["model_tree_vs_mesh"] = mesh_model / tree_model;
+  state.counters["end_to_end_tree_vs_mesh"] = (mesh_measure + mesh_model) / (tree_measure + tree_model);
+  state.counters["mesh_nodes"] = static_cast<double>(layers[0].size());
+  state.counters["tree_nodes"] = static_cast<double>(all.size());
+}
+BENCHMARK(BM_TrackersEndToEnd)->Arg(100)->Arg(300)->Iterations(3)->UseManualTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace grove::algos

@@ -170,6 +170,14 @@ TrackerRun TrackNodes(const std::string& name, const std::vector<core::Image>& f
 
 }  // namespace
 
+std::vector<std::optional<Eigen::Vector2d>> MeasureGated(const core::Image& a, const core::Image& b,
+                                                         const std::vector<Eigen::Vector2d>& from, const TrackingOptions& o,
+                                                         std::map<std::string, int>* rejects) {
+  MatchingOptions matching;
+  matching.mask_sky = o.mask_sky;
+  return Measure(a, b, from, matching, o, rejects);
+}
+
 void TrackingOptions::Visit(core::FieldVisitor& v) {
   v.Boolean("enabled", enabled);
   v.Choice("trackers", trackers, kTrackers);

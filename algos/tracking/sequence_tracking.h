@@ -54,4 +54,10 @@ struct TrackerRun {
 std::vector<TrackerRun> TrackSequence(const core::CameraRecording& recording, const TrackingOptions& options,
                                       std::uint64_t seed);
 
+// The measurement every tracker gets: Lucas–Kanade from `from` in frame a to frame b (RGB8 or
+// grey), gated by options.gate (forward–backward, step); rejects counted by cause.
+std::vector<std::optional<Eigen::Vector2d>> MeasureGated(const core::Image& a, const core::Image& b,
+                                                         const std::vector<Eigen::Vector2d>& from, const TrackingOptions& options,
+                                                         std::map<std::string, int>* rejects);
+
 }  // namespace grove::algos
