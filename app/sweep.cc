@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -210,6 +211,82 @@ void WriteSweepSummary(const std::vector<SweepPoint>& points, const fs::path& sw
     text += "\n";
   }
   core::WriteFileAtomic(sweep_dir / "summary.csv", text);
+  const std::string by_seed = SeedSummaryCsv(points, rows, metric_keys);
+  if (!by_seed.empty()) core::WriteFileAtomic(sweep_dir / "summary_by_seed.csv", by_seed);
+}
+
+std::string SeedSummaryCsv(const std::vector<SweepPoint>& points, const std::vector<std::map<std::string, std::string>>& rows,
+                           const std::vector<std::string>& metric_keys) {
+  if (points.empty()) return "";
+  const auto& params = points.front().params;
+  const auto seed = std::find_if(params.begin(), params.end(), [](const auto& kv) { return kv.first == "seed"; });
+  if (seed == params.end()) return "";
+  const size_t seed_index = static_cast<size_t>(seed - params.begin());
+  // The groups: the other parameters' values, in first-seen order.
+  std::vector<std::vector<std::string>> groups;
+  std::map<std::vector<std::string>, std::vector<size_t>> members;
+  for (size_t i = 0; i < points.size(); ++i) {
+    std::vector<std::string> key;
+    for (size_t a = 0; a < points[i].params.size(); ++a) {
+      if (a != seed_index) key.push_back(points[i].params[a].second);
+    }
+    if (!members.count(key)) groups.push_back(key);
+    if (!rows[i].empty()) members[key].push_back(i);
+  }
+  // Numeric metrics only (a front end's name, a status, is not averaged).
+  std::vector<std::string> numeric;
+  for (const std::string& key : metric_keys) {
+    bool any = false, all = true;
+    for (const auto& row : rows) {
+      const auto it = row.find(key);
+      if (it == row.end() || it->second.empty()) continue;
+      char* end = nullptr;
+      std::strtod(it->second.c_str(), &end);
+      any = true, all = all && end && *end == '\0';
+    }
+    if (any && all) numeric.push_back(key);
+  }
+  // Two-sided 95 % quantiles of Student's t by degrees of freedom (1 … 30; 1.96 beyond).
+  static constexpr double kT95[] = {12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228,
+                                    2.201,  2.179, 2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086,
+                                    2.080,  2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042};
+  std::string text;
+  for (size_t a = 0; a < params.size(); ++a) {
+    if (a != seed_index) text += CsvField(params[a].first) + ",";
+  }
+  text += "seeds";
+  for (const std::string& key : numeric) text += "," + CsvField(key + ".mean") + "," + CsvField(key + ".ci95") + "," + CsvField(key + ".n");
+  text += "\n";
+  char number[64];
+  for (const auto& group : groups) {
+    for (const std::string& v : group) text += CsvField(v) + ",";
+    const std::vector<size_t>& in = members[group];
+    text += std::to_string(in.size());
+    for (const std::string& key : numeric) {
+      std::vector<double> x;
+      for (size_t i : in) {
+        const auto it = rows[i].find(key);
+        if (it != rows[i].end() && !it->second.empty()) x.push_back(std::strtod(it->second.c_str(), nullptr));
+      }
+      double mean = 0.0;
+      for (double v : x) mean += v;
+      if (!x.empty()) mean /= static_cast<double>(x.size());
+      double ss = 0.0;
+      for (double v : x) ss += (v - mean) * (v - mean);
+      text += ",";
+      if (!x.empty()) std::snprintf(number, sizeof(number), "%.17g", mean), text += number;
+      text += ",";
+      if (x.size() >= 2) {
+        const size_t df = x.size() - 1;
+        const double t = df <= 30 ? kT95[df - 1] : 1.96;
+        std::snprintf(number, sizeof(number), "%.17g", t * std::sqrt(ss / static_cast<double>(df) / static_cast<double>(x.size())));
+        text += number;
+      }
+      text += "," + std::to_string(x.size());
+    }
+    text += "\n";
+  }
+  return text;
 }
 
 std::vector<std::string> PointCommand(const std::string& program, const fs::path& sweep_dir, const std::string& id) {

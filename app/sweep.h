@@ -4,6 +4,7 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -27,8 +28,16 @@ std::vector<SweepPoint> ExpandSweep(const std::filesystem::path& file);
 bool PointDone(const std::filesystem::path& point_dir);
 
 // summary.csv of the points under `sweep_dir`: point, status, the parameters, then every metric
-// (dotted JSON keys) in first-seen order; a point without metrics has empty metric cells.
+// (dotted JSON keys) in first-seen order; a point without metrics has empty metric cells. A sweep
+// with a `seed` axis also gets summary_by_seed.csv (SeedSummaryCsv).
 void WriteSweepSummary(const std::vector<SweepPoint>& points, const std::filesystem::path& sweep_dir);
+
+// Over a `seed` axis: one row per combination of the other parameters (first-seen order), with
+// `seeds` (the finished points in it) and, per numeric metric, `<metric>.mean`, `<metric>.ci95`
+// (the half-width of the 95 % Student-t interval of the mean; empty below 2 samples) and
+// `<metric>.n`. `rows[i]` holds point i's metrics (empty when not done). Empty without the axis.
+std::string SeedSummaryCsv(const std::vector<SweepPoint>& points, const std::vector<std::map<std::string, std::string>>& rows,
+                           const std::vector<std::string>& metric_keys);
 
 struct SweepReport {
   int points = 0, already_done = 0, ran = 0, failed = 0;

@@ -31,6 +31,7 @@ pipeline:
   tracking: {enabled: true, trackers: all, features: 300, noise_px: 0, dropout: 0,
              first_frame: 30}   # from where the first canopy fills the view
 sweep:
+  seed: [5, 6, 7, 8, 9]     # five groves and noise draws: summary_by_seed.csv gives mean ± 95 % interval
   pipeline.tracking.dropout: [0, 0.05, 0.1, 0.2, 0.3]
   pipeline.tracking.noise_px: [0, 1, 2, 4]
   grove.occluders.spacing_m: [0, 1.2]   # none, or a branch every 1.2 m on each side of the row

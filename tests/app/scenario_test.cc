@@ -1,6 +1,10 @@
 #include "app/scenario.h"
+#include "app/sweep.h"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
 
 #include "core/error.h"
 
@@ -32,6 +36,24 @@ TEST(ScenarioTest, CrossFieldChecksNameTheirKey) {
     EXPECT_EQ(e.problems()[0].line, 4);
     EXPECT_EQ(e.problems()[0].key, "grove.canopy.skirt_height_m");
   }
+}
+
+// Over a seed axis: each combination of the other parameters gets the mean, the 95 % t interval's
+// half-width and n of every numeric metric; a missing point is left out; text metrics are not averaged.
+TEST(SweepSummaryTest, SeedsAggregateToMeanAndInterval) {
+  const auto point = [](const char* seed, const char* noise) {
+    return SweepPoint{{{"seed", seed}, {"pipeline.reconstruct.pixel_noise_px", noise}}, "", ""};
+  };
+  const std::vector<SweepPoint> points = {point("1", "0"), point("2", "0"), point("3", "0"), point("1", "2"), point("2", "2")};
+  const std::vector<std::map<std::string, std::string>> rows = {
+      {{"a", "1"}, {"b", "guided"}}, {{"a", "2"}, {"b", "guided"}}, {{"a", "3"}, {"b", "guided"}}, {{"a", "5"}, {"b", "guided"}}, {}};
+  const std::string csv = SeedSummaryCsv(points, rows, {"a", "b"});
+  char expected_ci[64];
+  std::snprintf(expected_ci, sizeof(expected_ci), "%.17g", 4.303 * std::sqrt(2.0 / 2.0 / 3.0));  // t(2) · √(Σ(x − x̄)² / (n − 1) / n)
+  EXPECT_EQ(csv, std::string("pipeline.reconstruct.pixel_noise_px,seeds,a.mean,a.ci95,a.n\n") + "0,3,2," + expected_ci + ",3\n" +
+                     "2,1,5,,1\n");
+  // No seed axis: nothing to aggregate.
+  EXPECT_EQ(SeedSummaryCsv({SweepPoint{{{"grove.rows", "1"}}, "", ""}}, {{{"a", "1"}}}, {"a"}), "");
 }
 
 }  // namespace
