@@ -230,8 +230,9 @@ std::string SeedSummaryCsv(const std::vector<SweepPoint>& points, const std::vec
     for (size_t a = 0; a < points[i].params.size(); ++a) {
       if (a != seed_index) key.push_back(points[i].params[a].second);
     }
-    if (!members.count(key)) groups.push_back(key);
-    if (!rows[i].empty()) members[key].push_back(i);
+    auto [it, fresh] = members.try_emplace(key);
+    if (fresh) groups.push_back(key);
+    if (!rows[i].empty()) it->second.push_back(i);
   }
   // Numeric metrics only (a front end's name, a status, is not averaged).
   std::vector<std::string> numeric;

@@ -52,6 +52,8 @@ TEST(SweepSummaryTest, SeedsAggregateToMeanAndInterval) {
   std::snprintf(expected_ci, sizeof(expected_ci), "%.17g", 4.303 * std::sqrt(2.0 / 2.0 / 3.0));  // t(2) · √(Σ(x − x̄)² / (n − 1) / n)
   EXPECT_EQ(csv, std::string("pipeline.reconstruct.pixel_noise_px,seeds,a.mean,a.ci95,a.n\n") + "0,3,2," + expected_ci + ",3\n" +
                      "2,1,5,,1\n");
+  // A combination none of whose points is done yet is one row with nothing measured.
+  EXPECT_EQ(SeedSummaryCsv({point("1", "4"), point("2", "4")}, {{}, {}}, {"a"}), "pipeline.reconstruct.pixel_noise_px,seeds\n4,0\n");
   // No seed axis: nothing to aggregate.
   EXPECT_EQ(SeedSummaryCsv({SweepPoint{{{"grove.rows", "1"}}, "", ""}}, {{{"a", "1"}}}, {"a"}), "");
 }
