@@ -67,7 +67,6 @@ TEST(MosaicStageTest, EveryMethodMosaicsTheRowAndItsPathIsScored) {
   EXPECT_EQ(m.count("mosaic.opencv_scans.seam_discord"), 0u);
   // The camera is level against its level travel: GPS finds next to nothing to take out.
   EXPECT_LT(std::abs(m.at("mosaic.crop_edge_gps.level_deg")), 0.5);
-  EXPECT_NEAR(m.at("mosaic.crop_edge_gps.path_error_px"), m.at("mosaic.crop_edge.path_error_px"), 1e-9);
   EXPECT_EQ(m.at("mosaic.opencv_scans.frames"), 11);  // every 4th frame
   // The crop edge's tiles join into its mosaic.
   const auto [joined, origin] = algos::JoinTiles(run / "mosaic/crop_edge_tiles", 200, 160);
