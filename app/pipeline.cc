@@ -467,8 +467,9 @@ std::string RunPipeline(const Scenario& scenario, const fs::path& run_dir) {
       const std::optional<double>& f = detection->fruit.at(detector).at("all").f1;
       return f ? *f : std::nan("");
     };
-    std::snprintf(text, sizeof(text), "; fruit F1 %.2f by shape (chance %.2f), %.2f by colour (chance %.2f)", f1("shape"),
-                  f1("chance_shape"), f1("colour"), f1("chance_colour"));
+    const eval::FruitDetectionScore& all = detection->fruit.at("shape").at("all");
+    std::snprintf(text, sizeof(text), "; fruit F1 %.2f by shape (chance %.2f), %.2f by colour (chance %.2f), n %d visible", f1("shape"),
+                  f1("chance_shape"), f1("colour"), f1("chance_colour"), all.ripe.visible + all.unripe.visible);
     summary += text;
   }
   std::optional<std::map<std::string, eval::MosaicScore>> mosaic;

@@ -27,30 +27,6 @@ std::optional<Eigen::Vector2d> Perturb(const std::optional<Eigen::Vector2d>& m, 
   return o.noise_px > 0 ? std::optional<Eigen::Vector2d>(*m + o.noise_px * n) : m;
 }
 
-// Lucas–Kanade from `from` in frame a to frame b, gated: tracked back to within the bound and no
-// farther than the largest step, or rejected (counted by cause).
-std::vector<std::optional<Eigen::Vector2d>> Measure(const core::Image& a, const core::Image& b, const std::vector<Eigen::Vector2d>& from,
-                                                    const MatchingOptions& matching, const TrackingOptions& o,
-                                                    std::map<std::string, int>* rejects) {
-  std::vector<std::optional<Eigen::Vector2d>> to = TrackPoints(a, b, from, matching);
-  if (!o.gate) return to;
-  std::vector<Eigen::Vector2d> forward;
-  std::vector<size_t> index;
-  for (size_t i = 0; i < to.size(); ++i) {
-    if (to[i]) forward.push_back(*to[i]), index.push_back(i);
-  }
-  const auto back = TrackPoints(b, a, forward, matching);
-  for (size_t j = 0; j < index.size(); ++j) {
-    const size_t i = index[j];
-    if (!back[j] || (*back[j] - from[i]).norm() > o.max_forward_backward_px) {
-      ++(*rejects)["forward_backward"], to[i].reset();
-    } else if ((*to[i] - from[i]).norm() > o.max_step_px) {
-      ++(*rejects)["step"], to[i].reset();
-    }
-  }
-  return to;
-}
-
 // Lucas–Kanade alone on a fixed node set: a node goes where it is measured, and is lost where
 // it is not (there is no model to hold it).
 class MeasuredOnly {
@@ -103,7 +79,7 @@ TrackerRun TrackLk(const std::vector<core::Image>& frames, const core::CameraMod
     std::vector<int> ids;
     std::vector<Eigen::Vector2d> from;
     for (const auto& [id, p] : manager.interest_points()) ids.push_back(id), from.push_back(p.pixel);
-    const auto to = Measure(frames[k - 1], frames[k], from, matching, o, &run.rejects);
+    const auto to = MeasureGated(frames[k - 1], frames[k], from, o, &run.rejects);
     std::map<int, Eigen::Vector2d> tracked;
     for (size_t i = 0; i < ids.size(); ++i) {
       const auto m = Perturb(to[i], o, rng);
@@ -149,7 +125,7 @@ TrackerRun TrackNodes(const std::string& name, const std::vector<core::Image>& f
     core::Rng rng = core::Rng::Stream(seed, "algos.tracking." + name, k);
     t0 = Clock::now();
     // Lucas–Kanade measures every node from where the model put it.
-    const auto to = Measure(frames[k - 1], frames[k], model->positions(), matching, o, &run.rejects);
+    const auto to = MeasureGated(frames[k - 1], frames[k], model->positions(), o, &run.rejects);
     std::vector<std::optional<Eigen::Vector2d>> measured(start.size());
     for (size_t i = 0; i < start.size(); ++i) measured[i] = alive[i] ? Perturb(to[i], o, rng) : std::nullopt;
     model->Step(measured);
@@ -173,9 +149,24 @@ TrackerRun TrackNodes(const std::string& name, const std::vector<core::Image>& f
 std::vector<std::optional<Eigen::Vector2d>> MeasureGated(const core::Image& a, const core::Image& b,
                                                          const std::vector<Eigen::Vector2d>& from, const TrackingOptions& o,
                                                          std::map<std::string, int>* rejects) {
-  MatchingOptions matching;
-  matching.mask_sky = o.mask_sky;
-  return Measure(a, b, from, matching, o, rejects);
+  const MatchingOptions lk;  // TrackPoints reads only its Lucas–Kanade window
+  std::vector<std::optional<Eigen::Vector2d>> to = TrackPoints(a, b, from, lk);
+  if (!o.gate) return to;
+  std::vector<Eigen::Vector2d> forward;
+  std::vector<size_t> index;
+  for (size_t i = 0; i < to.size(); ++i) {
+    if (to[i]) forward.push_back(*to[i]), index.push_back(i);
+  }
+  const auto back = TrackPoints(b, a, forward, lk);
+  for (size_t j = 0; j < index.size(); ++j) {
+    const size_t i = index[j];
+    if (!back[j] || (*back[j] - from[i]).norm() > o.max_forward_backward_px) {
+      ++(*rejects)["forward_backward"], to[i].reset();
+    } else if ((*to[i] - from[i]).norm() > o.max_step_px) {
+      ++(*rejects)["step"], to[i].reset();
+    }
+  }
+  return to;
 }
 
 void TrackingOptions::Visit(core::FieldVisitor& v) {

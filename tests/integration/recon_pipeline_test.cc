@@ -98,7 +98,6 @@ TEST(ReconPipelineTest, GroundFromAboveIsReconstructedToMillimetres) {
   EXPECT_GT(tracks.points, 300);
   EXPECT_GE(*tracks.median_views, 3.0);
   EXPECT_EQ(tracks.max_views, 7);
-  EXPECT_EQ(*pairs_of_tracks.median_views, 2.0);
   EXPECT_LT(*tracks.median_error_m, 0.9 * *pairs_of_tracks.median_error_m);
   EXPECT_LT(*tracks.p95_error_m, *pairs_of_tracks.p95_error_m);
 

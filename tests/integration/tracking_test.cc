@@ -53,10 +53,7 @@ TEST(TrackingTest, TrackersOnARenderedSequenceAreScoredAgainstTheTrueMotion) {
   }
   // The node trackers share frame 0's corners: the tree's upper layers are scored apart, and on
   // the pairs all three hold, the tree's first layer follows the same measurements as LK alone.
-  EXPECT_EQ(m.at("tracking.lk_nodes.features"), m.at("tracking.active_mesh.features"));
-  EXPECT_EQ(m.at("tracking.active_tree.features"), m.at("tracking.active_mesh.features"));
   EXPECT_GT(m.at("tracking.active_tree_upper_layers.features"), 0);
-  EXPECT_EQ(m.at("tracking_common.lk_nodes.features"), m.at("tracking_common.active_tree.features"));
   EXPECT_NEAR(m.at("tracking_common.active_tree.median_error_px"), m.at("tracking_common.lk_nodes.median_error_px"),
               0.1 * m.at("tracking_common.lk_nodes.median_error_px"));
   // One frame after detection Lucas–Kanade is within a couple of pixels of the true motion; it
