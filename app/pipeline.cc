@@ -226,11 +226,27 @@ eval::VolumetryScore Volumetry(const Scenario& scenario, const fs::path& run_dir
 
 // The trackers' scores (tracking.<tracker>; the active tree's first layer, the node set it shares
 // with lk_nodes and the mesh, apart from its upper layers) and, on the (feature, frame) pairs that
-// every node tracker still holds, the same trackers again (tracking_common.<tracker>).
+// every node tracker still holds, the same trackers again (tracking_common.<tracker>; the
+// dissertation's variants, active_mesh_as_printed and active_tree_per_layer_noise, only on their
+// own, so that a model as printed that loses its nodes does not empty the common set).
 TrackStage Track(const Scenario& scenario, const fs::path& run_dir, CameraSide& camera) {
   const core::CameraRecording& recording = camera.recording;
-  const std::vector<algos::TrackerRun> runs = algos::TrackSequence(recording, scenario.pipeline.tracking, scenario.seed);
   eval::CameraTruth& truth = camera.truth;
+  // measurement: truth — each feature where it truly is, where it is visible (the scorer's reference).
+  std::map<std::pair<int, std::pair<double, double>>, std::optional<eval::TrueFeature>> features;
+  const algos::TruePositions true_positions = [&](int frame, const std::vector<algos::FeatureOrigin>& origins) {
+    std::vector<std::optional<Eigen::Vector2d>> at(origins.size());
+    for (size_t i = 0; i < origins.size(); ++i) {
+      const algos::FeatureOrigin& o = origins[i];
+      auto [it, added] = features.try_emplace({o.frame, {o.pixel.x(), o.pixel.y()}});
+      if (added) it->second = eval::TrueFeatureAt(truth, o.frame, o.pixel);
+      if (!it->second) continue;
+      const auto p = eval::TrueFeatureIn(truth, *it->second, frame);
+      if (p && p->visible) at[i] = p->pixel;
+    }
+    return at;
+  };
+  const std::vector<algos::TrackerRun> runs = algos::TrackSequence(recording, scenario.pipeline.tracking, scenario.seed, true_positions);
   TrackStage stage;
   std::string timing = "tracker,ms_per_frame\n", lifetimes = "tracker,lifetime_frames\n";
   std::string by_age = "tracker,frames_since_start,mean_endpoint_error_px,samples\n";  // ages with samples only
@@ -253,11 +269,12 @@ TrackStage Track(const Scenario& scenario, const fs::path& run_dir, CameraSide& 
     std::vector<eval::TrackToScore> first, upper;
     for (size_t i = 0; i < run.tracks.size(); ++i) {
       const algos::FeatureTrack& t = run.tracks[i];
-      (run.tracker == "active_tree" && static_cast<int>(i) >= run.first_layer_nodes ? upper : first).push_back({t.first_frame, t.positions});
+      const bool tree = run.tracker.rfind("active_tree", 0) == 0;
+      (tree && static_cast<int>(i) >= run.first_layer_nodes ? upper : first).push_back({t.first_frame, t.positions});
     }
     score(run.tracker, std::move(first), run.rejects);
     if (!upper.empty()) score(run.tracker + "_upper_layers", std::move(upper), {});
-    if (run.first_layer_nodes > 0) node_runs.push_back(&run);
+    if (run.first_layer_nodes > 0 && !run.dissertation_variant) node_runs.push_back(&run);
   }
   // The common pairs: node i in frame k where every node tracker has it (they start from the same
   // corners, in the same order: checked).
@@ -455,7 +472,11 @@ std::string RunPipeline(const Scenario& scenario, const fs::path& run_dir) {
     sections.tracking = &tracking->scores;
     if (!tracking->common.empty()) sections.tracking_common = &tracking->common;
     for (const auto& [tracker, t] : tracking->scores) {
-      std::snprintf(text, sizeof(text), "; %s %.2f px over %d features", tracker.c_str(), t.endpoint_error_px, t.features);
+      if (t.endpoint_error_px) {
+        std::snprintf(text, sizeof(text), "; %s %.2f px over %d features", tracker.c_str(), *t.endpoint_error_px, t.features);
+      } else {
+        std::snprintf(text, sizeof(text), "; %s no visible frame over %d features", tracker.c_str(), t.features);
+      }
       summary += text;
     }
   }

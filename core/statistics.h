@@ -37,4 +37,18 @@ inline std::optional<double> TryRms(const std::vector<double>& v) {
   return Rms(v);
 }
 
+// The least-squares slope dy/dx of a line through (x, y) with an intercept; nullopt with fewer
+// than two distinct x.
+inline std::optional<double> TrySlope(const std::vector<double>& x, const std::vector<double>& y) {
+  const size_t n = std::min(x.size(), y.size());
+  if (n < 2) return std::nullopt;
+  double mx = 0.0, my = 0.0;
+  for (size_t i = 0; i < n; ++i) mx += x[i], my += y[i];
+  mx /= static_cast<double>(n), my /= static_cast<double>(n);
+  double sxy = 0.0, sxx = 0.0;
+  for (size_t i = 0; i < n; ++i) sxy += (x[i] - mx) * (y[i] - my), sxx += (x[i] - mx) * (x[i] - mx);
+  if (!(sxx > 0.0)) return std::nullopt;
+  return sxy / sxx;
+}
+
 }  // namespace grove::core

@@ -182,10 +182,11 @@ void WriteMetrics(const MetricsSections& sections, const std::filesystem::path& 
     nlohmann::ordered_json out = nlohmann::ordered_json::object();
     for (const auto& [tracker, t] : scores) {
       nlohmann::ordered_json m;
-      m["endpoint_error_px"] = t.endpoint_error_px;
-      m["median_error_px"] = t.median_error_px;
-      m["p95_error_px"] = t.p95_error_px;
-      m["drift_px"] = t.drift_px;
+      m["endpoint_error_px"] = Value(t.endpoint_error_px);
+      m["median_error_px"] = Value(t.median_error_px);
+      m["p95_error_px"] = Value(t.p95_error_px);
+      m["drift_px"] = Value(t.drift_px);
+      m["error_growth_px_per_frame"] = Value(t.error_growth_px_per_frame);
       m["mean_lifetime_frames"] = t.mean_lifetime_frames;
       m["features"] = t.features;
       m["no_truth"] = t.no_truth;

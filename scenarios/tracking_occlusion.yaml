@@ -3,7 +3,9 @@
 # management, the active mesh and the active tree, with measurement noise and per-frame dropout on
 # their inputs, and with leafy branches swaying between the camera and the row (occlusion as
 # geometry: the branches move on their own and hide the canopy behind them).
-# Scored against each feature's true motion (true depth and poses, occlusion known).
+# The dissertation's models as printed run beside the repaired ones on the same measurements
+# (mesh_alpha, tree_noise: both). Scored against each feature's true motion (true depth and
+# poses, occlusion known).
 #   grove sweep scenarios/tracking_occlusion.yaml && grove figures results/tracking_occlusion/sweep
 name: tracking_occlusion
 seed: 5
@@ -29,6 +31,7 @@ sensors:
   camera: {preset: dissertation_table_7_1, fps: 10, image_noise_sigma: 1.0}
 pipeline:
   tracking: {enabled: true, trackers: all, features: 300, noise_px: 0, dropout: 0,
+             mesh_alpha: both, tree_noise: both,
              first_frame: 30}   # from where the first canopy fills the view
 sweep:
   seed: [5, 6, 7, 8, 9]     # five groves and noise draws: summary_by_seed.csv gives mean ± 95 % interval

@@ -3,7 +3,9 @@
 
 usage: grove_figures.py DIR
 
-A sweep folder (summary.csv): for every swept parameter, each method's median 3D error against
+A sweep folder (summary.csv): with a seed axis (summary_by_seed.csv), each metric as mean ± 95 %
+interval over the seeds against the parameter with the most values, every other swept axis as
+lines or facets; for every swept parameter, each method's median 3D error against
 it (the other parameters at their first value); with two or more, each pair of them as a family
 of curves (the real front end and the truth control apart); and the reconstruction views (true vs
 reconstructed vertices) at the parameter's smallest and largest value. A run folder
@@ -73,14 +75,19 @@ LABELS.update({"leaf_points": "leaf-detection points (Table 5-1)", "chance_leaf_
                "shape": "round leaf patches", "colour": "orange colour", "chance_shape": "chance (shape's count)",
                "chance_colour": "chance (colour's count)"})
 LABELS.update({"delaunay": "Delaunay tetrahedra (A-19)", "convex_hull": "convex hull", "alpha_shape": "alpha shape",
-               "lk": "Lucas–Kanade", "active_mesh": "active mesh", "active_tree": "multilayered active tree", "ripe": "ripe", "unripe": "unripe (green)"})
+               "lk": "Lucas–Kanade", "active_mesh": "active mesh", "active_tree": "multilayered active tree", "ripe": "ripe", "unripe": "unripe (green)",
+               "lk_nodes": "Lucas–Kanade on the nodes", "active_mesh_as_printed": "active mesh, α as printed (6-3)",
+               "active_tree_per_layer_noise": "active tree, less noise higher up",
+               "active_tree_upper_layers": "active tree, upper layers",
+               "active_tree_per_layer_noise_upper_layers": "active tree (less noise higher up), upper layers"})
 
 
 def methods_of(columns, pattern="recon.{}.median_error_m"):
     prefix, suffix = pattern.split("{}")
     found = {c[len(prefix):len(c) - len(suffix)] for c in columns
              if c.startswith(prefix) and c.endswith(suffix) and "." not in c[len(prefix):len(c) - len(suffix)]}
-    order = METHOD_ORDER + VOLUME_METHODS + ("lk", "active_mesh", "active_tree", "ripe", "unripe") + MOSAIC_METHODS
+    order = (METHOD_ORDER + VOLUME_METHODS + ("lk", "lk_nodes", "active_mesh", "active_mesh_as_printed", "active_tree",
+                                              "active_tree_per_layer_noise", "ripe", "unripe") + MOSAIC_METHODS)
     return [m for m in order if m in found] + sorted(found - set(order))
 
 
@@ -128,7 +135,12 @@ def reconstruction_view(ax, vertices_csv, methods, title):
 PARAMETERS = {"pipeline.reconstruct.pixel_noise_px": ("feature noise (px: uniform ± or Gaussian σ)", 1.0),
               "pipeline.reconstruct.max_matches_per_pair": ("correspondences per pair", 1.0),
               "platform.arm.reported_pose_error.position_m": ("per-frame pose error (mm: σ, or the bound)", 1000.0),
-              "platform.arm.reported_pose_error.bias_position_m": ("reported-pose bias (in)", 1.0 / 0.0254)}
+              "platform.arm.reported_pose_error.bias_position_m": ("reported-pose bias (in)", 1.0 / 0.0254),
+              "pipeline.tracking.dropout": ("per-frame dropout (%)", 100.0),
+              "pipeline.tracking.noise_px": ("measurement noise σ (px)", 1.0),
+              "pipeline.tracking.measurement": ("measurement", 1.0),
+              "grove.occluders.spacing_m": ("swaying occluders, spacing (m; 0: none)", 1.0),
+              "grove.light.sun": ("sun", 1.0)}
 M_TO_IN = 1.0 / 0.0254
 GRID_METRICS = (("median_error_m", "median 3D error (in)", M_TO_IN, True),
                 ("aligned_median_error_m", "median after per-pair alignment (in)", M_TO_IN, True),
@@ -223,6 +235,7 @@ def sweep_figures(folder):
         sys.exit(f"{folder}/summary.csv: no finished point to draw")
     params = [c for c in columns if c.split(".")[0] in SCENARIO_SECTIONS]
     out_dir = os.path.join(folder, "figures")
+    seed_figures(folder, out_dir)
     if len(params) >= 2:
         sweep_grid_figures(folder, rows, columns, params, out_dir)
     first = {p: rows[0][p] for p in params}
@@ -272,6 +285,94 @@ def sweep_figures(folder):
                     reconstruction_view(ax, vertices, shown, f"{short} = {r[p]}")
             fig.tight_layout()
             save(fig, out_dir, "reconstruction_" + short)
+
+
+# What a sweep with a seed axis draws from summary_by_seed.csv, each as mean ± 95 % interval over
+# the seeds: (file name, section, metric under the method, axis label).
+SEED_METRICS = (("tracking_median", "tracking", "median_error_px", "median endpoint error (px)"),
+                ("tracking_p95", "tracking", "p95_error_px", "p95 endpoint error (px)"),
+                ("tracking_drift", "tracking", "drift_px", "error at each track's end (px)"),
+                ("tracking_growth", "tracking", "error_growth_px_per_frame", "error growth with a track's age (px/frame)"),
+                ("tracking_held", "tracking", "held_fraction", "share of hidden frames held within 3 px"),
+                ("tracking_lifetime", "tracking", "mean_lifetime_frames", "mean lifetime (frames)"),
+                ("tracking_common_median", "tracking_common", "median_error_px", "median endpoint error, common pairs (px)"),
+                ("tracking_common_p95", "tracking_common", "p95_error_px", "p95 endpoint error, common pairs (px)"),
+                ("fruit_f1", "detection", "all.f1", "fruit F1, one to one (chance_*: uniform detections)"),
+                ("recon_error", "recon", "median_error_m", "median 3D error (m)"),
+                ("mosaic_path_error", "mosaic", "path_error_px", "mean camera-path error (px)"))
+
+
+def seed_figures(folder, out_dir):
+    """summary_by_seed.csv: each metric against the swept parameter with the most values, a line
+    (mean ± 95 % interval over the seeds) for each value of the next, a column per method and a
+    row per combination of the other parameters, so that every swept axis is drawn."""
+    path = os.path.join(folder, "summary_by_seed.csv")
+    if not os.path.exists(path):
+        return
+    with open(path, newline="") as f:
+        reader = csv.DictReader(f)
+        columns = reader.fieldnames or []
+        rows = list(reader)
+    params = [c for c in columns if c.split(".")[0] in SCENARIO_SECTIONS and c != "seed"]
+    if not rows or not params:
+        return
+    values = {p: list(dict.fromkeys(r[p] for r in rows)) for p in params}
+    for p in params:
+        if all(as_axis_value(v) is not None for v in values[p]):
+            values[p].sort(key=as_axis_value)
+    numeric = [p for p in params if all(as_axis_value(v) is not None for v in values[p]) and len(values[p]) >= 2]
+    if not numeric:
+        return
+    x_param = max(numeric, key=lambda p: len(values[p]))
+    rest = [p for p in params if p != x_param and len(values[p]) >= 2]
+    line_param = next((p for p in rest if len(values[p]) <= 8), None)
+    facet_params = [p for p in rest if p != line_param]
+    facets = [{}]
+    for p in facet_params:
+        facets = [dict(f, **{p: v}) for f in facets for v in values[p]]
+    label_x, scale_x = parameter_label(x_param)
+    label_line, scale_line = parameter_label(line_param) if line_param else ("", 1.0)
+    counts = [int(number(r["seeds"])) for r in rows if number(r.get("seeds", "")) is not None]  # seeds per combination
+    seeds = f"{min(counts)}" if counts and min(counts) == max(counts) else f"{min(counts)}–{max(counts)}" if counts else "?"
+    for name, section, metric, ylabel in SEED_METRICS:
+        suffix = f".{metric}.mean"
+        methods = methods_of(columns, f"{section}.{{}}{suffix}")
+        if not methods:
+            continue
+        fig, axes = plt.subplots(len(facets), len(methods), figsize=(3.4 * len(methods), 2.6 * len(facets) + 0.8),
+                                 squeeze=False, sharex=True, sharey="row")
+        for i, facet in enumerate(facets):
+            subset = [r for r in rows if all(r[p] == v for p, v in facet.items())]
+            for j, m in enumerate(methods):
+                ax = axes[i][j]
+                column = f"{section}.{m}.{metric}"
+                for v in (values[line_param] if line_param else [None]):
+                    line = sorted((r for r in subset if line_param is None or r[line_param] == v), key=lambda r: as_axis_value(r[x_param]))
+                    pts = [(as_axis_value(r[x_param]) * scale_x, number(r.get(column + ".mean", "")), number(r.get(column + ".ci95", "")))
+                           for r in line]
+                    pts = [(x, y, e or 0.0) for x, y, e in pts if y is not None]
+                    if not pts:
+                        continue
+                    legend = None
+                    if line_param:
+                        value = as_axis_value(v)
+                        legend = f"{value * scale_line:g}" if value is not None else v
+                    ax.errorbar([x for x, _, _ in pts], [y for _, y, _ in pts], yerr=[e for _, _, e in pts], marker="o", ms=3,
+                                capsize=2, lw=1, label=legend)
+                if i == 0:
+                    ax.set_title(LABELS.get(m, m), fontsize=9)
+                if j == 0:
+                    where = ", ".join(f"{parameter_label(p)[0].split(' (')[0]} = {v}" for p, v in facet.items())
+                    ax.set_ylabel(ylabel + (f"\n{where}" if where else ""), fontsize=7)
+                if i == len(facets) - 1:
+                    ax.set_xlabel(label_x, fontsize=8)
+                ax.tick_params(labelsize=7)
+                ax.grid(True, alpha=0.3)
+        if line_param:
+            axes[0][-1].legend(title=label_line, fontsize=6, title_fontsize=6, loc="best")
+        fig.suptitle(f"{ylabel}: mean ± 95 % interval over {seeds} seeds per point", fontsize=9)
+        fig.tight_layout()
+        save(fig, out_dir, f"seeds_{name}")
 
 
 def read_ply_points(path, with_z=False):

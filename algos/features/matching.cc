@@ -141,8 +141,9 @@ core::Image SkyMask(const core::Image& frame) {
 
 std::vector<std::optional<Eigen::Vector2d>> TrackPoints(const core::Image& frame1, const core::Image& frame2,
                                                         const std::vector<Eigen::Vector2d>& points,
-                                                        const MatchingOptions& o) {
+                                                        const MatchingOptions& o, std::vector<double>* residuals) {
   std::vector<std::optional<Eigen::Vector2d>> out(points.size());
+  if (residuals) residuals->assign(points.size(), std::nan(""));
   if (points.empty()) return out;
   std::vector<cv::Point2f> from, to;
   for (const Eigen::Vector2d& p : points) from.emplace_back(static_cast<float>(p.x()), static_cast<float>(p.y()));
@@ -151,7 +152,9 @@ std::vector<std::optional<Eigen::Vector2d>> TrackPoints(const core::Image& frame
   cv::calcOpticalFlowPyrLK(Grey(frame1), Grey(frame2), from, to, status, error, cv::Size(o.lk_window_px, o.lk_window_px),
                            3);
   for (size_t i = 0; i < points.size(); ++i) {
-    if (status[i]) out[i] = Eigen::Vector2d(to[i].x, to[i].y);
+    if (!status[i]) continue;
+    out[i] = Eigen::Vector2d(to[i].x, to[i].y);
+    if (residuals) (*residuals)[i] = error[i];  // OpenCV's default: L1 over the window / its pixels
   }
   return out;
 }

@@ -39,9 +39,11 @@ using Match = core::PixelMatch;  // pixel coordinates in each frame (as delivere
 std::vector<Eigen::Vector2d> DetectCorners(const core::Image& frame, const MatchingOptions& options);
 
 // Pyramidal Lucas–Kanade from frame1 to frame2 for each point; nullopt where the tracker lost it.
+// `residuals`, when given, gets each tracked point's patch residual: the mean absolute grey-level
+// difference between its window in frame1 and where it landed in frame2 (0–255; NaN where lost).
 std::vector<std::optional<Eigen::Vector2d>> TrackPoints(const core::Image& frame1, const core::Image& frame2,
                                                         const std::vector<Eigen::Vector2d>& points,
-                                                        const MatchingOptions& options);
+                                                        const MatchingOptions& options, std::vector<double>* residuals = nullptr);
 
 // Harris corners on each layer of a Gaussian pyramid (layer l at 1/2^l resolution, max_features /
 // 4^l of them), in full-resolution pixels; layer 0 first.

@@ -224,6 +224,14 @@ MosaicRun HomographyChainRun(const std::vector<core::Image>& frames, int first, 
   return run;
 }
 
+}  // namespace
+
+MosaicRun HomographyChainMosaic(const std::vector<core::Image>& frames, int first, const MosaicOptions& o) {
+  return HomographyChainRun(frames, first, o);
+}
+
+namespace {
+
 MosaicRun OpenCvScansRun(const std::vector<core::Image>& frames, int first, const MosaicOptions& o) {
   MosaicRun run;
   run.method = "opencv_scans";

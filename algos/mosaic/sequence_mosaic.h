@@ -67,6 +67,11 @@ std::vector<MosaicRun> MosaicSequence(const core::CameraRecording& recording, co
 MosaicRun CropEdgeMosaic(const std::vector<core::Image>& frames, int first_frame, const MosaicOptions& options,
                          const std::filesystem::path& tile_folder, double level_rad = 0.0);
 
+// The homography chain alone on decoded frames: each frame's homography to the last (Harris +
+// Lucas–Kanade, RANSAC at 3 px; the last one again where it fails), chained to frame 0 and warped
+// onto one canvas. Named homography_chain; status "diverged …" where the chain blows up.
+MosaicRun HomographyChainMosaic(const std::vector<core::Image>& frames, int first_frame, const MosaicOptions& options);
+
 // The drift correction from GPS (ch. 7: a camera whose image x is not parallel to its travel
 // makes the mosaic climb or sink, Fig 7-13): the angle of the flow path `centres` (mosaic px, at
 // `times`) against the image x axis, less the angle the track climbs at over the same times (a

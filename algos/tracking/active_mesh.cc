@@ -9,7 +9,7 @@ namespace grove::algos {
 
 ActiveMesh::ActiveMesh(const std::vector<Eigen::Vector2d>& initial, const ActiveMeshOptions& options)
     : options_(options), positions_(initial), states_(initial.size(), TrackState::kTracked),
-      neighbours_(initial.size()) {
+      neighbours_(initial.size()), last_force_(initial.size(), Eigen::Vector2d::Zero()) {
   std::vector<std::set<int>> edges(initial.size());
   for (const auto& t : core::DelaunayTriangles(initial)) {
     for (int e = 0; e < 3; ++e) {
@@ -32,6 +32,7 @@ void ActiveMesh::Step(const std::vector<std::optional<Eigen::Vector2d>>& measure
       if (measured[j] && states_[j] != TrackState::kLost) live.push_back(j), mean_motion += *measured[j] - positions_[j];
     }
     if (live.empty()) {
+      last_force_[i].setZero();
       states_[i] = measured[i] ? TrackState::kTracked : TrackState::kLost;
       if (measured[i]) next[i] = *measured[i];
       continue;
@@ -53,8 +54,14 @@ void ActiveMesh::Step(const std::vector<std::optional<Eigen::Vector2d>>& measure
       s += options_.a * external + options_.b * internal;                                      // 6-4, 6-2
       beta_sum += beta;
     }
-    const double alpha = 1.0 / (options_.a * beta_sum);  // see the header on eq 6-3
-    next[i] = positions_[i] + alpha * s;                 // 6-1
+    double alpha = 0.0;  // see the header on eq 6-3
+    if (options_.alpha == MeshAlpha::kNormalised) {
+      alpha = 1.0 / (options_.a * beta_sum);
+    } else if (s.norm() > 0.0) {
+      alpha = (s - last_force_[i]).norm() / s.norm();
+    }
+    last_force_[i] = s;
+    next[i] = positions_[i] + alpha * s;  // 6-1
     states_[i] = measured[i] ? TrackState::kTracked : TrackState::kHeld;
   }
   positions_ = std::move(next);

@@ -5,9 +5,13 @@
 // (6-8, 6-9) — mixed a = 0.85 : b = 0.15 (6-4) and scaled by α (6-1 … 6-3). A node whose feature
 // vanishes keeps moving with the mesh.
 //
-// Eq 6-3 as typeset (α = ‖F⁽ᵏ⁾ − F⁽ᵏ⁻¹⁾‖ / ‖S‖) leaves the neighbour it means open; we take α as
-// the normalisation 1 / (a Σⱼ βⱼ), which is what moves every node by exactly a rigid translation
-// of the features — the dissertation's own test motion.
+// α, two ways (`alpha:`):
+// - as_printed: eq 6-3, α = ‖F⁽ᵏ⁾ − F⁽ᵏ⁻¹⁾‖ / ‖S‖, whose free neighbour index j we read as summed,
+//   as in 6-2: α = ‖Sᵢ⁽ᵏ⁾ − Sᵢ⁽ᵏ⁻¹⁾‖ / ‖Sᵢ⁽ᵏ⁾‖ (Sᵢ⁽⁰⁾ = 0, so the first step has α = 1; α = 0 where
+//   S = 0). A node then moves by the change of its resultant force, in the force's direction: a
+//   steady motion stops it after the first frame.
+// - normalised (the testbed's repair): α = 1 / (a Σⱼ βⱼ), which moves every node by exactly a
+//   rigid translation of the features — the dissertation's own test motion.
 #pragma once
 
 #include <Eigen/Core>
@@ -18,9 +22,12 @@ namespace grove::algos {
 
 enum class TrackState { kTracked, kHeld, kLost };
 
+enum class MeshAlpha { kNormalised, kAsPrinted };
+
 struct ActiveMeshOptions {
   double a = 0.85;  // external weight (6-4)
   double b = 0.15;  // internal weight
+  MeshAlpha alpha = MeshAlpha::kNormalised;
 };
 
 class ActiveMesh {
@@ -41,6 +48,7 @@ class ActiveMesh {
   std::vector<Eigen::Vector2d> positions_;  // P⁽ᵏ⁾, the mesh's estimates
   std::vector<TrackState> states_;
   std::vector<std::vector<int>> neighbours_;
+  std::vector<Eigen::Vector2d> last_force_;  // Sᵢ⁽ᵏ⁻¹⁾, for α as printed
 };
 
 }  // namespace grove::algos

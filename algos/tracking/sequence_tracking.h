@@ -3,12 +3,20 @@
 // deleted, new ones added farthest from the rest to keep the count); and, on one fixed node set
 // (frame 0's corners), Lucas–Kanade alone (lk_nodes), the active mesh and the multilayered active
 // tree (whose first layer is that set), all fed by the same gated Lucas–Kanade measurement: a
-// measurement that does not track back to within max_forward_backward_px, or that moves farther
-// than max_step_px, is rejected (counted per tracker and cause). Measurement noise and per-frame
+// measurement that does not track back to within max_forward_backward_px, whose patch residual
+// exceeds max_residual, or that moves farther than max_step_px, is rejected (counted per tracker
+// and cause). Measurement noise and per-frame
 // dropout are experiment knobs applied to the trackers' inputs.
+//
+// The dissertation's models as printed run beside the repaired ones on the same node set
+// (mesh_alpha, tree_noise: `both`), and `measurement: truth` replaces Lucas–Kanade by each
+// feature's true position (the dissertation's virtual point sets: features consistently
+// detected, so noise does not accumulate in the measurement itself; hidden or outside: not
+// measured).
 #pragma once
 
 #include <Eigen/Core>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -28,9 +36,20 @@ struct TrackingOptions {
   int features = 300;          // Harris corners kept (and, for lk, topped up to)
   bool mask_sky = true;        // no corners on or beside the sky (their surface is unknown)
   double noise_px = 0.0;       // Gaussian noise on every measurement (σ, px)
+  // The tree's noise: equal on every layer, or per_layer as the dissertation gave it (σ / 2^l on
+  // layer l: "smaller noises are assigned to higher nodes"); both runs active_tree_per_layer_noise too.
+  std::string tree_noise = "equal";
+  // The mesh's α (eq 6-3): normalised, or as_printed; both runs active_mesh_as_printed too.
+  std::string mesh_alpha = "normalised";
+  std::string measurement = "lk";  // lk (gated Lucas–Kanade) or truth (each feature's true position)
   double dropout = 0.0;        // probability that a feature is not measured in a frame
   bool gate = true;            // the measurement's forward–backward and step checks
   double max_forward_backward_px = 1.0;
+  // The patch residual: mean |Δ grey| over the LK window (0–255; 0: not checked). Parallax in
+  // foliage changes a patch: on the tracking test's row, 20 rejects 416 of LK's measurements
+  // (beside 527 forward–backward rejects) and cuts its median error from 4.5 to 2.8 px; 12 cuts
+  // it to 0.9 px but halves the features' lifetimes.
+  double max_residual = 20.0;
   double max_step_px = 40.0;   // a frame's motion at most (the vehicle's frames move 5–20 px)
   int first_frame = 0;         // where tracking starts
   int max_frames = 0;          // frames tracked from there; 0: to the Recording's end
@@ -45,14 +64,24 @@ struct FeatureTrack {
 
 struct TrackerRun {
   std::string tracker;
-  std::vector<FeatureTrack> tracks;  // lk_nodes, active_mesh: one per node; active_tree: layer 0 first
+  std::vector<FeatureTrack> tracks;  // lk_nodes, active_mesh*: one per node; active_tree*: layer 0 first
   int first_layer_nodes = 0;         // tracks [0, this) are the shared node set (0 for lk)
-  std::map<std::string, int> rejects;  // gated measurements, by cause: forward_backward, step
+  bool dissertation_variant = false;  // a model as the dissertation printed it, beside the repaired one
+  std::map<std::string, int> rejects;  // gated measurements, by cause: forward_backward, residual, step
   double ms_per_frame = 0.0;  // wall time of the tracker itself (no image decoding)
 };
 
+// Where each feature, first seen at (frame, pixel) of the Recording, is in `frame` (nullopt:
+// hidden or outside the image): the measurement `measurement: truth` gives the trackers.
+struct FeatureOrigin {
+  int frame = 0;
+  Eigen::Vector2d pixel;
+};
+using TruePositions = std::function<std::vector<std::optional<Eigen::Vector2d>>(int frame, const std::vector<FeatureOrigin>& features)>;
+
+// `truth` is needed (and only read) with options.measurement == "truth".
 std::vector<TrackerRun> TrackSequence(const core::CameraRecording& recording, const TrackingOptions& options,
-                                      std::uint64_t seed);
+                                      std::uint64_t seed, const TruePositions& truth = {});
 
 // The measurement every tracker gets: Lucas–Kanade from `from` in frame a to frame b (RGB8 or
 // grey), gated by options.gate (forward–backward, step); rejects counted by cause.

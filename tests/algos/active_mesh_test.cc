@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -95,6 +96,40 @@ TEST(ActiveMeshTest, NoisyFlowDriftsLessThanAChainedFeatureAndIsolatedNodesAreLo
   for (TrackState s : mesh.states()) EXPECT_EQ(s, TrackState::kLost);
 }
 
+// Eq 6-3 as printed, on a triangle moving rigidly by t a frame, measured exactly: each node has
+// two neighbours (Σβ = 1) and the edges keep their length (γ = 0), so every node shares one
+// offset p and S⁽ᵏ⁾ = a (k t − p⁽ᵏ⁻¹⁾): the first step moves by S (α = 1), then each step by the
+// change of the force, ‖S⁽ᵏ⁾ − S⁽ᵏ⁻¹⁾‖ along S⁽ᵏ⁾ — the node falls behind. The normalised α
+// follows exactly.
+TEST(ActiveMeshTest, AlphaAsPrintedMovesByTheChangeOfTheForce) {
+  const std::vector<Vector2d> start = {{100, 100}, {220, 110}, {150, 200}};
+  const Vector2d t(5.0, -3.0);
+  ActiveMeshOptions printed;
+  printed.alpha = MeshAlpha::kAsPrinted;
+  ActiveMesh mesh(start, printed), normalised(start);
+  Vector2d p = Vector2d::Zero(), last_force = Vector2d::Zero();
+  for (int k = 1; k <= 10; ++k) {
+    std::vector<std::optional<Vector2d>> measured;
+    for (const Vector2d& x : start) measured.emplace_back(x + k * t);
+    mesh.Step(measured), normalised.Step(measured);
+    const Vector2d force = 0.85 * (k * t - p);
+    p += (force - last_force).norm() * force.normalized();
+    last_force = force;
+    for (size_t i = 0; i < start.size(); ++i) {
+      ASSERT_LT((mesh.positions()[i] - (start[i] + p)).norm(), 1e-9) << k << " " << i;
+      ASSERT_LT((normalised.positions()[i] - (start[i] + k * t)).norm(), 1e-9) << k << " " << i;
+    }
+    if (k == 1) {
+      EXPECT_LT((p - 0.85 * t).norm(), 1e-12);
+    }
+  }
+  EXPECT_GT((10.0 * t - p).norm(), 5.0 * t.norm());  // after 10 frames, more than 5 frames behind
+  // A node whose force is zero does not move (α = 0, not 0/0).
+  ActiveMesh still(start, printed);
+  still.Step({start[0], start[1], start[2]});
+  for (size_t i = 0; i < start.size(); ++i) EXPECT_EQ(still.positions()[i], start[i]);
+}
+
 }  // namespace
 }  // namespace grove::algos
 
@@ -143,9 +178,71 @@ TEST(ActiveTreeTest, FollowsTheSinusoidAndHoldsHiddenNodesOnTheTruePath) {
       ASSERT_LT((tree.positions()[i] - (start[i] + Shift(k))).norm(), 1e-9) << k << " " << i;
     }
   }
-  EXPECT_GT(held, 0);
+  EXPECT_EQ(held, 43 * 16);  // i = 0, 7, …, 294 on the two lower layers (indices 0 … 299), frames 10 … 25
   tree.Step(std::vector<std::optional<Vector2d>>(start.size()));
   for (TrackState s : tree.states()) EXPECT_EQ(s, TrackState::kLost);
+}
+
+}  // namespace
+}  // namespace grove::algos
+
+namespace grove::algos {
+namespace {
+
+// A noise vector uniform in the disk of radius r: bounded, so an error bound can be proved.
+Vector2d InDisk(core::Rng& rng, double r) {
+  const double angle = rng.Uniform(0, 2 * std::numbers::pi), radius = r * std::sqrt(rng.Uniform());
+  return radius * Vector2d(std::cos(angle), std::sin(angle));
+}
+
+// The dissertation's noise experiment (Fig 6-14): every feature measured where it is, plus noise
+// |n| ≤ ε. A top node goes where it is measured (error ≤ ε). A node whose parent's error is
+// within E_p mixes its own flow with its parent's motion, weight w = ½(1 + cos θ) on its own:
+// e⁽ᵏ⁾ = w n⁽ᵏ⁾ + (1 − w)(e⁽ᵏ⁻¹⁾ + Δe_p), so by induction |e| ≤ E whenever
+// E ≥ ε + 2 E_p (1 − w_min) / w_min, where w_min bounds w from below through the largest angle
+// between two flows within ε + E and 2 E_p of the true flow (|flow| ≥ T):
+// θ ≤ asin((ε + E) / T) + asin(2 E_p / T). The errors stay bounded — no accumulation — and the
+// tree is checked against that bound, layer by layer, over 400 frames.
+TEST(ActiveTreeTest, BoundedNoiseStaysWithinTheAnalyticBoundOnEveryLayer) {
+  const auto layers = Layers(9);
+  ActiveTree tree(layers);
+  std::vector<Vector2d> start;
+  for (const auto& l : layers) start.insert(start.end(), l.begin(), l.end());
+  const double eps = 0.25;
+  double min_flow = 1e9;
+  for (int k = 1; k <= 400; ++k) min_flow = std::min(min_flow, (Shift(k) - Shift(k - 1)).norm());
+  ASSERT_GE(min_flow, 3.0);
+  // The bound per layer, top (2) down: the smallest E on a 0.001-px grid that satisfies it.
+  std::array<double, 3> bound{};
+  bound[2] = eps;
+  for (int l = 1; l >= 0; --l) {
+    const double ep = bound[l + 1];
+    for (double e = eps; e < 10.0; e += 0.001) {
+      const double theta = std::asin(std::min(1.0, (eps + e) / min_flow)) + std::asin(std::min(1.0, 2 * ep / min_flow));
+      const double w = 0.5 * (1.0 + std::cos(theta));
+      if (e >= eps + 2 * ep * (1 - w) / w) {
+        bound[l] = e;
+        break;
+      }
+    }
+    ASSERT_GT(bound[l], 0.0) << l;
+  }
+  core::Rng rng(11);
+  std::array<double, 3> worst{};
+  for (int k = 1; k <= 400; ++k) {
+    std::vector<std::optional<Vector2d>> measured;
+    for (const Vector2d& x : start) measured.emplace_back(x + Shift(k) + InDisk(rng, eps));
+    tree.Step(measured);
+    for (size_t i = 0; i < start.size(); ++i) {
+      const int l = tree.layers()[i];
+      worst[l] = std::max(worst[l], (tree.positions()[i] - (start[i] + Shift(k))).norm());
+    }
+  }
+  for (int l = 0; l < 3; ++l) {
+    EXPECT_LE(worst[l], bound[l]) << "layer " << l;
+    EXPECT_GT(worst[l], 0.5 * eps) << "layer " << l;  // the noise is there, and reaches the bound's scale
+  }
+  EXPECT_LT(bound[0], 1.1 * eps);  // the bound itself: within 10 % of the noise on the finest layer
 }
 
 }  // namespace

@@ -309,9 +309,11 @@ TEST(TrackingScoreTest, EndpointErrorsDriftAndAgesAgainstKnownMotion) {
   EXPECT_EQ(s.features, 3);
   EXPECT_EQ(s.occluded_frames, 1);
   EXPECT_EQ(s.held_through_occlusion, 1);  // C's estimate in frame 1 is where the point is, hidden
-  EXPECT_NEAR(s.endpoint_error_px, (1.0 + 3.0 + 2.0 + 4.0) / 4.0, 1e-6);
-  EXPECT_NEAR(s.median_error_px, 3.0, 1e-6);  // the upper median of {1, 2, 3, 4} (core::Quantile)
-  EXPECT_NEAR(s.drift_px, (3.0 + 2.0 + 4.0) / 3.0, 1e-6);  // each track's last error
+  EXPECT_NEAR(*s.endpoint_error_px, (1.0 + 3.0 + 2.0 + 4.0) / 4.0, 1e-6);
+  EXPECT_NEAR(*s.median_error_px, 3.0, 1e-6);  // the upper median of {1, 2, 3, 4} (core::Quantile)
+  EXPECT_NEAR(*s.drift_px, (3.0 + 2.0 + 4.0) / 3.0, 1e-6);  // each track's last error
+  // Errors {1, 2} at age 1 and {3, 4} at age 2: the least-squares line rises 2 px a frame.
+  EXPECT_NEAR(*s.error_growth_px_per_frame, 2.0, 1e-6);
   EXPECT_EQ(s.lifetimes, (std::vector<int>{3, 2, 3}));
   ASSERT_EQ(s.error_by_age.size(), 3u);
   EXPECT_NEAR(*s.error_by_age[1], 1.5, 1e-6);
@@ -323,6 +325,14 @@ TEST(TrackingScoreTest, EndpointErrorsDriftAndAgesAgainstKnownMotion) {
   EXPECT_FALSE(c.error_by_age[1]);
   EXPECT_EQ(c.samples_by_age[1], 0);
   EXPECT_NEAR(*c.error_by_age[2], 4.0, 1e-6);
+  EXPECT_FALSE(c.error_growth_px_per_frame);  // one age: no slope
+  // C up to its hidden frame only: scored, but no visible frame, so no error at all (not 0).
+  const eval::TrackingScore hidden = eval::ScoreTracks({{0, {tracks[2].positions[0], tracks[2].positions[1]}}}, truth);
+  EXPECT_EQ(hidden.features, 1);
+  EXPECT_EQ(hidden.occluded_frames, 1);
+  EXPECT_FALSE(hidden.endpoint_error_px);
+  EXPECT_FALSE(hidden.median_error_px);
+  EXPECT_FALSE(hidden.drift_px);
 }
 
 }  // namespace

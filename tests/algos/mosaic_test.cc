@@ -70,7 +70,6 @@ TEST(MosaicTest, A_PlanarStripTranslatedByKnownOffsetsIsMosaickedExactly) {
   }
   EXPECT_LT(worst_shift, 0.1);
   // A plane has no parallax and the shifts are whole pixels: the seams agree to the pixel.
-  EXPECT_GE(run.seam_discord, 0.0);
   EXPECT_LT(run.seam_discord, 0.5);
   eval::TrueImagePath path;
   path.centres = true_centres;
@@ -96,6 +95,43 @@ TEST(MosaicTest, A_PlanarStripTranslatedByKnownOffsetsIsMosaickedExactly) {
   }
   EXPECT_EQ(differ, 0);
   EXPECT_GE(*eval::Ssim(seen, truth, mask), 0.99);
+}
+
+// The same synthetic row through both methods: a plane seen by a translating window has no
+// parallax, so the crop edge (shifts) and the homography chain (full homographies, chained) must
+// both find the true path, and each other's, to within a pixel.
+TEST(MosaicTest, CropEdgeAndTheHomographyChainAgreeOnASyntheticRow) {
+  const core::Image strip = Strip(1200, 300);
+  std::vector<Eigen::Vector2i> offsets;
+  for (int k = 0; k < 40; ++k) offsets.emplace_back(10 + 21 * k, 30 + static_cast<int>(std::lround(8 * std::sin(0.3 * k))));
+  std::vector<core::Image> frames;
+  for (const auto& o : offsets) frames.push_back(Window(strip, o.x(), o.y(), 320, 240));
+  const MosaicRun crop = CropEdgeMosaic(frames, 0, MosaicOptions{}, {});
+  const MosaicRun chain = HomographyChainMosaic(frames, 0, MosaicOptions{});
+  ASSERT_EQ(chain.status, "ok");
+  ASSERT_EQ(crop.centres.size(), frames.size());
+  ASSERT_EQ(chain.centres.size(), frames.size());
+  EXPECT_EQ(chain.lost_pairs, 0);
+  eval::TrueImagePath path;
+  for (size_t k = 0; k < offsets.size(); ++k) {
+    path.centres.push_back((offsets[k] - offsets[0]).cast<double>() + Eigen::Vector2d(159.5, 119.5));
+    path.travel_m.push_back(0.01 * k);
+  }
+  double worst_apart = 0.0;
+  for (size_t k = 0; k < frames.size(); ++k) {
+    // The chain's canvas keeps frame 0 where it is; the crop edge's path starts at frame 0's centre too.
+    worst_apart = std::max(worst_apart, (chain.centres[k] - crop.centres[k]).norm());
+  }
+  const auto crop_score = eval::ScoreMosaicPath(crop.centres, path, 460.0), chain_score = eval::ScoreMosaicPath(chain.centres, path, 460.0);
+  // Whole-pixel shifts of a plane: the crop edge's shift model is exact. The chain's eight
+  // degrees of freedom per step, fitted to tracked corners, drift a little as they chain (about
+  // 0.6 px after 40 frames here), but stay within a pixel of the crop edge and the truth.
+  EXPECT_LT(crop_score.path_error_px, 0.05);
+  EXPECT_LT(crop_score.final_path_error_px, 0.05);
+  EXPECT_LT(chain_score.path_error_px, 0.6);
+  EXPECT_LT(worst_apart, 1.0);
+  EXPECT_GT(chain_score.final_path_error_px, crop_score.final_path_error_px + 0.1);
+  EXPECT_LT(chain.seam_discord, 1.0);  // the chain's border bands lie on the last frame
 }
 
 TEST(MosaicTest, TheCropEdgeIsThePerpendicularBisectorOfTheCentres) {

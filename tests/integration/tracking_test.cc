@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -45,6 +46,7 @@ TEST(TrackingTest, TrackersOnARenderedSequenceAreScoredAgainstTheTrueMotion) {
     const std::string k = std::string("tracking.") + t + ".";
     // The gate has work here: corners on leaf silhouettes that do not track back.
     EXPECT_GT(m.at(k + "rejects.forward_backward"), 0) << t;
+    EXPECT_GT(m.at(k + "rejects.residual"), 0) << t;  // patches that parallax changed
     EXPECT_GT(m.at(k + "features"), 50) << t;
     EXPECT_EQ(m.at(k + "no_truth"), 0) << t;  // the sky mask
     EXPECT_GT(m.at(k + "median_error_px"), 0.0) << t;
@@ -137,6 +139,40 @@ TEST(TrackingTest, SwayingOccludersAreGeometryWithTheirOwnTruth) {
     EXPECT_NE(std::string(e.what()).find("occluder_poses.csv:2: expected frame,occluder,t_s,tx,ty,tz,qx,qy,qz,qw"),
               std::string::npos) << e.what();
   }
+}
+
+// The dissertation's assumptions: every feature measured where it truly is (measurement: truth),
+// plus σ = 2 px of Gaussian noise, and its models as printed beside the repaired ones.
+TEST(TrackingTest, TruePositionsWithNoiseAndTheModelsAsPrinted) {
+  testing::ScratchDir dir;
+  std::string scenario = kScenario;
+  const std::string from = "first_frame: 35}";
+  scenario.replace(scenario.find(from), from.size(),
+                   "first_frame: 35, measurement: truth, noise_px: 2, mesh_alpha: both, tree_noise: both}");
+  std::ofstream(dir.path() / "t.yaml") << scenario;
+  const auto r = testing::RunGrove("run t.yaml --out a", dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::map<std::string, double> m = testing::ReadMetrics(dir.path() / "a/metrics.json");
+  // Lucas–Kanade's place taken by the truth, the nodes are the noise itself: |n| of a 2-D
+  // Gaussian has the median σ √(2 ln 2) = 2.355 px (Rayleigh), whatever the frame.
+  EXPECT_NEAR(m.at("tracking.lk_nodes.median_error_px"), 2.0 * std::sqrt(2.0 * std::log(2.0)), 0.12);
+  // No accumulation: the slope's standard error here is ~0.005 px a frame (~2,000 samples).
+  EXPECT_NEAR(m.at("tracking.lk_nodes.error_growth_px_per_frame"), 0.0, 0.03);
+  EXPECT_EQ(m.count("tracking.lk_nodes.rejects.forward_backward"), 0u);  // no gate ran: absent, not 0
+  for (const char* t : {"active_mesh_as_printed", "active_tree_per_layer_noise", "active_tree_per_layer_noise_upper_layers"}) {
+    EXPECT_GT(m.at(std::string("tracking.") + t + ".features"), 50) << t;
+  }
+  EXPECT_EQ(m.count("tracking_common.active_mesh_as_printed.features"), 0u);  // the variants apart
+  // Less noise higher up (σ/2, σ/4): the upper layers follow closer than with equal noise.
+  EXPECT_LT(m.at("tracking.active_tree_per_layer_noise_upper_layers.median_error_px"),
+            0.75 * m.at("tracking.active_tree_upper_layers.median_error_px"));
+  // A mesh node moves by its neighbours' forces, not its own measurement: under parallax and
+  // noise both α's end far from where the node is measured (the unit tests have their exact
+  // motions); the tree's first layer takes its own flow where it agrees with its parent's.
+  for (const char* t : {"active_mesh", "active_mesh_as_printed"}) {
+    EXPECT_GT(m.at(std::string("tracking.") + t + ".median_error_px"), 2 * m.at("tracking.lk_nodes.median_error_px")) << t;
+  }
+  EXPECT_LT(m.at("tracking.active_tree.median_error_px"), 1.5 * m.at("tracking.lk_nodes.median_error_px"));
 }
 
 constexpr const char* kDetection = R"(name: detection_small
