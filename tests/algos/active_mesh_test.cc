@@ -62,6 +62,48 @@ TEST(ActiveMeshTest, OccludedNodesKeepOnTheTruePathWithTheMesh) {
   EXPECT_EQ(held, 30 * 16);
 }
 
+// Fig 6-4's experiment as the dissertation set it up: 16,384 nodes (a jittered 128 × 128 grid),
+// the 2D sinusoidal camera motion, and 10.53, 18.99 and 30.54 % of the nodes removed at random in
+// every frame, each measured exactly otherwise. "When an occlusion of over 10 % occurs, the
+// estimation diverges": with the normalised α the mesh follows exactly at every one of these
+// rates (a node is only lost when none of its neighbours is measured); with α as printed it
+// diverges at every rate, none removed included (with ~6 neighbours the first step is a Σβ ≈ 4×
+// the motion, and each later step, the change of a force that grows with the error, feeds it:
+// median errors of 10⁹–10¹³ px after 19 frames). Neither shows a threshold at 10 %.
+TEST(ActiveMeshTest, Fig6_4OcclusionRatesDoNotMakeTheMeshDiverge) {
+  core::Rng jitter(21);
+  std::vector<Vector2d> start;
+  for (int r = 0; r < 128; ++r) {
+    for (int c = 0; c < 128; ++c) start.emplace_back(5.0 * c + jitter.Uniform(-1, 1), 5.0 * r + jitter.Uniform(-1, 1));
+  }
+  ActiveMeshOptions printed;
+  printed.alpha = MeshAlpha::kAsPrinted;
+  for (double rate : {0.0, 0.1053, 0.1899, 0.3054}) {
+    ActiveMesh normalised(start), as_printed(start, printed);
+    core::Rng rng(22);
+    double worst_normalised = 0.0, median_printed = 0.0;
+    int lost = 0;
+    for (int k = 1; k <= 19; ++k) {  // the dissertation's 19 frames
+      std::vector<std::optional<Vector2d>> measured;
+      for (const Vector2d& p : start) measured.emplace_back(rng.Uniform() < rate ? std::nullopt : std::optional<Vector2d>(p + Shift(k)));
+      normalised.Step(measured), as_printed.Step(measured);
+      std::vector<double> printed_error;
+      for (size_t i = 0; i < start.size(); ++i) {
+        if (normalised.states()[i] != TrackState::kLost) {
+          worst_normalised = std::max(worst_normalised, (normalised.positions()[i] - (start[i] + Shift(k))).norm());
+        }
+        if (as_printed.states()[i] != TrackState::kLost) printed_error.push_back((as_printed.positions()[i] - (start[i] + Shift(k))).norm());
+      }
+      std::nth_element(printed_error.begin(), printed_error.begin() + printed_error.size() / 2, printed_error.end());
+      median_printed = printed_error[printed_error.size() / 2];
+    }
+    for (TrackState s : normalised.states()) lost += s == TrackState::kLost;
+    EXPECT_LT(worst_normalised, 1e-9) << rate;
+    EXPECT_LT(lost, 0.01 * start.size()) << rate;           // isolated nodes only
+    EXPECT_GT(median_printed, 1e6) << rate;  // diverged
+  }
+}
+
 // Noisy flow, measured as Lucas–Kanade measures it: the displacement from where the tracker
 // stood. A lone feature's chained flow drifts as a random walk (σ √k); a mesh node takes its
 // neighbours' flows, so it drifts too (the dissertation's Fig 6-14 A: errors accumulate) but
