@@ -63,6 +63,7 @@ const std::vector<TableSpec>& HeadlineTables() {
         {"held through occlusion", "tracking.*.held_fraction"},
         {"features", "tracking.*.features"},
         {"rejected: forward–backward", "tracking.*.rejects.forward_backward"},
+        {"rejected: patch residual", "tracking.*.rejects.residual"},
         {"rejected: step", "tracking.*.rejects.step"}}},
       {"Feature tracking on the common pairs (the same nodes in the same frames for every node tracker; the as-printed variants apart)",
        {{"median error (px)", "tracking_common.*.median_error_px"},

@@ -339,37 +339,42 @@ def seed_figures(folder, out_dir):
         methods = methods_of(columns, f"{section}.{{}}{suffix}")
         if not methods:
             continue
-        fig, axes = plt.subplots(len(facets), len(methods), figsize=(3.4 * len(methods), 2.6 * len(facets) + 0.8),
-                                 squeeze=False, sharex=True, sharey="row")
-        for i, facet in enumerate(facets):
+        # A row per facet, a column per method; one facet wraps its methods four to a row.
+        cells = [(facet, m) for facet in facets for m in methods]
+        ncols = len(methods) if len(facets) > 1 else min(4, len(methods))
+        nrows = math.ceil(len(cells) / ncols)
+        fig, axes = plt.subplots(nrows, ncols, figsize=(3.4 * ncols, 2.6 * nrows + 0.8), squeeze=False, sharex=True, sharey="row")
+        for ax in axes.flat[len(cells):]:
+            ax.set_visible(False)
+        for index, (facet, m) in enumerate(cells):
+            i, j = divmod(index, ncols)
             subset = [r for r in rows if all(r[p] == v for p, v in facet.items())]
-            for j, m in enumerate(methods):
-                ax = axes[i][j]
-                column = f"{section}.{m}.{metric}"
-                for v in (values[line_param] if line_param else [None]):
-                    line = sorted((r for r in subset if line_param is None or r[line_param] == v), key=lambda r: as_axis_value(r[x_param]))
-                    pts = [(as_axis_value(r[x_param]) * scale_x, number(r.get(column + ".mean", "")), number(r.get(column + ".ci95", "")))
-                           for r in line]
-                    pts = [(x, y, e or 0.0) for x, y, e in pts if y is not None]
-                    if not pts:
-                        continue
-                    legend = None
-                    if line_param:
-                        value = as_axis_value(v)
-                        legend = f"{value * scale_line:g}" if value is not None else v
-                    ax.errorbar([x for x, _, _ in pts], [y for _, y, _ in pts], yerr=[e for _, _, e in pts], marker="o", ms=3,
-                                capsize=2, lw=1, label=legend)
-                if i == 0:
-                    ax.set_title(LABELS.get(m, m), fontsize=9)
-                if j == 0:
-                    where = ", ".join(f"{parameter_label(p)[0].split(' (')[0]} = {v}" for p, v in facet.items())
-                    ax.set_ylabel(ylabel + (f"\n{where}" if where else ""), fontsize=7)
-                if i == len(facets) - 1:
-                    ax.set_xlabel(label_x, fontsize=8)
-                ax.tick_params(labelsize=7)
-                ax.grid(True, alpha=0.3)
+            ax = axes[i][j]
+            column = f"{section}.{m}.{metric}"
+            for v in (values[line_param] if line_param else [None]):
+                line = sorted((r for r in subset if line_param is None or r[line_param] == v), key=lambda r: as_axis_value(r[x_param]))
+                pts = [(as_axis_value(r[x_param]) * scale_x, number(r.get(column + ".mean", "")), number(r.get(column + ".ci95", "")))
+                       for r in line]
+                pts = [(x, y, e or 0.0) for x, y, e in pts if y is not None]
+                if not pts:
+                    continue
+                legend = None
+                if line_param:
+                    value = as_axis_value(v)
+                    legend = f"{value * scale_line:g}" if value is not None else v
+                ax.errorbar([x for x, _, _ in pts], [y for _, y, _ in pts], yerr=[e for _, _, e in pts], marker="o", ms=3,
+                            capsize=2, lw=1, label=legend)
+            ax.set_title(LABELS.get(m, m), fontsize=8)
+            if j == 0:
+                where = ", ".join(f"{parameter_label(p)[0].split(' (')[0]} = {v}" for p, v in facet.items())
+                ax.set_ylabel(ylabel + (f"\n{where}" if where else ""), fontsize=7)
+            if index + ncols >= len(cells):
+                ax.set_xlabel(label_x, fontsize=8)
+                ax.xaxis.set_tick_params(labelbottom=True)
+            ax.tick_params(labelsize=7)
+            ax.grid(True, alpha=0.3)
         if line_param:
-            axes[0][-1].legend(title=label_line, fontsize=6, title_fontsize=6, loc="best")
+            axes[0][ncols - 1].legend(title=label_line, fontsize=6, title_fontsize=6, loc="best")
         fig.suptitle(f"{ylabel}: mean ± 95 % interval over {seeds} seeds per point", fontsize=9)
         fig.tight_layout()
         save(fig, out_dir, f"seeds_{name}")
