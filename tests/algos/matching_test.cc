@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
+#include "algos/tracking/sequence_tracking.h"
 #include "core/rng.h"
 
 namespace grove::algos {
@@ -29,6 +31,73 @@ core::Image Texture(int w, int h, Eigen::Vector2d shift, std::uint64_t seed) {
     }
   }
   return img;
+}
+
+// The trackers' gated measurement on a known whole-pixel shift whose right half also gets ±40
+// grey levels of grain (a patch that changed, as parallax in foliage changes one): each point is
+// kept, or rejected for exactly the first check it fails — forward–backward, then the patch
+// residual Lucas–Kanade reports, then the step — and the clean half keeps every point.
+TEST(MatchingTest, TheGateRejectsEachMeasurementForTheFirstCheckItFails) {
+  const Eigen::Vector2d shift(3.0, 1.0);
+  const core::Image a = Texture(320, 240, {0, 0}, 1);
+  core::Image b = Texture(320, 240, shift, 1);
+  core::Rng grain(2);
+  for (int y = 0; y < b.height; ++y) {
+    for (int x = 160; x < b.width; ++x) {
+      std::uint8_t& v = b.data[static_cast<size_t>(y) * b.width + x];
+      v = static_cast<std::uint8_t>(std::clamp(v + (grain.Uniform() < 0.5 ? -40.0 : 40.0), 0.0, 255.0));
+    }
+  }
+  std::vector<Eigen::Vector2d> points;
+  size_t left = 0;
+  for (int half = 0; half < 2; ++half) {
+    for (int y = 30; y <= 210; y += 15) {
+      for (int x = 30; x <= 130; x += 15) points.emplace_back(x + 160 * half, y);
+    }
+    if (half == 0) left = points.size();
+  }
+  // What each check sees, measured apart.
+  std::vector<double> residual;
+  const auto forward = TrackPoints(a, b, points, MatchingOptions{}, &residual);
+  TrackingOptions o;
+  int expect_fb = 0, expect_residual = 0, expect_kept = 0;
+  for (size_t i = 0; i < points.size(); ++i) {
+    if (!forward[i]) continue;
+    const auto back = TrackPoints(b, a, {*forward[i]}, MatchingOptions{})[0];
+    if (!back || (*back - points[i]).norm() > o.max_forward_backward_px) {
+      ++expect_fb;
+    } else if (residual[i] > o.max_residual) {
+      ++expect_residual;
+    } else {
+      ++expect_kept;
+    }
+  }
+  std::map<std::string, int> rejects;
+  const auto to = MeasureGated(a, b, points, o, &rejects);
+  int kept = 0;
+  for (size_t i = 0; i < points.size(); ++i) kept += to[i].has_value();
+  EXPECT_EQ(rejects["forward_backward"], expect_fb);
+  EXPECT_EQ(rejects["residual"], expect_residual);
+  EXPECT_EQ(rejects["step"], 0);
+  EXPECT_EQ(kept, expect_kept);
+  EXPECT_GT(expect_residual, 10);  // the grain is what the residual sees: it has work here
+  for (size_t i = 0; i < left; ++i) {
+    ASSERT_TRUE(to[i]) << i;
+    EXPECT_LT((*to[i] - points[i] - shift).norm(), 0.1) << i;
+    EXPECT_LT(residual[i], 5.0) << i;  // a clean shift: the patches agree
+  }
+  // Without the residual check, the same points pass it; with a 2-px step bound, every kept one fails that.
+  TrackingOptions loose = o;
+  loose.max_residual = 0;
+  std::map<std::string, int> none;
+  MeasureGated(a, b, points, loose, &none);
+  EXPECT_EQ(none.count("residual"), 0u);
+  EXPECT_EQ(none["forward_backward"], expect_fb);
+  TrackingOptions short_step = o;
+  short_step.max_step_px = 2.0;
+  std::map<std::string, int> stepped;
+  MeasureGated(a, b, points, short_step, &stepped);
+  EXPECT_EQ(stepped["step"], expect_kept);  // |(3, 1)| = 3.16 px
 }
 
 TEST(MatchingTest, EveryDetectorRecoversAKnownShift) {
