@@ -349,12 +349,11 @@ eval::DetectionReport Detect(const Scenario& scenario, CameraSide& camera) {
   report.fruit["shape"] = eval::ScoreFruitDetections(by_shape, truth);
   report.fruit["colour"] = eval::ScoreFruitDetections(by_colour, truth);
   const int width = recording.intrinsics.width, height = recording.intrinsics.height;
-  // Each chance detector on its own stream of the scenario's seed (not seed + k, which a seed
-  // axis would share between points).
-  for (const auto& [name, frames] : {std::pair{"leaf_points", &by_leaf_points}, std::pair{"shape", &by_shape}, std::pair{"colour", &by_colour}}) {
-    report.fruit[std::string("chance_") + name] =
-        eval::ScoreFruitDetections(eval::ChanceDetections(*frames, width, height, scenario.seed, name), truth);
-  }
+  report.fruit["chance_leaf_points"] =
+      eval::ScoreFruitDetections(eval::ChanceDetections(by_leaf_points, width, height, scenario.seed + 2), truth);
+  report.fruit["chance_shape"] = eval::ScoreFruitDetections(eval::ChanceDetections(by_shape, width, height, scenario.seed), truth);
+  report.fruit["chance_colour"] =
+      eval::ScoreFruitDetections(eval::ChanceDetections(by_colour, width, height, scenario.seed + 1), truth);
   return report;
 }
 

@@ -116,11 +116,10 @@ std::map<std::string, FruitDetectionScore> ScoreFruitDetections(const std::vecto
   return scores;
 }
 
-std::vector<FrameFruit> ChanceDetections(const std::vector<FrameFruit>& frames, int width, int height, std::uint64_t seed,
-                                         const std::string& detector) {
+std::vector<FrameFruit> ChanceDetections(const std::vector<FrameFruit>& frames, int width, int height, std::uint64_t seed) {
   std::vector<FrameFruit> out;
   for (const FrameFruit& f : frames) {
-    core::Rng rng = core::Rng::Stream(seed, "eval.detection.chance." + detector, out.size());
+    core::Rng rng = core::Rng::Stream(seed, "eval.detection.chance", out.size());
     FrameFruit c{f.frame, f.lighting, {}};
     for (size_t j = 0; j < f.detections.size(); ++j) {
       const double u = rng.Uniform(-0.5, width - 0.5);

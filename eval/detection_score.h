@@ -46,9 +46,8 @@ std::map<std::string, FruitDetectionScore> ScoreFruitDetections(const std::vecto
                                                                 double min_visible_fraction = 0.3);
 
 // Chance: as many detections per frame as `frames` has, uniform over the image, from
-// (seed, "eval.detection.chance.<detector>", the frame's place in the list).
-std::vector<FrameFruit> ChanceDetections(const std::vector<FrameFruit>& frames, int width, int height, std::uint64_t seed,
-                                         const std::string& detector);
+// (seed, "eval.detection.chance", the frame's place in the list).
+std::vector<FrameFruit> ChanceDetections(const std::vector<FrameFruit>& frames, int width, int height, std::uint64_t seed);
 
 // Whether a camera looking along `view` (world frame) faces the sun: backlit when the angle
 // between its optical axis and the direction to the sun is under 90°.

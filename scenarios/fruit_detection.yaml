@@ -31,6 +31,5 @@ sensors:
 pipeline:
   detection: {enabled: true, segment_size_px: 0}
 sweep:
-  seed: [9, 10, 11, 12, 13]   # five trees and noise draws: summary_by_seed.csv gives mean ± 95 % interval
   grove.light.sun_azimuth_deg: [180, 0]   # front-lit (south, behind the camera), backlit (north)
   pipeline.detection.segment_size_px: [0, 8]   # AutoSegmentSize, and the 8-px disk of the printed code
