@@ -234,15 +234,20 @@ std::string SeedSummaryCsv(const std::vector<SweepPoint>& points, const std::vec
     if (fresh) groups.push_back(key);
     if (!rows[i].empty()) it->second.push_back(i);
   }
-  // Numeric metrics only (a front end's name, a status, is not averaged).
+  // Numeric metrics only (a front end's name, a status, is not averaged); a null (not measured)
+  // is left out of its metric's n, like a point not done.
+  const auto measured = [](const std::map<std::string, std::string>& row, const std::string& key) -> const std::string* {
+    const auto it = row.find(key);
+    return it == row.end() || it->second.empty() || it->second == "null" ? nullptr : &it->second;
+  };
   std::vector<std::string> numeric;
   for (const std::string& key : metric_keys) {
     bool any = false, all = true;
     for (const auto& row : rows) {
-      const auto it = row.find(key);
-      if (it == row.end() || it->second.empty()) continue;
+      const std::string* value = measured(row, key);
+      if (!value) continue;
       char* end = nullptr;
-      std::strtod(it->second.c_str(), &end);
+      std::strtod(value->c_str(), &end);
       any = true, all = all && end && *end == '\0';
     }
     if (any && all) numeric.push_back(key);
@@ -266,8 +271,7 @@ std::string SeedSummaryCsv(const std::vector<SweepPoint>& points, const std::vec
     for (const std::string& key : numeric) {
       std::vector<double> x;
       for (size_t i : in) {
-        const auto it = rows[i].find(key);
-        if (it != rows[i].end() && !it->second.empty()) x.push_back(std::strtod(it->second.c_str(), nullptr));
+        if (const std::string* value = measured(rows[i], key)) x.push_back(std::strtod(value->c_str(), nullptr));
       }
       double mean = 0.0;
       for (double v : x) mean += v;

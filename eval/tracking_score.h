@@ -41,8 +41,9 @@ struct TrackingScore {
   std::optional<double> median_error_px;
   std::optional<double> p95_error_px;
   std::optional<double> drift_px;           // mean error at each track's last scored frame
-  // Accumulation: the least-squares slope of those errors against the frames since each
-  // track's start (px per frame); absent with fewer than two ages.
+  // Growth with age: the least-squares slope of those errors against the frames since each
+  // track's start (px per frame), pooled over the tracks, so which tracks live long mixes in
+  // with accumulation; absent with fewer than two ages.
   std::optional<double> error_growth_px_per_frame;
   double mean_lifetime_frames = 0.0;
   int occluded_frames = 0;     // (feature, frame) pairs where the point is hidden

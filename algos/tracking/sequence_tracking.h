@@ -9,7 +9,8 @@
 // dropout are experiment knobs applied to the trackers' inputs.
 //
 // The dissertation's models as printed run beside the repaired ones on the same node set
-// (mesh_alpha, tree_noise: `both`), and `measurement: truth` replaces Lucas–Kanade by each
+// (mesh_alpha, tree_noise: `both`; chosen alone, a variant takes its tracker's name and joins the
+// common pairs), and `measurement: truth` replaces Lucas–Kanade by each
 // feature's true position (the dissertation's virtual point sets: features consistently
 // detected, so noise does not accumulate in the measurement itself; hidden or outside: not
 // measured).
@@ -43,7 +44,7 @@ struct TrackingOptions {
   std::string mesh_alpha = "normalised";
   std::string measurement = "lk";  // lk (gated Lucas–Kanade) or truth (each feature's true position)
   double dropout = 0.0;        // probability that a feature is not measured in a frame
-  bool gate = true;            // the measurement's forward–backward and step checks
+  bool gate = true;            // the measurement's forward–backward, residual and step checks
   double max_forward_backward_px = 1.0;
   // The patch residual: mean |Δ grey| over the LK window (0–255; 0: not checked). Parallax in
   // foliage changes a patch: on the tracking test's row, 20 rejects 416 of LK's measurements
@@ -84,7 +85,8 @@ std::vector<TrackerRun> TrackSequence(const core::CameraRecording& recording, co
                                       std::uint64_t seed, const TruePositions& truth = {});
 
 // The measurement every tracker gets: Lucas–Kanade from `from` in frame a to frame b (RGB8 or
-// grey), gated by options.gate (forward–backward, step); rejects counted by cause.
+// grey), gated by options.gate (forward–backward, residual, step: a reject counted in *rejects,
+// which must not be null, for the first check it fails).
 std::vector<std::optional<Eigen::Vector2d>> MeasureGated(const core::Image& a, const core::Image& b,
                                                          const std::vector<Eigen::Vector2d>& from, const TrackingOptions& options,
                                                          std::map<std::string, int>* rejects);

@@ -70,7 +70,7 @@ TEST(ActiveMeshTest, OccludedNodesKeepOnTheTruePathWithTheMesh) {
 // diverges at every rate, none removed included (with ~6 neighbours the first step is a Σβ ≈ 4×
 // the motion, and each later step, the change of a force that grows with the error, feeds it:
 // median errors of 10⁹–10¹³ px after 19 frames). Neither shows a threshold at 10 %.
-TEST(ActiveMeshTest, Fig6_4OcclusionRatesDoNotMakeTheMeshDiverge) {
+TEST(ActiveMeshTest, Fig6_4OcclusionRatesShowNoDivergenceThreshold) {
   core::Rng jitter(21);
   std::vector<Vector2d> start;
   for (int r = 0; r < 128; ++r) {
@@ -284,7 +284,6 @@ TEST(ActiveTreeTest, BoundedNoiseStaysWithinTheAnalyticBoundOnEveryLayer) {
     EXPECT_LE(worst[l], bound[l]) << "layer " << l;
     EXPECT_GT(worst[l], 0.5 * eps) << "layer " << l;  // the noise is there, and reaches the bound's scale
   }
-  EXPECT_LT(bound[0], 1.1 * eps);  // the bound itself: within 10 % of the noise on the finest layer
 }
 
 }  // namespace

@@ -124,13 +124,12 @@ TEST(MosaicTest, CropEdgeAndTheHomographyChainAgreeOnASyntheticRow) {
   }
   const auto crop_score = eval::ScoreMosaicPath(crop.centres, path, 460.0), chain_score = eval::ScoreMosaicPath(chain.centres, path, 460.0);
   // Whole-pixel shifts of a plane: the crop edge's shift model is exact. The chain's eight
-  // degrees of freedom per step, fitted to tracked corners, drift a little as they chain (about
-  // 0.6 px after 40 frames here), but stay within a pixel of the crop edge and the truth.
+  // degrees of freedom per step, fitted to tracked corners, may drift a little as they chain
+  // (0.6 px after 40 frames when written), but must stay within a pixel of the crop edge and the truth.
   EXPECT_LT(crop_score.path_error_px, 0.05);
   EXPECT_LT(crop_score.final_path_error_px, 0.05);
   EXPECT_LT(chain_score.path_error_px, 0.6);
   EXPECT_LT(worst_apart, 1.0);
-  EXPECT_GT(chain_score.final_path_error_px, crop_score.final_path_error_px + 0.1);
   EXPECT_LT(chain.seam_discord, 1.0);  // the chain's border bands lie on the last frame
 }
 

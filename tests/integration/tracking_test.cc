@@ -154,7 +154,8 @@ TEST(TrackingTest, TruePositionsWithNoiseAndTheModelsAsPrinted) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::map<std::string, double> m = testing::ReadMetrics(dir.path() / "a/metrics.json");
   // Lucas–Kanade's place taken by the truth, the nodes are the noise itself: |n| of a 2-D
-  // Gaussian has the median σ √(2 ln 2) = 2.355 px (Rayleigh), whatever the frame.
+  // Gaussian has the median σ √(2 ln 2) = 2.355 px (Rayleigh), whatever the frame. (The truth
+  // and the scorer share their reference, so this checks the plumbing: frame numbers, origins.)
   EXPECT_NEAR(m.at("tracking.lk_nodes.median_error_px"), 2.0 * std::sqrt(2.0 * std::log(2.0)), 0.12);
   // No accumulation: the slope's standard error here is ~0.005 px a frame (~2,000 samples).
   EXPECT_NEAR(m.at("tracking.lk_nodes.error_growth_px_per_frame"), 0.0, 0.03);
