@@ -269,8 +269,9 @@ TrackStage Track(const Scenario& scenario, const fs::path& run_dir, CameraSide& 
     std::vector<eval::TrackToScore> first, upper;
     for (size_t i = 0; i < run.tracks.size(); ++i) {
       const algos::FeatureTrack& t = run.tracks[i];
-      const bool tree = run.tracker.rfind("active_tree", 0) == 0;
-      (tree && static_cast<int>(i) >= run.first_layer_nodes ? upper : first).push_back({t.first_frame, t.positions});
+      // Beyond the shared node set: the tree's upper layers (lk has no shared set, so no upper layers).
+      const bool above = run.first_layer_nodes > 0 && static_cast<int>(i) >= run.first_layer_nodes;
+      (above ? upper : first).push_back({t.first_frame, t.positions});
     }
     score(run.tracker, std::move(first), run.rejects);
     if (!upper.empty()) score(run.tracker + "_upper_layers", std::move(upper), {});
@@ -472,8 +473,9 @@ std::string RunPipeline(const Scenario& scenario, const fs::path& run_dir) {
     sections.tracking = &tracking->scores;
     if (!tracking->common.empty()) sections.tracking_common = &tracking->common;
     for (const auto& [tracker, t] : tracking->scores) {
-      if (t.endpoint_error_px) {
-        std::snprintf(text, sizeof(text), "; %s %.2f px over %d features", tracker.c_str(), *t.endpoint_error_px, t.features);
+      if (t.median_error_px && t.p95_error_px) {  // the median and p95, not the mean an outlier moves
+        std::snprintf(text, sizeof(text), "; %s median %.2f px (p95 %.1f) over %d features", tracker.c_str(), *t.median_error_px,
+                      *t.p95_error_px, t.features);
       } else {
         std::snprintf(text, sizeof(text), "; %s no visible frame over %d features", tracker.c_str(), t.features);
       }

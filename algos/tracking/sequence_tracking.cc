@@ -157,15 +157,13 @@ TrackerRun TrackNodes(const NodeVariant& variant, const std::vector<core::Image>
     for (const auto& l : layers) start.insert(start.end(), l.begin(), l.end());
     model.emplace(layers);
     run.first_layer_nodes = layers.empty() ? 0 : static_cast<int>(layers[0].size());
-  } else if constexpr (std::is_same_v<Model, ActiveMesh>) {
-    start = DetectCorners(frames[0], matching);
-    ActiveMeshOptions mesh;
-    mesh.alpha = variant.alpha;
-    model.emplace(start, mesh);
-    run.first_layer_nodes = static_cast<int>(start.size());
   } else {
     start = DetectCorners(frames[0], matching);
-    model.emplace(start);
+    if constexpr (std::is_same_v<Model, ActiveMesh>) {
+      model.emplace(start, ActiveMeshOptions{.alpha = variant.alpha});
+    } else {
+      model.emplace(start);
+    }
     run.first_layer_nodes = static_cast<int>(start.size());
   }
   std::vector<double> noise_scale(start.size(), 1.0);  // σ / 2^l on the tree's layer l (per_layer_noise)

@@ -47,9 +47,9 @@ struct TrackingOptions {
   bool gate = true;            // the measurement's forward–backward, residual and step checks
   double max_forward_backward_px = 1.0;
   // The patch residual: mean |Δ grey| over the LK window (0–255; 0: not checked). Parallax in
-  // foliage changes a patch: on the tracking test's row, 20 rejects 416 of LK's measurements
-  // (beside 527 forward–backward rejects) and cuts its median error from 4.5 to 2.8 px; 12 cuts
-  // it to 0.9 px but halves the features' lifetimes.
+  // foliage changes a patch. Over tracking_occlusion's 40 combinations × 5 seeds, 20 rejects about
+  // a third as many of LK's measurements as the forward–backward check does (no noise, no
+  // occluders: 286 ± 130 against 919 ± 469 a run); 12 halves LK's lifetimes on the tracking test.
   double max_residual = 20.0;
   double max_step_px = 40.0;   // a frame's motion at most (the vehicle's frames move 5–20 px)
   int first_frame = 0;         // where tracking starts
