@@ -346,15 +346,13 @@ eval::DetectionReport Detect(const Scenario& scenario, CameraSide& camera) {
     e.coverage /= std::max(1, report.frames);
   }
   report.leaf_patches_per_frame = report.frames ? patches / report.frames : 0.0;
-  report.fruit["leaf_points"] = eval::ScoreFruitDetections(by_leaf_points, truth);
-  report.fruit["shape"] = eval::ScoreFruitDetections(by_shape, truth);
-  report.fruit["colour"] = eval::ScoreFruitDetections(by_colour, truth);
   const int width = recording.intrinsics.width, height = recording.intrinsics.height;
-  report.fruit["chance_leaf_points"] =
-      eval::ScoreFruitDetections(eval::ChanceDetections(by_leaf_points, width, height, scenario.seed + 2), truth);
-  report.fruit["chance_shape"] = eval::ScoreFruitDetections(eval::ChanceDetections(by_shape, width, height, scenario.seed), truth);
-  report.fruit["chance_colour"] =
-      eval::ScoreFruitDetections(eval::ChanceDetections(by_colour, width, height, scenario.seed + 1), truth);
+  for (const auto& [detector, frames] : {std::pair<std::string, const std::vector<eval::FrameFruit>*>{"leaf_points", &by_leaf_points},
+                                         {"shape", &by_shape}, {"colour", &by_colour}}) {
+    report.fruit[detector] = eval::ScoreFruitDetections(*frames, truth);
+    report.fruit["chance_" + detector] =
+        eval::ScoreFruitDetections(eval::ChanceDetections(*frames, width, height, scenario.seed, detector), truth);
+  }
   return report;
 }
 

@@ -116,10 +116,12 @@ std::map<std::string, FruitDetectionScore> ScoreFruitDetections(const std::vecto
   return scores;
 }
 
-std::vector<FrameFruit> ChanceDetections(const std::vector<FrameFruit>& frames, int width, int height, std::uint64_t seed) {
+std::vector<FrameFruit> ChanceDetections(const std::vector<FrameFruit>& frames, int width, int height, std::uint64_t seed,
+                                         std::string_view detector) {
   std::vector<FrameFruit> out;
+  const std::uint64_t key = core::Rng::StreamKey(seed, "eval.detection.chance." + std::string(detector));
   for (const FrameFruit& f : frames) {
-    core::Rng rng = core::Rng::Stream(seed, "eval.detection.chance", out.size());
+    core::Rng rng = core::Rng::Stream(key, out.size());
     FrameFruit c{f.frame, f.lighting, {}};
     for (size_t j = 0; j < f.detections.size(); ++j) {
       const double u = rng.Uniform(-0.5, width - 0.5);

@@ -13,6 +13,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace grove::eval {
@@ -45,9 +46,11 @@ struct FruitDetectionScore {
 std::map<std::string, FruitDetectionScore> ScoreFruitDetections(const std::vector<FrameFruit>& frames, CameraTruth& truth,
                                                                 double min_visible_fraction = 0.3);
 
-// Chance: as many detections per frame as `frames` has, uniform over the image, from
-// (seed, "eval.detection.chance", the frame's place in the list).
-std::vector<FrameFruit> ChanceDetections(const std::vector<FrameFruit>& frames, int width, int height, std::uint64_t seed);
+// Chance for `detector`: as many detections per frame as `frames` has, uniform over the image,
+// from (seed, "eval.detection.chance.<detector>", the frame's place in the list), so that no
+// detector's chance shares its draws with another's or with another seed's.
+std::vector<FrameFruit> ChanceDetections(const std::vector<FrameFruit>& frames, int width, int height, std::uint64_t seed,
+                                         std::string_view detector);
 
 // Whether a camera looking along `view` (world frame) faces the sun: backlit when the angle
 // between its optical axis and the direction to the sun is under 90°.

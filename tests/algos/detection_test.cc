@@ -246,7 +246,7 @@ TEST(FruitDetectionScoreTest, ChanceHasTheDetectorsCountsAndTheAreaShareAsRecall
   DetectionTruth t;
   eval::CameraTruth truth(t.dir.path());
   std::vector<eval::FrameFruit> frames = {{0, "front_lit", std::vector<Eigen::Vector2d>(40)}, {1, "backlit", {}}};
-  const auto chance = eval::ChanceDetections(frames, 640, 480, 7);
+  const auto chance = eval::ChanceDetections(frames, 640, 480, 7, "shape");
   ASSERT_EQ(chance.size(), 2u);
   EXPECT_EQ(chance[0].detections.size(), 40u);
   EXPECT_TRUE(chance[1].detections.empty());
@@ -254,12 +254,14 @@ TEST(FruitDetectionScoreTest, ChanceHasTheDetectorsCountsAndTheAreaShareAsRecall
   for (const Eigen::Vector2d& d : chance[0].detections) {
     EXPECT_TRUE(d.x() >= -0.5 && d.x() < 639.5 && d.y() >= -0.5 && d.y() < 479.5) << d.transpose();
   }
-  EXPECT_EQ(eval::ChanceDetections(frames, 640, 480, 7)[0].detections, chance[0].detections);
-  EXPECT_NE(eval::ChanceDetections(frames, 640, 480, 8)[0].detections, chance[0].detections);
+  EXPECT_EQ(eval::ChanceDetections(frames, 640, 480, 7, "shape")[0].detections, chance[0].detections);
+  EXPECT_NE(eval::ChanceDetections(frames, 640, 480, 8, "shape")[0].detections, chance[0].detections);
+  // Each detector's chance has its own draws, so two detectors' chance F1s are independent.
+  EXPECT_NE(eval::ChanceDetections(frames, 640, 480, 7, "colour")[0].detections, chance[0].detections);
   // Many frames of 40 uniform points: the chance of landing in a 20-px disk is π·20²/(640·480).
   std::vector<eval::FrameFruit> many;
   for (int k = 0; k < 400; ++k) many.push_back({k % 2, "", std::vector<Eigen::Vector2d>(40)});
-  const auto random = eval::ScoreFruitDetections(eval::ChanceDetections(many, 640, 480, 3), truth).at("all");
+  const auto random = eval::ScoreFruitDetections(eval::ChanceDetections(many, 640, 480, 3, "shape"), truth).at("all");
   const double hit = 1.0 - std::pow(1.0 - M_PI * 400.0 / (640.0 * 480.0), 40.0);
   EXPECT_NEAR(*random.recall, hit, 0.03);
 }
