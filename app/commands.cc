@@ -189,7 +189,7 @@ Options:
   --max-gap S      the longest gap allowed between track fixes (default 2 s)
   --out DIR        the Recording's folder (default results/import/<pcap name>); never overwritten
 
-sick-scans: SICK LMS-200 scans along a row (x mm from the scanner, y mm height, z m along the
+sick-scans: SICK LMS-200 scans along a row (x mm from the scanner, y mm below it, z m along the
 row; 8191 mm along a beam = no return) as a line_2d LADAR: ladar/scans.csv (t_s = the scan's
 number: the log has no clock), odometry/positions.csv (the scanner's logged positions along +x,
 instead of GPS) and import.yaml. --out as above (default results/import/<csv name>).

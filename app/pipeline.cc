@@ -107,17 +107,24 @@ std::vector<Eigen::Vector2d> PlantingMap(const scenes::GroveOptions& g) {
   return trees;
 }
 
-// The local frame's origin and the clock's UTC start: an imported log's (import.yaml), else the
-// scenario's.
-std::pair<core::Geodetic, double> FrameAndClock(const Scenario& scenario, const fs::path& run_dir) {
+// Where a run's local frame sits on the Earth and when its clock starts: an imported log's
+// (import.yaml; a log without an origin is unlocated), else the scenario's.
+struct FrameAndClock {
+  core::Geodetic origin;
+  double utc_start_unix_s = 0.0;
+  bool located = true;
+};
+
+FrameAndClock FrameAndClockOf(const Scenario& scenario, const fs::path& run_dir) {
   const scenes::OriginOptions& o = scenario.grove.origin;
-  std::pair<core::Geodetic, double> out{core::Geodetic{o.lat_deg, o.lon_deg, o.alt_m}, scenario.sensors.gps.utc_start_unix_s};
+  FrameAndClock out{core::Geodetic{o.lat_deg, o.lon_deg, o.alt_m}, scenario.sensors.gps.utc_start_unix_s, true};
   const fs::path file = run_dir / "import.yaml";
   if (!fs::exists(file)) return out;
   try {
     const YAML::Node n = YAML::Load(core::ReadFile(file));
-    if (n["origin"]) out.first = {n["origin"]["lat_deg"].as<double>(), n["origin"]["lon_deg"].as<double>(), n["origin"]["alt_m"].as<double>()};
-    if (n["utc_start_unix_s"]) out.second = n["utc_start_unix_s"].as<double>();
+    out.located = static_cast<bool>(n["origin"]);
+    if (n["origin"]) out.origin = {n["origin"]["lat_deg"].as<double>(), n["origin"]["lon_deg"].as<double>(), n["origin"]["alt_m"].as<double>()};
+    if (n["utc_start_unix_s"]) out.utc_start_unix_s = n["utc_start_unix_s"].as<double>();
   } catch (const YAML::Exception& e) {
     throw core::InputError(core::Problem{file.string(), e.mark.line + 1, e.mark.column + 1, "", "malformed: " + e.msg});
   }
@@ -144,12 +151,12 @@ std::vector<algos::TimedFix> OdometryFixes(const fs::path& file) {
 
 eval::VolumetryScore Volumetry(const Scenario& scenario, const fs::path& run_dir) {
   const algos::VolumetryOptions& options = scenario.pipeline.volumetry;
-  const auto [origin, utc_start] = FrameAndClock(scenario, run_dir);
-  const core::LocalFrame frame(origin);
+  const FrameAndClock where = FrameAndClockOf(scenario, run_dir);
+  const core::LocalFrame frame(where.origin);
   algos::VolumetryInputs in;
   in.beams = core::LoadLadarScans(run_dir / "ladar/scans.csv");
   const fs::path nmea = run_dir / "gps/fixes.nmea";
-  in.fixes = fs::exists(nmea) ? algos::FixesInFrame(core::ParseNmea(core::ReadFile(nmea), nmea.string()), frame, utc_start)
+  in.fixes = fs::exists(nmea) ? algos::FixesInFrame(core::ParseNmea(core::ReadFile(nmea), nmea.string()), frame, where.utc_start_unix_s)
                               : OdometryFixes(run_dir / "odometry/positions.csv");
   if (scenario.platform.type == "vehicle" || scenario.platform.type == "recording") {  // the mounting, as given
     const sim::MountOptions& m = scenario.platform.vehicle.ladar_mount;
@@ -202,12 +209,14 @@ eval::VolumetryScore Volumetry(const Scenario& scenario, const fs::path& run_dir
     volumes.push_back(c.measure.convex_hull_m3);
   }
   fs::create_directories(run_dir / "volumetry");
-  core::WriteFileAtomic(run_dir / "volumetry/canopies.geojson", algos::PointsGeoJson(gis, frame));
-  const algos::IdwRaster raster = algos::MakeIdwRaster(at, volumes, frame, options.raster_cell_m);
-  const auto png = core::EncodePng(raster.image);
-  core::WriteFileAtomic(run_dir / "volumetry/volume_variability.png", std::string(png.begin(), png.end()));
-  core::WriteFileAtomic(run_dir / "volumetry/volume_variability.pgw", raster.world_file);
-  core::WriteFileAtomic(run_dir / "volumetry/volume_variability.png.aux.xml", algos::kWgs84AuxXml);
+  if (where.located) {  // an unlocated log would land at the scenario's default origin: no GIS layer
+    core::WriteFileAtomic(run_dir / "volumetry/canopies.geojson", algos::PointsGeoJson(gis, frame));
+    const algos::IdwRaster raster = algos::MakeIdwRaster(at, volumes, frame, options.raster_cell_m);
+    const auto png = core::EncodePng(raster.image);
+    core::WriteFileAtomic(run_dir / "volumetry/volume_variability.png", std::string(png.begin(), png.end()));
+    core::WriteFileAtomic(run_dir / "volumetry/volume_variability.pgw", raster.world_file);
+    core::WriteFileAtomic(run_dir / "volumetry/volume_variability.png.aux.xml", algos::kWgs84AuxXml);
+  }
 
   std::vector<eval::TimedPosition> fixes;
   for (const algos::TimedFix& f : in.fixes) fixes.push_back({f.t_s, f.enu});
@@ -220,6 +229,8 @@ eval::VolumetryScore Volumetry(const Scenario& scenario, const fs::path& run_dir
   std::vector<Eigen::Vector3d> path_xyz;  // the smoothed path at the fixes: passes from its heading
   for (const algos::TimedFix& f : in.fixes) path_t.push_back(f.t_s), path_xyz.push_back(r.path.Position(f.t_s));
   score.cloud = eval::CheckCloud(xyz, times, r.ground.normal, r.ground.d, checks, eval::SplitPasses(path_t, path_xyz));
+  score.cloud.path_above_ground_m = eval::MedianHeightAbove(path_xyz, r.ground.normal, r.ground.d);
+  score.located = where.located;
   core::WriteFileAtomic(run_dir / "volumetry/canopies.csv", eval::CanopyTableCsv(score));
   return score;
 }
@@ -455,7 +466,8 @@ std::string RunPipeline(const Scenario& scenario, const fs::path& run_dir) {
     sections.volumetry = &*volumetry;
   }
   if (volumetry && !volumetry->has_truth) {
-    std::snprintf(text, sizeof(text), "; volumetry %d canopies (a real log: nothing to score)", volumetry->canopies);
+    std::snprintf(text, sizeof(text), "; volumetry %d canopies (a real log: nothing to score%s)", volumetry->canopies,
+                  volumetry->located ? "" : "; unlocated: no GIS layer");
     summary += text;
   } else if (volumetry) {
     const auto hull = volumetry->volume_error_pct.find("convex_hull");

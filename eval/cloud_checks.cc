@@ -188,6 +188,13 @@ std::vector<Pass> SplitPasses(const std::vector<double>& t, const std::vector<Ei
   return passes;
 }
 
+std::optional<double> MedianHeightAbove(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& normal, double d) {
+  const double up = normal.z() < 0.0 ? -1.0 : 1.0, norm = normal.norm();
+  std::vector<double> heights;
+  for (const Eigen::Vector3d& p : points) heights.push_back(up * (normal.dot(p) - d) / norm);
+  return core::TryQuantile(heights, 0.5);
+}
+
 CloudChecks CheckCloud(const std::vector<Eigen::Vector3d>& points, const std::vector<double>& times,
                        const Eigen::Vector3d& normal, double d, const CloudCheckOptions& options,
                        const std::vector<Pass>& passes) {

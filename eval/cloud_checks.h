@@ -30,6 +30,7 @@ struct CloudChecks {
   int ground_points = 0;            // within ±band of the fitted plane
   double ground_rms_m = 0.0;        // their RMS distance to it
   double ground_tilt_deg = 0.0;     // the plane's normal against the vertical
+  std::optional<double> path_above_ground_m;  // the sensor path's median height over the plane
   std::optional<int> trunks;        // trunks found (none when not looked for)
   std::optional<double> trunk_tilt_deg;  // median of their axes' angle to the vertical (z)
   int compared_points = 0;          // of the first half, with a surface of the second half near
@@ -55,6 +56,10 @@ std::vector<Pass> SplitPasses(const std::vector<double>& t, const std::vector<Ei
 CloudChecks CheckCloud(const std::vector<Eigen::Vector3d>& points, const std::vector<double>& times,
                        const Eigen::Vector3d& ground_normal, double ground_d, const CloudCheckOptions& options = {},
                        const std::vector<Pass>& passes = {});
+
+// The median signed height of `points` over the plane normal · p = d (its normal turned up);
+// none for no points.
+std::optional<double> MedianHeightAbove(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& normal, double d);
 
 // The trunks of `points` (see CloudCheckOptions): each one's tilt from the vertical (deg), in the
 // order of their first grid cell (by x, then y).

@@ -142,6 +142,7 @@ void WriteMetrics(const MetricsSections& sections, const std::filesystem::path& 
   };
   if (sections.volumetry && !sections.volumetry->has_truth) {  // a real log: nothing scored
     nlohmann::ordered_json m;
+    m["located"] = sections.volumetry->located;  // false: no GIS layer (the log has no origin)
     m["canopies"] = sections.volumetry->canopies;
     measured(*sections.volumetry, m);
     root["volumetry"] = m;
@@ -152,6 +153,7 @@ void WriteMetrics(const MetricsSections& sections, const std::filesystem::path& 
     m["ground_points"] = c.ground_points;
     m["ground_rms_m"] = c.ground_rms_m;
     m["ground_tilt_deg"] = c.ground_tilt_deg;
+    if (c.path_above_ground_m) m["path_above_ground_m"] = *c.path_above_ground_m;
     if (c.trunks) m["trunks"] = *c.trunks;
     if (c.trunk_tilt_deg) m["trunk_tilt_deg"] = *c.trunk_tilt_deg;
     m["compared_points"] = c.compared_points;

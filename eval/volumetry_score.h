@@ -30,6 +30,7 @@ struct CanopyRow {  // one measured canopy against its tree (tree = -1: none or 
 
 struct VolumetryScore {
   bool has_truth = true;  // false for a real log (no truth/): only the measured canopies
+  bool located = true;    // false for a log that says nothing of where it is (no GIS layers)
   int trees = 0, canopies = 0;
   int trees_found = 0;    // held by at least one canopy
   int trees_merged = 0;   // sharing a canopy with another tree

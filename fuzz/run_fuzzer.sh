@@ -40,8 +40,8 @@ case "$name" in
   tum) add "$repo"/tests/data/**/*.tum ;;
   recording) add_prefixed 0 "$repo"/tests/data/**/scans.csv; add_prefixed 1 "$repo"/tests/data/**/intrinsics.yaml ;;
 esac
-# The real logs next to the checkout, when there (their first 8 kB; not part of the repository).
-real=$repo/../shared/realdata
+# The shipped real logs (their first 8 kB).
+real=$repo/data/real
 case "$name" in
   pcap) add "$real"/*/*.pcap ;;
   gnss_track) add "$real"/*/GNSS_Track*.txt ;;

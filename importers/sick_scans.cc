@@ -47,7 +47,7 @@ std::vector<SickScan> ParseSickScans(const std::string& text, const std::string&
     while (*p == ' ' || *p == '\t') ++p;
     if (*p == ',') ++p;
     if (*p != '\0') throw core::InputError(core::Problem{file, lines.number(), static_cast<int>(p - s.c_str()) + 1, "", "more than three columns"});
-    if (v[0] < 0) {  // the scanner sweeps one side, from straight down to straight up
+    if (v[0] < 0) {  // the scanner sweeps one side, from straight up to straight down
       throw core::InputError(core::Problem{file, lines.number(), 1, "", "x, the horizontal distance from the scanner, is negative"});
     }
     if (v[0] == 0) v[0] = 0;  // -0 too: straight down or up, not behind
@@ -62,7 +62,8 @@ std::vector<SickScan> ParseSickScans(const std::string& text, const std::string&
     }
     SickScan& scan = scans.back();
     const bool none = std::hypot(v[0], v[1]) >= kNoReturnMm;
-    scan.angle_rad.push_back(std::atan2(v[1], v[0]));
+    const double up = v[1] == 0 ? 0.0 : -v[1];  // y grows toward the ground; level is +0, not −0
+    scan.angle_rad.push_back(std::atan2(up, v[0]));
     scan.range_m.push_back(none ? kSickNoReturn_m : std::hypot(v[0], v[1]) * 1e-3);
   }
   if (scans.empty()) throw core::InputError(core::Problem{file, 0, 0, "", "no scans"});
@@ -98,7 +99,8 @@ SickImportSummary ImportSickScans(const std::filesystem::path& csv, const std::f
                                  "sensor: {model: LMS-200, pattern: line_2d, no_return_m: %.3f}\n"
                                  "counts: {scans: %d, beams_per_scan: %d, returns: %ld, beyond_row: %ld}\n"
                                  "row_length_m: %.6f\n"
-                                 "clock: a scan a second (the log has none); positions from the log, along +x\n",
+                                 "clock: a scan a second (the log has none); positions from the log, along +x\n"
+                                 "located: false  # no origin: the log does not say where the row is, so no GIS layer\n",
                                  kSickNoReturn_m, s.scans, s.beams_per_scan, s.returns, s.beyond_row, s.row_length_m);
   if (row_spacing_m > 0) {
     std::snprintf(yaml + used, sizeof(yaml) - static_cast<size_t>(used),

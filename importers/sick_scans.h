@@ -1,8 +1,9 @@
 // SICK LMS-200 scans along a row as text (the PROTOLIDAR package's LIDAR_data): one beam a line,
-// comma-separated — x, the horizontal distance from the scanner (mm), y, the height (mm), and z,
-// the scanner's position along the row (m). A scan is the beams at one z, in order from straight
-// down to straight up; an out-of-range beam reads 8191 mm along its direction (±8191 straight down
-// or up, each coordinate rounded to the mm otherwise).
+// comma-separated — x, the horizontal distance from the scanner (mm), y, the vertical offset from
+// the scanner (mm), growing toward the ground (the log's ground is a level plane at y ≈ +880 mm;
+// data/real/README.md), and z, the scanner's position along the row (m). A scan is the beams at
+// one z, in the log from straight up to straight down; an out-of-range beam reads 8191 mm along
+// its direction (y = ∓8191 straight up or down, each coordinate rounded to the mm otherwise).
 #pragma once
 
 #include <filesystem>
@@ -13,7 +14,7 @@ namespace grove::importers {
 
 struct SickScan {
   double along_row_m = 0.0;
-  std::vector<double> angle_rad;  // from the horizontal towards up, −π/2 … π/2
+  std::vector<double> angle_rad;  // elevation: from the horizontal towards up, −π/2 … π/2 (atan2(−y, x))
   std::vector<double> range_m;    // 8.191 where nothing returned
   int first_line = 0;
 };

@@ -1,5 +1,5 @@
 # A real log: the LFuji-air MTLS test data (a Velodyne VLP-16 and a Leica RTK track through a Fuji
-# apple orchard; ../shared/realdata/mtls-apple-orchard, MIT licence; Gené-Mola et al., Data in
+# apple orchard; data/real/mtls-apple-orchard, MIT licence; Gené-Mola et al., Data in
 # Brief 29 (2020) 105248). `grove run` imports it into the run folder in place of a simulation and
 # runs the volumetry on it unchanged; with no truth, the canopies are reported as measured.
 # The VLP-16 rides on its side: its spin axis along the travel, its y axis up (its returns put the
@@ -13,8 +13,8 @@ platform:
     ladar_mount: {z_m: 1.2, roll_deg: 90, yaw_deg: 90}
 recording:
   format: velodyne_pcap
-  pcap: ../../shared/realdata/mtls-apple-orchard/velodyne_data_20frames_sample.pcap
-  gnss: ../../shared/realdata/mtls-apple-orchard/GNSS_Track_data_sample.txt
+  pcap: ../data/real/mtls-apple-orchard/velodyne_data_20frames_sample.pcap
+  gnss: ../data/real/mtls-apple-orchard/GNSS_Track_data_sample.txt
   offset_y_m: 0.30        # the authors' antenna-to-LiDAR offset (0, 0.30, 0.06), read as left and up
   offset_z_m: 0.06
   utm_zone: 31

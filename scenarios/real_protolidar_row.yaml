@@ -1,5 +1,5 @@
 # A real log: SICK LMS-200 scans along a vineyard row (the PROTOLIDAR package's LIDAR_data;
-# ../shared/realdata/protolidar-vineyard-2d, GPL; Llorens, Gil, Llop, Escolà, Sensors 11 (2011)
+# data/real/protolidar-vineyard-2d, GPL; Llorens, Gil, Llop, Escolà, Sensors 11 (2011)
 # 2177–2194). The scans are a line_2d LADAR looking at the row on its left, its positions along the
 # row logged instead of GPS; `grove run` imports them and runs the volumetry unchanged.
 #   grove run scenarios/real_protolidar_row.yaml
@@ -8,7 +8,7 @@ platform:
   type: recording
 recording:
   format: sick_scans
-  csv: ../../shared/realdata/protolidar-vineyard-2d/scans.csv
+  csv: ../data/real/protolidar-vineyard-2d/scans.csv
   # row_spacing_m: M would put the scanner at the alley's centre (the row's line at y = 0) and drop
   # the returns past the far alley's centre; the log does not give its rows' spacing.
 sensors:

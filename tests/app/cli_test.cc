@@ -190,18 +190,17 @@ TEST(CliTest, ValidScenarioValidatesSilently) {
   EXPECT_EQ(r.err, "");
 }
 
-// Every scenario the repository ships, sweeps included, validates (the real-log ones read their
-// logs from ../shared, which a clone may lack: issue 23 ships them).
+// Every scenario the repository ships validates, sweeps and real logs (data/real) included.
 TEST(CliTest, EveryShippedScenarioValidates) {
   int checked = 0;
   for (const auto& entry : fs::directory_iterator(GROVE_SOURCE_DIR "/scenarios")) {
     const std::string name = entry.path().filename().string();
-    if (entry.path().extension() != ".yaml" || name.rfind("real_", 0) == 0) continue;
+    if (entry.path().extension() != ".yaml") continue;
     const auto r = RunGrove("validate '" + entry.path().string() + "'", fs::current_path());
     EXPECT_EQ(r.exit_code, 0) << name << ": " << r.err;
     ++checked;
   }
-  EXPECT_GE(checked, 12);
+  EXPECT_GE(checked, 16);
 }
 
 TEST(CliTest, RunRefusesAnExistingFolderAndLeavesItAlone) {

@@ -98,11 +98,10 @@ TEST(PcapTest, UdpDatagramsComeOutWithTheirPortsAndOtherRecordsAreCounted) {
   EXPECT_THROW(ParsePcap("short", "s.pcap"), core::InputError);
 }
 
-std::filesystem::path SharedRealData() { return std::filesystem::path(GROVE_SOURCE_DIR) / "../shared/realdata"; }
+std::filesystem::path RealData() { return std::filesystem::path(GROVE_SOURCE_DIR) / "data/real"; }  // shipped
 
-TEST(PcapTest, TheSharedOrchardCaptureHolds1516DataAnd291PositionPackets) {
-  const auto file = SharedRealData() / "mtls-apple-orchard/velodyne_data_20frames_sample.pcap";
-  if (!std::filesystem::exists(file)) GTEST_SKIP() << "no " << file << " in this checkout";
+TEST(PcapTest, TheShippedOrchardCaptureHolds1516DataAnd291PositionPackets) {
+  const auto file = RealData() / "mtls-apple-orchard/velodyne_data_20frames_sample.pcap";
   const PcapContents c = ReadPcap(file);
   int data = 0, position = 0, firings_with_return = 0;
   for (size_t i = 0; i < c.datagrams.size(); ++i) {
@@ -143,8 +142,9 @@ TEST(GnssTrackTest, ATrackIsReadAndItsGapsAndBadLinesAreNamed) {
 }
 
 TEST(SickScansTest, ScansGroupByPositionAndTheNoReturnReadingIsKept) {
-  // Two scans of three beams: down (out of range), level at 2 m, up at (0.3, 0.4) m.
-  const std::string text = "0,-8191,0.5\n2000,0,0.5\n300,400,0.5\n214,-8188,0.75\n1500,0,0.75\n0,8191,0.75\n";
+  // Two scans of three beams, y growing toward the ground as in the log: down (out of range),
+  // level at 2 m, up at (0.3, 0.4) m.
+  const std::string text = "0,8191,0.5\n2000,0,0.5\n300,-400,0.5\n214,8188,0.75\n1500,0,0.75\n0,-8191,0.75\n";
   const std::vector<SickScan> scans = ParseSickScans(text, "s.csv");
   ASSERT_EQ(scans.size(), 2u);
   EXPECT_EQ(scans[0].along_row_m, 0.5);
@@ -170,19 +170,26 @@ TEST(SickScansTest, ScansGroupByPositionAndTheNoReturnReadingIsKept) {
   EXPECT_EQ(error("1,2,0.5\n1,2,0.5\n1,2,0.75\n1,2,1.0\n1,2,1.0\n"), "s.csv:3: this scan has 1 beams, the first 2");
   EXPECT_EQ(error("1,2,0.5\n1,2,0.5\n1,2,0.75\n"), "s.csv:3: this scan has 1 beams, the first 2");
   EXPECT_EQ(error(""), "s.csv: no scans");
-  const auto shared = SharedRealData() / "protolidar-vineyard-2d/scans.csv";
-  if (std::filesystem::exists(shared)) {
-    const auto real = ParseSickScans(core::ReadFile(shared), shared.string());
-    EXPECT_EQ(real.size(), 28u);
-    EXPECT_EQ(real.front().range_m.size(), 361u);
+  const auto file = RealData() / "protolidar-vineyard-2d/scans.csv";
+  const auto real = ParseSickScans(core::ReadFile(file), file.string());
+  EXPECT_EQ(real.size(), 28u);
+  ASSERT_EQ(real.front().range_m.size(), 361u);
+  // The log's right way up: its last beam points straight down and returns from the ground 0.88 m
+  // below in 20 of the 28 scans; its first points straight up and never returns.
+  int ground = 0;
+  for (const SickScan& scan : real) {
+    EXPECT_NEAR(scan.angle_rad.back(), -M_PI / 2, 0.01);
+    EXPECT_EQ(scan.range_m.front(), kSickNoReturn_m);
+    ground += std::abs(scan.range_m.back() - 0.88) < 0.05;
   }
+  EXPECT_EQ(ground, 20);
 }
 
 TEST(SickScansTest, ARowSpacingPutsTheScannerAtTheAlleysCentreAndDropsTheNextRow) {
   // One scan: the canopy level at 1 m, a return 3 m out (past the far alley's centre at 2.2 m),
   // one 2.4 m along a beam 30° down (2.08 m across: kept), and no return straight down.
   testing::ScratchDir dir;
-  std::ofstream(dir.path() / "row.csv") << "1000,0,0.5\n3000,0,0.5\n2078,-1200,0.5\n0,-8191,0.5\n";
+  std::ofstream(dir.path() / "row.csv") << "1000,0,0.5\n3000,0,0.5\n2078,1200,0.5\n0,8191,0.5\n";
   const SickImportSummary s = ImportSickScans(dir.path() / "row.csv", dir.path() / "rec", 2.2);
   EXPECT_EQ(s.returns, 2);
   EXPECT_EQ(s.beyond_row, 1);

@@ -1,9 +1,10 @@
 // `grove import velodyne-pcap` end to end: a hand-built capture and survey track become a
 // Recording whose returns, clock and GPS fixes (moved from the antenna to the LiDAR) are where
-// the bytes put them; bad inputs exit 2 with their file named and nothing written; and the shared
-// orchard log imports whole where the checkout has it.
+// the bytes put them; bad inputs exit 2 with their file named and nothing written; and the shipped
+// real logs (data/real) import whole, the vineyard the right way up.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -149,7 +150,8 @@ TEST(ImportTest, SickScansBecomeALine2dRecordingWithTheirPositions) {
 }
 
 // A hedge 1.5 m to the scanner's left, from 0.3 m to 1.5 m above the ground, the scanner 1 m up,
-// scanned every 0.2 m along 3.8 m of row: each beam meets the hedge, the ground or nothing.
+// scanned every 0.2 m along 3.8 m of row: each beam meets the hedge, the ground or nothing. As in
+// the LMS-200 log, y grows toward the ground.
 std::string HedgeScans() {
   std::string text;
   char line[96];
@@ -163,7 +165,7 @@ std::string HedgeScans() {
       } else if (a < 0) {
         r = 1.0 / std::sin(-a);
       }
-      std::snprintf(line, sizeof(line), "%.0f,%.0f,%.6f\n", 1000 * r * std::cos(a), 1000 * r * std::sin(a), 0.2 * k);
+      std::snprintf(line, sizeof(line), "%.0f,%.0f,%.6f\n", 1000 * r * std::cos(a), -1000 * r * std::sin(a), 0.2 * k);
       text += line;
     }
   }
@@ -185,26 +187,32 @@ TEST(ImportTest, ARecordingScenarioRunsTheVolumetryOnTheImportedLogUnchanged) {
   EXPECT_EQ(m.at("volumetry.canopies"), 1);
   EXPECT_NEAR(m.at("volumetry.height_m.max"), 1.5, 0.05);  // the hedge's top above the fitted ground
   EXPECT_EQ(m.count("volumetry.volume_error_pct.convex_hull"), 0u);  // nothing to score
-  EXPECT_NE(r.err.find("volumetry 1 canopies (a real log: nothing to score)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("volumetry 1 canopies (a real log: nothing to score; unlocated: no GIS layer)"), std::string::npos) << r.err;
 }
 
-TEST(ImportTest, TheShippedRealScenariosValidateAndTheVineyardRowRuns) {
-  const fs::path data = fs::path(GROVE_SOURCE_DIR) / "../shared/realdata";
-  if (!fs::exists(data / "protolidar-vineyard-2d/scans.csv")) GTEST_SKIP() << "no " << data << " in this checkout";
+TEST(ImportTest, TheShippedRealScenariosValidateAndTheVineyardRowRunsTheRightWayUp) {
   testing::ScratchDir dir;
   const std::string scenarios = std::string(GROVE_SOURCE_DIR) + "/scenarios/";
   EXPECT_EQ(testing::RunGrove("validate " + scenarios + "real_mtls_orchard.yaml", dir.path()).exit_code, 0);
   const auto r = testing::RunGrove("run " + scenarios + "real_protolidar_row.yaml --out row", dir.path());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto m = testing::ReadMetrics(dir.path() / "row/metrics.json");
-  EXPECT_EQ(m.at("volumetry.canopies"), 1);                  // one vine hedge
-  EXPECT_NEAR(m.at("volumetry.height_m.max"), 1.25, 0.05);   // as measured on the shared log
-  EXPECT_GT(m.at("real.ground_points"), 1000);
+  EXPECT_EQ(m.at("volumetry.canopies"), 1);  // one vine hedge
+  // The ground is the level plane 0.88 m below the scanner (read upside down it was tilted 8.6°
+  // and the vine 1.25 m tall); the vine stands 1.96 m over it, 0.42 m wide, as measured here.
+  EXPECT_GT(m.at("real.ground_points"), 3000);
+  EXPECT_LT(m.at("real.ground_tilt_deg"), 1.0);
+  EXPECT_NEAR(m.at("real.path_above_ground_m"), 0.88, 0.05);
+  EXPECT_NEAR(m.at("volumetry.height_m.max"), 1.96, 0.05);
+  // The log has no origin: said, and no GIS layer placed at the default origin.
+  const auto flat = eval::FlattenMetrics(core::ReadFile(dir.path() / "row/metrics.json"), "metrics.json");
+  EXPECT_NE(std::find(flat.begin(), flat.end(), std::pair<std::string, std::string>{"volumetry.located", "false"}), flat.end());
+  EXPECT_FALSE(fs::exists(dir.path() / "row/volumetry/canopies.geojson"));
+  EXPECT_NE(r.err.find("unlocated: no GIS layer"), std::string::npos) << r.err;
 }
 
-TEST(ImportTest, TheSharedOrchardLogImportsWhole) {
-  const fs::path data = fs::path(GROVE_SOURCE_DIR) / "../shared/realdata/mtls-apple-orchard";
-  if (!fs::exists(data / "velodyne_data_20frames_sample.pcap")) GTEST_SKIP() << "no " << data << " in this checkout";
+TEST(ImportTest, TheShippedOrchardLogImportsWhole) {
+  const fs::path data = fs::path(GROVE_SOURCE_DIR) / "data/real/mtls-apple-orchard";
   testing::ScratchDir dir;
   const auto r = testing::RunGrove("import velodyne-pcap " + (data / "velodyne_data_20frames_sample.pcap").string() + " --gnss " +
                                        (data / "GNSS_Track_data_sample.txt").string() + " --offset 0,0.30,0.06 --out rec",
