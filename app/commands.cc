@@ -187,6 +187,8 @@ Options:
                    z up); default 0,0,0
   --utm-zone ZONE  the track's UTM zone and hemisphere, e.g. 31N (default) or 19S
   --max-gap S      the longest gap allowed between track fixes (default 2 s)
+  --max-speed V    track fixes implying a faster move (m/s, 3D) are dropped, counted in
+                   import.yaml; dropping more than 5 % refuses the track (default 10 m/s)
   --out DIR        the Recording's folder (default results/import/<pcap name>); never overwritten
 
 sick-scans: SICK LMS-200 scans along a row (x mm from the scanner, y mm below it, z m along the
@@ -276,6 +278,18 @@ RunArgs ParseRunArgs(const std::string& command, const std::vector<std::string>&
   return r;
 }
 
+// "; N dropped (…)": the track fixes the gate dropped, the first lines named, or nothing.
+std::string DroppedFixes(const importers::VelodyneImportSummary& s, const importers::TrackGate& gate) {
+  if (s.dropped_lines.empty()) return "";
+  std::string lines;
+  for (size_t i = 0; i < s.dropped_lines.size() && i < 3; ++i) lines += (i ? ", " : "") + std::to_string(s.dropped_lines[i]);
+  if (s.dropped_lines.size() > 3) lines += ", …";
+  char text[160];
+  std::snprintf(text, sizeof(text), " (%zu dropped: over %.1f m/s, track line%s %s)", s.dropped_lines.size(), gate.max_speed_m_s,
+                s.dropped_lines.size() > 1 ? "s" : "", lines.c_str());
+  return text;
+}
+
 // `grove run` of a real log (platform.type recording): the log imported into the run folder in
 // place of a simulation (no grove, no truth/), then the pipeline on it.
 int RunRecording(const Scenario& scenario, const std::string& resolved, core::RunFolder& run,
@@ -287,10 +301,10 @@ int RunRecording(const Scenario& scenario, const std::string& resolved, core::Ru
     importers::VelodyneImportOptions o;
     o.pcap = r.pcap, o.track = r.gnss;
     o.antenna_to_lidar_m = Eigen::Vector3d(r.offset_x_m, r.offset_y_m, r.offset_z_m);
-    o.utm_zone = r.utm_zone, o.north = r.utm_north, o.max_gap_s = r.max_gap_s;
+    o.utm_zone = r.utm_zone, o.north = r.utm_north, o.max_gap_s = r.max_gap_s, o.gate.max_speed_m_s = r.max_speed_m_s;
     const importers::VelodyneImportSummary s = importers::ImportVelodynePcap(o, run.dir());
-    std::snprintf(text, sizeof(text), "VLP-16 log: %ld returns in %d rotations over %.2f s, %d fixes", s.returns, s.scans,
-                  s.duration_s, s.fixes);
+    std::snprintf(text, sizeof(text), "VLP-16 log: %ld returns in %d rotations over %.2f s, %d fixes%s", s.returns, s.scans,
+                  s.duration_s, s.fixes, DroppedFixes(s, o.gate).c_str());
   } else {
     const importers::SickImportSummary s = importers::ImportSickScans(r.csv, run.dir(), r.row_spacing_m);
     std::snprintf(text, sizeof(text), "LMS-200 log: %d scans of %d beams (%ld returns) over %.2f m", s.scans, s.beams_per_scan,
@@ -458,6 +472,8 @@ int Import(const std::vector<std::string>& args) {
       o.north = hemisphere == 'N';
     } else if (args[i] == "--max-gap") {
       o.max_gap_s = PositiveOption("--max-gap", value("seconds"), "seconds", 3600.0);
+    } else if (args[i] == "--max-speed") {
+      o.gate.max_speed_m_s = PositiveOption("--max-speed", value("metres per second"), "m/s", 1000.0);
     } else if (!args[i].empty() && args[i][0] == '-') {
       throw UsageError("unknown option '" + args[i] + "' for import velodyne-pcap");
     } else if (!pcap) {
@@ -476,9 +492,9 @@ int Import(const std::vector<std::string>& args) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::fprintf(stderr,
                "grove import: %s: %d data packets (%d position packets skipped), %ld returns of %ld firings in %d "
-               "rotations over %.2f s (%ld outside the track); %d fixes; %.2f s\n",
+               "rotations over %.2f s (%ld outside the track); %d fixes%s; %.2f s\n",
                o.pcap.filename().c_str(), s.data_packets, s.position_packets, s.returns, s.firings, s.scans, s.duration_s,
-               s.outside_track, s.fixes, seconds);
+               s.outside_track, s.fixes, DroppedFixes(s, o.gate).c_str(), seconds);
   std::cout << run.final_path().string() << std::endl;
   return 0;
 }

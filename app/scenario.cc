@@ -31,6 +31,7 @@ void RecordingSourceOptions::Visit(core::FieldVisitor& v) {
   v.Integer("utm_zone", utm_zone, 1, 60);
   v.Boolean("utm_north", utm_north);
   v.Real("max_gap_s", max_gap_s, 0.001, 3600.0);
+  v.Real("max_speed_m_s", max_speed_m_s, 0.1, 1000.0);
   v.Real("row_spacing_m", row_spacing_m, 0.0, 50.0);
 }
 

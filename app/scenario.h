@@ -41,6 +41,7 @@ struct RecordingSourceOptions {
   int utm_zone = 31;
   bool utm_north = true;
   double max_gap_s = 2.0;
+  double max_speed_m_s = 10.0;  // track fixes implying a faster move are dropped (at most 5 %)
   double row_spacing_m = 0.0;  // sick_scans: the alley's width, the scanner at its centre (0: not known)
   void Visit(core::FieldVisitor& v);
 };

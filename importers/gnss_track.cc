@@ -1,5 +1,6 @@
 #include "importers/gnss_track.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -69,6 +70,56 @@ std::vector<TrackRow> ParseGnssTrack(const std::string& text, const std::string&
   }
   if (rows.empty()) throw core::InputError(core::Problem{file, 0, 0, "", "the track holds no fixes"});
   return rows;
+}
+
+GatedTrack GateTrack(const std::vector<TrackRow>& rows, const TrackGate& gate, const std::string& file) {
+  const auto possible = [&](const TrackRow& a, const TrackRow& b) {
+    const double dt = std::abs(b.utc_time_of_day_s - a.utc_time_of_day_s);
+    const double d = std::sqrt(std::pow(b.easting_m - a.easting_m, 2) + std::pow(b.northing_m - a.northing_m, 2) +
+                               std::pow(b.altitude_m - a.altitude_m, 2));
+    return d <= gate.max_speed_m_s * dt;
+  };
+  // The pieces: [starts[p], starts[p + 1]).
+  std::vector<size_t> starts = {0};
+  for (size_t i = 1; i < rows.size(); ++i) {
+    if (!possible(rows[i - 1], rows[i])) starts.push_back(i);
+  }
+  starts.push_back(rows.size());
+  size_t trusted = 0;
+  for (size_t p = 1; p + 1 < starts.size(); ++p) {
+    if (starts[p + 1] - starts[p] > starts[trusted + 1] - starts[trusted]) trusted = p;
+  }
+  std::vector<bool> keep(rows.size(), false);
+  for (size_t i = starts[trusted]; i < starts[trusted + 1]; ++i) keep[i] = true;
+  size_t last = starts[trusted + 1] - 1;  // forward: the latest kept fix
+  for (size_t p = trusted + 1; p + 1 < starts.size(); ++p) {
+    if (!possible(rows[last], rows[starts[p]])) continue;
+    for (size_t i = starts[p]; i < starts[p + 1]; ++i) keep[i] = true;
+    last = starts[p + 1] - 1;
+  }
+  size_t first = starts[trusted];  // backward: the earliest kept fix
+  for (size_t p = trusted; p-- > 0;) {
+    if (!possible(rows[starts[p + 1] - 1], rows[first])) continue;
+    for (size_t i = starts[p]; i < starts[p + 1]; ++i) keep[i] = true;
+    first = starts[p];
+  }
+  GatedTrack out;
+  for (size_t i = 0; i < rows.size(); ++i) {
+    if (keep[i]) {
+      out.rows.push_back(rows[i]);
+    } else {
+      out.dropped_lines.push_back(rows[i].line);
+    }
+  }
+  const double share = static_cast<double>(out.dropped_lines.size()) / static_cast<double>(std::max<size_t>(1, rows.size()));
+  if (share > gate.max_dropped_share) {
+    char text[200];
+    std::snprintf(text, sizeof(text), "%zu of %zu fixes imply more than %.1f m/s (%.1f %%, at most %.1f %% may be dropped): "
+                  "the track is not to be trusted", out.dropped_lines.size(), rows.size(), gate.max_speed_m_s, 100.0 * share,
+                  100.0 * gate.max_dropped_share);
+    throw core::InputError(core::Problem{file, out.dropped_lines.front(), 0, "", text});
+  }
+  return out;
 }
 
 std::vector<TrackRow> ReadGnssTrack(const std::filesystem::path& file, double max_gap_s) {

@@ -21,6 +21,25 @@ struct TrackRow {
 std::vector<TrackRow> ParseGnssTrack(const std::string& text, const std::string& file, double max_gap_s);
 std::vector<TrackRow> ReadGnssTrack(const std::filesystem::path& file, double max_gap_s);
 
+// Fixes that imply an impossible speed. The track is cut wherever two consecutive fixes lie
+// further apart than max_speed_m_s allows (3D: a jump in altitude counts); the piece with the most
+// fixes is trusted, and the others are kept, walking out from it in time, wherever the step from
+// the nearest kept fix to their first fix is possible, and dropped otherwise. So a lone wild fix,
+// a burst of them or a wild start is dropped, and the track goes on where it comes back.
+struct TrackGate {
+  double max_speed_m_s = 10.0;
+  double max_dropped_share = 0.05;  // dropping more refuses the track: it is not to be trusted
+};
+
+struct GatedTrack {
+  std::vector<TrackRow> rows;      // the kept fixes, in order
+  std::vector<int> dropped_lines;  // the file's lines of the dropped ones
+};
+
+// Throws InputError naming the file and the first dropped line when the dropped share exceeds
+// gate.max_dropped_share.
+GatedTrack GateTrack(const std::vector<TrackRow>& rows, const TrackGate& gate, const std::string& file);
+
 // hhmmss.ss → seconds of the day; negative when the text is no such time.
 double TimeOfDaySeconds(double hhmmss);
 

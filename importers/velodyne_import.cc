@@ -46,7 +46,9 @@ VelodyneImportSummary ImportVelodynePcap(const VelodyneImportOptions& o, const s
   if (data.empty()) throw core::InputError(core::Problem{o.pcap.string(), 0, 0, "", "no VLP-16 data packets (UDP port 2368, 1206 bytes)"});
 
   // The track on the capture's UTC date; across midnight the day moves on.
-  const std::vector<TrackRow> rows = ReadGnssTrack(o.track, o.max_gap_s);
+  GatedTrack gated = GateTrack(ReadGnssTrack(o.track, o.max_gap_s), o.gate, o.track.string());
+  const std::vector<TrackRow>& rows = gated.rows;
+  s.dropped_lines = std::move(gated.dropped_lines);
   const double midnight = std::floor(data.front()->capture_unix_s / kDay_s) * kDay_s;
   const core::Geodetic antenna0 = core::FromUtm({o.utm_zone, o.north, rows[0].easting_m, rows[0].northing_m}, rows[0].altitude_m);
   const core::LocalFrame antenna_frame(antenna0);
@@ -143,16 +145,20 @@ VelodyneImportSummary ImportVelodynePcap(const VelodyneImportOptions& o, const s
                 "utc_start_unix_s: %.3f   # the Recording's t = 0\n"
                 "counts: {data_packets: %d, position_packets: %d, other_records: %d, firings: %ld, returns: %ld,\n"
                 "         outside_track: %ld, scans: %d, fixes: %d}\n"
-                "lidar_span_s: [%.6f, %.6f]\n",
+                "lidar_span_s: [%.6f, %.6f]\n"
+                "gate: {max_speed_m_s: %.3f, dropped_fixes: %zu}   # fixes implying a faster move, dropped\n",
                 o.utm_zone, o.north ? "north" : "south",
                 o.antenna_to_lidar_m.x(), o.antenna_to_lidar_m.y(), o.antenna_to_lidar_m.z(), s.origin.lat_deg, s.origin.lon_deg,
                 s.origin.alt_m, s.utc_start_unix_s, s.data_packets, s.position_packets, s.other_records, s.firings, s.returns,
-                s.outside_track, s.scans, s.fixes, first_t, last_t);
+                s.outside_track, s.scans, s.fixes, first_t, last_t, o.gate.max_speed_m_s, s.dropped_lines.size());
+  std::string dropped;  // the lines, for finding them in the track
+  for (int line_number : s.dropped_lines) dropped += (dropped.empty() ? "" : ", ") + std::to_string(line_number);
+  if (!dropped.empty()) dropped = "dropped_track_lines: [" + dropped + "]\n";
   core::WriteFileAtomic(dir / "ladar/scans.csv", scans);
   core::WriteFileAtomic(dir / "gps/fixes.nmea", nmea);
   core::WriteFileAtomic(dir / "import.yaml", "# What `grove import velodyne-pcap` read and assumed.\nsource: {pcap: " +
                                                 core::YamlQuoted(o.pcap.string()) + ", track: " +
-                                                core::YamlQuoted(o.track.string()) + "}\n" + yaml);
+                                                core::YamlQuoted(o.track.string()) + "}\n" + yaml + dropped);
   return s;
 }
 

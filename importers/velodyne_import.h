@@ -7,8 +7,10 @@
 #include <Eigen/Core>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "core/geodesy.h"
+#include "importers/gnss_track.h"
 
 namespace grove::importers {
 
@@ -19,6 +21,7 @@ struct VelodyneImportOptions {
   int utm_zone = 31;
   bool north = true;
   double max_gap_s = 2.0;  // a longer gap between track fixes is an error
+  TrackGate gate;          // fixes implying an impossible speed are dropped (see GateTrack)
 };
 
 struct VelodyneImportSummary {
@@ -26,7 +29,8 @@ struct VelodyneImportSummary {
   long firings = 0, returns = 0;     // returns: firings with a distance, written
   long outside_track = 0;            // returns before the track's first fix or after its last
   int scans = 0;                     // rotations (a scan ends where the azimuth wraps)
-  int fixes = 0;
+  int fixes = 0;                     // kept
+  std::vector<int> dropped_lines;    // the track's lines dropped by the gate
   double utc_start_unix_s = 0.0;     // the Recording's clock: t = unix − this (the first fix)
   double duration_s = 0.0;           // of the LiDAR data on that clock
   core::Geodetic origin;             // the first fix (moved to the LiDAR)

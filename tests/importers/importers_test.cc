@@ -2,6 +2,7 @@
 // on the shared real files where the checkout has them, and the UTM conversion's round trip.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -139,6 +140,54 @@ TEST(GnssTrackTest, ATrackIsReadAndItsGapsAndBadLinesAreNamed) {
   EXPECT_EQ(error("80150.95\t1\tx2\t3\t4\t5\n"), "t.txt:1:12: expected a number");
   EXPECT_EQ(error("80170.95\t1\t2\t3\t4\t5\n"), "t.txt:1:1: the first column is not a UTC time hhmmss.ss");
   EXPECT_EQ(error("\n\n"), "t.txt: the track holds no fixes");
+}
+
+// A track east at 1 m/s, a fix every 0.2 s; `wild` fixes (by index) moved `jump` metres north.
+std::vector<TrackRow> Drive(int fixes, const std::vector<int>& wild = {}, double jump = 5000.0, bool up = false) {
+  std::vector<TrackRow> rows;
+  for (int k = 0; k < fixes; ++k) {
+    TrackRow r{k + 1, 28800.0 + 0.2 * k, 288334.55 + 0.2 * k, 4615913.838, 283.9};
+    if (std::find(wild.begin(), wild.end(), k) != wild.end()) (up ? r.altitude_m : r.northing_m) += jump;
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+std::vector<int> Lines(const GatedTrack& g) {
+  std::vector<int> lines;
+  for (const TrackRow& r : g.rows) lines.push_back(r.line);
+  return lines;
+}
+
+TEST(GnssTrackTest, TheGateDropsFixesThatImplyAnImpossibleSpeedAndCountsThem) {
+  const TrackGate gate;  // 10 m/s, at most 5 % dropped
+  EXPECT_TRUE(GateTrack(Drive(100), gate, "t.txt").dropped_lines.empty());
+  // A lone fix 5 km off (the case that made 20 canopies 280), a burst of three, a wild start,
+  // and an altitude jump: each dropped, by its line, and the track goes on.
+  EXPECT_EQ(GateTrack(Drive(100, {40}), gate, "t.txt").dropped_lines, std::vector<int>{41});
+  EXPECT_EQ(GateTrack(Drive(100, {40, 41, 42}), gate, "t.txt").dropped_lines, (std::vector<int>{41, 42, 43}));
+  EXPECT_EQ(GateTrack(Drive(100, {0, 1}), gate, "t.txt").dropped_lines, (std::vector<int>{1, 2}));
+  EXPECT_EQ(GateTrack(Drive(100, {99}), gate, "t.txt").dropped_lines, std::vector<int>{100});
+  EXPECT_EQ(GateTrack(Drive(100, {60}, 50.0, true), gate, "t.txt").dropped_lines, std::vector<int>{61});
+  const GatedTrack kept = GateTrack(Drive(100, {40}), gate, "t.txt");
+  ASSERT_EQ(kept.rows.size(), 99u);
+  EXPECT_EQ(Lines(kept)[40], 42);
+  // 1.9 m in 0.2 s is 9.5 m/s: a fast vehicle, kept; 2.1 m is 10.5 m/s, dropped.
+  EXPECT_TRUE(GateTrack(Drive(100, {50}, 1.9), gate, "t.txt").dropped_lines.empty());
+  EXPECT_EQ(GateTrack(Drive(100, {50}, 2.1), gate, "t.txt").dropped_lines, std::vector<int>{51});
+  // A jump the track never comes back from: the longer piece is kept; if the other is more than
+  // 5 % of the track, the track is refused, naming its first line.
+  std::vector<int> tail;
+  for (int k = 97; k < 100; ++k) tail.push_back(k);
+  EXPECT_EQ(GateTrack(Drive(100, tail), gate, "t.txt").dropped_lines, (std::vector<int>{98, 99, 100}));
+  for (int k = 90; k < 97; ++k) tail.push_back(k);
+  try {
+    GateTrack(Drive(100, tail), gate, "t.txt");
+    ADD_FAILURE() << "accepted";
+  } catch (const core::InputError& e) {
+    EXPECT_STREQ(e.what(), "t.txt:91: 10 of 100 fixes imply more than 10.0 m/s (10.0 %, at most 5.0 % may be dropped): "
+                           "the track is not to be trusted");
+  }
 }
 
 TEST(SickScansTest, ScansGroupByPositionAndTheNoReturnReadingIsKept) {

@@ -89,6 +89,32 @@ TEST(ImportTest, AHandBuiltCaptureBecomesARecordingOnTheTracksClock) {
   EXPECT_NEAR(fixes[3].course_deg, 90.0 - std::atan2(forward.y(), forward.x()) * 180.0 / std::numbers::pi, 0.01);
 }
 
+// A fix 5 km north of the others, inside the LiDAR's span, is dropped and said; the others remain.
+// In a track of 16 fixes it is more than 5 % of them: the track is refused.
+TEST(ImportTest, AWildTrackFixIsDroppedAndSaid) {
+  testing::ScratchDir dir;
+  WriteCapture(dir.path() / "cap.pcap");
+  const auto wild = [](std::string track) {  // line 7 moved 5 km north
+    size_t at = 0;
+    for (int i = 0; i < 6; ++i) at = track.find('\n', at) + 1;
+    return track.replace(track.find("4615913.838", at), 11, "4620913.838");
+  };
+  std::ofstream(dir.path() / "track.txt") << wild(Track(40));
+  const auto r = testing::RunGrove("import velodyne-pcap cap.pcap --gnss track.txt --out rec", dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("; 39 fixes (1 dropped: over 10.0 m/s, track line 7);"), std::string::npos) << r.err;
+  const std::string yaml = core::ReadFile(dir.path() / "rec/import.yaml");
+  EXPECT_NE(yaml.find("gate: {max_speed_m_s: 10.000, dropped_fixes: 1}"), std::string::npos) << yaml;
+  EXPECT_NE(yaml.find("dropped_track_lines: [7]"), std::string::npos) << yaml;
+  EXPECT_EQ(core::ParseNmea(core::ReadFile(dir.path() / "rec/gps/fixes.nmea"), "fixes.nmea").size(), 39u);
+  std::ofstream(dir.path() / "short.txt") << wild(Track(16));
+  const auto refused = testing::RunGrove("import velodyne-pcap cap.pcap --gnss short.txt --out refused", dir.path());
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_EQ(refused.err, "short.txt:7: 1 of 16 fixes imply more than 10.0 m/s (6.2 %, at most 5.0 % may be dropped): "
+                         "the track is not to be trusted\n");
+  EXPECT_FALSE(fs::exists(dir.path() / "refused"));
+}
+
 TEST(ImportTest, BadInputsExit2NamingTheirFileAndWriteNothing) {
   testing::ScratchDir dir;
   WriteCapture(dir.path() / "cap.pcap");
@@ -221,6 +247,7 @@ TEST(ImportTest, TheShippedOrchardLogImportsWhole) {
   const std::string yaml = core::ReadFile(dir.path() / "rec/import.yaml");
   EXPECT_NE(yaml.find("data_packets: 1516, position_packets: 291, other_records: 0, firings: 582144"), std::string::npos) << yaml;
   EXPECT_NE(yaml.find("outside_track: 0"), std::string::npos) << yaml;
+  EXPECT_NE(yaml.find("dropped_fixes: 0}"), std::string::npos) << yaml;  // its fastest step: 1.02 m/s
   EXPECT_EQ(core::LoadLadarScans(dir.path() / "rec/ladar/scans.csv").size(), 403495u);
 }
 
