@@ -6,6 +6,7 @@ add_library(grove_core
   error.cc
   file_io.cc
   geodesy.cc
+  geoid.cc
   hull.cc
   nmea.cc
   panorama.cc

@@ -132,9 +132,12 @@ std::string NmeaChecksum(std::string_view body) {
 }
 
 std::string FormatGga(const GnssFix& f) {
-  char tail[96];
-  std::snprintf(tail, sizeof(tail), ",%d,%02d,%.1f,%.3f,M,0.000,M,,", f.quality, f.satellites, f.hdop,
-                f.position.alt_m);
+  char sats[16] = "", hdop[32] = "", n[32] = "", tail[160];
+  if (f.satellites) std::snprintf(sats, sizeof(sats), "%02d", *f.satellites);
+  if (f.hdop) std::snprintf(hdop, sizeof(hdop), "%.1f", *f.hdop);
+  if (f.geoid_separation_m) std::snprintf(n, sizeof(n), "%.3f", *f.geoid_separation_m);
+  std::snprintf(tail, sizeof(tail), ",%d,%s,%s,%.3f,M,%s,M,,", f.quality, sats, hdop,
+                f.position.alt_m - f.geoid_separation_m.value_or(0.0), n);
   return Sentence("GPGGA," + TimeOfDay(f.unix_time_s) + "," + Angle(f.position.lat_deg, 2, 'N', 'S') + "," +
                   Angle(f.position.lon_deg, 3, 'E', 'W') + tail);
 }
@@ -178,9 +181,11 @@ std::vector<GnssFix> ParseNmea(std::string_view text, const std::string& file) {
       fix.position.lat_deg = r.Coordinate(f[2], f[3], 2, "latitude");
       fix.position.lon_deg = r.Coordinate(f[4], f[5], 3, "longitude");
       fix.quality = quality;
-      fix.satellites = f[7].empty() ? 0 : r.Count(f[7], "satellite count", 999);
-      fix.hdop = f[8].empty() ? 0.0 : r.Number(f[8], "HDOP");
-      fix.position.alt_m = r.Number(f[9], "altitude") + (f[11].empty() ? 0.0 : r.Number(f[11], "geoid separation"));
+      if (!f[7].empty()) fix.satellites = r.Count(f[7], "satellite count", 999);
+      if (!f[8].empty()) fix.hdop = r.Number(f[8], "HDOP");
+      if (!f[11].empty()) fix.geoid_separation_m = r.Number(f[11], "geoid separation");
+      fix.position.alt_m = r.Number(f[9], "altitude") + fix.geoid_separation_m.value_or(0.0);
+      if (!std::isfinite(fix.position.alt_m)) r.Fail("altitude + geoid separation is not a finite height");
       by_centisecond[std::lround(fix.unix_time_s * 100.0)] = fixes.size();
       fixes.push_back(fix);
     } else if (type == "RMC") {

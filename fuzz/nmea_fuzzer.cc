@@ -9,7 +9,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {
       grove::fuzz::Finite(f.position.lat_deg, "latitude");
       grove::fuzz::Finite(f.position.lon_deg, "longitude");
       grove::fuzz::Finite(f.position.alt_m, "altitude");
-      grove::fuzz::Finite(f.hdop, "HDOP");
+      if (f.hdop) grove::fuzz::Finite(*f.hdop, "HDOP");
+      if (f.geoid_separation_m) grove::fuzz::Finite(*f.geoid_separation_m, "geoid separation");
       grove::fuzz::Finite(f.speed_mps, "speed");
       grove::fuzz::Finite(f.course_deg, "course");
     }

@@ -9,6 +9,7 @@
 #include "core/config.h"
 #include "core/error.h"
 #include "core/file_io.h"
+#include "core/geoid.h"
 #include "core/nmea.h"
 #include "importers/gnss_track.h"
 #include "importers/pcap.h"
@@ -82,7 +83,9 @@ VelodyneImportSummary ImportVelodynePcap(const VelodyneImportOptions& o, const s
     f.unix_time_s = track[i].unix_s;
     f.has_date = true;
     f.position = antenna_frame.ToGeodetic(lidar);
-    f.quality = 4;  // the survey receiver's RTK solution; the export says nothing of it
+    f.geoid_separation_m = core::Egm96Separation(f.position.lat_deg, f.position.lon_deg);
+    f.quality = 4;  // the survey receiver's RTK solution; the export says nothing of it, nor of
+                    // its satellites and HDOP: left empty
     f.speed_mps = speed;
     f.course_deg = std::fmod(450.0 - heading * 180.0 / std::numbers::pi, 360.0);
     fixes.push_back(f);

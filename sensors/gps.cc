@@ -1,9 +1,11 @@
 #include "sensors/gps.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <numbers>
 
+#include "core/geoid.h"
 #include "core/rng.h"
 
 namespace grove::sensors {
@@ -82,12 +84,15 @@ std::vector<GpsSample> SimulateGps(const GpsOptions& o, const core::LocalFrame& 
     s.true_enu = antenna_enu(t);
     const double t_seen = t - o.latency_s;
     s.reported_enu = antenna_enu(t_seen) + bias + white + (jump ? multipath : Eigen::Vector3d::Zero());
-    // Velocity over ground from the antenna's motion around t_seen.
+    // Velocity over ground from the antenna's motion around t_seen, inside the path's span: before
+    // its start the antenna stands where it starts, and a central difference there halves the speed.
     const double h = 0.05;
-    const Eigen::Vector3d velocity = (antenna_enu(t_seen + h) - antenna_enu(t_seen - h)) / (2.0 * h);
+    const double a = std::clamp(t_seen - h, t0_s, std::max(t0_s, t1_s - 2.0 * h)), b = a + 2.0 * h;
+    const Eigen::Vector3d velocity = (antenna_enu(b) - antenna_enu(a)) / (b - a);
     s.fix.unix_time_s = o.utc_start_unix_s + t;
     s.fix.has_date = true;
     s.fix.position = frame.ToGeodetic(s.reported_enu);
+    s.fix.geoid_separation_m = core::Egm96Separation(s.fix.position.lat_deg, s.fix.position.lon_deg);
     s.fix.quality = o.fix_quality;
     s.fix.satellites = o.satellites;
     s.fix.hdop = o.hdop;

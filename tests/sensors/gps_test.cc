@@ -2,9 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/error.h"
+#include "core/nmea.h"
 
 namespace grove::sensors {
 namespace {
@@ -47,6 +49,53 @@ TEST(GpsTest, NmeaRoundTripWithinOneMillimetreAndValidChecksums) {
     EXPECT_NEAR(fixes[i].course_deg, 90.0, 1e-6);  // due east
   }
   EXPECT_EQ(nmea.substr(0, 17), "$GPGGA,140000.00,");
+}
+
+// GGA as a receiver writes it: the height above the geoid (EGM96) and the separation, which sum
+// back to the ellipsoidal height; unknown satellites and HDOP are empty fields, not 00 and 0.0.
+TEST(NmeaTest, GgaGivesTheHeightAboveTheGeoidAndLeavesTheUnknownEmpty) {
+  core::GnssFix f;
+  f.unix_time_s = 1.7e9;
+  f.has_date = true;
+  f.position = {29.64, -82.35, 10.0};
+  f.geoid_separation_m = -29.1;
+  f.quality = 4;
+  const std::string unknown = core::FormatGga(f);
+  EXPECT_NE(unknown.find(",W,4,,,39.100,M,-29.100,M,,*"), std::string::npos) << unknown;
+  f.satellites = 9;
+  f.hdop = 0.8;
+  const std::string known = core::FormatGga(f);
+  EXPECT_NE(known.find(",W,4,09,0.8,39.100,M,-29.100,M,,*"), std::string::npos) << known;
+  for (const std::string& gga : {unknown, known}) {
+    const auto back = core::ParseNmea(gga, "f.nmea");
+    ASSERT_EQ(back.size(), 1u);
+    EXPECT_NEAR(back[0].position.alt_m, 10.0, 1e-9);
+    EXPECT_NEAR(*back[0].geoid_separation_m, -29.1, 1e-9);
+    EXPECT_EQ(back[0].satellites.has_value(), gga == known);
+    EXPECT_EQ(back[0].hdop.has_value(), gga == known);
+  }
+  // Without a separation the field is empty and the altitude is the ellipsoidal height.
+  f.geoid_separation_m.reset();
+  const std::string ellipsoidal = core::FormatGga(f);
+  EXPECT_NE(ellipsoidal.find(",09,0.8,10.000,M,,M,,*"), std::string::npos) << ellipsoidal;
+  EXPECT_NEAR(core::ParseNmea(ellipsoidal, "f.nmea")[0].position.alt_m, 10.0, 1e-9);
+}
+
+// The simulated receiver writes EGM96's separation, and the first fix's speed is the vehicle's,
+// not half of it: before the path's start the antenna stands still.
+TEST(GpsTest, TheSimulatedFixesCarryTheGeoidAndTheFirstSpeedIsWhole) {
+  GpsOptions o;
+  o.preset = "custom";
+  o.ApplyPreset();
+  o.horizontal_sigma_m = o.vertical_sigma_m = o.bias_sigma_m = 0.0;
+  const PositionAtTime from_rest = [](double t) { return Vector3d(0.4 * std::clamp(t, 0.0, 10.0), 2.0, 1.0); };
+  const auto samples = SimulateGps(o, kFrame, from_rest, 0.0, 10.0, 1);
+  ASSERT_EQ(samples.size(), 11u);
+  EXPECT_NEAR(samples.front().fix.speed_mps, 0.4, 1e-9);
+  EXPECT_NEAR(samples.back().fix.speed_mps, 0.4, 1e-9);
+  ASSERT_TRUE(samples.front().fix.geoid_separation_m);
+  EXPECT_NEAR(*samples.front().fix.geoid_separation_m, -29.2, 0.5);
+  EXPECT_EQ(samples.front().fix.satellites, o.satellites);
 }
 
 TEST(GpsTest, WhiteNoiseAndGaussMarkovBiasHaveTheConfiguredStatistics) {
