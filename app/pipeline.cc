@@ -179,7 +179,10 @@ eval::VolumetryScore Volumetry(const Scenario& scenario, const fs::path& run_dir
     for (int i : r.canopies[c].members) canopy_of[static_cast<size_t>(i)] = static_cast<double>(c);
   }
   std::vector<Eigen::Vector3d> xyz;
-  std::vector<core::PlyProperty> props = {{"scan", {}}, {"beam", {}}, {"t_s", {}}, {"canopy", {}}};
+  std::vector<core::PlyProperty> props = {{"scan", core::PlyType::kUint32, {}},
+                                          {"beam", core::PlyType::kUint32, {}},
+                                          {"t_s", core::PlyType::kFloat64, {}},
+                                          {"canopy", core::PlyType::kInt32, {}}};
   for (size_t i = 0; i < r.cloud.size(); ++i) {
     const algos::CloudPoint& p = r.cloud[i];
     xyz.push_back(p.world);

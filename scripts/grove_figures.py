@@ -15,6 +15,7 @@ import csv
 import json
 import math
 import os
+import struct
 import sys
 
 try:
@@ -380,22 +381,39 @@ def seed_figures(folder, out_dir):
         save(fig, out_dir, f"seeds_{name}")
 
 
+PLY_TYPES = {"char": "b", "uchar": "B", "short": "h", "ushort": "H", "int": "i", "uint": "I", "float": "f", "double": "d",
+             "int8": "b", "uint8": "B", "int16": "h", "uint16": "H", "int32": "i", "uint32": "I", "float32": "f",
+             "float64": "d"}
+
+
 def read_ply_points(path, with_z=False):
-    """x, y (and z) and the canopy label of an ASCII PLY cloud as 'grove run' writes it."""
-    with open(path) as f:
-        names = []
-        for line in f:
-            if line.startswith("property"):
+    """x, y (and z) and the canopy label of a PLY cloud as 'grove run' writes it (binary little-endian,
+    or ASCII as earlier versions wrote it)."""
+    with open(path, "rb") as f:
+        names, types, fmt, count = [], [], "ascii", 0
+        for raw in f:
+            line = raw.decode("ascii").strip()
+            if line.startswith("format"):
+                fmt = line.split()[1]
+            elif line.startswith("property"):
+                types.append(line.split()[1])
                 names.append(line.split()[-1])
-            if line.startswith("end_header"):
+            elif line == "end_header":
                 break
-        ix, iy, iz = names.index("x"), names.index("y"), names.index("z")
-        ic = names.index("canopy") if "canopy" in names else -1
-        xs, ys, zs, cs = [], [], [], []
-        for line in f:
-            v = line.split()
-            xs.append(float(v[ix])), ys.append(float(v[iy])), zs.append(float(v[iz]))
-            cs.append(int(v[ic]) if ic >= 0 else -1)
+            elif line.startswith("element vertex"):
+                count = int(line.split()[-1])
+        body = f.read()
+    ix, iy, iz = names.index("x"), names.index("y"), names.index("z")
+    ic = names.index("canopy") if "canopy" in names else -1
+    if fmt == "binary_little_endian":
+        row = struct.Struct("<" + "".join(PLY_TYPES[t] for t in types))
+        rows = row.iter_unpack(body[:count * row.size])
+    else:
+        rows = ([float(x) for x in line.split()] for line in body.decode("ascii").splitlines() if line.strip())
+    xs, ys, zs, cs = [], [], [], []
+    for v in rows:
+        xs.append(float(v[ix])), ys.append(float(v[iy])), zs.append(float(v[iz]))
+        cs.append(int(v[ic]) if ic >= 0 else -1)
     return (xs, ys, zs, cs) if with_z else (xs, ys, cs)
 
 

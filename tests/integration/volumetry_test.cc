@@ -69,8 +69,8 @@ TEST(VolumetryTest, BothSidesOfARowGiveEachCanopysVolumeAndHeight) {
   EXPECT_GT(m.at("volumetry.path_ate_m.raw"), 0.0);
   // The cloud as PLY with its per-return properties, the table, the GIS layers.
   const std::string ply = core::ReadFile(dir.path() / "run/ladar/points.ply");
-  EXPECT_EQ(ply.rfind("ply\nformat ascii 1.0\n", 0), 0u);
-  for (const char* p : {"property int scan", "property int beam", "property double t_s", "property int canopy"}) {
+  EXPECT_EQ(ply.rfind("ply\nformat binary_little_endian 1.0\n", 0), 0u);
+  for (const char* p : {"property float x", "property uint scan", "property uint beam", "property double t_s", "property int canopy"}) {
     EXPECT_NE(ply.find(p), std::string::npos) << p;
   }
   const std::string table = core::ReadFile(dir.path() / "run/volumetry/canopies.csv");
