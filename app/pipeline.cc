@@ -8,6 +8,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "app/gis_layers.h"
 #include "algos/detection/enhancement.h"
 #include "algos/detection/fruit_detection.h"
 #include "algos/features/matching.h"
@@ -149,6 +150,37 @@ std::vector<algos::TimedFix> OdometryFixes(const fs::path& file) {
   return fixes;
 }
 
+// The GIS layers (a located run only: an unlocated log would land at the scenario's default
+// origin): canopies.geojson, canopy_volume.tif (m³ per cell) and volume_variability.tif (Fig 9-17).
+void WriteGisLayers(const algos::VolumetryResult& r, const eval::VolumetryScore& score, const core::LocalFrame& frame,
+                    double cell_m, const fs::path& dir) {
+  std::vector<CanopyFeature> features;
+  std::vector<std::vector<Eigen::Vector3d>> hulls;
+  std::vector<Eigen::Vector2d> at;
+  std::vector<double> volumes;
+  for (size_t c = 0; c < r.canopies.size(); ++c) {
+    const algos::CanopyMeasure& m = r.canopies[c].measure;
+    CanopyFeature f;
+    f.canopy = static_cast<int>(c);
+    for (const eval::CanopyRow& row : score.rows) {
+      if (row.canopy == f.canopy && row.tree >= 0) f.row = row.row, f.tree = row.tree;
+    }
+    f.x_m = m.centroid.x(), f.y_m = m.centroid.y();
+    f.convex_hull_m3 = m.convex_hull_m3, f.delaunay_m3 = m.delaunay_m3, f.alpha_shape_m3 = m.alpha_shape_m3;
+    f.height_m = m.height_m, f.width_m = m.width_m, f.points = m.points;
+    features.push_back(f);
+    hulls.emplace_back();
+    for (int i : r.canopies[c].members) hulls.back().push_back(r.cloud[static_cast<size_t>(i)].world);
+    at.push_back(m.centroid.head<2>());
+    volumes.push_back(m.convex_hull_m3);
+  }
+  core::WriteFileAtomic(dir / "canopies.geojson", CanopiesGeoJson(features, frame));
+  WriteGeoTiff(dir / "canopy_volume.tif", algos::CanopyVolumeGrid(hulls, frame, cell_m), "m3",
+               "canopy volume in the cell: each canopy's convex hull above the cell's centre times the cell's area");
+  WriteGeoTiff(dir / "volume_variability.tif", algos::IdwGrid(at, volumes, frame, cell_m), "m3",
+               "the canopies' convex-hull volumes, inverse-distance weighted (power 2, within 6 m)");
+}
+
 eval::VolumetryScore Volumetry(const Scenario& scenario, const fs::path& run_dir) {
   const algos::VolumetryOptions& options = scenario.pipeline.volumetry;
   const FrameAndClock where = FrameAndClockOf(scenario, run_dir);
@@ -192,9 +224,6 @@ eval::VolumetryScore Volumetry(const Scenario& scenario, const fs::path& run_dir
   core::WritePlyPoints(run_dir / "ladar/points.ply", xyz, props);
 
   std::vector<eval::MeasuredCanopy> measured;
-  std::vector<algos::GisPoint> gis;
-  std::vector<Eigen::Vector2d> at;
-  std::vector<double> volumes;
   for (const algos::Canopy& c : r.canopies) {
     eval::MeasuredCanopy m;
     for (int i : c.members) m.points_xy.push_back(r.cloud[static_cast<size_t>(i)].world.head<2>());
@@ -204,22 +233,8 @@ eval::VolumetryScore Volumetry(const Scenario& scenario, const fs::path& run_dir
     m.height_m = c.measure.height_m;
     m.width_m = c.measure.width_m;
     measured.push_back(std::move(m));
-    gis.push_back({c.measure.centroid.head<2>(),
-                   {{"delaunay_m3", c.measure.delaunay_m3}, {"convex_hull_m3", c.measure.convex_hull_m3},
-                    {"alpha_shape_m3", c.measure.alpha_shape_m3}, {"height_m", c.measure.height_m},
-                    {"points", c.measure.points}}});
-    at.push_back(c.measure.centroid.head<2>());
-    volumes.push_back(c.measure.convex_hull_m3);
   }
   fs::create_directories(run_dir / "volumetry");
-  if (where.located) {  // an unlocated log would land at the scenario's default origin: no GIS layer
-    core::WriteFileAtomic(run_dir / "volumetry/canopies.geojson", algos::PointsGeoJson(gis, frame));
-    const algos::IdwRaster raster = algos::MakeIdwRaster(at, volumes, frame, options.raster_cell_m);
-    const auto png = core::EncodePng(raster.image);
-    core::WriteFileAtomic(run_dir / "volumetry/volume_variability.png", std::string(png.begin(), png.end()));
-    core::WriteFileAtomic(run_dir / "volumetry/volume_variability.pgw", raster.world_file);
-    core::WriteFileAtomic(run_dir / "volumetry/volume_variability.png.aux.xml", algos::kWgs84AuxXml);
-  }
 
   std::vector<eval::TimedPosition> fixes;
   for (const algos::TimedFix& f : in.fixes) fixes.push_back({f.t_s, f.enu});
@@ -235,6 +250,7 @@ eval::VolumetryScore Volumetry(const Scenario& scenario, const fs::path& run_dir
   score.cloud.path_above_ground_m = eval::MedianHeightAbove(path_xyz, r.ground.normal, r.ground.d);
   score.located = where.located;
   core::WriteFileAtomic(run_dir / "volumetry/canopies.csv", eval::CanopyTableCsv(score));
+  if (where.located) WriteGisLayers(r, score, frame, options.raster_cell_m, run_dir / "volumetry");
   return score;
 }
 

@@ -22,6 +22,7 @@ find_package(embree 3 REQUIRED)
 find_package(mujoco REQUIRED)
 # OpenCV: link the modules by name (core, calib3d, …), never ${OpenCV_LIBS}: see DEPENDENCIES.md.
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc features2d video calib3d)
+find_package(GDAL CONFIG REQUIRED)  # the volumetry's GeoTIFFs (app/gis_layers.cc only)
 find_package(Ceres 2 REQUIRED)  # bundle adjustment (algos/recon/bundle_adjustment.cc only)
 # GeographicLib ships only a Find module outside CMake's path.
 grove_import_library(GeographicLib::GeographicLib GeographicLib GeographicLib/LocalCartesian.hpp)

@@ -6,7 +6,9 @@ extern "C" {
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <limits>
 
 namespace grove::core {
 
@@ -43,6 +45,39 @@ std::optional<double> ConvexHullVolume(const std::vector<Eigen::Vector3d>& point
     if (qh->totvol > 0.0) volume = qh->totvol;
   });
   return volume;
+}
+
+std::vector<Eigen::Vector4d> ConvexHullPlanes(const std::vector<Eigen::Vector3d>& points) {
+  std::vector<Eigen::Vector4d> planes;
+  if (points.size() < 4) return planes;
+  std::vector<coordT> coords;
+  coords.reserve(points.size() * 3);
+  for (const auto& p : points) coords.insert(coords.end(), {p.x(), p.y(), p.z()});
+  RunQhull(3, coords, "qhull Qt", [&](qhT* qh) {
+    facetT* facet;
+    FORALLfacets { planes.emplace_back(facet->normal[0], facet->normal[1], facet->normal[2], facet->offset); }
+  });
+  std::sort(planes.begin(), planes.end(), [](const Eigen::Vector4d& a, const Eigen::Vector4d& b) {
+    return std::lexicographical_compare(a.data(), a.data() + 4, b.data(), b.data() + 4);
+  });  // independent of Qhull's facet order
+  return planes;
+}
+
+std::optional<std::pair<double, double>> VerticalExtent(const std::vector<Eigen::Vector4d>& planes, double x, double y) {
+  if (planes.empty()) return std::nullopt;
+  double low = -std::numeric_limits<double>::infinity(), high = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector4d& p : planes) {
+    const double rest = p[0] * x + p[1] * y + p[3];  // n_z z + rest ≤ 0
+    if (std::abs(p[2]) < 1e-12) {
+      if (rest > 0) return std::nullopt;
+    } else if (p[2] > 0) {
+      high = std::min(high, -rest / p[2]);
+    } else {
+      low = std::max(low, -rest / p[2]);
+    }
+  }
+  if (!(low < high) || !std::isfinite(low) || !std::isfinite(high)) return std::nullopt;
+  return std::make_pair(low, high);
 }
 
 std::vector<std::array<std::uint32_t, 3>> DelaunayTriangles(const std::vector<Eigen::Vector2d>& points) {

@@ -28,6 +28,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 plt.rcParams["svg.hashsalt"] = "virtual-grove"  # byte-identical SVGs from the same data
+NODATA = -9999.0  # the GeoTIFFs' NoData (app/gis_layers.h)
 FLOOR_M = 1e-6  # errors below 1 µm (exact up to rounding) are drawn at 1 µm on the log scale
 SCENARIO_SECTIONS = ("name", "seed", "grove", "platform", "sensors", "scan", "pipeline")
 METHOD_ORDER = ("plucker", "plucker_tracks", "dlt", "bundle_adjusted", "eight_point", "eight_point_ransac", "opencv_5pt")
@@ -457,16 +458,23 @@ def volumetry_figures(folder, out_dir):
     side.set_ylabel("z up (m)")
     fig.tight_layout()
     save(fig, out_dir, "volumetry_cloud")
-    raster = os.path.join(folder, "volumetry", "volume_variability.png")
-    if os.path.exists(raster):
-        image = plt.imread(raster)
+    for name, title in (("volume_variability", "canopy volume variability: IDW of the convex-hull volumes (m³ per canopy)"),
+                        ("canopy_volume", "canopy volume per cell (m³; the hulls' columns)")):
+        raster = os.path.join(folder, "volumetry", name + ".tif")
+        if not os.path.exists(raster):
+            continue
+        from PIL import Image  # matplotlib's own dependency; reads the Float32 GeoTIFF's pixels
+        image = Image.open(raster).convert("F")
+        pixels = list(image.getdata())
+        values = [[v if v > NODATA else math.nan for v in pixels[j * image.width:(j + 1) * image.width]]
+                  for j in range(image.height)]
         fig, ax = plt.subplots(figsize=(7, 4))
-        shown = ax.imshow(image, cmap="viridis", vmin=1 / 255, vmax=1)
-        shown.cmap.set_under("white")
-        ax.set_title("canopy volume variability (IDW of the convex-hull volumes; white: no data)", fontsize=9)
+        shown = ax.imshow(values, cmap="viridis")
+        fig.colorbar(shown, ax=ax, label="m³")
+        ax.set_title(title + "; white: no data; north up, 1 px = 1 cell", fontsize=9)
         ax.set_xticks([]), ax.set_yticks([])
         fig.tight_layout()
-        save(fig, out_dir, "volume_variability")
+        save(fig, out_dir, name)
 
 
 def tracking_figures(folder, out_dir):

@@ -11,6 +11,7 @@ cd "$(dirname "$0")/.."
 packages=(g++ cmake ninja-build pkg-config
           libeigen3-dev libyaml-cpp-dev libtinygltf-dev nlohmann-json3-dev libqhull-dev libpng-dev
           libembree-dev libgeographiclib-dev libosmesa6-dev libmujoco-dev libopencv-dev libceres-dev
+          libgdal-dev  # the volumetry's GeoTIFFs
           proj-data  # EGM96 (egm96_15.gtx): the geoid separation in the NMEA the GPS writes
           python3-matplotlib)  # grove figures
 with_tests=0 with_clang=0

@@ -2,73 +2,90 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
+#include <limits>
+
+#include "core/hull.h"
 
 namespace grove::algos {
+namespace {
 
-std::string PointsGeoJson(const std::vector<GisPoint>& points, const core::LocalFrame& frame) {
-  std::string out = "{\n  \"type\": \"FeatureCollection\",\n  \"features\": [";
-  char text[128];
-  for (size_t i = 0; i < points.size(); ++i) {
-    const core::Geodetic g = frame.ToGeodetic(Eigen::Vector3d(points[i].enu.x(), points[i].enu.y(), 0.0));
-    std::snprintf(text, sizeof(text), "%s\n    {\"type\": \"Feature\", \"geometry\": {\"type\": \"Point\", \"coordinates\": [%.9f, %.9f]}, ",
-                  i ? "," : "", g.lon_deg, g.lat_deg);
-    out += text;
-    out += "\"properties\": {";
-    for (size_t k = 0; k < points[i].values.size(); ++k) {
-      const double v = points[i].values[k].second;
-      std::snprintf(text, sizeof(text), "%s\"%s\": %.6g", k ? ", " : "", points[i].values[k].first.c_str(),
-                    std::isfinite(v) ? v : 0.0);
-      out += text;
+// Each cell's centre in the frame (x east, y north), row-major from the north.
+std::vector<Eigen::Vector2d> CellCentres(const UtmGrid& g, const core::LocalFrame& frame) {
+  std::vector<Eigen::Vector2d> centres;
+  centres.reserve(static_cast<size_t>(g.width) * static_cast<size_t>(g.height));
+  for (int j = 0; j < g.height; ++j) {
+    for (int i = 0; i < g.width; ++i) {
+      const core::Utm utm{g.zone, g.north, g.west_m + (i + 0.5) * g.cell_m, g.north_m - (j + 0.5) * g.cell_m};
+      centres.push_back(frame.ToEnu(core::FromUtm(utm, frame.origin().alt_m)).head<2>());
     }
-    out += "}}";
   }
-  return out + "\n  ]\n}\n";
+  return centres;
 }
 
-IdwRaster MakeIdwRaster(const std::vector<Eigen::Vector2d>& at, const std::vector<double>& values,
-                        const core::LocalFrame& frame, double cell_m, double margin_m, double power,
-                        double max_distance_m) {
-  IdwRaster r;
-  if (at.empty()) {
-    r.image = core::Image::Make(1, 1, 1);
-    return r;
+}  // namespace
+
+std::pair<int, bool> UtmZoneOf(const core::LocalFrame& frame) {
+  const core::Geodetic& o = frame.origin();
+  const int zone = std::clamp(static_cast<int>(std::floor((o.lon_deg + 180.0) / 6.0)) + 1, 1, 60);
+  return {zone, o.lat_deg >= 0.0};
+}
+
+UtmGrid GridAround(const std::vector<Eigen::Vector2d>& points, const core::LocalFrame& frame, double cell_m, double margin_m) {
+  UtmGrid g;
+  std::tie(g.zone, g.north) = UtmZoneOf(frame);
+  g.cell_m = cell_m;
+  double west = std::numeric_limits<double>::infinity(), east = -west, south = west, north = -west;
+  for (const Eigen::Vector2d& p : points) {
+    const core::Utm u = core::ToUtm(frame.ToGeodetic(Eigen::Vector3d(p.x(), p.y(), 0.0)), g.zone, g.north);
+    west = std::min(west, u.easting_m), east = std::max(east, u.easting_m);
+    south = std::min(south, u.northing_m), north = std::max(north, u.northing_m);
   }
-  Eigen::Vector2d lo = at[0], hi = at[0];
-  for (const Eigen::Vector2d& p : at) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-  lo.array() -= margin_m, hi.array() += margin_m;
-  // The raster is square in degrees: the cell's size in degrees at the grove's latitude.
-  const core::Geodetic g0 = frame.ToGeodetic(Eigen::Vector3d(lo.x(), lo.y(), 0.0));
-  const core::Geodetic gx = frame.ToGeodetic(Eigen::Vector3d(lo.x() + 1.0, lo.y(), 0.0));
-  const core::Geodetic gy = frame.ToGeodetic(Eigen::Vector3d(lo.x(), lo.y() + 1.0, 0.0));
-  const double dlon = (gx.lon_deg - g0.lon_deg) * cell_m, dlat = (gy.lat_deg - g0.lat_deg) * cell_m;
-  const int w = std::max(1, static_cast<int>(std::ceil((hi.x() - lo.x()) / cell_m)));
-  const int h = std::max(1, static_cast<int>(std::ceil((hi.y() - lo.y()) / cell_m)));
-  r.image = core::Image::Make(w, h, 1);
-  r.min_value = *std::min_element(values.begin(), values.end());
-  r.max_value = *std::max_element(values.begin(), values.end());
-  const double span = r.max_value > r.min_value ? r.max_value - r.min_value : 1.0;
-  for (int j = 0; j < h; ++j) {
-    for (int i = 0; i < w; ++i) {
-      const Eigen::Vector2d c(lo.x() + (i + 0.5) * cell_m, hi.y() - (j + 0.5) * cell_m);  // row 0 north
-      double sum = 0.0, weights = 0.0;
-      for (size_t k = 0; k < at.size(); ++k) {
-        const double d = (c - at[k]).norm();
-        if (d > max_distance_m) continue;
-        const double wk = 1.0 / std::pow(std::max(d, 1e-6), power);
-        sum += wk * values[k], weights += wk;
-      }
-      if (weights > 0) {
-        *r.image.Pixel8(i, j) = static_cast<std::uint8_t>(1 + std::lround(254.0 * (sum / weights - r.min_value) / span));
-      }
+  if (points.empty()) west = east = south = north = 0.0;
+  // Corners on whole multiples of the cell, so that runs of one grove share their grid.
+  g.west_m = std::floor((west - margin_m) / cell_m) * cell_m;
+  g.north_m = std::ceil((north + margin_m) / cell_m) * cell_m;
+  g.width = std::max(1, static_cast<int>(std::ceil((east + margin_m - g.west_m) / cell_m)));
+  g.height = std::max(1, static_cast<int>(std::ceil((g.north_m - (south - margin_m)) / cell_m)));
+  g.values.assign(static_cast<size_t>(g.width) * static_cast<size_t>(g.height), std::numeric_limits<float>::quiet_NaN());
+  return g;
+}
+
+UtmGrid CanopyVolumeGrid(const std::vector<std::vector<Eigen::Vector3d>>& canopies, const core::LocalFrame& frame,
+                         double cell_m, double margin_m) {
+  std::vector<Eigen::Vector2d> footprint;
+  for (const auto& c : canopies) {
+    for (const Eigen::Vector3d& p : c) footprint.push_back(p.head<2>());
+  }
+  UtmGrid g = GridAround(footprint, frame, cell_m, margin_m);
+  const std::vector<Eigen::Vector2d> centres = CellCentres(g, frame);
+  const double area = cell_m * cell_m;
+  for (const auto& c : canopies) {
+    const std::vector<Eigen::Vector4d> planes = core::ConvexHullPlanes(c);
+    for (size_t k = 0; k < centres.size(); ++k) {
+      const auto extent = core::VerticalExtent(planes, centres[k].x(), centres[k].y());
+      if (!extent) continue;
+      float& v = g.values[k];
+      v = (std::isnan(v) ? 0.0f : v) + static_cast<float>((extent->second - extent->first) * area);
     }
   }
-  const core::Geodetic top_left = frame.ToGeodetic(Eigen::Vector3d(lo.x() + 0.5 * cell_m, hi.y() - 0.5 * cell_m, 0.0));
-  char text[256];
-  std::snprintf(text, sizeof(text), "%.12f\n0.0\n0.0\n%.12f\n%.12f\n%.12f\n", dlon, -dlat, top_left.lon_deg,
-                top_left.lat_deg);
-  r.world_file = text;
-  return r;
+  return g;
+}
+
+UtmGrid IdwGrid(const std::vector<Eigen::Vector2d>& at, const std::vector<double>& values, const core::LocalFrame& frame,
+                double cell_m, double margin_m, double power, double max_distance_m) {
+  UtmGrid g = GridAround(at, frame, cell_m, margin_m);
+  const std::vector<Eigen::Vector2d> centres = CellCentres(g, frame);
+  for (size_t k = 0; k < centres.size(); ++k) {
+    double sum = 0.0, weights = 0.0;
+    for (size_t i = 0; i < at.size(); ++i) {
+      const double d = (centres[k] - at[i]).norm();
+      if (d > max_distance_m) continue;
+      const double w = 1.0 / std::pow(std::max(d, 1e-6), power);
+      sum += w * values[i], weights += w;
+    }
+    if (weights > 0) g.values[k] = static_cast<float>(sum / weights);
+  }
+  return g;
 }
 
 }  // namespace grove::algos

@@ -1,40 +1,40 @@
-// The canopies as GIS layers: points with volume and height as GeoJSON (WGS84 lon/lat, RFC 7946;
-// GDAL and QGIS read it), and an inverse-distance-weighted variability raster of a canopy value
-// (Fig 9-17) as an 8-bit PNG with its world file (.pgw, degrees) for EPSG:4326.
+// The canopies as GIS rasters on a UTM grid (square cells in metres; the zone of the frame's
+// origin): the canopy volume each cell holds (m³ per cell) and the inverse-distance-weighted
+// variability map of the canopies' volumes (Fig 9-17). app/gis_layers writes them as GeoTIFF.
 #pragma once
 
 #include <Eigen/Core>
-#include <string>
 #include <vector>
 
 #include "core/geodesy.h"
-#include "core/png.h"
 
 namespace grove::algos {
 
-struct GisPoint {
-  Eigen::Vector2d enu;                                  // x east, y north (m)
-  std::vector<std::pair<std::string, double>> values;  // properties
+struct UtmGrid {
+  int zone = 31;
+  bool north = true;
+  double west_m = 0.0, north_m = 0.0;  // the upper-left corner (easting, northing)
+  double cell_m = 1.0;
+  int width = 0, height = 0;
+  std::vector<float> values;  // row-major from the north, west to east; NaN: no data
 };
 
-std::string PointsGeoJson(const std::vector<GisPoint>& points, const core::LocalFrame& frame);
+// The UTM zone and hemisphere of the frame's origin.
+std::pair<int, bool> UtmZoneOf(const core::LocalFrame& frame);
 
-struct IdwRaster {
-  core::Image image;       // grey: 0 = no data, 1…255 the value from min to max
-  double min_value = 0.0, max_value = 0.0;
-  std::string world_file;  // .pgw: pixel size and upper-left centre in degrees (EPSG:4326)
-};
+// A grid of `cell_m` cells covering `points` (x east, y north in the frame, m) and `margin_m`
+// around them, every value NaN.
+UtmGrid GridAround(const std::vector<Eigen::Vector2d>& points, const core::LocalFrame& frame, double cell_m, double margin_m);
 
-// GDAL's sidecar (<image>.aux.xml) naming the raster's frame: WGS 84 geographic, EPSG:4326.
-inline constexpr const char* kWgs84AuxXml =
-    "<PAMDataset>\n  <SRS dataAxisToSRSAxisMapping=\"2,1\">GEOGCS[\"WGS 84\",DATUM[\"WGS_1984\",SPHEROID[\"WGS 84\","
-    "6378137,298.257223563]],PRIMEM[\"Greenwich\",0],UNIT[\"degree\",0.0174532925199433],AUTHORITY[\"EPSG\",\"4326\"]]"
-    "</SRS>\n</PAMDataset>\n";
+// m³ per cell: over each cell, the vertical extent of each canopy's convex hull above the cell's
+// centre times the cell's area, summed over the canopies (midpoint rule: the cells sum to the
+// hulls' volumes as the cells shrink); NaN where no canopy lies above.
+UtmGrid CanopyVolumeGrid(const std::vector<std::vector<Eigen::Vector3d>>& canopies, const core::LocalFrame& frame,
+                         double cell_m, double margin_m = 1.0);
 
-// value(p) = Σ wᵢ vᵢ / Σ wᵢ with wᵢ = 1 / dᵢ^power, over the cells within max_distance_m of a
-// point; `margin_m` around the points' extent.
-IdwRaster MakeIdwRaster(const std::vector<Eigen::Vector2d>& at, const std::vector<double>& values,
-                        const core::LocalFrame& frame, double cell_m, double margin_m = 3.0, double power = 2.0,
-                        double max_distance_m = 6.0);
+// value(p) = Σ wᵢ vᵢ / Σ wᵢ with wᵢ = 1 / dᵢ^power over the points within max_distance_m of the
+// cell's centre (NaN where none is).
+UtmGrid IdwGrid(const std::vector<Eigen::Vector2d>& at, const std::vector<double>& values, const core::LocalFrame& frame,
+                double cell_m, double margin_m = 3.0, double power = 2.0, double max_distance_m = 6.0);
 
 }  // namespace grove::algos

@@ -3,12 +3,15 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
 #include "algos/volumetry/canopies.h"
+#include "algos/volumetry/gis.h"
 #include "algos/volumetry/gps_path.h"
 #include "algos/volumetry/point_cloud.h"
+#include "core/hull.h"
 #include "core/rng.h"
 #include "eval/cloud_checks.h"
 
@@ -305,6 +308,68 @@ TEST(CloudChecksTest, AnOutAndBackPathIsTwoPassesAndTheirAgreementIsKnown) {
   const eval::CloudChecks one = eval::CheckCloud(wall, times, Vector3d::UnitZ(), -10.0, {}, {{0.0, 2.0}});
   EXPECT_EQ(one.passes, 1);
   EXPECT_FALSE(one.pass_agreement_m);
+}
+
+// A 2 m × 2 m × 1 m box whose corners lie on whole UTM cells: a hull's vertical extent is 1 m
+// inside and none outside, so every 0.5-m cell over it holds 0.25 m³ and the cells sum to 4 m³.
+TEST(GisTest, TheVolumeGridHoldsEachCellsColumnOfTheHullAndSumsToItsVolume) {
+  const core::LocalFrame frame(core::Geodetic{29.64, -82.35, 30.0});
+  EXPECT_EQ(UtmZoneOf(frame), std::make_pair(17, true));
+  std::vector<Eigen::Vector3d> box;
+  for (double x : {0.0, 2.0}) {
+    for (double y : {0.0, 2.0}) {
+      for (double z : {0.5, 1.5}) box.emplace_back(x, y, z);
+    }
+  }
+  const std::vector<Eigen::Vector4d> planes = core::ConvexHullPlanes(box);
+  ASSERT_FALSE(planes.empty());
+  const auto inside = core::VerticalExtent(planes, 1.0, 1.3);
+  ASSERT_TRUE(inside);
+  EXPECT_NEAR(inside->first, 0.5, 1e-9);
+  EXPECT_NEAR(inside->second, 1.5, 1e-9);
+  EXPECT_FALSE(core::VerticalExtent(planes, 2.1, 1.0));
+  const UtmGrid g = CanopyVolumeGrid({box}, frame, 0.5, 1.0);
+  EXPECT_EQ(g.zone, 17);
+  EXPECT_EQ(std::fmod(g.west_m, 0.5), 0.0);  // corners on whole cells
+  double sum = 0.0;
+  int full = 0, empty = 0;
+  for (float v : g.values) {
+    if (std::isnan(v)) {
+      ++empty;
+      continue;
+    }
+    sum += v;
+    full += std::abs(v - 0.25f) < 1e-4f;
+  }
+  // The box's sides are not on cell edges (the frame's origin is not, and the UTM grid turns by
+  // the meridian convergence), so the cells along them are part in, part out: the midpoint rule
+  // is off by at most the band of half a cell round the 8-m perimeter, 2 m³, and far less here.
+  EXPECT_NEAR(sum, 4.0, 1.0);
+  EXPECT_GE(full, 9);  // the 3 × 3 cells wholly inside at the least
+  EXPECT_GT(empty, 0);
+  // A finer grid converges to the volume.
+  double fine = 0.0;
+  for (float v : CanopyVolumeGrid({box}, frame, 0.05, 0.2).values) fine += std::isnan(v) ? 0.0 : v;
+  EXPECT_NEAR(fine, 4.0, 0.1);
+}
+
+TEST(GisTest, TheIdwGridHasThePointsValueAtThePointAndNoDataBeyondItsReach) {
+  const core::LocalFrame frame(core::Geodetic{29.64, -82.35, 30.0});
+  const UtmGrid g = IdwGrid({{0.0, 0.0}, {4.0, 0.0}}, {2.0, 6.0}, frame, 0.5, 10.0, 2.0, 6.0);
+  float low = 1e9f, high = -1e9f;
+  int none = 0;
+  for (float v : g.values) {
+    if (std::isnan(v)) {
+      ++none;
+      continue;
+    }
+    low = std::min(low, v), high = std::max(high, v);
+  }
+  EXPECT_GT(none, 0);  // the corners, over 6 m from both points
+  EXPECT_GE(low, 2.0f);
+  EXPECT_LE(high, 6.0f);
+  EXPECT_NEAR(low, 2.0f, 0.2f);  // the cell nearest each point takes nearly its value
+  EXPECT_NEAR(high, 6.0f, 0.2f);
 }
 
 }  // namespace

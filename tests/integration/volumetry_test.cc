@@ -95,11 +95,27 @@ TEST(VolumetryTest, BothSidesOfARowGiveEachCanopysVolumeAndHeight) {
   const std::string ogr = Shell("ogrinfo -ro -al -so '" + (dir.path() / "run/volumetry/canopies.geojson").string() + "'");
   EXPECT_NE(ogr.find("Geometry: Point"), std::string::npos) << ogr;
   EXPECT_NE(ogr.find("Feature Count: 2"), std::string::npos) << ogr;
-  EXPECT_NE(ogr.find("convex_hull_m3: Real"), std::string::npos) << ogr;
+  for (const char* field : {"canopy: Integer", "row: Integer", "tree: Integer", "convex_hull_m3: Real", "height_m: Real",
+                            "width_m: Real"}) {
+    EXPECT_NE(ogr.find(field), std::string::npos) << field << "\n" << ogr;
+  }
   EXPECT_NE(ogr.find("WGS 84"), std::string::npos) << ogr;
-  const std::string gdal = Shell("gdalinfo '" + (dir.path() / "run/volumetry/volume_variability.png").string() + "'");
-  EXPECT_NE(gdal.find("WGS 84"), std::string::npos) << gdal;
-  EXPECT_NE(gdal.find("Pixel Size = (0.0000"), std::string::npos) << gdal;
+  // Float32 GeoTIFFs in the grove's UTM zone, 0.5-m cells, NoData and the unit said; the cells
+  // of canopy_volume.tif sum to the canopies' hull volume within the midpoint rule's 5 %.
+  for (const char* layer : {"canopy_volume.tif", "volume_variability.tif"}) {
+    const std::string gdal = Shell("gdalinfo -stats '" + (dir.path() / "run/volumetry" / layer).string() + "'");
+    EXPECT_NE(gdal.find("Type=Float32"), std::string::npos) << gdal;
+    EXPECT_NE(gdal.find("NoData Value=-9999"), std::string::npos) << gdal;
+    EXPECT_NE(gdal.find("Unit Type: m3"), std::string::npos) << gdal;
+    EXPECT_NE(gdal.find("WGS 84 / UTM zone 17N"), std::string::npos) << gdal;
+    EXPECT_NE(gdal.find("Pixel Size = (0.500000000000000,-0.500000000000000)"), std::string::npos) << gdal;
+  }
+  // (The dataset held in a name: a band outlives a collected dataset as garbage.)
+  const std::string sum = Shell("/usr/bin/python3 -c \"from osgeo import gdal; d = gdal.Open('" +
+                                (dir.path() / "run/volumetry/canopy_volume.tif").string() +
+                                "'); b = d.GetRasterBand(1).ReadAsArray(); print(float(b[b > -9999].sum()))\"");
+  ASSERT_NE(sum.find_first_of("0123456789"), std::string::npos) << sum;
+  EXPECT_NEAR(std::stod(sum), m.at("volumetry.total_volume_m3.convex_hull"), 0.05 * m.at("volumetry.total_volume_m3.convex_hull"));
   // Grouped by the planting map instead: the same two trees.
   std::string by_map = kScenario;
   by_map.replace(by_map.find("volumetry: {enabled: true}"), 26, "volumetry: {enabled: true, grouping: planting_map}");
