@@ -7,7 +7,8 @@
 # colour-blind fruit detection), shape (those of round patches), colour (orange blobs). The
 # Table 5-1-sized case (about 15 fruit a class) is scenarios/leaf_detection.yaml. Run with
 #   grove sweep scenarios/fruit_detection.yaml && grove figures results/fruit_detection/sweep
-# (reference: results/reference/fruit_detection/).
+# (20 points, ~3 CPU-min each; reference: results/reference/fruit_detection/, its table.md the
+# figures' fruit_detection_table.md).
 name: fruit_detection
 seed: 9
 grove:
@@ -31,5 +32,6 @@ sensors:
 pipeline:
   detection: {enabled: true, segment_size_px: 0}
 sweep:
+  seed: [9, 10, 11, 12, 13]     # five groves, paths and noise draws: summary_by_seed.csv gives mean ± 95 % interval
   grove.light.sun_azimuth_deg: [180, 0]   # front-lit (south, behind the camera), backlit (north)
   pipeline.detection.segment_size_px: [0, 8]   # AutoSegmentSize, and the 8-px disk of the printed code

@@ -128,6 +128,33 @@ TEST(SweepTest, HarvestSweepScoresResumesAndDraws) {
   EXPECT_TRUE(fs::exists(dir.path() / "sw" / exact_id / "figures/reconstruction.png"));
 }
 
+// The fruit-detection table of a seeded sweep, from a hand-made summary.csv: three seeds, the
+// shape detector's ripe F1 0.3, 0.4, 0.5 against chance's 0.1, 0.2, 0.2 (margins 0.2, 0.2, 0.3:
+// mean 0.233, t₂ 4.303 × sd 0.0577 / √3 = 0.143 — above 0: it beats chance), its unripe F1 0.3
+// three times against 0.2, 0.4, 0.3 (margins 0.1, −0.1, 0: it does not).
+TEST(SweepTest, TheFruitTableGivesMeanAndIntervalOverTheSeedsAndTheMarginPairedBySeed) {
+  testing::ScratchDir dir;
+  fs::create_directories(dir.path() / "fd");
+  std::ofstream(dir.path() / "fd/summary.csv")
+      << "point,status,seed,grove.light.sun_azimuth_deg,detection.shape.all.f1,"
+         "detection.shape.front_lit.ripe.visible,detection.shape.front_lit.ripe.precision,"
+         "detection.shape.front_lit.ripe.recall,detection.shape.front_lit.ripe.f1,detection.chance_shape.front_lit.ripe.f1,"
+         "detection.shape.front_lit.unripe.visible,detection.shape.front_lit.unripe.f1,detection.chance_shape.front_lit.unripe.f1\n"
+         "a,done,1,180,0.3,100,0.2,0.6,0.3,0.1,90,0.3,0.2\n"
+         "b,done,2,180,0.4,100,0.3,0.6,0.4,0.2,90,0.3,0.4\n"
+         "c,done,3,180,0.5,100,0.4,0.6,0.5,0.2,90,0.3,0.3\n";
+  const auto r = testing::RunGrove("figures fd", dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string table = core::ReadFile(dir.path() / "fd/figures/fruit_detection_table.md");
+  EXPECT_NE(table.find("| shape | front_lit | ripe | 3 | 300 | 0.300 ± 0.248 | 0.600 ± 0.000 | 0.400 ± 0.248 | 0.167 ± 0.143 | "
+                       "0.233 ± 0.143 | 3/3 | yes |"),
+            std::string::npos)
+      << table;
+  EXPECT_NE(table.find("| shape | front_lit | unripe | 3 | 270 | — | — | 0.300 ± 0.000 | 0.300 ± 0.248 | 0.000 ± 0.248 | 1/3 | no |"),
+            std::string::npos)
+      << table;
+}
+
 TEST(SweepTest, APointThatFailsIsReportedAndLeftMissing) {
   testing::ScratchDir dir;
   std::string yaml = kSweep;
