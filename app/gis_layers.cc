@@ -52,7 +52,7 @@ std::string CanopiesGeoJson(const std::vector<CanopyFeature>& canopies, const co
   nlohmann::ordered_json features = nlohmann::ordered_json::array();
   for (const CanopyFeature& c : canopies) {
     const core::Geodetic g = frame.ToGeodetic(Eigen::Vector3d(c.x_m, c.y_m, 0.0));
-    const auto id = [](const std::optional<int>& v) { return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr); };
+    const auto id = [](const auto& v) { return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr); };
     nlohmann::ordered_json properties = {{"canopy", c.canopy},
                                          {"row", id(c.row)},
                                          {"tree", id(c.tree)},
@@ -61,6 +61,8 @@ std::string CanopiesGeoJson(const std::vector<CanopyFeature>& canopies, const co
                                          {"alpha_shape_m3", c.alpha_shape_m3},
                                          {"height_m", c.height_m},
                                          {"width_m", c.width_m},
+                                         {"azimuth_coverage", id(c.azimuth_coverage)},
+                                         {"height_coverage", id(c.height_coverage)},
                                          {"points", c.points}};
     features.push_back({{"type", "Feature"},
                         {"id", c.canopy},

@@ -26,6 +26,7 @@ struct CanopyFeature {
   double x_m = 0.0, y_m = 0.0;   // its centroid in the frame
   double convex_hull_m3 = 0.0, delaunay_m3 = 0.0, alpha_shape_m3 = 0.0;
   double height_m = 0.0, width_m = 0.0;
+  std::optional<double> azimuth_coverage, height_coverage;  // of its true tree (none: no truth)
   int points = 0;
 };
 

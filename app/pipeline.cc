@@ -162,12 +162,14 @@ void WriteGisLayers(const algos::VolumetryResult& r, const eval::VolumetryScore&
     const algos::CanopyMeasure& m = r.canopies[c].measure;
     CanopyFeature f;
     f.canopy = static_cast<int>(c);
-    for (const eval::CanopyRow& row : score.rows) {
-      if (row.canopy == f.canopy && row.tree >= 0) f.row = row.row, f.tree = row.tree;
-    }
     f.x_m = m.centroid.x(), f.y_m = m.centroid.y();
     f.convex_hull_m3 = m.convex_hull_m3, f.delaunay_m3 = m.delaunay_m3, f.alpha_shape_m3 = m.alpha_shape_m3;
     f.height_m = m.height_m, f.width_m = m.width_m, f.points = m.points;
+    for (const eval::CanopyRow& row : score.rows) {  // the true tree it holds one to one, and what was seen of it
+      if (row.canopy != f.canopy || row.tree < 0) continue;
+      f.row = row.row, f.tree = row.tree;
+      f.azimuth_coverage = row.azimuth_coverage, f.height_coverage = row.height_coverage;
+    }
     features.push_back(f);
     hulls.emplace_back();
     for (int i : r.canopies[c].members) hulls.back().push_back(r.cloud[static_cast<size_t>(i)].world);
@@ -232,6 +234,7 @@ eval::VolumetryScore Volumetry(const Scenario& scenario, const fs::path& run_dir
                    {"alpha_shape", c.measure.alpha_shape_m3}};
     m.height_m = c.measure.height_m;
     m.width_m = c.measure.width_m;
+    for (int i : c.members) m.heights_m.push_back(r.ground.Height(r.cloud[static_cast<size_t>(i)].world));
     measured.push_back(std::move(m));
   }
   fs::create_directories(run_dir / "volumetry");
@@ -489,12 +492,24 @@ std::string RunPipeline(const Scenario& scenario, const fs::path& run_dir) {
                   volumetry->located ? "" : "; unlocated: no GIS layer");
     summary += text;
   } else if (volumetry) {
-    const auto hull = volumetry->volume_error_pct.find("convex_hull");
-    std::snprintf(text, sizeof(text), "; volumetry %d canopies for %d trees (%d found, %d merged, %d split), hull volume error %.1f %%, height %.3f m",
-                  volumetry->canopies, volumetry->trees, volumetry->trees_found, volumetry->trees_merged,
-                  volumetry->trees_split, hull == volumetry->volume_error_pct.end() ? 0.0 : hull->second,
-                  volumetry->height_error_m);
+    std::snprintf(text, sizeof(text), "; volumetry %d canopies for %d trees (%d found, %d merged, %d split)", volumetry->canopies,
+                  volumetry->trees, volumetry->trees_found, volumetry->trees_merged, volumetry->trees_split);
     summary += text;
+    // The hull's signed median error and its |error|'s p95 over the fully seen, then the partly seen apart.
+    const auto hull = [&](const std::map<std::string, eval::VolumeErrors>& errors, const char* which) {
+      const auto e = errors.find("convex_hull");
+      if (e == errors.end() || e->second.n == 0) return std::string("; no canopy ") + which;
+      char part[160];
+      std::snprintf(part, sizeof(part), "; %s: hull volume error median %+.1f %% (|p95| %.1f %%, n %d)", which, e->second.median_pct,
+                    e->second.p95_abs_pct, e->second.n);
+      return std::string(part);
+    };
+    summary += hull(volumetry->volume_errors, "fully seen");
+    if (volumetry->scored > 0) {
+      std::snprintf(text, sizeof(text), ", height error mean %.3f m (max %.3f)", volumetry->height_error_m, volumetry->height_error_max_m);
+      summary += text;
+    }
+    if (volumetry->partly_seen > 0) summary += hull(volumetry->volume_errors_partly_seen, "partly seen");
   }
   std::optional<TrackStage> tracking;
   if (p.tracking.enabled && camera) {

@@ -169,14 +169,29 @@ void WriteMetrics(const MetricsSections& sections, const std::filesystem::path& 
     m["volume_error_pct"] = ByName(v.volume_error_pct);
     m["volume_error_pct_vs_hull"] = ByName(v.volume_error_pct_vs_hull);
     m["volume_error_pct_vs_envelope"] = ByName(v.volume_error_pct_vs_envelope);
-    if (v.scored > 0) m["height_error_m"] = v.height_error_m;  // errors only where a canopy was scored
+    const auto errors = [](const std::map<std::string, VolumeErrors>& by_method) {
+      nlohmann::ordered_json out = nlohmann::ordered_json::object();
+      for (const auto& [method, e] : by_method) {
+        out[method] = {{"n", e.n}, {"median_pct", e.median_pct}, {"median_abs_pct", e.median_abs_pct},
+                       {"p95_abs_pct", e.p95_abs_pct}, {"max_abs_pct", e.max_abs_pct}, {"within_10pct_share", e.within_10pct_share}};
+      }
+      return out;
+    };
+    m["volume_errors"] = errors(v.volume_errors);  // signed median, |error| quantiles, share within ±10 %
+    m["volume_errors_partly_seen"] = errors(v.volume_errors_partly_seen);
+    if (v.scored > 0) {  // errors only where a canopy was scored
+      m["height_error_m"] = v.height_error_m;
+      m["height_error_max_m"] = v.height_error_max_m;
+    }
     m["trees"] = v.trees;
     m["canopies"] = v.canopies;
     m["trees_found"] = v.trees_found;
     m["trees_merged"] = v.trees_merged;
     m["trees_split"] = v.trees_split;
-    m["canopies_scored"] = v.scored;
+    m["canopies_scored"] = v.scored;  // one to one and fully seen
+    m["canopies_partly_seen"] = v.partly_seen;  // one to one, scored apart
     m["path_ate_m"] = {{"raw", v.path_ate_raw_m}, {"spline", v.path_ate_spline_m}};
+    m["path_fixes_scored"] = v.path_fixes_scored;
     measured(v, m);
     root["volumetry"] = m;
   }

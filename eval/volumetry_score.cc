@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
+#include <tuple>
 #include <sstream>
 
 #include "core/error.h"
 #include "core/file_io.h"
+#include "core/statistics.h"
 #include "core/tum.h"
 
 namespace grove::eval {
@@ -16,6 +19,7 @@ struct TrueCanopy {
   int tree = 0, row = -1;
   Eigen::Vector2d xy;
   double top_m = 0.0, envelope_m3 = 0.0, hull_m3 = 0.0;
+  double footprint_radius_m = 0.0;
 };
 
 std::vector<TrueCanopy> ReadCanopies(const std::filesystem::path& file) {
@@ -34,6 +38,7 @@ std::vector<TrueCanopy> ReadCanopies(const std::filesystem::path& file) {
     }
     c.xy = Eigen::Vector2d(x, y);
     c.top_m = z + h;
+    c.footprint_radius_m = radius;
     out.push_back(c);
   }
   return out;
@@ -47,6 +52,45 @@ Eigen::Vector3d TrueAt(const std::vector<core::StampedPose>& poses, double t) {
   const core::StampedPose &b = *it, &a = *(it - 1);
   const double u = (t - a.t_s) / (b.t_s - a.t_s);
   return a.pose.translation + u * (b.pose.translation - a.pose.translation);
+}
+
+}  // namespace
+
+VolumeErrors SummariseVolumeErrors(const std::vector<double>& signed_pct) {
+  VolumeErrors e;
+  e.n = static_cast<int>(signed_pct.size());
+  if (signed_pct.empty()) return e;
+  std::vector<double> abs_pct;
+  for (double v : signed_pct) abs_pct.push_back(std::abs(v)), e.mean_abs_pct += std::abs(v);
+  e.mean_abs_pct /= e.n;
+  e.median_pct = core::Median(signed_pct);
+  e.median_abs_pct = core::Median(abs_pct);
+  e.p95_abs_pct = core::Quantile(abs_pct, 0.95);
+  e.max_abs_pct = *std::max_element(abs_pct.begin(), abs_pct.end());
+  e.within_10pct_share = static_cast<double>(std::count_if(abs_pct.begin(), abs_pct.end(), [](double v) { return v <= 10.0; })) / e.n;
+  return e;
+}
+
+namespace {
+
+// What the returns saw of a true tree: azimuth and height coverage (see kFullySeenAzimuthCoverage).
+std::pair<double, double> Coverage(const MeasuredCanopy& c, const TrueCanopy& t) {
+  constexpr int kSectors = 12, kBands = 10;
+  std::vector<int> sector(kSectors, 0);
+  std::vector<bool> band(kBands, false);
+  for (size_t i = 0; i < c.points_xy.size(); ++i) {
+    const Eigen::Vector2d d = c.points_xy[i] - t.xy;
+    if (d.norm() > 0.5 * t.footprint_radius_m) {
+      const double azimuth = (std::atan2(d.y(), d.x()) + std::numbers::pi) / (2 * std::numbers::pi);  // 0 … 1
+      ++sector[static_cast<size_t>(std::min(kSectors - 1, static_cast<int>(azimuth * kSectors)))];
+    }
+    if (i < c.heights_m.size() && c.heights_m[i] >= 0 && t.top_m > 0) {
+      band[static_cast<size_t>(std::min(kBands - 1, static_cast<int>(c.heights_m[i] / t.top_m * kBands)))] = true;
+    }
+  }
+  const int busiest = *std::max_element(sector.begin(), sector.end());
+  const auto covered = std::count_if(sector.begin(), sector.end(), [&](int n) { return busiest > 0 && n >= 0.1 * busiest; });
+  return {static_cast<double>(covered) / kSectors, static_cast<double>(std::count(band.begin(), band.end(), true)) / kBands};
 }
 
 double MeanAbsPct(const std::vector<double>& measured, const std::vector<double>& truth) {
@@ -90,8 +134,8 @@ VolumetryScore ScoreVolumetry(const std::vector<MeasuredCanopy>& canopies, const
     s.trees_split += holders[t] > 1;
     s.trees_merged += merged[t];
   }
-  // One canopy, one tree, that tree in no other canopy: scored.
-  std::map<std::string, std::vector<double>> measured, hull, envelope;
+  // One canopy, one tree, that tree in no other canopy: scored if fully seen, apart if not.
+  std::map<std::string, std::vector<double>> measured, hull, envelope, signed_pct, signed_pct_partly;
   double height_sum = 0.0;
   for (size_t c = 0; c < canopies.size(); ++c) {
     CanopyRow row;
@@ -102,44 +146,62 @@ VolumetryScore ScoreVolumetry(const std::vector<MeasuredCanopy>& canopies, const
     row.width_m = canopies[c].width_m;
     if (held[c].size() == 1 && holders[static_cast<size_t>(held[c][0])] == 1) {
       const TrueCanopy& t = truth[static_cast<size_t>(held[c][0])];
+      std::tie(row.azimuth_coverage, row.height_coverage) = Coverage(canopies[c], t);
+      row.fully_seen = row.azimuth_coverage >= kFullySeenAzimuthCoverage;
       row.tree = t.tree, row.row = t.row, row.true_hull_m3 = t.hull_m3, row.true_envelope_m3 = t.envelope_m3, row.true_height_m = t.top_m;
       for (const auto& [method, v] : canopies[c].volume_m3) {
+        // The alpha shape follows the concave envelope; the tetrahedra sum and the hull are convex.
+        const double same = method == "alpha_shape" ? t.envelope_m3 : t.hull_m3;
+        (row.fully_seen ? signed_pct : signed_pct_partly)[method].push_back(100.0 * (v - same) / same);
+        if (!row.fully_seen) continue;
         measured[method].push_back(v), hull[method].push_back(t.hull_m3), envelope[method].push_back(t.envelope_m3);
       }
-      height_sum += std::abs(row.height_m - t.top_m);
-      ++s.scored;
+      if (row.fully_seen) {
+        height_sum += std::abs(row.height_m - t.top_m);
+        s.height_error_max_m = std::max(s.height_error_max_m, std::abs(row.height_m - t.top_m));
+        ++s.scored;
+      } else {
+        ++s.partly_seen;
+      }
     }
     s.rows.push_back(row);
   }
   for (const auto& [method, v] : measured) {
     s.volume_error_pct_vs_hull[method] = MeanAbsPct(v, hull[method]);
     s.volume_error_pct_vs_envelope[method] = MeanAbsPct(v, envelope[method]);
-    // The alpha shape follows the concave envelope; the tetrahedra sum and the hull are convex.
     s.volume_error_pct[method] = method == "alpha_shape" ? s.volume_error_pct_vs_envelope[method]
                                                          : s.volume_error_pct_vs_hull[method];
   }
+  for (const auto& [method, v] : signed_pct) s.volume_errors[method] = SummariseVolumeErrors(v);
+  for (const auto& [method, v] : signed_pct_partly) s.volume_errors_partly_seen[method] = SummariseVolumeErrors(v);
   s.height_error_m = s.scored ? height_sum / s.scored : 0.0;
   // Path errors against the true LADAR positions.
   const std::filesystem::path poses_file = run_dir / "truth/ladar_poses.tum";
   const auto poses = s.has_truth ? core::ParseTum(core::ReadFile(poses_file), poses_file.string()) : std::vector<core::StampedPose>{};
   if (!poses.empty()) {
     double raw2 = 0.0, spline2 = 0.0;
-    for (const TimedPosition& f : fixes) raw2 += (f.p - TrueAt(poses, f.t_s)).squaredNorm();
+    for (const TimedPosition& f : fixes) {  // inside the truth's span: past its end it would be stale
+      if (f.t_s < poses.front().t_s || f.t_s > poses.back().t_s) continue;
+      raw2 += (f.p - TrueAt(poses, f.t_s)).squaredNorm();
+      ++s.path_fixes_scored;
+    }
     for (const core::StampedPose& p : poses) spline2 += (spline(p.t_s) - p.pose.translation).squaredNorm();
-    s.path_ate_raw_m = fixes.empty() ? 0.0 : std::sqrt(raw2 / static_cast<double>(fixes.size()));
+    s.path_ate_raw_m = s.path_fixes_scored ? std::sqrt(raw2 / s.path_fixes_scored) : 0.0;
     s.path_ate_spline_m = std::sqrt(spline2 / static_cast<double>(poses.size()));
   }
   return s;
 }
 
 std::string CanopyTableCsv(const VolumetryScore& s) {
-  std::string out = "canopy,row,tree,trees_held,delaunay_m3,convex_hull_m3,alpha_shape_m3,height_m,true_hull_m3,true_envelope_m3,true_height_m,width_m\n";
-  char line[320];
+  std::string out = "canopy,row,tree,trees_held,delaunay_m3,convex_hull_m3,alpha_shape_m3,height_m,true_hull_m3,true_envelope_m3,"
+                    "true_height_m,width_m,azimuth_coverage,height_coverage,seen\n";
+  char line[360];
   for (const CanopyRow& r : s.rows) {
     const auto v = [&](const char* m) { const auto it = r.volume_m3.find(m); return it == r.volume_m3.end() ? 0.0 : it->second; };
-    std::snprintf(line, sizeof(line), "%d,%d,%d,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f\n", r.canopy, r.row, r.tree, r.trees_held,
-                  v("delaunay"), v("convex_hull"), v("alpha_shape"), r.height_m, r.true_hull_m3, r.true_envelope_m3,
-                  r.true_height_m, r.width_m);
+    std::snprintf(line, sizeof(line), "%d,%d,%d,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.3f,%.3f,%s\n", r.canopy, r.row, r.tree,
+                  r.trees_held, v("delaunay"), v("convex_hull"), v("alpha_shape"), r.height_m, r.true_hull_m3, r.true_envelope_m3,
+                  r.true_height_m, r.width_m, r.azimuth_coverage, r.height_coverage,
+                  r.tree < 0 ? "" : r.fully_seen ? "fully" : "partly");
     out += line;
   }
   return out;

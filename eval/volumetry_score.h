@@ -19,14 +19,34 @@ struct MeasuredCanopy {
   std::vector<Eigen::Vector2d> points_xy;     // its returns, for telling which trees it holds
   std::map<std::string, double> volume_m3;    // by method: delaunay, convex_hull, alpha_shape
   double height_m = 0.0, width_m = 0.0;
+  std::vector<double> heights_m;              // its returns' heights above the ground
 };
+
+// What the returns saw of a true tree (truth needed: its trunk, footprint and top). Azimuth
+// coverage: the share of twelve 30° sectors round its trunk whose returns in the crown's outer
+// half (beyond half its footprint radius) number at least a tenth of the busiest sector's (a
+// line scanner in one alley also sees the far side, over the crown and through gaps, but sparsely:
+// 0.5–0.75 there, 1.0 from both alleys). Height coverage: the share of ten equal bands from the
+// ground to its top holding a return. A canopy is fully seen at an azimuth coverage of at least
+// kFullySeenAzimuthCoverage; the headline errors are over the fully seen, the partly seen apart.
+inline constexpr double kFullySeenAzimuthCoverage = 0.9;
 
 struct CanopyRow {  // one measured canopy against its tree (tree = -1: none or several)
   int canopy = 0, row = -1, tree = -1, trees_held = 0;
   std::map<std::string, double> volume_m3;
   double true_hull_m3 = 0.0, true_envelope_m3 = 0.0, height_m = 0.0, true_height_m = 0.0;
   double width_m = 0.0;  // across the canopy's long axis (5–95 %)
+  double azimuth_coverage = 0.0, height_coverage = 0.0;  // of its tree
+  bool fully_seen = false;  // azimuth_coverage ≥ kFullySeenAzimuthCoverage
 };
+
+// One volume definition's errors over a set of canopies (signed: measured − true, % of true).
+struct VolumeErrors {
+  int n = 0;
+  double mean_abs_pct = 0.0, median_pct = 0.0, median_abs_pct = 0.0, p95_abs_pct = 0.0, max_abs_pct = 0.0;
+  double within_10pct_share = 0.0;  // |error| ≤ 10 %
+};
+VolumeErrors SummariseVolumeErrors(const std::vector<double>& signed_pct);
 
 struct VolumetryScore {
   bool has_truth = true;  // false for a real log (no truth/): only the measured canopies
@@ -35,11 +55,18 @@ struct VolumetryScore {
   int trees_found = 0;    // held by at least one canopy
   int trees_merged = 0;   // sharing a canopy with another tree
   int trees_split = 0;    // held by two canopies or more
-  std::map<std::string, double> volume_error_pct;              // vs the same definition
+  // Over the fully seen one-to-one canopies (`scored`):
+  std::map<std::string, double> volume_error_pct;              // mean |V − truth| / truth, same definition
   std::map<std::string, double> volume_error_pct_vs_hull;      // mean |V − hull| / hull
   std::map<std::string, double> volume_error_pct_vs_envelope;  // mean |V − envelope| / envelope
-  double height_error_m = 0.0;  // mean |h − true h| over the one-to-one canopies (scored > 0)
-  int scored = 0;               // one-to-one canopies
+  std::map<std::string, VolumeErrors> volume_errors;           // vs the same definition, robust
+  double height_error_m = 0.0;  // mean |h − true h| (scored > 0)
+  double height_error_max_m = 0.0;
+  int scored = 0;               // one-to-one canopies, fully seen
+  // The one-to-one canopies only partly seen, apart:
+  int partly_seen = 0;
+  std::map<std::string, VolumeErrors> volume_errors_partly_seen;
+  int path_fixes_scored = 0;    // the fixes inside the true path's span (the path ATEs' n)
   double path_ate_raw_m = 0.0, path_ate_spline_m = 0.0;
   std::vector<CanopyRow> rows;
   CloudChecks cloud;      // the cloud's own geometry (no truth needed): metrics' real.

@@ -62,10 +62,51 @@ std::vector<std::vector<int>> EuclideanClusters(const std::vector<Eigen::Vector3
   std::map<int, std::vector<int>> groups;
   for (int i = 0; i < static_cast<int>(points.size()); ++i) groups[Find(parent, i)].push_back(i);
   std::vector<std::vector<int>> out;
+  std::vector<int> sparse;
   for (auto& [root, members] : groups) {
-    if (static_cast<int>(members.size()) >= o.min_points) out.push_back(std::move(members));
+    if (static_cast<int>(members.size()) >= o.min_points) {
+      out.push_back(std::move(members));
+    } else {
+      sparse.insert(sparse.end(), members.begin(), members.end());
+    }
   }
   std::stable_sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.size() > b.size(); });
+  if (o.attach_m > 0 && !out.empty()) {
+    // The canopies' returns on a grid of attach_m cells; each sparse return to the canopy of the
+    // nearest within attach_m (ties: the earlier canopy, then the earlier return).
+    const double a = o.attach_m;
+    const auto key = [&](const Eigen::Vector3d& p) {
+      return std::make_tuple(static_cast<long>(std::floor(p.x() / a)), static_cast<long>(std::floor(p.y() / a)),
+                             static_cast<long>(std::floor(p.z() / a)));
+    };
+    std::map<std::tuple<long, long, long>, std::vector<std::pair<int, int>>> grid;  // (canopy, point)
+    for (int c = 0; c < static_cast<int>(out.size()); ++c) {
+      for (int i : out[static_cast<size_t>(c)]) grid[key(points[i])].emplace_back(c, i);
+    }
+    std::vector<std::vector<int>> joined(out.size());
+    for (int i : sparse) {
+      const auto [cx, cy, cz] = key(points[i]);
+      int best = -1;
+      double best_d2 = a * a;
+      for (long dx = -1; dx <= 1; ++dx) {
+        for (long dy = -1; dy <= 1; ++dy) {
+          for (long dz = -1; dz <= 1; ++dz) {
+            const auto cell_it = grid.find({cx + dx, cy + dy, cz + dz});
+            if (cell_it == grid.end()) continue;
+            for (const auto& [c, j] : cell_it->second) {
+              const double d2 = (points[i] - points[j]).squaredNorm();
+              if (d2 < best_d2 || (d2 == best_d2 && best >= 0 && c < best)) best = c, best_d2 = d2;
+            }
+          }
+        }
+      }
+      if (best >= 0) joined[static_cast<size_t>(best)].push_back(i);
+    }
+    for (size_t c = 0; c < out.size(); ++c) {
+      out[c].insert(out[c].end(), joined[c].begin(), joined[c].end());
+      std::sort(out[c].begin(), out[c].end());
+    }
+  }
   return out;
 }
 

@@ -15,10 +15,14 @@ namespace grove::algos {
 
 struct ClusterOptions {
   double radius_m = 0.35;   // returns closer than this join one canopy
-  int min_points = 30;      // smaller groups are clutter (trunks, stray returns)
+  int min_points = 30;      // smaller groups are not canopies of their own
+  // A smaller group's returns within this of a canopy's return join the nearest canopy (the
+  // sparse extreme returns that define a hull); farther ones are clutter. 0: all dropped.
+  double attach_m = 1.0;
 };
 
-// Each group lists indices into `points`, the largest first (ties by the smallest index).
+// Each group lists indices into `points`, the largest first (ties by the smallest index), each
+// in increasing order.
 std::vector<std::vector<int>> EuclideanClusters(const std::vector<Eigen::Vector3d>& points, const ClusterOptions& options);
 
 // Each point to the nearest of `trees` (x, y) within max_distance_m; groups by tree (empty where

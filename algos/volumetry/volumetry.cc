@@ -16,6 +16,7 @@ void VolumetryOptions::Visit(core::FieldVisitor& v) {
   v.Choice("grouping", grouping, kGroupings);
   v.Real("cluster_radius_m", cluster_radius_m, 0.01, 10.0);
   v.Integer("min_points", min_points, 4, 1000000);
+  v.Real("attach_m", attach_m, 0.0, 10.0);
   v.Real("planting_map_radius_m", planting_map_radius_m, 0.1, 50.0);
   v.Choice("ground", ground, kGrounds);
   v.Real("ground_cut_m", ground_cut_m, 0.0, 10.0);
@@ -42,7 +43,7 @@ VolumetryResult RunVolumetry(const VolumetryInputs& in, const VolumetryOptions& 
   if (o.grouping == "planting_map") {
     groups = AssignToTrees(points, in.planting_map, o.planting_map_radius_m);
   } else {
-    groups = EuclideanClusters(points, ClusterOptions{o.cluster_radius_m, o.min_points});
+    groups = EuclideanClusters(points, ClusterOptions{o.cluster_radius_m, o.min_points, o.attach_m});
   }
   for (size_t g = 0; g < groups.size(); ++g) {
     if (static_cast<int>(groups[g].size()) < o.min_points) continue;

@@ -20,12 +20,13 @@ struct VolumetryOptions {
   std::string grouping = "cluster"; // cluster, or planting_map (the grove's nominal planting grid)
   double cluster_radius_m = 0.35;
   int min_points = 30;
+  double attach_m = 1.0;            // cluster: sparse returns this near a canopy join it (0: dropped)
   double planting_map_radius_m = 2.0;  // planting_map: farthest a return may lie from its tree
   std::string ground = "mounting";  // mounting: the LADAR's known height below the path; ransac: a
                                     // plane fitted to the returns (a LADAR that sees the ground)
   double ground_cut_m = 0.2;        // the dissertation's height cut
   double alpha_m = 1.0;             // the alpha shape's largest circumradius
-  double raster_cell_m = 0.5;       // the variability map's pixel
+  double raster_cell_m = 0.5;       // the GeoTIFFs' cell (m)
   void Visit(core::FieldVisitor& v);
 };
 

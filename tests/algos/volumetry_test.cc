@@ -5,6 +5,8 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <numbers>
 
 #include "algos/volumetry/canopies.h"
@@ -14,6 +16,8 @@
 #include "core/hull.h"
 #include "core/rng.h"
 #include "eval/cloud_checks.h"
+#include "eval/volumetry_score.h"
+#include "support/test_support.h"
 
 namespace grove::algos {
 namespace {
@@ -131,6 +135,26 @@ TEST(CanopyTest, TwoCrownsAMetreApartAreTwoAndTouchingOnesAreOne) {
   EXPECT_EQ(by_tree[0].size(), 500u);
   EXPECT_EQ(by_tree[1].size(), 500u);
   EXPECT_TRUE(by_tree[2].empty());
+}
+
+// A crown of 3000 returns, a sparse tuft of 5 returns 0.6 m beyond it (too few for a canopy of
+// their own) and a post of 5 returns 3 m away: the tuft joins the crown, the post is clutter; with
+// attach_m 0 both are dropped.
+TEST(CanopyTest, SparseReturnsNearACanopyJoinItAndFarOnesAreClutter) {
+  core::Rng rng(7);
+  std::vector<Vector3d> points = Sphere(Vector3d(0, 0, 2), 1.5, 3000, rng);
+  for (int k = 0; k < 5; ++k) points.emplace_back(2.1 + 0.02 * k, 0.0, 2.0);  // 0.6 m past the crown's side
+  for (int k = 0; k < 5; ++k) points.emplace_back(4.5, 0.0, 0.5 + 0.05 * k);  // a post, 3 m from it
+  const auto joined = EuclideanClusters(points, ClusterOptions{});
+  ASSERT_EQ(joined.size(), 1u);
+  EXPECT_EQ(joined[0].size(), 3005u);
+  EXPECT_TRUE(std::is_sorted(joined[0].begin(), joined[0].end()));
+  EXPECT_EQ(joined[0].back(), 3004);  // the tuft's last, not the post's first
+  ClusterOptions drop;
+  drop.attach_m = 0.0;
+  const auto dropped = EuclideanClusters(points, drop);
+  ASSERT_EQ(dropped.size(), 1u);
+  EXPECT_EQ(dropped[0].size(), 3000u);
 }
 
 TEST(CanopyTest, TetrahedraAndHullVolumesOfASphereAndABoxAreWithinAPercent) {
@@ -370,6 +394,69 @@ TEST(GisTest, TheIdwGridHasThePointsValueAtThePointAndNoDataBeyondItsReach) {
   EXPECT_LE(high, 6.0f);
   EXPECT_NEAR(low, 2.0f, 0.2f);  // the cell nearest each point takes nearly its value
   EXPECT_NEAR(high, 6.0f, 0.2f);
+}
+
+// Two true trees: one scanned all round (a ring of returns in its crown's outer half), one from
+// one side (a half ring, with a stray return in every other sector: under a tenth of the busiest).
+// The first is fully seen and headlines the errors; the second is scored apart. The fixes past the
+// true path's end are left out of its ATE.
+TEST(VolumetryScoreTest, OnlyFullySeenCanopiesHeadlineTheErrorsAndThePathEndIsNotStale) {
+  testing::ScratchDir dir;
+  std::filesystem::create_directories(dir.path() / "truth");
+  std::ofstream(dir.path() / "truth/canopies.csv")
+      << "id,tree,x_m,y_m,z_base_m,height_m,volume_m3,hull_volume_m3,footprint_area_m2,footprint_radius_m,row,index,replant\n"
+         "1,1,0,0,0,2.5,10,10,7.07,1.5,0,0,0\n"
+         "2,2,10,0,0,2.5,10,10,7.07,1.5,0,1,0\n";
+  std::ofstream(dir.path() / "truth/ladar_poses.tum") << "0 0 0 1 0 0 0 1\n10 10 0 1 0 0 0 1\n";
+  const auto canopy = [](double cx, double turn, double volume) {
+    eval::MeasuredCanopy c;
+    for (int k = 0; k < 240; ++k) {
+      const double a = turn * 2 * std::numbers::pi * k / 240.0;
+      c.points_xy.emplace_back(cx + 1.2 * std::cos(a), 1.2 * std::sin(a));
+      c.heights_m.push_back(0.1 + 2.3 * (k % 10) / 9.0);
+    }
+    c.volume_m3 = {{"convex_hull", volume}, {"delaunay", volume}, {"alpha_shape", volume}};
+    c.height_m = 2.4;
+    return c;
+  };
+  eval::MeasuredCanopy half = canopy(10.0, 0.5, 5.0);
+  for (int s = 6; s < 12; ++s) {  // one stray return in each far sector
+    const double a = (s + 0.5) * std::numbers::pi / 6 - std::numbers::pi;
+    half.points_xy.emplace_back(10.0 + 1.2 * std::cos(a), 1.2 * std::sin(a));
+    half.heights_m.push_back(1.0);
+  }
+  std::vector<eval::TimedPosition> fixes;
+  for (int t = 0; t <= 12; ++t) fixes.push_back({static_cast<double>(t), Vector3d(t, 0, 1)});
+  const eval::VolumetryScore s = eval::ScoreVolumetry({canopy(0.0, 1.0, 9.0), half}, fixes,
+                                                      [](double t) { return Vector3d(t, 0, 1); }, dir.path());
+  ASSERT_EQ(s.rows.size(), 2u);
+  EXPECT_DOUBLE_EQ(s.rows[0].azimuth_coverage, 1.0);
+  EXPECT_TRUE(s.rows[0].fully_seen);
+  EXPECT_DOUBLE_EQ(s.rows[0].height_coverage, 1.0);
+  EXPECT_DOUBLE_EQ(s.rows[1].azimuth_coverage, 0.5);
+  EXPECT_FALSE(s.rows[1].fully_seen);
+  EXPECT_EQ(s.scored, 1);
+  EXPECT_EQ(s.partly_seen, 1);
+  EXPECT_NEAR(s.volume_error_pct.at("convex_hull"), 10.0, 1e-9);  // the fully seen one only
+  EXPECT_EQ(s.volume_errors.at("convex_hull").n, 1);
+  EXPECT_NEAR(s.volume_errors.at("convex_hull").median_pct, -10.0, 1e-9);
+  EXPECT_DOUBLE_EQ(s.volume_errors.at("convex_hull").within_10pct_share, 1.0);
+  EXPECT_NEAR(s.volume_errors_partly_seen.at("convex_hull").median_pct, -50.0, 1e-9);
+  EXPECT_NEAR(s.height_error_m, 0.1, 1e-9);
+  EXPECT_EQ(s.path_fixes_scored, 11);  // t = 11 and 12 lie past the last pose
+  EXPECT_NEAR(s.path_ate_raw_m, 0.0, 1e-12);
+}
+
+TEST(VolumetryScoreTest, VolumeErrorsSummariseTheSignedErrors) {
+  const eval::VolumeErrors e = eval::SummariseVolumeErrors({-12.0, -8.0, 4.0, 20.0});
+  EXPECT_EQ(e.n, 4);
+  EXPECT_DOUBLE_EQ(e.mean_abs_pct, 11.0);
+  EXPECT_DOUBLE_EQ(e.median_pct, 4.0);       // the sample at rank round(0.5 · 3) = 2 (core::Median)
+  EXPECT_DOUBLE_EQ(e.median_abs_pct, 12.0);  // of 4, 8, 12, 20
+  EXPECT_DOUBLE_EQ(e.p95_abs_pct, 20.0);
+  EXPECT_DOUBLE_EQ(e.max_abs_pct, 20.0);
+  EXPECT_DOUBLE_EQ(e.within_10pct_share, 0.5);
+  EXPECT_EQ(eval::SummariseVolumeErrors({}).n, 0);
 }
 
 }  // namespace

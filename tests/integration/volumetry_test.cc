@@ -80,12 +80,14 @@ TEST(VolumetryTest, BothSidesOfARowGiveEachCanopysVolumeAndHeight) {
   std::vector<double> heights;
   double hull_total = 0.0;
   for (std::string line; std::getline(rows, line);) {
-    std::vector<double> cells;
+    std::vector<std::string> cells;
     std::istringstream cell(line);
-    for (std::string c; std::getline(cell, c, ',');) cells.push_back(std::stod(c));
-    ASSERT_EQ(cells.size(), 12u) << line;
-    hull_total += cells[5];
-    heights.push_back(cells[7]);
+    for (std::string c; std::getline(cell, c, ',');) cells.push_back(c);
+    ASSERT_EQ(cells.size(), 15u) << line;
+    hull_total += std::stod(cells[5]);
+    heights.push_back(std::stod(cells[7]));
+    EXPECT_EQ(cells[12], "1.000") << line;  // seen from both alleys: every sector of the crown
+    EXPECT_EQ(cells[14], "fully") << line;
   }
   ASSERT_EQ(heights.size(), 2u);
   EXPECT_NEAR(m.at("volumetry.total_volume_m3.convex_hull"), hull_total, 1e-4);
