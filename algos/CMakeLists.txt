@@ -19,6 +19,7 @@ add_library(grove_algos
   volumetry/canopies.cc
   volumetry/gis.cc
   volumetry/gps_path.cc
+  volumetry/hedgerow.cc
   volumetry/point_cloud.cc
   volumetry/volumetry.cc
 )

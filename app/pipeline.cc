@@ -16,6 +16,7 @@
 #include "algos/recon/surface_grid.h"
 #include "algos/tracking/sequence_tracking.h"
 #include "algos/volumetry/gis.h"
+#include "algos/volumetry/hedgerow.h"
 #include "algos/volumetry/volumetry.h"
 #include "core/file_io.h"
 #include "core/nmea.h"
@@ -253,6 +254,33 @@ eval::VolumetryScore Volumetry(const Scenario& scenario, const fs::path& run_dir
   score.cloud.path_above_ground_m = eval::MedianHeightAbove(path_xyz, r.ground.normal, r.ground.d);
   score.located = where.located;
   core::WriteFileAtomic(run_dir / "volumetry/canopies.csv", eval::CanopyTableCsv(score));
+  // The same canopy as hedgerows: per metre of row and per row.
+  algos::HedgerowOptions hedge;
+  if (scenario.platform.type != "recording") {
+    hedge.row_spacing_m = scenario.grove.row_spacing_m;
+  } else if (scenario.recording.row_spacing_m > 0) {
+    hedge.row_spacing_m = scenario.recording.row_spacing_m;
+  }
+  std::vector<Eigen::Vector3d> canopy_returns;  // every canopy's, not the clutter's
+  for (const algos::Canopy& c : r.canopies) {
+    for (int i : c.members) canopy_returns.push_back(r.cloud[static_cast<size_t>(i)].world);
+  }
+  const algos::Hedgerows rows = algos::MeasureHedgerows(canopy_returns, r.ground, hedge);
+  bool walls = !rows.rows.empty();
+  for (const algos::HedgerowRow& row : rows.rows) {
+    score.hedgerows.push_back({row.length_m, row.continuity, row.height_m, row.width_m, row.cross_section_m2, row.volume_m3,
+                               row.trv_m3_per_ha});
+    walls = walls && row.continuity >= 0.9;
+  }
+  score.row_spacing_m = rows.row_spacing_m;
+  score.structure = options.structure == "auto" ? (walls ? "hedgerow" : "trees") : options.structure;
+  std::string slices = "row,along_m,height_m,width_m,cross_section_m2,points\n";
+  for (const algos::HedgerowSlice& h : rows.slices) {
+    char line[160];
+    std::snprintf(line, sizeof(line), "%d,%.3f,%.4f,%.4f,%.4f,%d\n", h.row, h.along_m, h.height_m, h.width_m, h.cross_section_m2, h.points);
+    slices += line;
+  }
+  core::WriteFileAtomic(run_dir / "volumetry/hedgerow.csv", slices);
   if (where.located) WriteGisLayers(r, score, frame, options.raster_cell_m, run_dir / "volumetry");
   return score;
 }
@@ -486,6 +514,16 @@ std::string RunPipeline(const Scenario& scenario, const fs::path& run_dir) {
       (fs::exists(run_dir / "gps/fixes.nmea") || fs::exists(run_dir / "odometry/positions.csv"))) {
     volumetry = Volumetry(scenario, run_dir);
     sections.volumetry = &*volumetry;
+  }
+  if (volumetry && volumetry->structure == "hedgerow") {  // a wall: per metre of row first
+    for (size_t k = 0; k < volumetry->hedgerows.size(); ++k) {
+      const eval::HedgerowRowSummary& h = volumetry->hedgerows[k];
+      char trv[48] = "no row spacing";
+      if (h.trv_m3_per_ha) std::snprintf(trv, sizeof(trv), "TRV %.0f m³/ha", *h.trv_m3_per_ha);
+      std::snprintf(text, sizeof(text), "; hedgerow %zu: %.2f m long, height %.2f m, width %.2f m, cross-section %.2f m², %s", k,
+                    h.length_m, h.height_m, h.width_m, h.cross_section_m2, trv);
+      summary += text;
+    }
   }
   if (volumetry && !volumetry->has_truth) {
     std::snprintf(text, sizeof(text), "; volumetry %d canopies (a real log: nothing to score%s)", volumetry->canopies,

@@ -163,6 +163,21 @@ void WriteMetrics(const MetricsSections& sections, const std::filesystem::path& 
     if (c.pass_agreement_m) m["pass_agreement_m"] = *c.pass_agreement_m;
     root["real"] = m;
   }
+  if (sections.volumetry) {  // the canopy as hedgerows, per row, as measured
+    const VolumetryScore& v = *sections.volumetry;
+    nlohmann::ordered_json m;
+    m["structure"] = v.structure;
+    m["row_spacing_m"] = Value(v.row_spacing_m);
+    nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+    for (const HedgerowRowSummary& r : v.hedgerows) {
+      rows.push_back({{"length_m", r.length_m}, {"continuity", r.continuity}, {"height_m", r.height_m}, {"width_m", r.width_m},
+                      {"cross_section_m2", r.cross_section_m2}, {"volume_m3", r.volume_m3},
+                      {"volume_m3_per_m", r.length_m > 0 ? nlohmann::ordered_json(r.volume_m3 / r.length_m) : nlohmann::ordered_json(nullptr)},
+                      {"trv_m3_per_ha", Value(r.trv_m3_per_ha)}});
+    }
+    m["rows"] = rows;
+    root["hedgerow"] = m;
+  }
   if (sections.volumetry && sections.volumetry->has_truth) {
     const VolumetryScore& v = *sections.volumetry;
     nlohmann::ordered_json m;

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,12 @@ struct VolumeErrors {
 };
 VolumeErrors SummariseVolumeErrors(const std::vector<double>& signed_pct);
 
+// The canopy as hedgerows (algos/volumetry/hedgerow.h), as measured: nothing is scored.
+struct HedgerowRowSummary {
+  double length_m = 0.0, continuity = 0.0, height_m = 0.0, width_m = 0.0, cross_section_m2 = 0.0, volume_m3 = 0.0;
+  std::optional<double> trv_m3_per_ha;
+};
+
 struct VolumetryScore {
   bool has_truth = true;  // false for a real log (no truth/): only the measured canopies
   bool located = true;    // false for a log that says nothing of where it is (no GIS layers)
@@ -70,6 +77,9 @@ struct VolumetryScore {
   double path_ate_raw_m = 0.0, path_ate_spline_m = 0.0;
   std::vector<CanopyRow> rows;
   CloudChecks cloud;      // the cloud's own geometry (no truth needed): metrics' real.
+  std::string structure = "trees";  // trees, or hedgerow: the headline the run line gives
+  std::optional<double> row_spacing_m;
+  std::vector<HedgerowRowSummary> hedgerows;  // always measured: metrics' hedgerow.
 };
 
 struct TimedPosition {

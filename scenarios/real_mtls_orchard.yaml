@@ -21,4 +21,6 @@ recording:
 sensors:
   ladar: {pattern: spinning_3d, max_range_m: 30}
 pipeline:
-  volumetry: {enabled: true, grouping: cluster, ground: ransac}
+  # A fruit wall, not trees to segment: its headline is per metre of row (hedgerow.*); its row
+  # has canopy in 85 % of its metres, under auto's 90 %, so the key says it.
+  volumetry: {enabled: true, grouping: cluster, ground: ransac, structure: hedgerow}

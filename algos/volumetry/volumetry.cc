@@ -7,6 +7,7 @@ namespace {
 
 constexpr std::array<std::string_view, 2> kGroupings = {"cluster", "planting_map"};
 constexpr std::array<std::string_view, 2> kGrounds = {"mounting", "ransac"};
+constexpr std::array<std::string_view, 3> kStructures = {"auto", "trees", "hedgerow"};
 
 }  // namespace
 
@@ -22,6 +23,7 @@ void VolumetryOptions::Visit(core::FieldVisitor& v) {
   v.Real("ground_cut_m", ground_cut_m, 0.0, 10.0);
   v.Real("alpha_m", alpha_m, 0.01, 100.0);
   v.Real("raster_cell_m", raster_cell_m, 0.05, 100.0);
+  v.Choice("structure", structure, kStructures);
 }
 
 VolumetryResult RunVolumetry(const VolumetryInputs& in, const VolumetryOptions& o) {

@@ -27,6 +27,9 @@ struct VolumetryOptions {
   double ground_cut_m = 0.2;        // the dissertation's height cut
   double alpha_m = 1.0;             // the alpha shape's largest circumradius
   double raster_cell_m = 0.5;       // the GeoTIFFs' cell (m)
+  std::string structure = "auto";   // the headline: trees (per-canopy volumes), hedgerow (per metre
+                                    // of row), or auto: hedgerow where every row is a wall (canopy in
+                                    // ≥ 90 % of its metres), else trees
   void Visit(core::FieldVisitor& v);
 };
 

@@ -12,6 +12,7 @@
 #include "algos/volumetry/canopies.h"
 #include "algos/volumetry/gis.h"
 #include "algos/volumetry/gps_path.h"
+#include "algos/volumetry/hedgerow.h"
 #include "algos/volumetry/point_cloud.h"
 #include "core/hull.h"
 #include "core/rng.h"
@@ -457,6 +458,49 @@ TEST(VolumetryScoreTest, VolumeErrorsSummariseTheSignedErrors) {
   EXPECT_DOUBLE_EQ(e.max_abs_pct, 20.0);
   EXPECT_DOUBLE_EQ(e.within_10pct_share, 0.5);
   EXPECT_EQ(eval::SummariseVolumeErrors({}).n, 0);
+}
+
+// Two hedges 3 m apart, 10 m long, 1 m wide, from 0.5 m to 2.5 m above a level ground, their
+// returns on a 5-cm grid through the whole box: every metre is 2.5 m high, 0.85 m wide (the 5–95 %
+// spread of the 20 grid columns, 0.075 to 0.925), 0.95 m × 2 m in cross-section (20 bands of
+// 0.1 m, give or take the one the band edge splits); TRV = H · W · 10 000 / 3. A handful of stray
+// returns 1.5 m beyond the second row is no third row.
+TEST(HedgerowTest, ABoxHedgeHasItsHeightWidthCrossSectionAndTreeRowVolume) {
+  std::vector<Vector3d> points;
+  for (double across : {0.0, 3.0}) {
+    for (double x = 0.025; x < 10.0; x += 0.05) {
+      for (double y = 0.025; y < 1.0; y += 0.05) {
+        for (double z = 0.5; z <= 2.5 + 1e-9; z += 0.05) points.emplace_back(x, across + y, z);
+      }
+    }
+  }
+  for (int k = 0; k < 20; ++k) points.emplace_back(0.5 * k, 5.5, 1.0);
+  GroundPlane ground;  // z = 0
+  const Hedgerows h = MeasureHedgerows(points, ground, HedgerowOptions{});
+  ASSERT_EQ(h.rows.size(), 2u);
+  EXPECT_NEAR(std::abs(h.along.x()), 1.0, 1e-9);
+  ASSERT_TRUE(h.row_spacing_m);
+  EXPECT_NEAR(*h.row_spacing_m, 3.0, 1e-9);
+  for (const HedgerowRow& r : h.rows) {
+    EXPECT_NEAR(r.length_m, 9.95, 1e-4);  // the axis turned a few µrad by the stray returns
+    EXPECT_DOUBLE_EQ(r.continuity, 1.0);
+    EXPECT_NEAR(r.height_m, 2.5, 1e-6);
+    EXPECT_NEAR(r.width_m, 0.85, 0.015);
+    EXPECT_NEAR(r.cross_section_m2, 0.95 * 2.0, 0.1);
+    EXPECT_NEAR(r.volume_m3, 10.0 * r.cross_section_m2, 1e-6);
+    ASSERT_TRUE(r.trv_m3_per_ha);
+    EXPECT_NEAR(*r.trv_m3_per_ha, r.height_m * r.width_m * 10000.0 / 3.0, 1e-6);
+  }
+  // A 3-m gap in one hedge empties two of its ten metre slices: continuity 0.8.
+  std::vector<Vector3d> gappy;
+  for (const Vector3d& p : points) {
+    if (p.y() < 2.0 && (p.x() < 3.5 || p.x() >= 6.5)) gappy.push_back(p);
+  }
+  const Hedgerows one = MeasureHedgerows(gappy, ground, HedgerowOptions{});
+  ASSERT_EQ(one.rows.size(), 1u);
+  EXPECT_DOUBLE_EQ(one.rows[0].continuity, 0.8);
+  EXPECT_FALSE(one.row_spacing_m);  // one row and no spacing given: no TRV
+  EXPECT_FALSE(one.rows[0].trv_m3_per_ha);
 }
 
 }  // namespace

@@ -230,6 +230,15 @@ TEST(ImportTest, TheShippedRealScenariosValidateAndTheVineyardRowRunsTheRightWay
   EXPECT_LT(m.at("real.ground_tilt_deg"), 1.0);
   EXPECT_NEAR(m.at("real.path_above_ground_m"), 0.88, 0.05);
   EXPECT_NEAR(m.at("volumetry.height_m.max"), 1.96, 0.05);
+  // A wall, so measured as a hedgerow, per metre of row: the row's mean top 1.74 m, width 0.40 m,
+  // cross-section 0.47 m², continuous; no TRV (the log gives no row spacing).
+  EXPECT_NEAR(m.at("hedgerow.rows.0.height_m"), 1.74, 0.02);
+  EXPECT_NEAR(m.at("hedgerow.rows.0.width_m"), 0.40, 0.02);
+  EXPECT_NEAR(m.at("hedgerow.rows.0.cross_section_m2"), 0.47, 0.02);
+  EXPECT_EQ(m.at("hedgerow.rows.0.continuity"), 1.0);
+  EXPECT_EQ(m.count("hedgerow.rows.0.trv_m3_per_ha"), 0u);
+  EXPECT_EQ(m.count("hedgerow.rows.1.height_m"), 0u);
+  EXPECT_NE(r.err.find("; hedgerow 0: 5.78 m long, height 1.74 m, width 0.40 m"), std::string::npos) << r.err;
   // The log has no origin: said, and no GIS layer placed at the default origin.
   const auto flat = eval::FlattenMetrics(core::ReadFile(dir.path() / "row/metrics.json"), "metrics.json");
   EXPECT_NE(std::find(flat.begin(), flat.end(), std::pair<std::string, std::string>{"volumetry.located", "false"}), flat.end());
