@@ -3,7 +3,8 @@
 # antenna on the LADAR; each canopy's volume and height come from the returns, grouped
 # automatically, and are scored against the true canopies.
 #   grove run scenarios/ladar_volume.yaml                  one run (rtk)
-#   grove sweep scenarios/ladar_volume.yaml                the GPS presets, speeds and vibration
+#   grove sweep scenarios/ladar_volume.yaml                the GPS presets, speeds and vibration, 5 seeds
+#                                                          (60 points, ~4 CPU-min; results/reference/ladar_volume)
 name: ladar_volume
 seed: 11
 grove:
@@ -19,7 +20,8 @@ platform:
     first_alley: 0
     alleys: 3
     alley_step: 1         # every alley: each row is seen from both sides
-    speed_mps: 0.8
+    speed_mps: 0.4         # 8 cm between scans at 5 Hz: every tree within ±10 % (at 0.8 m/s, 16 cm,
+                           # the hulls of the sparser slices run 6–10 % low: see the sweep)
     start_margin_m: 2.0
     vibration: {amplitude_m: 0.01, frequency_hz: 2.0}
     ladar_mount: {z_m: -0.25}   # low on the frame, 0.25 m above the ground: it sees the crowns' skirts
@@ -30,6 +32,7 @@ sensors:
 pipeline:
   volumetry: {enabled: true, grouping: cluster}
 sweep:
+  seed: [11, 12, 13, 14, 15]   # five groves and noise draws
   sensors.gps.preset: [rtk, dgps, standalone]
   platform.vehicle.speed_mps: [0.4, 0.8]
   platform.vehicle.vibration.amplitude_m: [0.0, 0.03]
