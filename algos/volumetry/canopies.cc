@@ -3,6 +3,8 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
+#include <cstdint>
 #include <cmath>
 #include <map>
 #include <numeric>
@@ -149,11 +151,48 @@ CanopyMeasure MeasureCanopy(const std::vector<Eigen::Vector3d>& points, const Gr
   }
   m.length_m = core::Quantile(along, 0.95) - core::Quantile(along, 0.05);
   m.width_m = core::Quantile(across, 0.95) - core::Quantile(across, 0.05);
-  for (const auto& t : core::DelaunayTetrahedra(points)) {
+  const auto tetrahedra = core::DelaunayTetrahedra(points);
+  std::vector<double> volume(tetrahedra.size());
+  std::vector<bool> large(tetrahedra.size());
+  for (size_t k = 0; k < tetrahedra.size(); ++k) {
+    const auto& t = tetrahedra[k];
     const Eigen::Vector3d &a = points[t[0]], &b = points[t[1]], &c = points[t[2]], &d = points[t[3]];
-    const double v = std::abs((b - a).cross(c - a).dot(d - a)) / 6.0;  // eq A-19
-    m.delaunay_m3 += v;
-    if (Circumradius(a, b, c, d) <= alpha_m) m.alpha_shape_m3 += v;
+    volume[k] = std::abs((b - a).cross(c - a).dot(d - a)) / 6.0;  // eq A-19
+    m.delaunay_m3 += volume[k];
+    large[k] = Circumradius(a, b, c, d) > alpha_m;
+  }
+  // The alpha shape carved from the outside: a large tetrahedron goes when it is open to the
+  // outside — on the hull's surface, or through a face of one that went — and stays when small
+  // ones enclose it, so the crown's hollow inside (a LADAR sees its shell) is filled.
+  std::map<std::array<std::uint32_t, 3>, std::vector<size_t>> faces;
+  for (size_t k = 0; k < tetrahedra.size(); ++k) {
+    for (int skip = 0; skip < 4; ++skip) {
+      std::array<std::uint32_t, 3> f{};
+      for (int i = 0, j = 0; i < 4; ++i) {
+        if (i != skip) f[static_cast<size_t>(j++)] = tetrahedra[k][static_cast<size_t>(i)];
+      }
+      std::sort(f.begin(), f.end());
+      faces[f].push_back(k);
+    }
+  }
+  std::vector<bool> carved(tetrahedra.size(), false);
+  std::vector<size_t> open;
+  for (const auto& [face, by] : faces) {
+    if (by.size() == 1 && large[by[0]] && !carved[by[0]]) carved[by[0]] = true, open.push_back(by[0]);
+  }
+  std::vector<std::vector<size_t>> neighbours(tetrahedra.size());
+  for (const auto& [face, by] : faces) {
+    if (by.size() == 2) neighbours[by[0]].push_back(by[1]), neighbours[by[1]].push_back(by[0]);
+  }
+  while (!open.empty()) {
+    const size_t k = open.back();
+    open.pop_back();
+    for (size_t n : neighbours[k]) {
+      if (large[n] && !carved[n]) carved[n] = true, open.push_back(n);
+    }
+  }
+  for (size_t k = 0; k < tetrahedra.size(); ++k) {
+    if (!carved[k]) m.alpha_shape_m3 += volume[k];
   }
   m.convex_hull_m3 = core::ConvexHullVolume(points).value_or(0.0);
   m.ok = m.convex_hull_m3 > 0.0;

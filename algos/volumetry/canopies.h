@@ -2,8 +2,9 @@
 // closer than a radius are one canopy) or by a planting map (each return to the nearest planted
 // tree within reach), then measured: volume by the dissertation's sum of 3D Delaunay tetrahedra
 // (eq A-19; over the whole tetrahedralisation that is the convex hull), by the convex hull
-// itself (Qhull), and by an alpha shape (the tetrahedra whose circumsphere is smaller than α:
-// concave), and height as the top return above the ground.
+// itself (Qhull), and by an alpha shape carved from the outside (the tetrahedra whose circumsphere
+// is wider than α removed where they open onto the outside: concave, its cavities filled), and
+// height as the top return above the ground.
 #pragma once
 
 #include <Eigen/Core>
@@ -35,7 +36,8 @@ struct CanopyMeasure {
   int points = 0;
   double delaunay_m3 = 0.0;     // Σ |tetrahedron| over the Delaunay tetrahedralisation
   double convex_hull_m3 = 0.0;  // Qhull's hull volume
-  double alpha_shape_m3 = 0.0;  // Σ over tetrahedra with circumradius ≤ alpha_m
+  double alpha_shape_m3 = 0.0;  // Σ over the tetrahedra left when those wider than alpha_m (circum-
+                                // radius) are carved from the outside in
   double height_m = 0.0;        // the highest return above the ground
   double length_m = 0.0, width_m = 0.0;  // horizontal spread (5–95 %) along and across its long axis
   bool ok = false;              // false: fewer than 4 points or no volume

@@ -185,6 +185,24 @@ TEST(CanopyTest, TetrahedraAndHullVolumesOfASphereAndABoxAreWithinAPercent) {
   EXPECT_NEAR(d.convex_hull_m3, 4.0, 0.05);
   EXPECT_LT(d.alpha_shape_m3, 2.1);
   EXPECT_GT(d.alpha_shape_m3, 1.9);
+  // A hollow crown, as a LADAR sees it: returns in its outer 10 cm only. Its inside is large
+  // tetrahedra that no opening reaches, so the carved alpha shape keeps them (within 3 % of the
+  // ball); keeping only the small tetrahedra, as before, kept under half of it.
+  std::vector<Vector3d> shell_points;
+  for (const Vector3d& p : Sphere(Vector3d(0, 0, 2), 1.0, 20000, rng)) {
+    shell_points.push_back(Vector3d(0, 0, 2) + (p - Vector3d(0, 0, 2)) * rng.Uniform(1.1, 1.2));
+  }
+  const CanopyMeasure shell = MeasureCanopy(shell_points, GroundPlane{}, 0.3);
+  EXPECT_NEAR(shell.alpha_shape_m3 / shell.convex_hull_m3, 1.0, 0.03);
+  double small_only = 0.0;
+  for (const auto& t : core::DelaunayTetrahedra(shell_points)) {
+    const Vector3d &a = shell_points[t[0]], &b = shell_points[t[1]], &c = shell_points[t[2]], &e = shell_points[t[3]];
+    Eigen::Matrix3d m;
+    m.row(0) = (b - a).transpose(), m.row(1) = (c - a).transpose(), m.row(2) = (e - a).transpose();
+    const Vector3d rhs(0.5 * (b - a).squaredNorm(), 0.5 * (c - a).squaredNorm(), 0.5 * (e - a).squaredNorm());
+    if (std::abs(m.determinant()) > 1e-18 && (m.inverse() * rhs).norm() <= 0.3) small_only += std::abs(m.determinant()) / 6.0;
+  }
+  EXPECT_LT(small_only / shell.convex_hull_m3, 0.5);
   EXPECT_FALSE(MeasureCanopy({Vector3d(0, 0, 0)}, GroundPlane{}, 1.0).ok);
 }
 
