@@ -266,14 +266,12 @@ eval::VolumetryScore Volumetry(const Scenario& scenario, const fs::path& run_dir
     for (int i : c.members) canopy_returns.push_back(r.cloud[static_cast<size_t>(i)].world);
   }
   const algos::Hedgerows rows = algos::MeasureHedgerows(canopy_returns, r.ground, hedge);
-  bool walls = !rows.rows.empty();
   for (const algos::HedgerowRow& row : rows.rows) {
     score.hedgerows.push_back({row.length_m, row.continuity, row.height_m, row.width_m, row.cross_section_m2, row.volume_m3,
                                row.trv_m3_per_ha});
-    walls = walls && row.continuity >= 0.9;
   }
   score.row_spacing_m = rows.row_spacing_m;
-  score.structure = options.structure == "auto" ? (walls ? "hedgerow" : "trees") : options.structure;
+  score.structure = options.structure == "auto" ? (algos::IsWall(rows) ? "hedgerow" : "trees") : options.structure;
   std::string slices = "row,along_m,height_m,width_m,cross_section_m2,points\n";
   for (const algos::HedgerowSlice& h : rows.slices) {
     char line[160];

@@ -169,10 +169,11 @@ VolumetryScore ScoreVolumetry(const std::vector<MeasuredCanopy>& canopies, const
   for (const auto& [method, v] : measured) {
     s.volume_error_pct_vs_hull[method] = MeanAbsPct(v, hull[method]);
     s.volume_error_pct_vs_envelope[method] = MeanAbsPct(v, envelope[method]);
-    s.volume_error_pct[method] = method == "alpha_shape" ? s.volume_error_pct_vs_envelope[method]
-                                                         : s.volume_error_pct_vs_hull[method];
   }
-  for (const auto& [method, v] : signed_pct) s.volume_errors[method] = SummariseVolumeErrors(v);
+  for (const auto& [method, v] : signed_pct) {
+    s.volume_errors[method] = SummariseVolumeErrors(v);
+    s.volume_error_pct[method] = s.volume_errors[method].mean_abs_pct;  // vs the same definition
+  }
   for (const auto& [method, v] : signed_pct_partly) s.volume_errors_partly_seen[method] = SummariseVolumeErrors(v);
   s.height_error_m = s.scored ? height_sum / s.scored : 0.0;
   // Path errors against the true LADAR positions.

@@ -21,6 +21,13 @@ int Find(std::vector<int>& parent, int i) {
   return i;
 }
 
+// The cell of a cubic grid of `size` that holds p.
+using Cell = std::tuple<long, long, long>;
+Cell CellOf(const Eigen::Vector3d& p, double size) {
+  return {static_cast<long>(std::floor(p.x() / size)), static_cast<long>(std::floor(p.y() / size)),
+          static_cast<long>(std::floor(p.z() / size))};
+}
+
 // The circumradius of a tetrahedron, or infinity when it is flat.
 double Circumradius(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c, const Eigen::Vector3d& d) {
   Eigen::Matrix3d m;
@@ -35,12 +42,8 @@ double Circumradius(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Ei
 
 std::vector<std::vector<int>> EuclideanClusters(const std::vector<Eigen::Vector3d>& points, const ClusterOptions& o) {
   const double r = o.radius_m, r2 = r * r;
-  std::map<std::tuple<long, long, long>, std::vector<int>> cells;
-  const auto cell = [&](const Eigen::Vector3d& p) {
-    return std::make_tuple(static_cast<long>(std::floor(p.x() / r)), static_cast<long>(std::floor(p.y() / r)),
-                           static_cast<long>(std::floor(p.z() / r)));
-  };
-  for (int i = 0; i < static_cast<int>(points.size()); ++i) cells[cell(points[i])].push_back(i);
+  std::map<Cell, std::vector<int>> cells;
+  for (int i = 0; i < static_cast<int>(points.size()); ++i) cells[CellOf(points[i], r)].push_back(i);
   std::vector<int> parent(points.size());
   std::iota(parent.begin(), parent.end(), 0);
   for (const auto& [key, members] : cells) {
@@ -77,17 +80,13 @@ std::vector<std::vector<int>> EuclideanClusters(const std::vector<Eigen::Vector3
     // The canopies' returns on a grid of attach_m cells; each sparse return to the canopy of the
     // nearest within attach_m (ties: the earlier canopy, then the earlier return).
     const double a = o.attach_m;
-    const auto key = [&](const Eigen::Vector3d& p) {
-      return std::make_tuple(static_cast<long>(std::floor(p.x() / a)), static_cast<long>(std::floor(p.y() / a)),
-                             static_cast<long>(std::floor(p.z() / a)));
-    };
-    std::map<std::tuple<long, long, long>, std::vector<std::pair<int, int>>> grid;  // (canopy, point)
+    std::map<Cell, std::vector<std::pair<int, int>>> grid;  // (canopy, point)
     for (int c = 0; c < static_cast<int>(out.size()); ++c) {
-      for (int i : out[static_cast<size_t>(c)]) grid[key(points[i])].emplace_back(c, i);
+      for (int i : out[static_cast<size_t>(c)]) grid[CellOf(points[i], a)].emplace_back(c, i);
     }
     std::vector<std::vector<int>> joined(out.size());
     for (int i : sparse) {
-      const auto [cx, cy, cz] = key(points[i]);
+      const auto [cx, cy, cz] = CellOf(points[i], a);
       int best = -1;
       double best_d2 = a * a;
       for (long dx = -1; dx <= 1; ++dx) {

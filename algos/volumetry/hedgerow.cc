@@ -89,4 +89,9 @@ Hedgerows MeasureHedgerows(const std::vector<Eigen::Vector3d>& points, const Gro
   return out;
 }
 
+bool IsWall(const Hedgerows& h, double min_continuity) {
+  return !h.rows.empty() &&
+         std::all_of(h.rows.begin(), h.rows.end(), [&](const HedgerowRow& r) { return r.continuity >= min_continuity; });
+}
+
 }  // namespace grove::algos

@@ -48,6 +48,10 @@ struct Hedgerows {
   std::vector<HedgerowSlice> slices;
 };
 
+// Whether the canopy is a wall: rows found, each with canopy in at least `min_continuity` of its
+// metres (4-m-pitch tree rows of 1–1.5-m crowns: 0.81–0.88 in 1-m slices).
+bool IsWall(const Hedgerows& h, double min_continuity = 0.9);
+
 // `points`: the canopies' returns in the world.
 Hedgerows MeasureHedgerows(const std::vector<Eigen::Vector3d>& points, const GroundPlane& ground, const HedgerowOptions& options);
 
