@@ -2,8 +2,10 @@
 
 #include <tiny_gltf.h>
 
+#include <cmath>
 #include <map>
 #include <sstream>
+#include <vector>
 
 #include "core/error.h"
 #include "core/version.h"
@@ -211,8 +213,21 @@ std::string ExportGlb(const Grove& grove) {
     return it->second;
   };
 
+  // glTF is Y-up; the world (and every truth CSV) is Z-up. One root node turns the world −90°
+  // about x, (x, y, z) → (x, z, −y), so that viewers stand the grove upright; the meshes below it
+  // keep the world's coordinates.
+  tinygltf::Node root;
+  root.name = "world_z_up";
+  root.rotation = {-std::sqrt(0.5), 0.0, 0.0, std::sqrt(0.5)};
+  tinygltf::Value::Object root_extras;
+  root_extras["frame"] = tinygltf::Value(std::string("world: x east, y north, z up, metres; this node makes it Y-up"));
+  root.extras = tinygltf::Value(root_extras);
+  const int root_index = b.AddNode(std::move(root));
+  std::vector<int> top_level;  // the root's children
+
   tinygltf::Scene scene;
   scene.name = "grove";
+  scene.nodes.push_back(root_index);
   std::map<int, int> tree_nodes;  // tree number -> node index
   std::map<int, const TreeTruth*> truths;
   for (const TreeTruth& t : grove.trees) truths[t.tree] = &t;
@@ -223,7 +238,7 @@ std::string ExportGlb(const Grove& grove) {
     node.extras = PartExtras(part, grove);
     const int index = b.AddNode(std::move(node));
     if (part.tree == 0) {
-      scene.nodes.push_back(index);
+      top_level.push_back(index);
       continue;
     }
     auto it = tree_nodes.find(part.tree);
@@ -241,10 +256,11 @@ std::string ExportGlb(const Grove& grove) {
       }
       tree.extras = tinygltf::Value(extras);
       it = tree_nodes.emplace(part.tree, b.AddNode(std::move(tree))).first;
-      scene.nodes.push_back(it->second);
+      top_level.push_back(it->second);
     }
     model.nodes[it->second].children.push_back(index);
   }
+  model.nodes[root_index].children = top_level;
   tinygltf::Value::Object scene_extras;
   scene_extras["id_scheme"] = tinygltf::Value(std::string("id = class * 2^28 + tree * 2^16 + instance"));
   scene_extras["seed"] = tinygltf::Value(std::to_string(grove.seed));

@@ -3,7 +3,11 @@
 #include <gtest/gtest.h>
 #include <tiny_gltf.h>
 
+#include <Eigen/Geometry>
+
 #include <cstring>
+#include <functional>
+#include <map>
 
 #include "core/file_io.h"
 #include "support/test_support.h"
@@ -46,13 +50,35 @@ TEST(GltfTest, RoundTripKeepsGeometryIdsAndExtras) {
   EXPECT_EQ(model.meshes.size(), grove.parts.size());
   EXPECT_FALSE(grove.occluders.empty());
   EXPECT_EQ(model.images.size(), 2u);
+  // Each mesh's transform to the glTF scene (Y-up), composed down the node tree from the one root.
+  ASSERT_EQ(model.scenes.size(), 1u);
+  ASSERT_EQ(model.scenes[0].nodes.size(), 1u);
+  std::map<int, Eigen::Quaterniond> mesh_rotation;  // mesh index -> rotation world -> scene
+  std::function<void(int, const Eigen::Quaterniond&)> visit = [&](int n, const Eigen::Quaterniond& parent) {
+    const tinygltf::Node& node = model.nodes[n];
+    EXPECT_TRUE(node.translation.empty() && node.scale.empty() && node.matrix.empty()) << node.name;
+    Eigen::Quaterniond q = parent;
+    if (!node.rotation.empty()) {
+      q = parent * Eigen::Quaterniond(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]);
+    }
+    if (node.mesh >= 0) mesh_rotation[node.mesh] = q;
+    for (int c : node.children) visit(c, q);
+  };
+  visit(model.scenes[0].nodes[0], Eigen::Quaterniond::Identity());
+  EXPECT_EQ(model.nodes[model.scenes[0].nodes[0]].name, "world_z_up");
+  ASSERT_EQ(mesh_rotation.size(), grove.parts.size());
   for (size_t i = 0; i < grove.parts.size(); ++i) {
     const Part& part = grove.parts[i];
     const tinygltf::Primitive& prim = model.meshes[i].primitives[0];
     const std::vector<float> positions = ReadFloats(model, prim.attributes.at("POSITION"));
     ASSERT_EQ(positions.size(), 3 * part.mesh.VertexCount());
     for (size_t k = 0; k < part.mesh.VertexCount(); ++k) {
-      ASSERT_EQ(positions[3 * k + 2], part.mesh.positions[k].z());
+      // Y-up in the scene: (x, y, z) of the world lands at (x, z, −y); up is +y.
+      const Eigen::Vector3d world = part.mesh.positions[k].cast<double>();
+      const Eigen::Vector3d stored(positions[3 * k], positions[3 * k + 1], positions[3 * k + 2]);
+      const Eigen::Vector3d scene = mesh_rotation.at(static_cast<int>(i)) * stored;
+      ASSERT_LT((scene - Eigen::Vector3d(world.x(), world.z(), -world.y())).norm(), 1e-5) << part.name << " " << k;
+      ASSERT_EQ(stored.cast<float>(), world.cast<float>());
     }
     EXPECT_EQ(model.accessors[prim.indices].count, 3 * part.mesh.TriangleCount());
     // id = id_base (node extras) + _INSTANCE (vertex attribute).
