@@ -3,9 +3,12 @@
 #include <mujoco/mujoco.h>
 
 #include <Eigen/Dense>
+#include <cstdio>
 #include <mutex>
+#include <string>
 
 #include "core/error.h"
+#include "core/file_io.h"
 
 namespace grove::sim {
 namespace {
@@ -30,6 +33,7 @@ Eigen::Vector3d RotationError(const Eigen::Quaterniond& target, const Eigen::Qua
 }  // namespace
 
 struct ArmModel::Impl {
+  std::filesystem::path file;
   mjModel* model = nullptr;
   mutable mjData* data = nullptr;
   mutable std::mutex mutex;  // mjData is scratch space shared by the const queries
@@ -45,6 +49,7 @@ struct ArmModel::Impl {
 ArmModel::ArmModel(const std::filesystem::path& mjcf, const core::Rigid3d& flange_from_camera)
     : impl_(std::make_unique<Impl>()) {
   char error[1024] = {0};
+  impl_->file = mjcf;
   impl_->model = mj_loadXML(mjcf.c_str(), nullptr, error, sizeof(error));
   if (!impl_->model) throw core::InputError(core::Problem{mjcf.string(), 0, 0, "", std::string("MuJoCo: ") + error});
   if (impl_->model->njnt != kArmJoints) {
@@ -138,6 +143,45 @@ IkResult ArmModel::SolveIk(const core::Rigid3d& target, const JointVector& seed,
   }
   r.q = q;
   return r;
+}
+
+void ArmModel::WriteMjcf(const std::filesystem::path& file, const core::Rigid3d& world_from_base, const JointVector& home,
+                         double fovy_deg) const {
+  // The source model's text with four elements rewritten, so its comments travel with it.
+  // (MuJoCo's own mj_saveLastXML would drop them, writes 6 digits and does not write cameras back.)
+  std::string xml = core::ReadFile(impl_->file);
+  const auto replace = [&](const std::string& opening, const std::string& element, bool whole) {
+    const size_t start = xml.find(opening);
+    const size_t end = start == std::string::npos ? start : xml.find(whole ? "/>" : ">", start);
+    if (end == std::string::npos) throw core::RuntimeError(impl_->file.string() + ": no " + opening + "…> to rewrite");
+    xml.replace(start, end + (whole ? 2 : 1) - start, element);
+  };
+  const auto pose = [](const core::Rigid3d& t) {
+    char text[160];
+    std::snprintf(text, sizeof(text), "pos=\"%.9g %.9g %.9g\" quat=\"%.12g %.12g %.12g %.12g\"", t.translation.x(),
+                  t.translation.y(), t.translation.z(), t.rotation.w(), t.rotation.x(), t.rotation.y(), t.rotation.z());
+    return std::string(text);
+  };
+  replace("<body name=\"trailer\"", "<body name=\"trailer\" " + pose(world_from_base) + ">", false);
+  // MuJoCo's camera looks along its −z with y up: the OpenCV camera site turned π about x.
+  const mjModel* m = impl_->model;
+  const int c = impl_->camera_site;
+  const core::Rigid3d link_from_site(
+      Eigen::Quaterniond(m->site_quat[4 * c], m->site_quat[4 * c + 1], m->site_quat[4 * c + 2], m->site_quat[4 * c + 3]),
+      Eigen::Vector3d(m->site_pos[3 * c], m->site_pos[3 * c + 1], m->site_pos[3 * c + 2]));
+  const core::Rigid3d site_from_mujoco_camera(Eigen::Quaterniond(0.0, 1.0, 0.0, 0.0), Eigen::Vector3d::Zero());
+  replace("<site name=\"camera\"", "<site name=\"camera\" " + pose(link_from_site) + "/>", true);
+  char fovy[48];
+  std::snprintf(fovy, sizeof(fovy), " fovy=\"%.9g\"/>", fovy_deg);
+  replace("<camera name=\"camera\"", "<camera name=\"camera\" " + pose(link_from_site * site_from_mujoco_camera) + fovy, true);
+  std::string q;
+  for (int i = 0; i < kArmJoints; ++i) {
+    char v[32];
+    std::snprintf(v, sizeof(v), "%s%.12g", i ? " " : "", home[i]);
+    q += v;
+  }
+  replace("<key name=\"home\"", "<key name=\"home\" qpos=\"" + q + "\" ctrl=\"" + q + "\"/>", true);
+  core::WriteFileAtomic(file, xml);
 }
 
 std::filesystem::path ArmModel::DefaultModelPath() {

@@ -48,6 +48,12 @@ class ArmModel {
   IkResult SolveIk(const core::Rigid3d& base_from_camera, const JointVector& seed,
                    double position_tol_m = 1e-5, double rotation_tol_rad = 1e-5) const;
 
+  // The model as a MuJoCo user runs it (MJCF, written by MuJoCo itself): the trailer welded at
+  // world_from_base, the MJCF camera at this mount with a vertical field of view of fovy_deg,
+  // and the "home" key (joints and the servos' targets) at `home`. Throws core::RuntimeError.
+  void WriteMjcf(const std::filesystem::path& file, const core::Rigid3d& world_from_base, const JointVector& home,
+                 double fovy_deg) const;
+
   // The default model file of the source tree.
   static std::filesystem::path DefaultModelPath();
 

@@ -64,6 +64,9 @@ SimulationSummary SimulateArm(const SimulationInputs& in, const std::filesystem:
   }
   core::WriteFileAtomic(dir / "arm/shots.csv", shots);
   core::WriteFileAtomic(dir / "arm/joints.csv", joints);
+  const core::CameraModel& k = in.sensors.camera.intrinsics;
+  arm.WriteMjcf(dir / "arm/arm.xml", plan.world_from_base(), plan.JointsAt(0.0),
+                2.0 * std::atan(0.5 * k.height / k.fy) / kDeg);
   WritePoseTrack(dir / "truth/arm_camera_path.tum", "true world_from_camera on the clock", world_from_camera,
                  summary.simulated_s, 5 * in.step_s);
   summary.platform_s = Since(t0);

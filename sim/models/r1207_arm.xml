@@ -1,12 +1,19 @@
 <!-- An R1207-like 7-DOF serial arm (Robotics Research K-1207: alternating roll and pitch axes,
-     about 1.3 m reach from the shoulder) on a stationary trailer. Frame: the trailer's, x forward,
-     z up; the arm stands straight up at zero. The camera site's z axis is the optical axis,
-     x image right, y image down (OpenCV); Virtual Grove moves it to the scenario's mount. -->
+     about 1.3 m reach from the shoulder) on a stationary trailer welded to the world (a body
+     without a joint). Frame: the trailer's, x forward, z up; the arm stands straight up at zero.
+     The camera site's z axis is the optical axis, x image right, y image down (OpenCV); the
+     MJCF camera beside it looks along its own -z with y up (MuJoCo's convention): the same view.
+     Virtual Grove moves both to the scenario's mount and writes each arm run's copy, trailer
+     parked and camera mounted, to <run>/arm/arm.xml. Position servos on every joint hold the
+     arm against gravity (the "home" key: a working pose, the servos' targets at it). -->
 <mujoco model="r1207_like">
   <compiler angle="radian" autolimits="true"/>
   <option timestep="0.002" gravity="0 0 -9.81"/>
   <default>
-    <joint type="hinge" damping="5" armature="0.1"/>
+    <!-- armature: the geared drives' reflected inertia; damping: the servos' velocity loop
+         (MuJoCo integrates joint damping implicitly, so it may be stiff) -->
+    <joint type="hinge" damping="1500" armature="2"/>
+    <position kp="500000" ctrllimited="true"/>
     <geom rgba="0.75 0.75 0.78 1" contype="0" conaffinity="0"/>
   </default>
   <worldbody>
@@ -35,6 +42,7 @@
                     <geom type="cylinder" size="0.05 0.04" pos="0 0 0.04" mass="1.5"/>
                     <site name="flange" pos="0 0 0.08"/>
                     <site name="camera" pos="0 0 0.08"/>
+                    <camera name="camera" pos="0 0 0.08" quat="0 1 0 0" fovy="45"/>
                   </body>
                 </body>
               </body>
@@ -44,4 +52,16 @@
       </body>
     </body>
   </worldbody>
+  <actuator>
+    <position name="j1" joint="j1_roll" ctrlrange="-3.05 3.05"/>
+    <position name="j2" joint="j2_pitch" ctrlrange="-1.90 1.90"/>
+    <position name="j3" joint="j3_roll" ctrlrange="-3.05 3.05"/>
+    <position name="j4" joint="j4_pitch" ctrlrange="-2.60 2.60"/>
+    <position name="j5" joint="j5_roll" ctrlrange="-3.05 3.05"/>
+    <position name="j6" joint="j6_pitch" ctrlrange="-2.00 2.00"/>
+    <position name="j7" joint="j7_roll" ctrlrange="-3.05 3.05"/>
+  </actuator>
+  <keyframe>
+    <key name="home" qpos="0 0.6 0 1.2 0 0.8 0" ctrl="0 0.6 0 1.2 0 0.8 0"/>
+  </keyframe>
 </mujoco>

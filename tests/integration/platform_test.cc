@@ -108,7 +108,7 @@ TEST(PlatformTest, HarvestFramesAgreeWithTheFruitTruthAndRepeatByteForByte) {
   const auto b = testing::RunGrove("run h.yaml --out b", dir.path());
   ASSERT_EQ(b.exit_code, 0) << b.err;
   for (const char* f : {"camera/000005.png", "camera/poses.tum", "truth/camera_poses.tum", "truth/ids/000005.png",
-                        "truth/depth/000005.png", "arm/shots.csv", "arm/joints.csv", "truth/grove.glb"}) {
+                        "truth/depth/000005.png", "arm/shots.csv", "arm/joints.csv", "arm/arm.xml", "truth/grove.glb"}) {
     EXPECT_EQ(core::ReadFile(run / f), core::ReadFile(dir.path() / "b" / f)) << f;
   }
 }

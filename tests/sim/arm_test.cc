@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 
 #include "core/rng.h"
+#include "support/test_support.h"
 
 namespace grove::sim {
 namespace {
@@ -38,12 +39,67 @@ JointVector RandomQ(core::Rng& rng, const ArmModel& arm, double share = 0.8) {
   return q;
 }
 
-TEST(ArmTest, ModelFileLoadsInStockMujoco) {
+// Steps `m` for `seconds` from its "home" key; the farthest the flange got from where it began.
+double FlangeDriftFromHome(const mjModel* m, double seconds) {
+  mjData* d = mj_makeData(m);
+  mj_resetDataKeyframe(m, d, mj_name2id(m, mjOBJ_KEY, "home"));
+  mj_forward(m, d);
+  const int f = mj_name2id(m, mjOBJ_SITE, "flange");
+  const Vector3d start(d->site_xpos[3 * f], d->site_xpos[3 * f + 1], d->site_xpos[3 * f + 2]);
+  double drift = 0.0;
+  while (d->time < seconds) {
+    mj_step(m, d);
+    drift = std::max(drift, (Vector3d(d->site_xpos[3 * f], d->site_xpos[3 * f + 1], d->site_xpos[3 * f + 2]) - start).norm());
+  }
+  mj_deleteData(d);
+  return drift;
+}
+
+TEST(ArmTest, ModelFileLoadsInStockMujocoAndHoldsStillUnderGravity) {
   char error[1000] = {0};
   mjModel* m = mj_loadXML(ArmModel::DefaultModelPath().c_str(), nullptr, error, sizeof(error));
   ASSERT_NE(m, nullptr) << error;
   EXPECT_EQ(m->njnt, 7);
   EXPECT_GE(mj_name2id(m, mjOBJ_SITE, "camera"), 0);
+  EXPECT_EQ(m->ncam, 1);
+  EXPECT_EQ(m->nu, 7);
+  ASSERT_GE(mj_name2id(m, mjOBJ_KEY, "home"), 0);
+  // The servos against gravity in a bent working pose (the flange ~1 m out): under 1 mm in 2 s.
+  EXPECT_LT(FlangeDriftFromHome(m, 2.0), 1e-3);
+  // Without them it falls: the test can tell.
+  for (int i = 0; i < m->nu; ++i) m->actuator_gainprm[10 * i] = m->actuator_biasprm[10 * i + 1] = 0.0;
+  EXPECT_GT(FlangeDriftFromHome(m, 2.0), 0.05);
+  mj_deleteModel(m);
+}
+
+TEST(ArmTest, WrittenMjcfParksTheTrailerMountsTheCameraAndHolds) {
+  testing::ScratchDir dir;
+  const ArmModel arm(ArmModel::DefaultModelPath(), Mount());
+  const core::Rigid3d world_from_base = core::Rigid3d::FromRollPitchYaw(0.0, 0.0, 1.2, Vector3d(4.0, -3.0, 0.5));
+  JointVector home;
+  home << 0.4, 0.7, -0.3, 1.1, 0.2, 0.6, -0.5;
+  arm.WriteMjcf(dir.path() / "arm.xml", world_from_base, home, 51.3);
+  char error[1000] = {0};
+  mjModel* m = mj_loadXML((dir.path() / "arm.xml").c_str(), nullptr, error, sizeof(error));
+  ASSERT_NE(m, nullptr) << error;
+  mjData* d = mj_makeData(m);
+  mj_resetDataKeyframe(m, d, mj_name2id(m, mjOBJ_KEY, "home"));
+  mj_forward(m, d);
+  // MuJoCo's camera is ours (OpenCV: z forward, y down) turned π about x, at the same place.
+  const core::Rigid3d expected = world_from_base * arm.CameraPose(home);
+  const int c = mj_name2id(m, mjOBJ_CAMERA, "camera");
+  ASSERT_GE(c, 0);
+  EXPECT_LT((Vector3d(d->cam_xpos[3 * c], d->cam_xpos[3 * c + 1], d->cam_xpos[3 * c + 2]) - expected.translation).norm(), 1e-8);
+  const Eigen::Matrix3d r = expected.rotation.toRotationMatrix();
+  for (int row = 0; row < 3; ++row) {
+    EXPECT_NEAR(d->cam_xmat[9 * c + 3 * row + 0], r(row, 0), 1e-9);   // x: image right, both
+    EXPECT_NEAR(d->cam_xmat[9 * c + 3 * row + 1], -r(row, 1), 1e-9);  // y: up vs down
+    EXPECT_NEAR(d->cam_xmat[9 * c + 3 * row + 2], -r(row, 2), 1e-9);  // looks along −z vs +z
+  }
+  EXPECT_NEAR(m->cam_fovy[c], 51.3, 1e-9);
+  for (int i = 0; i < 7; ++i) EXPECT_DOUBLE_EQ(d->ctrl[i], home[i]);
+  mj_deleteData(d);
+  EXPECT_LT(FlangeDriftFromHome(m, 2.0), 1e-3);
   mj_deleteModel(m);
 }
 
