@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -70,7 +71,8 @@ commands:
   import sick-scans CSV [--row-spacing M] [--out DIR]
                          real SICK LMS-200 scans along a row into a Recording
 
-Run 'grove COMMAND --help' for a command's options.
+Run 'grove COMMAND --help' for a command's options. Any command takes --quiet: no progress
+lines on standard error (the summary and errors stay).
 exit codes: 0 ok, 2 bad input, 1 run-time failure
 )";
 
@@ -81,14 +83,27 @@ Prints nothing and exits 0 when it is valid; prints every problem as
 FILE:LINE:COL: key.path: message and exits 2 otherwise.
 )";
 
-constexpr const char* kRunHelp = R"(usage: grove run [FILE] [--out DIR]
+constexpr const char* kRunHelp = R"(usage: grove run [FILE] [--out DIR] [--quiet]
 
-Runs a scenario (default scenarios/quickstart.yaml) into a new run folder:
+Runs a scenario (default scenarios/quickstart.yaml) into a new run folder: the grove, the
+platform's Recording (what its sensors logged), then every pipeline stage on that Recording,
+scored against the truth. What lands there (README, "The run folder", has every column):
   scenario.yaml   the resolved scenario (every default, the seed, the program version)
-  truth/          grove.glb, canopies.csv, fruits.csv, ids.yaml
-  ladar/, gps/     when the scenario's scan: section is enabled (see 'grove scan --help')
+  truth/          grove.glb (Y-up), canopies.csv, fruits.csv, ids.yaml; with a camera the true
+                  poses, depth/ and ids/ per frame; with a LADAR its clean returns and poses;
+                  the vehicle's true path
+  camera/         NNNNNN.png frames, intrinsics.yaml, poses.tum as the robot reports them
+  ladar/, gps/    scans.csv; fixes.nmea (when the platform carries them, or scan: is enabled)
+  arm/            shots.csv, joints.csv and arm.xml (the arm's MJCF, trailer parked, camera
+                  mounted, servos holding the "home" key) for an arm
+  recon/, tracking/, detection/, mosaic/, volumetry/
+                  each stage's own outputs (points, tracks, detections, mosaics, canopies, PLY
+                  clouds, GIS layers)
+  metrics.json    every stage's scores, when a stage ran
 The folder is results/<name>/<UTC time>-<hash>/ unless --out names one; an existing folder is
-never reused. The run folder's path is the last line of standard output.
+never reused. The run folder's path is the last line of standard output. Progress goes to
+standard error (a line redrawn on a terminal, a line per step otherwise); --quiet silences it,
+leaving the one-line summary and any error.
 )";
 
 constexpr const char* kRenderHelp = R"(usage: grove render FILE --pose x,y,z,roll,pitch,yaw [--pose ...] [--out DIR]
@@ -165,7 +180,9 @@ results/report),
   report.md     Markdown: per run, its scenario and a table of headline numbers per stage
                 (reconstruction, volume, tracking, detection, mosaicing; a row per method);
                 per sweep, a row per point with its parameters and each method's headline
-  report.html   the same as one HTML page
+  report.html   the same as one HTML page, with each run's grove in 3-D (three.js, offline):
+                the glb, the LADAR returns, the reconstructed points and the paths, toggled
+  viewer/       the 3-D view's script and each run's data (run-N.data.js)
 Each folder's figures/*.png (from 'grove figures') are linked, relative to the report. The
 report is made from the folders alone, the same bytes each time.
 )";
@@ -310,8 +327,10 @@ int RunRecording(const Scenario& scenario, const std::string& resolved, core::Ru
     std::snprintf(text, sizeof(text), "LMS-200 log: %d scans of %d beams (%ld returns) over %.2f m", s.scans, s.beams_per_scan,
                   s.returns, s.row_length_m);
   }
-  const std::string sensed = text + RunPipeline(scenario, run.dir());
+  Progress progress("grove run: " + scenario.name);
+  const std::string sensed = text + RunPipeline(scenario, run.dir(), &progress);
   run.Commit();
+  progress.Done();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::fprintf(stderr, "grove run: %s: %s; %.2f s\n", scenario.name.c_str(), sensed.c_str(), seconds);
   std::cout << run.final_path().string() << std::endl;
@@ -337,15 +356,17 @@ int Run(const std::string& command, const std::vector<std::string>& args) {
   core::RunFolder run(parsed.out ? fs::path(*parsed.out) : DefaultRunPath(scenario, resolved));
 
   if (command == "run" && scenario.platform.type == "recording") return RunRecording(scenario, resolved, run, start);
-  Progress progress;
+  Progress progress("grove " + command + ": " + scenario.name);
+  progress.Step("building the grove");
   const scenes::Grove grove = scenes::BuildGrove(scenario.grove, scenario.seed, [&](int done, int total) {
     progress.Update("building trees", done, total);
   });
-  progress.Done();
+  progress.Step("writing the grove's truth (grove.glb, canopies, fruit)");
   core::WriteFileAtomic(run.dir() / "scenario.yaml", resolved);
   scenes::WriteGroveTruth(grove, run.dir());
   std::string sensed;
   if (scenario.scan.enabled) {
+    progress.Step("the scan pass (LADAR, GPS)");
     const ScanSummary s = RunScanPass(scenario.scan, scenario.sensors, grove, scenario.seed, run.dir());
     char text[160];
     std::snprintf(text, sizeof(text), "; ladar %d scans, %ld of %ld beams returned; gps %d fixes", s.ladar.scans,
@@ -355,9 +376,9 @@ int Run(const std::string& command, const std::vector<std::string>& args) {
   }
   if (command == "run" && scenario.platform.type != "none") {
     sim::SimulationInputs inputs = SimulationInputsOf(scenario, grove);
+    progress.Step("simulating the " + scenario.platform.type);
     inputs.progress = [&](const char* what, int done, int total) { progress.Update(what, done, total); };
     const sim::SimulationSummary s = sim::Simulate(inputs, run.dir());
-    progress.Done();
     char text[256];
     std::snprintf(text, sizeof(text), "; %s %.1f s simulated: camera %d frames", scenario.platform.type.c_str(),
                   s.simulated_s, s.frames);
@@ -372,12 +393,15 @@ int Run(const std::string& command, const std::vector<std::string>& args) {
       sensed += text;
     }
   }
-  if (command != "render") sensed += RunPipeline(scenario, run.dir());
+  if (command != "render") sensed += RunPipeline(scenario, run.dir(), &progress);
   if (command == "render") {
+    progress.Step("rendering the stills");
     RenderStills(scenario.sensors.camera, grove, scenario.seed, parsed.poses, run.dir());
     sensed += "; camera " + std::to_string(parsed.poses.size()) + " stills";
   }
+  progress.Step("moving the run folder into place");
   run.Commit();
+  progress.Done();
 
   long leaves = 0;
   for (const auto& t : grove.trees) leaves += t.leaves;
@@ -673,6 +697,11 @@ int Figures(const std::vector<std::string>& args) {
 
 int Main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
+  const auto quiet = std::find(args.begin(), args.end(), "--quiet");
+  if (quiet != args.end() && quiet != args.begin()) {  // any command's option: no progress lines
+    Progress::SetQuiet(true);
+    args.erase(quiet);
+  }
   try {
     if (args.empty() || IsHelp(args[0])) {
       std::cout << kMainHelp;

@@ -63,14 +63,17 @@ algos::PairMatcher TruthMatcher(const core::CameraModel& camera, int step, eval:
   return [&truth, grid](int k, const core::Image&, const core::Image&) { return eval::TrueMatches(truth, k, grid); };
 }
 
-ReconStage Reconstruct(const Scenario& scenario, const fs::path& run_dir, CameraSide& camera) {
+ReconStage Reconstruct(const Scenario& scenario, const fs::path& run_dir, CameraSide& camera, Progress* progress) {
   const algos::ReconstructOptions& options = scenario.pipeline.reconstruct;
   const core::CameraRecording& recording = camera.recording;
   eval::CameraTruth& truth = camera.truth;
   const algos::PairMatcher truth_matcher = TruthMatcher(recording.intrinsics, options.truth_grid_px, truth);
   ReconStage stage;
   const algos::Reconstruction r =
-      algos::ReconstructPairs(recording, options, scenario.seed, options.features == "truth" ? truth_matcher : algos::PairMatcher{});
+      algos::ReconstructPairs(recording, options, scenario.seed, options.features == "truth" ? truth_matcher : algos::PairMatcher{},
+                              [&](int done, int total) {
+                                if (progress) progress->Update("reconstruction: frame pairs", done, total);
+                              });
   stage.events = r.interest_point_events;
   stage.scores = eval::ScoreReconstruction(r.methods, truth);
   for (const auto& [name, pairs] : r.front_ends) {
@@ -87,7 +90,10 @@ ReconStage Reconstruct(const Scenario& scenario, const fs::path& run_dir, Camera
     control.features = "truth";
     control.manage_points = false;
     control.tracks = false;  // the truth matcher gives pairs, not chains: no track control (yet)
-    stage.control = eval::ScoreReconstruction(algos::ReconstructPairs(recording, control, scenario.seed, truth_matcher).methods, truth);
+    const algos::Reconstruction c = algos::ReconstructPairs(recording, control, scenario.seed, truth_matcher, [&](int done, int total) {
+      if (progress) progress->Update("reconstruction: truth-control pairs", done, total);
+    });
+    stage.control = eval::ScoreReconstruction(c.methods, truth);
   }
   fs::create_directories(run_dir / "recon");
   eval::WriteReconVertices(stage.scores, run_dir / "recon/vertices.csv");
@@ -475,7 +481,10 @@ std::map<std::string, eval::MosaicScore> Mosaic(const Scenario& scenario, const 
 
 }  // namespace
 
-std::string RunPipeline(const Scenario& scenario, const fs::path& run_dir) {
+std::string RunPipeline(const Scenario& scenario, const fs::path& run_dir, Progress* progress) {
+  const auto step = [&](const char* what) {
+    if (progress) progress->Step(what);
+  };
   std::string summary;
   char text[256];
   eval::MetricsSections sections;
@@ -483,11 +492,13 @@ std::string RunPipeline(const Scenario& scenario, const fs::path& run_dir) {
   const PipelineOptions& p = scenario.pipeline;
   std::optional<CameraSide> camera;
   if (has_camera && (p.reconstruct.enabled || p.tracking.enabled || p.detection.enabled || p.mosaic.enabled)) {
+    step("reading the camera's recording and its truth");
     camera.emplace(run_dir);
   }
   std::optional<ReconStage> recon;
   if (p.reconstruct.enabled && camera) {
-    recon = Reconstruct(scenario, run_dir, *camera);
+    step("reconstruction: matching and triangulating the frame pairs");
+    recon = Reconstruct(scenario, run_dir, *camera, progress);
     sections.recon = &recon->scores;
     if (!recon->control.empty()) sections.recon_control = &recon->control;
     if (!recon->matches.empty()) sections.recon_matches = &recon->matches;
@@ -510,6 +521,7 @@ std::string RunPipeline(const Scenario& scenario, const fs::path& run_dir) {
   std::optional<eval::VolumetryScore> volumetry;
   if (scenario.pipeline.volumetry.enabled && fs::exists(run_dir / "ladar/scans.csv") &&
       (fs::exists(run_dir / "gps/fixes.nmea") || fs::exists(run_dir / "odometry/positions.csv"))) {
+    step("volumetry: the LADAR cloud, its canopies and their volumes");
     volumetry = Volumetry(scenario, run_dir);
     sections.volumetry = &*volumetry;
   }
@@ -549,6 +561,7 @@ std::string RunPipeline(const Scenario& scenario, const fs::path& run_dir) {
   }
   std::optional<TrackStage> tracking;
   if (p.tracking.enabled && camera) {
+    step("tracking: every tracker over the frames");
     tracking = Track(scenario, run_dir, *camera);
     sections.tracking = &tracking->scores;
     if (!tracking->common.empty()) sections.tracking_common = &tracking->common;
@@ -564,6 +577,7 @@ std::string RunPipeline(const Scenario& scenario, const fs::path& run_dir) {
   }
   std::optional<eval::DetectionReport> detection;
   if (p.detection.enabled && camera) {
+    step("fruit detection: every detector on every frame");
     detection = Detect(scenario, *camera);
     sections.detection = &*detection;
     const auto f1 = [&](const char* detector) {
@@ -577,6 +591,7 @@ std::string RunPipeline(const Scenario& scenario, const fs::path& run_dir) {
   }
   std::optional<std::map<std::string, eval::MosaicScore>> mosaic;
   if (p.mosaic.enabled && camera) {
+    step("mosaic: the row's frames into one panorama");
     mosaic = Mosaic(scenario, run_dir, *camera);
     sections.mosaic = &*mosaic;
     for (const auto& [method, m] : *mosaic) {

@@ -5,12 +5,14 @@
 #include <filesystem>
 #include <string>
 
+#include "app/progress.h"
 #include "app/scenario.h"
 
 namespace grove::app {
 
 // Runs every enabled stage on the Recording in `run_dir`, writes metrics.json and recon/, and
-// returns a summary for the command's one-line report (empty when nothing ran).
-std::string RunPipeline(const Scenario& scenario, const std::filesystem::path& run_dir);
+// returns a summary for the command's one-line report (empty when nothing ran); each stage is
+// announced on `progress` when one is given.
+std::string RunPipeline(const Scenario& scenario, const std::filesystem::path& run_dir, Progress* progress = nullptr);
 
 }  // namespace grove::app

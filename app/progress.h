@@ -1,31 +1,44 @@
-// Progress on stderr, shown only when stderr is a terminal (CI logs and pipes stay clean).
+// Progress of long work on stderr, with the time a step has left (from its rate so far). On a
+// terminal: one line redrawn in place, at most ten times a second, cleared when done. Otherwise
+// (a log, a pipe): a line when a step starts and one each time it passes a tenth of its total.
+// Progress::SetQuiet (the commands' --quiet) silences every instance.
 #pragma once
 
-#include <unistd.h>
-
-#include <cstdio>
+#include <chrono>
 #include <string>
 
 namespace grove::app {
 
 class Progress {
  public:
-  Progress() : enabled_(::isatty(STDERR_FILENO) == 1) {}
+  // `task` opens every line, e.g. "grove run: quickstart".
+  explicit Progress(std::string task);
   ~Progress() { Done(); }
-  void Update(const std::string& what, int done, int total) {
-    if (!enabled_) return;
-    std::fprintf(stderr, "\r%s %d/%d", what.c_str(), done, total);
-    std::fflush(stderr);
-    shown_ = true;
-  }
-  void Done() {
-    if (shown_) std::fprintf(stderr, "\r\033[K");
-    shown_ = false;
-  }
+  Progress(const Progress&) = delete;
+  Progress& operator=(const Progress&) = delete;
+
+  // A step without a count ("writing the truth").
+  void Step(const std::string& what);
+  // `done` of `total` units of step `what`; a new `what` starts a new step (and its clock).
+  void Update(const std::string& what, int done, int total);
+  // Clears the terminal's line (nothing otherwise).
+  void Done();
+
+  static void SetQuiet(bool quiet);
 
  private:
-  bool enabled_;
-  bool shown_ = false;
+  using Clock = std::chrono::steady_clock;
+  void Show(const std::string& line);
+
+  std::string task_;
+  bool terminal_;
+  bool shown_ = false;  // a redrawn line stands on the terminal
+  std::string step_;
+  Clock::time_point step_start_{}, last_draw_{};
+  int last_tenth_ = -1;
 };
+
+// "42 s", "3 min 05 s", "1 h 02 min": a duration for a reader.
+std::string Duration(double seconds);
 
 }  // namespace grove::app

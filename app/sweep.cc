@@ -324,8 +324,9 @@ SweepReport RunSweep(const std::vector<SweepPoint>& points, const fs::path& swee
   const int total = static_cast<int>(queue.size());
   std::map<pid_t, const SweepPoint*> running;
   std::vector<const SweepPoint*> held_elsewhere;  // claimed by another runner when we came to them
-  Progress progress;
+  Progress progress("grove sweep: " + sweep_dir.string());
   int finished = 0;
+  progress.Update("points run", 0, total);
   const auto claim_path = [&](const SweepPoint& p) { return sweep_dir / ".claims" / (p.id + ".lock"); };
   while (!queue.empty() || !running.empty() || !held_elsewhere.empty()) {
     while (!queue.empty() && static_cast<int>(running.size()) < jobs) {
@@ -339,7 +340,7 @@ SweepReport RunSweep(const std::vector<SweepPoint>& points, const fs::path& swee
       if (PointDone(sweep_dir / p->id)) {  // finished by another runner before we claimed it
         ::close(claim);
         ++report.by_others;
-        progress.Update("sweep points", ++finished, total);
+        progress.Update("points run", ++finished, total);
         continue;
       }
       // Under the claim nobody else works on the point: what is there was left by a killed run
@@ -391,7 +392,7 @@ SweepReport RunSweep(const std::vector<SweepPoint>& points, const fs::path& swee
                                                   : "wrote no metrics.json (no pipeline stage enabled?)";
       report.failures.push_back(p->id + ": " + why + " (see logs/" + p->id + ".log)");
     }
-    progress.Update("sweep points", ++finished, total);
+    progress.Update("points run", ++finished, total);
   }
   progress.Done();
   if (write_summary) WriteSweepSummary(points, sweep_dir);

@@ -206,7 +206,7 @@ double AddedNoiseSigmaPx(const ReconstructOptions& o) {
 }
 
 Reconstruction ReconstructPairs(const core::CameraRecording& rec, const ReconstructOptions& o, std::uint64_t seed,
-                                const PairMatcher& matcher) {
+                                const PairMatcher& matcher, const std::function<void(int, int)>& progress) {
   if (o.features == "truth" && !matcher) {
     throw core::RuntimeError("ReconstructPairs: features 'truth' needs the caller's matcher");
   }
@@ -256,7 +256,9 @@ Reconstruction ReconstructPairs(const core::CameraRecording& rec, const Reconstr
   };
   std::optional<std::vector<Eigen::Vector2d>> next_corners;  // frame k + 1's, once found
   core::Image next;
-  for (int k = 0; k < pairs && (o.max_pairs == 0 || k < o.max_pairs); ++k) {
+  const int to_match = o.max_pairs == 0 ? pairs : std::min(pairs, o.max_pairs);
+  for (int k = 0; k < to_match; ++k) {
+    if (progress) progress(k, to_match);
     const core::Image a = k == 0 ? core::ReadPng(rec.frames[k]) : next;
     next = core::ReadPng(rec.frames[k + 1]);
     const core::Rigid3d& world_from_1 = rec.reported_poses[k].pose;

@@ -85,8 +85,10 @@ struct Reconstruction {
   std::map<std::string, int> interest_point_events;             // with manage_points, by event
 };
 
-// `matcher` replaces the front end (required for features: truth).
+// `matcher` replaces the front end (required for features: truth); `progress` hears of each
+// pair before it is matched (pairs done, pairs in all).
 Reconstruction ReconstructPairs(const core::CameraRecording& recording, const ReconstructOptions& options,
-                                std::uint64_t seed, const PairMatcher& matcher = {});
+                                std::uint64_t seed, const PairMatcher& matcher = {},
+                                const std::function<void(int, int)>& progress = {});
 
 }  // namespace grove::algos

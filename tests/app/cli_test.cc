@@ -1,6 +1,7 @@
 // The `grove` command as a user meets it: exit codes, messages and what is left on disk.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -230,6 +231,24 @@ TEST(CliTest, RunWritesANewFolderEachTimeUnderResults) {
   EXPECT_NE(first.err.find("grove run: tiny: 1 trees"), std::string::npos) << first.err;
 }
 
+// Progress on stderr, a line per step when stderr is not a terminal; --quiet leaves the summary.
+TEST(CliTest, RunShowsEachStepUnlessQuiet) {
+  ScratchDir dir;
+  Write(dir.path() / "tiny.yaml", "grove: {trees_per_row: 2, leaves: {area_density_m2_per_m3: 0.2}}\n");
+  const auto r = RunGrove("run tiny.yaml --out a", dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err.substr(0, r.err.find('\n')), "grove run: tiny: building the grove");
+  for (const char* line : {"\ngrove run: tiny: building trees 0/2 (0 %)\n", "\ngrove run: tiny: building trees 1/2 (50 %)",
+                           "\ngrove run: tiny: writing the grove's truth (grove.glb, canopies, fruit)\n",
+                           "\ngrove run: tiny: moving the run folder into place\ngrove run: tiny: 2 trees"}) {
+    EXPECT_NE(r.err.find(line), std::string::npos) << line << " in\n" << r.err;
+  }
+  const auto quiet = RunGrove("run tiny.yaml --out b --quiet", dir.path());
+  ASSERT_EQ(quiet.exit_code, 0) << quiet.err;
+  EXPECT_EQ(quiet.err.rfind("grove run: tiny: 2 trees", 0), 0u) << quiet.err;
+  EXPECT_EQ(std::count(quiet.err.begin(), quiet.err.end(), '\n'), 1) << quiet.err;
+}
+
 TEST(CliTest, RunWithoutAFileRunsTheQuickstart) {
   ScratchDir dir;  // no scenarios/ here: the source tree's quickstart is found
   const auto r = RunGrove("run --out q", dir.path());
@@ -282,7 +301,7 @@ TEST(CliTest, RenderWritesStillsWithTheirTruth) {
 TEST(CliTest, AnArmScanOfATreeThatIsNotThereStopsTheRunAndLeavesNothing) {
   ScratchDir dir;  // the grove decides which trees exist, so this is found when the run builds it
   Write(dir.path() / "a.yaml", "grove: {trees_per_row: 1}\nplatform: {type: arm, arm: {path: {tree: 5}}}\n");
-  const auto r = RunGrove("run a.yaml --out out", dir.path());
+  const auto r = RunGrove("run a.yaml --out out --quiet", dir.path());  // the error alone
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.err, "platform.arm.path.tree: tree 5 is not in the grove\n");
   EXPECT_FALSE(fs::exists(dir.path() / "out"));
