@@ -24,6 +24,7 @@
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/rng.h"
+#include "core/statistics.h"
 #include "eval/metrics_json.h"
 
 namespace grove::app {
@@ -252,10 +253,6 @@ std::string SeedSummaryCsv(const std::vector<SweepPoint>& points, const std::vec
     }
     if (any && all) numeric.push_back(key);
   }
-  // Two-sided 95 % quantiles of Student's t by degrees of freedom (1 … 30; 1.96 beyond).
-  static constexpr double kT95[] = {12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228,
-                                    2.201,  2.179, 2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086,
-                                    2.080,  2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042};
   std::string text;
   for (size_t a = 0; a < params.size(); ++a) {
     if (a != seed_index) text += CsvField(params[a].first) + ",";
@@ -273,20 +270,11 @@ std::string SeedSummaryCsv(const std::vector<SweepPoint>& points, const std::vec
       for (size_t i : in) {
         if (const std::string* value = measured(rows[i], key)) x.push_back(std::strtod(value->c_str(), nullptr));
       }
-      double mean = 0.0;
-      for (double v : x) mean += v;
-      if (!x.empty()) mean /= static_cast<double>(x.size());
-      double ss = 0.0;
-      for (double v : x) ss += (v - mean) * (v - mean);
+      const std::optional<core::MeanInterval> m = core::TryMeanInterval(x);
       text += ",";
-      if (!x.empty()) std::snprintf(number, sizeof(number), "%.17g", mean), text += number;
+      if (m) std::snprintf(number, sizeof(number), "%.17g", m->mean), text += number;
       text += ",";
-      if (x.size() >= 2) {
-        const size_t df = x.size() - 1;
-        const double t = df <= 30 ? kT95[df - 1] : 1.96;
-        std::snprintf(number, sizeof(number), "%.17g", t * std::sqrt(ss / static_cast<double>(df) / static_cast<double>(x.size())));
-        text += number;
-      }
+      if (m && m->ci95) std::snprintf(number, sizeof(number), "%.17g", *m->ci95), text += number;
       text += "," + std::to_string(x.size());
     }
     text += "\n";

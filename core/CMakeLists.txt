@@ -3,6 +3,7 @@ configure_file(version.h.in ${CMAKE_BINARY_DIR}/generated/core/version.h @ONLY)
 add_library(grove_core
   camera_model.cc
   config.cc
+  csv.cc
   error.cc
   file_io.cc
   geodesy.cc

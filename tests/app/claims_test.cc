@@ -1,0 +1,127 @@
+// Claims against a hand-made reference sweep with known numbers: a seeded metric's mean and
+// Student-t interval, each verdict, ratios and differences, a single row, and every malformed
+// claim refused with its file, line, column and key.
+#include "app/claims.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "core/error.h"
+#include "support/test_support.h"
+
+namespace grove::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+void Write(const fs::path& file, const std::string& text) {
+  fs::create_directories(file.parent_path());
+  std::ofstream(file) << text;
+}
+
+// Three seeds at noise 1 (e = 1, 2, 3: mean 2, s = 1, ±4.303/√3), one at noise 4, and a row
+// that did not finish.
+constexpr const char* kSummary =
+    "point,status,seed,pipeline.noise_px,recon.a.error_in,recon.b.error_in,recon.c.f1\n"
+    "p1,done,1,1,1,0.5,\n"
+    "p2,done,2,1,2,1,\n"
+    "p3,done,3,1,3,1.5,\n"
+    "p4,done,1,4,6.5,0.25,\n"
+    "p5,failed,2,4,,,\n";
+
+constexpr const char* kHead =
+    "claims:\n";
+
+std::string Claim(const std::string& id, const std::string& body) {
+  return "  - id: " + id + "\n    chapter: 8\n    published_in: \"Fig 8-11\"\n    claim: \"c\"\n    quote: \"q\"\n"
+         "    published: \"6.33 in\"\n    published_value: 6.33\n    unit: in\n" + body;
+}
+
+std::vector<ClaimResult> Evaluate(const std::string& claims) {
+  testing::ScratchDir dir;
+  Write(dir.path() / "sw/summary.csv", kSummary);
+  Write(dir.path() / "claims.yaml", kHead + claims);
+  return EvaluateClaims(dir.path() / "claims.yaml");
+}
+
+std::string ErrorOf(const std::string& claims) {
+  testing::ScratchDir dir;
+  Write(dir.path() / "sw/summary.csv", kSummary);
+  Write(dir.path() / "claims.yaml", kHead + claims);
+  try {
+    EvaluateClaims(dir.path() / "claims.yaml");
+  } catch (const core::InputError& e) {
+    std::string text = e.problems().front().ToString();
+    text = text.substr(text.find("claims.yaml"));
+    for (size_t at; (at = text.find(dir.path().string())) != std::string::npos;) text.replace(at, dir.path().string().size(), "DIR");
+    return text;
+  }
+  return "no error";
+}
+
+TEST(ClaimsTest, MeanAndIntervalOverSeedsAndEachVerdict) {
+  const auto r = Evaluate(Claim("held", "    sweep: sw\n    where: {pipeline.noise_px: 1}\n    metric: recon.a.error_in\n"
+                                        "    test: {within: [-1, 5]}\n") +
+                          Claim("fails", "    sweep: sw\n    where: {pipeline.noise_px: 1}\n    metric: recon.a.error_in\n"
+                                         "    test: {at_least: 4.5}\n") +
+                          Claim("straddles", "    sweep: sw\n    where: {pipeline.noise_px: 1.0}\n    metric: recon.a.error_in\n"
+                                             "    test: {at_most: 3}\n"));
+  ASSERT_EQ(r.size(), 3u);
+  EXPECT_DOUBLE_EQ(*r[0].measure, 2.0);
+  EXPECT_NEAR(*r[0].ci95, 4.303 / std::sqrt(3.0), 1e-12);
+  EXPECT_EQ(r[0].n, 3);
+  EXPECT_EQ(r[0].verdict, Verdict::kReproduced);  // [−0.48, 4.48] inside [−1, 5]
+  EXPECT_EQ(r[1].verdict, Verdict::kRefuted);      // all below 4.5
+  EXPECT_EQ(r[2].verdict, Verdict::kInconclusive); // 1.0 selects the rows written "1"; 4.48 > 3 > −0.48
+  EXPECT_EQ(r[0].test, "within [-1, 5]");
+  EXPECT_EQ(r[1].test, "≥ 4.5");
+  EXPECT_EQ(r[0].measured, "sw (pipeline.noise_px = 1): recon.a.error_in");
+}
+
+TEST(ClaimsTest, RatioDifferenceScaleAndOneRow) {
+  const auto r = Evaluate(Claim("ratio", "    sweep: sw\n    where: {pipeline.noise_px: 4, seed: 1}\n    metric: recon.a.error_in\n"
+                                         "    versus: recon.b.error_in\n    combine: ratio\n    test: {at_least: 10}\n") +
+                          Claim("diff", "    sweep: sw\n    where: {pipeline.noise_px: 1}\n    metric: recon.a.error_in\n"
+                                        "    versus: recon.b.error_in\n    combine: difference\n    scale: 100\n    test: {at_most: 1000}\n"));
+  EXPECT_DOUBLE_EQ(*r[0].measure, 26.0);  // 6.5 / 0.25, one row: no interval
+  EXPECT_FALSE(r[0].ci95);
+  EXPECT_EQ(r[0].n, 1);
+  EXPECT_EQ(r[0].verdict, Verdict::kReproduced);
+  EXPECT_EQ(r[0].measured, "sw (pipeline.noise_px = 4, seed = 1): recon.a.error_in / recon.b.error_in");
+  EXPECT_DOUBLE_EQ(*r[1].measure, 100.0);  // 100 × mean(0.5, 1, 1.5)
+  EXPECT_NEAR(*r[1].ci95, 100 * 4.303 * 0.5 / std::sqrt(3.0), 1e-9);
+}
+
+TEST(ClaimsTest, NothingMeasuredIsNotMeasurableNeverZero) {
+  const auto r = Evaluate(Claim("empty", "    sweep: sw\n    where: {pipeline.noise_px: 1}\n    metric: recon.c.f1\n    test: {at_least: 0.8}\n") +
+                          Claim("field", "    not_measurable: \"needs the harvesting hardware\"\n"));
+  EXPECT_EQ(r[0].verdict, Verdict::kNotMeasurable);
+  EXPECT_FALSE(r[0].measure);
+  EXPECT_EQ(r[0].why_not_measurable, "no value in the 3 selected rows");
+  EXPECT_EQ(r[1].verdict, Verdict::kNotMeasurable);
+  EXPECT_EQ(r[1].why_not_measurable, "needs the harvesting hardware");
+  EXPECT_STREQ(VerdictName(r[1].verdict), "not measurable");
+}
+
+TEST(ClaimsTest, MalformedClaimsAreRefusedWhereTheyAre) {
+  EXPECT_EQ(ErrorOf(Claim("x", "    sweep: sw\n    metric: recon.a.error_in\n    test: {at_least: 1}\n")),
+            "claims.yaml:2:5: claims[0].where: the rows it selects differ in pipeline.noise_px (1, 4): fix it");
+  EXPECT_EQ(ErrorOf(Claim("x", "    sweep: sw\n    where: {pipeline.noise_px: 1}\n    metric: recon.z\n    test: {at_least: 1}\n")),
+            "claims.yaml:12:13: claims[0].metric: no column 'recon.z' in DIR/sw/summary.csv");
+  EXPECT_EQ(ErrorOf(Claim("x", "    sweep: sw\n    where: {pipeline.noise_px: 1}\n    metric: recon.a.error_in\n    test: {near: 1}\n")),
+            "claims.yaml:13:11: claims[0].test: unknown test 'near': at_least, at_most or within");
+  EXPECT_EQ(ErrorOf(Claim("x", "    sweep: sw\n    where: {pipeline.noise_px: 7}\n    metric: recon.a.error_in\n    test: {at_least: 1}\n")),
+            "claims.yaml:11:12: claims[0].where: selects no finished row of DIR/sw/summary.csv");
+  EXPECT_EQ(ErrorOf(Claim("x", "    sweep: ../sw\n    metric: recon.a.error_in\n    test: {at_least: 1}\n")),
+            "claims.yaml:10:12: claims[0].sweep: a folder beside claims.yaml, not a path");
+  EXPECT_EQ(ErrorOf(Claim("x", "    not_measurable: \"n\"\n") + Claim("x", "    not_measurable: \"n\"\n")),
+            "claims.yaml:11:9: claims[1].id: 'x' given twice");
+  EXPECT_EQ(ErrorOf(Claim("x", "    sweep: sw\n    where: {pipeline.noise_px: 1}\n    metric: recon.a.error_in\n    test: {within: [3, 1]}\n")),
+            "claims.yaml:13:20: claims[0].test.within: needs lo ≤ hi");
+  EXPECT_EQ(ErrorOf("  - id: y\n"), "claims.yaml:2:5: claims[0].chapter: missing");
+}
+
+}  // namespace
+}  // namespace grove::app
