@@ -7,3 +7,26 @@ add_executable(grove main.cc)
 target_link_libraries(grove PRIVATE grove_app)
 # The figure script travels with the binary ('grove figures' looks beside itself first).
 configure_file(${PROJECT_SOURCE_DIR}/scripts/grove_figures.py ${CMAKE_CURRENT_BINARY_DIR}/grove_figures.py COPYONLY)
+
+# The report's 3-D view: app/viewer/viewer.js bundled with three.js (GLTFLoader, OrbitControls)
+# by esbuild into one minified classic script, an IIFE, since Chromium runs no ES module from a
+# file:// page; 'grove report' copies viewer/grove-viewer.js from beside the binary into the
+# report. three.js and esbuild are pinned in .tools/ (scripts/install-deps.sh; configure again
+# after installing them). Without them the report says that its 3-D view needs them.
+target_sources(grove_app PRIVATE report_viewer.cc)
+set(GROVE_NODE_MODULES ${PROJECT_SOURCE_DIR}/.tools/node_modules)
+set(GROVE_VIEWER_BUNDLE ${CMAKE_CURRENT_BINARY_DIR}/viewer/grove-viewer.js)
+if(EXISTS ${GROVE_NODE_MODULES}/esbuild/bin/esbuild AND EXISTS ${GROVE_NODE_MODULES}/three/package.json)
+  add_custom_command(
+    OUTPUT ${GROVE_VIEWER_BUNDLE}
+    COMMAND ${CMAKE_COMMAND} -E env NODE_PATH=${GROVE_NODE_MODULES}  # three, for the viewer outside .tools/
+            ${GROVE_NODE_MODULES}/esbuild/bin/esbuild ${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer.js --bundle
+            --format=iife --minify --target=es2020 --log-level=warning --outfile=${GROVE_VIEWER_BUNDLE}
+    DEPENDS viewer/viewer.js ${GROVE_NODE_MODULES}/three/package.json ${GROVE_NODE_MODULES}/esbuild/package.json
+    COMMENT "Bundling the report's 3-D viewer with three.js (esbuild)")
+  add_custom_target(grove_viewer ALL DEPENDS ${GROVE_VIEWER_BUNDLE})
+  add_dependencies(grove grove_viewer)
+else()
+  file(REMOVE ${GROVE_VIEWER_BUNDLE})
+  message(STATUS "The report's 3-D view is not built: scripts/install-deps.sh installs three.js and esbuild")
+endif()

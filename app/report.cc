@@ -9,6 +9,7 @@
 #include <optional>
 #include <sstream>
 
+#include "app/report_viewer.h"
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/version.h"
@@ -147,6 +148,7 @@ struct Section {
   std::vector<std::pair<std::string, std::string>> facts;  // label, value
   std::vector<std::pair<std::string, Table>> tables;       // caption, table
   std::vector<fs::path> figures;                           // relative to the report
+  std::string view_html;                                   // a run's 3-D view (report_viewer.h)
 };
 
 using Metrics = std::vector<std::pair<std::string, std::string>>;
@@ -393,6 +395,7 @@ std::string HtmlPage(const std::vector<Section>& sections) {
       h << "<figure><img src=\"" << Html(f.string()) << "\" alt=\"" << Html(f.stem().string()) << "\"><figcaption>"
         << Html(f.stem().string()) << "</figcaption></figure>\n";
     }
+    h << s.view_html;
   }
   h << "</body>\n</html>\n";
   return h.str();
@@ -442,6 +445,8 @@ ReportFiles WriteReport(const std::vector<fs::path>& folders, const fs::path& ou
     sections.push_back(sweep ? SweepSection(folder, out) : RunSection(folder, out));
     ++(sweep ? r.sweeps : r.runs);
   }
+  const std::vector<std::string> views = WriteRunViewers(folders, out);  // once every folder was read
+  for (size_t i = 0; i < sections.size(); ++i) sections[i].view_html = views[i];
   r.markdown = out_dir / "report.md", r.html = out_dir / "report.html";
   const std::string markdown = Markdown(sections), html = HtmlPage(sections);  // both made before either is written
   core::WriteFileAtomic(r.markdown, markdown);

@@ -45,10 +45,10 @@ case "$mode" in
     # --trimmed (CI): every unit test and the small end-to-end ones (the CLI's, the import's, the
     # reconstruction pipeline's); left out are those that run whole scenarios — the quickstart
     # (200 s under the sanitizers, 27 s without), tracking, detection, mosaic, volumetry,
-    # platform, sweeps and Slurm.
+    # platform, sweeps, Slurm and the report in a browser.
     trim=()
     if [[ "${2:-}" == "--trimmed" ]]; then
-      trim=(-LE slurm -E "^(QuickstartTest|SweepResumeTest|SweepSlurmTest|SweepTest|TrackingTest|MosaicStageTest|VolumetryTest)[.]|^(CliTest[.]RunWithoutAFile|DetectionTest[.]Fruit|PlatformTest[.](Harvest|Scouting))")
+      trim=(-LE slurm -E "^(QuickstartTest|ReportBrowserTest|SweepResumeTest|SweepSlurmTest|SweepTest|TrackingTest|MosaicStageTest|VolumetryTest)[.]|^(CliTest[.]RunWithoutAFile|DetectionTest[.]Fruit|PlatformTest[.](Harvest|Scouting))")
     fi
     scripts/install-deps.sh --test --fuzz
     dir=${GROVE_BUILD_DIR:-build-asan}

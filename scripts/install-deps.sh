@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Installs what Virtual Grove needs from Debian 12's packages; does nothing when all is present.
-#   scripts/install-deps.sh          build and run
+#   scripts/install-deps.sh          build and run (with Node.js, three.js and esbuild for the
+#                                    report's 3-D view)
 #   scripts/install-deps.sh --test   also the test and benchmark tools (GoogleTest, Google
-#                                    Benchmark, Node.js and the Khronos glTF validator)
+#                                    Benchmark, the Khronos glTF validator, Chromium and
+#                                    playwright-core for the report's browser test)
 #   scripts/install-deps.sh --fuzz   also clang and its libFuzzer + sanitizer runtimes (both flags
 #                                    may be given)
 set -euo pipefail
@@ -14,6 +16,10 @@ packages=(g++ cmake ninja-build pkg-config
           libgdal-dev  # the volumetry's GeoTIFFs
           proj-data  # EGM96 (egm96_15.gtx): the geoid separation in the NMEA the GPS writes
           python3-matplotlib)  # grove figures
+# Node.js and npm: three.js and esbuild build the report's 3-D view (app/viewer/); the glTF
+# validator and the browser test (--test) run on them too.
+command -v node >/dev/null 2>&1 || packages+=(nodejs)
+command -v npm >/dev/null 2>&1 || packages+=(npm)
 with_tests=0 with_clang=0
 for arg in "$@"; do
   case "$arg" in
@@ -25,9 +31,8 @@ done
 if [[ $with_tests -eq 1 ]]; then
   packages+=(libgtest-dev libbenchmark-dev gdal-bin  # gdal-bin: ogrinfo/gdalinfo check the GIS layers
              slurmctld slurmd slurm-client munge  # a one-node Slurm for the sweep test
-             python3-yaml)  # scripts/audit.py
-  command -v node >/dev/null 2>&1 || packages+=(nodejs)
-  command -v npm >/dev/null 2>&1 || packages+=(npm)
+             python3-yaml  # scripts/audit.py
+             chromium)  # the report's 3-D view in a real headless browser (tests/integration/report_browser_test.cc)
 fi
 [[ $with_clang -eq 1 ]] && packages+=(clang libclang-rt-14-dev)  # the sanitizer and fuzz builds
 
@@ -43,14 +48,21 @@ if [[ ${#missing[@]} -gt 0 ]]; then
   as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
 fi
 
-# The glTF validator comes from the npm registry into .tools/ (git-ignored), pinned.
-validator_version=2.0.0-dev.3.10
-if [[ $with_tests -eq 1 ]]; then
-  installed=$(node -p "require('./.tools/node_modules/gltf-validator/package.json').version" 2>/dev/null || true)
-  if [[ "$installed" != "$validator_version" ]]; then
-    echo "install-deps: installing gltf-validator $validator_version into .tools/" >&2
-    mkdir -p .tools
-    npm install --prefix .tools --no-audit --no-fund --no-save --loglevel=error \
-      "gltf-validator@$validator_version" >&2
-  fi
+# From the npm registry into .tools/ (git-ignored), each pinned: three.js and esbuild, which
+# bundles app/viewer/viewer.js with them into the classic script the report copies beside itself
+# (app/CMakeLists.txt); with --test the glTF validator and playwright-core (drives Chromium).
+npm_packages=(three@0.187.0 esbuild@0.28.2)
+[[ $with_tests -eq 1 ]] && npm_packages+=(gltf-validator@2.0.0-dev.3.10 playwright-core@1.66.1)
+npm_missing=()
+for spec in "${npm_packages[@]}"; do
+  name=${spec%@*} version=${spec##*@}
+  installed=$(node -p "require('./.tools/node_modules/$name/package.json').version" 2>/dev/null || true)
+  [[ "$installed" == "$version" ]] || npm_missing+=("$spec")
+done
+if [[ ${#npm_missing[@]} -gt 0 ]]; then
+  echo "install-deps: installing ${npm_missing[*]} into .tools/" >&2
+  mkdir -p .tools
+  # All of them at once (npm removes what is neither named nor in .tools/package.json), saved
+  # exactly in .tools/package.json, so that a later install keeps what an earlier one put there.
+  npm install --prefix .tools --save-exact --no-audit --no-fund --loglevel=error "${npm_packages[@]}" >&2
 fi
