@@ -104,6 +104,10 @@ void Measure(const Reader& r, const YAML::Node& claim, const std::string& key, c
   }
   if (versus.empty() && !combine.empty()) throw r.Error(claim["combine"], key + ".combine", "needs versus");
   const double scale = claim["scale"] ? r.Number(claim["scale"], key + ".scale") : 1.0;
+  const std::string absolute = r.Text(claim, "absolute", key, false);
+  if (!absolute.empty() && absolute != "true" && absolute != "false") {
+    throw r.Error(claim["absolute"], key + ".absolute", "expected true or false");
+  }
   if (sweep.find('/') != std::string::npos || sweep.find("..") != std::string::npos) {
     throw r.Error(claim["sweep"], key + ".sweep", "a folder beside claims.yaml, not a path");
   }
@@ -140,8 +144,10 @@ void Measure(const Reader& r, const YAML::Node& claim, const std::string& key, c
     for (const auto& [c, value] : fixed) keep = keep && SameValue(table.rows[i][c], value);
     if (keep) rows.push_back(i);
   }
-  out->measured = sweep + (selection.empty() ? "" : " (" + selection + ")") + ": " + metric;
-  if (!versus.empty()) out->measured += (combine == "ratio" ? " / " : " − ") + versus;
+  std::string expression = metric;
+  if (!versus.empty()) expression += (combine == "ratio" ? " / " : " − ") + versus;
+  if (absolute == "true") expression = "|" + expression + "|";
+  out->measured = sweep + (selection.empty() ? "" : " (" + selection + ")") + ": " + expression;
   if (scale != 1.0) out->measured += " × " + Format(scale);
   if (rows.empty()) throw r.Error(where ? where : claim, key + ".where", "selects no finished row of " + summary.string());
   // Left free, only the seed may differ: a claim's number comes from one setting.
@@ -167,7 +173,8 @@ void Measure(const Reader& r, const YAML::Node& claim, const std::string& key, c
     const auto b = has_versus ? ParseNumber(table.rows[i][v]) : std::optional<double>(1.0);
     if (!a || !b) continue;
     if (has_versus && combine == "ratio" && *b == 0.0) continue;
-    x.push_back(scale * (!has_versus ? *a : combine == "ratio" ? *a / *b : *a - *b));
+    const double value = !has_versus ? *a : combine == "ratio" ? *a / *b : *a - *b;
+    x.push_back(scale * (absolute == "true" ? std::abs(value) : value));
   }
   if (x.empty()) {
     out->why_not_measurable = "no value in the " + std::to_string(rows.size()) + " selected rows";

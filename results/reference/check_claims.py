@@ -5,7 +5,8 @@ For each claim: select the rows of results/reference/<sweep>/summary.csv whose c
 `where` value (numerically when both parse as numbers, else as strings); the selected rows may then
 differ only in `seed` among the parameter columns (seed, grove.*, platform.*, sensors.*,
 pipeline.*). Per row the value is `metric`, or metric / versus (combine: ratio) or metric − versus
-(combine: difference); empty, null or non-finite values are left out. One value: itself, no
+(combine: difference), its magnitude with `absolute: true`; empty, null or non-finite values are
+left out. One value: itself, no
 interval; several: mean ± t(0.975, n−1)·s/√n. `scale` multiplies mean and half-width. Verdict:
 interval entirely inside the test's region → reproduced, entirely outside → refuted, otherwise
 inconclusive; nothing left to measure, or `not_measurable` → not measurable.
@@ -29,9 +30,9 @@ T975 = [12.706204736, 4.302652730, 3.182446305, 2.776445105, 2.570581836, 2.4469
         2.093024054, 2.085963447, 2.079613845, 2.073873068, 2.068657610, 2.063898562,
         2.059538553, 2.055529439, 2.051830516, 2.048407142, 2.045229642, 2.042272456]
 
-PARAM_PREFIXES = ("grove.", "platform.", "sensors.", "pipeline.")
+PARAM_PREFIXES = ("grove.", "platform.", "sensors.", "pipeline.", "scan.")
 KEYS = {"id", "chapter", "published_in", "claim", "quote", "published", "published_value", "unit",
-        "sweep", "where", "metric", "versus", "combine", "scale", "test", "test_reason",
+        "sweep", "where", "metric", "versus", "combine", "absolute", "scale", "test", "test_reason",
         "conditions", "not_measurable"}
 
 
@@ -127,7 +128,7 @@ def measure(claim, root):
     for key in where:
         if key not in header:
             raise ValueError(f"{claim['id']}: where key {key} is not a column of {path}")
-    chosen = [r for r in rows if all(equal(r[k], v) for k, v in where.items())]
+    chosen = [r for r in rows if r.get("status", "done") == "done" and all(equal(r[k], v) for k, v in where.items())]
     if not chosen:
         raise ValueError(f"{claim['id']}: where selects no row of {path}")
     for col in header:
@@ -151,6 +152,8 @@ def measure(claim, root):
                 a = a / b
             else:
                 a = a - b
+        if claim.get("absolute") is True:
+            a = abs(a)
         if math.isfinite(a):
             values.append(a)
     n = len(values)

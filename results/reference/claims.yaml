@@ -7,7 +7,7 @@
 # (numerically when both sides parse as numbers, else as strings). The selected rows may then differ
 # only in `seed` among the scenario's parameter columns (seed, grove.*, platform.*, sensors.*,
 # pipeline.*). Per row: metric, or with `versus` metric / versus (ratio) or metric − versus
-# (difference); a row whose value is empty, null or not finite is left out (n counts the rest).
+# (difference), its magnitude with `absolute: true`; a row whose value is empty, null or not finite is left out (n counts the rest).
 # One row: the value itself, no interval. Several: their mean ± the 95 % Student-t half-width
 # (t(0.975, n − 1) · s / √n). `scale` multiplies mean and half-width. Verdict: the interval (or the
 # value) lies entirely inside the test's region → reproduced; entirely outside → refuted; across
@@ -118,9 +118,9 @@ claims:
     sweep: mosaic_row
     where: {platform.vehicle.vibration.amplitude_m: 0.01, platform.vehicle.camera_mount.y_m: 0, platform.vehicle.camera_mount.roll_deg: 2}
     metric: mosaic.crop_edge.vertical_deviation_px_per_10m
-    scale: -1
+    absolute: true
     test: {at_least: 12}
-    test_reason: "Table 7-1's 640×480 mosaic tile holds the 320×240 video with 120 px to spare above and below; 'before long' read as within 100 m of row (a grove row is longer) is a drift of at least 12 px per 10 m. Scale −1: the sweep's +2° roll drifts the crop-edge path toward negative v (up the image)."
+    test_reason: "Table 7-1's 640×480 mosaic tile holds the 320×240 video with 120 px to spare above and below; 'before long' read as within 100 m of row (a grove row is longer) is a drift of at least 12 px per 10 m, up or down: its magnitude counts."
     conditions: "The crop-edge method on the scouting camera (Table 7-1, 10 fps) along a 6.4-m pass at 0.4 m/s, near the canopy (alley centre), 1 cm vibration, camera rolled 2°; one run, no interval."
   - id: fig7-9-crop-edge-less-discord
     chapter: 7

@@ -6,7 +6,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
 
 #include "core/error.h"
 #include "support/test_support.h"
@@ -84,7 +88,9 @@ TEST(ClaimsTest, RatioDifferenceScaleAndOneRow) {
   const auto r = Evaluate(Claim("ratio", "    sweep: sw\n    where: {pipeline.noise_px: 4, seed: 1}\n    metric: recon.a.error_in\n"
                                          "    versus: recon.b.error_in\n    combine: ratio\n    test: {at_least: 10}\n") +
                           Claim("diff", "    sweep: sw\n    where: {pipeline.noise_px: 1}\n    metric: recon.a.error_in\n"
-                                        "    versus: recon.b.error_in\n    combine: difference\n    scale: 100\n    test: {at_most: 1000}\n"));
+                                        "    versus: recon.b.error_in\n    combine: difference\n    scale: 100\n    test: {at_most: 1000}\n") +
+                          Claim("abs", "    sweep: sw\n    where: {pipeline.noise_px: 1}\n    metric: recon.b.error_in\n"
+                                       "    versus: recon.a.error_in\n    combine: difference\n    absolute: true\n    test: {at_least: 0}\n"));
   EXPECT_DOUBLE_EQ(*r[0].measure, 26.0);  // 6.5 / 0.25, one row: no interval
   EXPECT_FALSE(r[0].ci95);
   EXPECT_EQ(r[0].n, 1);
@@ -92,6 +98,8 @@ TEST(ClaimsTest, RatioDifferenceScaleAndOneRow) {
   EXPECT_EQ(r[0].measured, "sw (pipeline.noise_px = 4, seed = 1): recon.a.error_in / recon.b.error_in");
   EXPECT_DOUBLE_EQ(*r[1].measure, 100.0);  // 100 × mean(0.5, 1, 1.5)
   EXPECT_NEAR(*r[1].ci95, 100 * 4.303 * 0.5 / std::sqrt(3.0), 1e-9);
+  EXPECT_DOUBLE_EQ(*r[2].measure, 1.0);  // |−0.5|, |−1|, |−1.5|
+  EXPECT_EQ(r[2].measured, "sw (pipeline.noise_px = 1): |recon.b.error_in − recon.a.error_in|");
 }
 
 TEST(ClaimsTest, NothingMeasuredIsNotMeasurableNeverZero) {
@@ -121,6 +129,51 @@ TEST(ClaimsTest, MalformedClaimsAreRefusedWhereTheyAre) {
   EXPECT_EQ(ErrorOf(Claim("x", "    sweep: sw\n    where: {pipeline.noise_px: 1}\n    metric: recon.a.error_in\n    test: {within: [3, 1]}\n")),
             "claims.yaml:13:20: claims[0].test.within: needs lo ≤ hi");
   EXPECT_EQ(ErrorOf("  - id: y\n"), "claims.yaml:2:5: claims[0].chapter: missing");
+}
+
+// The shipped claims against the shipped reference sweeps, and an independent implementation of
+// the rule (results/reference/check_claims.py, Python) agreeing on every n, measure and verdict.
+TEST(ClaimsTest, ShippedClaimsAgreeWithTheIndependentChecker) {
+  const fs::path claims = fs::path(GROVE_SOURCE_DIR) / "results/reference/claims.yaml";
+  const std::vector<ClaimResult> ours = EvaluateClaims(claims);
+  std::set<int> chapters;
+  int with_numbers = 0;
+  for (const ClaimResult& c : ours) {
+    chapters.insert(c.chapter);
+    with_numbers += c.measure || c.published_value ? 1 : 0;
+  }
+  EXPECT_EQ(chapters, (std::set<int>{5, 6, 7, 8, 9}));
+  EXPECT_GE(with_numbers, 8);
+
+  FILE* pipe = ::popen(("/usr/bin/python3 '" GROVE_SOURCE_DIR "/results/reference/check_claims.py' '" + claims.string() + "' 2>&1").c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string text;
+  char buffer[4096];
+  while (size_t n = std::fread(buffer, 1, sizeof(buffer), pipe)) text.append(buffer, n);
+  ASSERT_EQ(::pclose(pipe), 0) << text;
+  std::map<std::string, std::vector<std::string>> theirs;  // id -> n, measure, half-width, verdict words
+  std::istringstream lines(text);
+  for (std::string line; std::getline(lines, line);) {
+    std::istringstream fields(line);
+    std::string id;
+    std::vector<std::string> rest;
+    fields >> id;
+    for (std::string f; fields >> f;) rest.push_back(f);
+    theirs[id] = rest;
+  }
+  for (const ClaimResult& c : ours) {
+    ASSERT_TRUE(theirs.count(c.id)) << c.id << " missing from\n" << text;
+    const std::vector<std::string>& t = theirs[c.id];
+    ASSERT_GE(t.size(), 3u) << c.id;
+    EXPECT_EQ(std::stoi(t[0]), c.n) << c.id;
+    const std::string verdict = t.back() == "measurable" ? "not measurable" : t.back();
+    EXPECT_EQ(verdict, VerdictName(c.verdict)) << c.id;
+    if (!c.measure) continue;
+    EXPECT_NEAR(std::stod(t[1]), *c.measure, 5e-4 * std::abs(*c.measure)) << c.id;
+    if (c.ci95) {
+      EXPECT_NEAR(std::stod(t[2]), *c.ci95, 5e-3 * *c.ci95) << c.id;
+    }
+  }
 }
 
 }  // namespace
