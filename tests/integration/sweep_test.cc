@@ -114,18 +114,26 @@ TEST(SweepTest, HarvestSweepScoresResumesAndDraws) {
   // Figures from the files alone, the same SVG bytes each time.
   const auto figures = testing::RunGrove("figures sw", dir.path());
   ASSERT_EQ(figures.exit_code, 0) << figures.err;
-  for (const char* f : {"error_vs_pixel_noise_px.png", "error_vs_pixel_noise_px.svg", "reconstruction_pixel_noise_px.png",
-                        "reconstruction_pixel_noise_px.svg"}) {
+  // Named after the dissertation figure they answer (Fig 8-11: the error against the feature noise,
+  // and the reconstruction at both ends), each with its caption in captions.json.
+  for (const char* f : {"fig8-11_recon_error_vs_pixel_noise_px.png", "fig8-11_recon_error_vs_pixel_noise_px.svg",
+                        "fig8-11_reconstruction_pixel_noise_px.png",
+                        "fig8-11_reconstruction_pixel_noise_px.svg", "captions.json"}) {
     EXPECT_TRUE(fs::exists(dir.path() / "sw/figures" / f)) << f;
   }
-  EXPECT_EQ(core::ReadFile(dir.path() / "sw/figures/error_vs_pixel_noise_px.png").substr(1, 3), "PNG");
-  const std::string svg = core::ReadFile(dir.path() / "sw/figures/error_vs_pixel_noise_px.svg");
+  EXPECT_EQ(core::ReadFile(dir.path() / "sw/figures/fig8-11_recon_error_vs_pixel_noise_px.png").substr(1, 3), "PNG");
+  const std::string captions = core::ReadFile(dir.path() / "sw/figures/captions.json");
+  EXPECT_NE(captions.find("\"fig8-11_recon_error_vs_pixel_noise_px\": \"Median 3D error (mm)"), std::string::npos) << captions;
+  EXPECT_NE(captions.find("one run (n = 1, no interval; 2 points)"), std::string::npos) << captions;
+  const std::string svg = core::ReadFile(dir.path() / "sw/figures/fig8-11_recon_error_vs_pixel_noise_px.svg");
   ASSERT_EQ(testing::RunGrove("figures sw", dir.path()).exit_code, 0);
-  EXPECT_EQ(core::ReadFile(dir.path() / "sw/figures/error_vs_pixel_noise_px.svg"), svg);
+  EXPECT_EQ(core::ReadFile(dir.path() / "sw/figures/fig8-11_recon_error_vs_pixel_noise_px.svg"), svg);
+  EXPECT_EQ(core::ReadFile(dir.path() / "sw/figures/captions.json"), captions);
   const auto run_figures = testing::RunGrove("figures sw/" + exact_id, dir.path());
   ASSERT_EQ(run_figures.exit_code, 0) << run_figures.err;
   EXPECT_TRUE(fs::exists(dir.path() / "sw" / exact_id / "figures/recon_errors.svg"));
-  EXPECT_TRUE(fs::exists(dir.path() / "sw" / exact_id / "figures/reconstruction.png"));
+  EXPECT_TRUE(fs::exists(dir.path() / "sw" / exact_id / "figures/fig8-25_reconstruction.png"));
+  EXPECT_TRUE(fs::exists(dir.path() / "sw" / exact_id / "figures/captions.json"));
 }
 
 // The fruit-detection table of a seeded sweep, from a hand-made summary.csv: three seeds, the

@@ -129,8 +129,8 @@ TEST(VolumetryTest, BothSidesOfARowGiveEachCanopysVolumeAndHeight) {
   // Its figures, from those files alone.
   const auto figures = testing::RunGrove("figures run", dir.path());
   ASSERT_EQ(figures.exit_code, 0) << figures.err;
-  EXPECT_TRUE(fs::exists(dir.path() / "run/figures/volumetry_cloud.png"));
-  EXPECT_TRUE(fs::exists(dir.path() / "run/figures/volume_variability.svg"));
+  EXPECT_TRUE(fs::exists(dir.path() / "run/figures/fig9-14_volumetry_cloud.png"));
+  EXPECT_TRUE(fs::exists(dir.path() / "run/figures/fig9-17_volume_variability.svg"));
 }
 
 }  // namespace
