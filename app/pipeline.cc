@@ -495,6 +495,11 @@ std::string RunPipeline(const Scenario& scenario, const fs::path& run_dir, Progr
     step("reading the camera's recording and its truth");
     camera.emplace(run_dir);
   }
+  std::optional<eval::CameraConditions> conditions;
+  if (camera) {
+    conditions = eval::MeasureCameraConditions(camera->truth);
+    sections.camera = &*conditions;
+  }
   std::optional<ReconStage> recon;
   if (p.reconstruct.enabled && camera) {
     step("reconstruction: matching and triangulating the frame pairs");
@@ -603,7 +608,7 @@ std::string RunPipeline(const Scenario& scenario, const fs::path& run_dir, Progr
       summary += text;
     }
   }
-  if (sections.recon || sections.volumetry || sections.tracking || sections.detection || sections.mosaic) {
+  if (sections.recon || sections.volumetry || sections.tracking || sections.detection || sections.mosaic) {  // not the camera's conditions alone
     eval::WriteMetrics(sections, run_dir / "metrics.json");
   }
   return summary;

@@ -9,7 +9,9 @@
 #include <optional>
 #include <sstream>
 
+#include "app/claims.h"
 #include "app/report_viewer.h"
+#include "core/csv.h"
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/version.h"
@@ -29,20 +31,17 @@ struct TableSpec {
 
 const std::vector<TableSpec>& HeadlineTables() {
   static const std::vector<TableSpec> tables = {
-      {"3-D reconstruction (error against the truth; share > 1 in: the outliers)",
+      {"3-D reconstruction (error against the truth; share > 1 in: the outliers; the truth control: the same method on exact matches)",
        {{"median error (m)", "recon.*.median_error_m"},
         {"p95 error (m)", "recon.*.p95_error_m"},
         {"share > 1 in", "recon.*.outlier_share"},
         {"n", "recon.*.points"},
+        {"truth control: median (m)", "recon_control.*.median_error_m"},
+        {"truth control: share > 1 in", "recon_control.*.outlier_share"},
         {"RMS, best 95 % (m)", "recon.*.trimmed_rms_error_m"},
         {"reprojection, 2nd view, median (px)", "recon.*.reprojection_second_median_px"},
         {"views per point, median", "recon.*.median_views"},
         {"matches", "recon.*.matches"}}},
-      {"3-D reconstruction, truth-correspondence control (the same methods on exact matches)",
-       {{"median error (m)", "recon_control.*.median_error_m"},
-        {"p95 error (m)", "recon_control.*.p95_error_m"},
-        {"share > 1 in", "recon_control.*.outlier_share"},
-        {"n", "recon_control.*.points"}}},
       {"Feature matching (each front end against the true correspondences)",
        {{"within 2 px", "recon_matches.*.within_2px"},
         {"within 1 px", "recon_matches.*.within_1px"},
@@ -51,11 +50,22 @@ const std::vector<TableSpec>& HeadlineTables() {
         {"matches", "recon_matches.*.matches"},
         {"corners with a visible correspondence", "recon_matches.*.corners_visible"},
         {"recall of the 12-px truth grid", "recon_matches.*.recall_2px"}}},
-      {"Canopy volume",
-       {{"volume error (%)", "volumetry.volume_error_pct.*"},
-        {"vs hull (%)", "volumetry.volume_error_pct_vs_hull.*"},
-        {"vs envelope (%)", "volumetry.volume_error_pct_vs_envelope.*"},
+      {"Canopy volume against each tree's true hull (fully seen: ≥ 90 % of 12 sectors around the trunk hold returns; a partly seen tree's hull misses its unseen side)",
+       {{"fully seen: median error (%)", "volumetry.volume_errors.*.median_pct"},
+        {"|p95| (%)", "volumetry.volume_errors.*.p95_abs_pct"},
+        {"within ±10 %", "volumetry.volume_errors.*.within_10pct_share"},
+        {"n", "volumetry.volume_errors.*.n"},
+        {"partly seen: median error (%)", "volumetry.volume_errors_partly_seen.*.median_pct"},
+        {"n", "volumetry.volume_errors_partly_seen.*.n"},
         {"total volume (m³)", "volumetry.total_volume_m3.*"}}},
+      {"Hedgerows (the canopy as continuous rows, per row as measured)",
+       {{"length (m)", "hedgerow.rows.*.length_m"},
+        {"continuity", "hedgerow.rows.*.continuity"},
+        {"height (m)", "hedgerow.rows.*.height_m"},
+        {"width (m)", "hedgerow.rows.*.width_m"},
+        {"cross-section (m²)", "hedgerow.rows.*.cross_section_m2"},
+        {"volume (m³)", "hedgerow.rows.*.volume_m3"},
+        {"TRV (m³/ha)", "hedgerow.rows.*.trv_m3_per_ha"}}},
       {"Feature tracking",
        {{"median error (px)", "tracking.*.median_error_px"},
         {"p95 error (px)", "tracking.*.p95_error_px"},
@@ -104,6 +114,11 @@ const std::vector<std::pair<std::string, std::string>>& HeadlineScalars() {
       {"median canopy width (m)", "volumetry.width_m.median"},
       {"vehicle path ATE, raw (m)", "volumetry.path_ate_m.raw"},
       {"vehicle path ATE, spline (m)", "volumetry.path_ate_m.spline"},
+      {"camera frames", "camera.frames"},
+      {"camera range to the canopy, median (m)", "camera.median_canopy_range_m"},
+      {"camera baseline between frames, median (m)", "camera.median_baseline_m"},
+      {"parallax between frames (°)", "camera.parallax_deg"},
+      {"ground returns", "real.ground_points"},
       {"ground RMS (m)", "real.ground_rms_m"},
       {"ground tilt (°)", "real.ground_tilt_deg"},
       {"trunk tilt, median (°)", "real.trunk_tilt_deg"},
@@ -147,8 +162,11 @@ struct Section {
   std::string title;
   std::vector<std::pair<std::string, std::string>> facts;  // label, value
   std::vector<std::pair<std::string, Table>> tables;       // caption, table
-  std::vector<fs::path> figures;                           // relative to the report
+  std::vector<std::string> notes;                          // what drives the numbers, a sentence per stage
+  std::vector<std::pair<fs::path, std::string>> figures;   // relative to the report, with its caption
   std::string view_html;                                   // a run's 3-D view (report_viewer.h)
+  std::string after;                                       // closing paragraph (plain text)
+  bool result_folder = true;                               // a run or sweep (else a page's own section)
 };
 
 using Metrics = std::vector<std::pair<std::string, std::string>>;
@@ -182,7 +200,7 @@ std::vector<std::pair<std::string, Table>> RunTables(const Metrics& metrics) {
       t.rows.push_back({row});
       for (size_t c = 0; c < spec.columns.size(); ++c) {
         const auto it = cells[row].find(c);
-        t.rows.back().push_back(it == cells[row].end() ? "–" : it->second);
+        t.rows.back().push_back(it == cells[row].end() ? "n/a" : it->second);
       }
     }
     tables.emplace_back(spec.title, std::move(t));
@@ -196,26 +214,9 @@ std::vector<std::pair<std::string, Table>> RunTables(const Metrics& metrics) {
   return tables;
 }
 
-std::vector<std::string> CsvRow(const std::string& line) {
-  std::vector<std::string> fields(1);
-  bool quoted = false;
-  for (size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-      fields.back() += '"', ++i;
-    } else if (c == '"') {
-      quoted = !quoted;
-    } else if (c == ',' && !quoted) {
-      fields.emplace_back();
-    } else {
-      fields.back() += c;
-    }
-  }
-  return fields;
-}
-
 bool IsMetricKey(const std::string& key) {
-  for (const char* family : {"recon.", "recon_control.", "recon_matches.", "volumetry.", "tracking.", "tracking_common.", "detection.", "mosaic.", "real.", "interest_points."}) {
+  for (const char* family : {"camera.", "recon.", "recon_control.", "recon_matches.", "volumetry.", "tracking.", "tracking_common.",
+                             "detection.", "mosaic.", "real.", "hedgerow.", "interest_points."}) {
     if (key.rfind(family, 0) == 0) return true;
   }
   return false;
@@ -237,14 +238,103 @@ std::vector<std::pair<std::string, std::string>> ScenarioFacts(const fs::path& r
   return facts;
 }
 
-std::vector<fs::path> Figures(const fs::path& folder, const fs::path& out_dir) {
-  std::vector<fs::path> figures;
+// figures/*.png with their captions (figures/captions.json from 'grove figures'; else the name).
+std::vector<std::pair<fs::path, std::string>> Figures(const fs::path& folder, const fs::path& out_dir) {
+  std::vector<std::pair<fs::path, std::string>> figures;
   if (!fs::is_directory(folder / "figures")) return figures;
+  Metrics captions;
+  const fs::path captions_file = folder / "figures/captions.json";
+  if (fs::is_regular_file(captions_file)) captions = eval::FlattenMetrics(core::ReadFile(captions_file), captions_file.string());
   for (const auto& entry : fs::directory_iterator(folder / "figures")) {
-    if (entry.path().extension() == ".png") figures.push_back(fs::relative(fs::absolute(entry.path()), out_dir));
+    if (entry.path().extension() != ".png") continue;
+    const std::string caption = Lookup(captions, entry.path().stem().string());
+    figures.emplace_back(fs::relative(fs::absolute(entry.path()), out_dir), caption.empty() ? entry.path().stem().string() : caption);
   }
   std::sort(figures.begin(), figures.end());
   return figures;
+}
+
+std::optional<double> NumberOf(const Metrics& m, const std::string& key) {
+  const std::string v = Lookup(m, key);
+  char* end = nullptr;
+  const double x = std::strtod(v.c_str(), &end);
+  if (v.empty() || v == "null" || *end != '\0' || !std::isfinite(x)) return std::nullopt;
+  return x;
+}
+
+std::string Fixed(double x, int digits) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.*f", digits, x);
+  return text;
+}
+
+std::string Significant(double x) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.3g", x);
+  return text;
+}
+
+// One sentence per stage on what drives its numbers, taken from the run's own metrics.
+std::vector<std::string> StageNotes(const Metrics& m) {
+  std::vector<std::string> notes;
+  const auto n = [&](const std::string& key) { return NumberOf(m, key); };
+  if (const auto frames = n("camera.frames")) {
+    std::string text = "Camera: " + Fixed(*frames, 0) + " frames";
+    const auto range = n("camera.median_canopy_range_m"), baseline = n("camera.median_baseline_m"), parallax = n("camera.parallax_deg");
+    if (range) text += ", the canopy at a median " + Fixed(*range, 2) + " m";
+    if (baseline) text += ", " + Fixed(*baseline, 3) + " m moved between frames";
+    if (parallax) {
+      text += " (a parallax of " + Fixed(*parallax, 1) + "° between two views: the smaller, the more a pixel of matching error costs in depth)";
+    }
+    notes.push_back(text + ".");
+  }
+  // The reconstruction: the real front end against the truth control, the best of each.
+  std::optional<double> best_real, best_control;
+  std::string best_real_method;
+  for (const auto& [key, value] : m) {
+    if (const auto row = MatchRow("recon.*.median_error_m", key)) {
+      const auto x = NumberOf(m, key);
+      if (x && (!best_real || *x < *best_real)) best_real = x, best_real_method = *row;
+    }
+    if (MatchRow("recon_control.*.median_error_m", key)) {
+      const auto x = NumberOf(m, key);
+      if (x && (!best_control || *x < *best_control)) best_control = x;
+    }
+  }
+  if (best_real) {
+    std::string text = "Reconstruction: the best median error on the real front end is " + Significant(1000.0 * *best_real) + " mm (" +
+                       best_real_method + ")";
+    if (best_control) {
+      text += "; with exact correspondences (the truth control) the same methods reach " + Significant(1000.0 * *best_control) +
+              " mm, so what is left comes from the matches, not from the triangulation";
+    }
+    notes.push_back(text + ". The share over 1 in counts each point's error against the true surface point it was matched on.");
+  }
+  if (const auto trees = n("volumetry.trees"), fully = n("volumetry.canopies_scored"), partly = n("volumetry.canopies_partly_seen");
+      trees && fully && partly) {
+    std::string text = "Volumetry: " + Fixed(*trees, 0) + " trees, " + Fixed(*fully, 0) +
+                       " seen from enough sides to score (≥ 90 % of 12 sectors around the trunk hold returns), " + Fixed(*partly, 0) + " partly";
+    if (const auto passes = n("real.passes")) text += ", in " + Fixed(*passes, 0) + (*passes == 1 ? " pass" : " passes");
+    if (*partly > 0 && *fully == 0) {
+      text += ": every tree was scanned from one side only, so its hull misses the far half and the volume error measures the coverage, not the method";
+    }
+    notes.push_back(text + ".");
+  }
+  if (const auto ground = n("real.ground_points"); ground && *ground == 0) {
+    notes.push_back("Ground: no return lay within 0.15 m of the ground plane, so its RMS and tilt are not measured (n/a).");
+  }
+  for (const auto& [key, value] : m) {
+    if (MatchRow("tracking.*.features", key)) {
+      notes.push_back("Tracking: " + value + " features a tracker; each error is against the feature's true position in the frames where it "
+                      "stays visible, and the common-pairs table holds every node tracker to the same nodes and frames.");
+      break;
+    }
+  }
+  if (const auto ripe = n("detection.shape.all.ripe.visible"), unripe = n("detection.shape.all.unripe.visible"); ripe && unripe) {
+    notes.push_back("Fruit detection: " + Fixed(*ripe + *unripe, 0) + " visible fruit instances (≥ 30 % of the disk in view) over the frames; each "
+                    "chance_* row places as many detections per frame uniformly: a detector is worth its F1 above its chance row.");
+  }
+  return notes;
 }
 
 Section RunSection(const fs::path& run, const fs::path& out_dir) {
@@ -252,8 +342,10 @@ Section RunSection(const fs::path& run, const fs::path& out_dir) {
   s.facts = ScenarioFacts(run);
   s.title = (s.facts.empty() ? run.filename().string() : s.facts.front().second) + " — run";
   s.facts.emplace_back("folder", run.string());
-  const fs::path file = run / "metrics.json";
-  s.tables = RunTables(eval::FlattenMetrics(core::ReadFile(file), file.string()));
+  const fs::path file = run / "metrics.json";  // none when no stage ran (an arm run's frames alone)
+  const Metrics metrics = fs::exists(file) ? eval::FlattenMetrics(core::ReadFile(file), file.string()) : Metrics{};
+  s.notes = StageNotes(metrics);
+  s.tables = RunTables(metrics);
   s.figures = Figures(run, out_dir);
   return s;
 }
@@ -265,7 +357,7 @@ Section SweepSection(const fs::path& sweep, const fs::path& out_dir) {
   std::string_view line;
   std::vector<std::vector<std::string>> rows;
   while (lines.Next(&line)) {
-    if (!line.empty()) rows.push_back(CsvRow(std::string(line)));
+    if (!line.empty()) rows.push_back(core::CsvFields(line));
   }
   if (rows.empty() || rows[0].size() < 2 || rows[0][0] != "point" || rows[0][1] != "status") {
     throw core::InputError(core::Problem{file.string(), 1, 1, "", "not a summary.csv of 'grove sweep' (point,status,…)"});
@@ -320,19 +412,88 @@ Section SweepSection(const fs::path& sweep, const fs::path& out_dir) {
   return s;
 }
 
+std::string Measured(const ClaimResult& c) {
+  if (!c.measure) return "n/a";
+  char text[96];
+  if (c.ci95) {
+    std::snprintf(text, sizeof(text), "%.4g ± %.2g %s (n = %d)", *c.measure, *c.ci95, c.unit.c_str(), c.n);
+  } else {
+    std::snprintf(text, sizeof(text), "%.4g %s (n = %d, no interval)", *c.measure, c.unit.c_str(), c.n);
+  }
+  return text;
+}
+
+std::string VerdictCounts(const std::vector<ClaimResult>& claims) {
+  std::map<Verdict, int> counts;
+  for (const ClaimResult& c : claims) ++counts[c.verdict];
+  std::string text;
+  for (Verdict v : {Verdict::kReproduced, Verdict::kRefuted, Verdict::kInconclusive, Verdict::kNotMeasurable}) {
+    text += (text.empty() ? "" : ", ") + std::to_string(counts[v]) + " " + VerdictName(v);
+  }
+  return text;
+}
+
+// The report's summary of the claims: one row each, the details on the claims page.
+Section ClaimsSummary(const std::vector<ClaimResult>& claims, const fs::path& yaml) {
+  Section s;
+  s.title = "Dissertation claims";
+  s.facts = {{"claims", yaml.string()}, {"verdicts", VerdictCounts(claims)}};
+  Table t;
+  t.header = {"claim", "chapter", "published", "testbed: mean ± 95 % (n)", "verdict"};
+  for (const ClaimResult& c : claims) {
+    t.rows.push_back({c.id, std::to_string(c.chapter) + " (" + c.published_in + ")", c.published, Measured(c), VerdictName(c.verdict)});
+  }
+  s.tables.emplace_back("Each claim of chapters 5–9 beside what the testbed measured (claims.md: the quotes, the tests and the conditions)", std::move(t));
+  s.result_folder = false;
+  return s;
+}
+
+// The claims page: one section a claim.
+std::vector<Section> ClaimsPage(const std::vector<ClaimResult>& claims, const fs::path& yaml) {
+  std::vector<Section> sections;
+  Section head;
+  head.title = "Summary";
+  head.facts = {{"claims", yaml.string()}, {"verdicts", VerdictCounts(claims)}};
+  head.after = "Verdict: reproduced when the testbed's 95 % interval (over the seeds; the value itself for one run) lies inside the claim's "
+               "test, refuted when it lies outside, inconclusive when it straddles the edge; not measurable when the testbed has no value for it. "
+               "Each test was written from the claim's own words.";
+  head.result_folder = false;
+  sections.push_back(std::move(head));
+  for (const ClaimResult& c : claims) {
+    Section s;
+    s.title = c.id + " — " + VerdictName(c.verdict);
+    s.facts = {{"chapter", std::to_string(c.chapter) + ", " + c.published_in}, {"claim", c.claim}, {"quote", c.quote},
+               {"published", c.published}};
+    if (c.verdict == Verdict::kNotMeasurable && !c.measure) {
+      s.facts.emplace_back("not measurable", c.why_not_measurable);
+    } else {
+      s.facts.emplace_back("measured", c.measured);
+      s.facts.emplace_back("testbed", Measured(c));
+      s.facts.emplace_back("test", c.test + (c.unit.empty() ? "" : " " + c.unit));
+      if (!c.test_reason.empty()) s.facts.emplace_back("why this test", c.test_reason);
+    }
+    if (!c.conditions.empty()) s.facts.emplace_back("conditions", c.conditions);
+    s.result_folder = false;
+    sections.push_back(std::move(s));
+  }
+  return sections;
+}
+
 std::string MarkdownCell(const std::string& text) {
   std::string out;
   for (char c : text) out += c == '|' ? std::string("\\|") : std::string(1, c);
   return out;
 }
 
-std::string Markdown(const std::vector<Section>& sections) {
+std::string Markdown(const std::vector<Section>& sections, const std::string& title) {
   std::ostringstream md;
-  md << "# Virtual Grove results\n\nMade by `grove report` (grove " << core::kVersion
+  md << "# " << title << "\n\nMade by `grove report` (grove " << core::kVersion
      << ") from the run and sweep folders alone.\n";
   for (const Section& s : sections) {
     md << "\n## " << s.title << "\n\n";
     for (const auto& [label, value] : s.facts) md << "- " << label << ": `" << value << "`\n";
+    if (!s.notes.empty()) md << "\n*What drives these numbers*\n\n";
+    for (const std::string& note : s.notes) md << "- " << note << "\n";
     for (const auto& [caption, t] : s.tables) {
       md << "\n**" << caption << "**\n\n|";
       for (const std::string& h : t.header) md << " " << MarkdownCell(h) << " |";
@@ -345,9 +506,9 @@ std::string Markdown(const std::vector<Section>& sections) {
         md << "\n";
       }
     }
-    if (s.tables.empty()) md << "\nNo headline metrics in this folder.\n";
-    if (!s.figures.empty()) md << "\n";
-    for (const fs::path& f : s.figures) md << "![" << f.stem().string() << "](" << f.string() << ")\n";
+    if (s.tables.empty() && s.result_folder) md << "\nNo headline metrics in this folder.\n";
+    for (const auto& [f, caption] : s.figures) md << "\n![" << f.stem().string() << "](" << f.string() << ")\n\n*" << caption << "*\n";
+    if (!s.after.empty()) md << "\n" << s.after << "\n";
   }
   return md.str();
 }
@@ -366,19 +527,23 @@ std::string Html(const std::string& text) {
   return out;
 }
 
-std::string HtmlPage(const std::vector<Section>& sections) {
+std::string HtmlPage(const std::vector<Section>& sections, const std::string& title) {
   std::ostringstream h;
-  h << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>Virtual Grove results</title>\n"
+  h << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" << Html(title) << "</title>\n"
     << "<style>body{font-family:sans-serif;max-width:72em;margin:2em auto;padding:0 1em}"
     << "table{border-collapse:collapse;margin:.5em 0}th,td{border:1px solid #ccc;padding:.2em .5em}"
-    << "td{text-align:right}td:first-child{text-align:left}figure{display:inline-block;margin:.5em}"
+    << "td{text-align:right}td:first-child{text-align:left}figure{display:inline-block;vertical-align:top;margin:.5em;max-width:34em}"
+    << "figcaption{font-size:.85em;color:#333}td.text{text-align:left;max-width:28em}"
     << "img{max-width:34em}code{background:#f4f4f4}</style>\n</head>\n<body>\n"
-    << "<h1>Virtual Grove results</h1>\n<p>Made by <code>grove report</code> (grove " << core::kVersion
+    << "<h1>" << Html(title) << "</h1>\n<p>Made by <code>grove report</code> (grove " << core::kVersion
     << ") from the run and sweep folders alone.</p>\n";
   for (const Section& s : sections) {
     h << "<h2>" << Html(s.title) << "</h2>\n<ul>\n";
     for (const auto& [label, value] : s.facts) h << "<li>" << Html(label) << ": <code>" << Html(value) << "</code></li>\n";
     h << "</ul>\n";
+    if (!s.notes.empty()) h << "<p><em>What drives these numbers</em></p>\n<ul class=\"notes\">\n";
+    for (const std::string& note : s.notes) h << "<li>" << Html(note) << "</li>\n";
+    if (!s.notes.empty()) h << "</ul>\n";
     for (const auto& [caption, t] : s.tables) {
       h << "<table>\n<caption>" << Html(caption) << "</caption>\n<tr>";
       for (const std::string& c : t.header) h << "<th>" << Html(c) << "</th>";
@@ -390,11 +555,12 @@ std::string HtmlPage(const std::vector<Section>& sections) {
       }
       h << "</table>\n";
     }
-    if (s.tables.empty()) h << "<p>No headline metrics in this folder.</p>\n";
-    for (const fs::path& f : s.figures) {
+    if (s.tables.empty() && s.result_folder) h << "<p>No headline metrics in this folder.</p>\n";
+    for (const auto& [f, caption] : s.figures) {
       h << "<figure><img src=\"" << Html(f.string()) << "\" alt=\"" << Html(f.stem().string()) << "\"><figcaption>"
-        << Html(f.stem().string()) << "</figcaption></figure>\n";
+        << Html(caption) << "</figcaption></figure>\n";
     }
+    if (!s.after.empty()) h << "<p>" << Html(s.after) << "</p>\n";
     h << s.view_html;
   }
   h << "</body>\n</html>\n";
@@ -402,7 +568,7 @@ std::string HtmlPage(const std::vector<Section>& sections) {
 }
 
 void Collect(const fs::path& dir, int depth, std::vector<fs::path>* found) {
-  if (fs::exists(dir / "summary.csv") || fs::exists(dir / "metrics.json")) {
+  if (fs::exists(dir / "summary.csv") || fs::exists(dir / "metrics.json") || fs::exists(dir / "scenario.yaml")) {
     found->push_back(dir);
     return;
   }
@@ -429,28 +595,43 @@ std::vector<fs::path> FindResultFolders(const std::vector<fs::path>& dirs) {
     Collect(dir, /*depth=*/4, &found);
     if (found.size() == before) {
       problems.push_back(core::Problem{dir.string(), 0, 0, "",
-                                       "holds no run folder (metrics.json) or sweep folder (summary.csv)"});
+                                       "holds no run folder (metrics.json, scenario.yaml) or sweep folder (summary.csv)"});
     }
   }
   if (!problems.empty()) throw core::InputError(std::move(problems));
   return found;
 }
 
-ReportFiles WriteReport(const std::vector<fs::path>& folders, const fs::path& out_dir) {
+ReportFiles WriteReport(const std::vector<fs::path>& folders, const fs::path& out_dir, const std::optional<fs::path>& claims) {
   ReportFiles r;
   const fs::path out = fs::absolute(out_dir).lexically_normal();
   std::vector<Section> sections;
+  std::string claims_md, claims_html;  // read first: a malformed claim leaves nothing behind
+  if (claims) {
+    const std::vector<ClaimResult> results = EvaluateClaims(*claims);
+    r.claims = static_cast<int>(results.size());
+    sections.push_back(ClaimsSummary(results, *claims));
+    const std::vector<Section> page = ClaimsPage(results, *claims);
+    claims_md = Markdown(page, "Dissertation claims, as the testbed measures them");
+    claims_html = HtmlPage(page, "Dissertation claims, as the testbed measures them");
+  }
   for (const fs::path& folder : folders) {
     const bool sweep = fs::exists(folder / "summary.csv");
     sections.push_back(sweep ? SweepSection(folder, out) : RunSection(folder, out));
     ++(sweep ? r.sweeps : r.runs);
   }
   const std::vector<std::string> views = WriteRunViewers(folders, out);  // once every folder was read
-  for (size_t i = 0; i < sections.size(); ++i) sections[i].view_html = views[i];
+  const size_t first = claims ? 1 : 0;  // the claims' summary opens the report
+  for (size_t i = 0; i < views.size(); ++i) sections[first + i].view_html = views[i];
   r.markdown = out_dir / "report.md", r.html = out_dir / "report.html";
-  const std::string markdown = Markdown(sections), html = HtmlPage(sections);  // both made before either is written
+  const std::string title = "Virtual Grove results";
+  const std::string markdown = Markdown(sections, title), html = HtmlPage(sections, title);  // all made before any is written
   core::WriteFileAtomic(r.markdown, markdown);
   core::WriteFileAtomic(r.html, html);
+  if (claims) {
+    core::WriteFileAtomic(out_dir / "claims.md", claims_md);
+    core::WriteFileAtomic(out_dir / "claims.html", claims_html);
+  }
   return r;
 }
 

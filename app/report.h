@@ -4,23 +4,26 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace grove::app {
 
-// The run folders (metrics.json) and sweep folders (summary.csv) at or under each of `dirs`, in
+// The run folders (metrics.json or scenario.yaml) and sweep folders (summary.csv) at or under each of `dirs`, in
 // the order given and by name below each; a sweep's point folders are its own, not listed again.
 // Throws InputError naming an argument under which there is neither.
 std::vector<std::filesystem::path> FindResultFolders(const std::vector<std::filesystem::path>& dirs);
 
 struct ReportFiles {
   std::filesystem::path markdown, html;
-  int runs = 0, sweeps = 0;
+  int runs = 0, sweeps = 0, claims = 0;
 };
 
 // Writes out_dir/report.md and out_dir/report.html of `folders` (from FindResultFolders); the
-// figures are linked relative to out_dir, not copied.
-ReportFiles WriteReport(const std::vector<std::filesystem::path>& folders, const std::filesystem::path& out_dir);
+// figures are linked relative to out_dir, not copied. With `claims` (a claims.yaml, claims.h),
+// the report opens with the dissertation's claims and out_dir/claims.{md,html} hold each in full.
+ReportFiles WriteReport(const std::vector<std::filesystem::path>& folders, const std::filesystem::path& out_dir,
+                        const std::optional<std::filesystem::path>& claims = std::nullopt);
 
 }  // namespace grove::app

@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <sstream>
 
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/ids.h"
 #include "core/recording.h"
+#include "core/statistics.h"
 
 namespace grove::eval {
 namespace {
@@ -121,6 +123,32 @@ std::uint32_t CameraTruth::IdAt(int frame, const Eigen::Vector2d& pixel) {
   const std::uint8_t* p = ids.Pixel8(uv->first, uv->second);
   return static_cast<std::uint32_t>(p[0]) | static_cast<std::uint32_t>(p[1]) << 8 |
          static_cast<std::uint32_t>(p[2]) << 16 | static_cast<std::uint32_t>(p[3]) << 24;
+}
+
+CameraConditions MeasureCameraConditions(CameraTruth& truth) {
+  CameraConditions c;
+  c.frames = truth.frames();
+  std::vector<double> ranges, baselines;
+  const core::CameraModel& k = truth.camera();
+  for (int f = 0; f < c.frames; ++f) {
+    std::vector<double> depths;
+    for (int v = 2; v < k.height; v += 4) {  // every 4th pixel: the median does not need them all
+      for (int u = 2; u < k.width; u += 4) {
+        const Eigen::Vector2d pixel(u, v);
+        const core::IdClass what = core::ClassOfId(truth.IdAt(f, pixel));
+        if (what != core::IdClass::kLeaf && what != core::IdClass::kFruit) continue;
+        if (const auto p = truth.PointAt(f, pixel)) depths.push_back((truth.WorldFromCamera(f).Inverse() * *p).z());
+      }
+    }
+    if (!depths.empty()) ranges.push_back(core::Median(depths));
+    if (f > 0) baselines.push_back((truth.WorldFromCamera(f).translation - truth.WorldFromCamera(f - 1).translation).norm());
+  }
+  c.median_canopy_range_m = core::TryQuantile(ranges, 0.5);
+  c.median_baseline_m = core::TryQuantile(baselines, 0.5);
+  if (c.median_canopy_range_m && c.median_baseline_m && *c.median_canopy_range_m > 0.0) {
+    c.parallax_deg = std::atan(*c.median_baseline_m / *c.median_canopy_range_m) * 180.0 / std::numbers::pi;
+  }
+  return c;
 }
 
 const std::map<std::uint32_t, CameraTruth::Fruit>& CameraTruth::Fruits() {

@@ -63,6 +63,16 @@ class CameraTruth {
   const core::Rigid3d& OccluderPose(int frame, int occluder);
 };
 
+// What drives a camera run's reconstruction: how far the canopy was and how far the camera moved
+// between frames (true poses and depth; nullopt where nothing was seen or there is one frame).
+struct CameraConditions {
+  int frames = 0;
+  std::optional<double> median_canopy_range_m;  // over frames, each the median depth of its leaf and fruit pixels
+  std::optional<double> median_baseline_m;      // between consecutive true camera positions
+  std::optional<double> parallax_deg;           // atan(baseline / range): the angle a point subtends between frames
+};
+CameraConditions MeasureCameraConditions(CameraTruth& truth);
+
 // Where a world point appears in `frame` (nullopt: behind the camera or outside the image), and
 // whether it is visible there or hidden behind something nearer (the true depth, 1 cm + 2 %).
 struct TrueProjection {

@@ -207,8 +207,10 @@ CloudChecks CheckCloud(const std::vector<Eigen::Vector3d>& points, const std::ve
     sum2 += h * h;
     ++c.ground_points;
   }
-  c.ground_rms_m = c.ground_points ? std::sqrt(sum2 / c.ground_points) : 0.0;
-  c.ground_tilt_deg = std::acos(std::clamp(std::abs(normal.normalized().z()), 0.0, 1.0)) * 180.0 / std::numbers::pi;
+  if (c.ground_points > 0) {
+    c.ground_rms_m = std::sqrt(sum2 / c.ground_points);
+    c.ground_tilt_deg = std::acos(std::clamp(std::abs(normal.normalized().z()), 0.0, 1.0)) * 180.0 / std::numbers::pi;
+  }
   if (options.trunks) {
     const std::vector<double> tilts = TrunkTilts(points, normal, d, options);
     c.trunks = static_cast<int>(tilts.size());

@@ -28,8 +28,9 @@ struct CloudCheckOptions {
 
 struct CloudChecks {
   int ground_points = 0;            // within ±band of the fitted plane
-  double ground_rms_m = 0.0;        // their RMS distance to it
-  double ground_tilt_deg = 0.0;     // the plane's normal against the vertical
+  // Their RMS distance to it, and its normal against the vertical: none without a ground point
+  // (the plane was not seen, not level).
+  std::optional<double> ground_rms_m, ground_tilt_deg;
   std::optional<double> path_above_ground_m;  // the sensor path's median height over the plane
   std::optional<int> trunks;        // trunks found (none when not looked for)
   std::optional<double> trunk_tilt_deg;  // median of their axes' angle to the vertical (z)

@@ -6,6 +6,7 @@
 #include "core/error.h"
 #include "core/file_io.h"
 #include "eval/metrics_json.h"
+#include "eval/camera_truth.h"
 #include "eval/detection_score.h"
 #include "eval/match_score.h"
 #include "eval/mosaic_score.h"
@@ -54,6 +55,11 @@ std::vector<std::pair<std::string, std::string>> FlattenMetrics(const std::strin
 
 void WriteMetrics(const MetricsSections& sections, const std::filesystem::path& file) {
   nlohmann::ordered_json root = nlohmann::ordered_json::object();
+  if (sections.camera) {
+    const CameraConditions& c = *sections.camera;
+    root["camera"] = {{"frames", c.frames}, {"median_canopy_range_m", Value(c.median_canopy_range_m)},
+                      {"median_baseline_m", Value(c.median_baseline_m)}, {"parallax_deg", Value(c.parallax_deg)}};
+  }
   const auto recon = [](const std::map<std::string, ReconScore>& scores) {
     nlohmann::ordered_json out = nlohmann::ordered_json::object();
     const auto inches = [](const std::optional<double>& m) { return m ? Value(*m / 0.0254) : Value(std::nullopt); };
@@ -151,8 +157,8 @@ void WriteMetrics(const MetricsSections& sections, const std::filesystem::path& 
     const CloudChecks& c = sections.volumetry->cloud;
     nlohmann::ordered_json m;
     m["ground_points"] = c.ground_points;
-    m["ground_rms_m"] = c.ground_rms_m;
-    m["ground_tilt_deg"] = c.ground_tilt_deg;
+    m["ground_rms_m"] = Value(c.ground_rms_m);  // null: no ground return
+    m["ground_tilt_deg"] = Value(c.ground_tilt_deg);
     if (c.path_above_ground_m) m["path_above_ground_m"] = *c.path_above_ground_m;
     if (c.trunks) m["trunks"] = *c.trunks;
     if (c.trunk_tilt_deg) m["trunk_tilt_deg"] = *c.trunk_tilt_deg;

@@ -10,6 +10,7 @@
 
 namespace grove::eval {
 
+struct CameraConditions;
 struct DetectionReport;
 struct MatchScore;
 struct MosaicScore;
@@ -19,6 +20,7 @@ struct VolumetryScore;
 
 // What a run measured, by stage; absent stages are left out of metrics.json.
 struct MetricsSections {
+  const CameraConditions* camera = nullptr;  // what drove the camera stages: range, baseline
   const std::map<std::string, ReconScore>* recon = nullptr;
   const std::map<std::string, ReconScore>* recon_control = nullptr;  // the same on the truth matches
   const std::map<std::string, MatchScore>* recon_matches = nullptr;  // by front end

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The two entry points of the README, each installing what is missing first:
 #   scripts/dev.sh quickstart   build the `grove` command, run scenarios/quickstart.yaml, draw its
-#                               figures and its results page (<run>/report/report.{md,html})
+#                               figures and its results page (<run>/report/report.{md,html}, with
+#                               the dissertation's claims); prints the page's path last
 #   scripts/dev.sh test         build everything and run the whole test suite
 #   scripts/dev.sh sanitize [--trimmed]
 #                               the whole test suite again under AddressSanitizer + UBSan (clang),
@@ -30,8 +31,8 @@ case "$mode" in
     cmake --build "$build_dir" -j "$jobs" --target grove
     run_dir=$("$build_dir/app/grove" run scenarios/quickstart.yaml | tail -n 1)
     "$build_dir/app/grove" figures "$run_dir"
-    "$build_dir/app/grove" report "$run_dir" --out "$run_dir/report" >/dev/null
-    echo "$run_dir"
+    "$build_dir/app/grove" report "$run_dir" --out "$run_dir/report" --claims results/reference/claims.yaml >/dev/null
+    echo "$run_dir/report/report.html"  # last: what to open
     ;;
   test)
     scripts/install-deps.sh --test

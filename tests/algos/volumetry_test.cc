@@ -228,8 +228,9 @@ TEST(CloudChecksTest, GroundFlatnessAndTheHalvesAgreementHaveTheirKnownValues) {
   }
   const eval::CloudChecks c = eval::CheckCloud(points, times, normal, 0.0);
   EXPECT_EQ(c.ground_points, 4000);
-  EXPECT_NEAR(c.ground_rms_m, 0.01, 0.0015);
-  EXPECT_NEAR(c.ground_tilt_deg, 2.0, 1e-9);
+  ASSERT_TRUE(c.ground_rms_m && c.ground_tilt_deg);
+  EXPECT_NEAR(*c.ground_rms_m, 0.01, 0.0015);
+  EXPECT_NEAR(*c.ground_tilt_deg, 2.0, 1e-9);
   ASSERT_TRUE(c.halves_agreement_m.has_value());
   EXPECT_GT(c.compared_points, 3000);
   // The wall's halves 4 cm apart; the ground's agree to its noise: the median lies between.

@@ -165,7 +165,7 @@ TEST(CliTest, BadSweepValuesAreNamedWhereTheyStand) {
            {"sweep s.yaml -j", "grove: -j needs a number of processes from 1 to 256\n"},
            {"sweep s.yaml --fast", "grove: unknown option '--fast' for sweep\n"},
            {"figures", "grove: figures takes exactly one DIR\n"},
-           {"figures nowhere", "nowhere: neither a sweep folder (summary.csv) nor a run folder (metrics.json)\n"}}) {
+           {"figures nowhere", "nowhere: neither a sweep folder (summary.csv) nor a run folder (metrics.json, scenario.yaml)\n"}}) {
     const auto r = RunGrove(args, dir.path());
     EXPECT_EQ(r.exit_code, 2) << args;
     EXPECT_EQ(r.err, expected) << args;

@@ -23,9 +23,11 @@ void Write(const fs::path& file, const std::string& text) {
 void MakeFolders(const fs::path& root) {
   Write(root / "runs/b/scenario.yaml", "name: <alpha>\nseed: 4\nplatform:\n  type: arm\n");
   Write(root / "runs/b/metrics.json", R"({
+  "camera": {"frames": 5, "median_canopy_range_m": 0.5, "median_baseline_m": 0.01, "parallax_deg": 1.14576},
   "recon": {"plucker": {"matches": "guided", "points": 9, "median_error_m": 0.25, "p95_error_m": 0.5,
                         "outlier_share": 0, "trimmed_rms_error_m": 0.3, "reprojection_second_median_px": 0.125, "median_views": 2},
             "eight_point": {"matches": "unguided", "points": 0, "median_error_m": null}},
+  "recon_control": {"plucker": {"median_error_m": 2.5e-13, "outlier_share": 0}},
   "detection": {"shape": {"all": {"precision": 0.875, "recall": 0.625, "f1": 0.75, "ripe": {"recall": 0.75, "visible": 8},
                                   "unripe": {"recall": 0.5, "visible": 8}},
                           "backlit": {"f1": 0.5}},
@@ -37,6 +39,7 @@ void MakeFolders(const fs::path& root) {
 )");
   Write(root / "runs/b/figures/recon_errors.png", "\x89PNG");
   Write(root / "runs/b/figures/recon_errors.svg", "<svg/>");
+  Write(root / "runs/b/figures/captions.json", R"({"recon_errors": "Each method's errors <m>."})");
   Write(root / "runs/a/nothing.txt", "");  // not a run: left out
   Write(root / "sw/summary.csv",
         "point,status,pipeline.reconstruct.pixel_noise_px,grove.canopy.height_m,recon.plucker.median_error_m,"
@@ -62,26 +65,32 @@ TEST(ReportTest, HeadlineTablesOfARunAndASweep) {
 - platform: `arm`
 - folder: `runs/b`
 
-**3-D reconstruction (error against the truth; share > 1 in: the outliers)**
+*What drives these numbers*
 
-|  | median error (m) | p95 error (m) | share > 1 in | n | RMS, best 95 % (m) | reprojection, 2nd view, median (px) | views per point, median | matches |
-| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |
-| plucker | 0.25 | 0.5 | 0 | 9 | 0.3 | 0.125 | 2 | guided |
-| eight_point | n/a | – | – | 0 | – | – | – | unguided |
+- Camera: 5 frames, the canopy at a median 0.50 m, 0.010 m moved between frames (a parallax of 1.1° between two views: the smaller, the more a pixel of matching error costs in depth).
+- Reconstruction: the best median error on the real front end is 250 mm (plucker); with exact correspondences (the truth control) the same methods reach 2.5e-10 mm, so what is left comes from the matches, not from the triangulation. The share over 1 in counts each point's error against the true surface point it was matched on.
+- Fruit detection: 16 visible fruit instances (≥ 30 % of the disk in view) over the frames; each chance_* row places as many detections per frame uniformly: a detector is worth its F1 above its chance row.
+
+**3-D reconstruction (error against the truth; share > 1 in: the outliers; the truth control: the same method on exact matches)**
+
+|  | median error (m) | p95 error (m) | share > 1 in | n | truth control: median (m) | truth control: share > 1 in | RMS, best 95 % (m) | reprojection, 2nd view, median (px) | views per point, median | matches |
+| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |
+| plucker | 0.25 | 0.5 | 0 | 9 | 2.5e-13 | 0 | 0.3 | 0.125 | 2 | guided |
+| eight_point | n/a | n/a | n/a | 0 | n/a | n/a | n/a | n/a | n/a | unguided |
 
 **Fruit detection (one to one; chance_*: as many detections per frame, uniform)**
 
 |  | F1 | precision | recall, ripe | recall, unripe | visible, ripe | visible, unripe | F1, front-lit | F1, backlit |
 | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |
-| shape | 0.75 | 0.875 | 0.75 | 0.5 | 8 | 8 | – | 0.5 |
-| chance_shape | n/a | 0.0625 | – | – | – | – | – | – |
+| shape | 0.75 | 0.875 | 0.75 | 0.5 | 8 | 8 | n/a | 0.5 |
+| chance_shape | n/a | 0.0625 | n/a | n/a | n/a | n/a | n/a | n/a |
 
 **Mosaicing**
 
 |  | SSIM | PSNR (dB) | seam discord | drift (px/10 m) | registration |
 | --- | ---: | ---: | ---: | ---: | ---: |
-| crop_edge | 0.1235 | – | – | – | ok |
-| homography_chain | – | – | – | – | degenerate map |
+| crop_edge | 0.1235 | n/a | n/a | n/a | ok |
+| homography_chain | n/a | n/a | n/a | n/a | degenerate map |
 
 **Other headline numbers**
 
@@ -89,8 +98,14 @@ TEST(ReportTest, HeadlineTablesOfARunAndASweep) {
 | --- | ---: |
 | tree height error (m) | 0.0625 |
 | trees | 3 |
+| camera frames | 5 |
+| camera range to the canopy, median (m) | 0.5 |
+| camera baseline between frames, median (m) | 0.01 |
+| parallax between frames (°) | 1.146 |
 
 ![recon_errors](../runs/b/figures/recon_errors.png)
+
+*Each method's errors <m>.*
 
 ## sw — sweep
 
@@ -109,7 +124,8 @@ TEST(ReportTest, HeadlineTablesOfARunAndASweep) {
   const std::string html = core::ReadFile(dir.path() / "rep/report.html");
   EXPECT_EQ(html.rfind("<!DOCTYPE html>\n", 0), 0u);
   EXPECT_NE(html.find("<h2>&lt;alpha&gt; — run</h2>"), std::string::npos);
-  EXPECT_NE(html.find("<tr><td>plucker</td><td>0.25</td><td>0.5</td><td>0</td><td>9</td><td>0.3</td><td>0.125</td><td>2</td><td>guided</td></tr>"), std::string::npos);
+  EXPECT_NE(html.find("<tr><td>plucker</td><td>0.25</td><td>0.5</td><td>0</td><td>9</td><td>2.5e-13</td><td>0</td><td>0.3</td><td>0.125</td><td>2</td><td>guided</td></tr>"), std::string::npos);
+  EXPECT_NE(html.find("<figcaption>Each method's errors &lt;m&gt;.</figcaption>"), std::string::npos);  // captions.json
   EXPECT_NE(html.find("<img src=\"../runs/b/figures/recon_errors.png\""), std::string::npos);
   EXPECT_EQ(html.find("<alpha>"), std::string::npos);
   EXPECT_EQ(html.substr(html.size() - 8), "</html>\n");
@@ -125,16 +141,50 @@ TEST(ReportTest, CountsKeepEveryDigit) {
   Write(dir.path() / "run/metrics.json", R"({"recon": {"plucker": {"median_error_m": 0.000634219, "points": 12099}}})");
   ASSERT_EQ(testing::RunGrove("report run --out rep", dir.path()).exit_code, 0);
   // A count as written; a measure to four significant digits.
-  EXPECT_NE(core::ReadFile(dir.path() / "rep/report.md").find("| plucker | 0.0006342 | – | – | 12099 | – | – | – |"),
+  EXPECT_NE(core::ReadFile(dir.path() / "rep/report.md").find("| plucker | 0.0006342 | n/a | n/a | 12099 | n/a | n/a | n/a |"),
             std::string::npos)
       << core::ReadFile(dir.path() / "rep/report.md");
+}
+
+// A folder of reference sweeps with its claims.yaml: the report opens with the claims, and
+// claims.md holds each in full, its verdict computed from the sweep.
+TEST(ReportTest, AReferenceFolderBringsItsDissertationClaims) {
+  testing::ScratchDir dir;
+  Write(dir.path() / "ref/sw/summary.csv", "point,status,pipeline.noise_px,recon.a.error_in\np1,done,4,5.1\np2,done,0,0.1\n");
+  Write(dir.path() / "ref/claims.yaml",
+        "claims:\n  - id: fig8-11\n    chapter: 8\n    published_in: \"Fig 8-11\"\n    claim: \"8-point is hypersensitive\"\n"
+        "    quote: \"6.33 in\"\n    published: \"6.33 in at ±4 px\"\n    published_value: 6.33\n    unit: in\n    sweep: sw\n"
+        "    where: {pipeline.noise_px: 4}\n    metric: recon.a.error_in\n    test: {within: [3.16, 12.66]}\n"
+        "  - id: field\n    chapter: 9\n    published_in: \"Table 9-1\"\n    claim: \"c\"\n    quote: \"q\"\n    published: \"p\"\n"
+        "    not_measurable: \"field trees\"\n");
+  const auto r = testing::RunGrove("report ref --out rep", dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("grove report: 0 runs, 1 sweeps, 2 dissertation claims"), std::string::npos) << r.err;
+  const std::string md = core::ReadFile(dir.path() / "rep/report.md");
+  EXPECT_NE(md.find("## Dissertation claims\n\n- claims: `ref/claims.yaml`\n- verdicts: `1 reproduced, 0 refuted, 0 inconclusive, 1 not measurable`"),
+            std::string::npos) << md;
+  EXPECT_NE(md.find("| fig8-11 | 8 (Fig 8-11) | 6.33 in at ±4 px | 5.1 in (n = 1, no interval) | reproduced |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| field | 9 (Table 9-1) | p | n/a | not measurable |"), std::string::npos) << md;
+  const std::string page = core::ReadFile(dir.path() / "rep/claims.md");
+  EXPECT_NE(page.find("## fig8-11 — reproduced\n\n- chapter: `8, Fig 8-11`"), std::string::npos) << page;
+  EXPECT_NE(page.find("- measured: `sw (pipeline.noise_px = 4): recon.a.error_in`\n- testbed: `5.1 in (n = 1, no interval)`\n- test: `within [3.16, 12.66] in`"),
+            std::string::npos) << page;
+  EXPECT_NE(page.find("## field — not measurable\n"), std::string::npos) << page;
+  EXPECT_NE(page.find("- not measurable: `field trees`"), std::string::npos) << page;
+  EXPECT_TRUE(fs::exists(dir.path() / "rep/claims.html"));
+  // A malformed claim stops the report, named, with nothing written.
+  Write(dir.path() / "ref/claims.yaml", "claims:\n  - id: x\n");
+  const auto bad = testing::RunGrove("report ref --out rep2", dir.path());
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_EQ(bad.err, "ref/claims.yaml:2:5: claims[0].chapter: missing\n");
+  EXPECT_FALSE(fs::exists(dir.path() / "rep2"));
 }
 
 TEST(ReportTest, BadFoldersAreNamedAndNothingIsWritten) {
   testing::ScratchDir dir;
   MakeFolders(dir.path());
   const std::vector<std::pair<std::string, std::string>> cases = {
-      {"report runs/a --out rep", "runs/a: holds no run folder (metrics.json) or sweep folder (summary.csv)"},
+      {"report runs/a --out rep", "runs/a: holds no run folder (metrics.json, scenario.yaml) or sweep folder (summary.csv)"},
       {"report nowhere --out rep", "nowhere: is not a folder"},
       {"report --out rep", "grove: report takes one or more DIRs"},
       {"report runs --colour --out rep", "grove: unknown option '--colour' for report"},

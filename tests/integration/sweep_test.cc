@@ -62,8 +62,9 @@ TEST(SweepTest, HarvestSweepScoresResumesAndDraws) {
   EXPECT_EQ(rows[0][0], "point");
   EXPECT_EQ(rows[0][1], "status");
   EXPECT_EQ(rows[0][2], "pipeline.reconstruct.pixel_noise_px");
-  EXPECT_EQ(rows[0][3], "recon.bundle_adjusted.matches");  // metrics in metrics.json order
-  EXPECT_EQ(rows[1][3], "truth");
+  EXPECT_EQ(rows[0][3], "camera.frames");  // metrics in metrics.json order: what drove them first
+  EXPECT_EQ(rows[0][7], "recon.bundle_adjusted.matches");
+  EXPECT_EQ(rows[1][7], "truth");
   EXPECT_EQ(rows[1][1], "done");
   EXPECT_EQ(rows[1][2], "0");
   EXPECT_EQ(rows[2][2], "2");
