@@ -16,10 +16,14 @@ each combination of the rest, so that every point of the sweep is drawn. With a 
 one run. A seeded fruit-detection sweep also gets fruit_detection_table.md; a sweep whose point
 folders are at hand, its reconstruction at both ends of each parameter's range.
 
-A run folder (metrics.json): the 3D errors per method (the real front end and the truth control)
-and the reconstructed vertices against the truth; the LADAR cloud by canopy and the GIS rasters
-with their colour bars; the trackers' error by age and their lifetimes; the mosaics on the true
-panorama and as made, and their camera paths.
+A run folder (metrics.json, scenario.yaml, camera/ or truth/): what the sensors saw, from the
+frames and the truth alone (no metrics.json needed): the first, middle and last camera frame beside
+its true depth and its ids by class (sensor_camera_frames), the LADAR's true returns from above and
+from the side by what they hit (sensor_ladar_cloud); and where metrics.json scores them, the 3D
+errors per method (the real front end and the truth control) and the reconstructed vertices
+against the truth; the LADAR cloud by canopy and the GIS rasters with their colour bars; the
+trackers' error by age and their lifetimes; the mosaics on the true panorama and as made, and
+their camera paths.
 
 Labels come from one vocabulary (PARAMETERS, CATEGORIES, METRICS); an unknown key is named by its
 last dotted component. A missing value stays missing (a gap, never a zero).
@@ -72,6 +76,15 @@ PARAMETERS = {
     "platform.vehicle.vibration.amplitude_m": ("vibration amplitude", "cm", 100.0),
     "platform.vehicle.camera_mount.y_m": ("camera offset towards the row", "m", 1.0),
     "platform.vehicle.camera_mount.roll_deg": ("camera roll", "°", 1.0),
+    "platform.arm.path.shots": ("arm camera shots", "", 1.0),
+    "sensors.camera.preset": ("camera", "", 1.0),
+    "sensors.camera.fps": ("camera frame rate", "Hz", 1.0),
+    "sensors.ladar.pattern": ("LADAR pattern", "", 1.0),
+    "sensors.ladar.fov_deg": ("LADAR field of view", "°", 1.0),
+    "sensors.ladar.channels": ("LADAR channels", "", 1.0),
+    "sensors.ladar.azimuth_steps": ("LADAR azimuth steps per turn", "", 1.0),
+    "sensors.ladar.rate_hz": ("LADAR scan rate", "Hz", 1.0),
+    "sensors.ladar.max_range_m": ("LADAR range (a beam reading it: no return)", "m", 1.0),
 }
 # Values with a name of their own; a key listed here with CATEGORICAL is drawn as categories.
 CATEGORIES = {
@@ -139,6 +152,12 @@ METHOD_ORDER = ("plucker", "plucker_tracks", "dlt", "bundle_adjusted", "eight_po
                 "active_tree", "active_tree_per_layer_noise", "active_tree_upper_layers",
                 "active_tree_per_layer_noise_upper_layers", "leaf_points", "shape", "colour",
                 "crop_edge", "crop_edge_gps", "homography_chain", "opencv_scans")
+# What an id names (core/ids.h: id = class·2^28 + tree·2^16 + instance): class → (words, colour).
+ID_CLASSES = {0: ("nothing (sky)", "#dde9f5"), 1: ("ground", "#b39b72"), 2: ("trunk", "#5c3b1e"), 3: ("leaf", "#4f9a45"),
+              4: ("fruit", "#ff7f00"), 5: ("swaying occluder", "#c51b8a")}
+OTHER_CLASS = ("other (class 6–15)", "#000000")
+LEAF_CLASS, FRUIT_CLASS = 3, 4
+TREE_COLOURS = ("#1f77b4", "#2ca02c", "#9467bd", "#17becf", "#bcbd22", "#393b79")  # none near the classes' colours
 MOSAIC_METHODS = ("crop_edge", "crop_edge_gps", "homography_chain", "opencv_scans")
 FIG_8_11_M = 6.3264 * M_PER_IN  # the dissertation's 8-point error at ±4 px from 15 in
 
@@ -215,6 +234,10 @@ def write_captions(out_dir):
         json.dump(CAPTIONS, f, ensure_ascii=False, indent=1, sort_keys=True)
         f.write("\n")
     print(os.path.join(out_dir, "captions.json"))
+
+
+def ordinal(k):
+    return f"{k}" + ("th" if 10 <= k % 100 <= 20 else {1: "st", 2: "nd", 3: "rd"}.get(k % 10, "th"))
 
 
 def cf(reference):
@@ -925,13 +948,7 @@ def volumetry_cloud_figure(folder, out_dir, scenario):
     step = max(1, len(xs) // 60000)
     xs, ys, zs, cs = xs[::step], ys[::step], zs[::step], cs[::step]
     ground = cs < 0
-    angle = principal_angle(xs, ys)
-    along = (xs - xs.mean()) * math.cos(angle) + (ys - ys.mean()) * math.sin(angle)
-    width = 10.0
-    top_h = width * np.ptp(ys) / max(np.ptp(xs), 1e-6) if len(xs) else 3
-    side_h = width * np.ptp(zs) / max(np.ptp(along), 1e-6) if len(xs) else 2
-    fig, (ax, side) = plt.subplots(2, 1, figsize=(width, min(12, max(2, top_h) + max(1.2, side_h) + 1.6)),
-                                   gridspec_kw={"height_ratios": [max(2, top_h), max(1.2, side_h)]})
+    fig, ax, side, along, _ = above_and_side(xs, ys, zs)
     cloud_view(ax, xs, ys, cs, ground)
     truth = os.path.join(folder, "truth", "canopies.csv")
     trees = 0
@@ -941,13 +958,8 @@ def volumetry_cloud_figure(folder, out_dir, scenario):
                 ax.add_patch(plt.Circle((float(r["x_m"]), float(r["y_m"])), float(r["footprint_radius_m"]),
                                         fill=False, color="k", lw=0.8))
                 trees += 1
-    ax.set_xlabel("x east (m)", fontsize=8)
-    ax.set_ylabel("y north (m)", fontsize=8)
     ax.set_title("from above" + (": true footprints as circles" if trees else " (a real log: no truth)"), fontsize=8)
     cloud_view(side, along, zs, cs, ground)
-    side.set_xlabel("along the cloud's longest direction (m)", fontsize=8)
-    side.set_ylabel("z up (m)", fontsize=8)
-    side.set_title("from the side", fontsize=8)
     side.set_ylim(bottom=min(0.0, float(zs.min())) if len(zs) else 0.0)
     handles = [plt.Line2D([], [], marker="o", ls="none", color="0.75", label="ground / clutter"),
                plt.Line2D([], [], marker="o", ls="none", color="C0", label="canopy returns (a colour per canopy)")]
@@ -958,9 +970,35 @@ def volumetry_cloud_figure(folder, out_dir, scenario):
     fig.tight_layout()
     canopies = len(set(cs[~ground].tolist()))
     save(fig, out_dir, "fig9-14_volumetry_cloud",
-         f"The LADAR cloud ({len(xs) * step} returns" + (f", every {step}th drawn)" if step > 1 else ")") + f" from above and from the side, each return "
+         f"The LADAR cloud ({len(xs) * step} returns" + (f", every {ordinal(step)} drawn)" if step > 1 else ")") + f" from above and from the side, each return "
          f"coloured by the canopy it was assigned to ({canopies} canopies; grey: ground and clutter)"
          + (f", over the {trees} true canopy footprints" if trees else "") + ". " + settings_text(scenario, LADAR_SETTINGS))
+
+
+def above_and_side(xs, ys, zs, width=10.0, band=0.0, turn=False):
+    """A figure for a cloud: the view from above (x, y) over the side view (along the cloud's
+    longest direction, z), each as tall as its extent at the figure's width, band inches more
+    at the top (for a legend); the side view's horizontal coordinate of each point, increasing
+    to the right of the view from above; and whether that view is turned a quarter (with turn, a
+    cloud longer north–south than east–west is drawn with north to the right: draw y, x on it)."""
+    turned = bool(turn and len(xs) and np.ptp(ys) > np.ptp(xs))
+    if turned:
+        xs, ys = ys, xs
+    angle = principal_angle(xs, ys)
+    along = (xs - xs.mean()) * math.cos(angle) + (ys - ys.mean()) * math.sin(angle)
+    along = -along if math.cos(angle) < 0 else along
+    top_h = width * np.ptp(ys) / max(np.ptp(xs), 1e-6) if len(xs) else 3
+    side_h = width * np.ptp(zs) / max(np.ptp(along), 1e-6) if len(xs) else 2
+    fig, (ax, side) = plt.subplots(2, 1, figsize=(width, min(12, max(2, top_h) + max(1.2, side_h) + 1.6) + band),
+                                   gridspec_kw={"height_ratios": [max(2, top_h), max(1.2, side_h)]})
+    ax.set_xlabel("y north (m)" if turned else "x east (m)", fontsize=8)
+    ax.set_ylabel("x east (m), down" if turned else "y north (m)", fontsize=8)
+    if turned:
+        ax.invert_yaxis()  # north to the right puts east down
+    side.set_xlabel("along the cloud's longest direction (m)", fontsize=8)
+    side.set_ylabel("z up (m)", fontsize=8)
+    side.set_title("from the side", fontsize=8)
+    return fig, ax, side, along, turned
 
 
 def principal_angle(xs, ys):
@@ -1014,6 +1052,234 @@ def volumetry_figures(folder, out_dir, scenario):
     for name, reference, what, unit in RASTERS:
         if os.path.exists(os.path.join(folder, "volumetry", name + ".tif")):
             raster_figure(folder, out_dir, name, reference, what, unit, scenario)
+
+
+# ---------------------------------------------------------------------------------------------
+# What the sensors saw: camera frames beside their true depth and ids, the LADAR's true returns.
+
+def read_png(path):
+    """A PNG's samples as stored: 16-bit greyscale as integers (not scaled to 0–1, as plt.imread
+    would), RGBA8 as raw bytes (no premultiplication, no colour management)."""
+    from PIL import Image  # matplotlib's own dependency
+    with Image.open(path) as image:
+        return np.array(image)
+
+
+def decode_ids(rgba):
+    """The 32-bit ids of an ids PNG: little-endian over R, G, B, A (R the low byte)."""
+    b = rgba.astype(np.uint32)
+    return b[..., 0] | b[..., 1] << 8 | b[..., 2] << 16 | b[..., 3] << 24
+
+
+def class_colours(classes):
+    """An RGB image (0–1) of an array of id classes, in ID_CLASSES's colours."""
+    table = np.array([matplotlib.colors.to_rgb(ID_CLASSES.get(c, OTHER_CLASS)[1]) for c in range(16)])
+    return table[classes]
+
+
+def class_handles(counts, total, marker=False, with_n=False):
+    """Legend entries for the classes, each with its share of the total (and n), "none" where absent."""
+    handles = []
+    for c, (label, colour) in list(ID_CLASSES.items()) + [(None, OTHER_CLASS)]:
+        n = counts.get(c, 0) if c is not None else sum(v for k, v in counts.items() if k not in ID_CLASSES)
+        if c is None and not n:
+            continue
+        share = f"{100 * n / total:.2g} %" if n and total else "none"
+        label = f"{label}: " + (f"{n} ({share})" if with_n and n else share)
+        handles.append(plt.Line2D([], [], marker="o", ls="none", color=colour, label=label) if marker
+                       else matplotlib.patches.Patch(facecolor=colour, edgecolor="0.5", lw=0.4, label=label))
+    return handles
+
+
+def frame_times(folder):
+    path = os.path.join(folder, "truth", "camera_poses.tum")
+    if not os.path.exists(path):
+        return []
+    with open(path) as f:
+        return [float(line.split()[0]) for line in f if line.strip() and not line.startswith("#")]
+
+
+def camera_frame_names(folder):
+    camera = os.path.join(folder, "camera")
+    if not os.path.isdir(camera):
+        return []
+    return sorted(f for f in os.listdir(camera) if len(f) == 10 and f[:6].isdigit() and f.endswith(".png"))
+
+
+CAMERA_SETTINGS = {"vehicle": ("platform.type", "sensors.camera.preset", "sensors.camera.fps", "platform.vehicle.speed_mps",
+                               "grove.light.sun"),
+                   "arm": ("platform.type", "sensors.camera.preset", "platform.arm.path.shots", "grove.light.sun")}
+
+
+def image_grid(nrows, ncols, aspect, image_w=3.7, gap=0.12, left=0.45, right=0.1, top=0.5, bottom=0.3):
+    """A figure of nrows × ncols image axes, each image_w inches wide and aspect (height / width)
+    as tall, gap inches apart, with margins in inches; and key(column, below, tall): the box
+    (x0, y0, width, height in figure fractions) under the bottom image of that column, below
+    inches under it and tall inches high."""
+    image_h = image_w * aspect
+    width = left + ncols * image_w + (ncols - 1) * gap + right
+    height = top + nrows * image_h + (nrows - 1) * gap + bottom
+    fig = plt.figure(figsize=(width, height))
+    axes = np.array([[fig.add_axes(((left + j * (image_w + gap)) / width, (height - top - (i + 1) * image_h - i * gap) / height,
+                                    image_w / width, image_h / height)) for j in range(ncols)] for i in range(nrows)])
+
+    def key(column, below, tall):
+        return ((left + column * (image_w + gap)) / width, (bottom - below - tall) / height, image_w / width, tall / height)
+    return fig, axes, key
+
+
+DEPTH_LOG_RATIO = 10  # the farthest depth shown over the nearest beyond which the scale is logarithmic
+
+
+def sensor_camera_figure(folder, out_dir, scenario, names):
+    """The first, middle and last frame, a row each: the RGB as delivered, the true depth on one
+    colour scale (no surface: no data) and the true ids by class."""
+    picked = list(dict.fromkeys((names[0], names[len(names) // 2], names[-1])))
+    times = frame_times(folder)
+    frames = []
+    for name in picked:
+        truth = [os.path.join(folder, "truth", kind, name) for kind in ("depth", "ids")]
+        depth = read_png(truth[0]).astype(float) / 1000.0 if os.path.exists(truth[0]) else None  # mm → m
+        if depth is not None:
+            depth[depth == 0] = math.nan  # 0: no surface
+        ids = decode_ids(read_png(truth[1])) if os.path.exists(truth[1]) else None
+        frames.append((int(name[:6]), plt.imread(os.path.join(folder, "camera", name)), depth, ids))
+    valid = np.concatenate([d[~np.isnan(d)] for _, _, d, _ in frames if d is not None] or [np.zeros(0)])
+    lo, hi = (float(valid.min()), float(np.percentile(valid, 99.5))) if len(valid) else (0.0, 1.0)
+    classes = np.concatenate([(i >> 28).ravel() for _, _, _, i in frames if i is not None] or [np.zeros(0, np.uint32)])
+    counts = dict(zip(*(v.tolist() for v in np.unique(classes, return_counts=True))))
+    height, width = frames[0][1].shape[:2]
+    depth_pixels = sum(d.size for _, _, d, _ in frames if d is not None)
+    no_surface = f"{100 * (depth_pixels - len(valid)) / depth_pixels:.2g} % of the pixels" if depth_pixels else "no depth"
+    fig, axes, key = image_grid(len(frames), 3, height / width, top=0.6, bottom=1.05)
+    cmap = matplotlib.colormaps["viridis"].copy()
+    cmap.set_bad("0.82")
+    log = hi > DEPTH_LOG_RATIO * lo  # near leaves and a far background: a log scale keeps both apart
+    norm = LogNorm(vmin=lo, vmax=hi) if log else matplotlib.colors.Normalize(vmin=lo, vmax=hi)
+    shown = None
+    for row, (number_, rgb, depth, ids) in enumerate(frames):
+        panels = (rgb, depth, None if ids is None else class_colours(ids >> 28))
+        for ax, image in zip(axes[row], panels):
+            if image is None:
+                ax.text(0.5, 0.5, "no truth for this frame", ha="center", va="center", fontsize=8, transform=ax.transAxes)
+            elif image is depth:
+                shown = ax.imshow(image, cmap=cmap, norm=norm, interpolation="nearest")
+            else:
+                ax.imshow(image, interpolation="nearest")
+            ax.set_xticks([]), ax.set_yticks([])
+        when = f"\nt = {times[number_]:.2f} s" if number_ < len(times) else ""
+        axes[row][0].set_ylabel(f"frame {number_}{when}", fontsize=8)
+    for ax, title in zip(axes[0], ("RGB frame as delivered (camera/)", "true depth along the optical axis (truth/depth/)",
+                                   "true ids by class (truth/ids/)")):
+        ax.set_title(title, fontsize=8)
+    axes[-1][0].set_xlabel(f"{width}×{height} px, lens distortion as delivered", fontsize=7)
+    if shown is not None:
+        bar = fig.colorbar(shown, cax=fig.add_axes(key(1, 0.3, 0.14)), orientation="horizontal",
+                           extend="max" if valid.max() > hi else "neither")
+        bar.set_label("depth (m" + (", log" if log else "") + "); light grey: no surface", fontsize=7)
+        if log:
+            ticks = [t for t in (0.1, 0.2, 0.3, 0.5, 0.7, 1, 2, 3, 5, 7, 10, 20, 30, 50, 70, 100, 200) if lo <= t <= hi]
+            bar.set_ticks(ticks, labels=[f"{t:g}" for t in ticks])
+            bar.ax.minorticks_off()
+        bar.ax.tick_params(labelsize=7)
+    if len(classes):
+        x0, y0, w, _ = key(2, 0.1, 0.0)
+        fig.legend(handles=class_handles(counts, len(classes)), loc="upper center", bbox_to_anchor=(x0 + w / 2, y0),
+                   ncol=3, fontsize=6.5, frameon=False, title="class: share of the pixels shown", title_fontsize=7)
+    fig.suptitle(f"what the camera saw: {len(frames)} of {len(names)} frames with their true depth and ids", fontsize=9)
+    save(fig, out_dir, "sensor_camera_frames",
+         ("The first, middle and last" if len(frames) == 3 else "All") + f" of the run's {len(names)} camera frames (frames "
+         f"{', '.join(str(f[0]) for f in frames)}; {width}×{height} px), a row each: the RGB frame as delivered, its true "
+         f"depth along the optical axis (truth/depth/, mm stored, drawn in m on one " + ("logarithmic " if log else "")
+         + f"scale for all rows, {lo:.2f}–{hi:.2f} m" + (", the farthest 0.5 % beyond it at the top colour" if valid.max() > hi else "")
+         + f"; light grey: no surface, not 0: {no_surface}) and its true ids by class (truth/ids/, the 32-bit id little-endian over "
+         "RGBA, class = id >> 28), with each class's share of the pixels shown. "
+         + settings_text(scenario, CAMERA_SETTINGS.get(scenario.get("platform.type"), CAMERA_SETTINGS["vehicle"])))
+
+
+LADAR_PATTERN_SETTINGS = {"line_2d": ("sensors.ladar.pattern", "sensors.ladar.beams", "sensors.ladar.fov_deg"),
+                          "spinning_3d": ("sensors.ladar.pattern", "sensors.ladar.channels", "sensors.ladar.azimuth_steps")}
+LADAR_RETURN_LIMIT = 200000  # returns drawn at most: beyond, every k-th
+RASTERIZE_OVER = 20000  # points: drawn as an image inside the SVG beyond this many
+
+
+def read_ladar_returns(path, max_range):
+    """Each true return's point (o + range·d, n×3), id and scan; a beam at the maximum range (or
+    beyond) has no return. And the number of beams."""
+    with open(path) as f:
+        header = f.readline().strip().split(",")
+        table = np.loadtxt(f, delimiter=",", ndmin=2)
+    if not len(table):
+        return np.zeros((0, 3)), np.zeros(0, np.int64), np.zeros(0), 0
+    col = {name: table[:, k] for k, name in enumerate(header)}
+    max_range = max_range if max_range is not None else col["range_m"].max()
+    hit = col["range_m"] < max_range - 1e-6
+    o = np.column_stack([col["ox_m"], col["oy_m"], col["oz_m"]])[hit]
+    d = np.column_stack([col["dx"], col["dy"], col["dz"]])[hit]
+    return o + col["range_m"][hit, None] * d, col["id"][hit].astype(np.int64), col["scan"][hit], len(table)
+
+
+def sensor_ladar_figure(folder, out_dir, scenario):
+    """The true returns from above and from the side, coloured by what they hit: each class in its
+    colour, the leaves a colour per tree."""
+    points, ids, scans, beams = read_ladar_returns(os.path.join(folder, "truth", "ladar_clean.csv"),
+                                                   number(scenario.get("sensors.ladar.max_range_m")))
+    if not len(points):
+        return
+    step = max(1, math.ceil(len(points) / LADAR_RETURN_LIMIT))
+    shown, shown_ids = points[::step], ids[::step]
+    classes, trees = shown_ids >> 28, (shown_ids >> 16) & 0xfff
+    all_classes = ids >> 28
+    leaf_trees = sorted(set(((ids[all_classes == LEAF_CLASS] >> 16) & 0xfff).tolist()))
+    size = 1.5 if len(shown) > 5000 else 4.0  # points' area; fruit's, more
+    layers = [(classes == c, ID_CLASSES.get(c, OTHER_CLASS)[1], 6 * size if c == FRUIT_CLASS else size)
+              for c in sorted(set(classes.tolist())) if c != LEAF_CLASS]
+    tree_colour = {t: TREE_COLOURS[k % len(TREE_COLOURS)] for k, t in enumerate(leaf_trees)}  # neighbours differ
+    layers += [((classes == LEAF_CLASS) & (trees == t), tree_colour[t], size) for t in leaf_trees]
+    layers.sort(key=lambda layer: layer[2])  # fruit on top
+    counts = dict(zip(*(v.tolist() for v in np.unique(all_classes, return_counts=True))))
+    entries = len([c for c in counts if c != LEAF_CLASS]) + (len(leaf_trees) if len(leaf_trees) <= 8 else 1)
+    band = 0.5 + 0.2 * math.ceil(entries / 4)  # inches for the title and the legend
+    fig, ax, side, along, turned = above_and_side(shown[:, 0], shown[:, 1], shown[:, 2], band=band, turn=True)
+    above = (shown[:, 1], shown[:, 0]) if turned else (shown[:, 0], shown[:, 1])
+    for view, h, v in ((ax, *above), (side, along, shown[:, 2])):
+        for mask, colour, size in layers:
+            view.scatter(h[mask], v[mask], s=size, c=colour, lw=0, rasterized=len(shown) > RASTERIZE_OVER)
+        view.set_aspect("equal")
+        view.tick_params(labelsize=7)
+        view.grid(True, alpha=0.3)
+    ax.set_title("from above" + (", north to the right" if turned else ""), fontsize=8)
+    handles = [h for h in class_handles(counts, len(ids), marker=True, with_n=True) if not h.get_label().endswith("none")]
+    handles = [h for h in handles if not h.get_label().startswith(ID_CLASSES[LEAF_CLASS][0] + ":")]
+    if len(leaf_trees) <= 8:
+        tree_of_leaf = (ids[all_classes == LEAF_CLASS] >> 16) & 0xfff
+        handles += [plt.Line2D([], [], marker="o", ls="none", color=tree_colour[t],
+                               label=f"leaves of tree {t}: {int((tree_of_leaf == t).sum())}") for t in leaf_trees]
+    elif leaf_trees:
+        handles.append(plt.Line2D([], [], marker="o", ls="none", color=TREE_COLOURS[0],
+                                  label=f"leaves: a colour per tree ({len(leaf_trees)} trees)"))
+    fig.suptitle("what the LADAR saw: its true returns (truth/ladar_clean.csv) by what they hit", fontsize=9)
+    height = fig.get_figheight()
+    fig.legend(handles=handles, fontsize=7, loc="upper center", bbox_to_anchor=(0.5, 1 - 0.3 / height), ncol=min(4, len(handles)),
+               frameon=False, title=f"what the returns hit (n = {len(ids)} returns)", title_fontsize=7)
+    fig.tight_layout(rect=(0, 0, 1, 1 - band / height))
+    hit = ", ".join(f"{ID_CLASSES.get(c, OTHER_CLASS)[0]} {n}" for c, n in counts.items())
+    save(fig, out_dir, "sensor_ladar_cloud",
+         f"The LADAR's true returns (truth/ladar_clean.csv: point = origin + range · direction; n = {len(ids)} returns of "
+         f"{beams} beams over {len(set(scans.tolist()))} scans; a beam at the maximum range has no return and is left "
+         f"out" + (f"; every {ordinal(step)} return drawn" if step > 1 else "") + ") from above and from the side, at equal "
+         f"aspect, coloured by the class of what each hit (the leaves a colour per tree, {len(leaf_trees)} trees): "
+         f"{hit}. " + settings_text(scenario, LADAR_PATTERN_SETTINGS.get(scenario.get("sensors.ladar.pattern"), ())
+                                    + tuple(k for k in LADAR_SETTINGS if k != "sensors.ladar.beams")
+                                    + ("sensors.ladar.rate_hz", "sensors.ladar.max_range_m")))
+
+
+def sensor_figures(folder, out_dir, scenario):
+    names = camera_frame_names(folder)
+    if names:
+        sensor_camera_figure(folder, out_dir, scenario, names)
+    if os.path.exists(os.path.join(folder, "truth", "ladar_clean.csv")):
+        sensor_ladar_figure(folder, out_dir, scenario)
 
 
 TRACKING_SETTINGS = ("pipeline.tracking.noise_px", "pipeline.tracking.dropout", "grove.occluders.spacing_m",
@@ -1249,10 +1515,15 @@ def recon_errors_figure(metrics, out_dir, scenario):
 
 
 def run_figures(folder):
-    with open(os.path.join(folder, "metrics.json")) as f:
-        metrics = json.load(f)
+    """Whatever the run's files allow: the sensor figures from its frames and truth alone, the
+    scores' figures where metrics.json has them."""
+    metrics = {}
+    if os.path.exists(os.path.join(folder, "metrics.json")):
+        with open(os.path.join(folder, "metrics.json")) as f:
+            metrics = json.load(f)
     scenario = read_scenario(folder)
     out_dir = os.path.join(folder, "figures")
+    sensor_figures(folder, out_dir, scenario)
     if "volumetry" in metrics:
         volumetry_figures(folder, out_dir, scenario)
     if "tracking" in metrics:
@@ -1274,16 +1545,19 @@ def run_figures(folder):
     write_captions(out_dir)
 
 
+RUN_FILES = ("metrics.json", "scenario.yaml", "camera", "truth")  # any of them: a run folder (metrics.json optional)
+
+
 def main():
     if len(sys.argv) != 2:
         sys.exit("usage: grove_figures.py DIR")
     folder = sys.argv[1]
     if os.path.exists(os.path.join(folder, "summary.csv")):
         sweep_figures(folder)
-    elif os.path.exists(os.path.join(folder, "metrics.json")):
+    elif any(os.path.exists(os.path.join(folder, f)) for f in RUN_FILES):
         run_figures(folder)
     else:
-        sys.exit(f"{folder}: neither a sweep folder (summary.csv) nor a run folder (metrics.json)")
+        sys.exit(f"{folder}: neither a sweep folder (summary.csv) nor a run folder (metrics.json, scenario.yaml, camera/ or truth/)")
 
 
 if __name__ == "__main__":

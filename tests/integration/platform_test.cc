@@ -2,6 +2,7 @@
 // same scenario and seed give the same bytes.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -123,6 +124,19 @@ TEST(PlatformTest, ScoutingRecordingHasEverySensor) {
                         "truth/vehicle_path.tum", "truth/ladar_clean.csv", "truth/ladar_poses.tum"}) {
     EXPECT_TRUE(fs::exists(dir.path() / "s" / f)) << f;
   }
+  // What the sensors saw, drawn from the frames and the truth alone (no metrics.json needed).
+  fs::remove(dir.path() / "s/metrics.json");
+  const std::string figures = "cd '" + dir.path().string() + "' && /usr/bin/python3 '" GROVE_SOURCE_DIR
+                              "/scripts/grove_figures.py' s > figures.log 2>&1";
+  ASSERT_EQ(std::system(figures.c_str()), 0) << core::ReadFile(dir.path() / "figures.log");
+  for (const char* f : {"sensor_camera_frames.png", "sensor_camera_frames.svg", "sensor_ladar_cloud.png",
+                        "sensor_ladar_cloud.svg"}) {
+    EXPECT_TRUE(fs::exists(dir.path() / "s/figures" / f)) << f;
+  }
+  const std::string captions = core::ReadFile(dir.path() / "s/figures/captions.json");
+  EXPECT_NE(captions.find("\"sensor_camera_frames\": \"The first, middle and last of the run's 13 camera frames (frames 0, 6, 12"),
+            std::string::npos) << captions;
+  EXPECT_NE(captions.find("\"sensor_ladar_cloud\": \"The LADAR's true returns"), std::string::npos) << captions;
 }
 
 }  // namespace
