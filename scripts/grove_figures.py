@@ -34,6 +34,7 @@ import math
 import os
 import struct
 import sys
+import textwrap
 
 try:
     import matplotlib
@@ -543,7 +544,8 @@ def draw_panels(axes, sweep, panels, methods, rows, x, line):
         title = method_label(panel.method) if panel.method or len(methods) > 1 else ""
         ax.set_title("\n".join(t for t in (title, facet_text(panel.facet)) if t), fontsize=7)
         if index % ncols == 0 or len(rows) > 1 and len(methods) == 1:
-            ax.set_ylabel(metric_label(panel.metric), fontsize=7)
+            # Wrapped to the panel's height: a long label would run into the next row's.
+            ax.set_ylabel("\n".join(textwrap.wrap(metric_label(panel.metric), 34)), fontsize=7)
         ax.set_xlabel(parameter_label(x) if sweep.numeric(x) else parameter(x)[0], fontsize=7)
         ax.tick_params(labelsize=6.5)
         ax.grid(True, which="both", alpha=0.3)
