@@ -1,5 +1,6 @@
-// `grove scan`: the LADAR and the GPS carried along a straight line at constant speed, so the
-// sensors can be used before the vehicle exists (the platform issue replaces this carrier).
+// `grove scan` (and a scenario's scan: section): the LADAR and the GPS carried along a straight
+// line at constant speed, without a platform's kinematics — a sensor's own test bench beside the
+// simulated vehicle (sim/vehicle.h), which drives real alleys.
 #pragma once
 
 #include <filesystem>

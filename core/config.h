@@ -141,7 +141,8 @@ class Validator final : public FieldVisitor {
   std::string path_;
 };
 
-// Shortest text that reads back as the same double ("0.1", "4", "1e-06").
+// Shortest text that reads back as the same double, in plain decimals while they take at most 20
+// characters ("0.1", "4", "0.000001"), else with an exponent ("1e+300").
 std::string FormatReal(double value);
 
 // Edit distance between two keys, for "did you mean" suggestions.

@@ -44,7 +44,8 @@ struct SimulationSummary {
 // Runs the platform of inputs.platform (not "none") into `run_dir`.
 SimulationSummary Simulate(const SimulationInputs& inputs, const std::filesystem::path& run_dir);
 
-// The reported pose: true ⊕ (a bias drawn once from `bias_rng`, then noise drawn per frame).
+// The reported pose: true ⊕ (a bias drawn once per run from the seed's "sim.reported_pose.bias"
+// stream, then noise drawn per frame).
 class ReportedPoseModel {
  public:
   ReportedPoseModel(const ReportedPoseErrorOptions& options, std::uint64_t seed);
