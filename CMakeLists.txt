@@ -42,6 +42,24 @@ endif()
 # Every find_package of the project lives here.
 include(cmake/Dependencies.cmake)
 
+# The program's own files (core/data_dir.h), laid out as `cmake --install` puts them under
+# share/virtual-grove/ and mirrored in the build tree, where every binary finds them relative to
+# itself: the arm's MJCF, the shipped scenarios and the real logs they read, the figure script.
+set(GROVE_DATA_DESTINATION share/virtual-grove)
+set(GROVE_BUILD_DATA_DIR ${CMAKE_BINARY_DIR}/${GROVE_DATA_DESTINATION})
+file(GLOB GROVE_SCENARIOS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/*.yaml)
+file(GLOB_RECURSE GROVE_REAL_LOGS CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/data/real/*)
+foreach(file ${GROVE_SCENARIOS})
+  get_filename_component(name ${file} NAME)
+  configure_file(${file} ${GROVE_BUILD_DATA_DIR}/scenarios/${name} COPYONLY)
+endforeach()
+foreach(file ${GROVE_REAL_LOGS})
+  configure_file(${PROJECT_SOURCE_DIR}/${file} ${GROVE_BUILD_DATA_DIR}/${file} COPYONLY)
+endforeach()
+configure_file(sim/models/r1207_arm.xml ${GROVE_BUILD_DATA_DIR}/models/r1207_arm.xml COPYONLY)
+configure_file(scripts/grove_figures.py ${GROVE_BUILD_DATA_DIR}/scripts/grove_figures.py COPYONLY)
+install(DIRECTORY ${GROVE_BUILD_DATA_DIR}/ DESTINATION ${GROVE_DATA_DESTINATION})
+
 # Libraries, bottom to top; dependencies point down only.
 add_subdirectory(core)
 add_subdirectory(scenes)

@@ -1,21 +1,19 @@
 add_library(grove_app claims.cc commands.cc gis_layers.cc pipeline.cc progress.cc scan_pass.cc report.cc scenario.cc slurm.cc sweep.cc)
 target_link_libraries(grove_app PUBLIC grove_core grove_scenes grove_sensors grove_sim grove_algos grove_eval grove_importers
                                 PRIVATE GDAL::GDAL)
-target_compile_definitions(grove_app PRIVATE GROVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(grove main.cc)
 target_link_libraries(grove PRIVATE grove_app)
-# The figure script travels with the binary ('grove figures' looks beside itself first).
-configure_file(${PROJECT_SOURCE_DIR}/scripts/grove_figures.py ${CMAKE_CURRENT_BINARY_DIR}/grove_figures.py COPYONLY)
+install(TARGETS grove RUNTIME DESTINATION bin)
 
 # The report's 3-D view: app/viewer/viewer.js bundled with three.js (GLTFLoader, OrbitControls)
 # by esbuild into one minified classic script, an IIFE, since Chromium runs no ES module from a
-# file:// page; 'grove report' copies viewer/grove-viewer.js from beside the binary into the
+# file:// page; 'grove report' copies viewer/grove-viewer.js from the program's data (core/data_dir.h) into the
 # report. three.js and esbuild are pinned in .tools/ (scripts/install-deps.sh; configure again
 # after installing them). Without them the report says that its 3-D view needs them.
 target_sources(grove_app PRIVATE report_viewer.cc)
 set(GROVE_NODE_MODULES ${PROJECT_SOURCE_DIR}/.tools/node_modules)
-set(GROVE_VIEWER_BUNDLE ${CMAKE_CURRENT_BINARY_DIR}/viewer/grove-viewer.js)
+set(GROVE_VIEWER_BUNDLE ${GROVE_BUILD_DATA_DIR}/viewer/grove-viewer.js)
 if(EXISTS ${GROVE_NODE_MODULES}/esbuild/bin/esbuild AND EXISTS ${GROVE_NODE_MODULES}/three/package.json)
   add_custom_command(
     OUTPUT ${GROVE_VIEWER_BUNDLE}

@@ -22,6 +22,7 @@
 #include "app/slurm.h"
 #include "app/sweep.h"
 #include "app/scenario.h"
+#include "core/data_dir.h"
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/rng.h"
@@ -39,11 +40,10 @@ namespace fs = std::filesystem;
 
 constexpr const char* kDefaultScenario = "scenarios/quickstart.yaml";
 
-// The quickstart in the working folder, else the one of the source tree this was built from.
+// The quickstart in the working folder, else the one shipped with the program (core/data_dir.h).
 fs::path DefaultScenario() {
   if (fs::exists(kDefaultScenario)) return kDefaultScenario;
-  const fs::path built_from = fs::path(GROVE_SOURCE_DIR) / kDefaultScenario;
-  return fs::exists(built_from) ? built_from : fs::path(kDefaultScenario);
+  return core::DataFile(kDefaultScenario);
 }
 
 constexpr const char* kMainHelp = R"(usage: grove [--help] [--version] COMMAND [ARGS]
@@ -684,12 +684,8 @@ int Report(const std::vector<std::string>& args) {
   return 0;
 }
 
-// The figure script beside the binary (copied there by the build), else in the source tree.
-fs::path FiguresScript() {
-  const fs::path beside = fs::read_symlink("/proc/self/exe").parent_path() / "grove_figures.py";
-  if (fs::exists(beside)) return beside;
-  return fs::path(GROVE_SOURCE_DIR) / "scripts/grove_figures.py";
-}
+// The figure script shipped with the program (core/data_dir.h).
+fs::path FiguresScript() { return core::DataFile("scripts/grove_figures.py"); }
 
 int Figures(const std::vector<std::string>& args) {
   if (args.size() == 1 && IsHelp(args[0])) {

@@ -10,6 +10,7 @@
 #include <set>
 #include <string_view>
 
+#include "core/data_dir.h"
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/ids.h"
@@ -22,7 +23,7 @@ namespace fs = std::filesystem;
 
 constexpr size_t kMaxPoints = 200000;                  // a layer's points at most: every k-th beyond
 constexpr std::uintmax_t kMaxGlbBytes = 64u << 20;     // a larger glb is left out of the page
-constexpr const char* kBundle = "viewer/grove-viewer.js";  // beside the binary and in the report
+constexpr const char* kBundle = "viewer/grove-viewer.js";  // in the program's data (core/data_dir.h) and in the report
 
 // Distinct colours away from the grove's own (leaf greens, fruit orange, soil browns).
 constexpr const char* kPalette[] = {"#4363d8", "#e6194b", "#911eb4", "#42d4f4", "#f032e6",
@@ -440,7 +441,7 @@ std::string RunView(const fs::path& run, const fs::path& out_dir, int number, bo
 }  // namespace
 
 std::vector<std::string> WriteRunViewers(const std::vector<fs::path>& folders, const fs::path& out_dir) {
-  const fs::path bundle = fs::read_symlink("/proc/self/exe").parent_path() / kBundle;
+  const fs::path bundle = core::DataDir() / kBundle;
   const bool built = fs::exists(bundle);
   std::vector<std::string> html(folders.size());
   int runs = 0;

@@ -4,6 +4,7 @@ add_library(grove_core
   camera_model.cc
   config.cc
   csv.cc
+  data_dir.cc
   error.cc
   file_io.cc
   geodesy.cc

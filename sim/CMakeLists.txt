@@ -8,4 +8,3 @@ add_library(grove_sim
   vehicle.cc
 )
 target_link_libraries(grove_sim PUBLIC grove_core grove_scenes grove_sensors PRIVATE mujoco::mujoco)
-target_compile_definitions(grove_sim PRIVATE GROVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

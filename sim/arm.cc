@@ -7,6 +7,7 @@
 #include <mutex>
 #include <string>
 
+#include "core/data_dir.h"
 #include "core/error.h"
 #include "core/file_io.h"
 
@@ -185,7 +186,7 @@ void ArmModel::WriteMjcf(const std::filesystem::path& file, const core::Rigid3d&
 }
 
 std::filesystem::path ArmModel::DefaultModelPath() {
-  return std::filesystem::path(GROVE_SOURCE_DIR) / "sim/models/r1207_arm.xml";
+  return core::DataFile("models/r1207_arm.xml");
 }
 
 }  // namespace grove::sim

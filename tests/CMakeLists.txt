@@ -15,6 +15,7 @@ endfunction()
 grove_test(core_test
   SOURCES core/config_test.cc core/file_io_test.cc core/plucker_test.cc core/png_test.cc
           core/camera_model_test.cc core/panorama_test.cc core/pose_test.cc core/rng_test.cc core/tum_test.cc core/geoid_test.cc core/ply_test.cc
+          core/data_dir_test.cc
           layers_test.cc
   LIBS grove_core)
 grove_test(scenes_test
@@ -47,3 +48,6 @@ add_dependencies(integration_test grove)
 add_test(NAME slurm_sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_sweep_test.sh $<TARGET_FILE:grove>
          ${PROJECT_SOURCE_DIR})
 set_tests_properties(slurm_sweep PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+# The installed program away from the sources (cmake --install into a scratch prefix).
+add_test(NAME InstallTest COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/install_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})

@@ -23,12 +23,14 @@ void Write(const fs::path& file, const std::string& text) {
   std::ofstream(file) << text;
 }
 
-// `grove report ARGS` in `dir` by a copy of the binary in dir/bin, a stand-in viewer beside it or not.
+// `grove report ARGS` in `dir` by a copy of the binary in dir/bin, a stand-in viewer in its data
+// (dir/share/virtual-grove, as installed: core/data_dir.h) or not.
 int Report(const fs::path& dir, bool with_viewer, const std::string& args) {
   fs::remove_all(dir / "bin");
+  fs::remove_all(dir / "share");
   fs::create_directories(dir / "bin");
   fs::copy_file(GROVE_BINARY, dir / "bin/grove");
-  if (with_viewer) Write(dir / "bin/viewer/grove-viewer.js", "/* the viewer */\n");
+  if (with_viewer) Write(dir / "share/virtual-grove/viewer/grove-viewer.js", "/* the viewer */\n");
   const int status = std::system(("cd '" + dir.string() + "' && bin/grove report " + args + " >/dev/null 2>&1").c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }

@@ -2,7 +2,6 @@
 // same scenario and seed give the same bytes.
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -126,9 +125,8 @@ TEST(PlatformTest, ScoutingRecordingHasEverySensor) {
   }
   // What the sensors saw, drawn from the frames and the truth alone (no metrics.json needed).
   fs::remove(dir.path() / "s/metrics.json");
-  const std::string figures = "cd '" + dir.path().string() + "' && /usr/bin/python3 '" GROVE_SOURCE_DIR
-                              "/scripts/grove_figures.py' s > figures.log 2>&1";
-  ASSERT_EQ(std::system(figures.c_str()), 0) << core::ReadFile(dir.path() / "figures.log");
+  const auto figures = testing::RunGrove("figures s", dir.path());
+  ASSERT_EQ(figures.exit_code, 0) << figures.err;
   for (const char* f : {"sensor_camera_frames.png", "sensor_camera_frames.svg", "sensor_ladar_cloud.png",
                         "sensor_ladar_cloud.svg"}) {
     EXPECT_TRUE(fs::exists(dir.path() / "s/figures" / f)) << f;
