@@ -1,0 +1,123 @@
+// `grove report` (the results page of run and sweep folders, with the dissertation's claims) and
+// `grove figures` (their matplotlib figures).
+#include "app/cli.h"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/report.h"
+#include "core/data_dir.h"
+#include "core/error.h"
+
+namespace grove::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kFiguresHelp = R"(usage: grove figures DIR
+
+Draws the figures of a sweep folder (its summary.csv, and summary_by_seed.csv over a seed axis:
+every headline metric against every swept parameter, each other axis as a series or a panel,
+means with 95 % intervals over the seeds) or of a run folder (its metrics.json and stage files:
+each method's errors, the reconstruction, the canopies and their GIS layers, tracking errors by
+age, the mosaics, and what the sensors saw: frames beside their true depth and ids, the LADAR
+cloud from above and from the side) into DIR/figures/ as PNG and SVG, with matplotlib
+(/usr/bin/python3, Debian's python3-matplotlib). A figure that answers one of the dissertation's
+is named after it (fig8-11_…, table9-1_…); figures/captions.json holds each one's caption (what
+is shown, under which settings, n), which 'grove report' prints beneath it. They are made from
+the folder's files alone: anyone with the folder can redraw them.
+)";
+
+constexpr const char* kReportHelp = R"(usage: grove report DIR... [--out DIR] [--claims FILE]
+
+Finds the run folders (metrics.json or scenario.yaml) and sweep folders (summary.csv) at or under each DIR (four
+levels down at most; a sweep's points count as the sweep) and writes, into --out (default
+results/report),
+  report.md     Markdown: per run, its scenario and a table of headline numbers per stage
+                (reconstruction, volume, tracking, detection, mosaicing; a row per method);
+                per sweep, a row per point with its parameters and each method's headline
+  report.html   the same as one HTML page, with each run's grove in 3-D (three.js, offline):
+                the glb, the LADAR returns, the reconstructed points and the paths, toggled
+  viewer/       the 3-D view's script and each run's data (run-N.data.js)
+  claims.md, claims.html
+                with --claims FILE (or a DIR holding claims.yaml, as results/reference does):
+                each dissertation claim, its quote, the published figure, what the testbed
+                measured (mean ± 95 % over the seeds, n), the test and the verdict
+                (reproduced, refuted, inconclusive, not measurable); report.* open with a
+                one-line-a-claim summary
+Each run's section says what drives its numbers (the camera's range and parallax, how many
+trees were seen from enough sides, the truth control beside the real front end).
+Each folder's figures/*.png (from 'grove figures') are linked, relative to the report. The
+report is made from the folders alone, the same bytes each time.
+)";
+
+// The figure script shipped with the program (core/data_dir.h).
+fs::path FiguresScript() { return core::DataFile("scripts/grove_figures.py"); }
+
+}  // namespace
+
+int ReportCommand(const std::vector<std::string>& args) {
+  std::vector<fs::path> dirs;
+  fs::path out = fs::path("results") / "report";
+  std::optional<fs::path> claims;
+  for (size_t i = 0; i < args.size(); ++i) {
+    if (IsHelp(args[i])) {
+      std::cout << kReportHelp;
+      return 0;
+    }
+    if (args[i] == "--out") {
+      if (i + 1 >= args.size()) throw UsageError("--out needs a folder");
+      out = args[++i];
+    } else if (args[i] == "--claims") {
+      if (i + 1 >= args.size()) throw UsageError("--claims needs a claims.yaml");
+      claims = args[++i];
+      if (!fs::is_regular_file(*claims)) throw UsageError("--claims: no file " + claims->string());
+    } else if (args[i].rfind("-", 0) == 0) {
+      throw UsageError("unknown option '" + args[i] + "' for report");
+    } else {
+      dirs.push_back(args[i]);
+    }
+  }
+  if (dirs.empty()) throw UsageError("report takes one or more DIRs");
+  for (const fs::path& d : dirs) {  // a folder of reference sweeps brings its claims
+    if (!claims && fs::is_regular_file(d / "claims.yaml")) claims = d / "claims.yaml";
+  }
+  const ReportFiles r = WriteReport(FindResultFolders(dirs), out, claims);
+  std::fprintf(stderr, "grove report: %d runs, %d sweeps%s\n", r.runs, r.sweeps,
+               claims ? (", " + std::to_string(r.claims) + " dissertation claims").c_str() : "");
+  std::cout << r.markdown.string() << "\n" << r.html.string() << std::endl;
+  return 0;
+}
+
+int FiguresCommand(const std::vector<std::string>& args) {
+  if (args.size() == 1 && IsHelp(args[0])) {
+    std::cout << kFiguresHelp;
+    return 0;
+  }
+  if (args.size() != 1) throw UsageError("figures takes exactly one DIR");
+  const fs::path dir = args[0];
+  if (!fs::exists(dir / "summary.csv") && !fs::exists(dir / "metrics.json") && !fs::exists(dir / "scenario.yaml")) {
+    throw core::InputError(core::Problem{dir.string(), 0, 0, "",
+                                         "neither a sweep folder (summary.csv) nor a run folder (metrics.json, scenario.yaml)"});
+  }
+  const std::string script = FiguresScript().string(), python = "/usr/bin/python3";
+  const pid_t pid = ::fork();
+  if (pid < 0) throw core::RuntimeError("grove figures: cannot start " + python);
+  if (pid == 0) {
+    ::execl(python.c_str(), "python3", script.c_str(), dir.c_str(), static_cast<char*>(nullptr));
+    std::fprintf(stderr, "grove figures: cannot run %s (install python3 and python3-matplotlib)\n", python.c_str());
+    ::_exit(127);
+  }
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? 0 : 1;
+}
+
+}  // namespace grove::app

@@ -1,0 +1,263 @@
+// `grove run`, `grove scan` and `grove render`: a scenario into a new run folder — the grove, the
+// platform's Recording (or a real log's), then the pipeline on it.
+#include "app/cli.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <iostream>
+#include <numbers>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/pipeline.h"
+#include "app/progress.h"
+#include "app/scan_pass.h"
+#include "app/scenario.h"
+#include "core/data_dir.h"
+#include "core/error.h"
+#include "core/file_io.h"
+#include "core/rng.h"
+#include "importers/sick_scans.h"
+#include "importers/velodyne_import.h"
+#include "scenes/grove.h"
+#include "scenes/truth_writer.h"
+#include "sim/simulate.h"
+
+namespace grove::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kDefaultScenario = "scenarios/quickstart.yaml";
+
+// The quickstart in the working folder, else the one shipped with the program (core/data_dir.h).
+fs::path DefaultScenario() {
+  if (fs::exists(kDefaultScenario)) return kDefaultScenario;
+  return core::DataFile(kDefaultScenario);
+}
+
+constexpr const char* kRunHelp = R"(usage: grove run [FILE] [--out DIR] [--quiet]
+
+Runs a scenario (default scenarios/quickstart.yaml) into a new run folder: the grove, the
+platform's Recording (what its sensors logged), then every pipeline stage on that Recording,
+scored against the truth. What lands there (README, "The run folder", has every column):
+  scenario.yaml   the resolved scenario (every default, the seed, the program version)
+  truth/          grove.glb (Y-up), canopies.csv, fruits.csv, ids.yaml; with a camera the true
+                  poses, depth/ and ids/ per frame; with a LADAR its clean returns and poses;
+                  the vehicle's true path
+  camera/         NNNNNN.png frames, intrinsics.yaml, poses.tum as the robot reports them
+  ladar/, gps/    scans.csv; fixes.nmea (when the platform carries them, or scan: is enabled)
+  arm/            shots.csv, joints.csv and arm.xml (the arm's MJCF, trailer parked, camera
+                  mounted, servos holding the "home" key) for an arm
+  recon/, tracking/, detection/, mosaic/, volumetry/
+                  each stage's own outputs (points, tracks, detections, mosaics, canopies, PLY
+                  clouds, GIS layers)
+  metrics.json    every stage's scores, when a stage ran
+The folder is results/<name>/<UTC time>-<hash>/ unless --out names one; an existing folder is
+never reused. The run folder's path is the last line of standard output. Progress goes to
+standard error (a line redrawn on a terminal, a line per step otherwise); --quiet silences it,
+leaving the one-line summary and any error.
+)";
+
+constexpr const char* kRenderHelp = R"(usage: grove render FILE --pose x,y,z,roll,pitch,yaw [--pose ...] [--out DIR]
+
+Renders stills of the scenario's grove with its camera (sensors.camera). A pose is the camera's
+position in metres (world ENU) and its roll, pitch and yaw in degrees: with zero angles it looks
+east, level; pitch > 0 tilts it down; yaw turns it counter-clockwise. Writes, besides
+scenario.yaml and truth/ of the grove:
+  camera/intrinsics.yaml  width, height, fx, fy, cx, cy, skew, distortion [k1 k2 p1 p2 k3]
+  camera/NNNNNN.png       frames as the camera delivers them (distorted, noisy)
+  camera/poses.tum        poses as reported (here: exact)
+  truth/depth/NNNNNN.png  16-bit depth along the optical axis, mm (0 = no surface)
+  truth/ids/NNNNNN.png    RGBA8, the 32-bit id little-endian (R = low byte), 0 = sky
+  truth/camera_poses.tum  true world_from_camera per frame
+)";
+
+constexpr const char* kScanHelp = R"(usage: grove scan FILE [--out DIR]
+
+Builds the scenario's grove, then carries its LADAR (sensors.ladar) and GPS (sensors.gps) along
+the straight pass of its scan: section (start_x_m, start_y_m, start_z_m, yaw_deg, speed_mps,
+duration_s), as `grove run` does when scan.enabled is true. Writes, besides scenario.yaml and
+truth/ of the grove:
+  ladar/scans.csv         t_s, scan, beam, angle_rad, range_m (no return = max range)
+  gps/fixes.nmea          GGA + RMC
+  truth/ladar_clean.csv   t_s, scan, beam, range_m, id, ox_m, oy_m, oz_m, dx, dy, dz
+  truth/ladar_poses.tum   world_from_ladar at each scan's start
+  truth/vehicle_path.tum  the carrier's true path at 20 Hz
+)";
+
+std::string UtcStamp() {
+  const std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  char text[32];
+  std::strftime(text, sizeof(text), "%Y%m%dT%H%M%SZ", &utc);
+  return text;
+}
+
+fs::path DefaultRunPath(const Scenario& scenario, const std::string& resolved) {
+  char hash[17];
+  std::snprintf(hash, sizeof(hash), "%016llx",
+                static_cast<unsigned long long>(core::Fnv1a64(resolved)));
+  const fs::path base = fs::path("results") / scenario.name / (UtcStamp() + "-" + std::string(hash, 8));
+  fs::path path = base;
+  for (int n = 2; fs::exists(path); ++n) path = base.string() + "-" + std::to_string(n);
+  return path;
+}
+
+struct RunArgs {
+  std::optional<std::string> file, out;
+  std::vector<core::Rigid3d> poses;  // render: world_from_camera of each still
+};
+
+// "x,y,z,roll,pitch,yaw" in metres and degrees (see core::WorldFromCameraLooking).
+core::Rigid3d ParsePose(const std::string& text) {
+  std::vector<double> v;
+  size_t start = 0;
+  while (start <= text.size()) {
+    const size_t comma = std::min(text.find(',', start), text.size());
+    const std::string field = text.substr(start, comma - start);
+    char* end = nullptr;
+    const double x = std::strtod(field.c_str(), &end);
+    if (field.empty() || *end != '\0' || !std::isfinite(x)) v.clear(), start = text.size() + 1;
+    else v.push_back(x), start = comma + 1;
+  }
+  if (v.size() != 6) throw UsageError("--pose needs x,y,z,roll,pitch,yaw (metres, degrees), got '" + text + "'");
+  const double deg = std::numbers::pi / 180.0;
+  return core::WorldFromCameraLooking(Eigen::Vector3d(v[0], v[1], v[2]), v[3] * deg, v[4] * deg, v[5] * deg);
+}
+
+RunArgs ParseRunArgs(const std::string& command, const std::vector<std::string>& args) {
+  RunArgs r;
+  for (size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--out") {
+      if (i + 1 >= args.size()) throw UsageError("--out needs a folder");
+      r.out = args[++i];
+    } else if (args[i] == "--pose" && command == "render") {
+      if (i + 1 >= args.size()) throw UsageError("--pose needs x,y,z,roll,pitch,yaw");
+      r.poses.push_back(ParsePose(args[++i]));
+    } else if (args[i].rfind("--", 0) == 0) {
+      throw UsageError("unknown option '" + args[i] + "' for " + command);
+    } else if (!r.file) {
+      r.file = args[i];
+    } else {
+      throw UsageError(command + " takes one FILE");
+    }
+  }
+  return r;
+}
+
+// `grove run` of a real log (platform.type recording): the log imported into the run folder in
+// place of a simulation (no grove, no truth/), then the pipeline on it.
+int RunRecording(const Scenario& scenario, const std::string& resolved, core::RunFolder& run,
+                 std::chrono::steady_clock::time_point start) {
+  const RecordingSourceOptions& r = scenario.recording;
+  core::WriteFileAtomic(run.dir() / "scenario.yaml", resolved);
+  char text[256];
+  if (r.format == "velodyne_pcap") {
+    importers::VelodyneImportOptions o;
+    o.pcap = r.pcap, o.track = r.gnss;
+    o.antenna_to_lidar_m = Eigen::Vector3d(r.offset_x_m, r.offset_y_m, r.offset_z_m);
+    o.utm_zone = r.utm_zone, o.north = r.utm_north, o.max_gap_s = r.max_gap_s, o.gate.max_speed_m_s = r.max_speed_m_s;
+    const importers::VelodyneImportSummary s = importers::ImportVelodynePcap(o, run.dir());
+    std::snprintf(text, sizeof(text), "VLP-16 log: %ld returns in %d rotations over %.2f s, %d fixes%s", s.returns, s.scans,
+                  s.duration_s, s.fixes, DroppedFixes(s, o.gate).c_str());
+  } else {
+    const importers::SickImportSummary s = importers::ImportSickScans(r.csv, run.dir(), r.row_spacing_m);
+    std::snprintf(text, sizeof(text), "LMS-200 log: %d scans of %d beams (%ld returns) over %.2f m", s.scans, s.beams_per_scan,
+                  s.returns, s.row_length_m);
+  }
+  Progress progress("grove run: " + scenario.name);
+  const std::string sensed = text + RunPipeline(scenario, run.dir(), &progress);
+  run.Commit();
+  progress.Done();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::fprintf(stderr, "grove run: %s: %s; %.2f s\n", scenario.name.c_str(), sensed.c_str(), seconds);
+  std::cout << run.final_path().string() << std::endl;
+  return 0;
+}
+
+}  // namespace
+
+// `grove run` and `grove scan`: every stage the scenario asks for, into one new run folder.
+int RunCommand(const std::string& command, const std::vector<std::string>& args) {
+  for (const std::string& a : args) {
+    if (IsHelp(a)) {
+      std::cout << (command == "scan" ? kScanHelp : command == "render" ? kRenderHelp : kRunHelp);
+      return 0;
+    }
+  }
+  const RunArgs parsed = ParseRunArgs(command, args);
+  if (command != "run" && !parsed.file) throw UsageError(command + " takes a FILE");
+  if (command == "render" && parsed.poses.empty()) throw UsageError("render needs at least one --pose");
+  const auto start = std::chrono::steady_clock::now();
+  Scenario scenario = LoadScenario(parsed.file ? fs::path(*parsed.file) : DefaultScenario());
+  if (command == "scan") scenario.scan.enabled = true;
+  if (command == "render") scenario.scan.enabled = false;  // stills only
+  const std::string resolved = ResolvedScenarioYaml(scenario);
+  core::RunFolder run(parsed.out ? fs::path(*parsed.out) : DefaultRunPath(scenario, resolved));
+
+  if (command == "run" && scenario.platform.type == "recording") return RunRecording(scenario, resolved, run, start);
+  Progress progress("grove " + command + ": " + scenario.name);
+  progress.Step("building the grove");
+  const scenes::Grove grove = scenes::BuildGrove(scenario.grove, scenario.seed, [&](int done, int total) {
+    progress.Update("building trees", done, total);
+  });
+  progress.Step("writing the grove's truth (grove.glb, canopies, fruit)");
+  core::WriteFileAtomic(run.dir() / "scenario.yaml", resolved);
+  scenes::WriteGroveTruth(grove, run.dir());
+  std::string sensed;
+  if (scenario.scan.enabled) {
+    progress.Step("the scan pass (LADAR, GPS)");
+    const ScanSummary s = RunScanPass(scenario.scan, scenario.sensors, grove, scenario.seed, run.dir());
+    char text[160];
+    std::snprintf(text, sizeof(text), "; ladar %d scans, %ld of %ld beams returned; gps %d fixes", s.ladar.scans,
+                  s.ladar.returns, s.ladar.beams, s.fixes);
+    sensed = text;
+    if (s.frames > 0) sensed += "; camera " + std::to_string(s.frames) + " frames";
+  }
+  if (command == "run" && scenario.platform.type != "none") {
+    sim::SimulationInputs inputs = SimulationInputsOf(scenario, grove);
+    progress.Step("simulating the " + scenario.platform.type);
+    inputs.progress = [&](const char* what, int done, int total) { progress.Update(what, done, total); };
+    const sim::SimulationSummary s = sim::Simulate(inputs, run.dir());
+    char text[256];
+    std::snprintf(text, sizeof(text), "; %s %.1f s simulated: camera %d frames", scenario.platform.type.c_str(),
+                  s.simulated_s, s.frames);
+    sensed += text;
+    if (s.shots_planned > 0) {
+      std::snprintf(text, sizeof(text), " (%d of %d shots unreachable)", s.shots_unreachable, s.shots_planned);
+      sensed += text;
+    }
+    if (s.ladar.scans > 0) {
+      std::snprintf(text, sizeof(text), ", ladar %d scans (%ld of %ld beams returned), gps %d fixes", s.ladar.scans,
+                    s.ladar.returns, s.ladar.beams, s.fixes);
+      sensed += text;
+    }
+  }
+  if (command != "render") sensed += RunPipeline(scenario, run.dir(), &progress);
+  if (command == "render") {
+    progress.Step("rendering the stills");
+    RenderStills(scenario.sensors.camera, grove, scenario.seed, parsed.poses, run.dir());
+    sensed += "; camera " + std::to_string(parsed.poses.size()) + " stills";
+  }
+  progress.Step("moving the run folder into place");
+  run.Commit();
+  progress.Done();
+
+  long leaves = 0;
+  for (const auto& t : grove.trees) leaves += t.leaves;
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::fprintf(stderr, "grove %s: %s: %zu trees, %ld leaves, %zu fruit (%d not placed), %zu triangles%s; %.2f s\n",
+               command.c_str(), scenario.name.c_str(), grove.trees.size(), leaves, grove.fruits.size(),
+               grove.fruit_placement_failures, grove.TriangleCount(), sensed.c_str(), seconds);
+  std::cout << run.final_path().string() << std::endl;
+  return 0;
+}
+
+}  // namespace grove::app

@@ -1,0 +1,31 @@
+// `grove validate FILE`: the scenario (and every point of its sweep) checked, nothing run.
+#include "app/cli.h"
+
+#include <iostream>
+
+#include "app/scenario.h"
+#include "app/sweep.h"
+
+namespace grove::app {
+namespace {
+
+constexpr const char* kValidateHelp = R"(usage: grove validate FILE
+
+Checks a scenario file: syntax, keys (unknown ones get a "did you mean"), types and ranges.
+Prints nothing and exits 0 when it is valid; prints every problem as
+FILE:LINE:COL: key.path: message and exits 2 otherwise.
+)";
+
+}  // namespace
+
+int ValidateCommand(const std::vector<std::string>& args) {
+  if (args.size() == 1 && IsHelp(args[0])) {
+    std::cout << kValidateHelp;
+    return 0;
+  }
+  if (args.size() != 1) throw UsageError("validate takes exactly one FILE");
+  if (!LoadScenario(args[0]).sweep.empty()) ExpandSweep(args[0]);  // every point a valid scenario
+  return 0;
+}
+
+}  // namespace grove::app
