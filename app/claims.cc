@@ -64,7 +64,8 @@ std::string Format(double x) {
 Region ReadTest(const Reader& r, const YAML::Node& claim, const std::string& key) {
   const YAML::Node t = claim["test"];
   if (!t) throw r.Error(claim, key + ".test", "missing: {at_least: x}, {at_most: x} or {within: [lo, hi]}");
-  if (!t.IsMap() || t.size() != 1) throw r.Error(t, key + ".test", "expected one of {at_least: x}, {at_most: x}, {within: [lo, hi]}");
+  if (!t.IsMap() || t.size() != 1)
+    throw r.Error(t, key + ".test", "expected one of {at_least: x}, {at_most: x}, {within: [lo, hi]}");
   const std::string kind = t.begin()->first.Scalar();
   const YAML::Node v = t.begin()->second;
   Region region;
@@ -199,10 +200,14 @@ Verdict Judge(const ClaimResult& c, const Region& region) {
 
 const char* VerdictName(Verdict v) {
   switch (v) {
-    case Verdict::kReproduced: return "reproduced";
-    case Verdict::kRefuted: return "refuted";
-    case Verdict::kInconclusive: return "inconclusive";
-    case Verdict::kNotMeasurable: break;
+    case Verdict::kReproduced:
+      return "reproduced";
+    case Verdict::kRefuted:
+      return "refuted";
+    case Verdict::kInconclusive:
+      return "inconclusive";
+    case Verdict::kNotMeasurable:
+      break;
   }
   return "not measurable";
 }

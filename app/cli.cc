@@ -7,7 +7,9 @@
 
 namespace grove::app {
 
-bool IsHelp(const std::string& arg) { return arg == "--help" || arg == "-h"; }
+bool IsHelp(const std::string& arg) {
+  return arg == "--help" || arg == "-h";
+}
 
 double PositiveOption(const std::string& option, const std::string& text, const char* unit, double max) {
   char* end = nullptr;

@@ -107,8 +107,8 @@ int ImportCommand(const std::vector<std::string>& args) {
       const std::string text = value("x,y,z in metres");
       double x = 0, y = 0, z = 0;
       char extra = 0;
-      if (std::sscanf(text.c_str(), "%lf,%lf,%lf%c", &x, &y, &z, &extra) != 3 || !std::isfinite(x + y + z) ||
-          std::abs(x) > 100 || std::abs(y) > 100 || std::abs(z) > 100) {
+      if (std::sscanf(text.c_str(), "%lf,%lf,%lf%c", &x, &y, &z, &extra) != 3 || !std::isfinite(x + y + z) || std::abs(x) > 100 ||
+          std::abs(y) > 100 || std::abs(z) > 100) {
         throw UsageError("--offset needs x,y,z in metres, each within ±100, got '" + text + "'");
       }
       o.antenna_to_lidar_m = Eigen::Vector3d(x, y, z);

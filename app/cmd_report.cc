@@ -59,7 +59,9 @@ report is made from the folders alone, the same bytes each time.
 )";
 
 // The figure script shipped with the program (core/data_dir.h).
-fs::path FiguresScript() { return core::DataFile("scripts/grove_figures.py"); }
+fs::path FiguresScript() {
+  return core::DataFile("scripts/grove_figures.py");
+}
 
 }  // namespace
 

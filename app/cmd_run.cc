@@ -102,8 +102,7 @@ std::string UtcStamp() {
 
 fs::path DefaultRunPath(const Scenario& scenario, const std::string& resolved) {
   char hash[17];
-  std::snprintf(hash, sizeof(hash), "%016llx",
-                static_cast<unsigned long long>(core::Fnv1a64(resolved)));
+  std::snprintf(hash, sizeof(hash), "%016llx", static_cast<unsigned long long>(core::Fnv1a64(resolved)));
   const fs::path base = fs::path("results") / scenario.name / (UtcStamp() + "-" + std::string(hash, 8));
   fs::path path = base;
   for (int n = 2; fs::exists(path); ++n) path = base.string() + "-" + std::to_string(n);
@@ -124,8 +123,10 @@ core::Rigid3d ParsePose(const std::string& text) {
     const std::string field = text.substr(start, comma - start);
     char* end = nullptr;
     const double x = std::strtod(field.c_str(), &end);
-    if (field.empty() || *end != '\0' || !std::isfinite(x)) v.clear(), start = text.size() + 1;
-    else v.push_back(x), start = comma + 1;
+    if (field.empty() || *end != '\0' || !std::isfinite(x))
+      v.clear(), start = text.size() + 1;
+    else
+      v.push_back(x), start = comma + 1;
   }
   if (v.size() != 6) throw UsageError("--pose needs x,y,z,roll,pitch,yaw (metres, degrees), got '" + text + "'");
   const double deg = std::numbers::pi / 180.0;
@@ -205,9 +206,8 @@ int RunCommand(const std::string& command, const std::vector<std::string>& args)
   if (command == "run" && scenario.platform.type == "recording") return RunRecording(scenario, resolved, run, start);
   Progress progress("grove " + command + ": " + scenario.name);
   progress.Step("building the grove");
-  const scenes::Grove grove = scenes::BuildGrove(scenario.grove, scenario.seed, [&](int done, int total) {
-    progress.Update("building trees", done, total);
-  });
+  const scenes::Grove grove = scenes::BuildGrove(scenario.grove, scenario.seed,
+                                                 [&](int done, int total) { progress.Update("building trees", done, total); });
   progress.Step("writing the grove's truth (grove.glb, canopies, fruit)");
   core::WriteFileAtomic(run.dir() / "scenario.yaml", resolved);
   scenes::WriteGroveTruth(grove, run.dir());
@@ -216,8 +216,8 @@ int RunCommand(const std::string& command, const std::vector<std::string>& args)
     progress.Step("the scan pass (LADAR, GPS)");
     const ScanSummary s = RunScanPass(scenario.scan, scenario.sensors, grove, scenario.seed, run.dir());
     char text[160];
-    std::snprintf(text, sizeof(text), "; ladar %d scans, %ld of %ld beams returned; gps %d fixes", s.ladar.scans,
-                  s.ladar.returns, s.ladar.beams, s.fixes);
+    std::snprintf(text, sizeof(text), "; ladar %d scans, %ld of %ld beams returned; gps %d fixes", s.ladar.scans, s.ladar.returns,
+                  s.ladar.beams, s.fixes);
     sensed = text;
     if (s.frames > 0) sensed += "; camera " + std::to_string(s.frames) + " frames";
   }
@@ -227,8 +227,8 @@ int RunCommand(const std::string& command, const std::vector<std::string>& args)
     inputs.progress = [&](const char* what, int done, int total) { progress.Update(what, done, total); };
     const sim::SimulationSummary s = sim::Simulate(inputs, run.dir());
     char text[256];
-    std::snprintf(text, sizeof(text), "; %s %.1f s simulated: camera %d frames", scenario.platform.type.c_str(),
-                  s.simulated_s, s.frames);
+    std::snprintf(text, sizeof(text), "; %s %.1f s simulated: camera %d frames", scenario.platform.type.c_str(), s.simulated_s,
+                  s.frames);
     sensed += text;
     if (s.shots_planned > 0) {
       std::snprintf(text, sizeof(text), " (%d of %d shots unreachable)", s.shots_unreachable, s.shots_planned);

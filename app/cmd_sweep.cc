@@ -120,8 +120,7 @@ int SweepCommand(const std::vector<std::string>& args) {
     const SlurmScripts s = WriteSlurmScripts(points, scenario.name, *file, dir, program, so);
     if (s.pending == 0) {
       WriteSweepSummary(points, dir);
-      std::fprintf(stderr, "grove sweep: %s: all %zu points are done; nothing to submit\n", scenario.name.c_str(),
-                   points.size());
+      std::fprintf(stderr, "grove sweep: %s: all %zu points are done; nothing to submit\n", scenario.name.c_str(), points.size());
       std::cout << (dir / "summary.csv").string() << std::endl;
       return 0;
     }
@@ -133,8 +132,8 @@ int SweepCommand(const std::vector<std::string>& args) {
       return 0;
     }
     const SlurmJobs jobs = SubmitSlurm(s);
-    std::fprintf(stderr, "grove sweep: submitted array job %s and merge job %s (after the array)\n",
-                 jobs.array_job.c_str(), jobs.merge_job.c_str());
+    std::fprintf(stderr, "grove sweep: submitted array job %s and merge job %s (after the array)\n", jobs.array_job.c_str(),
+                 jobs.merge_job.c_str());
     std::cout << (dir / "summary.csv").string() << std::endl;
     return 0;
   }
@@ -142,8 +141,7 @@ int SweepCommand(const std::vector<std::string>& args) {
     WriteSweepSummary(points, dir);
     int missing = 0;
     for (const SweepPoint& p : points) missing += PointDone(dir / p.id) ? 0 : 1;
-    std::fprintf(stderr, "grove sweep: %s: summary of %zu points, %d missing\n", scenario.name.c_str(), points.size(),
-                 missing);
+    std::fprintf(stderr, "grove sweep: %s: summary of %zu points, %d missing\n", scenario.name.c_str(), points.size(), missing);
     std::cout << (dir / "summary.csv").string() << std::endl;
     return missing > 0 ? 1 : 0;
   }
@@ -152,8 +150,8 @@ int SweepCommand(const std::vector<std::string>& args) {
   for (const std::string& f : r.failures) std::fprintf(stderr, "grove sweep: point %s\n", f.c_str());
   const std::string what = array_task ? scenario.name + " array task " + std::to_string(*array_task) : scenario.name;
   const std::string others = r.by_others > 0 ? ", " + std::to_string(r.by_others) + " by another runner" : "";
-  std::fprintf(stderr, "grove sweep: %s: %d points: %d already done, %d run%s, %d failed; %d at a time; %.2f s\n",
-               what.c_str(), r.points, r.already_done, r.ran, others.c_str(), r.failed, jobs, seconds());
+  std::fprintf(stderr, "grove sweep: %s: %d points: %d already done, %d run%s, %d failed; %d at a time; %.2f s\n", what.c_str(),
+               r.points, r.already_done, r.ran, others.c_str(), r.failed, jobs, seconds());
   if (!array_task) std::cout << (dir / "summary.csv").string() << std::endl;
   return r.failed > 0 ? 1 : 0;
 }

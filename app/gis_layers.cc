@@ -34,8 +34,8 @@ void WriteGeoTiff(const std::filesystem::path& file, const algos::UtmGrid& grid,
   band->SetDescription(description.c_str());
   std::vector<float> values = grid.values;
   for (float& v : values) v = std::isnan(v) ? kGeoTiffNoData : v;
-  const CPLErr written = band->RasterIO(GF_Write, 0, 0, grid.width, grid.height, values.data(), grid.width, grid.height,
-                                        GDT_Float32, 0, 0);
+  const CPLErr written =
+      band->RasterIO(GF_Write, 0, 0, grid.width, grid.height, values.data(), grid.width, grid.height, GDT_Float32, 0, 0);
   GDALClose(ds);
   vsi_l_offset size = 0;
   GByte* bytes = VSIGetMemFileBuffer(memory.c_str(), &size, TRUE);  // TRUE: ours to free

@@ -83,13 +83,14 @@ std::string RunPipeline(const Scenario& scenario, const fs::path& run_dir, Progr
       const auto e = errors.find("convex_hull");
       if (e == errors.end() || e->second.n == 0) return std::string("; no canopy ") + which;
       char part[160];
-      std::snprintf(part, sizeof(part), "; %s: hull volume error median %+.1f %% (|p95| %.1f %%, n %d)", which, e->second.median_pct,
-                    e->second.p95_abs_pct, e->second.n);
+      std::snprintf(part, sizeof(part), "; %s: hull volume error median %+.1f %% (|p95| %.1f %%, n %d)", which,
+                    e->second.median_pct, e->second.p95_abs_pct, e->second.n);
       return std::string(part);
     };
     summary += hull(volumetry->volume_errors, "fully seen");
     if (volumetry->scored > 0) {
-      std::snprintf(text, sizeof(text), ", height error mean %.3f m (max %.3f)", volumetry->height_error_m, volumetry->height_error_max_m);
+      std::snprintf(text, sizeof(text), ", height error mean %.3f m (max %.3f)", volumetry->height_error_m,
+                    volumetry->height_error_max_m);
       summary += text;
     }
     if (volumetry->partly_seen > 0) summary += hull(volumetry->volume_errors_partly_seen, "partly seen");
@@ -120,8 +121,8 @@ std::string RunPipeline(const Scenario& scenario, const fs::path& run_dir, Progr
       return f ? *f : std::nan("");
     };
     const eval::FruitDetectionScore& all = detection->fruit.at("shape").at("all");
-    std::snprintf(text, sizeof(text), "; fruit F1 %.2f by shape (chance %.2f), %.2f by colour (chance %.2f), n %d visible", f1("shape"),
-                  f1("chance_shape"), f1("colour"), f1("chance_colour"), all.ripe.visible + all.unripe.visible);
+    std::snprintf(text, sizeof(text), "; fruit F1 %.2f by shape (chance %.2f), %.2f by colour (chance %.2f), n %d visible",
+                  f1("shape"), f1("chance_shape"), f1("colour"), f1("chance_colour"), all.ripe.visible + all.unripe.visible);
     summary += text;
   }
   std::optional<std::map<std::string, eval::MosaicScore>> mosaic;
@@ -138,7 +139,8 @@ std::string RunPipeline(const Scenario& scenario, const fs::path& run_dir, Progr
       summary += text;
     }
   }
-  if (sections.recon || sections.volumetry || sections.tracking || sections.detection || sections.mosaic) {  // not the camera's conditions alone
+  if (sections.recon || sections.volumetry || sections.tracking || sections.detection ||
+      sections.mosaic) {  // not the camera's conditions alone
     eval::WriteMetrics(sections, run_dir / "metrics.json");
   }
   return summary;

@@ -13,7 +13,9 @@ std::atomic<bool> quiet{false};
 
 }  // namespace
 
-void Progress::SetQuiet(bool q) { quiet = q; }
+void Progress::SetQuiet(bool q) {
+  quiet = q;
+}
 
 Progress::Progress(std::string task) : task_(std::move(task)), terminal_(::isatty(STDERR_FILENO) == 1) {}
 

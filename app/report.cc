@@ -31,7 +31,8 @@ struct TableSpec {
 
 const std::vector<TableSpec>& HeadlineTables() {
   static const std::vector<TableSpec> tables = {
-      {"3-D reconstruction (error against the truth; share > 1 in: the outliers; the truth control: the same method on exact matches)",
+      {"3-D reconstruction (error against the truth; share > 1 in: the outliers; the truth control: the same method on exact "
+       "matches)",
        {{"median error (m)", "recon.*.median_error_m"},
         {"p95 error (m)", "recon.*.p95_error_m"},
         {"share > 1 in", "recon.*.outlier_share"},
@@ -50,7 +51,8 @@ const std::vector<TableSpec>& HeadlineTables() {
         {"matches", "recon_matches.*.matches"},
         {"corners with a visible correspondence", "recon_matches.*.corners_visible"},
         {"recall of the 12-px truth grid", "recon_matches.*.recall_2px"}}},
-      {"Canopy volume against each tree's true hull (fully seen: ≥ 90 % of 12 sectors around the trunk hold returns; a partly seen tree's hull misses its unseen side)",
+      {"Canopy volume against each tree's true hull (fully seen: ≥ 90 % of 12 sectors around the trunk hold returns; a partly "
+       "seen tree's hull misses its unseen side)",
        {{"fully seen: median error (%)", "volumetry.volume_errors.*.median_pct"},
         {"|p95| (%)", "volumetry.volume_errors.*.p95_abs_pct"},
         {"within ±10 %", "volumetry.volume_errors.*.within_10pct_share"},
@@ -76,7 +78,8 @@ const std::vector<TableSpec>& HeadlineTables() {
         {"rejected: forward–backward", "tracking.*.rejects.forward_backward"},
         {"rejected: patch residual", "tracking.*.rejects.residual"},
         {"rejected: step", "tracking.*.rejects.step"}}},
-      {"Feature tracking on the common pairs (the same nodes in the same frames for every node tracker; the as-printed variants apart)",
+      {"Feature tracking on the common pairs (the same nodes in the same frames for every node tracker; the as-printed variants "
+       "apart)",
        {{"median error (px)", "tracking_common.*.median_error_px"},
         {"p95 error (px)", "tracking_common.*.p95_error_px"},
         {"drift (px)", "tracking_common.*.drift_px"},
@@ -215,8 +218,8 @@ std::vector<std::pair<std::string, Table>> RunTables(const Metrics& metrics) {
 }
 
 bool IsMetricKey(const std::string& key) {
-  for (const char* family : {"camera.", "recon.", "recon_control.", "recon_matches.", "volumetry.", "tracking.", "tracking_common.",
-                             "detection.", "mosaic.", "real.", "hedgerow.", "interest_points."}) {
+  for (const char* family : {"camera.", "recon.", "recon_control.", "recon_matches.", "volumetry.", "tracking.",
+                             "tracking_common.", "detection.", "mosaic.", "real.", "hedgerow.", "interest_points."}) {
     if (key.rfind(family, 0) == 0) return true;
   }
   return false;
@@ -248,7 +251,8 @@ std::vector<std::pair<fs::path, std::string>> Figures(const fs::path& folder, co
   for (const auto& entry : fs::directory_iterator(folder / "figures")) {
     if (entry.path().extension() != ".png") continue;
     const std::string caption = Lookup(captions, entry.path().stem().string());
-    figures.emplace_back(fs::relative(fs::absolute(entry.path()), out_dir), caption.empty() ? entry.path().stem().string() : caption);
+    figures.emplace_back(fs::relative(fs::absolute(entry.path()), out_dir),
+                         caption.empty() ? entry.path().stem().string() : caption);
   }
   std::sort(figures.begin(), figures.end());
   return figures;
@@ -280,11 +284,13 @@ std::vector<std::string> StageNotes(const Metrics& m) {
   const auto n = [&](const std::string& key) { return NumberOf(m, key); };
   if (const auto frames = n("camera.frames")) {
     std::string text = "Camera: " + Fixed(*frames, 0) + " frames";
-    const auto range = n("camera.median_canopy_range_m"), baseline = n("camera.median_baseline_m"), parallax = n("camera.parallax_deg");
+    const auto range = n("camera.median_canopy_range_m"), baseline = n("camera.median_baseline_m"),
+               parallax = n("camera.parallax_deg");
     if (range) text += ", the canopy at a median " + Fixed(*range, 2) + " m";
     if (baseline) text += ", " + Fixed(*baseline, 3) + " m moved between frames";
     if (parallax) {
-      text += " (a parallax of " + Fixed(*parallax, 1) + "° between two views: the smaller, the more a pixel of matching error costs in depth)";
+      text += " (a parallax of " + Fixed(*parallax, 1) +
+              "° between two views: the smaller, the more a pixel of matching error costs in depth)";
     }
     notes.push_back(text + ".");
   }
@@ -302,21 +308,25 @@ std::vector<std::string> StageNotes(const Metrics& m) {
     }
   }
   if (best_real) {
-    std::string text = "Reconstruction: the best median error on the real front end is " + Significant(1000.0 * *best_real) + " mm (" +
-                       best_real_method + ")";
+    std::string text = "Reconstruction: the best median error on the real front end is " + Significant(1000.0 * *best_real) +
+                       " mm (" + best_real_method + ")";
     if (best_control) {
       text += "; with exact correspondences (the truth control) the same methods reach " + Significant(1000.0 * *best_control) +
               " mm, so what is left comes from the matches, not from the triangulation";
     }
     notes.push_back(text + ". The share over 1 in counts each point's error against the true surface point it was matched on.");
   }
-  if (const auto trees = n("volumetry.trees"), fully = n("volumetry.canopies_scored"), partly = n("volumetry.canopies_partly_seen");
+  if (const auto trees = n("volumetry.trees"), fully = n("volumetry.canopies_scored"),
+      partly = n("volumetry.canopies_partly_seen");
       trees && fully && partly) {
     std::string text = "Volumetry: " + Fixed(*trees, 0) + " trees, " + Fixed(*fully, 0) +
-                       " seen from enough sides to score (≥ 90 % of 12 sectors around the trunk hold returns), " + Fixed(*partly, 0) + " partly";
+                       " seen from enough sides to score (≥ 90 % of 12 sectors around the trunk hold returns), " +
+                       Fixed(*partly, 0) + " partly";
     if (const auto passes = n("real.passes")) text += ", in " + Fixed(*passes, 0) + (*passes == 1 ? " pass" : " passes");
     if (*partly > 0 && *fully == 0) {
-      text += ": every tree was scanned from one side only, so its hull misses the far half and the volume error measures the coverage, not the method";
+      text +=
+          ": every tree was scanned from one side only, so its hull misses the far half and the volume error measures the "
+          "coverage, not the method";
     }
     notes.push_back(text + ".");
   }
@@ -325,14 +335,17 @@ std::vector<std::string> StageNotes(const Metrics& m) {
   }
   for (const auto& [key, value] : m) {
     if (MatchRow("tracking.*.features", key)) {
-      notes.push_back("Tracking: " + value + " features a tracker; each error is against the feature's true position in the frames where it "
+      notes.push_back("Tracking: " + value +
+                      " features a tracker; each error is against the feature's true position in the frames where it "
                       "stays visible, and the common-pairs table holds every node tracker to the same nodes and frames.");
       break;
     }
   }
   if (const auto ripe = n("detection.shape.all.ripe.visible"), unripe = n("detection.shape.all.unripe.visible"); ripe && unripe) {
-    notes.push_back("Fruit detection: " + Fixed(*ripe + *unripe, 0) + " visible fruit instances (≥ 30 % of the disk in view) over the frames; each "
-                    "chance_* row places as many detections per frame uniformly: a detector is worth its F1 above its chance row.");
+    notes.push_back(
+        "Fruit detection: " + Fixed(*ripe + *unripe, 0) +
+        " visible fruit instances (≥ 30 % of the disk in view) over the frames; each "
+        "chance_* row places as many detections per frame uniformly: a detector is worth its F1 above its chance row.");
   }
   return notes;
 }
@@ -364,9 +377,9 @@ Section SweepSection(const fs::path& sweep, const fs::path& out_dir) {
   }
   for (size_t r = 1; r < rows.size(); ++r) {
     if (rows[r].size() != rows[0].size()) {
-      throw core::InputError(core::Problem{file.string(), static_cast<int>(r + 1), 0, "",
-                                           "has " + std::to_string(rows[r].size()) + " fields, the header " +
-                                               std::to_string(rows[0].size())});
+      throw core::InputError(
+          core::Problem{file.string(), static_cast<int>(r + 1), 0, "",
+                        "has " + std::to_string(rows[r].size()) + " fields, the header " + std::to_string(rows[0].size())});
     }
   }
   const std::vector<std::string>& header = rows[0];
@@ -441,9 +454,12 @@ Section ClaimsSummary(const std::vector<ClaimResult>& claims, const fs::path& ya
   Table t;
   t.header = {"claim", "chapter", "published", "testbed: mean ± 95 % (n)", "verdict"};
   for (const ClaimResult& c : claims) {
-    t.rows.push_back({c.id, std::to_string(c.chapter) + " (" + c.published_in + ")", c.published, Measured(c), VerdictName(c.verdict)});
+    t.rows.push_back(
+        {c.id, std::to_string(c.chapter) + " (" + c.published_in + ")", c.published, Measured(c), VerdictName(c.verdict)});
   }
-  s.tables.emplace_back("Each claim of chapters 5–9 beside what the testbed measured (claims.md: the quotes, the tests and the conditions)", std::move(t));
+  s.tables.emplace_back(
+      "Each claim of chapters 5–9 beside what the testbed measured (claims.md: the quotes, the tests and the conditions)",
+      std::move(t));
   s.result_folder = false;
   return s;
 }
@@ -454,15 +470,20 @@ std::vector<Section> ClaimsPage(const std::vector<ClaimResult>& claims, const fs
   Section head;
   head.title = "Summary";
   head.facts = {{"claims", yaml.string()}, {"verdicts", VerdictCounts(claims)}};
-  head.after = "Verdict: reproduced when the testbed's 95 % interval (over the seeds; the value itself for one run) lies inside the claim's "
-               "test, refuted when it lies outside, inconclusive when it straddles the edge; not measurable when the testbed has no value for it. "
-               "Each test was written from the claim's own words.";
+  head.after =
+      "Verdict: reproduced when the testbed's 95 % interval (over the seeds; the value itself for one run) lies inside the "
+      "claim's "
+      "test, refuted when it lies outside, inconclusive when it straddles the edge; not measurable when the testbed has no value "
+      "for it. "
+      "Each test was written from the claim's own words.";
   head.result_folder = false;
   sections.push_back(std::move(head));
   for (const ClaimResult& c : claims) {
     Section s;
     s.title = c.id + " — " + VerdictName(c.verdict);
-    s.facts = {{"chapter", std::to_string(c.chapter) + ", " + c.published_in}, {"claim", c.claim}, {"quote", c.quote},
+    s.facts = {{"chapter", std::to_string(c.chapter) + ", " + c.published_in},
+               {"claim", c.claim},
+               {"quote", c.quote},
                {"published", c.published}};
     if (c.verdict == Verdict::kNotMeasurable && !c.measure) {
       s.facts.emplace_back("not measurable", c.why_not_measurable);
@@ -487,8 +508,7 @@ std::string MarkdownCell(const std::string& text) {
 
 std::string Markdown(const std::vector<Section>& sections, const std::string& title) {
   std::ostringstream md;
-  md << "# " << title << "\n\nMade by `grove report` (grove " << core::kVersion
-     << ") from the run and sweep folders alone.\n";
+  md << "# " << title << "\n\nMade by `grove report` (grove " << core::kVersion << ") from the run and sweep folders alone.\n";
   for (const Section& s : sections) {
     md << "\n## " << s.title << "\n\n";
     for (const auto& [label, value] : s.facts) md << "- " << label << ": `" << value << "`\n";
@@ -507,7 +527,8 @@ std::string Markdown(const std::vector<Section>& sections, const std::string& ti
       }
     }
     if (s.tables.empty() && s.result_folder) md << "\nNo headline metrics in this folder.\n";
-    for (const auto& [f, caption] : s.figures) md << "\n![" << f.stem().string() << "](" << f.string() << ")\n\n*" << caption << "*\n";
+    for (const auto& [f, caption] : s.figures)
+      md << "\n![" << f.stem().string() << "](" << f.string() << ")\n\n*" << caption << "*\n";
     if (!s.after.empty()) md << "\n" << s.after << "\n";
   }
   return md.str();
@@ -517,11 +538,20 @@ std::string Html(const std::string& text) {
   std::string out;
   for (char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -532,7 +562,8 @@ std::string HtmlPage(const std::vector<Section>& sections, const std::string& ti
   h << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" << Html(title) << "</title>\n"
     << "<style>body{font-family:sans-serif;max-width:72em;margin:2em auto;padding:0 1em}"
     << "table{border-collapse:collapse;margin:.5em 0}th,td{border:1px solid #ccc;padding:.2em .5em}"
-    << "td{text-align:right}td:first-child{text-align:left}figure{display:inline-block;vertical-align:top;margin:.5em;max-width:34em}"
+    << "td{text-align:right}td:first-child{text-align:left}figure{display:inline-block;vertical-align:top;margin:.5em;max-width:"
+       "34em}"
     << "figcaption{font-size:.85em;color:#333}td.text{text-align:left;max-width:28em}"
     << "img{max-width:34em}code{background:#f4f4f4}</style>\n</head>\n<body>\n"
     << "<h1>" << Html(title) << "</h1>\n<p>Made by <code>grove report</code> (grove " << core::kVersion
@@ -621,7 +652,7 @@ ReportFiles WriteReport(const std::vector<fs::path>& folders, const fs::path& ou
     ++(sweep ? r.sweeps : r.runs);
   }
   const std::vector<std::string> views = WriteRunViewers(folders, out);  // once every folder was read
-  const size_t first = claims ? 1 : 0;  // the claims' summary opens the report
+  const size_t first = claims ? 1 : 0;                                   // the claims' summary opens the report
   for (size_t i = 0; i < views.size(); ++i) sections[first + i].view_html = views[i];
   r.markdown = out_dir / "report.md", r.html = out_dir / "report.html";
   const std::string title = "Virtual Grove results";

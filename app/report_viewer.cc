@@ -21,8 +21,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr size_t kMaxPoints = 200000;                  // a layer's points at most: every k-th beyond
-constexpr std::uintmax_t kMaxGlbBytes = 64u << 20;     // a larger glb is left out of the page
+constexpr size_t kMaxPoints = 200000;                      // a layer's points at most: every k-th beyond
+constexpr std::uintmax_t kMaxGlbBytes = 64u << 20;         // a larger glb is left out of the page
 constexpr const char* kBundle = "viewer/grove-viewer.js";  // in the program's data (core/data_dir.h) and in the report
 
 // Distinct colours away from the grove's own (leaf greens, fruit orange, soil browns).
@@ -58,11 +58,16 @@ struct Source {
 std::string HtmlText(const std::string& text) {
   std::string out;
   for (char c : text) {
-    if (c == '&') out += "&amp;";
-    else if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '"') out += "&quot;";
-    else out += c;
+    if (c == '&')
+      out += "&amp;";
+    else if (c == '<')
+      out += "&lt;";
+    else if (c == '>')
+      out += "&gt;";
+    else if (c == '"')
+      out += "&quot;";
+    else
+      out += c;
   }
   return out;
 }
@@ -175,7 +180,9 @@ void Thin(Layer* layer) {
   layer->label += ", one in " + std::to_string(k) + " shown";
 }
 
-std::string Count(size_t n, const char* what) { return std::to_string(n) + " " + what; }
+std::string Count(size_t n, const char* what) {
+  return std::to_string(n) + " " + what;
+}
 
 // The clean LADAR returns in the world, coloured by the tree (or ground, occluder) they hit.
 Layer LadarCleanLayer(const fs::path& file) {
@@ -215,16 +222,13 @@ Layer LadarCleanLayer(const fs::path& file) {
 // coloured by the volumetry's canopy.
 Layer LadarCloudLayer(const fs::path& file, bool visible) {
   const std::string bytes = core::ReadFile(file);
-  const auto bad = [&](const std::string& message) {
-    return core::InputError(core::Problem{file.string(), 0, 0, "", message});
-  };
+  const auto bad = [&](const std::string& message) { return core::InputError(core::Problem{file.string(), 0, 0, "", message}); };
   const size_t end = bytes.find("end_header\n");
   if (bytes.rfind("ply\n", 0) != 0 || end == std::string::npos) throw bad("not a PLY file");
   if (bytes.find("format binary_little_endian 1.0\n") > end) throw bad("not a binary little-endian PLY");
-  const std::map<std::string, size_t> sizes = {{"char", 1},  {"uchar", 1},  {"short", 2}, {"ushort", 2},
-                                               {"int", 4},   {"uint", 4},   {"float", 4}, {"double", 8},
-                                               {"int8", 1},  {"uint8", 1},  {"int16", 2}, {"uint16", 2},
-                                               {"int32", 4}, {"uint32", 4}, {"float32", 4}, {"float64", 8}};
+  const std::map<std::string, size_t> sizes = {
+      {"char", 1}, {"uchar", 1}, {"short", 2}, {"ushort", 2}, {"int", 4},   {"uint", 4},   {"float", 4},   {"double", 8},
+      {"int8", 1}, {"uint8", 1}, {"int16", 2}, {"uint16", 2}, {"int32", 4}, {"uint32", 4}, {"float32", 4}, {"float64", 8}};
   size_t vertices = 0, stride = 0, x = 0, canopy = std::string::npos;
   std::map<std::string, std::pair<std::string, size_t>> properties;  // name -> type, offset
   core::LineCursor lines(std::string_view(bytes).substr(0, end));
@@ -254,8 +258,8 @@ Layer LadarCloudLayer(const fs::path& file, bool visible) {
   }
   x = properties["x"].second;
   if (properties["y"].second != x + 4 || properties["z"].second != x + 8) throw bad("x, y, z are not consecutive");
-  if (const auto it = properties.find("canopy"); it != properties.end() && it->second.first.find("int") != std::string::npos &&
-                                                 sizes.at(it->second.first) == 4) {
+  if (const auto it = properties.find("canopy");
+      it != properties.end() && it->second.first.find("int") != std::string::npos && sizes.at(it->second.first) == 4) {
     canopy = it->second.second;
   }
   const size_t data = end + std::strlen("end_header\n");
@@ -293,22 +297,22 @@ std::vector<Layer> ReconLayers(const fs::path& file) {
   Layer truth{"recon_truth", "", false, false, 0.02, "#ffffff", {}, {}, {}};
   std::set<std::string> seen;  // the true points, once each
   std::string key;
-  ForEachRow(file, {"method", "x_m", "y_m", "z_m", "true_x_m", "true_y_m", "true_z_m"},
-             [&](const std::vector<std::string_view>& f, int line) {
-               const std::string method(f[0]);
-               auto it = by_method.find(method);
-               if (it == by_method.end()) {
-                 const size_t n = layers.size();
-                 it = by_method.emplace(method, n).first;
-                 layers.push_back(Layer{"recon_" + method, method, false, n == 0, 0.02,
-                                        kMethodPalette[n % kPaletteSize], {}, {}, {}});
-               }
-               for (int k = 0; k < 3; ++k) layers[it->second].xyz.push_back(ParseNumber(f[1 + k], file, line));
-               key.assign(f[4]).append(",").append(f[5]).append(",").append(f[6]);
-               if (seen.insert(key).second) {
-                 for (int k = 0; k < 3; ++k) truth.xyz.push_back(ParseNumber(f[4 + k], file, line));
-               }
-             });
+  ForEachRow(
+      file, {"method", "x_m", "y_m", "z_m", "true_x_m", "true_y_m", "true_z_m"},
+      [&](const std::vector<std::string_view>& f, int line) {
+        const std::string method(f[0]);
+        auto it = by_method.find(method);
+        if (it == by_method.end()) {
+          const size_t n = layers.size();
+          it = by_method.emplace(method, n).first;
+          layers.push_back(Layer{"recon_" + method, method, false, n == 0, 0.02, kMethodPalette[n % kPaletteSize], {}, {}, {}});
+        }
+        for (int k = 0; k < 3; ++k) layers[it->second].xyz.push_back(ParseNumber(f[1 + k], file, line));
+        key.assign(f[4]).append(",").append(f[5]).append(",").append(f[6]);
+        if (seen.insert(key).second) {
+          for (int k = 0; k < 3; ++k) truth.xyz.push_back(ParseNumber(f[4 + k], file, line));
+        }
+      });
   for (Layer& l : layers) {
     l.label = "reconstructed: " + l.label + " (" + Count(l.xyz.size() / 3, "points") + ")";
     Thin(&l);
@@ -340,7 +344,8 @@ void AppendLayer(const Layer& l, std::string* js) {
   if (!l.groups.empty()) {
     *js += ",\ngroups:[";
     for (size_t g = 0; g < l.groups.size(); ++g) {
-      *js += (g ? "," : "") + std::string("{label:") + JsString(l.groups[g].label) + ",colour:" + JsString(l.groups[g].colour) + "}";
+      *js +=
+          (g ? "," : "") + std::string("{label:") + JsString(l.groups[g].label) + ",colour:" + JsString(l.groups[g].colour) + "}";
     }
     *js += "],\ngroup:[";
     for (size_t i = 0; i < l.group.size(); ++i) {
@@ -361,14 +366,16 @@ void AppendLayer(const Layer& l, std::string* js) {
 std::string RunView(const fs::path& run, const fs::path& out_dir, int number, bool viewer_built) {
   const std::string heading = "<h3>The grove in 3-D</h3>\n";
   if (!viewer_built) {
-    return heading + "<p>The 3-D view needs three.js: run <code>scripts/install-deps.sh</code>, build grove again "
-                     "(<code>cmake --build build</code>) and make the report again.</p>\n";
+    return heading +
+           "<p>The 3-D view needs three.js: run <code>scripts/install-deps.sh</code>, build grove again "
+           "(<code>cmake --build build</code>) and make the report again.</p>\n";
   }
   std::vector<Layer> layers;
   std::vector<std::string> shown, absent;
   std::string glb;
   const auto note = [](const Source& s, const std::string& why) {
-    return HtmlText(s.what) + " (<code>" + HtmlText(s.file.string()) + "</code>" + (why.empty() ? "" : ": " + HtmlText(why)) + ")";
+    return HtmlText(s.what) + " (<code>" + HtmlText(s.file.string()) + "</code>" + (why.empty() ? "" : ": " + HtmlText(why)) +
+           ")";
   };
   // Reads one layer's file; a file that is not there or not readable is a layer absent.
   const auto add = [&](const Source& s, const std::function<void(const fs::path&)>& read) {
@@ -418,13 +425,15 @@ std::string RunView(const fs::path& run, const fs::path& out_dir, int number, bo
     for (size_t i = 0; i < items.size(); ++i) text += (i ? "; " : "") + items[i];
     return text;
   };
-  if (glb.empty() && layers.empty()) return heading + "<p>No 3-D view: this folder holds none of its layers: " + list(absent) + ".</p>\n";
+  if (glb.empty() && layers.empty())
+    return heading + "<p>No 3-D view: this folder holds none of its layers: " + list(absent) + ".</p>\n";
 
   const std::string key = "run-" + std::to_string(number), data = "viewer/" + key + ".data.js";
-  std::string js = "// The 3-D view's data of " + run.string() + ", made by grove report (app/report_viewer.cc):\n"
+  std::string js = "// The 3-D view's data of " + run.string() +
+                   ", made by grove report (app/report_viewer.cc):\n"
                    "// world frame (x east, y north, z up), metres; read by viewer/grove-viewer.js.\n"
-                   "(window.groveViewerData = window.groveViewerData || {})[" + JsString(key) + "] = {\ntitle:" +
-                   JsString(run.string()) + ",\nlayers:[";
+                   "(window.groveViewerData = window.groveViewerData || {})[" +
+                   JsString(key) + "] = {\ntitle:" + JsString(run.string()) + ",\nlayers:[";
   for (size_t i = 0; i < layers.size(); ++i) {
     js += i ? ",\n" : "\n";
     AppendLayer(layers[i], &js);

@@ -16,7 +16,6 @@ namespace grove::app {
 // layer, never an error), or why there is no view (no layer at all; the viewer not built: then
 // nothing is written). Writes out_dir/viewer/. Throws RuntimeError only when a file cannot be
 // written.
-std::vector<std::string> WriteRunViewers(const std::vector<std::filesystem::path>& folders,
-                                         const std::filesystem::path& out_dir);
+std::vector<std::string> WriteRunViewers(const std::vector<std::filesystem::path>& folders, const std::filesystem::path& out_dir);
 
 }  // namespace grove::app

@@ -19,7 +19,7 @@ struct ScanOptions {
   double start_x_m = -2.0;
   double start_y_m = -2.0;
   double start_z_m = 0.8;
-  double yaw_deg = 0.0;   // travel direction, counter-clockwise from east (x)
+  double yaw_deg = 0.0;    // travel direction, counter-clockwise from east (x)
   double speed_mps = 0.4;  // below 1 mile/h, as in the dissertation's field runs
   double duration_s = 10.0;
   bool camera = false;  // also frames at sensors.camera.fps, the camera looking left of the travel

@@ -48,9 +48,8 @@ void Scenario::Visit(core::FieldVisitor& v) {
     const sim::VehicleOptions& o = platform.vehicle;
     const int last = o.first_alley + (o.path == "serpentine" ? o.alley_step * (o.alleys - 1) : 0);
     s.Require(last <= grove.rows, "vehicle.first_alley",
-              "the path's last alley " + std::to_string(last) + " is outside the grove: its " +
-                  std::to_string(grove.rows) + " rows have alleys 0 (before the first row) to " +
-                  std::to_string(grove.rows) + " (after the last)");
+              "the path's last alley " + std::to_string(last) + " is outside the grove: its " + std::to_string(grove.rows) +
+                  " rows have alleys 0 (before the first row) to " + std::to_string(grove.rows) + " (after the last)");
   });
   v.Section("sensors", [&](core::FieldVisitor& s) { sensors.Visit(s); });
   v.Section("scan", [&](core::FieldVisitor& s) { scan.Visit(s); });
@@ -59,23 +58,23 @@ void Scenario::Visit(core::FieldVisitor& v) {
     recording.Visit(s);
     if (platform.type != "recording") return;
     const bool pcap = recording.format == "velodyne_pcap";
-    s.Require(!pcap || !recording.pcap.empty(), "pcap", "platform.type recording with format velodyne_pcap needs the capture's path");
-    s.Require(!pcap || !recording.gnss.empty(), "gnss", "platform.type recording with format velodyne_pcap needs the track's path");
+    s.Require(!pcap || !recording.pcap.empty(), "pcap",
+              "platform.type recording with format velodyne_pcap needs the capture's path");
+    s.Require(!pcap || !recording.gnss.empty(), "gnss",
+              "platform.type recording with format velodyne_pcap needs the track's path");
     s.Require(pcap || !recording.csv.empty(), "csv", "platform.type recording with format sick_scans needs the scans' path");
   });
 }
 
 namespace {
 
-core::Problem ProblemAt(const std::string& file, const YAML::Node& node, const std::string& key,
-                        const std::string& message) {
+core::Problem ProblemAt(const std::string& file, const YAML::Node& node, const std::string& key, const std::string& message) {
   return core::Problem{file, node.Mark().line + 1, node.Mark().column + 1, key, message};
 }
 
 // The sweep: section's shape: a mapping of dotted keys to non-empty lists. Whether each value
 // suits its key is checked when the points are made (ExpandSweep).
-std::vector<SweepAxis> ReadSweepAxes(const YAML::Node& sweep, const std::string& file,
-                                     std::vector<core::Problem>* problems) {
+std::vector<SweepAxis> ReadSweepAxes(const YAML::Node& sweep, const std::string& file, std::vector<core::Problem>* problems) {
   std::vector<SweepAxis> axes;
   if (!sweep.IsMap()) {
     problems->push_back(ProblemAt(file, sweep, "sweep", "expected a mapping of dotted keys to lists of values"));
@@ -111,16 +110,14 @@ std::vector<SweepAxis> ReadSweepAxes(const YAML::Node& sweep, const std::string&
 
 }  // namespace
 
-Scenario ParseScenario(const std::string& text, const std::string& file,
-                       const std::string& default_name) {
+Scenario ParseScenario(const std::string& text, const std::string& file, const std::string& default_name) {
   YAML::Node root = core::LoadYaml(text, file);
   if (!root.IsDefined() || root.IsNull()) {
-    throw core::InputError(core::Problem{
-        file, 1, 1, "", "the scenario is empty; expected a mapping such as 'name: my_run'"});
+    throw core::InputError(core::Problem{file, 1, 1, "", "the scenario is empty; expected a mapping such as 'name: my_run'"});
   }
   if (!root.IsMap()) {
-    throw core::InputError(core::Problem{file, root.Mark().line + 1, root.Mark().column + 1, "",
-                                         "a scenario is a mapping of keys to values"});
+    throw core::InputError(
+        core::Problem{file, root.Mark().line + 1, root.Mark().column + 1, "", "a scenario is a mapping of keys to values"});
   }
   Scenario scenario;
   if (!default_name.empty()) scenario.name = default_name;
@@ -147,7 +144,8 @@ Scenario LoadScenario(const std::filesystem::path& file) {
   RecordingSourceOptions& r = scenario.recording;
   std::vector<core::Problem> missing;
   const bool pcap = r.format == "velodyne_pcap";
-  for (auto [key, path, needed] : {std::tuple{"pcap", &r.pcap, pcap}, std::tuple{"gnss", &r.gnss, pcap}, std::tuple{"csv", &r.csv, !pcap}}) {
+  for (auto [key, path, needed] :
+       {std::tuple{"pcap", &r.pcap, pcap}, std::tuple{"gnss", &r.gnss, pcap}, std::tuple{"csv", &r.csv, !pcap}}) {
     if (path->empty()) continue;
     if (std::filesystem::path(*path).is_relative()) {
       *path = std::filesystem::absolute(file.parent_path() / *path).lexically_normal().string();

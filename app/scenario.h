@@ -42,7 +42,7 @@ struct RecordingSourceOptions {
   bool utm_north = true;
   double max_gap_s = 2.0;
   double max_speed_m_s = 10.0;  // track fixes implying a faster move are dropped (at most 5 %)
-  double row_spacing_m = 0.0;  // sick_scans: the alley's width, the scanner at its centre (0: not known)
+  double row_spacing_m = 0.0;   // sick_scans: the alley's width, the scanner at its centre (0: not known)
   void Visit(core::FieldVisitor& v);
 };
 
@@ -51,7 +51,7 @@ struct RecordingSourceOptions {
 struct SweepAxis {
   std::string key;
   std::vector<std::string> values;
-  int line = 0, column = 0;  // where the key stands in the file
+  int line = 0, column = 0;                      // where the key stands in the file
   std::vector<std::pair<int, int>> value_marks;  // line, column of each value
 };
 
@@ -74,8 +74,7 @@ struct Scenario {
 Scenario LoadScenario(const std::filesystem::path& file);
 // Same, from text: `file` names it in messages, `default_name` (if not empty) names a
 // scenario that has no `name:`.
-Scenario ParseScenario(const std::string& text, const std::string& file,
-                       const std::string& default_name = "");
+Scenario ParseScenario(const std::string& text, const std::string& file, const std::string& default_name = "");
 
 // What the simulation loop needs of a scenario, over its built grove.
 sim::SimulationInputs SimulationInputsOf(const Scenario& scenario, const scenes::Grove& grove);

@@ -93,8 +93,8 @@ SlurmScripts WriteSlurmScripts(const std::vector<SweepPoint>& points, const std:
   s.array = slurm / "array.sbatch", s.merge = slurm / "merge.sbatch", s.blocks = slurm / "blocks.txt";
   // #SBATCH lines are not shell words, and Slurm expands % in --output.
   if (dir.string().find_first_of(" \t\n%'\"") != std::string::npos) {
-    throw core::InputError(core::Problem{dir.string(), 0, 0, "--out",
-                                         "a sweep folder for Slurm must have no blanks, quotes or % in its path"});
+    throw core::InputError(
+        core::Problem{dir.string(), 0, 0, "--out", "a sweep folder for Slurm must have no blanks, quotes or % in its path"});
   }
   std::vector<std::string> pending;
   for (const SweepPoint& p : points) {
@@ -125,27 +125,25 @@ SlurmScripts WriteSlurmScripts(const std::vector<SweepPoint>& points, const std:
         << "# grove sweep " << sweep_name << ": " << s.pending << " points not done yet, in " << s.tasks
         << " array tasks of up to " << s.block << " (written by grove " << core::kVersion << ")\n"
         << "#SBATCH --job-name=grove-" << sweep_name << "\n"
-        << "#SBATCH --array=0-" << s.tasks - 1 << (o.max_running > 0 ? "%" + std::to_string(o.max_running) : "")
-        << "\n"
+        << "#SBATCH --array=0-" << s.tasks - 1 << (o.max_running > 0 ? "%" + std::to_string(o.max_running) : "") << "\n"
         << "#SBATCH --time=" << o.time << "\n"
         << "#SBATCH --cpus-per-task=" << o.cpus_per_task << "\n"
-        << (o.partition.empty() ? "" : "#SBATCH --partition=" + o.partition + "\n")
-        << "#SBATCH --output=" << logs << "slurm-%A_%a.out\n"
+        << (o.partition.empty() ? "" : "#SBATCH --partition=" + o.partition + "\n") << "#SBATCH --output=" << logs
+        << "slurm-%A_%a.out\n"
         << "# Task K runs the points of line K of slurm/blocks.txt one after another, each as\n"
         << "#   grove run SWEEP/.inputs/ID.yaml --out SWEEP/ID\n"
         << "# under the point's claim, as 'grove sweep' does on one machine: a point done meanwhile is\n"
         << "# skipped, one that a killed task left unfinished is redone.\n"
         << "export LP_NUM_THREADS=${SLURM_CPUS_PER_TASK:-" << o.cpus_per_task << "}\n"
-        << "exec " << grove << " sweep " << scenario << " --out " << out
-        << " --array-task \"$SLURM_ARRAY_TASK_ID\" -j 1\n";
+        << "exec " << grove << " sweep " << scenario << " --out " << out << " --array-task \"$SLURM_ARRAY_TASK_ID\" -j 1\n";
   std::ostringstream merge;
   merge << "#!/bin/bash\n"
         << "# grove sweep " << sweep_name << ": summary.csv of every point, once the array has ended\n"
         << "#SBATCH --job-name=grove-" << sweep_name << "-merge\n"
         << "#SBATCH --time=0:10:00\n"
         << "#SBATCH --cpus-per-task=1\n"
-        << (o.partition.empty() ? "" : "#SBATCH --partition=" + o.partition + "\n")
-        << "#SBATCH --output=" << logs << "slurm-merge-%j.out\n"
+        << (o.partition.empty() ? "" : "#SBATCH --partition=" + o.partition + "\n") << "#SBATCH --output=" << logs
+        << "slurm-merge-%j.out\n"
         << "exec " << grove << " sweep " << scenario << " --out " << out << " --merge\n";
   core::WriteFileAtomic(s.blocks, blocks);
   core::WriteFileAtomic(s.array, array.str());
@@ -163,8 +161,7 @@ std::vector<SweepPoint> ArrayTaskPoints(const std::vector<SweepPoint>& points, c
   while (lines.Next(&line) && lines.number() <= task) {
   }
   if (lines.number() != task + 1 || line.empty()) {
-    throw core::InputError(core::Problem{blocks.string(), 0, 0, "",
-                                         "has no line for array task " + std::to_string(task)});
+    throw core::InputError(core::Problem{blocks.string(), 0, 0, "", "has no line for array task " + std::to_string(task)});
   }
   std::vector<SweepPoint> block;
   std::istringstream ids{std::string(line)};

@@ -38,8 +38,7 @@ SlurmScripts WriteSlurmScripts(const std::vector<SweepPoint>& points, const std:
 // The points of array task `task`: line `task` of sweep_dir/slurm/blocks.txt, each looked up in
 // `points`. Throws InputError when the line is missing or names a point `points` lacks (the
 // scenario changed since the scripts were written).
-std::vector<SweepPoint> ArrayTaskPoints(const std::vector<SweepPoint>& points, const std::filesystem::path& sweep_dir,
-                                        int task);
+std::vector<SweepPoint> ArrayTaskPoints(const std::vector<SweepPoint>& points, const std::filesystem::path& sweep_dir, int task);
 
 struct SlurmJobs {
   std::string array_job, merge_job;

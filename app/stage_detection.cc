@@ -54,8 +54,10 @@ eval::DetectionReport Detect(const Scenario& scenario, CameraSide& camera) {
   }
   report.leaf_patches_per_frame = report.frames ? patches / report.frames : 0.0;
   const int width = recording.intrinsics.width, height = recording.intrinsics.height;
-  for (const auto& [detector, frames] : {std::pair<std::string, const std::vector<eval::FrameFruit>*>{"leaf_points", &by_leaf_points},
-                                         {"shape", &by_shape}, {"colour", &by_colour}}) {
+  for (const auto& [detector, frames] :
+       {std::pair<std::string, const std::vector<eval::FrameFruit>*>{"leaf_points", &by_leaf_points},
+        {"shape", &by_shape},
+        {"colour", &by_colour}}) {
     report.fruit[detector] = eval::ScoreFruitDetections(*frames, truth);
     report.fruit["chance_" + detector] =
         eval::ScoreFruitDetections(eval::ChanceDetections(*frames, width, height, scenario.seed, detector), truth);

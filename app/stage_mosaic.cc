@@ -14,7 +14,8 @@ namespace fs = std::filesystem;
 
 }  // namespace
 
-std::map<std::string, eval::MosaicScore> Mosaic(const Scenario& scenario, const std::filesystem::path& run_dir, CameraSide& camera) {
+std::map<std::string, eval::MosaicScore> Mosaic(const Scenario& scenario, const std::filesystem::path& run_dir,
+                                                CameraSide& camera) {
   const fs::path dir = run_dir / "mosaic";
   fs::create_directories(dir);
   std::vector<algos::TrackPoint> track;  // the GPS track, for crop_edge_gps
@@ -41,8 +42,8 @@ std::map<std::string, eval::MosaicScore> Mosaic(const Scenario& scenario, const 
       landmarks = eval::PanoramaLandmarks(camera.truth, *panorama, run.frames,
                                           [&](int f) { return core::LoadFrames(camera.recording, f, 1).at(0); });
     }
-    eval::MosaicScore& s = scores[run.method] = eval::ScoreMosaicPath(run.centres, truth, camera.recording.intrinsics.fx,
-                                                                     run.level_deg * std::numbers::pi / 180.0);
+    eval::MosaicScore& s = scores[run.method] =
+        eval::ScoreMosaicPath(run.centres, truth, camera.recording.intrinsics.fx, run.level_deg * std::numbers::pi / 180.0);
     s.status = run.status;
     s.lost_pairs = run.lost_pairs;
     s.tiles = run.tiles;
@@ -53,7 +54,8 @@ std::map<std::string, eval::MosaicScore> Mosaic(const Scenario& scenario, const 
       if (panorama) {  // Fig 7-9: each mosaic on the truth
         core::Image registered;
         s.panorama = eval::ScoreAgainstPanorama(run.mosaic, landmarks, *panorama, &registered);
-        if (s.panorama->status == "ok") core::WriteFileAtomic(dir / "registered" / (run.method + ".png"), core::EncodePng(registered));
+        if (s.panorama->status == "ok")
+          core::WriteFileAtomic(dir / "registered" / (run.method + ".png"), core::EncodePng(registered));
       }
     }
     for (size_t k = 0; k < run.centres.size() && k < truth.centres.size(); ++k) {
@@ -65,7 +67,7 @@ std::map<std::string, eval::MosaicScore> Mosaic(const Scenario& scenario, const 
     std::snprintf(line, sizeof(line), "%s,%.3f\n", run.method.c_str(), run.ms_per_frame);
     timing += line;
   }
-  core::WriteFileAtomic(dir / "path.csv", paths);  // Fig 7-8
+  core::WriteFileAtomic(dir / "path.csv", paths);     // Fig 7-8
   core::WriteFileAtomic(dir / "timing.csv", timing);  // wall time: not in metrics.json
   return scores;
 }

@@ -31,8 +31,8 @@ ReconStage Reconstruct(const Scenario& scenario, const std::filesystem::path& ru
   const algos::PairMatcher truth_matcher = TruthMatcher(recording.intrinsics, options.truth_grid_px, truth);
   ReconStage stage;
   const algos::Reconstruction r =
-      algos::ReconstructPairs(recording, options, scenario.seed, options.features == "truth" ? truth_matcher : algos::PairMatcher{},
-                              [&](int done, int total) {
+      algos::ReconstructPairs(recording, options, scenario.seed,
+                              options.features == "truth" ? truth_matcher : algos::PairMatcher{}, [&](int done, int total) {
                                 if (progress) progress->Update("reconstruction: frame pairs", done, total);
                               });
   stage.events = r.interest_point_events;
@@ -51,9 +51,10 @@ ReconStage Reconstruct(const Scenario& scenario, const std::filesystem::path& ru
     control.features = "truth";
     control.manage_points = false;
     control.tracks = false;  // the truth matcher gives pairs, not chains: no track control (yet)
-    const algos::Reconstruction c = algos::ReconstructPairs(recording, control, scenario.seed, truth_matcher, [&](int done, int total) {
-      if (progress) progress->Update("reconstruction: truth-control pairs", done, total);
-    });
+    const algos::Reconstruction c =
+        algos::ReconstructPairs(recording, control, scenario.seed, truth_matcher, [&](int done, int total) {
+          if (progress) progress->Update("reconstruction: truth-control pairs", done, total);
+        });
     stage.control = eval::ScoreReconstruction(c.methods, truth);
   }
   fs::create_directories(run_dir / "recon");

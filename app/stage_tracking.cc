@@ -32,11 +32,13 @@ TrackStage Track(const Scenario& scenario, const std::filesystem::path& run_dir,
     }
     return at;
   };
-  const std::vector<algos::TrackerRun> runs = algos::TrackSequence(recording, scenario.pipeline.tracking, scenario.seed, true_positions);
+  const std::vector<algos::TrackerRun> runs =
+      algos::TrackSequence(recording, scenario.pipeline.tracking, scenario.seed, true_positions);
   TrackStage stage;
   std::string timing = "tracker,ms_per_frame\n", lifetimes = "tracker,lifetime_frames\n";
   std::string by_age = "tracker,frames_since_start,mean_endpoint_error_px,samples\n";  // ages with samples only
-  const auto score = [&](const std::string& name, std::vector<eval::TrackToScore> tracks, const std::map<std::string, int>& rejects) {
+  const auto score = [&](const std::string& name, std::vector<eval::TrackToScore> tracks,
+                         const std::map<std::string, int>& rejects) {
     eval::TrackingScore& s = stage.scores[name] = eval::ScoreTracks(tracks, truth);
     s.rejects = rejects;
     for (int l : s.lifetimes) lifetimes += name + "," + std::to_string(l) + "\n";
@@ -70,7 +72,8 @@ TrackStage Track(const Scenario& scenario, const std::filesystem::path& run_dir,
     for (const algos::TrackerRun* r : node_runs) nodes = std::min(nodes, static_cast<size_t>(r->first_layer_nodes));
     bool same = true;
     for (size_t i = 0; i < nodes && same; ++i) {
-      for (const algos::TrackerRun* r : node_runs) same = same && r->tracks[i].positions.front() == node_runs.front()->tracks[i].positions.front();
+      for (const algos::TrackerRun* r : node_runs)
+        same = same && r->tracks[i].positions.front() == node_runs.front()->tracks[i].positions.front();
     }
     if (same) {
       for (const algos::TrackerRun* r : node_runs) {
@@ -79,7 +82,8 @@ TrackStage Track(const Scenario& scenario, const std::filesystem::path& run_dir,
           size_t length = r->tracks[i].positions.size();
           for (const algos::TrackerRun* other : node_runs) length = std::min(length, other->tracks[i].positions.size());
           const auto& p = r->tracks[i].positions;
-          tracks.push_back({r->tracks[i].first_frame, std::vector<Eigen::Vector2d>(p.begin(), p.begin() + static_cast<std::ptrdiff_t>(length))});
+          tracks.push_back({r->tracks[i].first_frame,
+                            std::vector<Eigen::Vector2d>(p.begin(), p.begin() + static_cast<std::ptrdiff_t>(length))});
         }
         stage.common[r->tracker] = eval::ScoreTracks(tracks, truth);
       }

@@ -47,7 +47,8 @@ FrameAndClock FrameAndClockOf(const Scenario& scenario, const fs::path& run_dir)
   try {
     const YAML::Node n = YAML::Load(core::ReadFile(file));
     out.located = static_cast<bool>(n["origin"]);
-    if (n["origin"]) out.origin = {n["origin"]["lat_deg"].as<double>(), n["origin"]["lon_deg"].as<double>(), n["origin"]["alt_m"].as<double>()};
+    if (n["origin"])
+      out.origin = {n["origin"]["lat_deg"].as<double>(), n["origin"]["lon_deg"].as<double>(), n["origin"]["alt_m"].as<double>()};
     if (n["utc_start_unix_s"]) out.utc_start_unix_s = n["utc_start_unix_s"].as<double>();
   } catch (const YAML::Exception& e) {
     throw core::InputError(core::Problem{file.string(), e.mark.line + 1, e.mark.column + 1, "", "malformed: " + e.msg});
@@ -115,8 +116,9 @@ eval::VolumetryScore Volumetry(const Scenario& scenario, const std::filesystem::
   algos::VolumetryInputs in;
   in.beams = core::LoadLadarScans(run_dir / "ladar/scans.csv");
   const fs::path nmea = run_dir / "gps/fixes.nmea";
-  in.fixes = fs::exists(nmea) ? algos::FixesInFrame(core::ParseNmea(core::ReadFile(nmea), nmea.string()), frame, where.utc_start_unix_s)
-                              : OdometryFixes(run_dir / "odometry/positions.csv");
+  in.fixes = fs::exists(nmea)
+                 ? algos::FixesInFrame(core::ParseNmea(core::ReadFile(nmea), nmea.string()), frame, where.utc_start_unix_s)
+                 : OdometryFixes(run_dir / "odometry/positions.csv");
   if (scenario.platform.type == "vehicle" || scenario.platform.type == "recording") {  // the mounting, as given
     const sim::MountOptions& m = scenario.platform.vehicle.ladar_mount;
     const double deg = std::numbers::pi / 180.0;
@@ -166,7 +168,8 @@ eval::VolumetryScore Volumetry(const Scenario& scenario, const std::filesystem::
 
   std::vector<eval::TimedPosition> fixes;
   for (const algos::TimedFix& f : in.fixes) fixes.push_back({f.t_s, f.enu});
-  eval::VolumetryScore score = eval::ScoreVolumetry(measured, fixes, [&](double t) { return r.path.Position(t); }, run_dir);
+  eval::VolumetryScore score = eval::ScoreVolumetry(
+      measured, fixes, [&](double t) { return r.path.Position(t); }, run_dir);
   std::vector<double> times;
   for (const algos::CloudPoint& p : r.cloud) times.push_back(p.t_s);
   eval::CloudCheckOptions checks;
@@ -191,15 +194,16 @@ eval::VolumetryScore Volumetry(const Scenario& scenario, const std::filesystem::
   }
   const algos::Hedgerows rows = algos::MeasureHedgerows(canopy_returns, r.ground, hedge);
   for (const algos::HedgerowRow& row : rows.rows) {
-    score.hedgerows.push_back({row.length_m, row.continuity, row.height_m, row.width_m, row.cross_section_m2, row.volume_m3,
-                               row.trv_m3_per_ha});
+    score.hedgerows.push_back(
+        {row.length_m, row.continuity, row.height_m, row.width_m, row.cross_section_m2, row.volume_m3, row.trv_m3_per_ha});
   }
   score.row_spacing_m = rows.row_spacing_m;
   score.structure = options.structure == "auto" ? (algos::IsWall(rows) ? "hedgerow" : "trees") : options.structure;
   std::string slices = "row,along_m,height_m,width_m,cross_section_m2,points\n";
   for (const algos::HedgerowSlice& h : rows.slices) {
     char line[160];
-    std::snprintf(line, sizeof(line), "%d,%.3f,%.4f,%.4f,%.4f,%d\n", h.row, h.along_m, h.height_m, h.width_m, h.cross_section_m2, h.points);
+    std::snprintf(line, sizeof(line), "%d,%.3f,%.4f,%.4f,%.4f,%d\n", h.row, h.along_m, h.height_m, h.width_m, h.cross_section_m2,
+                  h.points);
     slices += line;
   }
   core::WriteFileAtomic(run_dir / "volumetry/hedgerow.csv", slices);

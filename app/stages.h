@@ -57,6 +57,7 @@ eval::DetectionReport Detect(const Scenario& scenario, CameraSide& camera);
 
 // The mosaics (mosaic/<method>.png, the crop edge's tiles under mosaic/crop_edge_tiles/), each
 // method's path beside the true one (mosaic/path.csv) and their scores.
-std::map<std::string, eval::MosaicScore> Mosaic(const Scenario& scenario, const std::filesystem::path& run_dir, CameraSide& camera);
+std::map<std::string, eval::MosaicScore> Mosaic(const Scenario& scenario, const std::filesystem::path& run_dir,
+                                                CameraSide& camera);
 
 }  // namespace grove::app

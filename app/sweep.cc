@@ -142,8 +142,7 @@ std::vector<SweepPoint> ExpandSweep(const fs::path& file) {
       try {
         const Scenario s = ParseScenario(p.scenario_yaml, file.string());
         char id[17];
-        std::snprintf(id, sizeof(id), "%016llx",
-                      static_cast<unsigned long long>(core::Fnv1a64(ResolvedScenarioYaml(s))));
+        std::snprintf(id, sizeof(id), "%016llx", static_cast<unsigned long long>(core::Fnv1a64(ResolvedScenarioYaml(s))));
         p.id = id;
       } catch (const core::InputError& e) {
         // Blame the axis whose key the problem names (or a section of it), else the first.
@@ -155,8 +154,7 @@ std::vector<SweepPoint> ExpandSweep(const fs::path& file) {
             fault_axis = static_cast<int>(a);
           }
         }
-        fault = (first.key.empty() || first.key == base.sweep[static_cast<size_t>(fault_axis)].key ? ""
-                                                                                                    : first.key + ": ") +
+        fault = (first.key.empty() || first.key == base.sweep[static_cast<size_t>(fault_axis)].key ? "" : first.key + ": ") +
                 first.message;
       }
     }
@@ -179,7 +177,9 @@ std::vector<SweepPoint> ExpandSweep(const fs::path& file) {
   return points;
 }
 
-bool PointDone(const fs::path& point_dir) { return fs::exists(point_dir / "metrics.json"); }
+bool PointDone(const fs::path& point_dir) {
+  return fs::exists(point_dir / "metrics.json");
+}
 
 void WriteSweepSummary(const std::vector<SweepPoint>& points, const fs::path& sweep_dir) {
   std::vector<std::string> metric_keys;
@@ -258,7 +258,8 @@ std::string SeedSummaryCsv(const std::vector<SweepPoint>& points, const std::vec
     if (a != seed_index) text += CsvField(params[a].first) + ",";
   }
   text += "seeds";
-  for (const std::string& key : numeric) text += "," + CsvField(key + ".mean") + "," + CsvField(key + ".ci95") + "," + CsvField(key + ".n");
+  for (const std::string& key : numeric)
+    text += "," + CsvField(key + ".mean") + "," + CsvField(key + ".ci95") + "," + CsvField(key + ".n");
   text += "\n";
   char number[64];
   for (const auto& group : groups) {
@@ -286,8 +287,8 @@ std::vector<std::string> PointCommand(const std::string& program, const fs::path
   return {program, "run", (sweep_dir / ".inputs" / (id + ".yaml")).string(), "--out", (sweep_dir / id).string()};
 }
 
-SweepReport RunSweep(const std::vector<SweepPoint>& points, const fs::path& sweep_dir, int jobs,
-                     const std::string& program, bool write_summary) {
+SweepReport RunSweep(const std::vector<SweepPoint>& points, const fs::path& sweep_dir, int jobs, const std::string& program,
+                     bool write_summary) {
   SweepReport report;
   report.points = static_cast<int>(points.size());
   fs::create_directories(sweep_dir / ".inputs");
@@ -376,8 +377,8 @@ SweepReport RunSweep(const std::vector<SweepPoint>& points, const fs::path& swee
     if (!exited_ok || !PointDone(sweep_dir / p->id)) {
       ++report.failed;
       const std::string why = !WIFEXITED(status) ? "killed by signal " + std::to_string(WTERMSIG(status))
-                              : !exited_ok        ? "exit code " + std::to_string(WEXITSTATUS(status))
-                                                  : "wrote no metrics.json (no pipeline stage enabled?)";
+                              : !exited_ok       ? "exit code " + std::to_string(WEXITSTATUS(status))
+                                                 : "wrote no metrics.json (no pipeline stage enabled?)";
       report.failures.push_back(p->id + ": " + why + " (see logs/" + p->id + ".log)");
     }
     progress.Update("points run", ++finished, total);

@@ -15,8 +15,8 @@ namespace grove::app {
 
 struct SweepPoint {
   std::vector<std::pair<std::string, std::string>> params;  // sweep key → value (YAML text)
-  std::string scenario_yaml;  // the point as a scenario file, without sweep:
-  std::string id;             // 16 hex digits of the resolved scenario's hash: the folder's name
+  std::string scenario_yaml;                                // the point as a scenario file, without sweep:
+  std::string id;                                           // 16 hex digits of the resolved scenario's hash: the folder's name
 };
 
 // The points of `file`'s sweep (first key slowest), each validated as a scenario; a scenario
@@ -55,7 +55,6 @@ SweepReport RunSweep(const std::vector<SweepPoint>& points, const std::filesyste
                      const std::string& program, bool write_summary = true);
 
 // The per-point command line: `program run INPUT --out POINT_DIR`.
-std::vector<std::string> PointCommand(const std::string& program, const std::filesystem::path& sweep_dir,
-                                      const std::string& id);
+std::vector<std::string> PointCommand(const std::string& program, const std::filesystem::path& sweep_dir, const std::string& id);
 
 }  // namespace grove::app

@@ -179,9 +179,8 @@ int RunTwoProcesses() {
       waitpid(pids[k], nullptr, 0);
     }
     const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
-    std::printf("two 1-thread processes, %dx%d: %.1f fps together (each %.1f and %.1f fps; %.2f s wall with set-up)\n",
-                width, width * 3 / 4, frames / child_s[0] + frames / child_s[1], frames / child_s[0],
-                frames / child_s[1], wall);
+    std::printf("two 1-thread processes, %dx%d: %.1f fps together (each %.1f and %.1f fps; %.2f s wall with set-up)\n", width,
+                width * 3 / 4, frames / child_s[0] + frames / child_s[1], frames / child_s[0], frames / child_s[1], wall);
   }
   return 0;
 }

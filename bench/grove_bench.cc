@@ -33,8 +33,7 @@ size_t MeshBytes(const Grove& g) {
   size_t bytes = 0;
   for (const Part& p : g.parts) {
     const Mesh& m = p.mesh;
-    bytes += m.positions.size() * 12 + m.normals.size() * 12 + m.uvs.size() * 8 + m.ids.size() * 4 +
-             m.triangles.size() * 12;
+    bytes += m.positions.size() * 12 + m.normals.size() * 12 + m.uvs.size() * 8 + m.ids.size() * 4 + m.triangles.size() * 12;
   }
   return bytes;
 }

@@ -21,7 +21,8 @@ std::vector<core::Image> Frames(int n) {
   for (int y = 0; y < height; ++y) {
     for (int x = 0; x < width; ++x) {
       std::uint8_t* p = strip.Pixel8(x, y);
-      p[0] = static_cast<std::uint8_t>(90 + 40 * std::sin(x * 0.05)), p[1] = static_cast<std::uint8_t>(110 + 40 * std::cos(y * 0.07)), p[2] = 80;
+      p[0] = static_cast<std::uint8_t>(90 + 40 * std::sin(x * 0.05)),
+      p[1] = static_cast<std::uint8_t>(110 + 40 * std::cos(y * 0.07)), p[2] = 80;
     }
   }
   for (int k = 0; k < width * height / 500; ++k) {

@@ -40,8 +40,12 @@ void RunScenario(benchmark::State& state, const char* file) {
   state.counters["platform_pct"] = 100 * s.platform_s / wall;
 }
 
-void BM_ScoutingRow(benchmark::State& state) { RunScenario(state, "scouting_row.yaml"); }
-void BM_HarvestZigzag(benchmark::State& state) { RunScenario(state, "harvest_zigzag.yaml"); }
+void BM_ScoutingRow(benchmark::State& state) {
+  RunScenario(state, "scouting_row.yaml");
+}
+void BM_HarvestZigzag(benchmark::State& state) {
+  RunScenario(state, "harvest_zigzag.yaml");
+}
 
 BENCHMARK(BM_ScoutingRow)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(BM_HarvestZigzag)->Unit(benchmark::kSecond)->Iterations(1);

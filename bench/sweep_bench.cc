@@ -27,15 +27,18 @@ fs::path Scratch(const std::string& name) {
   return dir;
 }
 
-int Shell(const std::string& command) { return std::system(command.c_str()); }
+int Shell(const std::string& command) {
+  return std::system(command.c_str());
+}
 
 // The tiny sweep with twelve pixel-noise values instead of six.
 const std::string& Scenario() {
   static const std::string file = [] {
     const fs::path f = Scratch("scenario") / "bench_sweep.yaml";
     fs::create_directories(f.parent_path());
-    Shell("sed 's/pixel_noise_px: \\[.*\\]/pixel_noise_px: [0, 0.25, 0.5, 0.75, 1, 1.5, 2, 3, 4, 5, 6, 8]/' '"
-          GROVE_SOURCE_DIR "/tests/data/sweep/tiny_sweep.yaml' >'" + f.string() + "'");
+    Shell("sed 's/pixel_noise_px: \\[.*\\]/pixel_noise_px: [0, 0.25, 0.5, 0.75, 1, 1.5, 2, 3, 4, 5, 6, 8]/' '" GROVE_SOURCE_DIR
+          "/tests/data/sweep/tiny_sweep.yaml' >'" +
+          f.string() + "'");
     return f.string();
   }();
   return file;
@@ -62,8 +65,8 @@ struct LocalTimes {
 LocalTimes LocalSweep(int jobs) {
   const fs::path out = Scratch("local-j" + std::to_string(jobs));
   const auto start = std::chrono::steady_clock::now();
-  const int code = Shell("LP_NUM_THREADS=1 '" GROVE_BINARY "' sweep '" + Scenario() + "' -j " +
-                         std::to_string(jobs) + " --out '" + out.string() + "' >/dev/null 2>&1");
+  const int code = Shell("LP_NUM_THREADS=1 '" GROVE_BINARY "' sweep '" + Scenario() + "' -j " + std::to_string(jobs) +
+                         " --out '" + out.string() + "' >/dev/null 2>&1");
   LocalTimes t;
   if (code == 0) {
     t.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -123,8 +126,7 @@ void BM_SweepSlurm(benchmark::State& state) {
     fs::remove_all(out);
     const auto start = std::chrono::steady_clock::now();
     // One array task per point; done when the merge job has left the queue.
-    Shell(conf + "'" GROVE_BINARY "' sweep '" + Scenario() + "' --slurm --submit --out '" + out.string() +
-          "' >/dev/null 2>&1");
+    Shell(conf + "'" GROVE_BINARY "' sweep '" + Scenario() + "' --slurm --submit --out '" + out.string() + "' >/dev/null 2>&1");
     while (Shell(conf + "squeue -h -o %i 2>/dev/null | grep -q .") == 0) {
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }

@@ -37,7 +37,8 @@ double SecondsPerFrame(Model& model, core::Rng& rng) {
   for (int k = 1; k <= 20; ++k) {
     const Eigen::Vector2d flow(3.0, 40.0 * (std::sin(2 * M_PI * k / 20.0) - std::sin(2 * M_PI * (k - 1) / 20.0)));
     std::vector<std::optional<Eigen::Vector2d>> measured;
-    for (const Eigen::Vector2d& p : model.positions()) measured.emplace_back(p + flow + Eigen::Vector2d(rng.Normal(), rng.Normal()));
+    for (const Eigen::Vector2d& p : model.positions())
+      measured.emplace_back(p + flow + Eigen::Vector2d(rng.Normal(), rng.Normal()));
     model.Step(measured);
   }
   return std::chrono::duration<double>(Clock::now() - start).count() / 20.0;
@@ -66,7 +67,13 @@ void BM_ActiveTreeVsActiveMesh(benchmark::State& state) {
   state.counters["tree_vs_mesh"] = mesh_s / tree_s;
   state.counters["nodes"] = static_cast<double>(all.size());
 }
-BENCHMARK(BM_ActiveTreeVsActiveMesh)->Arg(100)->Arg(500)->Arg(2000)->Iterations(20)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ActiveTreeVsActiveMesh)
+    ->Arg(100)
+    ->Arg(500)
+    ->Arg(2000)
+    ->Iterations(20)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
 
 // Eleven frames of a canopy from 1 m as the camera slides 2 cm a frame (the vehicle's view).
 const std::vector<core::Image>& Frames() {
@@ -82,7 +89,8 @@ const std::vector<core::Image>& Frames() {
     sensors::CameraRenderer renderer(grove, c);
     std::vector<core::Image> out;
     for (int k = 0; k <= 10; ++k) {
-      const core::Rigid3d pose = core::WorldFromCameraLooking(Eigen::Vector3d(0.02 * k, -2.4, 1.4), 0.0, 0.0, std::numbers::pi / 2);
+      const core::Rigid3d pose =
+          core::WorldFromCameraLooking(Eigen::Vector3d(0.02 * k, -2.4, 1.4), 0.0, 0.0, std::numbers::pi / 2);
       out.push_back(renderer.Render(pose, 1, static_cast<std::uint64_t>(k)).rgb);
     }
     return out;

@@ -17,8 +17,7 @@ Eigen::Vector2d CameraModel::Distort(const Eigen::Vector2d& u) const {
   const double r2 = x * x + y * y;
   const auto& [k1, k2, p1, p2, k3] = distortion;
   const double radial = 1.0 + k1 * r2 + k2 * r2 * r2 + k3 * r2 * r2 * r2;
-  return {radial * x + 2.0 * p1 * x * y + p2 * (r2 + 2.0 * x * x),
-          radial * y + p1 * (r2 + 2.0 * y * y) + 2.0 * p2 * x * y};
+  return {radial * x + 2.0 * p1 * x * y + p2 * (r2 + 2.0 * x * x), radial * y + p1 * (r2 + 2.0 * y * y) + 2.0 * p2 * x * y};
 }
 
 std::optional<Eigen::Vector2d> CameraModel::Undistort(const Eigen::Vector2d& d) const {

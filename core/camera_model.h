@@ -17,7 +17,7 @@ struct CameraModel {
   double fy = 500.0;
   double cx = 319.5;
   double cy = 239.5;
-  double skew = 0.0;                           // pixel-axis skew, fx·tan(α) in Bouguet's terms
+  double skew = 0.0;                                // pixel-axis skew, fx·tan(α) in Bouguet's terms
   std::array<double, 5> distortion{0, 0, 0, 0, 0};  // k1 k2 p1 p2 k3
 
   bool HasDistortion() const;

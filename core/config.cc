@@ -44,16 +44,14 @@ std::string NearestName(std::string_view word, const std::vector<std::string>& c
 std::optional<std::string> CheckReal(double value, double min, double max) {
   if (!std::isfinite(value)) return "value must be a finite number";
   if (value < min || value > max) {
-    return "value " + FormatReal(value) + " is out of range [" + FormatReal(min) + ", " +
-           FormatReal(max) + "]";
+    return "value " + FormatReal(value) + " is out of range [" + FormatReal(min) + ", " + FormatReal(max) + "]";
   }
   return std::nullopt;
 }
 
 std::optional<std::string> CheckInteger(long long value, long long min, long long max) {
   if (value < min || value > max) {
-    return "value " + std::to_string(value) + " is out of range [" + std::to_string(min) + ", " +
-           std::to_string(max) + "]";
+    return "value " + std::to_string(value) + " is out of range [" + std::to_string(min) + ", " + std::to_string(max) + "]";
   }
   return std::nullopt;
 }
@@ -93,16 +91,15 @@ std::optional<std::string> CheckPath(const std::string& value) {
 std::optional<std::string> CheckName(const std::string& value) {
   if (value.empty() || value.size() > 64) return "a name needs 1 to 64 characters";
   for (char c : value) {
-    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                    c == '_' || c == '-' || c == '.';
+    const bool ok =
+        (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-' || c == '.';
     if (!ok) return "'" + value + "' may contain only letters, digits, '_', '-' and '.'";
   }
   if (value == "." || value == "..") return "'" + value + "' is not a valid name";
   return std::nullopt;
 }
 
-std::optional<std::string> CheckChoice(const std::string& value,
-                                       std::span<const std::string_view> allowed) {
+std::optional<std::string> CheckChoice(const std::string& value, std::span<const std::string_view> allowed) {
   if (std::find(allowed.begin(), allowed.end(), value) != allowed.end()) return std::nullopt;
   std::vector<std::string> names(allowed.begin(), allowed.end());
   std::string text = "'" + value + "' is not one of: " + JoinChoices(allowed);
@@ -178,8 +175,7 @@ struct YamlReader::Impl {
   }
 
   // The scalar text at `key`; nullopt when absent or (after reporting) not a scalar.
-  std::optional<std::string> Scalar(std::string_view key, YAML::Node* value_out,
-                                    std::string_view expected) {
+  std::optional<std::string> Scalar(std::string_view key, YAML::Node* value_out, std::string_view expected) {
     YAML::Node v = Lookup(key);
     if (!v.IsDefined()) return std::nullopt;
     *value_out = v;
@@ -188,8 +184,7 @@ struct YamlReader::Impl {
       return std::nullopt;
     }
     if (!v.IsScalar()) {
-      Report(v.Mark(), key,
-             "expected " + std::string(expected) + ", got a " + (v.IsMap() ? "mapping" : "list"));
+      Report(v.Mark(), key, "expected " + std::string(expected) + ", got a " + (v.IsMap() ? "mapping" : "list"));
       return std::nullopt;
     }
     return v.Scalar();
@@ -208,8 +203,7 @@ struct YamlReader::Impl {
   }
 
   // A two-element list, or one scalar standing for both ends.
-  std::optional<std::pair<YAML::Node, YAML::Node>> IntervalNodes(std::string_view key,
-                                                                 YAML::Node* value_out) {
+  std::optional<std::pair<YAML::Node, YAML::Node>> IntervalNodes(std::string_view key, YAML::Node* value_out) {
     YAML::Node v = Lookup(key);
     if (!v.IsDefined()) return std::nullopt;
     *value_out = v;
@@ -222,8 +216,7 @@ struct YamlReader::Impl {
   }
 };
 
-YamlReader::YamlReader(const YAML::Node& node, std::string file, std::string path,
-                       std::vector<Problem>* problems)
+YamlReader::YamlReader(const YAML::Node& node, std::string file, std::string path, std::vector<Problem>* problems)
     : impl_(std::make_unique<Impl>()) {
   impl_->node = node;
   impl_->file = std::move(file);
@@ -258,8 +251,7 @@ void YamlReader::Seed(std::string_view key, std::uint64_t& value) {
   std::uint64_t x = 0;
   auto [ptr, ec] = std::from_chars(text->data(), text->data() + text->size(), x);
   if (ec != std::errc() || ptr != text->data() + text->size() || text->empty()) {
-    return impl_->Report(v.Mark(), key,
-                         "expected an integer in [0, 18446744073709551615], got '" + *text + "'");
+    return impl_->Report(v.Mark(), key, "expected an integer in [0, 18446744073709551615], got '" + *text + "'");
   }
   value = x;
 }
@@ -293,8 +285,7 @@ void YamlReader::Path(std::string_view key, std::string& value) {
   value = *text;
 }
 
-void YamlReader::Choice(std::string_view key, std::string& value,
-                        std::span<const std::string_view> allowed) {
+void YamlReader::Choice(std::string_view key, std::string& value, std::span<const std::string_view> allowed) {
   YAML::Node v;
   const std::optional<std::string> text = impl_->Scalar(key, &v, "one of: " + JoinChoices(allowed));
   if (!text) return;
@@ -337,8 +328,7 @@ void YamlReader::Section(std::string_view key, const std::function<void(FieldVis
     impl_->Report(v.Mark(), key, "expected a mapping of keys to values");
     return;
   }
-  YamlReader child(present ? v : YAML::Node(YAML::NodeType::Map), impl_->file,
-                   JoinPath(impl_->path, key), impl_->problems);
+  YamlReader child(present ? v : YAML::Node(YAML::NodeType::Map), impl_->file, JoinPath(impl_->path, key), impl_->problems);
   fields(child);
   child.ReportUnknownKeys();
 }
@@ -415,19 +405,17 @@ void YamlWriter::Path(std::string_view key, std::string& value) {
   *out_ << YAML::Key << std::string(key) << YAML::Value << YAML::SingleQuoted << value;
 }
 
-void YamlWriter::Choice(std::string_view key, std::string& value,
-                        std::span<const std::string_view>) {
+void YamlWriter::Choice(std::string_view key, std::string& value, std::span<const std::string_view>) {
   *out_ << YAML::Key << std::string(key) << YAML::Value << value;
 }
 
 void YamlWriter::RealInterval(std::string_view key, Interval& value, double, double) {
-  *out_ << YAML::Key << std::string(key) << YAML::Value << YAML::Flow << YAML::BeginSeq
-        << FormatReal(value.min) << FormatReal(value.max) << YAML::EndSeq;
+  *out_ << YAML::Key << std::string(key) << YAML::Value << YAML::Flow << YAML::BeginSeq << FormatReal(value.min)
+        << FormatReal(value.max) << YAML::EndSeq;
 }
 
 void YamlWriter::IntegerInterval(std::string_view key, IntInterval& value, int, int) {
-  *out_ << YAML::Key << std::string(key) << YAML::Value << YAML::Flow << YAML::BeginSeq
-        << value.min << value.max << YAML::EndSeq;
+  *out_ << YAML::Key << std::string(key) << YAML::Value << YAML::Flow << YAML::BeginSeq << value.min << value.max << YAML::EndSeq;
 }
 
 void YamlWriter::Section(std::string_view key, const std::function<void(FieldVisitor&)>& fields) {
@@ -461,8 +449,7 @@ void Validator::Path(std::string_view key, std::string& value) {
   if (auto bad = CheckPath(value)) Fail(key, *bad);
 }
 
-void Validator::Choice(std::string_view key, std::string& value,
-                       std::span<const std::string_view> allowed) {
+void Validator::Choice(std::string_view key, std::string& value, std::span<const std::string_view> allowed) {
   if (auto bad = CheckChoice(value, allowed)) Fail(key, *bad);
 }
 

@@ -44,8 +44,7 @@ class FieldVisitor {
   virtual void Name(std::string_view key, std::string& value) = 0;
   // A file's path as written (empty: none given); relative paths are the reader's to resolve.
   virtual void Path(std::string_view key, std::string& value) = 0;
-  virtual void Choice(std::string_view key, std::string& value,
-                      std::span<const std::string_view> allowed) = 0;
+  virtual void Choice(std::string_view key, std::string& value, std::span<const std::string_view> allowed) = 0;
   // [lo, hi] with min <= lo <= hi <= max; a single number means lo = hi.
   virtual void RealInterval(std::string_view key, Interval& value, double min, double max) = 0;
   virtual void IntegerInterval(std::string_view key, IntInterval& value, int min, int max) = 0;
@@ -68,8 +67,7 @@ std::string YamlQuoted(std::string_view text);
 class YamlReader final : public FieldVisitor {
  public:
   // `path` is the dotted key path of `node` ("" at the top).
-  YamlReader(const YAML::Node& node, std::string file, std::string path,
-             std::vector<Problem>* problems);
+  YamlReader(const YAML::Node& node, std::string file, std::string path, std::vector<Problem>* problems);
   ~YamlReader() override;
 
   void Real(std::string_view key, double& value, double min, double max) override;
@@ -78,8 +76,7 @@ class YamlReader final : public FieldVisitor {
   void Boolean(std::string_view key, bool& value) override;
   void Name(std::string_view key, std::string& value) override;
   void Path(std::string_view key, std::string& value) override;
-  void Choice(std::string_view key, std::string& value,
-              std::span<const std::string_view> allowed) override;
+  void Choice(std::string_view key, std::string& value, std::span<const std::string_view> allowed) override;
   void RealInterval(std::string_view key, Interval& value, double min, double max) override;
   void IntegerInterval(std::string_view key, IntInterval& value, int min, int max) override;
   void Section(std::string_view key, const std::function<void(FieldVisitor&)>& fields) override;
@@ -105,8 +102,7 @@ class YamlWriter final : public FieldVisitor {
   void Boolean(std::string_view key, bool& value) override;
   void Name(std::string_view key, std::string& value) override;
   void Path(std::string_view key, std::string& value) override;
-  void Choice(std::string_view key, std::string& value,
-              std::span<const std::string_view> allowed) override;
+  void Choice(std::string_view key, std::string& value, std::span<const std::string_view> allowed) override;
   void RealInterval(std::string_view key, Interval& value, double min, double max) override;
   void IntegerInterval(std::string_view key, IntInterval& value, int min, int max) override;
   void Section(std::string_view key, const std::function<void(FieldVisitor&)>& fields) override;
@@ -119,8 +115,7 @@ class YamlWriter final : public FieldVisitor {
 // Checks values already in memory (options built in code) against the same ranges.
 class Validator final : public FieldVisitor {
  public:
-  explicit Validator(std::vector<Problem>* problems, std::string path = "")
-      : problems_(problems), path_(std::move(path)) {}
+  explicit Validator(std::vector<Problem>* problems, std::string path = "") : problems_(problems), path_(std::move(path)) {}
 
   void Real(std::string_view key, double& value, double min, double max) override;
   void Integer(std::string_view key, int& value, int min, int max) override;
@@ -128,8 +123,7 @@ class Validator final : public FieldVisitor {
   void Boolean(std::string_view, bool&) override {}
   void Name(std::string_view key, std::string& value) override;
   void Path(std::string_view key, std::string& value) override;
-  void Choice(std::string_view key, std::string& value,
-              std::span<const std::string_view> allowed) override;
+  void Choice(std::string_view key, std::string& value, std::span<const std::string_view> allowed) override;
   void RealInterval(std::string_view key, Interval& value, double min, double max) override;
   void IntegerInterval(std::string_view key, IntInterval& value, int min, int max) override;
   void Section(std::string_view key, const std::function<void(FieldVisitor&)>& fields) override;

@@ -44,8 +44,9 @@ CsvTable ReadCsv(const std::filesystem::path& file) {
     if (line.empty()) continue;
     std::vector<std::string> row = CsvFields(line);
     if (row.size() > table.header.size()) {
-      throw InputError(Problem{file.string(), lines.number(), 0, "",
-                               std::to_string(row.size()) + " fields where the header has " + std::to_string(table.header.size())});
+      throw InputError(
+          Problem{file.string(), lines.number(), 0, "",
+                  std::to_string(row.size()) + " fields where the header has " + std::to_string(table.header.size())});
     }
     row.resize(table.header.size());
     table.rows.push_back(std::move(row));

@@ -17,8 +17,10 @@ std::filesystem::path DataDir() {
 std::filesystem::path DataFile(const std::string& relative) {
   const std::filesystem::path dir = DataDir(), file = dir / relative;
   if (!std::filesystem::is_regular_file(file)) {
-    throw RuntimeError("missing " + file.string() + " (the program's data: installed beside it by 'cmake --install', mirrored "
-                       "in the build tree's share/virtual-grove/; GROVE_DATA_DIR overrides " + dir.string() + ")");
+    throw RuntimeError("missing " + file.string() +
+                       " (the program's data: installed beside it by 'cmake --install', mirrored "
+                       "in the build tree's share/virtual-grove/; GROVE_DATA_DIR overrides " +
+                       dir.string() + ")");
   }
   return file;
 }

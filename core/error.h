@@ -10,8 +10,8 @@ namespace grove::core {
 // One problem found in an input file: where it is and what is wrong.
 struct Problem {
   std::string file;
-  int line = 0;    // 1-based; 0 when unknown
-  int column = 0;  // 1-based; 0 when unknown
+  int line = 0;     // 1-based; 0 when unknown
+  int column = 0;   // 1-based; 0 when unknown
   std::string key;  // dotted key path, e.g. "grove.canopy.height_m"
   std::string message;
 

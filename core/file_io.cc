@@ -15,7 +15,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string ErrnoText() { return std::strerror(errno); }
+std::string ErrnoText() {
+  return std::strerror(errno);
+}
 
 }  // namespace
 
@@ -68,11 +70,9 @@ std::string ReadFile(const fs::path& path) {
 RunFolder::RunFolder(fs::path final_path) : final_(std::move(final_path)) {
   std::error_code ec;
   if (fs::exists(final_, ec)) {
-    throw InputError(Problem{final_.string(), 0, 0, "",
-                             "run folder exists already; choose another --out or remove it"});
+    throw InputError(Problem{final_.string(), 0, 0, "", "run folder exists already; choose another --out or remove it"});
   }
-  staging_ = final_.parent_path() /
-             ("." + final_.filename().string() + ".partial-" + std::to_string(::getpid()));
+  staging_ = final_.parent_path() / ("." + final_.filename().string() + ".partial-" + std::to_string(::getpid()));
   fs::remove_all(staging_, ec);
   fs::create_directories(staging_, ec);
   if (ec) throw RuntimeError(staging_.string() + ": cannot create folder: " + ec.message());

@@ -31,8 +31,8 @@ class LocalFrame {
 
 // A Universal Transverse Mercator position (WGS84).
 struct Utm {
-  int zone = 31;       // 1…60
-  bool north = true;   // the hemisphere
+  int zone = 31;      // 1…60
+  bool north = true;  // the hemisphere
   double easting_m = 0.0, northing_m = 0.0;
 };
 

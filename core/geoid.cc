@@ -45,7 +45,9 @@ GeoidGrid GeoidGrid::Parse(const std::string& bytes, const std::string& file) {
   return g;
 }
 
-GeoidGrid GeoidGrid::Load(const std::filesystem::path& file) { return Parse(ReadFile(file), file.string()); }
+GeoidGrid GeoidGrid::Load(const std::filesystem::path& file) {
+  return Parse(ReadFile(file), file.string());
+}
 
 std::optional<double> GeoidGrid::SeparationAt(double lat_deg, double lon_deg) const {
   const double u = (lat_deg - south_) / dlat_;

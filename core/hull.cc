@@ -23,8 +23,7 @@ bool RunQhull(int dim, std::vector<coordT>& coords, const char* options, const U
   qh_zero(qh, quiet);
   char flags[64];
   std::snprintf(flags, sizeof(flags), "%s", options);
-  const int status = qh_new_qhull(qh, dim, static_cast<int>(coords.size() / dim), coords.data(), False,
-                                  flags, nullptr, quiet);
+  const int status = qh_new_qhull(qh, dim, static_cast<int>(coords.size() / dim), coords.data(), False, flags, nullptr, quiet);
   if (status == 0) use(qh);
   qh_freeqhull(qh, !qh_ALL);
   int curlong = 0, totlong = 0;
@@ -55,7 +54,9 @@ std::vector<Eigen::Vector4d> ConvexHullPlanes(const std::vector<Eigen::Vector3d>
   for (const auto& p : points) coords.insert(coords.end(), {p.x(), p.y(), p.z()});
   RunQhull(3, coords, "qhull Qt", [&](qhT* qh) {
     facetT* facet;
-    FORALLfacets { planes.emplace_back(facet->normal[0], facet->normal[1], facet->normal[2], facet->offset); }
+    FORALLfacets {
+      planes.emplace_back(facet->normal[0], facet->normal[1], facet->normal[2], facet->offset);
+    }
   });
   std::sort(planes.begin(), planes.end(), [](const Eigen::Vector4d& a, const Eigen::Vector4d& b) {
     return std::lexicographical_compare(a.data(), a.data() + 4, b.data(), b.data() + 4);

@@ -8,15 +8,21 @@ namespace grove::core {
 enum class IdClass : std::uint32_t { kNothing = 0, kGround = 1, kTrunk = 2, kLeaf = 3, kFruit = 4, kOccluder = 5 };
 // kOccluder: a swaying branch (scenes/occluders.h); its number takes the tree bits.
 
-inline constexpr std::uint32_t kMaxTree = 0xfff;        // 12 bits
-inline constexpr std::uint32_t kMaxInstance = 0xffff;   // 16 bits
+inline constexpr std::uint32_t kMaxTree = 0xfff;       // 12 bits
+inline constexpr std::uint32_t kMaxInstance = 0xffff;  // 16 bits
 
 constexpr std::uint32_t MakeId(IdClass c, std::uint32_t tree, std::uint32_t instance) {
   return (static_cast<std::uint32_t>(c) << 28) | ((tree & kMaxTree) << 16) | (instance & kMaxInstance);
 }
-constexpr IdClass ClassOfId(std::uint32_t id) { return static_cast<IdClass>(id >> 28); }
-constexpr std::uint32_t TreeOfId(std::uint32_t id) { return (id >> 16) & kMaxTree; }
-constexpr std::uint32_t InstanceOfId(std::uint32_t id) { return id & kMaxInstance; }
+constexpr IdClass ClassOfId(std::uint32_t id) {
+  return static_cast<IdClass>(id >> 28);
+}
+constexpr std::uint32_t TreeOfId(std::uint32_t id) {
+  return (id >> 16) & kMaxTree;
+}
+constexpr std::uint32_t InstanceOfId(std::uint32_t id) {
+  return id & kMaxInstance;
+}
 // A tree's own surface — leaf, fruit or trunk: the canopy face, not the ground or an occluder.
 constexpr bool IsCanopyId(std::uint32_t id) {
   const IdClass c = ClassOfId(id);

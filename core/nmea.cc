@@ -15,16 +15,20 @@ namespace {
 
 constexpr double kKnotsPerMps = 3600.0 / 1852.0;
 
-std::string Sentence(const std::string& body) { return "$" + body + "*" + NmeaChecksum(body) + "\r\n"; }
+std::string Sentence(const std::string& body) {
+  return "$" + body + "*" + NmeaChecksum(body) + "\r\n";
+}
 
 // "hhmmss.ss" of the time of day, and "ddmmyy" of the date.
-long long Centiseconds(double unix_time_s) { return std::llround(unix_time_s * 100.0); }
+long long Centiseconds(double unix_time_s) {
+  return std::llround(unix_time_s * 100.0);
+}
 
 std::string TimeOfDay(double unix_time_s) {
   const long long centis = Centiseconds(unix_time_s) % 8640000;
   char text[48];
-  std::snprintf(text, sizeof(text), "%02lld%02lld%02lld.%02lld", centis / 360000, centis / 6000 % 60,
-                centis / 100 % 60, centis % 100);
+  std::snprintf(text, sizeof(text), "%02lld%02lld%02lld.%02lld", centis / 360000, centis / 6000 % 60, centis / 100 % 60,
+                centis % 100);
   return text;
 }
 
@@ -67,9 +71,7 @@ std::vector<std::string_view> Split(std::string_view s) {
 class LineReader {
  public:
   LineReader(const std::string& file, int line) : file_(file), line_(line) {}
-  [[noreturn]] void Fail(const std::string& message) const {
-    throw InputError(Problem{file_, line_, 0, "", message});
-  }
+  [[noreturn]] void Fail(const std::string& message) const { throw InputError(Problem{file_, line_, 0, "", message}); }
   double Number(std::string_view field, const char* what) const {
     double v = 0;
     auto [p, ec] = std::from_chars(field.data(), field.data() + field.size(), v);
@@ -85,8 +87,7 @@ class LineReader {
     return static_cast<int>(v);
   }
   // ddmm.mmmm + hemisphere → signed degrees.
-  double Coordinate(std::string_view value, std::string_view hemisphere, int degree_digits,
-                    const char* what) const {
+  double Coordinate(std::string_view value, std::string_view hemisphere, int degree_digits, const char* what) const {
     const bool digits_and_point = value.find_first_not_of("0123456789.") == std::string_view::npos;
     if (value.size() < static_cast<size_t>(degree_digits) + 2 || !digits_and_point) {
       Fail(std::string("malformed ") + what + " '" + std::string(value) + "'");
@@ -153,7 +154,11 @@ std::string FormatRmc(const GnssFix& f) {
 std::vector<GnssFix> ParseNmea(std::string_view text, const std::string& file) {
   std::vector<GnssFix> fixes;
   std::map<long, size_t> by_centisecond;  // time of day → index in fixes
-  struct Rmc { double day_s; long days; double speed, course; };
+  struct Rmc {
+    double day_s;
+    long days;
+    double speed, course;
+  };
   std::vector<Rmc> rmcs;
   LineCursor lines(text);
   std::string_view line;

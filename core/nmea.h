@@ -11,15 +11,15 @@
 namespace grove::core {
 
 struct GnssFix {
-  double unix_time_s = 0.0;  // UTC, seconds since 1970-01-01 (from RMC's date + GGA's time)
-  bool has_date = false;     // false when no RMC gave the date: unix_time_s is then the time of day
-  Geodetic position;         // ellipsoidal height: GGA's altitude (above the geoid) + separation
+  double unix_time_s = 0.0;                  // UTC, seconds since 1970-01-01 (from RMC's date + GGA's time)
+  bool has_date = false;                     // false when no RMC gave the date: unix_time_s is then the time of day
+  Geodetic position;                         // ellipsoidal height: GGA's altitude (above the geoid) + separation
   std::optional<double> geoid_separation_m;  // GGA's N; none: empty, its altitude ellipsoidal
-  int quality = 1;           // GGA: 1 standalone, 2 differential, 4 RTK fixed, 5 RTK float
-  std::optional<int> satellites;  // none where the log does not say: GGA's field left empty
+  int quality = 1;                           // GGA: 1 standalone, 2 differential, 4 RTK fixed, 5 RTK float
+  std::optional<int> satellites;             // none where the log does not say: GGA's field left empty
   std::optional<double> hdop;
-  double speed_mps = 0.0;    // RMC, over ground
-  double course_deg = 0.0;   // RMC, clockwise from true north
+  double speed_mps = 0.0;   // RMC, over ground
+  double course_deg = 0.0;  // RMC, clockwise from true north
 };
 
 // The two hex digits of the XOR of the characters between '$' and '*'.

@@ -7,10 +7,14 @@
 namespace grove::core {
 namespace {
 
-double SafeAcos(double c) { return std::acos(std::clamp(c, -1.0, 1.0)); }
+double SafeAcos(double c) {
+  return std::acos(std::clamp(c, -1.0, 1.0));
+}
 
 // Tolerance for a length that should vanish, relative to the size of the inputs.
-double Tolerance(double scale) { return 1e-9 * std::max(1.0, scale); }
+double Tolerance(double scale) {
+  return 1e-9 * std::max(1.0, scale);
+}
 
 }  // namespace
 
@@ -22,16 +26,14 @@ std::optional<Line> LineThroughPoints(const Eigen::Vector3d& p1, const Eigen::Ve
   return Line{s, p2.cross(s)};
 }
 
-std::optional<Line> LineFromPointDirection(const Eigen::Vector3d& point,
-                                           const Eigen::Vector3d& direction) {
+std::optional<Line> LineFromPointDirection(const Eigen::Vector3d& point, const Eigen::Vector3d& direction) {
   const double length = direction.norm();
   if (!(length > kGeometryEpsilon)) return std::nullopt;
   const Eigen::Vector3d s = direction / length;
   return Line{s, point.cross(s)};
 }
 
-std::optional<Plane> PlaneThroughPoints(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2,
-                                        const Eigen::Vector3d& p3) {
+std::optional<Plane> PlaneThroughPoints(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, const Eigen::Vector3d& p3) {
   const std::optional<Line> l12 = LineThroughPoints(p1, p2);
   if (!l12) return std::nullopt;
   return PlaneFromPointAndLine(p3, *l12);
@@ -47,7 +49,7 @@ std::optional<Plane> PlaneFromPointAndLine(const Eigen::Vector3d& p, const Line&
 std::optional<Plane> PlaneFromLines(const Line& l1, const Line& l2) {
   const Eigen::Vector3d normal = l1.direction.cross(l2.direction);
   const double scale = l1.moment.norm() + l2.moment.norm();
-  if (!(normal.norm() > kGeometryEpsilon)) return std::nullopt;               // parallel
+  if (!(normal.norm() > kGeometryEpsilon)) return std::nullopt;                     // parallel
   if (std::abs(ReciprocalProduct(l1, l2)) > Tolerance(scale)) return std::nullopt;  // skew
   return Plane{normal, -l1.moment.dot(l2.direction)};
 }
@@ -141,8 +143,7 @@ std::optional<std::array<double, 3>> TriangleAnglesFromEdges(const std::array<do
   return angles;
 }
 
-double TetrahedronVolume(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                         const Eigen::Vector3d& c, const Eigen::Vector3d& d) {
+double TetrahedronVolume(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c, const Eigen::Vector3d& d) {
   return std::abs((b - a).dot((c - a).cross(d - a))) / 6.0;
 }
 

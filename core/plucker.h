@@ -36,12 +36,10 @@ inline constexpr double kGeometryEpsilon = 1e-12;
 // the line through p1 and p2, directed from p1 to p2. nullopt when p1 == p2.
 std::optional<Line> LineThroughPoints(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2);
 // The line through `point` along `direction` (normalised). nullopt for a zero direction.
-std::optional<Line> LineFromPointDirection(const Eigen::Vector3d& point,
-                                           const Eigen::Vector3d& direction);
+std::optional<Line> LineFromPointDirection(const Eigen::Vector3d& point, const Eigen::Vector3d& direction);
 
 // the plane through three points. nullopt when they are collinear.
-std::optional<Plane> PlaneThroughPoints(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2,
-                                        const Eigen::Vector3d& p3);
+std::optional<Plane> PlaneThroughPoints(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, const Eigen::Vector3d& p3);
 // the plane through a point and a line. nullopt when the point lies on the line.
 std::optional<Plane> PlaneFromPointAndLine(const Eigen::Vector3d& p, const Line& line);
 // the plane holding two coplanar, non-parallel lines. nullopt otherwise.
@@ -82,7 +80,6 @@ std::optional<Line> LineFromPlanes(const Plane& n1, const Plane& n2);
 std::optional<std::array<double, 3>> TriangleAnglesFromEdges(const std::array<double, 3>& l);
 
 // the volume of the tetrahedron (a, b, c, d): |(b−a)·((c−a)×(d−a))| / 6.
-double TetrahedronVolume(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                         const Eigen::Vector3d& c, const Eigen::Vector3d& d);
+double TetrahedronVolume(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c, const Eigen::Vector3d& d);
 
 }  // namespace grove::core

@@ -13,10 +13,9 @@ namespace grove::core {
 
 void WritePlyMesh(const std::filesystem::path& file, const std::vector<Eigen::Vector3d>& vertices,
                   const std::vector<std::array<int, 3>>& triangles) {
-  std::string text = "ply\nformat ascii 1.0\ncomment Virtual Grove\nelement vertex " +
-                     std::to_string(vertices.size()) + "\nproperty double x\nproperty double y\nproperty double z\n" +
-                     "element face " + std::to_string(triangles.size()) + "\nproperty list uchar int vertex_indices\n" +
-                     "end_header\n";
+  std::string text = "ply\nformat ascii 1.0\ncomment Virtual Grove\nelement vertex " + std::to_string(vertices.size()) +
+                     "\nproperty double x\nproperty double y\nproperty double z\n" + "element face " +
+                     std::to_string(triangles.size()) + "\nproperty list uchar int vertex_indices\n" + "end_header\n";
   char line[128];
   for (const Eigen::Vector3d& v : vertices) {
     std::snprintf(line, sizeof(line), "%.9g %.9g %.9g\n", v.x(), v.y(), v.z());
@@ -33,10 +32,14 @@ namespace {
 
 const char* PlyName(PlyType t) {
   switch (t) {
-    case PlyType::kInt32: return "int";
-    case PlyType::kUint32: return "uint";
-    case PlyType::kFloat32: return "float";
-    case PlyType::kFloat64: return "double";
+    case PlyType::kInt32:
+      return "int";
+    case PlyType::kUint32:
+      return "uint";
+    case PlyType::kFloat32:
+      return "float";
+    case PlyType::kFloat64:
+      return "double";
   }
   return "double";
 }
@@ -56,10 +59,18 @@ void AppendAs(std::string& out, const PlyProperty& p, double v) {
     }
   };
   switch (p.type) {
-    case PlyType::kInt32: whole(-2147483648.0, 2147483647.0), Append(out, static_cast<std::int32_t>(v)); break;
-    case PlyType::kUint32: whole(0.0, 4294967295.0), Append(out, static_cast<std::uint32_t>(v)); break;
-    case PlyType::kFloat32: Append(out, static_cast<float>(v)); break;
-    case PlyType::kFloat64: Append(out, v); break;
+    case PlyType::kInt32:
+      whole(-2147483648.0, 2147483647.0), Append(out, static_cast<std::int32_t>(v));
+      break;
+    case PlyType::kUint32:
+      whole(0.0, 4294967295.0), Append(out, static_cast<std::uint32_t>(v));
+      break;
+    case PlyType::kFloat32:
+      Append(out, static_cast<float>(v));
+      break;
+    case PlyType::kFloat64:
+      Append(out, v);
+      break;
   }
 }
 

@@ -13,11 +13,16 @@ namespace {
 
 int ColorType(int channels) {
   switch (channels) {
-    case 1: return PNG_COLOR_TYPE_GRAY;
-    case 2: return PNG_COLOR_TYPE_GRAY_ALPHA;
-    case 3: return PNG_COLOR_TYPE_RGB;
-    case 4: return PNG_COLOR_TYPE_RGBA;
-    default: return -1;
+    case 1:
+      return PNG_COLOR_TYPE_GRAY;
+    case 2:
+      return PNG_COLOR_TYPE_GRAY_ALPHA;
+    case 3:
+      return PNG_COLOR_TYPE_RGB;
+    case 4:
+      return PNG_COLOR_TYPE_RGBA;
+    default:
+      return -1;
   }
 }
 
@@ -65,8 +70,8 @@ std::uint16_t* Image::Pixel16(int x, int y) {
 std::vector<std::uint8_t> EncodePng(const Image& image) {
   const int color_type = ColorType(image.channels);
   const size_t row_bytes = static_cast<size_t>(image.width) * image.channels * (image.bit_depth / 8);
-  if (color_type < 0 || (image.bit_depth != 8 && image.bit_depth != 16) || image.width <= 0 ||
-      image.height <= 0 || image.data.size() != row_bytes * image.height) {
+  if (color_type < 0 || (image.bit_depth != 8 && image.bit_depth != 16) || image.width <= 0 || image.height <= 0 ||
+      image.data.size() != row_bytes * image.height) {
     throw RuntimeError("EncodePng: invalid image layout");
   }
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
@@ -120,8 +125,9 @@ Image DecodePng(std::string_view bytes, const std::string& file) {
       return v;
     };
     if (be32(16) > kMaxPngSide || be32(20) > kMaxPngSide) {
-      throw InputError(Problem{file, 0, 0, "", std::to_string(be32(16)) + " x " + std::to_string(be32(20)) +
-                                                   " pixels: larger than " + std::to_string(kMaxPngSide) + " a side"});
+      throw InputError(Problem{file, 0, 0, "",
+                               std::to_string(be32(16)) + " x " + std::to_string(be32(20)) + " pixels: larger than " +
+                                   std::to_string(kMaxPngSide) + " a side"});
     }
   }
   std::string complaint;  // libpng's error message, kept for ours
@@ -144,8 +150,7 @@ Image DecodePng(std::string_view bytes, const std::string& file) {
   png_set_expand(png);  // palettes and low bit depths to 8 bits
   png_read_update_info(png, info);
   const int bit_depth = png_get_bit_depth(png, info);
-  image = Image::Make(static_cast<int>(png_get_image_width(png, info)),
-                      static_cast<int>(png_get_image_height(png, info)),
+  image = Image::Make(static_cast<int>(png_get_image_width(png, info)), static_cast<int>(png_get_image_height(png, info)),
                       png_get_channels(png, info), bit_depth);
   const size_t row_bytes = png_get_rowbytes(png, info);
   row.resize(row_bytes);
@@ -165,6 +170,8 @@ Image DecodePng(std::string_view bytes, const std::string& file) {
   return image;
 }
 
-Image ReadPng(const std::filesystem::path& file) { return DecodePng(ReadFile(file), file.string()); }
+Image ReadPng(const std::filesystem::path& file) {
+  return DecodePng(ReadFile(file), file.string());
+}
 
 }  // namespace grove::core

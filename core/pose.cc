@@ -31,8 +31,7 @@ Eigen::Matrix4d Rigid3d::ToMatrix() const {
 }
 
 Rigid3d operator*(const Rigid3d& a_from_b, const Rigid3d& b_from_c) {
-  return Rigid3d(a_from_b.rotation * b_from_c.rotation,
-                 a_from_b.rotation * b_from_c.translation + a_from_b.translation);
+  return Rigid3d(a_from_b.rotation * b_from_c.rotation, a_from_b.rotation * b_from_c.translation + a_from_b.translation);
 }
 
 Rigid3d Interpolate(const Rigid3d& a, const Rigid3d& b, double t) {

@@ -16,11 +16,11 @@ struct PixelMatch {
 };
 
 struct ReconstructedPoint {
-  int frame = 0;                                    // the pair's first frame (the second is frame + 1)
-  Eigen::Vector2d pixel = Eigen::Vector2d::Zero();  // the feature as detected in `frame` (before any
-  Eigen::Vector2d pixel2 = Eigen::Vector2d::Zero(); //   experiment noise) and its match in frame + 1
-  Eigen::Vector3d world = Eigen::Vector3d::Zero();  // the estimate, world frame
-  int views = 2;                                    // frames it was triangulated from (a track: frame, frame + 1, …)
+  int frame = 0;                                     // the pair's first frame (the second is frame + 1)
+  Eigen::Vector2d pixel = Eigen::Vector2d::Zero();   // the feature as detected in `frame` (before any
+  Eigen::Vector2d pixel2 = Eigen::Vector2d::Zero();  //   experiment noise) and its match in frame + 1
+  Eigen::Vector3d world = Eigen::Vector3d::Zero();   // the estimate, world frame
+  int views = 2;                                     // frames it was triangulated from (a track: frame, frame + 1, …)
 };
 
 // A surface resampled on a regular grid across the viewing direction w (Fig 8-29): cell (i, j)'s
@@ -29,10 +29,10 @@ struct SurfaceGrid {
   Eigen::Vector3d origin = Eigen::Vector3d::Zero(), u = Eigen::Vector3d::UnitX(), v = Eigen::Vector3d::UnitY(),
                   w = Eigen::Vector3d::UnitZ();
   double cell_m = 0.0;
-  int nu = 0, nv = 0;                    // 0: no surface
-  std::vector<double> depth;             // nu·nv, row-major in j; valid where defined
+  int nu = 0, nv = 0;         // 0: no surface
+  std::vector<double> depth;  // nu·nv, row-major in j; valid where defined
   std::vector<char> defined;
-  std::vector<int> support;              // vertices in the cell (0: filled from neighbours)
+  std::vector<int> support;  // vertices in the cell (0: filled from neighbours)
   size_t Index(int i, int j) const { return static_cast<size_t>(j) * static_cast<size_t>(nu) + static_cast<size_t>(i); }
   // The cell a point falls in (the one rule both the fit and the scoring use), or false outside.
   bool CellOf(const Eigen::Vector3d& p, int* i, int* j) const {
@@ -48,7 +48,7 @@ struct SurfaceGrid {
 };
 
 struct MethodResult {
-  std::string matches;                  // the front end that gave its correspondences
+  std::string matches;  // the front end that gave its correspondences
   std::vector<ReconstructedPoint> points;
   SurfaceGrid surface;                  // the vertices resampled, when asked for
   int attempted = 0;                    // correspondences offered to the method

@@ -75,7 +75,8 @@ double YamlNumber(const YAML::Node& v, const std::string& key, const std::string
 
 std::string PoseUncertaintyYaml(const PoseUncertainty& sigma) {
   return "# sigma per axis of the per-frame error of camera/poses.tum, as the robot states it\n"
-         "position_sigma_m: " + FormatReal(sigma.position_m) + "\nrotation_sigma_deg: " + FormatReal(sigma.rotation_deg) + "\n";
+         "position_sigma_m: " +
+         FormatReal(sigma.position_m) + "\nrotation_sigma_deg: " + FormatReal(sigma.rotation_deg) + "\n";
 }
 
 PoseUncertainty ParsePoseUncertainty(const std::string& text, const std::string& file) {
@@ -91,7 +92,9 @@ PoseUncertainty ParsePoseUncertainty(const std::string& text, const std::string&
   return PoseUncertainty{sigma("position_sigma_m", 1.0), sigma("rotation_sigma_deg", 90.0)};
 }
 
-CameraModel ReadIntrinsics(const std::filesystem::path& file) { return ParseIntrinsics(ReadFile(file), file.string()); }
+CameraModel ReadIntrinsics(const std::filesystem::path& file) {
+  return ParseIntrinsics(ReadFile(file), file.string());
+}
 
 CameraModel ParseIntrinsics(const std::string& text, const std::string& file) {
   const YAML::Node n = LoadYaml(text, file);
@@ -150,8 +153,8 @@ CameraRecording LoadCameraRecording(const std::filesystem::path& run_dir) {
     std::snprintf(name, sizeof(name), "%06d.png", static_cast<int>(i));
     const std::filesystem::path frame = run_dir / "camera" / name;
     if (!std::filesystem::exists(frame)) {
-      throw InputError(Problem{frame.string(), 0, 0, "", "missing: camera/poses.tum lists " +
-                                                            std::to_string(r.reported_poses.size()) + " frames"});
+      throw InputError(Problem{frame.string(), 0, 0, "",
+                               "missing: camera/poses.tum lists " + std::to_string(r.reported_poses.size()) + " frames"});
     }
     r.frames.push_back(frame);
   }

@@ -20,10 +20,10 @@ struct PoseUncertainty {
 };
 
 struct CameraRecording {
-  CameraModel intrinsics;                       // camera/intrinsics.yaml
-  std::vector<std::filesystem::path> frames;    // camera/NNNNNN.png in order
-  std::vector<StampedPose> reported_poses;      // camera/poses.tum, one per frame
-  PoseUncertainty pose_uncertainty;             // camera/pose_uncertainty.yaml, when the log has one
+  CameraModel intrinsics;                     // camera/intrinsics.yaml
+  std::vector<std::filesystem::path> frames;  // camera/NNNNNN.png in order
+  std::vector<StampedPose> reported_poses;    // camera/poses.tum, one per frame
+  PoseUncertainty pose_uncertainty;           // camera/pose_uncertainty.yaml, when the log has one
 };
 
 // Throws InputError naming the file and key for a missing or malformed part.

@@ -6,7 +6,9 @@
 namespace grove::core {
 namespace {
 
-std::uint64_t Rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
+std::uint64_t Rotl(std::uint64_t x, int k) {
+  return (x << k) | (x >> (64 - k));
+}
 
 }  // namespace
 
@@ -30,7 +32,9 @@ std::uint64_t Rng::StreamKey(std::uint64_t seed, std::string_view component) {
   return SplitMix64(SplitMix64(seed) ^ Fnv1a64(component));
 }
 
-Rng Rng::Stream(std::uint64_t key, std::uint64_t index) { return Rng(SplitMix64(key ^ index)); }
+Rng Rng::Stream(std::uint64_t key, std::uint64_t index) {
+  return Rng(SplitMix64(key ^ index));
+}
 
 Rng Rng::Stream(std::uint64_t seed, std::string_view component, std::uint64_t index) {
   return Stream(StreamKey(seed, component), index);
@@ -56,9 +60,13 @@ std::uint64_t Rng::NextU64() {
   return result;
 }
 
-double Rng::Uniform() { return static_cast<double>(NextU64() >> 11) * 0x1.0p-53; }
+double Rng::Uniform() {
+  return static_cast<double>(NextU64() >> 11) * 0x1.0p-53;
+}
 
-double Rng::Uniform(double lo, double hi) { return lo + (hi - lo) * Uniform(); }
+double Rng::Uniform(double lo, double hi) {
+  return lo + (hi - lo) * Uniform();
+}
 
 int Rng::UniformInt(int lo, int hi) {
   const std::uint64_t span = static_cast<std::uint64_t>(static_cast<std::int64_t>(hi) - lo) + 1;

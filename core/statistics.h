@@ -19,7 +19,9 @@ inline double Quantile(std::vector<double> v, double q) {
   return v[i];
 }
 
-inline double Median(std::vector<double> v) { return Quantile(std::move(v), 0.5); }
+inline double Median(std::vector<double> v) {
+  return Quantile(std::move(v), 0.5);
+}
 
 inline double Rms(const std::vector<double>& v) {
   double sum2 = 0.0;

@@ -12,8 +12,8 @@ namespace grove::core {
 std::string TumLine(double t_s, const Rigid3d& pose) {
   const Eigen::Quaterniond q = pose.rotation.w() < 0 ? Eigen::Quaterniond(-pose.rotation.coeffs()) : pose.rotation;
   char line[256];
-  std::snprintf(line, sizeof(line), "%.6f %.6f %.6f %.6f %.9f %.9f %.9f %.9f\n", t_s, pose.translation.x(),
-                pose.translation.y(), pose.translation.z(), q.x(), q.y(), q.z(), q.w());
+  std::snprintf(line, sizeof(line), "%.6f %.6f %.6f %.6f %.9f %.9f %.9f %.9f\n", t_s, pose.translation.x(), pose.translation.y(),
+                pose.translation.z(), q.x(), q.y(), q.z(), q.w());
   return line;
 }
 

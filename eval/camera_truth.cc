@@ -28,8 +28,7 @@ core::Image& Frame(std::map<int, core::Image>& cache, const std::filesystem::pat
 // The nearest pixel centre, or nullopt outside the image.
 std::optional<std::pair<int, int>> PixelOf(const core::Image& image, const Eigen::Vector2d& pixel) {
   const long u = std::lround(pixel.x()), v = std::lround(pixel.y());
-  if (!std::isfinite(pixel.x()) || !std::isfinite(pixel.y()) || u < 0 || v < 0 || u >= image.width ||
-      v >= image.height) {
+  if (!std::isfinite(pixel.x()) || !std::isfinite(pixel.y()) || u < 0 || v < 0 || u >= image.width || v >= image.height) {
     return std::nullopt;
   }
   return std::make_pair(static_cast<int>(u), static_cast<int>(v));
@@ -121,8 +120,8 @@ std::uint32_t CameraTruth::IdAt(int frame, const Eigen::Vector2d& pixel) {
   const auto uv = PixelOf(ids, pixel);
   if (!uv) return 0;
   const std::uint8_t* p = ids.Pixel8(uv->first, uv->second);
-  return static_cast<std::uint32_t>(p[0]) | static_cast<std::uint32_t>(p[1]) << 8 |
-         static_cast<std::uint32_t>(p[2]) << 16 | static_cast<std::uint32_t>(p[3]) << 24;
+  return static_cast<std::uint32_t>(p[0]) | static_cast<std::uint32_t>(p[1]) << 8 | static_cast<std::uint32_t>(p[2]) << 16 |
+         static_cast<std::uint32_t>(p[3]) << 24;
 }
 
 CameraConditions MeasureCameraConditions(CameraTruth& truth) {

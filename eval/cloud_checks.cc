@@ -14,7 +14,7 @@
 namespace grove::eval {
 namespace {
 
-constexpr double kCell_m = 0.25;        // the neighbour grid
+constexpr double kCell_m = 0.25;           // the neighbour grid
 constexpr double kNeighbourhood_m = 0.25;  // a surface patch: the second half's points this near
 constexpr int kMinPatch = 6;
 constexpr size_t kMaxCompared = 20000;  // first-half points sampled evenly
@@ -24,9 +24,7 @@ struct CellKey {
   bool operator==(const CellKey&) const = default;
 };
 struct CellHash {
-  size_t operator()(const CellKey& k) const {
-    return static_cast<size_t>(k.x * 73856093L ^ k.y * 19349663L ^ k.z * 83492791L);
-  }
+  size_t operator()(const CellKey& k) const { return static_cast<size_t>(k.x * 73856093L ^ k.y * 19349663L ^ k.z * 83492791L); }
 };
 
 CellKey KeyOf(const Eigen::Vector3d& p) {
@@ -122,7 +120,7 @@ Agreement SurfaceAgreement(const std::vector<Eigen::Vector3d>& points, const std
 std::vector<double> TrunkTilts(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& normal, double d,
                                const CloudCheckOptions& o) {
   if (!(std::abs(normal.normalized().z()) > 0.5)) return {};  // a ground steeper than 60°: no trunks to stand on it
-  const double sign = normal.z() < 0 ? -1.0 : 1.0;  // heights above the ground, whichever way the normal points
+  const double sign = normal.z() < 0 ? -1.0 : 1.0;            // heights above the ground, whichever way the normal points
   const double scale = 1.0 / normal.norm();
   const Eigen::Vector3d up = sign * scale * normal;
   const double d_up = sign * scale * d;

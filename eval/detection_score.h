@@ -35,8 +35,8 @@ struct ClassDetectionScore {
 
 struct FruitDetectionScore {
   int frames = 0, detections = 0;
-  int matched = 0;    // true positives, either class
-  int ignored = 0;    // unmatched, inside a fruit too hidden to count
+  int matched = 0;  // true positives, either class
+  int ignored = 0;  // unmatched, inside a fruit too hidden to count
   int false_positives = 0;
   std::optional<double> precision, recall, f1;  // both classes together
   ClassDetectionScore ripe, unripe;
@@ -67,7 +67,7 @@ struct DetectionReport {
   int segment_size_px = 0;  // the one used (chosen automatically when the scenario says 0)
   struct Enhancement {
     double corners_per_frame = 0.0;
-    double coverage = 0.0;   // mean share of a 4 × 4 grid holding a corner
+    double coverage = 0.0;  // mean share of a 4 × 4 grid holding a corner
   };
   std::map<std::string, Enhancement> enhancement;  // by method (algos/detection/enhancement.h)
 };

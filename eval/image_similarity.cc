@@ -52,14 +52,13 @@ std::optional<double> Ssim(const core::Image& a, const core::Image& b, const std
     for (int u = 0; u < w; ++u) {
       const size_t i = static_cast<size_t>(v) * w + u, o = (v + 1) * stride + u + 1;
       const double x = ya[i], y = yb[i];
-      const auto acc = [&](std::vector<double>& s, double value) {
-        s[o] = value + s[o - 1] + s[o - stride] - s[o - stride - 1];
-      };
+      const auto acc = [&](std::vector<double>& s, double value) { s[o] = value + s[o - 1] + s[o - stride] - s[o - stride - 1]; };
       acc(sa, x), acc(sb, y), acc(saa, x * x), acc(sbb, y * y), acc(sab, x * y), acc(sm, mask[i] ? 1.0 : 0.0);
     }
   }
   const auto box = [&](const std::vector<double>& s, int u, int v) {
-    return s[(v + kWindow) * stride + u + kWindow] - s[v * stride + u + kWindow] - s[(v + kWindow) * stride + u] + s[v * stride + u];
+    return s[(v + kWindow) * stride + u + kWindow] - s[v * stride + u + kWindow] - s[(v + kWindow) * stride + u] +
+           s[v * stride + u];
   };
   const double c1 = std::pow(0.01 * 255.0, 2), c2 = std::pow(0.03 * 255.0, 2), n = kWindow * kWindow;
   double total = 0.0;

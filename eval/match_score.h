@@ -30,7 +30,7 @@ struct MatchScore {
   // Distance (px) of each scored match to its true correspondence; a hidden one counts as wrong.
   std::optional<double> median_error_px, p95_error_px;
   std::optional<double> within_1px, within_2px, within_5px;  // precision: share of scored matches
-  std::optional<double> corners_visible;  // corners whose surface is visible in the next frame
+  std::optional<double> corners_visible;                     // corners whose surface is visible in the next frame
   // Cells of a grid_px grid whose centre has a visible correspondence, that hold an accepted match
   // within 2 px of its truth.
   std::optional<double> recall_2px;

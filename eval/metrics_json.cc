@@ -39,7 +39,9 @@ nlohmann::ordered_json ByName(const std::map<std::string, T>& values) {
 }
 
 // A measure, or null where nothing was measured.
-nlohmann::ordered_json Value(const std::optional<double>& x) { return x ? nlohmann::ordered_json(*x) : nlohmann::ordered_json(); }
+nlohmann::ordered_json Value(const std::optional<double>& x) {
+  return x ? nlohmann::ordered_json(*x) : nlohmann::ordered_json();
+}
 
 }  // namespace
 
@@ -57,8 +59,10 @@ void WriteMetrics(const MetricsSections& sections, const std::filesystem::path& 
   nlohmann::ordered_json root = nlohmann::ordered_json::object();
   if (sections.camera) {
     const CameraConditions& c = *sections.camera;
-    root["camera"] = {{"frames", c.frames}, {"median_canopy_range_m", Value(c.median_canopy_range_m)},
-                      {"median_baseline_m", Value(c.median_baseline_m)}, {"parallax_deg", Value(c.parallax_deg)}};
+    root["camera"] = {{"frames", c.frames},
+                      {"median_canopy_range_m", Value(c.median_canopy_range_m)},
+                      {"median_baseline_m", Value(c.median_baseline_m)},
+                      {"parallax_deg", Value(c.parallax_deg)}};
   }
   const auto recon = [](const std::map<std::string, ReconScore>& scores) {
     nlohmann::ordered_json out = nlohmann::ordered_json::object();
@@ -70,7 +74,7 @@ void WriteMetrics(const MetricsSections& sections, const std::filesystem::path& 
       m["median_error_m"] = Value(s.median_error_m);
       m["p90_error_m"] = Value(s.p90_error_m);
       m["p95_error_m"] = Value(s.p95_error_m);
-      m["outlier_share"] = Value(s.outlier_share);  // error over 1 in
+      m["outlier_share"] = Value(s.outlier_share);      // error over 1 in
       m["median_error_in"] = inches(s.median_error_m);  // for comparison with the dissertation
       m["p95_error_in"] = inches(s.p95_error_m);
       m["rms_error_m"] = Value(s.rms_error_m);
@@ -176,9 +180,14 @@ void WriteMetrics(const MetricsSections& sections, const std::filesystem::path& 
     m["row_spacing_m"] = Value(v.row_spacing_m);
     nlohmann::ordered_json rows = nlohmann::ordered_json::array();
     for (const HedgerowRowSummary& r : v.hedgerows) {
-      rows.push_back({{"length_m", r.length_m}, {"continuity", r.continuity}, {"height_m", r.height_m}, {"width_m", r.width_m},
-                      {"cross_section_m2", r.cross_section_m2}, {"volume_m3", r.volume_m3},
-                      {"volume_m3_per_m", r.length_m > 0 ? nlohmann::ordered_json(r.volume_m3 / r.length_m) : nlohmann::ordered_json(nullptr)},
+      rows.push_back({{"length_m", r.length_m},
+                      {"continuity", r.continuity},
+                      {"height_m", r.height_m},
+                      {"width_m", r.width_m},
+                      {"cross_section_m2", r.cross_section_m2},
+                      {"volume_m3", r.volume_m3},
+                      {"volume_m3_per_m",
+                       r.length_m > 0 ? nlohmann::ordered_json(r.volume_m3 / r.length_m) : nlohmann::ordered_json(nullptr)},
                       {"trv_m3_per_ha", Value(r.trv_m3_per_ha)}});
     }
     m["rows"] = rows;
@@ -193,8 +202,12 @@ void WriteMetrics(const MetricsSections& sections, const std::filesystem::path& 
     const auto errors = [](const std::map<std::string, VolumeErrors>& by_method) {
       nlohmann::ordered_json out = nlohmann::ordered_json::object();
       for (const auto& [method, e] : by_method) {
-        out[method] = {{"n", e.n}, {"median_pct", e.median_pct}, {"median_abs_pct", e.median_abs_pct},
-                       {"p95_abs_pct", e.p95_abs_pct}, {"max_abs_pct", e.max_abs_pct}, {"within_10pct_share", e.within_10pct_share}};
+        out[method] = {{"n", e.n},
+                       {"median_pct", e.median_pct},
+                       {"median_abs_pct", e.median_abs_pct},
+                       {"p95_abs_pct", e.p95_abs_pct},
+                       {"max_abs_pct", e.max_abs_pct},
+                       {"within_10pct_share", e.within_10pct_share}};
       }
       return out;
     };
@@ -209,7 +222,7 @@ void WriteMetrics(const MetricsSections& sections, const std::filesystem::path& 
     m["trees_found"] = v.trees_found;
     m["trees_merged"] = v.trees_merged;
     m["trees_split"] = v.trees_split;
-    m["canopies_scored"] = v.scored;  // one to one and fully seen
+    m["canopies_scored"] = v.scored;            // one to one and fully seen
     m["canopies_partly_seen"] = v.partly_seen;  // one to one, scored apart
     m["path_ate_m"] = {{"raw", v.path_ate_raw_m}, {"spline", v.path_ate_spline_m}};
     m["path_fixes_scored"] = v.path_fixes_scored;
@@ -249,8 +262,11 @@ void WriteMetrics(const MetricsSections& sections, const std::filesystem::path& 
       m["recall"] = Value(f.recall);
       m["f1"] = Value(f.f1);
       for (const auto& [name, c] : {std::pair{"ripe", &f.ripe}, std::pair{"unripe", &f.unripe}}) {
-        m[name] = {{"visible", c->visible}, {"matched", c->matched}, {"precision", Value(c->precision)},
-                   {"recall", Value(c->recall)}, {"f1", Value(c->f1)}};
+        m[name] = {{"visible", c->visible},
+                   {"matched", c->matched},
+                   {"precision", Value(c->precision)},
+                   {"recall", Value(c->recall)},
+                   {"f1", Value(c->f1)}};
       }
       m["frames"] = f.frames;
       m["detections"] = f.detections;

@@ -26,7 +26,7 @@ struct MetricsSections {
   const std::map<std::string, MatchScore>* recon_matches = nullptr;  // by front end
   const std::map<std::string, int>* interest_points = nullptr;
   const VolumetryScore* volumetry = nullptr;
-  const std::map<std::string, TrackingScore>* tracking = nullptr;  // by tracker
+  const std::map<std::string, TrackingScore>* tracking = nullptr;         // by tracker
   const std::map<std::string, TrackingScore>* tracking_common = nullptr;  // on the pairs every node tracker holds
   const DetectionReport* detection = nullptr;
   const std::map<std::string, MosaicScore>* mosaic = nullptr;  // by method

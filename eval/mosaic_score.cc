@@ -57,8 +57,7 @@ TrueImagePath TrueImagePathOf(CameraTruth& truth, const std::vector<int>& frames
   return path;
 }
 
-MosaicScore ScoreMosaicPath(const std::vector<Eigen::Vector2d>& centres, const TrueImagePath& path, double fx,
-                            double level_rad) {
+MosaicScore ScoreMosaicPath(const std::vector<Eigen::Vector2d>& centres, const TrueImagePath& path, double fx, double level_rad) {
   MosaicScore s;
   s.frames = static_cast<int>(path.centres.size());
   if (centres.size() != path.centres.size() || centres.empty()) return s;

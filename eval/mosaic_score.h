@@ -31,14 +31,14 @@ struct MosaicScore {
   int frames = 0;
   int lost_pairs = 0;
   bool has_path = false;
-  double path_error_px = 0.0;        // mean |estimated − true| centre over the frames
-  double final_path_error_px = 0.0;  // at the last frame
-  double path_error_m = 0.0;         // path_error_px at the canopy's median depth
-  double drift_px_per_10m = 0.0;     // slope of the vertical error against the travel, × 10 m
+  double path_error_px = 0.0;                  // mean |estimated − true| centre over the frames
+  double final_path_error_px = 0.0;            // at the last frame
+  double path_error_m = 0.0;                   // path_error_px at the canopy's median depth
+  double drift_px_per_10m = 0.0;               // slope of the vertical error against the travel, × 10 m
   double vertical_deviation_px_per_10m = 0.0;  // slope of the estimated path's own y
   int tiles = 0;
-  double seam_discord = -1.0;  // the method's own (algos::MosaicRun); negative: not known
-  double level_deg = 0.0;      // crop_edge_gps: the roll it took out
+  double seam_discord = -1.0;             // the method's own (algos::MosaicRun); negative: not known
+  double level_deg = 0.0;                 // crop_edge_gps: the roll it took out
   std::optional<PanoramaScore> panorama;  // against truth/panorama.*, when the run has one
 };
 

@@ -19,19 +19,20 @@
 namespace grove::eval {
 namespace {
 
-constexpr int kLandmarkFrames = 16;     // frames sampled along the sequence
-constexpr int kCoarse = 4;              // landmarks are searched at 1/4 resolution: parallax scrambles
-                                        // a mosaic of a 3-D canopy at leaf scale, not its shape
-constexpr double kMinCorrelation = 0.7; // a weaker best match is taken for not found
+constexpr int kLandmarkFrames = 16;      // frames sampled along the sequence
+constexpr int kCoarse = 4;               // landmarks are searched at 1/4 resolution: parallax scrambles
+                                         // a mosaic of a 3-D canopy at leaf scale, not its shape
+constexpr double kMinCorrelation = 0.7;  // a weaker best match is taken for not found
 constexpr int kMinLandmarks = 6;
-constexpr double kInlierPx = 12.0;      // a landmark this near the affine map agrees with it
-constexpr int kEdgePx = 3;              // a mosaic's border pixels are interpolated: not compared
-constexpr double kMaxAspect = 2.0;      // a fitted map stretching one axis over the other beyond this,
-constexpr double kMaxShearDeg = 30.0;   // or shearing beyond this, is degenerate
-constexpr double kMinCanopy = 0.25;     // a registration onto less of the canopy is taken for a false one
+constexpr double kInlierPx = 12.0;     // a landmark this near the affine map agrees with it
+constexpr int kEdgePx = 3;             // a mosaic's border pixels are interpolated: not compared
+constexpr double kMaxAspect = 2.0;     // a fitted map stretching one axis over the other beyond this,
+constexpr double kMaxShearDeg = 30.0;  // or shearing beyond this, is degenerate
+constexpr double kMinCanopy = 0.25;    // a registration onto less of the canopy is taken for a false one
 
 cv::Mat Grey(const core::Image& image) {
-  const cv::Mat in(image.height, image.width, image.channels == 4 ? CV_8UC4 : CV_8UC3, const_cast<std::uint8_t*>(image.data.data()));
+  const cv::Mat in(image.height, image.width, image.channels == 4 ? CV_8UC4 : CV_8UC3,
+                   const_cast<std::uint8_t*>(image.data.data()));
   cv::Mat grey;
   cv::cvtColor(in, grey, image.channels == 4 ? cv::COLOR_RGBA2GRAY : cv::COLOR_RGB2GRAY);
   return grey;
@@ -64,7 +65,6 @@ Eigen::Matrix<double, 2, 3> FitAffine(const std::vector<Eigen::Vector2d>& from, 
 
 }  // namespace
 
-
 TruePanorama LoadTruePanorama(const std::filesystem::path& run_dir) {
   TruePanorama t;
   t.view = core::ReadPanoramaYaml(run_dir / "truth/panorama.yaml");
@@ -72,9 +72,9 @@ TruePanorama LoadTruePanorama(const std::filesystem::path& run_dir) {
     const std::filesystem::path file = run_dir / "truth" / name;
     core::Image image = core::ReadPng(file);
     if (image.width != t.view.width || image.height != t.view.height || image.channels != channels || image.bit_depth != 8) {
-      throw core::InputError(core::Problem{file.string(), 0, 0, "", "expected " + std::to_string(t.view.width) + "×" +
-                                                                        std::to_string(t.view.height) + " 8-bit with " +
-                                                                        std::to_string(channels) + " channels, as panorama.yaml says"});
+      throw core::InputError(core::Problem{file.string(), 0, 0, "",
+                                           "expected " + std::to_string(t.view.width) + "×" + std::to_string(t.view.height) +
+                                               " 8-bit with " + std::to_string(channels) + " channels, as panorama.yaml says"});
     }
     return image;
   };
@@ -137,7 +137,8 @@ PanoramaScore ScoreAgainstPanorama(const core::Image& mosaic, const std::vector<
   // Each landmark's patch centre in the mosaic: the best normalised cross-correlation within the
   // box of pasted pixels.
   cv::Mat mosaic_mask(mosaic.height, mosaic.width, CV_8UC1);
-  for (int i = 0; i < mosaic.width * mosaic.height; ++i) mosaic_mask.data[i] = mosaic.data[4 * static_cast<size_t>(i) + 3] ? 255 : 0;
+  for (int i = 0; i < mosaic.width * mosaic.height; ++i)
+    mosaic_mask.data[i] = mosaic.data[4 * static_cast<size_t>(i) + 3] ? 255 : 0;
   const cv::Rect box = cv::boundingRect(mosaic_mask);
   const cv::Mat coarse = Coarse(Grey(mosaic)(box));
   std::vector<Eigen::Vector2d> in_mosaic, on_truth;
@@ -189,7 +190,8 @@ PanoramaScore ScoreAgainstPanorama(const core::Image& mosaic, const std::vector<
   Eigen::Matrix<double, 2, 3> a;
   score.landmarks = static_cast<int>(in_mosaic.size());
   if (score.landmarks < kMinLandmarks) {
-    score.status = "not registered: " + std::to_string(score.landmarks) + " of " + std::to_string(landmarks.size()) + " landmarks found";
+    score.status =
+        "not registered: " + std::to_string(score.landmarks) + " of " + std::to_string(landmarks.size()) + " landmarks found";
     return score;
   }
   a = FitAffine(in_mosaic, on_truth);

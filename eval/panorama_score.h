@@ -25,8 +25,8 @@ class CameraTruth;
 
 struct TruePanorama {
   core::PanoramaView view;
-  core::Image rgb;                  // RGB8
-  std::vector<std::uint32_t> ids;   // per pixel; 0: sky
+  core::Image rgb;                 // RGB8
+  std::vector<std::uint32_t> ids;  // per pixel; 0: sky
 };
 
 // truth/panorama.yaml, panorama.png and panorama_ids.png. Throws InputError naming the file.
@@ -45,13 +45,13 @@ std::vector<PanoramaLandmark> PanoramaLandmarks(CameraTruth& truth, const TruePa
                                                 const std::function<core::Image(int)>& load);
 
 struct PanoramaScore {
-  std::string status = "ok";     // or why the mosaic could not be registered
-  int landmarks = 0;             // found in the mosaic and kept by the fit
-  double residual_px = 0.0;      // RMS of the kept landmarks about the affine map
-  double scale = 0.0;            // √|det|: panorama px per mosaic px
-  double aspect = 0.0;           // stretch of the mosaic's x over its y (1: none)
-  double rotation_deg = 0.0;     // of the mosaic's x axis
-  double shear_deg = 0.0;        // the mapped axes' angle less 90°
+  std::string status = "ok";  // or why the mosaic could not be registered
+  int landmarks = 0;          // found in the mosaic and kept by the fit
+  double residual_px = 0.0;   // RMS of the kept landmarks about the affine map
+  double scale = 0.0;         // √|det|: panorama px per mosaic px
+  double aspect = 0.0;        // stretch of the mosaic's x over its y (1: none)
+  double rotation_deg = 0.0;  // of the mosaic's x axis
+  double shear_deg = 0.0;     // the mapped axes' angle less 90°
   double ssim = 0.0, psnr_db = 0.0;
   double canopy_compared = 0.0;  // of the panorama's canopy pixels, the share compared
 };

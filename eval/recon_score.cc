@@ -17,7 +17,9 @@ using core::Quantile;
 using core::TryQuantile;
 using core::TryRms;
 
-double Finite(double e) { return std::isfinite(e) ? e : 1e9; }
+double Finite(double e) {
+  return std::isfinite(e) ? e : 1e9;
+}
 
 // Per pair: the similarity that maps the estimates onto the truth, then the residuals. The fit is
 // trimmed (refit on the residuals within twice their median, a few rounds) so that a handful of

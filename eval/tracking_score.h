@@ -34,24 +34,24 @@ std::optional<TrueFeature> TrueFeatureAt(CameraTruth& truth, int frame, const Ei
 std::optional<TrueProjection> TrueFeatureIn(CameraTruth& truth, const TrueFeature& feature, int frame);
 
 struct TrackingScore {
-  int features = 0;            // tracks scored (their first pixel sees a surface)
-  int no_truth = 0;            // tracks that start on the sky
+  int features = 0;  // tracks scored (their first pixel sees a surface)
+  int no_truth = 0;  // tracks that start on the sky
   // Errors over every (feature, frame) with the point in view and visible; absent without one.
   std::optional<double> endpoint_error_px;  // mean
   std::optional<double> median_error_px;
   std::optional<double> p95_error_px;
-  std::optional<double> drift_px;           // mean error at each track's last scored frame
+  std::optional<double> drift_px;  // mean error at each track's last scored frame
   // Growth with age: the least-squares slope of those errors against the frames since each
   // track's start (px per frame), pooled over the tracks, so which tracks live long mixes in
   // with accumulation; absent with fewer than two ages.
   std::optional<double> error_growth_px_per_frame;
   double mean_lifetime_frames = 0.0;
-  int occluded_frames = 0;     // (feature, frame) pairs where the point is hidden
-  int held_through_occlusion = 0;  // … and the tracker's estimate is within 3 px of it
-  int hidden_by_occluder = 0;      // occluded frames where a swaying occluder is what hides it
-  int held_through_occluder = 0;   // … and the estimate is within 3 px
-  int on_occluder = 0;             // tracks that start on a swaying occluder (scored as it moves)
-  std::vector<int> lifetimes;  // per track, frames alive (the Fig 6-1 histogram)
+  int occluded_frames = 0;             // (feature, frame) pairs where the point is hidden
+  int held_through_occlusion = 0;      // … and the tracker's estimate is within 3 px of it
+  int hidden_by_occluder = 0;          // occluded frames where a swaying occluder is what hides it
+  int held_through_occluder = 0;       // … and the estimate is within 3 px
+  int on_occluder = 0;                 // tracks that start on a swaying occluder (scored as it moves)
+  std::vector<int> lifetimes;          // per track, frames alive (the Fig 6-1 histogram)
   std::map<std::string, int> rejects;  // the tracker's gated measurements by cause (set by the caller)
   // Mean endpoint error k frames after a track's start (k = index) and its sample count; an age
   // no track reached has no error (nullopt), not 0.

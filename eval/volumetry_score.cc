@@ -31,10 +31,11 @@ std::vector<TrueCanopy> ReadCanopies(const std::filesystem::path& file) {
     unsigned long id = 0;
     TrueCanopy c;
     double x = 0, y = 0, z = 0, h = 0, area = 0, radius = 0;
-    const int fields = std::sscanf(line.c_str(), "%lu,%d,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%d", &id, &c.tree, &x, &y, &z,
-                                   &h, &c.envelope_m3, &c.hull_m3, &area, &radius, &c.row);
+    const int fields = std::sscanf(line.c_str(), "%lu,%d,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%d", &id, &c.tree, &x, &y, &z, &h,
+                                   &c.envelope_m3, &c.hull_m3, &area, &radius, &c.row);
     if (fields < 8) {
-      throw core::InputError(core::Problem{file.string(), n, 0, "", "expected id,tree,x_m,y_m,z_base_m,height_m,volume_m3,hull_volume_m3,…"});
+      throw core::InputError(
+          core::Problem{file.string(), n, 0, "", "expected id,tree,x_m,y_m,z_base_m,height_m,volume_m3,hull_volume_m3,…"});
     }
     c.xy = Eigen::Vector2d(x, y);
     c.top_m = z + h;
@@ -67,7 +68,8 @@ VolumeErrors SummariseVolumeErrors(const std::vector<double>& signed_pct) {
   e.median_abs_pct = core::Median(abs_pct);
   e.p95_abs_pct = core::Quantile(abs_pct, 0.95);
   e.max_abs_pct = *std::max_element(abs_pct.begin(), abs_pct.end());
-  e.within_10pct_share = static_cast<double>(std::count_if(abs_pct.begin(), abs_pct.end(), [](double v) { return v <= 10.0; })) / e.n;
+  e.within_10pct_share =
+      static_cast<double>(std::count_if(abs_pct.begin(), abs_pct.end(), [](double v) { return v <= 10.0; })) / e.n;
   return e;
 }
 
@@ -102,8 +104,7 @@ double MeanAbsPct(const std::vector<double>& measured, const std::vector<double>
 }  // namespace
 
 VolumetryScore ScoreVolumetry(const std::vector<MeasuredCanopy>& canopies, const std::vector<TimedPosition>& fixes,
-                              const std::function<Eigen::Vector3d(double)>& spline,
-                              const std::filesystem::path& run_dir) {
+                              const std::function<Eigen::Vector3d(double)>& spline, const std::filesystem::path& run_dir) {
   VolumetryScore s;
   s.has_truth = std::filesystem::exists(run_dir / "truth/canopies.csv");
   const std::vector<TrueCanopy> truth = s.has_truth ? ReadCanopies(run_dir / "truth/canopies.csv") : std::vector<TrueCanopy>{};
@@ -122,12 +123,14 @@ VolumetryScore ScoreVolumetry(const std::vector<MeasuredCanopy>& canopies, const
       if (!truth.empty()) ++count[best];
     }
     for (size_t t = 0; t < truth.size(); ++t) {
-      if (static_cast<size_t>(count[t]) >= std::max<size_t>(1, canopies[c].points_xy.size() / 5)) held[c].push_back(static_cast<int>(t)), ++holders[t];
+      if (static_cast<size_t>(count[t]) >= std::max<size_t>(1, canopies[c].points_xy.size() / 5))
+        held[c].push_back(static_cast<int>(t)), ++holders[t];
     }
   }
   std::vector<char> merged(truth.size(), 0);
   for (const auto& h : held) {
-    if (h.size() > 1) for (int t : h) merged[static_cast<size_t>(t)] = 1;
+    if (h.size() > 1)
+      for (int t : h) merged[static_cast<size_t>(t)] = 1;
   }
   for (size_t t = 0; t < truth.size(); ++t) {
     s.trees_found += holders[t] > 0;
@@ -148,7 +151,8 @@ VolumetryScore ScoreVolumetry(const std::vector<MeasuredCanopy>& canopies, const
       const TrueCanopy& t = truth[static_cast<size_t>(held[c][0])];
       std::tie(row.azimuth_coverage, row.height_coverage) = Coverage(canopies[c], t);
       row.fully_seen = row.azimuth_coverage >= kFullySeenAzimuthCoverage;
-      row.tree = t.tree, row.row = t.row, row.true_hull_m3 = t.hull_m3, row.true_envelope_m3 = t.envelope_m3, row.true_height_m = t.top_m;
+      row.tree = t.tree, row.row = t.row, row.true_hull_m3 = t.hull_m3, row.true_envelope_m3 = t.envelope_m3,
+      row.true_height_m = t.top_m;
       for (const auto& [method, v] : canopies[c].volume_m3) {
         // The alpha shape follows the concave envelope; the tetrahedra sum and the hull are convex.
         const double same = method == "alpha_shape" ? t.envelope_m3 : t.hull_m3;
@@ -178,7 +182,8 @@ VolumetryScore ScoreVolumetry(const std::vector<MeasuredCanopy>& canopies, const
   s.height_error_m = s.scored ? height_sum / s.scored : 0.0;
   // Path errors against the true LADAR positions.
   const std::filesystem::path poses_file = run_dir / "truth/ladar_poses.tum";
-  const auto poses = s.has_truth ? core::ParseTum(core::ReadFile(poses_file), poses_file.string()) : std::vector<core::StampedPose>{};
+  const auto poses =
+      s.has_truth ? core::ParseTum(core::ReadFile(poses_file), poses_file.string()) : std::vector<core::StampedPose>{};
   if (!poses.empty()) {
     double raw2 = 0.0, spline2 = 0.0;
     for (const TimedPosition& f : fixes) {  // inside the truth's span: past its end it would be stale
@@ -194,15 +199,21 @@ VolumetryScore ScoreVolumetry(const std::vector<MeasuredCanopy>& canopies, const
 }
 
 std::string CanopyTableCsv(const VolumetryScore& s) {
-  std::string out = "canopy,row,tree,trees_held,delaunay_m3,convex_hull_m3,alpha_shape_m3,height_m,true_hull_m3,true_envelope_m3,"
-                    "true_height_m,width_m,azimuth_coverage,height_coverage,seen\n";
+  std::string out =
+      "canopy,row,tree,trees_held,delaunay_m3,convex_hull_m3,alpha_shape_m3,height_m,true_hull_m3,true_envelope_m3,"
+      "true_height_m,width_m,azimuth_coverage,height_coverage,seen\n";
   char line[360];
   for (const CanopyRow& r : s.rows) {
-    const auto v = [&](const char* m) { const auto it = r.volume_m3.find(m); return it == r.volume_m3.end() ? 0.0 : it->second; };
-    std::snprintf(line, sizeof(line), "%d,%d,%d,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.3f,%.3f,%s\n", r.canopy, r.row, r.tree,
-                  r.trees_held, v("delaunay"), v("convex_hull"), v("alpha_shape"), r.height_m, r.true_hull_m3, r.true_envelope_m3,
-                  r.true_height_m, r.width_m, r.azimuth_coverage, r.height_coverage,
-                  r.tree < 0 ? "" : r.fully_seen ? "fully" : "partly");
+    const auto v = [&](const char* m) {
+      const auto it = r.volume_m3.find(m);
+      return it == r.volume_m3.end() ? 0.0 : it->second;
+    };
+    std::snprintf(line, sizeof(line), "%d,%d,%d,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.3f,%.3f,%s\n", r.canopy, r.row,
+                  r.tree, r.trees_held, v("delaunay"), v("convex_hull"), v("alpha_shape"), r.height_m, r.true_hull_m3,
+                  r.true_envelope_m3, r.true_height_m, r.width_m, r.azimuth_coverage, r.height_coverage,
+                  r.tree < 0     ? ""
+                  : r.fully_seen ? "fully"
+                                 : "partly");
     out += line;
   }
   return out;

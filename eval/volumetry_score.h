@@ -17,10 +17,10 @@
 namespace grove::eval {
 
 struct MeasuredCanopy {
-  std::vector<Eigen::Vector2d> points_xy;     // its returns, for telling which trees it holds
-  std::map<std::string, double> volume_m3;    // by method: delaunay, convex_hull, alpha_shape
+  std::vector<Eigen::Vector2d> points_xy;   // its returns, for telling which trees it holds
+  std::map<std::string, double> volume_m3;  // by method: delaunay, convex_hull, alpha_shape
   double height_m = 0.0, width_m = 0.0;
-  std::vector<double> heights_m;              // its returns' heights above the ground
+  std::vector<double> heights_m;  // its returns' heights above the ground
 };
 
 // What the returns saw of a true tree (truth needed: its trunk, footprint and top). Azimuth
@@ -36,9 +36,9 @@ struct CanopyRow {  // one measured canopy against its tree (tree = -1: none or 
   int canopy = 0, row = -1, tree = -1, trees_held = 0;
   std::map<std::string, double> volume_m3;
   double true_hull_m3 = 0.0, true_envelope_m3 = 0.0, height_m = 0.0, true_height_m = 0.0;
-  double width_m = 0.0;  // across the canopy's long axis (5–95 %)
+  double width_m = 0.0;                                  // across the canopy's long axis (5–95 %)
   double azimuth_coverage = 0.0, height_coverage = 0.0;  // of its tree
-  bool fully_seen = false;  // azimuth_coverage ≥ kFullySeenAzimuthCoverage
+  bool fully_seen = false;                               // azimuth_coverage ≥ kFullySeenAzimuthCoverage
 };
 
 // One volume definition's errors over a set of canopies (signed: measured − true, % of true).
@@ -59,24 +59,24 @@ struct VolumetryScore {
   bool has_truth = true;  // false for a real log (no truth/): only the measured canopies
   bool located = true;    // false for a log that says nothing of where it is (no GIS layers)
   int trees = 0, canopies = 0;
-  int trees_found = 0;    // held by at least one canopy
-  int trees_merged = 0;   // sharing a canopy with another tree
-  int trees_split = 0;    // held by two canopies or more
+  int trees_found = 0;   // held by at least one canopy
+  int trees_merged = 0;  // sharing a canopy with another tree
+  int trees_split = 0;   // held by two canopies or more
   // Over the fully seen one-to-one canopies (`scored`):
   std::map<std::string, double> volume_error_pct;              // mean |V − truth| / truth, same definition
   std::map<std::string, double> volume_error_pct_vs_hull;      // mean |V − hull| / hull
   std::map<std::string, double> volume_error_pct_vs_envelope;  // mean |V − envelope| / envelope
   std::map<std::string, VolumeErrors> volume_errors;           // vs the same definition, robust
-  double height_error_m = 0.0;  // mean |h − true h| (scored > 0)
+  double height_error_m = 0.0;                                 // mean |h − true h| (scored > 0)
   double height_error_max_m = 0.0;
-  int scored = 0;               // one-to-one canopies, fully seen
+  int scored = 0;  // one-to-one canopies, fully seen
   // The one-to-one canopies only partly seen, apart:
   int partly_seen = 0;
   std::map<std::string, VolumeErrors> volume_errors_partly_seen;
-  int path_fixes_scored = 0;    // the fixes inside the true path's span (the path ATEs' n)
+  int path_fixes_scored = 0;  // the fixes inside the true path's span (the path ATEs' n)
   double path_ate_raw_m = 0.0, path_ate_spline_m = 0.0;
   std::vector<CanopyRow> rows;
-  CloudChecks cloud;      // the cloud's own geometry (no truth needed): metrics' real.
+  CloudChecks cloud;                // the cloud's own geometry (no truth needed): metrics' real.
   std::string structure = "trees";  // trees, or hedgerow: the headline the run line gives
   std::optional<double> row_spacing_m;
   std::vector<HedgerowRowSummary> hedgerows;  // always measured: metrics' hedgerow.
@@ -90,8 +90,7 @@ struct TimedPosition {
 // `fixes`: the raw GPS positions in the grove's frame; `spline`: the fitted path. Without
 // truth/canopies.csv (a real log) the canopies are listed as measured and nothing is scored.
 VolumetryScore ScoreVolumetry(const std::vector<MeasuredCanopy>& canopies, const std::vector<TimedPosition>& fixes,
-                              const std::function<Eigen::Vector3d(double)>& spline,
-                              const std::filesystem::path& run_dir);
+                              const std::function<Eigen::Vector3d(double)>& spline, const std::filesystem::path& run_dir);
 
 // volumetry/canopies.csv: the per-canopy table (Table 9-1's columns and the truth beside them).
 std::string CanopyTableCsv(const VolumetryScore& score);

@@ -15,7 +15,9 @@
 
 namespace grove::fuzz {
 
-inline std::string Text(const std::uint8_t* data, size_t size) { return std::string(reinterpret_cast<const char*>(data), size); }
+inline std::string Text(const std::uint8_t* data, size_t size) {
+  return std::string(reinterpret_cast<const char*>(data), size);
+}
 
 // Runs `parse`; InputError is the expected way to refuse.
 template <typename Parse>

@@ -9,8 +9,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {
     const std::string resolved = grove::app::ResolvedScenarioYaml(s);
     try {
       const grove::app::Scenario again = grove::app::ParseScenario(resolved, "resolved.yaml");
-      grove::fuzz::Holds(grove::app::ResolvedScenarioYaml(again) == resolved,
-                         "the resolved scenario does not resolve to itself");
+      grove::fuzz::Holds(grove::app::ResolvedScenarioYaml(again) == resolved, "the resolved scenario does not resolve to itself");
     } catch (const grove::core::InputError& e) {
       std::fprintf(stderr, "fuzz: the resolved scenario is refused: %s\n%s", e.what(), resolved.c_str());
       std::abort();

@@ -44,13 +44,16 @@ std::vector<TrackRow> ParseGnssTrack(const std::string& text, const std::string&
       p = after;
     }
     if (count != 6) {
-      throw core::InputError(core::Problem{file, line, 1, "", "expected 6 columns (utc hhmmss.ss, local s, easting m, northing m, "
-                                                              "altitude m, time s), found " + std::to_string(count)});
+      throw core::InputError(core::Problem{file, line, 1, "",
+                                           "expected 6 columns (utc hhmmss.ss, local s, easting m, northing m, "
+                                           "altitude m, time s), found " +
+                                               std::to_string(count)});
     }
     TrackRow r;
     r.line = line;
     r.utc_time_of_day_s = TimeOfDaySeconds(v[0]);
-    if (r.utc_time_of_day_s < 0.0) throw core::InputError(core::Problem{file, line, 1, "", "the first column is not a UTC time hhmmss.ss"});
+    if (r.utc_time_of_day_s < 0.0)
+      throw core::InputError(core::Problem{file, line, 1, "", "the first column is not a UTC time hhmmss.ss"});
     r.easting_m = v[2], r.northing_m = v[3], r.altitude_m = v[4];
     if (!rows.empty()) {
       const double dt = r.utc_time_of_day_s - rows.back().utc_time_of_day_s;
@@ -61,8 +64,9 @@ std::vector<TrackRow> ParseGnssTrack(const std::string& text, const std::string&
         throw core::InputError(core::Problem{file, line, 1, "", text_dt});
       }
       if (dt > max_gap_s) {
-        std::snprintf(text_dt, sizeof(text_dt), "a gap of %.2f s after line %d (at most %.2f s allowed): the track has lost its fixes",
-                      dt, rows.back().line, max_gap_s);
+        std::snprintf(text_dt, sizeof(text_dt),
+                      "a gap of %.2f s after line %d (at most %.2f s allowed): the track has lost its fixes", dt,
+                      rows.back().line, max_gap_s);
         throw core::InputError(core::Problem{file, line, 1, "", text_dt});
       }
     }
@@ -114,9 +118,10 @@ GatedTrack GateTrack(const std::vector<TrackRow>& rows, const TrackGate& gate, c
   const double share = static_cast<double>(out.dropped_lines.size()) / static_cast<double>(std::max<size_t>(1, rows.size()));
   if (share > gate.max_dropped_share) {
     char text[200];
-    std::snprintf(text, sizeof(text), "%zu of %zu fixes imply more than %.1f m/s (%.1f %%, at most %.1f %% may be dropped): "
-                  "the track is not to be trusted", out.dropped_lines.size(), rows.size(), gate.max_speed_m_s, 100.0 * share,
-                  100.0 * gate.max_dropped_share);
+    std::snprintf(text, sizeof(text),
+                  "%zu of %zu fixes imply more than %.1f m/s (%.1f %%, at most %.1f %% may be dropped): "
+                  "the track is not to be trusted",
+                  out.dropped_lines.size(), rows.size(), gate.max_speed_m_s, 100.0 * share, 100.0 * gate.max_dropped_share);
     throw core::InputError(core::Problem{file, out.dropped_lines.front(), 0, "", text});
   }
   return out;

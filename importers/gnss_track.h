@@ -10,7 +10,7 @@
 namespace grove::importers {
 
 struct TrackRow {
-  int line = 0;                 // 1-based, in the file
+  int line = 0;  // 1-based, in the file
   double utc_time_of_day_s = 0.0;
   double easting_m = 0.0, northing_m = 0.0, altitude_m = 0.0;
 };

@@ -35,13 +35,15 @@ PcapContents ParsePcap(const std::string& bytes, const std::string& file) {
   bool swap = false;
   if (magic != kMagicMicro && magic != kMagicNano) {
     const Reader big(bytes, true);
-    if (big.U32(0) != kMagicMicro && big.U32(0) != kMagicNano) fail("not a classic pcap file (magic number unknown; pcapng is not read)");
+    if (big.U32(0) != kMagicMicro && big.U32(0) != kMagicNano)
+      fail("not a classic pcap file (magic number unknown; pcapng is not read)");
     swap = true;
   }
   const Reader r(bytes, swap);
   const bool nano = r.U32(0) == kMagicNano;
   const std::uint32_t link = r.U32(20);
-  if (link != kLinkEthernet && link != kLinkLinuxCooked) fail("link type " + std::to_string(link) + " is not Ethernet (1) or Linux cooked (113)");
+  if (link != kLinkEthernet && link != kLinkLinuxCooked)
+    fail("link type " + std::to_string(link) + " is not Ethernet (1) or Linux cooked (113)");
   PcapContents out;
   size_t at = 24;
   while (at < bytes.size()) {
@@ -49,8 +51,9 @@ PcapContents ParsePcap(const std::string& bytes, const std::string& file) {
     if (at + 16 > bytes.size()) fail(where + "truncated record header");
     const std::uint32_t sec = r.U32(at), frac = r.U32(at + 4), captured = r.U32(at + 8);
     const size_t data = at + 16;
-    if (data + captured > bytes.size()) fail(where + "truncated: " + std::to_string(captured) + " bytes announced, " +
-                                            std::to_string(bytes.size() - data) + " left");
+    if (data + captured > bytes.size())
+      fail(where + "truncated: " + std::to_string(captured) + " bytes announced, " + std::to_string(bytes.size() - data) +
+           " left");
     at = data + captured;
     const int record = out.records++;
     // Link layer → IPv4 → UDP.
@@ -78,12 +81,15 @@ PcapContents ParsePcap(const std::string& bytes, const std::string& file) {
     d.record = record;
     d.source_port = r.Be16(udp);
     d.destination_port = r.Be16(udp + 2);
-    d.payload.assign(bytes.begin() + static_cast<std::ptrdiff_t>(udp + 8), bytes.begin() + static_cast<std::ptrdiff_t>(udp + length));
+    d.payload.assign(bytes.begin() + static_cast<std::ptrdiff_t>(udp + 8),
+                     bytes.begin() + static_cast<std::ptrdiff_t>(udp + length));
     out.datagrams.push_back(std::move(d));
   }
   return out;
 }
 
-PcapContents ReadPcap(const std::filesystem::path& file) { return ParsePcap(core::ReadFile(file), file.string()); }
+PcapContents ReadPcap(const std::filesystem::path& file) {
+  return ParsePcap(core::ReadFile(file), file.string());
+}
 
 }  // namespace grove::importers

@@ -19,8 +19,8 @@ struct UdpDatagram {
 
 struct PcapContents {
   std::vector<UdpDatagram> datagrams;
-  int records = 0;       // every record in the file
-  int not_udp = 0;       // records that are not unfragmented IPv4 UDP (skipped)
+  int records = 0;  // every record in the file
+  int not_udp = 0;  // records that are not unfragmented IPv4 UDP (skipped)
 };
 
 // Throws InputError naming the file and the record (and its byte offset) for a bad magic number, an

@@ -20,9 +20,9 @@ std::vector<SickScan> ParseSickScans(const std::string& text, const std::string&
   // Every scan has the first scan's beam count (checked as each scan ends).
   const auto check_last_scan = [&] {
     if (scans.size() < 2 || scans.back().range_m.size() == scans.front().range_m.size()) return;
-    throw core::InputError(core::Problem{file, scans.back().first_line, 0, "", "this scan has " +
-                                         std::to_string(scans.back().range_m.size()) + " beams, the first " +
-                                         std::to_string(scans.front().range_m.size())});
+    throw core::InputError(core::Problem{file, scans.back().first_line, 0, "",
+                                         "this scan has " + std::to_string(scans.back().range_m.size()) + " beams, the first " +
+                                             std::to_string(scans.front().range_m.size())});
   };
   core::LineCursor lines(text);
   std::string_view view;
@@ -30,7 +30,8 @@ std::vector<SickScan> ParseSickScans(const std::string& text, const std::string&
     const std::string s(view);
     if (s.find_first_not_of(" \t") == std::string::npos) continue;
     if (s.find('\0') != std::string::npos) {
-      throw core::InputError(core::Problem{file, lines.number(), static_cast<int>(s.find('\0')) + 1, "", "a NUL byte: not a text line"});
+      throw core::InputError(
+          core::Problem{file, lines.number(), static_cast<int>(s.find('\0')) + 1, "", "a NUL byte: not a text line"});
     }
     double v[3];
     const char* p = s.c_str();
@@ -46,15 +47,19 @@ std::vector<SickScan> ParseSickScans(const std::string& text, const std::string&
     }
     while (*p == ' ' || *p == '\t') ++p;
     if (*p == ',') ++p;
-    if (*p != '\0') throw core::InputError(core::Problem{file, lines.number(), static_cast<int>(p - s.c_str()) + 1, "", "more than three columns"});
+    if (*p != '\0')
+      throw core::InputError(
+          core::Problem{file, lines.number(), static_cast<int>(p - s.c_str()) + 1, "", "more than three columns"});
     if (v[0] < 0) {  // the scanner sweeps one side, from straight up to straight down
-      throw core::InputError(core::Problem{file, lines.number(), 1, "", "x, the horizontal distance from the scanner, is negative"});
+      throw core::InputError(
+          core::Problem{file, lines.number(), 1, "", "x, the horizontal distance from the scanner, is negative"});
     }
     if (v[0] == 0) v[0] = 0;  // -0 too: straight down or up, not behind
     if (scans.empty() || v[2] != scans.back().along_row_m) {
       if (!scans.empty() && v[2] < scans.back().along_row_m) {
         char text_z[128];
-        std::snprintf(text_z, sizeof(text_z), "the position %.6f m steps back along the row from %.6f m", v[2], scans.back().along_row_m);
+        std::snprintf(text_z, sizeof(text_z), "the position %.6f m steps back along the row from %.6f m", v[2],
+                      scans.back().along_row_m);
         throw core::InputError(core::Problem{file, lines.number(), 0, "", text_z});
       }
       check_last_scan();
@@ -111,7 +116,7 @@ SickImportSummary ImportSickScans(const std::filesystem::path& csv, const std::f
   core::WriteFileAtomic(dir / "ladar/scans.csv", out);
   core::WriteFileAtomic(dir / "odometry/positions.csv", positions);
   core::WriteFileAtomic(dir / "import.yaml", "# What `grove import sick-scans` read and assumed.\nsource: {csv: " +
-                                                core::YamlQuoted(csv.string()) + "}\n" + yaml);
+                                                 core::YamlQuoted(csv.string()) + "}\n" + yaml);
   return s;
 }
 

@@ -27,7 +27,7 @@ std::vector<SickScan> ParseSickScans(const std::string& text, const std::string&
 
 struct SickImportSummary {
   int scans = 0, beams_per_scan = 0;
-  long returns = 0;  // beams short of the no-return reading (and, with a row spacing, of the gate)
+  long returns = 0;     // beams short of the no-return reading (and, with a row spacing, of the gate)
   long beyond_row = 0;  // returns past the far alley's centre, dropped with a row spacing
   double row_length_m = 0.0;
 };

@@ -44,7 +44,8 @@ VelodyneImportSummary ImportVelodynePcap(const VelodyneImportOptions& o, const s
   }
   s.other_records += capture.not_udp;
   s.data_packets = static_cast<int>(data.size());
-  if (data.empty()) throw core::InputError(core::Problem{o.pcap.string(), 0, 0, "", "no VLP-16 data packets (UDP port 2368, 1206 bytes)"});
+  if (data.empty())
+    throw core::InputError(core::Problem{o.pcap.string(), 0, 0, "", "no VLP-16 data packets (UDP port 2368, 1206 bytes)"});
 
   // The track on the capture's UTC date; across midnight the day moves on.
   GatedTrack gated = GateTrack(ReadGnssTrack(o.track, o.max_gap_s), o.gate, o.track.string());
@@ -124,7 +125,8 @@ VelodyneImportSummary ImportVelodynePcap(const VelodyneImportOptions& o, const s
       const double t = unix - s.utc_start_unix_s;
       double angle = std::numbers::pi / 2 - f.azimuth_rad;
       if (angle < 0.0) angle += 2.0 * std::numbers::pi;
-      const int n = std::snprintf(line, sizeof(line), "%.6f,%d,%d,%.9f,%.3f,%.9f\n", t, scan, beam++, angle, f.range_m, f.elevation_rad);
+      const int n =
+          std::snprintf(line, sizeof(line), "%.6f,%d,%d,%.9f,%.3f,%.9f\n", t, scan, beam++, angle, f.range_m, f.elevation_rad);
       scans.append(line, static_cast<size_t>(n));
       ++s.returns;
       if (!any) first_t = t;
@@ -133,8 +135,8 @@ VelodyneImportSummary ImportVelodynePcap(const VelodyneImportOptions& o, const s
     }
   }
   if (!any) {
-    throw core::InputError(core::Problem{o.pcap.string(), 0, 0, "", "no LiDAR return falls inside the track's time span (" +
-                                                                        o.track.string() + ")"});
+    throw core::InputError(core::Problem{o.pcap.string(), 0, 0, "",
+                                         "no LiDAR return falls inside the track's time span (" + o.track.string() + ")"});
   }
   s.scans = scan + 1;
   s.duration_s = last_t - first_t;
@@ -150,18 +152,18 @@ VelodyneImportSummary ImportVelodynePcap(const VelodyneImportOptions& o, const s
                 "         outside_track: %ld, scans: %d, fixes: %d}\n"
                 "lidar_span_s: [%.6f, %.6f]\n"
                 "gate: {max_speed_m_s: %.3f, dropped_fixes: %zu}   # fixes implying a faster move, dropped\n",
-                o.utm_zone, o.north ? "north" : "south",
-                o.antenna_to_lidar_m.x(), o.antenna_to_lidar_m.y(), o.antenna_to_lidar_m.z(), s.origin.lat_deg, s.origin.lon_deg,
-                s.origin.alt_m, s.utc_start_unix_s, s.data_packets, s.position_packets, s.other_records, s.firings, s.returns,
-                s.outside_track, s.scans, s.fixes, first_t, last_t, o.gate.max_speed_m_s, s.dropped_lines.size());
+                o.utm_zone, o.north ? "north" : "south", o.antenna_to_lidar_m.x(), o.antenna_to_lidar_m.y(),
+                o.antenna_to_lidar_m.z(), s.origin.lat_deg, s.origin.lon_deg, s.origin.alt_m, s.utc_start_unix_s, s.data_packets,
+                s.position_packets, s.other_records, s.firings, s.returns, s.outside_track, s.scans, s.fixes, first_t, last_t,
+                o.gate.max_speed_m_s, s.dropped_lines.size());
   std::string dropped;  // the lines, for finding them in the track
   for (int line_number : s.dropped_lines) dropped += (dropped.empty() ? "" : ", ") + std::to_string(line_number);
   if (!dropped.empty()) dropped = "dropped_track_lines: [" + dropped + "]\n";
   core::WriteFileAtomic(dir / "ladar/scans.csv", scans);
   core::WriteFileAtomic(dir / "gps/fixes.nmea", nmea);
   core::WriteFileAtomic(dir / "import.yaml", "# What `grove import velodyne-pcap` read and assumed.\nsource: {pcap: " +
-                                                core::YamlQuoted(o.pcap.string()) + ", track: " +
-                                                core::YamlQuoted(o.track.string()) + "}\n" + yaml + dropped);
+                                                 core::YamlQuoted(o.pcap.string()) +
+                                                 ", track: " + core::YamlQuoted(o.track.string()) + "}\n" + yaml + dropped);
   return s;
 }
 

@@ -26,14 +26,14 @@ struct VelodyneImportOptions {
 
 struct VelodyneImportSummary {
   int data_packets = 0, position_packets = 0, other_records = 0;
-  long firings = 0, returns = 0;     // returns: firings with a distance, written
-  long outside_track = 0;            // returns before the track's first fix or after its last
-  int scans = 0;                     // rotations (a scan ends where the azimuth wraps)
-  int fixes = 0;                     // kept
-  std::vector<int> dropped_lines;    // the track's lines dropped by the gate
-  double utc_start_unix_s = 0.0;     // the Recording's clock: t = unix − this (the first fix)
-  double duration_s = 0.0;           // of the LiDAR data on that clock
-  core::Geodetic origin;             // the first fix (moved to the LiDAR)
+  long firings = 0, returns = 0;   // returns: firings with a distance, written
+  long outside_track = 0;          // returns before the track's first fix or after its last
+  int scans = 0;                   // rotations (a scan ends where the azimuth wraps)
+  int fixes = 0;                   // kept
+  std::vector<int> dropped_lines;  // the track's lines dropped by the gate
+  double utc_start_unix_s = 0.0;   // the Recording's clock: t = unix − this (the first fix)
+  double duration_s = 0.0;         // of the LiDAR data on that clock
+  core::Geodetic origin;           // the first fix (moved to the LiDAR)
 };
 
 // Writes ladar/scans.csv, gps/fixes.nmea and import.yaml under `recording_dir` (files written

@@ -15,7 +15,9 @@ constexpr double kDistanceUnit_m = 0.002;
 constexpr std::uint8_t kStrongest = 0x37, kLast = 0x38, kDual = 0x39, kVlp16 = 0x22;
 constexpr int kElevationDeg[kLasers] = {-15, 1, -13, 3, -11, 5, -9, 7, -7, 9, -5, 11, -3, 13, -1, 15};
 
-std::uint16_t Le16(std::span<const std::uint8_t> p, size_t at) { return static_cast<std::uint16_t>(p[at] | p[at + 1] << 8); }
+std::uint16_t Le16(std::span<const std::uint8_t> p, size_t at) {
+  return static_cast<std::uint16_t>(p[at] | p[at + 1] << 8);
+}
 
 double Wrap360(double deg) {
   const double w = std::fmod(deg, 360.0);
@@ -24,9 +26,13 @@ double Wrap360(double deg) {
 
 }  // namespace
 
-double Vlp16ElevationRad(int laser) { return kElevationDeg[laser] * std::numbers::pi / 180.0; }
+double Vlp16ElevationRad(int laser) {
+  return kElevationDeg[laser] * std::numbers::pi / 180.0;
+}
 
-double Vlp16FirstAzimuthDeg(std::span<const std::uint8_t> packet) { return Le16(packet, 2) / 100.0; }
+double Vlp16FirstAzimuthDeg(std::span<const std::uint8_t> packet) {
+  return Le16(packet, 2) / 100.0;
+}
 
 std::vector<Vlp16Firing> DecodeVlp16(std::span<const std::uint8_t> p, double next_azimuth_deg, const std::string& where) {
   const auto fail = [&](const std::string& what) { throw core::InputError(core::Problem{where, 0, 0, "", what}); };
@@ -34,7 +40,8 @@ std::vector<Vlp16Firing> DecodeVlp16(std::span<const std::uint8_t> p, double nex
   const std::uint8_t mode = p[1204], product = p[1205];
   if (product != kVlp16 || (mode != kStrongest && mode != kLast && mode != kDual)) {
     char text[96];
-    std::snprintf(text, sizeof(text), "factory bytes 0x%02x 0x%02x: not a VLP-16 (0x22) in strongest, last or dual mode", mode, product);
+    std::snprintf(text, sizeof(text), "factory bytes 0x%02x 0x%02x: not a VLP-16 (0x22) in strongest, last or dual mode", mode,
+                  product);
     fail(text);
   }
   const std::uint32_t stamp_us = static_cast<std::uint32_t>(p[1200]) | static_cast<std::uint32_t>(p[1201]) << 8 |

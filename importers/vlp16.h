@@ -19,12 +19,12 @@ inline constexpr size_t kVlp16PacketBytes = 1206;
 // figure 9-1): azimuth clockwise from +y, point = r (cos ω sin α, cos ω cos α, sin ω).
 struct Vlp16Firing {
   double t_past_hour_s = 0.0;
-  int laser = 0;              // 0…15, the manual's laser id
-  double azimuth_rad = 0.0;   // α in [0, 2π)
-  double elevation_rad = 0.0; // ω: −15°…+15°
-  double range_m = 0.0;       // 0: no return
+  int laser = 0;               // 0…15, the manual's laser id
+  double azimuth_rad = 0.0;    // α in [0, 2π)
+  double elevation_rad = 0.0;  // ω: −15°…+15°
+  double range_m = 0.0;        // 0: no return
   std::uint8_t reflectivity = 0;
-  bool last_return = false;   // dual-return mode: the block holds the last return
+  bool last_return = false;  // dual-return mode: the block holds the last return
 };
 
 // The vertical angle of each laser id (manual table 9-1).

@@ -26,8 +26,7 @@ const std::vector<Eigen::Vector3d>& SearchDirections() {
 
 // Hill-climbs f from x0 over a 2-parameter chart x0 + a·e1 + b·e2, halving the step to `tol`.
 template <class F, class V>
-V Refine(const F& f, V x, const V& e1, const V& e2, double step, double tol,
-         const auto& project) {
+V Refine(const F& f, V x, const V& e1, const V& e2, double step, double tol, const auto& project) {
   double best = f(x);
   while (step > tol) {
     bool improved = false;
@@ -97,8 +96,8 @@ void GaussLegendre(int n, std::vector<double>* nodes, std::vector<double>* weigh
 
 // --- GaussianCrown ---------------------------------------------------------------------------
 
-GaussianCrown::GaussianCrown(const Eigen::Vector2d& base_xy, double radius, double bottom_z,
-                             double top_z, std::vector<Bump> bumps)
+GaussianCrown::GaussianCrown(const Eigen::Vector2d& base_xy, double radius, double bottom_z, double top_z,
+                             std::vector<Bump> bumps)
     : bumps_(std::move(bumps)) {
   for (Bump& b : bumps_) b.direction.normalize();
   const double z_max = ExtremeHeight(+1.0);
@@ -131,8 +130,7 @@ double GaussianCrown::ExtremeHeight(double sign) const {
   }
   Eigen::Vector3d e1 = best.unitOrthogonal();
   Eigen::Vector3d e2 = best.cross(e1);
-  best = Refine(height, best, e1, e2, 0.02, 1e-10,
-                [](const Eigen::Vector3d& u) { return Eigen::Vector3d(u.normalized()); });
+  best = Refine(height, best, e1, e2, 0.02, 1e-10, [](const Eigen::Vector3d& u) { return Eigen::Vector3d(u.normalized()); });
   return sign * height(best);
 }
 
@@ -188,12 +186,10 @@ double GaussianCrown::VolumeByQuadrature(int order) const {
 
 // --- HeightFieldCrown ------------------------------------------------------------------------
 
-HeightFieldCrown::HeightFieldCrown(const Eigen::Vector2d& base_xy, double radius, double bottom_z,
-                                   double top_z, std::vector<Bump> bumps)
+HeightFieldCrown::HeightFieldCrown(const Eigen::Vector2d& base_xy, double radius, double bottom_z, double top_z,
+                                   std::vector<Bump> bumps)
     : base_xy_(base_xy), radius_(radius), bottom_z_(bottom_z), bumps_(std::move(bumps)) {
-  const auto shape = [&](const Eigen::Vector2d& p) {
-    return p.norm() <= radius_ ? Shape(p) : -1.0;
-  };
+  const auto shape = [&](const Eigen::Vector2d& p) { return p.norm() <= radius_ ? Shape(p) : -1.0; };
   Eigen::Vector2d best = Eigen::Vector2d::Zero();
   const int n = 64;
   for (int i = 0; i <= n; ++i) {
@@ -202,8 +198,8 @@ HeightFieldCrown::HeightFieldCrown(const Eigen::Vector2d& base_xy, double radius
       if (shape(p) > shape(best)) best = p;
     }
   }
-  best = Refine(shape, best, Eigen::Vector2d::UnitX().eval(), Eigen::Vector2d::UnitY().eval(),
-                radius_ / n, 1e-10 * radius_, [](const Eigen::Vector2d& p) { return p; });
+  best = Refine(shape, best, Eigen::Vector2d::UnitX().eval(), Eigen::Vector2d::UnitY().eval(), radius_ / n, 1e-10 * radius_,
+                [](const Eigen::Vector2d& p) { return p; });
   scale_ = (top_z - bottom_z) / Shape(best);
 }
 
@@ -216,7 +212,9 @@ double HeightFieldCrown::Shape(const Eigen::Vector2d& p) const {
   return std::max(0.0, g);
 }
 
-double HeightFieldCrown::HeightAt(const Eigen::Vector2d& p) const { return scale_ * Shape(p); }
+double HeightFieldCrown::HeightAt(const Eigen::Vector2d& p) const {
+  return scale_ * Shape(p);
+}
 
 Mesh HeightFieldCrown::Build(int level, bool with_base) const {
   const int rings = std::max(2, 1 << level);
@@ -228,8 +226,8 @@ Mesh HeightFieldCrown::Build(int level, bool with_base) const {
     return Eigen::Vector2d(r * std::cos(phi), r * std::sin(phi));
   };
   auto at = [&](const Eigen::Vector2d& p, double z) {
-    return Eigen::Vector3f(static_cast<float>(base_xy_.x() + p.x()),
-                           static_cast<float>(base_xy_.y() + p.y()), static_cast<float>(z));
+    return Eigen::Vector3f(static_cast<float>(base_xy_.x() + p.x()), static_cast<float>(base_xy_.y() + p.y()),
+                           static_cast<float>(z));
   };
   auto index = [&](int ring, int sector) {
     return ring == 0 ? 0u : static_cast<std::uint32_t>(1 + (ring - 1) * sectors + sector % sectors);
@@ -268,8 +266,7 @@ Mesh HeightFieldCrown::Build(int level, bool with_base) const {
     base.positions.push_back(at({0, 0}, bottom_z_));
     for (int j = 0; j < sectors; ++j) base.positions.push_back(at(polar(rings, j), bottom_z_));
     for (int j = 0; j < sectors; ++j) {
-      base.triangles.push_back({0, static_cast<std::uint32_t>(1 + (j + 1) % sectors),
-                                static_cast<std::uint32_t>(1 + j)});
+      base.triangles.push_back({0, static_cast<std::uint32_t>(1 + (j + 1) % sectors), static_cast<std::uint32_t>(1 + j)});
     }
     base.normals.assign(base.positions.size(), Eigen::Vector3f(0, 0, -1));
     top.Append(base);
@@ -277,11 +274,17 @@ Mesh HeightFieldCrown::Build(int level, bool with_base) const {
   return top;
 }
 
-Mesh HeightFieldCrown::Surface(int level) const { return Build(level, true); }
+Mesh HeightFieldCrown::Surface(int level) const {
+  return Build(level, true);
+}
 
-Mesh HeightFieldCrown::FoliageSurface(int level) const { return Build(level, false); }
+Mesh HeightFieldCrown::FoliageSurface(int level) const {
+  return Build(level, false);
+}
 
-Footprint HeightFieldCrown::GroundFootprint() const { return {kPi * radius_ * radius_, radius_}; }
+Footprint HeightFieldCrown::GroundFootprint() const {
+  return {kPi * radius_ * radius_, radius_};
+}
 
 double HeightFieldCrown::VolumeByQuadrature(int order) const {
   std::vector<double> x, w;

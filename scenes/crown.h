@@ -48,8 +48,7 @@ class GaussianCrown final : public Crown {
   };
   // Scales and places the shape so that its lowest point is at `bottom_z` and its top at
   // `top_z`, centred over `base_xy`.
-  GaussianCrown(const Eigen::Vector2d& base_xy, double radius, double bottom_z, double top_z,
-                std::vector<Bump> bumps);
+  GaussianCrown(const Eigen::Vector2d& base_xy, double radius, double bottom_z, double top_z, std::vector<Bump> bumps);
 
   double UnitRadius(const Eigen::Vector3d& u) const;
   Eigen::Vector3d SurfacePoint(const Eigen::Vector3d& u) const;
@@ -82,8 +81,7 @@ class HeightFieldCrown final : public Crown {
     double amplitude = 0.0;  // relative to the central Gaussian
     double width_m = 0.5;
   };
-  HeightFieldCrown(const Eigen::Vector2d& base_xy, double radius, double bottom_z, double top_z,
-                   std::vector<Bump> bumps);
+  HeightFieldCrown(const Eigen::Vector2d& base_xy, double radius, double bottom_z, double top_z, std::vector<Bump> bumps);
 
   // Height above the base at offset p from the centre (|p| ≤ R), m.
   double HeightAt(const Eigen::Vector2d& p) const;

@@ -22,12 +22,18 @@ constexpr int kRepeat = 10497;
 
 const char* ClassName(core::IdClass c) {
   switch (c) {
-    case core::IdClass::kGround: return "ground";
-    case core::IdClass::kTrunk: return "trunk";
-    case core::IdClass::kLeaf: return "leaf";
-    case core::IdClass::kFruit: return "fruit";
-    case core::IdClass::kOccluder: return "occluder";
-    default: return "nothing";
+    case core::IdClass::kGround:
+      return "ground";
+    case core::IdClass::kTrunk:
+      return "trunk";
+    case core::IdClass::kLeaf:
+      return "leaf";
+    case core::IdClass::kFruit:
+      return "fruit";
+    case core::IdClass::kOccluder:
+      return "occluder";
+    default:
+      return "nothing";
   }
 }
 
@@ -54,8 +60,7 @@ class GlbBuilder {
   }
 
   template <class T>
-  int AddAccessor(const std::vector<T>& values, int components, int type, int target,
-                  int component_type, bool with_bounds) {
+  int AddAccessor(const std::vector<T>& values, int components, int type, int target, int component_type, bool with_bounds) {
     tinygltf::Accessor a;
     a.bufferView = AddView(values.data(), values.size() * sizeof(T), target);
     a.componentType = component_type;
@@ -102,20 +107,19 @@ class GlbBuilder {
     tinygltf::Primitive prim;
     prim.mode = TINYGLTF_MODE_TRIANGLES;
     prim.material = material;
-    prim.attributes["POSITION"] = AddAccessor(m.positions, 3, TINYGLTF_TYPE_VEC3, kArrayBuffer,
-                                              TINYGLTF_COMPONENT_TYPE_FLOAT, true);
-    prim.attributes["NORMAL"] = AddAccessor(m.normals, 3, TINYGLTF_TYPE_VEC3, kArrayBuffer,
-                                            TINYGLTF_COMPONENT_TYPE_FLOAT, false);
+    prim.attributes["POSITION"] =
+        AddAccessor(m.positions, 3, TINYGLTF_TYPE_VEC3, kArrayBuffer, TINYGLTF_COMPONENT_TYPE_FLOAT, true);
+    prim.attributes["NORMAL"] = AddAccessor(m.normals, 3, TINYGLTF_TYPE_VEC3, kArrayBuffer, TINYGLTF_COMPONENT_TYPE_FLOAT, false);
     if (!m.uvs.empty()) {
-      prim.attributes["TEXCOORD_0"] = AddAccessor(m.uvs, 2, TINYGLTF_TYPE_VEC2, kArrayBuffer,
-                                                  TINYGLTF_COMPONENT_TYPE_FLOAT, false);
+      prim.attributes["TEXCOORD_0"] =
+          AddAccessor(m.uvs, 2, TINYGLTF_TYPE_VEC2, kArrayBuffer, TINYGLTF_COMPONENT_TYPE_FLOAT, false);
     }
     std::vector<float> instance(m.ids.size());
     for (size_t i = 0; i < m.ids.size(); ++i) instance[i] = static_cast<float>(core::InstanceOfId(m.ids[i]));
-    prim.attributes["_INSTANCE"] = AddAccessor(instance, 1, TINYGLTF_TYPE_SCALAR, kArrayBuffer,
-                                               TINYGLTF_COMPONENT_TYPE_FLOAT, false);
-    prim.indices = AddAccessor(m.triangles, 1, TINYGLTF_TYPE_SCALAR, kElementArrayBuffer,
-                               TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, false);
+    prim.attributes["_INSTANCE"] =
+        AddAccessor(instance, 1, TINYGLTF_TYPE_SCALAR, kArrayBuffer, TINYGLTF_COMPONENT_TYPE_FLOAT, false);
+    prim.indices =
+        AddAccessor(m.triangles, 1, TINYGLTF_TYPE_SCALAR, kElementArrayBuffer, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, false);
     tinygltf::Mesh mesh;
     mesh.name = part.name;
     mesh.primitives.push_back(prim);
@@ -185,8 +189,8 @@ tinygltf::Value PartExtras(const Part& part, const Grove& grove) {
   if (part.occluder != 0) {  // the mesh is the rest pose; truth/occluder_poses.csv moves it per frame
     const OccluderTruth& o = grove.occluders[part.occluder - 1];
     extras["occluder"] = tinygltf::Value(part.occluder);
-    extras["pivot"] = tinygltf::Value(tinygltf::Value::Array{tinygltf::Value(o.pivot.x()), tinygltf::Value(o.pivot.y()),
-                                                             tinygltf::Value(o.pivot.z())});
+    extras["pivot"] = tinygltf::Value(
+        tinygltf::Value::Array{tinygltf::Value(o.pivot.x()), tinygltf::Value(o.pivot.y()), tinygltf::Value(o.pivot.z())});
   }
   return tinygltf::Value(extras);
 }

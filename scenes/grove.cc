@@ -18,8 +18,8 @@ using Eigen::Vector3d;
 using Eigen::Vector3f;
 constexpr double kPi = std::numbers::pi;
 constexpr double kDegToRad = kPi / 180.0;
-constexpr int kFruitLevel = 2;      // fruit sphere subdivisions (320 triangles)
-constexpr int kFruitTries = 100;    // placement attempts before a fruit is given up
+constexpr int kFruitLevel = 2;    // fruit sphere subdivisions (320 triangles)
+constexpr int kFruitTries = 100;  // placement attempts before a fruit is given up
 
 // Samples points on a surface mesh uniformly by area.
 class SurfaceSampler {
@@ -40,15 +40,13 @@ class SurfaceSampler {
   // A point on the surface and the outward normal of its face.
   std::pair<Vector3d, Vector3d> Sample(core::Rng& rng) const {
     const double target = rng.Uniform() * area();
-    const size_t face = std::min<size_t>(
-        std::upper_bound(cumulative_.begin(), cumulative_.end(), target) - cumulative_.begin(),
-        cumulative_.size() - 1);
+    const size_t face = std::min<size_t>(std::upper_bound(cumulative_.begin(), cumulative_.end(), target) - cumulative_.begin(),
+                                         cumulative_.size() - 1);
     const auto& t = mesh_.triangles[face];
     double u = rng.Uniform(), v = rng.Uniform();
     if (u + v > 1.0) u = 1.0 - u, v = 1.0 - v;
     const Vector3d a = mesh_.positions[t[0]].cast<double>();
-    const Vector3d p = a + u * (mesh_.positions[t[1]].cast<double>() - a) +
-                       v * (mesh_.positions[t[2]].cast<double>() - a);
+    const Vector3d p = a + u * (mesh_.positions[t[1]].cast<double>() - a) + v * (mesh_.positions[t[2]].cast<double>() - a);
     return {p, normals_[face]};
   }
 
@@ -81,10 +79,8 @@ Vector3d LeafNormal(const LeafOptions& o, const Vector3d& outward, core::Rng& rn
   return n.dot(outward) < 0.0 ? Vector3d(-n) : n;
 }
 
-
-
-std::shared_ptr<const Crown> MakeCrown(const CanopyOptions& o, const Vector2d& xy, double radius,
-                                       double skirt, double height, core::Rng& rng) {
+std::shared_ptr<const Crown> MakeCrown(const CanopyOptions& o, const Vector2d& xy, double radius, double skirt, double height,
+                                       core::Rng& rng) {
   const int bumps = rng.UniformInt(o.bumps.min, o.bumps.max);
   if (o.model == "height_field") {
     std::vector<HeightFieldCrown::Bump> list(bumps);
@@ -159,21 +155,20 @@ Grove BuildGrove(const GroveOptions& o, std::uint64_t seed, const ProgressFn& pr
 
       // Trunk: from the ground to the crown's middle height.
       const double trunk_top = skirt + 0.5 * (crown.TopZ() - skirt);
-      Part trunk{TreeName(tree) + "/trunk", Material::kTrunk, core::IdClass::kTrunk, tree,
-                 MakeUprightCylinder(truth.base, trunk_radius, trunk_top, o.trunk.sides,
-                           core::MakeId(core::IdClass::kTrunk, tree, 1))};
+      Part trunk{
+          TreeName(tree) + "/trunk", Material::kTrunk, core::IdClass::kTrunk, tree,
+          MakeUprightCylinder(truth.base, trunk_radius, trunk_top, o.trunk.sides, core::MakeId(core::IdClass::kTrunk, tree, 1))};
 
       // Leaves in the shell under the envelope.
       const Mesh foliage = crown.FoliageSurface(o.canopy.mesh_level);
       const SurfaceSampler surface(foliage);
-      const double leaf_count = o.leaves.area_density_m2_per_m3 * surface.area() *
-                                o.leaves.shell_depth_m / leaf_area;
+      const double leaf_count = o.leaves.area_density_m2_per_m3 * surface.area() * o.leaves.shell_depth_m / leaf_area;
       if (leaf_count > core::kMaxInstance) {
-        throw core::InputError(core::Problem{
-            "", 0, 0, "grove.leaves.area_density_m2_per_m3",
-            "tree " + std::to_string(tree) + " would need " + std::to_string(std::lround(leaf_count)) +
-                " leaves, more than the id scheme's 65535 per tree; lower the density or the "
-                "shell depth, or raise leaf_length_m"});
+        throw core::InputError(core::Problem{"", 0, 0, "grove.leaves.area_density_m2_per_m3",
+                                             "tree " + std::to_string(tree) + " would need " +
+                                                 std::to_string(std::lround(leaf_count)) +
+                                                 " leaves, more than the id scheme's 65535 per tree; lower the density or the "
+                                                 "shell depth, or raise leaf_length_m"});
       }
       Part leaves{TreeName(tree) + "/leaves", Material::kLeaf, core::IdClass::kLeaf, tree, {}};
       core::Rng leaf_rng = core::Rng::Stream(seed, "scenes.leaves", static_cast<std::uint64_t>(tree));
@@ -203,9 +198,8 @@ Grove BuildGrove(const GroveOptions& o, std::uint64_t seed, const ProgressFn& pr
           const auto [on_surface, outward] = surface.Sample(fruit_rng);
           const double depth = fruit_rng.Uniform(r, std::max(r, o.leaves.shell_depth_m));
           const Vector3d c = on_surface - depth * outward;
-          const bool free = std::none_of(placed.begin(), placed.end(), [&](const FruitTruth& f) {
-            return (f.center - c).norm() < f.radius_m + r;
-          });
+          const bool free = std::none_of(placed.begin(), placed.end(),
+                                         [&](const FruitTruth& f) { return (f.center - c).norm() < f.radius_m + r; });
           if (!free || c.z() - r < 0.0) continue;
           FruitTruth f;
           f.id = core::MakeId(core::IdClass::kFruit, tree, static_cast<std::uint32_t>(placed.size() + 1));
@@ -253,10 +247,14 @@ Grove BuildGrove(const GroveOptions& o, std::uint64_t seed, const ProgressFn& pr
   for (const OccluderTruth& occluder : grove.occluders) {
     char name[32];
     std::snprintf(name, sizeof(name), "occluder_%04d", occluder.number);
-    Part stick{std::string(name) + "/stick", Material::kTrunk, core::IdClass::kOccluder, 0, OccluderStick(occluder),
-               occluder.number};
-    Part leaves{std::string(name) + "/leaves", Material::kLeaf, core::IdClass::kOccluder, 0,
-                OccluderLeaves(occluder, o.occluders.leaves, o.leaves.leaf_length_m, seed), occluder.number};
+    Part stick{std::string(name) + "/stick", Material::kTrunk, core::IdClass::kOccluder, 0,
+               OccluderStick(occluder),      occluder.number};
+    Part leaves{std::string(name) + "/leaves",
+                Material::kLeaf,
+                core::IdClass::kOccluder,
+                0,
+                OccluderLeaves(occluder, o.occluders.leaves, o.leaves.leaf_length_m, seed),
+                occluder.number};
     grove.parts.push_back(std::move(stick));
     if (leaves.mesh.TriangleCount() > 0) grove.parts.push_back(std::move(leaves));
   }

@@ -33,16 +33,16 @@ struct Part {
 struct TreeTruth {
   int tree = 0;  // 1-based slot number: 1 + row·trees_per_row + index
   int row = 0;
-  int index = 0;  // position in its row
+  int index = 0;                                   // position in its row
   Eigen::Vector3d base = Eigen::Vector3d::Zero();  // trunk foot on the ground, m
   bool replant = false;
-  double height_m = 0.0;          // ground to the envelope's top
-  double volume_m3 = 0.0;         // exact envelope volume
-  double hull_volume_m3 = 0.0;    // convex hull of the envelope
-  Footprint footprint;            // the envelope's shadow on the ground
+  double height_m = 0.0;        // ground to the envelope's top
+  double volume_m3 = 0.0;       // exact envelope volume
+  double hull_volume_m3 = 0.0;  // convex hull of the envelope
+  Footprint footprint;          // the envelope's shadow on the ground
   int leaves = 0;
   int fruits = 0;
-  std::uint32_t canopy_id = 0;    // the tree's leaf class with instance 0
+  std::uint32_t canopy_id = 0;  // the tree's leaf class with instance 0
   std::shared_ptr<const Crown> crown;
 };
 
@@ -61,9 +61,9 @@ struct Grove {
   std::vector<TreeTruth> trees;
   std::vector<FruitTruth> fruits;
   std::vector<OccluderTruth> occluders;  // by number − 1
-  core::Image leaf_atlas;   // RGBA, alpha-tested
-  core::Image ground_texture;  // RGB, repeats every options.ground.texture_tile_m
-  int fruit_placement_failures = 0;  // fruit that found no free spot in the shell
+  core::Image leaf_atlas;                // RGBA, alpha-tested
+  core::Image ground_texture;            // RGB, repeats every options.ground.texture_tile_m
+  int fruit_placement_failures = 0;      // fruit that found no free spot in the shell
 
   size_t TriangleCount() const;
 };

@@ -10,8 +10,7 @@ namespace grove::scenes {
 namespace {
 
 constexpr std::array<std::string_view, 2> kCanopyModels = {"gaussian_crown", "height_field"};
-constexpr std::array<std::string_view, 4> kLeafAngleDistributions = {"outward", "spherical",
-                                                                    "planophile", "erectophile"};
+constexpr std::array<std::string_view, 4> kLeafAngleDistributions = {"outward", "spherical", "planophile", "erectophile"};
 
 }  // namespace
 
@@ -81,8 +80,8 @@ void GroveOptions::Visit(core::FieldVisitor& v) {
   v.Real("missing_fraction", missing_fraction, 0.0, 1.0);
   v.Real("replant_fraction", replant_fraction, 0.0, 1.0);
   v.Real("replant_scale", replant_scale, 0.1, 1.0);
-  v.Require(static_cast<long>(rows) * trees_per_row <= static_cast<long>(core::kMaxTree),
-            "trees_per_row", "rows × trees_per_row must not exceed 4095 (the id scheme's 12 tree bits)");
+  v.Require(static_cast<long>(rows) * trees_per_row <= static_cast<long>(core::kMaxTree), "trees_per_row",
+            "rows × trees_per_row must not exceed 4095 (the id scheme's 12 tree bits)");
   v.Section("origin", [&](core::FieldVisitor& s) { origin.Visit(s); });
   v.Section("canopy", [&](core::FieldVisitor& s) { canopy.Visit(s); });
   v.Section("trunk", [&](core::FieldVisitor& s) { trunk.Visit(s); });

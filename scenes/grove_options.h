@@ -18,15 +18,15 @@ struct OriginOptions {  // the grove origin, where world (0, 0, 0) is
 };
 
 struct CanopyOptions {
-  std::string model = "gaussian_crown";  // or "height_field" (the dissertation's ch. 9 form)
-  core::Interval height_m{1.5, 3.0};     // ground to the top of the crown
-  core::Interval radius_m{1.0, 1.8};     // horizontal radius before bumps
-  core::Interval skirt_height_m{0.3, 0.5};  // ground to the crown's lowest point
-  core::IntInterval bumps{3, 8};            // Gaussian bumps per crown
+  std::string model = "gaussian_crown";       // or "height_field" (the dissertation's ch. 9 form)
+  core::Interval height_m{1.5, 3.0};          // ground to the top of the crown
+  core::Interval radius_m{1.0, 1.8};          // horizontal radius before bumps
+  core::Interval skirt_height_m{0.3, 0.5};    // ground to the crown's lowest point
+  core::IntInterval bumps{3, 8};              // Gaussian bumps per crown
   core::Interval bump_amplitude{-0.2, 0.35};  // relative to the radius
   core::Interval bump_width_deg{20.0, 45.0};  // angular σ (gaussian_crown); σ = radius·width (height_field)
-  int mesh_level = 4;                          // subdivisions of the envelope mesh
-  bool render_envelope = false;  // draw the envelope itself as an opaque surface (ch. 9's canopy)
+  int mesh_level = 4;                         // subdivisions of the envelope mesh
+  bool render_envelope = false;               // draw the envelope itself as an opaque surface (ch. 9's canopy)
   void Visit(core::FieldVisitor& v);
 };
 
@@ -39,9 +39,9 @@ struct TrunkOptions {
 struct LeafOptions {
   double area_density_m2_per_m3 = 4.0;  // one-sided leaf area per shell volume
   double leaf_length_m = 0.07;
-  double shell_depth_m = 0.3;           // leaves grow this deep under the envelope
+  double shell_depth_m = 0.3;                  // leaves grow this deep under the envelope
   std::string angle_distribution = "outward";  // outward, spherical, planophile, erectophile
-  double outward_tilt_sigma_deg = 30.0;         // spread of "outward" normals about the envelope normal
+  double outward_tilt_sigma_deg = 30.0;        // spread of "outward" normals about the envelope normal
   void Visit(core::FieldVisitor& v);
 };
 
@@ -69,8 +69,8 @@ struct LightOptions {  // read by the camera renderer
 struct GroveOptions {
   int rows = 1;
   int trees_per_row = 3;
-  double tree_spacing_m = 4.0;  // in-row pitch
-  double row_spacing_m = 4.0;   // between rows
+  double tree_spacing_m = 4.0;     // in-row pitch
+  double row_spacing_m = 4.0;      // between rows
   double position_jitter_m = 0.0;  // σ of each tree's offset from its grid position
   double missing_fraction = 0.0;   // share of grid positions with no tree
   double replant_fraction = 0.0;   // share of trees that are young replants

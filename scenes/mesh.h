@@ -11,10 +11,10 @@
 namespace grove::scenes {
 
 struct Mesh {
-  std::vector<Eigen::Vector3f> positions;  // world frame, m
-  std::vector<Eigen::Vector3f> normals;    // unit, per vertex
-  std::vector<Eigen::Vector2f> uvs;        // texture coordinates; empty for untextured meshes
-  std::vector<std::uint32_t> ids;          // per vertex, DESIGN.md's 32-bit id
+  std::vector<Eigen::Vector3f> positions;               // world frame, m
+  std::vector<Eigen::Vector3f> normals;                 // unit, per vertex
+  std::vector<Eigen::Vector2f> uvs;                     // texture coordinates; empty for untextured meshes
+  std::vector<std::uint32_t> ids;                       // per vertex, DESIGN.md's 32-bit id
   std::vector<std::array<std::uint32_t, 3>> triangles;  // counter-clockwise seen from outside
 
   size_t VertexCount() const { return positions.size(); }

@@ -25,7 +25,8 @@ void OccluderOptions::Visit(core::FieldVisitor& v) {
   v.Real("offset_m", offset_m, 0.0, 50.0);
   v.Real("pivot_height_m", pivot_height_m, 0.1, 20.0);
   v.Real("length_m", length_m, 0.05, 10.0);
-  v.Require(length_m < pivot_height_m, "length_m", "length_m must be shorter than pivot_height_m (the tip stays above the ground)");
+  v.Require(length_m < pivot_height_m, "length_m",
+            "length_m must be shorter than pivot_height_m (the tip stays above the ground)");
   v.Integer("leaves", leaves, 0, static_cast<int>(core::kMaxInstance) - 1);
   v.Real("sway_amplitude_deg", sway_amplitude_deg, 0.0, 60.0);
   v.Real("sway_period_s", sway_period_s, 0.1, 100.0);
@@ -39,16 +40,16 @@ core::Rigid3d OccluderPose(const OccluderTruth& o, double t_s) {
   return core::Rigid3d(r, o.pivot - r * o.pivot);
 }
 
-std::vector<OccluderTruth> PlaceOccluders(const OccluderOptions& options, int rows, double row_spacing_m, double x0,
-                                          double x1, std::uint64_t seed) {
+std::vector<OccluderTruth> PlaceOccluders(const OccluderOptions& options, int rows, double row_spacing_m, double x0, double x1,
+                                          std::uint64_t seed) {
   std::vector<OccluderTruth> out;
   if (options.spacing_m <= 0.0) return out;
   const int per_side = static_cast<int>(std::floor((x1 - x0) / options.spacing_m)) + 1;
   const long total = 2L * rows * per_side;
   if (total > static_cast<long>(core::kMaxTree)) {
-    throw core::InputError(core::Problem{"", 0, 0, "grove.occluders.spacing_m",
-                            "the grove would need " + std::to_string(total) +
-                                " occluders, more than the id scheme's 4095; raise spacing_m"});
+    throw core::InputError(core::Problem{
+        "", 0, 0, "grove.occluders.spacing_m",
+        "the grove would need " + std::to_string(total) + " occluders, more than the id scheme's 4095; raise spacing_m"});
   }
   const double amplitude = options.sway_amplitude_deg * kPi / 180.0;
   for (int row = 0; row < rows; ++row) {
@@ -91,9 +92,9 @@ Mesh OccluderLeaves(const OccluderTruth& o, int leaves, double leaf_length_m, st
     const double spin = rng.Uniform(0.0, 2.0 * kPi);
     const Eigen::Vector3d turned = Eigen::AngleAxisd(spin, normal) * axis;
     const int variant = rng.UniformInt(0, kLeafVariants - 1);
-    AppendLeafQuad(center, normal, turned, leaf_length_m, variant,
-                   core::MakeId(core::IdClass::kOccluder, static_cast<std::uint32_t>(o.number), static_cast<std::uint32_t>(k + 1)),
-                   &mesh);
+    AppendLeafQuad(
+        center, normal, turned, leaf_length_m, variant,
+        core::MakeId(core::IdClass::kOccluder, static_cast<std::uint32_t>(o.number), static_cast<std::uint32_t>(k + 1)), &mesh);
   }
   return mesh;
 }

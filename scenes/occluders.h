@@ -13,12 +13,12 @@
 
 namespace grove::scenes {
 
-struct OccluderOptions {  // the grove's `occluders:` section
-  double spacing_m = 0.0;        // along each side of each row; 0: no occluders
-  double offset_m = 2.2;         // from the row's centre line into the alley, both sides
-  double pivot_height_m = 2.0;   // where a branch hangs from
-  double length_m = 0.8;         // pivot to the branch tip
-  int leaves = 120;              // per branch, the grove's leaf size and atlas
+struct OccluderOptions {             // the grove's `occluders:` section
+  double spacing_m = 0.0;            // along each side of each row; 0: no occluders
+  double offset_m = 2.2;             // from the row's centre line into the alley, both sides
+  double pivot_height_m = 2.0;       // where a branch hangs from
+  double length_m = 0.8;             // pivot to the branch tip
+  int leaves = 120;                  // per branch, the grove's leaf size and atlas
   double sway_amplitude_deg = 10.0;  // swing across the alley; a third of it along the row
   double sway_period_s = 2.0;        // each branch's own period lies within ±20 % of it
   void Visit(core::FieldVisitor& v);
@@ -41,8 +41,8 @@ core::Rigid3d OccluderPose(const OccluderTruth& occluder, double t_s);
 // The occluders of a grove whose rows lie at y = row · row_spacing and span x in [x0, x1]:
 // both sides of each row, `spacing_m` apart (jittered by a quarter of it). Throws
 // core::InputError when there would be more than the id scheme's 4095.
-std::vector<OccluderTruth> PlaceOccluders(const OccluderOptions& options, int rows, double row_spacing_m, double x0,
-                                          double x1, std::uint64_t seed);
+std::vector<OccluderTruth> PlaceOccluders(const OccluderOptions& options, int rows, double row_spacing_m, double x0, double x1,
+                                          std::uint64_t seed);
 
 // An occluder in its rest pose: the stick (instance 0, a thin cylinder from the pivot down)
 // and its leaves (instances 1…), spread along the lower 85 % within 18 cm of the stick.

@@ -19,8 +19,8 @@ Vector3d RandomUnitVector(core::Rng& rng) {
   return v.normalized();
 }
 
-void AppendLeafQuad(const Vector3d& center, const Vector3d& normal, const Vector3d& axis,
-                    double length, int variant, std::uint32_t id, Mesh* mesh) {
+void AppendLeafQuad(const Vector3d& center, const Vector3d& normal, const Vector3d& axis, double length, int variant,
+                    std::uint32_t id, Mesh* mesh) {
   const Vector3d a = axis * (0.5 * length);
   const Vector3d b = normal.cross(axis) * (0.25 * length);  // tiles are twice as long as wide
   const float v0 = static_cast<float>(variant) / kLeafVariants;
@@ -60,8 +60,7 @@ Mesh MakeUprightCylinder(const Vector3d& foot, double radius, double top_z, int 
   for (int j = 0; j < sides; ++j) m.positions.push_back(m.positions[2 * j + 1]);
   m.normals.resize(m.positions.size(), Vector3f::UnitZ());
   for (int j = 0; j < sides; ++j) {
-    m.triangles.push_back({cap, cap + 1 + static_cast<std::uint32_t>(j),
-                           cap + 1 + static_cast<std::uint32_t>((j + 1) % sides)});
+    m.triangles.push_back({cap, cap + 1 + static_cast<std::uint32_t>(j), cap + 1 + static_cast<std::uint32_t>((j + 1) % sides)});
   }
   m.ids.assign(m.positions.size(), id);
   return m;

@@ -14,8 +14,8 @@ Eigen::Vector3d RandomUnitVector(core::Rng& rng);
 
 // A leaf tile (twice as long as wide) centred at `center`, its length along the unit `axis`,
 // facing `normal`, textured with atlas variant `variant`, appended to `mesh` with id `id`.
-void AppendLeafQuad(const Eigen::Vector3d& center, const Eigen::Vector3d& normal, const Eigen::Vector3d& axis,
-                    double length, int variant, std::uint32_t id, Mesh* mesh);
+void AppendLeafQuad(const Eigen::Vector3d& center, const Eigen::Vector3d& normal, const Eigen::Vector3d& axis, double length,
+                    int variant, std::uint32_t id, Mesh* mesh);
 
 // A closed-topped vertical cylinder from `foot` up to height `top_z`.
 Mesh MakeUprightCylinder(const Eigen::Vector3d& foot, double radius, double top_z, int sides, std::uint32_t id);

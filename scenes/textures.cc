@@ -38,7 +38,9 @@ class TiledNoise {
   std::vector<double> values_;
 };
 
-std::uint8_t ToByte(double v) { return static_cast<std::uint8_t>(std::clamp(v, 0.0, 1.0) * 255.0 + 0.5); }
+std::uint8_t ToByte(double v) {
+  return static_cast<std::uint8_t>(std::clamp(v, 0.0, 1.0) * 255.0 + 0.5);
+}
 
 // Half-width of the blade at s ∈ [0, 1] along its length, as a fraction of the tile height.
 double HalfWidth(double s) {
@@ -54,21 +56,20 @@ LeafAtlas MakeLeafAtlas(std::uint64_t seed) {
   LeafAtlas atlas;
   atlas.rgba = core::Image::Make(kTileWidth, kTileHeight * kLeafVariants, 4);
   const TiledNoise noise(rng, 16);
-  const double shades[kLeafVariants][3] = {
-      {0.16, 0.36, 0.10}, {0.20, 0.42, 0.12}, {0.13, 0.30, 0.09}, {0.24, 0.44, 0.16}};
+  const double shades[kLeafVariants][3] = {{0.16, 0.36, 0.10}, {0.20, 0.42, 0.12}, {0.13, 0.30, 0.09}, {0.24, 0.44, 0.16}};
   long inside = 0;
   for (int variant = 0; variant < kLeafVariants; ++variant) {
     const double* base = shades[variant];
     for (int y = 0; y < kTileHeight; ++y) {
       for (int x = 0; x < kTileWidth; ++x) {
-        const double s = (x + 0.5) / kTileWidth;      // along the blade
+        const double s = (x + 0.5) / kTileWidth;         // along the blade
         const double t = (y + 0.5) / kTileHeight - 0.5;  // across it, −0.5…0.5
         const double half = HalfWidth(s);
         const bool in_blade = std::abs(t) < half;
         double shade = 0.85 + 0.3 * noise.At(s, (variant * kTileHeight + y) / double(kTileHeight * kLeafVariants));
         if (in_blade) {
           const double across = std::abs(t) / std::max(half, 1e-6);  // 0 at the midrib, 1 at the edge
-          if (std::abs(t) < 0.025) shade *= 1.45;                        // midrib
+          if (std::abs(t) < 0.025) shade *= 1.45;                    // midrib
           // Veins leave the midrib towards the tip at about 40°, every 0.11 of the length.
           const double vein_phase = std::fmod(s - 0.9 * std::abs(t) + 1.0, 0.11) / 0.11;
           if (s > 0.08 && s < 0.92 && (vein_phase < 0.09 || vein_phase > 0.96)) shade *= 1.22;

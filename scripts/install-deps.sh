@@ -32,7 +32,8 @@ if [[ $with_tests -eq 1 ]]; then
   packages+=(libgtest-dev libbenchmark-dev gdal-bin  # gdal-bin: ogrinfo/gdalinfo check the GIS layers
              slurmctld slurmd slurm-client munge  # a one-node Slurm for the sweep test
              python3-yaml  # scripts/audit.py
-             chromium)  # the report's 3-D view in a real headless browser (tests/integration/report_browser_test.cc)
+             chromium  # the report's 3-D view in a real headless browser (tests/integration/report_browser_test.cc)
+             clang-format)  # the style check of .ci/run (.clang-format)
 fi
 [[ $with_clang -eq 1 ]] && packages+=(clang libclang-rt-14-dev)  # the sanitizer and fuzz builds
 

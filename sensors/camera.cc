@@ -143,7 +143,7 @@ struct Vertex {
 // culled against the view frustum on its own box.
 struct DrawPart {
   GLuint vao = 0;
-  GLsizei first = 0;    // into the part's index buffer, in indices
+  GLsizei first = 0;  // into the part's index buffer, in indices
   GLsizei indices = 0;
   Eigen::Vector3f lo, hi;  // bounding box (of every pose, for an occluder)
   scenes::Material material;
@@ -190,7 +190,9 @@ scenes::Mesh Tessellate(const scenes::Mesh& flat, float cell) {
 
 constexpr float kChunkSize_m = 1.0f;  // grid cell that groups a part's triangles for culling
 
-Eigen::Matrix4f ToFloat(const Eigen::Matrix4d& m) { return m.cast<float>(); }
+Eigen::Matrix4f ToFloat(const Eigen::Matrix4d& m) {
+  return m.cast<float>();
+}
 
 // The standard normal's quantiles at (k + ½) / n: drawing an index uniformly gives a normal
 // variate to within the table's resolution (σ 0.99998 and tails to 4.3σ for n = 65536), at a
@@ -268,7 +270,6 @@ void CameraOptions::Visit(core::FieldVisitor& v) {
   v.Integer("shadow_map_size", shadow_map_size, 256, 8192);
 }
 
-
 // ---------------------------------------------------------------------------------------------
 
 struct CameraRenderer::Impl {
@@ -278,7 +279,7 @@ struct CameraRenderer::Impl {
   std::vector<unsigned char> dummy;
   gl::Api g;
   enum Shading { kAlphaTested, kTextured, kSolid };
-  GLuint scene_programs[2][3] = {};  // [pushbroom][Shading]
+  GLuint scene_programs[2][3] = {};                 // [pushbroom][Shading]
   GLuint shadow_program = 0, raw_programs[2] = {};  // [alpha-tested]
   GLuint leaf_texture = 0, ground_texture = 0, shadow_texture = 0;
   GLuint shadow_fbo = 0;
@@ -287,7 +288,7 @@ struct CameraRenderer::Impl {
     GLuint fbo = 0, color_tex = 0, id_tex = 0, depth_tex = 0, zbuffer = 0;
     int w = 0, h = 0;
   };
-  Target frame_target;  // rw × rh, the perspective frames'
+  Target frame_target;     // rw × rh, the perspective frames'
   Target panorama_target;  // made on the first panorama strip
   std::vector<DrawPart> parts;
   std::vector<scenes::OccluderTruth> occluders;
@@ -305,7 +306,7 @@ struct CameraRenderer::Impl {
     std::uint32_t nearest, corner;
     float fx, fy;  // weights of the block's right column and lower row
   };
-  std::vector<Tap> taps;  // per delivered pixel, rows top to bottom
+  std::vector<Tap> taps;            // per delivered pixel, rows top to bottom
   std::vector<float> normal_table;  // N(0, 1) quantiles at (k + ½) / 65536, for image noise
   int threads = 1;                  // for the CPU side: remap and noise
   // Readback buffers.
@@ -417,7 +418,8 @@ struct CameraRenderer::Impl {
         const auto& tri = m.triangles[t];
         const Eigen::Vector3f c = (m.positions[tri[0]] + m.positions[tri[1]] + m.positions[tri[2]]) / 3.0f;
         keyed[t] = {{static_cast<int>(std::floor(c.x() / kChunkSize_m)), static_cast<int>(std::floor(c.y() / kChunkSize_m)),
-                     static_cast<int>(std::floor(c.z() / kChunkSize_m))}, t};
+                     static_cast<int>(std::floor(c.z() / kChunkSize_m))},
+                    t};
         if (part.occluder != 0) keyed[t].cell = {0, 0, 0};
       }
       std::stable_sort(keyed.begin(), keyed.end(), [](const Keyed& a, const Keyed& b) { return a.cell < b.cell; });
@@ -487,7 +489,8 @@ struct CameraRenderer::Impl {
     const double radius = 0.5 * (hi - lo).cast<double>().norm() + 1.0;
     // Light frame: z towards the sun, x horizontal.
     const Eigen::Vector3d z = to_sun;
-    const Eigen::Vector3d x = (std::abs(z.z()) > 0.999 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitZ().cross(z)).normalized();
+    const Eigen::Vector3d x =
+        (std::abs(z.z()) > 0.999 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitZ().cross(z)).normalized();
     const Eigen::Vector3d y = z.cross(x);
     Eigen::Matrix4d view = Eigen::Matrix4d::Identity();
     view.block<1, 3>(0, 0) = x.transpose();
@@ -552,7 +555,9 @@ struct CameraRenderer::Impl {
       for (int v = 0; v < model.height; ++v) {
         for (int u = 0; u < model.width; ++u) {
           const std::optional<Eigen::Vector2d> x = model.Undistort(model.PixelToNormalized(Eigen::Vector2d(u, v)));
-          if (!x) throw core::RuntimeError("camera: the lens model cannot be inverted at pixel (" + std::to_string(u) + ", " + std::to_string(v) + ")");
+          if (!x)
+            throw core::RuntimeError("camera: the lens model cannot be inverted at pixel (" + std::to_string(u) + ", " +
+                                     std::to_string(v) + ")");
           undistorted[static_cast<size_t>(v) * model.width + u] = *x;
           x0 = std::min(x0, x->x()), x1 = std::max(x1, x->x());
           y0 = std::min(y0, x->y()), y1 = std::max(y1, x->y());
@@ -572,7 +577,8 @@ struct CameraRenderer::Impl {
       rw = static_cast<int>(std::ceil((x1 - x0) * rfx)) + 5;
       rh = static_cast<int>(std::ceil((y1 - y0) * rfy)) + 5;
       for (size_t i = 0; i < pixels; ++i) {
-        at[i] = Eigen::Vector2f(static_cast<float>(rfx * undistorted[i].x() + rcx), static_cast<float>(rfy * undistorted[i].y() + rcy));
+        at[i] = Eigen::Vector2f(static_cast<float>(rfx * undistorted[i].x() + rcx),
+                                static_cast<float>(rfy * undistorted[i].y() + rcy));
       }
     }
     taps.resize(pixels);
@@ -683,19 +689,31 @@ struct CameraRenderer::Impl {
         }
         float color[4] = {1, 1, 1, 1};
         switch (p.material) {
-          case scenes::Material::kGround: g.glBindTexture(GL_TEXTURE_2D, ground_texture); break;
-          case scenes::Material::kLeaf: g.glBindTexture(GL_TEXTURE_2D, leaf_texture); break;
-          case scenes::Material::kTrunk: color[0] = 0.33f, color[1] = 0.24f, color[2] = 0.16f; break;
-          case scenes::Material::kRipeFruit: color[0] = 0.95f, color[1] = 0.45f, color[2] = 0.04f; break;
-          case scenes::Material::kUnripeFruit: color[0] = 0.30f, color[1] = 0.50f, color[2] = 0.08f; break;
-          case scenes::Material::kEnvelope: color[0] = 0.18f, color[1] = 0.38f, color[2] = 0.11f; break;
+          case scenes::Material::kGround:
+            g.glBindTexture(GL_TEXTURE_2D, ground_texture);
+            break;
+          case scenes::Material::kLeaf:
+            g.glBindTexture(GL_TEXTURE_2D, leaf_texture);
+            break;
+          case scenes::Material::kTrunk:
+            color[0] = 0.33f, color[1] = 0.24f, color[2] = 0.16f;
+            break;
+          case scenes::Material::kRipeFruit:
+            color[0] = 0.95f, color[1] = 0.45f, color[2] = 0.04f;
+            break;
+          case scenes::Material::kUnripeFruit:
+            color[0] = 0.30f, color[1] = 0.50f, color[2] = 0.08f;
+            break;
+          case scenes::Material::kEnvelope:
+            color[0] = 0.18f, color[1] = 0.38f, color[2] = 0.11f;
+            break;
         }
         if (shading == kSolid) g.glUniform4fv(loc("u_color"), 1, color);
         material = p.material;
       }
       if (p.occluder != posed) {
-        const Eigen::Matrix4d model = p.occluder == 0 ? Eigen::Matrix4d::Identity()
-                                                      : scenes::OccluderPose(occluders[p.occluder - 1], time_s).ToMatrix();
+        const Eigen::Matrix4d model =
+            p.occluder == 0 ? Eigen::Matrix4d::Identity() : scenes::OccluderPose(occluders[p.occluder - 1], time_s).ToMatrix();
         const Eigen::Matrix4f clip = ToFloat(proj * view * model), light = light_view_proj * ToFloat(model);
         const Eigen::Vector3f sun_in_model = ToFloat(model).topLeftCorner<3, 3>().transpose() * sun;
         g.glUniformMatrix4fv(loc("u_clip_from_model"), 1, GL_FALSE, clip.data());
@@ -777,9 +795,7 @@ struct CameraRenderer::Impl {
   }
 
   // A frame pose's view and the perspective projection of the render target.
-  Eigen::Matrix4d FrameProjection() const {
-    return Projection(rfx, rfy, rcx, rcy, rskew, rw, rh, options.near_m, options.far_m);
-  }
+  Eigen::Matrix4d FrameProjection() const { return Projection(rfx, rfy, rcx, rcy, rskew, rw, rh, options.near_m, options.far_m); }
 };
 
 CameraRenderer::CameraRenderer(const scenes::Grove& grove, const CameraOptions& options) : impl_(std::make_unique<Impl>()) {
@@ -789,8 +805,17 @@ CameraRenderer::CameraRenderer(const scenes::Grove& grove, const CameraOptions& 
   if (options.render_threads > 0) {  // read by llvmpipe when the context is created
     ::setenv("LP_NUM_THREADS", std::to_string(options.render_threads).c_str(), 1);
   }
-  const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
-                            OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
+  const int attributes[] = {OSMESA_FORMAT,
+                            OSMESA_RGBA,
+                            OSMESA_DEPTH_BITS,
+                            24,
+                            OSMESA_PROFILE,
+                            OSMESA_CORE_PROFILE,
+                            OSMESA_CONTEXT_MAJOR_VERSION,
+                            3,
+                            OSMESA_CONTEXT_MINOR_VERSION,
+                            3,
+                            0};
   m.context = OSMesaCreateContextAttribs(attributes, nullptr);
   if (!m.context) throw core::RuntimeError("camera: OSMesa cannot create an OpenGL 3.3 core context");
   m.dummy.resize(4 * 4 * 4);
@@ -800,7 +825,8 @@ CameraRenderer::CameraRenderer(const scenes::Grove& grove, const CameraOptions& 
   m.g = gl::Load();
   m.threads = core::ResolveThreads(options.render_threads);
   m.normal_table = NormalQuantiles(1 << 16);
-  if (m.g.glGetString(GL_VERSION) == nullptr) throw core::RuntimeError("camera: glGetString returned NULL (is libGL linked before OSMesa?)");
+  if (m.g.glGetString(GL_VERSION) == nullptr)
+    throw core::RuntimeError("camera: glGetString returned NULL (is libGL linked before OSMesa?)");
   for (int pushbroom = 0; pushbroom < 2; ++pushbroom) {
     for (int shading = 0; shading < 3; ++shading) {
       const std::string defines = std::string(pushbroom ? "#define PUSHBROOM\n" : "") +
@@ -826,9 +852,13 @@ CameraRenderer::~CameraRenderer() {
   if (impl_->context) OSMesaDestroyContext(impl_->context);
 }
 
-const core::CameraModel& CameraRenderer::model() const { return impl_->model; }
+const core::CameraModel& CameraRenderer::model() const {
+  return impl_->model;
+}
 
-size_t CameraRenderer::last_triangles_drawn() const { return impl_->triangles_drawn; }
+size_t CameraRenderer::last_triangles_drawn() const {
+  return impl_->triangles_drawn;
+}
 
 std::string CameraRenderer::gl_renderer() const {
   return reinterpret_cast<const char*>(impl_->g.glGetString(GL_RENDERER));
@@ -968,8 +998,8 @@ core::Image IdsToRgba(const std::vector<std::uint32_t>& ids, int width, int heig
 }
 
 std::uint32_t IdFromRgba(const std::uint8_t* p) {
-  return static_cast<std::uint32_t>(p[0]) | (static_cast<std::uint32_t>(p[1]) << 8) |
-         (static_cast<std::uint32_t>(p[2]) << 16) | (static_cast<std::uint32_t>(p[3]) << 24);
+  return static_cast<std::uint32_t>(p[0]) | (static_cast<std::uint32_t>(p[1]) << 8) | (static_cast<std::uint32_t>(p[2]) << 16) |
+         (static_cast<std::uint32_t>(p[3]) << 24);
 }
 
 }  // namespace grove::sensors

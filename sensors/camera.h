@@ -30,10 +30,10 @@ struct CameraOptions {
   double target_mean_level = 110.0;
   double fps = 1.0;
   double exposure_s = 0.01;
-  bool motion_blur = false;        // average blur_samples renders over the exposure
+  bool motion_blur = false;  // average blur_samples renders over the exposure
   int blur_samples = 4;
-  int render_threads = 0;          // llvmpipe threads and the CPU side's; 0: all cores
-  double oversample = 1.5;         // render resolution over the delivered one, for distortion
+  int render_threads = 0;   // llvmpipe threads and the CPU side's; 0: all cores
+  double oversample = 1.5;  // render resolution over the delivered one, for distortion
   double near_m = 0.05;
   double far_m = 200.0;
   int shadow_map_size = 2048;
@@ -77,7 +77,7 @@ class CameraRenderer {
 
   const core::CameraModel& model() const;
   size_t last_triangles_drawn() const;  // after frustum culling, in the last Render or RenderRaw
-  std::string gl_renderer() const;  // e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
+  std::string gl_renderer() const;      // e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
 
  private:
   struct Impl;

@@ -34,7 +34,8 @@ void CameraRecorder::Add(int index, double t_s, CameraFrame frame, const core::R
   reported_poses_ += core::TumLine(t_s, reported_pose);
   writing_ = std::async(std::launch::async, [this, name = FrameName(index), frame = std::move(frame)] {
     core::WriteFileAtomic(dir_ / "camera" / name, core::EncodePng(frame.rgb));
-    core::WriteFileAtomic(dir_ / "truth/depth" / name, core::EncodePng(DepthToMillimetres(frame.depth_m, model_.width, model_.height)));
+    core::WriteFileAtomic(dir_ / "truth/depth" / name,
+                          core::EncodePng(DepthToMillimetres(frame.depth_m, model_.width, model_.height)));
     core::WriteFileAtomic(dir_ / "truth/ids" / name, core::EncodePng(IdsToRgba(frame.ids, model_.width, model_.height)));
   });
 }

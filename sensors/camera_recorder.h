@@ -33,7 +33,7 @@ class CameraRecorder {
   std::filesystem::path dir_;
   core::CameraModel model_;
   std::string true_poses_, reported_poses_;
-  void WaitForWriting();  // rethrows what writing the frame in flight threw
+  void WaitForWriting();       // rethrows what writing the frame in flight threw
   std::future<void> writing_;  // the frame whose files are being written
 };
 

@@ -36,8 +36,8 @@ void Fill(const Ray& ray, RTCRayHit* rh) {
   rh->ray.dir_y = static_cast<float>(ray.direction.y());
   rh->ray.dir_z = static_cast<float>(ray.direction.z());
   rh->ray.tnear = 0.0f;
-  rh->ray.tfar = std::isinf(ray.max_range_m) ? std::numeric_limits<float>::infinity()
-                                             : static_cast<float>(ray.max_range_m * (1.0 + 1e-6));
+  rh->ray.tfar =
+      std::isinf(ray.max_range_m) ? std::numeric_limits<float>::infinity() : static_cast<float>(ray.max_range_m * (1.0 + 1e-6));
   rh->ray.time = 0.0f;
   rh->ray.mask = 0xffffffffu;
   rh->ray.id = 0;
@@ -53,7 +53,7 @@ struct EmbreeCaster::Impl {
   const RayGeometry* geometry = nullptr;
   RTCDevice device = nullptr;
   RTCScene scene = nullptr;
-  std::vector<FilterData> filters;   // one per surface, addressed by Embree's user pointer
+  std::vector<FilterData> filters;  // one per surface, addressed by Embree's user pointer
   unsigned sphere_geom = RTC_INVALID_GEOMETRY_ID;
 
   void TraceStream(const Ray* rays, size_t n, RTCRayHit* buffer) const {
@@ -76,10 +76,10 @@ EmbreeCaster::EmbreeCaster(const RayGeometry& geometry) : impl_(std::make_unique
   for (size_t s = 0; s < geometry.surfaces.size(); ++s) {
     const scenes::Mesh& mesh = *geometry.surfaces[s].mesh;
     RTCGeometry geom = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
-    auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                                 3 * sizeof(float), mesh.VertexCount()));
-    auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                                   3 * sizeof(unsigned), mesh.TriangleCount()));
+    auto* vertices = static_cast<float*>(
+        rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), mesh.VertexCount()));
+    auto* indices = static_cast<unsigned*>(
+        rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), mesh.TriangleCount()));
     if (mesh.VertexCount() > 0) std::memcpy(vertices, mesh.positions.data(), mesh.VertexCount() * 12);
     if (mesh.TriangleCount() > 0) std::memcpy(indices, mesh.triangles.data(), mesh.TriangleCount() * 12);
     impl_->filters[s] = {&geometry, s};
@@ -94,8 +94,8 @@ EmbreeCaster::EmbreeCaster(const RayGeometry& geometry) : impl_(std::make_unique
   }
   if (!geometry.spheres.empty()) {
     RTCGeometry geom = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_SPHERE_POINT);
-    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4,
-                                                          4 * sizeof(float), geometry.spheres.size()));
+    auto* v = static_cast<float*>(
+        rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 4 * sizeof(float), geometry.spheres.size()));
     for (size_t i = 0; i < geometry.spheres.size(); ++i) {
       const RaySphere& s = geometry.spheres[i];
       v[4 * i + 0] = static_cast<float>(s.center.x());

@@ -8,6 +8,8 @@
 
 namespace grove::sensors::gl {
 
+// A list, a few names a line: clang-format would rewrap it badly.
+// clang-format off
 #define GROVE_GL_FUNCTIONS(X)                                                                     \
   X(glGetString) X(glGetError) X(glGetIntegerv) X(glViewport) X(glClearBufferfv) X(glClearBufferuiv) \
   X(glEnable) X(glDisable) X(glDepthFunc) X(glDepthMask) X(glPolygonOffset) X(glFinish)           \
@@ -21,6 +23,7 @@ namespace grove::sensors::gl {
   X(glCreateProgram) X(glAttachShader) X(glLinkProgram) X(glGetProgramiv) X(glGetProgramInfoLog)  \
   X(glUseProgram) X(glDeleteShader) X(glDeleteProgram) X(glGetUniformLocation)                    \
   X(glUniformMatrix4fv) X(glUniform3fv) X(glUniform4fv) X(glUniform1i) X(glUniform1f) X(glUniform2f) X(glDrawElements)
+// clang-format on
 
 struct Api {
 #define GROVE_GL_DECLARE(name) decltype(&::name) name = nullptr;

@@ -78,15 +78,15 @@ double NoisyRange(const LadarOptions& o, bool hit, double clean_range_m, double 
   if (!hit || rng.Uniform() < o.noise.dropout_probability) return o.max_range_m;
   const double z = rng.Normal();
   const LadarNoiseOptions& n = o.noise;
-  const double sigma = n.range_sigma_m + n.range_sigma_per_m * clean_range_m +
-                       n.incidence_sigma_m * (1.0 / std::max(cos_incidence, 0.05) - 1.0);
+  const double sigma =
+      n.range_sigma_m + n.range_sigma_per_m * clean_range_m + n.incidence_sigma_m * (1.0 / std::max(cos_incidence, 0.05) - 1.0);
   const double reported = n.calibration_scale * (clean_range_m + sigma * z) + n.calibration_offset_m;
   return std::clamp(reported, 0.0, o.max_range_m);
 }
 
-void SimulateLadar(const LadarOptions& o, const EmbreeCaster& caster, std::uint64_t seed,
-                   const PoseAtTime& world_from_ladar, double t0_s, int scans,
-                   const std::function<void(std::span<const BeamRecord>)>& sink, const OccluderCaster* occluders) {
+void SimulateLadar(const LadarOptions& o, const EmbreeCaster& caster, std::uint64_t seed, const PoseAtTime& world_from_ladar,
+                   double t0_s, int scans, const std::function<void(std::span<const BeamRecord>)>& sink,
+                   const OccluderCaster* occluders) {
   const BeamPattern pattern = MakeBeamPattern(o);
   const size_t per_scan = pattern.directions.size();
   const int threads = core::ResolveThreads(o.threads);
@@ -118,8 +118,7 @@ void SimulateLadar(const LadarOptions& o, const EmbreeCaster& caster, std::uint6
         r.elevation_rad = pattern.elevations_rad[beam];
         r.ray = rays[i];
       }
-      caster.Trace(std::span<const Ray>(rays.data() + begin, end - begin),
-                   std::span<RayHit>(hits.data() + begin, end - begin));
+      caster.Trace(std::span<const Ray>(rays.data() + begin, end - begin), std::span<RayHit>(hits.data() + begin, end - begin));
       if (occluders && !occluders->empty()) {
         occluders->Trace(std::span<const Ray>(rays.data() + begin, end - begin),
                          std::span<const double>(times.data() + begin, end - begin),

@@ -31,16 +31,16 @@ struct LadarNoiseOptions {
 // Ladar frame: x forward (the direction of travel), y left (along the rear axle), z up.
 // line_2d scans the y–z plane counter-clockwise from +y; spinning_3d turns about z from +x.
 struct LadarOptions {
-  std::string pattern = "line_2d";  // or spinning_3d
-  double fov_deg = 180.0;           // line_2d: the scanned field
-  double start_angle_deg = 0.0;     // line_2d: the first beam, from +y towards +z
-  int beams = 180;                  // line_2d: beams spread evenly over the field, both ends included
-  int channels = 16;                // spinning_3d
+  std::string pattern = "line_2d";               // or spinning_3d
+  double fov_deg = 180.0;                        // line_2d: the scanned field
+  double start_angle_deg = 0.0;                  // line_2d: the first beam, from +y towards +z
+  int beams = 180;                               // line_2d: beams spread evenly over the field, both ends included
+  int channels = 16;                             // spinning_3d
   core::Interval vertical_fov_deg{-15.0, 15.0};  // spinning_3d: lowest and highest channel
-  int azimuth_steps = 1800;         // spinning_3d: firings per revolution
-  double rate_hz = 5.0;             // scans (revolutions) per second
-  double max_range_m = 81.0;        // no return reads as this
-  int threads = 0;                  // 0: all cores
+  int azimuth_steps = 1800;                      // spinning_3d: firings per revolution
+  double rate_hz = 5.0;                          // scans (revolutions) per second
+  double max_range_m = 81.0;                     // no return reads as this
+  int threads = 0;                               // 0: all cores
   LadarNoiseOptions noise;
   void Visit(core::FieldVisitor& v);
 
@@ -71,8 +71,7 @@ struct BeamRecord {
 
 // The reported range of one beam (`hit` false: nothing within range), drawing from the beam's
 // own stream: a uniform for the dropout, then a normal for the noise of a return.
-double NoisyRange(const LadarOptions& options, bool hit, double clean_range_m, double cos_incidence,
-                  core::Rng& rng);
+double NoisyRange(const LadarOptions& options, bool hit, double clean_range_m, double cos_incidence, core::Rng& rng);
 
 using PoseAtTime = std::function<core::Rigid3d(double t_s)>;
 
@@ -81,8 +80,7 @@ using PoseAtTime = std::function<core::Rigid3d(double t_s)>;
 // each beam meeting them where they are at its own time.
 void SimulateLadar(const LadarOptions& options, const EmbreeCaster& caster, std::uint64_t seed,
                    const PoseAtTime& world_from_ladar, double t0_s, int scans,
-                   const std::function<void(std::span<const BeamRecord>)>& sink,
-                   const OccluderCaster* occluders = nullptr);
+                   const std::function<void(std::span<const BeamRecord>)>& sink, const OccluderCaster* occluders = nullptr);
 
 // Collects the run-folder files of a simulation: ladar/scans.csv, truth/ladar_clean.csv and
 // truth/ladar_poses.tum (world_from_ladar at each scan's start).

@@ -37,8 +37,7 @@ PluckerCaster::PluckerCaster(const RayGeometry& geometry, double prune_deg, doub
   }
 }
 
-void PluckerCaster::Trace(std::span<const Ray> rays, std::span<RayHit> hits,
-                          const Eigen::Vector3d& scan_plane_normal) const {
+void PluckerCaster::Trace(std::span<const Ray> rays, std::span<RayHit> hits, const Eigen::Vector3d& scan_plane_normal) const {
   std::vector<const Facet*> candidates;
   candidates.reserve(facets_.size());
   const bool prune = scan_plane_normal.squaredNorm() > 0 && !rays.empty();

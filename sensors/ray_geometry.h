@@ -15,8 +15,8 @@
 namespace grove::sensors {
 
 struct RaySurface {
-  const scenes::Mesh* mesh = nullptr;           // borrowed; ids per vertex
-  const core::Image* alpha_texture = nullptr;   // RGBA; texels with alpha < 128 let rays through
+  const scenes::Mesh* mesh = nullptr;          // borrowed; ids per vertex
+  const core::Image* alpha_texture = nullptr;  // RGBA; texels with alpha < 128 let rays through
 };
 
 struct RaySphere {

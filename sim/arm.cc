@@ -18,8 +18,8 @@ core::Rigid3d SitePose(const mjData* d, int site) {
   Eigen::Matrix3d r;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) r(i, j) = d->site_xmat[9 * site + 3 * i + j];
-  return core::Rigid3d(Eigen::Quaterniond(r), Eigen::Vector3d(d->site_xpos[3 * site], d->site_xpos[3 * site + 1],
-                                                                d->site_xpos[3 * site + 2]));
+  return core::Rigid3d(Eigen::Quaterniond(r),
+                       Eigen::Vector3d(d->site_xpos[3 * site], d->site_xpos[3 * site + 1], d->site_xpos[3 * site + 2]));
 }
 
 // Rotation vector of a_from_b's rotation error: R_target · R_currentᵀ as axis·angle.
@@ -47,8 +47,7 @@ struct ArmModel::Impl {
   }
 };
 
-ArmModel::ArmModel(const std::filesystem::path& mjcf, const core::Rigid3d& flange_from_camera)
-    : impl_(std::make_unique<Impl>()) {
+ArmModel::ArmModel(const std::filesystem::path& mjcf, const core::Rigid3d& flange_from_camera) : impl_(std::make_unique<Impl>()) {
   char error[1024] = {0};
   impl_->file = mjcf;
   impl_->model = mj_loadXML(mjcf.c_str(), nullptr, error, sizeof(error));

@@ -20,7 +20,7 @@ struct IkResult {
   enum class Status { kReached, kUnreachable };
   Status status = Status::kUnreachable;
   JointVector q = JointVector::Zero();
-  double position_error_m = 0.0;   // left when it stopped
+  double position_error_m = 0.0;  // left when it stopped
   double rotation_error_rad = 0.0;
   int iterations = 0;
 };
@@ -45,8 +45,8 @@ class ArmModel {
 
   // Joint angles that put the camera at base_from_camera, starting from `seed`; within
   // `position_tol_m` and `rotation_tol_rad` or reported unreachable with what is left.
-  IkResult SolveIk(const core::Rigid3d& base_from_camera, const JointVector& seed,
-                   double position_tol_m = 1e-5, double rotation_tol_rad = 1e-5) const;
+  IkResult SolveIk(const core::Rigid3d& base_from_camera, const JointVector& seed, double position_tol_m = 1e-5,
+                   double rotation_tol_rad = 1e-5) const;
 
   // The model as a MuJoCo user runs it (MJCF, written by MuJoCo itself): the trailer welded at
   // world_from_base, the MJCF camera at this mount with a vertical field of view of fovy_deg,

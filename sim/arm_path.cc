@@ -16,15 +16,15 @@ constexpr double kInch = 0.0254;
 ArmTrajectory ArmTrajectory::Plan(const ArmOptions& o, const ArmModel& arm, const scenes::Grove& grove) {
   ArmTrajectory plan;
   const double deg = std::numbers::pi / 180.0;
-  plan.world_from_base_ = core::Rigid3d::FromRollPitchYaw(0, 0, o.base_yaw_deg * deg,
-                                                          Eigen::Vector3d(o.base_x_m, o.base_y_m, o.base_z_m));
+  plan.world_from_base_ =
+      core::Rigid3d::FromRollPitchYaw(0, 0, o.base_yaw_deg * deg, Eigen::Vector3d(o.base_x_m, o.base_y_m, o.base_z_m));
   const scenes::TreeTruth* tree = nullptr;
   for (const auto& t : grove.trees) {
     if (t.tree == o.path.tree) tree = &t;
   }
   if (!tree) {
-    throw core::InputError(core::Problem{"", 0, 0, "platform.arm.path.tree",
-                                         "tree " + std::to_string(o.path.tree) + " is not in the grove"});
+    throw core::InputError(
+        core::Problem{"", 0, 0, "platform.arm.path.tree", "tree " + std::to_string(o.path.tree) + " is not in the grove"});
   }
   // The patch: a vertical plane facing the tree, `standoff` outside its footprint.
   const Eigen::Vector2d base_xy(o.base_x_m, o.base_y_m), tree_xy = tree->base.head<2>();
@@ -32,8 +32,8 @@ ArmTrajectory ArmTrajectory::Plan(const ArmOptions& o, const ArmModel& arm, cons
   if (d.norm() < 1e-6) d = Eigen::Vector2d::UnitY();
   d.normalize();
   const double heading = std::atan2(d.y(), d.x());
-  const double center_z = o.path.center_height_m > 0 ? o.path.center_height_m
-                                                     : 0.5 * (tree->crown->TopZ() + tree->base.z() + 0.4);
+  const double center_z =
+      o.path.center_height_m > 0 ? o.path.center_height_m : 0.5 * (tree->crown->TopZ() + tree->base.z() + 0.4);
   const Eigen::Vector2d center_xy = tree_xy - d * (tree->footprint.radius_m + o.path.standoff_m);
   if (o.reach_m > 0) {  // parked at the working distance: the base moves along d, the view stays
     const Eigen::Vector2d parked = center_xy - d * o.reach_m;
@@ -41,8 +41,9 @@ ArmTrajectory ArmTrajectory::Plan(const ArmOptions& o, const ArmModel& arm, cons
   }
   const Eigen::Vector3d left(-d.y(), d.x(), 0.0);
   // A zigzag grid of about `shots` points, rows as many as the aspect asks.
-  const int rows = std::max(1, static_cast<int>(std::lround(std::sqrt(o.path.shots * std::max(o.path.height_m, 1e-3) /
-                                                                      std::max(o.path.width_m, 1e-3)))));
+  const int rows = std::max(
+      1,
+      static_cast<int>(std::lround(std::sqrt(o.path.shots * std::max(o.path.height_m, 1e-3) / std::max(o.path.width_m, 1e-3)))));
   const int cols = std::max(1, (o.path.shots + rows - 1) / rows);
   std::vector<Eigen::Vector3d> points;
   for (int r = 0; r < rows && static_cast<int>(points.size()) < o.path.shots; ++r) {

@@ -14,9 +14,9 @@ namespace grove::sim {
 struct Shot {
   core::Rigid3d world_from_camera;  // the planned (target) pose
   JointVector q = JointVector::Zero();
-  bool reached = false;             // false: IK found no joint angles; the shot is skipped
-  double position_error_m = 0.0;    // IK residual
-  double capture_t_s = -1.0;        // mid-stop; −1 for skipped shots
+  bool reached = false;           // false: IK found no joint angles; the shot is skipped
+  double position_error_m = 0.0;  // IK residual
+  double capture_t_s = -1.0;      // mid-stop; −1 for skipped shots
 };
 
 class ArmTrajectory {

@@ -18,21 +18,21 @@
 namespace grove::sim {
 
 LadarCounts RecordLadar(const sensors::LadarOptions& ladar, const scenes::Grove& grove, std::uint64_t seed,
-                        const sensors::PoseAtTime& world_from_ladar, double duration_s,
-                        const std::filesystem::path& run_dir) {
+                        const sensors::PoseAtTime& world_from_ladar, double duration_s, const std::filesystem::path& run_dir) {
   const sensors::RayGeometry geometry = sensors::RayGeometry::FromGrove(grove);
   const sensors::EmbreeCaster caster(geometry);
   const sensors::OccluderCaster occluders(grove);
   sensors::LadarRecorder recorder(ladar);
   LadarCounts counts;
   counts.scans = static_cast<int>(std::floor(duration_s * ladar.rate_hz + 1e-9));
-  sensors::SimulateLadar(ladar, caster, seed, world_from_ladar, 0.0, counts.scans,
-                         [&](std::span<const sensors::BeamRecord> beams) {
-                           recorder.Add(beams, world_from_ladar(beams.front().t_s));
-                           for (const auto& b : beams) counts.returns += b.id != 0;
-                           counts.beams += static_cast<long>(beams.size());
-                         },
-                         &occluders);
+  sensors::SimulateLadar(
+      ladar, caster, seed, world_from_ladar, 0.0, counts.scans,
+      [&](std::span<const sensors::BeamRecord> beams) {
+        recorder.Add(beams, world_from_ladar(beams.front().t_s));
+        for (const auto& b : beams) counts.returns += b.id != 0;
+        counts.beams += static_cast<long>(beams.size());
+      },
+      &occluders);
   core::WriteFileAtomic(run_dir / "ladar/scans.csv", recorder.scans_csv());
   core::WriteFileAtomic(run_dir / "truth/ladar_clean.csv", recorder.clean_csv());
   core::WriteFileAtomic(run_dir / "truth/ladar_poses.tum", recorder.poses_tum());
@@ -89,7 +89,8 @@ int RecordCamera(const sensors::CameraOptions& camera, const scenes::Grove& grov
       if (progress) progress("true panorama", 0, 1);
       const sensors::CameraFrame pano = renderer.RenderPanorama(*view);
       core::WriteFileAtomic(run_dir / "truth/panorama.png", core::EncodePng(pano.rgb));
-      core::WriteFileAtomic(run_dir / "truth/panorama_ids.png", core::EncodePng(sensors::IdsToRgba(pano.ids, view->width, view->height)));
+      core::WriteFileAtomic(run_dir / "truth/panorama_ids.png",
+                            core::EncodePng(sensors::IdsToRgba(pano.ids, view->width, view->height)));
       core::WriteFileAtomic(run_dir / "truth/panorama.yaml", core::PanoramaYaml(*view));
     }
   }
@@ -97,8 +98,8 @@ int RecordCamera(const sensors::CameraOptions& camera, const scenes::Grove& grov
   return static_cast<int>(times.size());
 }
 
-std::optional<core::PanoramaView> PanoramaAlongPath(const std::vector<core::Rigid3d>& poses,
-                                                    const core::CameraModel& model, double depth_m) {
+std::optional<core::PanoramaView> PanoramaAlongPath(const std::vector<core::Rigid3d>& poses, const core::CameraModel& model,
+                                                    double depth_m) {
   if (poses.size() < 2 || !(depth_m > 0.0)) return std::nullopt;
   const Eigen::Vector3d p0 = poses.front().translation, travel = poses.back().translation - p0;
   if (travel.norm() < 0.05) return std::nullopt;

@@ -20,8 +20,7 @@ namespace grove::sim {
 
 // ladar/scans.csv, truth/ladar_clean.csv, truth/ladar_poses.tum: every whole scan in duration_s.
 LadarCounts RecordLadar(const sensors::LadarOptions& ladar, const scenes::Grove& grove, std::uint64_t seed,
-                        const sensors::PoseAtTime& world_from_ladar, double duration_s,
-                        const std::filesystem::path& run_dir);
+                        const sensors::PoseAtTime& world_from_ladar, double duration_s, const std::filesystem::path& run_dir);
 
 // gps/fixes.nmea for the antenna path over [0, duration_s]; returns the number of fixes.
 int RecordGps(const sensors::GpsOptions& gps, const scenes::Grove& grove, std::uint64_t seed,

@@ -19,7 +19,9 @@ namespace {
 using Clock = std::chrono::steady_clock;
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-double Since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double Since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
 
 Eigen::Vector3d RandomDirection(core::Rng& rng) {
   const Eigen::Vector3d v = core::NormalVector3(rng);
@@ -58,22 +60,20 @@ SimulationSummary SimulateArm(const SimulationInputs& in, const std::filesystem:
     shots += line;
     if (!s.reached) continue;
     captures.push_back(s.capture_t_s);
-    std::snprintf(line, sizeof(line), "%.6f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f\n", s.capture_t_s, s.q[0], s.q[1], s.q[2],
-                  s.q[3], s.q[4], s.q[5], s.q[6]);
+    std::snprintf(line, sizeof(line), "%.6f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f\n", s.capture_t_s, s.q[0], s.q[1], s.q[2], s.q[3],
+                  s.q[4], s.q[5], s.q[6]);
     joints += line;
   }
   core::WriteFileAtomic(dir / "arm/shots.csv", shots);
   core::WriteFileAtomic(dir / "arm/joints.csv", joints);
   const core::CameraModel& k = in.sensors.camera.intrinsics;
-  arm.WriteMjcf(dir / "arm/arm.xml", plan.world_from_base(), plan.JointsAt(0.0),
-                2.0 * std::atan(0.5 * k.height / k.fy) / kDeg);
-  WritePoseTrack(dir / "truth/arm_camera_path.tum", "true world_from_camera on the clock", world_from_camera,
-                 summary.simulated_s, 5 * in.step_s);
+  arm.WriteMjcf(dir / "arm/arm.xml", plan.world_from_base(), plan.JointsAt(0.0), 2.0 * std::atan(0.5 * k.height / k.fy) / kDeg);
+  WritePoseTrack(dir / "truth/arm_camera_path.tum", "true world_from_camera on the clock", world_from_camera, summary.simulated_s,
+                 5 * in.step_s);
   summary.platform_s = Since(t0);
   t0 = Clock::now();
   const ReportedPoseModel reported(o.reported_pose_error, in.seed);
-  summary.frames = RecordCamera(in.sensors.camera, *in.grove, in.seed, captures, world_from_camera, &reported, dir,
-                                in.progress);
+  summary.frames = RecordCamera(in.sensors.camera, *in.grove, in.seed, captures, world_from_camera, &reported, dir, in.progress);
   summary.camera_s = Since(t0);
   return summary;
 }
@@ -85,8 +85,8 @@ SimulationSummary SimulateVehicle(const SimulationInputs& in, const std::filesys
   const PoseTrack track = DriveVehicle(o, PlanVehiclePath(o, in.grove->options), in.step_s);
   summary.simulated_s = track.end_s();
   const auto vehicle_at = [&](double t) { return track.At(t); };
-  WritePoseTrack(dir / "truth/vehicle_path.tum", "true rear-axle path, world_from_vehicle", vehicle_at,
-                 summary.simulated_s, 5 * in.step_s);
+  WritePoseTrack(dir / "truth/vehicle_path.tum", "true rear-axle path, world_from_vehicle", vehicle_at, summary.simulated_s,
+                 5 * in.step_s);
   summary.platform_s = Since(t0);
 
   // LADAR on the rear axle.
@@ -98,17 +98,18 @@ SimulationSummary SimulateVehicle(const SimulationInputs& in, const std::filesys
 
   // GPS: the antenna reports the LADAR's position, as in the dissertation's set-up.
   t0 = Clock::now();
-  summary.fixes = RecordGps(in.sensors.gps, *in.grove, in.seed, [&](double t) { return world_from_ladar(t).translation; },
-                            summary.simulated_s, dir);
+  summary.fixes = RecordGps(
+      in.sensors.gps, *in.grove, in.seed, [&](double t) { return world_from_ladar(t).translation; }, summary.simulated_s, dir);
   summary.gps_s = Since(t0);
 
   // The camera, facing the canopy.
   t0 = Clock::now();
   const core::Rigid3d vehicle_from_camera = CameraMount(o.camera_mount);
   const ReportedPoseModel reported(o.reported_pose_error, in.seed);
-  summary.frames = RecordCamera(in.sensors.camera, *in.grove, in.seed, ScheduleTimes(in.sensors.camera.fps, summary.simulated_s),
-                                [&](double t) { return track.At(t) * vehicle_from_camera; }, &reported, dir, in.progress,
-                                /*panorama=*/true);
+  summary.frames = RecordCamera(
+      in.sensors.camera, *in.grove, in.seed, ScheduleTimes(in.sensors.camera.fps, summary.simulated_s),
+      [&](double t) { return track.At(t) * vehicle_from_camera; }, &reported, dir, in.progress,
+      /*panorama=*/true);
   summary.camera_s = Since(t0);
   return summary;
 }
@@ -139,10 +140,9 @@ core::Rigid3d ReportedPoseModel::Report(const core::Rigid3d& truth, std::uint64_
   const Eigen::Vector3d dp = draw();
   const Eigen::Vector3d dr = draw();
   const Eigen::Vector3d rotation = options_.rotation_deg * kDeg * dr;
-  const core::Rigid3d noise(
-      rotation.norm() > 0 ? Eigen::Quaterniond(Eigen::AngleAxisd(rotation.norm(), rotation.normalized()))
-                          : Eigen::Quaterniond::Identity(),
-      options_.position_m * dp);
+  const core::Rigid3d noise(rotation.norm() > 0 ? Eigen::Quaterniond(Eigen::AngleAxisd(rotation.norm(), rotation.normalized()))
+                                                : Eigen::Quaterniond::Identity(),
+                            options_.position_m * dp);
   // Errors in the world frame: the position offsets add, the rotations compose on the left.
   const core::Rigid3d error = noise * bias_;
   return core::Rigid3d(error.rotation * truth.rotation, truth.translation + error.translation);

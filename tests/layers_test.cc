@@ -51,7 +51,8 @@ std::vector<std::string> Violations(const fs::path& root) {
       for (int number = 1; std::getline(in, line); ++number) {
         std::smatch m;
         if (std::regex_search(line, m, include) && Allowed().count(m[1]) + (m[1] == "app") > 0 && !may.count(m[1])) {
-          found.push_back(fs::relative(file, root).string() + ":" + std::to_string(number) + ": includes " + m[1].str() + "/" + m[2].str());
+          found.push_back(fs::relative(file, root).string() + ":" + std::to_string(number) + ": includes " + m[1].str() + "/" +
+                          m[2].str());
         }
       }
     }
@@ -70,10 +71,12 @@ TEST(LayersTest, ACrossingIsFoundWithItsFileAndLine) {
   testing::ScratchDir dir;
   fs::create_directories(dir.path() / "algos/recon");
   fs::create_directories(dir.path() / "eval");
-  std::ofstream(dir.path() / "algos/recon/a.cc") << "#include \"algos/recon/a.h\"\n#include <vector>\n#include \"eval/score.h\"\n";
-  std::ofstream(dir.path() / "eval/b.h") << "#pragma once\n  #  include \"sim/arm.h\"\n#include \"core/pose.h\"\n#include \"app/x.h\"\n";
-  EXPECT_EQ(Violations(dir.path()), (std::vector<std::string>{"algos/recon/a.cc:3: includes eval/score.h", "eval/b.h:2: includes sim/arm.h",
-                                                              "eval/b.h:4: includes app/x.h"}));
+  std::ofstream(dir.path() / "algos/recon/a.cc")
+      << "#include \"algos/recon/a.h\"\n#include <vector>\n#include \"eval/score.h\"\n";
+  std::ofstream(dir.path() / "eval/b.h")
+      << "#pragma once\n  #  include \"sim/arm.h\"\n#include \"core/pose.h\"\n#include \"app/x.h\"\n";
+  EXPECT_EQ(Violations(dir.path()), (std::vector<std::string>{"algos/recon/a.cc:3: includes eval/score.h",
+                                                              "eval/b.h:2: includes sim/arm.h", "eval/b.h:4: includes app/x.h"}));
 }
 
 }  // namespace

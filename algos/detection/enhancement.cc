@@ -34,7 +34,8 @@ core::Image Enhance(const core::Image& image, std::string_view method) {
     throw core::RuntimeError("Enhance: unknown method '" + std::string(method) + "'");
   }
   core::Image result = core::Image::Make(image.width, image.height, 1);
-  for (int y = 0; y < out.rows; ++y) std::copy(out.ptr<std::uint8_t>(y), out.ptr<std::uint8_t>(y) + out.cols, result.Pixel8(0, y));
+  for (int y = 0; y < out.rows; ++y)
+    std::copy(out.ptr<std::uint8_t>(y), out.ptr<std::uint8_t>(y) + out.cols, result.Pixel8(0, y));
   return result;
 }
 

@@ -18,7 +18,9 @@ cv::Mat Rgb(const core::Image& image) {
   return cv::Mat(image.height, image.width, CV_8UC3, const_cast<std::uint8_t*>(image.data.data()));
 }
 
-cv::Mat Disk(int r) { return cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * r + 1, 2 * r + 1)); }
+cv::Mat Disk(int r) {
+  return cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * r + 1, 2 * r + 1));
+}
 
 cv::Mat SharpGrey(const cv::Mat& rgb) {
   cv::Mat grey, blurred, sharp;

@@ -16,17 +16,17 @@
 namespace grove::algos {
 
 struct LeafDetectionOptions {
-  int segment_size_px = 7;       // the large opening disk's radius (0: AutoSegmentSize)
-  int small_disk_px = 2;         // the second opening's radius
-  double bright_fraction = 0.25; // the patch: the brightest quarter of its segment
-  int min_segment_px = 40;       // smaller segments are noise
-  double max_elongation = 4.0;   // thinner segments (bounding-box side ratio) are skipped
+  int segment_size_px = 7;        // the large opening disk's radius (0: AutoSegmentSize)
+  int small_disk_px = 2;          // the second opening's radius
+  double bright_fraction = 0.25;  // the patch: the brightest quarter of its segment
+  int min_segment_px = 40;        // smaller segments are noise
+  double max_elongation = 4.0;    // thinner segments (bounding-box side ratio) are skipped
 };
 
 struct Patch {
   Eigen::Vector2d centre;
-  double area_px = 0.0;          // the bright patch
-  double circularity = 0.0;      // 4π area / perimeter², 1 for a disk
+  double area_px = 0.0;                                                // the bright patch
+  double circularity = 0.0;                                            // 4π area / perimeter², 1 for a disk
   double mean_hue_deg = 0.0, mean_saturation = 0.0, mean_value = 0.0;  // of the patch, HSV (0–360, 0–1)
 };
 
@@ -38,7 +38,7 @@ std::vector<Patch> DetectLeaves(const core::Image& rgb, const LeafDetectionOptio
 int AutoSegmentSize(const core::Image& rgb);
 
 struct FruitDetectionOptions {
-  double min_circularity = 0.7;   // shape detector: patches this round
+  double min_circularity = 0.7;  // shape detector: patches this round
   double min_area_px = 30.0;
   double max_area_px = 5000.0;
   // Colour detector (ripe fruit only): orange hue, saturated, bright.

@@ -36,8 +36,8 @@ class Correlator {
   double At(const std::vector<float>& t, int u, int v) const {
     const int x0 = u - r_, y0 = v - r_, x1 = u + r_ + 1, y1 = v + r_ + 1;
     const double s = sum_.at<double>(y1, x1) - sum_.at<double>(y0, x1) - sum_.at<double>(y1, x0) + sum_.at<double>(y0, x0);
-    const double q = squares_.at<double>(y1, x1) - squares_.at<double>(y0, x1) - squares_.at<double>(y1, x0) +
-                     squares_.at<double>(y0, x0);
+    const double q =
+        squares_.at<double>(y1, x1) - squares_.at<double>(y0, x1) - squares_.at<double>(y1, x0) + squares_.at<double>(y0, x0);
     const double energy = q - s * s / n_;
     if (energy < 1e-6 * n_) return -1.0;  // a flat window correlates with nothing
     double dot = 0.0;
@@ -95,11 +95,11 @@ double EpipolarGatePx(const GuidedMatchingOptions& o, const core::PoseUncertaint
   return o.gate_sigmas * std::sqrt(o.match_sigma_px * o.match_sigma_px + position * position + rotation * rotation);
 }
 
-std::vector<core::PixelMatch> GuidedMatches(const core::Image& frame1, const core::Image& frame2,
-                                            const core::CameraModel& camera, const core::Rigid3d& world_from_1,
-                                            const core::Rigid3d& world_from_2, const core::PoseUncertainty& sigma,
-                                            const std::vector<Eigen::Vector2d>& corners, const GuidedMatchingOptions& o,
-                                            RejectCounts* rejects, std::vector<size_t>* corner_of_match) {
+std::vector<core::PixelMatch> GuidedMatches(const core::Image& frame1, const core::Image& frame2, const core::CameraModel& camera,
+                                            const core::Rigid3d& world_from_1, const core::Rigid3d& world_from_2,
+                                            const core::PoseUncertainty& sigma, const std::vector<Eigen::Vector2d>& corners,
+                                            const GuidedMatchingOptions& o, RejectCounts* rejects,
+                                            std::vector<size_t>* corner_of_match) {
   RejectCounts local;
   RejectCounts& count = rejects ? *rejects : local;
   for (const char* key : {"outside_segment", "low_ncc", "ambiguous", "lost_by_lk", "refinement_jump", "forward_backward",
@@ -137,62 +137,65 @@ std::vector<core::PixelMatch> GuidedMatches(const core::Image& frame1, const cor
     std::vector<Peak> samples;
     std::vector<Eigen::Vector2d> curve;
     std::vector<double> curve_depth;
-    for (size_t c = begin; c < end; ++c) outcomes[c] = [&]() -> Outcome {
-      const Eigen::Vector2d& p = corners[c];
-      const auto ray = camera.BackProject(p);
-      if (!ray || ray->z() <= 0) return {"outside_segment", {}};
-      // The template: frame 1's patch at the corner, zero mean and unit norm.
-      cv::Mat patch;
-      cv::getRectSubPix(f1, cv::Size(side, side), cv::Point2f(static_cast<float>(p.x()), static_cast<float>(p.y())), patch, CV_32F);
-      const double mean = cv::mean(patch)[0];
-      double norm = 0.0;
-      for (int j = 0; j < side; ++j) {
-        for (int i = 0; i < side; ++i) {
-          const double d = patch.at<float>(j, i) - mean;
-          t[static_cast<size_t>(j * side + i)] = static_cast<float>(d);
-          norm += d * d;
-        }
-      }
-      if (norm < 1e-6) return {"low_ncc", {}};
-      for (float& x : t) x = static_cast<float>(x / std::sqrt(norm));
-      // The segment, sampled uniformly in inverse depth about a pixel apart.
-      const auto sample_curve = [&](int steps) {
-        curve.clear(), curve_depth.clear();
-        for (int i = 0; i <= steps; ++i) {
-          const double inverse = inv_far + (inv_near - inv_far) * i / steps;
-          if (const auto q = camera.Project(c2_from_c1 * (*ray * (1.0 / inverse / ray->z())))) {
-            curve.push_back(*q), curve_depth.push_back(1.0 / inverse);
+    for (size_t c = begin; c < end; ++c)
+      outcomes[c] = [&]() -> Outcome {
+        const Eigen::Vector2d& p = corners[c];
+        const auto ray = camera.BackProject(p);
+        if (!ray || ray->z() <= 0) return {"outside_segment", {}};
+        // The template: frame 1's patch at the corner, zero mean and unit norm.
+        cv::Mat patch;
+        cv::getRectSubPix(f1, cv::Size(side, side), cv::Point2f(static_cast<float>(p.x()), static_cast<float>(p.y())), patch,
+                          CV_32F);
+        const double mean = cv::mean(patch)[0];
+        double norm = 0.0;
+        for (int j = 0; j < side; ++j) {
+          for (int i = 0; i < side; ++i) {
+            const double d = patch.at<float>(j, i) - mean;
+            t[static_cast<size_t>(j * side + i)] = static_cast<float>(d);
+            norm += d * d;
           }
         }
-      };
-      sample_curve(32);
-      double length = 0.0;
-      for (size_t i = 1; i < curve.size(); ++i) length += (curve[i] - curve[i - 1]).norm();
-      // (clamped as a double: a point grazing camera 2's plane projects arbitrarily far)
-      sample_curve(std::isfinite(length) ? static_cast<int>(std::clamp(std::ceil(length), 2.0, 4000.0)) : 4000);
-      samples.clear();
-      for (size_t i = 0; i < curve.size(); ++i) {
-        Eigen::Vector2d along = curve[std::min(i + 1, curve.size() - 1)] - curve[i > 0 ? i - 1 : 0];
-        if (along.norm() < 1e-9) along = Eigen::Vector2d(1, 0);
-        const Eigen::Vector2d across = Eigen::Vector2d(-along.y(), along.x()).normalized();
-        for (double off = -std::floor(band / band_step) * band_step; off <= band + 1e-9; off += band_step) {
-          const Eigen::Vector2d q = curve[i] + off * across;
-          if (!(std::abs(q.x()) < 1e6 && std::abs(q.y()) < 1e6)) continue;
-          const int u = static_cast<int>(std::lround(q.x())), v = static_cast<int>(std::lround(q.y()));
-          if (!correlate.Inside(u, v)) continue;
-          samples.push_back({correlate.At(t, u, v), Eigen::Vector2d(u, v), curve_depth[i]});
+        if (norm < 1e-6) return {"low_ncc", {}};
+        for (float& x : t) x = static_cast<float>(x / std::sqrt(norm));
+        // The segment, sampled uniformly in inverse depth about a pixel apart.
+        const auto sample_curve = [&](int steps) {
+          curve.clear(), curve_depth.clear();
+          for (int i = 0; i <= steps; ++i) {
+            const double inverse = inv_far + (inv_near - inv_far) * i / steps;
+            if (const auto q = camera.Project(c2_from_c1 * (*ray * (1.0 / inverse / ray->z())))) {
+              curve.push_back(*q), curve_depth.push_back(1.0 / inverse);
+            }
+          }
+        };
+        sample_curve(32);
+        double length = 0.0;
+        for (size_t i = 1; i < curve.size(); ++i) length += (curve[i] - curve[i - 1]).norm();
+        // (clamped as a double: a point grazing camera 2's plane projects arbitrarily far)
+        sample_curve(std::isfinite(length) ? static_cast<int>(std::clamp(std::ceil(length), 2.0, 4000.0)) : 4000);
+        samples.clear();
+        for (size_t i = 0; i < curve.size(); ++i) {
+          Eigen::Vector2d along = curve[std::min(i + 1, curve.size() - 1)] - curve[i > 0 ? i - 1 : 0];
+          if (along.norm() < 1e-9) along = Eigen::Vector2d(1, 0);
+          const Eigen::Vector2d across = Eigen::Vector2d(-along.y(), along.x()).normalized();
+          for (double off = -std::floor(band / band_step) * band_step; off <= band + 1e-9; off += band_step) {
+            const Eigen::Vector2d q = curve[i] + off * across;
+            if (!(std::abs(q.x()) < 1e6 && std::abs(q.y()) < 1e6)) continue;
+            const int u = static_cast<int>(std::lround(q.x())), v = static_cast<int>(std::lround(q.y()));
+            if (!correlate.Inside(u, v)) continue;
+            samples.push_back({correlate.At(t, u, v), Eigen::Vector2d(u, v), curve_depth[i]});
+          }
         }
-      }
-      if (samples.empty()) return {"outside_segment", {}};
-      const Peak best = *std::max_element(samples.begin(), samples.end(), [](const Peak& a, const Peak& b) { return a.ncc < b.ncc; });
-      double second = -2.0;
-      for (const Peak& x : samples) {
-        if ((x.at - best.at).norm() > o.peak_separation_px) second = std::max(second, x.ncc);
-      }
-      if (best.ncc < o.min_ncc) return {"low_ncc", {}};
-      if (second > best.ncc - o.uniqueness) return {"ambiguous", {}};
-      return {nullptr, best};
-    }();
+        if (samples.empty()) return {"outside_segment", {}};
+        const Peak best =
+            *std::max_element(samples.begin(), samples.end(), [](const Peak& a, const Peak& b) { return a.ncc < b.ncc; });
+        double second = -2.0;
+        for (const Peak& x : samples) {
+          if ((x.at - best.at).norm() > o.peak_separation_px) second = std::max(second, x.ncc);
+        }
+        if (best.ncc < o.min_ncc) return {"low_ncc", {}};
+        if (second > best.ncc - o.uniqueness) return {"ambiguous", {}};
+        return {nullptr, best};
+      }();
   });
   std::vector<cv::Point2f> from, guess;
   std::vector<double> guess_depth;

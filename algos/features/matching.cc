@@ -19,8 +19,7 @@ cv::Mat GreyMat(const core::Image& image, const char* who) {
   if (image.bit_depth != 8 || (image.channels != 1 && image.channels != 3)) {
     throw core::RuntimeError(std::string(who) + ": expected an 8-bit grey or RGB image");
   }
-  cv::Mat m(image.height, image.width, image.channels == 3 ? CV_8UC3 : CV_8UC1,
-            const_cast<std::uint8_t*>(image.data.data()));
+  cv::Mat m(image.height, image.width, image.channels == 3 ? CV_8UC3 : CV_8UC1, const_cast<std::uint8_t*>(image.data.data()));
   if (image.channels == 1) return m.clone();
   cv::Mat grey;
   cv::cvtColor(m, grey, cv::COLOR_RGB2GRAY);
@@ -29,7 +28,9 @@ cv::Mat GreyMat(const core::Image& image, const char* who) {
 
 namespace {
 
-cv::Mat Grey(const core::Image& image) { return GreyMat(image, "MatchFrames"); }
+cv::Mat Grey(const core::Image& image) {
+  return GreyMat(image, "MatchFrames");
+}
 
 using core::Median;
 
@@ -52,8 +53,8 @@ cv::Mat CornerMask(const core::Image& image, const MatchingOptions& o) {
 
 std::vector<cv::Point2f> HarrisCorners(const cv::Mat& grey, const MatchingOptions& o, const cv::Mat& mask = cv::Mat()) {
   std::vector<cv::Point2f> corners;
-  cv::goodFeaturesToTrack(grey, corners, o.max_features, o.harris_quality, o.harris_min_distance_px,
-                          mask, 3, o.use_harris, 0.04);  // an empty mask masks nothing
+  cv::goodFeaturesToTrack(grey, corners, o.max_features, o.harris_quality, o.harris_min_distance_px, mask, 3, o.use_harris,
+                          0.04);  // an empty mask masks nothing
   return corners;
 }
 
@@ -111,8 +112,7 @@ std::vector<Eigen::Vector2d> DetectCorners(const core::Image& frame, const Match
   return out;
 }
 
-std::vector<std::vector<Eigen::Vector2d>> PyramidCorners(const core::Image& frame, const MatchingOptions& options,
-                                                         int layers) {
+std::vector<std::vector<Eigen::Vector2d>> PyramidCorners(const core::Image& frame, const MatchingOptions& options, int layers) {
   std::vector<std::vector<Eigen::Vector2d>> out;
   cv::Mat grey = Grey(frame), mask = CornerMask(frame, options);
   MatchingOptions o = options;
@@ -140,8 +140,8 @@ core::Image SkyMask(const core::Image& frame) {
 }
 
 std::vector<std::optional<Eigen::Vector2d>> TrackPoints(const core::Image& frame1, const core::Image& frame2,
-                                                        const std::vector<Eigen::Vector2d>& points,
-                                                        const MatchingOptions& o, std::vector<double>* residuals) {
+                                                        const std::vector<Eigen::Vector2d>& points, const MatchingOptions& o,
+                                                        std::vector<double>* residuals) {
   std::vector<std::optional<Eigen::Vector2d>> out(points.size());
   if (residuals) residuals->assign(points.size(), std::nan(""));
   if (points.empty()) return out;
@@ -149,8 +149,7 @@ std::vector<std::optional<Eigen::Vector2d>> TrackPoints(const core::Image& frame
   for (const Eigen::Vector2d& p : points) from.emplace_back(static_cast<float>(p.x()), static_cast<float>(p.y()));
   std::vector<unsigned char> status;
   std::vector<float> error;
-  cv::calcOpticalFlowPyrLK(Grey(frame1), Grey(frame2), from, to, status, error, cv::Size(o.lk_window_px, o.lk_window_px),
-                           3);
+  cv::calcOpticalFlowPyrLK(Grey(frame1), Grey(frame2), from, to, status, error, cv::Size(o.lk_window_px, o.lk_window_px), 3);
   for (size_t i = 0; i < points.size(); ++i) {
     if (!status[i]) continue;
     out[i] = Eigen::Vector2d(to[i].x, to[i].y);
@@ -161,8 +160,7 @@ std::vector<std::optional<Eigen::Vector2d>> TrackPoints(const core::Image& frame
 
 std::vector<Match> MatchFrames(const core::Image& frame1, const core::Image& frame2, const MatchingOptions& options) {
   const cv::Mat a = Grey(frame1), b = Grey(frame2);
-  return options.features == "harris" ? TrackHarris(a, b, options, CornerMask(frame1, options))
-                                      : MatchDescriptors(a, b, options);
+  return options.features == "harris" ? TrackHarris(a, b, options, CornerMask(frame1, options)) : MatchDescriptors(a, b, options);
 }
 
 void UnguidedMatchingOptions::Visit(core::FieldVisitor& v) {
@@ -230,7 +228,10 @@ std::vector<Match> UnguidedMatches(const core::Image& frame1, const core::Image&
   std::vector<unsigned char> inliers;
   const cv::Mat f = cv::findFundamentalMat(u1, u2, cv::USAC_MAGSAC, o.fundamental_threshold_px, 0.999, 10000, inliers);
   for (size_t i = 0; i < candidates.size(); ++i) {
-    if (!f.empty() && i < inliers.size() && inliers[i]) out.push_back(candidates[i]); else ++count["fundamental"];
+    if (!f.empty() && i < inliers.size() && inliers[i])
+      out.push_back(candidates[i]);
+    else
+      ++count["fundamental"];
   }
   if (essential && f.rows == 3 && f.cols == 3) {
     Eigen::Matrix3d fundamental, k;  // k: NormalizedToPixel as a matrix

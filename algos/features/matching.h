@@ -21,11 +21,11 @@ namespace grove::algos {
 struct MatchingOptions {
   std::string features = "harris";  // harris, sift, orb, akaze
   int max_features = 1500;
-  double harris_quality = 0.01;     // relative to the strongest corner
+  double harris_quality = 0.01;  // relative to the strongest corner
   double harris_min_distance_px = 8.0;
-  bool use_harris = true;           // false: Shi–Tomasi's smallest eigenvalue
-  double ratio = 0.8;               // Lowe's ratio test for descriptors
-  int lk_window_px = 21;            // Harris: Lucas–Kanade window
+  bool use_harris = true;  // false: Shi–Tomasi's smallest eigenvalue
+  double ratio = 0.8;      // Lowe's ratio test for descriptors
+  int lk_window_px = 21;   // Harris: Lucas–Kanade window
   // No corners where the frame shows sky (HSV: blue hue, bright) nor within sky_margin_px of it:
   // a leaf's silhouette against the sky is a strong corner with no surface behind it.
   bool mask_sky = false;
@@ -47,8 +47,7 @@ std::vector<std::optional<Eigen::Vector2d>> TrackPoints(const core::Image& frame
 
 // Harris corners on each layer of a Gaussian pyramid (layer l at 1/2^l resolution, max_features /
 // 4^l of them), in full-resolution pixels; layer 0 first.
-std::vector<std::vector<Eigen::Vector2d>> PyramidCorners(const core::Image& frame, const MatchingOptions& options,
-                                                         int layers);
+std::vector<std::vector<Eigen::Vector2d>> PyramidCorners(const core::Image& frame, const MatchingOptions& options, int layers);
 
 // 255 where an RGB8 frame shows sky-like colour (hue 180–270°, value > 47 %), else 0.
 core::Image SkyMask(const core::Image& frame);
@@ -66,22 +65,21 @@ using RejectCounts = std::map<std::string, int>;
 // `keypoints1`: every keypoint detected in frame 1.
 struct UnguidedMatchingOptions {
   int max_features = 4000;
-  double contrast_threshold = 0.01;       // SIFT's (OpenCV's default 0.04 finds little in a backlit canopy)
+  double contrast_threshold = 0.01;  // SIFT's (OpenCV's default 0.04 finds little in a backlit canopy)
   double ratio = 0.8;
   double fundamental_threshold_px = 1.0;  // MAGSAC++'s largest inlier distance
   // Then, as COLMAP's guided matching: the motion that the fundamental matrix implies (E = KᵀFK,
   // unit baseline) guides a search of frame 1's corners as GuidedMatches does, over the depths its
   // inliers span, so the methods get as many matches as the images support.
   bool densify = true;
-  int min_seed_matches = 15;              // fewer inliers than this: no matches (too few to trust)
+  int min_seed_matches = 15;  // fewer inliers than this: no matches (too few to trust)
   void Visit(core::FieldVisitor& v);
 };
 // `essential`: the gate's fundamental matrix in ideal normalized coordinates, E = KᵀFK
 // (x2ᵀ E x1 = 0), zero where there is none.
 std::vector<Match> UnguidedMatches(const core::Image& frame1, const core::Image& frame2, const core::CameraModel& camera,
                                    const UnguidedMatchingOptions& options, RejectCounts* rejects = nullptr,
-                                   std::vector<Eigen::Vector2d>* keypoints1 = nullptr,
-                                   Eigen::Matrix3d* essential = nullptr);
+                                   std::vector<Eigen::Vector2d>* keypoints1 = nullptr, Eigen::Matrix3d* essential = nullptr);
 
 // The dominant flow is the component-wise median of p2 − p1; a match is kept when its flow lies
 // within max(min_px, k · median deviation) of it.

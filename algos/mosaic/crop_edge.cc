@@ -12,7 +12,9 @@
 namespace grove::algos {
 namespace {
 
-int FloorDiv(int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
+int FloorDiv(int a, int b) {
+  return a >= 0 ? a / b : -((-a + b - 1) / b);
+}
 
 std::string TileName(int row, int col) {
   char name[48];
@@ -20,7 +22,9 @@ std::string TileName(int row, int col) {
   return name;
 }
 
-Eigen::Vector2d Centre(int width, int height) { return {(width - 1) / 2.0, (height - 1) / 2.0}; }
+Eigen::Vector2d Centre(int width, int height) {
+  return {(width - 1) / 2.0, (height - 1) / 2.0};
+}
 
 }  // namespace
 
@@ -246,8 +250,9 @@ std::pair<core::Image, Eigen::Vector2i> JoinTiles(const std::filesystem::path& f
     }
     core::Image image = core::ReadPng(entry.path());
     if (image.width != tile_width || image.height != tile_height || image.channels != 4) {
-      throw core::InputError(core::Problem{entry.path().string(), 0, 0, "",
-                                           "a tile must be " + std::to_string(tile_width) + "×" + std::to_string(tile_height) + " RGBA"});
+      throw core::InputError(
+          core::Problem{entry.path().string(), 0, 0, "",
+                        "a tile must be " + std::to_string(tile_width) + "×" + std::to_string(tile_height) + " RGBA"});
     }
     tiles[{row, col}] = std::move(image);
   }

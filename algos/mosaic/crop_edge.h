@@ -24,8 +24,7 @@ namespace grove::algos {
 // The shift of image content from `from` to `to` (RGB8 frames of one size): the median flow of
 // Harris corners tracked by Lucas–Kanade, after the dominant-flow outlier rule. The camera moved
 // by its negative. nullopt when fewer than `min_tracks` corners were tracked.
-std::optional<Eigen::Vector2d> FrameShift(const core::Image& from, const core::Image& to, int features = 300,
-                                          int min_tracks = 8);
+std::optional<Eigen::Vector2d> FrameShift(const core::Image& from, const core::Image& to, int features = 300, int min_tracks = 8);
 
 // Where the crop edge of a w×h frame meets the frame's border, in that frame's pixels: the
 // perpendicular bisector of its centre and `previous_centre` (the last frame's centre in this
@@ -36,8 +35,7 @@ std::optional<std::pair<Eigen::Vector2d, Eigen::Vector2d>> CropEdge(int width, i
 // The alpha channel of the cropped frame: 1 on its own centre's side of the crop edge, 0 on the
 // side between the centres (the region the dissertation flood-fills), a linear ramp `blend_px`
 // wide across the edge; all 1 without a previous centre. Row-major, width·height values.
-std::vector<float> CropAlpha(int width, int height, const std::optional<Eigen::Vector2d>& previous_centre,
-                             double blend_px);
+std::vector<float> CropAlpha(int width, int height, const std::optional<Eigen::Vector2d>& previous_centre, double blend_px);
 
 // The parallax discord along a seam: the grey levels (luma, 0…255) of `current` at `seam` pixels
 // against `previous` at current_to_previous(pixel), bilinear, where that falls inside it. Adds
@@ -77,7 +75,7 @@ class TiledMosaic {
   void Flush(int keep_col_min, int keep_col_max);
   int tile_w_, tile_h_;
   std::filesystem::path folder_;
-  std::map<std::pair<int, int>, Tile> live_;       // (row, col)
+  std::map<std::pair<int, int>, Tile> live_;  // (row, col)
   std::set<std::pair<int, int>> on_disk_;
   int tiles_written_ = 0;
 };

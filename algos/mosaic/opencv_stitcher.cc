@@ -26,8 +26,8 @@ core::Image StitchScans(const std::vector<core::Image>& frames, std::string* sta
   cv::Mat pano;
   const cv::Stitcher::Status s = stitcher->stitch(images, pano);
   if (s != cv::Stitcher::OK || pano.empty()) {
-    *status = s == cv::Stitcher::ERR_NEED_MORE_IMGS             ? "failed: too few matching images"
-              : s == cv::Stitcher::ERR_HOMOGRAPHY_EST_FAIL      ? "failed: no homography"
+    *status = s == cv::Stitcher::ERR_NEED_MORE_IMGS              ? "failed: too few matching images"
+              : s == cv::Stitcher::ERR_HOMOGRAPHY_EST_FAIL       ? "failed: no homography"
               : s == cv::Stitcher::ERR_CAMERA_PARAMS_ADJUST_FAIL ? "failed: camera adjustment"
                                                                  : "failed";
     return {};

@@ -123,7 +123,8 @@ MosaicRun CropEdgeMosaic(const std::vector<core::Image>& frames, int first, cons
 namespace {
 
 cv::Mat AsMat(const core::Image& image) {
-  return cv::Mat(image.height, image.width, image.channels == 4 ? CV_8UC4 : CV_8UC3, const_cast<std::uint8_t*>(image.data.data()));
+  return cv::Mat(image.height, image.width, image.channels == 4 ? CV_8UC4 : CV_8UC3,
+                 const_cast<std::uint8_t*>(image.data.data()));
 }
 
 MosaicRun HomographyChainRun(const std::vector<core::Image>& frames, int first, const MosaicOptions& o) {
@@ -134,8 +135,8 @@ MosaicRun HomographyChainRun(const std::vector<core::Image>& frames, int first, 
   MatchingOptions m;
   m.max_features = o.features;
   std::vector<cv::Matx33d> to_mosaic(frames.size(), cv::Matx33d::eye());  // frame k → frame 0
-  cv::Matx33d step = cv::Matx33d::eye();  // frame k → frame k − 1, the last one measured
-  std::vector<Eigen::Vector2i> border;     // the pixels within kBorderPx of a frame's edge
+  cv::Matx33d step = cv::Matx33d::eye();                                  // frame k → frame k − 1, the last one measured
+  std::vector<Eigen::Vector2i> border;                                    // the pixels within kBorderPx of a frame's edge
   for (int v = 0; v < h; ++v) {
     for (int u = 0; u < w; ++u) {
       if (std::min({u, v, w - 1 - u, h - 1 - v}) < kBorderPx) border.emplace_back(u, v);

@@ -24,26 +24,26 @@ struct MosaicOptions {
   int tile_width = 640;         // Table 7-1: the mosaic image is 640×480
   int tile_height = 480;
   int first_frame = 0;
-  int max_frames = 0;           // 0: to the Recording's end
-  int stitch_every = 4;         // opencv_scans gets every n-th frame (it matches all pairs)
+  int max_frames = 0;    // 0: to the Recording's end
+  int stitch_every = 4;  // opencv_scans gets every n-th frame (it matches all pairs)
   void Visit(core::FieldVisitor& v);
 };
 
 struct MosaicRun {
   std::string method;
-  std::string status = "ok";            // ok, or why it failed (then no image)
-  std::vector<int> frames;              // Recording frame numbers placed
-  std::vector<Eigen::Vector2d> centres;  // each placed frame's centre in mosaic pixels (empty: unknown)
-  core::Image mosaic;                   // RGBA, alpha 0 where no frame reached
+  std::string status = "ok";                         // ok, or why it failed (then no image)
+  std::vector<int> frames;                           // Recording frame numbers placed
+  std::vector<Eigen::Vector2d> centres;              // each placed frame's centre in mosaic pixels (empty: unknown)
+  core::Image mosaic;                                // RGBA, alpha 0 where no frame reached
   Eigen::Vector2i origin = Eigen::Vector2i::Zero();  // the image's top-left in mosaic pixels
-  int lost_pairs = 0;                   // neighbours whose motion could not be measured
-  int tiles = 0;                        // crop edge: tiles written
+  int lost_pairs = 0;                                // neighbours whose motion could not be measured
+  int tiles = 0;                                     // crop edge: tiles written
   // Mean grey-level discord between neighbouring frames along the seams this method cut (the
   // crop edge's ramp; a chained frame's border), as the method placed them: parallax plus
   // misregistration. Negative: not known (the Stitcher's seams are its own).
   double seam_discord = -1.0;
-  double level_deg = 0.0;               // crop_edge_gps: the turn applied to frames and path
-  double ms_per_frame = 0.0;            // wall time, decoding excluded
+  double level_deg = 0.0;     // crop_edge_gps: the turn applied to frames and path
+  double ms_per_frame = 0.0;  // wall time, decoding excluded
 };
 
 // A position of the vehicle on the Recording's clock, in a local east-north-up frame (its GPS

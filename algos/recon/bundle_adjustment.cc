@@ -21,8 +21,8 @@ struct Reprojection {
   bool operator()(const T* q, const T* d, const T* x, T* residual) const {
     Eigen::Map<const Eigen::Quaternion<T>> rotation(q);
     Eigen::Map<const Eigen::Matrix<T, 3, 1>> direction(d), point(x);
-    const Eigen::Matrix<T, 3, 1> p = baseline == 0.0 ? Eigen::Matrix<T, 3, 1>(point)
-                                                     : Eigen::Matrix<T, 3, 1>(rotation * point + T(baseline) * direction);
+    const Eigen::Matrix<T, 3, 1> p =
+        baseline == 0.0 ? Eigen::Matrix<T, 3, 1>(point) : Eigen::Matrix<T, 3, 1>(rotation * point + T(baseline) * direction);
     if (p.z() <= T(1e-9)) {  // behind the camera: a large constant, the step is refused
       residual[0] = residual[1] = T(1e6);
       return true;
@@ -65,12 +65,11 @@ BundleAdjustResult BundleAdjustPair(const core::Rigid3d& world_from_1, const cor
   problem.AddParameterBlock(q.coeffs().data(), 4, new ceres::EigenQuaternionManifold);
   problem.AddParameterBlock(d.data(), 3, new ceres::SphereManifold<3>);
   for (size_t i = 0; i < n; ++i) {
-    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<Reprojection, 2, 4, 3, 3>(
-                                 new Reprojection{xn1[i], o.focal_px, 0.0}),
+    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<Reprojection, 2, 4, 3, 3>(new Reprojection{xn1[i], o.focal_px, 0.0}),
                              loss, q.coeffs().data(), d.data(), x[i].data());
-    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<Reprojection, 2, 4, 3, 3>(
-                                 new Reprojection{xn2[i], o.focal_px, baseline}),
-                             loss, q.coeffs().data(), d.data(), x[i].data());
+    problem.AddResidualBlock(
+        new ceres::AutoDiffCostFunction<Reprojection, 2, 4, 3, 3>(new Reprojection{xn2[i], o.focal_px, baseline}), loss,
+        q.coeffs().data(), d.data(), x[i].data());
   }
   if (!o.refine_pose) {
     problem.SetParameterBlockConstant(q.coeffs().data());

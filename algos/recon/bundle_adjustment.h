@@ -13,14 +13,14 @@
 namespace grove::algos {
 
 struct BundleAdjustOptions {
-  double huber_px = 1.0;       // where the loss turns linear
-  double focal_px = 1000.0;    // converts normalized residuals to px (the camera's fx)
+  double huber_px = 1.0;     // where the loss turns linear
+  double focal_px = 1000.0;  // converts normalized residuals to px (the camera's fx)
   int max_iterations = 30;
-  bool refine_pose = true;     // false: points only, poses as reported
+  bool refine_pose = true;  // false: points only, poses as reported
 };
 
 struct BundleAdjustResult {
-  bool ok = false;             // false: the solver failed or the problem was empty
+  bool ok = false;                      // false: the solver failed or the problem was empty
   std::vector<Eigen::Vector3d> points;  // world frame, one per input (valid where in_front)
   std::vector<char> in_front;           // in front of both cameras after the refinement
   core::Rigid3d world_from_camera2;     // refined

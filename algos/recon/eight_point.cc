@@ -79,8 +79,7 @@ bool HomographyPreferred(const std::vector<Eigen::Vector2d>& x1, const std::vect
     // 2-dof residual, as Sampson's distance is the optimal 1-dof one (χ²(1) σ²).
     h_errors.push_back(0.25 * (forward + backward));
   }
-  std::nth_element(magnitudes.begin(), magnitudes.begin() + static_cast<std::ptrdiff_t>(magnitudes.size() / 2),
-                   magnitudes.end());
+  std::nth_element(magnitudes.begin(), magnitudes.begin() + static_cast<std::ptrdiff_t>(magnitudes.size() / 2), magnitudes.end());
   const double sigma = std::max(1.4826 * magnitudes[magnitudes.size() / 2], 1e-12);
   // A pure turn is the homography H = R (3 parameters): Kabsch on the bearing vectors.
   Eigen::Matrix3d cross = Eigen::Matrix3d::Zero();
@@ -110,9 +109,8 @@ bool InFront(const Eigen::Matrix3d& r, const Eigen::Vector3d& t, const Eigen::Ve
 
 }  // namespace
 
-std::optional<Eigen::Matrix3d> EstimateEssential(const std::vector<Eigen::Vector2d>& x1,
-                                                 const std::vector<Eigen::Vector2d>& x2, bool hartley_normalization,
-                                                 double degeneracy_ratio) {
+std::optional<Eigen::Matrix3d> EstimateEssential(const std::vector<Eigen::Vector2d>& x1, const std::vector<Eigen::Vector2d>& x2,
+                                                 bool hartley_normalization, double degeneracy_ratio) {
   const size_t n = x1.size();
   if (n < 8 || x2.size() != n) return std::nullopt;
   const Eigen::Matrix3d t1 = hartley_normalization ? NormalizingTransform(x1) : Eigen::Matrix3d::Identity();
@@ -224,7 +222,8 @@ EightPointResult EightPoint(const std::vector<Eigen::Vector2d>& x1, const std::v
   const auto candidates = EssentialCandidates(*e);
   int best = -1;
   for (int k = 0; k < 4; ++k) {
-    for (size_t j = 0; j < x1.size(); ++j) result.positive_depths[k] += InFront(candidates[k].first, candidates[k].second, x1[j], x2[j]);
+    for (size_t j = 0; j < x1.size(); ++j)
+      result.positive_depths[k] += InFront(candidates[k].first, candidates[k].second, x1[j], x2[j]);
     if (best < 0 || result.positive_depths[k] > result.positive_depths[best]) best = k;
   }
   if (result.positive_depths[best] == 0) {
@@ -261,8 +260,7 @@ double EssentialEstimator::Residual(const Eigen::Matrix3d& essential, const Datu
 }
 
 EightPointResult EightPointRansac(const std::vector<Eigen::Vector2d>& x1, const std::vector<Eigen::Vector2d>& x2,
-                                  const EightPointOptions& options, const RansacOptions& ransac,
-                                  std::vector<char>* inlier_mask) {
+                                  const EightPointOptions& options, const RansacOptions& ransac, std::vector<char>* inlier_mask) {
   std::vector<EssentialEstimator::Datum> data;
   for (size_t i = 0; i < std::min(x1.size(), x2.size()); ++i) data.emplace_back(x1[i], x2[i]);
   EssentialEstimator estimator;

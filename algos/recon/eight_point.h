@@ -16,19 +16,19 @@ namespace grove::algos {
 
 enum class EightPointStatus {
   kOk,
-  kTooFewPoints,    // fewer than 8 correspondences
-  kDegenerate,      // the epipolar system has a null space of more than one dimension: the
-                    // points are coplanar, the camera only turned (no baseline), or too few in general
-  kNoPositiveDepth, // no candidate puts the points in front of both cameras
+  kTooFewPoints,      // fewer than 8 correspondences
+  kDegenerate,        // the epipolar system has a null space of more than one dimension: the
+                      // points are coplanar, the camera only turned (no baseline), or too few in general
+  kNoPositiveDepth,   // no candidate puts the points in front of both cameras
   kPlanarOrRotation,  // with noise: a homography explains the correspondences as well as E does
                       // (Torr's GRIC), so the points are coplanar or the camera only turned
 };
 
 struct EightPointOptions {
-  bool hartley_normalization = true;   // centre and scale the coordinates before the SVD
-  std::optional<double> baseline_m;    // |T| in metres, e.g. from the arm's reported motion; unit without
-  double degeneracy_ratio = 1e-7;      // σ8 / σ1 of the Kronecker system below which it is degenerate
-  bool model_selection = true;         // refuse scenes a homography explains as well (GRIC)
+  bool hartley_normalization = true;  // centre and scale the coordinates before the SVD
+  std::optional<double> baseline_m;   // |T| in metres, e.g. from the arm's reported motion; unit without
+  double degeneracy_ratio = 1e-7;     // σ8 / σ1 of the Kronecker system below which it is degenerate
+  bool model_selection = true;        // refuse scenes a homography explains as well (GRIC)
 };
 
 struct EightPointResult {
@@ -36,10 +36,10 @@ struct EightPointResult {
   Eigen::Matrix3d essential = Eigen::Matrix3d::Zero();  // projected onto the essential space, |E| = √2
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
   Eigen::Vector3d translation = Eigen::Vector3d::Zero();  // scaled by the baseline (unit without)
-  std::array<int, 4> positive_depths{0, 0, 0, 0};  // per candidate: correspondences in front of both cameras
-  int chosen = -1;                                 // the candidate kept
-  std::vector<Eigen::Vector3d> points_in_camera1;  // structure, λ1 x1, in the translation's units
-  double structure_residual = 0.0;                 // the smallest singular value of M (2-36)
+  std::array<int, 4> positive_depths{0, 0, 0, 0};         // per candidate: correspondences in front of both cameras
+  int chosen = -1;                                        // the candidate kept
+  std::vector<Eigen::Vector3d> points_in_camera1;         // structure, λ1 x1, in the translation's units
+  double structure_residual = 0.0;                        // the smallest singular value of M (2-36)
   bool ok() const { return status == EightPointStatus::kOk; }
 };
 
@@ -49,9 +49,8 @@ EightPointResult EightPoint(const std::vector<Eigen::Vector2d>& x1, const std::v
 
 // The essential matrix alone: eq 2-27's least-squares solution projected by 2-29. nullopt when
 // degenerate (see kDegenerate) or with fewer than 8 points.
-std::optional<Eigen::Matrix3d> EstimateEssential(const std::vector<Eigen::Vector2d>& x1,
-                                                 const std::vector<Eigen::Vector2d>& x2, bool hartley_normalization,
-                                                 double degeneracy_ratio = 1e-7);
+std::optional<Eigen::Matrix3d> EstimateEssential(const std::vector<Eigen::Vector2d>& x1, const std::vector<Eigen::Vector2d>& x2,
+                                                 bool hartley_normalization, double degeneracy_ratio = 1e-7);
 
 // The four motions that E and −E factor into (2-28): R ∈ {U Wᵀ Vᵀ, U W Vᵀ}, T = ±u3.
 std::array<std::pair<Eigen::Matrix3d, Eigen::Vector3d>, 4> EssentialCandidates(const Eigen::Matrix3d& essential);
@@ -69,8 +68,7 @@ std::optional<Structure> SolveStructure(const std::vector<Eigen::Vector2d>& x1, 
 // The 8-point algorithm inside RANSAC: the essential matrix of the largest consensus (Sampson
 // distance ≤ max_residual), then EightPoint on its inliers. `inlier_mask` marks them.
 EightPointResult EightPointRansac(const std::vector<Eigen::Vector2d>& x1, const std::vector<Eigen::Vector2d>& x2,
-                                  const EightPointOptions& options, const RansacOptions& ransac,
-                                  std::vector<char>* inlier_mask);
+                                  const EightPointOptions& options, const RansacOptions& ransac, std::vector<char>* inlier_mask);
 
 // The epipolar estimator for Ransac(): 8 correspondences → E, residual = Sampson distance.
 struct EssentialEstimator {

@@ -29,8 +29,7 @@ bool InterestPointManager::InEdgeBand(const Eigen::Vector2d& p, const Eigen::Vec
   const double bx = std::max(options_.edge_band_px, std::abs(flow.x()));
   const double by = std::max(options_.edge_band_px, std::abs(flow.y()));
   const Eigen::Vector2d& d = dominant_flow_;
-  return (d.x() < 0 && p.x() < bx) || (d.x() > 0 && p.x() > w - bx) || (d.y() < 0 && p.y() < by) ||
-         (d.y() > 0 && p.y() > h - by);
+  return (d.x() < 0 && p.x() < bx) || (d.x() > 0 && p.x() > w - bx) || (d.y() < 0 && p.y() < by) || (d.y() > 0 && p.y() > h - by);
 }
 
 void InterestPointManager::Remove(int frame, int id, PointEvent why) {
@@ -58,8 +57,8 @@ void InterestPointManager::Track(int frame, const std::map<int, Eigen::Vector2d>
   for (int id : lost) Remove(frame, id, PointEvent::kRemovedLost);
   dominant_flow_ = Eigen::Vector2d(Median(fx), Median(fy));
   // The band is as thick as the fastest motion along the flow's direction.
-  const Eigen::Vector2d band_flow = options_.band_follows_flow ? Eigen::Vector2d(fastest * dominant_flow_.cwiseSign())
-                                                                : Eigen::Vector2d::Zero();
+  const Eigen::Vector2d band_flow =
+      options_.band_follows_flow ? Eigen::Vector2d(fastest * dominant_flow_.cwiseSign()) : Eigen::Vector2d::Zero();
   std::vector<int> edge;
   for (const auto& [id, p] : cf_) {
     if (InEdgeBand(p.pixel, band_flow)) edge.push_back(id);
@@ -88,16 +87,14 @@ std::vector<int> InterestPointManager::Select(int frame, const std::vector<Eigen
     for (const auto& [id, p] : cf_) nearest = std::min(nearest, (candidates[i] - p.pixel).norm());
     if (nearest >= options_.min_distance_px) by_distance.emplace_back(nearest, i);
   }
-  std::stable_sort(by_distance.begin(), by_distance.end(),
-                   [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::stable_sort(by_distance.begin(), by_distance.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
   std::vector<int> added;
   std::vector<Eigen::Vector2d> taken;
   for (const auto& [distance, i] : by_distance) {
     if (static_cast<int>(cf_.size()) >= options_.target_points) break;
     const Eigen::Vector2d& c = candidates[i];  // (clang 14 cannot capture a structured binding)
-    const bool clear = std::all_of(taken.begin(), taken.end(), [&](const Eigen::Vector2d& t) {
-      return (t - c).norm() >= options_.min_distance_px;
-    });
+    const bool clear = std::all_of(taken.begin(), taken.end(),
+                                   [&](const Eigen::Vector2d& t) { return (t - c).norm() >= options_.min_distance_px; });
     if (!clear) continue;
     const int id = next_id_++;
     cf_[id] = InterestPoint{candidates[i], Eigen::Vector2d::Zero(), frame, {}};
@@ -126,8 +123,7 @@ void InterestPointManager::Reproject(int frame, const std::map<int, double>& rep
   std::vector<int> stable;
   for (int id : be_) {
     const auto& samples = cf_.at(id).reprojection_px;
-    if (static_cast<int>(samples.size()) == options_.stability_window &&
-        Stability(samples) < options_.base_stability_px) {
+    if (static_cast<int>(samples.size()) == options_.stability_window && Stability(samples) < options_.base_stability_px) {
       stable.push_back(id);
     }
   }

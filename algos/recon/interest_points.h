@@ -17,10 +17,10 @@
 namespace grove::algos {
 
 struct InterestPointOptions {
-  int width = 640, height = 480;     // the frame, px
-  int target_points = 300;           // CF is topped up to this many
-  double min_distance_px = 8.0;      // closer points overlap: the younger is removed
-  double edge_band_px = 8.0;         // the dissertation's edge thickness
+  int width = 640, height = 480;  // the frame, px
+  int target_points = 300;        // CF is topped up to this many
+  double min_distance_px = 8.0;   // closer points overlap: the younger is removed
+  double edge_band_px = 8.0;      // the dissertation's edge thickness
   // The band thickens to the fastest point's motion (video, where a point near the edge the flow
   // moves toward leaves next frame). False for matchers that search each point afresh, which
   // simply find no match for a point gone.
@@ -30,8 +30,8 @@ struct InterestPointOptions {
   // here is stricter: 1 px of drift + spread.
   double max_reprojection_px = 4.84;
   double base_stability_px = 1.0;
-  int stability_window = 4;          // reprojection-error samples per statistic
-  int min_base_points = 8;           // fewer base points than this triggers a base selection
+  int stability_window = 4;  // reprojection-error samples per statistic
+  int min_base_points = 8;   // fewer base points than this triggers a base selection
 };
 
 enum class PointEvent {
@@ -56,7 +56,7 @@ struct InterestPoint {
   Eigen::Vector2d pixel;
   Eigen::Vector2d flow = Eigen::Vector2d::Zero();  // since the previous frame
   int first_frame = 0;
-  std::deque<double> reprojection_px;              // the last stability_window samples
+  std::deque<double> reprojection_px;  // the last stability_window samples
 };
 
 class InterestPointManager {
@@ -77,7 +77,7 @@ class InterestPointManager {
   const std::map<int, InterestPoint>& interest_points() const { return cf_; }  // CF
   const std::set<int>& candidates() const { return be_; }                      // BE
   const std::map<int, Eigen::Vector2d>& base_points() const { return bm_; }    // BM, at the base frame
-  int base_frame() const { return base_frame_; }                                // -1 before the first
+  int base_frame() const { return base_frame_; }                               // -1 before the first
   const std::vector<PointEventRecord>& events() const { return events_; }
   // The convergence statistic of a sample window: |mean differentiation| + standard deviation.
   static double Stability(const std::deque<double>& samples);

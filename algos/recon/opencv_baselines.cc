@@ -29,8 +29,8 @@ cv::Mat Projection(const core::Rigid3d& world_from_camera) {
 
 }  // namespace
 
-FivePointResult FivePointOpenCv(const std::vector<Eigen::Vector2d>& x1, const std::vector<Eigen::Vector2d>& x2,
-                                double threshold, std::optional<double> baseline_m, int seed) {
+FivePointResult FivePointOpenCv(const std::vector<Eigen::Vector2d>& x1, const std::vector<Eigen::Vector2d>& x2, double threshold,
+                                std::optional<double> baseline_m, int seed) {
   FivePointResult out;
   if (x1.size() < 5 || x1.size() != x2.size()) return out;
   cv::theRNG().state = static_cast<std::uint64_t>(seed);
@@ -53,9 +53,11 @@ FivePointResult FivePointOpenCv(const std::vector<Eigen::Vector2d>& x1, const st
     out.inlier_mask[i] = mask.at<unsigned char>(static_cast<int>(i)) != 0;
     const double w = points4.at<double>(3, static_cast<int>(i));
     if (out.inlier_mask[i] && std::abs(w) > 1e-12) {
-      out.points_in_camera1[i] = scale * Eigen::Vector3d(points4.at<double>(0, static_cast<int>(i)),
-                                                         points4.at<double>(1, static_cast<int>(i)),
-                                                         points4.at<double>(2, static_cast<int>(i))) / w;
+      out.points_in_camera1[i] =
+          scale *
+          Eigen::Vector3d(points4.at<double>(0, static_cast<int>(i)), points4.at<double>(1, static_cast<int>(i)),
+                          points4.at<double>(2, static_cast<int>(i))) /
+          w;
     }
   }
   out.ok = true;
@@ -81,7 +83,8 @@ std::vector<std::optional<Eigen::Vector3d>> TriangulateDlt(const core::Rigid3d& 
     const double w = points4.at<double>(3, static_cast<int>(i));
     if (std::abs(w) > 1e-12) {
       out[i] = Eigen::Vector3d(points4.at<double>(0, static_cast<int>(i)), points4.at<double>(1, static_cast<int>(i)),
-                               points4.at<double>(2, static_cast<int>(i))) / w;
+                               points4.at<double>(2, static_cast<int>(i))) /
+               w;
     }
   }
   return out;

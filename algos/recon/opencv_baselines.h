@@ -21,8 +21,8 @@ struct FivePointResult {
 // cv::findEssentialMat (Nistér's 5-point, RANSAC, threshold in normalized units) then
 // cv::recoverPose and cv::triangulatePoints. OpenCV's RANSAC draws from cv::theRNG(), reseeded
 // from `seed` first so results repeat.
-FivePointResult FivePointOpenCv(const std::vector<Eigen::Vector2d>& x1, const std::vector<Eigen::Vector2d>& x2,
-                                double threshold, std::optional<double> baseline_m, int seed = 1);
+FivePointResult FivePointOpenCv(const std::vector<Eigen::Vector2d>& x1, const std::vector<Eigen::Vector2d>& x2, double threshold,
+                                std::optional<double> baseline_m, int seed = 1);
 
 // cv::triangulatePoints from two known poses for many correspondences (normalized coordinates);
 // nullopt where the homogeneous solution is at infinity.

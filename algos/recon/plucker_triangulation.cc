@@ -42,7 +42,8 @@ TriangulatedPoint TriangulatePluckerViews(const std::vector<core::Rigid3d>& worl
     lines.push_back(*line);
   }
   for (size_t i = 0; i < lines.size(); ++i) {
-    for (size_t j = i + 1; j < lines.size(); ++j) out.angle_rad = std::max(out.angle_rad, core::AngleBetweenLines(lines[i], lines[j]));
+    for (size_t j = i + 1; j < lines.size(); ++j)
+      out.angle_rad = std::max(out.angle_rad, core::AngleBetweenLines(lines[i], lines[j]));
   }
   const double min_angle = options.min_angle_deg * std::numbers::pi / 180.0;
   if (out.angle_rad < min_angle) return out;

@@ -26,8 +26,8 @@ struct PluckerOptions {
 struct TriangulatedPoint {
   TriangulationStatus status = TriangulationStatus::kNearParallel;
   Eigen::Vector3d point = Eigen::Vector3d::Zero();  // world frame (only meaningful when kOk)
-  double gap_m = 0.0;        // d of eq 8-7: how far the rays miss each other
-  double angle_rad = 0.0;    // θ of eq 8-5
+  double gap_m = 0.0;                               // d of eq 8-7: how far the rays miss each other
+  double angle_rad = 0.0;                           // θ of eq 8-5
   bool ok() const { return status == TriangulationStatus::kOk; }
 };
 

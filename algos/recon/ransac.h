@@ -30,9 +30,8 @@ struct RansacReport {
 };
 
 template <class Estimator>
-RansacReport<typename Estimator::Model> Ransac(const Estimator& estimator,
-                                                const std::vector<typename Estimator::Datum>& data,
-                                                const RansacOptions& options) {
+RansacReport<typename Estimator::Model> Ransac(const Estimator& estimator, const std::vector<typename Estimator::Datum>& data,
+                                               const RansacOptions& options) {
   using Model = typename Estimator::Model;
   RansacReport<Model> report;
   const size_t n = data.size(), k = Estimator::kMinNumSamples;
@@ -53,7 +52,8 @@ RansacReport<typename Estimator::Model> Ransac(const Estimator& estimator,
   for (report.trials = 0; report.trials < std::max(options.min_trials, std::min(needed, options.max_trials)); ++report.trials) {
     // A random k-subset (partial Fisher–Yates).
     for (size_t i = 0; i < n; ++i) index[i] = i;
-    for (size_t i = 0; i < k; ++i) std::swap(index[i], index[i + static_cast<size_t>(rng.UniformInt(0, static_cast<int>(n - i - 1)))]);
+    for (size_t i = 0; i < k; ++i)
+      std::swap(index[i], index[i + static_cast<size_t>(rng.UniformInt(0, static_cast<int>(n - i - 1)))]);
     for (size_t i = 0; i < k; ++i) sample[i] = data[index[i]];
     for (const Model& model : estimator.Estimate(sample)) {
       const size_t count = score(model, &mask);

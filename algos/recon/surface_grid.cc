@@ -84,9 +84,12 @@ std::vector<std::array<int, 3>> GridTriangles(const core::SurfaceGrid& g, std::v
       const bool a = g.defined[g.Index(i, j)], b = g.defined[g.Index(i + 1, j)], c = g.defined[g.Index(i, j + 1)],
                  d = g.defined[g.Index(i + 1, j + 1)];
       if (a && b && c) triangles.push_back({vertex(i, j), vertex(i + 1, j), vertex(i, j + 1)});
-      if (b && d && c) triangles.push_back({vertex(i + 1, j), vertex(i + 1, j + 1), vertex(i, j + 1)});
-      else if (!c && a && b && d) triangles.push_back({vertex(i, j), vertex(i + 1, j), vertex(i + 1, j + 1)});
-      else if (!b && a && c && d) triangles.push_back({vertex(i, j), vertex(i + 1, j + 1), vertex(i, j + 1)});
+      if (b && d && c)
+        triangles.push_back({vertex(i + 1, j), vertex(i + 1, j + 1), vertex(i, j + 1)});
+      else if (!c && a && b && d)
+        triangles.push_back({vertex(i, j), vertex(i + 1, j), vertex(i + 1, j + 1)});
+      else if (!b && a && c && d)
+        triangles.push_back({vertex(i, j), vertex(i + 1, j + 1), vertex(i, j + 1)});
     }
   }
   return triangles;

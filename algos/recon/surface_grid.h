@@ -14,9 +14,9 @@ namespace grove::algos {
 
 struct SurfaceGridOptions {
   double cell_m = 0.02;
-  int fill_radius_cells = 2;   // 0: no filling
+  int fill_radius_cells = 2;      // 0: no filling
   double extent_quantile = 0.02;  // the grid spans these quantiles of the vertices (outliers left out)
-  int max_cells = 1000000;     // the cell grows until the grid fits
+  int max_cells = 1000000;        // the cell grows until the grid fits
 };
 
 // `view_direction`: the cameras' mean optical axis (the grid's w). Returns nu = nv = 0 for fewer

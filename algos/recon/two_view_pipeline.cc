@@ -23,7 +23,7 @@ namespace grove::algos {
 namespace {
 
 constexpr std::array<std::string_view, 8> kFeatures = {"per_method", "guided", "unguided", "harris",
-                                                        "sift",       "orb",    "akaze",    "truth"};
+                                                       "sift",       "orb",    "akaze",    "truth"};
 constexpr std::array<std::string_view, 2> kNoise = {"gaussian", "uniform"};
 
 // The methods given the reported motion; the others recover it from the images.
@@ -76,7 +76,8 @@ Delivered Subset(const Delivered& d, int n, core::Rng& rng) {
   if (n <= 0 || static_cast<size_t>(n) >= d.x1.size()) return d;
   std::vector<size_t> index(d.x1.size());
   for (size_t i = 0; i < index.size(); ++i) index[i] = i;
-  for (int i = 0; i < n; ++i) std::swap(index[static_cast<size_t>(i)], index[static_cast<size_t>(rng.UniformInt(i, static_cast<int>(index.size()) - 1))]);
+  for (int i = 0; i < n; ++i)
+    std::swap(index[static_cast<size_t>(i)], index[static_cast<size_t>(rng.UniformInt(i, static_cast<int>(index.size()) - 1))]);
   index.resize(static_cast<size_t>(n));
   std::sort(index.begin(), index.end());
   Delivered out;
@@ -293,8 +294,8 @@ Reconstruction ReconstructPairs(const core::CameraRecording& rec, const Reconstr
         }
       } else if (name == "unguided") {
         Eigen::Matrix3d essential;
-        pair.matches = UnguidedMatches(a, next, camera, o.unguided, &pair.rejects, o.unguided.densify ? nullptr : &pair.corners,
-                                       &essential);
+        pair.matches =
+            UnguidedMatches(a, next, camera, o.unguided, &pair.rejects, o.unguided.densify ? nullptr : &pair.corners, &essential);
         if (o.unguided.densify) {
           pair.corners = guided_corners();
           pair.matches = Densify(a, next, camera, pair.matches, essential, pair.corners, o, &pair.rejects);
@@ -312,7 +313,8 @@ Reconstruction ReconstructPairs(const core::CameraRecording& rec, const Reconstr
         manager.Track(k + 1, tracked);
         pair.corners = from;
         for (size_t i = 0; i < all_ids.size(); ++i) {
-          if (to[i] && manager.interest_points().count(all_ids[i])) pair.matches.push_back({from[i], *to[i]}), ids.push_back(all_ids[i]);
+          if (to[i] && manager.interest_points().count(all_ids[i]))
+            pair.matches.push_back({from[i], *to[i]}), ids.push_back(all_ids[i]);
         }
       } else if (matcher) {
         pair.matches = matcher(k, a, next);
@@ -371,7 +373,8 @@ Reconstruction ReconstructPairs(const core::CameraRecording& rec, const Reconstr
       BundleAdjustOptions bo;
       bo.focal_px = camera.fx;
       const BundleAdjustResult r = BundleAdjustPair(world_from_1, world_from_2, y1, y2, plucker_points, bo);
-      if (triangulated.size() < dp.x1.size()) ba.failures["not_triangulated"] += static_cast<int>(dp.x1.size() - triangulated.size());
+      if (triangulated.size() < dp.x1.size())
+        ba.failures["not_triangulated"] += static_cast<int>(dp.x1.size() - triangulated.size());
       if (!r.ok && !triangulated.empty()) {
         ba.failures["solver_failed"] += static_cast<int>(triangulated.size());
       } else {
@@ -440,8 +443,9 @@ Reconstruction ReconstructPairs(const core::CameraRecording& rec, const Reconstr
         const TriangulatedPoint& t = lines[i];
         const auto r1 = camera.Project(world_from_1.Inverse() * t.point);
         const auto r2 = camera.Project(world_from_2.Inverse() * t.point);
-        reprojection[dp.ids[i]] = t.ok() && r1 && r2 ? std::max((*r1 - dp.measured[i].p1).norm(), (*r2 - dp.measured[i].p2).norm())
-                                                     : std::numeric_limits<double>::infinity();
+        reprojection[dp.ids[i]] = t.ok() && r1 && r2
+                                      ? std::max((*r1 - dp.measured[i].p1).norm(), (*r2 - dp.measured[i].p2).norm())
+                                      : std::numeric_limits<double>::infinity();
       }
       manager.Reproject(k + 1, reprojection);
       manager.Select(k + 1, DetectCorners(next, matching));
@@ -476,7 +480,7 @@ Reconstruction ReconstructPairs(const core::CameraRecording& rec, const Reconstr
       const EightPointResult r = std::string(name) == "eight_point" ? EightPoint(d.x1, d.x2, eight)
                                                                     : EightPointRansac(d.x1, d.x2, eight, ransac, &inliers);
       if (!r.ok()) {
-        ++m.failures[r.status == EightPointStatus::kTooFewPoints ? "too_few_points"
+        ++m.failures[r.status == EightPointStatus::kTooFewPoints       ? "too_few_points"
                      : r.status == EightPointStatus::kDegenerate       ? "degenerate"
                      : r.status == EightPointStatus::kPlanarOrRotation ? "planar_or_rotation"
                                                                        : "no_positive_depth"];
@@ -515,8 +519,8 @@ Reconstruction ReconstructPairs(const core::CameraRecording& rec, const Reconstr
     }
   }
   if (o.manage_points) {
-    static const char* const kNames[] = {"selected",          "removed_lost", "removed_overlap", "removed_edge",
-                                         "removed_reprojection", "candidate",  "base_selected",   "base_removed"};
+    static const char* const kNames[] = {"selected",  "removed_lost",  "removed_overlap", "removed_edge", "removed_reprojection",
+                                         "candidate", "base_selected", "base_removed"};
     for (const char* name : kNames) out.interest_point_events[name] = 0;
     for (const PointEventRecord& e : manager.events()) ++out.interest_point_events[kNames[static_cast<int>(e.event)]];
   }

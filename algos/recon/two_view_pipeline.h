@@ -28,31 +28,31 @@ struct ReconstructOptions {
   std::string features = "per_method";
   GuidedMatchingOptions guided;
   UnguidedMatchingOptions unguided;
-  double pixel_noise_px = 0.0;         // noise added to the matched feature coordinates: σ, or the
+  double pixel_noise_px = 0.0;           // noise added to the matched feature coordinates: σ, or the
   std::string pixel_noise = "gaussian";  // half-width for uniform (the dissertation's ±4 px)
-  bool integer_pixels = false;         // round feature coordinates (the dissertation's experiment)
-  bool mask_sky = true;                // no corners on or beside the sky (Harris and guided)
+  bool integer_pixels = false;           // round feature coordinates (the dissertation's experiment)
+  bool mask_sky = true;                  // no corners on or beside the sky (Harris and guided)
   // The RANSAC variants' inlier threshold (Sampson distance): this, or 3σ of the added pixel
   // noise where that is larger, so that the threshold follows the noise.
   double ransac_threshold_px = 1.0;
   // The 8-point variants refuse a pair that a homography explains as well (GRIC); false: the
   // algorithm as the dissertation ran it, which has no such check.
   bool eight_point_model_selection = true;
-  int max_pairs = 0;                   // 0: every consecutive pair
+  int max_pairs = 0;  // 0: every consecutive pair
   // At most this many of each pair's matches for the pair methods (a random subset, the same for
   // every method of a front end): the correspondences-per-pair experiment; 0: all. Tracks keep all.
   int max_matches_per_pair = 0;
-  int truth_grid_px = 12;              // features: truth — candidate pixels on a grid this fine
+  int truth_grid_px = 12;  // features: truth — candidate pixels on a grid this fine
   // features: harris — track one managed point set through the sequence (the dissertation's
   // interest-point manager, Fig 8-3) instead of detecting afresh in every pair.
   bool manage_points = false;
-  double max_reprojection_px = 4.84;   // manage_points: its removal threshold (0.015 in on the CCD)
-  double surface_cell_m = 0.02;        // each method's vertices resampled on a grid (Fig 8-29); 0: none
-  bool bundle_adjust = true;           // also bundle_adjusted: Ceres from the Plücker points
+  double max_reprojection_px = 4.84;  // manage_points: its removal threshold (0.015 in on the CCD)
+  double surface_cell_m = 0.02;       // each method's vertices resampled on a grid (Fig 8-29); 0: none
+  bool bundle_adjust = true;          // also bundle_adjusted: Ceres from the Plücker points
   // Bundle adjustment drops the points whose reprojection in either view stays above this after
   // the solve (counted as reprojection_above_bound), or above 3σ of the added noise where larger.
   double ba_max_reprojection_px = 2.0;
-  bool truth_control = false;          // also every method on the truth correspondences (recon_control)
+  bool truth_control = false;  // also every method on the truth correspondences (recon_control)
   // Also plucker_tracks: the guided matches chained through the interest-point manager (Fig 8-3)
   // from frame to frame, each track triangulated from all its views (N Plücker lines). The
   // guided matcher then searches the followed points and the manager's new corners.
@@ -70,9 +70,9 @@ using PairMatcher = std::function<std::vector<Match>(int k, const core::Image& f
 
 // One front end's output for pair k, for scoring the matcher on its own.
 struct FrontEndPair {
-  int frame = 0;                        // k: the pair is frame k with k + 1
-  std::vector<Eigen::Vector2d> corners; // what it tried to match in frame k (empty where unknown)
-  std::vector<Match> matches;           // what it accepted
+  int frame = 0;                         // k: the pair is frame k with k + 1
+  std::vector<Eigen::Vector2d> corners;  // what it tried to match in frame k (empty where unknown)
+  std::vector<Match> matches;            // what it accepted
   RejectCounts rejects;
 };
 
@@ -87,8 +87,7 @@ struct Reconstruction {
 
 // `matcher` replaces the front end (required for features: truth); `progress` hears of each
 // pair before it is matched (pairs done, pairs in all).
-Reconstruction ReconstructPairs(const core::CameraRecording& recording, const ReconstructOptions& options,
-                                std::uint64_t seed, const PairMatcher& matcher = {},
-                                const std::function<void(int, int)>& progress = {});
+Reconstruction ReconstructPairs(const core::CameraRecording& recording, const ReconstructOptions& options, std::uint64_t seed,
+                                const PairMatcher& matcher = {}, const std::function<void(int, int)>& progress = {});
 
 }  // namespace grove::algos

@@ -8,8 +8,11 @@
 namespace grove::algos {
 
 ActiveMesh::ActiveMesh(const std::vector<Eigen::Vector2d>& initial, const ActiveMeshOptions& options)
-    : options_(options), positions_(initial), states_(initial.size(), TrackState::kTracked),
-      neighbours_(initial.size()), last_force_(initial.size(), Eigen::Vector2d::Zero()) {
+    : options_(options),
+      positions_(initial),
+      states_(initial.size(), TrackState::kTracked),
+      neighbours_(initial.size()),
+      last_force_(initial.size(), Eigen::Vector2d::Zero()) {
   std::vector<std::set<int>> edges(initial.size());
   for (const auto& t : core::DelaunayTriangles(initial)) {
     for (int e = 0; e < 3; ++e) {
@@ -46,12 +49,12 @@ void ActiveMesh::Step(const std::vector<std::optional<Eigen::Vector2d>>& measure
     double beta_sum = 0.0;
     for (size_t k = 0; k < live.size(); ++k) {
       const int j = live[k];
-      const double beta = live.size() == 1 || d_sum <= 0 ? 1.0 : 1.0 - d[k] / d_sum;        // 6-6
-      const Eigen::Vector2d external = beta * (*measured[j] - positions_[j]);                 // 6-5
-      const double d_prev = (positions_[j] - positions_[i]).norm();  // the edge at frame k − 1
-      const double gamma = d[k] > 0 ? (d_prev - d[k]) / d[k] : 0.0;                            // 6-9
-      const Eigen::Vector2d internal = gamma * (*measured[j] - here);                          // 6-8
-      s += options_.a * external + options_.b * internal;                                      // 6-4, 6-2
+      const double beta = live.size() == 1 || d_sum <= 0 ? 1.0 : 1.0 - d[k] / d_sum;  // 6-6
+      const Eigen::Vector2d external = beta * (*measured[j] - positions_[j]);         // 6-5
+      const double d_prev = (positions_[j] - positions_[i]).norm();                   // the edge at frame k − 1
+      const double gamma = d[k] > 0 ? (d_prev - d[k]) / d[k] : 0.0;                   // 6-9
+      const Eigen::Vector2d internal = gamma * (*measured[j] - here);                 // 6-8
+      s += options_.a * external + options_.b * internal;                             // 6-4, 6-2
       beta_sum += beta;
     }
     double alpha = 0.0;  // see the header on eq 6-3

@@ -62,7 +62,8 @@ std::map<std::string, int> NoRejects(const Measurement& m) {
 // it is not (there is no model to hold it).
 class MeasuredOnly {
  public:
-  explicit MeasuredOnly(const std::vector<Eigen::Vector2d>& start) : positions_(start), states_(start.size(), TrackState::kTracked) {}
+  explicit MeasuredOnly(const std::vector<Eigen::Vector2d>& start)
+      : positions_(start), states_(start.size(), TrackState::kTracked) {}
   const std::vector<Eigen::Vector2d>& positions() const { return positions_; }
   const std::vector<TrackState>& states() const { return states_; }
   void Step(const std::vector<std::optional<Eigen::Vector2d>>& measured) {

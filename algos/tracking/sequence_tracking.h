@@ -34,26 +34,26 @@ struct TrackingOptions {
   bool enabled = false;
   std::string trackers = "all";  // all, lk, lk_nodes, active_mesh or active_tree
   int tree_layers = 3;           // active_tree: pyramid layers
-  int features = 300;          // Harris corners kept (and, for lk, topped up to)
-  bool mask_sky = true;        // no corners on or beside the sky (their surface is unknown)
-  double noise_px = 0.0;       // Gaussian noise on every measurement (σ, px)
+  int features = 300;            // Harris corners kept (and, for lk, topped up to)
+  bool mask_sky = true;          // no corners on or beside the sky (their surface is unknown)
+  double noise_px = 0.0;         // Gaussian noise on every measurement (σ, px)
   // The tree's noise: equal on every layer, or per_layer as the dissertation gave it (σ / 2^l on
   // layer l: "smaller noises are assigned to higher nodes"); both runs active_tree_per_layer_noise too.
   std::string tree_noise = "equal";
   // The mesh's α (eq 6-3): normalised, or as_printed; both runs active_mesh_as_printed too.
   std::string mesh_alpha = "normalised";
   std::string measurement = "lk";  // lk (gated Lucas–Kanade) or truth (each feature's true position)
-  double dropout = 0.0;        // probability that a feature is not measured in a frame
-  bool gate = true;            // the measurement's forward–backward, residual and step checks
+  double dropout = 0.0;            // probability that a feature is not measured in a frame
+  bool gate = true;                // the measurement's forward–backward, residual and step checks
   double max_forward_backward_px = 1.0;
   // The patch residual: mean |Δ grey| over the LK window (0–255; 0: not checked). Parallax in
   // foliage changes a patch. Over tracking_occlusion's 40 combinations × 5 seeds, 20 rejects about
   // a third as many of LK's measurements as the forward–backward check does (no noise, no
   // occluders: 286 ± 130 against 919 ± 469 a run); 12 halves LK's lifetimes on the tracking test.
   double max_residual = 20.0;
-  double max_step_px = 40.0;   // a frame's motion at most (the vehicle's frames move 5–20 px)
-  int first_frame = 0;         // where tracking starts
-  int max_frames = 0;          // frames tracked from there; 0: to the Recording's end
+  double max_step_px = 40.0;  // a frame's motion at most (the vehicle's frames move 5–20 px)
+  int first_frame = 0;        // where tracking starts
+  int max_frames = 0;         // frames tracked from there; 0: to the Recording's end
   void Visit(core::FieldVisitor& v);
 };
 
@@ -65,11 +65,11 @@ struct FeatureTrack {
 
 struct TrackerRun {
   std::string tracker;
-  std::vector<FeatureTrack> tracks;  // lk_nodes, active_mesh*: one per node; active_tree*: layer 0 first
-  int first_layer_nodes = 0;         // tracks [0, this) are the shared node set (0 for lk)
-  bool dissertation_variant = false;  // a model as the dissertation printed it, beside the repaired one
+  std::vector<FeatureTrack> tracks;    // lk_nodes, active_mesh*: one per node; active_tree*: layer 0 first
+  int first_layer_nodes = 0;           // tracks [0, this) are the shared node set (0 for lk)
+  bool dissertation_variant = false;   // a model as the dissertation printed it, beside the repaired one
   std::map<std::string, int> rejects;  // gated measurements, by cause: forward_backward, residual, step
-  double ms_per_frame = 0.0;  // wall time of the tracker itself (no image decoding)
+  double ms_per_frame = 0.0;           // wall time of the tracker itself (no image decoding)
 };
 
 // Where each feature, first seen at (frame, pixel) of the Recording, is in `frame` (nullopt:
@@ -78,11 +78,12 @@ struct FeatureOrigin {
   int frame = 0;
   Eigen::Vector2d pixel;
 };
-using TruePositions = std::function<std::vector<std::optional<Eigen::Vector2d>>(int frame, const std::vector<FeatureOrigin>& features)>;
+using TruePositions =
+    std::function<std::vector<std::optional<Eigen::Vector2d>>(int frame, const std::vector<FeatureOrigin>& features)>;
 
 // `truth` is needed (and only read) with options.measurement == "truth".
-std::vector<TrackerRun> TrackSequence(const core::CameraRecording& recording, const TrackingOptions& options,
-                                      std::uint64_t seed, const TruePositions& truth = {});
+std::vector<TrackerRun> TrackSequence(const core::CameraRecording& recording, const TrackingOptions& options, std::uint64_t seed,
+                                      const TruePositions& truth = {});
 
 // The measurement every tracker gets: Lucas–Kanade from `from` in frame a to frame b (RGB8 or
 // grey), gated by options.gate (forward–backward, residual, step: a reject counted in *rejects,

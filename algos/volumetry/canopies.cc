@@ -111,8 +111,8 @@ std::vector<std::vector<int>> EuclideanClusters(const std::vector<Eigen::Vector3
   return out;
 }
 
-std::vector<std::vector<int>> AssignToTrees(const std::vector<Eigen::Vector3d>& points,
-                                            const std::vector<Eigen::Vector2d>& trees, double max_distance_m) {
+std::vector<std::vector<int>> AssignToTrees(const std::vector<Eigen::Vector3d>& points, const std::vector<Eigen::Vector2d>& trees,
+                                            double max_distance_m) {
   std::vector<std::vector<int>> out(trees.size());
   for (int i = 0; i < static_cast<int>(points.size()); ++i) {
     int best = -1;

@@ -15,8 +15,8 @@
 namespace grove::algos {
 
 struct ClusterOptions {
-  double radius_m = 0.35;   // returns closer than this join one canopy
-  int min_points = 30;      // smaller groups are not canopies of their own
+  double radius_m = 0.35;  // returns closer than this join one canopy
+  int min_points = 30;     // smaller groups are not canopies of their own
   // A smaller group's returns within this of a canopy's return join the nearest canopy (the
   // sparse extreme returns that define a hull); farther ones are clutter. 0: all dropped.
   double attach_m = 1.0;
@@ -28,19 +28,19 @@ std::vector<std::vector<int>> EuclideanClusters(const std::vector<Eigen::Vector3
 
 // Each point to the nearest of `trees` (x, y) within max_distance_m; groups by tree (empty where
 // a tree got no return).
-std::vector<std::vector<int>> AssignToTrees(const std::vector<Eigen::Vector3d>& points,
-                                            const std::vector<Eigen::Vector2d>& trees, double max_distance_m);
+std::vector<std::vector<int>> AssignToTrees(const std::vector<Eigen::Vector3d>& points, const std::vector<Eigen::Vector2d>& trees,
+                                            double max_distance_m);
 
 struct CanopyMeasure {
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   int points = 0;
-  double delaunay_m3 = 0.0;     // Σ |tetrahedron| over the Delaunay tetrahedralisation
-  double convex_hull_m3 = 0.0;  // Qhull's hull volume
-  double alpha_shape_m3 = 0.0;  // Σ over the tetrahedra left when those wider than alpha_m (circum-
-                                // radius) are carved from the outside in
-  double height_m = 0.0;        // the highest return above the ground
+  double delaunay_m3 = 0.0;              // Σ |tetrahedron| over the Delaunay tetrahedralisation
+  double convex_hull_m3 = 0.0;           // Qhull's hull volume
+  double alpha_shape_m3 = 0.0;           // Σ over the tetrahedra left when those wider than alpha_m (circum-
+                                         // radius) are carved from the outside in
+  double height_m = 0.0;                 // the highest return above the ground
   double length_m = 0.0, width_m = 0.0;  // horizontal spread (5–95 %) along and across its long axis
-  bool ok = false;              // false: fewer than 4 points or no volume
+  bool ok = false;                       // false: fewer than 4 points or no volume
 };
 
 CanopyMeasure MeasureCanopy(const std::vector<Eigen::Vector3d>& points, const GroundPlane& ground, double alpha_m);

@@ -50,8 +50,8 @@ UtmGrid GridAround(const std::vector<Eigen::Vector2d>& points, const core::Local
   return g;
 }
 
-UtmGrid CanopyVolumeGrid(const std::vector<std::vector<Eigen::Vector3d>>& canopies, const core::LocalFrame& frame,
-                         double cell_m, double margin_m) {
+UtmGrid CanopyVolumeGrid(const std::vector<std::vector<Eigen::Vector3d>>& canopies, const core::LocalFrame& frame, double cell_m,
+                         double margin_m) {
   std::vector<Eigen::Vector2d> footprint;
   for (const auto& c : canopies) {
     for (const Eigen::Vector3d& p : c) footprint.push_back(p.head<2>());

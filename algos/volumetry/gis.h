@@ -29,8 +29,8 @@ UtmGrid GridAround(const std::vector<Eigen::Vector2d>& points, const core::Local
 // m³ per cell: over each cell, the vertical extent of each canopy's convex hull above the cell's
 // centre times the cell's area, summed over the canopies (midpoint rule: the cells sum to the
 // hulls' volumes as the cells shrink); NaN where no canopy lies above.
-UtmGrid CanopyVolumeGrid(const std::vector<std::vector<Eigen::Vector3d>>& canopies, const core::LocalFrame& frame,
-                         double cell_m, double margin_m = 1.0);
+UtmGrid CanopyVolumeGrid(const std::vector<std::vector<Eigen::Vector3d>>& canopies, const core::LocalFrame& frame, double cell_m,
+                         double margin_m = 1.0);
 
 // value(p) = Σ wᵢ vᵢ / Σ wᵢ with wᵢ = 1 / dᵢ^power over the points within max_distance_m of the
 // cell's centre (NaN where none is).

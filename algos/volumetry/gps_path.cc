@@ -50,13 +50,12 @@ double SmoothingSpline::Derivative(double t) const {
   const size_t n = t_.size();
   if (n < 2) return 0.0;
   // The cubic's own derivative on the interval holding t (the end intervals beyond the knots).
-  const size_t i = t <= t_.front() ? 0
+  const size_t i = t <= t_.front()  ? 0
                    : t >= t_.back() ? n - 2
                                     : static_cast<size_t>(std::upper_bound(t_.begin(), t_.end(), t) - t_.begin()) - 1;
   const double tc = std::clamp(t, t_[i], t_[i + 1]);
   const double h = t_[i + 1] - t_[i], a = tc - t_[i], b = t_[i + 1] - tc;
-  return (g_[i + 1] - g_[i]) / h +
-         ((3.0 * a * a - h * h) * gamma_[i + 1] - (3.0 * b * b - h * h) * gamma_[i]) / (6.0 * h);
+  return (g_[i + 1] - g_[i]) / h + ((3.0 * a * a - h * h) * gamma_[i + 1] - (3.0 * b * b - h * h) * gamma_[i]) / (6.0 * h);
 }
 
 std::vector<TimedFix> FixesInFrame(const std::vector<core::GnssFix>& fixes, const core::LocalFrame& frame,
@@ -72,7 +71,9 @@ std::vector<TimedFix> FixesInFrame(const std::vector<core::GnssFix>& fixes, cons
   return out;
 }
 
-double NominalFixSigma(int quality) { return quality == 4 ? 0.02 : quality == 5 ? 0.2 : quality == 2 ? 0.5 : 3.0; }
+double NominalFixSigma(int quality) {
+  return quality == 4 ? 0.02 : quality == 5 ? 0.2 : quality == 2 ? 0.5 : 3.0;
+}
 
 GpsPath::GpsPath(const std::vector<TimedFix>& fixes, double sigma_m) {
   std::vector<double> t, x, y, z;
@@ -106,9 +107,13 @@ GpsPath::GpsPath(const std::vector<TimedFix>& fixes, double sigma_m) {
   residual_rms_m_ = fit(alpha_);
 }
 
-Eigen::Vector3d GpsPath::Position(double t) const { return {x_(t), y_(t), z_(t)}; }
+Eigen::Vector3d GpsPath::Position(double t) const {
+  return {x_(t), y_(t), z_(t)};
+}
 
-double GpsPath::Heading(double t) const { return std::atan2(y_.Derivative(t), x_.Derivative(t)); }
+double GpsPath::Heading(double t) const {
+  return std::atan2(y_.Derivative(t), x_.Derivative(t));
+}
 
 Eigen::Matrix3d RotationYxz(double a, double b, double c) {
   Eigen::Matrix3d rx, ry, rz;

@@ -29,7 +29,7 @@ class SmoothingSpline {
 };
 
 struct TimedFix {
-  double t_s = 0.0;          // on the LADAR's clock
+  double t_s = 0.0;  // on the LADAR's clock
   Eigen::Vector3d enu;
   int quality = 1;
 };

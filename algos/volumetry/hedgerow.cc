@@ -64,7 +64,8 @@ Hedgerows MeasureHedgerows(const std::vector<Eigen::Vector3d>& points, const Gro
         across_in.push_back(cross[k]);
         const long b = static_cast<long>(std::floor(h / o.band_m));
         auto [it, added] = bands.try_emplace(b, cross[k], cross[k]);
-        if (!added) it->second.first = std::min(it->second.first, cross[k]), it->second.second = std::max(it->second.second, cross[k]);
+        if (!added)
+          it->second.first = std::min(it->second.first, cross[k]), it->second.second = std::max(it->second.second, cross[k]);
       }
       hs.width_m = core::Quantile(across_in, 0.95) - core::Quantile(across_in, 0.05);
       for (const auto& [b, extent] : bands) hs.cross_section_m2 += (extent.second - extent.first) * o.band_m;

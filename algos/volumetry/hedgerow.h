@@ -14,37 +14,37 @@
 namespace grove::algos {
 
 struct HedgerowOptions {
-  double slice_m = 1.0;       // along the row
-  double band_m = 0.1;        // in height, for the cross-section
-  double row_gap_m = 1.0;     // returns further apart across the rows than this are two rows
-  double min_row_share = 0.1; // a row with fewer returns than this share of the largest row's is
-                              // stray returns (of a far row, through gaps), not a row
-  int min_points = 10;        // a slice with fewer returns holds no canopy
+  double slice_m = 1.0;                 // along the row
+  double band_m = 0.1;                  // in height, for the cross-section
+  double row_gap_m = 1.0;               // returns further apart across the rows than this are two rows
+  double min_row_share = 0.1;           // a row with fewer returns than this share of the largest row's is
+                                        // stray returns (of a far row, through gaps), not a row
+  int min_points = 10;                  // a slice with fewer returns holds no canopy
   std::optional<double> row_spacing_m;  // known (the log's or the grove's); else between the rows found
 };
 
 struct HedgerowSlice {
   int row = 0;
-  double along_m = 0.0;       // the slice's start along the row, from the row's first return
-  double height_m = 0.0;      // the highest return above the ground
-  double width_m = 0.0;       // across the row: the 5–95 % spread of the slice's returns
+  double along_m = 0.0;           // the slice's start along the row, from the row's first return
+  double height_m = 0.0;          // the highest return above the ground
+  double width_m = 0.0;           // across the row: the 5–95 % spread of the slice's returns
   double cross_section_m2 = 0.0;  // Σ over height bands of each band's extent across × band_m
   int points = 0;
 };
 
 struct HedgerowRow {
-  double centre_across_m = 0.0;   // the row's line, across the rows' direction
-  double length_m = 0.0;          // from its first to its last return along the row
-  double continuity = 0.0;        // the share of its slices that hold canopy
+  double centre_across_m = 0.0;                                  // the row's line, across the rows' direction
+  double length_m = 0.0;                                         // from its first to its last return along the row
+  double continuity = 0.0;                                       // the share of its slices that hold canopy
   double height_m = 0.0, width_m = 0.0, cross_section_m2 = 0.0;  // means over the slices with canopy
-  double volume_m3 = 0.0;         // Σ cross-section × slice_m
-  std::optional<double> trv_m3_per_ha;  // none without a row spacing
+  double volume_m3 = 0.0;                                        // Σ cross-section × slice_m
+  std::optional<double> trv_m3_per_ha;                           // none without a row spacing
 };
 
 struct Hedgerows {
   Eigen::Vector2d along = Eigen::Vector2d::UnitX();  // the rows' direction (principal axis, x ≥ 0)
   std::optional<double> row_spacing_m;
-  std::vector<HedgerowRow> rows;    // by their line across, increasing
+  std::vector<HedgerowRow> rows;  // by their line across, increasing
   std::vector<HedgerowSlice> slices;
 };
 

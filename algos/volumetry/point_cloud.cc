@@ -9,15 +9,15 @@
 
 namespace grove::algos {
 
-std::vector<CloudPoint> Georeference(const std::vector<core::LadarBeam>& beams, const GpsPath& path,
-                                     const Eigen::Matrix3d& mount, double max_range_m, bool spinning) {
+std::vector<CloudPoint> Georeference(const std::vector<core::LadarBeam>& beams, const GpsPath& path, const Eigen::Matrix3d& mount,
+                                     double max_range_m, bool spinning) {
   std::vector<CloudPoint> cloud;
   for (const core::LadarBeam& b : beams) {
     if (!(b.range_m < max_range_m) || b.range_m <= 0) continue;  // no return
-    const Eigen::Vector3d dir = spinning ? Eigen::Vector3d(std::cos(b.elevation_rad) * std::cos(b.angle_rad),
-                                                           std::cos(b.elevation_rad) * std::sin(b.angle_rad),
-                                                           std::sin(b.elevation_rad))
-                                         : Eigen::Vector3d(0.0, std::cos(b.angle_rad), std::sin(b.angle_rad));
+    const Eigen::Vector3d dir =
+        spinning ? Eigen::Vector3d(std::cos(b.elevation_rad) * std::cos(b.angle_rad),
+                                   std::cos(b.elevation_rad) * std::sin(b.angle_rad), std::sin(b.elevation_rad))
+                 : Eigen::Vector3d(0.0, std::cos(b.angle_rad), std::sin(b.angle_rad));
     cloud.push_back({WorldFromLadar(path, b.t_s, mount) * (b.range_m * dir), b.t_s, b.scan, b.beam});
   }
   return cloud;

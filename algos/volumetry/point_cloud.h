@@ -21,8 +21,7 @@ struct CloudPoint {
 // Every beam that returned (range below max_range_m). `spinning`: beams by azimuth and elevation
 // about the LADAR's z (3D scanners); else the line scanner's angle from +y towards +z.
 std::vector<CloudPoint> Georeference(const std::vector<core::LadarBeam>& beams, const GpsPath& path,
-                                     const Eigen::Matrix3d& vehicle_from_ladar_rotation, double max_range_m,
-                                     bool spinning);
+                                     const Eigen::Matrix3d& vehicle_from_ladar_rotation, double max_range_m, bool spinning);
 
 // The ground as a plane n·p = d with n up. A line scanner on the axle that scans sideways and up
 // never sees the ground: then the ground is where the LADAR's known mounting height puts it
@@ -30,15 +29,15 @@ std::vector<CloudPoint> Georeference(const std::vector<core::LadarBeam>& beams, 
 struct GroundPlane {
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
   double d = 0.0;
-  int inliers = 0;    // returns within the RANSAC threshold (0: the default plane z = 0)
+  int inliers = 0;  // returns within the RANSAC threshold (0: the default plane z = 0)
   double Height(const Eigen::Vector3d& p) const { return normal.dot(p) - d; }
 };
 
 struct GroundOptions {
-  double cut_m = 0.2;              // the dissertation's height cut
+  double cut_m = 0.2;  // the dissertation's height cut
   double ransac_threshold_m = 0.05;
   int ransac_iterations = 500;
-  double max_tilt_deg = 15.0;      // planes steeper than this are not ground
+  double max_tilt_deg = 15.0;  // planes steeper than this are not ground
   std::uint64_t seed = 1;
 };
 

@@ -51,7 +51,8 @@ VolumetryResult RunVolumetry(const VolumetryInputs& in, const VolumetryOptions& 
     if (static_cast<int>(groups[g].size()) < o.min_points) continue;
     std::vector<Eigen::Vector3d> members;
     std::vector<int> in_cloud;
-    for (int i : groups[g]) members.push_back(points[static_cast<size_t>(i)]), in_cloud.push_back(r.above[static_cast<size_t>(i)]);
+    for (int i : groups[g])
+      members.push_back(points[static_cast<size_t>(i)]), in_cloud.push_back(r.above[static_cast<size_t>(i)]);
     Canopy c{MeasureCanopy(members, r.ground, o.alpha_m), in_cloud, o.grouping == "planting_map" ? static_cast<int>(g) : -1};
     if (c.measure.ok) r.canopies.push_back(std::move(c));
   }

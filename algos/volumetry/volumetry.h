@@ -16,20 +16,20 @@ namespace grove::algos {
 
 struct VolumetryOptions {
   bool enabled = false;
-  double fix_sigma_m = -1.0;        // the spline's target residual; < 0: each fix's nominal σ by quality
-  std::string grouping = "cluster"; // cluster, or planting_map (the grove's nominal planting grid)
+  double fix_sigma_m = -1.0;         // the spline's target residual; < 0: each fix's nominal σ by quality
+  std::string grouping = "cluster";  // cluster, or planting_map (the grove's nominal planting grid)
   double cluster_radius_m = 0.35;
   int min_points = 30;
-  double attach_m = 1.0;            // cluster: sparse returns this near a canopy join it (0: dropped)
+  double attach_m = 1.0;               // cluster: sparse returns this near a canopy join it (0: dropped)
   double planting_map_radius_m = 2.0;  // planting_map: farthest a return may lie from its tree
-  std::string ground = "mounting";  // mounting: the LADAR's known height below the path; ransac: a
-                                    // plane fitted to the returns (a LADAR that sees the ground)
-  double ground_cut_m = 0.2;        // the dissertation's height cut
-  double alpha_m = 1.0;             // the alpha shape's largest circumradius
-  double raster_cell_m = 0.5;       // the GeoTIFFs' cell (m)
-  std::string structure = "auto";   // the headline: trees (per-canopy volumes), hedgerow (per metre
-                                    // of row), or auto: hedgerow where every row is a wall (canopy in
-                                    // ≥ 90 % of its metres), else trees
+  std::string ground = "mounting";     // mounting: the LADAR's known height below the path; ransac: a
+                                       // plane fitted to the returns (a LADAR that sees the ground)
+  double ground_cut_m = 0.2;           // the dissertation's height cut
+  double alpha_m = 1.0;                // the alpha shape's largest circumradius
+  double raster_cell_m = 0.5;          // the GeoTIFFs' cell (m)
+  std::string structure = "auto";      // the headline: trees (per-canopy volumes), hedgerow (per metre
+                                       // of row), or auto: hedgerow where every row is a wall (canopy in
+                                       // ≥ 90 % of its metres), else trees
   void Visit(core::FieldVisitor& v);
 };
 
@@ -39,21 +39,21 @@ struct VolumetryInputs {
   Eigen::Matrix3d vehicle_from_ladar = Eigen::Matrix3d::Identity();  // the mounting rotation
   double max_range_m = 81.0;
   bool spinning = false;
-  double ladar_height_m = 0.8;      // above the ground (axle height + mounting), for ground: mounting
+  double ladar_height_m = 0.8;                // above the ground (axle height + mounting), for ground: mounting
   std::vector<Eigen::Vector2d> planting_map;  // planted tree positions, for grouping: planting_map
 };
 
 struct Canopy {
   CanopyMeasure measure;
-  std::vector<int> members;   // indices into VolumetryResult::cloud
-  int planted = -1;           // planting_map: the tree's index in the map
+  std::vector<int> members;  // indices into VolumetryResult::cloud
+  int planted = -1;          // planting_map: the tree's index in the map
 };
 
 struct VolumetryResult {
   GpsPath path;
-  std::vector<CloudPoint> cloud;   // every return, in the world
+  std::vector<CloudPoint> cloud;  // every return, in the world
   GroundPlane ground;
-  std::vector<int> above;          // the returns above the height cut (indices into cloud)
+  std::vector<int> above;  // the returns above the height cut (indices into cloud)
   std::vector<Canopy> canopies;
 };
 

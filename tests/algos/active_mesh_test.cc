@@ -23,7 +23,9 @@ std::vector<Vector2d> Scatter(int n, std::uint64_t seed) {
 }
 
 // The sinusoidal camera motion of Fig 6-3: the whole image shifts along a 2D sinusoid.
-Vector2d Shift(int k) { return Vector2d(3.0 * k, 40.0 * std::sin(2 * std::numbers::pi * k / 20.0)); }
+Vector2d Shift(int k) {
+  return Vector2d(3.0 * k, 40.0 * std::sin(2 * std::numbers::pi * k / 20.0));
+}
 
 TEST(ActiveMeshTest, FollowsATranslationAndASinusoidExactly) {
   const std::vector<Vector2d> start = Scatter(200, 1);
@@ -85,22 +87,24 @@ TEST(ActiveMeshTest, Fig6_4OcclusionRatesShowNoDivergenceThreshold) {
     int lost = 0;
     for (int k = 1; k <= 19; ++k) {  // the dissertation's 19 frames
       std::vector<std::optional<Vector2d>> measured;
-      for (const Vector2d& p : start) measured.emplace_back(rng.Uniform() < rate ? std::nullopt : std::optional<Vector2d>(p + Shift(k)));
+      for (const Vector2d& p : start)
+        measured.emplace_back(rng.Uniform() < rate ? std::nullopt : std::optional<Vector2d>(p + Shift(k)));
       normalised.Step(measured), as_printed.Step(measured);
       std::vector<double> printed_error;
       for (size_t i = 0; i < start.size(); ++i) {
         if (normalised.states()[i] != TrackState::kLost) {
           worst_normalised = std::max(worst_normalised, (normalised.positions()[i] - (start[i] + Shift(k))).norm());
         }
-        if (as_printed.states()[i] != TrackState::kLost) printed_error.push_back((as_printed.positions()[i] - (start[i] + Shift(k))).norm());
+        if (as_printed.states()[i] != TrackState::kLost)
+          printed_error.push_back((as_printed.positions()[i] - (start[i] + Shift(k))).norm());
       }
       std::nth_element(printed_error.begin(), printed_error.begin() + printed_error.size() / 2, printed_error.end());
       median_printed = printed_error[printed_error.size() / 2];
     }
     for (TrackState s : normalised.states()) lost += s == TrackState::kLost;
     EXPECT_LT(worst_normalised, 1e-9) << rate;
-    EXPECT_LT(lost, 0.01 * start.size()) << rate;           // isolated nodes only
-    EXPECT_GT(median_printed, 1e6) << rate;  // diverged
+    EXPECT_LT(lost, 0.01 * start.size()) << rate;  // isolated nodes only
+    EXPECT_GT(median_printed, 1e6) << rate;        // diverged
   }
 }
 

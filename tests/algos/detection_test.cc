@@ -149,8 +149,8 @@ TEST(EnhancementTest, EqualisationSpreadsCornersIntoTheShadowAndEachMethodIsDefi
   const core::Image img = Backlit();
   const auto plain = DetectCorners(Enhance(img, "none"), MatchingOptions{});
   const auto equalised = DetectCorners(Enhance(img, "equalize"), MatchingOptions{});
-  EXPECT_LT(GridCoverage(plain, 320, 240), 0.6);       // the shadowed half gives (almost) none
-  EXPECT_GT(GridCoverage(equalised, 320, 240), 0.9);   // equalised, both halves do
+  EXPECT_LT(GridCoverage(plain, 320, 240), 0.6);      // the shadowed half gives (almost) none
+  EXPECT_GT(GridCoverage(equalised, 320, 240), 0.9);  // equalised, both halves do
   for (std::string_view m : kEnhancements) {
     const core::Image e = Enhance(img, m);
     EXPECT_EQ(e.channels, 1) << m;
@@ -196,7 +196,8 @@ class DetectionTruth {
       }
     };
     paint(kA, a, -100), paint(kB, b, -100), paint(kC, c, 15.0);  // C: the sliver right of 15 px
-    for (const char* f : {"truth/ids/000000.png", "truth/ids/000001.png"}) core::WriteFileAtomic(dir.path() / f, core::EncodePng(ids));
+    for (const char* f : {"truth/ids/000000.png", "truth/ids/000001.png"})
+      core::WriteFileAtomic(dir.path() / f, core::EncodePng(ids));
   }
   testing::ScratchDir dir;
   const Eigen::Vector2d a{219.5, 239.5}, b{419.5, 239.5}, c{319.5, 339.5};
@@ -268,9 +269,9 @@ TEST(FruitDetectionScoreTest, ChanceHasTheDetectorsCountsAndTheAreaShareAsRecall
 
 TEST(FruitDetectionScoreTest, BacklitWhenTheCameraFacesTheSun) {
   const Eigen::Vector3d north(0, 1, 0);
-  EXPECT_EQ(eval::LightingOf(north, Eigen::Vector3d(0, std::cos(0.5), std::sin(0.5))), "backlit");   // sun north, 29° up
+  EXPECT_EQ(eval::LightingOf(north, Eigen::Vector3d(0, std::cos(0.5), std::sin(0.5))), "backlit");     // sun north, 29° up
   EXPECT_EQ(eval::LightingOf(north, Eigen::Vector3d(0, -std::cos(0.5), std::sin(0.5))), "front_lit");  // sun south
-  EXPECT_EQ(eval::LightingOf(north, Eigen::Vector3d(1, 0, 0)), "front_lit");  // beside: not facing it
+  EXPECT_EQ(eval::LightingOf(north, Eigen::Vector3d(1, 0, 0)), "front_lit");                           // beside: not facing it
 }
 
 // Tracks scored against a hand-drawn truth: a leaf plane 1 m ahead of an ideal camera (f 500 px)
@@ -284,7 +285,8 @@ TEST(TrackingScoreTest, EndpointErrorsDriftAndAgesAgainstKnownMotion) {
   fs::create_directories(dir.path() / "truth/depth");
   core::WriteFileAtomic(dir.path() / "camera/intrinsics.yaml", core::IntrinsicsYaml(core::CameraModel{}));
   std::string poses;
-  for (int k = 0; k < 3; ++k) poses += core::TumLine(k, core::Rigid3d(Eigen::Quaterniond::Identity(), Eigen::Vector3d(0.01 * k, 0, 0)));
+  for (int k = 0; k < 3; ++k)
+    poses += core::TumLine(k, core::Rigid3d(Eigen::Quaterniond::Identity(), Eigen::Vector3d(0.01 * k, 0, 0)));
   core::WriteFileAtomic(dir.path() / "truth/camera_poses.tum", poses);
   const std::uint32_t leaf = core::MakeId(core::IdClass::kLeaf, 1, 7);
   for (int k = 0; k < 3; ++k) {
@@ -304,15 +306,13 @@ TEST(TrackingScoreTest, EndpointErrorsDriftAndAgesAgainstKnownMotion) {
   // A: 1 px then 3 px off the true motion; B (from frame 1): 2 px off; C: hidden by the box in
   // frame 1 (no error at age 1), 4 px off in frame 2.
   const std::vector<eval::TrackToScore> tracks = {
-      {0, {{300, 200}, {296, 200}, {293, 200}}},
-      {1, {{100, 100}, {95, 102}}},
-      {0, {{405, 300}, {400, 300}, {399, 300}}}};
+      {0, {{300, 200}, {296, 200}, {293, 200}}}, {1, {{100, 100}, {95, 102}}}, {0, {{405, 300}, {400, 300}, {399, 300}}}};
   const eval::TrackingScore s = eval::ScoreTracks(tracks, truth);
   EXPECT_EQ(s.features, 3);
   EXPECT_EQ(s.occluded_frames, 1);
   EXPECT_EQ(s.held_through_occlusion, 1);  // C's estimate in frame 1 is where the point is, hidden
   EXPECT_NEAR(*s.endpoint_error_px, (1.0 + 3.0 + 2.0 + 4.0) / 4.0, 1e-6);
-  EXPECT_NEAR(*s.median_error_px, 3.0, 1e-6);  // the upper median of {1, 2, 3, 4} (core::Quantile)
+  EXPECT_NEAR(*s.median_error_px, 3.0, 1e-6);               // the upper median of {1, 2, 3, 4} (core::Quantile)
   EXPECT_NEAR(*s.drift_px, (3.0 + 2.0 + 4.0) / 3.0, 1e-6);  // each track's last error
   // Errors {1, 2} at age 1 and {3, 4} at age 2: the least-squares line rises 2 px a frame.
   EXPECT_NEAR(*s.error_growth_px_per_frame, 2.0, 1e-6);

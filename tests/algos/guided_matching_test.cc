@@ -26,7 +26,8 @@ class TexturedPlane {
     }
   }
   // Where the ray of `pixel` from `world_from_camera` meets the plane (world frame = camera 1's).
-  Eigen::Vector3d Hit(const core::CameraModel& camera, const core::Rigid3d& world_from_camera, const Eigen::Vector2d& pixel) const {
+  Eigen::Vector3d Hit(const core::CameraModel& camera, const core::Rigid3d& world_from_camera,
+                      const Eigen::Vector2d& pixel) const {
     const Eigen::Vector3d ray = world_from_camera.rotation * *camera.BackProject(pixel);
     const Eigen::Vector3d c = world_from_camera.translation;
     return c + ray * ((depth_ - c.z()) / ray.z());
@@ -41,7 +42,8 @@ class TexturedPlane {
         const double fx = std::clamp(x - x0, 0.0, 1.0), fy = std::clamp(y - y0, 0.0, 1.0);
         const auto t = [&](int i, int j) { return texels_[static_cast<size_t>((y0 + j) * kW + x0 + i)]; };
         const double value = (1 - fy) * ((1 - fx) * t(0, 0) + fx * t(1, 0)) + fy * ((1 - fx) * t(0, 1) + fx * t(1, 1));
-        image.data[static_cast<size_t>(v * camera.width + u)] = static_cast<std::uint8_t>(std::clamp(std::lround(value), 0L, 255L));
+        image.data[static_cast<size_t>(v * camera.width + u)] =
+            static_cast<std::uint8_t>(std::clamp(std::lround(value), 0L, 255L));
       }
     }
     return image;
@@ -75,7 +77,8 @@ const Pair& Scene() {
 }
 
 double Share(const std::vector<double>& e, double bound) {
-  return static_cast<double>(std::count_if(e.begin(), e.end(), [&](double x) { return x <= bound; })) / std::max<size_t>(e.size(), 1);
+  return static_cast<double>(std::count_if(e.begin(), e.end(), [&](double x) { return x <= bound; })) /
+         std::max<size_t>(e.size(), 1);
 }
 
 TEST(GuidedMatchingTest, KnownMotionFindsTheTrueCorrespondencesOnTheEpipolarCurve) {

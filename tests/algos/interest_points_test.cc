@@ -62,7 +62,7 @@ TEST(InterestPointManagerTest, LostOverlappingAndEdgeBandPointsAreRemoved) {
   // Two points closing in: the younger goes.
   m.Select(3, {{40, 20}});  // id 4
   std::map<int, Eigen::Vector2d> close = Moved(m, {-1, 0});
-  close[4] = {38, 37};      // 5.7 px from id 2 at (42, 41)
+  close[4] = {38, 37};  // 5.7 px from id 2 at (42, 41)
   m.Track(3, close);
   EXPECT_EQ(m.events().back(), (PointEventRecord{3, E::kRemovedOverlap, 4}));
   EXPECT_TRUE(m.interest_points().count(2));

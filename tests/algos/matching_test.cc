@@ -15,7 +15,9 @@ namespace {
 // A smooth random texture (sums of Gaussian blobs), and the same moved by a known shift.
 core::Image Texture(int w, int h, Eigen::Vector2d shift, std::uint64_t seed) {
   core::Rng rng(seed);
-  struct Blob { double x, y, s, a; };
+  struct Blob {
+    double x, y, s, a;
+  };
   std::vector<Blob> blobs(400);
   for (auto& b : blobs) b = {rng.Uniform(-20, w + 20), rng.Uniform(-20, h + 20), rng.Uniform(2, 7), rng.Uniform(-90, 90)};
   core::Image img = core::Image::Make(w, h, 1);

@@ -34,7 +34,8 @@ core::Image Strip(int width, int height) {
   for (int k = 0; k < width * height / 600; ++k) {
     const int x0 = rng.UniformInt(0, width - 12), y0 = rng.UniformInt(0, height - 12);
     const int w = rng.UniformInt(4, 11), h = rng.UniformInt(4, 11);
-    const std::uint8_t c[3] = {static_cast<std::uint8_t>(rng.UniformInt(0, 255)), static_cast<std::uint8_t>(rng.UniformInt(0, 255)),
+    const std::uint8_t c[3] = {static_cast<std::uint8_t>(rng.UniformInt(0, 255)),
+                               static_cast<std::uint8_t>(rng.UniformInt(0, 255)),
                                static_cast<std::uint8_t>(rng.UniformInt(0, 255))};
     for (int y = y0; y < y0 + h; ++y) {
       for (int x = x0; x < x0 + w; ++x) std::copy(c, c + 3, s.Pixel8(x, y));
@@ -122,7 +123,8 @@ TEST(MosaicTest, CropEdgeAndTheHomographyChainAgreeOnASyntheticRow) {
     // The chain's canvas keeps frame 0 where it is; the crop edge's path starts at frame 0's centre too.
     worst_apart = std::max(worst_apart, (chain.centres[k] - crop.centres[k]).norm());
   }
-  const auto crop_score = eval::ScoreMosaicPath(crop.centres, path, 460.0), chain_score = eval::ScoreMosaicPath(chain.centres, path, 460.0);
+  const auto crop_score = eval::ScoreMosaicPath(crop.centres, path, 460.0),
+             chain_score = eval::ScoreMosaicPath(chain.centres, path, 460.0);
   // Whole-pixel shifts of a plane: the crop edge's shift model is exact. The chain's eight
   // degrees of freedom per step, fitted to tracked corners, may drift a little as they chain
   // (0.6 px after 40 frames when written), but must stay within a pixel of the crop edge and the truth.
@@ -143,7 +145,7 @@ TEST(MosaicTest, TheCropEdgeIsThePerpendicularBisectorOfTheCentres) {
   ASSERT_TRUE(diagonal);
   EXPECT_LT((diagonal->first - Eigen::Vector2d(309, 0)).norm(), 1e-9);
   EXPECT_LT((diagonal->second - Eigen::Vector2d(70, 239)).norm(), 1e-9);
-  EXPECT_FALSE(CropEdge(320, 240, Eigen::Vector2d(159.5, 119.5)));  // the same centre
+  EXPECT_FALSE(CropEdge(320, 240, Eigen::Vector2d(159.5, 119.5)));   // the same centre
   EXPECT_FALSE(CropEdge(320, 240, Eigen::Vector2d(1159.5, 119.5)));  // the bisector misses the frame
 
   // The alpha channel: kept on this frame's side, removed between the centres, ramped across.
@@ -153,8 +155,8 @@ TEST(MosaicTest, TheCropEdgeIsThePerpendicularBisectorOfTheCentres) {
   EXPECT_NEAR(a[100 * 320 + 179], 0.5 + 0.5 / 8.0, 1e-6);  // 0.5 px before the edge
   EXPECT_NEAR(a[5 * 320 + 181], 0.5 - 1.5 / 8.0, 1e-6);
   const std::vector<float> diag = CropAlpha(320, 240, Eigen::Vector2d(189.5, 149.5), 0.0);
-  EXPECT_EQ(diag[0], 1.0f);                  // (0, 0): x + y < 309
-  EXPECT_EQ(diag[239 * 320 + 319], 0.0f);    // (319, 239): between the centres
+  EXPECT_EQ(diag[0], 1.0f);                // (0, 0): x + y < 309
+  EXPECT_EQ(diag[239 * 320 + 319], 0.0f);  // (319, 239): between the centres
   for (float v : CropAlpha(320, 240, std::nullopt, 8.0)) ASSERT_EQ(v, 1.0f);
 }
 
@@ -281,7 +283,7 @@ TEST(MosaicTest, LevellingTurnsThePathAndTheGpsAngleIsTheRollAgainstTheTravel) {
   }
   std::vector<TrackPoint> flat, up;
   for (int s = 0; s <= 6; ++s) {
-    flat.push_back({1.0 * s, Eigen::Vector3d(0.3 * s, 0.4 * s, 2.0)});        // north-east, level
+    flat.push_back({1.0 * s, Eigen::Vector3d(0.3 * s, 0.4 * s, 2.0)});           // north-east, level
     up.push_back({1.0 * s, Eigen::Vector3d(0.3 * s, 0.4 * s, 2.0 + 0.01 * s)});  // 2 % over 0.5 m/s
   }
   EXPECT_NEAR(*GpsLevelAngle(rolled, times, flat), 0.03, 1e-9);

@@ -26,7 +26,7 @@ Matrix3d RandomRotation(core::Rng& rng, double max_angle) {
 
 struct Scene {
   Matrix3d r;
-  Vector3d t;  // x2 = R x1 + T
+  Vector3d t;                    // x2 = R x1 + T
   std::vector<Vector3d> points;  // in camera 1
   std::vector<Vector2d> x1, x2;
 };
@@ -60,7 +60,8 @@ TEST(EightPointTest, ExactWithoutNoiseWithAndWithoutHartleyNormalization) {
       ASSERT_TRUE(e.ok()) << trial;
       EXPECT_LT((e.rotation - r).norm(), 1e-9);
       EXPECT_LT((e.translation - t).norm(), 1e-9);
-      for (size_t j = 0; j < s.points.size(); ++j) EXPECT_LT((e.points_in_camera1[j] - s.points[j]).norm(), 1e-9 * s.points[j].norm());
+      for (size_t j = 0; j < s.points.size(); ++j)
+        EXPECT_LT((e.points_in_camera1[j] - s.points[j]).norm(), 1e-9 * s.points[j].norm());
       EXPECT_LT(e.structure_residual, 1e-7);  // the sum of squares cancels to ~1e-16
       EXPECT_EQ(e.positive_depths[e.chosen], static_cast<int>(s.points.size()));
     }
@@ -224,8 +225,7 @@ TEST(PluckerTriangulationTest, ExactWithoutNoiseAndTheCommonNormalMidpointWithIt
 TEST(PluckerTriangulationTest, NearParallelRaysAndPointsBehindAreReported) {
   const core::Rigid3d c1, c2(Eigen::Quaterniond::Identity(), Vector3d(0.001, 0, 0));
   // The same pixel from two centres 1 mm apart: parallel rays.
-  EXPECT_EQ(TriangulatePlucker(c1, Vector2d(0.1, 0.1), c2, Vector2d(0.1, 0.1)).status,
-            TriangulationStatus::kNearParallel);
+  EXPECT_EQ(TriangulatePlucker(c1, Vector2d(0.1, 0.1), c2, Vector2d(0.1, 0.1)).status, TriangulationStatus::kNearParallel);
   const core::Rigid3d c3(Eigen::Quaterniond::Identity(), Vector3d(1, 0, 0));
   // Rays that diverge meet only behind the cameras.
   EXPECT_EQ(TriangulatePlucker(c1, Vector2d(-0.2, 0), c3, Vector2d(0.2, 0)).status, TriangulationStatus::kBehindCamera);
@@ -297,7 +297,8 @@ TEST(PluckerTriangulationTest, NViewsAreExactTheTwoViewCaseForTwoAndTheLeastSqua
 }
 
 TEST(PluckerTriangulationTest, NViewsReportParallelRaysPointsBehindAndMismatchedInput) {
-  const core::Rigid3d c1, c2(Eigen::Quaterniond::Identity(), Vector3d(0.001, 0, 0)), c3(Eigen::Quaterniond::Identity(), Vector3d(1, 0, 0));
+  const core::Rigid3d c1, c2(Eigen::Quaterniond::Identity(), Vector3d(0.001, 0, 0)),
+      c3(Eigen::Quaterniond::Identity(), Vector3d(1, 0, 0));
   EXPECT_EQ(TriangulatePluckerViews({c1, c2, c1}, {Vector2d(0.1, 0.1), Vector2d(0.1, 0.1), Vector2d(0.1, 0.1)}).status,
             TriangulationStatus::kNearParallel);
   EXPECT_EQ(TriangulatePluckerViews({c1, c3}, {Vector2d(-0.2, 0), Vector2d(0.2, 0)}).status, TriangulationStatus::kBehindCamera);
@@ -365,8 +366,7 @@ TEST(BundleAdjustTest, PerturbedPointsAndMotionReturnToTheExactScene) {
     start.push_back(truth.back() + 0.01 * Vector3d(rng.Normal(), rng.Normal(), rng.Normal()));
   }
   // The reported second camera: turned by 0.5° and shifted sideways by 1 cm.
-  const core::Rigid3d nudge(Eigen::Quaterniond(Eigen::AngleAxisd(0.5 * M_PI / 180, Vector3d(0, 1, 0))),
-                            Vector3d(0.0, 0.01, 0.0));
+  const core::Rigid3d nudge(Eigen::Quaterniond(Eigen::AngleAxisd(0.5 * M_PI / 180, Vector3d(0, 1, 0))), Vector3d(0.0, 0.01, 0.0));
   const core::Rigid3d reported_2 = world_from_2 * nudge;
   BundleAdjustOptions o;
   o.focal_px = 800;

@@ -10,7 +10,7 @@ TEST(SurfaceGridTest, APlaneAcrossTheViewIsResampledExactlyAndAnOutlierIsOutvote
   std::vector<Eigen::Vector3d> points;
   for (int y = 0; y < 40; ++y) {
     for (int x = 0; x < 40; ++x) {
-      if (x >= 18 && x < 22 && y >= 18 && y < 22) continue;  // a 4 × 4 hole in the middle
+      if (x >= 18 && x < 22 && y >= 18 && y < 22) continue;              // a 4 × 4 hole in the middle
       points.emplace_back(0.0025 + 0.005 * x, 0.0025 + 0.005 * y, 2.0);  // 4 per 1 cm cell
     }
   }

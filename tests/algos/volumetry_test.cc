@@ -27,7 +27,9 @@ using Eigen::Vector2d;
 using Eigen::Vector3d;
 
 // A vehicle on a circle of radius 10 m at 1 m/s, fixes at 1 Hz.
-Vector3d OnCircle(double t) { return Vector3d(10.0 * std::sin(t / 10.0), 10.0 - 10.0 * std::cos(t / 10.0), 0.8); }
+Vector3d OnCircle(double t) {
+  return Vector3d(10.0 * std::sin(t / 10.0), 10.0 - 10.0 * std::cos(t / 10.0), 0.8);
+}
 
 std::vector<TimedFix> Fixes(double sigma, std::uint64_t seed) {
   core::Rng rng(seed);
@@ -79,9 +81,8 @@ TEST(GpsPathTest, EquationNineThreeAndAKnownPathPutKnownRangesOnKnownPoints) {
   std::vector<TimedFix> fixes;
   for (int k = 0; k <= 10; ++k) fixes.push_back({1.0 * k, Vector3d(2.0, k, 0.8), 4});
   const GpsPath path(fixes, 0.0);
-  const std::vector<core::LadarBeam> beams = {{3.25, 0, 0, 0.0, 0.0, 1.5},
-                                              {4.5, 1, 90, std::numbers::pi / 2, 0.0, 2.0},
-                                              {5.0, 2, 3, 0.3, 0.0, 81.0}};  // no return
+  const std::vector<core::LadarBeam> beams = {
+      {3.25, 0, 0, 0.0, 0.0, 1.5}, {4.5, 1, 90, std::numbers::pi / 2, 0.0, 2.0}, {5.0, 2, 3, 0.3, 0.0, 81.0}};  // no return
   const auto cloud = Georeference(beams, path, Eigen::Matrix3d::Identity(), 81.0, false);
   ASSERT_EQ(cloud.size(), 2u);
   EXPECT_LT((cloud[0].world - Vector3d(0.5, 3.25, 0.8)).norm(), 1e-12);
@@ -447,8 +448,8 @@ TEST(VolumetryScoreTest, OnlyFullySeenCanopiesHeadlineTheErrorsAndThePathEndIsNo
   }
   std::vector<eval::TimedPosition> fixes;
   for (int t = 0; t <= 12; ++t) fixes.push_back({static_cast<double>(t), Vector3d(t, 0, 1)});
-  const eval::VolumetryScore s = eval::ScoreVolumetry({canopy(0.0, 1.0, 9.0), half}, fixes,
-                                                      [](double t) { return Vector3d(t, 0, 1); }, dir.path());
+  const eval::VolumetryScore s = eval::ScoreVolumetry(
+      {canopy(0.0, 1.0, 9.0), half}, fixes, [](double t) { return Vector3d(t, 0, 1); }, dir.path());
   ASSERT_EQ(s.rows.size(), 2u);
   EXPECT_DOUBLE_EQ(s.rows[0].azimuth_coverage, 1.0);
   EXPECT_TRUE(s.rows[0].fully_seen);

@@ -37,13 +37,16 @@ std::string GreyPng(std::uint32_t width, std::uint32_t height, int idat_bytes = 
   const auto chunk = [&](const std::string& kind, const std::string& data) {
     const std::string body = kind + data;
     return be32(static_cast<std::uint32_t>(data.size())) + body +
-           be32(static_cast<std::uint32_t>(crc32(0, reinterpret_cast<const Bytef*>(body.data()), static_cast<uInt>(body.size()))));
+           be32(
+               static_cast<std::uint32_t>(crc32(0, reinterpret_cast<const Bytef*>(body.data()), static_cast<uInt>(body.size()))));
   };
   std::string raw;
-  for (std::uint32_t y = 0; y < std::min<std::uint32_t>(height, 4); ++y) raw += std::string(1, '\0') + std::string(std::min<std::uint32_t>(width, 64), 'x');
+  for (std::uint32_t y = 0; y < std::min<std::uint32_t>(height, 4); ++y)
+    raw += std::string(1, '\0') + std::string(std::min<std::uint32_t>(width, 64), 'x');
   std::string packed(compressBound(static_cast<uLong>(raw.size())), '\0');
   uLongf size = static_cast<uLongf>(packed.size());
-  compress(reinterpret_cast<Bytef*>(packed.data()), &size, reinterpret_cast<const Bytef*>(raw.data()), static_cast<uLong>(raw.size()));
+  compress(reinterpret_cast<Bytef*>(packed.data()), &size, reinterpret_cast<const Bytef*>(raw.data()),
+           static_cast<uLong>(raw.size()));
   packed.resize(size);
   const std::string ihdr = be32(width) + be32(height) + std::string{8, 0, 0, 0, 0};
   const std::string png = "\x89PNG\r\n\x1a\n" + chunk("IHDR", ihdr) + chunk("IDAT", packed) + chunk("IEND", "");
@@ -93,29 +96,37 @@ const BadFile kBadFiles[] = {
     {"scans: empty file", kScans, "", "ladar/scans.csv:1:1: expected the header t_s,scan,beam,angle_rad,range_m[,elevation_rad]"},
     {"scans: a word for a number", kScans, "t_s,scan,beam,angle_rad,range_m\n0,0,0,0.1,4\n0,0,1,x,4\n",
      "ladar/scans.csv:3:1: malformed row '0,0,1,x,4'"},
-    {"scans: NaN range", kScans, "t_s,scan,beam,angle_rad,range_m\n0,0,0,0.1,nan\n", "ladar/scans.csv:2:1: malformed row '0,0,0,0.1,nan'"},
-    {"scans: NaN time", kScans, "t_s,scan,beam,angle_rad,range_m\nnan,0,0,0.1,4\n", "ladar/scans.csv:2:1: malformed row 'nan,0,0,0.1,4'"},
-    {"scans: negative range", kScans, "t_s,scan,beam,angle_rad,range_m\n0,0,0,0.1,-4\n", "ladar/scans.csv:2:1: malformed row '0,0,0,0.1,-4'"},
+    {"scans: NaN range", kScans, "t_s,scan,beam,angle_rad,range_m\n0,0,0,0.1,nan\n",
+     "ladar/scans.csv:2:1: malformed row '0,0,0,0.1,nan'"},
+    {"scans: NaN time", kScans, "t_s,scan,beam,angle_rad,range_m\nnan,0,0,0.1,4\n",
+     "ladar/scans.csv:2:1: malformed row 'nan,0,0,0.1,4'"},
+    {"scans: negative range", kScans, "t_s,scan,beam,angle_rad,range_m\n0,0,0,0.1,-4\n",
+     "ladar/scans.csv:2:1: malformed row '0,0,0,0.1,-4'"},
     {"scans: missing elevation", kScans, "t_s,scan,beam,angle_rad,range_m,elevation_rad\n0,0,0,0.1,4\n",
      "ladar/scans.csv:2:1: malformed row '0,0,0,0.1,4'"},
-    {"intrinsics: YAML syntax", kIntrinsics, "width: [640\n", "camera/intrinsics.yaml:2:1: YAML syntax error: end of sequence flow not found"},
-    {"intrinsics: not a map", kIntrinsics, "- 640\n", "camera/intrinsics.yaml:1:1: expected a map of width, height, fx, fy, cx, cy, skew, distortion"},
+    {"intrinsics: YAML syntax", kIntrinsics, "width: [640\n",
+     "camera/intrinsics.yaml:2:1: YAML syntax error: end of sequence flow not found"},
+    {"intrinsics: not a map", kIntrinsics, "- 640\n",
+     "camera/intrinsics.yaml:1:1: expected a map of width, height, fx, fy, cx, cy, skew, distortion"},
     {"intrinsics: missing key", kIntrinsics, "width: 640\n", "camera/intrinsics.yaml: height: missing or not a number"},
-    {"pose uncertainty: not a map", kPoseSigma, "- 1\n", "camera/pose_uncertainty.yaml:1:1: expected a map of position_sigma_m, rotation_sigma_deg"},
+    {"pose uncertainty: not a map", kPoseSigma, "- 1\n",
+     "camera/pose_uncertainty.yaml:1:1: expected a map of position_sigma_m, rotation_sigma_deg"},
     {"pose uncertainty: missing key", kPoseSigma, "position_sigma_m: 0.001\n",
      "camera/pose_uncertainty.yaml: rotation_sigma_deg: missing or not a number"},
     {"pose uncertainty: negative", kPoseSigma, "position_sigma_m: -0.001\nrotation_sigma_deg: 0\n",
      "camera/pose_uncertainty.yaml:1: position_sigma_m: must be a finite number in [0, 1]"},
     {"pose uncertainty: NaN", kPoseSigma, "position_sigma_m: 0\nrotation_sigma_deg: .nan\n",
      "camera/pose_uncertainty.yaml:2: rotation_sigma_deg: must be a finite number in [0, 90]"},
-    {"intrinsics: word for a number", kIntrinsics, "width: 640\nheight: tall\n", "camera/intrinsics.yaml:2: height: missing or not a number"},
+    {"intrinsics: word for a number", kIntrinsics, "width: 640\nheight: tall\n",
+     "camera/intrinsics.yaml:2: height: missing or not a number"},
     {"intrinsics: zero width", kIntrinsics, "width: 0\n" + kIntrinsicsOk.substr(11) + kDistortion,
      "camera/intrinsics.yaml:1: width: must be a whole number of pixels in [1, 100000]"},
     {"intrinsics: fractional height", kIntrinsics, "width: 640\nheight: 480.5\n" + kIntrinsicsOk.substr(23) + kDistortion,
      "camera/intrinsics.yaml:2: height: must be a whole number of pixels in [1, 100000]"},
     {"intrinsics: NaN focal length", kIntrinsics, "width: 640\nheight: 480\nfx: .nan\n" + kIntrinsicsOk.substr(31) + kDistortion,
      "camera/intrinsics.yaml:3: fx: must be a finite number"},
-    {"intrinsics: negative focal length", kIntrinsics, "width: 640\nheight: 480\nfx: -800\n" + kIntrinsicsOk.substr(31) + kDistortion,
+    {"intrinsics: negative focal length", kIntrinsics,
+     "width: 640\nheight: 480\nfx: -800\n" + kIntrinsicsOk.substr(31) + kDistortion,
      "camera/intrinsics.yaml: fx: must be positive (pixels)"},
     {"intrinsics: four distortion terms", kIntrinsics, kIntrinsicsOk + "distortion: [0, 0, 0, 0]\n",
      "camera/intrinsics.yaml: distortion: expected a list of five: k1 k2 p1 p2 k3"},
@@ -134,22 +145,29 @@ const BadFile kBadFiles[] = {
     {"nmea: minute 61", kNmea, "$GPGGA,126100.20,2824.1235,N,08145.6790,W,5,9,1.2,35.3,M,-28.1,M,,*5C\n",
      "gps/fixes.nmea:1: malformed UTC minute '61'"},
     {"tum: seven numbers", kTum, "0 1 2 3 0 0 0\n", "truth/poses.tum:1: expected 8 numbers: t tx ty tz qx qy qz qw"},
-    {"tum: not a unit quaternion", kTum, "# t x y z qx qy qz qw\n0 1 2 3 0 0 0 2\n", "truth/poses.tum:2: the quaternion is not unit length"},
+    {"tum: not a unit quaternion", kTum, "# t x y z qx qy qz qw\n0 1 2 3 0 0 0 2\n",
+     "truth/poses.tum:2: the quaternion is not unit length"},
     {"png: not a PNG", kPng, "GIF89a....", "camera/frame_000000.png: not a PNG file"},
     {"png: truncated image data", kPng, GreyPng(64, 4, 10), "camera/frame_000000.png: corrupt PNG file: truncated PNG"},
     {"png: larger than any frame", kPng, GreyPng(40000, 1),
      "camera/frame_000000.png: 40000 x 1 pixels: larger than 32768 a side"},
     // Found by fuzz/png_fuzzer: libpng's error jumped back over the row buffer (a leak, and
     // undefined behaviour); the error itself was always right.
-    {"png: corrupt image data", kPng, Regression("png/longjmp_over_row"), "camera/frame_000000.png: corrupt PNG file: IDAT: CRC error"},
+    {"png: corrupt image data", kPng, Regression("png/longjmp_over_row"),
+     "camera/frame_000000.png: corrupt PNG file: IDAT: CRC error"},
     {"panorama: not a mapping", kPanorama, "- 1\n", "truth/panorama.yaml:1:1: expected a mapping of the panorama's fields"},
-    {"panorama: zero scale", kPanorama, "px_per_m: 0\n", "truth/panorama.yaml:1:11: px_per_m: value 0 is out of range [0.001, 1000000]"},
-    {"panorama: unknown key", kPanorama, "widht: 10\n", "truth/panorama.yaml:1:1: widht: unknown key 'widht' (did you mean 'width'?)"},
-    {"metrics: truncated JSON", kMetrics, "{\"recon\": {\"median_mm\": 4", "metrics.json: not a JSON object (metrics.json as 'grove run' writes it)"},
+    {"panorama: zero scale", kPanorama, "px_per_m: 0\n",
+     "truth/panorama.yaml:1:11: px_per_m: value 0 is out of range [0.001, 1000000]"},
+    {"panorama: unknown key", kPanorama, "widht: 10\n",
+     "truth/panorama.yaml:1:1: widht: unknown key 'widht' (did you mean 'width'?)"},
+    {"metrics: truncated JSON", kMetrics, "{\"recon\": {\"median_mm\": 4",
+     "metrics.json: not a JSON object (metrics.json as 'grove run' writes it)"},
     {"metrics: an array", kMetrics, "[1, 2]", "metrics.json: not a JSON object (metrics.json as 'grove run' writes it)"},
 };
 
-void PrintTo(const BadFile& c, std::ostream* os) { *os << c.label; }
+void PrintTo(const BadFile& c, std::ostream* os) {
+  *os << c.label;
+}
 
 class BadRecordingFileTest : public ::testing::TestWithParam<BadFile> {};
 
@@ -165,7 +183,8 @@ TEST_P(BadRecordingFileTest, TheReaderRefusesItByFileLineAndKey) {
 
 std::string TestName(const std::string& label) {
   std::string name = label;
-  for (char& ch : name) if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+  for (char& ch : name)
+    if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
   return name;
 }
 
@@ -182,8 +201,7 @@ TEST(BadRecordingTest, AFrameThatPosesListButTheFolderLacksIsNamed) {
     core::LoadCameraRecording(dir.path());
     FAIL() << "accepted";
   } catch (const core::InputError& e) {
-    EXPECT_EQ(std::string(e.what()), (dir.path() / "camera/000000.png").string() +
-                                         ": missing: camera/poses.tum lists 2 frames");
+    EXPECT_EQ(std::string(e.what()), (dir.path() / "camera/000000.png").string() + ": missing: camera/poses.tum lists 2 frames");
   }
 }
 
@@ -193,13 +211,14 @@ TEST(BadRecordingTest, AFrameThatPosesListButTheFolderLacksIsNamed) {
 struct BadLog {
   const char* label;
   std::vector<std::pair<const char*, std::string>> files;  // written into the scratch folder
-  const char* command;                                      // grove's arguments there
-  const char* expected;                                     // stderr, exactly
+  const char* command;                                     // grove's arguments there
+  const char* expected;                                    // stderr, exactly
 };
 
 // A classic pcap header (Ethernet) and one record announcing more bytes than follow.
 std::string PcapHeader() {
-  return std::string("\xd4\xc3\xb2\xa1\x02\x00\x04\x00", 8) + std::string(8, '\0') + std::string("\xff\xff\x00\x00\x01\x00\x00\x00", 8);
+  return std::string("\xd4\xc3\xb2\xa1\x02\x00\x04\x00", 8) + std::string(8, '\0') +
+         std::string("\xff\xff\x00\x00\x01\x00\x00\x00", 8);
 }
 std::string TruncatedPcap() {
   return PcapHeader() + std::string(8, '\0') + std::string("\xd8\x04\x00\x00\xd8\x04\x00\x00", 8) + std::string(100, '\0');
@@ -210,74 +229,118 @@ const std::string kCapture = testing::Pcap({{2368, testing::Packet()}}, false);
 const std::string kTrack = "80150.95\t1\t2\t3\t4\t5\n80151.10\t1\t2\t3\t4\t5\n";
 
 const BadLog kBadLogs[] = {
-    {"pcap: empty file", {{"cap.pcap", ""}, {"t.txt", kTrack}}, "import velodyne-pcap cap.pcap --gnss t.txt --out out",
+    {"pcap: empty file",
+     {{"cap.pcap", ""}, {"t.txt", kTrack}},
+     "import velodyne-pcap cap.pcap --gnss t.txt --out out",
      "cap.pcap: not a pcap file: 0 bytes, shorter than its 24-byte header\n"},
-    {"pcap: not a pcap", {{"cap.pcap", std::string(40, 'x')}, {"t.txt", kTrack}}, "import velodyne-pcap cap.pcap --gnss t.txt --out out",
+    {"pcap: not a pcap",
+     {{"cap.pcap", std::string(40, 'x')}, {"t.txt", kTrack}},
+     "import velodyne-pcap cap.pcap --gnss t.txt --out out",
      "cap.pcap: not a classic pcap file (magic number unknown; pcapng is not read)\n"},
-    {"pcap: truncated record", {{"cap.pcap", TruncatedPcap()}, {"t.txt", kTrack}}, "import velodyne-pcap cap.pcap --gnss t.txt --out out",
+    {"pcap: truncated record",
+     {{"cap.pcap", TruncatedPcap()}, {"t.txt", kTrack}},
+     "import velodyne-pcap cap.pcap --gnss t.txt --out out",
      "cap.pcap: record 0 at byte 24: truncated: 1240 bytes announced, 100 left\n"},
-    {"pcap: no LiDAR data (empty scans)", {{"cap.pcap", PcapHeader()}, {"t.txt", kTrack}},
-     "import velodyne-pcap cap.pcap --gnss t.txt --out out", "cap.pcap: no VLP-16 data packets (UDP port 2368, 1206 bytes)\n"},
-    {"pcap: missing file", {{"t.txt", kTrack}}, "import velodyne-pcap cap.pcap --gnss t.txt --out out",
+    {"pcap: no LiDAR data (empty scans)",
+     {{"cap.pcap", PcapHeader()}, {"t.txt", kTrack}},
+     "import velodyne-pcap cap.pcap --gnss t.txt --out out",
+     "cap.pcap: no VLP-16 data packets (UDP port 2368, 1206 bytes)\n"},
+    {"pcap: missing file",
+     {{"t.txt", kTrack}},
+     "import velodyne-pcap cap.pcap --gnss t.txt --out out",
      "cap.pcap: cannot open: No such file or directory\n"},
-    {"track: empty", {{"cap.pcap", kCapture}, {"t.txt", ""}}, "import velodyne-pcap cap.pcap --gnss t.txt --out out",
+    {"track: empty",
+     {{"cap.pcap", kCapture}, {"t.txt", ""}},
+     "import velodyne-pcap cap.pcap --gnss t.txt --out out",
      "t.txt: the track holds no fixes\n"},
-    {"track: GPS gap", {{"cap.pcap", kCapture}, {"t.txt", "80150.95\t1\t2\t3\t4\t5\n80158.95\t1\t2\t3\t4\t5\n"}},
+    {"track: GPS gap",
+     {{"cap.pcap", kCapture}, {"t.txt", "80150.95\t1\t2\t3\t4\t5\n80158.95\t1\t2\t3\t4\t5\n"}},
      "import velodyne-pcap cap.pcap --gnss t.txt --out out",
      "t.txt:2:1: a gap of 8.00 s after line 1 (at most 2.00 s allowed): the track has lost its fixes\n"},
-    {"track: time steps back", {{"cap.pcap", kCapture}, {"t.txt", "80150.95\t1\t2\t3\t4\t5\n80150.85\t1\t2\t3\t4\t5\n"}},
+    {"track: time steps back",
+     {{"cap.pcap", kCapture}, {"t.txt", "80150.95\t1\t2\t3\t4\t5\n80150.85\t1\t2\t3\t4\t5\n"}},
      "import velodyne-pcap cap.pcap --gnss t.txt --out out",
      "t.txt:2:1: the time 28910.85 s of day does not follow line 1's 28910.95 s\n"},
-    {"track: not a time of day", {{"cap.pcap", kCapture}, {"t.txt", "80190.95\t1\t2\t3\t4\t5\n"}},
-     "import velodyne-pcap cap.pcap --gnss t.txt --out out", "t.txt:1:1: the first column is not a UTC time hhmmss.ss\n"},
-    {"track: a column short", {{"cap.pcap", kCapture}, {"t.txt", "80150.95\t1\t2\t3\t4\n"}},
+    {"track: not a time of day",
+     {{"cap.pcap", kCapture}, {"t.txt", "80190.95\t1\t2\t3\t4\t5\n"}},
+     "import velodyne-pcap cap.pcap --gnss t.txt --out out",
+     "t.txt:1:1: the first column is not a UTC time hhmmss.ss\n"},
+    {"track: a column short",
+     {{"cap.pcap", kCapture}, {"t.txt", "80150.95\t1\t2\t3\t4\n"}},
      "import velodyne-pcap cap.pcap --gnss t.txt --out out",
      "t.txt:1:1: expected 6 columns (utc hhmmss.ss, local s, easting m, northing m, altitude m, time s), found 5\n"},
-    {"track: NaN easting", {{"cap.pcap", kCapture}, {"t.txt", "80150.95\t1\tnan\t3\t4\t5\n"}},
-     "import velodyne-pcap cap.pcap --gnss t.txt --out out", "t.txt:1:12: expected a number\n"},
-    {"import: offset of two numbers", {{"cap.pcap", kCapture}, {"t.txt", kTrack}},
+    {"track: NaN easting",
+     {{"cap.pcap", kCapture}, {"t.txt", "80150.95\t1\tnan\t3\t4\t5\n"}},
+     "import velodyne-pcap cap.pcap --gnss t.txt --out out",
+     "t.txt:1:12: expected a number\n"},
+    {"import: offset of two numbers",
+     {{"cap.pcap", kCapture}, {"t.txt", kTrack}},
      "import velodyne-pcap cap.pcap --gnss t.txt --offset 1,2 --out out",
      "grove: --offset needs x,y,z in metres, each within ±100, got '1,2'\n"},
-    {"import: UTM zone", {{"cap.pcap", PcapHeader()}, {"t.txt", kTrack}},
+    {"import: UTM zone",
+     {{"cap.pcap", PcapHeader()}, {"t.txt", kTrack}},
      "import velodyne-pcap cap.pcap --gnss t.txt --utm-zone 99X --out out",
      "grove: --utm-zone needs a zone 1…60 and N or S, e.g. 31N, got '99X'\n"},
     {"sick: empty file (empty scans)", {{"row.csv", ""}}, "import sick-scans row.csv --out out", "row.csv: no scans\n"},
-    {"sick: two numbers", {{"row.csv", "1,2\n"}}, "import sick-scans row.csv --out out",
+    {"sick: two numbers",
+     {{"row.csv", "1,2\n"}},
+     "import sick-scans row.csv --out out",
      "row.csv:1:3: expected three comma-separated numbers: x mm, y mm, z m\n"},
-    {"sick: NaN position", {{"row.csv", "0,-8191,nan\n"}}, "import sick-scans row.csv --out out",
+    {"sick: NaN position",
+     {{"row.csv", "0,-8191,nan\n"}},
+     "import sick-scans row.csv --out out",
      "row.csv:1:9: expected three comma-separated numbers: x mm, y mm, z m\n"},
     // Found by fuzz/sick_scans_fuzzer: a point behind the scanner gave an angle beyond ±90°, and a
     // NUL byte hid the rest of its line.
-    {"sick: behind the scanner", {{"row.csv", "-80,3,0\n"}}, "import sick-scans row.csv --out out",
+    {"sick: behind the scanner",
+     {{"row.csv", "-80,3,0\n"}},
+     "import sick-scans row.csv --out out",
      "row.csv:1:1: x, the horizontal distance from the scanner, is negative\n"},
-    {"sick: a NUL byte", {{"row.csv", std::string("80,3,0\0junk\n", 12)}}, "import sick-scans row.csv --out out",
+    {"sick: a NUL byte",
+     {{"row.csv", std::string("80,3,0\0junk\n", 12)}},
+     "import sick-scans row.csv --out out",
      "row.csv:1:7: a NUL byte: not a text line\n"},
-    {"sick: steps back along the row", {{"row.csv", "0,-8191,0.1\n0,8191,0.1\n0,-8191,0.0\n0,8191,0.0\n"}},
-     "import sick-scans row.csv --out out", "row.csv:3: the position 0.000000 m steps back along the row from 0.100000 m\n"},
-    {"sick: scans of different beam counts", {{"row.csv", "0,-8191,0.1\n0,8191,0.1\n0,-8191,0.2\n"}},
-     "import sick-scans row.csv --out out", "row.csv:3: this scan has 1 beams, the first 2\n"},
-    {"import: max gap zero", {{"cap.pcap", kCapture}, {"t.txt", kTrack}},
+    {"sick: steps back along the row",
+     {{"row.csv", "0,-8191,0.1\n0,8191,0.1\n0,-8191,0.0\n0,8191,0.0\n"}},
+     "import sick-scans row.csv --out out",
+     "row.csv:3: the position 0.000000 m steps back along the row from 0.100000 m\n"},
+    {"sick: scans of different beam counts",
+     {{"row.csv", "0,-8191,0.1\n0,8191,0.1\n0,-8191,0.2\n"}},
+     "import sick-scans row.csv --out out",
+     "row.csv:3: this scan has 1 beams, the first 2\n"},
+    {"import: max gap zero",
+     {{"cap.pcap", kCapture}, {"t.txt", kTrack}},
      "import velodyne-pcap cap.pcap --gnss t.txt --max-gap 0 --out out",
      "grove: --max-gap needs seconds in (0, 3600], got '0'\n"},
-    {"sick: row spacing zero", {{"row.csv", "80,3,0\n"}}, "import sick-scans row.csv --row-spacing 0 --out out",
+    {"sick: row spacing zero",
+     {{"row.csv", "80,3,0\n"}},
+     "import sick-scans row.csv --row-spacing 0 --out out",
      "grove: --row-spacing needs metres in (0, 50], got '0'\n"},
-    {"sick: row spacing not a number", {{"row.csv", "80,3,0\n"}}, "import sick-scans row.csv --row-spacing 2m --out out",
+    {"sick: row spacing not a number",
+     {{"row.csv", "80,3,0\n"}},
+     "import sick-scans row.csv --row-spacing 2m --out out",
      "grove: --row-spacing needs metres in (0, 50], got '2m'\n"},
     {"run: a recording's truncated pcap",
-     {{"cap.pcap", TruncatedPcap()}, {"t.txt", kTrack},
+     {{"cap.pcap", TruncatedPcap()},
+      {"t.txt", kTrack},
       {"real.yaml", "platform: {type: recording}\nrecording: {pcap: cap.pcap, gnss: t.txt}\n"}},
-     "run real.yaml --out out", "@/cap.pcap: record 0 at byte 24: truncated: 1240 bytes announced, 100 left\n"},
+     "run real.yaml --out out",
+     "@/cap.pcap: record 0 at byte 24: truncated: 1240 bytes announced, 100 left\n"},
     {"run: a recording's GPS gap",
-     {{"cap.pcap", kCapture}, {"t.txt", "80150.95\t1\t2\t3\t4\t5\n80158.95\t1\t2\t3\t4\t5\n"},
+     {{"cap.pcap", kCapture},
+      {"t.txt", "80150.95\t1\t2\t3\t4\t5\n80158.95\t1\t2\t3\t4\t5\n"},
       {"real.yaml", "platform: {type: recording}\nrecording: {pcap: cap.pcap, gnss: t.txt}\n"}},
      "run real.yaml --out out",
      "@/t.txt:2:1: a gap of 8.00 s after line 1 (at most 2.00 s allowed): the track has lost its fixes\n"},
     {"run: a recording's empty scans",
      {{"row.csv", ""}, {"real.yaml", "platform: {type: recording}\nrecording: {format: sick_scans, csv: row.csv}\n"}},
-     "run real.yaml --out out", "@/row.csv: no scans\n"},
+     "run real.yaml --out out",
+     "@/row.csv: no scans\n"},
 };
 
-void PrintTo(const BadLog& c, std::ostream* os) { *os << c.label; }
+void PrintTo(const BadLog& c, std::ostream* os) {
+  *os << c.label;
+}
 
 class BadLogTest : public ::testing::TestWithParam<BadLog> {};
 

@@ -35,12 +35,13 @@ constexpr const char* kSummary =
     "p4,done,1,4,6.5,0.25,\n"
     "p5,failed,2,4,,,\n";
 
-constexpr const char* kHead =
-    "claims:\n";
+constexpr const char* kHead = "claims:\n";
 
 std::string Claim(const std::string& id, const std::string& body) {
-  return "  - id: " + id + "\n    chapter: 8\n    published_in: \"Fig 8-11\"\n    claim: \"c\"\n    quote: \"q\"\n"
-         "    published: \"6.33 in\"\n    published_value: 6.33\n    unit: in\n" + body;
+  return "  - id: " + id +
+         "\n    chapter: 8\n    published_in: \"Fig 8-11\"\n    claim: \"c\"\n    quote: \"q\"\n"
+         "    published: \"6.33 in\"\n    published_value: 6.33\n    unit: in\n" +
+         body;
 }
 
 std::vector<ClaimResult> Evaluate(const std::string& claims) {
@@ -59,38 +60,46 @@ std::string ErrorOf(const std::string& claims) {
   } catch (const core::InputError& e) {
     std::string text = e.problems().front().ToString();
     text = text.substr(text.find("claims.yaml"));
-    for (size_t at; (at = text.find(dir.path().string())) != std::string::npos;) text.replace(at, dir.path().string().size(), "DIR");
+    for (size_t at; (at = text.find(dir.path().string())) != std::string::npos;)
+      text.replace(at, dir.path().string().size(), "DIR");
     return text;
   }
   return "no error";
 }
 
 TEST(ClaimsTest, MeanAndIntervalOverSeedsAndEachVerdict) {
-  const auto r = Evaluate(Claim("held", "    sweep: sw\n    where: {pipeline.noise_px: 1}\n    metric: recon.a.error_in\n"
-                                        "    test: {within: [-1, 5]}\n") +
-                          Claim("fails", "    sweep: sw\n    where: {pipeline.noise_px: 1}\n    metric: recon.a.error_in\n"
-                                         "    test: {at_least: 4.5}\n") +
-                          Claim("straddles", "    sweep: sw\n    where: {pipeline.noise_px: 1.0}\n    metric: recon.a.error_in\n"
-                                             "    test: {at_most: 3}\n"));
+  const auto r = Evaluate(Claim("held",
+                                "    sweep: sw\n    where: {pipeline.noise_px: 1}\n    metric: recon.a.error_in\n"
+                                "    test: {within: [-1, 5]}\n") +
+                          Claim("fails",
+                                "    sweep: sw\n    where: {pipeline.noise_px: 1}\n    metric: recon.a.error_in\n"
+                                "    test: {at_least: 4.5}\n") +
+                          Claim("straddles",
+                                "    sweep: sw\n    where: {pipeline.noise_px: 1.0}\n    metric: recon.a.error_in\n"
+                                "    test: {at_most: 3}\n"));
   ASSERT_EQ(r.size(), 3u);
   EXPECT_DOUBLE_EQ(*r[0].measure, 2.0);
   EXPECT_NEAR(*r[0].ci95, 4.303 / std::sqrt(3.0), 1e-12);
   EXPECT_EQ(r[0].n, 3);
-  EXPECT_EQ(r[0].verdict, Verdict::kReproduced);  // [−0.48, 4.48] inside [−1, 5]
-  EXPECT_EQ(r[1].verdict, Verdict::kRefuted);      // all below 4.5
-  EXPECT_EQ(r[2].verdict, Verdict::kInconclusive); // 1.0 selects the rows written "1"; 4.48 > 3 > −0.48
+  EXPECT_EQ(r[0].verdict, Verdict::kReproduced);    // [−0.48, 4.48] inside [−1, 5]
+  EXPECT_EQ(r[1].verdict, Verdict::kRefuted);       // all below 4.5
+  EXPECT_EQ(r[2].verdict, Verdict::kInconclusive);  // 1.0 selects the rows written "1"; 4.48 > 3 > −0.48
   EXPECT_EQ(r[0].test, "within [-1, 5]");
   EXPECT_EQ(r[1].test, "≥ 4.5");
   EXPECT_EQ(r[0].measured, "sw (pipeline.noise_px = 1): recon.a.error_in");
 }
 
 TEST(ClaimsTest, RatioDifferenceScaleAndOneRow) {
-  const auto r = Evaluate(Claim("ratio", "    sweep: sw\n    where: {pipeline.noise_px: 4, seed: 1}\n    metric: recon.a.error_in\n"
-                                         "    versus: recon.b.error_in\n    combine: ratio\n    test: {at_least: 10}\n") +
-                          Claim("diff", "    sweep: sw\n    where: {pipeline.noise_px: 1}\n    metric: recon.a.error_in\n"
-                                        "    versus: recon.b.error_in\n    combine: difference\n    scale: 100\n    test: {at_most: 1000}\n") +
-                          Claim("abs", "    sweep: sw\n    where: {pipeline.noise_px: 1}\n    metric: recon.b.error_in\n"
-                                       "    versus: recon.a.error_in\n    combine: difference\n    absolute: true\n    test: {at_least: 0}\n"));
+  const auto r =
+      Evaluate(Claim("ratio",
+                     "    sweep: sw\n    where: {pipeline.noise_px: 4, seed: 1}\n    metric: recon.a.error_in\n"
+                     "    versus: recon.b.error_in\n    combine: ratio\n    test: {at_least: 10}\n") +
+               Claim("diff",
+                     "    sweep: sw\n    where: {pipeline.noise_px: 1}\n    metric: recon.a.error_in\n"
+                     "    versus: recon.b.error_in\n    combine: difference\n    scale: 100\n    test: {at_most: 1000}\n") +
+               Claim("abs",
+                     "    sweep: sw\n    where: {pipeline.noise_px: 1}\n    metric: recon.b.error_in\n"
+                     "    versus: recon.a.error_in\n    combine: difference\n    absolute: true\n    test: {at_least: 0}\n"));
   EXPECT_DOUBLE_EQ(*r[0].measure, 26.0);  // 6.5 / 0.25, one row: no interval
   EXPECT_FALSE(r[0].ci95);
   EXPECT_EQ(r[0].n, 1);
@@ -103,8 +112,9 @@ TEST(ClaimsTest, RatioDifferenceScaleAndOneRow) {
 }
 
 TEST(ClaimsTest, NothingMeasuredIsNotMeasurableNeverZero) {
-  const auto r = Evaluate(Claim("empty", "    sweep: sw\n    where: {pipeline.noise_px: 1}\n    metric: recon.c.f1\n    test: {at_least: 0.8}\n") +
-                          Claim("field", "    not_measurable: \"needs the harvesting hardware\"\n"));
+  const auto r = Evaluate(
+      Claim("empty", "    sweep: sw\n    where: {pipeline.noise_px: 1}\n    metric: recon.c.f1\n    test: {at_least: 0.8}\n") +
+      Claim("field", "    not_measurable: \"needs the harvesting hardware\"\n"));
   EXPECT_EQ(r[0].verdict, Verdict::kNotMeasurable);
   EXPECT_FALSE(r[0].measure);
   EXPECT_EQ(r[0].why_not_measurable, "no value in the 3 selected rows");
@@ -116,18 +126,24 @@ TEST(ClaimsTest, NothingMeasuredIsNotMeasurableNeverZero) {
 TEST(ClaimsTest, MalformedClaimsAreRefusedWhereTheyAre) {
   EXPECT_EQ(ErrorOf(Claim("x", "    sweep: sw\n    metric: recon.a.error_in\n    test: {at_least: 1}\n")),
             "claims.yaml:2:5: claims[0].where: the rows it selects differ in pipeline.noise_px (1, 4): fix it");
-  EXPECT_EQ(ErrorOf(Claim("x", "    sweep: sw\n    where: {pipeline.noise_px: 1}\n    metric: recon.z\n    test: {at_least: 1}\n")),
-            "claims.yaml:12:13: claims[0].metric: no column 'recon.z' in DIR/sw/summary.csv");
-  EXPECT_EQ(ErrorOf(Claim("x", "    sweep: sw\n    where: {pipeline.noise_px: 1}\n    metric: recon.a.error_in\n    test: {near: 1}\n")),
+  EXPECT_EQ(
+      ErrorOf(Claim("x", "    sweep: sw\n    where: {pipeline.noise_px: 1}\n    metric: recon.z\n    test: {at_least: 1}\n")),
+      "claims.yaml:12:13: claims[0].metric: no column 'recon.z' in DIR/sw/summary.csv");
+  EXPECT_EQ(ErrorOf(Claim(
+                "x", "    sweep: sw\n    where: {pipeline.noise_px: 1}\n    metric: recon.a.error_in\n    test: {near: 1}\n")),
             "claims.yaml:13:11: claims[0].test: unknown test 'near': at_least, at_most or within");
-  EXPECT_EQ(ErrorOf(Claim("x", "    sweep: sw\n    where: {pipeline.noise_px: 7}\n    metric: recon.a.error_in\n    test: {at_least: 1}\n")),
-            "claims.yaml:11:12: claims[0].where: selects no finished row of DIR/sw/summary.csv");
+  EXPECT_EQ(
+      ErrorOf(Claim("x",
+                    "    sweep: sw\n    where: {pipeline.noise_px: 7}\n    metric: recon.a.error_in\n    test: {at_least: 1}\n")),
+      "claims.yaml:11:12: claims[0].where: selects no finished row of DIR/sw/summary.csv");
   EXPECT_EQ(ErrorOf(Claim("x", "    sweep: ../sw\n    metric: recon.a.error_in\n    test: {at_least: 1}\n")),
             "claims.yaml:10:12: claims[0].sweep: a folder beside claims.yaml, not a path");
   EXPECT_EQ(ErrorOf(Claim("x", "    not_measurable: \"n\"\n") + Claim("x", "    not_measurable: \"n\"\n")),
             "claims.yaml:11:9: claims[1].id: 'x' given twice");
-  EXPECT_EQ(ErrorOf(Claim("x", "    sweep: sw\n    where: {pipeline.noise_px: 1}\n    metric: recon.a.error_in\n    test: {within: [3, 1]}\n")),
-            "claims.yaml:13:20: claims[0].test.within: needs lo ≤ hi");
+  EXPECT_EQ(
+      ErrorOf(Claim(
+          "x", "    sweep: sw\n    where: {pipeline.noise_px: 1}\n    metric: recon.a.error_in\n    test: {within: [3, 1]}\n")),
+      "claims.yaml:13:20: claims[0].test.within: needs lo ≤ hi");
   EXPECT_EQ(ErrorOf("  - id: y\n"), "claims.yaml:2:5: claims[0].chapter: missing");
 }
 
@@ -145,7 +161,8 @@ TEST(ClaimsTest, ShippedClaimsAgreeWithTheIndependentChecker) {
   EXPECT_EQ(chapters, (std::set<int>{5, 6, 7, 8, 9}));
   EXPECT_GE(with_numbers, 8);
 
-  FILE* pipe = ::popen(("/usr/bin/python3 '" GROVE_SOURCE_DIR "/results/reference/check_claims.py' '" + claims.string() + "' 2>&1").c_str(), "r");
+  FILE* pipe = ::popen(
+      ("/usr/bin/python3 '" GROVE_SOURCE_DIR "/results/reference/check_claims.py' '" + claims.string() + "' 2>&1").c_str(), "r");
   ASSERT_NE(pipe, nullptr);
   std::string text;
   char buffer[4096];

@@ -14,7 +14,9 @@ namespace fs = std::filesystem;
 using testing::RunGrove;
 using testing::ScratchDir;
 
-void Write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
+void Write(const fs::path& p, const std::string& text) {
+  std::ofstream(p) << text;
+}
 
 struct BadScenario {
   const char* label;
@@ -26,8 +28,7 @@ const BadScenario kBadScenarios[] = {
     {"syntax error", "name: x\ngrove: {rows: 2\n", "bad.yaml:3:1: YAML syntax error: end of map flow not found"},
     {"unknown key, near miss", "name: x\ngrove:\n  rowz: 2\n",
      "bad.yaml:3:3: grove.rowz: unknown key 'rowz' (did you mean 'rows'?)"},
-    {"wrong type", "grove:\n  trees_per_row: many\n",
-     "bad.yaml:2:18: grove.trees_per_row: expected an integer, got 'many'"},
+    {"wrong type", "grove:\n  trees_per_row: many\n", "bad.yaml:2:18: grove.trees_per_row: expected an integer, got 'many'"},
     {"out of range", "grove:\n  fruit: {ripe_fraction: 1.5}\n",
      "bad.yaml:2:26: grove.fruit.ripe_fraction: value 1.5 is out of range [0, 1]"},
     {"negative spacing", "grove:\n  tree_spacing_m: -4\n",
@@ -67,13 +68,15 @@ const BadScenario kBadScenarios[] = {
     {"tracks without guided matches", "pipeline:\n  reconstruct: {features: truth, tracks: true}\n",
      "bad.yaml:2:42: pipeline.reconstruct.tracks: chains guided matches: needs features: per_method or guided"},
     {"unknown tracker", "pipeline:\n  tracking: {trackers: klt}\n",
-     "bad.yaml:2:24: pipeline.tracking.trackers: 'klt' is not one of: all, lk, lk_nodes, active_mesh, active_tree (did you mean 'all'?)"},
+     "bad.yaml:2:24: pipeline.tracking.trackers: 'klt' is not one of: all, lk, lk_nodes, active_mesh, active_tree (did you mean "
+     "'all'?)"},
     {"occluder spacing too small", "grove:\n  occluders: {spacing_m: 0.05}\n",
      "bad.yaml:2:26: grove.occluders.spacing_m: spacing_m must be 0 (no occluders) or at least 0.1"},
     {"occluder below the ground", "grove:\n  occluders: {length_m: 2.5}\n",
      "bad.yaml:2:25: grove.occluders.length_m: length_m must be shorter than pivot_height_m (the tip stays above the ground)"},
     {"unknown mosaic method", "pipeline:\n  mosaic: {methods: panorama}\n",
-     "bad.yaml:2:21: pipeline.mosaic.methods: 'panorama' is not one of: all, crop_edge, crop_edge_gps, homography_chain, opencv_scans"},
+     "bad.yaml:2:21: pipeline.mosaic.methods: 'panorama' is not one of: all, crop_edge, crop_edge_gps, homography_chain, "
+     "opencv_scans"},
     {"a recording without its log", "platform: {type: recording}\n",
      "bad.yaml: recording.pcap: platform.type recording with format velodyne_pcap needs the capture's path"},
     {"a row spacing below zero", "recording: {format: sick_scans, row_spacing_m: -1}\n",
@@ -97,7 +100,9 @@ const BadScenario kBadScenarios[] = {
      "bad.yaml:2:9: sweep.seed: expected a non-empty list of values, e.g. [0, 1, 2]"},
 };
 
-void PrintTo(const BadScenario& c, std::ostream* os) { *os << c.label; }
+void PrintTo(const BadScenario& c, std::ostream* os) {
+  *os << c.label;
+}
 
 class BadScenarioTest : public ::testing::TestWithParam<BadScenario> {};
 
@@ -115,12 +120,12 @@ TEST_P(BadScenarioTest, ValidateAndRunExit2WithTheMessageAndWriteNothing) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Table, BadScenarioTest, ::testing::ValuesIn(kBadScenarios),
-                         [](const auto& info) {
-                           std::string name = info.param.label;
-                           for (char& ch : name) if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
-                           return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(Table, BadScenarioTest, ::testing::ValuesIn(kBadScenarios), [](const auto& info) {
+  std::string name = info.param.label;
+  for (char& ch : name)
+    if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+  return name;
+});
 
 // A real log that is not there: named, with its path resolved from the scenario's folder, by
 // validate as by run, and nothing written.
@@ -165,7 +170,8 @@ TEST(CliTest, BadSweepValuesAreNamedWhereTheyStand) {
            {"sweep s.yaml -j", "grove: -j needs a number of processes from 1 to 256\n"},
            {"sweep s.yaml --fast", "grove: unknown option '--fast' for sweep\n"},
            {"figures", "grove: figures takes exactly one DIR\n"},
-           {"figures nowhere", "nowhere: neither a sweep folder (summary.csv) nor a run folder (metrics.json, scenario.yaml)\n"}}) {
+           {"figures nowhere",
+            "nowhere: neither a sweep folder (summary.csv) nor a run folder (metrics.json, scenario.yaml)\n"}}) {
     const auto r = RunGrove(args, dir.path());
     EXPECT_EQ(r.exit_code, 2) << args;
     EXPECT_EQ(r.err, expected) << args;
@@ -259,8 +265,9 @@ TEST(CliTest, RunWithoutAFileRunsTheQuickstart) {
 
 TEST(CliTest, ScanOutputDoesNotDependOnTheThreadCount) {
   ScratchDir dir;
-  const std::string grove = "grove: {trees_per_row: 2, leaves: {area_density_m2_per_m3: 0.5}}\n"
-                            "scan: {duration_s: 4, speed_mps: 1.0}\n";
+  const std::string grove =
+      "grove: {trees_per_row: 2, leaves: {area_density_m2_per_m3: 0.5}}\n"
+      "scan: {duration_s: 4, speed_mps: 1.0}\n";
   Write(dir.path() / "one.yaml", "name: s\n" + grove + "sensors: {ladar: {threads: 1, noise: {dropout_probability: 0.1}}}\n");
   Write(dir.path() / "two.yaml", "name: s\n" + grove + "sensors: {ladar: {threads: 2, noise: {dropout_probability: 0.1}}}\n");
   const auto a = RunGrove("scan one.yaml --out a", dir.path());
@@ -268,8 +275,8 @@ TEST(CliTest, ScanOutputDoesNotDependOnTheThreadCount) {
   ASSERT_EQ(a.exit_code, 0) << a.err;
   ASSERT_EQ(b.exit_code, 0) << b.err;
   EXPECT_NE(a.err.find("ladar 20 scans"), std::string::npos) << a.err;
-  for (const char* f : {"ladar/scans.csv", "gps/fixes.nmea", "truth/ladar_clean.csv", "truth/ladar_poses.tum",
-                        "truth/vehicle_path.tum"}) {
+  for (const char* f :
+       {"ladar/scans.csv", "gps/fixes.nmea", "truth/ladar_clean.csv", "truth/ladar_poses.tum", "truth/vehicle_path.tum"}) {
     std::ifstream fa(dir.path() / "a" / f), fb(dir.path() / "b" / f);
     const std::string ta((std::istreambuf_iterator<char>(fa)), {}), tb((std::istreambuf_iterator<char>(fb)), {});
     EXPECT_FALSE(ta.empty()) << f;

@@ -124,7 +124,9 @@ TEST(ReportTest, HeadlineTablesOfARunAndASweep) {
   const std::string html = core::ReadFile(dir.path() / "rep/report.html");
   EXPECT_EQ(html.rfind("<!DOCTYPE html>\n", 0), 0u);
   EXPECT_NE(html.find("<h2>&lt;alpha&gt; — run</h2>"), std::string::npos);
-  EXPECT_NE(html.find("<tr><td>plucker</td><td>0.25</td><td>0.5</td><td>0</td><td>9</td><td>2.5e-13</td><td>0</td><td>0.3</td><td>0.125</td><td>2</td><td>guided</td></tr>"), std::string::npos);
+  EXPECT_NE(html.find("<tr><td>plucker</td><td>0.25</td><td>0.5</td><td>0</td><td>9</td><td>2.5e-13</td><td>0</td><td>0.3</"
+                      "td><td>0.125</td><td>2</td><td>guided</td></tr>"),
+            std::string::npos);
   EXPECT_NE(html.find("<figcaption>Each method's errors &lt;m&gt;.</figcaption>"), std::string::npos);  // captions.json
   EXPECT_NE(html.find("<img src=\"../runs/b/figures/recon_errors.png\""), std::string::npos);
   EXPECT_EQ(html.find("<alpha>"), std::string::npos);
@@ -151,24 +153,31 @@ TEST(ReportTest, CountsKeepEveryDigit) {
 TEST(ReportTest, AReferenceFolderBringsItsDissertationClaims) {
   testing::ScratchDir dir;
   Write(dir.path() / "ref/sw/summary.csv", "point,status,pipeline.noise_px,recon.a.error_in\np1,done,4,5.1\np2,done,0,0.1\n");
-  Write(dir.path() / "ref/claims.yaml",
-        "claims:\n  - id: fig8-11\n    chapter: 8\n    published_in: \"Fig 8-11\"\n    claim: \"8-point is hypersensitive\"\n"
-        "    quote: \"6.33 in\"\n    published: \"6.33 in at ±4 px\"\n    published_value: 6.33\n    unit: in\n    sweep: sw\n"
-        "    where: {pipeline.noise_px: 4}\n    metric: recon.a.error_in\n    test: {within: [3.16, 12.66]}\n"
-        "  - id: field\n    chapter: 9\n    published_in: \"Table 9-1\"\n    claim: \"c\"\n    quote: \"q\"\n    published: \"p\"\n"
-        "    not_measurable: \"field trees\"\n");
+  Write(
+      dir.path() / "ref/claims.yaml",
+      "claims:\n  - id: fig8-11\n    chapter: 8\n    published_in: \"Fig 8-11\"\n    claim: \"8-point is hypersensitive\"\n"
+      "    quote: \"6.33 in\"\n    published: \"6.33 in at ±4 px\"\n    published_value: 6.33\n    unit: in\n    sweep: sw\n"
+      "    where: {pipeline.noise_px: 4}\n    metric: recon.a.error_in\n    test: {within: [3.16, 12.66]}\n"
+      "  - id: field\n    chapter: 9\n    published_in: \"Table 9-1\"\n    claim: \"c\"\n    quote: \"q\"\n    published: \"p\"\n"
+      "    not_measurable: \"field trees\"\n");
   const auto r = testing::RunGrove("report ref --out rep", dir.path());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("grove report: 0 runs, 1 sweeps, 2 dissertation claims"), std::string::npos) << r.err;
   const std::string md = core::ReadFile(dir.path() / "rep/report.md");
-  EXPECT_NE(md.find("## Dissertation claims\n\n- claims: `ref/claims.yaml`\n- verdicts: `1 reproduced, 0 refuted, 0 inconclusive, 1 not measurable`"),
-            std::string::npos) << md;
-  EXPECT_NE(md.find("| fig8-11 | 8 (Fig 8-11) | 6.33 in at ±4 px | 5.1 in (n = 1, no interval) | reproduced |"), std::string::npos) << md;
+  EXPECT_NE(md.find("## Dissertation claims\n\n- claims: `ref/claims.yaml`\n- verdicts: `1 reproduced, 0 refuted, 0 "
+                    "inconclusive, 1 not measurable`"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| fig8-11 | 8 (Fig 8-11) | 6.33 in at ±4 px | 5.1 in (n = 1, no interval) | reproduced |"),
+            std::string::npos)
+      << md;
   EXPECT_NE(md.find("| field | 9 (Table 9-1) | p | n/a | not measurable |"), std::string::npos) << md;
   const std::string page = core::ReadFile(dir.path() / "rep/claims.md");
   EXPECT_NE(page.find("## fig8-11 — reproduced\n\n- chapter: `8, Fig 8-11`"), std::string::npos) << page;
-  EXPECT_NE(page.find("- measured: `sw (pipeline.noise_px = 4): recon.a.error_in`\n- testbed: `5.1 in (n = 1, no interval)`\n- test: `within [3.16, 12.66] in`"),
-            std::string::npos) << page;
+  EXPECT_NE(page.find("- measured: `sw (pipeline.noise_px = 4): recon.a.error_in`\n- testbed: `5.1 in (n = 1, no interval)`\n- "
+                      "test: `within [3.16, 12.66] in`"),
+            std::string::npos)
+      << page;
   EXPECT_NE(page.find("## field — not measurable\n"), std::string::npos) << page;
   EXPECT_NE(page.find("- not measurable: `field trees`"), std::string::npos) << page;
   EXPECT_TRUE(fs::exists(dir.path() / "rep/claims.html"));

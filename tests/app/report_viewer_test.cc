@@ -87,11 +87,9 @@ TEST(ReportViewerTest, LayersOfARunInTheWorldFrame) {
   EXPECT_FALSE(fs::exists(dir.path() / "rep/viewer/run-2.data.js"));  // the bare run: nothing to show
 
   const std::string html = core::ReadFile(dir.path() / "rep/report.html");
-  EXPECT_NE(html.find("<div class=\"grove-viewer\" data-key=\"run-1\" data-src=\"viewer/run-1.data.js\">"),
-            std::string::npos);
+  EXPECT_NE(html.find("<div class=\"grove-viewer\" data-key=\"run-1\" data-src=\"viewer/run-1.data.js\">"), std::string::npos);
   EXPECT_NE(html.find("Not in this folder: the grove (<code>truth/grove.glb</code>);"), std::string::npos) << html;
-  EXPECT_NE(html.find("the camera path (<code>truth/camera_poses.tum</code>: run/truth/camera_poses.tum:1:"),
-            std::string::npos)
+  EXPECT_NE(html.find("the camera path (<code>truth/camera_poses.tum</code>: run/truth/camera_poses.tum:1:"), std::string::npos)
       << html;
   EXPECT_NE(html.find("<p>No 3-D view: this folder holds none of its layers: the grove"), std::string::npos);
   // the viewer once, after the last view
@@ -109,8 +107,7 @@ TEST(ReportViewerTest, WithoutTheViewerTheReportSaysWhatItNeeds) {
   MakeRun(dir.path() / "run");
   ASSERT_EQ(Report(dir.path(), false, "run --out rep"), 0);
   const std::string html = core::ReadFile(dir.path() / "rep/report.html");
-  EXPECT_NE(html.find("The 3-D view needs three.js: run <code>scripts/install-deps.sh</code>"), std::string::npos)
-      << html;
+  EXPECT_NE(html.find("The 3-D view needs three.js: run <code>scripts/install-deps.sh</code>"), std::string::npos) << html;
   EXPECT_EQ(html.find("grove-viewer.js"), std::string::npos);
   EXPECT_FALSE(fs::exists(dir.path() / "rep/viewer"));
 }

@@ -45,21 +45,28 @@ TEST(SweepSummaryTest, SeedsAggregateToMeanAndInterval) {
     return SweepPoint{{{"seed", seed}, {"pipeline.reconstruct.pixel_noise_px", noise}}, "", ""};
   };
   const std::vector<SweepPoint> points = {point("1", "0"), point("2", "0"), point("3", "0"), point("1", "2"), point("2", "2")};
-  const std::vector<std::map<std::string, std::string>> rows = {
-      {{"a", "1"}, {"b", "guided"}}, {{"a", "2"}, {"b", "guided"}}, {{"a", "3"}, {"b", "guided"}}, {{"a", "5"}, {"b", "guided"}}, {}};
+  const std::vector<std::map<std::string, std::string>> rows = {{{"a", "1"}, {"b", "guided"}},
+                                                                {{"a", "2"}, {"b", "guided"}},
+                                                                {{"a", "3"}, {"b", "guided"}},
+                                                                {{"a", "5"}, {"b", "guided"}},
+                                                                {}};
   const std::string csv = SeedSummaryCsv(points, rows, {"a", "b"});
   char expected_ci[64];
-  std::snprintf(expected_ci, sizeof(expected_ci), "%.17g", 4.303 * std::sqrt(2.0 / 2.0 / 3.0));  // t(2) · √(Σ(x − x̄)² / (n − 1) / n)
+  std::snprintf(expected_ci, sizeof(expected_ci), "%.17g",
+                4.303 * std::sqrt(2.0 / 2.0 / 3.0));  // t(2) · √(Σ(x − x̄)² / (n − 1) / n)
   EXPECT_EQ(csv, std::string("pipeline.reconstruct.pixel_noise_px,seeds,a.mean,a.ci95,a.n\n") + "0,3,2," + expected_ci + ",3\n" +
                      "2,1,5,,1\n");
   // A null (not measured) is left out of n, and does not make the metric text.
-  const std::vector<std::map<std::string, std::string>> with_null = {{{"a", "1"}}, {{"a", "null"}}, {{"a", "3"}}, {{"a", "5"}}, {{"a", "null"}}};
+  const std::vector<std::map<std::string, std::string>> with_null = {
+      {{"a", "1"}}, {{"a", "null"}}, {{"a", "3"}}, {{"a", "5"}}, {{"a", "null"}}};
   char null_ci[64];
   std::snprintf(null_ci, sizeof(null_ci), "%.17g", 12.706 * std::sqrt(2.0 / 1.0 / 2.0));  // {1, 3}: t(1) · √(2 / 1 / 2)
-  EXPECT_EQ(SeedSummaryCsv(points, with_null, {"a"}),
-            std::string("pipeline.reconstruct.pixel_noise_px,seeds,a.mean,a.ci95,a.n\n") + "0,3,2," + null_ci + ",2\n" + "2,2,5,,1\n");
+  EXPECT_EQ(
+      SeedSummaryCsv(points, with_null, {"a"}),
+      std::string("pipeline.reconstruct.pixel_noise_px,seeds,a.mean,a.ci95,a.n\n") + "0,3,2," + null_ci + ",2\n" + "2,2,5,,1\n");
   // A combination none of whose points is done yet is one row with nothing measured.
-  EXPECT_EQ(SeedSummaryCsv({point("1", "4"), point("2", "4")}, {{}, {}}, {"a"}), "pipeline.reconstruct.pixel_noise_px,seeds\n4,0\n");
+  EXPECT_EQ(SeedSummaryCsv({point("1", "4"), point("2", "4")}, {{}, {}}, {"a"}),
+            "pipeline.reconstruct.pixel_noise_px,seeds\n4,0\n");
   // No seed axis: nothing to aggregate.
   EXPECT_EQ(SeedSummaryCsv({SweepPoint{{{"grove.rows", "1"}}, "", ""}}, {{{"a", "1"}}}, {"a"}), "");
 }

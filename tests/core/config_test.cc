@@ -83,22 +83,15 @@ TEST(ConfigTest, AbsentKeysKeepDefaults) {
 TEST(ConfigTest, ProblemsNameFileLineColumnKeyAndRange) {
   EXPECT_EQ(OneProblem("count: 0\n"), "s.yaml:1:8: count: value 0 is out of range [1, 100]");
   EXPECT_EQ(OneProblem("count: 2.5\n"), "s.yaml:1:8: count: expected an integer, got '2.5'");
-  EXPECT_EQ(OneProblem("inner:\n  length_m: abc\n"),
-            "s.yaml:2:13: inner.length_m: expected a number, got 'abc'");
-  EXPECT_EQ(OneProblem("inner:\n  length_m: -1\n"),
-            "s.yaml:2:13: inner.length_m: value -1 is out of range [0, 10]");
-  EXPECT_EQ(OneProblem("inner: {length_m: .nan}\n"),
-            "s.yaml:1:19: inner.length_m: value must be a finite number");
+  EXPECT_EQ(OneProblem("inner:\n  length_m: abc\n"), "s.yaml:2:13: inner.length_m: expected a number, got 'abc'");
+  EXPECT_EQ(OneProblem("inner:\n  length_m: -1\n"), "s.yaml:2:13: inner.length_m: value -1 is out of range [0, 10]");
+  EXPECT_EQ(OneProblem("inner: {length_m: .nan}\n"), "s.yaml:1:19: inner.length_m: value must be a finite number");
   EXPECT_EQ(OneProblem("flag: yes\n"), "s.yaml:1:7: flag: expected true or false, got 'yes'");
-  EXPECT_EQ(OneProblem("mode: exakt\n"),
-            "s.yaml:1:7: mode: 'exakt' is not one of: fast, exact (did you mean 'exact'?)");
-  EXPECT_EQ(OneProblem("name: a/b\n"),
-            "s.yaml:1:7: name: 'a/b' may contain only letters, digits, '_', '-' and '.'");
-  EXPECT_EQ(OneProblem("seed: -1\n"),
-            "s.yaml:1:7: seed: expected an integer in [0, 18446744073709551615], got '-1'");
+  EXPECT_EQ(OneProblem("mode: exakt\n"), "s.yaml:1:7: mode: 'exakt' is not one of: fast, exact (did you mean 'exact'?)");
+  EXPECT_EQ(OneProblem("name: a/b\n"), "s.yaml:1:7: name: 'a/b' may contain only letters, digits, '_', '-' and '.'");
+  EXPECT_EQ(OneProblem("seed: -1\n"), "s.yaml:1:7: seed: expected an integer in [0, 18446744073709551615], got '-1'");
   EXPECT_EQ(OneProblem("bumps: [5, 2]\n"), "s.yaml:1:8: bumps: interval [lo, hi] needs lo <= hi");
-  EXPECT_EQ(OneProblem("bumps: [1, 2, 3]\n"),
-            "s.yaml:1:8: bumps: expected [lo, hi] (a list of two numbers) or one number");
+  EXPECT_EQ(OneProblem("bumps: [1, 2, 3]\n"), "s.yaml:1:8: bumps: expected [lo, hi] (a list of two numbers) or one number");
   EXPECT_EQ(OneProblem("inner: 3\n"), "s.yaml:1:8: inner: expected a mapping of keys to values");
   EXPECT_EQ(OneProblem("count: [1]\n"), "s.yaml:1:8: count: expected an integer, got a list");
   EXPECT_EQ(OneProblem("count:\n"), "s.yaml:1:1: count: missing value; expected an integer");
@@ -109,8 +102,7 @@ TEST(ConfigTest, UnknownKeysSuggestTheNearestKnownOne) {
   EXPECT_EQ(OneProblem("coutn: 4\n"), "s.yaml:1:1: coutn: unknown key 'coutn' (did you mean 'count'?)");
   EXPECT_EQ(OneProblem("inner:\n  lenght_m: 4\n"),
             "s.yaml:2:3: inner.lenght_m: unknown key 'lenght_m' (did you mean 'length_m'?)");
-  EXPECT_EQ(OneProblem("inner:\n  zzz: 4\n"),
-            "s.yaml:2:3: inner.zzz: unknown key 'zzz'; allowed keys here: length_m, range_m");
+  EXPECT_EQ(OneProblem("inner:\n  zzz: 4\n"), "s.yaml:2:3: inner.zzz: unknown key 'zzz'; allowed keys here: length_m, range_m");
 }
 
 TEST(ConfigTest, EveryProblemIsReported) {

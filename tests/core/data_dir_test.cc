@@ -30,7 +30,8 @@ TEST(DataDirTest, BesideTheBinaryAsInstalledOrWhereTheEnvironmentSays) {
   } catch (const RuntimeError& e) {
     EXPECT_EQ(std::string(e.what()), "missing " + (dir.path() / "models/none.xml").string() +
                                          " (the program's data: installed beside it by 'cmake --install', mirrored in the "
-                                         "build tree's share/virtual-grove/; GROVE_DATA_DIR overrides " + dir.path().string() + ")");
+                                         "build tree's share/virtual-grove/; GROVE_DATA_DIR overrides " +
+                                         dir.path().string() + ")");
   }
   ::unsetenv("GROVE_DATA_DIR");
 }

@@ -28,8 +28,9 @@ std::string Gtx(double south, double west, double step, int rows, int cols, floa
   PutBigEndian<std::int32_t>(out, cols);
   for (int i = 0; i < rows; ++i) {
     for (int j = 0; j < cols; ++j) {
-      const float h = (i == 0 && j == 0 && hole_at_00 != 0.0f) ? hole_at_00
-                                                                : static_cast<float>(2.0 * (south + i * step) - 0.5 * (west + j * step) + 10.0);
+      const float h = (i == 0 && j == 0 && hole_at_00 != 0.0f)
+                          ? hole_at_00
+                          : static_cast<float>(2.0 * (south + i * step) - 0.5 * (west + j * step) + 10.0);
       PutBigEndian(out, h);
     }
   }
@@ -59,9 +60,9 @@ TEST(GeoidTest, AGridRoundTheWorldWrapsInLongitude) {
     for (float h : {0.0f, 1.0f, 2.0f, 3.0f}) PutBigEndian(bytes, h);
   }
   const GeoidGrid g = GeoidGrid::Parse(bytes, "w.gtx");
-  EXPECT_NEAR(*g.SeparationAt(0.0, 135.0), 1.5, 1e-9);   // halfway from 3 (90°) back to 0 (180°)
+  EXPECT_NEAR(*g.SeparationAt(0.0, 135.0), 1.5, 1e-9);  // halfway from 3 (90°) back to 0 (180°)
   EXPECT_NEAR(*g.SeparationAt(0.0, -135.0), 0.5, 1e-9);
-  EXPECT_NEAR(*g.SeparationAt(0.0, 315.0), 1.5, 1e-9);   // 315° is −45°: halfway from 1 (−90°) to 2 (0°)
+  EXPECT_NEAR(*g.SeparationAt(0.0, 315.0), 1.5, 1e-9);  // 315° is −45°: halfway from 1 (−90°) to 2 (0°)
 }
 
 TEST(GeoidTest, ABadGridIsNamed) {

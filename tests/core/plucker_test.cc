@@ -15,13 +15,21 @@ using Eigen::Vector3d;
 constexpr double kTol = 1e-9;
 constexpr int kTrials = 200;
 
-Vector3d RandomPoint(Rng& rng) { return {rng.Uniform(-5, 5), rng.Uniform(-5, 5), rng.Uniform(-5, 5)}; }
+Vector3d RandomPoint(Rng& rng) {
+  return {rng.Uniform(-5, 5), rng.Uniform(-5, 5), rng.Uniform(-5, 5)};
+}
 
-Line RandomLine(Rng& rng) { return *LineThroughPoints(RandomPoint(rng), RandomPoint(rng)); }
+Line RandomLine(Rng& rng) {
+  return *LineThroughPoints(RandomPoint(rng), RandomPoint(rng));
+}
 
-bool OnLine(const Vector3d& p, const Line& l) { return (p.cross(l.direction) - l.moment).norm() < 1e-8 * (1 + p.norm()); }
+bool OnLine(const Vector3d& p, const Line& l) {
+  return (p.cross(l.direction) - l.moment).norm() < 1e-8 * (1 + p.norm());
+}
 
-bool OnPlane(const Vector3d& p, const Plane& n) { return std::abs(n.normal.dot(p) + n.d) < 1e-8 * n.normal.norm(); }
+bool OnPlane(const Vector3d& p, const Plane& n) {
+  return std::abs(n.normal.dot(p) + n.d) < 1e-8 * n.normal.norm();
+}
 
 TEST(PluckerTest, LineThroughPointsHasUnitDirectionAndBothPoints) {
   Rng rng(1);
@@ -83,8 +91,7 @@ TEST(PluckerTest, AnglesMatchDotAndCrossProducts) {
     EXPECT_NEAR(AngleBetweenPlanes(n1, n2),
                 std::acos(n1.normal.normalized().dot(n2.normal.normalized())), kTol);
     // elevation is π/2 minus the angle to the normal.
-    EXPECT_NEAR(AngleLinePlane(l1, n1),
-                std::numbers::pi / 2 - std::acos(l1.direction.dot(n1.normal.normalized())), 1e-8);
+    EXPECT_NEAR(AngleLinePlane(l1, n1), std::numbers::pi / 2 - std::acos(l1.direction.dot(n1.normal.normalized())), 1e-8);
   }
 }
 
@@ -121,8 +128,7 @@ TEST(PluckerTest, ClosestPointsBetweenLinesMatchTheCommonPerpendicular) {
     const Vector3d gap = c.on_second - c.on_first;
     EXPECT_NEAR(gap.dot(l1.direction), 0.0, 1e-8);
     EXPECT_NEAR(gap.dot(l2.direction), 0.0, 1e-8);
-    EXPECT_NEAR(c.distance,
-                std::abs(ReciprocalProduct(l1, l2)) / l1.direction.cross(l2.direction).norm(), 1e-8);
+    EXPECT_NEAR(c.distance, std::abs(ReciprocalProduct(l1, l2)) / l1.direction.cross(l2.direction).norm(), 1e-8);
 
     const Line normal = *CommonNormal(l1, l2);
     EXPECT_TRUE(OnLine(c.on_first, normal));
@@ -175,14 +181,14 @@ TEST(PluckerTest, TriangleAnglesFromEdgesMatchLawOfCosines) {
   // An obtuse triangle: 3-4-6 has its largest angle above 90°.
   const auto obtuse = *TriangleAnglesFromEdges({6.0, 3.0, 4.0});
   EXPECT_NEAR(obtuse[0], std::acos((9.0 + 16.0 - 36.0) / 24.0), kTol);
-  EXPECT_FALSE(TriangleAnglesFromEdges({1.0, 2.0, 3.0}));   // flat
-  EXPECT_FALSE(TriangleAnglesFromEdges({1.0, 1.0, 5.0}));   // impossible
-  EXPECT_FALSE(TriangleAnglesFromEdges({0.0, 1.0, 1.0}));   // zero edge
+  EXPECT_FALSE(TriangleAnglesFromEdges({1.0, 2.0, 3.0}));  // flat
+  EXPECT_FALSE(TriangleAnglesFromEdges({1.0, 1.0, 5.0}));  // impossible
+  EXPECT_FALSE(TriangleAnglesFromEdges({0.0, 1.0, 1.0}));  // zero edge
 }
 
 TEST(PluckerTest, TetrahedronVolume) {
-  EXPECT_NEAR(TetrahedronVolume(Vector3d(0, 0, 0), Vector3d(1, 0, 0), Vector3d(0, 1, 0), Vector3d(0, 0, 1)),
-              1.0 / 6.0, 1e-15);
+  EXPECT_NEAR(TetrahedronVolume(Vector3d(0, 0, 0), Vector3d(1, 0, 0), Vector3d(0, 1, 0), Vector3d(0, 0, 1)), 1.0 / 6.0,
+              1e-15);
   Rng rng(8);
   for (int i = 0; i < kTrials; ++i) {
     const Vector3d a = RandomPoint(rng), b = RandomPoint(rng), c = RandomPoint(rng), d = RandomPoint(rng);

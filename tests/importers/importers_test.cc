@@ -93,13 +93,16 @@ TEST(PcapTest, UdpDatagramsComeOutWithTheirPortsAndOtherRecordsAreCounted) {
     ParsePcap(bytes.substr(0, second + 100), "cap.pcap");
     FAIL() << "accepted a truncated capture";
   } catch (const core::InputError& e) {
-    EXPECT_EQ(std::string(e.what()), "cap.pcap: record 1 at byte " + std::to_string(second) + ": truncated: 554 bytes announced, 84 left");
+    EXPECT_EQ(std::string(e.what()),
+              "cap.pcap: record 1 at byte " + std::to_string(second) + ": truncated: 554 bytes announced, 84 left");
   }
   EXPECT_THROW(ParsePcap("\x0a\x0d\x0d\x0a" + std::string(40, '\0'), "ng.pcapng"), core::InputError);  // pcapng
   EXPECT_THROW(ParsePcap("short", "s.pcap"), core::InputError);
 }
 
-std::filesystem::path RealData() { return std::filesystem::path(GROVE_SOURCE_DIR) / "data/real"; }  // shipped
+std::filesystem::path RealData() {
+  return std::filesystem::path(GROVE_SOURCE_DIR) / "data/real";
+}  // shipped
 
 TEST(PcapTest, TheShippedOrchardCaptureHolds1516DataAnd291PositionPackets) {
   const auto file = RealData() / "mtls-apple-orchard/velodyne_data_20frames_sample.pcap";
@@ -119,8 +122,9 @@ TEST(PcapTest, TheShippedOrchardCaptureHolds1516DataAnd291PositionPackets) {
 }
 
 TEST(GnssTrackTest, ATrackIsReadAndItsGapsAndBadLinesAreNamed) {
-  const std::string good = "80150.95000000\t100204.86\t288334.55\t4615913.838\t283.908\t100204.94\n"
-                           "80151.10000000\t100205.01\t288334.56\t4615913.839\t283.910\t100205.14\n";
+  const std::string good =
+      "80150.95000000\t100204.86\t288334.55\t4615913.838\t283.908\t100204.94\n"
+      "80151.10000000\t100205.01\t288334.56\t4615913.839\t283.910\t100205.14\n";
   const auto rows = ParseGnssTrack(good, "t.txt", 1.0);
   ASSERT_EQ(rows.size(), 2u);
   EXPECT_NEAR(rows[0].utc_time_of_day_s, 8 * 3600 + 1 * 60 + 50.95, 1e-9);
@@ -134,9 +138,12 @@ TEST(GnssTrackTest, ATrackIsReadAndItsGapsAndBadLinesAreNamed) {
     }
     return std::string("accepted");
   };
-  EXPECT_EQ(error(good + "80153.10\t0\t1\t2\t3\t4\n"), "t.txt:3:1: a gap of 2.00 s after line 2 (at most 1.00 s allowed): the track has lost its fixes");
-  EXPECT_EQ(error(good + "80151.10\t0\t1\t2\t3\t4\n"), "t.txt:3:1: the time 28911.10 s of day does not follow line 2's 28911.10 s");
-  EXPECT_EQ(error("80150.95\t1\t2\t3\t4\n"), "t.txt:1:1: expected 6 columns (utc hhmmss.ss, local s, easting m, northing m, altitude m, time s), found 5");
+  EXPECT_EQ(error(good + "80153.10\t0\t1\t2\t3\t4\n"),
+            "t.txt:3:1: a gap of 2.00 s after line 2 (at most 1.00 s allowed): the track has lost its fixes");
+  EXPECT_EQ(error(good + "80151.10\t0\t1\t2\t3\t4\n"),
+            "t.txt:3:1: the time 28911.10 s of day does not follow line 2's 28911.10 s");
+  EXPECT_EQ(error("80150.95\t1\t2\t3\t4\n"),
+            "t.txt:1:1: expected 6 columns (utc hhmmss.ss, local s, easting m, northing m, altitude m, time s), found 5");
   EXPECT_EQ(error("80150.95\t1\tx2\t3\t4\t5\n"), "t.txt:1:12: expected a number");
   EXPECT_EQ(error("80170.95\t1\t2\t3\t4\t5\n"), "t.txt:1:1: the first column is not a UTC time hhmmss.ss");
   EXPECT_EQ(error("\n\n"), "t.txt: the track holds no fixes");
@@ -185,8 +192,9 @@ TEST(GnssTrackTest, TheGateDropsFixesThatImplyAnImpossibleSpeedAndCountsThem) {
     GateTrack(Drive(100, tail), gate, "t.txt");
     ADD_FAILURE() << "accepted";
   } catch (const core::InputError& e) {
-    EXPECT_STREQ(e.what(), "t.txt:91: 10 of 100 fixes imply more than 10.0 m/s (10.0 %, at most 5.0 % may be dropped): "
-                           "the track is not to be trusted");
+    EXPECT_STREQ(e.what(),
+                 "t.txt:91: 10 of 100 fixes imply more than 10.0 m/s (10.0 %, at most 5.0 % may be dropped): "
+                 "the track is not to be trusted");
   }
 }
 
@@ -262,7 +270,8 @@ TEST(GeodesyTest, UtmAndEnuRoundTripWithinAMillimetre) {
   EXPECT_NEAR(g.lat_deg, 41.67, 0.05);  // near Lleida
   EXPECT_NEAR(g.lon_deg, 0.44, 0.1);
   const core::LocalFrame frame(g);
-  for (const Eigen::Vector3d& p : {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(120.5, -75.25, 3.0), Eigen::Vector3d(-400, 900, -2)}) {
+  for (const Eigen::Vector3d& p :
+       {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(120.5, -75.25, 3.0), Eigen::Vector3d(-400, 900, -2)}) {
     const core::Geodetic q = frame.ToGeodetic(p);
     const core::Utm u = core::ToUtm(q, 31, true);
     const core::Geodetic back = core::FromUtm(u, q.alt_m);

@@ -43,7 +43,8 @@ std::string Track(int fixes, double gap_after = -1.0) {
   double t = 0.0;
   for (int k = 0; k < fixes; ++k) {
     char line[160];
-    std::snprintf(line, sizeof(line), "%.2f\t%.3f\t%.3f\t%.3f\t%.3f\t%.3f\n", 80000.0 + t, t, 288334.55 + t, 4615913.838, 283.9, t);
+    std::snprintf(line, sizeof(line), "%.2f\t%.3f\t%.3f\t%.3f\t%.3f\t%.3f\n", 80000.0 + t, t, 288334.55 + t, 4615913.838, 283.9,
+                  t);
     text += line;
     t += (gap_after >= 0 && std::abs(t - gap_after) < 1e-9) ? 3.0 : 0.2;
   }
@@ -59,7 +60,9 @@ TEST(ImportTest, AHandBuiltCaptureBecomesARecordingOnTheTracksClock) {
   const fs::path rec = dir.path() / "rec";
   EXPECT_EQ(r.out, "rec\n");
   const std::string yaml = core::ReadFile(rec / "import.yaml");
-  EXPECT_NE(yaml.find("counts: {data_packets: 3, position_packets: 1, other_records: 0, firings: 1152, returns: 1152,"), std::string::npos) << yaml;
+  EXPECT_NE(yaml.find("counts: {data_packets: 3, position_packets: 1, other_records: 0, firings: 1152, returns: 1152,"),
+            std::string::npos)
+      << yaml;
   EXPECT_NE(yaml.find("utc_start_unix_s: 1533110400.000"), std::string::npos) << yaml;
   // Every return, on the track's clock (t = 0 at 08:00:00), azimuth turned to the project's frame.
   const std::vector<core::LadarBeam> beams = core::LoadLadarScans(rec / "ladar/scans.csv");
@@ -110,8 +113,9 @@ TEST(ImportTest, AWildTrackFixIsDroppedAndSaid) {
   std::ofstream(dir.path() / "short.txt") << wild(Track(16));
   const auto refused = testing::RunGrove("import velodyne-pcap cap.pcap --gnss short.txt --out refused", dir.path());
   EXPECT_EQ(refused.exit_code, 2);
-  EXPECT_EQ(refused.err, "short.txt:7: 1 of 16 fixes imply more than 10.0 m/s (6.2 %, at most 5.0 % may be dropped): "
-                         "the track is not to be trusted\n");
+  EXPECT_EQ(refused.err,
+            "short.txt:7: 1 of 16 fixes imply more than 10.0 m/s (6.2 %, at most 5.0 % may be dropped): "
+            "the track is not to be trusted\n");
   EXPECT_FALSE(fs::exists(dir.path() / "refused"));
 }
 
@@ -123,7 +127,7 @@ TEST(ImportTest, BadInputsExit2NamingTheirFileAndWriteNothing) {
   std::ofstream(dir.path() / "track.txt") << Track(16);
   std::ofstream(dir.path() / "gap.txt") << Track(16, 1.0);
   std::ofstream(dir.path() / "late.txt") << "80100.00\t0\t288334.55\t4615913.838\t283.9\t0\n"
-                                           "80100.20\t0\t288334.75\t4615913.838\t283.9\t0\n";
+                                            "80100.20\t0\t288334.75\t4615913.838\t283.9\t0\n";
   std::ofstream(dir.path() / "short.txt") << "80000.00\t0\t288334.55\t4615913.838\t283.9\n";
   const std::pair<std::string, std::string> cases[] = {
       {"import velodyne-pcap cut.pcap --gnss track.txt --out rec",
@@ -134,7 +138,8 @@ TEST(ImportTest, BadInputsExit2NamingTheirFileAndWriteNothing) {
        "cap.pcap: no LiDAR return falls inside the track's time span (late.txt)"},
       {"import velodyne-pcap cap.pcap --gnss short.txt --out rec",
        "short.txt:1:1: expected 6 columns (utc hhmmss.ss, local s, easting m, northing m, altitude m, time s), found 5"},
-      {"import velodyne-pcap track.txt --gnss track.txt --out rec", "track.txt: not a classic pcap file (magic number unknown; pcapng is not read)"},
+      {"import velodyne-pcap track.txt --gnss track.txt --out rec",
+       "track.txt: not a classic pcap file (magic number unknown; pcapng is not read)"},
       {"import velodyne-pcap nowhere.pcap --gnss track.txt --out rec", "nowhere.pcap: cannot open: No such file or directory"},
       {"import velodyne-pcap cap.pcap --gnss track.txt --utm-zone 61N --out rec",
        "grove: --utm-zone needs a zone 1…60 and N or S, e.g. 31N, got '61N'"},
@@ -165,8 +170,11 @@ TEST(ImportTest, SickScansBecomeALine2dRecordingWithTheirPositions) {
   EXPECT_NEAR(beams[4].range_m, 1.5, 1e-9);
   EXPECT_NEAR(beams[4].angle_rad, 0.0, 1e-12);
   EXPECT_EQ(beams[4].t_s, 1.0);
-  EXPECT_EQ(core::ReadFile(dir.path() / "rec/odometry/positions.csv"), "t_s,x_m,y_m,z_m\n0.000000,0.500000,0,0\n1.000000,0.750000,0,0\n");
-  EXPECT_NE(core::ReadFile(dir.path() / "rec/import.yaml").find("counts: {scans: 2, beams_per_scan: 3, returns: 3, beyond_row: 0}"), std::string::npos);
+  EXPECT_EQ(core::ReadFile(dir.path() / "rec/odometry/positions.csv"),
+            "t_s,x_m,y_m,z_m\n0.000000,0.500000,0,0\n1.000000,0.750000,0,0\n");
+  EXPECT_NE(
+      core::ReadFile(dir.path() / "rec/import.yaml").find("counts: {scans: 2, beams_per_scan: 3, returns: 3, beyond_row: 0}"),
+      std::string::npos);
   // A bad file: exit 2, the line named, nothing written.
   std::ofstream(dir.path() / "bad.csv") << "0,-8191,0.5\n2000,0\n";
   const auto bad = testing::RunGrove("import sick-scans bad.csv --out bad", dir.path());
@@ -211,9 +219,10 @@ TEST(ImportTest, ARecordingScenarioRunsTheVolumetryOnTheImportedLogUnchanged) {
   EXPECT_FALSE(fs::exists(dir.path() / "run/truth"));  // a real log has none
   const auto m = testing::ReadMetrics(dir.path() / "run/metrics.json");
   EXPECT_EQ(m.at("volumetry.canopies"), 1);
-  EXPECT_NEAR(m.at("volumetry.height_m.max"), 1.5, 0.05);  // the hedge's top above the fitted ground
+  EXPECT_NEAR(m.at("volumetry.height_m.max"), 1.5, 0.05);            // the hedge's top above the fitted ground
   EXPECT_EQ(m.count("volumetry.volume_error_pct.convex_hull"), 0u);  // nothing to score
-  EXPECT_NE(r.err.find("volumetry 1 canopies (a real log: nothing to score; unlocated: no GIS layer)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("volumetry 1 canopies (a real log: nothing to score; unlocated: no GIS layer)"), std::string::npos)
+      << r.err;
 }
 
 TEST(ImportTest, TheShippedRealScenariosValidateAndTheVineyardRowRunsTheRightWayUp) {

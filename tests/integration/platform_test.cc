@@ -69,7 +69,11 @@ TEST(PlatformTest, HarvestFramesAgreeWithTheFruitTruthAndRepeatByteForByte) {
   std::istringstream fruits(core::ReadFile(run / "truth/fruits.csv"));
   std::string line;
   std::getline(fruits, line);
-  struct Fruit { std::uint32_t id; Eigen::Vector3d c; double r; };
+  struct Fruit {
+    std::uint32_t id;
+    Eigen::Vector3d c;
+    double r;
+  };
   std::vector<Fruit> list;
   while (std::getline(fruits, line)) {
     Fruit f;
@@ -127,13 +131,15 @@ TEST(PlatformTest, ScoutingRecordingHasEverySensor) {
   fs::remove(dir.path() / "s/metrics.json");
   const auto figures = testing::RunGrove("figures s", dir.path());
   ASSERT_EQ(figures.exit_code, 0) << figures.err;
-  for (const char* f : {"sensor_camera_frames.png", "sensor_camera_frames.svg", "sensor_ladar_cloud.png",
-                        "sensor_ladar_cloud.svg"}) {
+  for (const char* f :
+       {"sensor_camera_frames.png", "sensor_camera_frames.svg", "sensor_ladar_cloud.png", "sensor_ladar_cloud.svg"}) {
     EXPECT_TRUE(fs::exists(dir.path() / "s/figures" / f)) << f;
   }
   const std::string captions = core::ReadFile(dir.path() / "s/figures/captions.json");
-  EXPECT_NE(captions.find("\"sensor_camera_frames\": \"The first, middle and last of the run's 13 camera frames (frames 0, 6, 12"),
-            std::string::npos) << captions;
+  EXPECT_NE(
+      captions.find("\"sensor_camera_frames\": \"The first, middle and last of the run's 13 camera frames (frames 0, 6, 12"),
+      std::string::npos)
+      << captions;
   EXPECT_NE(captions.find("\"sensor_ladar_cloud\": \"The LADAR's true returns"), std::string::npos) << captions;
 }
 

@@ -22,8 +22,8 @@ TEST(ReconPipelineTest, GroundFromAboveIsReconstructedToMillimetres) {
   testing::ScratchDir dir;
   scenes::GroveOptions g;
   g.trees_per_row = 1;
-  g.missing_fraction = 1.0;        // no trees: the ground alone
-  g.ground.texture_tile_m = 1.5;   // one soil tile spans the view: no repeats to mismatch
+  g.missing_fraction = 1.0;       // no trees: the ground alone
+  g.ground.texture_tile_m = 1.5;  // one soil tile spans the view: no repeats to mismatch
   const scenes::Grove grove = scenes::BuildGrove(g, 5);
   sensors::CameraOptions c;
   c.preset = "dissertation_table_8_1";
@@ -32,8 +32,7 @@ TEST(ReconPipelineTest, GroundFromAboveIsReconstructedToMillimetres) {
   sensors::CameraRenderer renderer(grove, c);
   sensors::CameraRecorder recorder(dir.path(), renderer.model());
   for (int k = 0; k < 7; ++k) {  // 1.2 m up, looking straight down, 8 cm apart
-    const core::Rigid3d pose =
-        core::WorldFromCameraLooking(Eigen::Vector3d(0.08 * k, 0.0, 1.2), 0.0, std::numbers::pi / 2, 0.0);
+    const core::Rigid3d pose = core::WorldFromCameraLooking(Eigen::Vector3d(0.08 * k, 0.0, 1.2), 0.0, std::numbers::pi / 2, 0.0);
     recorder.Add(k, k, renderer.Render(pose, 1, static_cast<std::uint64_t>(k)), pose, pose);
   }
   recorder.Finish();
@@ -91,9 +90,9 @@ TEST(ReconPipelineTest, GroundFromAboveIsReconstructedToMillimetres) {
   const eval::ReconScore& tracks = chained_scores.at("plucker_tracks");
   const eval::ReconScore& pairs_of_tracks = chained_scores.at("plucker");
   std::printf("tracks: %d points, median %.5f m, p95 %.5f m, %.1f views (max %d); pairs: %d points, median %.5f m, p95 %.5f m\n",
-              tracks.points, tracks.median_error_m.value_or(-1), tracks.p95_error_m.value_or(-1), tracks.median_views.value_or(-1),
-              tracks.max_views, pairs_of_tracks.points, pairs_of_tracks.median_error_m.value_or(-1),
-              pairs_of_tracks.p95_error_m.value_or(-1));
+              tracks.points, tracks.median_error_m.value_or(-1), tracks.p95_error_m.value_or(-1),
+              tracks.median_views.value_or(-1), tracks.max_views, pairs_of_tracks.points,
+              pairs_of_tracks.median_error_m.value_or(-1), pairs_of_tracks.p95_error_m.value_or(-1));
   EXPECT_EQ(tracks.matches, "guided");
   EXPECT_GT(tracks.points, 300);
   EXPECT_GE(*tracks.median_views, 3.0);
@@ -125,8 +124,8 @@ TEST(ReconPipelineTest, GroundFromAboveIsReconstructedToMillimetres) {
   EXPECT_LT(worst, 1e-9);  // px
   o.features = "truth";
   const auto exact = algos::ReconstructPairs(recording, o, 1, [&](int k, const core::Image&, const core::Image&) {
-    return eval::TrueMatches(truth, k, grid);
-  }).methods;
+                       return eval::TrueMatches(truth, k, grid);
+                     }).methods;
   const auto exact_scores = eval::ScoreReconstruction(exact, truth);
   for (const char* m : {"plucker", "dlt", "opencv_5pt"}) {
     EXPECT_GT(exact_scores.at(m).points, 6 * 1500) << m;  // 6 pairs, most of the 2120-pixel grid
@@ -190,7 +189,8 @@ TEST(ReconPipelineTest, GroundFromAboveIsReconstructedToMillimetres) {
   // A similarity applied to exact vertices: large raw error, none after the Umeyama alignment.
   std::map<std::string, core::MethodResult> moved = {{"plucker", exact.at("plucker")}};
   const Eigen::Quaterniond turn(Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()));
-  for (core::ReconstructedPoint& p : moved.at("plucker").points) p.world = 1.3 * (turn * p.world) + Eigen::Vector3d(0.5, -0.2, 0.1);
+  for (core::ReconstructedPoint& p : moved.at("plucker").points)
+    p.world = 1.3 * (turn * p.world) + Eigen::Vector3d(0.5, -0.2, 0.1);
   const eval::ReconScore s = eval::ScoreReconstruction(moved, truth).at("plucker");
   EXPECT_GT(*s.median_error_m, 0.1);
   EXPECT_LT(*s.aligned_p95_error_m, 1e-9);

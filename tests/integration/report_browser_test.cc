@@ -110,14 +110,14 @@ TEST(ReportBrowserTest, TheGroveIn3DLoadsAndShowsTheGrove) {
   const auto start = std::chrono::steady_clock::now();
   int status = 0;
   const std::string result =
-      Shell("cd '" + dir.path().string() + "' && PLAYWRIGHT_CORE='" + (modules / "playwright-core").string() +
-                "' CHROMIUM='" + chromium + "' node '" GROVE_SOURCE_DIR "/tests/tools/report_viewer.mjs' rep/report.html .",
+      Shell("cd '" + dir.path().string() + "' && PLAYWRIGHT_CORE='" + (modules / "playwright-core").string() + "' CHROMIUM='" +
+                chromium + "' node '" GROVE_SOURCE_DIR "/tests/tools/report_viewer.mjs' rep/report.html .",
             &status);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   ASSERT_EQ(status, 0) << result;
   EXPECT_NE(result.find("\"ready\":true,\"error\":\"\",\"console_errors\":[]"), std::string::npos) << result;
-  for (const char* layer : {"\"grove\"", "\"ladar_clean\"", "\"recon_plucker\"", "\"camera_path\"", "\"vehicle_path\"",
-                            "\"ladar_path\""}) {
+  for (const char* layer :
+       {"\"grove\"", "\"ladar_clean\"", "\"recon_plucker\"", "\"camera_path\"", "\"vehicle_path\"", "\"ladar_path\""}) {
     EXPECT_NE(result.find(layer), std::string::npos) << layer << " in " << result;
   }
 
@@ -148,8 +148,8 @@ TEST(ReportBrowserTest, TheGroveIn3DLoadsAndShowsTheGrove) {
     }
   }
   const double share = static_cast<double>(differ) / (static_cast<double>(view.width) * view.height);
-  std::printf("as it opens: sky %.3f, soil %.3f, leaves %.3f, fruit %.4f; %.4f of the pixels differ\n", v.sky,
-              v.ground, v.leaf, v.fruit, share);
+  std::printf("as it opens: sky %.3f, soil %.3f, leaves %.3f, fruit %.4f; %.4f of the pixels differ\n", v.sky, v.ground, v.leaf,
+              v.fruit, share);
   EXPECT_GT(v.leaf, 0.05);
   EXPECT_GT(share, 0.002) << "the layers over the grove draw nothing";
   EXPECT_LT(share, 0.3);

@@ -69,7 +69,9 @@ std::map<std::string, std::pair<ino_t, long>> FinishedPoints(const fs::path& swe
   return done;
 }
 
-std::string Stderr(const fs::path& file) { return core::ReadFile(file); }
+std::string Stderr(const fs::path& file) {
+  return core::ReadFile(file);
+}
 
 TEST(SweepResumeTest, KilledAtRandomMomentsAndResumedEqualsAnUninterruptedSweep) {
   testing::ScratchDir dir;
@@ -99,8 +101,8 @@ TEST(SweepResumeTest, KilledAtRandomMomentsAndResumedEqualsAnUninterruptedSweep)
   EXPECT_LT(before.size(), 6u);
   const auto resumed = testing::RunGrove("sweep '" + kScenario + "' -j 2 --out k", dir.path());
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
-  const std::string counts = "6 points: " + std::to_string(before.size()) + " already done, " +
-                             std::to_string(6 - before.size()) + " run, 0 failed";
+  const std::string counts =
+      "6 points: " + std::to_string(before.size()) + " already done, " + std::to_string(6 - before.size()) + " run, 0 failed";
   EXPECT_NE(resumed.err.find(counts), std::string::npos) << resumed.err;
   for (const auto& [id, stamp] : before) EXPECT_EQ(FinishedPoints(dir.path() / "k").at(id), stamp) << id;
   EXPECT_EQ(core::ReadFile(dir.path() / "k/summary.csv"), expected);  // -j2, killed, against -j1
@@ -193,8 +195,7 @@ TEST(SweepSlurmTest, ScriptsOfAKnownSweepAreTheReviewedOnesAndSkipDonePoints) {
                                             "--partition short --cpus-per-task 2 --out sw",
                                         dir.path());
   ASSERT_EQ(second.exit_code, 0) << second.err;
-  EXPECT_NE(second.err.find("5 of 6 points not done: 2 array tasks of up to 3 points"), std::string::npos)
-      << second.err;
+  EXPECT_NE(second.err.find("5 of 6 points not done: 2 array tasks of up to 3 points"), std::string::npos) << second.err;
   EXPECT_EQ(core::ReadFile(sweep / "slurm/blocks.txt"),
             ids[1] + " " + ids[2] + " " + ids[3] + "\n" + ids[4] + " " + ids[5] + "\n");
   EXPECT_EQ(core::ReadFile(sweep / "slurm/array.sbatch"), Expected("array.sbatch", sweep));
@@ -204,8 +205,7 @@ TEST(SweepSlurmTest, ScriptsOfAKnownSweepAreTheReviewedOnesAndSkipDonePoints) {
   // What the array task runs: line 1's two points, no summary (the merge job writes it).
   const auto task = testing::RunGrove("sweep '" + kScenario + "' --out sw --array-task 1 -j 2", dir.path());
   ASSERT_EQ(task.exit_code, 0) << task.err;
-  EXPECT_NE(task.err.find("sweep_tiny array task 1: 2 points: 0 already done, 2 run, 0 failed"), std::string::npos)
-      << task.err;
+  EXPECT_NE(task.err.find("sweep_tiny array task 1: 2 points: 0 already done, 2 run, 0 failed"), std::string::npos) << task.err;
   EXPECT_TRUE(fs::exists(sweep / ids[4] / "metrics.json"));
   EXPECT_FALSE(fs::exists(sweep / ids[1]));
   EXPECT_FALSE(fs::exists(sweep / "summary.csv"));
@@ -223,8 +223,9 @@ TEST(SweepSlurmTest, BadOptionsAndStaleBlocksAreRefusedByName) {
       {"--slurm --partition 'a b' --out sw", "grove: --partition: 'a b' is not a partition name"},
       {"--slurm --array-max 0 --out sw", "grove: --array-max needs a number of array tasks from 1 to 100000"},
       {"--submit --out sw", "grove: --submit goes with --slurm"},
-      {"--time 1:00 --out sw", "grove: --partition, --time, --array-max, --max-running and --cpus-per-task go with "
-                               "--slurm"},
+      {"--time 1:00 --out sw",
+       "grove: --partition, --time, --array-max, --max-running and --cpus-per-task go with "
+       "--slurm"},
       {"--slurm --merge --out sw", "grove: --slurm, --array-task and --merge exclude each other"},
       {"--array-task x --out sw", "grove: --array-task needs the array task's index ($SLURM_ARRAY_TASK_ID) from 0 to"},
       {"--slurm --out 'with space'", "with space: --out: a sweep folder for Slurm must have no blanks, quotes or %"},

@@ -87,8 +87,7 @@ TEST(SweepTest, HarvestSweepScoresResumesAndDraws) {
   // Fruit vertices lie on their fruit's sphere of truth/fruits.csv (to its 24-segment mesh).
   EXPECT_GT(exact.at("recon.plucker.fruits_reconstructed"), 0);
   EXPECT_LT(exact.at("recon.plucker.fruit_sphere_median_error_m"), 0.002);
-  EXPECT_EQ(core::ReadFile(dir.path() / "sw" / exact_id / "recon/surface_plucker.ply").substr(0, 21),
-            "ply\nformat ascii 1.0\n");
+  EXPECT_EQ(core::ReadFile(dir.path() / "sw" / exact_id / "recon/surface_plucker.ply").substr(0, 21), "ply\nformat ascii 1.0\n");
   const auto noisy = testing::ReadMetrics(dir.path() / "sw" / noisy_id / "metrics.json");
   EXPECT_GT(noisy.at("recon.plucker.median_error_m"), 1e-4);
   EXPECT_LT(noisy.at("recon.plucker.median_error_m"), 0.02);
@@ -107,8 +106,7 @@ TEST(SweepTest, HarvestSweepScoresResumesAndDraws) {
   fs::create_directories(dir.path() / "sw" / ("." + noisy_id + ".partial-99999"));
   const auto resumed = testing::RunGrove("sweep s.yaml -j 1 --out sw", dir.path());
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
-  EXPECT_NE(resumed.err.find("2 points: 1 already done, 1 run, 0 failed; 1 at a time"), std::string::npos)
-      << resumed.err;
+  EXPECT_NE(resumed.err.find("2 points: 1 already done, 1 run, 0 failed; 1 at a time"), std::string::npos) << resumed.err;
   EXPECT_EQ(core::ReadFile(dir.path() / "sw" / noisy_id / "metrics.json"), before);
   EXPECT_FALSE(fs::exists(dir.path() / "sw" / ("." + noisy_id + ".partial-99999")));
 
@@ -117,9 +115,9 @@ TEST(SweepTest, HarvestSweepScoresResumesAndDraws) {
   ASSERT_EQ(figures.exit_code, 0) << figures.err;
   // Named after the dissertation figure they answer (Fig 8-11: the error against the feature noise,
   // and the reconstruction at both ends), each with its caption in captions.json.
-  for (const char* f : {"fig8-11_recon_error_vs_pixel_noise_px.png", "fig8-11_recon_error_vs_pixel_noise_px.svg",
-                        "fig8-11_reconstruction_pixel_noise_px.png",
-                        "fig8-11_reconstruction_pixel_noise_px.svg", "captions.json"}) {
+  for (const char* f :
+       {"fig8-11_recon_error_vs_pixel_noise_px.png", "fig8-11_recon_error_vs_pixel_noise_px.svg",
+        "fig8-11_reconstruction_pixel_noise_px.png", "fig8-11_reconstruction_pixel_noise_px.svg", "captions.json"}) {
     EXPECT_TRUE(fs::exists(dir.path() / "sw/figures" / f)) << f;
   }
   EXPECT_EQ(core::ReadFile(dir.path() / "sw/figures/fig8-11_recon_error_vs_pixel_noise_px.png").substr(1, 3), "PNG");
@@ -148,7 +146,8 @@ TEST(SweepTest, TheFruitTableGivesMeanAndIntervalOverTheSeedsAndTheMarginPairedB
       << "point,status,seed,grove.light.sun_azimuth_deg,detection.shape.all.f1,"
          "detection.shape.front_lit.ripe.visible,detection.shape.front_lit.ripe.precision,"
          "detection.shape.front_lit.ripe.recall,detection.shape.front_lit.ripe.f1,detection.chance_shape.front_lit.ripe.f1,"
-         "detection.shape.front_lit.unripe.visible,detection.shape.front_lit.unripe.f1,detection.chance_shape.front_lit.unripe.f1\n"
+         "detection.shape.front_lit.unripe.visible,detection.shape.front_lit.unripe.f1,detection.chance_shape.front_lit.unripe."
+         "f1\n"
          "a,done,1,180,0.3,100,0.2,0.6,0.3,0.1,90,0.3,0.2\n"
          "b,done,2,180,0.4,100,0.3,0.6,0.4,0.2,90,0.3,0.4\n"
          "c,done,3,180,0.5,100,0.4,0.6,0.5,0.2,90,0.3,0.3\n";
@@ -159,8 +158,9 @@ TEST(SweepTest, TheFruitTableGivesMeanAndIntervalOverTheSeedsAndTheMarginPairedB
                        "0.233 ± 0.143 | 3/3 | yes |"),
             std::string::npos)
       << table;
-  EXPECT_NE(table.find("| shape | front_lit | unripe | 3 | 270 | — | — | 0.300 ± 0.000 | 0.300 ± 0.248 | 0.000 ± 0.248 | 1/3 | no |"),
-            std::string::npos)
+  EXPECT_NE(
+      table.find("| shape | front_lit | unripe | 3 | 270 | — | — | 0.300 ± 0.000 | 0.300 ± 0.248 | 0.000 ± 0.248 | 1/3 | no |"),
+      std::string::npos)
       << table;
 }
 

@@ -137,7 +137,8 @@ TEST(TrackingTest, SwayingOccludersAreGeometryWithTheirOwnTruth) {
     FAIL();
   } catch (const core::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("occluder_poses.csv:2: expected frame,occluder,t_s,tx,ty,tz,qx,qy,qz,qw"),
-              std::string::npos) << e.what();
+              std::string::npos)
+        << e.what();
   }
 }
 

@@ -70,7 +70,8 @@ TEST(VolumetryTest, BothSidesOfARowGiveEachCanopysVolumeAndHeight) {
   // The cloud as PLY with its per-return properties, the table, the GIS layers.
   const std::string ply = core::ReadFile(dir.path() / "run/ladar/points.ply");
   EXPECT_EQ(ply.rfind("ply\nformat binary_little_endian 1.0\n", 0), 0u);
-  for (const char* p : {"property float x", "property uint scan", "property uint beam", "property double t_s", "property int canopy"}) {
+  for (const char* p :
+       {"property float x", "property uint scan", "property uint beam", "property double t_s", "property int canopy"}) {
     EXPECT_NE(ply.find(p), std::string::npos) << p;
   }
   const std::string table = core::ReadFile(dir.path() / "run/volumetry/canopies.csv");
@@ -97,8 +98,8 @@ TEST(VolumetryTest, BothSidesOfARowGiveEachCanopysVolumeAndHeight) {
   const std::string ogr = Shell("ogrinfo -ro -al -so '" + (dir.path() / "run/volumetry/canopies.geojson").string() + "'");
   EXPECT_NE(ogr.find("Geometry: Point"), std::string::npos) << ogr;
   EXPECT_NE(ogr.find("Feature Count: 2"), std::string::npos) << ogr;
-  for (const char* field : {"canopy: Integer", "row: Integer", "tree: Integer", "convex_hull_m3: Real", "height_m: Real",
-                            "width_m: Real"}) {
+  for (const char* field :
+       {"canopy: Integer", "row: Integer", "tree: Integer", "convex_hull_m3: Real", "height_m: Real", "width_m: Real"}) {
     EXPECT_NE(ogr.find(field), std::string::npos) << field << "\n" << ogr;
   }
   EXPECT_NE(ogr.find("WGS 84"), std::string::npos) << ogr;
@@ -117,15 +118,15 @@ TEST(VolumetryTest, BothSidesOfARowGiveEachCanopysVolumeAndHeight) {
                                 (dir.path() / "run/volumetry/canopy_volume.tif").string() +
                                 "'); b = d.GetRasterBand(1).ReadAsArray(); print(float(b[b > -9999].sum()))\"");
   ASSERT_NE(sum.find_first_of("0123456789"), std::string::npos) << sum;
-  EXPECT_NEAR(std::stod(sum), m.at("volumetry.total_volume_m3.convex_hull"), 0.05 * m.at("volumetry.total_volume_m3.convex_hull"));
+  EXPECT_NEAR(std::stod(sum), m.at("volumetry.total_volume_m3.convex_hull"),
+              0.05 * m.at("volumetry.total_volume_m3.convex_hull"));
   // Grouped by the planting map instead: the same two trees.
   std::string by_map = kScenario;
   by_map.replace(by_map.find("volumetry: {enabled: true}"), 26, "volumetry: {enabled: true, grouping: planting_map}");
   std::ofstream(dir.path() / "m.yaml") << by_map;
   const auto mapped = testing::RunGrove("run m.yaml --out mapped", dir.path());
   ASSERT_EQ(mapped.exit_code, 0) << mapped.err;
-  EXPECT_NE(mapped.err.find("; volumetry 2 canopies for 2 trees (2 found, 0 merged, 0 split)"), std::string::npos)
-      << mapped.err;
+  EXPECT_NE(mapped.err.find("; volumetry 2 canopies for 2 trees (2 found, 0 merged, 0 split)"), std::string::npos) << mapped.err;
   // Its figures, from those files alone.
   const auto figures = testing::RunGrove("figures run", dir.path());
   ASSERT_EQ(figures.exit_code, 0) << figures.err;

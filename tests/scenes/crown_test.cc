@@ -43,8 +43,7 @@ TEST(CrownTest, WithoutBumpsTheCrownIsAnEllipsoidOfExactVolume) {
 
 TEST(CrownTest, MeshVolumeConvergesToTheExactVolumeAsSamplingRefines) {
   const GaussianCrown crown(Vector2d(0, 0), 1.4, 0.3, 2.6,
-                            {{Vector3d(1, 0, 0.5), 0.3, 0.5}, {Vector3d(-1, 1, 0), -0.15, 0.4},
-                             {Vector3d(0, 0, 1), 0.2, 0.6}});
+                            {{Vector3d(1, 0, 0.5), 0.3, 0.5}, {Vector3d(-1, 1, 0), -0.15, 0.4}, {Vector3d(0, 0, 1), 0.2, 0.6}});
   const double exact = crown.Volume();
   EXPECT_NEAR(crown.VolumeByQuadrature(512) / exact, 1.0, 1e-7);
   double previous_error = 1.0;
@@ -53,7 +52,7 @@ TEST(CrownTest, MeshVolumeConvergesToTheExactVolumeAsSamplingRefines) {
     EXPECT_LT(error, previous_error) << "level " << level;
     previous_error = error;
   }
-  EXPECT_LT(previous_error, 1e-3);  // < 0.1 % at level 6
+  EXPECT_LT(previous_error, 1e-3);                      // < 0.1 % at level 6
   EXPECT_GE(crown.HullVolume(), exact * (1.0 - 1e-5));  // the hull holds the envelope
   EXPECT_NEAR(crown.TopZ(), 2.6, 1e-6);
   // The lowest point sits at the skirt height.
@@ -87,10 +86,11 @@ TEST(CrownTest, HeightFieldTopIsTheDelaunayTriangulationOfItsSamples) {
     const Vector2d a = xy[t[0]], b = xy[t[1]], c = xy[t[2]];
     const double area2 = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
     if (std::abs(area2) < 1e-9) continue;  // the rim wall's vertical faces
-    ASSERT_GT(area2, 0.0);  // counter-clockwise from above: normals point up
+    ASSERT_GT(area2, 0.0);                 // counter-clockwise from above: normals point up
     const double d = 2 * (a.x() * (b.y() - c.y()) + b.x() * (c.y() - a.y()) + c.x() * (a.y() - b.y()));
-    const Vector2d center((a.squaredNorm() * (b.y() - c.y()) + b.squaredNorm() * (c.y() - a.y()) + c.squaredNorm() * (a.y() - b.y())) / d,
-                          (a.squaredNorm() * (c.x() - b.x()) + b.squaredNorm() * (a.x() - c.x()) + c.squaredNorm() * (b.x() - a.x())) / d);
+    const Vector2d center(
+        (a.squaredNorm() * (b.y() - c.y()) + b.squaredNorm() * (c.y() - a.y()) + c.squaredNorm() * (a.y() - b.y())) / d,
+        (a.squaredNorm() * (c.x() - b.x()) + b.squaredNorm() * (a.x() - c.x()) + c.squaredNorm() * (b.x() - a.x())) / d);
     const double r2 = (a - center).squaredNorm();
     for (const Vector2d& p : xy) ASSERT_GE((p - center).squaredNorm(), r2 * (1 - 1e-9));
     ++checked;

@@ -120,8 +120,7 @@ TEST(GroveTest, LeavesAndFruitGrowInTheShellUnderTheEnvelope) {
       if (p.tree != t.tree || p.id_class != core::IdClass::kLeaf) continue;
       double deepest = 0.0;
       for (size_t v = 0; v < p.mesh.VertexCount(); v += 4) {
-        const Eigen::Vector3d center =
-            0.5 * (p.mesh.positions[v].cast<double>() + p.mesh.positions[v + 2].cast<double>());
+        const Eigen::Vector3d center = 0.5 * (p.mesh.positions[v].cast<double>() + p.mesh.positions[v + 2].cast<double>());
         const double depth = DepthUnder(crown, center);
         ASSERT_GT(depth, -0.02) << "leaf outside the envelope";  // mesh vs exact surface
         deepest = std::max(deepest, depth);
@@ -146,8 +145,7 @@ TEST(GroveTest, TooManyLeavesForTheIdSchemeIsAnInputErrorWithItsKey) {
     BuildGrove(o, 1);
     FAIL();
   } catch (const core::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("grove.leaves.area_density_m2_per_m3: tree 1 would need"),
-              std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("grove.leaves.area_density_m2_per_m3: tree 1 would need"), std::string::npos)
         << e.what();
   }
 }

@@ -24,8 +24,8 @@ constexpr std::uint32_t kQuadId = core::MakeId(core::IdClass::kTrunk, 1, 1);
 constexpr std::uint32_t kLeafId = core::MakeId(core::IdClass::kLeaf, 1, 7);
 
 // A quad centred at `center` spanned by half-axes u, v (normal u × v), uv over [0, 1]².
-scenes::Mesh Quad(const Vector3d& center, const Vector3d& u, const Vector3d& v, std::uint32_t id,
-                  float v0 = 0.0f, float v1 = 1.0f) {
+scenes::Mesh Quad(const Vector3d& center, const Vector3d& u, const Vector3d& v, std::uint32_t id, float v0 = 0.0f,
+                  float v1 = 1.0f) {
   scenes::Mesh m;
   for (const Vector3d& p : std::initializer_list<Vector3d>{center - u - v, center + u - v, center + u + v, center - u + v}) {
     m.positions.push_back(p.cast<float>());
@@ -39,12 +39,14 @@ scenes::Mesh Quad(const Vector3d& center, const Vector3d& u, const Vector3d& v, 
 
 // A scene of hand-made parts: no ground, no shadows.
 scenes::Grove SceneOf(std::vector<scenes::Part> parts) {
-  scenes::Grove g = scenes::BuildGrove([] {
-    scenes::GroveOptions o;
-    o.trees_per_row = 1;
-    o.leaves.area_density_m2_per_m3 = 0.01;
-    return o;
-  }(), 1);  // for its textures
+  scenes::Grove g = scenes::BuildGrove(
+      [] {
+        scenes::GroveOptions o;
+        o.trees_per_row = 1;
+        o.leaves.area_density_m2_per_m3 = 0.01;
+        return o;
+      }(),
+      1);  // for its textures
   g.parts = std::move(parts);
   g.options.light.shadows = false;
   return g;
@@ -68,7 +70,9 @@ CameraOptions Camera(bool distorted) {
 }
 
 // The camera looks along world +y from the origin (image right = +x, down = −z).
-core::Rigid3d LookNorth() { return core::WorldFromCameraLooking(Vector3d::Zero(), 0, 0, M_PI / 2); }
+core::Rigid3d LookNorth() {
+  return core::WorldFromCameraLooking(Vector3d::Zero(), 0, 0, M_PI / 2);
+}
 
 struct Expected {
   std::uint32_t id = 0;
@@ -130,8 +134,8 @@ void CheckQuad(bool distorted, double distance) {
   }
   depth_span = farthest - nearest;
   std::printf("quad at %.0f m%s: centroid off by (%.3f, %.3f) px; depth error %.2e m over a %.2f m span\n", distance,
-              distorted ? " distorted" : "", sum_u / n - sum_u_true / n_true, sum_v / n - sum_v_true / n_true,
-              worst_depth, depth_span);
+              distorted ? " distorted" : "", sum_u / n - sum_u_true / n_true, sum_v / n - sum_v_true / n_true, worst_depth,
+              depth_span);
   EXPECT_GT(n_true, 500);
   EXPECT_GT(depth_span, 0.05 * distance);
   EXPECT_EQ(wrong, 0) << "of " << interior << " interior pixels";
@@ -147,9 +151,15 @@ void CheckQuad(bool distorted, double distance) {
   EXPECT_LT(worst_depth, 1e-3 * distance);
 }
 
-TEST(CameraTest, QuadAtOneMetreWithoutDistortion) { CheckQuad(false, 1.0); }
-TEST(CameraTest, QuadAtOneMetreThroughTheDissertationLens) { CheckQuad(true, 1.0); }
-TEST(CameraTest, QuadAtTwentyMetres) { CheckQuad(false, 20.0); }
+TEST(CameraTest, QuadAtOneMetreWithoutDistortion) {
+  CheckQuad(false, 1.0);
+}
+TEST(CameraTest, QuadAtOneMetreThroughTheDissertationLens) {
+  CheckQuad(true, 1.0);
+}
+TEST(CameraTest, QuadAtTwentyMetres) {
+  CheckQuad(false, 20.0);
+}
 
 TEST(CameraTest, ProjectedPointsLandWhereTheLensModelPutsThem) {
   // Small spheres at known points: each silhouette's centroid against the centroid of the
@@ -182,7 +192,8 @@ TEST(CameraTest, ProjectedPointsLandWhereTheLensModelPutsThem) {
         }
       }
       ASSERT_GT(tn, 20) << k;
-      std::printf("sphere %zu%s: centroid off by (%.3f, %.3f) px\n", k, distorted ? " distorted" : "", su / n - tu / tn, sv / n - tv / tn);
+      std::printf("sphere %zu%s: centroid off by (%.3f, %.3f) px\n", k, distorted ? " distorted" : "", su / n - tu / tn,
+                  sv / n - tv / tn);
       EXPECT_NEAR(su / n, tu / tn, 0.25) << "sphere " << k << (distorted ? " distorted" : "");
       EXPECT_NEAR(sv / n, tv / tn, 0.25) << "sphere " << k << (distorted ? " distorted" : "");
       // And the centroid is within a pixel of the centre's projection.
@@ -235,8 +246,12 @@ TEST(CameraTest, ALeafsIdMaskFollowsItsAlphaShape) {
 constexpr std::uint32_t kBranchId = core::MakeId(core::IdClass::kOccluder, 1, 0);
 
 scenes::Grove SwayingQuad() {
-  scenes::Part quad{"occluder_0001/stick", scenes::Material::kTrunk, core::IdClass::kOccluder, 0,
-                    Quad(Vector3d(0, 2, 0), Vector3d(0.05, 0, 0), Vector3d(0, 0, 0.3), kBranchId), 1};
+  scenes::Part quad{"occluder_0001/stick",
+                    scenes::Material::kTrunk,
+                    core::IdClass::kOccluder,
+                    0,
+                    Quad(Vector3d(0, 2, 0), Vector3d(0.05, 0, 0), Vector3d(0, 0, 0.3), kBranchId),
+                    1};
   scenes::Grove scene = SceneOf({quad});
   scenes::OccluderTruth o;
   o.number = 1;
@@ -328,7 +343,7 @@ TEST(CameraTest, RenderingTwiceIsByteIdenticalAndNoiseHasItsSigma) {
     ++n;
   }
   EXPECT_NEAR(std::sqrt(sum2 / n), std::sqrt(9.0 + 1.0 / 12.0), 0.1);  // σ plus rounding
-  EXPECT_NE(renderer.Render(pose, 5, 3).rgb.data, a.rgb.data);        // a new frame, new noise
+  EXPECT_NE(renderer.Render(pose, 5, 3).rgb.data, a.rgb.data);         // a new frame, new noise
 }
 
 // Two quads facing the view at depths 2 m and 4 m over a ground plane 0.4 m below it, through a
@@ -379,7 +394,7 @@ void CheckPanorama(const std::string& projection) {
         if (m > -1.0 && m < 1.0) margin = std::min(margin, std::abs(m));
         if (m > 0 && (expected == 0 || b.z < depth)) expected = b.id, depth = b.z;
       }
-      if (margin < 1.0) continue;  // within a pixel of a quad's border
+      if (margin < 1.0) continue;                  // within a pixel of a quad's border
       if (expected == 0 && f.ids[i] == kGround) {  // the ground, 0.4 m down
         ++ground;
         const double z = push ? 0.4 * view.depth_m / row : 0.0;
@@ -408,8 +423,12 @@ void CheckPanorama(const std::string& projection) {
   EXPECT_NEAR(corner->y(), ((push ? -0.15 : -0.3) + 0.5) * 100 - 0.5, 1e-9);
 }
 
-TEST(CameraTest, APushbroomPanoramaShrinksFarRowsAndComesDownToTheGround) { CheckPanorama("pushbroom"); }
-TEST(CameraTest, AnOrthographicPanoramaKeepsEveryDepthsSize) { CheckPanorama("orthographic"); }
+TEST(CameraTest, APushbroomPanoramaShrinksFarRowsAndComesDownToTheGround) {
+  CheckPanorama("pushbroom");
+}
+TEST(CameraTest, AnOrthographicPanoramaKeepsEveryDepthsSize) {
+  CheckPanorama("orthographic");
+}
 
 TEST(CameraTest, DepthAndIdImagesRoundTripThroughTheirPngs) {
   const std::vector<float> depth = {0.0f, 1.0006f, 20.0f, 70.0f};

@@ -126,7 +126,7 @@ TEST(GpsTest, WhiteNoiseAndGaussMarkovBiasHaveTheConfiguredStatistics) {
     var += e * e;
     if (i > 0) lag1 += e * (biased[i - 1].reported_enu.x() - biased[i - 1].true_enu.x());
   }
-  EXPECT_NEAR(std::sqrt(var / n), 1.0, 0.08);       // few independent samples: ~n·(1−φ)/2
+  EXPECT_NEAR(std::sqrt(var / n), 1.0, 0.08);  // few independent samples: ~n·(1−φ)/2
   EXPECT_NEAR(lag1 / var, std::exp(-0.05), 0.01);
 }
 
@@ -164,8 +164,7 @@ TEST(NmeaTest, BadInputNamesFileAndLine) {
     return std::string("no error");
   };
   EXPECT_EQ(message(ok + good + "*00\r\n"),
-            "f.nmea:2: NMEA checksum mismatch: the sentence says 00, its characters give " +
-                core::NmeaChecksum(good.substr(1)));
+            "f.nmea:2: NMEA checksum mismatch: the sentence says 00, its characters give " + core::NmeaChecksum(good.substr(1)));
   EXPECT_EQ(message("hello\n"), "f.nmea:1: not an NMEA sentence ($…*HH)");
   const std::string bad = "$GPGGA,140000.00,29x8.4,N,08221.0,W,4,14,0.6,30.000,M,0.000,M,,";
   EXPECT_EQ(message(bad + "*" + core::NmeaChecksum(bad.substr(1)) + "\n"), "f.nmea:1: malformed latitude '29x8.4'");

@@ -16,7 +16,7 @@ TEST(LadarTest, LinePatternSpansTheFieldCounterClockwiseInTheLateralPlane) {
   LadarOptions o;  // the dissertation's 180°, 180 beams, 5 Hz
   const BeamPattern p = MakeBeamPattern(o);
   ASSERT_EQ(p.directions.size(), 180u);
-  EXPECT_TRUE(p.directions.front().isApprox(Vector3d(0, 1, 0)));   // +y: left
+  EXPECT_TRUE(p.directions.front().isApprox(Vector3d(0, 1, 0)));  // +y: left
   EXPECT_TRUE(p.directions.back().isApprox(Vector3d(0, -1, 0), 1e-12));
   EXPECT_NEAR(p.directions[90].z(), std::sin(90 * std::numbers::pi / 179), 1e-12);  // up through the middle
   EXPECT_NEAR(p.angles_rad[1] - p.angles_rad[0], std::numbers::pi / 179, 1e-15);

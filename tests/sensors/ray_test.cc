@@ -40,8 +40,7 @@ scenes::Mesh Box(const Vector3d& lo, const Vector3d& hi, std::uint32_t id) {
   return m;
 }
 
-void TraceBoth(const RayGeometry& g, const std::vector<Ray>& rays, std::vector<RayHit>* embree,
-               std::vector<RayHit>* plucker) {
+void TraceBoth(const RayGeometry& g, const std::vector<Ray>& rays, std::vector<RayHit>* embree, std::vector<RayHit>* plucker) {
   const EmbreeCaster e(g);
   const PluckerCaster p(g);
   embree->resize(rays.size());
@@ -64,8 +63,8 @@ TEST(RayTest, PlaneSphereAndBoxGiveExactRanges) {
   for (int i = 0; i < 300; ++i) {
     const int kind = i % 3;
     Vector3d target;
-    if (kind == 0) target = Vector3d(rng.Uniform(-3, 3), 5.0, rng.Uniform(-1.5, 3.5));        // wall at y = 5
-    if (kind == 1) target = Vector3d(-2.2, rng.Uniform(-1.4, -0.6), rng.Uniform(0.3, 1.2));   // box face x = −2.2
+    if (kind == 0) target = Vector3d(rng.Uniform(-3, 3), 5.0, rng.Uniform(-1.5, 3.5));       // wall at y = 5
+    if (kind == 1) target = Vector3d(-2.2, rng.Uniform(-1.4, -0.6), rng.Uniform(0.3, 1.2));  // box face x = −2.2
     if (kind == 2) {                                                                         // the sphere
       const Vector3d c(2.5, -2.0, 1.0);
       target = c + 0.3 * Vector3d(rng.Normal(), rng.Normal(), rng.Normal()).normalized();

@@ -143,8 +143,8 @@ TEST(ArmTest, IkReachesReachableTargetsAndReportsUnreachableOnes) {
     ++reached;
     EXPECT_TRUE(arm.WithinLimits(r.q));
     const core::Rigid3d got = arm.CameraPose(r.q);
-    EXPECT_LT((got.translation - target.translation).norm(), 1e-3);                    // 1 mm
-    EXPECT_LT(got.rotation.angularDistance(target.rotation), 0.1 * M_PI / 180.0);      // 0.1°
+    EXPECT_LT((got.translation - target.translation).norm(), 1e-3);                // 1 mm
+    EXPECT_LT(got.rotation.angularDistance(target.rotation), 0.1 * M_PI / 180.0);  // 0.1°
   }
   EXPECT_EQ(reached, 30);
   const core::Rigid3d far(Eigen::Quaterniond::Identity(), Vector3d(2.5, 0, 1.0));

@@ -95,16 +95,15 @@ TEST(ArmPathTest, ZigzagStopsAndShootsWithinTheLimits) {
     EXPECT_GT(s.capture_t_s, previous_capture + 2.0);
     previous_capture = s.capture_t_s;
     if (i > 0) {
-      EXPECT_LE((s.world_from_camera.translation - plan.shots()[i - 1].world_from_camera.translation).norm(),
-                10 * 0.0254 + 1e-9);
+      EXPECT_LE((s.world_from_camera.translation - plan.shots()[i - 1].world_from_camera.translation).norm(), 10 * 0.0254 + 1e-9);
     }
   }
   for (double t = 0; t < plan.duration_s(); t += 0.05) EXPECT_TRUE(arm.WithinLimits(plan.JointsAt(t))) << t;
   // The zigzag's grid shots (first, last) face the envelope from the standoff along the optical axis.
   const scenes::Mesh envelope = grove.trees[0].crown->Surface(4);
   for (const Shot* s : {&plan.shots().front(), &plan.shots().back()}) {
-    const auto hit = scenes::FirstHit(envelope, s->world_from_camera.translation,
-                                      s->world_from_camera.rotation * Eigen::Vector3d::UnitZ());
+    const auto hit =
+        scenes::FirstHit(envelope, s->world_from_camera.translation, s->world_from_camera.rotation * Eigen::Vector3d::UnitZ());
     ASSERT_TRUE(hit);
     EXPECT_NEAR(*hit, o.path.standoff_m, 1e-6);
   }
@@ -128,8 +127,9 @@ TEST(ArmPathTest, ZigzagStopsAndShootsWithinTheLimits) {
     ArmTrajectory::Plan(far, arm, grove);
     FAIL();
   } catch (const core::InputError& e) {
-    EXPECT_STREQ(e.what(), "platform.arm: the arm reaches none of the scan's camera poses; move base_x_m/base_y_m closer to "
-                           "the tree, lower path.standoff_m, or park at reach_m");
+    EXPECT_STREQ(e.what(),
+                 "platform.arm: the arm reaches none of the scan's camera poses; move base_x_m/base_y_m closer to "
+                 "the tree, lower path.standoff_m, or park at reach_m");
   }
   // A tree that is not there is an input error naming its key.
   o.path.tree = 9;
@@ -183,7 +183,7 @@ TEST(ReportedPoseTest, BoundedNoiseFillsItsBallAndStatesItsSigma) {
   EXPECT_LE(largest, 0.038 + 1e-12);  // never beyond the bound …
   EXPECT_GT(largest, 0.99 * 0.038);   // … and the ball is filled to it
   EXPECT_LE(largest_angle, 0.5 * M_PI / 180 + 1e-12);
-  EXPECT_NEAR(inner / n, 1.0 / 8.0, 0.01);  // uniform in volume: an eighth within half the radius
+  EXPECT_NEAR(inner / n, 1.0 / 8.0, 0.01);                               // uniform in volume: an eighth within half the radius
   EXPECT_NEAR(std::sqrt(s2 / (3 * n)), 0.038 / std::sqrt(5.0), 0.0003);  // σ per axis r/√5
   EXPECT_NEAR(model.Stated().position_m, 0.038 / std::sqrt(5.0), 1e-15);
   EXPECT_NEAR(model.Stated().rotation_deg, 0.5 / std::sqrt(5.0), 1e-15);
@@ -198,16 +198,17 @@ TEST(PanoramaTest, AStraightPassUnrollsAlongItsTravelAndATurnGivesNone) {
   const auto view = PanoramaAlongPath(poses, model, 2.3);
   ASSERT_TRUE(view.has_value());
   const Eigen::Matrix3d r = view->world_from_view.rotation.toRotationMatrix();
-  EXPECT_LT((r.col(0) - Eigen::Vector3d::UnitX()).norm(), 2e-4);   // x along the travel, the bounce aside
-  EXPECT_LT((r.col(2) - Eigen::Vector3d::UnitY()).norm(), 1e-9);   // looking at the row
-  EXPECT_LT((r.col(1) + Eigen::Vector3d::UnitZ()).norm(), 2e-4);   // y down
+  EXPECT_LT((r.col(0) - Eigen::Vector3d::UnitX()).norm(), 2e-4);  // x along the travel, the bounce aside
+  EXPECT_LT((r.col(2) - Eigen::Vector3d::UnitY()).norm(), 1e-9);  // looking at the row
+  EXPECT_LT((r.col(1) + Eigen::Vector3d::UnitZ()).norm(), 2e-4);  // y down
   EXPECT_DOUBLE_EQ(view->px_per_m, 460.0 / 2.3);
   // Every frame's footprint at 2.3 m: 2 m of travel plus a frame's width, the bounce's height more.
   EXPECT_NEAR(view->width, 2.0 * 460.0 / 2.3 + 320.0, 1.0);
   EXPECT_GE(view->height, 240);
   EXPECT_LE(view->height, 240 + 2 * 0.01 * 460.0 / 2.3 + 1);
   // The first frame's centre ray lands where that frame's centre is.
-  const auto centre = view->Project(poses[0] * Eigen::Vector3d((159.5 - model.cx) / model.fx * 2.3, (119.5 - model.cy) / model.fy * 2.3, 2.3));
+  const auto centre =
+      view->Project(poses[0] * Eigen::Vector3d((159.5 - model.cx) / model.fx * 2.3, (119.5 - model.cy) / model.fy * 2.3, 2.3));
   ASSERT_TRUE(centre.has_value());
   EXPECT_NEAR(centre->x(), 159.5, 1e-6);
   // A pass that turns back (a serpentine's headland) has no single face to unroll.

@@ -30,8 +30,7 @@ int Shell(const std::string& command) {
 
 ScratchDir::ScratchDir() {
   static std::atomic<int> counter{0};
-  path_ = fs::temp_directory_path() /
-          ("grove_test_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
+  path_ = fs::temp_directory_path() / ("grove_test_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
   fs::remove_all(path_);
   fs::create_directories(path_);
 }
@@ -44,8 +43,8 @@ ScratchDir::~ScratchDir() {
 CommandResult RunGrove(const std::string& args, const fs::path& cwd) {
   const fs::path out = cwd / ".stdout", err = cwd / ".stderr";
   CommandResult r;
-  r.exit_code = Shell("cd '" + cwd.string() + "' && '" GROVE_BINARY "' " + args + " >'" + out.string() +
-                      "' 2>'" + err.string() + "' </dev/null");
+  r.exit_code = Shell("cd '" + cwd.string() + "' && '" GROVE_BINARY "' " + args + " >'" + out.string() + "' 2>'" + err.string() +
+                      "' </dev/null");
   r.out = Slurp(out);
   r.err = Slurp(err);
   fs::remove(out);
@@ -60,8 +59,8 @@ std::string ValidateGltf(const fs::path& file) {
     return "";
   }
   const fs::path report = file.string() + ".report.json";
-  const std::string command = "GLTF_VALIDATOR='" + validator.string() + "' node '" GROVE_SOURCE_DIR
-                              "/tests/tools/validate_gltf.mjs' '" + file.string() + "' >'" +
+  const std::string command = "GLTF_VALIDATOR='" + validator.string() +
+                              "' node '" GROVE_SOURCE_DIR "/tests/tools/validate_gltf.mjs' '" + file.string() + "' >'" +
                               report.string() + "'";
   EXPECT_EQ(Shell(command), 0) << command;
   std::string text = Slurp(report);

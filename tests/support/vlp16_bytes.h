@@ -39,7 +39,9 @@ inline std::vector<std::uint8_t> Packet(std::uint8_t mode = 0x37, std::uint32_t 
 inline std::string Pcap(const std::vector<std::pair<std::uint16_t, std::vector<std::uint8_t>>>& udp, bool add_arp,
                         std::uint32_t first_unix_s = 1533110593) {
   std::string out;
-  const auto u32 = [&](std::uint32_t v) { for (int i = 0; i < 4; ++i) out.push_back(static_cast<char>(v >> (8 * i))); };
+  const auto u32 = [&](std::uint32_t v) {
+    for (int i = 0; i < 4; ++i) out.push_back(static_cast<char>(v >> (8 * i)));
+  };
   const auto u16 = [&](std::uint16_t v) { out.push_back(static_cast<char>(v)), out.push_back(static_cast<char>(v >> 8)); };
   u32(0xa1b2c3d4), u16(2), u16(4), u32(0), u32(0), u32(65535), u32(1);
   int k = 0;
@@ -49,12 +51,13 @@ inline std::string Pcap(const std::vector<std::pair<std::uint16_t, std::vector<s
     std::string ip(20, '\0');
     ip[0] = 0x45, ip[9] = 17;
     std::string header(8, '\0');
-    header[0] = 0x09, header[1] = 0x40;                                       // source port 2368
+    header[0] = 0x09, header[1] = 0x40;  // source port 2368
     header[2] = static_cast<char>(port >> 8), header[3] = static_cast<char>(port & 0xff);
     const size_t length = payload.size() + 8;
     header[4] = static_cast<char>(length >> 8), header[5] = static_cast<char>(length & 0xff);
     const std::string packet = frame + ip + header + std::string(payload.begin(), payload.end());
-    u32(first_unix_s + k), u32(250000), u32(static_cast<std::uint32_t>(packet.size())), u32(static_cast<std::uint32_t>(packet.size()));
+    u32(first_unix_s + k), u32(250000), u32(static_cast<std::uint32_t>(packet.size())),
+        u32(static_cast<std::uint32_t>(packet.size()));
     out += packet;
     ++k;
   }
