@@ -7,7 +7,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
@@ -19,11 +18,6 @@ namespace grove::app {
 namespace {
 
 namespace fs = std::filesystem;
-
-void Write(const fs::path& file, const std::string& text) {
-  fs::create_directories(file.parent_path());
-  std::ofstream(file) << text;
-}
 
 // Three seeds at noise 1 (e = 1, 2, 3: mean 2, s = 1, ±4.303/√3), one at noise 4, and a row
 // that did not finish.
@@ -46,15 +40,15 @@ std::string Claim(const std::string& id, const std::string& body) {
 
 std::vector<ClaimResult> Evaluate(const std::string& claims) {
   testing::ScratchDir dir;
-  Write(dir.path() / "sw/summary.csv", kSummary);
-  Write(dir.path() / "claims.yaml", kHead + claims);
+  testing::WriteText(dir.path() / "sw/summary.csv", kSummary);
+  testing::WriteText(dir.path() / "claims.yaml", kHead + claims);
   return EvaluateClaims(dir.path() / "claims.yaml");
 }
 
 std::string ErrorOf(const std::string& claims) {
   testing::ScratchDir dir;
-  Write(dir.path() / "sw/summary.csv", kSummary);
-  Write(dir.path() / "claims.yaml", kHead + claims);
+  testing::WriteText(dir.path() / "sw/summary.csv", kSummary);
+  testing::WriteText(dir.path() / "claims.yaml", kHead + claims);
   try {
     EvaluateClaims(dir.path() / "claims.yaml");
   } catch (const core::InputError& e) {

@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
 
 #include "core/file_io.h"
 #include "core/version.h"
@@ -15,14 +14,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-void Write(const fs::path& file, const std::string& text) {
-  fs::create_directories(file.parent_path());
-  std::ofstream(file) << text;
-}
-
 void MakeFolders(const fs::path& root) {
-  Write(root / "runs/b/scenario.yaml", "name: <alpha>\nseed: 4\nplatform:\n  type: arm\n");
-  Write(root / "runs/b/metrics.json", R"({
+  testing::WriteText(root / "runs/b/scenario.yaml", "name: <alpha>\nseed: 4\nplatform:\n  type: arm\n");
+  testing::WriteText(root / "runs/b/metrics.json", R"({
   "camera": {"frames": 5, "median_canopy_range_m": 0.5, "median_baseline_m": 0.01, "parallax_deg": 1.14576},
   "recon": {"plucker": {"matches": "guided", "points": 9, "median_error_m": 0.25, "p95_error_m": 0.5,
                         "outlier_share": 0, "trimmed_rms_error_m": 0.3, "reprojection_second_median_px": 0.125, "median_views": 2},
@@ -37,15 +31,15 @@ void MakeFolders(const fs::path& root) {
   "volumetry": {"height_error_m": 0.0625, "trees": 3}
 }
 )");
-  Write(root / "runs/b/figures/recon_errors.png", "\x89PNG");
-  Write(root / "runs/b/figures/recon_errors.svg", "<svg/>");
-  Write(root / "runs/b/figures/captions.json", R"({"recon_errors": "Each method's errors <m>."})");
-  Write(root / "runs/a/nothing.txt", "");  // not a run: left out
-  Write(root / "sw/summary.csv",
-        "point,status,pipeline.reconstruct.pixel_noise_px,grove.canopy.height_m,recon.plucker.median_error_m,"
-        "recon.plucker.points,recon.dlt.median_error_m\n"
-        "0000000000000001,done,0,\"[1.5, 2]\",0.001,100,0.002\n"
-        "0000000000000002,missing,2,\"[1.5, 2]\",,,\n");
+  testing::WriteText(root / "runs/b/figures/recon_errors.png", "\x89PNG");
+  testing::WriteText(root / "runs/b/figures/recon_errors.svg", "<svg/>");
+  testing::WriteText(root / "runs/b/figures/captions.json", R"({"recon_errors": "Each method's errors <m>."})");
+  testing::WriteText(root / "runs/a/nothing.txt", "");  // not a run: left out
+  testing::WriteText(root / "sw/summary.csv",
+                     "point,status,pipeline.reconstruct.pixel_noise_px,grove.canopy.height_m,recon.plucker.median_error_m,"
+                     "recon.plucker.points,recon.dlt.median_error_m\n"
+                     "0000000000000001,done,0,\"[1.5, 2]\",0.001,100,0.002\n"
+                     "0000000000000002,missing,2,\"[1.5, 2]\",,,\n");
 }
 
 TEST(ReportTest, HeadlineTablesOfARunAndASweep) {
@@ -140,7 +134,8 @@ TEST(ReportTest, HeadlineTablesOfARunAndASweep) {
 
 TEST(ReportTest, CountsKeepEveryDigit) {
   testing::ScratchDir dir;
-  Write(dir.path() / "run/metrics.json", R"({"recon": {"plucker": {"median_error_m": 0.000634219, "points": 12099}}})");
+  testing::WriteText(dir.path() / "run/metrics.json",
+                     R"({"recon": {"plucker": {"median_error_m": 0.000634219, "points": 12099}}})");
   ASSERT_EQ(testing::RunGrove("report run --out rep", dir.path()).exit_code, 0);
   // A count as written; a measure to four significant digits.
   EXPECT_NE(core::ReadFile(dir.path() / "rep/report.md").find("| plucker | 0.0006342 | n/a | n/a | 12099 | n/a | n/a | n/a |"),
@@ -152,8 +147,9 @@ TEST(ReportTest, CountsKeepEveryDigit) {
 // claims.md holds each in full, its verdict computed from the sweep.
 TEST(ReportTest, AReferenceFolderBringsItsDissertationClaims) {
   testing::ScratchDir dir;
-  Write(dir.path() / "ref/sw/summary.csv", "point,status,pipeline.noise_px,recon.a.error_in\np1,done,4,5.1\np2,done,0,0.1\n");
-  Write(
+  testing::WriteText(dir.path() / "ref/sw/summary.csv",
+                     "point,status,pipeline.noise_px,recon.a.error_in\np1,done,4,5.1\np2,done,0,0.1\n");
+  testing::WriteText(
       dir.path() / "ref/claims.yaml",
       "claims:\n  - id: fig8-11\n    chapter: 8\n    published_in: \"Fig 8-11\"\n    claim: \"8-point is hypersensitive\"\n"
       "    quote: \"6.33 in\"\n    published: \"6.33 in at ±4 px\"\n    published_value: 6.33\n    unit: in\n    sweep: sw\n"
@@ -182,7 +178,7 @@ TEST(ReportTest, AReferenceFolderBringsItsDissertationClaims) {
   EXPECT_NE(page.find("- not measurable: `field trees`"), std::string::npos) << page;
   EXPECT_TRUE(fs::exists(dir.path() / "rep/claims.html"));
   // A malformed claim stops the report, named, with nothing written.
-  Write(dir.path() / "ref/claims.yaml", "claims:\n  - id: x\n");
+  testing::WriteText(dir.path() / "ref/claims.yaml", "claims:\n  - id: x\n");
   const auto bad = testing::RunGrove("report ref --out rep2", dir.path());
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_EQ(bad.err, "ref/claims.yaml:2:5: claims[0].chapter: missing\n");
@@ -203,11 +199,11 @@ TEST(ReportTest, BadFoldersAreNamedAndNothingIsWritten) {
     EXPECT_EQ(r.exit_code, 2) << args;
     EXPECT_NE(r.err.find(message), std::string::npos) << args << "\n" << r.err;
   }
-  Write(dir.path() / "bad_csv/summary.csv", "point,status,recon.plucker.median_error_m\n1,done,0.5,7\n");
+  testing::WriteText(dir.path() / "bad_csv/summary.csv", "point,status,recon.plucker.median_error_m\n1,done,0.5,7\n");
   const auto csv = testing::RunGrove("report runs bad_csv --out rep", dir.path());
   EXPECT_EQ(csv.exit_code, 2);
   EXPECT_NE(csv.err.find("bad_csv/summary.csv:2: has 4 fields, the header 3"), std::string::npos) << csv.err;
-  Write(dir.path() / "bad_json/metrics.json", "[1, 2]\n");
+  testing::WriteText(dir.path() / "bad_json/metrics.json", "[1, 2]\n");
   const auto json = testing::RunGrove("report bad_json --out rep", dir.path());
   EXPECT_EQ(json.exit_code, 2);
   EXPECT_NE(json.err.find("bad_json/metrics.json: not a JSON object"), std::string::npos) << json.err;

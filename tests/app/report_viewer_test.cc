@@ -8,7 +8,6 @@
 
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 
 #include "core/file_io.h"
 #include "support/test_support.h"
@@ -18,11 +17,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-void Write(const fs::path& file, const std::string& text) {
-  fs::create_directories(file.parent_path());
-  std::ofstream(file) << text;
-}
-
 // `grove report ARGS` in `dir` by a copy of the binary in dir/bin, a stand-in viewer in its data
 // (dir/share/virtual-grove, as installed: core/data_dir.h) or not.
 int Report(const fs::path& dir, bool with_viewer, const std::string& args) {
@@ -30,31 +24,31 @@ int Report(const fs::path& dir, bool with_viewer, const std::string& args) {
   fs::remove_all(dir / "share");
   fs::create_directories(dir / "bin");
   fs::copy_file(GROVE_BINARY, dir / "bin/grove");
-  if (with_viewer) Write(dir / "share/virtual-grove/viewer/grove-viewer.js", "/* the viewer */\n");
+  if (with_viewer) testing::WriteText(dir / "share/virtual-grove/viewer/grove-viewer.js", "/* the viewer */\n");
   const int status = std::system(("cd '" + dir.string() + "' && bin/grove report " + args + " >/dev/null 2>&1").c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 void MakeRun(const fs::path& run) {
-  Write(run / "metrics.json", R"({"volumetry": {"trees": 1}})");
+  testing::WriteText(run / "metrics.json", R"({"volumetry": {"trees": 1}})");
   // a beam that returned nothing, one on tree 2's leaf 5 (class 3), one on the ground (class 1)
-  Write(run / "truth/ladar_clean.csv",
-        "t_s,scan,beam,range_m,id,ox_m,oy_m,oz_m,dx,dy,dz\n"
-        "0,0,0,81,0,1,-3,0.8,0,1,0\n"
-        "0.1,0,1,2.5,805437445,1,-3,0.8,0,1,0\n"
-        "0.2,0,2,1.6,268435456,1,-3,0.8,0,0.6,-0.5\n");
-  Write(run / "recon/vertices.csv",
-        "method,frame,id,x_m,y_m,z_m,true_x_m,true_y_m,true_z_m,error_m,views\n"
-        "plucker,0,1,0.1,0.2,0.3,0.1,0.2,0.25,0.05,2\n"
-        "dlt,0,1,0.12,0.2,0.3,0.1,0.2,0.25,0.07,2\n");
-  Write(run / "truth/vehicle_path.tum", "# world_from_vehicle\n0 -1 -3 0.5 0 0 0 1\n1 0 -3 0.5 0 0 0 1\n");
-  Write(run / "truth/camera_poses.tum", "0 1 2\n");  // not a pose
+  testing::WriteText(run / "truth/ladar_clean.csv",
+                     "t_s,scan,beam,range_m,id,ox_m,oy_m,oz_m,dx,dy,dz\n"
+                     "0,0,0,81,0,1,-3,0.8,0,1,0\n"
+                     "0.1,0,1,2.5,805437445,1,-3,0.8,0,1,0\n"
+                     "0.2,0,2,1.6,268435456,1,-3,0.8,0,0.6,-0.5\n");
+  testing::WriteText(run / "recon/vertices.csv",
+                     "method,frame,id,x_m,y_m,z_m,true_x_m,true_y_m,true_z_m,error_m,views\n"
+                     "plucker,0,1,0.1,0.2,0.3,0.1,0.2,0.25,0.05,2\n"
+                     "dlt,0,1,0.12,0.2,0.3,0.1,0.2,0.25,0.07,2\n");
+  testing::WriteText(run / "truth/vehicle_path.tum", "# world_from_vehicle\n0 -1 -3 0.5 0 0 0 1\n1 0 -3 0.5 0 0 0 1\n");
+  testing::WriteText(run / "truth/camera_poses.tum", "0 1 2\n");  // not a pose
 }
 
 TEST(ReportViewerTest, LayersOfARunInTheWorldFrame) {
   testing::ScratchDir dir;
   MakeRun(dir.path() / "run");
-  Write(dir.path() / "bare/metrics.json", "{}");
+  testing::WriteText(dir.path() / "bare/metrics.json", "{}");
   ASSERT_EQ(Report(dir.path(), true, "run bare --out rep"), 0);
   EXPECT_EQ(core::ReadFile(dir.path() / "rep/viewer/grove-viewer.js"), "/* the viewer */\n");
   const std::string js = core::ReadFile(dir.path() / "rep/viewer/run-1.data.js");

@@ -52,6 +52,11 @@ CommandResult RunGrove(const std::string& args, const fs::path& cwd) {
   return r;
 }
 
+void WriteText(const fs::path& file, const std::string& text) {
+  if (file.has_parent_path()) fs::create_directories(file.parent_path());
+  std::ofstream(file) << text;
+}
+
 std::string ValidateGltf(const fs::path& file) {
   const fs::path validator = fs::path(GROVE_SOURCE_DIR) / ".tools/node_modules/gltf-validator";
   if (!fs::exists(validator) || Shell("command -v node >/dev/null 2>&1") != 0) {

@@ -26,6 +26,9 @@ struct CommandResult {
 // Runs the built `grove` binary with `args` (a shell-quoted string) in folder `cwd`.
 CommandResult RunGrove(const std::string& args, const std::filesystem::path& cwd);
 
+// Writes `text` to `file`, making its folders.
+void WriteText(const std::filesystem::path& file, const std::string& text);
+
 // Runs the Khronos glTF validator on a file; returns its JSON report line. Fails the test
 // (ADD_FAILURE) when Node.js or the validator is not installed.
 std::string ValidateGltf(const std::filesystem::path& file);
