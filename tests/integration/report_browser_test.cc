@@ -95,7 +95,8 @@ TEST(ReportBrowserTest, TheGroveIn3DLoadsAndShowsTheGrove) {
       GTEST_SKIP() << "no " << module << " in " << modules << "; run scripts/install-deps.sh --test";
     }
   }
-  ASSERT_TRUE(fs::exists(fs::path(GROVE_BINARY).parent_path() / "viewer/grove-viewer.js"))
+  // The program's data (core/data_dir.h): the build tree's share/virtual-grove/, beside bin's sibling.
+  ASSERT_TRUE(fs::exists(fs::path(GROVE_BINARY).parent_path().parent_path() / "share/virtual-grove/viewer/grove-viewer.js"))
       << "three.js and esbuild are installed but the viewer is not built: configure the build again";
 
   testing::ScratchDir dir;
