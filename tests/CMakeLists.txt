@@ -50,4 +50,9 @@ add_test(NAME slurm_sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_s
 set_tests_properties(slurm_sweep PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 300)
 
 # The installed program away from the sources (cmake --install into a scratch prefix).
-add_test(NAME InstallTest COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/install_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+# (A sanitized build keeps source paths for its diagnostics: the script leaves that check out there.)
+if(GROVE_SANITIZE)
+  set(GROVE_INSTALL_TEST_FLAGS --sanitized)
+endif()
+add_test(NAME InstallTest COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/install_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                                  ${GROVE_INSTALL_TEST_FLAGS})

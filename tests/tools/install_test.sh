@@ -2,14 +2,16 @@
 # The installed program, away from its sources and its build: `cmake --install` into a fresh
 # prefix, then, from an unrelated folder, grove finds its shipped scenarios, the arm's MJCF, its
 # figure script and the report's files, and the binary holds no path of the source tree.
-#   install_test.sh BUILD_DIR SOURCE_DIR
+#   install_test.sh BUILD_DIR SOURCE_DIR [--sanitized]
+# A sanitized build keeps source paths for its own diagnostics (UBSan's source locations): there
+# the path check is left out.
 set -euo pipefail
-build=$1 source=$2
+build=$1 source=$2 sanitized=${3:-}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 cmake --install "$build" --prefix "$tmp/prefix" >/dev/null
 grove="$tmp/prefix/bin/grove"
-if grep -qF "$source" "$grove"; then
+if [[ "$sanitized" != "--sanitized" ]] && grep -qF "$source" "$grove"; then
   echo "FAIL: $grove holds the source path $source" >&2
   exit 1
 fi
