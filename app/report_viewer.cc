@@ -14,6 +14,7 @@
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/ids.h"
+#include "core/statistics.h"
 #include "core/tum.h"
 
 namespace grove::app {
@@ -290,29 +291,38 @@ Layer LadarCloudLayer(const fs::path& file, bool visible) {
   return layer;
 }
 
-// Each method's reconstructed points, and their true positions (one layer for all methods).
+// Each method's reconstructed points, and their true positions (one layer for all methods); the
+// method with the lowest median error is the one shown at first.
 std::vector<Layer> ReconLayers(const fs::path& file) {
   std::vector<Layer> layers;
   std::map<std::string, size_t> by_method;
+  std::vector<std::vector<double>> errors;  // by layer
   Layer truth{"recon_truth", "", false, false, 0.02, "#ffffff", {}, {}, {}};
   std::set<std::string> seen;  // the true points, once each
   std::string key;
   ForEachRow(
-      file, {"method", "x_m", "y_m", "z_m", "true_x_m", "true_y_m", "true_z_m"},
+      file, {"method", "x_m", "y_m", "z_m", "true_x_m", "true_y_m", "true_z_m", "error_m"},
       [&](const std::vector<std::string_view>& f, int line) {
         const std::string method(f[0]);
         auto it = by_method.find(method);
         if (it == by_method.end()) {
           const size_t n = layers.size();
           it = by_method.emplace(method, n).first;
-          layers.push_back(Layer{"recon_" + method, method, false, n == 0, 0.02, kMethodPalette[n % kPaletteSize], {}, {}, {}});
+          layers.push_back(Layer{"recon_" + method, method, false, false, 0.02, kMethodPalette[n % kPaletteSize], {}, {}, {}});
+          errors.emplace_back();
         }
+        errors[it->second].push_back(ParseNumber(f[7], file, line));
         for (int k = 0; k < 3; ++k) layers[it->second].xyz.push_back(ParseNumber(f[1 + k], file, line));
         key.assign(f[4]).append(",").append(f[5]).append(",").append(f[6]);
         if (seen.insert(key).second) {
           for (int k = 0; k < 3; ++k) truth.xyz.push_back(ParseNumber(f[4 + k], file, line));
         }
       });
+  size_t best = 0;
+  for (size_t i = 1; i < layers.size(); ++i) {
+    if (core::Median(errors[i]) < core::Median(errors[best])) best = i;
+  }
+  if (!layers.empty()) layers[best].visible = true;
   for (Layer& l : layers) {
     l.label = "reconstructed: " + l.label + " (" + Count(l.xyz.size() / 3, "points") + ")";
     Thin(&l);

@@ -39,8 +39,8 @@ void MakeRun(const fs::path& run) {
                      "0.2,0,2,1.6,268435456,1,-3,0.8,0,0.6,-0.5\n");
   testing::WriteText(run / "recon/vertices.csv",
                      "method,frame,id,x_m,y_m,z_m,true_x_m,true_y_m,true_z_m,error_m,views\n"
-                     "plucker,0,1,0.1,0.2,0.3,0.1,0.2,0.25,0.05,2\n"
-                     "dlt,0,1,0.12,0.2,0.3,0.1,0.2,0.25,0.07,2\n");
+                     "dlt,0,1,0.12,0.2,0.3,0.1,0.2,0.25,0.07,2\n"  // first, but the larger error: not shown at first
+                     "plucker,0,1,0.1,0.2,0.3,0.1,0.2,0.25,0.05,2\n");
   testing::WriteText(run / "truth/vehicle_path.tum", "# world_from_vehicle\n0 -1 -3 0.5 0 0 0 1\n1 0 -3 0.5 0 0 0 1\n");
   testing::WriteText(run / "truth/camera_poses.tum", "0 1 2\n");  // not a pose
 }
@@ -62,7 +62,7 @@ TEST(ReportViewerTest, LayersOfARunInTheWorldFrame) {
             std::string::npos)
       << js;
   EXPECT_NE(js.find("{id:\"recon_plucker\",label:\"reconstructed: plucker (1 points)\",kind:\"points\",visible:true,"
-                    "size:0.02,colour:\"#ffe119\",\npositions:[0.1,0.2,0.3]}"),
+                    "size:0.02,colour:\"#f032e6\",\npositions:[0.1,0.2,0.3]}"),
             std::string::npos)
       << js;
   EXPECT_NE(js.find("{id:\"recon_dlt\",label:\"reconstructed: dlt (1 points)\",kind:\"points\",visible:false,"),
