@@ -11,14 +11,7 @@ namespace {
 
 std::atomic<bool> quiet{false};
 
-}  // namespace
-
-void Progress::SetQuiet(bool q) {
-  quiet = q;
-}
-
-Progress::Progress(std::string task) : task_(std::move(task)), terminal_(::isatty(STDERR_FILENO) == 1) {}
-
+// "42 s", "3 min 05 s", "1 h 02 min": a duration for a reader.
 std::string Duration(double seconds) {
   const long s = std::lround(std::max(0.0, seconds));
   char text[32];
@@ -31,6 +24,14 @@ std::string Duration(double seconds) {
   }
   return text;
 }
+
+}  // namespace
+
+void Progress::SetQuiet(bool q) {
+  quiet = q;
+}
+
+Progress::Progress(std::string task) : task_(std::move(task)), terminal_(::isatty(STDERR_FILENO) == 1) {}
 
 void Progress::Show(const std::string& line) {
   if (terminal_) {

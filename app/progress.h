@@ -38,7 +38,4 @@ class Progress {
   int last_tenth_ = -1;
 };
 
-// "42 s", "3 min 05 s", "1 h 02 min": a duration for a reader.
-std::string Duration(double seconds);
-
 }  // namespace grove::app

@@ -312,7 +312,10 @@ std::vector<std::string> StageNotes(const Metrics& m) {
                        " mm (" + best_real_method + ")";
     if (best_control) {
       text += "; with exact correspondences (the truth control) the same methods reach " + Significant(1000.0 * *best_control) +
-              " mm, so what is left comes from the matches, not from the triangulation";
+              " mm";
+      // The blame goes to the matches only where the control is far better; else the geometry shares it.
+      text += *best_control < 0.1 * *best_real ? ", so what is left comes from the matches, not from the triangulation"
+                                               : ", so the poses and the views' geometry, not only the matches, limit it";
     }
     notes.push_back(text + ". The share over 1 in counts each point's error against the true surface point it was matched on.");
   }

@@ -185,6 +185,19 @@ TEST(ReportTest, AReferenceFolderBringsItsDissertationClaims) {
   EXPECT_FALSE(fs::exists(dir.path() / "rep2"));
 }
 
+// The matches are blamed only where the truth control is far better than the real front end.
+TEST(ReportTest, AControlThatIsNoBetterDoesNotBlameTheMatches) {
+  testing::ScratchDir dir;
+  testing::WriteText(
+      dir.path() / "run/metrics.json",
+      R"({"recon": {"plucker": {"median_error_m": 0.02}}, "recon_control": {"plucker": {"median_error_m": 0.01}}})");
+  ASSERT_EQ(testing::RunGrove("report run --out rep", dir.path()).exit_code, 0);
+  const std::string md = core::ReadFile(dir.path() / "rep/report.md");
+  EXPECT_NE(md.find("the same methods reach 10 mm, so the poses and the views' geometry, not only the matches, limit it."),
+            std::string::npos)
+      << md;
+}
+
 TEST(ReportTest, BadFoldersAreNamedAndNothingIsWritten) {
   testing::ScratchDir dir;
   MakeFolders(dir.path());
