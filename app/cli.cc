@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <stdexcept>
 
 #include "importers/velodyne_import.h"
 
@@ -22,13 +23,74 @@ double PositiveOption(const std::string& option, const std::string& text, const 
   return x;
 }
 
-int IntOption(const std::vector<std::string>& args, size_t i, int low, int high, const std::string& what) {
-  char* end = nullptr;
-  const long n = i + 1 < args.size() ? std::strtol(args[i + 1].c_str(), &end, 10) : 0;
-  if (i + 1 >= args.size() || args[i + 1].empty() || *end != '\0' || n < low || n > high) {
-    throw UsageError(args[i] + " needs " + what + " from " + std::to_string(low) + " to " + std::to_string(high));
+ParsedArgs::ParsedArgs(const std::string& command, const std::vector<std::string>& args, std::vector<OptionSpec> options)
+    : command_(command), options_(std::move(options)) {
+  for (const std::string& a : args) help_ = help_ || IsHelp(a);
+  if (help_) return;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a.empty() || a[0] != '-') {
+      positional_.push_back(a);
+      continue;
+    }
+    const OptionSpec* spec = Find(a);
+    if (!spec) throw UsageError("unknown option '" + a + "' for " + command_);
+    Given g{a, std::nullopt};
+    if (spec->takes && i + 1 < args.size()) g.value = args[++i];
+    given_.push_back(std::move(g));
   }
+}
+
+const OptionSpec* ParsedArgs::Find(std::string_view spelling) const {
+  for (const OptionSpec& o : options_) {
+    if (spelling == o.name || (o.alias && spelling == o.alias)) return &o;
+  }
+  return nullptr;
+}
+
+std::vector<const ParsedArgs::Given*> ParsedArgs::Occurrences(std::string_view option, const std::string& missing) const {
+  const OptionSpec* spec = Find(option);
+  if (!spec) throw std::logic_error("ParsedArgs: " + std::string(option) + " is not one of " + command_ + "'s options");
+  std::vector<const Given*> out;
+  for (const Given& g : given_) {
+    if (Find(g.spelling) != spec) continue;
+    if (spec->takes && !g.value) throw UsageError(g.spelling + " needs " + (missing.empty() ? spec->takes : missing));
+    out.push_back(&g);
+  }
+  return out;
+}
+
+bool ParsedArgs::Has(std::string_view option) const {
+  return !Occurrences(option).empty();
+}
+
+std::optional<std::string> ParsedArgs::Value(std::string_view option) const {
+  const auto given = Occurrences(option);
+  if (given.empty()) return std::nullopt;
+  return given.back()->value;
+}
+
+std::vector<std::string> ParsedArgs::Values(std::string_view option) const {
+  std::vector<std::string> out;
+  for (const Given* g : Occurrences(option)) out.push_back(g->value.value_or(""));
+  return out;
+}
+
+int ParsedArgs::Int(std::string_view option, int low, int high, const std::string& what, int fallback) const {
+  const std::string range = what + " from " + std::to_string(low) + " to " + std::to_string(high);
+  const auto given = Occurrences(option, range);
+  if (given.empty()) return fallback;
+  const std::string& text = *given.back()->value;
+  char* end = nullptr;
+  const long n = std::strtol(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || n < low || n > high) throw UsageError(given.back()->spelling + " needs " + range);
   return static_cast<int>(n);
+}
+
+std::optional<double> ParsedArgs::Positive(std::string_view option, const char* unit, double max) const {
+  const auto given = Occurrences(option);
+  if (given.empty()) return std::nullopt;
+  return PositiveOption(given.back()->spelling, *given.back()->value, unit, max);
 }
 
 std::string DroppedFixes(const importers::VelodyneImportSummary& s, const importers::TrackGate& gate) {

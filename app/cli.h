@@ -1,10 +1,13 @@
-// What the subcommands of `grove` share: their usage errors, the option helpers, and the entry of
+// What the subcommands of `grove` share: their usage errors, the one option parser, and the entry of
 // each (one file each: cmd_validate, cmd_run — run, scan and render —, cmd_sweep, cmd_report —
 // report and figures —, cmd_import; commands.cc dispatches by name).
 #pragma once
 
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 namespace grove::importers {
@@ -22,11 +25,51 @@ class UsageError : public std::runtime_error {
 
 bool IsHelp(const std::string& arg);
 
+// An option a command takes: `name` (and `alias`) with the value `takes` describes ("a folder"),
+// or a flag where `takes` is null.
+struct OptionSpec {
+  const char* name;
+  const char* takes = nullptr;
+  const char* alias = nullptr;
+};
+
+// A command's arguments parsed against its options, the one parser every subcommand uses. A
+// UsageError names an unknown option ("unknown option '--x' for sweep") or an option's missing
+// value ("--out needs a folder"); anything not starting with '-' is positional. With --help or -h
+// anywhere, help() is true and nothing else is checked.
+class ParsedArgs {
+ public:
+  ParsedArgs(const std::string& command, const std::vector<std::string>& args, std::vector<OptionSpec> options);
+
+  bool help() const { return help_; }
+  const std::vector<std::string>& positional() const { return positional_; }
+  bool Has(std::string_view option) const;
+  std::optional<std::string> Value(std::string_view option) const;  // the last one given
+  std::vector<std::string> Values(std::string_view option) const;   // every one, in order
+  // The option's integer value from `low` to `high` (UsageError "-j needs WHAT from LOW to HIGH",
+  // as the user spelled the option), or `fallback` when it is not given.
+  int Int(std::string_view option, int low, int high, const std::string& what, int fallback) const;
+  // The option's number in (0, max] (UsageError "--max-gap needs UNIT in (0, MAX], got 'X'").
+  std::optional<double> Positive(std::string_view option, const char* unit, double max) const;
+
+ private:
+  std::string command_;
+  std::vector<OptionSpec> options_;
+  struct Given {
+    std::string spelling;              // as the user wrote the option
+    std::optional<std::string> value;  // none: a flag, or the value is missing at the end
+  };
+  std::vector<Given> given_;  // in order
+  std::vector<std::string> positional_;
+  bool help_ = false;
+  const OptionSpec* Find(std::string_view spelling) const;
+  // What was given of `option`, under either of its names; UsageError `missing` for one whose
+  // value is missing ("" : "NAME needs TAKES").
+  std::vector<const Given*> Occurrences(std::string_view option, const std::string& missing = "") const;
+};
+
 // The number an option's `text` gives, in (0, max]; else a UsageError naming the option and range.
 double PositiveOption(const std::string& option, const std::string& text, const char* unit, double max);
-
-// The number after option `args[i]`, from `low` to `high`.
-int IntOption(const std::vector<std::string>& args, size_t i, int low, int high, const std::string& what);
 
 // "; N dropped (…)": the track fixes the gate dropped, the first lines named, or nothing.
 std::string DroppedFixes(const importers::VelodyneImportSummary& s, const importers::TrackGate& gate);

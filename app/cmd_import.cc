@@ -52,24 +52,11 @@ instead of GPS) and import.yaml. --out as above (default results/import/<csv nam
 )";
 
 int ImportSick(const std::vector<std::string>& args) {
-  std::optional<std::string> csv, out;
-  double row_spacing_m = 0.0;
-  for (size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--out") {
-      if (i + 1 >= args.size()) throw UsageError("--out needs a folder");
-      out = args[++i];
-    } else if (args[i] == "--row-spacing") {
-      if (i + 1 >= args.size()) throw UsageError("--row-spacing needs metres");
-      row_spacing_m = PositiveOption("--row-spacing", args[++i], "metres", 50.0);
-    } else if (!args[i].empty() && args[i][0] == '-') {
-      throw UsageError("unknown option '" + args[i] + "' for import sick-scans");
-    } else if (!csv) {
-      csv = args[i];
-    } else {
-      throw UsageError("import sick-scans takes one CSV");
-    }
-  }
-  if (!csv) throw UsageError("import sick-scans needs a CSV file");
+  const ParsedArgs a("import sick-scans", args, {{"--out", "a folder"}, {"--row-spacing", "metres"}});
+  if (a.positional().size() > 1) throw UsageError("import sick-scans takes one CSV");
+  if (a.positional().empty()) throw UsageError("import sick-scans needs a CSV file");
+  const std::optional<std::string> csv = a.positional()[0], out = a.Value("--out");
+  const double row_spacing_m = a.Positive("--row-spacing", "metres", 50.0).value_or(0.0);
   core::RunFolder run(out ? fs::path(*out) : fs::path("results/import") / fs::path(*csv).stem());
   const importers::SickImportSummary s = importers::ImportSickScans(*csv, run.dir(), row_spacing_m);
   run.Commit();
@@ -93,48 +80,40 @@ int ImportCommand(const std::vector<std::string>& args) {
     throw UsageError("import knows two formats: velodyne-pcap and sick-scans; see 'grove import --help'");
   }
   importers::VelodyneImportOptions o;
-  std::optional<std::string> pcap, out;
-  for (size_t i = 1; i < args.size(); ++i) {
-    const auto value = [&](const char* what) -> const std::string& {
-      if (i + 1 >= args.size()) throw UsageError(args[i] + " needs " + what);
-      return args[++i];
-    };
-    if (args[i] == "--gnss") {
-      o.track = value("a track file");
-    } else if (args[i] == "--out") {
-      out = value("a folder");
-    } else if (args[i] == "--offset") {
-      const std::string text = value("x,y,z in metres");
-      double x = 0, y = 0, z = 0;
-      char extra = 0;
-      if (std::sscanf(text.c_str(), "%lf,%lf,%lf%c", &x, &y, &z, &extra) != 3 || !std::isfinite(x + y + z) || std::abs(x) > 100 ||
-          std::abs(y) > 100 || std::abs(z) > 100) {
-        throw UsageError("--offset needs x,y,z in metres, each within ±100, got '" + text + "'");
-      }
-      o.antenna_to_lidar_m = Eigen::Vector3d(x, y, z);
-    } else if (args[i] == "--utm-zone") {
-      const std::string text = value("a zone such as 31N");
-      int zone = 0;
-      char hemisphere = 0, extra = 0;
-      if (std::sscanf(text.c_str(), "%d%c%c", &zone, &hemisphere, &extra) != 2 || zone < 1 || zone > 60 ||
-          (hemisphere != 'N' && hemisphere != 'S')) {
-        throw UsageError("--utm-zone needs a zone 1…60 and N or S, e.g. 31N, got '" + text + "'");
-      }
-      o.utm_zone = zone;
-      o.north = hemisphere == 'N';
-    } else if (args[i] == "--max-gap") {
-      o.max_gap_s = PositiveOption("--max-gap", value("seconds"), "seconds", 3600.0);
-    } else if (args[i] == "--max-speed") {
-      o.gate.max_speed_m_s = PositiveOption("--max-speed", value("metres per second"), "m/s", 1000.0);
-    } else if (!args[i].empty() && args[i][0] == '-') {
-      throw UsageError("unknown option '" + args[i] + "' for import velodyne-pcap");
-    } else if (!pcap) {
-      pcap = args[i];
-    } else {
-      throw UsageError("import velodyne-pcap takes one PCAP");
+  const ParsedArgs a("import velodyne-pcap", {args.begin() + 1, args.end()},
+                     {{"--gnss", "a track file"},
+                      {"--out", "a folder"},
+                      {"--offset", "x,y,z in metres"},
+                      {"--utm-zone", "a zone such as 31N"},
+                      {"--max-gap", "seconds"},
+                      {"--max-speed", "metres per second"}});
+  if (a.positional().size() > 1) throw UsageError("import velodyne-pcap takes one PCAP");
+  if (a.positional().empty()) throw UsageError("import velodyne-pcap needs a PCAP file");
+  const std::optional<std::string> pcap = a.positional()[0], out = a.Value("--out");
+  o.track = a.Value("--gnss").value_or("");
+  if (const auto offset = a.Value("--offset")) {
+    const std::string& text = *offset;
+    double x = 0, y = 0, z = 0;
+    char extra = 0;
+    if (std::sscanf(text.c_str(), "%lf,%lf,%lf%c", &x, &y, &z, &extra) != 3 || !std::isfinite(x + y + z) || std::abs(x) > 100 ||
+        std::abs(y) > 100 || std::abs(z) > 100) {
+      throw UsageError("--offset needs x,y,z in metres, each within ±100, got '" + text + "'");
     }
+    o.antenna_to_lidar_m = Eigen::Vector3d(x, y, z);
   }
-  if (!pcap) throw UsageError("import velodyne-pcap needs a PCAP file");
+  if (const auto utm = a.Value("--utm-zone")) {
+    const std::string& text = *utm;
+    int zone = 0;
+    char hemisphere = 0, extra = 0;
+    if (std::sscanf(text.c_str(), "%d%c%c", &zone, &hemisphere, &extra) != 2 || zone < 1 || zone > 60 ||
+        (hemisphere != 'N' && hemisphere != 'S')) {
+      throw UsageError("--utm-zone needs a zone 1…60 and N or S, e.g. 31N, got '" + text + "'");
+    }
+    o.utm_zone = zone;
+    o.north = hemisphere == 'N';
+  }
+  o.max_gap_s = a.Positive("--max-gap", "seconds", 3600.0).value_or(o.max_gap_s);
+  o.gate.max_speed_m_s = a.Positive("--max-speed", "m/s", 1000.0).value_or(o.gate.max_speed_m_s);
   if (o.track.empty()) throw UsageError("import velodyne-pcap needs --gnss TRACK");
   o.pcap = *pcap;
   const auto start = std::chrono::steady_clock::now();

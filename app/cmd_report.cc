@@ -15,6 +15,7 @@
 #include "app/report.h"
 #include "core/data_dir.h"
 #include "core/error.h"
+#include "core/recording.h"
 
 namespace grove::app {
 namespace {
@@ -66,26 +67,17 @@ fs::path FiguresScript() {
 }  // namespace
 
 int ReportCommand(const std::vector<std::string>& args) {
-  std::vector<fs::path> dirs;
-  fs::path out = fs::path("results") / "report";
+  const ParsedArgs a("report", args, {{"--out", "a folder"}, {"--claims", "a claims.yaml"}});
+  if (a.help()) {
+    std::cout << kReportHelp;
+    return 0;
+  }
+  const std::vector<fs::path> dirs(a.positional().begin(), a.positional().end());
+  const fs::path out = a.Value("--out").value_or((fs::path("results") / "report").string());
   std::optional<fs::path> claims;
-  for (size_t i = 0; i < args.size(); ++i) {
-    if (IsHelp(args[i])) {
-      std::cout << kReportHelp;
-      return 0;
-    }
-    if (args[i] == "--out") {
-      if (i + 1 >= args.size()) throw UsageError("--out needs a folder");
-      out = args[++i];
-    } else if (args[i] == "--claims") {
-      if (i + 1 >= args.size()) throw UsageError("--claims needs a claims.yaml");
-      claims = args[++i];
-      if (!fs::is_regular_file(*claims)) throw UsageError("--claims: no file " + claims->string());
-    } else if (args[i].rfind("-", 0) == 0) {
-      throw UsageError("unknown option '" + args[i] + "' for report");
-    } else {
-      dirs.push_back(args[i]);
-    }
+  if (const auto file = a.Value("--claims")) {
+    claims = *file;
+    if (!fs::is_regular_file(*claims)) throw UsageError("--claims: no file " + claims->string());
   }
   if (dirs.empty()) throw UsageError("report takes one or more DIRs");
   for (const fs::path& d : dirs) {  // a folder of reference sweeps brings its claims
@@ -99,13 +91,14 @@ int ReportCommand(const std::vector<std::string>& args) {
 }
 
 int FiguresCommand(const std::vector<std::string>& args) {
-  if (args.size() == 1 && IsHelp(args[0])) {
+  const ParsedArgs a("figures", args, {});
+  if (a.help()) {
     std::cout << kFiguresHelp;
     return 0;
   }
-  if (args.size() != 1) throw UsageError("figures takes exactly one DIR");
-  const fs::path dir = args[0];
-  if (!fs::exists(dir / "summary.csv") && !fs::exists(dir / "metrics.json") && !fs::exists(dir / "scenario.yaml")) {
+  if (a.positional().size() != 1) throw UsageError("figures takes exactly one DIR");
+  const fs::path dir = a.positional()[0];
+  if (!fs::exists(dir / "summary.csv") && !core::Has(dir, core::files::kMetrics) && !core::Has(dir, core::files::kScenario)) {
     throw core::InputError(core::Problem{dir.string(), 0, 0, "",
                                          "neither a sweep folder (summary.csv) nor a run folder (metrics.json, scenario.yaml)"});
   }

@@ -20,6 +20,7 @@
 #include "app/scenario.h"
 #include "core/data_dir.h"
 #include "core/error.h"
+#include "core/recording.h"
 #include "core/file_io.h"
 #include "core/rng.h"
 #include "importers/sick_scans.h"
@@ -133,22 +134,13 @@ core::Rigid3d ParsePose(const std::string& text) {
   return core::WorldFromCameraLooking(Eigen::Vector3d(v[0], v[1], v[2]), v[3] * deg, v[4] * deg, v[5] * deg);
 }
 
-RunArgs ParseRunArgs(const std::string& command, const std::vector<std::string>& args) {
+RunArgs ParseRunArgs(const std::string& command, const ParsedArgs& a) {
   RunArgs r;
-  for (size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--out") {
-      if (i + 1 >= args.size()) throw UsageError("--out needs a folder");
-      r.out = args[++i];
-    } else if (args[i] == "--pose" && command == "render") {
-      if (i + 1 >= args.size()) throw UsageError("--pose needs x,y,z,roll,pitch,yaw");
-      r.poses.push_back(ParsePose(args[++i]));
-    } else if (args[i].rfind("--", 0) == 0) {
-      throw UsageError("unknown option '" + args[i] + "' for " + command);
-    } else if (!r.file) {
-      r.file = args[i];
-    } else {
-      throw UsageError(command + " takes one FILE");
-    }
+  if (a.positional().size() > 1) throw UsageError(command + " takes one FILE");
+  if (!a.positional().empty()) r.file = a.positional()[0];
+  r.out = a.Value("--out");
+  if (command == "render") {
+    for (const std::string& pose : a.Values("--pose")) r.poses.push_back(ParsePose(pose));
   }
   return r;
 }
@@ -158,7 +150,7 @@ RunArgs ParseRunArgs(const std::string& command, const std::vector<std::string>&
 int RunRecording(const Scenario& scenario, const std::string& resolved, core::RunFolder& run,
                  std::chrono::steady_clock::time_point start) {
   const RecordingSourceOptions& r = scenario.recording;
-  core::WriteFileAtomic(run.dir() / "scenario.yaml", resolved);
+  core::WriteRecordingFile(run.dir(), core::files::kScenario, resolved);
   char text[256];
   if (r.format == "velodyne_pcap") {
     importers::VelodyneImportOptions o;
@@ -187,13 +179,14 @@ int RunRecording(const Scenario& scenario, const std::string& resolved, core::Ru
 
 // `grove run` and `grove scan`: every stage the scenario asks for, into one new run folder.
 int RunCommand(const std::string& command, const std::vector<std::string>& args) {
-  for (const std::string& a : args) {
-    if (IsHelp(a)) {
-      std::cout << (command == "scan" ? kScanHelp : command == "render" ? kRenderHelp : kRunHelp);
-      return 0;
-    }
+  std::vector<OptionSpec> options = {{"--out", "a folder"}};
+  if (command == "render") options.push_back({"--pose", "x,y,z,roll,pitch,yaw"});
+  const ParsedArgs a(command, args, options);
+  if (a.help()) {
+    std::cout << (command == "scan" ? kScanHelp : command == "render" ? kRenderHelp : kRunHelp);
+    return 0;
   }
-  const RunArgs parsed = ParseRunArgs(command, args);
+  const RunArgs parsed = ParseRunArgs(command, a);
   if (command != "run" && !parsed.file) throw UsageError(command + " takes a FILE");
   if (command == "render" && parsed.poses.empty()) throw UsageError("render needs at least one --pose");
   const auto start = std::chrono::steady_clock::now();
@@ -209,7 +202,7 @@ int RunCommand(const std::string& command, const std::vector<std::string>& args)
   const scenes::Grove grove = scenes::BuildGrove(scenario.grove, scenario.seed,
                                                  [&](int done, int total) { progress.Update("building trees", done, total); });
   progress.Step("writing the grove's truth (grove.glb, canopies, fruit)");
-  core::WriteFileAtomic(run.dir() / "scenario.yaml", resolved);
+  core::WriteRecordingFile(run.dir(), core::files::kScenario, resolved);
   scenes::WriteGroveTruth(grove, run.dir());
   std::string sensed;
   if (scenario.scan.enabled) {

@@ -54,52 +54,37 @@ alone; exit 1 if a point is missing).
 }  // namespace
 
 int SweepCommand(const std::vector<std::string>& args) {
-  std::optional<std::string> file, out;
-  int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  bool slurm = false, submit = false, merge = false;
-  std::optional<int> array_task;
-  SlurmOptions so;
-  const auto value = [&](size_t i) -> const std::string& {
-    if (i + 1 >= args.size()) throw UsageError(args[i] + " needs a value");
-    return args[i + 1];
-  };
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (IsHelp(a)) {
-      std::cout << kSweepHelp;
-      return 0;
-    }
-    if (a == "--out") {
-      out = value(i), ++i;
-    } else if (a == "-j" || a == "--jobs") {
-      jobs = IntOption(args, i, 1, 256, "a number of processes"), ++i;
-    } else if (a == "--slurm") {
-      slurm = true;
-    } else if (a == "--submit") {
-      submit = true;
-    } else if (a == "--partition") {
-      so.partition = value(i), ++i;
-    } else if (a == "--time") {
-      so.time = value(i), ++i;
-    } else if (a == "--array-max") {
-      so.array_max = IntOption(args, i, 1, 100000, "a number of array tasks"), ++i;
-    } else if (a == "--max-running") {
-      so.max_running = IntOption(args, i, 0, 100000, "a number of tasks at once (0: no limit)"), ++i;
-    } else if (a == "--cpus-per-task") {
-      so.cpus_per_task = IntOption(args, i, 1, 256, "a number of cores"), ++i;
-    } else if (a == "--array-task") {
-      array_task = IntOption(args, i, 0, 99999, "the array task's index ($SLURM_ARRAY_TASK_ID)"), ++i;
-    } else if (a == "--merge") {
-      merge = true;
-    } else if (a.rfind("-", 0) == 0) {
-      throw UsageError("unknown option '" + a + "' for sweep");
-    } else if (!file) {
-      file = a;
-    } else {
-      throw UsageError("sweep takes one FILE");
-    }
+  const ParsedArgs a("sweep", args,
+                     {{"--out", "a folder"},
+                      {"--jobs", "a number", "-j"},
+                      {"--slurm"},
+                      {"--submit"},
+                      {"--partition", "a partition"},
+                      {"--time", "a time limit"},
+                      {"--array-max", "a number"},
+                      {"--max-running", "a number"},
+                      {"--cpus-per-task", "a number"},
+                      {"--array-task", "a number"},
+                      {"--merge"}});
+  if (a.help()) {
+    std::cout << kSweepHelp;
+    return 0;
   }
-  if (!file) throw UsageError("sweep takes a FILE");
+  if (a.positional().size() > 1) throw UsageError("sweep takes one FILE");
+  if (a.positional().empty()) throw UsageError("sweep takes a FILE");
+  const std::string file = a.positional()[0];
+  const std::optional<std::string> out = a.Value("--out");
+  const int jobs =
+      a.Int("--jobs", 1, 256, "a number of processes", static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+  const bool slurm = a.Has("--slurm"), submit = a.Has("--submit"), merge = a.Has("--merge");
+  std::optional<int> array_task;
+  if (a.Has("--array-task")) array_task = a.Int("--array-task", 0, 99999, "the array task's index ($SLURM_ARRAY_TASK_ID)", 0);
+  SlurmOptions so;
+  so.partition = a.Value("--partition").value_or(so.partition);
+  so.time = a.Value("--time").value_or(so.time);
+  so.array_max = a.Int("--array-max", 1, 100000, "a number of array tasks", so.array_max);
+  so.max_running = a.Int("--max-running", 0, 100000, "a number of tasks at once (0: no limit)", so.max_running);
+  so.cpus_per_task = a.Int("--cpus-per-task", 1, 256, "a number of cores", so.cpus_per_task);
   if (submit && !slurm) throw UsageError("--submit goes with --slurm");
   if (!slurm && (!so.partition.empty() || so.time != SlurmOptions().time || so.array_max != SlurmOptions().array_max ||
                  so.max_running != 0 || so.cpus_per_task != 1)) {
@@ -110,14 +95,14 @@ int SweepCommand(const std::vector<std::string>& args) {
   }
   if (const std::string problem = SlurmOptionsProblem(so); !problem.empty()) throw UsageError(problem);
   const auto start = std::chrono::steady_clock::now();
-  const std::vector<SweepPoint> points = ExpandSweep(*file);
-  const Scenario scenario = LoadScenario(*file);
+  const std::vector<SweepPoint> points = ExpandSweep(file);
+  const Scenario scenario = LoadScenario(file);
   const fs::path dir = out ? fs::path(*out) : fs::path("results") / scenario.name / "sweep";
   const std::string program = fs::read_symlink("/proc/self/exe").string();
   const auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
 
   if (slurm) {
-    const SlurmScripts s = WriteSlurmScripts(points, scenario.name, *file, dir, program, so);
+    const SlurmScripts s = WriteSlurmScripts(points, scenario.name, file, dir, program, so);
     if (s.pending == 0) {
       WriteSweepSummary(points, dir);
       std::fprintf(stderr, "grove sweep: %s: all %zu points are done; nothing to submit\n", scenario.name.c_str(), points.size());

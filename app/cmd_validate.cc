@@ -19,12 +19,14 @@ FILE:LINE:COL: key.path: message and exits 2 otherwise.
 }  // namespace
 
 int ValidateCommand(const std::vector<std::string>& args) {
-  if (args.size() == 1 && IsHelp(args[0])) {
+  const ParsedArgs a("validate", args, {});
+  if (a.help()) {
     std::cout << kValidateHelp;
     return 0;
   }
-  if (args.size() != 1) throw UsageError("validate takes exactly one FILE");
-  if (!LoadScenario(args[0]).sweep.empty()) ExpandSweep(args[0]);  // every point a valid scenario
+  if (a.positional().size() != 1) throw UsageError("validate takes exactly one FILE");
+  const std::string& file = a.positional()[0];
+  if (!LoadScenario(file).sweep.empty()) ExpandSweep(file);  // every point a valid scenario
   return 0;
 }
 

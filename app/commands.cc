@@ -13,54 +13,64 @@
 namespace grove::app {
 namespace {
 
-constexpr const char* kMainHelp = R"(usage: grove [--help] [--version] COMMAND [ARGS]
-
-Virtual Grove: a simulated citrus grove whose sensors feed real algorithms, scored
-against the ground truth only a simulator knows.
-
-commands:
-  validate FILE          check a scenario; print every problem as FILE:LINE:COL: key: message
-  run [FILE] [--out DIR] run every stage the scenario asks for into a new run folder
-                         (default scenario: scenarios/quickstart.yaml)
-  scan FILE [--out DIR]  the grove, then the LADAR and GPS carried along the scenario's
-                         straight `scan:` pass
-  render FILE --pose x,y,z,roll,pitch,yaw [--pose ...] [--out DIR]
-                         camera stills of the scenario's grove
-  sweep FILE [-j N] [--out DIR] [--slurm [--submit] ...]
-                         every point of the scenario's sweep: section, resumable, into
-                         summary.csv; on this machine or as a Slurm job array
-  figures DIR            matplotlib figures (PNG, SVG) of a run or sweep folder
-  report DIR... [--out DIR]
-                         one Markdown + HTML page of the headline numbers and figures of
-                         every run and sweep folder at or under the DIRs
-  import velodyne-pcap PCAP --gnss TRACK [--offset x,y,z] [--utm-zone 31N] [--out DIR]
-                         a real VLP-16 capture and its survey track into a Recording
-  import sick-scans CSV [--row-spacing M] [--out DIR]
-                         real SICK LMS-200 scans along a row into a Recording
-
-Run 'grove COMMAND --help' for a command's options. Any command takes --quiet: no progress
-lines on standard error (the summary and errors stay).
-exit codes: 0 ok, 2 bad input, 1 run-time failure
-)";
-
-// The subcommands by name; each prints its own --help.
+// The subcommands: name, their lines in `grove --help`, and the entry (given the command's name and
+// the arguments after it). Each prints its own --help.
 struct Subcommand {
   const char* name;
+  const char* help;
   int (*run)(const std::string& command, const std::vector<std::string>& args);
 };
 
 const std::vector<Subcommand>& Subcommands() {
+  using Args = const std::vector<std::string>&;
   static const std::vector<Subcommand> table = {
-      {"validate", [](const std::string&, const std::vector<std::string>& a) { return ValidateCommand(a); }},
-      {"run", RunCommand},
-      {"scan", RunCommand},
-      {"render", RunCommand},
-      {"sweep", [](const std::string&, const std::vector<std::string>& a) { return SweepCommand(a); }},
-      {"figures", [](const std::string&, const std::vector<std::string>& a) { return FiguresCommand(a); }},
-      {"report", [](const std::string&, const std::vector<std::string>& a) { return ReportCommand(a); }},
-      {"import", [](const std::string&, const std::vector<std::string>& a) { return ImportCommand(a); }},
+      {"validate", "  validate FILE          check a scenario; print every problem as FILE:LINE:COL: key: message\n",
+       [](const std::string&, Args a) { return ValidateCommand(a); }},
+      {"run",
+       "  run [FILE] [--out DIR] run every stage the scenario asks for into a new run folder\n"
+       "                         (default scenario: scenarios/quickstart.yaml)\n",
+       RunCommand},
+      {"scan",
+       "  scan FILE [--out DIR]  the grove, then the LADAR and GPS carried along the scenario's\n"
+       "                         straight `scan:` pass\n",
+       RunCommand},
+      {"render",
+       "  render FILE --pose x,y,z,roll,pitch,yaw [--pose ...] [--out DIR]\n"
+       "                         camera stills of the scenario's grove\n",
+       RunCommand},
+      {"sweep",
+       "  sweep FILE [-j N] [--out DIR] [--slurm [--submit] ...]\n"
+       "                         every point of the scenario's sweep: section, resumable, into\n"
+       "                         summary.csv; on this machine or as a Slurm job array\n",
+       [](const std::string&, Args a) { return SweepCommand(a); }},
+      {"figures", "  figures DIR            matplotlib figures (PNG, SVG) of a run or sweep folder\n",
+       [](const std::string&, Args a) { return FiguresCommand(a); }},
+      {"report",
+       "  report DIR... [--out DIR]\n"
+       "                         one Markdown + HTML page of the headline numbers and figures of\n"
+       "                         every run and sweep folder at or under the DIRs\n",
+       [](const std::string&, Args a) { return ReportCommand(a); }},
+      {"import",
+       "  import velodyne-pcap PCAP --gnss TRACK [--offset x,y,z] [--utm-zone 31N] [--out DIR]\n"
+       "                         a real VLP-16 capture and its survey track into a Recording\n"
+       "  import sick-scans CSV [--row-spacing M] [--out DIR]\n"
+       "                         real SICK LMS-200 scans along a row into a Recording\n",
+       [](const std::string&, Args a) { return ImportCommand(a); }},
   };
   return table;
+}
+
+std::string MainHelp() {
+  std::string help =
+      "usage: grove [--help] [--version] COMMAND [ARGS]\n\n"
+      "Virtual Grove: a simulated citrus grove whose sensors feed real algorithms, scored\n"
+      "against the ground truth only a simulator knows.\n\n"
+      "commands:\n";
+  for (const Subcommand& s : Subcommands()) help += s.help;
+  return help +
+         "\nRun 'grove COMMAND --help' for a command's options. Any command takes --quiet: no progress\n"
+         "lines on standard error (the summary and errors stay).\n"
+         "exit codes: 0 ok, 2 bad input, 1 run-time failure\n";
 }
 
 }  // namespace
@@ -74,7 +84,7 @@ int Main(int argc, char** argv) {
   }
   try {
     if (args.empty() || IsHelp(args[0])) {
-      std::cout << kMainHelp;
+      std::cout << MainHelp();
       return args.empty() ? 2 : 0;
     }
     if (args[0] == "--version") {

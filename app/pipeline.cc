@@ -11,6 +11,17 @@ namespace grove::app {
 
 namespace fs = std::filesystem;
 
+core::FrameAndClock FrameAndClockOf(const Scenario& scenario, const fs::path& run_dir) {
+  const scenes::OriginOptions& o = scenario.grove.origin;
+  return core::ReadFrameAndClock(
+      run_dir, core::FrameAndClock{core::Geodetic{o.lat_deg, o.lon_deg, o.alt_m}, scenario.sensors.gps.utc_start_unix_s, true});
+}
+
+std::vector<algos::TimedFix> GpsTrack(const core::FrameAndClock& where, const fs::path& run_dir) {
+  if (!core::Has(run_dir, core::files::kGpsFixes)) return {};
+  return algos::FixesInFrame(core::ReadGpsFixes(run_dir), core::LocalFrame(where.origin), where.utc_start_unix_s);
+}
+
 std::string RunPipeline(const Scenario& scenario, const fs::path& run_dir, Progress* progress) {
   const auto step = [&](const char* what) {
     if (progress) progress->Step(what);
@@ -18,7 +29,8 @@ std::string RunPipeline(const Scenario& scenario, const fs::path& run_dir, Progr
   std::string summary;
   char text[256];
   eval::MetricsSections sections;
-  const bool has_camera = fs::exists(run_dir / "camera/poses.tum");
+  namespace files = core::files;
+  const bool has_camera = core::Has(run_dir, files::kCameraPoses);
   const PipelineOptions& p = scenario.pipeline;
   std::optional<CameraSide> camera;
   if (has_camera && (p.reconstruct.enabled || p.tracking.enabled || p.detection.enabled || p.mosaic.enabled)) {
@@ -54,8 +66,8 @@ std::string RunPipeline(const Scenario& scenario, const fs::path& run_dir, Progr
     headline("8-point RANSAC", recon->scores.at("eight_point_ransac"));
   }
   std::optional<eval::VolumetryScore> volumetry;
-  if (scenario.pipeline.volumetry.enabled && fs::exists(run_dir / "ladar/scans.csv") &&
-      (fs::exists(run_dir / "gps/fixes.nmea") || fs::exists(run_dir / "odometry/positions.csv"))) {
+  if (scenario.pipeline.volumetry.enabled && core::Has(run_dir, files::kLadarScans) &&
+      (core::Has(run_dir, files::kGpsFixes) || core::Has(run_dir, files::kOdometry))) {
     step("volumetry: the LADAR cloud, its canopies and their volumes");
     volumetry = Volumetry(scenario, run_dir);
     sections.volumetry = &*volumetry;
@@ -141,7 +153,7 @@ std::string RunPipeline(const Scenario& scenario, const fs::path& run_dir, Progr
   }
   if (sections.recon || sections.volumetry || sections.tracking || sections.detection ||
       sections.mosaic) {  // not the camera's conditions alone
-    eval::WriteMetrics(sections, run_dir / "metrics.json");
+    eval::WriteMetrics(sections, core::PathOf(run_dir, files::kMetrics));
   }
   return summary;
 }

@@ -13,6 +13,7 @@
 #include "app/report_viewer.h"
 #include "core/csv.h"
 #include "core/error.h"
+#include "core/recording.h"
 #include "core/file_io.h"
 #include "core/version.h"
 #include "eval/metrics_json.h"
@@ -228,7 +229,7 @@ bool IsMetricKey(const std::string& key) {
 // What a run folder's scenario.yaml says of it.
 std::vector<std::pair<std::string, std::string>> ScenarioFacts(const fs::path& run) {
   std::vector<std::pair<std::string, std::string>> facts;
-  const fs::path file = run / "scenario.yaml";
+  const fs::path file = core::PathOf(run, core::files::kScenario);
   if (!fs::exists(file)) return facts;
   try {
     const YAML::Node s = YAML::Load(core::ReadFile(file));
@@ -358,7 +359,7 @@ Section RunSection(const fs::path& run, const fs::path& out_dir) {
   s.facts = ScenarioFacts(run);
   s.title = (s.facts.empty() ? run.filename().string() : s.facts.front().second) + " — run";
   s.facts.emplace_back("folder", run.string());
-  const fs::path file = run / "metrics.json";  // none when no stage ran (an arm run's frames alone)
+  const fs::path file = core::PathOf(run, core::files::kMetrics);  // none when no stage ran (an arm run's frames alone)
   const Metrics metrics = fs::exists(file) ? eval::FlattenMetrics(core::ReadFile(file), file.string()) : Metrics{};
   s.notes = StageNotes(metrics);
   s.tables = RunTables(metrics);
@@ -602,7 +603,7 @@ std::string HtmlPage(const std::vector<Section>& sections, const std::string& ti
 }
 
 void Collect(const fs::path& dir, int depth, std::vector<fs::path>* found) {
-  if (fs::exists(dir / "summary.csv") || fs::exists(dir / "metrics.json") || fs::exists(dir / "scenario.yaml")) {
+  if (fs::exists(dir / "summary.csv") || core::Has(dir, core::files::kMetrics) || core::Has(dir, core::files::kScenario)) {
     found->push_back(dir);
     return;
   }

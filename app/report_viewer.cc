@@ -15,6 +15,7 @@
 #include "core/file_io.h"
 #include "core/ids.h"
 #include "core/statistics.h"
+#include "core/recording.h"
 #include "core/tum.h"
 
 namespace grove::app {
@@ -53,7 +54,7 @@ struct Layer {
 // What can be shown of a run, and whence.
 struct Source {
   std::string what;  // in words
-  fs::path file;     // relative to the run
+  core::RecordingFile file;
 };
 
 std::string HtmlText(const std::string& text) {
@@ -186,19 +187,15 @@ std::string Count(size_t n, const char* what) {
 }
 
 // The clean LADAR returns in the world, coloured by the tree (or ground, occluder) they hit.
-Layer LadarCleanLayer(const fs::path& file) {
+Layer LadarCleanLayer(const fs::path& run) {
   Layer layer{"ladar_clean", "", false, true, 0.05, "", {}, {}, {}};
   std::vector<std::uint32_t> ids;
-  ForEachRow(file, {"range_m", "id", "ox_m", "oy_m", "oz_m", "dx", "dy", "dz"},
-             [&](const std::vector<std::string_view>& f, int line) {
-               const double id = ParseNumber(f[1], file, line);
-               if (id == 0) return;  // no return
-               const double range = ParseNumber(f[0], file, line);
-               for (int k = 0; k < 3; ++k) {
-                 layer.xyz.push_back(ParseNumber(f[2 + k], file, line) + range * ParseNumber(f[5 + k], file, line));
-               }
-               ids.push_back(static_cast<std::uint32_t>(id));
-             });
+  for (const core::CleanBeam& b : core::ReadCleanBeams(run)) {
+    if (b.id == 0) continue;  // no return
+    const Eigen::Vector3d hit = b.origin + b.range_m * b.direction;
+    layer.xyz.insert(layer.xyz.end(), {hit.x(), hit.y(), hit.z()});
+    ids.push_back(b.id);
+  }
   // ground, then the trees by number, then the occluders
   std::map<std::pair<int, std::uint32_t>, int> groups;
   const auto key = [](std::uint32_t id) -> std::pair<int, std::uint32_t> {
@@ -335,9 +332,10 @@ std::vector<Layer> ReconLayers(const fs::path& file) {
   return layers;
 }
 
-Layer PathLayer(const fs::path& file, const std::string& id, const std::string& what, const char* colour) {
+Layer PathLayer(const fs::path& run, const core::RecordingFile& file, const std::string& id, const std::string& what,
+                const char* colour) {
   Layer layer{id, "", true, true, 0.05, colour, {}, {}, {}};
-  const std::vector<core::StampedPose> poses = core::ParseTum(core::ReadFile(file), file.string());
+  const std::vector<core::StampedPose> poses = core::ReadPoses(run, file);
   for (const core::StampedPose& p : poses) {
     for (int k = 0; k < 3; ++k) layer.xyz.push_back(p.pose.translation[k]);
   }
@@ -384,12 +382,12 @@ std::string RunView(const fs::path& run, const fs::path& out_dir, int number, bo
   std::vector<std::string> shown, absent;
   std::string glb;
   const auto note = [](const Source& s, const std::string& why) {
-    return HtmlText(s.what) + " (<code>" + HtmlText(s.file.string()) + "</code>" + (why.empty() ? "" : ": " + HtmlText(why)) +
-           ")";
+    return HtmlText(s.what) + " (<code>" + HtmlText(std::string(s.file.path)) + "</code>" +
+           (why.empty() ? "" : ": " + HtmlText(why)) + ")";
   };
   // Reads one layer's file; a file that is not there or not readable is a layer absent.
   const auto add = [&](const Source& s, const std::function<void(const fs::path&)>& read) {
-    const fs::path file = run / s.file;
+    const fs::path file = core::PathOf(run, s.file);
     if (!fs::exists(file)) {
       absent.push_back(note(s, ""));
       return;
@@ -401,7 +399,8 @@ std::string RunView(const fs::path& run, const fs::path& out_dir, int number, bo
       absent.push_back(note(s, e.what()));
     }
   };
-  add({"the grove", "truth/grove.glb"}, [&](const fs::path& file) {
+  namespace files = core::files;
+  add({"the grove", files::kTrueGrove}, [&](const fs::path& file) {
     const std::uintmax_t size = fs::file_size(file);
     if (size > kMaxGlbBytes) {
       throw std::runtime_error(std::to_string(size >> 20) + " MB, more than the " + std::to_string(kMaxGlbBytes >> 20) +
@@ -409,12 +408,12 @@ std::string RunView(const fs::path& run, const fs::path& out_dir, int number, bo
     }
     glb = Base64(core::ReadFile(file));
   });
-  add({"the LADAR returns by what they hit", "truth/ladar_clean.csv"},
-      [&](const fs::path& file) { layers.push_back(LadarCleanLayer(file)); });
+  add({"the LADAR returns by what they hit", files::kTrueLadarClean},
+      [&](const fs::path&) { layers.push_back(LadarCleanLayer(run)); });
   const bool clean = !layers.empty();
-  add({"the LADAR cloud as measured, by canopy", "ladar/points.ply"},
+  add({"the LADAR cloud as measured, by canopy", files::kLadarPoints},
       [&](const fs::path& file) { layers.push_back(LadarCloudLayer(file, !clean)); });
-  add({"the reconstructed points", "recon/vertices.csv"}, [&](const fs::path& file) {
+  add({"the reconstructed points", files::kReconVertices}, [&](const fs::path& file) {
     for (Layer& l : ReconLayers(file)) layers.push_back(std::move(l));
   });
   struct PathSource {
@@ -422,13 +421,13 @@ std::string RunView(const fs::path& run, const fs::path& out_dir, int number, bo
     const char *id, *label, *colour;
   };
   const PathSource paths[] = {
-      {{"the camera path", "truth/camera_poses.tum"}, "camera_path", "camera path", "#e6194b"},
-      {{"the arm camera's path", "truth/arm_camera_path.tum"}, "arm_camera_path", "arm camera's path", "#f032e6"},
-      {{"the vehicle path", "truth/vehicle_path.tum"}, "vehicle_path", "vehicle path", "#202020"},
-      {{"the LADAR's path", "truth/ladar_poses.tum"}, "ladar_path", "LADAR's path", "#4363d8"},
+      {{"the camera path", files::kTrueCameraPoses}, "camera_path", "camera path", "#e6194b"},
+      {{"the arm camera's path", files::kTrueArmCameraPath}, "arm_camera_path", "arm camera's path", "#f032e6"},
+      {{"the vehicle path", files::kTrueVehiclePath}, "vehicle_path", "vehicle path", "#202020"},
+      {{"the LADAR's path", files::kTrueLadarPoses}, "ladar_path", "LADAR's path", "#4363d8"},
   };
   for (const PathSource& p : paths) {
-    add(p.source, [&](const fs::path& file) { layers.push_back(PathLayer(file, p.id, p.label, p.colour)); });
+    add(p.source, [&](const fs::path&) { layers.push_back(PathLayer(run, p.source.file, p.id, p.label, p.colour)); });
   }
   const auto list = [](const std::vector<std::string>& items) {
     std::string text;

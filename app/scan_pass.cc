@@ -31,7 +31,7 @@ ScanSummary RunScanPass(const ScanOptions& scan, const sensors::SensorOptions& s
   summary.ladar = sim::RecordLadar(sensors.ladar, grove, seed, world_from_ladar, scan.duration_s, run_dir);
   summary.fixes = sim::RecordGps(
       sensors.gps, grove, seed, [&](double t) { return world_from_ladar(t).translation; }, scan.duration_s, run_dir);
-  sim::WritePoseTrack(run_dir / "truth/vehicle_path.tum", "true carrier path (the ladar)", world_from_ladar, scan.duration_s,
+  sim::WritePoseTrack(run_dir, core::files::kTrueVehiclePath, "true carrier path (the ladar)", world_from_ladar, scan.duration_s,
                       0.05);
   if (scan.camera) {  // looking left of the travel, reported exactly
     const auto camera_at = [&](double t) {

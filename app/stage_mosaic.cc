@@ -8,31 +8,17 @@
 #include "core/file_io.h"
 
 namespace grove::app {
-namespace {
-
-namespace fs = std::filesystem;
-
-}  // namespace
 
 std::map<std::string, eval::MosaicScore> Mosaic(const Scenario& scenario, const std::filesystem::path& run_dir,
                                                 CameraSide& camera) {
-  const fs::path dir = run_dir / "mosaic";
-  fs::create_directories(dir);
+  namespace files = core::files;
   std::vector<algos::TrackPoint> track;  // the GPS track, for crop_edge_gps
-  const fs::path nmea = run_dir / "gps/fixes.nmea";
-  if (fs::exists(nmea)) {
-    const scenes::OriginOptions& origin = scenario.grove.origin;
-    const core::LocalFrame frame(core::Geodetic{origin.lat_deg, origin.lon_deg, origin.alt_m});
-    for (const algos::TimedFix& f : algos::FixesInFrame(core::ParseNmea(core::ReadFile(nmea), nmea.string()), frame,
-                                                        scenario.sensors.gps.utc_start_unix_s)) {
-      track.push_back({f.t_s, f.enu});
-    }
-  }
+  for (const algos::TimedFix& f : GpsTrack(FrameAndClockOf(scenario, run_dir), run_dir)) track.push_back({f.t_s, f.enu});
   const std::vector<algos::MosaicRun> runs =
-      algos::MosaicSequence(camera.recording, scenario.pipeline.mosaic, dir / "crop_edge_tiles", track);
+      algos::MosaicSequence(camera.recording, scenario.pipeline.mosaic, core::PathOf(run_dir, files::kMosaicTiles), track);
   std::map<std::string, eval::MosaicScore> scores;
   std::optional<eval::TruePanorama> panorama;  // a vehicle's camera run has one (sim/recorders.h)
-  if (fs::exists(run_dir / "truth/panorama.yaml")) panorama = eval::LoadTruePanorama(run_dir);
+  if (core::Has(run_dir, files::kTruePanoramaView)) panorama = eval::LoadTruePanorama(run_dir);
   std::vector<eval::PanoramaLandmark> landmarks;
   std::string paths = "method,frame,x_px,y_px,true_x_px,true_y_px\n", timing = "method,ms_per_frame\n";
   char line[160];
@@ -50,12 +36,12 @@ std::map<std::string, eval::MosaicScore> Mosaic(const Scenario& scenario, const 
     s.seam_discord = run.seam_discord;
     s.level_deg = run.level_deg;
     if (run.status == "ok") {
-      core::WriteFileAtomic(dir / (run.method + ".png"), core::EncodePng(run.mosaic));
+      core::WriteFileAtomic(core::PathOf(run_dir, files::kMosaicImage, run.method), core::EncodePng(run.mosaic));
       if (panorama) {  // Fig 7-9: each mosaic on the truth
         core::Image registered;
         s.panorama = eval::ScoreAgainstPanorama(run.mosaic, landmarks, *panorama, &registered);
         if (s.panorama->status == "ok")
-          core::WriteFileAtomic(dir / "registered" / (run.method + ".png"), core::EncodePng(registered));
+          core::WriteFileAtomic(core::PathOf(run_dir, files::kMosaicRegistered, run.method), core::EncodePng(registered));
       }
     }
     for (size_t k = 0; k < run.centres.size() && k < truth.centres.size(); ++k) {
@@ -67,8 +53,8 @@ std::map<std::string, eval::MosaicScore> Mosaic(const Scenario& scenario, const 
     std::snprintf(line, sizeof(line), "%s,%.3f\n", run.method.c_str(), run.ms_per_frame);
     timing += line;
   }
-  core::WriteFileAtomic(dir / "path.csv", paths);     // Fig 7-8
-  core::WriteFileAtomic(dir / "timing.csv", timing);  // wall time: not in metrics.json
+  core::WriteRecordingFile(run_dir, files::kMosaicPath, paths);     // Fig 7-8
+  core::WriteRecordingFile(run_dir, files::kMosaicTiming, timing);  // wall time: not in metrics.json
   return scores;
 }
 

@@ -11,8 +11,6 @@
 namespace grove::app {
 namespace {
 
-namespace fs = std::filesystem;
-
 // Pixels on a grid, each matched by the true geometry instead of a front end.
 algos::PairMatcher TruthMatcher(const core::CameraModel& camera, int step, eval::CameraTruth& truth) {
   std::vector<Eigen::Vector2d> grid;
@@ -57,13 +55,12 @@ ReconStage Reconstruct(const Scenario& scenario, const std::filesystem::path& ru
         });
     stage.control = eval::ScoreReconstruction(c.methods, truth);
   }
-  fs::create_directories(run_dir / "recon");
-  eval::WriteReconVertices(stage.scores, run_dir / "recon/vertices.csv");
+  eval::WriteReconVertices(stage.scores, core::PathOf(run_dir, core::files::kReconVertices));
   for (const auto& [method, result] : r.methods) {
     if (result.surface.nu == 0) continue;
     std::vector<Eigen::Vector3d> vertices;
     const auto triangles = algos::GridTriangles(result.surface, &vertices);
-    core::WritePlyMesh(run_dir / "recon" / ("surface_" + method + ".ply"), vertices, triangles);
+    core::WritePlyMesh(core::PathOf(run_dir, core::files::kReconSurface, method), vertices, triangles);
   }
   return stage;
 }

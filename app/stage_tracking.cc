@@ -9,11 +9,7 @@
 #include "core/file_io.h"
 
 namespace grove::app {
-namespace {
-
-namespace fs = std::filesystem;
-
-}  // namespace
+namespace {}  // namespace
 
 TrackStage Track(const Scenario& scenario, const std::filesystem::path& run_dir, CameraSide& camera) {
   const core::CameraRecording& recording = camera.recording;
@@ -89,10 +85,10 @@ TrackStage Track(const Scenario& scenario, const std::filesystem::path& run_dir,
       }
     }
   }
-  fs::create_directories(run_dir / "tracking");
-  core::WriteFileAtomic(run_dir / "tracking/timing.csv", timing);  // wall time: not in metrics.json
-  core::WriteFileAtomic(run_dir / "tracking/lifetimes.csv", lifetimes);
-  core::WriteFileAtomic(run_dir / "tracking/error_by_age.csv", by_age);  // Figs 6-4, 6-14: error vs frame
+  namespace files = core::files;
+  core::WriteRecordingFile(run_dir, files::kTrackingTiming, timing);  // wall time: not in metrics.json
+  core::WriteRecordingFile(run_dir, files::kTrackingLifetimes, lifetimes);
+  core::WriteRecordingFile(run_dir, files::kTrackingErrorByAge, by_age);  // Figs 6-4, 6-14: error vs frame
   return stage;
 }
 

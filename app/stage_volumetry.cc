@@ -31,53 +31,10 @@ std::vector<Eigen::Vector2d> PlantingMap(const scenes::GroveOptions& g) {
   return trees;
 }
 
-// Where a run's local frame sits on the Earth and when its clock starts: an imported log's
-// (import.yaml; a log without an origin is unlocated), else the scenario's.
-struct FrameAndClock {
-  core::Geodetic origin;
-  double utc_start_unix_s = 0.0;
-  bool located = true;
-};
-
-FrameAndClock FrameAndClockOf(const Scenario& scenario, const fs::path& run_dir) {
-  const scenes::OriginOptions& o = scenario.grove.origin;
-  FrameAndClock out{core::Geodetic{o.lat_deg, o.lon_deg, o.alt_m}, scenario.sensors.gps.utc_start_unix_s, true};
-  const fs::path file = run_dir / "import.yaml";
-  if (!fs::exists(file)) return out;
-  try {
-    const YAML::Node n = YAML::Load(core::ReadFile(file));
-    out.located = static_cast<bool>(n["origin"]);
-    if (n["origin"])
-      out.origin = {n["origin"]["lat_deg"].as<double>(), n["origin"]["lon_deg"].as<double>(), n["origin"]["alt_m"].as<double>()};
-    if (n["utc_start_unix_s"]) out.utc_start_unix_s = n["utc_start_unix_s"].as<double>();
-  } catch (const YAML::Exception& e) {
-    throw core::InputError(core::Problem{file.string(), e.mark.line + 1, e.mark.column + 1, "", "malformed: " + e.msg});
-  }
-  return out;
-}
-
-// odometry/positions.csv (t_s, x_m, y_m, z_m in the local frame): a log's positions instead of GPS.
-std::vector<algos::TimedFix> OdometryFixes(const fs::path& file) {
-  std::vector<algos::TimedFix> fixes;
-  const std::string text = core::ReadFile(file);
-  core::LineCursor lines(text);
-  std::string_view line;
-  while (lines.Next(&line)) {
-    if (lines.number() == 1 || line.empty()) continue;  // the header
-    algos::TimedFix f;
-    if (std::sscanf(std::string(line).c_str(), "%lf,%lf,%lf,%lf", &f.t_s, &f.enu.x(), &f.enu.y(), &f.enu.z()) != 4 ||
-        !std::isfinite(f.t_s) || !f.enu.allFinite()) {
-      throw core::InputError(core::Problem{file.string(), lines.number(), 1, "", "expected four finite numbers t_s,x_m,y_m,z_m"});
-    }
-    fixes.push_back(f);
-  }
-  return fixes;
-}
-
 // The GIS layers (a located run only: an unlocated log would land at the scenario's default
 // origin): canopies.geojson, canopy_volume.tif (m³ per cell) and volume_variability.tif (Fig 9-17).
 void WriteGisLayers(const algos::VolumetryResult& r, const eval::VolumetryScore& score, const core::LocalFrame& frame,
-                    double cell_m, const fs::path& dir) {
+                    double cell_m, const fs::path& run_dir) {
   std::vector<CanopyFeature> features;
   std::vector<std::vector<Eigen::Vector3d>> hulls;
   std::vector<Eigen::Vector2d> at;
@@ -100,10 +57,11 @@ void WriteGisLayers(const algos::VolumetryResult& r, const eval::VolumetryScore&
     at.push_back(m.centroid.head<2>());
     volumes.push_back(m.convex_hull_m3);
   }
-  core::WriteFileAtomic(dir / "canopies.geojson", CanopiesGeoJson(features, frame));
-  WriteGeoTiff(dir / "canopy_volume.tif", algos::CanopyVolumeGrid(hulls, frame, cell_m), "m3",
+  namespace files = core::files;
+  core::WriteRecordingFile(run_dir, files::kVolumetryGeoJson, CanopiesGeoJson(features, frame));
+  WriteGeoTiff(core::PathOf(run_dir, files::kVolumetryVolumeGrid), algos::CanopyVolumeGrid(hulls, frame, cell_m), "m3",
                "canopy volume in the cell: each canopy's convex hull above the cell's centre times the cell's area");
-  WriteGeoTiff(dir / "volume_variability.tif", algos::IdwGrid(at, volumes, frame, cell_m), "m3",
+  WriteGeoTiff(core::PathOf(run_dir, files::kVolumetryVariability), algos::IdwGrid(at, volumes, frame, cell_m), "m3",
                "the canopies' convex-hull volumes, inverse-distance weighted (power 2, within 6 m)");
 }
 
@@ -111,14 +69,15 @@ void WriteGisLayers(const algos::VolumetryResult& r, const eval::VolumetryScore&
 
 eval::VolumetryScore Volumetry(const Scenario& scenario, const std::filesystem::path& run_dir) {
   const algos::VolumetryOptions& options = scenario.pipeline.volumetry;
-  const FrameAndClock where = FrameAndClockOf(scenario, run_dir);
+  const core::FrameAndClock where = FrameAndClockOf(scenario, run_dir);
   const core::LocalFrame frame(where.origin);
   algos::VolumetryInputs in;
-  in.beams = core::LoadLadarScans(run_dir / "ladar/scans.csv");
-  const fs::path nmea = run_dir / "gps/fixes.nmea";
-  in.fixes = fs::exists(nmea)
-                 ? algos::FixesInFrame(core::ParseNmea(core::ReadFile(nmea), nmea.string()), frame, where.utc_start_unix_s)
-                 : OdometryFixes(run_dir / "odometry/positions.csv");
+  in.beams = core::ReadLadarScans(run_dir);
+  if (core::Has(run_dir, core::files::kGpsFixes)) {
+    in.fixes = GpsTrack(where, run_dir);
+  } else {  // a log's own positions, in the local frame
+    for (const core::OdometryPosition& p : core::ReadOdometry(run_dir)) in.fixes.push_back({p.t_s, p.xyz});
+  }
   if (scenario.platform.type == "vehicle" || scenario.platform.type == "recording") {  // the mounting, as given
     const sim::MountOptions& m = scenario.platform.vehicle.ladar_mount;
     const double deg = std::numbers::pi / 180.0;
@@ -150,7 +109,7 @@ eval::VolumetryScore Volumetry(const Scenario& scenario, const std::filesystem::
     props[0].values.push_back(p.scan), props[1].values.push_back(p.beam), props[2].values.push_back(p.t_s);
     props[3].values.push_back(canopy_of[i]);
   }
-  core::WritePlyPoints(run_dir / "ladar/points.ply", xyz, props);
+  core::WritePlyPoints(core::PathOf(run_dir, core::files::kLadarPoints), xyz, props);
 
   std::vector<eval::MeasuredCanopy> measured;
   for (const algos::Canopy& c : r.canopies) {
@@ -164,7 +123,7 @@ eval::VolumetryScore Volumetry(const Scenario& scenario, const std::filesystem::
     for (int i : c.members) m.heights_m.push_back(r.ground.Height(r.cloud[static_cast<size_t>(i)].world));
     measured.push_back(std::move(m));
   }
-  fs::create_directories(run_dir / "volumetry");
+  fs::create_directories(core::PathOf(run_dir, core::files::kVolumetryCanopies).parent_path());  // for the GeoTIFFs
 
   std::vector<eval::TimedPosition> fixes;
   for (const algos::TimedFix& f : in.fixes) fixes.push_back({f.t_s, f.enu});
@@ -180,7 +139,7 @@ eval::VolumetryScore Volumetry(const Scenario& scenario, const std::filesystem::
   score.cloud = eval::CheckCloud(xyz, times, r.ground.normal, r.ground.d, checks, eval::SplitPasses(path_t, path_xyz));
   score.cloud.path_above_ground_m = eval::MedianHeightAbove(path_xyz, r.ground.normal, r.ground.d);
   score.located = where.located;
-  core::WriteFileAtomic(run_dir / "volumetry/canopies.csv", eval::CanopyTableCsv(score));
+  core::WriteRecordingFile(run_dir, core::files::kVolumetryCanopies, eval::CanopyTableCsv(score));
   // The same canopy as hedgerows: per metre of row and per row.
   algos::HedgerowOptions hedge;
   if (scenario.platform.type != "recording") {
@@ -206,8 +165,8 @@ eval::VolumetryScore Volumetry(const Scenario& scenario, const std::filesystem::
                   h.points);
     slices += line;
   }
-  core::WriteFileAtomic(run_dir / "volumetry/hedgerow.csv", slices);
-  if (where.located) WriteGisLayers(r, score, frame, options.raster_cell_m, run_dir / "volumetry");
+  core::WriteRecordingFile(run_dir, core::files::kVolumetryHedgerow, slices);
+  if (where.located) WriteGisLayers(r, score, frame, options.raster_cell_m, run_dir);
   return score;
 }
 

@@ -7,6 +7,9 @@
 #include <map>
 #include <string>
 
+#include <vector>
+
+#include "algos/volumetry/gps_path.h"
 #include "app/progress.h"
 #include "app/scenario.h"
 #include "core/recording.h"
@@ -27,6 +30,13 @@ struct CameraSide {
   core::CameraRecording recording;
   eval::CameraTruth truth;
 };
+
+// Where the run's local frame sits on the Earth and when its clock starts: an imported log's
+// (import.yaml), else the scenario's grove.origin and sensors.gps.utc_start_unix_s. Every stage
+// takes its frame from here.
+core::FrameAndClock FrameAndClockOf(const Scenario& scenario, const std::filesystem::path& run_dir);
+// gps/fixes.nmea in that frame, on that clock (empty where the Recording has no GPS).
+std::vector<algos::TimedFix> GpsTrack(const core::FrameAndClock& where, const std::filesystem::path& run_dir);
 
 struct TrackStage {
   std::map<std::string, eval::TrackingScore> scores, common;  // common: on the pairs every node tracker holds

@@ -22,6 +22,7 @@
 #include "app/progress.h"
 
 #include "core/error.h"
+#include "core/recording.h"
 #include "core/file_io.h"
 #include "core/rng.h"
 #include "core/statistics.h"
@@ -178,7 +179,7 @@ std::vector<SweepPoint> ExpandSweep(const fs::path& file) {
 }
 
 bool PointDone(const fs::path& point_dir) {
-  return fs::exists(point_dir / "metrics.json");
+  return core::Has(point_dir, core::files::kMetrics);
 }
 
 void WriteSweepSummary(const std::vector<SweepPoint>& points, const fs::path& sweep_dir) {
@@ -187,7 +188,7 @@ void WriteSweepSummary(const std::vector<SweepPoint>& points, const fs::path& sw
   std::vector<std::map<std::string, std::string>> rows;
   for (const SweepPoint& p : points) {
     std::map<std::string, std::string> row;
-    const fs::path metrics = sweep_dir / p.id / "metrics.json";
+    const fs::path metrics = core::PathOf(sweep_dir / p.id, core::files::kMetrics);
     if (PointDone(sweep_dir / p.id)) {
       for (const auto& [key, value] : eval::FlattenMetrics(core::ReadFile(metrics), metrics.string())) {
         if (!known[key]) metric_keys.push_back(key), known[key] = true;

@@ -18,6 +18,8 @@ add_library(grove_core
   png.cc
   pose.cc
   recording.cc
+  recording_ladar.cc
+  recording_truth.cc
   rng.cc
   tum.cc
 )

@@ -56,10 +56,6 @@ std::string PanoramaYaml(const PanoramaView& view) {
          std::string(out.c_str()) + "\n";
 }
 
-PanoramaView ReadPanoramaYaml(const std::filesystem::path& file) {
-  return ParsePanoramaYaml(ReadFile(file), file.string());
-}
-
 PanoramaView ParsePanoramaYaml(const std::string& text, const std::string& file) {
   const YAML::Node root = LoadYaml(text, file);
   if (!root.IsMap()) throw InputError(Problem{file, 1, 1, "", "expected a mapping of the panorama's fields"});

@@ -31,7 +31,6 @@ struct PanoramaView {
 
 std::string PanoramaYaml(const PanoramaView& view);
 // Throws InputError naming the file, line and key of a missing or out-of-range field.
-PanoramaView ReadPanoramaYaml(const std::filesystem::path& file);
 PanoramaView ParsePanoramaYaml(const std::string& text, const std::string& file);
 
 }  // namespace grove::core

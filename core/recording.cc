@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 
@@ -12,37 +13,118 @@
 #include "core/png.h"
 
 namespace grove::core {
+namespace {
 
-std::vector<LadarBeam> LoadLadarScans(const std::filesystem::path& file) {
-  return ParseLadarScans(ReadFile(file), file.string());
+namespace f = files;
+constexpr std::array kFiles = {f::kScenario,
+                               f::kImport,
+                               f::kCameraFrame,
+                               f::kIntrinsics,
+                               f::kCameraPoses,
+                               f::kPoseUncertainty,
+                               f::kLadarScans,
+                               f::kGpsFixes,
+                               f::kOdometry,
+                               f::kArmShots,
+                               f::kArmJoints,
+                               f::kArmMjcf,
+                               f::kTrueGrove,
+                               f::kTrueCanopies,
+                               f::kTrueFruits,
+                               f::kTrueIds,
+                               f::kTrueCameraPoses,
+                               f::kTrueDepth,
+                               f::kTrueIdImage,
+                               f::kTrueOccluderPoses,
+                               f::kTrueLadarClean,
+                               f::kTrueLadarPoses,
+                               f::kTrueArmCameraPath,
+                               f::kTrueVehiclePath,
+                               f::kTruePanorama,
+                               f::kTruePanoramaIds,
+                               f::kTruePanoramaView,
+                               f::kMetrics,
+                               f::kReconVertices,
+                               f::kReconSurface,
+                               f::kTrackingTiming,
+                               f::kTrackingLifetimes,
+                               f::kTrackingErrorByAge,
+                               f::kMosaicImage,
+                               f::kMosaicRegistered,
+                               f::kMosaicTiles,
+                               f::kMosaicPath,
+                               f::kMosaicTiming,
+                               f::kLadarPoints,
+                               f::kVolumetryCanopies,
+                               f::kVolumetryGeoJson,
+                               f::kVolumetryVolumeGrid,
+                               f::kVolumetryVariability,
+                               f::kVolumetryHedgerow};
+
+// The path with its placeholder (NNNNNN or <name>) replaced by `part`.
+std::filesystem::path Filled(const std::filesystem::path& run_dir, const RecordingFile& file, std::string_view placeholder,
+                             std::string_view part) {
+  const size_t at = file.path.find(placeholder);
+  if (at == std::string_view::npos) {
+    throw RuntimeError("the Recording's " + std::string(file.path) + " has no " + std::string(placeholder) + " to fill");
+  }
+  std::string path(file.path);
+  path.replace(at, placeholder.size(), part);
+  return run_dir / path;
 }
 
-std::vector<LadarBeam> ParseLadarScans(const std::string& text, const std::string& file) {
-  std::vector<LadarBeam> beams;
-  size_t start = text.find('\n');
-  const std::string header = text.substr(0, start);
-  const bool with_elevation = header.find("elevation_rad") != std::string::npos;
-  if (header.rfind("t_s,scan,beam,angle_rad,range_m", 0) != 0) {
-    throw InputError(Problem{file, 1, 1, "", "expected the header t_s,scan,beam,angle_rad,range_m[,elevation_rad]"});
+// The number a YAML node holds; InputError "missing or not a number" naming `key` otherwise.
+double YamlNumber(const YAML::Node& v, const std::string& key, const std::string& file) {
+  try {
+    return v.as<double>();
+  } catch (const YAML::Exception&) {
+    throw InputError(Problem{file, v.IsDefined() ? v.Mark().line + 1 : 0, 0, key, "missing or not a number"});
   }
-  for (int line = 2; start != std::string::npos && start + 1 < text.size(); ++line) {
-    const size_t end = text.find('\n', start + 1);
-    const std::string row = text.substr(start + 1, end == std::string::npos ? std::string::npos : end - start - 1);
-    start = end;
-    if (row.empty()) continue;
-    LadarBeam b;
-    int used = 0;
-    const int fields = std::sscanf(row.c_str(), "%lf,%d,%d,%lf,%lf%n", &b.t_s, &b.scan, &b.beam, &b.angle_rad, &b.range_m, &used);
-    bool ok = fields == 5;
-    if (ok && with_elevation) ok = std::sscanf(row.c_str() + used, ",%lf", &b.elevation_rad) == 1;
-    ok = ok && std::isfinite(b.t_s) && std::isfinite(b.angle_rad) && std::isfinite(b.elevation_rad) && b.scan >= 0 &&
-         b.beam >= 0 && std::isfinite(b.range_m) && b.range_m >= 0;
-    if (!ok) {
-      throw InputError(Problem{file, line, 1, "", "malformed row '" + row + "'"});
-    }
-    beams.push_back(b);
+}
+
+}  // namespace
+
+std::span<const RecordingFile> RecordingFiles() {
+  return kFiles;
+}
+
+std::string_view SideName(FileSide side) {
+  switch (side) {
+    case FileSide::kRun:
+      return "run";
+    case FileSide::kSensor:
+      return "sensor";
+    case FileSide::kTruth:
+      return "truth";
+    case FileSide::kStage:
+      return "stage";
   }
-  return beams;
+  return "?";
+}
+
+std::filesystem::path PathOf(const std::filesystem::path& run_dir, const RecordingFile& file) {
+  if (file.path.find("NNNNNN") != std::string_view::npos || file.path.find('<') != std::string_view::npos) {
+    throw RuntimeError("the Recording's " + std::string(file.path) + " needs a frame number or a name");
+  }
+  return run_dir / file.path;
+}
+
+std::filesystem::path PathOf(const std::filesystem::path& run_dir, const RecordingFile& file, int frame) {
+  char number[16];
+  std::snprintf(number, sizeof(number), "%06d", frame);
+  return Filled(run_dir, file, "NNNNNN", number);
+}
+
+std::filesystem::path PathOf(const std::filesystem::path& run_dir, const RecordingFile& file, std::string_view name) {
+  return Filled(run_dir, file, "<name>", name);
+}
+
+bool Has(const std::filesystem::path& run_dir, const RecordingFile& file) {
+  return std::filesystem::exists(PathOf(run_dir, file));
+}
+
+void WriteRecordingFile(const std::filesystem::path& run_dir, const RecordingFile& file, std::string_view bytes) {
+  WriteFileAtomic(PathOf(run_dir, file), bytes);
 }
 
 std::string IntrinsicsYaml(const CameraModel& m) {
@@ -59,19 +141,6 @@ std::string IntrinsicsYaml(const CameraModel& m) {
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }
-
-namespace {
-
-// The number a YAML node holds; InputError "missing or not a number" naming `key` otherwise.
-double YamlNumber(const YAML::Node& v, const std::string& key, const std::string& file) {
-  try {
-    return v.as<double>();
-  } catch (const YAML::Exception&) {
-    throw InputError(Problem{file, v.IsDefined() ? v.Mark().line + 1 : 0, 0, key, "missing or not a number"});
-  }
-}
-
-}  // namespace
 
 std::string PoseUncertaintyYaml(const PoseUncertainty& sigma) {
   return "# sigma per axis of the per-frame error of camera/poses.tum, as the robot states it\n"
@@ -92,7 +161,46 @@ PoseUncertainty ParsePoseUncertainty(const std::string& text, const std::string&
   return PoseUncertainty{sigma("position_sigma_m", 1.0), sigma("rotation_sigma_deg", 90.0)};
 }
 
-CameraModel ReadIntrinsics(const std::filesystem::path& file) {
+void WritePoseUncertainty(const std::filesystem::path& run_dir, const PoseUncertainty& sigma) {
+  WriteRecordingFile(run_dir, files::kPoseUncertainty, PoseUncertaintyYaml(sigma));
+}
+
+std::optional<PoseUncertainty> ReadPoseUncertainty(const std::filesystem::path& run_dir) {
+  const std::filesystem::path file = PathOf(run_dir, files::kPoseUncertainty);
+  if (!std::filesystem::exists(file)) return std::nullopt;
+  return ParsePoseUncertainty(ReadFile(file), file.string());
+}
+
+void WriteFrameImage(const std::filesystem::path& run_dir, const RecordingFile& file, int frame, const Image& image) {
+  WriteFileAtomic(PathOf(run_dir, file, frame), EncodePng(image));
+}
+
+Image ReadFrameImage(const std::filesystem::path& run_dir, const RecordingFile& file, int frame) {
+  return ReadPng(PathOf(run_dir, file, frame));
+}
+
+std::string TumText(std::string_view what, std::span<const StampedPose> poses) {
+  std::string text = "# " + std::string(what) + ": t tx ty tz qx qy qz qw\n";
+  for (const StampedPose& p : poses) text += TumLine(p.t_s, p.pose);
+  return text;
+}
+
+void WritePoses(const std::filesystem::path& run_dir, const RecordingFile& file, std::string_view what,
+                std::span<const StampedPose> poses) {
+  WriteRecordingFile(run_dir, file, TumText(what, poses));
+}
+
+std::vector<StampedPose> ReadPoses(const std::filesystem::path& run_dir, const RecordingFile& file) {
+  const std::filesystem::path path = PathOf(run_dir, file);
+  return ParseTum(ReadFile(path), path.string());
+}
+
+void WriteIntrinsics(const std::filesystem::path& run_dir, const CameraModel& model) {
+  WriteRecordingFile(run_dir, files::kIntrinsics, IntrinsicsYaml(model));
+}
+
+CameraModel ReadIntrinsics(const std::filesystem::path& run_dir) {
+  const std::filesystem::path file = PathOf(run_dir, files::kIntrinsics);
   return ParseIntrinsics(ReadFile(file), file.string());
 }
 
@@ -143,15 +251,11 @@ std::vector<Image> LoadFrames(const CameraRecording& recording, int first, int c
 
 CameraRecording LoadCameraRecording(const std::filesystem::path& run_dir) {
   CameraRecording r;
-  r.intrinsics = ReadIntrinsics(run_dir / "camera/intrinsics.yaml");
-  const std::filesystem::path poses = run_dir / "camera/poses.tum";
-  r.reported_poses = ParseTum(ReadFile(poses), poses.string());
-  const std::filesystem::path sigma = run_dir / "camera/pose_uncertainty.yaml";
-  if (std::filesystem::exists(sigma)) r.pose_uncertainty = ParsePoseUncertainty(ReadFile(sigma), sigma.string());
+  r.intrinsics = ReadIntrinsics(run_dir);
+  r.reported_poses = ReadPoses(run_dir, files::kCameraPoses);
+  if (const auto sigma = ReadPoseUncertainty(run_dir)) r.pose_uncertainty = *sigma;
   for (size_t i = 0; i < r.reported_poses.size(); ++i) {
-    char name[32];
-    std::snprintf(name, sizeof(name), "%06d.png", static_cast<int>(i));
-    const std::filesystem::path frame = run_dir / "camera" / name;
+    const std::filesystem::path frame = PathOf(run_dir, files::kCameraFrame, static_cast<int>(i));
     if (!std::filesystem::exists(frame)) {
       throw InputError(Problem{frame.string(), 0, 0, "",
                                "missing: camera/poses.tum lists " + std::to_string(r.reported_poses.size()) + " frames"});

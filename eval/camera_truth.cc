@@ -2,12 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <numbers>
-#include <sstream>
 
 #include "core/error.h"
-#include "core/file_io.h"
 #include "core/ids.h"
 #include "core/recording.h"
 #include "core/statistics.h"
@@ -15,13 +12,10 @@
 namespace grove::eval {
 namespace {
 
-core::Image& Frame(std::map<int, core::Image>& cache, const std::filesystem::path& folder, int frame) {
+core::Image& Frame(std::map<int, core::Image>& cache, const std::filesystem::path& run_dir, const core::RecordingFile& file,
+                   int frame) {
   auto it = cache.find(frame);
-  if (it == cache.end()) {
-    char name[32];
-    std::snprintf(name, sizeof(name), "%06d.png", frame);
-    it = cache.emplace(frame, core::ReadPng(folder / name)).first;
-  }
+  if (it == cache.end()) it = cache.emplace(frame, core::ReadFrameImage(run_dir, file, frame)).first;
   return it->second;
 }
 
@@ -37,10 +31,9 @@ std::optional<std::pair<int, int>> PixelOf(const core::Image& image, const Eigen
 }  // namespace
 
 CameraTruth::CameraTruth(const std::filesystem::path& run_dir)
-    : run_dir_(run_dir), camera_(core::ReadIntrinsics(run_dir / "camera/intrinsics.yaml")) {
-  const std::filesystem::path file = run_dir / "truth/camera_poses.tum";
-  poses_ = core::ParseTum(core::ReadFile(file), file.string());
-}
+    : run_dir_(run_dir),
+      camera_(core::ReadIntrinsics(run_dir)),
+      poses_(core::ReadPoses(run_dir, core::files::kTrueCameraPoses)) {}
 
 const core::Rigid3d& CameraTruth::WorldFromCamera(int frame) const {
   if (frame < 0 || frame >= frames()) {
@@ -58,7 +51,7 @@ std::optional<Eigen::Vector3d> CameraTruth::PointThrough(int frame, const Eigen:
 }
 
 std::optional<Eigen::Vector3d> CameraTruth::SurfacePoint(int frame, const Eigen::Vector2d& pixel, bool through_pixel) {
-  core::Image& depth = Frame(depth_, run_dir_ / "truth/depth", frame);
+  core::Image& depth = Frame(depth_, run_dir_, core::files::kTrueDepth, frame);
   const auto uv = PixelOf(depth, pixel);
   if (!uv) return std::nullopt;
   const double z = *depth.Pixel16(uv->first, uv->second) / 1000.0;
@@ -92,31 +85,21 @@ Eigen::Vector3d CameraTruth::Carry(const Eigen::Vector3d& world, std::uint32_t i
 }
 
 const core::Rigid3d& CameraTruth::OccluderPose(int frame, int occluder) {
-  const std::filesystem::path file = run_dir_ / "truth/occluder_poses.csv";
   if (!occluder_poses_) {
     occluder_poses_.emplace();
-    std::istringstream in(core::ReadFile(file));
-    std::string line;
-    std::getline(in, line);  // frame,occluder,t_s,tx,ty,tz,qx,qy,qz,qw
-    for (int n = 2; std::getline(in, line); ++n) {
-      int f = 0, o = 0;
-      double t = 0, x = 0, y = 0, z = 0, qx = 0, qy = 0, qz = 0, qw = 1;
-      if (std::sscanf(line.c_str(), "%d,%d,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf", &f, &o, &t, &x, &y, &z, &qx, &qy, &qz, &qw) != 10) {
-        throw core::InputError(core::Problem{file.string(), n, 0, "", "expected frame,occluder,t_s,tx,ty,tz,qx,qy,qz,qw"});
-      }
-      (*occluder_poses_)[{f, o}] = core::Rigid3d(Eigen::Quaterniond(qw, qx, qy, qz), Eigen::Vector3d(x, y, z));
-    }
+    for (const core::OccluderPose& p : core::ReadOccluderPoses(run_dir_))
+      (*occluder_poses_)[{p.frame, p.occluder}] = p.world_from_rest;
   }
   const auto it = occluder_poses_->find({frame, occluder});
   if (it == occluder_poses_->end()) {
-    throw core::RuntimeError(file.string() + " has no pose of occluder " + std::to_string(occluder) + " in frame " +
-                             std::to_string(frame));
+    throw core::RuntimeError(core::PathOf(run_dir_, core::files::kTrueOccluderPoses).string() + " has no pose of occluder " +
+                             std::to_string(occluder) + " in frame " + std::to_string(frame));
   }
   return it->second;
 }
 
 std::uint32_t CameraTruth::IdAt(int frame, const Eigen::Vector2d& pixel) {
-  core::Image& ids = Frame(ids_, run_dir_ / "truth/ids", frame);
+  core::Image& ids = Frame(ids_, run_dir_, core::files::kTrueIdImage, frame);
   const auto uv = PixelOf(ids, pixel);
   if (!uv) return 0;
   const std::uint8_t* p = ids.Pixel8(uv->first, uv->second);
@@ -153,20 +136,7 @@ CameraConditions MeasureCameraConditions(CameraTruth& truth) {
 const std::map<std::uint32_t, CameraTruth::Fruit>& CameraTruth::Fruits() {
   if (fruits_) return *fruits_;
   fruits_.emplace();
-  const std::filesystem::path file = run_dir_ / "truth/fruits.csv";
-  std::istringstream in(core::ReadFile(file));
-  std::string line;
-  std::getline(in, line);  // id,tree,x_m,y_m,z_m,radius_m,ripe
-  for (int n = 2; std::getline(in, line); ++n) {
-    unsigned long id = 0;
-    int tree = 0;
-    double x = 0, y = 0, z = 0, r = 0;
-    int ripe = 1;
-    if (std::sscanf(line.c_str(), "%lu,%d,%lf,%lf,%lf,%lf,%d", &id, &tree, &x, &y, &z, &r, &ripe) != 7) {
-      throw core::InputError(core::Problem{file.string(), n, 0, "", "expected id,tree,x_m,y_m,z_m,radius_m,ripe"});
-    }
-    (*fruits_)[static_cast<std::uint32_t>(id)] = Fruit{Eigen::Vector3d(x, y, z), r, ripe != 0};
-  }
+  for (const core::TrueFruit& f : core::ReadTrueFruits(run_dir_)) (*fruits_)[f.id] = Fruit{f.center, f.radius_m, f.ripe};
   return *fruits_;
 }
 

@@ -12,6 +12,7 @@
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/ids.h"
+#include "core/recording.h"
 #include "core/statistics.h"
 #include "eval/camera_truth.h"
 #include "eval/image_similarity.h"
@@ -66,20 +67,9 @@ Eigen::Matrix<double, 2, 3> FitAffine(const std::vector<Eigen::Vector2d>& from, 
 }  // namespace
 
 TruePanorama LoadTruePanorama(const std::filesystem::path& run_dir) {
-  TruePanorama t;
-  t.view = core::ReadPanoramaYaml(run_dir / "truth/panorama.yaml");
-  const auto load = [&](const char* name, int channels) {
-    const std::filesystem::path file = run_dir / "truth" / name;
-    core::Image image = core::ReadPng(file);
-    if (image.width != t.view.width || image.height != t.view.height || image.channels != channels || image.bit_depth != 8) {
-      throw core::InputError(core::Problem{file.string(), 0, 0, "",
-                                           "expected " + std::to_string(t.view.width) + "×" + std::to_string(t.view.height) +
-                                               " 8-bit with " + std::to_string(channels) + " channels, as panorama.yaml says"});
-    }
-    return image;
-  };
-  t.rgb = load("panorama.png", 3);
-  const core::Image ids = load("panorama_ids.png", 4);
+  core::TruePanoramaImages images = core::ReadTruePanorama(run_dir);
+  TruePanorama t{images.view, std::move(images.rgb), {}};
+  const core::Image& ids = images.ids;
   t.ids.resize(static_cast<size_t>(ids.width) * ids.height);
   for (size_t i = 0; i < t.ids.size(); ++i) {
     const std::uint8_t* p = &ids.data[4 * i];

@@ -5,42 +5,29 @@
 #include <cstdio>
 #include <numbers>
 #include <tuple>
-#include <sstream>
 
 #include "core/error.h"
 #include "core/file_io.h"
+#include "core/recording.h"
 #include "core/statistics.h"
 #include "core/tum.h"
 
 namespace grove::eval {
 namespace {
 
-struct TrueCanopy {
+// What the score needs of a true tree (truth/canopies.csv).
+struct TrueTree {
   int tree = 0, row = -1;
   Eigen::Vector2d xy;
   double top_m = 0.0, envelope_m3 = 0.0, hull_m3 = 0.0;
   double footprint_radius_m = 0.0;
 };
 
-std::vector<TrueCanopy> ReadCanopies(const std::filesystem::path& file) {
-  std::istringstream in(core::ReadFile(file));
-  std::string line;
-  std::getline(in, line);
-  std::vector<TrueCanopy> out;
-  for (int n = 2; std::getline(in, line); ++n) {
-    unsigned long id = 0;
-    TrueCanopy c;
-    double x = 0, y = 0, z = 0, h = 0, area = 0, radius = 0;
-    const int fields = std::sscanf(line.c_str(), "%lu,%d,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%d", &id, &c.tree, &x, &y, &z, &h,
-                                   &c.envelope_m3, &c.hull_m3, &area, &radius, &c.row);
-    if (fields < 8) {
-      throw core::InputError(
-          core::Problem{file.string(), n, 0, "", "expected id,tree,x_m,y_m,z_base_m,height_m,volume_m3,hull_volume_m3,…"});
-    }
-    c.xy = Eigen::Vector2d(x, y);
-    c.top_m = z + h;
-    c.footprint_radius_m = radius;
-    out.push_back(c);
+std::vector<TrueTree> ReadTrees(const std::filesystem::path& run_dir) {
+  std::vector<TrueTree> out;
+  for (const core::TrueCanopy& c : core::ReadTrueCanopies(run_dir)) {
+    out.push_back(
+        {c.tree, c.row, c.base.head<2>(), c.base.z() + c.height_m, c.volume_m3, c.hull_volume_m3, c.footprint_radius_m});
   }
   return out;
 }
@@ -76,7 +63,7 @@ VolumeErrors SummariseVolumeErrors(const std::vector<double>& signed_pct) {
 namespace {
 
 // What the returns saw of a true tree: azimuth and height coverage (see kFullySeenAzimuthCoverage).
-std::pair<double, double> Coverage(const MeasuredCanopy& c, const TrueCanopy& t) {
+std::pair<double, double> Coverage(const MeasuredCanopy& c, const TrueTree& t) {
   constexpr int kSectors = 12, kBands = 10;
   std::vector<int> sector(kSectors, 0);
   std::vector<bool> band(kBands, false);
@@ -106,8 +93,8 @@ double MeanAbsPct(const std::vector<double>& measured, const std::vector<double>
 VolumetryScore ScoreVolumetry(const std::vector<MeasuredCanopy>& canopies, const std::vector<TimedPosition>& fixes,
                               const std::function<Eigen::Vector3d(double)>& spline, const std::filesystem::path& run_dir) {
   VolumetryScore s;
-  s.has_truth = std::filesystem::exists(run_dir / "truth/canopies.csv");
-  const std::vector<TrueCanopy> truth = s.has_truth ? ReadCanopies(run_dir / "truth/canopies.csv") : std::vector<TrueCanopy>{};
+  s.has_truth = core::Has(run_dir, core::files::kTrueCanopies);
+  const std::vector<TrueTree> truth = s.has_truth ? ReadTrees(run_dir) : std::vector<TrueTree>{};
   s.trees = static_cast<int>(truth.size());
   s.canopies = static_cast<int>(canopies.size());
   // Which trees each canopy holds: those nearest to at least a fifth of its returns.
@@ -148,7 +135,7 @@ VolumetryScore ScoreVolumetry(const std::vector<MeasuredCanopy>& canopies, const
     row.height_m = canopies[c].height_m;
     row.width_m = canopies[c].width_m;
     if (held[c].size() == 1 && holders[static_cast<size_t>(held[c][0])] == 1) {
-      const TrueCanopy& t = truth[static_cast<size_t>(held[c][0])];
+      const TrueTree& t = truth[static_cast<size_t>(held[c][0])];
       std::tie(row.azimuth_coverage, row.height_coverage) = Coverage(canopies[c], t);
       row.fully_seen = row.azimuth_coverage >= kFullySeenAzimuthCoverage;
       row.tree = t.tree, row.row = t.row, row.true_hull_m3 = t.hull_m3, row.true_envelope_m3 = t.envelope_m3,
@@ -181,9 +168,7 @@ VolumetryScore ScoreVolumetry(const std::vector<MeasuredCanopy>& canopies, const
   for (const auto& [method, v] : signed_pct_partly) s.volume_errors_partly_seen[method] = SummariseVolumeErrors(v);
   s.height_error_m = s.scored ? height_sum / s.scored : 0.0;
   // Path errors against the true LADAR positions.
-  const std::filesystem::path poses_file = run_dir / "truth/ladar_poses.tum";
-  const auto poses =
-      s.has_truth ? core::ParseTum(core::ReadFile(poses_file), poses_file.string()) : std::vector<core::StampedPose>{};
+  const auto poses = s.has_truth ? core::ReadPoses(run_dir, core::files::kTrueLadarPoses) : std::vector<core::StampedPose>{};
   if (!poses.empty()) {
     double raw2 = 0.0, spline2 = 0.0;
     for (const TimedPosition& f : fixes) {  // inside the truth's span: past its end it would be stale

@@ -7,6 +7,7 @@
 #include "core/config.h"
 #include "core/error.h"
 #include "core/file_io.h"
+#include "core/recording.h"
 
 namespace grove::importers {
 namespace {
@@ -82,22 +83,19 @@ SickImportSummary ImportSickScans(const std::filesystem::path& csv, const std::f
   s.scans = static_cast<int>(scans.size());
   s.beams_per_scan = static_cast<int>(scans.front().range_m.size());
   s.row_length_m = scans.back().along_row_m - scans.front().along_row_m;
-  std::string out = "t_s,scan,beam,angle_rad,range_m\n", positions = "t_s,x_m,y_m,z_m\n";
-  char line[128];
-  char scanner_y[32] = "0";  // the alley's centre with a row spacing, else the log's line
-  if (row_spacing_m > 0) std::snprintf(scanner_y, sizeof(scanner_y), "%.6f", -0.5 * row_spacing_m);
+  core::LadarScansWriter out(/*with_elevation=*/false, /*range_decimals=*/4);  // the LMS-200's mm, and below
+  std::vector<core::OdometryPosition> positions;
+  const double scanner_y = row_spacing_m > 0 ? -0.5 * row_spacing_m : 0.0;  // the alley's centre, else the log's line
   for (size_t k = 0; k < scans.size(); ++k) {
     const double t = static_cast<double>(k);  // no clock in the log: a scan a second
     for (size_t b = 0; b < scans[k].range_m.size(); ++b) {
       double range = scans[k].range_m[b];
       const bool beyond = row_spacing_m > 0 && range < kSickNoReturn_m && range * std::cos(scans[k].angle_rad[b]) > row_spacing_m;
       if (beyond) range = kSickNoReturn_m, ++s.beyond_row;
-      const int n = std::snprintf(line, sizeof(line), "%.6f,%zu,%zu,%.9f,%.4f\n", t, k, b, scans[k].angle_rad[b], range);
-      out.append(line, static_cast<size_t>(n));
+      out.Add({t, static_cast<int>(k), static_cast<int>(b), scans[k].angle_rad[b], 0.0, range});
       s.returns += range < kSickNoReturn_m;
     }
-    const int n = std::snprintf(line, sizeof(line), "%.6f,%.6f,%s,0\n", t, scans[k].along_row_m, scanner_y);
-    positions.append(line, static_cast<size_t>(n));
+    positions.push_back({t, Eigen::Vector3d(scans[k].along_row_m, scanner_y, 0.0)});
   }
   char yaml[768];  // numbers only: the path goes in quoted, whatever its length
   const int used = std::snprintf(yaml, sizeof(yaml),
@@ -113,10 +111,10 @@ SickImportSummary ImportSickScans(const std::filesystem::path& csv, const std::f
                   "returns past the far alley's centre (beyond_row) dropped\n",
                   row_spacing_m, -0.5 * row_spacing_m);
   }
-  core::WriteFileAtomic(dir / "ladar/scans.csv", out);
-  core::WriteFileAtomic(dir / "odometry/positions.csv", positions);
-  core::WriteFileAtomic(dir / "import.yaml", "# What `grove import sick-scans` read and assumed.\nsource: {csv: " +
-                                                 core::YamlQuoted(csv.string()) + "}\n" + yaml);
+  out.Write(dir);
+  core::WriteOdometry(dir, positions);
+  const std::pair<std::string, std::string> source[] = {{"csv", csv.string()}};
+  core::WriteImportRecord(dir, "sick-scans", source, yaml);
   return s;
 }
 

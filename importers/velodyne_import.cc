@@ -9,6 +9,7 @@
 #include "core/config.h"
 #include "core/error.h"
 #include "core/file_io.h"
+#include "core/recording.h"
 #include "core/geoid.h"
 #include "core/nmea.h"
 #include "importers/gnss_track.h"
@@ -94,13 +95,10 @@ VelodyneImportSummary ImportVelodynePcap(const VelodyneImportOptions& o, const s
   s.fixes = static_cast<int>(fixes.size());
   s.origin = fixes.front().position;
   s.utc_start_unix_s = fixes.front().unix_time_s;
-  std::string nmea;
-  for (const core::GnssFix& f : fixes) nmea += core::FormatGga(f) + core::FormatRmc(f);
 
   // Every return, on the Recording's clock, in the ladar frame (x forward, y left, z up; the
   // azimuth counter-clockwise from +x): the VLP-16's α clockwise from its +y is 90° − α.
-  std::string scans = "t_s,scan,beam,angle_rad,range_m,elevation_rad\n";
-  char line[160];
+  core::LadarScansWriter scans(/*with_elevation=*/true, /*range_decimals=*/3);  // the VLP-16's 2 mm
   int scan = 0, beam = 0;
   double last_azimuth = -1.0, first_t = 0.0, last_t = 0.0;
   bool any = false;
@@ -125,9 +123,7 @@ VelodyneImportSummary ImportVelodynePcap(const VelodyneImportOptions& o, const s
       const double t = unix - s.utc_start_unix_s;
       double angle = std::numbers::pi / 2 - f.azimuth_rad;
       if (angle < 0.0) angle += 2.0 * std::numbers::pi;
-      const int n =
-          std::snprintf(line, sizeof(line), "%.6f,%d,%d,%.9f,%.3f,%.9f\n", t, scan, beam++, angle, f.range_m, f.elevation_rad);
-      scans.append(line, static_cast<size_t>(n));
+      scans.Add({t, scan, beam++, angle, f.elevation_rad, f.range_m});
       ++s.returns;
       if (!any) first_t = t;
       any = true;
@@ -159,11 +155,10 @@ VelodyneImportSummary ImportVelodynePcap(const VelodyneImportOptions& o, const s
   std::string dropped;  // the lines, for finding them in the track
   for (int line_number : s.dropped_lines) dropped += (dropped.empty() ? "" : ", ") + std::to_string(line_number);
   if (!dropped.empty()) dropped = "dropped_track_lines: [" + dropped + "]\n";
-  core::WriteFileAtomic(dir / "ladar/scans.csv", scans);
-  core::WriteFileAtomic(dir / "gps/fixes.nmea", nmea);
-  core::WriteFileAtomic(dir / "import.yaml", "# What `grove import velodyne-pcap` read and assumed.\nsource: {pcap: " +
-                                                 core::YamlQuoted(o.pcap.string()) +
-                                                 ", track: " + core::YamlQuoted(o.track.string()) + "}\n" + yaml + dropped);
+  scans.Write(dir);
+  core::WriteGpsFixes(dir, fixes);
+  const std::pair<std::string, std::string> sources[] = {{"pcap", o.pcap.string()}, {"track", o.track.string()}};
+  core::WriteImportRecord(dir, "velodyne-pcap", sources, std::string(yaml) + dropped);
   return s;
 }
 

@@ -11,6 +11,7 @@
 
 #include "core/ids.h"
 #include "core/png.h"
+#include "core/recording.h"
 #include "scenes/crown.h"
 #include "scenes/grove_options.h"
 #include "scenes/mesh.h"
@@ -46,13 +47,7 @@ struct TreeTruth {
   std::shared_ptr<const Crown> crown;
 };
 
-struct FruitTruth {
-  std::uint32_t id = 0;
-  int tree = 0;
-  Eigen::Vector3d center = Eigen::Vector3d::Zero();
-  double radius_m = 0.0;
-  bool ripe = false;
-};
+using FruitTruth = core::TrueFruit;  // a row of truth/fruits.csv
 
 struct Grove {
   GroveOptions options;

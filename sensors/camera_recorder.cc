@@ -1,27 +1,11 @@
 #include "sensors/camera_recorder.h"
 
-#include <cstdio>
-
 #include "core/recording.h"
-#include "core/file_io.h"
-#include "core/tum.h"
 
 namespace grove::sensors {
-namespace {
-
-std::string FrameName(int index) {
-  char name[32];
-  std::snprintf(name, sizeof(name), "%06d.png", index);
-  return name;
-}
-
-}  // namespace
 
 CameraRecorder::CameraRecorder(std::filesystem::path run_dir, const core::CameraModel& model)
-    : dir_(std::move(run_dir)), model_(model) {
-  true_poses_ = "# true world_from_camera per frame: t tx ty tz qx qy qz qw\n";
-  reported_poses_ = "# world_from_camera as the robot reports it: t tx ty tz qx qy qz qw\n";
-}
+    : dir_(std::move(run_dir)), model_(model) {}
 
 CameraRecorder::~CameraRecorder() {
   if (writing_.valid()) writing_.wait();
@@ -30,13 +14,13 @@ CameraRecorder::~CameraRecorder() {
 void CameraRecorder::Add(int index, double t_s, CameraFrame frame, const core::Rigid3d& true_pose,
                          const core::Rigid3d& reported_pose) {
   WaitForWriting();  // one frame in flight
-  true_poses_ += core::TumLine(t_s, true_pose);
-  reported_poses_ += core::TumLine(t_s, reported_pose);
-  writing_ = std::async(std::launch::async, [this, name = FrameName(index), frame = std::move(frame)] {
-    core::WriteFileAtomic(dir_ / "camera" / name, core::EncodePng(frame.rgb));
-    core::WriteFileAtomic(dir_ / "truth/depth" / name,
-                          core::EncodePng(DepthToMillimetres(frame.depth_m, model_.width, model_.height)));
-    core::WriteFileAtomic(dir_ / "truth/ids" / name, core::EncodePng(IdsToRgba(frame.ids, model_.width, model_.height)));
+  true_poses_.push_back({t_s, true_pose});
+  reported_poses_.push_back({t_s, reported_pose});
+  writing_ = std::async(std::launch::async, [this, index, frame = std::move(frame)] {
+    namespace files = core::files;
+    core::WriteFrameImage(dir_, files::kCameraFrame, index, frame.rgb);
+    core::WriteFrameImage(dir_, files::kTrueDepth, index, DepthToMillimetres(frame.depth_m, model_.width, model_.height));
+    core::WriteFrameImage(dir_, files::kTrueIdImage, index, IdsToRgba(frame.ids, model_.width, model_.height));
   });
 }
 
@@ -46,9 +30,9 @@ void CameraRecorder::WaitForWriting() {
 
 void CameraRecorder::Finish() {
   WaitForWriting();
-  core::WriteFileAtomic(dir_ / "camera/intrinsics.yaml", core::IntrinsicsYaml(model_));
-  core::WriteFileAtomic(dir_ / "camera/poses.tum", reported_poses_);
-  core::WriteFileAtomic(dir_ / "truth/camera_poses.tum", true_poses_);
+  core::WriteIntrinsics(dir_, model_);
+  core::WritePoses(dir_, core::files::kCameraPoses, "world_from_camera as the robot reports it", reported_poses_);
+  core::WritePoses(dir_, core::files::kTrueCameraPoses, "true world_from_camera per frame", true_poses_);
 }
 
 }  // namespace grove::sensors

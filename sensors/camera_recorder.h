@@ -1,4 +1,4 @@
-// Writes camera frames into a run folder as DESIGN.md lays them out: camera/NNNNNN.png,
+// Writes camera frames into a run folder (core/recording.h): camera/NNNNNN.png,
 // camera/intrinsics.yaml, camera/poses.tum (as reported), truth/depth/, truth/ids/ and
 // truth/camera_poses.tum. A frame's three PNGs are encoded and written on a thread of the
 // recorder's own while the caller renders the next frame.
@@ -6,10 +6,11 @@
 
 #include <filesystem>
 #include <future>
-#include <string>
+#include <vector>
 
 #include "core/camera_model.h"
 #include "core/pose.h"
+#include "core/tum.h"
 #include "sensors/camera.h"
 
 namespace grove::sensors {
@@ -32,7 +33,7 @@ class CameraRecorder {
  private:
   std::filesystem::path dir_;
   core::CameraModel model_;
-  std::string true_poses_, reported_poses_;
+  std::vector<core::StampedPose> true_poses_, reported_poses_;
   void WaitForWriting();       // rethrows what writing the frame in flight threw
   std::future<void> writing_;  // the frame whose files are being written
 };

@@ -104,10 +104,4 @@ std::vector<GpsSample> SimulateGps(const GpsOptions& o, const core::LocalFrame& 
   return out;
 }
 
-std::string FormatNmea(const std::vector<GpsSample>& samples) {
-  std::string text;
-  for (const GpsSample& s : samples) text += core::FormatGga(s.fix) + core::FormatRmc(s.fix);
-  return text;
-}
-
 }  // namespace grove::sensors

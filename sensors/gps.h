@@ -48,7 +48,4 @@ using PositionAtTime = std::function<Eigen::Vector3d(double t_s)>;
 std::vector<GpsSample> SimulateGps(const GpsOptions& options, const core::LocalFrame& frame, const PositionAtTime& antenna_enu,
                                    double t0_s, double t1_s, std::uint64_t seed);
 
-// GGA then RMC for each fix.
-std::string FormatNmea(const std::vector<GpsSample>& samples);
-
 }  // namespace grove::sensors

@@ -8,6 +8,7 @@
 
 #include "core/parallel.h"
 #include "core/rng.h"
+#include "core/recording.h"
 #include "core/tum.h"
 
 namespace grove::sensors {
@@ -138,26 +139,25 @@ void SimulateLadar(const LadarOptions& o, const EmbreeCaster& caster, std::uint6
   }
 }
 
-LadarRecorder::LadarRecorder(const LadarOptions& options) : with_elevation_(options.pattern != "line_2d") {
-  scans_ = with_elevation_ ? "t_s,scan,beam,angle_rad,range_m,elevation_rad\n" : "t_s,scan,beam,angle_rad,range_m\n";
-  clean_ = "t_s,scan,beam,range_m,id,ox_m,oy_m,oz_m,dx,dy,dz\n";
-  poses_ = "# world_from_ladar at the start of each scan: t tx ty tz qx qy qz qw\n";
-}
+namespace {
+constexpr const char* kPosesComment = "world_from_ladar at the start of each scan";
+}  // namespace
+
+LadarRecorder::LadarRecorder(const LadarOptions& options) : scans_(options.pattern != "line_2d") {}
 
 void LadarRecorder::Add(std::span<const BeamRecord> scan, const core::Rigid3d& world_from_ladar_at_start) {
   if (scan.empty()) return;
-  char line[320];
   for (const BeamRecord& r : scan) {
-    int n = std::snprintf(line, sizeof(line), "%.6f,%d,%d,%.9f,%.6f", r.t_s, r.scan, r.beam, r.angle_rad, r.range_m);
-    if (with_elevation_) n += std::snprintf(line + n, sizeof(line) - n, ",%.9f", r.elevation_rad);
-    scans_.append(line, n).push_back('\n');
-    const Eigen::Vector3d& o = r.ray.origin;
-    const Eigen::Vector3d& d = r.ray.direction;
-    n = std::snprintf(line, sizeof(line), "%.6f,%d,%d,%.6f,%u,%.6f,%.6f,%.6f,%.9f,%.9f,%.9f\n", r.t_s, r.scan, r.beam,
-                      r.clean_range_m, r.id, o.x(), o.y(), o.z(), d.x(), d.y(), d.z());
-    clean_.append(line, n);
+    scans_.Add({r.t_s, r.scan, r.beam, r.angle_rad, r.elevation_rad, r.range_m});
+    clean_.Add({r.t_s, r.scan, r.beam, r.clean_range_m, r.id, r.ray.origin, r.ray.direction});
   }
-  poses_ += core::TumLine(scan.front().t_s, world_from_ladar_at_start);
+  poses_.push_back({scan.front().t_s, world_from_ladar_at_start});
+}
+
+void LadarRecorder::Write(const std::filesystem::path& run_dir) const {
+  scans_.Write(run_dir);
+  clean_.Write(run_dir);
+  core::WritePoses(run_dir, core::files::kTrueLadarPoses, kPosesComment, poses_);
 }
 
 }  // namespace grove::sensors

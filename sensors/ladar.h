@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <filesystem>
 #include <functional>
 #include <span>
 #include <string>
@@ -12,6 +13,7 @@
 
 #include "core/config.h"
 #include "core/pose.h"
+#include "core/recording.h"
 #include "core/rng.h"
 #include "sensors/embree_caster.h"
 #include "sensors/occluder_caster.h"
@@ -82,19 +84,18 @@ void SimulateLadar(const LadarOptions& options, const EmbreeCaster& caster, std:
                    const PoseAtTime& world_from_ladar, double t0_s, int scans,
                    const std::function<void(std::span<const BeamRecord>)>& sink, const OccluderCaster* occluders = nullptr);
 
-// Collects the run-folder files of a simulation: ladar/scans.csv, truth/ladar_clean.csv and
-// truth/ladar_poses.tum (world_from_ladar at each scan's start).
+// Collects the Recording's files of a simulated LADAR (core/recording.h): ladar/scans.csv,
+// truth/ladar_clean.csv and truth/ladar_poses.tum (world_from_ladar at each scan's start).
 class LadarRecorder {
  public:
   explicit LadarRecorder(const LadarOptions& options);
   void Add(std::span<const BeamRecord> scan, const core::Rigid3d& world_from_ladar_at_start);
-  const std::string& scans_csv() const { return scans_; }
-  const std::string& clean_csv() const { return clean_; }
-  const std::string& poses_tum() const { return poses_; }
+  void Write(const std::filesystem::path& run_dir) const;
 
  private:
-  bool with_elevation_;
-  std::string scans_, clean_, poses_;
+  core::LadarScansWriter scans_;
+  core::CleanBeamsWriter clean_;
+  std::vector<core::StampedPose> poses_;
 };
 
 }  // namespace grove::sensors

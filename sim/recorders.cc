@@ -33,9 +33,7 @@ LadarCounts RecordLadar(const sensors::LadarOptions& ladar, const scenes::Grove&
         counts.beams += static_cast<long>(beams.size());
       },
       &occluders);
-  core::WriteFileAtomic(run_dir / "ladar/scans.csv", recorder.scans_csv());
-  core::WriteFileAtomic(run_dir / "truth/ladar_clean.csv", recorder.clean_csv());
-  core::WriteFileAtomic(run_dir / "truth/ladar_poses.tum", recorder.poses_tum());
+  recorder.Write(run_dir);
   return counts;
 }
 
@@ -44,7 +42,9 @@ int RecordGps(const sensors::GpsOptions& gps, const scenes::Grove& grove, std::u
   const scenes::OriginOptions& origin = grove.options.origin;
   const core::LocalFrame frame(core::Geodetic{origin.lat_deg, origin.lon_deg, origin.alt_m});
   const auto fixes = sensors::SimulateGps(gps, frame, antenna_enu, 0.0, duration_s, seed);
-  core::WriteFileAtomic(run_dir / "gps/fixes.nmea", sensors::FormatNmea(fixes));
+  std::vector<core::GnssFix> nmea;
+  for (const sensors::GpsSample& s : fixes) nmea.push_back(s.fix);
+  core::WriteGpsFixes(run_dir, nmea);
   return static_cast<int>(fixes.size());
 }
 
@@ -57,7 +57,7 @@ int RecordCamera(const sensors::CameraOptions& camera, const scenes::Grove& grov
   std::vector<float> canopy_depths;  // a sample of every frame's, for the panorama's scale
   sensors::CameraRecorder recorder(run_dir, renderer.model());
   std::vector<core::Rigid3d> exposure;
-  std::string occluder_poses = "frame,occluder,t_s,tx,ty,tz,qx,qy,qz,qw\n";  // world_from_rest
+  core::OccluderPosesWriter occluder_poses;
   for (size_t i = 0; i < times.size(); ++i) {
     const double t = times[i];
     exposure.clear();
@@ -75,26 +75,21 @@ int RecordCamera(const sensors::CameraOptions& camera, const scenes::Grove& grov
     recorder.Add(static_cast<int>(i), t, std::move(frame), truth, reported ? reported->Report(truth, i) : truth);
     true_poses.push_back(truth);
     for (const scenes::OccluderTruth& o : grove.occluders) {
-      std::string line = core::TumLine(t, scenes::OccluderPose(o, t));
-      std::replace(line.begin(), line.end(), ' ', ',');
-      occluder_poses += std::to_string(i) + ',' + std::to_string(o.number) + ',' + line;
+      occluder_poses.Add({static_cast<int>(i), o.number, t, scenes::OccluderPose(o, t)});
     }
   }
   recorder.Finish();
-  if (reported) core::WriteFileAtomic(run_dir / "camera/pose_uncertainty.yaml", core::PoseUncertaintyYaml(reported->Stated()));
+  if (reported) core::WritePoseUncertainty(run_dir, reported->Stated());
   if (panorama && !canopy_depths.empty()) {
     const auto mid = canopy_depths.begin() + canopy_depths.size() / 2;
     std::nth_element(canopy_depths.begin(), mid, canopy_depths.end());
     if (const auto view = PanoramaAlongPath(true_poses, renderer.model(), *mid)) {
       if (progress) progress("true panorama", 0, 1);
       const sensors::CameraFrame pano = renderer.RenderPanorama(*view);
-      core::WriteFileAtomic(run_dir / "truth/panorama.png", core::EncodePng(pano.rgb));
-      core::WriteFileAtomic(run_dir / "truth/panorama_ids.png",
-                            core::EncodePng(sensors::IdsToRgba(pano.ids, view->width, view->height)));
-      core::WriteFileAtomic(run_dir / "truth/panorama.yaml", core::PanoramaYaml(*view));
+      core::WriteTruePanorama(run_dir, {*view, pano.rgb, sensors::IdsToRgba(pano.ids, view->width, view->height)});
     }
   }
-  if (!grove.occluders.empty()) core::WriteFileAtomic(run_dir / "truth/occluder_poses.csv", occluder_poses);
+  if (!grove.occluders.empty()) occluder_poses.Write(run_dir);
   return static_cast<int>(times.size());
 }
 
@@ -148,11 +143,11 @@ std::vector<double> ScheduleTimes(double rate_hz, double duration_s) {
   return times;
 }
 
-void WritePoseTrack(const std::filesystem::path& file, const std::string& header,
+void WritePoseTrack(const std::filesystem::path& run_dir, const core::RecordingFile& file, std::string_view what,
                     const std::function<core::Rigid3d(double)>& pose_at, double duration_s, double step_s) {
-  std::string text = "# " + header + ": t tx ty tz qx qy qz qw\n";
-  for (long k = 0; k * step_s <= duration_s + 1e-9; ++k) text += core::TumLine(k * step_s, pose_at(k * step_s));
-  core::WriteFileAtomic(file, text);
+  std::vector<core::StampedPose> poses;
+  for (long k = 0; k * step_s <= duration_s + 1e-9; ++k) poses.push_back({k * step_s, pose_at(k * step_s)});
+  core::WritePoses(run_dir, file, what, poses);
 }
 
 }  // namespace grove::sim

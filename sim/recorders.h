@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/panorama.h"
+#include "core/recording.h"
 #include "scenes/grove.h"
 #include "sensors/camera.h"
 #include "sensors/gps.h"
@@ -47,8 +48,9 @@ std::optional<core::PanoramaView> PanoramaAlongPath(const std::vector<core::Rigi
 // k / rate_hz for every k with k / rate_hz ≤ duration_s.
 std::vector<double> ScheduleTimes(double rate_hz, double duration_s);
 
-// A TUM file of `pose_at` every `step_s` over [0, duration_s], under a comment `header`.
-void WritePoseTrack(const std::filesystem::path& file, const std::string& header,
+// The Recording's pose `file` (a truth/ path) of `pose_at` every `step_s` over [0, duration_s],
+// under the comment `what`.
+void WritePoseTrack(const std::filesystem::path& run_dir, const core::RecordingFile& file, std::string_view what,
                     const std::function<core::Rigid3d(double)>& pose_at, double duration_s, double step_s);
 
 }  // namespace grove::sim

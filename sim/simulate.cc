@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "core/file_io.h"
+#include "core/recording.h"
 #include "core/rng.h"
 #include "sim/arm.h"
 #include "sim/arm_path.h"
@@ -64,12 +65,13 @@ SimulationSummary SimulateArm(const SimulationInputs& in, const std::filesystem:
                   s.q[4], s.q[5], s.q[6]);
     joints += line;
   }
-  core::WriteFileAtomic(dir / "arm/shots.csv", shots);
-  core::WriteFileAtomic(dir / "arm/joints.csv", joints);
+  core::WriteRecordingFile(dir, core::files::kArmShots, shots);
+  core::WriteRecordingFile(dir, core::files::kArmJoints, joints);
   const core::CameraModel& k = in.sensors.camera.intrinsics;
-  arm.WriteMjcf(dir / "arm/arm.xml", plan.world_from_base(), plan.JointsAt(0.0), 2.0 * std::atan(0.5 * k.height / k.fy) / kDeg);
-  WritePoseTrack(dir / "truth/arm_camera_path.tum", "true world_from_camera on the clock", world_from_camera, summary.simulated_s,
-                 5 * in.step_s);
+  arm.WriteMjcf(core::PathOf(dir, core::files::kArmMjcf), plan.world_from_base(), plan.JointsAt(0.0),
+                2.0 * std::atan(0.5 * k.height / k.fy) / kDeg);
+  WritePoseTrack(dir, core::files::kTrueArmCameraPath, "true world_from_camera on the clock", world_from_camera,
+                 summary.simulated_s, 5 * in.step_s);
   summary.platform_s = Since(t0);
   t0 = Clock::now();
   const ReportedPoseModel reported(o.reported_pose_error, in.seed);
@@ -85,7 +87,7 @@ SimulationSummary SimulateVehicle(const SimulationInputs& in, const std::filesys
   const PoseTrack track = DriveVehicle(o, PlanVehiclePath(o, in.grove->options), in.step_s);
   summary.simulated_s = track.end_s();
   const auto vehicle_at = [&](double t) { return track.At(t); };
-  WritePoseTrack(dir / "truth/vehicle_path.tum", "true rear-axle path, world_from_vehicle", vehicle_at, summary.simulated_s,
+  WritePoseTrack(dir, core::files::kTrueVehiclePath, "true rear-axle path, world_from_vehicle", vehicle_at, summary.simulated_s,
                  5 * in.step_s);
   summary.platform_s = Since(t0);
 

@@ -15,7 +15,7 @@ endfunction()
 grove_test(core_test
   SOURCES core/config_test.cc core/file_io_test.cc core/plucker_test.cc core/png_test.cc
           core/camera_model_test.cc core/panorama_test.cc core/pose_test.cc core/rng_test.cc core/tum_test.cc core/geoid_test.cc core/ply_test.cc
-          core/data_dir_test.cc
+          core/data_dir_test.cc core/recording_test.cc
           layers_test.cc
   LIBS grove_core)
 grove_test(scenes_test

@@ -73,21 +73,7 @@ const auto kNmea = [](const std::string& t) { core::ParseNmea(t, "gps/fixes.nmea
 const auto kTum = [](const std::string& t) { core::ParseTum(t, "truth/poses.tum"); };
 const auto kPng = [](const std::string& t) { core::DecodePng(t, "camera/frame_000000.png"); };
 const auto kMetrics = [](const std::string& t) { eval::FlattenMetrics(t, "metrics.json"); };
-// truth/panorama.yaml is read from a file: written into a scratch folder, named by its place there.
-const auto kPanorama = [](const std::string& t) {
-  testing::ScratchDir dir;
-  fs::create_directories(dir.path() / "truth");
-  std::ofstream(dir.path() / "truth/panorama.yaml") << t;
-  const fs::path cwd = fs::current_path();
-  fs::current_path(dir.path());
-  try {
-    core::ReadPanoramaYaml("truth/panorama.yaml");
-  } catch (...) {
-    fs::current_path(cwd);
-    throw;
-  }
-  fs::current_path(cwd);
-};
+const auto kPanorama = [](const std::string& t) { core::ParsePanoramaYaml(t, "truth/panorama.yaml"); };
 
 const std::string kIntrinsicsOk = "width: 640\nheight: 480\nfx: 800\nfy: 800\ncx: 320\ncy: 240\nskew: 0\n";
 const std::string kDistortion = "distortion: [0, 0, 0, 0, 0]\n";

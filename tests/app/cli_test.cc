@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "app/cli.h"
 #include "support/test_support.h"
 
 namespace grove::app {
@@ -16,6 +17,36 @@ using testing::ScratchDir;
 
 void Write(const fs::path& p, const std::string& text) {
   std::ofstream(p) << text;
+}
+
+// The one option parser every subcommand uses: aliases, the last value winning, repeats in order,
+// a value that starts with '-', and each usage error's text.
+TEST(ParsedArgsTest, OptionsPositionalsAndTheirErrors) {
+  const std::vector<OptionSpec> options = {{"--out", "a folder"}, {"--jobs", "a number", "-j"}, {"--pose", "x,y,z"}, {"--slurm"}};
+  const ParsedArgs a("sweep", {"s.yaml", "-j", "3", "--out", "a", "--pose", "-1,2,3", "--out", "b", "--pose", "4,5,6", "--slurm"},
+                     options);
+  EXPECT_FALSE(a.help());
+  EXPECT_EQ(a.positional(), std::vector<std::string>{"s.yaml"});
+  EXPECT_EQ(a.Value("--out"), "b");
+  EXPECT_EQ(a.Int("--jobs", 1, 8, "a number of processes", 1), 3);
+  EXPECT_EQ(a.Values("--pose"), (std::vector<std::string>{"-1,2,3", "4,5,6"}));
+  EXPECT_TRUE(a.Has("--slurm"));
+  EXPECT_FALSE(ParsedArgs("sweep", {"s.yaml"}, options).Has("--slurm"));
+  EXPECT_TRUE(ParsedArgs("sweep", {"--bogus", "--help"}, options).help());  // help before any check
+  const auto error = [&](const std::vector<std::string>& args, auto use) {
+    try {
+      use(ParsedArgs("sweep", args, options));
+    } catch (const UsageError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error({"--fast"}, [](const ParsedArgs&) {}), "unknown option '--fast' for sweep");
+  EXPECT_EQ(error({"--out"}, [](const ParsedArgs& p) { p.Value("--out"); }), "--out needs a folder");
+  EXPECT_EQ(error({"-j", "0"}, [](const ParsedArgs& p) { p.Int("--jobs", 1, 8, "a number of processes", 1); }),
+            "-j needs a number of processes from 1 to 8");
+  EXPECT_EQ(error({"--jobs"}, [](const ParsedArgs& p) { p.Int("--jobs", 1, 8, "a number of processes", 1); }),
+            "--jobs needs a number of processes from 1 to 8");
 }
 
 struct BadScenario {

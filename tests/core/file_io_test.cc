@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include "core/error.h"
-#include "core/recording.h"
 #include "support/test_support.h"
 
 namespace grove::core {
@@ -53,33 +52,6 @@ TEST(FileIoTest, RunFolderAppearsOnlyOnCommit) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("run folder exists already"), std::string::npos);
   }
-}
-
-}  // namespace
-}  // namespace grove::core
-
-namespace grove::core {
-namespace {
-
-TEST(LadarScansTest, RowsReadBackAndABadRowIsNamedByFileAndLine) {
-  testing::ScratchDir dir;
-  const auto file = dir.path() / "scans.csv";
-  WriteFileAtomic(file, "t_s,scan,beam,angle_rad,range_m,elevation_rad\n0.1,0,0,0.5,2.25,0.1\n0.2,1,7,1.5,81,-0.2\n");
-  const std::vector<LadarBeam> beams = LoadLadarScans(file);
-  ASSERT_EQ(beams.size(), 2u);
-  EXPECT_EQ(beams[1].scan, 1);
-  EXPECT_EQ(beams[1].beam, 7);
-  EXPECT_EQ(beams[0].range_m, 2.25);
-  EXPECT_EQ(beams[1].elevation_rad, -0.2);
-  WriteFileAtomic(file, "t_s,scan,beam,angle_rad,range_m\n0.1,0,0,0.5,2.0\n0.2,0,1,x,2.0\n");
-  try {
-    LoadLadarScans(file);
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), file.string() + ":3:1: malformed row '0.2,0,1,x,2.0'");
-  }
-  WriteFileAtomic(file, "time,range\n");
-  EXPECT_THROW(LoadLadarScans(file), InputError);
 }
 
 }  // namespace

@@ -25,10 +25,8 @@ PanoramaView Example() {
 }
 
 TEST(PanoramaTest, TheYamlRoundTripsEveryField) {
-  testing::ScratchDir dir;
   const PanoramaView v = Example();
-  std::ofstream(dir.path() / "p.yaml") << PanoramaYaml(v);
-  const PanoramaView r = ReadPanoramaYaml(dir.path() / "p.yaml");
+  const PanoramaView r = ParsePanoramaYaml(PanoramaYaml(v), "p.yaml");
   EXPECT_EQ(r.projection, "pushbroom");
   EXPECT_DOUBLE_EQ(r.px_per_m, v.px_per_m);
   EXPECT_DOUBLE_EQ(r.depth_m, v.depth_m);
@@ -61,20 +59,17 @@ TEST(PanoramaTest, BothProjectionsPutAPointWhereTheirFormulasSay) {
 }
 
 TEST(PanoramaTest, AFieldOutOfRangeIsNamedWithItsFileLineAndRange) {
-  testing::ScratchDir dir;
   std::string text = PanoramaYaml(Example());
   text.replace(text.find("width: 1649"), 11, "width: 0");
-  std::ofstream(dir.path() / "p.yaml") << text;
   try {
-    ReadPanoramaYaml(dir.path() / "p.yaml");
+    ParsePanoramaYaml(text, "p.yaml");
     FAIL() << "accepted width 0";
   } catch (const InputError& e) {
-    const std::string what = e.what(), file = (dir.path() / "p.yaml").string();
+    const std::string what = e.what(), file = "p.yaml";
     const size_t line = std::count(text.begin(), text.begin() + text.find("width: 0"), '\n') + 1;
     EXPECT_EQ(what, file + ":" + std::to_string(line) + ":8: width: value 0 is out of range [1, 1048576]");
   }
-  std::ofstream(dir.path() / "q.yaml") << "projection: fisheye\n";
-  EXPECT_THROW(ReadPanoramaYaml(dir.path() / "q.yaml"), InputError);
+  EXPECT_THROW(ParsePanoramaYaml("projection: fisheye\n", "q.yaml"), InputError);
 }
 
 TEST(PanoramaTest, AZeroRotationIsRefused) {

@@ -26,32 +26,3 @@ TEST(TumTest, RoundTripAndErrors) {
 
 }  // namespace
 }  // namespace grove::core
-
-#include "core/file_io.h"
-#include "core/recording.h"
-#include "support/test_support.h"
-
-namespace grove::core {
-namespace {
-
-TEST(RecordingTest, IntrinsicsRoundTripAndNameTheirFileWhenBroken) {
-  testing::ScratchDir dir;
-  const CameraModel m = CameraModel::DissertationTable8_1();
-  WriteFileAtomic(dir.path() / "intrinsics.yaml", IntrinsicsYaml(m));
-  const CameraModel back = ReadIntrinsics(dir.path() / "intrinsics.yaml");
-  EXPECT_EQ(back.width, 640);
-  EXPECT_EQ(back.fx, m.fx);
-  EXPECT_EQ(back.cy, m.cy);
-  EXPECT_EQ(back.distortion, m.distortion);
-  WriteFileAtomic(dir.path() / "bad.yaml", std::string_view("width: 640\nheight: 480\n"));
-  try {
-    ReadIntrinsics(dir.path() / "bad.yaml");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.problems()[0].key, "fx");
-    EXPECT_NE(std::string(e.what()).find("bad.yaml"), std::string::npos);
-  }
-}
-
-}  // namespace
-}  // namespace grove::core

@@ -65,7 +65,7 @@ TEST(ImportTest, AHandBuiltCaptureBecomesARecordingOnTheTracksClock) {
       << yaml;
   EXPECT_NE(yaml.find("utc_start_unix_s: 1533110400.000"), std::string::npos) << yaml;
   // Every return, on the track's clock (t = 0 at 08:00:00), azimuth turned to the project's frame.
-  const std::vector<core::LadarBeam> beams = core::LoadLadarScans(rec / "ladar/scans.csv");
+  const std::vector<core::LadarBeam> beams = core::ReadLadarScans(rec);
   ASSERT_EQ(beams.size(), 1152u);
   EXPECT_NEAR(beams[0].t_s, 1.234567, 1e-6);
   EXPECT_NEAR(beams[0].angle_rad, (360.0 - 10.0) * std::numbers::pi / 180.0, 1e-9);  // α = 100°: 90° − α
@@ -163,7 +163,7 @@ TEST(ImportTest, SickScansBecomeALine2dRecordingWithTheirPositions) {
   std::ofstream(dir.path() / "s.csv") << "0,-8191,0.5\n2000,0,0.5\n300,400,0.5\n0,-8191,0.75\n1500,0,0.75\n0,8191,0.75\n";
   const auto r = testing::RunGrove("import sick-scans s.csv --out rec", dir.path());
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto beams = core::LoadLadarScans(dir.path() / "rec/ladar/scans.csv");
+  const auto beams = core::ReadLadarScans(dir.path() / "rec");
   ASSERT_EQ(beams.size(), 6u);
   EXPECT_EQ(beams[4].scan, 1);
   EXPECT_EQ(beams[4].beam, 1);
@@ -171,7 +171,7 @@ TEST(ImportTest, SickScansBecomeALine2dRecordingWithTheirPositions) {
   EXPECT_NEAR(beams[4].angle_rad, 0.0, 1e-12);
   EXPECT_EQ(beams[4].t_s, 1.0);
   EXPECT_EQ(core::ReadFile(dir.path() / "rec/odometry/positions.csv"),
-            "t_s,x_m,y_m,z_m\n0.000000,0.500000,0,0\n1.000000,0.750000,0,0\n");
+            "t_s,x_m,y_m,z_m\n0.000000,0.500000,0.000000,0.000000\n1.000000,0.750000,0.000000,0.000000\n");
   EXPECT_NE(
       core::ReadFile(dir.path() / "rec/import.yaml").find("counts: {scans: 2, beams_per_scan: 3, returns: 3, beyond_row: 0}"),
       std::string::npos);
@@ -266,7 +266,7 @@ TEST(ImportTest, TheShippedOrchardLogImportsWhole) {
   EXPECT_NE(yaml.find("data_packets: 1516, position_packets: 291, other_records: 0, firings: 582144"), std::string::npos) << yaml;
   EXPECT_NE(yaml.find("outside_track: 0"), std::string::npos) << yaml;
   EXPECT_NE(yaml.find("dropped_fixes: 0}"), std::string::npos) << yaml;  // its fastest step: 1.02 m/s
-  EXPECT_EQ(core::LoadLadarScans(dir.path() / "rec/ladar/scans.csv").size(), 403495u);
+  EXPECT_EQ(core::ReadLadarScans(dir.path() / "rec").size(), 403495u);
 }
 
 }  // namespace

@@ -59,7 +59,7 @@ TEST(PlatformTest, HarvestFramesAgreeWithTheFruitTruthAndRepeatByteForByte) {
   // 2 rows of 4 shots; the 0.4 m climb between the rows exceeds 10 in, so one shot is added.
   EXPECT_NE(a.err.find("camera 9 frames (0 of 9 shots unreachable)"), std::string::npos) << a.err;
   const fs::path run = dir.path() / "a";
-  const core::CameraModel model = core::ReadIntrinsics(run / "camera/intrinsics.yaml");
+  const core::CameraModel model = core::ReadIntrinsics(run);
   const auto poses = core::ParseTum(core::ReadFile(run / "truth/camera_poses.tum"), "camera_poses.tum");
   const auto reported = core::ParseTum(core::ReadFile(run / "camera/poses.tum"), "poses.tum");
   ASSERT_EQ(poses.size(), 9u);

@@ -24,12 +24,11 @@ GroveOptions SmallGrove() {
 TEST(GroveTest, SameSeedGivesByteIdenticalFilesAndAnotherSeedDoesNot) {
   const Grove a = BuildGrove(SmallGrove(), 7), b = BuildGrove(SmallGrove(), 7), c = BuildGrove(SmallGrove(), 8);
   EXPECT_EQ(ExportGlb(a), ExportGlb(b));
-  EXPECT_EQ(CanopiesCsv(a), CanopiesCsv(b));
-  EXPECT_EQ(FruitsCsv(a), FruitsCsv(b));
-  EXPECT_EQ(IdsYaml(a), IdsYaml(b));
+  EXPECT_EQ(core::CanopiesCsv(CanopyTable(a)), core::CanopiesCsv(CanopyTable(b)));
+  EXPECT_EQ(core::FruitsCsv(a.fruits), core::FruitsCsv(b.fruits));
   EXPECT_NE(ExportGlb(a), ExportGlb(c));
-  EXPECT_NE(CanopiesCsv(a), CanopiesCsv(c));
-  EXPECT_NE(FruitsCsv(a), FruitsCsv(c));
+  EXPECT_NE(core::CanopiesCsv(CanopyTable(a)), core::CanopiesCsv(CanopyTable(c)));
+  EXPECT_NE(core::FruitsCsv(a.fruits), core::FruitsCsv(c.fruits));
 }
 
 TEST(GroveTest, LayoutAndTreeNumbersFollowTheGrid) {
@@ -219,8 +218,8 @@ TEST(OccluderTest, BranchesLineBothSidesOfEachRowWithTheirOwnIds) {
   }
   // Adding occluders leaves the trees as they were.
   const Grove plain = BuildGrove(SmallGrove(), 4);
-  EXPECT_EQ(CanopiesCsv(plain), CanopiesCsv(g));
-  EXPECT_EQ(FruitsCsv(plain), FruitsCsv(g));
+  EXPECT_EQ(core::CanopiesCsv(CanopyTable(plain)), core::CanopiesCsv(CanopyTable(g)));
+  EXPECT_EQ(core::FruitsCsv(plain.fruits), core::FruitsCsv(g.fruits));
 }
 
 TEST(OccluderTest, TooManyOccludersForTheIdSchemeIsAnInputErrorWithItsKey) {

@@ -6,7 +6,10 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/file_io.h"
 #include "core/nmea.h"
+#include "core/recording.h"
+#include "tests/support/test_support.h"
 
 namespace grove::sensors {
 namespace {
@@ -26,7 +29,11 @@ TEST(GpsTest, NmeaRoundTripWithinOneMillimetreAndValidChecksums) {
   o.horizontal_sigma_m = o.vertical_sigma_m = o.bias_sigma_m = 0.0;
   const auto samples = SimulateGps(o, kFrame, Straight(), 0.0, 30.0, 1);
   ASSERT_EQ(samples.size(), 31u);
-  const std::string nmea = FormatNmea(samples);
+  const testing::ScratchDir dir;
+  std::vector<core::GnssFix> written;
+  for (const GpsSample& s : samples) written.push_back(s.fix);
+  core::WriteGpsFixes(dir.path(), written);
+  const std::string nmea = core::ReadFile(core::PathOf(dir.path(), core::files::kGpsFixes));
   // Every sentence's checksum is the XOR of its body.
   size_t start = 0;
   int sentences = 0;

@@ -5,7 +5,10 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/file_io.h"
+#include "core/recording.h"
 #include "scenes/grove.h"
+#include "tests/support/test_support.h"
 
 namespace grove::sensors {
 namespace {
@@ -108,7 +111,11 @@ TEST(LadarTest, OutputIsTheSameForAnyThreadCountAndBeamsAreCastFromTheirOwnPose)
         ASSERT_TRUE(b.ray.origin.isApprox(path(b.t_s).translation, 1e-12));
       }
     });
-    csv[threads - 1] = recorder.scans_csv() + recorder.clean_csv() + recorder.poses_tum();
+    const testing::ScratchDir dir;
+    recorder.Write(dir.path());
+    for (const auto& file : {core::files::kLadarScans, core::files::kTrueLadarClean, core::files::kTrueLadarPoses}) {
+      csv[threads - 1] += core::ReadFile(core::PathOf(dir.path(), file));
+    }
   }
   EXPECT_EQ(csv[0], csv[1]);
   EXPECT_EQ(csv[0], csv[2]);

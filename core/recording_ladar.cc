@@ -1,0 +1,170 @@
+// The Recording's ladar/, gps/, odometry/ and import.yaml files, and the LADAR's truth/ladar_clean.csv.
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "core/config.h"
+#include "core/error.h"
+#include "core/file_io.h"
+#include "core/recording.h"
+
+namespace grove::core {
+namespace {
+
+constexpr const char* kScansHeader = "t_s,scan,beam,angle_rad,range_m";
+constexpr const char* kCleanHeader = "t_s,scan,beam,range_m,id,ox_m,oy_m,oz_m,dx,dy,dz";
+constexpr const char* kOdometryHeader = "t_s,x_m,y_m,z_m";
+
+// The rows of a CSV file after its header line `header` (InputError naming line 1 otherwise),
+// handed to `row` with their line number; blank lines skipped.
+template <typename Row>
+void ForEachRow(const std::string& text, const std::string& file, std::string_view header, Row&& row) {
+  LineCursor lines(text);
+  std::string_view line;
+  if (!lines.Next(&line) || line.substr(0, header.size()) != header) {
+    throw InputError(Problem{file, 1, 1, "", "expected the header " + std::string(header)});
+  }
+  while (lines.Next(&line)) {
+    if (!line.empty()) row(std::string(line), lines.number());
+  }
+}
+
+}  // namespace
+
+LadarScansWriter::LadarScansWriter(bool with_elevation, int range_decimals)
+    : with_elevation_(with_elevation), range_decimals_(range_decimals) {
+  text_ = std::string(kScansHeader) + (with_elevation ? ",elevation_rad\n" : "\n");
+}
+
+void LadarScansWriter::Add(const LadarBeam& b) {
+  char line[200];
+  int n =
+      std::snprintf(line, sizeof(line), "%.6f,%d,%d,%.9f,%.*f", b.t_s, b.scan, b.beam, b.angle_rad, range_decimals_, b.range_m);
+  if (with_elevation_) n += std::snprintf(line + n, sizeof(line) - static_cast<size_t>(n), ",%.9f", b.elevation_rad);
+  text_.append(line, static_cast<size_t>(n)).push_back('\n');
+}
+
+void LadarScansWriter::Write(const std::filesystem::path& run_dir) const {
+  WriteRecordingFile(run_dir, files::kLadarScans, text_);
+}
+
+std::vector<LadarBeam> ParseLadarScans(const std::string& text, const std::string& file) {
+  std::vector<LadarBeam> beams;
+  const std::string header = text.substr(0, text.find('\n'));
+  if (header.rfind(kScansHeader, 0) != 0) {
+    throw InputError(Problem{file, 1, 1, "", "expected the header t_s,scan,beam,angle_rad,range_m[,elevation_rad]"});
+  }
+  const bool with_elevation = header.find("elevation_rad") != std::string::npos;
+  ForEachRow(text, file, kScansHeader, [&](const std::string& row, int line) {
+    LadarBeam b;
+    int used = 0;
+    const int fields = std::sscanf(row.c_str(), "%lf,%d,%d,%lf,%lf%n", &b.t_s, &b.scan, &b.beam, &b.angle_rad, &b.range_m, &used);
+    bool ok = fields == 5;
+    if (ok && with_elevation) ok = std::sscanf(row.c_str() + used, ",%lf", &b.elevation_rad) == 1;
+    ok = ok && std::isfinite(b.t_s) && std::isfinite(b.angle_rad) && std::isfinite(b.elevation_rad) && b.scan >= 0 &&
+         b.beam >= 0 && std::isfinite(b.range_m) && b.range_m >= 0;
+    if (!ok) throw InputError(Problem{file, line, 1, "", "malformed row '" + row + "'"});
+    beams.push_back(b);
+  });
+  return beams;
+}
+
+std::vector<LadarBeam> ReadLadarScans(const std::filesystem::path& run_dir) {
+  const std::filesystem::path file = PathOf(run_dir, files::kLadarScans);
+  return ParseLadarScans(ReadFile(file), file.string());
+}
+
+CleanBeamsWriter::CleanBeamsWriter() : text_(std::string(kCleanHeader) + "\n") {}
+
+void CleanBeamsWriter::Add(const CleanBeam& b) {
+  char line[320];
+  const Eigen::Vector3d &o = b.origin, &d = b.direction;
+  const int n = std::snprintf(line, sizeof(line), "%.6f,%d,%d,%.6f,%u,%.6f,%.6f,%.6f,%.9f,%.9f,%.9f\n", b.t_s, b.scan, b.beam,
+                              b.range_m, b.id, o.x(), o.y(), o.z(), d.x(), d.y(), d.z());
+  text_.append(line, static_cast<size_t>(n));
+}
+
+void CleanBeamsWriter::Write(const std::filesystem::path& run_dir) const {
+  WriteRecordingFile(run_dir, files::kTrueLadarClean, text_);
+}
+
+std::vector<CleanBeam> ReadCleanBeams(const std::filesystem::path& run_dir) {
+  const std::filesystem::path file = PathOf(run_dir, files::kTrueLadarClean);
+  std::vector<CleanBeam> beams;
+  ForEachRow(ReadFile(file), file.string(), kCleanHeader, [&](const std::string& row, int line) {
+    CleanBeam b;
+    Eigen::Vector3d& o = b.origin;
+    Eigen::Vector3d& d = b.direction;
+    const bool ok = std::sscanf(row.c_str(), "%lf,%d,%d,%lf,%u,%lf,%lf,%lf,%lf,%lf,%lf", &b.t_s, &b.scan, &b.beam, &b.range_m,
+                                &b.id, &o.x(), &o.y(), &o.z(), &d.x(), &d.y(), &d.z()) == 11 &&
+                    std::isfinite(b.t_s) && std::isfinite(b.range_m) && o.allFinite() && d.allFinite();
+    if (!ok) throw InputError(Problem{file.string(), line, 1, "", std::string("expected ") + kCleanHeader});
+    beams.push_back(b);
+  });
+  return beams;
+}
+
+void WriteGpsFixes(const std::filesystem::path& run_dir, std::span<const GnssFix> fixes) {
+  std::string text;
+  for (const GnssFix& f : fixes) text += FormatGga(f) + FormatRmc(f);
+  WriteRecordingFile(run_dir, files::kGpsFixes, text);
+}
+
+std::vector<GnssFix> ReadGpsFixes(const std::filesystem::path& run_dir) {
+  const std::filesystem::path file = PathOf(run_dir, files::kGpsFixes);
+  return ParseNmea(ReadFile(file), file.string());
+}
+
+void WriteOdometry(const std::filesystem::path& run_dir, std::span<const OdometryPosition> positions) {
+  std::string text = std::string(kOdometryHeader) + "\n";
+  char line[160];
+  for (const OdometryPosition& p : positions) {
+    const int n = std::snprintf(line, sizeof(line), "%.6f,%.6f,%.6f,%.6f\n", p.t_s, p.xyz.x(), p.xyz.y(), p.xyz.z());
+    text.append(line, static_cast<size_t>(n));
+  }
+  WriteRecordingFile(run_dir, files::kOdometry, text);
+}
+
+std::vector<OdometryPosition> ReadOdometry(const std::filesystem::path& run_dir) {
+  const std::filesystem::path file = PathOf(run_dir, files::kOdometry);
+  std::vector<OdometryPosition> positions;
+  ForEachRow(ReadFile(file), file.string(), kOdometryHeader, [&](const std::string& row, int line) {
+    OdometryPosition p;
+    if (std::sscanf(row.c_str(), "%lf,%lf,%lf,%lf", &p.t_s, &p.xyz.x(), &p.xyz.y(), &p.xyz.z()) != 4 || !std::isfinite(p.t_s) ||
+        !p.xyz.allFinite()) {
+      throw InputError(Problem{file.string(), line, 1, "", "expected four finite numbers t_s,x_m,y_m,z_m"});
+    }
+    positions.push_back(p);
+  });
+  return positions;
+}
+
+void WriteImportRecord(const std::filesystem::path& run_dir, std::string_view command,
+                       std::span<const std::pair<std::string, std::string>> sources, std::string_view account) {
+  std::string text = "# What `grove import " + std::string(command) + "` read and assumed.\nsource: {";
+  for (size_t i = 0; i < sources.size(); ++i) {
+    text += (i ? ", " : "") + sources[i].first + ": " + YamlQuoted(sources[i].second);
+  }
+  text += "}\n";
+  text += account;
+  WriteRecordingFile(run_dir, files::kImport, text);
+}
+
+FrameAndClock ReadFrameAndClock(const std::filesystem::path& run_dir, const FrameAndClock& simulated) {
+  const std::filesystem::path file = PathOf(run_dir, files::kImport);
+  if (!std::filesystem::exists(file)) return simulated;
+  FrameAndClock out = simulated;
+  try {
+    const YAML::Node n = YAML::Load(ReadFile(file));
+    out.located = static_cast<bool>(n["origin"]);
+    if (n["origin"])
+      out.origin = {n["origin"]["lat_deg"].as<double>(), n["origin"]["lon_deg"].as<double>(), n["origin"]["alt_m"].as<double>()};
+    if (n["utc_start_unix_s"]) out.utc_start_unix_s = n["utc_start_unix_s"].as<double>();
+  } catch (const YAML::Exception& e) {
+    throw InputError(Problem{file.string(), e.mark.line + 1, e.mark.column + 1, "", "malformed: " + e.msg});
+  }
+  return out;
+}
+
+}  // namespace grove::core
