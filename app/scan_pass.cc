@@ -19,8 +19,13 @@ void ScanOptions::Visit(core::FieldVisitor& v) {
   v.Boolean("camera", camera);
 }
 
+void ScanOptions::Validate() const {
+  core::ValidateOptions(*this, "scan");
+}
+
 ScanSummary RunScanPass(const ScanOptions& scan, const sensors::SensorOptions& sensors, const scenes::Grove& grove,
                         std::uint64_t seed, const std::filesystem::path& run_dir) {
+  scan.Validate();
   const double yaw = scan.yaw_deg * std::numbers::pi / 180.0;
   const Eigen::Vector3d start(scan.start_x_m, scan.start_y_m, scan.start_z_m);
   const Eigen::Vector3d heading(std::cos(yaw), std::sin(yaw), 0.0);

@@ -22,8 +22,9 @@ struct ScanOptions {
   double yaw_deg = 0.0;    // travel direction, counter-clockwise from east (x)
   double speed_mps = 0.4;  // below 1 mile/h, as in the dissertation's field runs
   double duration_s = 10.0;
-  bool camera = false;  // also frames at sensors.camera.fps, the camera looking left of the travel
-  void Visit(core::FieldVisitor& v);
+  bool camera = false;                // also frames at sensors.camera.fps, the camera looking left of the travel
+  void Visit(core::FieldVisitor& v);  // every field with its range
+  void Validate() const;              // InputError naming each field out of range (core::ValidateOptions)
 };
 
 struct ScanSummary {

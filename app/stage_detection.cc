@@ -15,6 +15,7 @@ namespace fs = std::filesystem;
 
 eval::DetectionReport Detect(const Scenario& scenario, CameraSide& camera) {
   const algos::DetectionOptions& o = scenario.pipeline.detection;
+  o.Validate();
   const core::CameraRecording& recording = camera.recording;
   eval::CameraTruth& truth = camera.truth;
   eval::DetectionReport report;

@@ -47,6 +47,7 @@ ReconStage Reconstruct(const Scenario& scenario, const std::filesystem::path& ru
   if (options.truth_control) {
     algos::ReconstructOptions control = options;
     control.features = "truth";
+    control.truth_control = false;  // it is the control
     control.manage_points = false;
     control.tracks = false;  // the truth matcher gives pairs, not chains: no track control (yet)
     const algos::Reconstruction c =

@@ -135,6 +135,19 @@ class Validator final : public FieldVisitor {
   std::string path_;
 };
 
+// Options built in code checked against the ranges and cross-field checks their Visit() declares,
+// the same the YAML reader applies: InputError naming `section`.key and its allowed range for
+// every problem. Each top-level options struct's Validate() calls it with its place in a scenario,
+// and the code that uses the options calls Validate() on entry (as Ceres' Solver::Options::IsValid).
+template <typename Options>
+void ValidateOptions(const Options& options, std::string_view section) {
+  Options copy = options;  // Visit() takes its fields by reference; the Validator changes none
+  std::vector<Problem> problems;
+  Validator validator(&problems, std::string(section));
+  copy.Visit(validator);
+  if (!problems.empty()) throw InputError(std::move(problems));
+}
+
 // Shortest text that reads back as the same double, in plain decimals while they take at most 20
 // characters ("0.1", "4", "0.000001"), else with an exponent ("1e+300").
 std::string FormatReal(double value);

@@ -116,6 +116,7 @@ size_t Grove::TriangleCount() const {
 }
 
 Grove BuildGrove(const GroveOptions& o, std::uint64_t seed, const ProgressFn& progress) {
+  o.Validate();
   Grove grove;
   grove.options = o;
   grove.seed = seed;

@@ -92,4 +92,8 @@ void GroveOptions::Visit(core::FieldVisitor& v) {
   v.Section("occluders", [&](core::FieldVisitor& s) { occluders.Visit(s); });
 }
 
+void GroveOptions::Validate() const {
+  core::ValidateOptions(*this, "grove");
+}
+
 }  // namespace grove::scenes

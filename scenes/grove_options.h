@@ -83,7 +83,8 @@ struct GroveOptions {
   GroundOptions ground;
   LightOptions light;
   OccluderOptions occluders;
-  void Visit(core::FieldVisitor& v);
+  void Visit(core::FieldVisitor& v);  // every field with its range
+  void Validate() const;              // InputError naming each field out of range (core::ValidateOptions)
 };
 
 }  // namespace grove::scenes

@@ -270,6 +270,10 @@ void CameraOptions::Visit(core::FieldVisitor& v) {
   v.Integer("shadow_map_size", shadow_map_size, 256, 8192);
 }
 
+void CameraOptions::Validate() const {
+  core::ValidateOptions(*this, "sensors.camera");
+}
+
 // ---------------------------------------------------------------------------------------------
 
 struct CameraRenderer::Impl {
@@ -799,6 +803,7 @@ struct CameraRenderer::Impl {
 };
 
 CameraRenderer::CameraRenderer(const scenes::Grove& grove, const CameraOptions& options) : impl_(std::make_unique<Impl>()) {
+  options.Validate();
   Impl& m = *impl_;
   m.options = options;
   m.model = options.intrinsics;

@@ -37,7 +37,8 @@ struct CameraOptions {
   double near_m = 0.05;
   double far_m = 200.0;
   int shadow_map_size = 2048;
-  void Visit(core::FieldVisitor& v);
+  void Visit(core::FieldVisitor& v);  // every field with its range
+  void Validate() const;              // InputError naming each field out of range (core::ValidateOptions)
   void ApplyPreset();
 };
 

@@ -61,8 +61,13 @@ void GpsOptions::Visit(core::FieldVisitor& v) {
   v.Real("utc_start_unix_s", utc_start_unix_s, 0.0, 4102444800.0);
 }
 
+void GpsOptions::Validate() const {
+  core::ValidateOptions(*this, "sensors.gps");
+}
+
 std::vector<GpsSample> SimulateGps(const GpsOptions& o, const core::LocalFrame& frame, const PositionAtTime& antenna_enu,
                                    double t0_s, double t1_s, std::uint64_t seed) {
+  o.Validate();
   core::Rng rng = core::Rng::Stream(seed, "sensors.gps");
   const double dt = 1.0 / o.rate_hz;
   const double phi = std::exp(-dt / o.bias_correlation_s);

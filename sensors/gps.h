@@ -31,8 +31,9 @@ struct GpsOptions {
   double hdop = 0.6;
   int fix_quality = 4;                     // GGA quality: 1 standalone, 2 differential, 4 RTK fixed
   double utc_start_unix_s = 1773583200.0;  // t = 0 of the simulation: 2026-03-15 14:00:00 UTC
-  void Visit(core::FieldVisitor& v);
-  void ApplyPreset();  // sets every field from `preset` (custom leaves them)
+  void Visit(core::FieldVisitor& v);       // every field with its range
+  void Validate() const;                   // InputError naming each field out of range (core::ValidateOptions)
+  void ApplyPreset();                      // sets every field from `preset` (custom leaves them)
 };
 
 struct GpsSample {

@@ -45,6 +45,10 @@ void LadarOptions::Visit(core::FieldVisitor& v) {
   v.Section("noise", [&](core::FieldVisitor& s) { noise.Visit(s); });
 }
 
+void LadarOptions::Validate() const {
+  core::ValidateOptions(*this, "sensors.ladar");
+}
+
 BeamPattern MakeBeamPattern(const LadarOptions& o) {
   BeamPattern p;
   const double period = 1.0 / o.rate_hz;
@@ -88,6 +92,7 @@ double NoisyRange(const LadarOptions& o, bool hit, double clean_range_m, double 
 void SimulateLadar(const LadarOptions& o, const EmbreeCaster& caster, std::uint64_t seed, const PoseAtTime& world_from_ladar,
                    double t0_s, int scans, const std::function<void(std::span<const BeamRecord>)>& sink,
                    const OccluderCaster* occluders) {
+  o.Validate();
   const BeamPattern pattern = MakeBeamPattern(o);
   const size_t per_scan = pattern.directions.size();
   const int threads = core::ResolveThreads(o.threads);

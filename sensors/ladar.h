@@ -44,7 +44,8 @@ struct LadarOptions {
   double max_range_m = 81.0;                     // no return reads as this
   int threads = 0;                               // 0: all cores
   LadarNoiseOptions noise;
-  void Visit(core::FieldVisitor& v);
+  void Visit(core::FieldVisitor& v);  // every field with its range
+  void Validate() const;              // InputError naming each field out of range (core::ValidateOptions)
 
   int BeamsPerScan() const { return pattern == "line_2d" ? beams : channels * azimuth_steps; }
 };

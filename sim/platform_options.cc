@@ -82,4 +82,8 @@ void PlatformOptions::Visit(core::FieldVisitor& v) {
   v.Section("vehicle", [&](core::FieldVisitor& s) { vehicle.Visit(s); });
 }
 
+void PlatformOptions::Validate() const {
+  core::ValidateOptions(*this, "platform");
+}
+
 }  // namespace grove::sim

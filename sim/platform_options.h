@@ -83,7 +83,8 @@ struct PlatformOptions {
   std::string type = "none";  // none, arm, vehicle, or recording (a real log: the scenario's recording:)
   ArmOptions arm;
   VehicleOptions vehicle;
-  void Visit(core::FieldVisitor& v);
+  void Visit(core::FieldVisitor& v);  // every field with its range
+  void Validate() const;              // InputError naming each field out of range (core::ValidateOptions)
 };
 
 }  // namespace grove::sim

@@ -151,6 +151,7 @@ core::Rigid3d ReportedPoseModel::Report(const core::Rigid3d& truth, std::uint64_
 }
 
 SimulationSummary Simulate(const SimulationInputs& in, const std::filesystem::path& run_dir) {
+  in.platform.Validate();  // the sensors check theirs where they start
   if (in.platform.type == "arm") return SimulateArm(in, run_dir);
   if (in.platform.type == "vehicle") return SimulateVehicle(in, run_dir);
   return SimulationSummary{};

@@ -170,6 +170,10 @@ void DetectionOptions::Visit(core::FieldVisitor& v) {
   v.Integer("every_nth_frame", every_nth_frame, 1, 100000);
 }
 
+void DetectionOptions::Validate() const {
+  core::ValidateOptions(*this, "pipeline.detection");
+}
+
 std::vector<Eigen::Vector2d> FruitByShape(const std::vector<Patch>& patches, const FruitDetectionOptions& o) {
   std::vector<Eigen::Vector2d> out;
   for (const Patch& p : patches) {

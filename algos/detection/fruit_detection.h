@@ -51,7 +51,8 @@ struct DetectionOptions {
   bool enabled = false;
   int segment_size_px = 0;  // the large opening's radius; 0: AutoSegmentSize on the first frame
   int every_nth_frame = 1;
-  void Visit(core::FieldVisitor& v);
+  void Visit(core::FieldVisitor& v);  // every field with its range
+  void Validate() const;              // InputError naming each field out of range (core::ValidateOptions)
 };
 
 // Fruit among the leaf patches, by shape.

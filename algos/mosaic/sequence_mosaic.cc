@@ -261,6 +261,10 @@ void MosaicOptions::Visit(core::FieldVisitor& v) {
   v.Integer("stitch_every", stitch_every, 1, 1000);
 }
 
+void MosaicOptions::Validate() const {
+  core::ValidateOptions(*this, "pipeline.mosaic");
+}
+
 std::optional<double> GpsLevelAngle(const std::vector<Eigen::Vector2d>& centres, const std::vector<double>& times,
                                     const std::vector<TrackPoint>& track) {
   if (centres.size() < 2 || times.size() != centres.size() || track.size() < 2) return std::nullopt;
@@ -298,6 +302,7 @@ std::optional<double> GpsLevelAngle(const std::vector<Eigen::Vector2d>& centres,
 
 std::vector<MosaicRun> MosaicSequence(const core::CameraRecording& rec, const MosaicOptions& o,
                                       const std::filesystem::path& tile_folder, const std::vector<TrackPoint>& track) {
+  o.Validate();
   const std::vector<core::Image> frames = core::LoadFrames(rec, o.first_frame, o.max_frames);
   std::vector<MosaicRun> runs;
   if (frames.size() < 2) return runs;

@@ -24,9 +24,10 @@ struct MosaicOptions {
   int tile_width = 640;         // Table 7-1: the mosaic image is 640×480
   int tile_height = 480;
   int first_frame = 0;
-  int max_frames = 0;    // 0: to the Recording's end
-  int stitch_every = 4;  // opencv_scans gets every n-th frame (it matches all pairs)
-  void Visit(core::FieldVisitor& v);
+  int max_frames = 0;                 // 0: to the Recording's end
+  int stitch_every = 4;               // opencv_scans gets every n-th frame (it matches all pairs)
+  void Visit(core::FieldVisitor& v);  // every field with its range
+  void Validate() const;              // InputError naming each field out of range (core::ValidateOptions)
 };
 
 struct MosaicRun {

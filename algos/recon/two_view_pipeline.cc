@@ -202,12 +202,17 @@ void ReconstructOptions::Visit(core::FieldVisitor& v) {
             "chains guided matches: needs features: per_method or guided");
 }
 
+void ReconstructOptions::Validate() const {
+  core::ValidateOptions(*this, "pipeline.reconstruct");
+}
+
 double AddedNoiseSigmaPx(const ReconstructOptions& o) {
   return o.pixel_noise == "uniform" ? o.pixel_noise_px / std::sqrt(3.0) : o.pixel_noise_px;
 }
 
 Reconstruction ReconstructPairs(const core::CameraRecording& rec, const ReconstructOptions& o, std::uint64_t seed,
                                 const PairMatcher& matcher, const std::function<void(int, int)>& progress) {
+  o.Validate();
   if (o.features == "truth" && !matcher) {
     throw core::RuntimeError("ReconstructPairs: features 'truth' needs the caller's matcher");
   }

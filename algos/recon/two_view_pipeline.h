@@ -57,7 +57,8 @@ struct ReconstructOptions {
   // from frame to frame, each track triangulated from all its views (N Plücker lines). The
   // guided matcher then searches the followed points and the manager's new corners.
   bool tracks = false;
-  void Visit(core::FieldVisitor& v);
+  void Visit(core::FieldVisitor& v);  // every field with its range
+  void Validate() const;              // InputError naming each field out of range (core::ValidateOptions)
 };
 
 // σ per axis of the noise the experiment adds to the feature coordinates (px): the Gaussian's σ,

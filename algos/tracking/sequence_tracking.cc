@@ -246,8 +246,13 @@ void TrackingOptions::Visit(core::FieldVisitor& v) {
   v.Integer("max_frames", max_frames, 0, 1000000);
 }
 
+void TrackingOptions::Validate() const {
+  core::ValidateOptions(*this, "pipeline.tracking");
+}
+
 std::vector<TrackerRun> TrackSequence(const core::CameraRecording& rec, const TrackingOptions& o, std::uint64_t seed,
                                       const TruePositions& truth) {
+  o.Validate();
   if (o.measurement == "truth" && !truth) {
     throw core::InputError(core::Problem{"", 0, 0, "pipeline.tracking.measurement",
                                          "measurement: truth needs the Recording's truth/ (depth, ids and poses)"});

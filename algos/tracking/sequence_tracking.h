@@ -51,10 +51,11 @@ struct TrackingOptions {
   // a third as many of LK's measurements as the forward–backward check does (no noise, no
   // occluders: 286 ± 130 against 919 ± 469 a run); 12 halves LK's lifetimes on the tracking test.
   double max_residual = 20.0;
-  double max_step_px = 40.0;  // a frame's motion at most (the vehicle's frames move 5–20 px)
-  int first_frame = 0;        // where tracking starts
-  int max_frames = 0;         // frames tracked from there; 0: to the Recording's end
-  void Visit(core::FieldVisitor& v);
+  double max_step_px = 40.0;          // a frame's motion at most (the vehicle's frames move 5–20 px)
+  int first_frame = 0;                // where tracking starts
+  int max_frames = 0;                 // frames tracked from there; 0: to the Recording's end
+  void Visit(core::FieldVisitor& v);  // every field with its range
+  void Validate() const;              // InputError naming each field out of range (core::ValidateOptions)
 };
 
 struct FeatureTrack {

@@ -26,7 +26,12 @@ void VolumetryOptions::Visit(core::FieldVisitor& v) {
   v.Choice("structure", structure, kStructures);
 }
 
+void VolumetryOptions::Validate() const {
+  core::ValidateOptions(*this, "pipeline.volumetry");
+}
+
 VolumetryResult RunVolumetry(const VolumetryInputs& in, const VolumetryOptions& o) {
+  o.Validate();
   VolumetryResult r{GpsPath(in.fixes, o.fix_sigma_m), {}, {}, {}, {}};
   r.cloud = Georeference(in.beams, r.path, in.vehicle_from_ladar, in.max_range_m, in.spinning);
   GroundOptions ground;

@@ -30,7 +30,8 @@ struct VolumetryOptions {
   std::string structure = "auto";      // the headline: trees (per-canopy volumes), hedgerow (per metre
                                        // of row), or auto: hedgerow where every row is a wall (canopy in
                                        // ≥ 90 % of its metres), else trees
-  void Visit(core::FieldVisitor& v);
+  void Visit(core::FieldVisitor& v);   // every field with its range
+  void Validate() const;               // InputError naming each field out of range (core::ValidateOptions)
 };
 
 struct VolumetryInputs {

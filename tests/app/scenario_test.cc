@@ -6,10 +6,79 @@
 #include <cmath>
 #include <cstdio>
 
+#include "algos/mosaic/sequence_mosaic.h"
+#include "algos/recon/two_view_pipeline.h"
+#include "algos/tracking/sequence_tracking.h"
+#include "algos/volumetry/volumetry.h"
+#include "app/scan_pass.h"
 #include "core/error.h"
+#include "scenes/grove.h"
+#include "sensors/camera.h"
+#include "sensors/gps.h"
+#include "sensors/ladar.h"
+#include "sim/simulate.h"
 
 namespace grove::app {
 namespace {
+
+// The first problem `use` throws as "key: message", or "" when it accepts the options.
+template <typename Use>
+std::string FirstProblem(Use&& use) {
+  try {
+    use();
+  } catch (const core::InputError& e) {
+    return e.problems().front().ToString();
+  }
+  return "";
+}
+
+// Options built in code meet the same ranges as a scenario file's, where they are used: each entry
+// point names the key under its place in a scenario.
+TEST(ValidateTest, EveryEntryChecksTheOptionsItIsGiven) {
+  scenes::GroveOptions grove;
+  grove.rows = 0;
+  EXPECT_EQ(FirstProblem([&] { scenes::BuildGrove(grove, 1); }), "grove.rows: value 0 is out of range [1, 64]");
+  sensors::GpsOptions gps;
+  gps.rate_hz = 0.0;
+  EXPECT_EQ(FirstProblem([&] {
+              sensors::SimulateGps(
+                  gps, core::LocalFrame(core::Geodetic{}), [](double) { return Eigen::Vector3d::Zero(); }, 0.0, 1.0, 1);
+            }),
+            "sensors.gps.rate_hz: value 0 is out of range [0.01, 100]");
+  sensors::LadarOptions ladar;
+  ladar.beams = 0;
+  EXPECT_EQ(FirstProblem([&] { ladar.Validate(); }), "sensors.ladar.beams: value 0 is out of range [1, 100000]");
+  sensors::CameraOptions camera;
+  camera.fps = 0.0;
+  EXPECT_EQ(FirstProblem([&] { camera.Validate(); }), "sensors.camera.fps: value 0 is out of range [0.01, 1000]");
+  sim::SimulationInputs simulation;
+  simulation.platform.type = "vehicle";
+  simulation.platform.vehicle.speed_mps = 0.0;
+  EXPECT_EQ(FirstProblem([&] { sim::Simulate(simulation, "unused"); }),
+            "platform.vehicle.speed_mps: value 0 is out of range [0.01, 10]");
+  ScanOptions scan;
+  scan.speed_mps = 31.0;
+  EXPECT_EQ(FirstProblem([&] { scan.Validate(); }), "scan.speed_mps: value 31 is out of range [0, 30]");
+
+  const core::CameraRecording nothing;
+  algos::ReconstructOptions recon;
+  recon.features = "fast";
+  EXPECT_NE(FirstProblem([&] { algos::ReconstructPairs(nothing, recon, 1, {}, {}); }).find("pipeline.reconstruct.features:"),
+            std::string::npos);
+  algos::TrackingOptions tracking;
+  tracking.first_frame = -1;
+  EXPECT_EQ(FirstProblem([&] { algos::TrackSequence(nothing, tracking, 1, {}); }),
+            "pipeline.tracking.first_frame: value -1 is out of range [0, 1000000]");
+  algos::MosaicOptions mosaic;
+  mosaic.max_frames = -2;
+  EXPECT_EQ(FirstProblem([&] { algos::MosaicSequence(nothing, mosaic, "", {}); }),
+            "pipeline.mosaic.max_frames: value -2 is out of range [0, 1000000]");
+  algos::VolumetryOptions volumetry;
+  volumetry.raster_cell_m = 0.0;
+  EXPECT_EQ(FirstProblem([&] { algos::RunVolumetry({}, volumetry); }),
+            "pipeline.volumetry.raster_cell_m: value 0 is out of range [0.05, 100]");
+  EXPECT_EQ(FirstProblem([&] { algos::VolumetryOptions().Validate(); }), "");  // the defaults are valid
+}
 
 TEST(ScenarioTest, DefaultsResolveAndReadBackIdentically) {
   const Scenario s = ParseScenario("name: t\nseed: 5\ngrove: {rows: 2}\n", "t.yaml");
