@@ -44,7 +44,8 @@ include(cmake/Dependencies.cmake)
 
 # The program's own files (core/data_dir.h), laid out as `cmake --install` puts them under
 # share/virtual-grove/ and mirrored in the build tree, where every binary finds them relative to
-# itself: the arm's MJCF, the shipped scenarios and the real logs they read, the figure script.
+# itself: the arm's MJCF, the shipped scenarios and the real logs they read, the figure script and
+# its modules (scripts/figures/).
 set(GROVE_DATA_DESTINATION share/virtual-grove)
 set(GROVE_BUILD_DATA_DIR ${CMAKE_BINARY_DIR}/${GROVE_DATA_DESTINATION})
 file(GLOB GROVE_SCENARIOS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/*.yaml)
@@ -58,6 +59,11 @@ foreach(file ${GROVE_REAL_LOGS})
 endforeach()
 configure_file(sim/models/r1207_arm.xml ${GROVE_BUILD_DATA_DIR}/models/r1207_arm.xml COPYONLY)
 configure_file(scripts/grove_figures.py ${GROVE_BUILD_DATA_DIR}/scripts/grove_figures.py COPYONLY)
+file(GLOB GROVE_FIGURE_MODULES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scripts/figures/*.py)
+foreach(file ${GROVE_FIGURE_MODULES})
+  get_filename_component(name ${file} NAME)
+  configure_file(${file} ${GROVE_BUILD_DATA_DIR}/scripts/figures/${name} COPYONLY)
+endforeach()
 install(DIRECTORY ${GROVE_BUILD_DATA_DIR}/ DESTINATION ${GROVE_DATA_DESTINATION})
 
 # Libraries, bottom to top; dependencies point down only.
