@@ -12,6 +12,7 @@ add_library(grove_algos
   recon/opencv_baselines.cc
   recon/surface_grid.cc
   recon/plucker_triangulation.cc
+  recon/reconstruct_options.cc
   recon/two_view_pipeline.cc
   tracking/active_mesh.cc
   tracking/active_tree.cc

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "core/pose.h"
 #include "app/pipeline.h"
 #include "app/progress.h"
 #include "app/scan_pass.h"
@@ -130,7 +131,7 @@ core::Rigid3d ParsePose(const std::string& text) {
       v.push_back(x), start = comma + 1;
   }
   if (v.size() != 6) throw UsageError("--pose needs x,y,z,roll,pitch,yaw (metres, degrees), got '" + text + "'");
-  const double deg = std::numbers::pi / 180.0;
+  const double deg = core::kRadiansPerDegree;
   return core::WorldFromCameraLooking(Eigen::Vector3d(v[0], v[1], v[2]), v[3] * deg, v[4] * deg, v[5] * deg);
 }
 

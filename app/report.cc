@@ -10,6 +10,8 @@
 #include <sstream>
 
 #include "app/claims.h"
+#include "app/report_claims.h"
+#include "app/report_document.h"
 #include "app/report_viewer.h"
 #include "core/csv.h"
 #include "core/error.h"
@@ -156,22 +158,6 @@ std::string Number(const std::string& value) {
   std::snprintf(text, sizeof(text), "%.4g", x);
   return text;
 }
-
-// The document, before it is Markdown or HTML.
-struct Table {
-  std::vector<std::string> header;
-  std::vector<std::vector<std::string>> rows;
-};
-struct Section {
-  std::string title;
-  std::vector<std::pair<std::string, std::string>> facts;  // label, value
-  std::vector<std::pair<std::string, Table>> tables;       // caption, table
-  std::vector<std::string> notes;                          // what drives the numbers, a sentence per stage
-  std::vector<std::pair<fs::path, std::string>> figures;   // relative to the report, with its caption
-  std::string view_html;                                   // a run's 3-D view (report_viewer.h)
-  std::string after;                                       // closing paragraph (plain text)
-  bool result_folder = true;                               // a run or sweep (else a page's own section)
-};
 
 using Metrics = std::vector<std::pair<std::string, std::string>>;
 
@@ -427,179 +413,6 @@ Section SweepSection(const fs::path& sweep, const fs::path& out_dir) {
   s.tables.emplace_back("Headline numbers by point (every metric is in summary.csv)", std::move(t));
   s.figures = Figures(sweep, out_dir);
   return s;
-}
-
-std::string Measured(const ClaimResult& c) {
-  if (!c.measure) return "n/a";
-  char text[96];
-  if (c.ci95) {
-    std::snprintf(text, sizeof(text), "%.4g ± %.2g %s (n = %d)", *c.measure, *c.ci95, c.unit.c_str(), c.n);
-  } else {
-    std::snprintf(text, sizeof(text), "%.4g %s (n = %d, no interval)", *c.measure, c.unit.c_str(), c.n);
-  }
-  return text;
-}
-
-std::string VerdictCounts(const std::vector<ClaimResult>& claims) {
-  std::map<Verdict, int> counts;
-  for (const ClaimResult& c : claims) ++counts[c.verdict];
-  std::string text;
-  for (Verdict v : {Verdict::kReproduced, Verdict::kRefuted, Verdict::kInconclusive, Verdict::kNotMeasurable}) {
-    text += (text.empty() ? "" : ", ") + std::to_string(counts[v]) + " " + VerdictName(v);
-  }
-  return text;
-}
-
-// The report's summary of the claims: one row each, the details on the claims page.
-Section ClaimsSummary(const std::vector<ClaimResult>& claims, const fs::path& yaml) {
-  Section s;
-  s.title = "Dissertation claims";
-  s.facts = {{"claims", yaml.string()}, {"verdicts", VerdictCounts(claims)}};
-  Table t;
-  t.header = {"claim", "chapter", "published", "testbed: mean ± 95 % (n)", "verdict"};
-  for (const ClaimResult& c : claims) {
-    t.rows.push_back(
-        {c.id, std::to_string(c.chapter) + " (" + c.published_in + ")", c.published, Measured(c), VerdictName(c.verdict)});
-  }
-  s.tables.emplace_back(
-      "Each claim of chapters 5–9 beside what the testbed measured (claims.md: the quotes, the tests and the conditions)",
-      std::move(t));
-  s.result_folder = false;
-  return s;
-}
-
-// The claims page: one section a claim.
-std::vector<Section> ClaimsPage(const std::vector<ClaimResult>& claims, const fs::path& yaml) {
-  std::vector<Section> sections;
-  Section head;
-  head.title = "Summary";
-  head.facts = {{"claims", yaml.string()}, {"verdicts", VerdictCounts(claims)}};
-  head.after =
-      "Verdict: reproduced when the testbed's 95 % interval (over the seeds; the value itself for one run) lies inside the "
-      "claim's "
-      "test, refuted when it lies outside, inconclusive when it straddles the edge; not measurable when the testbed has no value "
-      "for it. "
-      "Each test was written from the claim's own words.";
-  head.result_folder = false;
-  sections.push_back(std::move(head));
-  for (const ClaimResult& c : claims) {
-    Section s;
-    s.title = c.id + " — " + VerdictName(c.verdict);
-    s.facts = {{"chapter", std::to_string(c.chapter) + ", " + c.published_in},
-               {"claim", c.claim},
-               {"quote", c.quote},
-               {"published", c.published}};
-    if (c.verdict == Verdict::kNotMeasurable && !c.measure) {
-      s.facts.emplace_back("not measurable", c.why_not_measurable);
-    } else {
-      s.facts.emplace_back("measured", c.measured);
-      s.facts.emplace_back("testbed", Measured(c));
-      s.facts.emplace_back("test", c.test + (c.unit.empty() ? "" : " " + c.unit));
-      if (!c.test_reason.empty()) s.facts.emplace_back("why this test", c.test_reason);
-    }
-    if (!c.conditions.empty()) s.facts.emplace_back("conditions", c.conditions);
-    s.result_folder = false;
-    sections.push_back(std::move(s));
-  }
-  return sections;
-}
-
-std::string MarkdownCell(const std::string& text) {
-  std::string out;
-  for (char c : text) out += c == '|' ? std::string("\\|") : std::string(1, c);
-  return out;
-}
-
-std::string Markdown(const std::vector<Section>& sections, const std::string& title) {
-  std::ostringstream md;
-  md << "# " << title << "\n\nMade by `grove report` (grove " << core::kVersion << ") from the run and sweep folders alone.\n";
-  for (const Section& s : sections) {
-    md << "\n## " << s.title << "\n\n";
-    for (const auto& [label, value] : s.facts) md << "- " << label << ": `" << value << "`\n";
-    if (!s.notes.empty()) md << "\n*What drives these numbers*\n\n";
-    for (const std::string& note : s.notes) md << "- " << note << "\n";
-    for (const auto& [caption, t] : s.tables) {
-      md << "\n**" << caption << "**\n\n|";
-      for (const std::string& h : t.header) md << " " << MarkdownCell(h) << " |";
-      md << "\n|";
-      for (size_t c = 0; c < t.header.size(); ++c) md << (c == 0 ? " --- |" : " ---: |");
-      md << "\n";
-      for (const auto& row : t.rows) {
-        md << "|";
-        for (const std::string& cell : row) md << " " << MarkdownCell(cell) << " |";
-        md << "\n";
-      }
-    }
-    if (s.tables.empty() && s.result_folder) md << "\nNo headline metrics in this folder.\n";
-    for (const auto& [f, caption] : s.figures)
-      md << "\n![" << f.stem().string() << "](" << f.string() << ")\n\n*" << caption << "*\n";
-    if (!s.after.empty()) md << "\n" << s.after << "\n";
-  }
-  return md.str();
-}
-
-std::string Html(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
-std::string HtmlPage(const std::vector<Section>& sections, const std::string& title) {
-  std::ostringstream h;
-  h << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" << Html(title) << "</title>\n"
-    << "<style>body{font-family:sans-serif;max-width:72em;margin:2em auto;padding:0 1em}"
-    << "table{border-collapse:collapse;margin:.5em 0}th,td{border:1px solid #ccc;padding:.2em .5em}"
-    << "td{text-align:right}td:first-child{text-align:left}figure{display:inline-block;vertical-align:top;margin:.5em;max-width:"
-       "34em}"
-    << "figcaption{font-size:.85em;color:#333}td.text{text-align:left;max-width:28em}"
-    << "img{max-width:34em}code{background:#f4f4f4}</style>\n</head>\n<body>\n"
-    << "<h1>" << Html(title) << "</h1>\n<p>Made by <code>grove report</code> (grove " << core::kVersion
-    << ") from the run and sweep folders alone.</p>\n";
-  for (const Section& s : sections) {
-    h << "<h2>" << Html(s.title) << "</h2>\n<ul>\n";
-    for (const auto& [label, value] : s.facts) h << "<li>" << Html(label) << ": <code>" << Html(value) << "</code></li>\n";
-    h << "</ul>\n";
-    if (!s.notes.empty()) h << "<p><em>What drives these numbers</em></p>\n<ul class=\"notes\">\n";
-    for (const std::string& note : s.notes) h << "<li>" << Html(note) << "</li>\n";
-    if (!s.notes.empty()) h << "</ul>\n";
-    for (const auto& [caption, t] : s.tables) {
-      h << "<table>\n<caption>" << Html(caption) << "</caption>\n<tr>";
-      for (const std::string& c : t.header) h << "<th>" << Html(c) << "</th>";
-      h << "</tr>\n";
-      for (const auto& row : t.rows) {
-        h << "<tr>";
-        for (const std::string& cell : row) h << "<td>" << Html(cell) << "</td>";
-        h << "</tr>\n";
-      }
-      h << "</table>\n";
-    }
-    if (s.tables.empty() && s.result_folder) h << "<p>No headline metrics in this folder.</p>\n";
-    for (const auto& [f, caption] : s.figures) {
-      h << "<figure><img src=\"" << Html(f.string()) << "\" alt=\"" << Html(f.stem().string()) << "\"><figcaption>"
-        << Html(caption) << "</figcaption></figure>\n";
-    }
-    if (!s.after.empty()) h << "<p>" << Html(s.after) << "</p>\n";
-    h << s.view_html;
-  }
-  h << "</body>\n</html>\n";
-  return h.str();
 }
 
 void Collect(const fs::path& dir, int depth, std::vector<fs::path>* found) {

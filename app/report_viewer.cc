@@ -10,6 +10,7 @@
 #include <set>
 #include <string_view>
 
+#include "app/report_document.h"
 #include "core/data_dir.h"
 #include "core/error.h"
 #include "core/file_io.h"
@@ -56,23 +57,6 @@ struct Source {
   std::string what;  // in words
   core::RecordingFile file;
 };
-
-std::string HtmlText(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    if (c == '&')
-      out += "&amp;";
-    else if (c == '<')
-      out += "&lt;";
-    else if (c == '>')
-      out += "&gt;";
-    else if (c == '"')
-      out += "&quot;";
-    else
-      out += c;
-  }
-  return out;
-}
 
 // A JavaScript string literal ("<" escaped, so that no text ends a script).
 std::string JsString(const std::string& text) {

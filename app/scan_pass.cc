@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/pose.h"
 #include "sim/recorders.h"
 
 namespace grove::app {
@@ -26,7 +27,7 @@ void ScanOptions::Validate() const {
 ScanSummary RunScanPass(const ScanOptions& scan, const sensors::SensorOptions& sensors, const scenes::Grove& grove,
                         std::uint64_t seed, const std::filesystem::path& run_dir) {
   scan.Validate();
-  const double yaw = scan.yaw_deg * std::numbers::pi / 180.0;
+  const double yaw = core::Radians(scan.yaw_deg);
   const Eigen::Vector3d start(scan.start_x_m, scan.start_y_m, scan.start_z_m);
   const Eigen::Vector3d heading(std::cos(yaw), std::sin(yaw), 0.0);
   const sensors::PoseAtTime world_from_ladar = [&](double t) {

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "core/pose.h"
 #include "algos/mosaic/sequence_mosaic.h"
 #include "core/file_io.h"
 
@@ -29,7 +30,7 @@ std::map<std::string, eval::MosaicScore> Mosaic(const Scenario& scenario, const 
                                           [&](int f) { return core::LoadFrames(camera.recording, f, 1).at(0); });
     }
     eval::MosaicScore& s = scores[run.method] =
-        eval::ScoreMosaicPath(run.centres, truth, camera.recording.intrinsics.fx, run.level_deg * std::numbers::pi / 180.0);
+        eval::ScoreMosaicPath(run.centres, truth, camera.recording.intrinsics.fx, core::Radians(run.level_deg));
     s.status = run.status;
     s.lost_pairs = run.lost_pairs;
     s.tiles = run.tiles;

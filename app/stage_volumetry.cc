@@ -9,6 +9,7 @@
 #include <optional>
 #include <vector>
 
+#include "core/pose.h"
 #include "app/gis_layers.h"
 #include "algos/volumetry/gis.h"
 #include "algos/volumetry/hedgerow.h"
@@ -76,11 +77,13 @@ eval::VolumetryScore Volumetry(const Scenario& scenario, const std::filesystem::
   if (core::Has(run_dir, core::files::kGpsFixes)) {
     in.fixes = GpsTrack(where, run_dir);
   } else {  // a log's own positions, in the local frame
-    for (const core::OdometryPosition& p : core::ReadOdometry(run_dir)) in.fixes.push_back({p.t_s, p.xyz});
+    for (const core::OdometryPosition& p : core::ReadOdometry(run_dir)) {
+      in.fixes.push_back({p.t_s, Eigen::Vector3d(p.x_m, p.y_m.value_or(0.0), p.z_m.value_or(0.0))});
+    }
   }
   if (scenario.platform.type == "vehicle" || scenario.platform.type == "recording") {  // the mounting, as given
     const sim::MountOptions& m = scenario.platform.vehicle.ladar_mount;
-    const double deg = std::numbers::pi / 180.0;
+    const double deg = core::kRadiansPerDegree;
     in.vehicle_from_ladar =
         core::Rigid3d::FromRollPitchYaw(m.roll_deg * deg, m.pitch_deg * deg, m.yaw_deg * deg, Eigen::Vector3d::Zero())
             .rotation.toRotationMatrix();

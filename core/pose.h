@@ -2,8 +2,21 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <numbers>
 
 namespace grove::core {
+
+// Degrees and radians: deg · π / 180 and rad · 180 / π, evaluated in that order; and the constant
+// factors, for the code that multiplies by π / 180 (its results differ from Radians() in the last
+// bit, so each keeps its own: the recorded outputs stay byte-identical).
+constexpr double kRadiansPerDegree = std::numbers::pi / 180.0;
+constexpr double kDegreesPerRadian = 180.0 / std::numbers::pi;
+constexpr double Radians(double deg) {
+  return deg * std::numbers::pi / 180.0;
+}
+constexpr double Degrees(double rad) {
+  return rad * 180.0 / std::numbers::pi;
+}
 
 struct Rigid3d {
   Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();

@@ -64,9 +64,10 @@ inline constexpr RecordingFile kLadarScans{"ladar/scans.csv", FileSide::kSensor,
                                            "the LADAR's frame: angle from its x axis about z, elevation from its xy plane"};
 inline constexpr RecordingFile kGpsFixes{"gps/fixes.nmea", FileSide::kSensor, "NMEA 0183 GGA + RMC per fix",
                                          "WGS-84, UTC; the antenna"};
-inline constexpr RecordingFile kOdometry{"odometry/positions.csv", FileSide::kSensor,
-                                         "t_s, x_m, y_m, z_m: a log's positions where it has no GPS",
-                                         "the local frame; the run's clock"};
+inline constexpr RecordingFile kOdometry{
+    "odometry/positions.csv", FileSide::kSensor,
+    "t_s, x_m, y_m, z_m: a log's positions where it has no GPS (0: a coordinate it does not give)",
+    "the local frame; the run's clock"};
 inline constexpr RecordingFile kArmShots{
     "arm/shots.csv", FileSide::kSensor,
     "shot, reached (0/1), ik_position_error_m, capture_t_s, tx, ty, tz (the camera's planned position, m)",
@@ -272,10 +273,12 @@ std::vector<CleanBeam> ReadCleanBeams(const std::filesystem::path& run_dir);
 void WriteGpsFixes(const std::filesystem::path& run_dir, std::span<const GnssFix> fixes);
 std::vector<GnssFix> ReadGpsFixes(const std::filesystem::path& run_dir);
 
-// odometry/positions.csv: every number to 1 µm / 1 µs.
+// odometry/positions.csv: every number to 1 µm / 1 µs; a coordinate the log does not give is
+// written 0 (read back as 0).
 struct OdometryPosition {
   double t_s = 0.0;
-  Eigen::Vector3d xyz = Eigen::Vector3d::Zero();
+  double x_m = 0.0;
+  std::optional<double> y_m, z_m;  // none: the log gives only the distance along x (a row)
 };
 void WriteOdometry(const std::filesystem::path& run_dir, std::span<const OdometryPosition> positions);
 std::vector<OdometryPosition> ReadOdometry(const std::filesystem::path& run_dir);

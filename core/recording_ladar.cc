@@ -119,9 +119,14 @@ std::vector<GnssFix> ReadGpsFixes(const std::filesystem::path& run_dir) {
 void WriteOdometry(const std::filesystem::path& run_dir, std::span<const OdometryPosition> positions) {
   std::string text = std::string(kOdometryHeader) + "\n";
   char line[160];
+  const auto coordinate = [](const std::optional<double>& v) {
+    char text[40] = "0";
+    if (v) std::snprintf(text, sizeof(text), "%.6f", *v);
+    return std::string(text);
+  };
   for (const OdometryPosition& p : positions) {
-    const int n = std::snprintf(line, sizeof(line), "%.6f,%.6f,%.6f,%.6f\n", p.t_s, p.xyz.x(), p.xyz.y(), p.xyz.z());
-    text.append(line, static_cast<size_t>(n));
+    const int n = std::snprintf(line, sizeof(line), "%.6f,%.6f,", p.t_s, p.x_m);
+    text.append(line, static_cast<size_t>(n)).append(coordinate(p.y_m) + "," + coordinate(p.z_m) + "\n");
   }
   WriteRecordingFile(run_dir, files::kOdometry, text);
 }
@@ -130,12 +135,12 @@ std::vector<OdometryPosition> ReadOdometry(const std::filesystem::path& run_dir)
   const std::filesystem::path file = PathOf(run_dir, files::kOdometry);
   std::vector<OdometryPosition> positions;
   ForEachRow(ReadFile(file), file.string(), kOdometryHeader, [&](const std::string& row, int line) {
-    OdometryPosition p;
-    if (std::sscanf(row.c_str(), "%lf,%lf,%lf,%lf", &p.t_s, &p.xyz.x(), &p.xyz.y(), &p.xyz.z()) != 4 || !std::isfinite(p.t_s) ||
-        !p.xyz.allFinite()) {
+    double t = 0, x = 0, y = 0, z = 0;
+    if (std::sscanf(row.c_str(), "%lf,%lf,%lf,%lf", &t, &x, &y, &z) != 4 || !std::isfinite(t) || !std::isfinite(x) ||
+        !std::isfinite(y) || !std::isfinite(z)) {
       throw InputError(Problem{file.string(), line, 1, "", "expected four finite numbers t_s,x_m,y_m,z_m"});
     }
-    positions.push_back(p);
+    positions.push_back({t, x, y, z});
   });
   return positions;
 }

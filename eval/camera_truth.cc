@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/pose.h"
 #include "core/error.h"
 #include "core/ids.h"
 #include "core/recording.h"
@@ -128,7 +129,7 @@ CameraConditions MeasureCameraConditions(CameraTruth& truth) {
   c.median_canopy_range_m = core::TryQuantile(ranges, 0.5);
   c.median_baseline_m = core::TryQuantile(baselines, 0.5);
   if (c.median_canopy_range_m && c.median_baseline_m && *c.median_canopy_range_m > 0.0) {
-    c.parallax_deg = std::atan(*c.median_baseline_m / *c.median_canopy_range_m) * 180.0 / std::numbers::pi;
+    c.parallax_deg = core::Degrees(std::atan(*c.median_baseline_m / *c.median_canopy_range_m));
   }
   return c;
 }

@@ -9,6 +9,7 @@
 #include <utility>
 #include <unordered_map>
 
+#include "core/pose.h"
 #include "core/statistics.h"
 
 namespace grove::eval {
@@ -61,7 +62,7 @@ std::optional<double> TrunkTilt(const std::vector<Eigen::Vector3d>& group, const
     szz += q.z() * q.z(), sxz += q.x() * q.z(), syz += q.y() * q.z();
   }
   if (!(szz > 1e-9)) return std::nullopt;
-  return std::atan(std::hypot(sxz / szz, syz / szz)) * 180.0 / std::numbers::pi;
+  return core::Degrees(std::atan(std::hypot(sxz / szz, syz / szz)));
 }
 
 struct Agreement {
@@ -162,7 +163,7 @@ std::vector<double> TrunkTilts(const std::vector<Eigen::Vector3d>& points, const
 
 std::vector<Pass> SplitPasses(const std::vector<double>& t, const std::vector<Eigen::Vector3d>& xyz, double min_length_m) {
   constexpr double kStep_m = 0.3;  // headings from moves at least this long: steadier than fix to fix
-  const double keep = std::cos(60.0 * std::numbers::pi / 180.0);
+  const double keep = std::cos(core::Radians(60.0));
   std::vector<Pass> passes;
   Pass current;
   Eigen::Vector2d heading = Eigen::Vector2d::Zero();  // the current pass's first; zero: none yet
@@ -207,7 +208,7 @@ CloudChecks CheckCloud(const std::vector<Eigen::Vector3d>& points, const std::ve
   }
   if (c.ground_points > 0) {
     c.ground_rms_m = std::sqrt(sum2 / c.ground_points);
-    c.ground_tilt_deg = std::acos(std::clamp(std::abs(normal.normalized().z()), 0.0, 1.0)) * 180.0 / std::numbers::pi;
+    c.ground_tilt_deg = core::Degrees(std::acos(std::clamp(std::abs(normal.normalized().z()), 0.0, 1.0)));
   }
   if (options.trunks) {
     const std::vector<double> tilts = TrunkTilts(points, normal, d, options);

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "core/pose.h"
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/ids.h"
@@ -190,7 +191,7 @@ PanoramaScore ScoreAgainstPanorama(const core::Image& mosaic, const std::vector<
   score.residual_px = std::sqrt(sq / static_cast<double>(in_mosaic.size()));
   // The linear part's axes: mosaic x and y as they land on the panorama.
   const Eigen::Vector2d ax = a.col(0), ay = a.col(1);
-  constexpr double kDeg = 180.0 / std::numbers::pi;
+  constexpr double kDeg = core::kDegreesPerRadian;
   score.scale = std::sqrt(std::abs(ax.x() * ay.y() - ax.y() * ay.x()));
   score.aspect = ax.norm() / std::max(ay.norm(), 1e-12);
   score.rotation_deg = std::atan2(ax.y(), ax.x()) * kDeg;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 
 #include "core/config.h"
 #include "core/error.h"
@@ -85,7 +86,8 @@ SickImportSummary ImportSickScans(const std::filesystem::path& csv, const std::f
   s.row_length_m = scans.back().along_row_m - scans.front().along_row_m;
   core::LadarScansWriter out(/*with_elevation=*/false, /*range_decimals=*/4);  // the LMS-200's mm, and below
   std::vector<core::OdometryPosition> positions;
-  const double scanner_y = row_spacing_m > 0 ? -0.5 * row_spacing_m : 0.0;  // the alley's centre, else the log's line
+  std::optional<double> scanner_y;  // the alley's centre with a row spacing, else the log's line (not given)
+  if (row_spacing_m > 0) scanner_y = -0.5 * row_spacing_m;
   for (size_t k = 0; k < scans.size(); ++k) {
     const double t = static_cast<double>(k);  // no clock in the log: a scan a second
     for (size_t b = 0; b < scans[k].range_m.size(); ++b) {
@@ -95,7 +97,7 @@ SickImportSummary ImportSickScans(const std::filesystem::path& csv, const std::f
       out.Add({t, static_cast<int>(k), static_cast<int>(b), scans[k].angle_rad[b], 0.0, range});
       s.returns += range < kSickNoReturn_m;
     }
-    positions.push_back({t, Eigen::Vector3d(scans[k].along_row_m, scanner_y, 0.0)});
+    positions.push_back({t, scans[k].along_row_m, scanner_y, std::nullopt});
   }
   char yaml[768];  // numbers only: the path goes in quoted, whatever its length
   const int used = std::snprintf(yaml, sizeof(yaml),

@@ -6,6 +6,7 @@
 #include <numbers>
 #include <vector>
 
+#include "core/pose.h"
 #include "core/config.h"
 #include "core/error.h"
 #include "core/file_io.h"
@@ -89,7 +90,7 @@ VelodyneImportSummary ImportVelodynePcap(const VelodyneImportOptions& o, const s
     f.quality = 4;  // the survey receiver's RTK solution; the export says nothing of it, nor of
                     // its satellites and HDOP: left empty
     f.speed_mps = speed;
-    f.course_deg = std::fmod(450.0 - heading * 180.0 / std::numbers::pi, 360.0);
+    f.course_deg = std::fmod(450.0 - core::Degrees(heading), 360.0);
     fixes.push_back(f);
   }
   s.fixes = static_cast<int>(fixes.size());

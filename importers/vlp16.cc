@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "core/pose.h"
 #include "core/error.h"
 
 namespace grove::importers {
@@ -27,7 +28,7 @@ double Wrap360(double deg) {
 }  // namespace
 
 double Vlp16ElevationRad(int laser) {
-  return kElevationDeg[laser] * std::numbers::pi / 180.0;
+  return core::Radians(kElevationDeg[laser]);
 }
 
 double Vlp16FirstAzimuthDeg(std::span<const std::uint8_t> packet) {
@@ -79,7 +80,7 @@ std::vector<Vlp16Firing> DecodeVlp16(std::span<const std::uint8_t> p, double nex
         Vlp16Firing f;
         f.t_past_hour_s = (stamp_us + offset_us) * 1e-6;
         f.laser = laser;
-        f.azimuth_rad = Wrap360(azimuth[b] + gap * within) * std::numbers::pi / 180.0;
+        f.azimuth_rad = core::Radians(Wrap360(azimuth[b] + gap * within));
         f.elevation_rad = Vlp16ElevationRad(laser);
         f.range_m = Le16(p, rec) * kDistanceUnit_m;
         f.reflectivity = p[rec + 2];

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "core/pose.h"
 #include "core/error.h"
 #include "core/rng.h"
 #include "scenes/plant_parts.h"
@@ -17,7 +18,7 @@ using Eigen::Vector2d;
 using Eigen::Vector3d;
 using Eigen::Vector3f;
 constexpr double kPi = std::numbers::pi;
-constexpr double kDegToRad = kPi / 180.0;
+constexpr double kDegToRad = core::kRadiansPerDegree;
 constexpr int kFruitLevel = 2;    // fruit sphere subdivisions (320 triangles)
 constexpr int kFruitTries = 100;  // placement attempts before a fruit is given up
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/pose.h"
 #include "core/ids.h"
 
 namespace grove::scenes {
@@ -60,8 +61,8 @@ void GroundOptions::Visit(core::FieldVisitor& v) {
 }
 
 Eigen::Vector3d LightOptions::ToSun() const {
-  const double el = sun_elevation_deg * std::numbers::pi / 180.0;
-  const double az = sun_azimuth_deg * std::numbers::pi / 180.0;  // clockwise from north
+  const double el = core::Radians(sun_elevation_deg);
+  const double az = core::Radians(sun_azimuth_deg);  // clockwise from north
   return {std::sin(az) * std::cos(el), std::cos(az) * std::cos(el), std::sin(el)};
 }
 

@@ -1,5 +1,9 @@
 add_library(grove_sensors
   camera.cc
+  camera_lens.cc
+  camera_scene.cc
+  camera_shaders.cc
+  camera_upload.cc
   camera_recorder.cc
   embree_caster.cc
   gl_api.cc

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/pose.h"
 #include "core/geoid.h"
 #include "core/rng.h"
 
@@ -101,7 +102,7 @@ std::vector<GpsSample> SimulateGps(const GpsOptions& o, const core::LocalFrame& 
     s.fix.satellites = o.satellites;
     s.fix.hdop = o.hdop;
     s.fix.speed_mps = velocity.head<2>().norm();
-    double course = std::atan2(velocity.x(), velocity.y()) * 180.0 / std::numbers::pi;  // from north, clockwise
+    double course = core::Degrees(std::atan2(velocity.x(), velocity.y()));  // from north, clockwise
     if (course < 0) course += 360.0;
     s.fix.course_deg = s.fix.speed_mps > 1e-6 ? course : 0.0;
     out.push_back(s);

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "core/pose.h"
 #include "core/parallel.h"
 #include "core/rng.h"
 #include "core/recording.h"
@@ -15,7 +16,7 @@ namespace grove::sensors {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kDegToRad = kPi / 180.0;
+constexpr double kDegToRad = core::kRadiansPerDegree;
 constexpr std::array<std::string_view, 2> kPatterns = {"line_2d", "spinning_3d"};
 constexpr size_t kBeamsPerBlock = 1 << 16;  // beams traced together before they go to the sink
 constexpr size_t kBeamsPerTask = 512;

@@ -1,3 +1,4 @@
+#include "core/pose.h"
 #include "sensors/plucker_caster.h"
 
 #include <algorithm>
@@ -16,7 +17,7 @@ double AngleBetween(const Eigen::Vector3d& u, const Eigen::Vector3d& v) {  // eq
 }  // namespace
 
 PluckerCaster::PluckerCaster(const RayGeometry& geometry, double prune_deg, double slab_m)
-    : geometry_(geometry), prune_sin_(std::sin(prune_deg * std::numbers::pi / 180.0)), slab_m_(slab_m) {
+    : geometry_(geometry), prune_sin_(std::sin(core::Radians(prune_deg))), slab_m_(slab_m) {
   for (std::uint32_t s = 0; s < geometry.surfaces.size(); ++s) {
     const scenes::Mesh& mesh = *geometry.surfaces[s].mesh;
     for (std::uint32_t t = 0; t < mesh.TriangleCount(); ++t) {

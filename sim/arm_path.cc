@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/pose.h"
 #include "core/error.h"
 
 namespace grove::sim {
@@ -15,7 +16,7 @@ constexpr double kInch = 0.0254;
 
 ArmTrajectory ArmTrajectory::Plan(const ArmOptions& o, const ArmModel& arm, const scenes::Grove& grove) {
   ArmTrajectory plan;
-  const double deg = std::numbers::pi / 180.0;
+  const double deg = core::kRadiansPerDegree;
   plan.world_from_base_ =
       core::Rigid3d::FromRollPitchYaw(0, 0, o.base_yaw_deg * deg, Eigen::Vector3d(o.base_x_m, o.base_y_m, o.base_z_m));
   const scenes::TreeTruth* tree = nullptr;

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "core/pose.h"
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/recording.h"
@@ -18,7 +19,7 @@ namespace grove::sim {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr double kDeg = core::kRadiansPerDegree;
 
 double Since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();

@@ -1,3 +1,4 @@
+#include "core/pose.h"
 #include "sim/vehicle.h"
 
 #include <algorithm>
@@ -50,7 +51,7 @@ std::vector<Eigen::Vector2d> PlanVehiclePath(const VehicleOptions& o, const scen
 PoseTrack DriveVehicle(const VehicleOptions& o, const std::vector<Eigen::Vector2d>& path, double step_s) {
   PoseTrack track;
   if (path.size() < 2) return track;
-  const double deg = kPi / 180.0;
+  const double deg = core::kRadiansPerDegree;
   Eigen::Vector2d p = path.front();
   double heading = std::atan2(path[1].y() - path[0].y(), path[1].x() - path[0].x());
   size_t nearest = 0;

@@ -22,13 +22,13 @@ grove_test(scenes_test
   SOURCES scenes/crown_test.cc scenes/gltf_test.cc scenes/grove_test.cc
   LIBS grove_scenes TinyGLTF::TinyGLTF)
 grove_test(sensors_test
-  SOURCES sensors/camera_test.cc sensors/gps_test.cc sensors/ladar_test.cc sensors/ray_test.cc
+  SOURCES sensors/camera_test.cc sensors/camera_lens_test.cc sensors/gps_test.cc sensors/ladar_test.cc sensors/ray_test.cc
   LIBS grove_sensors)
 grove_test(sim_test
   SOURCES sim/arm_test.cc sim/platform_test.cc
   LIBS grove_sim mujoco::mujoco)
 grove_test(algos_test
-  SOURCES algos/active_mesh_test.cc algos/detection_test.cc algos/guided_matching_test.cc algos/interest_points_test.cc algos/matching_test.cc algos/mosaic_test.cc algos/recon_test.cc algos/surface_grid_test.cc algos/volumetry_test.cc
+  SOURCES algos/active_mesh_test.cc algos/detection_test.cc algos/guided_matching_test.cc algos/interest_points_test.cc algos/matching_test.cc algos/mosaic_test.cc algos/recon_test.cc algos/surface_grid_test.cc algos/volumetry_test.cc algos/cloud_checks_test.cc
   LIBS grove_algos grove_eval)
 grove_test(importers_test
   SOURCES importers/importers_test.cc

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/pose.h"
 #include "algos/features/opencv_image.h"
 #include "core/error.h"
 #include "core/parallel.h"
@@ -91,7 +92,7 @@ std::vector<Eigen::Vector2d> GuidedCorners(const core::Image& frame, const Guide
 
 double EpipolarGatePx(const GuidedMatchingOptions& o, const core::PoseUncertainty& sigma, double fx, double depth_m) {
   const double position = fx * std::numbers::sqrt2 * sigma.position_m / std::max(depth_m, 1e-6);
-  const double rotation = fx * std::numbers::sqrt2 * sigma.rotation_deg * std::numbers::pi / 180.0;
+  const double rotation = core::Radians(fx * std::numbers::sqrt2 * sigma.rotation_deg);
   return o.gate_sigmas * std::sqrt(o.match_sigma_px * o.match_sigma_px + position * position + rotation * rotation);
 }
 

@@ -11,6 +11,7 @@
 #include <numbers>
 #include <Eigen/Geometry>
 
+#include "core/pose.h"
 #include "algos/features/matching.h"
 #include "algos/mosaic/crop_edge.h"
 
@@ -45,7 +46,7 @@ MosaicRun CropEdgeFromShifts(const std::vector<core::Image>& frames, const Shift
                              const std::filesystem::path& folder, double level_rad) {
   MosaicRun run;
   run.method = "crop_edge";
-  run.level_deg = level_rad * 180.0 / std::numbers::pi;
+  run.level_deg = core::Degrees(level_rad);
   if (frames.empty()) return run;
   const auto start = Clock::now();
   if (!folder.empty()) std::filesystem::create_directories(folder);

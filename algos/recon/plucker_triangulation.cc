@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/pose.h"
 #include "core/plucker.h"
 
 namespace grove::algos {
@@ -19,7 +20,7 @@ TriangulatedPoint TriangulatePlucker(const core::Rigid3d& world_from_camera1, co
   const std::optional<core::Line> l1 = core::LineThroughPoints(t1, p1), l2 = core::LineThroughPoints(t2, p2);
   if (!l1 || !l2) return out;
   out.angle_rad = core::AngleBetweenLines(*l1, *l2);  // 8-5
-  const double min_angle = options.min_angle_deg * std::numbers::pi / 180.0;
+  const double min_angle = core::Radians(options.min_angle_deg);
   if (out.angle_rad < min_angle || out.angle_rad > std::numbers::pi - min_angle) return out;
   const std::optional<core::ClosestPoints> c = core::ClosestPointsBetweenLines(*l1, *l2);  // 8-6, 8-7
   if (!c) return out;
@@ -45,7 +46,7 @@ TriangulatedPoint TriangulatePluckerViews(const std::vector<core::Rigid3d>& worl
     for (size_t j = i + 1; j < lines.size(); ++j)
       out.angle_rad = std::max(out.angle_rad, core::AngleBetweenLines(lines[i], lines[j]));
   }
-  const double min_angle = options.min_angle_deg * std::numbers::pi / 180.0;
+  const double min_angle = core::Radians(options.min_angle_deg);
   if (out.angle_rad < min_angle) return out;
   // |x × S − S0L|² = |[S]ₓᵀ x − S0L|²: the normal equations Σ (I − S Sᵀ) x = Σ S × S0L (the
   // point of each line nearest the origin, since S is unit).

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/pose.h"
 #include "core/rng.h"
 
 namespace grove::algos {
@@ -37,7 +38,7 @@ GroundPlane FitGround(const std::vector<CloudPoint>& cloud, const GroundOptions&
   }
   if (low.size() < 3) return best;
   core::Rng rng = core::Rng::Stream(o.seed, "algos.volumetry.ground", 0);
-  const double cos_tilt = std::cos(o.max_tilt_deg * std::numbers::pi / 180.0);
+  const double cos_tilt = std::cos(core::Radians(o.max_tilt_deg));
   int best_count = 0;
   GroundPlane candidate;
   for (int it = 0; it < o.ransac_iterations; ++it) {

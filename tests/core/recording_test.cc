@@ -150,12 +150,14 @@ TEST(RecordingTest, CleanBeamsGpsAndOdometryRoundTrip) {
   EXPECT_NEAR(fixes[0].position.lat_deg, 28.1, 1e-8);
   EXPECT_EQ(fixes[0].satellites, 9);
 
-  WriteOdometry(dir.path(), std::vector<OdometryPosition>{{0.0, {0.5, -1.1, 0.0}}, {1.0, {0.75, -1.1, 0.0}}});
+  WriteOdometry(dir.path(), std::vector<OdometryPosition>{{0.0, 0.5, -1.1, std::nullopt}, {1.0, 0.75, std::nullopt, 0.25}});
   EXPECT_EQ(ReadFile(PathOf(dir.path(), files::kOdometry)),
-            "t_s,x_m,y_m,z_m\n0.000000,0.500000,-1.100000,0.000000\n1.000000,0.750000,-1.100000,0.000000\n");
+            "t_s,x_m,y_m,z_m\n0.000000,0.500000,-1.100000,0\n1.000000,0.750000,0,0.250000\n");
   const std::vector<OdometryPosition> odometry = ReadOdometry(dir.path());
   ASSERT_EQ(odometry.size(), 2u);
-  EXPECT_EQ(odometry[1].xyz, Eigen::Vector3d(0.75, -1.1, 0.0));
+  EXPECT_EQ(odometry[1].x_m, 0.75);
+  EXPECT_EQ(odometry[1].y_m, 0.0);  // not given: 0
+  EXPECT_EQ(odometry[1].z_m, 0.25);
   WriteFileAtomic(PathOf(dir.path(), files::kOdometry), "t_s,x_m,y_m,z_m\n0,1,2\n");
   EXPECT_NE(ErrorOf([&] { ReadOdometry(dir.path()); }).find("positions.csv:2:1: expected four finite numbers"),
             std::string::npos);

@@ -250,7 +250,7 @@ TEST(SickScansTest, ARowSpacingPutsTheScannerAtTheAlleysCentreAndDropsTheNextRow
   const SickImportSummary s = ImportSickScans(dir.path() / "row.csv", dir.path() / "rec", 2.2);
   EXPECT_EQ(s.returns, 2);
   EXPECT_EQ(s.beyond_row, 1);
-  EXPECT_EQ(core::ReadFile(dir.path() / "rec/odometry/positions.csv"), "t_s,x_m,y_m,z_m\n0.000000,0.500000,-1.100000,0.000000\n");
+  EXPECT_EQ(core::ReadFile(dir.path() / "rec/odometry/positions.csv"), "t_s,x_m,y_m,z_m\n0.000000,0.500000,-1.100000,0\n");
   const std::string scans = core::ReadFile(dir.path() / "rec/ladar/scans.csv");
   EXPECT_NE(scans.find("0.000000,0,1,0.000000000,8.1910\n"), std::string::npos) << scans;  // dropped
   EXPECT_NE(scans.find("0.000000,0,0,0.000000000,1.0000\n"), std::string::npos) << scans;
@@ -261,7 +261,7 @@ TEST(SickScansTest, ARowSpacingPutsTheScannerAtTheAlleysCentreAndDropsTheNextRow
   const SickImportSummary all = ImportSickScans(dir.path() / "row.csv", dir.path() / "all");
   EXPECT_EQ(all.returns, 3);
   EXPECT_EQ(all.beyond_row, 0);
-  EXPECT_EQ(core::ReadFile(dir.path() / "all/odometry/positions.csv"), "t_s,x_m,y_m,z_m\n0.000000,0.500000,0.000000,0.000000\n");
+  EXPECT_EQ(core::ReadFile(dir.path() / "all/odometry/positions.csv"), "t_s,x_m,y_m,z_m\n0.000000,0.500000,0,0\n");
 }
 
 TEST(GeodesyTest, UtmAndEnuRoundTripWithinAMillimetre) {

@@ -171,7 +171,7 @@ TEST(ImportTest, SickScansBecomeALine2dRecordingWithTheirPositions) {
   EXPECT_NEAR(beams[4].angle_rad, 0.0, 1e-12);
   EXPECT_EQ(beams[4].t_s, 1.0);
   EXPECT_EQ(core::ReadFile(dir.path() / "rec/odometry/positions.csv"),
-            "t_s,x_m,y_m,z_m\n0.000000,0.500000,0.000000,0.000000\n1.000000,0.750000,0.000000,0.000000\n");
+            "t_s,x_m,y_m,z_m\n0.000000,0.500000,0,0\n1.000000,0.750000,0,0\n");
   EXPECT_NE(
       core::ReadFile(dir.path() / "rec/import.yaml").find("counts: {scans: 2, beams_per_scan: 3, returns: 3, beyond_row: 0}"),
       std::string::npos);

@@ -1,0 +1,86 @@
+#include "app/report_claims.h"
+
+#include <cstdio>
+#include <map>
+
+namespace grove::app {
+namespace {
+
+std::string Measured(const ClaimResult& c) {
+  if (!c.measure) return "n/a";
+  char text[96];
+  if (c.ci95) {
+    std::snprintf(text, sizeof(text), "%.4g ± %.2g %s (n = %d)", *c.measure, *c.ci95, c.unit.c_str(), c.n);
+  } else {
+    std::snprintf(text, sizeof(text), "%.4g %s (n = %d, no interval)", *c.measure, c.unit.c_str(), c.n);
+  }
+  return text;
+}
+
+std::string VerdictCounts(const std::vector<ClaimResult>& claims) {
+  std::map<Verdict, int> counts;
+  for (const ClaimResult& c : claims) ++counts[c.verdict];
+  std::string text;
+  for (Verdict v : {Verdict::kReproduced, Verdict::kRefuted, Verdict::kInconclusive, Verdict::kNotMeasurable}) {
+    text += (text.empty() ? "" : ", ") + std::to_string(counts[v]) + " " + VerdictName(v);
+  }
+  return text;
+}
+
+}  // namespace
+
+// The report's summary of the claims: one row each, the details on the claims page.
+Section ClaimsSummary(const std::vector<ClaimResult>& claims, const std::filesystem::path& yaml) {
+  Section s;
+  s.title = "Dissertation claims";
+  s.facts = {{"claims", yaml.string()}, {"verdicts", VerdictCounts(claims)}};
+  Table t;
+  t.header = {"claim", "chapter", "published", "testbed: mean ± 95 % (n)", "verdict"};
+  for (const ClaimResult& c : claims) {
+    t.rows.push_back(
+        {c.id, std::to_string(c.chapter) + " (" + c.published_in + ")", c.published, Measured(c), VerdictName(c.verdict)});
+  }
+  s.tables.emplace_back(
+      "Each claim of chapters 5–9 beside what the testbed measured (claims.md: the quotes, the tests and the conditions)",
+      std::move(t));
+  s.result_folder = false;
+  return s;
+}
+
+// The claims page: one section a claim.
+std::vector<Section> ClaimsPage(const std::vector<ClaimResult>& claims, const std::filesystem::path& yaml) {
+  std::vector<Section> sections;
+  Section head;
+  head.title = "Summary";
+  head.facts = {{"claims", yaml.string()}, {"verdicts", VerdictCounts(claims)}};
+  head.after =
+      "Verdict: reproduced when the testbed's 95 % interval (over the seeds; the value itself for one run) lies inside the "
+      "claim's "
+      "test, refuted when it lies outside, inconclusive when it straddles the edge; not measurable when the testbed has no value "
+      "for it. "
+      "Each test was written from the claim's own words.";
+  head.result_folder = false;
+  sections.push_back(std::move(head));
+  for (const ClaimResult& c : claims) {
+    Section s;
+    s.title = c.id + " — " + VerdictName(c.verdict);
+    s.facts = {{"chapter", std::to_string(c.chapter) + ", " + c.published_in},
+               {"claim", c.claim},
+               {"quote", c.quote},
+               {"published", c.published}};
+    if (c.verdict == Verdict::kNotMeasurable && !c.measure) {
+      s.facts.emplace_back("not measurable", c.why_not_measurable);
+    } else {
+      s.facts.emplace_back("measured", c.measured);
+      s.facts.emplace_back("testbed", Measured(c));
+      s.facts.emplace_back("test", c.test + (c.unit.empty() ? "" : " " + c.unit));
+      if (!c.test_reason.empty()) s.facts.emplace_back("why this test", c.test_reason);
+    }
+    if (!c.conditions.empty()) s.facts.emplace_back("conditions", c.conditions);
+    s.result_folder = false;
+    sections.push_back(std::move(s));
+  }
+  return sections;
+}
+
+}  // namespace grove::app
