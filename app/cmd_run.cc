@@ -200,8 +200,8 @@ int RunCommand(const std::string& command, const std::vector<std::string>& args)
   if (command == "run" && scenario.platform.type == "recording") return RunRecording(scenario, resolved, run, start);
   Progress progress("grove " + command + ": " + scenario.name);
   progress.Step("building the grove");
-  const scenes::Grove grove = scenes::BuildGrove(scenario.grove, scenario.seed,
-                                                 [&](int done, int total) { progress.Update("building trees", done, total); });
+  const scenes::Grove grove = scenes::BuildGrove(
+      scenario.grove, scenario.seed, [&](const char* what, int done, int total) { progress.Update(what, done, total); });
   progress.Step("writing the grove's truth (grove.glb, canopies, fruit)");
   core::WriteRecordingFile(run.dir(), core::files::kScenario, resolved);
   scenes::WriteGroveTruth(grove, run.dir());

@@ -30,7 +30,7 @@ ScanSummary RunScanPass(const ScanOptions& scan, const sensors::SensorOptions& s
   const double yaw = core::Radians(scan.yaw_deg);
   const Eigen::Vector3d start(scan.start_x_m, scan.start_y_m, scan.start_z_m);
   const Eigen::Vector3d heading(std::cos(yaw), std::sin(yaw), 0.0);
-  const sensors::PoseAtTime world_from_ladar = [&](double t) {
+  const core::PoseAtTime world_from_ladar = [&](double t) {
     return core::Rigid3d::FromRollPitchYaw(0.0, 0.0, yaw, start + scan.speed_mps * t * heading);
   };
   ScanSummary summary;

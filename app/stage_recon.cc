@@ -28,11 +28,12 @@ ReconStage Reconstruct(const Scenario& scenario, const std::filesystem::path& ru
   eval::CameraTruth& truth = camera.truth;
   const algos::PairMatcher truth_matcher = TruthMatcher(recording.intrinsics, options.truth_grid_px, truth);
   ReconStage stage;
-  const algos::Reconstruction r =
-      algos::ReconstructPairs(recording, options, scenario.seed,
-                              options.features == "truth" ? truth_matcher : algos::PairMatcher{}, [&](int done, int total) {
-                                if (progress) progress->Update("reconstruction: frame pairs", done, total);
-                              });
+  const algos::Reconstruction r = algos::ReconstructPairs(recording, options, scenario.seed,
+                                                          options.features == "truth" ? truth_matcher : algos::PairMatcher{},
+                                                          [&](const char*, int done, int total) {
+                                                            if (progress)
+                                                              progress->Update("reconstruction: frame pairs", done, total);
+                                                          });
   stage.events = r.interest_point_events;
   stage.scores = eval::ScoreReconstruction(r.methods, truth);
   for (const auto& [name, pairs] : r.front_ends) {
@@ -51,7 +52,7 @@ ReconStage Reconstruct(const Scenario& scenario, const std::filesystem::path& ru
     control.manage_points = false;
     control.tracks = false;  // the truth matcher gives pairs, not chains: no track control (yet)
     const algos::Reconstruction c =
-        algos::ReconstructPairs(recording, control, scenario.seed, truth_matcher, [&](int done, int total) {
+        algos::ReconstructPairs(recording, control, scenario.seed, truth_matcher, [&](const char*, int done, int total) {
           if (progress) progress->Update("reconstruction: truth-control pairs", done, total);
         });
     stage.control = eval::ScoreReconstruction(c.methods, truth);

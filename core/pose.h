@@ -2,6 +2,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <functional>
 #include <numbers>
 
 namespace grove::core {
@@ -17,6 +18,9 @@ constexpr double Radians(double deg) {
 constexpr double Degrees(double rad) {
   return rad * 180.0 / std::numbers::pi;
 }
+
+struct Rigid3d;
+using PoseAtTime = std::function<Rigid3d(double t_s)>;  // a trajectory: the pose at each time
 
 struct Rigid3d {
   Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();

@@ -330,10 +330,4 @@ void WriteMetrics(const MetricsSections& sections, const std::filesystem::path& 
   core::WriteFileAtomic(file, root.dump(2) + "\n");
 }
 
-void WriteReconMetrics(const std::map<std::string, ReconScore>& scores, const std::filesystem::path& file) {
-  MetricsSections sections;
-  sections.recon = &scores;
-  WriteMetrics(sections, file);
-}
-
 }  // namespace grove::eval

@@ -158,12 +158,6 @@ std::map<std::string, ReconScore> ScoreReconstruction(const std::map<std::string
   return scores;
 }
 
-std::map<std::string, ReconScore> ScoreReconstruction(const std::map<std::string, core::MethodResult>& results,
-                                                      const std::filesystem::path& run_dir) {
-  CameraTruth truth(run_dir);
-  return ScoreReconstruction(results, truth);
-}
-
 void WriteReconVertices(const std::map<std::string, ReconScore>& scores, const std::filesystem::path& file) {
   std::string text = "method,frame,id,x_m,y_m,z_m,true_x_m,true_y_m,true_z_m,error_m,views\n";
   char line[320];

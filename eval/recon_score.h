@@ -67,12 +67,6 @@ inline constexpr double kOutlierErrorM = 0.0254;
 
 std::map<std::string, ReconScore> ScoreReconstruction(const std::map<std::string, core::MethodResult>& results,
                                                       CameraTruth& truth);
-// Reads camera/intrinsics.yaml, truth/camera_poses.tum, truth/depth/ and truth/ids/ under `run_dir`.
-std::map<std::string, ReconScore> ScoreReconstruction(const std::map<std::string, core::MethodResult>& results,
-                                                      const std::filesystem::path& run_dir);
-
-// Writes metrics.json with the recon section alone (see metrics_json.h).
-void WriteReconMetrics(const std::map<std::string, ReconScore>& scores, const std::filesystem::path& file);
 // Writes every scored vertex: method, frame, id, estimate, truth, error (recon/vertices.csv).
 void WriteReconVertices(const std::map<std::string, ReconScore>& scores, const std::filesystem::path& file);
 

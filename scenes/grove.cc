@@ -116,7 +116,7 @@ size_t Grove::TriangleCount() const {
   return n;
 }
 
-Grove BuildGrove(const GroveOptions& o, std::uint64_t seed, const ProgressFn& progress) {
+Grove BuildGrove(const GroveOptions& o, std::uint64_t seed, const core::ProgressFn& progress) {
   o.Validate();
   Grove grove;
   grove.options = o;
@@ -132,7 +132,7 @@ Grove BuildGrove(const GroveOptions& o, std::uint64_t seed, const ProgressFn& pr
   for (int row = 0; row < o.rows; ++row) {
     for (int index = 0; index < o.trees_per_row; ++index) {
       const int tree = 1 + row * o.trees_per_row + index;
-      if (progress) progress(tree - 1, o.rows * o.trees_per_row);
+      if (progress) progress("building trees", tree - 1, o.rows * o.trees_per_row);
       core::Rng rng = core::Rng::Stream(seed, "scenes.tree", static_cast<std::uint64_t>(tree));
       if (rng.Bernoulli(o.missing_fraction)) continue;
       TreeTruth truth;

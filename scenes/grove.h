@@ -11,6 +11,7 @@
 
 #include "core/ids.h"
 #include "core/png.h"
+#include "core/progress.h"
 #include "core/recording.h"
 #include "scenes/crown.h"
 #include "scenes/grove_options.h"
@@ -66,7 +67,6 @@ struct Grove {
 // Builds the grove; each tree draws from its own random streams, so a tree does not change
 // when another is added. Throws core::InputError when a tree would exceed the id scheme.
 // `progress` (optional) hears (trees done, trees in the layout) after each tree.
-using ProgressFn = std::function<void(int done, int total)>;
-Grove BuildGrove(const GroveOptions& options, std::uint64_t seed, const ProgressFn& progress = {});
+Grove BuildGrove(const GroveOptions& options, std::uint64_t seed, const core::ProgressFn& progress = {});
 
 }  // namespace grove::scenes

@@ -90,9 +90,9 @@ double NoisyRange(const LadarOptions& o, bool hit, double clean_range_m, double 
   return std::clamp(reported, 0.0, o.max_range_m);
 }
 
-void SimulateLadar(const LadarOptions& o, const EmbreeCaster& caster, std::uint64_t seed, const PoseAtTime& world_from_ladar,
-                   double t0_s, int scans, const std::function<void(std::span<const BeamRecord>)>& sink,
-                   const OccluderCaster* occluders) {
+void SimulateLadar(const LadarOptions& o, const EmbreeCaster& caster, std::uint64_t seed,
+                   const core::PoseAtTime& world_from_ladar, double t0_s, int scans,
+                   const std::function<void(std::span<const BeamRecord>)>& sink, const OccluderCaster* occluders) {
   o.Validate();
   const BeamPattern pattern = MakeBeamPattern(o);
   const size_t per_scan = pattern.directions.size();

@@ -76,13 +76,11 @@ struct BeamRecord {
 // own stream: a uniform for the dropout, then a normal for the noise of a return.
 double NoisyRange(const LadarOptions& options, bool hit, double clean_range_m, double cos_incidence, core::Rng& rng);
 
-using PoseAtTime = std::function<core::Rigid3d(double t_s)>;
-
 // Simulates `scans` scans starting at t0 + k / rate_hz with the true pose world_from_ladar(t);
 // `sink` receives each scan's beams in order. `occluders` (optional) adds the swaying ones,
 // each beam meeting them where they are at its own time.
 void SimulateLadar(const LadarOptions& options, const EmbreeCaster& caster, std::uint64_t seed,
-                   const PoseAtTime& world_from_ladar, double t0_s, int scans,
+                   const core::PoseAtTime& world_from_ladar, double t0_s, int scans,
                    const std::function<void(std::span<const BeamRecord>)>& sink, const OccluderCaster* occluders = nullptr);
 
 // Collects the Recording's files of a simulated LADAR (core/recording.h): ladar/scans.csv,

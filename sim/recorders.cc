@@ -18,7 +18,7 @@
 namespace grove::sim {
 
 LadarCounts RecordLadar(const sensors::LadarOptions& ladar, const scenes::Grove& grove, std::uint64_t seed,
-                        const sensors::PoseAtTime& world_from_ladar, double duration_s, const std::filesystem::path& run_dir) {
+                        const core::PoseAtTime& world_from_ladar, double duration_s, const std::filesystem::path& run_dir) {
   const sensors::RayGeometry geometry = sensors::RayGeometry::FromGrove(grove);
   const sensors::EmbreeCaster caster(geometry);
   const sensors::OccluderCaster occluders(grove);
@@ -49,9 +49,8 @@ int RecordGps(const sensors::GpsOptions& gps, const scenes::Grove& grove, std::u
 }
 
 int RecordCamera(const sensors::CameraOptions& camera, const scenes::Grove& grove, std::uint64_t seed,
-                 const std::vector<double>& times, const std::function<core::Rigid3d(double)>& pose_at,
-                 const ReportedPoseModel* reported, const std::filesystem::path& run_dir,
-                 const std::function<void(const char*, int, int)>& progress, bool panorama) {
+                 const std::vector<double>& times, const core::PoseAtTime& pose_at, const ReportedPoseModel* reported,
+                 const std::filesystem::path& run_dir, const core::ProgressFn& progress, bool panorama) {
   sensors::CameraRenderer renderer(grove, camera);
   std::vector<core::Rigid3d> true_poses;
   std::vector<float> canopy_depths;  // a sample of every frame's, for the panorama's scale
@@ -144,7 +143,7 @@ std::vector<double> ScheduleTimes(double rate_hz, double duration_s) {
 }
 
 void WritePoseTrack(const std::filesystem::path& run_dir, const core::RecordingFile& file, std::string_view what,
-                    const std::function<core::Rigid3d(double)>& pose_at, double duration_s, double step_s) {
+                    const core::PoseAtTime& pose_at, double duration_s, double step_s) {
   std::vector<core::StampedPose> poses;
   for (long k = 0; k * step_s <= duration_s + 1e-9; ++k) poses.push_back({k * step_s, pose_at(k * step_s)});
   core::WritePoses(run_dir, file, what, poses);

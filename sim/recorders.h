@@ -21,7 +21,7 @@ namespace grove::sim {
 
 // ladar/scans.csv, truth/ladar_clean.csv, truth/ladar_poses.tum: every whole scan in duration_s.
 LadarCounts RecordLadar(const sensors::LadarOptions& ladar, const scenes::Grove& grove, std::uint64_t seed,
-                        const sensors::PoseAtTime& world_from_ladar, double duration_s, const std::filesystem::path& run_dir);
+                        const core::PoseAtTime& world_from_ladar, double duration_s, const std::filesystem::path& run_dir);
 
 // gps/fixes.nmea for the antenna path over [0, duration_s]; returns the number of fixes.
 int RecordGps(const sensors::GpsOptions& gps, const scenes::Grove& grove, std::uint64_t seed,
@@ -32,9 +32,8 @@ int RecordGps(const sensors::GpsOptions& gps, const scenes::Grove& grove, std::u
 // `panorama`, also the true orthographic panorama of the canopy face along the path
 // (truth/panorama.png, panorama_ids.png and panorama.yaml; see PanoramaAlongPath).
 int RecordCamera(const sensors::CameraOptions& camera, const scenes::Grove& grove, std::uint64_t seed,
-                 const std::vector<double>& times, const std::function<core::Rigid3d(double)>& pose_at,
-                 const ReportedPoseModel* reported, const std::filesystem::path& run_dir,
-                 const std::function<void(const char*, int, int)>& progress = {}, bool panorama = false);
+                 const std::vector<double>& times, const core::PoseAtTime& pose_at, const ReportedPoseModel* reported,
+                 const std::filesystem::path& run_dir, const core::ProgressFn& progress = {}, bool panorama = false);
 
 // The orthographic view of the canopy face that a camera travelling through `world_from_camera`
 // (in order) sees: x along the travel (the positions' principal direction), z the mean optical axis made
@@ -51,6 +50,6 @@ std::vector<double> ScheduleTimes(double rate_hz, double duration_s);
 // The Recording's pose `file` (a truth/ path) of `pose_at` every `step_s` over [0, duration_s],
 // under the comment `what`.
 void WritePoseTrack(const std::filesystem::path& run_dir, const core::RecordingFile& file, std::string_view what,
-                    const std::function<core::Rigid3d(double)>& pose_at, double duration_s, double step_s);
+                    const core::PoseAtTime& pose_at, double duration_s, double step_s);
 
 }  // namespace grove::sim

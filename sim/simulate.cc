@@ -95,7 +95,7 @@ SimulationSummary SimulateVehicle(const SimulationInputs& in, const std::filesys
   // LADAR on the rear axle.
   t0 = Clock::now();
   const core::Rigid3d vehicle_from_ladar = SensorMount(o.ladar_mount);
-  const sensors::PoseAtTime world_from_ladar = [&](double t) { return track.At(t) * vehicle_from_ladar; };
+  const core::PoseAtTime world_from_ladar = [&](double t) { return track.At(t) * vehicle_from_ladar; };
   summary.ladar = RecordLadar(in.sensors.ladar, *in.grove, in.seed, world_from_ladar, summary.simulated_s, dir);
   summary.ladar_s = Since(t0);
 

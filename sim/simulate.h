@@ -8,6 +8,7 @@
 #include <functional>
 #include <string>
 
+#include "core/progress.h"
 #include "core/recording.h"
 #include "scenes/grove.h"
 #include "sensors/sensor_options.h"
@@ -22,7 +23,7 @@ struct SimulationInputs {
   std::uint64_t seed = 1;
   double step_s = 0.01;  // the clock
   // Hears (what, done, total) as frames are rendered; optional.
-  std::function<void(const char*, int, int)> progress;
+  core::ProgressFn progress;
 };
 
 struct LadarCounts {

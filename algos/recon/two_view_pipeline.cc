@@ -170,7 +170,7 @@ bool InFront(const core::Rigid3d& world_from_camera, const Eigen::Vector3d& worl
 }  // namespace
 
 Reconstruction ReconstructPairs(const core::CameraRecording& rec, const ReconstructOptions& o, std::uint64_t seed,
-                                const PairMatcher& matcher, const std::function<void(int, int)>& progress) {
+                                const PairMatcher& matcher, const core::ProgressFn& progress) {
   o.Validate();
   if (o.features == "truth" && !matcher) {
     throw core::RuntimeError("ReconstructPairs: features 'truth' needs the caller's matcher");
@@ -223,7 +223,7 @@ Reconstruction ReconstructPairs(const core::CameraRecording& rec, const Reconstr
   core::Image next;
   const int to_match = o.max_pairs == 0 ? pairs : std::min(pairs, o.max_pairs);
   for (int k = 0; k < to_match; ++k) {
-    if (progress) progress(k, to_match);
+    if (progress) progress("frame pairs", k, to_match);
     const core::Image a = k == 0 ? core::ReadPng(rec.frames[k]) : next;
     next = core::ReadPng(rec.frames[k + 1]);
     const core::Rigid3d& world_from_1 = rec.reported_poses[k].pose;

@@ -11,6 +11,7 @@
 
 #include "algos/features/guided_matching.h"
 #include "algos/features/matching.h"
+#include "core/progress.h"
 #include "core/config.h"
 #include "core/reconstruction.h"
 #include "core/recording.h"
@@ -89,6 +90,6 @@ struct Reconstruction {
 // `matcher` replaces the front end (required for features: truth); `progress` hears of each
 // pair before it is matched (pairs done, pairs in all).
 Reconstruction ReconstructPairs(const core::CameraRecording& recording, const ReconstructOptions& options, std::uint64_t seed,
-                                const PairMatcher& matcher = {}, const std::function<void(int, int)>& progress = {});
+                                const PairMatcher& matcher = {}, const core::ProgressFn& progress = {});
 
 }  // namespace grove::algos

@@ -9,6 +9,7 @@
 #include "core/recording.h"
 #include "eval/camera_truth.h"
 #include "eval/match_score.h"
+#include "eval/metrics_json.h"
 #include "eval/recon_score.h"
 #include "scenes/grove.h"
 #include "sensors/camera.h"
@@ -41,7 +42,8 @@ TEST(ReconPipelineTest, GroundFromAboveIsReconstructedToMillimetres) {
   algos::ReconstructOptions o;
   o.features = "harris";  // the dissertation's default; the smooth soil has too little contrast for SIFT
   const auto results = algos::ReconstructPairs(recording, o, 1).methods;
-  const auto scores = eval::ScoreReconstruction(results, dir.path());
+  eval::CameraTruth camera_truth(dir.path());
+  const auto scores = eval::ScoreReconstruction(results, camera_truth);
   for (const auto& [name, s] : scores) {
     std::printf("%-20s %4d points, median %.4f m, p95 %.4f m\n", name.c_str(), s.points, s.median_error_m.value_or(-1),
                 s.p95_error_m.value_or(-1));
@@ -62,7 +64,9 @@ TEST(ReconPipelineTest, GroundFromAboveIsReconstructedToMillimetres) {
     EXPECT_FALSE(scores.at(m).outlier_share) << m;
     EXPECT_FALSE(scores.at(m).reprojection_second_median_px) << m;
   }
-  eval::WriteReconMetrics(scores, dir.path() / "metrics.json");
+  eval::MetricsSections sections;  // the recon section alone
+  sections.recon = &scores;
+  eval::WriteMetrics(sections, dir.path() / "metrics.json");
   EXPECT_TRUE(std::filesystem::exists(dir.path() / "metrics.json"));
 
   // The same with one managed point set tracked through the sequence (Fig 8-3): points leave
@@ -71,7 +75,7 @@ TEST(ReconPipelineTest, GroundFromAboveIsReconstructedToMillimetres) {
   managed.manage_points = true;
   const algos::Reconstruction managed_run = algos::ReconstructPairs(recording, managed, 1);
   const std::map<std::string, int>& events = managed_run.interest_point_events;
-  const auto tracked = eval::ScoreReconstruction(managed_run.methods, dir.path());
+  const auto tracked = eval::ScoreReconstruction(managed_run.methods, camera_truth);
   EXPECT_GT(tracked.at("plucker").points, 350);  // of 300 kept, many lost at 50 px of flow a frame
   EXPECT_LT(*tracked.at("plucker").median_error_m, 0.004);
   EXPECT_GT(events.at("selected"), 600);
@@ -86,7 +90,7 @@ TEST(ReconPipelineTest, GroundFromAboveIsReconstructedToMillimetres) {
   chained.features = "guided";
   chained.guided.near_m = 0.5, chained.guided.far_m = 3.0;
   chained.tracks = true;
-  const auto chained_scores = eval::ScoreReconstruction(algos::ReconstructPairs(recording, chained, 1).methods, dir.path());
+  const auto chained_scores = eval::ScoreReconstruction(algos::ReconstructPairs(recording, chained, 1).methods, camera_truth);
   const eval::ReconScore& tracks = chained_scores.at("plucker_tracks");
   const eval::ReconScore& pairs_of_tracks = chained_scores.at("plucker");
   std::printf("tracks: %d points, median %.5f m, p95 %.5f m, %.1f views (max %d); pairs: %d points, median %.5f m, p95 %.5f m\n",

@@ -96,7 +96,7 @@ TEST(LadarTest, OutputIsTheSameForAnyThreadCountAndBeamsAreCastFromTheirOwnPose)
   const scenes::Grove grove = scenes::BuildGrove(g, 2);
   const RayGeometry geometry = RayGeometry::FromGrove(grove);
   const EmbreeCaster caster(geometry);
-  const PoseAtTime path = [](double t) {  // 0.5 m/s along x in the alley at y = −2
+  const core::PoseAtTime path = [](double t) {  // 0.5 m/s along x in the alley at y = −2
     return core::Rigid3d(Eigen::Quaterniond::Identity(), Vector3d(-1.0 + 0.5 * t, -2.0, 0.7));
   };
   std::string csv[3];
