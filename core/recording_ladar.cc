@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/recording.h"
+#include "core/recording_rows.h"
 
 namespace grove::core {
 namespace {
@@ -15,20 +16,6 @@ namespace {
 constexpr const char* kScansHeader = "t_s,scan,beam,angle_rad,range_m";
 constexpr const char* kCleanHeader = "t_s,scan,beam,range_m,id,ox_m,oy_m,oz_m,dx,dy,dz";
 constexpr const char* kOdometryHeader = "t_s,x_m,y_m,z_m";
-
-// The rows of a CSV file after its header line `header` (InputError naming line 1 otherwise),
-// handed to `row` with their line number; blank lines skipped.
-template <typename Row>
-void ForEachRow(const std::string& text, const std::string& file, std::string_view header, Row&& row) {
-  LineCursor lines(text);
-  std::string_view line;
-  if (!lines.Next(&line) || line.substr(0, header.size()) != header) {
-    throw InputError(Problem{file, 1, 1, "", "expected the header " + std::string(header)});
-  }
-  while (lines.Next(&line)) {
-    if (!line.empty()) row(std::string(line), lines.number());
-  }
-}
 
 }  // namespace
 
@@ -56,7 +43,7 @@ std::vector<LadarBeam> ParseLadarScans(const std::string& text, const std::strin
     throw InputError(Problem{file, 1, 1, "", "expected the header t_s,scan,beam,angle_rad,range_m[,elevation_rad]"});
   }
   const bool with_elevation = header.find("elevation_rad") != std::string::npos;
-  ForEachRow(text, file, kScansHeader, [&](const std::string& row, int line) {
+  ForEachCsvRow(text, file, kScansHeader, [&](const std::string& row, int line) {
     LadarBeam b;
     int used = 0;
     const int fields = std::sscanf(row.c_str(), "%lf,%d,%d,%lf,%lf%n", &b.t_s, &b.scan, &b.beam, &b.angle_rad, &b.range_m, &used);
@@ -92,7 +79,7 @@ void CleanBeamsWriter::Write(const std::filesystem::path& run_dir) const {
 std::vector<CleanBeam> ReadCleanBeams(const std::filesystem::path& run_dir) {
   const std::filesystem::path file = PathOf(run_dir, files::kTrueLadarClean);
   std::vector<CleanBeam> beams;
-  ForEachRow(ReadFile(file), file.string(), kCleanHeader, [&](const std::string& row, int line) {
+  ForEachCsvRow(ReadFile(file), file.string(), kCleanHeader, [&](const std::string& row, int line) {
     CleanBeam b;
     Eigen::Vector3d& o = b.origin;
     Eigen::Vector3d& d = b.direction;
@@ -134,7 +121,7 @@ void WriteOdometry(const std::filesystem::path& run_dir, std::span<const Odometr
 std::vector<OdometryPosition> ReadOdometry(const std::filesystem::path& run_dir) {
   const std::filesystem::path file = PathOf(run_dir, files::kOdometry);
   std::vector<OdometryPosition> positions;
-  ForEachRow(ReadFile(file), file.string(), kOdometryHeader, [&](const std::string& row, int line) {
+  ForEachCsvRow(ReadFile(file), file.string(), kOdometryHeader, [&](const std::string& row, int line) {
     double t = 0, x = 0, y = 0, z = 0;
     if (std::sscanf(row.c_str(), "%lf,%lf,%lf,%lf", &t, &x, &y, &z) != 4 || !std::isfinite(t) || !std::isfinite(x) ||
         !std::isfinite(y) || !std::isfinite(z)) {

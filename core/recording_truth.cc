@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/recording.h"
+#include "core/recording_rows.h"
 
 namespace grove::core {
 namespace {
@@ -22,18 +23,6 @@ std::string Fixed(double value) {
   char text[64];
   std::snprintf(text, sizeof(text), "%.6f", value == 0.0 ? 0.0 : value);
   return text;
-}
-
-// The data rows of a table whose first line is its header, with their line numbers.
-template <typename Row>
-void ForEachDataRow(const std::filesystem::path& file, Row&& row) {
-  const std::string text = ReadFile(file);
-  LineCursor lines(text);
-  std::string_view line;
-  lines.Next(&line);  // the header
-  while (lines.Next(&line)) {
-    if (!line.empty()) row(std::string(line), lines.number());
-  }
 }
 
 }  // namespace
@@ -56,7 +45,7 @@ void WriteTrueCanopies(const std::filesystem::path& run_dir, std::span<const Tru
 std::vector<TrueCanopy> ReadTrueCanopies(const std::filesystem::path& run_dir) {
   const std::filesystem::path file = PathOf(run_dir, files::kTrueCanopies);
   std::vector<TrueCanopy> out;
-  ForEachDataRow(file, [&](const std::string& row, int line) {
+  ForEachCsvRow(ReadFile(file), file.string(), kCanopiesHeader, [&](const std::string& row, int line) {
     TrueCanopy c;
     int replant = 0;
     if (std::sscanf(row.c_str(), "%u,%d,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%d,%d,%d", &c.id, &c.tree, &c.base.x(), &c.base.y(),
@@ -86,7 +75,7 @@ void WriteTrueFruits(const std::filesystem::path& run_dir, std::span<const TrueF
 std::vector<TrueFruit> ReadTrueFruits(const std::filesystem::path& run_dir) {
   const std::filesystem::path file = PathOf(run_dir, files::kTrueFruits);
   std::vector<TrueFruit> out;
-  ForEachDataRow(file, [&](const std::string& row, int line) {
+  ForEachCsvRow(ReadFile(file), file.string(), kFruitsHeader, [&](const std::string& row, int line) {
     TrueFruit f;
     int ripe = 1;
     if (std::sscanf(row.c_str(), "%u,%d,%lf,%lf,%lf,%lf,%d", &f.id, &f.tree, &f.center.x(), &f.center.y(), &f.center.z(),
@@ -158,7 +147,7 @@ void OccluderPosesWriter::Write(const std::filesystem::path& run_dir) const {
 std::vector<OccluderPose> ReadOccluderPoses(const std::filesystem::path& run_dir) {
   const std::filesystem::path file = PathOf(run_dir, files::kTrueOccluderPoses);
   std::vector<OccluderPose> out;
-  ForEachDataRow(file, [&](const std::string& row, int line) {
+  ForEachCsvRow(ReadFile(file), file.string(), kOccludersHeader, [&](const std::string& row, int line) {
     OccluderPose p;
     double x = 0, y = 0, z = 0, qx = 0, qy = 0, qz = 0, qw = 1;
     if (std::sscanf(row.c_str(), "%d,%d,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf", &p.frame, &p.occluder, &p.t_s, &x, &y, &z, &qx, &qy,

@@ -212,6 +212,9 @@ TEST(RecordingTest, TheTruthTablesRoundTripToTheMicrometre) {
   EXPECT_EQ(f[1].id, 1073807362u);
   EXPECT_EQ(f[1].radius_m, 0.035);
   EXPECT_FALSE(f[1].ripe);
+  WriteFileAtomic(PathOf(dir.path(), files::kTrueFruits), "fruit,x\n1,2\n");  // not the file's header
+  EXPECT_NE(ErrorOf([&] { ReadTrueFruits(dir.path()); }).find("fruits.csv:1:1: expected the header id,tree,x_m"),
+            std::string::npos);
 
   WriteIdsYaml(dir.path(), Geodetic{28.0912345678, -81.7, 45.25});
   const Geodetic origin = ReadGroveOrigin(dir.path());
