@@ -153,7 +153,7 @@ int RunRecording(const Scenario& scenario, const std::string& resolved, core::Ru
   const RecordingSourceOptions& r = scenario.recording;
   core::WriteRecordingFile(run.dir(), core::files::kScenario, resolved);
   char text[256];
-  if (r.format == "velodyne_pcap") {
+  if (r.format == RecordingFormat::kVelodynePcap) {
     importers::VelodyneImportOptions o;
     o.pcap = r.pcap, o.track = r.gnss;
     o.antenna_to_lidar_m = Eigen::Vector3d(r.offset_x_m, r.offset_y_m, r.offset_z_m);
@@ -197,7 +197,8 @@ int RunCommand(const std::string& command, const std::vector<std::string>& args)
   const std::string resolved = ResolvedScenarioYaml(scenario);
   core::RunFolder run(parsed.out ? fs::path(*parsed.out) : DefaultRunPath(scenario, resolved));
 
-  if (command == "run" && scenario.platform.type == "recording") return RunRecording(scenario, resolved, run, start);
+  if (command == "run" && scenario.platform.type == sim::PlatformType::kRecording)
+    return RunRecording(scenario, resolved, run, start);
   Progress progress("grove " + command + ": " + scenario.name);
   progress.Step("building the grove");
   const scenes::Grove grove = scenes::BuildGrove(
@@ -215,14 +216,14 @@ int RunCommand(const std::string& command, const std::vector<std::string>& args)
     sensed = text;
     if (s.frames > 0) sensed += "; camera " + std::to_string(s.frames) + " frames";
   }
-  if (command == "run" && scenario.platform.type != "none") {
+  if (command == "run" && scenario.platform.type != sim::PlatformType::kNone) {
     sim::SimulationInputs inputs = SimulationInputsOf(scenario, grove);
-    progress.Step("simulating the " + scenario.platform.type);
+    const std::string platform(core::NameOf(scenario.platform.type));
+    progress.Step("simulating the " + platform);
     inputs.progress = [&](const char* what, int done, int total) { progress.Update(what, done, total); };
     const sim::SimulationSummary s = sim::Simulate(inputs, run.dir());
     char text[256];
-    std::snprintf(text, sizeof(text), "; %s %.1f s simulated: camera %d frames", scenario.platform.type.c_str(), s.simulated_s,
-                  s.frames);
+    std::snprintf(text, sizeof(text), "; %s %.1f s simulated: camera %d frames", platform.c_str(), s.simulated_s, s.frames);
     sensed += text;
     if (s.shots_planned > 0) {
       std::snprintf(text, sizeof(text), " (%d of %d shots unreachable)", s.shots_unreachable, s.shots_planned);

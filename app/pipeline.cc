@@ -72,7 +72,7 @@ std::string RunPipeline(const Scenario& scenario, const fs::path& run_dir, Progr
     volumetry = Volumetry(scenario, run_dir);
     sections.volumetry = &*volumetry;
   }
-  if (volumetry && volumetry->structure == "hedgerow") {  // a wall: per metre of row first
+  if (volumetry && volumetry->hedgerow) {  // a wall: per metre of row first
     for (size_t k = 0; k < volumetry->hedgerows.size(); ++k) {
       const eval::HedgerowRowSummary& h = volumetry->hedgerows[k];
       char trv[48] = "no row spacing";

@@ -7,10 +7,12 @@
 #include <cstring>
 #include <functional>
 #include <map>
+#include <optional>
 #include <set>
 #include <string_view>
 
 #include "app/report_document.h"
+#include "core/csv.h"
 #include "core/data_dir.h"
 #include "core/error.h"
 #include "core/file_io.h"
@@ -108,45 +110,6 @@ double ParseNumber(std::string_view field, const fs::path& file, int line) {
     throw core::InputError(core::Problem{file.string(), line, 0, "", "'" + text + "' is not a number"});
   }
   return x;
-}
-
-// Calls `row` with the fields of `columns` (by the header's names) of each line of a CSV file
-// without quoting, as truth/ and recon/ write them.
-void ForEachRow(const fs::path& file, const std::vector<std::string>& columns,
-                const std::function<void(const std::vector<std::string_view>&, int)>& row) {
-  const std::string text = core::ReadFile(file);
-  core::LineCursor lines(text);
-  std::string_view line;
-  std::vector<size_t> index;
-  std::vector<std::string_view> fields, picked(columns.size());
-  const auto split = [&](std::string_view l) {
-    fields.clear();
-    for (size_t start = 0;;) {
-      const size_t comma = l.find(',', start);
-      fields.push_back(l.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start));
-      if (comma == std::string_view::npos) break;
-      start = comma + 1;
-    }
-  };
-  while (lines.Next(&line)) {
-    if (line.empty()) continue;
-    split(line);
-    if (index.empty()) {
-      for (const std::string& c : columns) {
-        const auto it = std::find(fields.begin(), fields.end(), c);
-        if (it == fields.end()) throw core::InputError(core::Problem{file.string(), 1, 0, "", "has no column " + c});
-        index.push_back(static_cast<size_t>(it - fields.begin()));
-      }
-      continue;
-    }
-    for (size_t c = 0; c < columns.size(); ++c) {
-      if (index[c] >= fields.size()) {
-        throw core::InputError(core::Problem{file.string(), lines.number(), 0, "", "has too few fields"});
-      }
-      picked[c] = fields[index[c]];
-    }
-    row(picked, lines.number());
-  }
 }
 
 // Every k-th point where there are more than kMaxPoints; says so in the label.
@@ -281,24 +244,30 @@ std::vector<Layer> ReconLayers(const fs::path& file) {
   Layer truth{"recon_truth", "", false, false, 0.02, "#ffffff", {}, {}, {}};
   std::set<std::string> seen;  // the true points, once each
   std::string key;
-  ForEachRow(
-      file, {"method", "x_m", "y_m", "z_m", "true_x_m", "true_y_m", "true_z_m", "error_m"},
-      [&](const std::vector<std::string_view>& f, int line) {
-        const std::string method(f[0]);
-        auto it = by_method.find(method);
-        if (it == by_method.end()) {
-          const size_t n = layers.size();
-          it = by_method.emplace(method, n).first;
-          layers.push_back(Layer{"recon_" + method, method, false, false, 0.02, kMethodPalette[n % kPaletteSize], {}, {}, {}});
-          errors.emplace_back();
-        }
-        errors[it->second].push_back(ParseNumber(f[7], file, line));
-        for (int k = 0; k < 3; ++k) layers[it->second].xyz.push_back(ParseNumber(f[1 + k], file, line));
-        key.assign(f[4]).append(",").append(f[5]).append(",").append(f[6]);
-        if (seen.insert(key).second) {
-          for (int k = 0; k < 3; ++k) truth.xyz.push_back(ParseNumber(f[4 + k], file, line));
-        }
-      });
+  const core::CsvTable table = core::ReadCsv(file);
+  std::vector<size_t> at;  // the columns below, by the header's names
+  for (const char* name : {"method", "x_m", "y_m", "z_m", "true_x_m", "true_y_m", "true_z_m", "error_m"}) {
+    const std::optional<size_t> c = table.Column(name);
+    if (!c) throw core::InputError(core::Problem{file.string(), 1, 0, "", std::string("has no column ") + name});
+    at.push_back(*c);
+  }
+  for (size_t r = 0; r < table.rows.size(); ++r) {
+    const auto f = [&](size_t k) -> const std::string& { return table.rows[r][at[k]]; };
+    const auto number = [&](size_t k) { return ParseNumber(f(k), file, table.lines[r]); };
+    auto it = by_method.find(f(0));
+    if (it == by_method.end()) {
+      const size_t n = layers.size();
+      it = by_method.emplace(f(0), n).first;
+      layers.push_back(Layer{"recon_" + f(0), f(0), false, false, 0.02, kMethodPalette[n % kPaletteSize], {}, {}, {}});
+      errors.emplace_back();
+    }
+    errors[it->second].push_back(number(7));
+    for (size_t k = 1; k <= 3; ++k) layers[it->second].xyz.push_back(number(k));
+    key.assign(f(4)).append(",").append(f(5)).append(",").append(f(6));
+    if (seen.insert(key).second) {
+      for (size_t k = 4; k <= 6; ++k) truth.xyz.push_back(number(k));
+    }
+  }
   size_t best = 0;
   for (size_t i = 1; i < layers.size(); ++i) {
     if (core::Median(errors[i]) < core::Median(errors[best])) best = i;

@@ -20,8 +20,7 @@ void PipelineOptions::Visit(core::FieldVisitor& v) {
 }
 
 void RecordingSourceOptions::Visit(core::FieldVisitor& v) {
-  static constexpr std::array<std::string_view, 2> kFormats = {"velodyne_pcap", "sick_scans"};
-  v.Choice("format", format, kFormats);
+  v.Choice("format", format);
   v.Path("pcap", pcap);
   v.Path("gnss", gnss);
   v.Path("csv", csv);
@@ -43,10 +42,10 @@ void Scenario::Visit(core::FieldVisitor& v) {
   v.Section("grove", [&](core::FieldVisitor& s) { grove.Visit(s); });
   v.Section("platform", [&](core::FieldVisitor& s) {
     platform.Visit(s);
-    if (platform.type != "vehicle") return;
+    if (platform.type != sim::PlatformType::kVehicle) return;
     // The alleys are numbered 0 (before the first row) to rows (after the last).
     const sim::VehicleOptions& o = platform.vehicle;
-    const int last = o.first_alley + (o.path == "serpentine" ? o.alley_step * (o.alleys - 1) : 0);
+    const int last = o.first_alley + (o.path == sim::VehiclePath::kSerpentine ? o.alley_step * (o.alleys - 1) : 0);
     s.Require(last <= grove.rows, "vehicle.first_alley",
               "the path's last alley " + std::to_string(last) + " is outside the grove: its " + std::to_string(grove.rows) +
                   " rows have alleys 0 (before the first row) to " + std::to_string(grove.rows) + " (after the last)");
@@ -56,8 +55,8 @@ void Scenario::Visit(core::FieldVisitor& v) {
   v.Section("pipeline", [&](core::FieldVisitor& s) { pipeline.Visit(s); });
   v.Section("recording", [&](core::FieldVisitor& s) {
     recording.Visit(s);
-    if (platform.type != "recording") return;
-    const bool pcap = recording.format == "velodyne_pcap";
+    if (platform.type != sim::PlatformType::kRecording) return;
+    const bool pcap = recording.format == RecordingFormat::kVelodynePcap;
     s.Require(!pcap || !recording.pcap.empty(), "pcap",
               "platform.type recording with format velodyne_pcap needs the capture's path");
     s.Require(!pcap || !recording.gnss.empty(), "gnss",
@@ -143,14 +142,14 @@ Scenario LoadScenario(const std::filesystem::path& file) {
   // A real log's paths are the scenario file's; the files it needs must be there.
   RecordingSourceOptions& r = scenario.recording;
   std::vector<core::Problem> missing;
-  const bool pcap = r.format == "velodyne_pcap";
+  const bool pcap = r.format == RecordingFormat::kVelodynePcap;
   for (auto [key, path, needed] :
        {std::tuple{"pcap", &r.pcap, pcap}, std::tuple{"gnss", &r.gnss, pcap}, std::tuple{"csv", &r.csv, !pcap}}) {
     if (path->empty()) continue;
     if (std::filesystem::path(*path).is_relative()) {
       *path = std::filesystem::absolute(file.parent_path() / *path).lexically_normal().string();
     }
-    if (needed && scenario.platform.type == "recording" && !std::filesystem::exists(*path)) {
+    if (needed && scenario.platform.type == sim::PlatformType::kRecording && !std::filesystem::exists(*path)) {
       missing.push_back(core::Problem{file.string(), 0, 0, std::string("recording.") + key, "no such file: " + *path});
     }
   }

@@ -34,8 +34,13 @@ struct PipelineOptions {
 // The scenario's recording: section — a real log that `platform.type: recording` imports into the
 // run folder instead of simulating (importers/), so the pipeline runs on it unchanged. Relative
 // paths are the scenario file's.
+enum class RecordingFormat { kVelodynePcap, kSickScans };  // pcap + gnss, or csv
+constexpr std::array<std::string_view, 2> ChoiceNames(RecordingFormat) {
+  return {"velodyne_pcap", "sick_scans"};
+}
+
 struct RecordingSourceOptions {
-  std::string format = "velodyne_pcap";  // velodyne_pcap (pcap + gnss) or sick_scans (csv)
+  RecordingFormat format = RecordingFormat::kVelodynePcap;
   std::string pcap, gnss, csv;
   double offset_x_m = 0.0, offset_y_m = 0.0, offset_z_m = 0.0;  // antenna → LiDAR, vehicle frame
   int utm_zone = 31;

@@ -26,7 +26,7 @@ eval::DetectionReport Detect(const Scenario& scenario, CameraSide& camera) {
   std::vector<eval::FrameFruit> by_leaf_points, by_shape, by_colour;
   double patches = 0.0;
   // Each frame front-lit or backlit by where the true camera looked (a log's own sun is unknown).
-  const bool simulated = scenario.platform.type != "recording";
+  const bool simulated = scenario.platform.type != sim::PlatformType::kRecording;
   const Eigen::Vector3d to_sun = scenario.grove.light.ToSun();
   for (size_t k = 0; k < recording.frames.size(); k += static_cast<size_t>(o.every_nth_frame)) {
     const core::Image frame = core::ReadPng(recording.frames[k]);

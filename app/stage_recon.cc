@@ -28,12 +28,11 @@ ReconStage Reconstruct(const Scenario& scenario, const std::filesystem::path& ru
   eval::CameraTruth& truth = camera.truth;
   const algos::PairMatcher truth_matcher = TruthMatcher(recording.intrinsics, options.truth_grid_px, truth);
   ReconStage stage;
-  const algos::Reconstruction r = algos::ReconstructPairs(recording, options, scenario.seed,
-                                                          options.features == "truth" ? truth_matcher : algos::PairMatcher{},
-                                                          [&](const char*, int done, int total) {
-                                                            if (progress)
-                                                              progress->Update("reconstruction: frame pairs", done, total);
-                                                          });
+  const algos::Reconstruction r = algos::ReconstructPairs(
+      recording, options, scenario.seed, options.features == algos::FrontEnd::kTruth ? truth_matcher : algos::PairMatcher{},
+      [&](const char*, int done, int total) {
+        if (progress) progress->Update("reconstruction: frame pairs", done, total);
+      });
   stage.events = r.interest_point_events;
   stage.scores = eval::ScoreReconstruction(r.methods, truth);
   for (const auto& [name, pairs] : r.front_ends) {
@@ -47,7 +46,7 @@ ReconStage Reconstruct(const Scenario& scenario, const std::filesystem::path& ru
   }
   if (options.truth_control) {
     algos::ReconstructOptions control = options;
-    control.features = "truth";
+    control.features = algos::FrontEnd::kTruth;
     control.truth_control = false;  // it is the control
     control.manage_points = false;
     control.tracks = false;  // the truth matcher gives pairs, not chains: no track control (yet)

@@ -81,7 +81,8 @@ eval::VolumetryScore Volumetry(const Scenario& scenario, const std::filesystem::
       in.fixes.push_back({p.t_s, Eigen::Vector3d(p.x_m, p.y_m.value_or(0.0), p.z_m.value_or(0.0))});
     }
   }
-  if (scenario.platform.type == "vehicle" || scenario.platform.type == "recording") {  // the mounting, as given
+  if (scenario.platform.type == sim::PlatformType::kVehicle ||
+      scenario.platform.type == sim::PlatformType::kRecording) {  // the mounting, as given
     const sim::MountOptions& m = scenario.platform.vehicle.ladar_mount;
     const double deg = core::kRadiansPerDegree;
     in.vehicle_from_ladar =
@@ -92,7 +93,7 @@ eval::VolumetryScore Volumetry(const Scenario& scenario, const std::filesystem::
     in.ladar_height_m = scenario.scan.start_z_m;  // the scan pass carries the LADAR at this height
   }
   in.max_range_m = scenario.sensors.ladar.max_range_m;
-  in.spinning = scenario.sensors.ladar.pattern == "spinning_3d";
+  in.spinning = scenario.sensors.ladar.pattern == sensors::ScanPattern::kSpinning3d;
   in.planting_map = PlantingMap(scenario.grove);
   const algos::VolumetryResult r = algos::RunVolumetry(in, options);
 
@@ -145,7 +146,7 @@ eval::VolumetryScore Volumetry(const Scenario& scenario, const std::filesystem::
   core::WriteRecordingFile(run_dir, core::files::kVolumetryCanopies, eval::CanopyTableCsv(score));
   // The same canopy as hedgerows: per metre of row and per row.
   algos::HedgerowOptions hedge;
-  if (scenario.platform.type != "recording") {
+  if (scenario.platform.type != sim::PlatformType::kRecording) {
     hedge.row_spacing_m = scenario.grove.row_spacing_m;
   } else if (scenario.recording.row_spacing_m > 0) {
     hedge.row_spacing_m = scenario.recording.row_spacing_m;
@@ -160,7 +161,8 @@ eval::VolumetryScore Volumetry(const Scenario& scenario, const std::filesystem::
         {row.length_m, row.continuity, row.height_m, row.width_m, row.cross_section_m2, row.volume_m3, row.trv_m3_per_ha});
   }
   score.row_spacing_m = rows.row_spacing_m;
-  score.structure = options.structure == "auto" ? (algos::IsWall(rows) ? "hedgerow" : "trees") : options.structure;
+  score.hedgerow = options.structure == algos::CanopyStructure::kAuto ? algos::IsWall(rows)
+                                                                      : options.structure == algos::CanopyStructure::kHedgerow;
   std::string slices = "row,along_m,height_m,width_m,cross_section_m2,points\n";
   for (const algos::HedgerowSlice& h : rows.slices) {
     char line[160];

@@ -44,7 +44,7 @@ const scenes::Grove& BenchGrove() {
 
 CameraOptions Camera(int width) {
   CameraOptions o;
-  o.preset = width == 640 ? "dissertation_table_8_1" : "dissertation_table_7_1";
+  o.preset = width == 640 ? CameraPreset::kTable8_1 : CameraPreset::kTable7_1;
   o.ApplyPreset();
   return o;
 }

@@ -46,7 +46,7 @@ LadarOptions Pattern(int channels) {
   LadarOptions o;
   o.threads = 2;
   if (channels > 0) {
-    o.pattern = "spinning_3d";
+    o.pattern = ScanPattern::kSpinning3d;
     o.channels = channels;
     o.rate_hz = 10;
   }

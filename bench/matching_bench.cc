@@ -37,7 +37,7 @@ const Pair& Frames() {
     g.canopy.height_m = {2.4, 2.4}, g.canopy.radius_m = {1.35, 1.35};
     const scenes::Grove grove = scenes::BuildGrove(g, 3);
     sensors::CameraOptions c;
-    c.preset = "dissertation_table_8_1";
+    c.preset = sensors::CameraPreset::kTable8_1;
     c.ApplyPreset();
     c.image_noise_sigma = 2.0;
     sensors::CameraRenderer renderer(grove, c);

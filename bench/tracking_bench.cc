@@ -83,7 +83,7 @@ const std::vector<core::Image>& Frames() {
     g.canopy.height_m = {2.4, 2.4}, g.canopy.radius_m = {1.35, 1.35};
     const scenes::Grove grove = scenes::BuildGrove(g, 3);
     sensors::CameraOptions c;
-    c.preset = "dissertation_table_7_1";
+    c.preset = sensors::CameraPreset::kTable7_1;
     c.ApplyPreset();
     c.image_noise_sigma = 1.0;
     sensors::CameraRenderer renderer(grove, c);

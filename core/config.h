@@ -2,12 +2,15 @@
 // from YAML (with file/line/key errors), write them back resolved, or validate them in memory.
 #pragma once
 
+#include <array>
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <memory>
 #include <span>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
 #include "core/error.h"
@@ -31,6 +34,22 @@ struct IntInterval {
   int max = 0;
 };
 
+// A choice field is an enum whose header also declares, for argument-dependent lookup,
+//   constexpr std::array<std::string_view, N> ChoiceNames(Enum) { return {"a", "b", …}; }
+// the names YAML spells its values 0, 1, … with (the one place a choice is spelled).
+template <typename Enum>
+concept NamedChoice = std::is_enum_v<Enum> && requires(Enum e) {
+  ChoiceNames(e).size();
+};
+
+// The name of a choice's value; "" for a value outside the enum's names.
+template <NamedChoice Enum>
+constexpr std::string_view NameOf(Enum value) {
+  const auto names = ChoiceNames(Enum{});
+  const auto i = static_cast<std::size_t>(value);
+  return i < names.size() ? names[i] : std::string_view();
+}
+
 class FieldVisitor {
  public:
   virtual ~FieldVisitor() = default;
@@ -45,6 +64,17 @@ class FieldVisitor {
   // A file's path as written (empty: none given); relative paths are the reader's to resolve.
   virtual void Path(std::string_view key, std::string& value) = 0;
   virtual void Choice(std::string_view key, std::string& value, std::span<const std::string_view> allowed) = 0;
+  // A choice held as an enum: read, written and checked by its name.
+  template <NamedChoice Enum>
+  void Choice(std::string_view key, Enum& value) {
+    const auto names = ChoiceNames(Enum{});
+    std::string name(NameOf(value));
+    if (name.empty()) name = std::to_string(static_cast<long long>(value));  // out of range: Validate says so
+    Choice(key, name, names);
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      if (names[i] == name) value = static_cast<Enum>(i);
+    }
+  }
   // [lo, hi] with min <= lo <= hi <= max; a single number means lo = hi.
   virtual void RealInterval(std::string_view key, Interval& value, double min, double max) = 0;
   virtual void IntegerInterval(std::string_view key, IntInterval& value, int min, int max) = 0;
@@ -77,6 +107,7 @@ class YamlReader final : public FieldVisitor {
   void Name(std::string_view key, std::string& value) override;
   void Path(std::string_view key, std::string& value) override;
   void Choice(std::string_view key, std::string& value, std::span<const std::string_view> allowed) override;
+  using FieldVisitor::Choice;
   void RealInterval(std::string_view key, Interval& value, double min, double max) override;
   void IntegerInterval(std::string_view key, IntInterval& value, int min, int max) override;
   void Section(std::string_view key, const std::function<void(FieldVisitor&)>& fields) override;
@@ -103,6 +134,7 @@ class YamlWriter final : public FieldVisitor {
   void Name(std::string_view key, std::string& value) override;
   void Path(std::string_view key, std::string& value) override;
   void Choice(std::string_view key, std::string& value, std::span<const std::string_view> allowed) override;
+  using FieldVisitor::Choice;
   void RealInterval(std::string_view key, Interval& value, double min, double max) override;
   void IntegerInterval(std::string_view key, IntInterval& value, int min, int max) override;
   void Section(std::string_view key, const std::function<void(FieldVisitor&)>& fields) override;
@@ -124,6 +156,7 @@ class Validator final : public FieldVisitor {
   void Name(std::string_view key, std::string& value) override;
   void Path(std::string_view key, std::string& value) override;
   void Choice(std::string_view key, std::string& value, std::span<const std::string_view> allowed) override;
+  using FieldVisitor::Choice;
   void RealInterval(std::string_view key, Interval& value, double min, double max) override;
   void IntegerInterval(std::string_view key, IntInterval& value, int min, int max) override;
   void Section(std::string_view key, const std::function<void(FieldVisitor&)>& fields) override;

@@ -2,18 +2,12 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <array>
-
 #include "core/file_io.h"
 
 namespace grove::core {
 
-namespace {
-constexpr std::array<std::string_view, 2> kProjections = {"pushbroom", "orthographic"};
-}  // namespace
-
 void PanoramaView::Visit(FieldVisitor& v) {
-  v.Choice("projection", projection, kProjections);
+  v.Choice("projection", projection);
   v.Real("px_per_m", px_per_m, 1e-3, 1e6);
   v.Real("depth_m", depth_m, 1e-3, 1e6);
   v.Real("x0_m", x0_m, -1e7, 1e7);

@@ -148,7 +148,7 @@ FrameAndClock ReadFrameAndClock(const std::filesystem::path& run_dir, const Fram
   if (!std::filesystem::exists(file)) return simulated;
   FrameAndClock out = simulated;
   try {
-    const YAML::Node n = YAML::Load(ReadFile(file));
+    const YAML::Node n = LoadYaml(ReadFile(file), file.string());
     out.located = static_cast<bool>(n["origin"]);
     if (n["origin"])
       out.origin = {n["origin"]["lat_deg"].as<double>(), n["origin"]["lon_deg"].as<double>(), n["origin"]["alt_m"].as<double>()};

@@ -38,7 +38,7 @@ CameraTruth::CameraTruth(const std::filesystem::path& run_dir)
 
 const core::Rigid3d& CameraTruth::WorldFromCamera(int frame) const {
   if (frame < 0 || frame >= frames()) {
-    throw core::RuntimeError("truth/camera_poses.tum has no frame " + std::to_string(frame));
+    throw core::RuntimeError(std::string(core::files::kTrueCameraPoses.path) + " has no frame " + std::to_string(frame));
   }
   return poses_[static_cast<size_t>(frame)].pose;
 }

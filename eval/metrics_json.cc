@@ -176,7 +176,7 @@ void WriteMetrics(const MetricsSections& sections, const std::filesystem::path& 
   if (sections.volumetry) {  // the canopy as hedgerows, per row, as measured
     const VolumetryScore& v = *sections.volumetry;
     nlohmann::ordered_json m;
-    m["structure"] = v.structure;
+    m["structure"] = v.hedgerow ? "hedgerow" : "trees";
     m["row_spacing_m"] = Value(v.row_spacing_m);
     nlohmann::ordered_json rows = nlohmann::ordered_json::array();
     for (const HedgerowRowSummary& r : v.hedgerows) {

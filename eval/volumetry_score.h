@@ -76,8 +76,8 @@ struct VolumetryScore {
   int path_fixes_scored = 0;  // the fixes inside the true path's span (the path ATEs' n)
   double path_ate_raw_m = 0.0, path_ate_spline_m = 0.0;
   std::vector<CanopyRow> rows;
-  CloudChecks cloud;                // the cloud's own geometry (no truth needed): metrics' real.
-  std::string structure = "trees";  // trees, or hedgerow: the headline the run line gives
+  CloudChecks cloud;      // the cloud's own geometry (no truth needed): metrics' real.
+  bool hedgerow = false;  // the headline the run line gives: per metre of row, not per canopy
   std::optional<double> row_spacing_m;
   std::vector<HedgerowRowSummary> hedgerows;  // always measured: metrics' hedgerow.
 };

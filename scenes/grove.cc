@@ -59,7 +59,7 @@ class SurfaceSampler {
 
 // A leaf normal drawn from the configured leaf-angle distribution, facing `outward`'s side.
 Vector3d LeafNormal(const LeafOptions& o, const Vector3d& outward, core::Rng& rng) {
-  if (o.angle_distribution == "outward") {
+  if (o.angle_distribution == LeafAngles::kOutward) {
     const double tilt = std::min(std::abs(rng.Normal()) * o.outward_tilt_sigma_deg * kDegToRad, 0.49 * kPi);
     const double spin = rng.Uniform(0.0, 2.0 * kPi);
     const Vector3d e1 = outward.unitOrthogonal(), e2 = outward.cross(e1);
@@ -67,8 +67,8 @@ Vector3d LeafNormal(const LeafOptions& o, const Vector3d& outward, core::Rng& rn
   }
   // Inclination θ of the normal from the zenith, density g(θ) on [0, π/2] (de Wit's forms).
   const auto density = [&](double theta) {
-    if (o.angle_distribution == "spherical") return std::sin(theta);
-    if (o.angle_distribution == "planophile") return (1.0 + std::cos(2.0 * theta)) / 2.0;
+    if (o.angle_distribution == LeafAngles::kSpherical) return std::sin(theta);
+    if (o.angle_distribution == LeafAngles::kPlanophile) return (1.0 + std::cos(2.0 * theta)) / 2.0;
     return (1.0 - std::cos(2.0 * theta)) / 2.0;  // erectophile
   };
   double theta = 0.0;
@@ -83,7 +83,7 @@ Vector3d LeafNormal(const LeafOptions& o, const Vector3d& outward, core::Rng& rn
 std::shared_ptr<const Crown> MakeCrown(const CanopyOptions& o, const Vector2d& xy, double radius, double skirt, double height,
                                        core::Rng& rng) {
   const int bumps = rng.UniformInt(o.bumps.min, o.bumps.max);
-  if (o.model == "height_field") {
+  if (o.model == CanopyModel::kHeightField) {
     std::vector<HeightFieldCrown::Bump> list(bumps);
     for (auto& b : list) {
       const double r = 0.8 * radius * std::sqrt(rng.Uniform()), phi = rng.Uniform(0.0, 2.0 * kPi);

@@ -8,12 +8,7 @@
 #include "core/ids.h"
 
 namespace grove::scenes {
-namespace {
-
-constexpr std::array<std::string_view, 2> kCanopyModels = {"gaussian_crown", "height_field"};
-constexpr std::array<std::string_view, 4> kLeafAngleDistributions = {"outward", "spherical", "planophile", "erectophile"};
-
-}  // namespace
+namespace {}  // namespace
 
 void OriginOptions::Visit(core::FieldVisitor& v) {
   v.Real("lat_deg", lat_deg, -89.0, 89.0);
@@ -22,7 +17,7 @@ void OriginOptions::Visit(core::FieldVisitor& v) {
 }
 
 void CanopyOptions::Visit(core::FieldVisitor& v) {
-  v.Choice("model", model, kCanopyModels);
+  v.Choice("model", model);
   v.RealInterval("height_m", height_m, 0.3, 15.0);
   v.RealInterval("radius_m", radius_m, 0.2, 6.0);
   v.RealInterval("skirt_height_m", skirt_height_m, 0.0, 3.0);
@@ -45,7 +40,7 @@ void LeafOptions::Visit(core::FieldVisitor& v) {
   v.Real("area_density_m2_per_m3", area_density_m2_per_m3, 0.0, 20.0);
   v.Real("leaf_length_m", leaf_length_m, 0.01, 0.3);
   v.Real("shell_depth_m", shell_depth_m, 0.01, 2.0);
-  v.Choice("angle_distribution", angle_distribution, kLeafAngleDistributions);
+  v.Choice("angle_distribution", angle_distribution);
   v.Real("outward_tilt_sigma_deg", outward_tilt_sigma_deg, 0.0, 90.0);
 }
 

@@ -17,8 +17,18 @@ struct OriginOptions {  // the grove origin, where world (0, 0, 0) is
   void Visit(core::FieldVisitor& v);
 };
 
+enum class CanopyModel { kGaussianCrown, kHeightField };  // height_field: the dissertation's ch. 9 form
+constexpr std::array<std::string_view, 2> ChoiceNames(CanopyModel) {
+  return {"gaussian_crown", "height_field"};
+}
+
+enum class LeafAngles { kOutward, kSpherical, kPlanophile, kErectophile };  // leaf normals' distribution
+constexpr std::array<std::string_view, 4> ChoiceNames(LeafAngles) {
+  return {"outward", "spherical", "planophile", "erectophile"};
+}
+
 struct CanopyOptions {
-  std::string model = "gaussian_crown";       // or "height_field" (the dissertation's ch. 9 form)
+  CanopyModel model = CanopyModel::kGaussianCrown;
   core::Interval height_m{1.5, 3.0};          // ground to the top of the crown
   core::Interval radius_m{1.0, 1.8};          // horizontal radius before bumps
   core::Interval skirt_height_m{0.3, 0.5};    // ground to the crown's lowest point
@@ -39,9 +49,9 @@ struct TrunkOptions {
 struct LeafOptions {
   double area_density_m2_per_m3 = 4.0;  // one-sided leaf area per shell volume
   double leaf_length_m = 0.07;
-  double shell_depth_m = 0.3;                  // leaves grow this deep under the envelope
-  std::string angle_distribution = "outward";  // outward, spherical, planophile, erectophile
-  double outward_tilt_sigma_deg = 30.0;        // spread of "outward" normals about the envelope normal
+  double shell_depth_m = 0.3;  // leaves grow this deep under the envelope
+  LeafAngles angle_distribution = LeafAngles::kOutward;
+  double outward_tilt_sigma_deg = 30.0;  // spread of "outward" normals about the envelope normal
   void Visit(core::FieldVisitor& v);
 };
 

@@ -11,19 +11,13 @@
 #include "sensors/camera_scene.h"
 
 namespace grove::sensors {
-namespace {
-
-constexpr std::array<std::string_view, 3> kPresets = {"dissertation_table_8_1", "dissertation_table_7_1", "custom"};
-
-}  // namespace
-
 void CameraOptions::ApplyPreset() {
-  if (preset == "dissertation_table_8_1") intrinsics = core::CameraModel::DissertationTable8_1();
-  if (preset == "dissertation_table_7_1") intrinsics = core::CameraModel::DissertationTable7_1();
+  if (preset == CameraPreset::kTable8_1) intrinsics = core::CameraModel::DissertationTable8_1();
+  if (preset == CameraPreset::kTable7_1) intrinsics = core::CameraModel::DissertationTable7_1();
 }
 
 void CameraOptions::Visit(core::FieldVisitor& v) {
-  v.Choice("preset", preset, kPresets);
+  v.Choice("preset", preset);
   if (v.Reading()) ApplyPreset();
   core::CameraModel& m = intrinsics;
   v.Integer("width", m.width, 1, 8192);

@@ -3,6 +3,7 @@
 // metric depth and 32-bit instance id of what every delivered pixel shows.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -18,10 +19,15 @@
 
 namespace grove::sensors {
 
+// dissertation_table_8_1 (640×480, the calibrated lens), dissertation_table_7_1 (320×240, 460 px,
+// no distortion) or custom; a preset fills the intrinsics, which the scenario may still set.
+enum class CameraPreset { kTable8_1, kTable7_1, kCustom };
+constexpr std::array<std::string_view, 3> ChoiceNames(CameraPreset) {
+  return {"dissertation_table_8_1", "dissertation_table_7_1", "custom"};
+}
+
 struct CameraOptions {
-  // dissertation_table_8_1 (640×480, the calibrated lens), dissertation_table_7_1 (320×240,
-  // 460 px, no distortion) or custom; a preset fills the intrinsics below, which may be overridden.
-  std::string preset = "dissertation_table_8_1";
+  CameraPreset preset = CameraPreset::kTable8_1;
   // Scenario keys width, height, fx, fy, cx, cy, skew and k1, k2, p1, p2, k3 (Bouguet's kc).
   core::CameraModel intrinsics = core::CameraModel::DissertationTable8_1();
   double image_noise_sigma = 2.0;  // Gaussian grey-level noise per channel (0…255 scale)

@@ -10,12 +10,6 @@
 #include "core/rng.h"
 
 namespace grove::sensors {
-namespace {
-
-constexpr std::array<std::string_view, 4> kPresets = {"rtk", "dgps", "standalone", "custom"};
-
-}  // namespace
-
 void GpsOptions::ApplyPreset() {
   struct Values {
     double h, v, bias, tau, mp_p, mp_jump, latency;
@@ -24,11 +18,11 @@ void GpsOptions::ApplyPreset() {
     int quality;
   };
   Values x{};
-  if (preset == "rtk") {
+  if (preset == GpsPreset::kRtk) {
     x = {0.01, 0.02, 0.005, 60.0, 0.0, 0.0, 0.0, 14, 0.6, 4};
-  } else if (preset == "dgps") {
+  } else if (preset == GpsPreset::kDgps) {
     x = {0.25, 0.5, 0.3, 120.0, 0.005, 1.0, 0.05, 10, 0.9, 2};
-  } else if (preset == "standalone") {
+  } else if (preset == GpsPreset::kStandalone) {
     x = {1.5, 3.0, 2.0, 300.0, 0.02, 5.0, 0.1, 8, 1.5, 1};
   } else {
     return;
@@ -46,7 +40,7 @@ void GpsOptions::ApplyPreset() {
 }
 
 void GpsOptions::Visit(core::FieldVisitor& v) {
-  v.Choice("preset", preset, kPresets);
+  v.Choice("preset", preset);
   if (v.Reading()) ApplyPreset();
   v.Real("rate_hz", rate_hz, 0.01, 100.0);
   v.Real("horizontal_sigma_m", horizontal_sigma_m, 0.0, 100.0);

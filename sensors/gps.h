@@ -2,6 +2,7 @@
 // occasional multipath jumps and latency, written as NMEA 0183 GGA + RMC.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -15,10 +16,15 @@
 
 namespace grove::sensors {
 
+// rtk (~2 cm), dgps (~0.5 m), standalone (~3 m) or custom; a preset fills the receiver's fields,
+// each of which the scenario may still set.
+enum class GpsPreset { kRtk, kDgps, kStandalone, kCustom };
+constexpr std::array<std::string_view, 4> ChoiceNames(GpsPreset) {
+  return {"rtk", "dgps", "standalone", "custom"};
+}
+
 struct GpsOptions {
-  // rtk (~2 cm), dgps (~0.5 m), standalone (~3 m) or custom; a preset fills the fields below,
-  // each of which the scenario may still set.
-  std::string preset = "rtk";
+  GpsPreset preset = GpsPreset::kRtk;
   double rate_hz = 1.0;
   double horizontal_sigma_m = 0.01;  // white noise per axis
   double vertical_sigma_m = 0.02;

@@ -17,7 +17,6 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kDegToRad = core::kRadiansPerDegree;
-constexpr std::array<std::string_view, 2> kPatterns = {"line_2d", "spinning_3d"};
 constexpr size_t kBeamsPerBlock = 1 << 16;  // beams traced together before they go to the sink
 constexpr size_t kBeamsPerTask = 512;
 
@@ -33,7 +32,7 @@ void LadarNoiseOptions::Visit(core::FieldVisitor& v) {
 }
 
 void LadarOptions::Visit(core::FieldVisitor& v) {
-  v.Choice("pattern", pattern, kPatterns);
+  v.Choice("pattern", pattern);
   v.Real("fov_deg", fov_deg, 1.0, 360.0);
   v.Real("start_angle_deg", start_angle_deg, -360.0, 360.0);
   v.Integer("beams", beams, 1, 100000);
@@ -53,7 +52,7 @@ void LadarOptions::Validate() const {
 BeamPattern MakeBeamPattern(const LadarOptions& o) {
   BeamPattern p;
   const double period = 1.0 / o.rate_hz;
-  if (o.pattern == "line_2d") {
+  if (o.pattern == ScanPattern::kLine2d) {
     const double step = o.beams > 1 ? o.fov_deg * kDegToRad / (o.beams - 1) : 0.0;
     for (int i = 0; i < o.beams; ++i) {
       const double offset = i * step;
@@ -149,7 +148,7 @@ namespace {
 constexpr const char* kPosesComment = "world_from_ladar at the start of each scan";
 }  // namespace
 
-LadarRecorder::LadarRecorder(const LadarOptions& options) : scans_(options.pattern != "line_2d") {}
+LadarRecorder::LadarRecorder(const LadarOptions& options) : scans_(options.pattern != ScanPattern::kLine2d) {}
 
 void LadarRecorder::Add(std::span<const BeamRecord> scan, const core::Rigid3d& world_from_ladar_at_start) {
   if (scan.empty()) return;

@@ -4,6 +4,7 @@
 // its own random stream, so output does not depend on the thread count.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -20,6 +21,11 @@
 
 namespace grove::sensors {
 
+enum class ScanPattern { kLine2d, kSpinning3d };
+constexpr std::array<std::string_view, 2> ChoiceNames(ScanPattern) {
+  return {"line_2d", "spinning_3d"};
+}
+
 struct LadarNoiseOptions {
   double range_sigma_m = 0.01;       // constant part of the range σ
   double range_sigma_per_m = 0.0;    // grows with range: σ += this · range
@@ -33,7 +39,7 @@ struct LadarNoiseOptions {
 // Ladar frame: x forward (the direction of travel), y left (along the rear axle), z up.
 // line_2d scans the y–z plane counter-clockwise from +y; spinning_3d turns about z from +x.
 struct LadarOptions {
-  std::string pattern = "line_2d";               // or spinning_3d
+  ScanPattern pattern = ScanPattern::kLine2d;
   double fov_deg = 180.0;                        // line_2d: the scanned field
   double start_angle_deg = 0.0;                  // line_2d: the first beam, from +y towards +z
   int beams = 180;                               // line_2d: beams spread evenly over the field, both ends included
@@ -47,7 +53,7 @@ struct LadarOptions {
   void Visit(core::FieldVisitor& v);  // every field with its range
   void Validate() const;              // InputError naming each field out of range (core::ValidateOptions)
 
-  int BeamsPerScan() const { return pattern == "line_2d" ? beams : channels * azimuth_steps; }
+  int BeamsPerScan() const { return pattern == ScanPattern::kLine2d ? beams : channels * azimuth_steps; }
 };
 
 // One scan's beams in the ladar frame, with their time after the scan's start.

@@ -1,14 +1,6 @@
 #include "sim/platform_options.h"
 
-#include <array>
-
 namespace grove::sim {
-namespace {
-
-constexpr std::array<std::string_view, 4> kTypes = {"none", "arm", "vehicle", "recording"};
-constexpr std::array<std::string_view, 2> kVehiclePaths = {"alley", "serpentine"};
-
-}  // namespace
 
 void MountOptions::Visit(core::FieldVisitor& v) {
   v.Real("x_m", x_m, -10.0, 10.0);
@@ -20,8 +12,7 @@ void MountOptions::Visit(core::FieldVisitor& v) {
 }
 
 void ReportedPoseErrorOptions::Visit(core::FieldVisitor& v) {
-  static constexpr std::array<std::string_view, 2> kNoise = {"gaussian", "bounded"};
-  v.Choice("noise", noise, kNoise);
+  v.Choice("noise", noise);
   v.Real("position_m", position_m, 0.0, 1.0);
   v.Real("rotation_deg", rotation_deg, 0.0, 30.0);
   v.Real("bias_position_m", bias_position_m, 0.0, 1.0);
@@ -60,7 +51,7 @@ void VibrationOptions::Visit(core::FieldVisitor& v) {
 }
 
 void VehicleOptions::Visit(core::FieldVisitor& v) {
-  v.Choice("path", path, kVehiclePaths);
+  v.Choice("path", path);
   v.Integer("first_alley", first_alley, 0, 64);
   v.Integer("alleys", alleys, 1, 64);
   v.Integer("alley_step", alley_step, 1, 2);
@@ -77,7 +68,7 @@ void VehicleOptions::Visit(core::FieldVisitor& v) {
 }
 
 void PlatformOptions::Visit(core::FieldVisitor& v) {
-  v.Choice("type", type, kTypes);
+  v.Choice("type", type);
   v.Section("arm", [&](core::FieldVisitor& s) { arm.Visit(s); });
   v.Section("vehicle", [&](core::FieldVisitor& s) { vehicle.Visit(s); });
 }

@@ -1,11 +1,28 @@
 // The scenario's platform: section — the harvesting arm on its trailer, or the scouting vehicle.
 #pragma once
 
-#include <string>
+#include <array>
+#include <string_view>
 
 #include "core/config.h"
 
 namespace grove::sim {
+
+enum class PoseNoise { kGaussian, kBounded };
+constexpr std::array<std::string_view, 2> ChoiceNames(PoseNoise) {
+  return {"gaussian", "bounded"};
+}
+
+enum class VehiclePath { kAlley, kSerpentine };  // one straight alley, or every second alley
+constexpr std::array<std::string_view, 2> ChoiceNames(VehiclePath) {
+  return {"alley", "serpentine"};
+}
+
+// What carries the sensors; recording: a real log (the scenario's recording: section).
+enum class PlatformType { kNone, kArm, kVehicle, kRecording };
+constexpr std::array<std::string_view, 4> ChoiceNames(PlatformType) {
+  return {"none", "arm", "vehicle", "recording"};
+}
 
 struct MountOptions {  // a sensor's pose on its carrier (metres; degrees)
   double x_m = 0.0, y_m = 0.0, z_m = 0.0;
@@ -18,7 +35,7 @@ struct MountOptions {  // a sensor's pose on its carrier (metres; degrees)
 // bounded (uniform in a ball: no frame's error exceeds the size, as a measured maximum such as
 // the dissertation's "about 3 in" bounds it).
 struct ReportedPoseErrorOptions {
-  std::string noise = "gaussian";  // gaussian | bounded
+  PoseNoise noise = PoseNoise::kGaussian;
   double position_m = 0.0;         // the per-frame position noise: σ per axis, or the ball's radius
   double rotation_deg = 0.0;       // the per-frame rotation noise: σ per axis, or the largest angle
   double bias_position_m = 0.0;    // size of the constant position offset
@@ -62,7 +79,7 @@ struct VibrationOptions {
 };
 
 struct VehicleOptions {
-  std::string path = "alley";   // alley: one straight alley; serpentine: every second alley
+  VehiclePath path = VehiclePath::kAlley;
   int first_alley = 0;          // alley k runs between rows k − 1 and k (0: south of row 0)
   int alleys = 1;               // serpentine: how many alleys it drives
   int alley_step = 2;           // serpentine: 2 every second alley (the dissertation's), 1 every alley
@@ -80,7 +97,7 @@ struct VehicleOptions {
 };
 
 struct PlatformOptions {
-  std::string type = "none";  // none, arm, vehicle, or recording (a real log: the scenario's recording:)
+  PlatformType type = PlatformType::kNone;
   ArmOptions arm;
   VehicleOptions vehicle;
   void Visit(core::FieldVisitor& v);  // every field with its range

@@ -128,7 +128,7 @@ ReportedPoseModel::ReportedPoseModel(const ReportedPoseErrorOptions& options, st
 }
 
 core::PoseUncertainty ReportedPoseModel::Stated() const {
-  const double scale = options_.noise == "bounded" ? 1.0 / std::sqrt(5.0) : 1.0;
+  const double scale = options_.noise == PoseNoise::kBounded ? 1.0 / std::sqrt(5.0) : 1.0;
   return {scale * options_.position_m, scale * options_.rotation_deg};
 }
 
@@ -136,7 +136,7 @@ core::Rigid3d ReportedPoseModel::Report(const core::Rigid3d& truth, std::uint64_
   core::Rng rng = core::Rng::Stream(seed_, "sim.reported_pose.noise", frame);
   // Per axis at unit σ, or uniform in the unit ball (a random direction, radius ∛u).
   const auto draw = [&] {
-    if (options_.noise != "bounded") return core::NormalVector3(rng);
+    if (options_.noise != PoseNoise::kBounded) return core::NormalVector3(rng);
     const Eigen::Vector3d direction = RandomDirection(rng);
     return Eigen::Vector3d(std::cbrt(rng.Uniform()) * direction);
   };
@@ -153,8 +153,8 @@ core::Rigid3d ReportedPoseModel::Report(const core::Rigid3d& truth, std::uint64_
 
 SimulationSummary Simulate(const SimulationInputs& in, const std::filesystem::path& run_dir) {
   in.platform.Validate();  // the sensors check theirs where they start
-  if (in.platform.type == "arm") return SimulateArm(in, run_dir);
-  if (in.platform.type == "vehicle") return SimulateVehicle(in, run_dir);
+  if (in.platform.type == PlatformType::kArm) return SimulateArm(in, run_dir);
+  if (in.platform.type == PlatformType::kVehicle) return SimulateVehicle(in, run_dir);
   return SimulationSummary{};
 }
 

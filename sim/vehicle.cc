@@ -34,7 +34,7 @@ std::vector<Eigen::Vector2d> PlanVehiclePath(const VehicleOptions& o, const scen
   const double x1 = (g.trees_per_row - 1) * g.tree_spacing_m + o.start_margin_m + g.canopy.radius_m.max;
   const auto alley_y = [&](int k) { return (k - 0.5) * g.row_spacing_m; };
   std::vector<Eigen::Vector2d> path;
-  const int alleys = o.path == "alley" ? 1 : o.alleys;
+  const int alleys = o.path == VehiclePath::kAlley ? 1 : o.alleys;
   for (int i = 0; i < alleys; ++i) {
     const double y = alley_y(o.first_alley + o.alley_step * i);
     const bool eastward = i % 2 == 0;

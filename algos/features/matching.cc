@@ -75,16 +75,20 @@ std::vector<Match> TrackHarris(const cv::Mat& a, const cv::Mat& b, const Matchin
 std::vector<Match> MatchDescriptors(const cv::Mat& a, const cv::Mat& b, const MatchingOptions& o) {
   cv::Ptr<cv::Feature2D> detector;
   int norm = cv::NORM_L2;
-  if (o.features == "sift") {
-    detector = cv::SIFT::create(o.max_features);
-  } else if (o.features == "orb") {
-    detector = cv::ORB::create(o.max_features);
-    norm = cv::NORM_HAMMING;
-  } else if (o.features == "akaze") {
-    detector = cv::AKAZE::create();
-    norm = cv::NORM_HAMMING;
-  } else {
-    throw core::RuntimeError("MatchFrames: unknown features '" + o.features + "'");
+  switch (o.features) {
+    case Detector::kSift:
+      detector = cv::SIFT::create(o.max_features);
+      break;
+    case Detector::kOrb:
+      detector = cv::ORB::create(o.max_features);
+      norm = cv::NORM_HAMMING;
+      break;
+    case Detector::kAkaze:
+      detector = cv::AKAZE::create();
+      norm = cv::NORM_HAMMING;
+      break;
+    default:
+      throw core::RuntimeError("MatchFrames: no descriptors for features '" + std::string(core::NameOf(o.features)) + "'");
   }
   std::vector<cv::KeyPoint> ka, kb;
   cv::Mat da, db;
@@ -160,7 +164,8 @@ std::vector<std::optional<Eigen::Vector2d>> TrackPoints(const core::Image& frame
 
 std::vector<Match> MatchFrames(const core::Image& frame1, const core::Image& frame2, const MatchingOptions& options) {
   const cv::Mat a = Grey(frame1), b = Grey(frame2);
-  return options.features == "harris" ? TrackHarris(a, b, options, CornerMask(frame1, options)) : MatchDescriptors(a, b, options);
+  return options.features == Detector::kHarris ? TrackHarris(a, b, options, CornerMask(frame1, options))
+                                               : MatchDescriptors(a, b, options);
 }
 
 void UnguidedMatchingOptions::Visit(core::FieldVisitor& v) {

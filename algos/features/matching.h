@@ -6,6 +6,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <map>
 #include <optional>
 #include <string>
@@ -18,8 +19,13 @@
 
 namespace grove::algos {
 
+enum class Detector { kHarris, kSift, kOrb, kAkaze };
+constexpr std::array<std::string_view, 4> ChoiceNames(Detector) {
+  return {"harris", "sift", "orb", "akaze"};
+}
+
 struct MatchingOptions {
-  std::string features = "harris";  // harris, sift, orb, akaze
+  Detector features = Detector::kHarris;
   int max_features = 1500;
   double harris_quality = 0.01;  // relative to the strongest corner
   double harris_min_distance_px = 8.0;

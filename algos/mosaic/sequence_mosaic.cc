@@ -18,7 +18,6 @@
 namespace grove::algos {
 namespace {
 
-constexpr std::array<std::string_view, 5> kMethods = {"all", "crop_edge", "crop_edge_gps", "homography_chain", "opencv_scans"};
 constexpr double kMaxMosaicPx = 40000.0;  // a chain that grows beyond this has diverged
 constexpr int kBorderPx = 4;              // a chained frame's seam band
 
@@ -252,7 +251,7 @@ MosaicRun OpenCvScansRun(const std::vector<core::Image>& frames, int first, cons
 
 void MosaicOptions::Visit(core::FieldVisitor& v) {
   v.Boolean("enabled", enabled);
-  v.Choice("methods", methods, kMethods);
+  v.Choice("methods", methods);
   v.Integer("features", features, 8, 100000);
   v.Real("blend_px", blend_px, 0.0, 200.0);
   v.Integer("tile_width", tile_width, 16, 16384);
@@ -307,15 +306,15 @@ std::vector<MosaicRun> MosaicSequence(const core::CameraRecording& rec, const Mo
   const std::vector<core::Image> frames = core::LoadFrames(rec, o.first_frame, o.max_frames);
   std::vector<MosaicRun> runs;
   if (frames.size() < 2) return runs;
-  const bool all = o.methods == "all";
-  if (all || o.methods == "crop_edge" || o.methods == "crop_edge_gps") {
+  const bool all = o.methods == MosaicMethods::kAll, gps_only = o.methods == MosaicMethods::kCropEdgeGps;
+  if (all || o.methods == MosaicMethods::kCropEdge || gps_only) {
     // One measurement of the flow for both: the levelled mosaic turns the same shifts.
     const auto start = Clock::now();
     const Shifts shifts = MeasureShifts(frames, o.features);
     const double measure_ms = MsSince(start, frames.size());
-    MosaicRun plain = CropEdgeFromShifts(frames, shifts, o.first_frame, o, o.methods == "crop_edge_gps" ? "" : tile_folder, 0.0);
+    MosaicRun plain = CropEdgeFromShifts(frames, shifts, o.first_frame, o, gps_only ? "" : tile_folder, 0.0);
     plain.ms_per_frame += measure_ms;
-    if (all || o.methods == "crop_edge_gps") {
+    if (all || gps_only) {
       std::vector<double> times;
       for (int f : plain.frames) times.push_back(rec.reported_poses.at(static_cast<size_t>(f)).t_s);
       if (const auto level = GpsLevelAngle(plain.centres, times, track)) {
@@ -324,10 +323,10 @@ std::vector<MosaicRun> MosaicSequence(const core::CameraRecording& rec, const Mo
         runs.back().ms_per_frame += measure_ms;
       }
     }
-    if (o.methods != "crop_edge_gps") runs.insert(runs.begin(), std::move(plain));
+    if (!gps_only) runs.insert(runs.begin(), std::move(plain));
   }
-  if (all || o.methods == "homography_chain") runs.push_back(HomographyChainRun(frames, o.first_frame, o));
-  if (all || o.methods == "opencv_scans") runs.push_back(OpenCvScansRun(frames, o.first_frame, o));
+  if (all || o.methods == MosaicMethods::kHomographyChain) runs.push_back(HomographyChainRun(frames, o.first_frame, o));
+  if (all || o.methods == MosaicMethods::kOpencvScans) runs.push_back(OpenCvScansRun(frames, o.first_frame, o));
   return runs;
 }
 

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -16,12 +17,17 @@
 
 namespace grove::algos {
 
+enum class MosaicMethods { kAll, kCropEdge, kCropEdgeGps, kHomographyChain, kOpencvScans };  // the methods run
+constexpr std::array<std::string_view, 5> ChoiceNames(MosaicMethods) {
+  return {"all", "crop_edge", "crop_edge_gps", "homography_chain", "opencv_scans"};
+}
+
 struct MosaicOptions {
   bool enabled = false;
-  std::string methods = "all";  // all, crop_edge, crop_edge_gps, homography_chain or opencv_scans
-  int features = 300;           // Harris corners per frame for the flow
-  double blend_px = 8.0;        // crop edge: width of the seam's alpha ramp
-  int tile_width = 640;         // Table 7-1: the mosaic image is 640×480
+  MosaicMethods methods = MosaicMethods::kAll;
+  int features = 300;     // Harris corners per frame for the flow
+  double blend_px = 8.0;  // crop edge: width of the seam's alpha ramp
+  int tile_width = 640;   // Table 7-1: the mosaic image is 640×480
   int tile_height = 480;
   int first_frame = 0;
   int max_frames = 0;                 // 0: to the Recording's end

@@ -22,16 +22,6 @@
 namespace grove::algos {
 namespace {
 
-// The methods given the reported motion; the others recover it from the images.
-bool KnownMotion(std::string_view method) {
-  return method == "plucker" || method == "plucker_tracks" || method == "dlt" || method == "bundle_adjusted";
-}
-
-std::string FrontEndOf(const ReconstructOptions& o, std::string_view method) {
-  if (o.features != "per_method") return o.features;
-  return KnownMotion(method) ? "guided" : "unguided";
-}
-
 // One front end's matches for a pair as the experiment delivers them to the methods.
 struct Delivered {
   std::vector<Match> detected, measured;  // as matched; with the experiment's noise and rounding
@@ -43,7 +33,7 @@ struct Delivered {
 Eigen::Vector2d Measure(const Eigen::Vector2d& pixel, const ReconstructOptions& o, core::Rng& rng) {
   Eigen::Vector2d p = pixel;
   if (o.pixel_noise_px > 0) {
-    const auto draw = [&] { return o.pixel_noise == "uniform" ? rng.Uniform(-1.0, 1.0) : rng.Normal(); };
+    const auto draw = [&] { return o.pixel_noise == PixelNoise::kUniform ? rng.Uniform(-1.0, 1.0) : rng.Normal(); };
     const double dx = draw();
     p += o.pixel_noise_px * Eigen::Vector2d(dx, draw());
   }
@@ -172,7 +162,7 @@ bool InFront(const core::Rigid3d& world_from_camera, const Eigen::Vector3d& worl
 Reconstruction ReconstructPairs(const core::CameraRecording& rec, const ReconstructOptions& o, std::uint64_t seed,
                                 const PairMatcher& matcher, const core::ProgressFn& progress) {
   o.Validate();
-  if (o.features == "truth" && !matcher) {
+  if (o.features == FrontEnd::kTruth && !matcher) {
     throw core::RuntimeError("ReconstructPairs: features 'truth' needs the caller's matcher");
   }
   Reconstruction out;
@@ -181,7 +171,7 @@ Reconstruction ReconstructPairs(const core::CameraRecording& rec, const Reconstr
   if (o.tracks) methods.push_back("plucker_tracks");
   std::vector<std::string> front_ends;  // the ones some method needs, in a fixed order
   for (const std::string& m : methods) {
-    out.methods[m].matches = FrontEndOf(o, m);
+    out.methods[m].matches = core::NameOf(FrontEndOf(o, m));
     if (std::find(front_ends.begin(), front_ends.end(), out.methods[m].matches) == front_ends.end()) {
       front_ends.push_back(out.methods[m].matches);
     }
@@ -191,7 +181,7 @@ Reconstruction ReconstructPairs(const core::CameraRecording& rec, const Reconstr
   const double threshold = std::max(o.ransac_threshold_px, 3.0 * noise_sigma) / camera.fx;  // normalized units
   const double ba_bound_px = std::max(o.ba_max_reprojection_px, 3.0 * noise_sigma);
   MatchingOptions matching;
-  matching.features = o.features == "per_method" || o.features == "guided" || o.features == "unguided" ? "harris" : o.features;
+  matching.features = DetectorOf(o.features);
   matching.mask_sky = o.mask_sky;
   const int pairs = static_cast<int>(rec.frames.size()) - 1;
   InterestPointOptions managed;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <functional>
 #include <map>
 #include <string>
@@ -18,21 +19,31 @@
 
 namespace grove::algos {
 
+// Where each method's correspondences come from. per_method, the real front end: guided matching
+// (the reported motion predicts where a corner can go) for the methods given that motion —
+// Plücker, DLT, bundle adjustment — and unguided matching (the images alone) for those that
+// recover it — the 8-point algorithm and the 5-point. guided, unguided: every method the same
+// matches (the shared control). harris, sift, orb, akaze: the earlier detect-and-track front end
+// with the dissertation's dominant-flow rule. truth: matches from the caller (the control).
+enum class FrontEnd { kPerMethod, kGuided, kUnguided, kHarris, kSift, kOrb, kAkaze, kTruth };
+constexpr std::array<std::string_view, 8> ChoiceNames(FrontEnd) {
+  return {"per_method", "guided", "unguided", "harris", "sift", "orb", "akaze", "truth"};
+}
+
+enum class PixelNoise { kGaussian, kUniform };
+constexpr std::array<std::string_view, 2> ChoiceNames(PixelNoise) {
+  return {"gaussian", "uniform"};
+}
+
 struct ReconstructOptions {
   bool enabled = false;
-  // Where each method's correspondences come from. per_method, the real front end: guided matching
-  // (the reported motion predicts where a corner can go) for the methods given that motion —
-  // Plücker, DLT, bundle adjustment — and unguided matching (the images alone) for those that
-  // recover it — the 8-point algorithm and the 5-point. guided, unguided: every method the same
-  // matches (the shared control). harris, sift, orb, akaze: the earlier detect-and-track front end
-  // with the dissertation's dominant-flow rule. truth: matches from the caller (the control).
-  std::string features = "per_method";
+  FrontEnd features = FrontEnd::kPerMethod;
   GuidedMatchingOptions guided;
   UnguidedMatchingOptions unguided;
-  double pixel_noise_px = 0.0;           // noise added to the matched feature coordinates: σ, or the
-  std::string pixel_noise = "gaussian";  // half-width for uniform (the dissertation's ±4 px)
-  bool integer_pixels = false;           // round feature coordinates (the dissertation's experiment)
-  bool mask_sky = true;                  // no corners on or beside the sky (Harris and guided)
+  double pixel_noise_px = 0.0;                     // noise added to the matched feature coordinates: σ, or the
+  PixelNoise pixel_noise = PixelNoise::kGaussian;  // half-width for uniform (the dissertation's ±4 px)
+  bool integer_pixels = false;                     // round feature coordinates (the dissertation's experiment)
+  bool mask_sky = true;                            // no corners on or beside the sky (Harris and guided)
   // The RANSAC variants' inlier threshold (Sampson distance): this, or 3σ of the added pixel
   // noise where that is larger, so that the threshold follows the noise.
   double ransac_threshold_px = 1.0;
@@ -65,6 +76,15 @@ struct ReconstructOptions {
 // σ per axis of the noise the experiment adds to the feature coordinates (px): the Gaussian's σ,
 // or a uniform ±h's h/√3; 0 without noise.
 double AddedNoiseSigmaPx(const ReconstructOptions& options);
+
+// The front end whose matches `method` gets: `features`, or under per_method guided for the
+// methods given the reported motion (plucker, plucker_tracks, dlt, bundle_adjusted) and unguided
+// for those that recover it.
+FrontEnd FrontEndOf(const ReconstructOptions& options, std::string_view method);
+
+// The matcher's detector: the detect-and-track front end's own, else harris (where the guided and
+// unguided matchers start).
+Detector DetectorOf(FrontEnd front_end);
 
 // Where pair k's correspondences (frame k with k + 1) come from when they are not matched here:
 // the truth-correspondence control is wired in by the app, since algos never read truth/.

@@ -16,11 +16,6 @@
 namespace grove::algos {
 namespace {
 
-constexpr std::array<std::string_view, 5> kTrackers = {"all", "lk", "lk_nodes", "active_mesh", "active_tree"};
-constexpr std::array<std::string_view, 3> kTreeNoise = {"equal", "per_layer", "both"};
-constexpr std::array<std::string_view, 3> kMeshAlpha = {"normalised", "as_printed", "both"};
-constexpr std::array<std::string_view, 2> kMeasurement = {"lk", "truth"};
-
 using Clock = std::chrono::steady_clock;
 
 // The experiment's view of a measurement: dropped, or with noise (σ = noise_scale · noise_px).
@@ -39,11 +34,11 @@ class Measurement {
  public:
   Measurement(const std::vector<core::Image>& frames, const TrackingOptions& o, const TruePositions& truth)
       : frames_(frames), o_(o), truth_(truth) {}
-  bool gated() const { return o_.measurement == "lk" && o_.gate; }
+  bool gated() const { return o_.measurement == MeasurementSource::kLk && o_.gate; }
   std::vector<std::optional<Eigen::Vector2d>> operator()(size_t k, const std::vector<Eigen::Vector2d>& from,
                                                          const std::vector<FeatureOrigin>& origins,
                                                          std::map<std::string, int>* rejects) const {
-    if (o_.measurement == "truth") return truth_(o_.first_frame + static_cast<int>(k), origins);
+    if (o_.measurement == MeasurementSource::kTruth) return truth_(o_.first_frame + static_cast<int>(k), origins);
     return MeasureGated(frames_[k - 1], frames_[k], from, o_, rejects);
   }
 
@@ -229,14 +224,14 @@ std::vector<std::optional<Eigen::Vector2d>> MeasureGated(const core::Image& a, c
 
 void TrackingOptions::Visit(core::FieldVisitor& v) {
   v.Boolean("enabled", enabled);
-  v.Choice("trackers", trackers, kTrackers);
+  v.Choice("trackers", trackers);
   v.Integer("features", features, 3, 100000);
   v.Boolean("mask_sky", mask_sky);
   v.Integer("tree_layers", tree_layers, 1, 6);
   v.Real("noise_px", noise_px, 0.0, 100.0);
-  v.Choice("tree_noise", tree_noise, kTreeNoise);
-  v.Choice("mesh_alpha", mesh_alpha, kMeshAlpha);
-  v.Choice("measurement", measurement, kMeasurement);
+  v.Choice("tree_noise", tree_noise);
+  v.Choice("mesh_alpha", mesh_alpha);
+  v.Choice("measurement", measurement);
   v.Real("dropout", dropout, 0.0, 1.0);
   v.Boolean("gate", gate);
   v.Real("max_forward_backward_px", max_forward_backward_px, 0.01, 100.0);
@@ -253,7 +248,7 @@ void TrackingOptions::Validate() const {
 std::vector<TrackerRun> TrackSequence(const core::CameraRecording& rec, const TrackingOptions& o, std::uint64_t seed,
                                       const TruePositions& truth) {
   o.Validate();
-  if (o.measurement == "truth" && !truth) {
+  if (o.measurement == MeasurementSource::kTruth && !truth) {
     throw core::InputError(core::Problem{"", 0, 0, "pipeline.tracking.measurement",
                                          "measurement: truth needs the Recording's truth/ (depth, ids and poses)"});
   }
@@ -261,26 +256,28 @@ std::vector<TrackerRun> TrackSequence(const core::CameraRecording& rec, const Tr
   std::vector<TrackerRun> runs;
   if (frames.empty()) return runs;
   const Measurement measure(frames, o, truth);
-  const auto wanted = [&](std::string_view tracker) { return o.trackers == "all" || o.trackers == tracker; };
-  if (wanted("lk")) runs.push_back(TrackLk(frames, rec.intrinsics, o, measure, seed));
-  if (wanted("lk_nodes")) runs.push_back(TrackNodes<MeasuredOnly>({"lk_nodes"}, frames, rec.intrinsics, o, measure, seed));
-  if (wanted("active_mesh")) {
-    if (o.mesh_alpha != "as_printed") {
+  const auto wanted = [&](TrackerSet tracker) { return o.trackers == TrackerSet::kAll || o.trackers == tracker; };
+  if (wanted(TrackerSet::kLk)) runs.push_back(TrackLk(frames, rec.intrinsics, o, measure, seed));
+  if (wanted(TrackerSet::kLkNodes)) {
+    runs.push_back(TrackNodes<MeasuredOnly>({"lk_nodes"}, frames, rec.intrinsics, o, measure, seed));
+  }
+  if (wanted(TrackerSet::kActiveMesh)) {
+    const bool both = o.mesh_alpha == MeshAlphaRuns::kBoth;
+    if (o.mesh_alpha != MeshAlphaRuns::kAsPrinted) {
       runs.push_back(TrackNodes<ActiveMesh>({"active_mesh"}, frames, rec.intrinsics, o, measure, seed));
     }
-    if (o.mesh_alpha != "normalised") {
-      const NodeVariant printed{o.mesh_alpha == "both" ? "active_mesh_as_printed" : "active_mesh", o.mesh_alpha == "both",
-                                MeshAlpha::kAsPrinted};
+    if (o.mesh_alpha != MeshAlphaRuns::kNormalised) {
+      const NodeVariant printed{both ? "active_mesh_as_printed" : "active_mesh", both, MeshAlpha::kAsPrinted};
       runs.push_back(TrackNodes<ActiveMesh>(printed, frames, rec.intrinsics, o, measure, seed));
     }
   }
-  if (wanted("active_tree")) {
-    if (o.tree_noise != "per_layer") {
+  if (wanted(TrackerSet::kActiveTree)) {
+    const bool both = o.tree_noise == TreeNoiseRuns::kBoth;
+    if (o.tree_noise != TreeNoiseRuns::kPerLayer) {
       runs.push_back(TrackNodes<ActiveTree>({"active_tree"}, frames, rec.intrinsics, o, measure, seed));
     }
-    if (o.tree_noise != "equal") {
-      const NodeVariant printed{o.tree_noise == "both" ? "active_tree_per_layer_noise" : "active_tree", o.tree_noise == "both",
-                                MeshAlpha::kNormalised, true};
+    if (o.tree_noise != TreeNoiseRuns::kEqual) {
+      const NodeVariant printed{both ? "active_tree_per_layer_noise" : "active_tree", both, MeshAlpha::kNormalised, true};
       runs.push_back(TrackNodes<ActiveTree>(printed, frames, rec.intrinsics, o, measure, seed));
     }
   }

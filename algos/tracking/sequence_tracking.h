@@ -17,6 +17,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <functional>
 #include <map>
 #include <optional>
@@ -30,21 +31,42 @@
 
 namespace grove::algos {
 
+enum class TrackerSet { kAll, kLk, kLkNodes, kActiveMesh, kActiveTree };  // the trackers run
+constexpr std::array<std::string_view, 5> ChoiceNames(TrackerSet) {
+  return {"all", "lk", "lk_nodes", "active_mesh", "active_tree"};
+}
+
+// A tracker's variants run: one alone, or both (the second under its own name).
+enum class TreeNoiseRuns { kEqual, kPerLayer, kBoth };
+constexpr std::array<std::string_view, 3> ChoiceNames(TreeNoiseRuns) {
+  return {"equal", "per_layer", "both"};
+}
+enum class MeshAlphaRuns { kNormalised, kAsPrinted, kBoth };
+constexpr std::array<std::string_view, 3> ChoiceNames(MeshAlphaRuns) {
+  return {"normalised", "as_printed", "both"};
+}
+
+// lk: gated Lucas–Kanade; truth: each feature's true position.
+enum class MeasurementSource { kLk, kTruth };
+constexpr std::array<std::string_view, 2> ChoiceNames(MeasurementSource) {
+  return {"lk", "truth"};
+}
+
 struct TrackingOptions {
   bool enabled = false;
-  std::string trackers = "all";  // all, lk, lk_nodes, active_mesh or active_tree
-  int tree_layers = 3;           // active_tree: pyramid layers
-  int features = 300;            // Harris corners kept (and, for lk, topped up to)
-  bool mask_sky = true;          // no corners on or beside the sky (their surface is unknown)
-  double noise_px = 0.0;         // Gaussian noise on every measurement (σ, px)
+  TrackerSet trackers = TrackerSet::kAll;
+  int tree_layers = 3;    // active_tree: pyramid layers
+  int features = 300;     // Harris corners kept (and, for lk, topped up to)
+  bool mask_sky = true;   // no corners on or beside the sky (their surface is unknown)
+  double noise_px = 0.0;  // Gaussian noise on every measurement (σ, px)
   // The tree's noise: equal on every layer, or per_layer as the dissertation gave it (σ / 2^l on
   // layer l: "smaller noises are assigned to higher nodes"); both runs active_tree_per_layer_noise too.
-  std::string tree_noise = "equal";
+  TreeNoiseRuns tree_noise = TreeNoiseRuns::kEqual;
   // The mesh's α (eq 6-3): normalised, or as_printed; both runs active_mesh_as_printed too.
-  std::string mesh_alpha = "normalised";
-  std::string measurement = "lk";  // lk (gated Lucas–Kanade) or truth (each feature's true position)
-  double dropout = 0.0;            // probability that a feature is not measured in a frame
-  bool gate = true;                // the measurement's forward–backward, residual and step checks
+  MeshAlphaRuns mesh_alpha = MeshAlphaRuns::kNormalised;
+  MeasurementSource measurement = MeasurementSource::kLk;
+  double dropout = 0.0;  // probability that a feature is not measured in a frame
+  bool gate = true;      // the measurement's forward–backward, residual and step checks
   double max_forward_backward_px = 1.0;
   // The patch residual: mean |Δ grey| over the LK window (0–255; 0: not checked). Parallax in
   // foliage changes a patch. Over tracking_occlusion's 40 combinations × 5 seeds, 20 rejects about
@@ -82,7 +104,7 @@ struct FeatureOrigin {
 using TruePositions =
     std::function<std::vector<std::optional<Eigen::Vector2d>>(int frame, const std::vector<FeatureOrigin>& features)>;
 
-// `truth` is needed (and only read) with options.measurement == "truth".
+// `truth` is needed (and only read) with measurement: truth.
 std::vector<TrackerRun> TrackSequence(const core::CameraRecording& recording, const TrackingOptions& options, std::uint64_t seed,
                                       const TruePositions& truth = {});
 

@@ -1,29 +1,20 @@
 #include "algos/volumetry/volumetry.h"
 
-#include <array>
-
 namespace grove::algos {
-namespace {
-
-constexpr std::array<std::string_view, 2> kGroupings = {"cluster", "planting_map"};
-constexpr std::array<std::string_view, 2> kGrounds = {"mounting", "ransac"};
-constexpr std::array<std::string_view, 3> kStructures = {"auto", "trees", "hedgerow"};
-
-}  // namespace
 
 void VolumetryOptions::Visit(core::FieldVisitor& v) {
   v.Boolean("enabled", enabled);
   v.Real("fix_sigma_m", fix_sigma_m, -1.0, 100.0);
-  v.Choice("grouping", grouping, kGroupings);
+  v.Choice("grouping", grouping);
   v.Real("cluster_radius_m", cluster_radius_m, 0.01, 10.0);
   v.Integer("min_points", min_points, 4, 1000000);
   v.Real("attach_m", attach_m, 0.0, 10.0);
   v.Real("planting_map_radius_m", planting_map_radius_m, 0.1, 50.0);
-  v.Choice("ground", ground, kGrounds);
+  v.Choice("ground", ground);
   v.Real("ground_cut_m", ground_cut_m, 0.0, 10.0);
   v.Real("alpha_m", alpha_m, 0.01, 100.0);
   v.Real("raster_cell_m", raster_cell_m, 0.05, 100.0);
-  v.Choice("structure", structure, kStructures);
+  v.Choice("structure", structure);
 }
 
 void VolumetryOptions::Validate() const {
@@ -36,7 +27,7 @@ VolumetryResult RunVolumetry(const VolumetryInputs& in, const VolumetryOptions& 
   r.cloud = Georeference(in.beams, r.path, in.vehicle_from_ladar, in.max_range_m, in.spinning);
   GroundOptions ground;
   ground.cut_m = o.ground_cut_m;
-  if (o.ground == "ransac") {
+  if (o.ground == GroundModel::kRansac) {
     r.ground = FitGround(r.cloud, ground);
   } else {
     std::vector<double> z;
@@ -47,7 +38,7 @@ VolumetryResult RunVolumetry(const VolumetryInputs& in, const VolumetryOptions& 
   std::vector<Eigen::Vector3d> points;
   for (int i : r.above) points.push_back(r.cloud[static_cast<size_t>(i)].world);
   std::vector<std::vector<int>> groups;
-  if (o.grouping == "planting_map") {
+  if (o.grouping == CanopyGrouping::kPlantingMap) {
     groups = AssignToTrees(points, in.planting_map, o.planting_map_radius_m);
   } else {
     groups = EuclideanClusters(points, ClusterOptions{o.cluster_radius_m, o.min_points, o.attach_m});
@@ -58,7 +49,8 @@ VolumetryResult RunVolumetry(const VolumetryInputs& in, const VolumetryOptions& 
     std::vector<int> in_cloud;
     for (int i : groups[g])
       members.push_back(points[static_cast<size_t>(i)]), in_cloud.push_back(r.above[static_cast<size_t>(i)]);
-    Canopy c{MeasureCanopy(members, r.ground, o.alpha_m), in_cloud, o.grouping == "planting_map" ? static_cast<int>(g) : -1};
+    Canopy c{MeasureCanopy(members, r.ground, o.alpha_m), in_cloud,
+             o.grouping == CanopyGrouping::kPlantingMap ? static_cast<int>(g) : -1};
     if (c.measure.ok) r.canopies.push_back(std::move(c));
   }
   return r;

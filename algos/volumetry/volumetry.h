@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <string>
 #include <vector>
 
@@ -14,24 +15,40 @@
 
 namespace grove::algos {
 
+enum class CanopyGrouping { kCluster, kPlantingMap };  // planting_map: the grove's nominal planting grid
+constexpr std::array<std::string_view, 2> ChoiceNames(CanopyGrouping) {
+  return {"cluster", "planting_map"};
+}
+
+// mounting: the LADAR's known height below the path; ransac: a plane fitted to the returns (a
+// LADAR that sees the ground).
+enum class GroundModel { kMounting, kRansac };
+constexpr std::array<std::string_view, 2> ChoiceNames(GroundModel) {
+  return {"mounting", "ransac"};
+}
+
+// The headline: trees (per-canopy volumes), hedgerow (per metre of row), or auto: hedgerow where
+// every row is a wall (canopy in ≥ 90 % of its metres), else trees.
+enum class CanopyStructure { kAuto, kTrees, kHedgerow };
+constexpr std::array<std::string_view, 3> ChoiceNames(CanopyStructure) {
+  return {"auto", "trees", "hedgerow"};
+}
+
 struct VolumetryOptions {
   bool enabled = false;
-  double fix_sigma_m = -1.0;         // the spline's target residual; < 0: each fix's nominal σ by quality
-  std::string grouping = "cluster";  // cluster, or planting_map (the grove's nominal planting grid)
+  double fix_sigma_m = -1.0;  // the spline's target residual; < 0: each fix's nominal σ by quality
+  CanopyGrouping grouping = CanopyGrouping::kCluster;
   double cluster_radius_m = 0.35;
   int min_points = 30;
   double attach_m = 1.0;               // cluster: sparse returns this near a canopy join it (0: dropped)
   double planting_map_radius_m = 2.0;  // planting_map: farthest a return may lie from its tree
-  std::string ground = "mounting";     // mounting: the LADAR's known height below the path; ransac: a
-                                       // plane fitted to the returns (a LADAR that sees the ground)
-  double ground_cut_m = 0.2;           // the dissertation's height cut
-  double alpha_m = 1.0;                // the alpha shape's largest circumradius
-  double raster_cell_m = 0.5;          // the GeoTIFFs' cell (m)
-  std::string structure = "auto";      // the headline: trees (per-canopy volumes), hedgerow (per metre
-                                       // of row), or auto: hedgerow where every row is a wall (canopy in
-                                       // ≥ 90 % of its metres), else trees
-  void Visit(core::FieldVisitor& v);   // every field with its range
-  void Validate() const;               // InputError naming each field out of range (core::ValidateOptions)
+  GroundModel ground = GroundModel::kMounting;
+  double ground_cut_m = 0.2;   // the dissertation's height cut
+  double alpha_m = 1.0;        // the alpha shape's largest circumradius
+  double raster_cell_m = 0.5;  // the GeoTIFFs' cell (m)
+  CanopyStructure structure = CanopyStructure::kAuto;
+  void Visit(core::FieldVisitor& v);  // every field with its range
+  void Validate() const;              // InputError naming each field out of range (core::ValidateOptions)
 };
 
 struct VolumetryInputs {

@@ -105,11 +105,11 @@ TEST(MatchingTest, TheGateRejectsEachMeasurementForTheFirstCheckItFails) {
 TEST(MatchingTest, EveryDetectorRecoversAKnownShift) {
   const Eigen::Vector2d shift(5.3, -2.7);
   const core::Image a = Texture(320, 240, {0, 0}, 1), b = Texture(320, 240, shift, 1);
-  for (const char* features : {"harris", "sift", "orb", "akaze"}) {
+  for (const Detector features : {Detector::kHarris, Detector::kSift, Detector::kOrb, Detector::kAkaze}) {
     MatchingOptions o;
     o.features = features;
     const std::vector<Match> matches = MatchFrames(a, b, o);
-    ASSERT_GT(matches.size(), 30u) << features;
+    ASSERT_GT(matches.size(), 30u) << core::NameOf(features);
     const std::vector<char> keep = DominantFlowInliers(matches);
     std::vector<double> errors;
     for (size_t i = 0; i < matches.size(); ++i) {
@@ -117,7 +117,7 @@ TEST(MatchingTest, EveryDetectorRecoversAKnownShift) {
     }
     std::nth_element(errors.begin(), errors.begin() + errors.size() / 2, errors.end());
     // ORB keeps its FAST corners at whole pixels of its pyramid levels (1.2× apart): ~1 px.
-    EXPECT_LT(errors[errors.size() / 2], features == std::string("orb") ? 1.0 : 0.3) << features;
+    EXPECT_LT(errors[errors.size() / 2], features == Detector::kOrb ? 1.0 : 0.3) << core::NameOf(features);
   }
 }
 

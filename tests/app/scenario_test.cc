@@ -52,7 +52,7 @@ TEST(ValidateTest, EveryEntryChecksTheOptionsItIsGiven) {
   camera.fps = 0.0;
   EXPECT_EQ(FirstProblem([&] { camera.Validate(); }), "sensors.camera.fps: value 0 is out of range [0.01, 1000]");
   sim::SimulationInputs simulation;
-  simulation.platform.type = "vehicle";
+  simulation.platform.type = sim::PlatformType::kVehicle;
   simulation.platform.vehicle.speed_mps = 0.0;
   EXPECT_EQ(FirstProblem([&] { sim::Simulate(simulation, "unused"); }),
             "platform.vehicle.speed_mps: value 0 is out of range [0.01, 10]");
@@ -62,9 +62,9 @@ TEST(ValidateTest, EveryEntryChecksTheOptionsItIsGiven) {
 
   const core::CameraRecording nothing;
   algos::ReconstructOptions recon;
-  recon.features = "fast";
-  EXPECT_NE(FirstProblem([&] { algos::ReconstructPairs(nothing, recon, 1, {}, {}); }).find("pipeline.reconstruct.features:"),
-            std::string::npos);
+  recon.features = static_cast<algos::FrontEnd>(8);  // past the enum's names
+  EXPECT_EQ(FirstProblem([&] { algos::ReconstructPairs(nothing, recon, 1, {}, {}); }),
+            "pipeline.reconstruct.features: '8' is not one of: per_method, guided, unguided, harris, sift, orb, akaze, truth");
   algos::TrackingOptions tracking;
   tracking.first_frame = -1;
   EXPECT_EQ(FirstProblem([&] { algos::TrackSequence(nothing, tracking, 1, {}); }),

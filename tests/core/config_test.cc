@@ -8,7 +8,10 @@
 namespace grove::core {
 namespace {
 
-constexpr std::array<std::string_view, 2> kModes = {"fast", "exact"};
+enum class Mode { kFast, kExact };
+constexpr std::array<std::string_view, 2> ChoiceNames(Mode) {
+  return {"fast", "exact"};
+}
 
 struct Inner {
   double length_m = 1.0;
@@ -22,7 +25,7 @@ struct Inner {
 struct Options {
   int count = 3;
   bool flag = false;
-  std::string mode = "fast";
+  Mode mode = Mode::kFast;
   std::string name = "x";
   std::uint64_t seed = 1;
   IntInterval bumps{1, 2};
@@ -30,7 +33,7 @@ struct Options {
   void Visit(FieldVisitor& v) {
     v.Integer("count", count, 1, 100);
     v.Boolean("flag", flag);
-    v.Choice("mode", mode, kModes);
+    v.Choice("mode", mode);
     v.Name("name", name);
     v.Seed("seed", seed);
     v.IntegerInterval("bumps", bumps, 0, 10);
@@ -63,7 +66,7 @@ TEST(ConfigTest, ReadsEveryFieldKind) {
   EXPECT_TRUE(problems.empty());
   EXPECT_EQ(o.count, 7);
   EXPECT_TRUE(o.flag);
-  EXPECT_EQ(o.mode, "exact");
+  EXPECT_EQ(o.mode, Mode::kExact);
   EXPECT_EQ(o.name, "run-1");
   EXPECT_EQ(o.seed, 18446744073709551615ULL);
   EXPECT_EQ(o.bumps.min, 2);
@@ -114,7 +117,7 @@ TEST(ConfigTest, WriterOutputReadsBackToTheSameValues) {
   Options o;
   o.count = 42;
   o.flag = true;
-  o.mode = "exact";
+  o.mode = Mode::kExact;
   o.seed = 123456789012345ULL;
   o.inner.length_m = 0.1;
   o.inner.range_m = {0.25, 4.75};
@@ -128,7 +131,8 @@ TEST(ConfigTest, WriterOutputReadsBackToTheSameValues) {
   EXPECT_TRUE(Read(out.c_str(), &back).empty()) << out.c_str();
   EXPECT_EQ(back.count, 42);
   EXPECT_TRUE(back.flag);
-  EXPECT_EQ(back.mode, "exact");
+  EXPECT_EQ(back.mode, Mode::kExact);
+  EXPECT_NE(std::string(out.c_str()).find("mode: exact\n"), std::string::npos) << "written by its name";
   EXPECT_EQ(back.seed, 123456789012345ULL);
   EXPECT_EQ(back.inner.length_m, 0.1);
   EXPECT_EQ(back.inner.range_m.max, 4.75);
@@ -137,13 +141,18 @@ TEST(ConfigTest, WriterOutputReadsBackToTheSameValues) {
 TEST(ConfigTest, ValidatorChecksOptionsBuiltInCode) {
   Options o;
   o.count = 500;
+  o.mode = static_cast<Mode>(2);  // no such value
   o.inner.range_m = {3.0, 1.0};
   std::vector<Problem> problems;
   Validator v(&problems);
   o.Visit(v);
-  ASSERT_EQ(problems.size(), 2u);
+  ASSERT_EQ(problems.size(), 3u);
   EXPECT_EQ(problems[0].ToString(), "count: value 500 is out of range [1, 100]");
-  EXPECT_EQ(problems[1].ToString(), "inner.range_m: interval [lo, hi] needs lo <= hi");
+  EXPECT_EQ(problems[1].ToString(), "mode: '2' is not one of: fast, exact");
+  EXPECT_EQ(problems[2].ToString(), "inner.range_m: interval [lo, hi] needs lo <= hi");
+  EXPECT_EQ(o.mode, static_cast<Mode>(2)) << "the Validator changes nothing";
+  EXPECT_EQ(NameOf(Mode::kExact), "exact");
+  EXPECT_EQ(NameOf(static_cast<Mode>(2)), "");
 }
 
 TEST(ConfigTest, FormatRealIsShortestRoundTrip) {

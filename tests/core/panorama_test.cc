@@ -27,7 +27,7 @@ PanoramaView Example() {
 TEST(PanoramaTest, TheYamlRoundTripsEveryField) {
   const PanoramaView v = Example();
   const PanoramaView r = ParsePanoramaYaml(PanoramaYaml(v), "p.yaml");
-  EXPECT_EQ(r.projection, "pushbroom");
+  EXPECT_EQ(r.projection, PanoramaProjection::kPushbroom);
   EXPECT_DOUBLE_EQ(r.px_per_m, v.px_per_m);
   EXPECT_DOUBLE_EQ(r.depth_m, v.depth_m);
   EXPECT_DOUBLE_EQ(r.x0_m, v.x0_m);
@@ -47,14 +47,14 @@ TEST(PanoramaTest, BothProjectionsPutAPointWhereTheirFormulasSay) {
   EXPECT_NEAR(push->x(), (0.4 + 0.77) * v.px_per_m - 0.5, 1e-9);
   EXPECT_NEAR(push->y(), (-0.1 * v.depth_m / 3.0 + 0.5875) * v.px_per_m - 0.5, 1e-9);
   EXPECT_FALSE(v.Project(v.world_from_view * Eigen::Vector3d(0.4, -0.1, -1.0)).has_value());  // behind
-  v.projection = "orthographic";
+  v.projection = PanoramaProjection::kOrthographic;
   const auto ortho = v.Project(world);
   ASSERT_TRUE(ortho.has_value());
   EXPECT_NEAR(ortho->y(), (-0.1 + 0.5875) * v.px_per_m - 0.5, 1e-9);
   // At the panorama's depth the two agree.
   const Eigen::Vector3d at_depth = v.world_from_view * Eigen::Vector3d(0.4, -0.1, v.depth_m);
   const auto o = v.Project(at_depth);
-  v.projection = "pushbroom";
+  v.projection = PanoramaProjection::kPushbroom;
   EXPECT_NEAR((*o - *v.Project(at_depth)).norm(), 0.0, 1e-9);
 }
 

@@ -22,7 +22,7 @@ TEST(LinkOrderTest, CameraRendersInABinaryThatAlsoLinksOpenCv) {
   o.leaves.area_density_m2_per_m3 = 0.5;
   const scenes::Grove grove = scenes::BuildGrove(o, 1);
   sensors::CameraOptions c;
-  c.preset = "dissertation_table_7_1";
+  c.preset = sensors::CameraPreset::kTable7_1;
   c.ApplyPreset();
   sensors::CameraRenderer renderer(grove, c);
   EXPECT_NE(renderer.gl_renderer().find("llvmpipe"), std::string::npos) << renderer.gl_renderer();

@@ -27,7 +27,7 @@ TEST(ReconPipelineTest, GroundFromAboveIsReconstructedToMillimetres) {
   g.ground.texture_tile_m = 1.5;  // one soil tile spans the view: no repeats to mismatch
   const scenes::Grove grove = scenes::BuildGrove(g, 5);
   sensors::CameraOptions c;
-  c.preset = "dissertation_table_8_1";
+  c.preset = sensors::CameraPreset::kTable8_1;
   c.ApplyPreset();
   c.image_noise_sigma = 1.0;
   sensors::CameraRenderer renderer(grove, c);
@@ -40,7 +40,7 @@ TEST(ReconPipelineTest, GroundFromAboveIsReconstructedToMillimetres) {
   const core::CameraRecording recording = core::LoadCameraRecording(dir.path());
   ASSERT_EQ(recording.frames.size(), 7u);
   algos::ReconstructOptions o;
-  o.features = "harris";  // the dissertation's default; the smooth soil has too little contrast for SIFT
+  o.features = algos::FrontEnd::kHarris;  // the dissertation's default; the smooth soil has too little contrast for SIFT
   const auto results = algos::ReconstructPairs(recording, o, 1).methods;
   eval::CameraTruth camera_truth(dir.path());
   const auto scores = eval::ScoreReconstruction(results, camera_truth);
@@ -87,7 +87,7 @@ TEST(ReconPipelineTest, GroundFromAboveIsReconstructedToMillimetres) {
   // its edges, so most points are followed through several of the 7 frames; each track's point,
   // from all its views, is closer to the truth than the pairs' two-view points.
   algos::ReconstructOptions chained = o;
-  chained.features = "guided";
+  chained.features = algos::FrontEnd::kGuided;
   chained.guided.near_m = 0.5, chained.guided.far_m = 3.0;
   chained.tracks = true;
   const auto chained_scores = eval::ScoreReconstruction(algos::ReconstructPairs(recording, chained, 1).methods, camera_truth);
@@ -126,7 +126,7 @@ TEST(ReconPipelineTest, GroundFromAboveIsReconstructedToMillimetres) {
     worst = std::max(worst, (*expected - m.p2).norm());
   }
   EXPECT_LT(worst, 1e-9);  // px
-  o.features = "truth";
+  o.features = algos::FrontEnd::kTruth;
   const auto exact = algos::ReconstructPairs(recording, o, 1, [&](int k, const core::Image&, const core::Image&) {
                        return eval::TrueMatches(truth, k, grid);
                      }).methods;

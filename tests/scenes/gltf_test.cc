@@ -102,13 +102,13 @@ TEST(GltfTest, RoundTripKeepsGeometryIdsAndExtras) {
 
 TEST(GltfTest, KhronosValidatorReportsNoErrorsAndNoWarnings) {
   testing::ScratchDir dir;
-  for (const char* model : {"gaussian_crown", "height_field"}) {
+  for (const CanopyModel model : {CanopyModel::kGaussianCrown, CanopyModel::kHeightField}) {
     GroveOptions o = TinyGrove();
     o.canopy.model = model;
-    const std::filesystem::path file = dir.path() / (std::string(model) + ".glb");
+    const std::filesystem::path file = dir.path() / (std::string(core::NameOf(model)) + ".glb");
     core::WriteFileAtomic(file, ExportGlb(BuildGrove(o, 3)));
     const std::string report = testing::ValidateGltf(file);
-    EXPECT_NE(report.find("\"errors\":0,\"warnings\":0,"), std::string::npos) << model << ": " << report;
+    EXPECT_NE(report.find("\"errors\":0,\"warnings\":0,"), std::string::npos) << core::NameOf(model) << ": " << report;
   }
 }
 

@@ -152,7 +152,7 @@ TEST(GroveTest, TooManyLeavesForTheIdSchemeIsAnInputErrorWithItsKey) {
 TEST(GroveTest, EnvelopeAndHeightFieldModelsBuild) {
   GroveOptions o = SmallGrove();
   o.canopy.render_envelope = true;
-  o.canopy.model = "height_field";
+  o.canopy.model = CanopyModel::kHeightField;
   const Grove g = BuildGrove(o, 4);
   int envelopes = 0;
   for (const Part& p : g.parts) {

@@ -12,7 +12,7 @@ namespace {
 
 CameraOptions Options(bool distorted) {
   CameraOptions o;
-  o.preset = "custom";
+  o.preset = CameraPreset::kCustom;
   o.intrinsics = core::CameraModel::DissertationTable8_1();
   if (!distorted) o.intrinsics.distortion = {0, 0, 0, 0, 0};
   o.image_noise_sigma = 0.0;

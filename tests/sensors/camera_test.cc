@@ -54,7 +54,7 @@ scenes::Grove SceneOf(std::vector<scenes::Part> parts) {
 
 CameraOptions Camera(bool distorted) {
   CameraOptions o;
-  o.preset = distorted ? "dissertation_table_8_1" : "custom";
+  o.preset = distorted ? CameraPreset::kTable8_1 : CameraPreset::kCustom;
   if (!distorted) {
     o.intrinsics.width = 320;
     o.intrinsics.height = 240;
@@ -350,7 +350,7 @@ TEST(CameraTest, RenderingTwiceIsByteIdenticalAndNoiseHasItsSigma) {
 // panorama of depth_m = 2: in the orthographic view both keep their size; in the pushbroom the far
 // one's rows shrink by 2/4 (perspective across the travel) and the ground is met where the
 // pushbroom's ray for its row comes down to it.
-void CheckPanorama(const std::string& projection) {
+void CheckPanorama(core::PanoramaProjection projection) {
   constexpr std::uint32_t kNear = core::MakeId(core::IdClass::kTrunk, 1, 1), kFar = core::MakeId(core::IdClass::kTrunk, 2, 1);
   constexpr std::uint32_t kGround = core::MakeId(core::IdClass::kGround, 0, 0);
   const core::Rigid3d world_from_view = LookNorth();  // view x = world x, y = −world z, z = world y
@@ -424,10 +424,10 @@ void CheckPanorama(const std::string& projection) {
 }
 
 TEST(CameraTest, APushbroomPanoramaShrinksFarRowsAndComesDownToTheGround) {
-  CheckPanorama("pushbroom");
+  CheckPanorama(core::PanoramaProjection::kPushbroom);
 }
 TEST(CameraTest, AnOrthographicPanoramaKeepsEveryDepthsSize) {
-  CheckPanorama("orthographic");
+  CheckPanorama(core::PanoramaProjection::kOrthographic);
 }
 
 TEST(CameraTest, DepthAndIdImagesRoundTripThroughTheirPngs) {

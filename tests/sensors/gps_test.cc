@@ -24,7 +24,7 @@ PositionAtTime Straight() {
 
 TEST(GpsTest, NmeaRoundTripWithinOneMillimetreAndValidChecksums) {
   GpsOptions o;
-  o.preset = "custom";
+  o.preset = GpsPreset::kCustom;
   o.ApplyPreset();
   o.horizontal_sigma_m = o.vertical_sigma_m = o.bias_sigma_m = 0.0;
   const auto samples = SimulateGps(o, kFrame, Straight(), 0.0, 30.0, 1);
@@ -92,7 +92,7 @@ TEST(NmeaTest, GgaGivesTheHeightAboveTheGeoidAndLeavesTheUnknownEmpty) {
 // not half of it: before the path's start the antenna stands still.
 TEST(GpsTest, TheSimulatedFixesCarryTheGeoidAndTheFirstSpeedIsWhole) {
   GpsOptions o;
-  o.preset = "custom";
+  o.preset = GpsPreset::kCustom;
   o.ApplyPreset();
   o.horizontal_sigma_m = o.vertical_sigma_m = o.bias_sigma_m = 0.0;
   const PositionAtTime from_rest = [](double t) { return Vector3d(0.4 * std::clamp(t, 0.0, 10.0), 2.0, 1.0); };
@@ -107,7 +107,7 @@ TEST(GpsTest, TheSimulatedFixesCarryTheGeoidAndTheFirstSpeedIsWhole) {
 
 TEST(GpsTest, WhiteNoiseAndGaussMarkovBiasHaveTheConfiguredStatistics) {
   GpsOptions o;
-  o.preset = "custom";
+  o.preset = GpsPreset::kCustom;
   o.rate_hz = 10;
   o.horizontal_sigma_m = 0.3;
   o.vertical_sigma_m = 0.6;
@@ -139,11 +139,11 @@ TEST(GpsTest, WhiteNoiseAndGaussMarkovBiasHaveTheConfiguredStatistics) {
 
 TEST(GpsTest, PresetsFillDefaultsThatTheScenarioCanOverride) {
   GpsOptions o;
-  o.preset = "standalone";
+  o.preset = GpsPreset::kStandalone;
   o.ApplyPreset();
   EXPECT_EQ(o.horizontal_sigma_m, 1.5);
   EXPECT_EQ(o.fix_quality, 1);
-  o.preset = "dgps";
+  o.preset = GpsPreset::kDgps;
   o.ApplyPreset();
   EXPECT_EQ(o.horizontal_sigma_m, 0.25);
   EXPECT_EQ(o.fix_quality, 2);
@@ -151,7 +151,7 @@ TEST(GpsTest, PresetsFillDefaultsThatTheScenarioCanOverride) {
 
 TEST(GpsTest, LatencyReportsWhereTheAntennaWas) {
   GpsOptions o;
-  o.preset = "custom";
+  o.preset = GpsPreset::kCustom;
   o.horizontal_sigma_m = o.vertical_sigma_m = o.bias_sigma_m = 0.0;
   o.latency_s = 0.5;
   const auto s = SimulateGps(o, kFrame, Straight(), 0.0, 3.0, 1);

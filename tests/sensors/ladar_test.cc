@@ -30,7 +30,7 @@ TEST(LadarTest, LinePatternSpansTheFieldCounterClockwiseInTheLateralPlane) {
 
 TEST(LadarTest, SpinningPatternHasEveryChannelAtEveryAzimuth) {
   LadarOptions o;
-  o.pattern = "spinning_3d";
+  o.pattern = ScanPattern::kSpinning3d;
   o.channels = 16;
   o.azimuth_steps = 360;
   o.rate_hz = 10;

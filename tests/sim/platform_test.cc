@@ -32,7 +32,7 @@ TEST(VehicleTest, AlleyIsTheCentreLineBesideTheRow) {
 
 TEST(VehicleTest, SerpentineDrivesEverySecondAlleyInTurn) {
   VehicleOptions o;
-  o.path = "serpentine";
+  o.path = VehiclePath::kSerpentine;
   o.alleys = 3;
   const auto path = PlanVehiclePath(o, Rows(6, 3));
   // Alleys 0, 2, 4 at y = −3, 9, 21: east, west, east.
@@ -165,7 +165,7 @@ TEST(ReportedPoseTest, NoiseHasItsSigmaAndBiasItsSize) {
 
 TEST(ReportedPoseTest, BoundedNoiseFillsItsBallAndStatesItsSigma) {
   ReportedPoseErrorOptions o;
-  o.noise = "bounded";
+  o.noise = PoseNoise::kBounded;
   o.position_m = 0.038;  // half the 3 in: two frames differ by at most 3 in
   o.rotation_deg = 0.5;
   const ReportedPoseModel model(o, 4);
