@@ -11,6 +11,7 @@
 
 #include "core/csv.h"
 #include "core/error.h"
+#include "core/config.h"
 #include "core/file_io.h"
 #include "core/statistics.h"
 
@@ -216,7 +217,7 @@ std::vector<ClaimResult> EvaluateClaims(const fs::path& claims_yaml) {
   const Reader r{claims_yaml.string()};
   YAML::Node root;
   try {
-    root = YAML::Load(core::ReadFile(claims_yaml));
+    root = core::LoadYaml(core::ReadFile(claims_yaml, core::kMaxYamlBytes), r.file);
   } catch (const YAML::Exception& e) {
     throw core::InputError(core::Problem{r.file, e.mark.line + 1, e.mark.column + 1, "", "YAML: " + e.msg});
   }

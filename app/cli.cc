@@ -12,13 +12,18 @@ bool IsHelp(const std::string& arg) {
   return arg == "--help" || arg == "-h";
 }
 
-double PositiveOption(const std::string& option, const std::string& text, const char* unit, double max) {
+double PositiveOption(const std::string& option, const std::string& text, const char* unit, double max, double min) {
   char* end = nullptr;
   const double x = std::strtod(text.c_str(), &end);
-  if (end == text.c_str() || *end != '\0' || !(x > 0.0 && x <= max)) {
-    char range[48];
-    std::snprintf(range, sizeof(range), "%g", max);
-    throw UsageError(option + " needs " + unit + " in (0, " + range + "], got '" + text + "'");
+  const bool decimal = text.find_first_not_of("0123456789+-.eE") == std::string::npos;  // no hex, no "inf"
+  if (!decimal || end == text.c_str() || *end != '\0' || !(x > 0.0 && x >= min && x <= max)) {
+    char range[64];
+    if (min > 0.0) {
+      std::snprintf(range, sizeof(range), "[%g, %g]", min, max);
+    } else {
+      std::snprintf(range, sizeof(range), "(0, %g]", max);
+    }
+    throw UsageError(option + " needs " + unit + " in " + range + ", got '" + text + "'");
   }
   return x;
 }
@@ -87,10 +92,10 @@ int ParsedArgs::Int(std::string_view option, int low, int high, const std::strin
   return static_cast<int>(n);
 }
 
-std::optional<double> ParsedArgs::Positive(std::string_view option, const char* unit, double max) const {
+std::optional<double> ParsedArgs::Positive(std::string_view option, const char* unit, double max, double min) const {
   const auto given = Occurrences(option);
   if (given.empty()) return std::nullopt;
-  return PositiveOption(given.back()->spelling, *given.back()->value, unit, max);
+  return PositiveOption(given.back()->spelling, *given.back()->value, unit, max, min);
 }
 
 std::string DroppedFixes(const importers::VelodyneImportSummary& s, const importers::TrackGate& gate) {

@@ -49,8 +49,9 @@ class ParsedArgs {
   // The option's integer value from `low` to `high` (UsageError "-j needs WHAT from LOW to HIGH",
   // as the user spelled the option), or `fallback` when it is not given.
   int Int(std::string_view option, int low, int high, const std::string& what, int fallback) const;
-  // The option's number in (0, max] (UsageError "--max-gap needs UNIT in (0, MAX], got 'X'").
-  std::optional<double> Positive(std::string_view option, const char* unit, double max) const;
+  // The option's decimal number in (0, max], or [min, max] when min > 0 (UsageError "--max-gap needs
+  // UNIT in (0, MAX], got 'X'").
+  std::optional<double> Positive(std::string_view option, const char* unit, double max, double min = 0.0) const;
 
  private:
   std::string command_;
@@ -68,8 +69,9 @@ class ParsedArgs {
   std::vector<const Given*> Occurrences(std::string_view option, const std::string& missing = "") const;
 };
 
-// The number an option's `text` gives, in (0, max]; else a UsageError naming the option and range.
-double PositiveOption(const std::string& option, const std::string& text, const char* unit, double max);
+// The decimal number an option's `text` gives, in (0, max] or [min, max]; else a UsageError naming
+// the option and its range.
+double PositiveOption(const std::string& option, const std::string& text, const char* unit, double max, double min = 0.0);
 
 // "; N dropped (…)": the track fixes the gate dropped, the first lines named, or nothing.
 std::string DroppedFixes(const importers::VelodyneImportSummary& s, const importers::TrackGate& gate);

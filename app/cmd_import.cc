@@ -56,7 +56,7 @@ int ImportSick(const std::vector<std::string>& args) {
   if (a.positional().size() > 1) throw UsageError("import sick-scans takes one CSV");
   if (a.positional().empty()) throw UsageError("import sick-scans needs a CSV file");
   const std::optional<std::string> csv = a.positional()[0], out = a.Value("--out");
-  const double row_spacing_m = a.Positive("--row-spacing", "metres", 50.0).value_or(0.0);
+  const double row_spacing_m = a.Positive("--row-spacing", "metres", 50.0, 0.5).value_or(0.0);
   core::RunFolder run(out ? fs::path(*out) : fs::path("results/import") / fs::path(*csv).stem());
   const importers::SickImportSummary s = importers::ImportSickScans(*csv, run.dir(), row_spacing_m);
   run.Commit();

@@ -130,7 +130,11 @@ core::Rigid3d ParsePose(const std::string& text) {
     else
       v.push_back(x), start = comma + 1;
   }
-  if (v.size() != 6) throw UsageError("--pose needs x,y,z,roll,pitch,yaw (metres, degrees), got '" + text + "'");
+  const bool in_range = v.size() == 6 && std::all_of(v.begin(), v.begin() + 3, [](double x) { return std::abs(x) <= 1e5; }) &&
+                        std::all_of(v.begin() + 3, v.end(), [](double a) { return std::abs(a) <= 360.0; });
+  if (!in_range) {
+    throw UsageError("--pose needs x,y,z,roll,pitch,yaw (metres within ±100000, degrees within ±360), got '" + text + "'");
+  }
   const double deg = core::kRadiansPerDegree;
   return core::WorldFromCameraLooking(Eigen::Vector3d(v[0], v[1], v[2]), v[3] * deg, v[4] * deg, v[5] * deg);
 }
@@ -191,6 +195,7 @@ int RunCommand(const std::string& command, const std::vector<std::string>& args)
   if (command != "run" && !parsed.file) throw UsageError(command + " takes a FILE");
   if (command == "render" && parsed.poses.empty()) throw UsageError("render needs at least one --pose");
   const auto start = std::chrono::steady_clock::now();
+  core::WatchInterrupts();  // before any thread: Ctrl-C and SIGTERM remove the unfinished folder
   Scenario scenario = LoadScenario(parsed.file ? fs::path(*parsed.file) : DefaultScenario());
   if (command == "scan") scenario.scan.enabled = true;
   if (command == "render") scenario.scan.enabled = false;  // stills only

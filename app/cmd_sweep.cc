@@ -100,6 +100,7 @@ int SweepCommand(const std::vector<std::string>& args) {
   const fs::path dir = out ? fs::path(*out) : fs::path("results") / scenario.name / "sweep";
   const std::string program = fs::read_symlink("/proc/self/exe").string();
   const auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  AdoptSweepFolder(dir, scenario, points);
 
   if (slurm) {
     const SlurmScripts s = WriteSlurmScripts(points, scenario.name, file, dir, program, so);
@@ -125,7 +126,7 @@ int SweepCommand(const std::vector<std::string>& args) {
   if (merge) {
     WriteSweepSummary(points, dir);
     int missing = 0;
-    for (const SweepPoint& p : points) missing += PointDone(dir / p.id) ? 0 : 1;
+    for (const SweepPoint& p : points) missing += PointDone(dir / p.id, p.pipeline) ? 0 : 1;
     std::fprintf(stderr, "grove sweep: %s: summary of %zu points, %d missing\n", scenario.name.c_str(), points.size(), missing);
     std::cout << (dir / "summary.csv").string() << std::endl;
     return missing > 0 ? 1 : 0;

@@ -11,9 +11,11 @@ namespace {
 
 constexpr const char* kValidateHelp = R"(usage: grove validate FILE
 
-Checks a scenario file: syntax, keys (unknown ones get a "did you mean"), types and ranges.
-Prints nothing and exits 0 when it is valid; prints every problem as
-FILE:LINE:COL: key.path: message and exits 2 otherwise.
+Checks a scenario file as `grove run` does before any work: the file (a regular file of at most
+1 MiB, UTF-8 YAML with each key once), its keys (unknown ones get a "did you mean"), types and
+ranges, the real log's files, and each tree's layout (leaves per tree); with a sweep: every point,
+and no two values that make one point. Prints nothing and exits 0 when it is valid; prints every
+problem as FILE:LINE:COL: key.path: message and exits 2 otherwise.
 )";
 
 }  // namespace

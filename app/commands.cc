@@ -1,6 +1,8 @@
 #include "app/commands.h"
 
 #include <algorithm>
+#include <cerrno>
+#include <filesystem>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -98,13 +100,20 @@ int Main(int argc, char** argv) {
     }
     throw UsageError("unknown command '" + command + "'; see 'grove --help'");
   } catch (const UsageError& e) {
-    std::cerr << "grove: " << e.what() << "\n";
+    std::cerr << "grove: " << core::Printable(e.what(), /*keep_line_breaks=*/true) << "\n";
     return 2;
   } catch (const core::InputError& e) {
     for (const core::Problem& p : e.problems()) std::cerr << p.ToString() << "\n";
     return 2;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // A path the user gave that leads nowhere is bad input; the rest (a full disk) is not.
+    const int code = e.code().value();
+    const bool input = code == ELOOP || code == ENOTDIR || code == ENAMETOOLONG || code == ENOENT || code == EACCES;
+    const std::string why = code == ELOOP ? "is a loop of symbolic links" : e.code().message();
+    std::cerr << (input ? "" : "grove: error: ") << core::Printable(e.path1().string() + ": " + why) << "\n";
+    return input ? 2 : 1;
   } catch (const std::exception& e) {
-    std::cerr << "grove: error: " << e.what() << "\n";
+    std::cerr << "grove: error: " << core::Printable(e.what(), /*keep_line_breaks=*/true) << "\n";
     return 1;
   }
 }

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <optional>
+#include <utility>
 
 #include "app/stages.h"
 #include "eval/metrics_json.h"
@@ -22,6 +23,40 @@ std::vector<algos::TimedFix> GpsTrack(const core::FrameAndClock& where, const fs
   return algos::FixesInFrame(core::ReadGpsFixes(run_dir), core::LocalFrame(where.origin), where.utc_start_unix_s);
 }
 
+namespace {
+
+// The stages that run: enabled, with their input in the Recording.
+struct StagePlan {
+  bool recon = false, tracking = false, detection = false, mosaic = false, volumetry = false;
+  bool camera() const { return recon || tracking || detection || mosaic; }
+};
+
+StagePlan PlanStages(const PipelineOptions& p, const fs::path& run_dir) {
+  namespace files = core::files;
+  const bool camera = core::Has(run_dir, files::kCameraPoses);
+  StagePlan s;
+  s.recon = p.reconstruct.enabled && camera;
+  s.tracking = p.tracking.enabled && camera;
+  s.detection = p.detection.enabled && camera;
+  s.mosaic = p.mosaic.enabled && camera;
+  s.volumetry = p.volumetry.enabled && core::Has(run_dir, files::kLadarScans) &&
+                (core::Has(run_dir, files::kGpsFixes) || core::Has(run_dir, files::kOdometry));
+  return s;
+}
+
+}  // namespace
+
+std::vector<std::string> StageSections(const PipelineOptions& pipeline, const fs::path& run_dir) {
+  const StagePlan s = PlanStages(pipeline, run_dir);
+  std::vector<std::string> sections;
+  for (const auto& [runs, name] :
+       {std::pair{s.recon, "recon"}, std::pair{s.volumetry, "volumetry"}, std::pair{s.tracking, "tracking"},
+        std::pair{s.detection, "detection"}, std::pair{s.mosaic, "mosaic"}}) {
+    if (runs) sections.push_back(name);
+  }
+  return sections;
+}
+
 std::string RunPipeline(const Scenario& scenario, const fs::path& run_dir, Progress* progress) {
   const auto step = [&](const char* what) {
     if (progress) progress->Step(what);
@@ -30,10 +65,9 @@ std::string RunPipeline(const Scenario& scenario, const fs::path& run_dir, Progr
   char text[256];
   eval::MetricsSections sections;
   namespace files = core::files;
-  const bool has_camera = core::Has(run_dir, files::kCameraPoses);
-  const PipelineOptions& p = scenario.pipeline;
+  const StagePlan plan = PlanStages(scenario.pipeline, run_dir);
   std::optional<CameraSide> camera;
-  if (has_camera && (p.reconstruct.enabled || p.tracking.enabled || p.detection.enabled || p.mosaic.enabled)) {
+  if (plan.camera()) {
     step("reading the camera's recording and its truth");
     camera.emplace(run_dir);
   }
@@ -43,7 +77,7 @@ std::string RunPipeline(const Scenario& scenario, const fs::path& run_dir, Progr
     sections.camera = &*conditions;
   }
   std::optional<ReconStage> recon;
-  if (p.reconstruct.enabled && camera) {
+  if (plan.recon) {
     step("reconstruction: matching and triangulating the frame pairs");
     recon = Reconstruct(scenario, run_dir, *camera, progress);
     sections.recon = &recon->scores;
@@ -66,8 +100,7 @@ std::string RunPipeline(const Scenario& scenario, const fs::path& run_dir, Progr
     headline("8-point RANSAC", recon->scores.at("eight_point_ransac"));
   }
   std::optional<eval::VolumetryScore> volumetry;
-  if (scenario.pipeline.volumetry.enabled && core::Has(run_dir, files::kLadarScans) &&
-      (core::Has(run_dir, files::kGpsFixes) || core::Has(run_dir, files::kOdometry))) {
+  if (plan.volumetry) {
     step("volumetry: the LADAR cloud, its canopies and their volumes");
     volumetry = Volumetry(scenario, run_dir);
     sections.volumetry = &*volumetry;
@@ -108,7 +141,7 @@ std::string RunPipeline(const Scenario& scenario, const fs::path& run_dir, Progr
     if (volumetry->partly_seen > 0) summary += hull(volumetry->volume_errors_partly_seen, "partly seen");
   }
   std::optional<TrackStage> tracking;
-  if (p.tracking.enabled && camera) {
+  if (plan.tracking) {
     step("tracking: every tracker over the frames");
     tracking = Track(scenario, run_dir, *camera);
     sections.tracking = &tracking->scores;
@@ -124,7 +157,7 @@ std::string RunPipeline(const Scenario& scenario, const fs::path& run_dir, Progr
     }
   }
   std::optional<eval::DetectionReport> detection;
-  if (p.detection.enabled && camera) {
+  if (plan.detection) {
     step("fruit detection: every detector on every frame");
     detection = Detect(scenario, *camera);
     sections.detection = &*detection;
@@ -138,7 +171,7 @@ std::string RunPipeline(const Scenario& scenario, const fs::path& run_dir, Progr
     summary += text;
   }
   std::optional<std::map<std::string, eval::MosaicScore>> mosaic;
-  if (p.mosaic.enabled && camera) {
+  if (plan.mosaic) {
     step("mosaic: the row's frames into one panorama");
     mosaic = Mosaic(scenario, run_dir, *camera);
     sections.mosaic = &*mosaic;

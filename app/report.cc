@@ -16,6 +16,7 @@
 #include "core/csv.h"
 #include "core/error.h"
 #include "core/recording.h"
+#include "core/config.h"
 #include "core/file_io.h"
 #include "core/version.h"
 #include "eval/metrics_json.h"
@@ -218,7 +219,7 @@ std::vector<std::pair<std::string, std::string>> ScenarioFacts(const fs::path& r
   const fs::path file = core::PathOf(run, core::files::kScenario);
   if (!fs::exists(file)) return facts;
   try {
-    const YAML::Node s = YAML::Load(core::ReadFile(file));
+    const YAML::Node s = core::LoadYaml(core::ReadFile(file, core::kMaxYamlBytes), file.string());
     if (s["name"]) facts.emplace_back("scenario", s["name"].as<std::string>());
     if (s["seed"]) facts.emplace_back("seed", s["seed"].as<std::string>());
     if (s["platform"] && s["platform"]["type"]) facts.emplace_back("platform", s["platform"]["type"].as<std::string>());

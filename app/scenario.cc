@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <array>
 #include <tuple>
 
@@ -32,6 +33,8 @@ void RecordingSourceOptions::Visit(core::FieldVisitor& v) {
   v.Real("max_gap_s", max_gap_s, 0.001, 3600.0);
   v.Real("max_speed_m_s", max_speed_m_s, 0.1, 1000.0);
   v.Real("row_spacing_m", row_spacing_m, 0.0, 50.0);
+  v.Require(row_spacing_m == 0.0 || row_spacing_m >= 0.5, "row_spacing_m",
+            "must be 0 (not known) or at least 0.5 m (an alley the scanner drives)");
 }
 
 void Scenario::Visit(core::FieldVisitor& v) {
@@ -133,12 +136,36 @@ Scenario ParseScenario(const std::string& text, const std::string& file, const s
   return scenario;
 }
 
+void CheckRunnable(const Scenario& scenario, const std::string& text, const std::string& file) {
+  try {
+    scenes::CheckGroveLayout(scenario.grove, scenario.seed);
+  } catch (const core::InputError& e) {
+    // Where the file sets the key (or the nearest section that holds it), else the file alone.
+    const YAML::Node root = core::LoadYaml(text, file);
+    std::vector<core::Problem> located = e.problems();
+    for (core::Problem& p : located) {
+      p.file = file;
+      YAML::Node node = root;
+      for (size_t start = 0; start <= p.key.size() && node.IsMap();) {
+        const size_t dot = std::min(p.key.find('.', start), p.key.size());
+        const YAML::Node child = node[p.key.substr(start, dot - start)];
+        if (!child) break;
+        node.reset(child);
+        p.line = node.Mark().line + 1, p.column = node.Mark().column + 1;
+        start = dot + 1;
+      }
+    }
+    throw core::InputError(std::move(located));
+  }
+}
+
 Scenario LoadScenario(const std::filesystem::path& file) {
   // The file's stem names a scenario without a name, when it is a valid name.
   std::string stem = file.stem().string();
   std::vector<core::Problem> bad_stem;
   core::Validator(&bad_stem).Name("name", stem);
-  Scenario scenario = ParseScenario(core::ReadFile(file), file.string(), bad_stem.empty() ? stem : "");
+  const std::string text = core::ReadFile(file, core::kMaxYamlBytes);
+  Scenario scenario = ParseScenario(text, file.string(), bad_stem.empty() ? stem : "");
   // A real log's paths are the scenario file's; the files it needs must be there.
   RecordingSourceOptions& r = scenario.recording;
   std::vector<core::Problem> missing;
@@ -149,11 +176,17 @@ Scenario LoadScenario(const std::filesystem::path& file) {
     if (std::filesystem::path(*path).is_relative()) {
       *path = std::filesystem::absolute(file.parent_path() / *path).lexically_normal().string();
     }
-    if (needed && scenario.platform.type == sim::PlatformType::kRecording && !std::filesystem::exists(*path)) {
+    if (!needed || scenario.platform.type != sim::PlatformType::kRecording) continue;
+    std::error_code ec;
+    const std::string problem = core::InputFileProblem(*path, core::kMaxLogBytes);
+    if (!std::filesystem::exists(std::filesystem::symlink_status(*path, ec))) {
       missing.push_back(core::Problem{file.string(), 0, 0, std::string("recording.") + key, "no such file: " + *path});
+    } else if (!problem.empty()) {
+      missing.push_back(core::Problem{file.string(), 0, 0, std::string("recording.") + key, *path + ": " + problem});
     }
   }
   if (!missing.empty()) throw core::InputError(std::move(missing));
+  CheckRunnable(scenario, text, file.string());
   return scenario;
 }
 

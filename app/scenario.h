@@ -74,9 +74,15 @@ struct Scenario {
   void Visit(core::FieldVisitor& v);
 };
 
-// Reads and validates a scenario. Throws core::InputError listing every problem, each with
-// file, line, column and key path.
+// Reads and validates a scenario: the file (a regular file of at most core::kMaxYamlBytes), its
+// keys, the real log's files, and CheckRunnable. Throws core::InputError listing every problem,
+// each with file, line, column and key path. `grove run` and `grove validate` both start here.
 Scenario LoadScenario(const std::filesystem::path& file);
+
+// The checks `grove run` would otherwise make only after work began: each tree's layout (the
+// leaves per tree the id scheme allows, scenes::CheckGroveLayout). `text` is the scenario as
+// written in `file`, where a problem's key is located.
+void CheckRunnable(const Scenario& scenario, const std::string& text, const std::string& file);
 // Same, from text: `file` names it in messages, `default_name` (if not empty) names a
 // scenario that has no `name:`.
 Scenario ParseScenario(const std::string& text, const std::string& file, const std::string& default_name = "");

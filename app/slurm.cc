@@ -98,7 +98,7 @@ SlurmScripts WriteSlurmScripts(const std::vector<SweepPoint>& points, const std:
   }
   std::vector<std::string> pending;
   for (const SweepPoint& p : points) {
-    if (!PointDone(dir / p.id) && std::find(pending.begin(), pending.end(), p.id) == pending.end()) {
+    if (!PointDone(dir / p.id, p.pipeline) && std::find(pending.begin(), pending.end(), p.id) == pending.end()) {
       pending.push_back(p.id);
     }
   }

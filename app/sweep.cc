@@ -19,8 +19,10 @@
 #include <map>
 #include <thread>
 
+#include "app/pipeline.h"
 #include "app/progress.h"
 
+#include "core/csv.h"
 #include "core/error.h"
 #include "core/recording.h"
 #include "core/file_io.h"
@@ -76,22 +78,6 @@ void WaitForClaim(const fs::path& lock) {
   ::close(fd);
 }
 
-// Removes what WriteFileAtomic of a killed process left in `dir` (NAME.tmp-PID): files whose
-// process is gone from this machine and that nobody touched for a minute (a live process on
-// another node of a shared file system writes its file in well under that).
-void RemoveStaleTemporaries(const fs::path& dir) {
-  std::error_code ec;
-  for (const auto& entry : fs::directory_iterator(dir, ec)) {
-    const std::string name = entry.path().filename().string();
-    const size_t at = name.rfind(".tmp-");
-    if (at == std::string::npos || !entry.is_regular_file(ec)) continue;
-    const pid_t pid = static_cast<pid_t>(std::atol(name.c_str() + at + 5));
-    const bool alive = pid > 0 && (::kill(pid, 0) == 0 || errno == EPERM);
-    const auto age = fs::file_time_type::clock::now() - entry.last_write_time(ec);
-    if (!alive && !ec && age > std::chrono::minutes(1)) fs::remove(entry.path(), ec);
-  }
-}
-
 std::string CsvField(const std::string& text) {
   if (text.find_first_of(",\"\n") == std::string::npos) return text;
   std::string quoted = "\"";
@@ -103,9 +89,22 @@ std::string CsvField(const std::string& text) {
 
 std::vector<SweepPoint> ExpandSweep(const fs::path& file) {
   const Scenario base = LoadScenario(file);
-  YAML::Node root = YAML::Load(core::ReadFile(file));
+  return ExpandSweep(base, core::ReadFile(file, core::kMaxYamlBytes), file);
+}
+
+std::vector<SweepPoint> ExpandSweep(const Scenario& base, const std::string& text, const fs::path& file) {
+  YAML::Node root = core::LoadYaml(text, file.string());
   root.remove("sweep");
   if (!root["name"]) root["name"] = base.name;  // the stem names a point too
+  size_t count = 1;
+  for (const SweepAxis& axis : base.sweep) {
+    count = count > kMaxSweepPoints / axis.values.size() ? kMaxSweepPoints + 1 : count * axis.values.size();
+    if (count > kMaxSweepPoints) {
+      throw core::InputError(core::Problem{file.string(), axis.line, axis.column, "sweep." + axis.key,
+                                           "the sweep reaches more than " + std::to_string(kMaxSweepPoints) +
+                                               " points here (the product of its lists' lengths); split it"});
+    }
+  }
   // Every combination, the first key slowest.
   std::vector<std::vector<size_t>> combos(1);
   for (const SweepAxis& axis : base.sweep) {
@@ -120,7 +119,8 @@ std::vector<SweepPoint> ExpandSweep(const fs::path& file) {
   }
   std::vector<SweepPoint> points;
   std::vector<core::Problem> problems;
-  std::map<std::string, bool> reported;  // one problem per axis value
+  std::map<std::string, bool> reported;    // one problem per axis value
+  std::map<std::string, size_t> first_of;  // a point's id -> its index in `points`
   for (const auto& combo : combos) {
     YAML::Node point = YAML::Clone(root);
     SweepPoint p;
@@ -142,6 +142,8 @@ std::vector<SweepPoint> ExpandSweep(const fs::path& file) {
     if (fault_axis < 0) {
       try {
         const Scenario s = ParseScenario(p.scenario_yaml, file.string());
+        CheckRunnable(s, p.scenario_yaml, file.string());
+        p.pipeline = s.pipeline;
         char id[17];
         std::snprintf(id, sizeof(id), "%016llx", static_cast<unsigned long long>(core::Fnv1a64(ResolvedScenarioYaml(s))));
         p.id = id;
@@ -172,14 +174,116 @@ std::vector<SweepPoint> ExpandSweep(const fs::path& file) {
       reported[fault] = true;
       continue;
     }
+    // Two values that make one scenario (1 twice, or 1 and 1.0) would run one point twice.
+    const auto [same, fresh] = first_of.emplace(p.id, points.size());
+    if (!fresh) {
+      const SweepPoint& other = points[same->second];
+      size_t a = 0;
+      while (a + 1 < combo.size() && p.params[a].second == other.params[a].second) ++a;
+      const SweepAxis& axis = base.sweep[a];
+      const auto& [line, column] = axis.value_marks[combo[a]];
+      const std::string message = "value " + p.params[a].second + " makes the same scenario as " + other.params[a].second +
+                                  " (the point would run twice); list each value once";
+      if (!reported[message]) problems.push_back(core::Problem{file.string(), line, column, "sweep." + axis.key, message});
+      reported[message] = true;
+      continue;
+    }
     points.push_back(std::move(p));
   }
   if (!problems.empty()) throw core::InputError(std::move(problems));
   return points;
 }
 
-bool PointDone(const fs::path& point_dir) {
-  return core::Has(point_dir, core::files::kMetrics);
+namespace {
+
+// Every scalar of a YAML mapping by its dotted key (lists as flow text).
+void FlattenYaml(const YAML::Node& node, const std::string& prefix, std::map<std::string, std::string>* out) {
+  if (node.IsMap()) {
+    for (const auto& kv : node)
+      FlattenYaml(kv.second, prefix.empty() ? kv.first.Scalar() : prefix + "." + kv.first.Scalar(), out);
+    return;
+  }
+  YAML::Emitter text;
+  text << YAML::Flow << node;
+  (*out)[prefix] = text.c_str();
+}
+
+std::string AxesYaml(const std::vector<SweepAxis>& axes) {
+  std::string text;
+  for (const SweepAxis& axis : axes) {
+    text += core::YamlQuoted(axis.key) + ": [";
+    for (size_t i = 0; i < axis.values.size(); ++i) text += (i ? ", " : "") + axis.values[i];
+    text += "]\n";
+  }
+  return text;
+}
+
+}  // namespace
+
+void AdoptSweepFolder(const fs::path& sweep_dir, const Scenario& scenario, const std::vector<SweepPoint>& points) {
+  const fs::path base_file = sweep_dir / ".inputs" / "base.yaml", axes_file = sweep_dir / ".inputs" / "axes.yaml";
+  const auto refuse = [&](const std::string& why) {
+    return core::InputError(core::Problem{sweep_dir.string(), 0, 0, "", why + "; choose another --out or remove it"});
+  };
+  const std::string base = ResolvedScenarioYaml(scenario), axes = AxesYaml(scenario.sweep);
+  std::error_code ec;
+  if (fs::is_regular_file(base_file, ec) && fs::is_regular_file(axes_file, ec)) {
+    std::map<std::string, std::string> was, is;
+    FlattenYaml(core::LoadYaml(core::ReadFile(base_file, core::kMaxYamlBytes), base_file.string()), "", &was);
+    FlattenYaml(core::LoadYaml(base, "scenario"), "", &is);
+    for (const auto& [key, value] : is) {
+      const auto it = was.find(key);
+      if (key != "version" && (it == was.end() || it->second != value)) {
+        throw refuse("holds a sweep of another scenario (" + key + " is " + (it == was.end() ? "not set" : it->second) +
+                     " there, " + value + " here)");
+      }
+    }
+    const YAML::Node old_axes = core::LoadYaml(core::ReadFile(axes_file, core::kMaxYamlBytes), axes_file.string());
+    std::string old_keys, new_keys;
+    for (const auto& kv : old_axes) old_keys += (old_keys.empty() ? "" : ", ") + kv.first.Scalar();
+    for (const SweepAxis& axis : scenario.sweep) new_keys += (new_keys.empty() ? "" : ", ") + axis.key;
+    if (old_keys != new_keys) throw refuse("holds another sweep (it varies " + old_keys + "; this one varies " + new_keys + ")");
+    for (const SweepAxis& axis : scenario.sweep) {
+      for (const YAML::Node& value : old_axes[axis.key]) {
+        YAML::Emitter text;
+        text << YAML::Flow << value;
+        if (std::find(axis.values.begin(), axis.values.end(), std::string(text.c_str())) == axis.values.end()) {
+          throw refuse("holds another sweep (its " + axis.key + " takes " + text.c_str() + ", which this one does not)");
+        }
+      }
+    }
+  } else if (fs::exists(sweep_dir, ec) && !fs::is_empty(sweep_dir, ec)) {
+    // A folder of an earlier sweep that did not record itself: its summary must list only our points.
+    const fs::path summary = sweep_dir / "summary.csv";
+    if (!fs::is_directory(sweep_dir / ".inputs", ec)) throw refuse("is not empty and holds no sweep");
+    if (fs::is_regular_file(summary, ec)) {
+      const core::CsvTable table = core::ReadCsv(summary);
+      for (const auto& row : table.rows) {
+        const bool ours = std::any_of(points.begin(), points.end(), [&](const SweepPoint& p) { return p.id == row[0]; });
+        if (!ours) throw refuse("holds another sweep (its point " + row[0] + " is not one of this sweep's)");
+      }
+    }
+  }
+  core::WriteFileAtomic(base_file, base);
+  core::WriteFileAtomic(axes_file, axes);
+}
+
+bool PointDone(const fs::path& point_dir, const PipelineOptions& pipeline) {
+  const fs::path file = core::PathOf(point_dir, core::files::kMetrics);
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) return false;
+  std::vector<std::string> written;
+  try {
+    written = eval::MetricsTopKeys(core::ReadFile(file), file.string());
+  } catch (const core::InputError&) {
+    return false;  // not metrics.json as a run writes it
+  }
+  const std::vector<std::string> expected = StageSections(pipeline, point_dir);
+  if (expected.empty()) return false;  // a run that measures nothing writes no metrics.json
+  for (const std::string& section : expected) {
+    if (std::find(written.begin(), written.end(), section) == written.end()) return false;
+  }
+  return true;
 }
 
 void WriteSweepSummary(const std::vector<SweepPoint>& points, const fs::path& sweep_dir) {
@@ -189,7 +293,7 @@ void WriteSweepSummary(const std::vector<SweepPoint>& points, const fs::path& sw
   for (const SweepPoint& p : points) {
     std::map<std::string, std::string> row;
     const fs::path metrics = core::PathOf(sweep_dir / p.id, core::files::kMetrics);
-    if (PointDone(sweep_dir / p.id)) {
+    if (PointDone(sweep_dir / p.id, p.pipeline)) {
       for (const auto& [key, value] : eval::FlattenMetrics(core::ReadFile(metrics), metrics.string())) {
         if (!known[key]) metric_keys.push_back(key), known[key] = true;
         row[key] = value;
@@ -204,7 +308,7 @@ void WriteSweepSummary(const std::vector<SweepPoint>& points, const fs::path& sw
   for (const std::string& key : metric_keys) text += "," + CsvField(key);
   text += "\n";
   for (size_t i = 0; i < points.size(); ++i) {
-    text += points[i].id + (PointDone(sweep_dir / points[i].id) ? ",done" : ",missing");
+    text += points[i].id + (PointDone(sweep_dir / points[i].id, points[i].pipeline) ? ",done" : ",missing");
     for (const auto& [key, value] : points[i].params) text += "," + CsvField(value);
     for (const std::string& key : metric_keys) {
       const auto it = rows[i].find(key);
@@ -295,11 +399,11 @@ SweepReport RunSweep(const std::vector<SweepPoint>& points, const fs::path& swee
   fs::create_directories(sweep_dir / ".inputs");
   fs::create_directories(sweep_dir / ".claims");
   fs::create_directories(sweep_dir / "logs");
-  RemoveStaleTemporaries(sweep_dir);
-  RemoveStaleTemporaries(sweep_dir / ".inputs");
+  core::RemoveDeadTemporaries(sweep_dir);
+  core::RemoveDeadTemporaries(sweep_dir / ".inputs");
   std::deque<const SweepPoint*> queue;
   for (const SweepPoint& p : points) {
-    if (PointDone(sweep_dir / p.id)) {
+    if (PointDone(sweep_dir / p.id, p.pipeline)) {
       ++report.already_done;
       continue;
     }
@@ -327,7 +431,7 @@ SweepReport RunSweep(const std::vector<SweepPoint>& points, const fs::path& swee
         held_elsewhere.push_back(p);
         continue;
       }
-      if (PointDone(sweep_dir / p->id)) {  // finished by another runner before we claimed it
+      if (PointDone(sweep_dir / p->id, p->pipeline)) {  // finished by another runner before we claimed it
         ::close(claim);
         ++report.by_others;
         progress.Update("points run", ++finished, total);
@@ -375,7 +479,7 @@ SweepReport RunSweep(const std::vector<SweepPoint>& points, const fs::path& swee
     running.erase(it);
     ++report.ran;
     const bool exited_ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
-    if (!exited_ok || !PointDone(sweep_dir / p->id)) {
+    if (!exited_ok || !PointDone(sweep_dir / p->id, p->pipeline)) {
       ++report.failed;
       const std::string why = !WIFEXITED(status) ? "killed by signal " + std::to_string(WTERMSIG(status))
                               : !exited_ok       ? "exit code " + std::to_string(WEXITSTATUS(status))

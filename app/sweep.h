@@ -17,15 +17,27 @@ struct SweepPoint {
   std::vector<std::pair<std::string, std::string>> params;  // sweep key → value (YAML text)
   std::string scenario_yaml;                                // the point as a scenario file, without sweep:
   std::string id;                                           // 16 hex digits of the resolved scenario's hash: the folder's name
+  PipelineOptions pipeline;                                 // which stages it runs (PointDone)
 };
 
 // The points of `file`'s sweep (first key slowest), each validated as a scenario; a scenario
 // without sweep: is one point. Throws InputError naming the sweep key and value at fault.
 std::vector<SweepPoint> ExpandSweep(const std::filesystem::path& file);
+// Same, from the scenario read from `text` (as `file` holds it): its points, at most kMaxSweepPoints.
+inline constexpr size_t kMaxSweepPoints = 100000;
+std::vector<SweepPoint> ExpandSweep(const Scenario& base, const std::string& text, const std::filesystem::path& file);
 
 // Whether a point's folder holds a finished run. A run folder is written under a staging name and
 // renamed into place whole, metrics.json last: a killed run leaves no folder that looks done.
-bool PointDone(const std::filesystem::path& point_dir);
+// Makes `sweep_dir` this sweep's folder, or refuses (InputError) one that holds something else: a
+// sweep of another scenario (naming the first key that differs), of other sweep keys, or without
+// a value it had (a sweep may grow; it never drops points), or a folder that holds no sweep.
+// Records the sweep there (.inputs/base.yaml, .inputs/axes.yaml) for the next time.
+void AdoptSweepFolder(const std::filesystem::path& sweep_dir, const Scenario& scenario, const std::vector<SweepPoint>& points);
+
+// Done means: metrics.json as a run writes it, with a section from each stage that `pipeline`
+// runs on the Recording there (StageSections).
+bool PointDone(const std::filesystem::path& point_dir, const PipelineOptions& pipeline);
 
 // summary.csv of the points under `sweep_dir`: point, status, the parameters, then every metric
 // (dotted JSON keys) in first-seen order; a point without metrics has empty metric cells. A sweep

@@ -3,6 +3,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace grove::core {
@@ -18,6 +19,14 @@ struct Problem {
   // "FILE:LINE:COL: key: message", leaving out the parts that are unknown.
   std::string ToString() const;
 };
+
+// `text` as it may go to a terminal: control bytes (but line breaks where `keep_line_breaks`) and
+// bytes that are not UTF-8 shown as \xNN, so that what is shown is what the input holds.
+std::string Printable(std::string_view text, bool keep_line_breaks = false);
+
+// The length of the UTF-8 sequence that starts text[at] (1 for ASCII), or 0 where none does
+// (a stray continuation byte, an overlong form, a surrogate, past U+10FFFF, cut short).
+std::size_t Utf8SequenceAt(std::string_view text, std::size_t at);
 
 // Bad input: a scenario, option or file the user gave. Carries every problem found.
 class InputError : public std::runtime_error {

@@ -14,8 +14,17 @@ namespace grove::core {
 void WriteFileAtomic(const std::filesystem::path& path, std::string_view bytes);
 void WriteFileAtomic(const std::filesystem::path& path, const std::vector<std::uint8_t>& bytes);
 
-// Reads a whole file. Throws InputError (naming the file) when it cannot be read.
-std::string ReadFile(const std::filesystem::path& path);
+inline constexpr std::uintmax_t kNoSizeLimit = ~std::uintmax_t{0};
+inline constexpr std::uintmax_t kMaxYamlBytes = 1 << 20;     // a scenario or claims file: written by hand
+inline constexpr std::uintmax_t kMaxLogBytes = 16ull << 30;  // a real log, which the importers read whole
+
+// Why `path` is not a regular file of at most `max_bytes` that we can read (missing, a folder, a
+// FIFO, a device or socket, a loop of symbolic links, too large, unreadable), or "" when it is.
+std::string InputFileProblem(const std::filesystem::path& path, std::uintmax_t max_bytes = kNoSizeLimit);
+
+// Reads a whole regular file of at most `max_bytes`; never blocks on a FIFO nor reads a device.
+// Throws InputError naming the file (with InputFileProblem's reason) when it cannot.
+std::string ReadFile(const std::filesystem::path& path, std::uintmax_t max_bytes = kNoSizeLimit);
 
 // The lines of a text one at a time, numbered from 1, without their "\n" or "\r\n".
 class LineCursor {
@@ -40,12 +49,20 @@ class LineCursor {
   int number_ = 0;
 };
 
+// Removes what killed processes left in `dir`: files NAME.tmp-PID (WriteFileAtomic's) and folders
+// .NAME.partial-PID (RunFolder's) whose process is gone from this machine and that nobody touched
+// for a minute (a live process on another node of a shared file system touches its own sooner).
+void RemoveDeadTemporaries(const std::filesystem::path& dir);
+
 // A run folder built under a hidden staging name and renamed into place by Commit(), so a
 // crashed or interrupted run never leaves a folder that looks complete. An existing folder is
-// never reused or overwritten. Destroying an uncommitted RunFolder deletes the staging folder.
+// never reused or overwritten. Destroying an uncommitted RunFolder deletes the staging folder, and
+// so does SIGINT or SIGTERM (the process then exits 130 or 143) once WatchInterrupts() was called.
 class RunFolder {
  public:
-  // Throws InputError when `final_path` exists already.
+  // Throws InputError, before any work, when `final_path` is empty, exists already (a dangling
+  // symbolic link included) or cannot be created (its parent not writable, a file on its way).
+  // Removes the staging folders of dead runs beside it (RemoveDeadTemporaries).
   explicit RunFolder(std::filesystem::path final_path);
   ~RunFolder();
   RunFolder(const RunFolder&) = delete;
@@ -61,5 +78,9 @@ class RunFolder {
   std::filesystem::path staging_;
   bool committed_ = false;
 };
+
+// From now on SIGINT and SIGTERM (unless ignored) remove the live RunFolder's staging folder and
+// exit 130 or 143: the handler only writes to a pipe that a thread of its own waits on.
+void WatchInterrupts();
 
 }  // namespace grove::core

@@ -5,6 +5,7 @@
 
 #include <cstdio>
 
+#include "core/config.h"
 #include "core/error.h"
 
 namespace grove::core {
@@ -47,10 +48,9 @@ Geodetic FromUtm(const Utm& u, double alt_m) {
   try {
     GeographicLib::UTMUPS::Reverse(u.zone, u.north, u.easting_m, u.northing_m, g.lat_deg, g.lon_deg);
   } catch (const GeographicLib::GeographicErr& e) {
-    char where[96];
-    std::snprintf(where, sizeof(where), "UTM zone %d%c, E %.3f m, N %.3f m: ", u.zone, u.north ? 'N' : 'S', u.easting_m,
-                  u.northing_m);
-    throw InputError(Problem{"", 0, 0, "", where + std::string(e.what())});
+    const std::string where = "UTM zone " + std::to_string(u.zone) + (u.north ? "N" : "S") + ", E " + FormatReal(u.easting_m) +
+                              " m, N " + FormatReal(u.northing_m) + " m: ";
+    throw InputError(Problem{"", 0, 0, "", where + e.what()});
   }
   return g;
 }

@@ -45,14 +45,25 @@ nlohmann::ordered_json Value(const std::optional<double>& x) {
 
 }  // namespace
 
-std::vector<std::pair<std::string, std::string>> FlattenMetrics(const std::string& text, const std::string& file) {
-  const nlohmann::ordered_json root = nlohmann::ordered_json::parse(text, nullptr, /*allow_exceptions=*/false);
+nlohmann::ordered_json ParseMetrics(const std::string& text, const std::string& file) {
+  nlohmann::ordered_json root = nlohmann::ordered_json::parse(text, nullptr, /*allow_exceptions=*/false);
   if (!root.is_object()) {
     throw core::InputError(core::Problem{file, 0, 0, "", "not a JSON object (metrics.json as 'grove run' writes it)"});
   }
+  return root;
+}
+
+std::vector<std::pair<std::string, std::string>> FlattenMetrics(const std::string& text, const std::string& file) {
   std::vector<std::pair<std::string, std::string>> out;
-  Flatten(root, "", &out);
+  Flatten(ParseMetrics(text, file), "", &out);
   return out;
+}
+
+std::vector<std::string> MetricsTopKeys(const std::string& text, const std::string& file) {
+  std::vector<std::string> keys;
+  const nlohmann::ordered_json root = ParseMetrics(text, file);
+  for (auto it = root.begin(); it != root.end(); ++it) keys.push_back(it.key());
+  return keys;
 }
 
 void WriteMetrics(const MetricsSections& sections, const std::filesystem::path& file) {

@@ -41,4 +41,8 @@ void WriteMetrics(const MetricsSections& sections, const std::filesystem::path& 
 // Throws InputError naming `file` when `text` is not a JSON object.
 std::vector<std::pair<std::string, std::string>> FlattenMetrics(const std::string& text, const std::string& file);
 
+// The top-level keys of a metrics.json text (its sections: "camera", "recon", …), in order.
+// Throws InputError naming `file` when `text` is not a JSON object.
+std::vector<std::string> MetricsTopKeys(const std::string& text, const std::string& file);
+
 }  // namespace grove::eval

@@ -33,7 +33,7 @@ add_prefixed() {  # add_prefixed BYTE FILE...: as add, behind one selector byte
 shopt -s nullglob globstar
 [[ -d "$repo/fuzz/seeds/$name" ]] && cp -f "$repo/fuzz/seeds/$name"/* "$corpus/"
 case "$name" in
-  scenario) add "$repo"/scenarios/*.yaml "$repo"/tests/data/**/*.yaml ;;
+  scenario | sweep) add "$repo"/scenarios/*.yaml "$repo"/tests/data/**/*.yaml ;;
   metrics) add "$repo"/tests/data/**/*.json ;;
   png) add "$repo"/tests/data/**/*.png ;;
   nmea) add "$repo"/tests/data/**/*.nmea ;;

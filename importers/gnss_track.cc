@@ -4,7 +4,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <tuple>
 
+#include "core/config.h"
 #include "core/error.h"
 #include "core/file_io.h"
 
@@ -55,6 +57,17 @@ std::vector<TrackRow> ParseGnssTrack(const std::string& text, const std::string&
     if (r.utc_time_of_day_s < 0.0)
       throw core::InputError(core::Problem{file, line, 1, "", "the first column is not a UTC time hhmmss.ss"});
     r.easting_m = v[2], r.northing_m = v[3], r.altitude_m = v[4];
+    // UTM's own ranges (a zone's easting, the northing from the equator or its false origin).
+    for (const auto& [x, lo, hi, column, what] :
+         {std::tuple{v[2], 0.0, 1e6, 3, "easting"}, std::tuple{v[3], 0.0, 1e7, 4, "northing"},
+          std::tuple{v[4], -1e3, 1e4, 5, "altitude"}}) {
+      if (x < lo || x > hi) {
+        throw core::InputError(core::Problem{file, line, 1, "",
+                                             std::string("column ") + std::to_string(column) + ", the " + what + ", is " +
+                                                 core::FormatReal(x) + " m, outside [" + core::FormatReal(lo) + ", " +
+                                                 core::FormatReal(hi) + "]"});
+      }
+    }
     if (!rows.empty()) {
       const double dt = r.utc_time_of_day_s - rows.back().utc_time_of_day_s;
       char text_dt[160];
@@ -128,7 +141,7 @@ GatedTrack GateTrack(const std::vector<TrackRow>& rows, const TrackGate& gate, c
 }
 
 std::vector<TrackRow> ReadGnssTrack(const std::filesystem::path& file, double max_gap_s) {
-  return ParseGnssTrack(core::ReadFile(file), file.string(), max_gap_s);
+  return ParseGnssTrack(core::ReadFile(file, core::kMaxLogBytes), file.string(), max_gap_s);
 }
 
 }  // namespace grove::importers

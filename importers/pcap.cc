@@ -89,7 +89,7 @@ PcapContents ParsePcap(const std::string& bytes, const std::string& file) {
 }
 
 PcapContents ReadPcap(const std::filesystem::path& file) {
-  return ParsePcap(core::ReadFile(file), file.string());
+  return ParsePcap(core::ReadFile(file, core::kMaxLogBytes), file.string());
 }
 
 }  // namespace grove::importers

@@ -14,6 +14,20 @@ namespace grove::importers {
 namespace {
 
 constexpr double kNoReturnMm = 8190.0;  // 8191 mm read along the beam, each coordinate rounded to the mm
+constexpr double kMaxMm = 1e6;          // a coordinate past 1 km is no scanner's reading
+constexpr double kMaxAlongRowM = 1e6;   // nor a position along a row past 1000 km
+constexpr size_t kMaxBeams = 3600;      // one beam per 0.1° of a whole turn
+
+// A decimal number (digits, a point, an exponent): strtod would also take hex and "inf".
+bool DecimalAt(const char* p) {
+  const char* q = p;
+  if (*q == '+' || *q == '-') ++q;
+  if (!((*q >= '0' && *q <= '9') || *q == '.')) return false;
+  for (; *q && *q != ',' && *q != ' ' && *q != '\t'; ++q) {
+    if (!((*q >= '0' && *q <= '9') || *q == '.' || *q == 'e' || *q == 'E' || *q == '+' || *q == '-')) return false;
+  }
+  return true;
+}
 
 }  // namespace
 
@@ -39,11 +53,20 @@ std::vector<SickScan> ParseSickScans(const std::string& text, const std::string&
     const char* p = s.c_str();
     for (int i = 0; i < 3; ++i) {
       char* end = nullptr;
-      v[i] = std::strtod(p, &end);
-      const bool separated = i < 2 ? *end == ',' : (*end == '\0' || *end == ' ' || *end == '\t' || *end == ',');
-      if (end == p || !separated || !std::isfinite(v[i])) {
-        throw core::InputError(core::Problem{file, lines.number(), static_cast<int>(p - s.c_str()) + 1, "",
-                                             "expected three comma-separated numbers: x mm, y mm, z m"});
+      v[i] = DecimalAt(p) ? std::strtod(p, &end) : 0.0;
+      const bool separated = end && (i < 2 ? *end == ',' : (*end == '\0' || *end == ' ' || *end == '\t' || *end == ','));
+      const int column = static_cast<int>(p - s.c_str()) + 1;
+      if (!end || end == p || !separated || !std::isfinite(v[i])) {
+        throw core::InputError(
+            core::Problem{file, lines.number(), column, "", "expected three comma-separated numbers: x mm, y mm, z m"});
+      }
+      if (std::abs(v[i]) > (i < 2 ? kMaxMm : kMaxAlongRowM)) {
+        throw core::InputError(core::Problem{file, lines.number(), column, "",
+                                             std::string(i == 0   ? "x"
+                                                         : i == 1 ? "y"
+                                                                  : "z") +
+                                                 " is " + core::FormatReal(v[i]) +
+                                                 (i < 2 ? " mm, beyond the 1 km a scanner reads" : " m, beyond 1000 km of row")});
       }
       p = end + (i < 2 ? 1 : 0);
     }
@@ -68,6 +91,11 @@ std::vector<SickScan> ParseSickScans(const std::string& text, const std::string&
       scans.push_back({v[2], {}, {}, lines.number()});
     }
     SickScan& scan = scans.back();
+    if (scan.range_m.size() == kMaxBeams) {
+      throw core::InputError(core::Problem{file, lines.number(), 0, "",
+                                           "a scan of more than 3600 beams (one per 0.1° of a whole turn): does the third column "
+                                           "give each scan's position along the row?"});
+    }
     const bool none = std::hypot(v[0], v[1]) >= kNoReturnMm;
     const double up = v[1] == 0 ? 0.0 : -v[1];  // y grows toward the ground; level is +0, not −0
     scan.angle_rad.push_back(std::atan2(up, v[0]));
@@ -79,7 +107,7 @@ std::vector<SickScan> ParseSickScans(const std::string& text, const std::string&
 }
 
 SickImportSummary ImportSickScans(const std::filesystem::path& csv, const std::filesystem::path& dir, double row_spacing_m) {
-  const std::vector<SickScan> scans = ParseSickScans(core::ReadFile(csv), csv.string());
+  const std::vector<SickScan> scans = ParseSickScans(core::ReadFile(csv, core::kMaxLogBytes), csv.string());
   SickImportSummary s;
   s.scans = static_cast<int>(scans.size());
   s.beams_per_scan = static_cast<int>(scans.front().range_m.size());

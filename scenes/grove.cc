@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <optional>
 
 #include "core/pose.h"
 #include "core/error.h"
@@ -108,7 +109,61 @@ std::string TreeName(int tree) {
   return name;
 }
 
+// One tree's layout, from its own random stream: where it stands, its crown, trunk and foliage
+// surface, and the leaves the density asks for (its truth's measures are BuildGrove's to take);
+// nullopt for an empty slot. InputError when the
+// leaves would overflow the id scheme (BuildGrove and CheckGroveLayout alike).
+struct TreeLayout {
+  TreeTruth truth;
+  double skirt = 0.0, trunk_radius = 0.0, radius = 0.0;  // the crown's radius before bumps
+  Mesh foliage;
+  double leaf_count = 0.0;
+};
+
+std::optional<TreeLayout> LayOutTree(const GroveOptions& o, std::uint64_t seed, int row, int index, double leaf_area) {
+  const int tree = 1 + row * o.trees_per_row + index;
+  core::Rng rng = core::Rng::Stream(seed, "scenes.tree", static_cast<std::uint64_t>(tree));
+  if (rng.Bernoulli(o.missing_fraction)) return std::nullopt;
+  TreeLayout l;
+  TreeTruth& truth = l.truth;
+  truth.tree = tree;
+  truth.row = row;
+  truth.index = index;
+  truth.replant = rng.Bernoulli(o.replant_fraction);
+  const double scale = truth.replant ? o.replant_scale : 1.0;
+  truth.base = {index * o.tree_spacing_m + o.position_jitter_m * rng.Normal(),
+                row * o.row_spacing_m + o.position_jitter_m * rng.Normal(), 0.0};
+  const double height = scale * o.canopy.height_m.Lerp(rng.Uniform());
+  l.skirt = scale * o.canopy.skirt_height_m.Lerp(rng.Uniform());
+  l.radius = scale * o.canopy.radius_m.Lerp(rng.Uniform());
+  l.trunk_radius = scale * o.trunk.radius_m.Lerp(rng.Uniform());
+  truth.crown = MakeCrown(o.canopy, truth.base.head<2>(), l.radius, l.skirt, height, rng);
+  truth.canopy_id = core::MakeId(core::IdClass::kLeaf, tree, 0);
+  l.foliage = truth.crown->FoliageSurface(o.canopy.mesh_level);
+  l.leaf_count = o.leaves.area_density_m2_per_m3 * SurfaceSampler(l.foliage).area() * o.leaves.shell_depth_m / leaf_area;
+  if (l.leaf_count > core::kMaxInstance) {
+    throw core::InputError(core::Problem{"", 0, 0, "grove.leaves.area_density_m2_per_m3",
+                                         "tree " + std::to_string(tree) + " would need " +
+                                             std::to_string(std::lround(l.leaf_count)) +
+                                             " leaves, more than the id scheme's 65535 per tree; lower the density or the "
+                                             "shell depth, or raise leaf_length_m"});
+  }
+  return l;
+}
+
+double LeafArea(const GroveOptions& o, const LeafAtlas& atlas) {
+  return o.leaves.leaf_length_m * 0.5 * o.leaves.leaf_length_m * atlas.blade_fraction;
+}
+
 }  // namespace
+
+void CheckGroveLayout(const GroveOptions& o, std::uint64_t seed) {
+  o.Validate();
+  const double leaf_area = LeafArea(o, MakeLeafAtlas(seed));
+  for (int row = 0; row < o.rows; ++row) {
+    for (int index = 0; index < o.trees_per_row; ++index) LayOutTree(o, seed, row, index, leaf_area);
+  }
+}
 
 size_t Grove::TriangleCount() const {
   size_t n = 0;
@@ -124,7 +179,7 @@ Grove BuildGrove(const GroveOptions& o, std::uint64_t seed, const core::Progress
   const LeafAtlas atlas = MakeLeafAtlas(seed);
   grove.leaf_atlas = atlas.rgba;
   grove.ground_texture = MakeGroundTexture(seed);
-  const double leaf_area = o.leaves.leaf_length_m * 0.5 * o.leaves.leaf_length_m * atlas.blade_fraction;
+  const double leaf_area = LeafArea(o, atlas);
   const Mesh fruit_sphere = UnitIcosphere(kFruitLevel);
 
   double x_min = 0, x_max = 0, y_min = 0, y_max = 0, reach = 0;
@@ -133,45 +188,24 @@ Grove BuildGrove(const GroveOptions& o, std::uint64_t seed, const core::Progress
     for (int index = 0; index < o.trees_per_row; ++index) {
       const int tree = 1 + row * o.trees_per_row + index;
       if (progress) progress("building trees", tree - 1, o.rows * o.trees_per_row);
-      core::Rng rng = core::Rng::Stream(seed, "scenes.tree", static_cast<std::uint64_t>(tree));
-      if (rng.Bernoulli(o.missing_fraction)) continue;
-      TreeTruth truth;
-      truth.tree = tree;
-      truth.row = row;
-      truth.index = index;
-      truth.replant = rng.Bernoulli(o.replant_fraction);
-      const double scale = truth.replant ? o.replant_scale : 1.0;
-      truth.base = {index * o.tree_spacing_m + o.position_jitter_m * rng.Normal(),
-                    row * o.row_spacing_m + o.position_jitter_m * rng.Normal(), 0.0};
-      const double height = scale * o.canopy.height_m.Lerp(rng.Uniform());
-      const double skirt = scale * o.canopy.skirt_height_m.Lerp(rng.Uniform());
-      const double radius = scale * o.canopy.radius_m.Lerp(rng.Uniform());
-      const double trunk_radius = scale * o.trunk.radius_m.Lerp(rng.Uniform());
-      truth.crown = MakeCrown(o.canopy, truth.base.head<2>(), radius, skirt, height, rng);
+      std::optional<TreeLayout> layout = LayOutTree(o, seed, row, index, leaf_area);
+      if (!layout) continue;
+      TreeTruth truth = std::move(layout->truth);
       const Crown& crown = *truth.crown;
       truth.height_m = crown.TopZ() - truth.base.z();
       truth.volume_m3 = crown.Volume();
       truth.hull_volume_m3 = crown.HullVolume();
       truth.footprint = crown.GroundFootprint();
-      truth.canopy_id = core::MakeId(core::IdClass::kLeaf, tree, 0);
+      const double leaf_count = layout->leaf_count;
 
       // Trunk: from the ground to the crown's middle height.
-      const double trunk_top = skirt + 0.5 * (crown.TopZ() - skirt);
-      Part trunk{
-          TreeName(tree) + "/trunk", Material::kTrunk, core::IdClass::kTrunk, tree,
-          MakeUprightCylinder(truth.base, trunk_radius, trunk_top, o.trunk.sides, core::MakeId(core::IdClass::kTrunk, tree, 1))};
+      const double trunk_top = layout->skirt + 0.5 * (crown.TopZ() - layout->skirt);
+      Part trunk{TreeName(tree) + "/trunk", Material::kTrunk, core::IdClass::kTrunk, tree,
+                 MakeUprightCylinder(truth.base, layout->trunk_radius, trunk_top, o.trunk.sides,
+                                     core::MakeId(core::IdClass::kTrunk, tree, 1))};
 
       // Leaves in the shell under the envelope.
-      const Mesh foliage = crown.FoliageSurface(o.canopy.mesh_level);
-      const SurfaceSampler surface(foliage);
-      const double leaf_count = o.leaves.area_density_m2_per_m3 * surface.area() * o.leaves.shell_depth_m / leaf_area;
-      if (leaf_count > core::kMaxInstance) {
-        throw core::InputError(core::Problem{"", 0, 0, "grove.leaves.area_density_m2_per_m3",
-                                             "tree " + std::to_string(tree) + " would need " +
-                                                 std::to_string(std::lround(leaf_count)) +
-                                                 " leaves, more than the id scheme's 65535 per tree; lower the density or the "
-                                                 "shell depth, or raise leaf_length_m"});
-      }
+      const SurfaceSampler surface(layout->foliage);
       Part leaves{TreeName(tree) + "/leaves", Material::kLeaf, core::IdClass::kLeaf, tree, {}};
       core::Rng leaf_rng = core::Rng::Stream(seed, "scenes.leaves", static_cast<std::uint64_t>(tree));
       truth.leaves = static_cast<int>(std::lround(leaf_count));
@@ -238,7 +272,7 @@ Grove BuildGrove(const GroveOptions& o, std::uint64_t seed, const core::Progress
       x_max = any_tree ? std::max(x_max, x) : x;
       y_min = any_tree ? std::min(y_min, y) : y;
       y_max = any_tree ? std::max(y_max, y) : y;
-      reach = std::max(reach, radius * (1.0 + std::max(0.0, o.canopy.bump_amplitude.max)));
+      reach = std::max(reach, layout->radius * (1.0 + std::max(0.0, o.canopy.bump_amplitude.max)));
       any_tree = true;
       grove.trees.push_back(std::move(truth));
     }

@@ -69,4 +69,8 @@ struct Grove {
 // `progress` (optional) hears (trees done, trees in the layout) after each tree.
 Grove BuildGrove(const GroveOptions& options, std::uint64_t seed, const core::ProgressFn& progress = {});
 
+// The checks BuildGrove makes of each tree's layout (the leaves per tree the id scheme allows),
+// without its geometry: the same InputError, for `grove validate` before any work.
+void CheckGroveLayout(const GroveOptions& options, std::uint64_t seed);
+
 }  // namespace grove::scenes

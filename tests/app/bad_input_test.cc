@@ -4,8 +4,10 @@
 // and nothing written. The scenario's and the sweep's cases are the tables of cli_test.cc.
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
 #include <zlib.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -198,8 +200,31 @@ struct BadLog {
   const char* label;
   std::vector<std::pair<const char*, std::string>> files;  // written into the scratch folder
   const char* command;                                     // grove's arguments there
-  const char* expected;                                    // stderr, exactly
+  const char* expected;                                    // stderr, exactly ('@': the scratch folder)
+  std::function<void(const fs::path&)> setup = {};         // what files cannot say: FIFOs, links, folders
 };
+
+void Fifo(const fs::path& dir) {
+  ASSERT_EQ(::mkfifo((dir / "s.yaml").c_str(), 0644), 0);
+}
+void Folders(const fs::path& dir) {
+  fs::create_directories(dir / "s.yaml");
+  fs::create_directories(dir / "logs");
+}
+void Links(const fs::path& dir) {
+  fs::create_symlink("loop2", dir / "loop");
+  fs::create_symlink("loop", dir / "loop2");
+  fs::create_symlink("nowhere", dir / "dangling");
+}
+
+const std::string kTiny = "grove: {trees_per_row: 1, leaves: {area_density_m2_per_m3: 0.2}}\n";
+
+// Beams of one scan (x mm, y mm, z m), as many as asked.
+std::string OneScan(int beams) {
+  std::string text;
+  for (int i = 0; i < beams; ++i) text += "80," + std::to_string(i) + ",0\n";
+  return text;
+}
 
 // A classic pcap header (Ethernet) and one record announcing more bytes than follow.
 std::string PcapHeader() {
@@ -301,11 +326,11 @@ const BadLog kBadLogs[] = {
     {"sick: row spacing zero",
      {{"row.csv", "80,3,0\n"}},
      "import sick-scans row.csv --row-spacing 0 --out out",
-     "grove: --row-spacing needs metres in (0, 50], got '0'\n"},
+     "grove: --row-spacing needs metres in [0.5, 50], got '0'\n"},
     {"sick: row spacing not a number",
      {{"row.csv", "80,3,0\n"}},
      "import sick-scans row.csv --row-spacing 2m --out out",
-     "grove: --row-spacing needs metres in (0, 50], got '2m'\n"},
+     "grove: --row-spacing needs metres in [0.5, 50], got '2m'\n"},
     {"run: a recording's truncated pcap",
      {{"cap.pcap", TruncatedPcap()},
       {"t.txt", kTrack},
@@ -322,6 +347,67 @@ const BadLog kBadLogs[] = {
      {{"row.csv", ""}, {"real.yaml", "platform: {type: recording}\nrecording: {format: sick_scans, csv: row.csv}\n"}},
      "run real.yaml --out out",
      "@/row.csv: no scans\n"},
+    {"sick: a hex number",
+     {{"row.csv", "0x50,3,0\n"}},
+     "import sick-scans row.csv --out out",
+     "row.csv:1:1: expected three comma-separated numbers: x mm, y mm, z m\n"},
+    {"sick: x past 1 km",
+     {{"row.csv", "1e308,3,0\n"}},
+     "import sick-scans row.csv --out out",
+     "row.csv:1:1: x is 1e+308 mm, beyond the 1 km a scanner reads\n"},
+    {"sick: one scan of 3601 beams",
+     {{"row.csv", OneScan(3601)}},
+     "import sick-scans row.csv --out out",
+     "row.csv:3601: a scan of more than 3600 beams (one per 0.1° of a whole turn): does the third column give each scan's "
+     "position along the row?\n"},
+    {"sick: row spacing 1e-300",
+     {{"row.csv", "80,3,0\n"}},
+     "import sick-scans row.csv --row-spacing 1e-300 --out out",
+     "grove: --row-spacing needs metres in [0.5, 50], got '1e-300'\n"},
+    {"sick: row spacing in hex",
+     {{"row.csv", "80,3,0\n"}},
+     "import sick-scans row.csv --row-spacing 0x10 --out out",
+     "grove: --row-spacing needs metres in [0.5, 50], got '0x10'\n"},
+    {"track: an easting past UTM's",
+     {{"cap.pcap", kCapture}, {"t.txt", "80150.95\t1\t1e300\t3\t4\t5\n"}},
+     "import velodyne-pcap cap.pcap --gnss t.txt --out out",
+     "t.txt:1:1: column 3, the easting, is 1e+300 m, outside [0, 1000000]\n"},
+    // Inputs that are not regular files, or too large to be what they claim.
+    {"scenario: a FIFO", {}, "validate s.yaml", "s.yaml: is a FIFO (a named pipe), expected a regular file\n", Fifo},
+    {"scenario: a device", {}, "validate /dev/zero", "/dev/zero: is a device, expected a regular file\n"},
+    {"scenario: a folder", {}, "run s.yaml --out out", "s.yaml: is a folder, expected a file\n", Folders},
+    {"scenario: a loop of links", {}, "run loop --out out", "loop: is a loop of symbolic links\n", Links},
+    {"scenario: over 1 MiB",
+     {{"big.yaml", std::string(1 << 20, '#') + "\n"}},
+     "validate big.yaml",
+     "big.yaml: is larger than the 1048576 bytes this input may have\n"},
+    {"recording.csv: a folder",
+     {{"real.yaml", "platform: {type: recording}\nrecording: {format: sick_scans, csv: logs}\n"}},
+     "validate real.yaml",
+     "real.yaml: recording.csv: @/logs: is a folder, expected a file\n",
+     Folders},
+    {"recording.csv: a loop of links",
+     {{"real.yaml", "platform: {type: recording}\nrecording: {format: sick_scans, csv: loop}\n"}},
+     "run real.yaml --out out",
+     "real.yaml: recording.csv: @/loop: is a loop of symbolic links\n",
+     Links},
+    {"report: a loop of links", {}, "report loop", "loop/claims.yaml: is a loop of symbolic links\n", Links},
+    {"figures: a loop of links", {}, "figures loop", "loop/summary.csv: is a loop of symbolic links\n", Links},
+    // The output path, checked before any work.
+    {"--out empty", {{"tiny.yaml", kTiny}}, "run tiny.yaml --out ''", "--out: an empty path names no run folder\n"},
+    {"--out a dangling link",
+     {{"tiny.yaml", kTiny}},
+     "run tiny.yaml --out dangling",
+     "dangling: is a symbolic link to nothing; choose another --out\n",
+     Links},
+    {"render: a pose past 100 km",
+     {{"tiny.yaml", kTiny}},
+     "render tiny.yaml --pose 1e300,0,1,0,0,0 --out out",
+     "grove: --pose needs x,y,z,roll,pitch,yaw (metres within ±100000, degrees within ±360), got '1e300,0,1,0,0,0'\n"},
+    {"a command that is not UTF-8 (shown escaped)",
+     {},
+     "\"$(printf 'frob\\377')\"",
+     "grove: unknown command 'frob\\xff'; see 'grove --help'\n"},
 };
 
 void PrintTo(const BadLog& c, std::ostream* os) {
@@ -334,17 +420,23 @@ TEST_P(BadLogTest, TheCommandExits2NamingTheFileAndWritesNothing) {
   const BadLog& c = GetParam();
   testing::ScratchDir dir;
   for (const auto& [name, bytes] : c.files) std::ofstream(dir.path() / name, std::ios::binary) << bytes;
+  if (c.setup) c.setup(dir.path());
+  const auto entries = [&] {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir.path())) names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+  };
+  const std::vector<std::string> inputs = entries();
   const auto r = testing::RunGrove(c.command, dir.path());
   std::string expected = c.expected;
-  if (expected[0] == '@') expected = dir.path().string() + expected.substr(1);
+  for (size_t at = expected.find('@'); at != std::string::npos; at = expected.find('@', at + 1)) {
+    expected.replace(at, 1, dir.path().string());
+  }
   EXPECT_EQ(r.exit_code, 2) << c.label;
   EXPECT_EQ(r.err, expected) << c.label;
   EXPECT_TRUE(r.out.empty()) << r.out;
-  // Nothing but the inputs is left in the folder.
-  size_t entries = 0;
-  for (const auto& e : fs::directory_iterator(dir.path())) entries += e.exists() ? 1 : 0;
-  EXPECT_EQ(entries, c.files.size()) << c.label;
-  EXPECT_FALSE(fs::exists(dir.path() / "out")) << c.label;
+  EXPECT_EQ(entries(), inputs) << c.label << ": nothing but the inputs is left in the folder";
 }
 
 INSTANTIATE_TEST_SUITE_P(Catalogue, BadLogTest, ::testing::ValuesIn(kBadLogs),

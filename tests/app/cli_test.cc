@@ -1,7 +1,17 @@
 // The `grove` command as a user meets it: exit codes, messages and what is left on disk.
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <csignal>
+
 #include <algorithm>
+#include <chrono>
+#include <thread>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -53,6 +63,7 @@ struct BadScenario {
   const char* label;
   const char* yaml;      // nullptr: the file does not exist
   const char* expected;  // exact first line of stderr
+  size_t size = 0;       // the file's bytes when `yaml` holds a NUL (0: up to the first)
 };
 
 const BadScenario kBadScenarios[] = {
@@ -125,7 +136,38 @@ const BadScenario kBadScenarios[] = {
     {"seed: negative", "seed: -3\n", "bad.yaml:1:7: seed: expected an integer in [0, 18446744073709551615], got '-3'"},
     {"name: a mapping", "name: {a: 1}\n", "bad.yaml:1:7: name: expected a name, got a mapping"},
     {"control byte in a key (shown escaped)", "grove:\n  r\x02ows: 2\n",
-     "bad.yaml:2:3: grove.r\\x02ows: unknown key 'r\\x02ows' (did you mean 'rows'?)"},
+     "bad.yaml:2:4: a control byte (\\x02): YAML text may not hold one"},
+    // What yaml-cpp takes that YAML forbids, or that would lose data.
+    {"a key given twice", "grove:\n  trees_per_row: 1\n  trees_per_row: 2\n",
+     "bad.yaml:3:3: grove.trees_per_row: given twice in one mapping (first on line 2); YAML allows a key once, and only the "
+     "first would be read"},
+    {"a section given twice", "grove: {rows: 1}\nseed: 2\ngrove: {rows: 2}\n",
+     "bad.yaml:3:1: grove: given twice in one mapping (first on line 1); YAML allows a key once, and only the first would be "
+     "read"},
+    {"a second document", "name: a\n---\nname: b\n",
+     "bad.yaml:2:1: a second YAML document (after '---'): a file holds one, and the rest would be ignored"},
+    {"a NUL byte", "name: a\0b\n", "bad.yaml:1:8: a NUL byte (\\x00): YAML text may not hold one", 10},
+    {"bytes that are not UTF-8", "name: caf\xe9\n", "bad.yaml:1:10: byte \\xe9 is not UTF-8: save the file as UTF-8"},
+    {"a cut UTF-8 sequence", "grove: {rows: \xe2\x82}\n", "bad.yaml:1:15: byte \\xe2 is not UTF-8: save the file as UTF-8"},
+    {"nested past 64 levels",
+     "a: "
+     "[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]"
+     "]]]]]]]]]]]]]]]]]\n",
+     "bad.yaml:1:1: a: nested more than 64 levels deep (a scenario needs a handful)"},
+    {"aliases that expand past a million values",
+     "a: &a [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]\nb: &b [*a, *a, *a, *a, *a, *a, *a, *a, *a, *a]\n"
+     "c: &c [*b, *b, *b, *b, *b, *b, *b, *b, *b, *b]\nd: &d [*c, *c, *c, *c, *c, *c, *c, *c, *c, *c]\n"
+     "e: &e [*d, *d, *d, *d, *d, *d, *d, *d, *d, *d]\nf: [*e, *e, *e, *e, *e, *e, *e, *e, *e, *e, *e]\n",
+     "bad.yaml:6:1: f: the document expands to more than 1000000 values (each use of an alias counts again)"},
+    {"an integer past 2^63", "grove: {rows: 9223372036854775808}\n",
+     "bad.yaml:1:15: grove.rows: value 9223372036854775808 is out of range [1, 64]"},
+    {"an integer far past its range", "grove: {rows: -99999999999999999999}\n",
+     "bad.yaml:1:15: grove.rows: value -99999999999999999999 is out of range [1, 64]"},
+    // What `run` found only after work began: validate finds it too.
+    {"more leaves than the id scheme allows",
+     "grove:\n  trees_per_row: 1\n  leaves: {leaf_length_m: 0.01, area_density_m2_per_m3: 20, shell_depth_m: 2}\n",
+     "bad.yaml:3:57: grove.leaves.area_density_m2_per_m3: tree 1 would need 32312771 leaves, more than the id scheme's 65535 "
+     "per tree; lower the density or the shell depth, or raise leaf_length_m"},
     {"sweep not a mapping", "sweep: [1, 2]\n", "bad.yaml:1:8: sweep: expected a mapping of dotted keys to lists of values"},
     {"sweep value not a list", "sweep:\n  seed: 3\n",
      "bad.yaml:2:9: sweep.seed: expected a non-empty list of values, e.g. [0, 1, 2]"},
@@ -140,7 +182,7 @@ class BadScenarioTest : public ::testing::TestWithParam<BadScenario> {};
 TEST_P(BadScenarioTest, ValidateAndRunExit2WithTheMessageAndWriteNothing) {
   const BadScenario& c = GetParam();
   ScratchDir dir;
-  if (c.yaml) Write(dir.path() / "bad.yaml", c.yaml);
+  if (c.yaml) Write(dir.path() / "bad.yaml", std::string(c.yaml, c.size ? c.size : std::strlen(c.yaml)));
   for (const std::string command : {"validate bad.yaml", "run bad.yaml", "run bad.yaml --out out"}) {
     const auto r = RunGrove(command, dir.path());
     EXPECT_EQ(r.exit_code, 2) << c.label << ": " << command;
@@ -182,6 +224,14 @@ TEST(CliTest, BadSweepValuesAreNamedWhereTheyStand) {
       {"sweep:\n  seed.x: [1]\n", "bad.yaml:2:12: sweep.seed.x: seed: expected an integer, got a mapping\n"},
       {"sweep:\n  grove.rows: [1, 99]\n  seed: [1, 2]\n",
        "bad.yaml:2:19: sweep.grove.rows: value 99 is out of range [1, 64] (at the point grove.rows=99, seed=1)\n"},
+      {"sweep:\n  seed: [1, 1]\n",
+       "bad.yaml:2:13: sweep.seed: value 1 makes the same scenario as 1 (the point would run twice); list each value once\n"},
+      {"sweep:\n  grove.tree_spacing_m: [4, 4.0]\n  seed: [1, 2]\n",
+       "bad.yaml:2:29: sweep.grove.tree_spacing_m: value 4.0 makes the same scenario as 4 (the point would run twice); list "
+       "each value once\n"},
+      {"grove:\n  trees_per_row: 1\nsweep:\n  grove.leaves.leaf_length_m: [0.07, 0.01]\n",
+       "bad.yaml:4:38: sweep.grove.leaves.leaf_length_m: grove.leaves.area_density_m2_per_m3: tree 1 would need 969383 "
+       "leaves, more than the id scheme's 65535 per tree; lower the density or the shell depth, or raise leaf_length_m\n"},
   };
   for (const auto& [yaml, expected] : cases) {
     ScratchDir dir;
@@ -207,6 +257,95 @@ TEST(CliTest, BadSweepValuesAreNamedWhereTheyStand) {
     EXPECT_EQ(r.exit_code, 2) << args;
     EXPECT_EQ(r.err, expected) << args;
   }
+}
+
+// A sweep folder holds one sweep: another scenario's, other keys', or one without a value it had
+// is refused before any point runs (naming what differs); a sweep may grow.
+TEST(CliTest, ASweepFolderHoldsOneSweep) {
+  ScratchDir dir;
+  const std::string tiny = "grove: {trees_per_row: 1, leaves: {area_density_m2_per_m3: 0.2}}\n";
+  Write(dir.path() / "s.yaml", tiny + "sweep:\n  seed: [1, 2]\n");
+  const auto first = RunGrove("sweep s.yaml --out sw --quiet", dir.path());
+  ASSERT_TRUE(fs::exists(dir.path() / "sw/.inputs/axes.yaml")) << first.err;
+  const std::pair<std::string, std::string> refused[] = {
+      {tiny + "sweep:\n  grove.rows: [1, 2]\n", "sw: holds another sweep (it varies seed; this one varies grove.rows)"},
+      {"grove: {trees_per_row: 2, leaves: {area_density_m2_per_m3: 0.2}}\nsweep:\n  seed: [1, 2]\n",
+       "sw: holds a sweep of another scenario (grove.trees_per_row is 1 there, 2 here)"},
+      {tiny + "sweep:\n  seed: [1]\n", "sw: holds another sweep (its seed takes 2, which this one does not)"},
+  };
+  for (const auto& [yaml, expected] : refused) {
+    Write(dir.path() / "s.yaml", yaml);
+    const auto r = RunGrove("sweep s.yaml --out sw", dir.path());
+    EXPECT_EQ(r.exit_code, 2) << yaml;
+    EXPECT_EQ(r.err, expected + "; choose another --out or remove it\n") << yaml;
+  }
+  Write(dir.path() / "s.yaml", tiny + "sweep:\n  seed: [1, 2, 3]\n");  // grown: taken
+  const auto grown = RunGrove("sweep s.yaml --out sw --quiet", dir.path());
+  EXPECT_EQ(grown.err.find("holds"), std::string::npos) << grown.err;
+  EXPECT_NE(grown.err.find("3 points"), std::string::npos) << grown.err;
+  fs::create_directories(dir.path() / "mine");
+  Write(dir.path() / "mine/notes.txt", "mine");
+  const auto foreign = RunGrove("sweep s.yaml --out mine", dir.path());
+  EXPECT_EQ(foreign.exit_code, 2);
+  EXPECT_EQ(foreign.err, "mine: is not empty and holds no sweep; choose another --out or remove it\n");
+}
+
+// SIGTERM and Ctrl-C (SIGINT) on a run remove its unfinished folder and exit 143 and 130; a dead
+// run's staging folder is removed by the next run beside it.
+TEST(CliTest, AnInterruptedRunLeavesNothingBehind) {
+  ScratchDir dir;
+  Write(dir.path() / "s.yaml", "grove: {rows: 4, trees_per_row: 8}\n");  // seconds to build
+  for (const auto& [signal, code] : {std::pair{SIGTERM, 143}, std::pair{SIGINT, 130}}) {
+    // Started with both signals at their default (a shell's background job would ignore SIGINT),
+    // signalled once its staging folder is there.
+    const std::string binary = GROVE_BINARY, scenario = (dir.path() / "s.yaml").string(), out = (dir.path() / "out").string();
+    const std::string err = (dir.path() / "err.txt").string();
+    std::vector<std::string> args = {binary, "run", scenario, "--out", out};
+    std::vector<char*> argv;
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t files;
+    posix_spawn_file_actions_init(&files);
+    posix_spawn_file_actions_addopen(&files, STDERR_FILENO, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawnattr_t attributes;
+    posix_spawnattr_init(&attributes);
+    sigset_t defaults;
+    sigemptyset(&defaults);
+    sigaddset(&defaults, SIGINT);
+    sigaddset(&defaults, SIGTERM);
+    posix_spawnattr_setsigdefault(&attributes, &defaults);
+    posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGDEF);
+    pid_t pid = 0;
+    ASSERT_EQ(posix_spawn(&pid, binary.c_str(), &files, &attributes, argv.data(), environ), 0);
+    const auto staging = [&] {
+      for (const auto& e : fs::directory_iterator(dir.path())) {
+        if (e.path().filename().string().find(".partial-") != std::string::npos) return true;
+      }
+      return false;
+    };
+    for (int wait = 0; wait < 1200 && !staging(); ++wait) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    ASSERT_TRUE(staging()) << "the run made no staging folder";
+    ::kill(pid, signal);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    posix_spawn_file_actions_destroy(&files);
+    posix_spawnattr_destroy(&attributes);
+    EXPECT_EQ(WIFEXITED(status) ? WEXITSTATUS(status) : -1, code) << signal;
+    std::ifstream in(err);
+    const std::string text((std::istreambuf_iterator<char>(in)), {});
+    EXPECT_NE(text.find(std::string("grove: ") + (code == 143 ? "terminated" : "interrupted") +
+                        "; the unfinished run folder was removed\n"),
+              std::string::npos)
+        << text;
+    EXPECT_FALSE(staging()) << signal;
+    EXPECT_FALSE(fs::exists(dir.path() / "out"));
+  }
+  const fs::path dead = dir.path() / ".old.partial-999999999";  // no such process
+  fs::create_directories(dead / "truth");
+  fs::last_write_time(dead, fs::file_time_type::clock::now() - std::chrono::minutes(5));
+  Write(dir.path() / "tiny.yaml", "grove: {trees_per_row: 1, leaves: {area_density_m2_per_m3: 0.2}}\n");
+  ASSERT_EQ(RunGrove("run tiny.yaml --out next --quiet", dir.path()).exit_code, 0);
+  EXPECT_FALSE(fs::exists(dead));
 }
 
 TEST(CliTest, ValidatePrintsEveryProblem) {
@@ -331,7 +470,7 @@ TEST(CliTest, RenderWritesStillsWithTheirTruth) {
   EXPECT_FALSE(fs::exists(dir.path() / "s/ladar"));
   const auto bad = RunGrove("render r.yaml --pose 1,2,3 --out t", dir.path());
   EXPECT_EQ(bad.exit_code, 2);
-  EXPECT_EQ(bad.err, "grove: --pose needs x,y,z,roll,pitch,yaw (metres, degrees), got '1,2,3'\n");
+  EXPECT_EQ(bad.err, "grove: --pose needs x,y,z,roll,pitch,yaw (metres within ±100000, degrees within ±360), got '1,2,3'\n");
   EXPECT_FALSE(fs::exists(dir.path() / "t"));
   EXPECT_EQ(RunGrove("render r.yaml --out t", dir.path()).err, "grove: render needs at least one --pose\n");
 }

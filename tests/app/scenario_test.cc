@@ -10,8 +10,11 @@
 #include "algos/recon/two_view_pipeline.h"
 #include "algos/tracking/sequence_tracking.h"
 #include "algos/volumetry/volumetry.h"
+#include "app/pipeline.h"
 #include "app/scan_pass.h"
 #include "core/error.h"
+#include "core/recording.h"
+#include "support/test_support.h"
 #include "scenes/grove.h"
 #include "sensors/camera.h"
 #include "sensors/gps.h"
@@ -109,9 +112,34 @@ TEST(ScenarioTest, CrossFieldChecksNameTheirKey) {
 
 // Over a seed axis: each combination of the other parameters gets the mean, the 95 % t interval's
 // half-width and n of every numeric metric; a missing point is left out; text metrics are not averaged.
+// A point is done when its metrics.json holds a section of every stage that runs on its Recording:
+// not `{}`, not the camera's conditions alone, not text that is not JSON.
+TEST(SweepPointTest, DoneOnlyWithEveryStagesSection) {
+  testing::ScratchDir dir;
+  const std::filesystem::path point = dir.path() / "p";
+  PipelineOptions pipeline;
+  pipeline.reconstruct.enabled = pipeline.tracking.enabled = true;
+  core::WriteRecordingFile(point, core::files::kCameraPoses, "0 0 0 0 0 0 0 1\n");
+  const auto done_with = [&](const std::string& metrics) {
+    core::WriteRecordingFile(point, core::files::kMetrics, metrics);
+    return PointDone(point, pipeline);
+  };
+  EXPECT_FALSE(PointDone(point, pipeline)) << "no metrics.json";
+  EXPECT_FALSE(done_with("{}"));
+  EXPECT_FALSE(done_with("{\"camera\": {\"frames\": 2}}"));
+  EXPECT_FALSE(done_with("{\"recon\": {}}")) << "tracking's section missing";
+  EXPECT_FALSE(done_with("not json"));
+  EXPECT_TRUE(done_with("{\"camera\": {}, \"recon\": {}, \"tracking\": {}}"));
+  EXPECT_EQ(StageSections(pipeline, point), (std::vector<std::string>{"recon", "tracking"}));
+  pipeline.volumetry.enabled = true;  // no LADAR in this Recording: volumetry does not run
+  EXPECT_TRUE(PointDone(point, pipeline));
+  pipeline = PipelineOptions{};
+  EXPECT_FALSE(PointDone(point, pipeline)) << "a run that measures nothing writes no metrics.json";
+}
+
 TEST(SweepSummaryTest, SeedsAggregateToMeanAndInterval) {
   const auto point = [](const char* seed, const char* noise) {
-    return SweepPoint{{{"seed", seed}, {"pipeline.reconstruct.pixel_noise_px", noise}}, "", ""};
+    return SweepPoint{{{"seed", seed}, {"pipeline.reconstruct.pixel_noise_px", noise}}, "", "", {}};
   };
   const std::vector<SweepPoint> points = {point("1", "0"), point("2", "0"), point("3", "0"), point("1", "2"), point("2", "2")};
   const std::vector<std::map<std::string, std::string>> rows = {{{"a", "1"}, {"b", "guided"}},
@@ -137,7 +165,7 @@ TEST(SweepSummaryTest, SeedsAggregateToMeanAndInterval) {
   EXPECT_EQ(SeedSummaryCsv({point("1", "4"), point("2", "4")}, {{}, {}}, {"a"}),
             "pipeline.reconstruct.pixel_noise_px,seeds\n4,0\n");
   // No seed axis: nothing to aggregate.
-  EXPECT_EQ(SeedSummaryCsv({SweepPoint{{{"grove.rows", "1"}}, "", ""}}, {{{"a", "1"}}}, {"a"}), "");
+  EXPECT_EQ(SeedSummaryCsv({SweepPoint{{{"grove.rows", "1"}}, "", "", {}}}, {{{"a", "1"}}}, {"a"}), "");
 }
 
 }  // namespace

@@ -187,9 +187,9 @@ TEST(SweepSlurmTest, ScriptsOfAKnownSweepAreTheReviewedOnesAndSkipDonePoints) {
   ASSERT_EQ(ids.size(), 6u);
   for (const std::string& id : ids) EXPECT_TRUE(fs::exists(sweep / ".inputs" / (id + ".yaml"))) << id;
 
-  // One point done: the five others in blocks of three, at most two tasks at once.
-  fs::create_directories(sweep / ids[0]);
-  std::ofstream(sweep / ids[0] / "metrics.json") << "{}\n";
+  // One point done (run as its array task would; a metrics.json of {} would not count): the five
+  // others in blocks of three, at most two tasks at once.
+  ASSERT_EQ(testing::RunGrove("run sw/.inputs/" + ids[0] + ".yaml --out sw/" + ids[0] + " --quiet", dir.path()).exit_code, 0);
   const auto second = testing::RunGrove("sweep '" + kScenario +
                                             "' --slurm --array-max 2 --max-running 2 --time 0:30:00 "
                                             "--partition short --cpus-per-task 2 --out sw",
@@ -238,8 +238,8 @@ TEST(SweepSlurmTest, BadOptionsAndStaleBlocksAreRefusedByName) {
   EXPECT_FALSE(fs::exists(dir.path() / "sw/slurm"));
   EXPECT_FALSE(fs::exists(dir.path() / "with space/slurm"));
 
-  // An array task of another scenario's scripts, or past the last line.
-  fs::create_directories(dir.path() / "sw/slurm");
+  // An array task of scripts the scenario no longer matches, or past the last line.
+  ASSERT_EQ(testing::RunGrove(sweep + "--slurm --out sw", dir.path()).exit_code, 0);
   std::ofstream(dir.path() / "sw/slurm/blocks.txt") << "0123456789abcdef\n";
   const auto stale = testing::RunGrove(sweep + "--out sw --array-task 0", dir.path());
   EXPECT_EQ(stale.exit_code, 2);
