@@ -3,6 +3,7 @@ configure_file(version.h.in ${CMAKE_BINARY_DIR}/generated/core/version.h @ONLY)
 add_library(grove_core
   camera_model.cc
   config.cc
+  config_yaml.cc
   config_writer.cc
   csv.cc
   data_dir.cc
