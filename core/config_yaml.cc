@@ -43,16 +43,25 @@ void CheckYamlBytes(const std::string& text, const std::string& file) {
   }
 }
 
-// The line of the `---` that starts a second document, 0 if there is none.
+// The line where a second document starts, 0 if there is none: a `---` after content, or content
+// after a `...`. (A marker at a line's start cannot be inside a scalar: YAML forbids it there.)
 int SecondDocumentLine(const std::string& text) {
   LineCursor lines(text);
   std::string_view line;
-  bool content = false;
+  bool content = false, ended = false;
+  const auto marker = [](std::string_view l, std::string_view m) {
+    return l.substr(0, 3) == m && (l.size() == 3 || l[3] == ' ' || l[3] == '\t');
+  };
   while (lines.Next(&line)) {
-    const bool marker = line.substr(0, 3) == "---" && (line.size() == 3 || line[3] == ' ' || line[3] == '\t');
-    if (marker && content) return lines.number();
+    if (marker(line, "---") && content) return lines.number();
+    if (marker(line, "...")) {
+      ended = content;
+      continue;
+    }
     const size_t first = line.find_first_not_of(" \t");
-    if (first != std::string_view::npos && line[first] != '#' && line[first] != '%') content = true;
+    if (first == std::string_view::npos || line[first] == '#' || line[first] == '%' || marker(line, "---")) continue;
+    if (ended) return lines.number();
+    content = true;
   }
   return 0;
 }
@@ -90,23 +99,22 @@ void CheckYamlNode(const YAML::Node& node, const std::string& file, const std::s
 
 YAML::Node LoadYaml(const std::string& text, const std::string& file) {
   CheckYamlBytes(text, file);
-  std::vector<YAML::Node> documents;
+  // yaml-cpp reads the first document (its LoadAll can loop for ever on a stray ',').
+  YAML::Node root;
   try {
-    documents = YAML::LoadAll(text);
+    root = YAML::Load(text);
   } catch (const YAML::DeepRecursion& e) {
     throw InputError(Problem{file, e.mark.line + 1, e.mark.column + 1, "", kTooDeep});
   } catch (const YAML::Exception& e) {
     throw InputError(Problem{file, e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + e.msg});
   }
-  if (documents.size() > 1) {
-    const int line = SecondDocumentLine(text);
-    throw InputError(Problem{file, line > 0 ? line : documents[1].Mark().line + 1, 1, "",
-                             "a second YAML document (after '---'): a file holds one, and the rest would be ignored"});
+  if (const int line = SecondDocumentLine(text); line > 0) {
+    throw InputError(Problem{file, line, 1, "",
+                             "a second YAML document (after '---' or '...'): a file holds one, and the rest would be ignored"});
   }
-  if (documents.empty()) return YAML::Node();
   long budget = kMaxYamlValues;
-  CheckYamlNode(documents[0], file, "", documents[0].Mark(), 0, &budget);
-  return documents[0];
+  CheckYamlNode(root, file, "", root.Mark(), 0, &budget);
+  return root;
 }
 
 std::string YamlQuoted(std::string_view text) {

@@ -139,16 +139,29 @@ void RemoveDeadTemporaries(const fs::path& dir) {
   }
 }
 
+std::string RunFolderProblem(const fs::path& final_path) {
+  if (final_path.empty()) return "an empty path names no run folder";
+  std::error_code ec;
+  const fs::file_status status = fs::symlink_status(final_path, ec);
+  if (fs::is_symlink(status) && !fs::exists(final_path, ec)) return "is a symbolic link to nothing; choose another --out";
+  if (fs::exists(status)) return "run folder exists already; choose another --out or remove it";
+  if (final_path.filename() == "." || final_path.filename() == "..") return "names a folder that exists; choose another --out";
+  // The nearest parent that is there must be a folder we may write into.
+  fs::path parent = fs::absolute(final_path, ec).parent_path();
+  while (!parent.empty() && !fs::exists(fs::symlink_status(parent, ec)) && parent != parent.root_path())
+    parent = parent.parent_path();
+  if (!fs::is_directory(parent, ec)) return parent.string() + " is not a folder: no run folder can be made under it";
+  if (::access(parent.c_str(), W_OK | X_OK) != 0)
+    return "cannot create the run folder under " + parent.string() + ": " + ErrnoText();
+  return "";
+}
+
 RunFolder::RunFolder(fs::path final_path) : final_(std::move(final_path)) {
   const auto refuse = [&](const std::string& why) {
     return InputError(Problem{final_.empty() ? "--out" : final_.string(), 0, 0, "", why});
   };
-  if (final_.empty()) throw refuse("an empty path names no run folder");
+  if (const std::string problem = RunFolderProblem(final_); !problem.empty()) throw refuse(problem);
   std::error_code ec;
-  const fs::file_status status = fs::symlink_status(final_, ec);
-  if (fs::is_symlink(status) && !fs::exists(final_, ec)) throw refuse("is a symbolic link to nothing; choose another --out");
-  if (fs::exists(status)) throw refuse("run folder exists already; choose another --out or remove it");
-  if (final_.filename() == "." || final_.filename() == "..") throw refuse("names a folder that exists; choose another --out");
   const fs::path parent = final_.parent_path();
   staging_ = parent / ("." + final_.filename().string() + ".partial-" + std::to_string(::getpid()));
   fs::remove_all(staging_, ec);

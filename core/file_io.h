@@ -54,14 +54,18 @@ class LineCursor {
 // for a minute (a live process on another node of a shared file system touches its own sooner).
 void RemoveDeadTemporaries(const std::filesystem::path& dir);
 
+// Why a new run folder cannot be made at `final_path`, or "": it is empty, exists already (a
+// dangling symbolic link included), or its nearest existing parent is not a folder we may write.
+std::string RunFolderProblem(const std::filesystem::path& final_path);
+
 // A run folder built under a hidden staging name and renamed into place by Commit(), so a
 // crashed or interrupted run never leaves a folder that looks complete. An existing folder is
 // never reused or overwritten. Destroying an uncommitted RunFolder deletes the staging folder, and
 // so does SIGINT or SIGTERM (the process then exits 130 or 143) once WatchInterrupts() was called.
 class RunFolder {
  public:
-  // Throws InputError, before any work, when `final_path` is empty, exists already (a dangling
-  // symbolic link included) or cannot be created (its parent not writable, a file on its way).
+  // Throws InputError, before any work, naming RunFolderProblem's reason or why the folder
+  // could not be created.
   // Removes the staging folders of dead runs beside it (RemoveDeadTemporaries).
   explicit RunFolder(std::filesystem::path final_path);
   ~RunFolder();

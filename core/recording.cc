@@ -230,7 +230,7 @@ CameraModel ParseIntrinsics(const std::string& text, const std::string& file) {
   m.cy = number("cy");
   m.skew = number("skew");
   const YAML::Node k = n["distortion"];
-  if (!k.IsSequence() || k.size() != 5) {
+  if (!k || !k.IsSequence() || k.size() != 5) {  // a missing key: an invalid node, whose type throws
     throw InputError(Problem{file, 0, 0, "distortion", "expected a list of five: k1 k2 p1 p2 k3"});
   }
   for (int i = 0; i < 5; ++i) m.distortion[i] = finite(k[i], "distortion[" + std::to_string(i) + "]");

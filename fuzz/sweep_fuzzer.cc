@@ -1,5 +1,6 @@
 // app::ExpandSweep: a scenario with a sweep: section, into its points, each a valid scenario
 // with its own id, and no two points alike.
+#include <algorithm>
 #include <set>
 
 #include "app/sweep.h"
@@ -9,7 +10,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {
   const std::string text = grove::fuzz::Text(data, size);
   grove::fuzz::Refuses([&] {
     const grove::app::Scenario base = grove::app::ParseScenario(text, "fuzz.yaml");
-    if (base.grove.rows * base.grove.trees_per_row > 16) return;  // each point's layout is checked: keep runs short
+    // Each point's grove layout is checked (seconds under the sanitizers for a big grove): keep
+    // an input's points × trees small, so the fuzzer explores the expansion, not the layout.
+    size_t count = 1;
+    for (const grove::app::SweepAxis& axis : base.sweep) count = std::min<size_t>(count * axis.values.size(), 1000);
+    if (count * static_cast<size_t>(base.grove.rows * base.grove.trees_per_row) > 64) return;
     const std::vector<grove::app::SweepPoint> points = grove::app::ExpandSweep(base, text, "fuzz.yaml");
     std::set<std::string> ids;
     for (const grove::app::SweepPoint& p : points) {

@@ -136,7 +136,9 @@ const BadScenario kBadScenarios[] = {
      "bad.yaml:3:1: grove: given twice in one mapping (first on line 1); YAML allows a key once, and only the first would be "
      "read"},
     {"a second document", "name: a\n---\nname: b\n",
-     "bad.yaml:2:1: a second YAML document (after '---'): a file holds one, and the rest would be ignored"},
+     "bad.yaml:2:1: a second YAML document (after '---' or '...'): a file holds one, and the rest would be ignored"},
+    {"content after the document's end", "name: a\n...\nseed: 2\n",
+     "bad.yaml:3:1: a second YAML document (after '---' or '...'): a file holds one, and the rest would be ignored"},
     {"a NUL byte", "name: a\0b\n", "bad.yaml:1:8: a NUL byte (\\x00): YAML text may not hold one", 10},
     {"bytes that are not UTF-8", "name: caf\xe9\n", "bad.yaml:1:10: byte \\xe9 is not UTF-8: save the file as UTF-8"},
     {"a cut UTF-8 sequence", "grove: {rows: \xe2\x82}\n", "bad.yaml:1:15: byte \\xe2 is not UTF-8: save the file as UTF-8"},

@@ -22,10 +22,7 @@ namespace {
 namespace fs = std::filesystem;
 using testing::RunGrove;
 using testing::ScratchDir;
-
-void Write(const fs::path& p, const std::string& text) {
-  std::ofstream(p) << text;
-}
+const auto Write = testing::WriteText;
 
 // A sweep folder holds one sweep: another scenario's, other keys', or one without a value it had
 // is refused before any point runs (naming what differs); a sweep may grow.
