@@ -106,6 +106,8 @@ std::optional<double> ParseReal(const std::string& text) {
   for (const char* inf : {"-.inf", "-.Inf", "-.INF"}) {
     if (text == inf) return -std::numeric_limits<double>::infinity();
   }
+  // Decimal only: strtod would also take hex, "inf", "nan" and leading blanks.
+  if (text.find_first_not_of("0123456789+-.eE") != std::string::npos) return std::nullopt;
   const char* begin = text.c_str();
   char* end = nullptr;
   const double v = std::strtod(begin, &end);

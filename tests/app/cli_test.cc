@@ -152,6 +152,9 @@ const BadScenario kBadScenarios[] = {
      "c: &c [*b, *b, *b, *b, *b, *b, *b, *b, *b, *b]\nd: &d [*c, *c, *c, *c, *c, *c, *c, *c, *c, *c]\n"
      "e: &e [*d, *d, *d, *d, *d, *d, *d, *d, *d, *d]\nf: [*e, *e, *e, *e, *e, *e, *e, *e, *e, *e, *e]\n",
      "bad.yaml:6:1: f: the document expands to more than 1000000 values (each use of an alias counts again)"},
+    {"a number in hex", "grove: {row_spacing_m: 0x10}\n", "bad.yaml:1:24: grove.row_spacing_m: expected a number, got '0x10'"},
+    {"a number spelled as a word", "grove: {row_spacing_m: infinity}\n",
+     "bad.yaml:1:24: grove.row_spacing_m: expected a number, got 'infinity'"},
     {"an integer past 2^63", "grove: {rows: 9223372036854775808}\n",
      "bad.yaml:1:15: grove.rows: value 9223372036854775808 is out of range [1, 64]"},
     {"an integer far past its range", "grove: {rows: -99999999999999999999}\n",
