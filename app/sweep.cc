@@ -17,6 +17,7 @@
 #include <cstring>
 #include <deque>
 #include <map>
+#include <set>
 #include <thread>
 
 #include "app/pipeline.h"
@@ -121,6 +122,7 @@ std::vector<SweepPoint> ExpandSweep(const Scenario& base, const std::string& tex
   std::vector<core::Problem> problems;
   std::map<std::string, bool> reported;    // one problem per axis value
   std::map<std::string, size_t> first_of;  // a point's id -> its index in `points`
+  std::set<std::string> laid_out;          // groves (with their seed) whose layout passed
   for (const auto& combo : combos) {
     YAML::Node point = YAML::Clone(root);
     SweepPoint p;
@@ -142,7 +144,9 @@ std::vector<SweepPoint> ExpandSweep(const Scenario& base, const std::string& tex
     if (fault_axis < 0) {
       try {
         const Scenario s = ParseScenario(p.scenario_yaml, file.string());
-        CheckRunnable(s, p.scenario_yaml, file.string());
+        Scenario layout;  // the layout check depends on the grove and the seed alone: once for each pair
+        layout.grove = s.grove, layout.seed = s.seed;
+        if (laid_out.insert(ResolvedScenarioYaml(layout)).second) CheckRunnable(s, p.scenario_yaml, file.string());
         p.pipeline = s.pipeline;
         char id[17];
         std::snprintf(id, sizeof(id), "%016llx", static_cast<unsigned long long>(core::Fnv1a64(ResolvedScenarioYaml(s))));
