@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <memory>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
@@ -23,6 +24,7 @@
 #include "core/error.h"
 #include "core/recording.h"
 #include "core/file_io.h"
+#include "core/memory.h"
 #include "core/rng.h"
 #include "importers/sick_scans.h"
 #include "importers/velodyne_import.h"
@@ -43,7 +45,7 @@ fs::path DefaultScenario() {
   return core::DataFile(kDefaultScenario);
 }
 
-constexpr const char* kRunHelp = R"(usage: grove run [FILE] [--out DIR] [--quiet]
+constexpr const char* kRunHelp = R"(usage: grove run [FILE] [--out DIR] [--memory-budget SIZE] [--quiet]
 
 Runs a scenario (default scenarios/quickstart.yaml) into a new run folder: the grove, the
 platform's Recording (what its sensors logged), then every pipeline stage on that Recording,
@@ -63,7 +65,9 @@ scored against the truth. What lands there (README, "The run folder", has every 
 The folder is results/<name>/<UTC time>-<hash>/ unless --out names one; an existing folder is
 never reused. The run folder's path is the last line of standard output. Progress goes to
 standard error (a line redrawn on a terminal, a line per step otherwise); --quiet silences it,
-leaving the one-line summary and any error.
+leaving the one-line summary (with the run's peak memory) and any error. Before any work the run's
+peak memory is estimated, as `grove validate` does; over the budget (--memory-budget 8G, 512M or
+60%; else $GROVE_MEMORY_BUDGET; else 80 % of this machine's memory) the run is refused, exit 2.
 )";
 
 constexpr const char* kRenderHelp = R"(usage: grove render FILE --pose x,y,z,roll,pitch,yaw [--pose ...] [--out DIR]
@@ -175,7 +179,8 @@ int RunRecording(const Scenario& scenario, const std::string& resolved, core::Ru
   run.Commit();
   progress.Done();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::fprintf(stderr, "grove run: %s: %s; %.2f s\n", scenario.name.c_str(), sensed.c_str(), seconds);
+  std::fprintf(stderr, "grove run: %s: %s; %.2f s, peak memory %s\n", scenario.name.c_str(), sensed.c_str(), seconds,
+               core::FormatBytes(static_cast<double>(core::PeakRssBytes())).c_str());
   std::cout << run.final_path().string() << std::endl;
   return 0;
 }
@@ -184,7 +189,7 @@ int RunRecording(const Scenario& scenario, const std::string& resolved, core::Ru
 
 // `grove run` and `grove scan`: every stage the scenario asks for, into one new run folder.
 int RunCommand(const std::string& command, const std::vector<std::string>& args) {
-  std::vector<OptionSpec> options = {{"--out", "a folder"}};
+  std::vector<OptionSpec> options = {{"--out", "a folder"}, {"--memory-budget", "a size"}};
   if (command == "render") options.push_back({"--pose", "x,y,z,roll,pitch,yaw"});
   const ParsedArgs a(command, args, options);
   if (a.help()) {
@@ -196,7 +201,8 @@ int RunCommand(const std::string& command, const std::vector<std::string>& args)
   if (command == "render" && parsed.poses.empty()) throw UsageError("render needs at least one --pose");
   const auto start = std::chrono::steady_clock::now();
   core::WatchInterrupts();  // before any thread: Ctrl-C and SIGTERM remove the unfinished folder
-  Scenario scenario = LoadScenario(parsed.file ? fs::path(*parsed.file) : DefaultScenario());
+  Scenario scenario =
+      LoadScenario(parsed.file ? fs::path(*parsed.file) : DefaultScenario(), MemoryBudget::Given(a.Value("--memory-budget")));
   if (command == "scan") scenario.scan.enabled = true;
   if (command == "render") scenario.scan.enabled = false;  // stills only
   const std::string resolved = ResolvedScenarioYaml(scenario);
@@ -206,8 +212,15 @@ int RunCommand(const std::string& command, const std::vector<std::string>& args)
     return RunRecording(scenario, resolved, run, start);
   Progress progress("grove " + command + ": " + scenario.name);
   progress.Step("building the grove");
-  const scenes::Grove grove = scenes::BuildGrove(
-      scenario.grove, scenario.seed, [&](const char* what, int done, int total) { progress.Update(what, done, total); });
+  // Held until the sensors are done: the pipeline reads the Recording, not the grove.
+  auto built = std::make_unique<const scenes::Grove>(scenes::BuildGrove(
+      scenario.grove, scenario.seed, [&](const char* what, int done, int total) { progress.Update(what, done, total); }));
+  const scenes::Grove& grove = *built;
+  long leaves = 0;
+  for (const auto& t : grove.trees) leaves += t.leaves;
+  char built_text[200];
+  std::snprintf(built_text, sizeof(built_text), "%zu trees, %ld leaves, %zu fruit (%d not placed), %zu triangles",
+                grove.trees.size(), leaves, grove.fruits.size(), grove.fruit_placement_failures, grove.TriangleCount());
   progress.Step("writing the grove's truth (grove.glb, canopies, fruit)");
   core::WriteRecordingFile(run.dir(), core::files::kScenario, resolved);
   scenes::WriteGroveTruth(grove, run.dir());
@@ -240,22 +253,21 @@ int RunCommand(const std::string& command, const std::vector<std::string>& args)
       sensed += text;
     }
   }
-  if (command != "render") sensed += RunPipeline(scenario, run.dir(), &progress);
   if (command == "render") {
     progress.Step("rendering the stills");
     RenderStills(scenario.sensors.camera, grove, scenario.seed, parsed.poses, run.dir());
     sensed += "; camera " + std::to_string(parsed.poses.size()) + " stills";
+  } else {
+    built.reset();
+    sensed += RunPipeline(scenario, run.dir(), &progress);
   }
   progress.Step("moving the run folder into place");
   run.Commit();
   progress.Done();
 
-  long leaves = 0;
-  for (const auto& t : grove.trees) leaves += t.leaves;
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::fprintf(stderr, "grove %s: %s: %zu trees, %ld leaves, %zu fruit (%d not placed), %zu triangles%s; %.2f s\n",
-               command.c_str(), scenario.name.c_str(), grove.trees.size(), leaves, grove.fruits.size(),
-               grove.fruit_placement_failures, grove.TriangleCount(), sensed.c_str(), seconds);
+  std::fprintf(stderr, "grove %s: %s: %s%s; %.2f s, peak memory %s\n", command.c_str(), scenario.name.c_str(), built_text,
+               sensed.c_str(), seconds, core::FormatBytes(static_cast<double>(core::PeakRssBytes())).c_str());
   std::cout << run.final_path().string() << std::endl;
   return 0;
 }

@@ -2,7 +2,9 @@
 #include "app/cli.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <optional>
@@ -14,6 +16,7 @@
 #include "app/slurm.h"
 #include "app/sweep.h"
 #include "core/error.h"
+#include "core/memory.h"
 #include "core/file_io.h"
 
 namespace grove::app {
@@ -21,7 +24,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr const char* kSweepHelp = R"(usage: grove sweep FILE [-j N] [--out DIR]
+constexpr const char* kSweepHelp = R"(usage: grove sweep FILE [-j N] [--out DIR] [--memory-budget SIZE]
        grove sweep FILE --slurm [--submit] [--partition P] [--time T] [--array-max N]
                         [--max-running N] [--cpus-per-task N] [--out DIR]
 
@@ -35,7 +38,9 @@ A point counts as done when its metrics.json exists; running the sweep again ski
 redoes the rest, so an interrupted (even kill -9'd) sweep resumes where it stopped. Each point
 runs under a claim (a lock in .claims/ held by the point's process): runners started on the
 same folder share its points, and each waits for the others' before it writes summary.csv.
-Exit 1 if a point failed.
+Exit 1 if a point failed. Every point's estimated peak memory must fit the budget (as for
+`grove run`; --memory-budget is handed to the points); fewer than N processes run at once
+when N of the largest point would not fit.
 
 On a Slurm cluster (the sweep folder on a file system the nodes share):
   --slurm           write slurm/array.sbatch, merge.sbatch and blocks.txt for the points not
@@ -65,7 +70,8 @@ int SweepCommand(const std::vector<std::string>& args) {
                       {"--max-running", "a number"},
                       {"--cpus-per-task", "a number"},
                       {"--array-task", "a number"},
-                      {"--merge"}});
+                      {"--merge"},
+                      {"--memory-budget", "a size"}});
   if (a.help()) {
     std::cout << kSweepHelp;
     return 0;
@@ -95,8 +101,11 @@ int SweepCommand(const std::vector<std::string>& args) {
   }
   if (const std::string problem = SlurmOptionsProblem(so); !problem.empty()) throw UsageError(problem);
   const auto start = std::chrono::steady_clock::now();
-  const std::vector<SweepPoint> points = ExpandSweep(file);
-  const Scenario scenario = LoadScenario(file);
+  const MemoryBudget budget = MemoryBudget::Given(a.Value("--memory-budget"));
+  // The points' processes inherit the budget.
+  if (const auto given = a.Value("--memory-budget")) ::setenv("GROVE_MEMORY_BUDGET", given->c_str(), 1);
+  const std::vector<SweepPoint> points = ExpandSweep(file, budget);
+  const Scenario scenario = LoadScenario(file, budget);
   const fs::path dir = out ? fs::path(*out) : fs::path("results") / scenario.name / "sweep";
   const std::string program = fs::read_symlink("/proc/self/exe").string();
   const auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
@@ -132,12 +141,21 @@ int SweepCommand(const std::vector<std::string>& args) {
     return missing > 0 ? 1 : 0;
   }
   const std::vector<SweepPoint> mine = array_task ? ArrayTaskPoints(points, dir, *array_task) : points;
-  const SweepReport r = RunSweep(mine, dir, jobs, program, /*write_summary=*/!array_task);
+  // As many processes at once as the budget holds of the largest point.
+  double largest = 0.0;
+  for (const SweepPoint& p : mine) largest = std::max(largest, p.memory_bytes);
+  int processes = jobs;
+  if (largest > 0.0 && processes * largest > budget.bytes) {
+    processes = std::max(1, static_cast<int>(budget.bytes / largest));
+    std::fprintf(stderr, "grove sweep: %d processes at once, not %d: the largest point needs an estimated %s of the %s budget\n",
+                 processes, jobs, core::FormatBytes(largest).c_str(), core::FormatBytes(budget.bytes).c_str());
+  }
+  const SweepReport r = RunSweep(mine, dir, processes, program, /*write_summary=*/!array_task);
   for (const std::string& f : r.failures) std::fprintf(stderr, "grove sweep: point %s\n", f.c_str());
   const std::string what = array_task ? scenario.name + " array task " + std::to_string(*array_task) : scenario.name;
   const std::string others = r.by_others > 0 ? ", " + std::to_string(r.by_others) + " by another runner" : "";
   std::fprintf(stderr, "grove sweep: %s: %d points: %d already done, %d run%s, %d failed; %d at a time; %.2f s\n", what.c_str(),
-               r.points, r.already_done, r.ran, others.c_str(), r.failed, jobs, seconds());
+               r.points, r.already_done, r.ran, others.c_str(), r.failed, processes, seconds());
   if (!array_task) std::cout << (dir / "summary.csv").string() << std::endl;
   return r.failed > 0 ? 1 : 0;
 }

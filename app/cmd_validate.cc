@@ -8,11 +8,12 @@
 #include "app/sweep.h"
 #include "core/error.h"
 #include "core/file_io.h"
+#include "core/memory.h"
 
 namespace grove::app {
 namespace {
 
-constexpr const char* kValidateHelp = R"(usage: grove validate FILE [--out DIR]
+constexpr const char* kValidateHelp = R"(usage: grove validate FILE [--out DIR] [--memory-budget SIZE] [--memory]
 
 Checks a scenario file as `grove run` does before any work: the file (a regular file of at most
 1 MiB, UTF-8 YAML with each key once), its keys (unknown ones get a "did you mean"), types and
@@ -20,22 +21,40 @@ ranges, the real log's files, and each tree's layout (leaves per tree); with a s
 and no two values that make one point. Prints nothing and exits 0 when it is valid; prints every
 problem as FILE:LINE:COL: key.path: message and exits 2 otherwise. --out DIR checks, as
 `grove run --out DIR` would, that a new run folder can be made there.
+
+The memory check: what the run will hold at its peak is estimated from the options and a sample
+of the trees' layouts (README, "Scale"); over the budget (--memory-budget 8G, 512M or 60%; else
+$GROVE_MEMORY_BUDGET; else 80 % of this machine's memory) it is refused at the key that drives it.
+--memory prints the estimate, stage by stage, when the scenario is valid.
 )";
 
 }  // namespace
 
 int ValidateCommand(const std::vector<std::string>& args) {
-  const ParsedArgs a("validate", args, {{"--out", "a folder"}});
+  const ParsedArgs a("validate", args, {{"--out", "a folder"}, {"--memory-budget", "a size"}, {"--memory"}});
   if (a.help()) {
     std::cout << kValidateHelp;
     return 0;
   }
   if (a.positional().size() != 1) throw UsageError("validate takes exactly one FILE");
   const std::string& file = a.positional()[0];
-  if (!LoadScenario(file).sweep.empty()) ExpandSweep(file);  // every point a valid scenario
+  const MemoryBudget budget = MemoryBudget::Given(a.Value("--memory-budget"));
+  const Scenario scenario = LoadScenario(file, budget);
+  if (!scenario.sweep.empty()) ExpandSweep(file, budget);  // every point a valid scenario
   if (const std::optional<std::string> out = a.Value("--out")) {
     if (const std::string problem = core::RunFolderProblem(*out); !problem.empty()) {
       throw core::InputError(core::Problem{out->empty() ? "--out" : *out, 0, 0, "", problem});
+    }
+  }
+  if (a.Has("--memory")) {
+    const MemoryEstimate e = EstimateMemory(scenario);
+    std::cout << "estimated peak: " << e.Describe() << "\nbudget: " << core::FormatBytes(budget.bytes) << " (" << budget.source
+              << ")\n";
+    for (const MemoryStage& stage : e.stages) {
+      std::cout << "  " << stage.name << ": " << core::FormatBytes(stage.bytes()) << "\n";
+      for (const MemoryPart& p : stage.parts) {
+        std::cout << "    " << p.what << ": " << core::FormatBytes(p.bytes) << (p.key.empty() ? "" : " (" + p.key + ")") << "\n";
+      }
     }
   }
   return 0;

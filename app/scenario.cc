@@ -136,9 +136,19 @@ Scenario ParseScenario(const std::string& text, const std::string& file, const s
   return scenario;
 }
 
-void CheckRunnable(const Scenario& scenario, const std::string& text, const std::string& file) {
+MemoryEstimate CheckRunnable(const Scenario& scenario, const std::string& text, const std::string& file,
+                             const MemoryBudget& budget, scenes::GroveSize* size, bool layout) {
   try {
-    scenes::CheckGroveLayout(scenario.grove, scenario.seed);
+    // First: a grove too large to lay out in a second is refused from a sample of its trees.
+    scenes::GroveSize sampled;
+    if (!size) size = &sampled;
+    if (size->laid_out == 0 && scenario.platform.type != sim::PlatformType::kRecording) {
+      *size = scenes::EstimateGroveSize(scenario.grove, scenario.seed, kSampledTrees);
+    }
+    MemoryEstimate estimate = EstimateMemory(scenario, *size);
+    CheckMemoryBudget(estimate, budget);
+    if (layout) scenes::CheckGroveLayout(scenario.grove, scenario.seed);
+    return estimate;
   } catch (const core::InputError& e) {
     // Where the file sets the key (or the nearest section that holds it), else the file alone.
     const YAML::Node root = core::LoadYaml(text, file);
@@ -159,7 +169,7 @@ void CheckRunnable(const Scenario& scenario, const std::string& text, const std:
   }
 }
 
-Scenario LoadScenario(const std::filesystem::path& file) {
+Scenario LoadScenario(const std::filesystem::path& file, const MemoryBudget& budget) {
   // The file's stem names a scenario without a name, when it is a valid name.
   std::string stem = file.stem().string();
   std::vector<core::Problem> bad_stem;
@@ -186,7 +196,7 @@ Scenario LoadScenario(const std::filesystem::path& file) {
     }
   }
   if (!missing.empty()) throw core::InputError(std::move(missing));
-  CheckRunnable(scenario, text, file.string());
+  CheckRunnable(scenario, text, file.string(), budget);
   return scenario;
 }
 

@@ -13,6 +13,7 @@
 #include "algos/recon/two_view_pipeline.h"
 #include "algos/tracking/sequence_tracking.h"
 #include "algos/volumetry/volumetry.h"
+#include "app/memory_model.h"
 #include "app/scan_pass.h"
 #include "core/config.h"
 #include "scenes/grove_options.h"
@@ -77,12 +78,16 @@ struct Scenario {
 // Reads and validates a scenario: the file (a regular file of at most core::kMaxYamlBytes), its
 // keys, the real log's files, and CheckRunnable. Throws core::InputError listing every problem,
 // each with file, line, column and key path. `grove run` and `grove validate` both start here.
-Scenario LoadScenario(const std::filesystem::path& file);
+Scenario LoadScenario(const std::filesystem::path& file, const MemoryBudget& budget = MemoryBudget::Default());
 
-// The checks `grove run` would otherwise make only after work began: each tree's layout (the
-// leaves per tree the id scheme allows, scenes::CheckGroveLayout). `text` is the scenario as
-// written in `file`, where a problem's key is located.
-void CheckRunnable(const Scenario& scenario, const std::string& text, const std::string& file);
+// The checks `grove run` would otherwise make only after work began: the memory estimate against
+// `budget` (app/memory_model.h), over a grove of `size`'s (sampled from kSampledTrees trees'
+// layouts when `size` is nullptr or empty, and kept in a given one), then, with `layout`, each tree's layout (the leaves per tree
+// the id scheme allows, scenes::CheckGroveLayout). `text` is the scenario as written in `file`, where a problem's key is located.
+inline constexpr int kSampledTrees = 32;
+// Returns the memory estimate.
+MemoryEstimate CheckRunnable(const Scenario& scenario, const std::string& text, const std::string& file,
+                             const MemoryBudget& budget, scenes::GroveSize* size = nullptr, bool layout = true);
 // Same, from text: `file` names it in messages, `default_name` (if not empty) names a
 // scenario that has no `name:`.
 Scenario ParseScenario(const std::string& text, const std::string& file, const std::string& default_name = "");

@@ -146,6 +146,7 @@ eval::VolumetryScore Volumetry(const Scenario& scenario, const std::filesystem::
   core::WriteRecordingFile(run_dir, core::files::kVolumetryCanopies, eval::CanopyTableCsv(score));
   // The same canopy as hedgerows: per metre of row and per row.
   algos::HedgerowOptions hedge;
+  hedge.travel = algos::MainTravelAxis(path_xyz);  // the rows run along the alleys
   if (scenario.platform.type != sim::PlatformType::kRecording) {
     hedge.row_spacing_m = scenario.grove.row_spacing_m;
   } else if (scenario.recording.row_spacing_m > 0) {

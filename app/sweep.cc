@@ -88,12 +88,13 @@ std::string CsvField(const std::string& text) {
 
 }  // namespace
 
-std::vector<SweepPoint> ExpandSweep(const fs::path& file) {
-  const Scenario base = LoadScenario(file);
-  return ExpandSweep(base, core::ReadFile(file, core::kMaxYamlBytes), file);
+std::vector<SweepPoint> ExpandSweep(const fs::path& file, const MemoryBudget& budget) {
+  const Scenario base = LoadScenario(file, budget);
+  return ExpandSweep(base, core::ReadFile(file, core::kMaxYamlBytes), file, budget);
 }
 
-std::vector<SweepPoint> ExpandSweep(const Scenario& base, const std::string& text, const fs::path& file) {
+std::vector<SweepPoint> ExpandSweep(const Scenario& base, const std::string& text, const fs::path& file,
+                                    const MemoryBudget& budget) {
   YAML::Node root = core::LoadYaml(text, file.string());
   root.remove("sweep");
   if (!root["name"]) root["name"] = base.name;  // the stem names a point too
@@ -120,9 +121,9 @@ std::vector<SweepPoint> ExpandSweep(const Scenario& base, const std::string& tex
   }
   std::vector<SweepPoint> points;
   std::vector<core::Problem> problems;
-  std::map<std::string, bool> reported;    // one problem per axis value
-  std::map<std::string, size_t> first_of;  // a point's id -> its index in `points`
-  std::set<std::string> laid_out;          // groves (with their seed) whose layout passed
+  std::map<std::string, bool> reported;               // one problem per axis value
+  std::map<std::string, size_t> first_of;             // a point's id -> its index in `points`
+  std::map<std::string, scenes::GroveSize> laid_out;  // groves (with their seed) whose layout passed
   for (const auto& combo : combos) {
     YAML::Node point = YAML::Clone(root);
     SweepPoint p;
@@ -144,9 +145,13 @@ std::vector<SweepPoint> ExpandSweep(const Scenario& base, const std::string& tex
     if (fault_axis < 0) {
       try {
         const Scenario s = ParseScenario(p.scenario_yaml, file.string());
-        Scenario layout;  // the layout check depends on the grove and the seed alone: once for each pair
+        Scenario layout;  // the layout depends on the grove and the seed alone: once for each pair
         layout.grove = s.grove, layout.seed = s.seed;
-        if (laid_out.insert(ResolvedScenarioYaml(layout)).second) CheckRunnable(s, p.scenario_yaml, file.string());
+        const std::string layout_key = ResolvedScenarioYaml(layout);
+        const bool new_layout = !laid_out.contains(layout_key);
+        scenes::GroveSize size = new_layout ? scenes::GroveSize{} : laid_out[layout_key];
+        p.memory_bytes = CheckRunnable(s, p.scenario_yaml, file.string(), budget, &size, new_layout).peak_bytes();
+        if (new_layout) laid_out.emplace(layout_key, size);
         p.pipeline = s.pipeline;
         char id[17];
         std::snprintf(id, sizeof(id), "%016llx", static_cast<unsigned long long>(core::Fnv1a64(ResolvedScenarioYaml(s))));

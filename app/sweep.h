@@ -18,14 +18,17 @@ struct SweepPoint {
   std::string scenario_yaml;                                // the point as a scenario file, without sweep:
   std::string id;                                           // 16 hex digits of the resolved scenario's hash: the folder's name
   PipelineOptions pipeline;                                 // which stages it runs (PointDone)
+  double memory_bytes = 0.0;                                // its estimated peak (app/memory_model.h)
 };
 
 // The points of `file`'s sweep (first key slowest), each validated as a scenario; a scenario
-// without sweep: is one point. Throws InputError naming the sweep key and value at fault.
-std::vector<SweepPoint> ExpandSweep(const std::filesystem::path& file);
+// without sweep: is one point. Throws InputError naming the sweep key and value at fault. Each
+// point is held to `budget` as the one process that runs it.
+std::vector<SweepPoint> ExpandSweep(const std::filesystem::path& file, const MemoryBudget& budget = MemoryBudget::Default());
 // Same, from the scenario read from `text` (as `file` holds it): its points, at most kMaxSweepPoints.
 inline constexpr size_t kMaxSweepPoints = 100000;
-std::vector<SweepPoint> ExpandSweep(const Scenario& base, const std::string& text, const std::filesystem::path& file);
+std::vector<SweepPoint> ExpandSweep(const Scenario& base, const std::string& text, const std::filesystem::path& file,
+                                    const MemoryBudget& budget = MemoryBudget::Default());
 
 // Whether a point's folder holds a finished run. A run folder is written under a staging name and
 // renamed into place whole, metrics.json last: a killed run leaves no folder that looks done.

@@ -28,3 +28,7 @@ add_dependencies(sweep_bench grove)
 add_executable(matching_bench matching_bench.cc)
 target_link_libraries(matching_bench PRIVATE grove_algos grove_sensors benchmark::benchmark opencv_core opencv_imgproc opencv_features2d opencv_calib3d)
 target_include_directories(matching_bench PRIVATE ${OpenCV_INCLUDE_DIRS})
+
+add_executable(block_bench block_bench.cc)
+target_link_libraries(block_bench PRIVATE grove_app benchmark::benchmark)
+target_compile_definitions(block_bench PRIVATE GROVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

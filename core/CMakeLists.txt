@@ -12,6 +12,7 @@ add_library(grove_core
   geodesy.cc
   geoid.cc
   hull.cc
+  memory.cc
   nmea.cc
   panorama.cc
   parallel.cc

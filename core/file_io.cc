@@ -12,6 +12,7 @@
 #include <cstring>
 #include <mutex>
 #include <thread>
+#include <utility>
 
 #include "core/error.h"
 
@@ -45,34 +46,61 @@ std::string TypeProblem(const struct stat& st, std::uintmax_t max_bytes) {
 
 }  // namespace
 
-void WriteFileAtomic(const fs::path& path, std::string_view bytes) {
+AtomicFile::AtomicFile(fs::path path) : path_(std::move(path)) {
   std::error_code ec;
-  if (path.has_parent_path()) fs::create_directories(path.parent_path(), ec);
-  const fs::path temp = path.string() + ".tmp-" + std::to_string(::getpid());
-  const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw RuntimeError(path.string() + ": cannot create: " + ErrnoText());
+  if (path_.has_parent_path()) fs::create_directories(path_.parent_path(), ec);
+  temp_ = path_.string() + ".tmp-" + std::to_string(::getpid());
+  fd_ = ::open(temp_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw RuntimeError(path_.string() + ": cannot create: " + ErrnoText());
+}
+
+AtomicFile::~AtomicFile() {
+  if (fd_ < 0) return;
+  ::close(fd_);
+  ::unlink(temp_.c_str());
+}
+
+void AtomicFile::Fail(const std::string& what) {
+  const std::string why = ErrnoText();
+  if (fd_ >= 0) ::close(fd_);
+  fd_ = -1;
+  ::unlink(temp_.c_str());
+  throw RuntimeError(path_.string() + ": " + what + " failed: " + why);
+}
+
+void AtomicFile::Write(std::string_view bytes) {
+  if (fd_ < 0) throw RuntimeError(path_.string() + ": written after it was committed");
   size_t written = 0;
   while (written < bytes.size()) {
-    const ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);
+    const ssize_t n = ::write(fd_, bytes.data() + written, bytes.size() - written);
     if (n < 0) {
       if (errno == EINTR) continue;
-      const std::string why = ErrnoText();
-      ::close(fd);
-      ::unlink(temp.c_str());
-      throw RuntimeError(path.string() + ": write failed: " + why);
+      Fail("write");
     }
     written += static_cast<size_t>(n);
   }
+}
+
+void AtomicFile::Commit() {
+  if (fd_ < 0) throw RuntimeError(path_.string() + ": committed twice");
+  const int fd = fd_;
+  fd_ = -1;
   if (::close(fd) != 0) {
     const std::string why = ErrnoText();
-    ::unlink(temp.c_str());
-    throw RuntimeError(path.string() + ": close failed: " + why);
+    ::unlink(temp_.c_str());
+    throw RuntimeError(path_.string() + ": close failed: " + why);
   }
-  if (::rename(temp.c_str(), path.c_str()) != 0) {
+  if (::rename(temp_.c_str(), path_.c_str()) != 0) {
     const std::string why = ErrnoText();
-    ::unlink(temp.c_str());
-    throw RuntimeError(path.string() + ": rename failed: " + why);
+    ::unlink(temp_.c_str());
+    throw RuntimeError(path_.string() + ": rename failed: " + why);
   }
+}
+
+void WriteFileAtomic(const fs::path& path, std::string_view bytes) {
+  AtomicFile file(path);
+  file.Write(bytes);
+  file.Commit();
 }
 
 void WriteFileAtomic(const fs::path& path, const std::vector<std::uint8_t>& bytes) {

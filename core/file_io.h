@@ -14,6 +14,25 @@ namespace grove::core {
 void WriteFileAtomic(const std::filesystem::path& path, std::string_view bytes);
 void WriteFileAtomic(const std::filesystem::path& path, const std::vector<std::uint8_t>& bytes);
 
+// WriteFileAtomic in pieces, for a file too large to hold in memory: Write() appends to the
+// temporary, Commit() renames it into place; destroyed uncommitted, it removes the temporary.
+class AtomicFile {
+ public:
+  explicit AtomicFile(std::filesystem::path path);  // throws RuntimeError when it cannot create
+  ~AtomicFile();
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+
+  void Write(std::string_view bytes);
+  void Commit();
+
+ private:
+  void Fail(const std::string& what);  // closes, removes the temporary, throws
+
+  std::filesystem::path path_, temp_;
+  int fd_ = -1;
+};
+
 inline constexpr std::uintmax_t kNoSizeLimit = ~std::uintmax_t{0};
 inline constexpr std::uintmax_t kMaxYamlBytes = 1 << 20;     // a scenario or claims file: written by hand
 inline constexpr std::uintmax_t kMaxLogBytes = 16ull << 30;  // a real log, which the importers read whole

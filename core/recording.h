@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -15,6 +16,7 @@
 #include <vector>
 
 #include "core/camera_model.h"
+#include "core/file_io.h"
 #include "core/geodesy.h"
 #include "core/nmea.h"
 #include "core/panorama.h"
@@ -232,19 +234,44 @@ struct LadarBeam {
   double angle_rad = 0.0, elevation_rad = 0.0, range_m = 0.0;
 };
 
+// A Recording file's text built a row at a time: held until Write(), or, after Stream(), written
+// to the file as it grows (a MiB at a time), so a long recording needs no more memory than a short
+// one. Write() then completes the file and renames it into place (core::AtomicFile).
+class RowText {
+ public:
+  RowText(const RecordingFile& file, std::string header);
+  void Append(std::string_view row) {
+    text_ += row;
+    if (stream_ && text_.size() >= kSpillBytes) Spill();
+  }
+  const std::string& text() const { return text_; }  // what is not yet written
+  void Stream(const std::filesystem::path& run_dir);
+  void Write(const std::filesystem::path& run_dir);
+
+ private:
+  static constexpr size_t kSpillBytes = 1 << 20;
+  void Spill();
+
+  const RecordingFile* file_;
+  std::string text_;
+  std::unique_ptr<AtomicFile> stream_;
+  bool streamed_ = false;  // the streamed file is complete
+};
+
 // ladar/scans.csv a row at a time: angles to 1e-9 rad, times to 1 µs, ranges to `range_decimals`
 // places (the sensor's resolution); the elevation column only for a 3-D pattern.
 class LadarScansWriter {
  public:
   explicit LadarScansWriter(bool with_elevation, int range_decimals = 6);
   void Add(const LadarBeam& beam);
-  const std::string& text() const { return text_; }
-  void Write(const std::filesystem::path& run_dir) const;
+  const std::string& text() const { return text_.text(); }
+  void Stream(const std::filesystem::path& run_dir) { text_.Stream(run_dir); }  // RowText's
+  void Write(const std::filesystem::path& run_dir) { text_.Write(run_dir); }
 
  private:
   bool with_elevation_;
   int range_decimals_;
-  std::string text_;
+  RowText text_;
 };
 std::vector<LadarBeam> ParseLadarScans(const std::string& text, const std::string& file);
 std::vector<LadarBeam> ReadLadarScans(const std::filesystem::path& run_dir);
@@ -261,11 +288,12 @@ class CleanBeamsWriter {
  public:
   CleanBeamsWriter();
   void Add(const CleanBeam& beam);
-  const std::string& text() const { return text_; }
-  void Write(const std::filesystem::path& run_dir) const;
+  const std::string& text() const { return text_.text(); }
+  void Stream(const std::filesystem::path& run_dir) { text_.Stream(run_dir); }  // RowText's
+  void Write(const std::filesystem::path& run_dir) { text_.Write(run_dir); }
 
  private:
-  std::string text_;
+  RowText text_;
 };
 std::vector<CleanBeam> ReadCleanBeams(const std::filesystem::path& run_dir);
 

@@ -19,21 +19,43 @@ constexpr const char* kOdometryHeader = "t_s,x_m,y_m,z_m";
 
 }  // namespace
 
-LadarScansWriter::LadarScansWriter(bool with_elevation, int range_decimals)
-    : with_elevation_(with_elevation), range_decimals_(range_decimals) {
-  text_ = std::string(kScansHeader) + (with_elevation ? ",elevation_rad\n" : "\n");
+RowText::RowText(const RecordingFile& file, std::string header) : file_(&file), text_(std::move(header)) {}
+
+void RowText::Stream(const std::filesystem::path& run_dir) {
+  if (stream_ || streamed_) throw RuntimeError(std::string(file_->path) + ": streamed twice");
+  stream_ = std::make_unique<AtomicFile>(PathOf(run_dir, *file_));
+  Spill();
 }
+
+void RowText::Spill() {
+  stream_->Write(text_);
+  text_.clear();
+}
+
+void RowText::Write(const std::filesystem::path& run_dir) {
+  if (streamed_) throw RuntimeError(std::string(file_->path) + ": written twice");
+  if (!stream_) {
+    WriteRecordingFile(run_dir, *file_, text_);
+    return;
+  }
+  Spill();
+  stream_->Commit();
+  stream_.reset();
+  streamed_ = true;
+}
+
+LadarScansWriter::LadarScansWriter(bool with_elevation, int range_decimals)
+    : with_elevation_(with_elevation),
+      range_decimals_(range_decimals),
+      text_(files::kLadarScans, std::string(kScansHeader) + (with_elevation ? ",elevation_rad\n" : "\n")) {}
 
 void LadarScansWriter::Add(const LadarBeam& b) {
   char line[200];
   int n =
       std::snprintf(line, sizeof(line), "%.6f,%d,%d,%.9f,%.*f", b.t_s, b.scan, b.beam, b.angle_rad, range_decimals_, b.range_m);
   if (with_elevation_) n += std::snprintf(line + n, sizeof(line) - static_cast<size_t>(n), ",%.9f", b.elevation_rad);
-  text_.append(line, static_cast<size_t>(n)).push_back('\n');
-}
-
-void LadarScansWriter::Write(const std::filesystem::path& run_dir) const {
-  WriteRecordingFile(run_dir, files::kLadarScans, text_);
+  text_.Append(std::string_view(line, static_cast<size_t>(n)));
+  text_.Append("\n");
 }
 
 std::vector<LadarBeam> ParseLadarScans(const std::string& text, const std::string& file) {
@@ -62,18 +84,14 @@ std::vector<LadarBeam> ReadLadarScans(const std::filesystem::path& run_dir) {
   return ParseLadarScans(ReadFile(file), file.string());
 }
 
-CleanBeamsWriter::CleanBeamsWriter() : text_(std::string(kCleanHeader) + "\n") {}
+CleanBeamsWriter::CleanBeamsWriter() : text_(files::kTrueLadarClean, std::string(kCleanHeader) + "\n") {}
 
 void CleanBeamsWriter::Add(const CleanBeam& b) {
   char line[320];
   const Eigen::Vector3d &o = b.origin, &d = b.direction;
   const int n = std::snprintf(line, sizeof(line), "%.6f,%d,%d,%.6f,%u,%.6f,%.6f,%.6f,%.9f,%.9f,%.9f\n", b.t_s, b.scan, b.beam,
                               b.range_m, b.id, o.x(), o.y(), o.z(), d.x(), d.y(), d.z());
-  text_.append(line, static_cast<size_t>(n));
-}
-
-void CleanBeamsWriter::Write(const std::filesystem::path& run_dir) const {
-  WriteRecordingFile(run_dir, files::kTrueLadarClean, text_);
+  text_.Append(std::string_view(line, static_cast<size_t>(n)));
 }
 
 std::vector<CleanBeam> ReadCleanBeams(const std::filesystem::path& run_dir) {

@@ -3,11 +3,16 @@
 #include <tiny_gltf.h>
 
 #include <cmath>
+#include <cstring>
+#include <functional>
+#include <limits>
+#include <memory>
 #include <map>
 #include <sstream>
 #include <vector>
 
 #include "core/error.h"
+#include "core/file_io.h"
 #include "core/version.h"
 
 namespace grove::scenes {
@@ -37,34 +42,37 @@ const char* ClassName(core::IdClass c) {
   }
 }
 
+// Lays out the model's one buffer without holding it: each buffer view remembers how to write
+// its bytes, and Stream() writes the .glb file's bytes in order, one view at a time.
 class GlbBuilder {
  public:
-  explicit GlbBuilder(size_t expected_bytes) {
-    model_.buffers.emplace_back();
-    model_.buffers[0].data.reserve(expected_bytes);
-  }
+  using Emit = std::function<void(const GlbSink&)>;
 
-  // Appends bytes as a new buffer view (4-byte aligned); returns its index.
-  int AddView(const void* bytes, size_t size, int target) {
-    auto& data = model_.buffers[0].data;
-    while (data.size() % 4 != 0) data.push_back(0);
+  // Reserves `size` bytes (4-byte aligned) as a new buffer view whose bytes `emit` writes
+  // later; returns its index.
+  int AddView(size_t size, int target, Emit emit) {
+    size_ = (size_ + 3) / 4 * 4;
     tinygltf::BufferView view;
     view.buffer = 0;
-    view.byteOffset = data.size();
+    view.byteOffset = size_;
     view.byteLength = size;
     view.target = target;
-    const auto* p = static_cast<const unsigned char*>(bytes);
-    data.insert(data.end(), p, p + size);
+    size_ += size;
+    emits_.push_back(std::move(emit));
     model_.bufferViews.push_back(view);
     return static_cast<int>(model_.bufferViews.size() - 1);
   }
 
+  // `values` must outlive Stream().
   template <class T>
   int AddAccessor(const std::vector<T>& values, int components, int type, int target, int component_type, bool with_bounds) {
     tinygltf::Accessor a;
-    a.bufferView = AddView(values.data(), values.size() * sizeof(T), target);
+    const size_t bytes = values.size() * sizeof(T);
+    a.bufferView = AddView(bytes, target, [data = values.data(), bytes](const GlbSink& sink) {
+      sink(std::string_view(reinterpret_cast<const char*>(data), bytes));
+    });
     a.componentType = component_type;
-    a.count = values.size() * sizeof(T) / (components * 4);
+    a.count = bytes / (components * 4);
     a.type = type;
     if (with_bounds) {
       const auto* f = reinterpret_cast<const float*>(values.data());
@@ -82,11 +90,13 @@ class GlbBuilder {
   }
 
   int AddTexture(const core::Image& image, int wrap, const std::string& name) {
-    const std::vector<std::uint8_t> png = core::EncodePng(image);
+    auto png = std::make_shared<const std::vector<std::uint8_t>>(core::EncodePng(image));
     tinygltf::Image img;
     img.name = name;
     img.mimeType = "image/png";
-    img.bufferView = AddView(png.data(), png.size(), 0);
+    img.bufferView = AddView(png->size(), 0, [png](const GlbSink& sink) {
+      sink(std::string_view(reinterpret_cast<const char*>(png->data()), png->size()));
+    });
     model_.images.push_back(img);
     tinygltf::Sampler sampler;
     sampler.magFilter = kLinear;
@@ -114,10 +124,18 @@ class GlbBuilder {
       prim.attributes["TEXCOORD_0"] =
           AddAccessor(m.uvs, 2, TINYGLTF_TYPE_VEC2, kArrayBuffer, TINYGLTF_COMPONENT_TYPE_FLOAT, false);
     }
-    std::vector<float> instance(m.ids.size());
-    for (size_t i = 0; i < m.ids.size(); ++i) instance[i] = static_cast<float>(core::InstanceOfId(m.ids[i]));
-    prim.attributes["_INSTANCE"] =
-        AddAccessor(instance, 1, TINYGLTF_TYPE_SCALAR, kArrayBuffer, TINYGLTF_COMPONENT_TYPE_FLOAT, false);
+    // The instance numbers are made when written, a part at a time, not kept.
+    tinygltf::Accessor instance;
+    instance.bufferView = AddView(m.ids.size() * sizeof(float), kArrayBuffer, [&m](const GlbSink& sink) {
+      std::vector<float> values(m.ids.size());
+      for (size_t i = 0; i < m.ids.size(); ++i) values[i] = static_cast<float>(core::InstanceOfId(m.ids[i]));
+      sink(std::string_view(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(float)));
+    });
+    instance.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
+    instance.count = m.ids.size();
+    instance.type = TINYGLTF_TYPE_SCALAR;
+    model_.accessors.push_back(instance);
+    prim.attributes["_INSTANCE"] = static_cast<int>(model_.accessors.size() - 1);
     prim.indices =
         AddAccessor(m.triangles, 1, TINYGLTF_TYPE_SCALAR, kElementArrayBuffer, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, false);
     tinygltf::Mesh mesh;
@@ -134,8 +152,67 @@ class GlbBuilder {
 
   tinygltf::Model& model() { return model_; }
 
+  // The .glb file (glTF 2.0 binary: header, JSON chunk, BIN chunk) as tinygltf writes it. tinygltf
+  // is given an empty buffer, so it writes the JSON alone, with the buffer's byteLength 0; the
+  // one place that says so is set to the buffer's size, and the BIN chunk follows from the views.
+  void Stream(const GlbSink& sink) {
+    model_.buffers.assign(1, tinygltf::Buffer{});
+    std::ostringstream stream;
+    tinygltf::TinyGLTF writer;
+    if (!writer.WriteGltfSceneToStream(&model_, stream, false, true)) throw core::RuntimeError("glTF export failed");
+    const std::string glb = std::move(stream).str();
+    std::uint32_t json_length = 0;
+    if (glb.size() < 20) throw core::RuntimeError("glTF export failed: no JSON chunk");
+    std::memcpy(&json_length, glb.data() + 12, 4);
+    std::string json = glb.substr(20, json_length);
+    while (!json.empty() && json.back() == ' ') json.pop_back();
+    const std::string empty = "\"buffers\":[{\"byteLength\":0}]";
+    const size_t at = json.find(empty);
+    if (at == std::string::npos || json.find(empty, at + 1) != std::string::npos) {
+      throw core::RuntimeError("glTF export failed: the buffer's entry is not where it was expected");
+    }
+    json.replace(at, empty.size(), "\"buffers\":[{\"byteLength\":" + std::to_string(size_) + "}]");
+    json.append((4 - json.size() % 4) % 4, ' ');
+    const size_t bin_length = (size_ + 3) / 4 * 4;
+    const size_t total = 12 + 8 + json.size() + (size_ > 0 ? 8 + bin_length : 0);
+    if (total > std::numeric_limits<std::uint32_t>::max()) {
+      throw core::RuntimeError("glTF export: the grove needs " + std::to_string(total) +
+                               " bytes, more than a .glb file can hold (4 GiB); use fewer trees or leaves");
+    }
+    std::string head;
+    const auto put32 = [&head](std::uint32_t v) { head.append(reinterpret_cast<const char*>(&v), 4); };
+    head += "glTF";
+    put32(2);
+    put32(static_cast<std::uint32_t>(total));
+    put32(static_cast<std::uint32_t>(json.size()));
+    put32(0x4E4F534A);  // "JSON"
+    sink(head);
+    sink(json);
+    if (size_ == 0) return;
+    head.clear();
+    put32(static_cast<std::uint32_t>(bin_length));
+    put32(0x004E4942);  // "BIN\0"
+    sink(head);
+    size_t written = 0;
+    const char zeros[4] = {0, 0, 0, 0};
+    for (size_t v = 0; v < emits_.size(); ++v) {
+      const size_t offset = model_.bufferViews[v].byteOffset;
+      sink(std::string_view(zeros, offset - written));
+      size_t bytes = 0;
+      emits_[v]([&](std::string_view piece) {
+        bytes += piece.size();
+        sink(piece);
+      });
+      if (bytes != model_.bufferViews[v].byteLength) throw core::RuntimeError("glTF export failed: a view changed size");
+      written = offset + bytes;
+    }
+    sink(std::string_view(zeros, bin_length - written));
+  }
+
  private:
   tinygltf::Model model_;
+  std::vector<Emit> emits_;  // by view
+  size_t size_ = 0;          // the buffer's bytes so far
 };
 
 tinygltf::Material MakeMaterial(Material kind, int leaf_texture, int ground_texture) {
@@ -197,13 +274,8 @@ tinygltf::Value PartExtras(const Part& part, const Grove& grove) {
 
 }  // namespace
 
-std::string ExportGlb(const Grove& grove) {
-  size_t expected_bytes = 1 << 20;  // textures and alignment
-  for (const Part& p : grove.parts) {
-    // position, normal, uv, instance per vertex; 3 indices per triangle
-    expected_bytes += p.mesh.VertexCount() * (12 + 12 + 8 + 4) + p.mesh.TriangleCount() * 12;
-  }
-  GlbBuilder b(expected_bytes);
+void StreamGlb(const Grove& grove, const GlbSink& sink) {
+  GlbBuilder b;
   tinygltf::Model& model = b.model();
   model.asset.version = "2.0";
   model.asset.generator = std::string("Virtual Grove ") + core::kVersion;
@@ -272,12 +344,19 @@ std::string ExportGlb(const Grove& grove) {
   model.scenes.push_back(scene);
   model.defaultScene = 0;
 
-  std::ostringstream stream;
-  tinygltf::TinyGLTF writer;
-  if (!writer.WriteGltfSceneToStream(&model, stream, false, true)) {
-    throw core::RuntimeError("glTF export failed");
-  }
-  return std::move(stream).str();
+  b.Stream(sink);
+}
+
+std::string ExportGlb(const Grove& grove) {
+  std::string glb;
+  StreamGlb(grove, [&glb](std::string_view bytes) { glb += bytes; });
+  return glb;
+}
+
+void WriteGlb(const Grove& grove, const std::filesystem::path& path) {
+  core::AtomicFile file(path);
+  StreamGlb(grove, [&file](std::string_view bytes) { file.Write(bytes); });
+  file.Commit();
 }
 
 }  // namespace grove::scenes

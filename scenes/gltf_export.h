@@ -5,13 +5,23 @@
 // so a glTF viewer (Y-up) sees the grove upright.
 #pragma once
 
+#include <filesystem>
+#include <functional>
 #include <string>
+#include <string_view>
 
 #include "scenes/grove.h"
 
 namespace grove::scenes {
 
-// The .glb file's bytes.
+using GlbSink = std::function<void(std::string_view)>;
+
+// The .glb file's bytes, handed to `sink` in order; the buffer is never held whole (the grove's
+// meshes are written from where they lie), so a 2 GB file costs no more than its JSON.
+void StreamGlb(const Grove& grove, const GlbSink& sink);
+// The same bytes in memory (small groves, tests).
 std::string ExportGlb(const Grove& grove);
+// The same bytes to `path`, atomically (core::AtomicFile).
+void WriteGlb(const Grove& grove, const std::filesystem::path& path);
 
 }  // namespace grove::scenes

@@ -165,6 +165,39 @@ void CheckGroveLayout(const GroveOptions& o, std::uint64_t seed) {
   }
 }
 
+GroveSize EstimateGroveSize(const GroveOptions& o, std::uint64_t seed, int sample) {
+  o.Validate();
+  GroveSize size;
+  size.slots = o.rows * o.trees_per_row;
+  const double leaf_area = LeafArea(o, MakeLeafAtlas(seed));
+  const int n = sample <= 0 || sample >= size.slots ? size.slots : sample;
+  for (int k = 0; k < n; ++k) {
+    // Evenly spread slots: k·slots/n, exact when n is the number of slots.
+    const int slot = static_cast<int>(static_cast<long long>(k) * size.slots / n);
+    const std::optional<TreeLayout> layout = LayOutTree(o, seed, slot / o.trees_per_row, slot % o.trees_per_row, leaf_area);
+    ++size.laid_out;
+    if (!layout) continue;
+    size.trees += 1.0;
+    size.leaves += std::lround(layout->leaf_count);
+  }
+  const double scale = size.laid_out > 0 ? static_cast<double>(size.slots) / size.laid_out : 0.0;
+  size.trees *= scale;
+  size.leaves *= scale;
+  size.fruit = size.trees * o.fruit.per_tree;
+  const double fruit_vertices = static_cast<double>(UnitIcosphere(kFruitLevel).VertexCount());
+  const double fruit_triangles = static_cast<double>(UnitIcosphere(kFruitLevel).TriangleCount());
+  const double envelope_vertices = o.canopy.render_envelope ? UnitIcosphere(o.canopy.mesh_level).VertexCount() : 0.0;
+  const double envelope_triangles = o.canopy.render_envelope ? UnitIcosphere(o.canopy.mesh_level).TriangleCount() : 0.0;
+  // Per vertex: position, normal (12 B each), id (4 B); uv (8 B) on leaves alone. 12 B a triangle.
+  const double leaf_vertices = 4.0 * size.leaves, leaf_triangles = 2.0 * size.leaves;
+  const double other_vertices = size.fruit * fruit_vertices + size.trees * (3.0 * o.trunk.sides + 1.0 + envelope_vertices);
+  const double other_triangles = size.fruit * fruit_triangles + size.trees * (3.0 * o.trunk.sides + envelope_triangles);
+  size.vertices = leaf_vertices + other_vertices;
+  size.triangles = leaf_triangles + other_triangles;
+  size.mesh_bytes = leaf_vertices * 36.0 + other_vertices * 28.0 + size.triangles * 12.0;
+  return size;
+}
+
 size_t Grove::TriangleCount() const {
   size_t n = 0;
   for (const Part& p : parts) n += p.mesh.TriangleCount();
@@ -203,12 +236,19 @@ Grove BuildGrove(const GroveOptions& o, std::uint64_t seed, const core::Progress
       Part trunk{TreeName(tree) + "/trunk", Material::kTrunk, core::IdClass::kTrunk, tree,
                  MakeUprightCylinder(truth.base, layout->trunk_radius, trunk_top, o.trunk.sides,
                                      core::MakeId(core::IdClass::kTrunk, tree, 1))};
+      trunk.mesh.ShrinkToFit();
 
       // Leaves in the shell under the envelope.
       const SurfaceSampler surface(layout->foliage);
       Part leaves{TreeName(tree) + "/leaves", Material::kLeaf, core::IdClass::kLeaf, tree, {}};
       core::Rng leaf_rng = core::Rng::Stream(seed, "scenes.leaves", static_cast<std::uint64_t>(tree));
       truth.leaves = static_cast<int>(std::lround(leaf_count));
+      // Exactly what the quads take: no growth slack, so the memory model's count is the cost.
+      leaves.mesh.positions.reserve(4 * static_cast<size_t>(truth.leaves));
+      leaves.mesh.normals.reserve(4 * static_cast<size_t>(truth.leaves));
+      leaves.mesh.uvs.reserve(4 * static_cast<size_t>(truth.leaves));
+      leaves.mesh.ids.reserve(4 * static_cast<size_t>(truth.leaves));
+      leaves.mesh.triangles.reserve(2 * static_cast<size_t>(truth.leaves));
       for (int k = 1; k <= truth.leaves; ++k) {
         const auto [on_surface, outward] = surface.Sample(leaf_rng);
         const Vector3d center = on_surface - leaf_rng.Uniform(0.0, o.leaves.shell_depth_m) * outward;
@@ -258,6 +298,7 @@ Grove BuildGrove(const GroveOptions& o, std::uint64_t seed, const core::Progress
       grove.parts.push_back(std::move(trunk));
       grove.parts.push_back(std::move(leaves));
       for (Part* p : {&ripe, &unripe}) {
+        p->mesh.ShrinkToFit();
         if (p->mesh.TriangleCount() > 0) grove.parts.push_back(std::move(*p));
       }
       if (o.canopy.render_envelope) {

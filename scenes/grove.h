@@ -73,4 +73,16 @@ Grove BuildGrove(const GroveOptions& options, std::uint64_t seed, const core::Pr
 // without its geometry: the same InputError, for `grove validate` before any work.
 void CheckGroveLayout(const GroveOptions& options, std::uint64_t seed);
 
+// What a grove of these options will hold, from its trees' layouts alone (no geometry), for the
+// memory model: every slot's layout when `sample` is 0 or at least the slots, else `sample` slots
+// spread evenly over the grid, scaled up to all of them.
+struct GroveSize {
+  int slots = 0;     // rows × trees_per_row
+  int laid_out = 0;  // slots whose layout was computed
+  double trees = 0, leaves = 0, fruit = 0;
+  double vertices = 0, triangles = 0;  // of every part's mesh, fruit counted as if all placed
+  double mesh_bytes = 0;               // their Mesh arrays: positions, normals, uvs, ids, triangles
+};
+GroveSize EstimateGroveSize(const GroveOptions& options, std::uint64_t seed, int sample = 0);
+
 }  // namespace grove::scenes

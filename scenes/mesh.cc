@@ -38,6 +38,14 @@ void Mesh::Append(const Mesh& other) {
   for (const auto& t : other.triangles) triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
 }
 
+void Mesh::ShrinkToFit() {
+  positions.shrink_to_fit();
+  normals.shrink_to_fit();
+  uvs.shrink_to_fit();
+  ids.shrink_to_fit();
+  triangles.shrink_to_fit();
+}
+
 void Mesh::ComputeNormals() {
   std::vector<Eigen::Vector3d> sum(positions.size(), Eigen::Vector3d::Zero());
   for (const auto& t : triangles) {

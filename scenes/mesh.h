@@ -21,6 +21,8 @@ struct Mesh {
   size_t TriangleCount() const { return triangles.size(); }
   // Appends `other` (same attributes present), offsetting its indices.
   void Append(const Mesh& other);
+  // Frees the arrays' growth slack (a mesh built by Append holds up to twice its size).
+  void ShrinkToFit();
   // Sets every normal to the area-weighted mean of its faces' normals.
   void ComputeNormals();
   // Volume enclosed by a closed, outward-facing mesh (divergence theorem), m³.

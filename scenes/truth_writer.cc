@@ -14,7 +14,7 @@ std::vector<core::TrueCanopy> CanopyTable(const Grove& grove) {
 }
 
 void WriteGroveTruth(const Grove& grove, const std::filesystem::path& run_dir) {
-  core::WriteRecordingFile(run_dir, core::files::kTrueGrove, ExportGlb(grove));
+  WriteGlb(grove, core::PathOf(run_dir, core::files::kTrueGrove));  // streamed: the buffer is never held whole
   core::WriteTrueCanopies(run_dir, CanopyTable(grove));
   core::WriteTrueFruits(run_dir, grove.fruits);
   const OriginOptions& o = grove.options.origin;

@@ -148,7 +148,12 @@ namespace {
 constexpr const char* kPosesComment = "world_from_ladar at the start of each scan";
 }  // namespace
 
-LadarRecorder::LadarRecorder(const LadarOptions& options) : scans_(options.pattern != ScanPattern::kLine2d) {}
+LadarRecorder::LadarRecorder(const LadarOptions& options, const std::filesystem::path& stream_to)
+    : scans_(options.pattern != ScanPattern::kLine2d) {
+  if (stream_to.empty()) return;
+  scans_.Stream(stream_to);
+  clean_.Stream(stream_to);
+}
 
 void LadarRecorder::Add(std::span<const BeamRecord> scan, const core::Rigid3d& world_from_ladar_at_start) {
   if (scan.empty()) return;
@@ -159,7 +164,7 @@ void LadarRecorder::Add(std::span<const BeamRecord> scan, const core::Rigid3d& w
   poses_.push_back({scan.front().t_s, world_from_ladar_at_start});
 }
 
-void LadarRecorder::Write(const std::filesystem::path& run_dir) const {
+void LadarRecorder::Write(const std::filesystem::path& run_dir) {
   scans_.Write(run_dir);
   clean_.Write(run_dir);
   core::WritePoses(run_dir, core::files::kTrueLadarPoses, kPosesComment, poses_);

@@ -91,11 +91,13 @@ void SimulateLadar(const LadarOptions& options, const EmbreeCaster& caster, std:
 
 // Collects the Recording's files of a simulated LADAR (core/recording.h): ladar/scans.csv,
 // truth/ladar_clean.csv and truth/ladar_poses.tum (world_from_ladar at each scan's start).
+// With a `run_dir`, the two CSVs are written as the scans come (core::RowText::Stream), and
+// Write() completes them there.
 class LadarRecorder {
  public:
-  explicit LadarRecorder(const LadarOptions& options);
+  explicit LadarRecorder(const LadarOptions& options, const std::filesystem::path& stream_to = {});
   void Add(std::span<const BeamRecord> scan, const core::Rigid3d& world_from_ladar_at_start);
-  void Write(const std::filesystem::path& run_dir) const;
+  void Write(const std::filesystem::path& run_dir);
 
  private:
   core::LadarScansWriter scans_;

@@ -61,6 +61,7 @@ void VehicleOptions::Visit(core::FieldVisitor& v) {
   v.Real("lookahead_m", lookahead_m, 0.2, 20.0);
   v.Real("axle_height_m", axle_height_m, 0.0, 5.0);
   v.Real("duration_s", duration_s, 0.0, 36000.0);
+  v.Boolean("camera", camera);
   v.Section("vibration", [&](core::FieldVisitor& s) { vibration.Visit(s); });
   v.Section("ladar_mount", [&](core::FieldVisitor& s) { ladar_mount.Visit(s); });
   v.Section("camera_mount", [&](core::FieldVisitor& s) { camera_mount.Visit(s); });

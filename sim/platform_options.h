@@ -89,6 +89,7 @@ struct VehicleOptions {
   double lookahead_m = 1.5;  // pure pursuit
   double axle_height_m = 0.5;
   double duration_s = 0.0;  // 0: until the path ends
+  bool camera = true;       // the camera too (false: the LADAR and the GPS alone)
   VibrationOptions vibration;
   MountOptions ladar_mount{0.0, 0.0, 0.3, 0.0, 0.0, 0.0};    // on the rear axle (ch. 9)
   MountOptions camera_mount{0.0, 0.0, 0.8, 0.0, 0.0, 90.0};  // yaw 90: facing the left row

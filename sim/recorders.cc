@@ -22,7 +22,7 @@ LadarCounts RecordLadar(const sensors::LadarOptions& ladar, const scenes::Grove&
   const sensors::RayGeometry geometry = sensors::RayGeometry::FromGrove(grove);
   const sensors::EmbreeCaster caster(geometry);
   const sensors::OccluderCaster occluders(grove);
-  sensors::LadarRecorder recorder(ladar);
+  sensors::LadarRecorder recorder(ladar, run_dir);  // streamed: a long drive holds a MiB of text
   LadarCounts counts;
   counts.scans = static_cast<int>(std::floor(duration_s * ladar.rate_hz + 1e-9));
   sensors::SimulateLadar(

@@ -106,6 +106,7 @@ SimulationSummary SimulateVehicle(const SimulationInputs& in, const std::filesys
   summary.gps_s = Since(t0);
 
   // The camera, facing the canopy.
+  if (!o.camera) return summary;
   t0 = Clock::now();
   const core::Rigid3d vehicle_from_camera = CameraMount(o.camera_mount);
   const ReportedPoseModel reported(o.reported_pose_error, in.seed);

@@ -34,7 +34,7 @@ grove_test(importers_test
   SOURCES importers/importers_test.cc
   LIBS grove_importers)
 grove_test(app_test
-  SOURCES app/bad_input_test.cc app/claims_test.cc app/cli_test.cc app/report_test.cc app/run_folder_test.cc app/report_viewer_test.cc app/scenario_test.cc
+  SOURCES app/bad_input_test.cc app/claims_test.cc app/cli_test.cc app/report_test.cc app/run_folder_test.cc app/report_viewer_test.cc app/scenario_test.cc app/memory_model_test.cc
   LIBS grove_app grove_eval)
 add_dependencies(app_test grove)
 grove_test(integration_test

@@ -10,6 +10,23 @@
 
 namespace grove::algos {
 
+std::optional<Eigen::Vector2d> MainTravelAxis(const std::vector<Eigen::Vector3d>& path) {
+  Eigen::Vector2d doubled = Eigen::Vector2d::Zero();  // Σ |d| (cos 2θ, sin 2θ) = Σ (dx² − dy², 2 dx dy) / |d|
+  double length = 0.0;
+  for (size_t i = 1; i < path.size(); ++i) {
+    const Eigen::Vector2d d = (path[i] - path[i - 1]).head<2>();
+    const double n = d.norm();
+    if (n == 0.0) continue;
+    doubled += Eigen::Vector2d(d.x() * d.x() - d.y() * d.y(), 2.0 * d.x() * d.y()) / n;
+    length += n;
+  }
+  if (length < 0.01 || doubled.norm() == 0.0) return std::nullopt;
+  const double theta = 0.5 * std::atan2(doubled.y(), doubled.x());
+  Eigen::Vector2d axis(std::cos(theta), std::sin(theta));
+  if (axis.x() < 0 || (axis.x() == 0 && axis.y() < 0)) axis = -axis;
+  return axis;
+}
+
 Hedgerows MeasureHedgerows(const std::vector<Eigen::Vector3d>& points, const GroundPlane& ground, const HedgerowOptions& o) {
   Hedgerows out;
   if (points.size() < 2) return out;
@@ -18,7 +35,9 @@ Hedgerows MeasureHedgerows(const std::vector<Eigen::Vector3d>& points, const Gro
   mean /= static_cast<double>(points.size());
   Eigen::Matrix2d scatter = Eigen::Matrix2d::Zero();
   for (const Eigen::Vector3d& p : points) scatter += (p.head<2>() - mean) * (p.head<2>() - mean).transpose();
-  out.along = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(scatter).eigenvectors().col(1);
+  const Eigen::Matrix2d axes = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(scatter).eigenvectors();
+  out.along = axes.col(1);  // the major axis
+  if (o.travel && std::abs(axes.col(0).dot(*o.travel)) > std::abs(axes.col(1).dot(*o.travel))) out.along = axes.col(0);
   if (out.along.x() < 0 || (out.along.x() == 0 && out.along.y() < 0)) out.along = -out.along;
   const Eigen::Vector2d across(-out.along.y(), out.along.x());
   // The rows: the returns sorted across, cut where a gap is wider than row_gap_m.

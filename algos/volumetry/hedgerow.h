@@ -21,7 +21,16 @@ struct HedgerowOptions {
                                         // stray returns (of a far row, through gaps), not a row
   int min_points = 10;                  // a slice with fewer returns holds no canopy
   std::optional<double> row_spacing_m;  // known (the log's or the grove's); else between the rows found
+  // The sensor's direction of travel, when known: the rows run along whichever of the returns'
+  // two principal axes is nearer to it (a block wider across its rows than along them has its
+  // major axis across). Without it, along the major axis.
+  std::optional<Eigen::Vector2d> travel;
 };
+
+// The axis a path mostly runs along (unit, x ≥ 0): the length-weighted mean of its segments'
+// doubled heading angles, so that the two directions of a serpentine's alleys add up and its
+// short turns weigh little. nullopt for a path shorter than 1 cm.
+std::optional<Eigen::Vector2d> MainTravelAxis(const std::vector<Eigen::Vector3d>& path);
 
 struct HedgerowSlice {
   int row = 0;

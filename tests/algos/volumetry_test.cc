@@ -335,6 +335,41 @@ TEST(VolumetryScoreTest, VolumeErrorsSummariseTheSignedErrors) {
 // spread of the 20 grid columns, 0.075 to 0.925), 0.95 m × 2 m in cross-section (20 bands of
 // 0.1 m, give or take the one the band edge splits); TRV = H · W · 10 000 / 3. A handful of stray
 // returns 1.5 m beyond the second row is no third row.
+// A block wider across its rows than along them (six 4-m hedges 3 m apart: 4 m × 15.9 m) has its
+// major axis across the rows; the direction of travel (a serpentine's alleys) picks the other.
+TEST(HedgerowTest, TheTravelPicksTheRowsAxisOfABlock) {
+  std::vector<Vector3d> points;
+  for (int row = 0; row < 6; ++row) {
+    for (double x = 0.025; x < 4.0; x += 0.05) {
+      for (double y = 0.025; y < 0.9; y += 0.05) {
+        for (double z = 0.5; z <= 2.0 + 1e-9; z += 0.1) points.emplace_back(x, 3.0 * row + y, z);
+      }
+    }
+  }
+  GroundPlane ground;
+  const Hedgerows major = MeasureHedgerows(points, ground, HedgerowOptions{});
+  EXPECT_NEAR(std::abs(major.along.y()), 1.0, 1e-9);  // across: one "row" 15.9 m long
+  ASSERT_EQ(major.rows.size(), 1u);
+  // A serpentine down the alleys: long legs along ±x, short turns along y.
+  std::vector<Vector3d> path;
+  for (int alley = 0; alley < 7; ++alley) {
+    const double y = 3.0 * alley - 1.05;
+    for (double x = -1.0; x <= 5.0 + 1e-9; x += 0.5) path.emplace_back(alley % 2 ? 4.0 - x : x, y, 0.5);
+  }
+  const std::optional<Eigen::Vector2d> travel = MainTravelAxis(path);
+  ASSERT_TRUE(travel);
+  EXPECT_NEAR(std::abs(travel->x()), 1.0, 0.02);
+  HedgerowOptions o;
+  o.travel = travel;
+  const Hedgerows h = MeasureHedgerows(points, ground, o);
+  EXPECT_NEAR(std::abs(h.along.x()), 1.0, 1e-9);
+  ASSERT_EQ(h.rows.size(), 6u);
+  for (const HedgerowRow& r : h.rows) EXPECT_NEAR(r.length_m, 3.95, 1e-6);
+  ASSERT_TRUE(h.row_spacing_m);
+  EXPECT_NEAR(*h.row_spacing_m, 3.0, 1e-6);
+  EXPECT_FALSE(MainTravelAxis({Vector3d::Zero(), Vector3d(0.001, 0, 0)}));  // shorter than 1 cm
+}
+
 TEST(HedgerowTest, ABoxHedgeHasItsHeightWidthCrossSectionAndTreeRowVolume) {
   std::vector<Vector3d> points;
   for (double across : {0.0, 3.0}) {

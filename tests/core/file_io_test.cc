@@ -21,6 +21,26 @@ TEST(FileIoTest, AtomicWriteCreatesParentsAndLeavesNoTemporary) {
   EXPECT_EQ(entries, 1);
 }
 
+// In pieces: nothing at the path until Commit(); dropped uncommitted, no temporary is left.
+TEST(FileIoTest, AtomicFileAppearsWholeOnCommit) {
+  testing::ScratchDir dir;
+  const fs::path path = dir.path() / "sub" / "f.txt";
+  {
+    AtomicFile file(path);
+    file.Write("ab");
+    file.Write("cd");
+    EXPECT_FALSE(fs::exists(path));
+    file.Commit();
+    EXPECT_THROW(file.Write("e"), RuntimeError);
+  }
+  EXPECT_EQ(ReadFile(path), "abcd");
+  {
+    AtomicFile dropped(dir.path() / "g.txt");
+    dropped.Write("x");
+  }
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 1);  // sub/ alone
+}
+
 TEST(FileIoTest, ReadFileNamesAMissingFile) {
   try {
     ReadFile("/nonexistent/scenario.yaml");

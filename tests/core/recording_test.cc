@@ -20,7 +20,7 @@ template <typename Read>
 std::string ErrorOf(Read&& read) {
   try {
     read();
-  } catch (const InputError& e) {
+  } catch (const std::exception& e) {  // InputError, or RuntimeError for a misuse
     return e.what();
   }
   return "";
@@ -122,6 +122,35 @@ TEST(RecordingTest, LadarScansKeepTheSensorsResolutionAndABadRowIsNamed) {
   EXPECT_EQ(ErrorOf([&] { ReadLadarScans(dir.path()); }), file.string() + ":3:1: malformed row '0.2,0,1,x,2.0'");
   WriteFileAtomic(file, "time,range\n");
   EXPECT_NE(ErrorOf([&] { ReadLadarScans(dir.path()); }).find(":1:1: expected the header t_s,scan,beam"), std::string::npos);
+}
+
+// Streamed, the rows go to a temporary beside the file as they grow (a MiB at a time) and Write()
+// renames it into place: the same bytes as held whole, no file until then, and one Write only.
+TEST(RecordingTest, StreamedRowsMakeTheSameFile) {
+  testing::ScratchDir whole, streamed;
+  LadarScansWriter held(false), stream(false);
+  stream.Stream(streamed.path());
+  for (int i = 0; i < 40000; ++i) {  // ~1.4 MB of rows: one spill at least
+    const LadarBeam b{0.2 * i, i / 180, i % 180, 0.01 * (i % 180), 0.0, 1.0 + 1e-3 * i};
+    held.Add(b);
+    stream.Add(b);
+  }
+  EXPECT_LT(stream.text().size(), held.text().size());  // spilled
+  const fs::path file = PathOf(streamed.path(), files::kLadarScans);
+  EXPECT_FALSE(fs::exists(file));
+  held.Write(whole.path());
+  stream.Write(streamed.path());
+  EXPECT_EQ(ReadFile(file), ReadFile(PathOf(whole.path(), files::kLadarScans)));
+  EXPECT_EQ(std::distance(fs::directory_iterator(file.parent_path()), fs::directory_iterator()), 1);  // no temporary left
+  EXPECT_EQ(ErrorOf([&] { stream.Write(streamed.path()); }), "ladar/scans.csv: written twice");
+  // Destroyed before Write(): nothing left behind.
+  testing::ScratchDir dropped;
+  {
+    CleanBeamsWriter clean;
+    clean.Stream(dropped.path());
+    clean.Add({0.25, 3, 17, 2.5, 805437445u, Eigen::Vector3d(1, -3, 0.8), Eigen::Vector3d(0, 0.6, -0.8)});
+  }
+  EXPECT_EQ(std::distance(fs::recursive_directory_iterator(dropped.path()), fs::recursive_directory_iterator()), 1);  // truth/
 }
 
 TEST(RecordingTest, CleanBeamsGpsAndOdometryRoundTrip) {

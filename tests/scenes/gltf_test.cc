@@ -100,13 +100,16 @@ TEST(GltfTest, RoundTripKeepsGeometryIdsAndExtras) {
   }
 }
 
+// The file as WriteGlb streams it (the buffer never held whole): the same bytes as in memory.
 TEST(GltfTest, KhronosValidatorReportsNoErrorsAndNoWarnings) {
   testing::ScratchDir dir;
   for (const CanopyModel model : {CanopyModel::kGaussianCrown, CanopyModel::kHeightField}) {
     GroveOptions o = TinyGrove();
     o.canopy.model = model;
     const std::filesystem::path file = dir.path() / (std::string(core::NameOf(model)) + ".glb");
-    core::WriteFileAtomic(file, ExportGlb(BuildGrove(o, 3)));
+    const Grove grove = BuildGrove(o, 3);
+    WriteGlb(grove, file);
+    EXPECT_EQ(core::ReadFile(file), ExportGlb(grove));
     const std::string report = testing::ValidateGltf(file);
     EXPECT_NE(report.find("\"errors\":0,\"warnings\":0,"), std::string::npos) << core::NameOf(model) << ": " << report;
   }
