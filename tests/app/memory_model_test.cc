@@ -126,8 +126,7 @@ TEST(MemoryModelTest, AScenarioOverTheBudgetIsRefusedAtItsKey) {
 // A sweep point over the budget is refused at its sweep value (the 60 of [1, 60]).
 TEST(MemoryModelTest, ASweepPointOverTheBudgetIsRefusedAtItsValue) {
   ScratchDir dir;
-  Write(dir.path() / "s.yaml",
-        "grove: {trees_per_row: 40}\nsweep:\n  grove.rows: [1, 60]\n");
+  Write(dir.path() / "s.yaml", "grove: {trees_per_row: 40}\nsweep:\n  grove.rows: [1, 60]\n");
   const auto r = RunGrove("validate s.yaml --memory-budget 2G", dir.path());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("s.yaml:3:19: sweep.grove.rows: needs an estimated 7."), std::string::npos) << r.err;
