@@ -1,7 +1,8 @@
 // Camera frames/s (RGB + depth + ids, distorted and noisy) at 640×480 (Table 8-1) and 320×240
 // (Table 7-1) on a view of ≥ 200k triangles, against the raw cost of drawing and reading back
 // the same visible geometry with a trivial shader (with and without the leaves' alpha test),
-// measured in the same run; and a recording's rate, frames rendered and written, against
+// measured in the same run; the same frame after an alpha-tested depth pre-pass
+// (prepass_vs_one_pass); and a recording's rate, frames rendered and written, against
 // rendering alone. llvmpipe reads its thread count once per process, so the thread count is a
 // flag, and the two-process figure spawns two 1-thread copies of this program:
 //   camera_bench --lp_threads=1 | --lp_threads=2 | --two_processes
@@ -67,7 +68,7 @@ void BM_Frame(benchmark::State& state) {
   r.Render(View(), 1, 0);  // warm up: shader compilation, first-touch buffers
   r.RenderRaw(View());
   r.RenderRaw(View(), true);
-  double frame_s = 0, raw_s = 0, raw_alpha_s = 0;
+  double frame_s = 0, raw_s = 0, raw_alpha_s = 0, prepass_s = 0;
   std::uint64_t index = 0;
   size_t triangles = 0;
   for (auto _ : state) {
@@ -79,7 +80,12 @@ void BM_Frame(benchmark::State& state) {
     const auto t2 = Clock::now();
     r.RenderRaw(View(), true);
     const auto t3 = Clock::now();
+    r.SetDepthPrepass(true);  // the alternative: an alpha-tested depth pre-pass, each pixel shaded once
+    benchmark::DoNotOptimize(r.Render(View(), 1, index));
+    r.SetDepthPrepass(false);
+    const auto t4 = Clock::now();
     frame_s += std::chrono::duration<double>(t1 - t0).count();
+    prepass_s += std::chrono::duration<double>(t4 - t3).count();
     raw_s += std::chrono::duration<double>(t2 - t1).count();
     raw_alpha_s += std::chrono::duration<double>(t3 - t2).count();
     state.SetIterationTime(std::chrono::duration<double>(t1 - t0).count());
@@ -92,6 +98,9 @@ void BM_Frame(benchmark::State& state) {
   state.counters["vs_raw"] = raw_s / frame_s;
   state.counters["raw_alpha_fps"] = n / raw_alpha_s;
   state.counters["vs_raw_alpha"] = raw_alpha_s / frame_s;
+  // The depth pre-pass, against the one pass the renderer draws (> 1: the pre-pass is faster).
+  state.counters["prepass_fps"] = n / prepass_s;
+  state.counters["prepass_vs_one_pass"] = frame_s / prepass_s;
   state.counters["triangles_in_view"] = static_cast<double>(triangles);
   const char* threads = std::getenv("LP_NUM_THREADS");
   state.counters["lp_threads"] = threads ? std::atof(threads) : 0;

@@ -84,6 +84,10 @@ const core::CameraModel& CameraRenderer::model() const {
   return impl_->options.intrinsics;
 }
 
+void CameraRenderer::SetDepthPrepass(bool on) {
+  impl_->scene.depth_prepass = on;
+}
+
 size_t CameraRenderer::last_triangles_drawn() const {
   return impl_->scene.triangles_drawn();
 }

@@ -82,6 +82,11 @@ class CameraRenderer {
   // least that draws their visible shape. Returns the number of triangles drawn.
   size_t RenderRaw(const core::Rigid3d& world_from_camera, bool alpha_test = false);
 
+  // Frames after an alpha-tested depth pre-pass, each pixel shaded once, instead of in one pass
+  // (the default): slower on llvmpipe, and a few pixels differ at depth ties (GlScene's
+  // depth_prepass; camera_test bounds them). For the benchmark's comparison.
+  void SetDepthPrepass(bool on);
+
   const core::CameraModel& model() const;
   size_t last_triangles_drawn() const;  // after frustum culling, in the last Render or RenderRaw
   std::string gl_renderer() const;      // e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"

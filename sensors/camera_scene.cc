@@ -54,6 +54,7 @@ GlScene::GlScene(const scenes::Grove& grove, const CameraOptions& o) : options(o
     }
   }
   shadow_program = Link(shaders::kShadowVertex, shaders::kShadowFragment);
+  depth_program = Link(shaders::kShadowVertex, shaders::kShadowFragment);
   raw_programs[0] = Link(shaders::kShadowVertex, shaders::kRawFragment);
   raw_programs[1] = Link(shaders::kShadowVertex, shaders::kRawFragment, "#define ALPHA_TEST\n");
   leaf_texture = Texture(grove.leaf_atlas, GL_CLAMP_TO_EDGE, true);
@@ -283,17 +284,54 @@ void GlScene::Draw(const Eigen::Matrix4d& proj, const Eigen::Matrix4d& view, con
   g.glActiveTexture(GL_TEXTURE1);
   g.glBindTexture(GL_TEXTURE_2D, shadow_texture);
   g.glActiveTexture(GL_TEXTURE0);
-  std::optional<scenes::Material> material;  // whose program, colour and texture are bound
-  GLuint program = 0;
-  int posed = -1;  // whose pose the bound program's model uniforms hold: 0 the grove, k occluder k
-  const auto loc = [&](const char* name) { return g.glGetUniformLocation(program, name); };
+  std::vector<const DrawPart*> drawn;  // in view, in draw order
   triangles_drawn_ = 0;
   for (const DrawPart& p : parts) {
     if (p.views == (pushbroom ? DrawPart::kNotPushbroom : DrawPart::kPushbroomOnly)) continue;
     if ((p.occluder != 0 && !with_occluders) || !Visible(cull, p)) continue;
     triangles_drawn_ += p.indices / 3;
+    drawn.push_back(&p);
+  }
+  const auto clip_from_model = [&](int occluder) {
+    const Eigen::Matrix4d model =
+        occluder == 0 ? Eigen::Matrix4d::Identity() : scenes::OccluderPose(occluders[occluder - 1], time_s).ToMatrix();
+    return std::pair{model, Eigen::Matrix4f(ToFloat(proj * view * model))};
+  };
+  // The depth pre-pass: the nearest opaque surface at each pixel (leaves alpha-tested), nothing
+  // shaded; then each pixel is shaded once, by the fragment at exactly that depth (GL_EQUAL: the
+  // same vertex arithmetic, `invariant`), with no alpha test. Dense foliage shades each pixel
+  // many times over without it. Not for the pushbroom, whose x is its own.
+  const bool prepass = depth_prepass && !pushbroom;
+  if (prepass) {
+    g.glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    g.glUseProgram(depth_program);
+    g.glUniform1i(g.glGetUniformLocation(depth_program, "u_texture"), 0);
+    g.glBindTexture(GL_TEXTURE_2D, leaf_texture);
+    const GLint matrix = g.glGetUniformLocation(depth_program, "u_light_view_proj");
+    const GLint alpha = g.glGetUniformLocation(depth_program, "u_alpha_test");
+    int posed = -1, alpha_tested = -1;
+    for (const DrawPart* p : drawn) {
+      if (p->occluder != posed) {
+        const Eigen::Matrix4f clip = clip_from_model(p->occluder).second;
+        g.glUniformMatrix4fv(matrix, 1, GL_FALSE, clip.data());
+        posed = p->occluder;
+      }
+      const int leaf = p->material == scenes::Material::kLeaf;
+      if (leaf != alpha_tested) g.glUniform1i(alpha, alpha_tested = leaf);
+      DrawChunk(*p);
+    }
+    g.glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    g.glDepthFunc(GL_EQUAL);
+    g.glDepthMask(GL_FALSE);
+  }
+  std::optional<scenes::Material> material;  // whose program, colour and texture are bound
+  GLuint program = 0;
+  int posed = -1;  // whose pose the bound program's model uniforms hold: 0 the grove, k occluder k
+  const auto loc = [&](const char* name) { return g.glGetUniformLocation(program, name); };
+  for (const DrawPart* part : drawn) {
+    const DrawPart& p = *part;
     if (p.material != material) {
-      const Shading shading = p.material == scenes::Material::kLeaf     ? kAlphaTested
+      const Shading shading = p.material == scenes::Material::kLeaf     ? (prepass ? kTextured : kAlphaTested)
                               : p.material == scenes::Material::kGround ? kTextured
                                                                         : kSolid;
       if (scene_programs[pushbroom != nullptr][shading] != program) {
@@ -326,9 +364,8 @@ void GlScene::Draw(const Eigen::Matrix4d& proj, const Eigen::Matrix4d& view, con
       material = p.material;
     }
     if (p.occluder != posed) {
-      const Eigen::Matrix4d model =
-          p.occluder == 0 ? Eigen::Matrix4d::Identity() : scenes::OccluderPose(occluders[p.occluder - 1], time_s).ToMatrix();
-      const Eigen::Matrix4f clip = ToFloat(proj * view * model), light = light_view_proj * ToFloat(model);
+      const auto [model, clip] = clip_from_model(p.occluder);
+      const Eigen::Matrix4f light = light_view_proj * ToFloat(model);
       const Eigen::Vector3f sun_in_model = ToFloat(model).topLeftCorner<3, 3>().transpose() * sun;
       g.glUniformMatrix4fv(loc("u_clip_from_model"), 1, GL_FALSE, clip.data());
       g.glUniformMatrix4fv(loc("u_light_from_model"), 1, GL_FALSE, light.data());
@@ -340,6 +377,10 @@ void GlScene::Draw(const Eigen::Matrix4d& proj, const Eigen::Matrix4d& view, con
       posed = p.occluder;
     }
     DrawChunk(p);
+  }
+  if (prepass) {
+    g.glDepthFunc(GL_LESS);
+    g.glDepthMask(GL_TRUE);
   }
 }
 

@@ -53,6 +53,13 @@ class GlScene {
   bool HasError() const;  // glGetError() reports one
   size_t triangles_drawn() const { return triangles_drawn_; }
 
+  // Draw() in one pass, every fragment shaded (the default); true: an alpha-tested depth pre-pass
+  // first, then each pixel shaded once. Measured slower on llvmpipe (camera_bench vs_one_pass
+  // 0.72 at 640×480: the second pass redoes the vertex and raster work, which costs more than the
+  // shading it saves), and a few pixels differ where two surfaces tie in the 24-bit depth (the
+  // first drawn keeps a pixel in one pass, the last in the second). Kept for the benchmark.
+  bool depth_prepass = false;
+
   // The readback.
   std::vector<std::uint8_t> color;
   std::vector<std::uint32_t> ids;
@@ -89,6 +96,7 @@ class GlScene {
   gl::Api g;
   GLuint scene_programs[2][3] = {};                 // [pushbroom][Shading]
   GLuint shadow_program = 0, raw_programs[2] = {};  // [alpha-tested]
+  GLuint depth_program = 0;                         // the depth pre-pass: the shadow map's shaders
   GLuint leaf_texture = 0, ground_texture = 0, shadow_texture = 0;
   GLuint shadow_fbo = 0;
   std::vector<DrawPart> parts;

@@ -34,6 +34,7 @@ out vec2 v_uv;
 out vec3 v_light;
 out float v_sun;  // cosine of the sun on the normal's side
 flat out uint v_id;
+invariant gl_Position;  // the depth pre-pass computes it the same way: its depths are these, bit for bit
 void main() {
   vec4 p = vec4(a_position, 1.0);
   gl_Position = u_clip_from_model * p;
@@ -87,6 +88,7 @@ layout(location = 0) in vec3 a_position;
 layout(location = 2) in vec2 a_uv;
 uniform mat4 u_light_view_proj;
 out vec2 v_uv;
+invariant gl_Position;
 void main() { gl_Position = u_light_view_proj * vec4(a_position, 1.0); v_uv = a_uv; }
 )";
 

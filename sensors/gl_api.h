@@ -12,7 +12,7 @@ namespace grove::sensors::gl {
 // clang-format off
 #define GROVE_GL_FUNCTIONS(X)                                                                     \
   X(glGetString) X(glGetError) X(glGetIntegerv) X(glViewport) X(glClearBufferfv) X(glClearBufferuiv) \
-  X(glEnable) X(glDisable) X(glDepthFunc) X(glDepthMask) X(glPolygonOffset) X(glFinish)           \
+  X(glEnable) X(glDisable) X(glDepthFunc) X(glDepthMask) X(glColorMask) X(glPolygonOffset) X(glFinish)         \
   X(glGenFramebuffers) X(glBindFramebuffer) X(glFramebufferTexture2D) X(glCheckFramebufferStatus) \
   X(glDeleteFramebuffers) X(glDrawBuffers) X(glDrawBuffer) X(glReadBuffer) X(glReadPixels) X(glPixelStorei) \
   X(glGenTextures) X(glBindTexture) X(glTexImage2D) X(glTexParameteri) X(glGenerateMipmap)        \

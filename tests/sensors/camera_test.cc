@@ -346,6 +346,29 @@ TEST(CameraTest, RenderingTwiceIsByteIdenticalAndNoiseHasItsSigma) {
   EXPECT_NE(renderer.Render(pose, 5, 3).rgb.data, a.rgb.data);         // a new frame, new noise
 }
 
+// The depth pre-pass (the benchmark's alternative) shades each pixel once, by the fragment at the
+// nearest depth: the one pass's frame but where two surfaces tie in the 24-bit depth buffer (the
+// one pass keeps the first drawn, the pre-pass the last), on two dense trees near and far.
+TEST(CameraTest, TheDepthPrePassDrawsTheSameFrameButAtDepthTies) {
+  scenes::GroveOptions o;
+  o.trees_per_row = 2;
+  const scenes::Grove grove = scenes::BuildGrove(o, 3);
+  CameraRenderer renderer(grove, Camera(true));
+  for (const Vector3d& from : {Vector3d(0, -2.2, 1.2), Vector3d(-3, -6, 1.6)}) {
+    const core::Rigid3d pose = core::WorldFromCameraLooking(from, 0, 0.1, M_PI / 2.5);
+    const CameraFrame one = renderer.Render(pose, 5, 2);
+    renderer.SetDepthPrepass(true);
+    const CameraFrame two = renderer.Render(pose, 5, 2);
+    renderer.SetDepthPrepass(false);
+    size_t differ = 0;
+    for (size_t i = 0; i < one.ids.size(); ++i) differ += one.ids[i] != two.ids[i] || one.depth_m[i] != two.depth_m[i];
+    size_t rgb_differ = 0;
+    for (size_t i = 0; i < one.rgb.data.size(); ++i) rgb_differ += one.rgb.data[i] != two.rgb.data[i];
+    EXPECT_LE(differ, one.ids.size() / 10000) << from.transpose();  // 1 and 7 of 307,200 when measured
+    EXPECT_LE(rgb_differ, one.rgb.data.size() / 10000) << from.transpose();
+  }
+}
+
 // Two quads facing the view at depths 2 m and 4 m over a ground plane 0.4 m below it, through a
 // panorama of depth_m = 2: in the orthographic view both keep their size; in the pushbroom the far
 // one's rows shrink by 2/4 (perspective across the travel) and the ground is met where the
