@@ -83,5 +83,7 @@ int SweepCommand(const std::vector<std::string>& args);
 int ReportCommand(const std::vector<std::string>& args);
 int FiguresCommand(const std::vector<std::string>& args);
 int ImportCommand(const std::vector<std::string>& args);
+int MergeCommand(const std::vector<std::string>& args);
+int ShardCommand(const std::vector<std::string>& args);
 
 }  // namespace grove::app

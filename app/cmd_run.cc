@@ -45,7 +45,7 @@ fs::path DefaultScenario() {
   return core::DataFile(kDefaultScenario);
 }
 
-constexpr const char* kRunHelp = R"(usage: grove run [FILE] [--out DIR] [--memory-budget SIZE] [--quiet]
+constexpr const char* kRunHelp = R"(usage: grove run [FILE] [--out DIR] [--memory-budget SIZE] [--shard K/N] [--quiet]
 
 Runs a scenario (default scenarios/quickstart.yaml) into a new run folder: the grove, the
 platform's Recording (what its sensors logged), then every pipeline stage on that Recording,
@@ -68,6 +68,11 @@ standard error (a line redrawn on a terminal, a line per step otherwise); --quie
 leaving the one-line summary (with the run's peak memory) and any error. Before any work the run's
 peak memory is estimated, as `grove validate` does; over the budget (--memory-budget 8G, 512M or
 60%; else $GROVE_MEMORY_BUDGET; else 80 % of this machine's memory) the run is refused, exit 2.
+
+--shard K/N runs shard K (from 0) of N of a vehicle's drive (camera off): of its alleys in driving
+order the K-th of N even groups, the LADAR recording the scans taken nearest them (shard.yaml
+says which) and the rest of the Recording in full; each shard is a run folder of its own, and
+`grove merge` joins N shards into the run the whole drive makes, byte for byte.
 )";
 
 constexpr const char* kRenderHelp = R"(usage: grove render FILE --pose x,y,z,roll,pitch,yaw [--pose ...] [--out DIR]
@@ -118,7 +123,23 @@ fs::path DefaultRunPath(const Scenario& scenario, const std::string& resolved) {
 struct RunArgs {
   std::optional<std::string> file, out;
   std::vector<core::Rigid3d> poses;  // render: world_from_camera of each still
+  sim::Shard shard;                  // run --shard K/N
 };
+
+// "K/N": shard K (from 0) of N (2 to 64).
+sim::Shard ParseShard(const std::string& text) {
+  const auto bad = [&] {
+    return UsageError("--shard needs K/N, shard K (from 0) of N from 2 to 64, not '" + core::Printable(text) + "'");
+  };
+  const size_t slash = text.find('/');
+  if (slash == std::string::npos || slash == 0 || slash + 1 >= text.size()) throw bad();
+  const std::string k = text.substr(0, slash), n = text.substr(slash + 1);
+  const auto digits = [](const std::string& s) { return s.size() <= 2 && std::all_of(s.begin(), s.end(), ::isdigit); };
+  if (!digits(k) || !digits(n)) throw bad();
+  const sim::Shard shard{std::stoi(k), std::stoi(n)};
+  if (shard.count < 2 || shard.count > 64 || shard.index >= shard.count) throw bad();
+  return shard;
+}
 
 // "x,y,z,roll,pitch,yaw" in metres and degrees (see core::WorldFromCameraLooking).
 core::Rigid3d ParsePose(const std::string& text) {
@@ -148,6 +169,9 @@ RunArgs ParseRunArgs(const std::string& command, const ParsedArgs& a) {
   if (a.positional().size() > 1) throw UsageError(command + " takes one FILE");
   if (!a.positional().empty()) r.file = a.positional()[0];
   r.out = a.Value("--out");
+  if (command == "run") {
+    if (const auto shard = a.Value("--shard")) r.shard = ParseShard(*shard);
+  }
   if (command == "render") {
     for (const std::string& pose : a.Values("--pose")) r.poses.push_back(ParsePose(pose));
   }
@@ -190,6 +214,7 @@ int RunRecording(const Scenario& scenario, const std::string& resolved, core::Ru
 // `grove run` and `grove scan`: every stage the scenario asks for, into one new run folder.
 int RunCommand(const std::string& command, const std::vector<std::string>& args) {
   std::vector<OptionSpec> options = {{"--out", "a folder"}, {"--memory-budget", "a size"}};
+  if (command == "run") options.push_back({"--shard", "K/N"});
   if (command == "render") options.push_back({"--pose", "x,y,z,roll,pitch,yaw"});
   const ParsedArgs a(command, args, options);
   if (a.help()) {
@@ -205,6 +230,12 @@ int RunCommand(const std::string& command, const std::vector<std::string>& args)
       LoadScenario(parsed.file ? fs::path(*parsed.file) : DefaultScenario(), MemoryBudget::Given(a.Value("--memory-budget")));
   if (command == "scan") scenario.scan.enabled = true;
   if (command == "render") scenario.scan.enabled = false;  // stills only
+  if (parsed.shard.count > 1) {
+    if (const std::string problem = ShardProblem(scenario, parsed.shard.count); !problem.empty()) {
+      throw UsageError("--shard " + std::to_string(parsed.shard.index) + "/" + std::to_string(parsed.shard.count) + ": " +
+                       problem);
+    }
+  }
   const std::string resolved = ResolvedScenarioYaml(scenario);
   core::RunFolder run(parsed.out ? fs::path(*parsed.out) : DefaultRunPath(scenario, resolved));
 
@@ -239,7 +270,11 @@ int RunCommand(const std::string& command, const std::vector<std::string>& args)
     const std::string platform(core::NameOf(scenario.platform.type));
     progress.Step("simulating the " + platform);
     inputs.progress = [&](const char* what, int done, int total) { progress.Update(what, done, total); };
+    inputs.shard = parsed.shard;
     const sim::SimulationSummary s = sim::Simulate(inputs, run.dir());
+    if (parsed.shard.count > 1) {
+      core::WriteShard(run.dir(), {parsed.shard.index, parsed.shard.count, s.ladar_scans.first, s.ladar_scans.end});
+    }
     char text[256];
     std::snprintf(text, sizeof(text), "; %s %.1f s simulated: camera %d frames", platform.c_str(), s.simulated_s, s.frames);
     sensed += text;
@@ -251,6 +286,10 @@ int RunCommand(const std::string& command, const std::vector<std::string>& args)
       std::snprintf(text, sizeof(text), ", ladar %d scans (%ld of %ld beams returned), gps %d fixes", s.ladar.scans,
                     s.ladar.returns, s.ladar.beams, s.fixes);
       sensed += text;
+    }
+    if (parsed.shard.count > 1) {
+      sensed += "; shard " + std::to_string(parsed.shard.index) + " of " + std::to_string(parsed.shard.count) + ": scans " +
+                std::to_string(s.ladar_scans.first) + " to " + std::to_string(s.ladar_scans.end - 1);
     }
   }
   if (command == "render") {

@@ -45,6 +45,14 @@ const std::vector<Subcommand>& Subcommands() {
        "                         every point of the scenario's sweep: section, resumable, into\n"
        "                         summary.csv; on this machine or as a Slurm job array\n",
        [](const std::string&, Args a) { return SweepCommand(a); }},
+      {"shard",
+       "  shard FILE --shards N [--out DIR] [--submit ...]\n"
+       "                         a vehicle's drive as a Slurm job array of N shards and a merge job\n",
+       [](const std::string&, Args a) { return ShardCommand(a); }},
+      {"merge",
+       "  merge SHARD... --out DIR\n"
+       "                         join the shards of one drive (run --shard K/N) into its run folder\n",
+       [](const std::string&, Args a) { return MergeCommand(a); }},
       {"figures", "  figures DIR            matplotlib figures (PNG, SVG) of a run or sweep folder\n",
        [](const std::string&, Args a) { return FiguresCommand(a); }},
       {"report",

@@ -200,6 +200,17 @@ Scenario LoadScenario(const std::filesystem::path& file, const MemoryBudget& bud
   return scenario;
 }
 
+std::string ShardProblem(const Scenario& s, int shards) {
+  if (s.platform.type != sim::PlatformType::kVehicle) return "shards are of a vehicle's drive (platform.type: vehicle)";
+  if (s.platform.vehicle.camera) return "the camera is not sharded; set platform.vehicle.camera: false";
+  if (s.scan.enabled) return "the scan: pass is not sharded; set scan.enabled: false";
+  const int alleys = s.platform.vehicle.path == sim::VehiclePath::kAlley ? 1 : s.platform.vehicle.alleys;
+  if (shards > alleys) {
+    return "the drive has " + std::to_string(alleys) + " alleys, so at most " + std::to_string(alleys) + " shards";
+  }
+  return "";
+}
+
 sim::SimulationInputs SimulationInputsOf(const Scenario& scenario, const scenes::Grove& grove) {
   sim::SimulationInputs inputs;
   inputs.grove = &grove;

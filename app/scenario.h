@@ -92,6 +92,10 @@ MemoryEstimate CheckRunnable(const Scenario& scenario, const std::string& text, 
 // scenario that has no `name:`.
 Scenario ParseScenario(const std::string& text, const std::string& file, const std::string& default_name = "");
 
+// Why the scenario's drive cannot be cut into `shards` (grove run --shard, grove shard), or "":
+// a vehicle's, without camera or scan: pass, of at least as many alleys.
+std::string ShardProblem(const Scenario& scenario, int shards);
+
 // What the simulation loop needs of a scenario, over its built grove.
 sim::SimulationInputs SimulationInputsOf(const Scenario& scenario, const scenes::Grove& grove);
 

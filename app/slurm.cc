@@ -177,6 +177,52 @@ std::vector<SweepPoint> ArrayTaskPoints(const std::vector<SweepPoint>& points, c
   return block;
 }
 
+SlurmScripts WriteShardScripts(const std::string& name, const fs::path& scenario_file, const fs::path& out_dir, int shards,
+                               const std::string& program, const SlurmOptions& o) {
+  SlurmScripts s;
+  const fs::path dir = fs::absolute(out_dir).lexically_normal(), slurm = dir / "slurm";
+  s.array = slurm / "array.sbatch", s.merge = slurm / "merge.sbatch";
+  if (dir.string().find_first_of(" \t\n%'\"") != std::string::npos) {
+    throw core::InputError(
+        core::Problem{dir.string(), 0, 0, "--out", "a folder for Slurm must have no blanks, quotes or % in its path"});
+  }
+  s.pending = s.tasks = shards, s.block = 1;
+  fs::create_directories(dir / "logs");
+  const std::string grove = ShellWord(program), scenario = ShellWord(fs::absolute(scenario_file).lexically_normal().string());
+  const std::string logs = dir.string() + "/logs/";
+  const std::string width = std::to_string(std::to_string(shards - 1).size());
+  std::ostringstream array;
+  array << "#!/bin/bash\n"
+        << "# grove shard " << name << ": the drive in " << shards << " shards, one array task each (written by grove "
+        << core::kVersion << ")\n"
+        << "#SBATCH --job-name=grove-" << name << "\n"
+        << "#SBATCH --array=0-" << shards - 1 << (o.max_running > 0 ? "%" + std::to_string(o.max_running) : "") << "\n"
+        << "#SBATCH --time=" << o.time << "\n"
+        << "#SBATCH --cpus-per-task=" << o.cpus_per_task << "\n"
+        << (o.partition.empty() ? "" : "#SBATCH --partition=" + o.partition + "\n") << "#SBATCH --output=" << logs
+        << "slurm-%A_%a.out\n"
+        << "# A shard done (its run folder in place) is not run again: a resubmission redoes the rest.\n"
+        << "shard=" << ShellWord(dir.string()) << "/shard_$(printf %0" << width << "d \"$SLURM_ARRAY_TASK_ID\")\n"
+        << "[[ -e $shard/shard.yaml ]] && { echo \"$shard is done\"; exit 0; }\n"
+        << "export LP_NUM_THREADS=${SLURM_CPUS_PER_TASK:-" << o.cpus_per_task << "}\n"
+        << "exec " << grove << " run " << scenario << " --shard \"$SLURM_ARRAY_TASK_ID\"/" << shards << " --out \"$shard\"\n";
+  std::ostringstream merge;
+  merge << "#!/bin/bash\n"
+        << "# grove shard " << name << ": the " << shards << " shards joined into one run folder, block/\n"
+        << "#SBATCH --job-name=grove-" << name << "-merge\n"
+        << "#SBATCH --time=" << o.time << "\n"
+        << "#SBATCH --cpus-per-task=1\n"
+        << (o.partition.empty() ? "" : "#SBATCH --partition=" + o.partition + "\n") << "#SBATCH --output=" << logs
+        << "slurm-merge-%j.out\n"
+        << "exec " << grove << " merge " << ShellWord(dir.string()) << "/shard_* --out " << ShellWord((dir / "block").string())
+        << "\n";
+  core::WriteFileAtomic(s.array, array.str());
+  core::WriteFileAtomic(s.merge, merge.str());
+  fs::permissions(s.array, fs::perms::owner_exec | fs::perms::group_exec, fs::perm_options::add);
+  fs::permissions(s.merge, fs::perms::owner_exec | fs::perms::group_exec, fs::perm_options::add);
+  return s;
+}
+
 SlurmJobs SubmitSlurm(const SlurmScripts& s) {
   SlurmJobs jobs;
   jobs.array_job = Sbatch({s.array.string()});

@@ -40,6 +40,14 @@ SlurmScripts WriteSlurmScripts(const std::vector<SweepPoint>& points, const std:
 // scenario changed since the scripts were written).
 std::vector<SweepPoint> ArrayTaskPoints(const std::vector<SweepPoint>& points, const std::filesystem::path& sweep_dir, int task);
 
+// A vehicle's drive (`scenario_file`) as a Slurm job array of `shards` tasks, task K running
+// `grove run FILE --shard K/N --out DIR/shard_K` (skipped when that shard is done), and a merge
+// job after it, `grove merge DIR/shard_* --out DIR/block`: DIR/slurm/array.sbatch and
+// merge.sbatch (`blocks` left empty).
+SlurmScripts WriteShardScripts(const std::string& name, const std::filesystem::path& scenario_file,
+                               const std::filesystem::path& dir, int shards, const std::string& program,
+                               const SlurmOptions& options);
+
 struct SlurmJobs {
   std::string array_job, merge_job;
 };

@@ -18,6 +18,7 @@ namespace {
 namespace f = files;
 constexpr std::array kFiles = {f::kScenario,
                                f::kImport,
+                               f::kShard,
                                f::kCameraFrame,
                                f::kIntrinsics,
                                f::kCameraPoses,

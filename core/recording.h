@@ -48,6 +48,10 @@ inline constexpr RecordingFile kScenario{"scenario.yaml", FileSide::kRun,
 inline constexpr RecordingFile kImport{"import.yaml", FileSide::kRun,
                                        "what `grove import` read and assumed: source, counts, origin, utc_start_unix_s",
                                        "origin: WGS-84 of the local frame's (0, 0, 0); utc_start_unix_s: UTC of t = 0"};
+inline constexpr RecordingFile kShard{"shard.yaml", FileSide::kRun,
+                                      "index, count, first_scan, end_scan: this run is shard index of count (grove run "
+                                      "--shard), its LADAR the scans [first_scan, end_scan) of the whole drive",
+                                      "scan numbers as the unsharded run's"};
 // The sensors.
 inline constexpr RecordingFile kCameraFrame{"camera/NNNNNN.png", FileSide::kSensor,
                                             "RGB8 frames as the camera delivers them (distorted, noisy)",
@@ -326,6 +330,15 @@ struct FrameAndClock {
   bool located = true;
 };
 FrameAndClock ReadFrameAndClock(const std::filesystem::path& run_dir, const FrameAndClock& simulated);
+
+// shard.yaml: which shard of a drive a run folder is (grove run --shard), and its scans.
+struct ShardInfo {
+  int index = 0, count = 1;
+  int first_scan = 0, end_scan = 0;  // [first, end) of the whole drive's scans
+};
+void WriteShard(const std::filesystem::path& run_dir, const ShardInfo& shard);
+// nullopt when the run is no shard; InputError naming the file and key when it is malformed.
+std::optional<ShardInfo> ReadShard(const std::filesystem::path& run_dir);
 
 // ---- truth/ ----------------------------------------------------------------------------------------
 

@@ -177,4 +177,36 @@ FrameAndClock ReadFrameAndClock(const std::filesystem::path& run_dir, const Fram
   return out;
 }
 
+void WriteShard(const std::filesystem::path& run_dir, const ShardInfo& s) {
+  WriteRecordingFile(run_dir, files::kShard,
+                     "# shard index of count of a vehicle's drive (grove run --shard); its LADAR: scans [first_scan, "
+                     "end_scan)\nindex: " +
+                         std::to_string(s.index) + "\ncount: " + std::to_string(s.count) +
+                         "\nfirst_scan: " + std::to_string(s.first_scan) + "\nend_scan: " + std::to_string(s.end_scan) + "\n");
+}
+
+std::optional<ShardInfo> ReadShard(const std::filesystem::path& run_dir) {
+  const std::filesystem::path file = PathOf(run_dir, files::kShard);
+  if (!std::filesystem::exists(file)) return std::nullopt;
+  const YAML::Node n = LoadYaml(ReadFile(file, kMaxYamlBytes), file.string());
+  ShardInfo s;
+  for (auto [key, value] :
+       {std::pair{"index", &s.index}, {"count", &s.count}, {"first_scan", &s.first_scan}, {"end_scan", &s.end_scan}}) {
+    const YAML::Node v = n.IsMap() ? n[key] : YAML::Node();
+    try {
+      if (!v) throw YAML::Exception(n.Mark(), "missing");
+      *value = v.as<int>();
+    } catch (const YAML::Exception& e) {
+      throw InputError(
+          Problem{file.string(), v ? v.Mark().line + 1 : 0, v ? v.Mark().column + 1 : 0, key, "expected an integer"});
+    }
+  }
+  if (s.count < 1 || s.index < 0 || s.index >= s.count || s.first_scan < 0 || s.end_scan < s.first_scan) {
+    throw InputError(
+        Problem{file.string(), 0, 0, "",
+                "index, count, first_scan, end_scan are not a shard: need 0 ≤ index < count, 0 ≤ first_scan ≤ end_scan"});
+  }
+  return s;
+}
+
 }  // namespace grove::core

@@ -91,7 +91,8 @@ double NoisyRange(const LadarOptions& o, bool hit, double clean_range_m, double 
 
 void SimulateLadar(const LadarOptions& o, const EmbreeCaster& caster, std::uint64_t seed,
                    const core::PoseAtTime& world_from_ladar, double t0_s, int scans,
-                   const std::function<void(std::span<const BeamRecord>)>& sink, const OccluderCaster* occluders) {
+                   const std::function<void(std::span<const BeamRecord>)>& sink, const OccluderCaster* occluders,
+                   int first_scan) {
   o.Validate();
   const BeamPattern pattern = MakeBeamPattern(o);
   const size_t per_scan = pattern.directions.size();
@@ -102,7 +103,7 @@ void SimulateLadar(const LadarOptions& o, const EmbreeCaster& caster, std::uint6
   std::vector<RayHit> hits;
   std::vector<double> times;
   const int scans_per_block = static_cast<int>(std::max<size_t>(1, kBeamsPerBlock / per_scan));
-  for (int first = 0; first < scans; first += scans_per_block) {
+  for (int first = std::max(0, first_scan); first < scans; first += scans_per_block) {
     const int count = std::min(scans_per_block, scans - first);
     const size_t n = per_scan * count;
     block.resize(n);  // every record is written in full below

@@ -82,12 +82,14 @@ struct BeamRecord {
 // own stream: a uniform for the dropout, then a normal for the noise of a return.
 double NoisyRange(const LadarOptions& options, bool hit, double clean_range_m, double cos_incidence, core::Rng& rng);
 
-// Simulates `scans` scans starting at t0 + k / rate_hz with the true pose world_from_ladar(t);
-// `sink` receives each scan's beams in order. `occluders` (optional) adds the swaying ones,
-// each beam meeting them where they are at its own time.
+// Simulates scans k = first_scan … scans − 1, starting at t0 + k / rate_hz, with the true pose
+// world_from_ladar(t); `sink` receives each scan's beams in order. Each beam draws from its own
+// stream (scan k, beam b), so a range of scans is the same as in the whole. `occluders`
+// (optional) adds the swaying ones, each beam meeting them where they are at its own time.
 void SimulateLadar(const LadarOptions& options, const EmbreeCaster& caster, std::uint64_t seed,
                    const core::PoseAtTime& world_from_ladar, double t0_s, int scans,
-                   const std::function<void(std::span<const BeamRecord>)>& sink, const OccluderCaster* occluders = nullptr);
+                   const std::function<void(std::span<const BeamRecord>)>& sink, const OccluderCaster* occluders = nullptr,
+                   int first_scan = 0);
 
 // Collects the Recording's files of a simulated LADAR (core/recording.h): ladar/scans.csv,
 // truth/ladar_clean.csv and truth/ladar_poses.tum (world_from_ladar at each scan's start).

@@ -18,21 +18,24 @@
 namespace grove::sim {
 
 LadarCounts RecordLadar(const sensors::LadarOptions& ladar, const scenes::Grove& grove, std::uint64_t seed,
-                        const core::PoseAtTime& world_from_ladar, double duration_s, const std::filesystem::path& run_dir) {
+                        const core::PoseAtTime& world_from_ladar, double duration_s, const std::filesystem::path& run_dir,
+                        const std::optional<ScanRange>& range) {
   const sensors::RayGeometry geometry = sensors::RayGeometry::FromGrove(grove);
   const sensors::EmbreeCaster caster(geometry);
   const sensors::OccluderCaster occluders(grove);
   sensors::LadarRecorder recorder(ladar, run_dir);  // streamed: a long drive holds a MiB of text
   LadarCounts counts;
-  counts.scans = static_cast<int>(std::floor(duration_s * ladar.rate_hz + 1e-9));
+  const int all = static_cast<int>(std::floor(duration_s * ladar.rate_hz + 1e-9));
+  const int first = range ? std::clamp(range->first, 0, all) : 0, end = range ? std::clamp(range->end, first, all) : all;
+  counts.scans = end - first;
   sensors::SimulateLadar(
-      ladar, caster, seed, world_from_ladar, 0.0, counts.scans,
+      ladar, caster, seed, world_from_ladar, 0.0, end,
       [&](std::span<const sensors::BeamRecord> beams) {
         recorder.Add(beams, world_from_ladar(beams.front().t_s));
         for (const auto& b : beams) counts.returns += b.id != 0;
         counts.beams += static_cast<long>(beams.size());
       },
-      &occluders);
+      &occluders, first);
   recorder.Write(run_dir);
   return counts;
 }

@@ -19,9 +19,11 @@
 
 namespace grove::sim {
 
-// ladar/scans.csv, truth/ladar_clean.csv, truth/ladar_poses.tum: every whole scan in duration_s.
+// ladar/scans.csv, truth/ladar_clean.csv, truth/ladar_poses.tum: every whole scan in duration_s,
+// or those of `scans` alone (a shard's).
 LadarCounts RecordLadar(const sensors::LadarOptions& ladar, const scenes::Grove& grove, std::uint64_t seed,
-                        const core::PoseAtTime& world_from_ladar, double duration_s, const std::filesystem::path& run_dir);
+                        const core::PoseAtTime& world_from_ladar, double duration_s, const std::filesystem::path& run_dir,
+                        const std::optional<ScanRange>& scans = std::nullopt);
 
 // gps/fixes.nmea for the antenna path over [0, duration_s]; returns the number of fixes.
 int RecordGps(const sensors::GpsOptions& gps, const scenes::Grove& grove, std::uint64_t seed,

@@ -1,5 +1,6 @@
 #include "sim/simulate.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -96,7 +97,28 @@ SimulationSummary SimulateVehicle(const SimulationInputs& in, const std::filesys
   t0 = Clock::now();
   const core::Rigid3d vehicle_from_ladar = SensorMount(o.ladar_mount);
   const core::PoseAtTime world_from_ladar = [&](double t) { return track.At(t) * vehicle_from_ladar; };
-  summary.ladar = RecordLadar(in.sensors.ladar, *in.grove, in.seed, world_from_ladar, summary.simulated_s, dir);
+  const double rate = in.sensors.ladar.rate_hz;
+  const int scans = static_cast<int>(std::floor(summary.simulated_s * rate + 1e-9));
+  summary.ladar_scans = {0, scans};
+  if (in.shard.count > 1) {
+    // Each scan goes to the alley nearest the vehicle when it starts: alley k runs along
+    // y = (k − ½)·row_spacing, the n-th driven being first_alley + n·alley_step.
+    const int alleys = o.path == VehiclePath::kAlley ? 1 : o.alleys;
+    const auto ordinal = [&](int scan) {
+      const double y = track.At(scan / rate).translation.y();
+      const double n = (y / in.grove->options.row_spacing_m + 0.5 - o.first_alley) / o.alley_step;
+      return std::clamp(static_cast<int>(std::lround(n)), 0, alleys - 1);
+    };
+    const auto first_of = [&](int group) {  // the first scan of the shard `group`'s alleys
+      const int lowest = static_cast<int>(static_cast<long long>(group) * alleys / in.shard.count);
+      int s = 0;
+      while (s < scans && ordinal(s) < lowest) ++s;
+      return s;
+    };
+    summary.ladar_scans = {first_of(in.shard.index), in.shard.index + 1 < in.shard.count ? first_of(in.shard.index + 1) : scans};
+  }
+  summary.ladar =
+      RecordLadar(in.sensors.ladar, *in.grove, in.seed, world_from_ladar, summary.simulated_s, dir, summary.ladar_scans);
   summary.ladar_s = Since(t0);
 
   // GPS: the antenna reports the LADAR's position, as in the dissertation's set-up.
@@ -154,6 +176,7 @@ core::Rigid3d ReportedPoseModel::Report(const core::Rigid3d& truth, std::uint64_
 
 SimulationSummary Simulate(const SimulationInputs& in, const std::filesystem::path& run_dir) {
   in.platform.Validate();  // the sensors check theirs where they start
+  if (in.shard.count > 1 && in.platform.type != PlatformType::kVehicle) throw core::RuntimeError("a shard is a vehicle's");
   if (in.platform.type == PlatformType::kArm) return SimulateArm(in, run_dir);
   if (in.platform.type == PlatformType::kVehicle) return SimulateVehicle(in, run_dir);
   return SimulationSummary{};

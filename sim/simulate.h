@@ -16,6 +16,18 @@
 
 namespace grove::sim {
 
+// Scans [first, end) of a drive.
+struct ScanRange {
+  int first = 0, end = 0;
+};
+
+// One shard of a vehicle's drive (`grove run --shard`): of its alleys in driving order, the k-th
+// of `count` even groups; the LADAR records the scans taken while the vehicle is nearest those
+// alleys (the turns between two split at half way), the rest of the Recording in full.
+struct Shard {
+  int index = 0, count = 1;
+};
+
 struct SimulationInputs {
   const scenes::Grove* grove = nullptr;
   PlatformOptions platform;
@@ -24,6 +36,7 @@ struct SimulationInputs {
   double step_s = 0.01;  // the clock
   // Hears (what, done, total) as frames are rendered; optional.
   core::ProgressFn progress;
+  Shard shard;  // a vehicle's; {0, 1}: the whole drive
 };
 
 struct LadarCounts {
@@ -34,6 +47,7 @@ struct LadarCounts {
 
 struct SimulationSummary {
   double simulated_s = 0.0;
+  ScanRange ladar_scans;  // which of the drive's scans the LADAR recorded
   int frames = 0;
   LadarCounts ladar;
   int fixes = 0;

@@ -34,7 +34,7 @@ grove_test(importers_test
   SOURCES importers/importers_test.cc
   LIBS grove_importers)
 grove_test(app_test
-  SOURCES app/bad_input_test.cc app/claims_test.cc app/cli_test.cc app/report_test.cc app/run_folder_test.cc app/report_viewer_test.cc app/scenario_test.cc app/memory_model_test.cc
+  SOURCES app/bad_input_test.cc app/claims_test.cc app/cli_test.cc app/report_test.cc app/run_folder_test.cc app/report_viewer_test.cc app/scenario_test.cc app/memory_model_test.cc app/shard_test.cc
   LIBS grove_app grove_eval)
 add_dependencies(app_test grove)
 grove_test(integration_test
@@ -47,7 +47,10 @@ add_dependencies(integration_test grove)
 # outside CI). Label: slurm.
 add_test(NAME slurm_sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_sweep_test.sh $<TARGET_FILE:grove>
          ${PROJECT_SOURCE_DIR})
-set_tests_properties(slurm_sweep PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 300)
+set_tests_properties(slurm_sweep PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 300 RESOURCE_LOCK local_slurm)
+add_test(NAME slurm_shard COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_shard_test.sh $<TARGET_FILE:grove>
+         ${PROJECT_SOURCE_DIR})
+set_tests_properties(slurm_shard PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 300 RESOURCE_LOCK local_slurm)
 
 # The installed program away from the sources (cmake --install into a scratch prefix).
 # (A sanitized build keeps source paths for its diagnostics: the script leaves that check out there.)

@@ -6,6 +6,7 @@
 #include <map>
 #include <numeric>
 
+#include "core/pose.h"
 #include "core/statistics.h"
 
 namespace grove::algos {
@@ -35,9 +36,8 @@ Hedgerows MeasureHedgerows(const std::vector<Eigen::Vector3d>& points, const Gro
   mean /= static_cast<double>(points.size());
   Eigen::Matrix2d scatter = Eigen::Matrix2d::Zero();
   for (const Eigen::Vector3d& p : points) scatter += (p.head<2>() - mean) * (p.head<2>() - mean).transpose();
-  const Eigen::Matrix2d axes = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(scatter).eigenvectors();
-  out.along = axes.col(1);  // the major axis
-  if (o.travel && std::abs(axes.col(0).dot(*o.travel)) > std::abs(axes.col(1).dot(*o.travel))) out.along = axes.col(0);
+  out.along = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(scatter).eigenvectors().col(1);  // the major axis
+  if (o.travel && std::abs(out.along.dot(*o.travel)) < std::cos(core::Radians(10.0))) out.along = *o.travel;
   if (out.along.x() < 0 || (out.along.x() == 0 && out.along.y() < 0)) out.along = -out.along;
   const Eigen::Vector2d across(-out.along.y(), out.along.x());
   // The rows: the returns sorted across, cut where a gap is wider than row_gap_m.

@@ -21,9 +21,10 @@ struct HedgerowOptions {
                                         // stray returns (of a far row, through gaps), not a row
   int min_points = 10;                  // a slice with fewer returns holds no canopy
   std::optional<double> row_spacing_m;  // known (the log's or the grove's); else between the rows found
-  // The sensor's direction of travel, when known: the rows run along whichever of the returns'
-  // two principal axes is nearer to it (a block wider across its rows than along them has its
-  // major axis across). Without it, along the major axis.
+  // The sensor's direction of travel (unit), when known: the rows run along it (the vehicle
+  // drives the alleys between them), unless the returns' major axis lies within 10° of it and is
+  // kept, the finer estimate of the rows' own direction. A block as wide across its rows as
+  // along them, or wider, has its major axis anywhere. Without it, along the major axis.
   std::optional<Eigen::Vector2d> travel;
 };
 

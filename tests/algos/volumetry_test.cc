@@ -336,7 +336,7 @@ TEST(VolumetryScoreTest, VolumeErrorsSummariseTheSignedErrors) {
 // 0.1 m, give or take the one the band edge splits); TRV = H · W · 10 000 / 3. A handful of stray
 // returns 1.5 m beyond the second row is no third row.
 // A block wider across its rows than along them (six 4-m hedges 3 m apart: 4 m × 15.9 m) has its
-// major axis across the rows; the direction of travel (a serpentine's alleys) picks the other.
+// major axis across the rows; the direction of travel (a serpentine's alleys) gives the rows'.
 TEST(HedgerowTest, TheTravelPicksTheRowsAxisOfABlock) {
   std::vector<Vector3d> points;
   for (int row = 0; row < 6; ++row) {
@@ -362,9 +362,9 @@ TEST(HedgerowTest, TheTravelPicksTheRowsAxisOfABlock) {
   HedgerowOptions o;
   o.travel = travel;
   const Hedgerows h = MeasureHedgerows(points, ground, o);
-  EXPECT_NEAR(std::abs(h.along.x()), 1.0, 1e-9);
+  EXPECT_NEAR(std::abs(h.along.x()), 1.0, 1e-4);
   ASSERT_EQ(h.rows.size(), 6u);
-  for (const HedgerowRow& r : h.rows) EXPECT_NEAR(r.length_m, 3.95, 1e-6);
+  for (const HedgerowRow& r : h.rows) EXPECT_NEAR(r.length_m, 3.95, 1e-3);
   ASSERT_TRUE(h.row_spacing_m);
   EXPECT_NEAR(*h.row_spacing_m, 3.0, 1e-6);
   EXPECT_FALSE(MainTravelAxis({Vector3d::Zero(), Vector3d(0.001, 0, 0)}));  // shorter than 1 cm

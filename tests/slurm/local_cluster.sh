@@ -3,7 +3,37 @@
 #   source tests/slurm/local_cluster.sh
 #   cluster_start DIR     munged, slurmctld, slurmd; exports SLURM_CONF; waits for the node
 #   cluster_stop DIR      stops the daemons it started, by their pid files
+#   cluster_require       exits 77 (skipped) without what it needs, 1 under CI=true
+#   cluster_workdir NAME  a scratch folder $work (cd'd into), the cluster stopped and it removed at exit
+#   fail MESSAGE          prints it, the tails of the jobs' and daemons' logs, and exits 1
 # Needs root (slurmd starts jobs as their user) and Debian's slurmctld, slurmd, slurm-client, munge.
+
+cluster_require() {
+  if [[ $(id -u) -ne 0 || ! -x /usr/sbin/slurmctld || ! -x /usr/sbin/slurmd || ! -x /usr/sbin/munged ]] ||
+     ! command -v sbatch >/dev/null 2>&1; then
+    if [[ "${CI:-}" == "true" ]]; then
+      echo "FAIL: the Slurm test needs root and slurmctld, slurmd, slurm-client, munge (scripts/install-deps.sh --test)"
+      exit 1
+    fi
+    echo "SKIP: needs root and Debian's slurmctld, slurmd, slurm-client and munge"
+    exit 77
+  fi
+}
+
+cluster_workdir() {
+  work=$(mktemp -d "/tmp/$1.XXXXXX")
+  trap 'cluster_stop "$work/cluster"; rm -rf "$work"' EXIT
+  cd "$work"
+}
+
+fail() {
+  echo "FAIL: $*"
+  local f
+  for f in "$work"/*/logs/slurm-*.out "$work"/cluster/log/*.log; do
+    [[ -f $f ]] && { echo "--- $f"; tail -n 20 "$f"; }
+  done
+  exit 1
+}
 
 cluster_free_port() {  # a TCP port nobody listens on, from a range Slurm does not use by default
   local port

@@ -10,33 +10,10 @@ set -euo pipefail
 grove=$(realpath "$1")
 source_dir=$(realpath "$2")
 scenario=$source_dir/tests/data/sweep/tiny_sweep.yaml
-
-if [[ $(id -u) -ne 0 || ! -x /usr/sbin/slurmctld || ! -x /usr/sbin/slurmd || ! -x /usr/sbin/munged ]] ||
-   ! command -v sbatch >/dev/null 2>&1; then
-  if [[ "${CI:-}" == "true" ]]; then
-    echo "FAIL: the Slurm test needs root and slurmctld, slurmd, slurm-client, munge (scripts/install-deps.sh --test)"
-    exit 1
-  fi
-  echo "SKIP: needs root and Debian's slurmctld, slurmd, slurm-client and munge"
-  exit 77
-fi
 source "$source_dir/tests/slurm/local_cluster.sh"
+cluster_require
 
-work=$(mktemp -d /tmp/grove-slurm-test.XXXXXX)
-cleanup() {
-  cluster_stop "$work/cluster"
-  rm -rf "$work"
-}
-trap cleanup EXIT
-cd "$work"
-
-fail() {
-  echo "FAIL: $*"
-  for f in "$work"/sl/logs/slurm-*.out "$work"/cluster/log/*.log; do
-    [[ -f $f ]] && { echo "--- $f"; tail -n 20 "$f"; }
-  done
-  exit 1
-}
+cluster_workdir grove-slurm-test
 
 "$grove" sweep "$scenario" -j 2 --out local >local.out 2>local.err || fail "the local sweep: $(cat local.err)"
 cluster_start "$work/cluster" || fail "the local cluster did not start"

@@ -1,0 +1,178 @@
+// `grove merge SHARD... --out DIR`: the shards of one drive (`grove run --shard K/N`) joined into
+// the run folder the whole drive makes, then every pipeline stage on it.
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <regex>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "app/cli.h"
+#include "app/pipeline.h"
+#include "app/progress.h"
+#include "app/scenario.h"
+#include "core/error.h"
+#include "core/file_io.h"
+#include "core/memory.h"
+#include "core/recording.h"
+
+namespace grove::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kMergeHelp = R"(usage: grove merge SHARD... --out DIR [--memory-budget SIZE] [--quiet]
+
+Joins the N run folders of one vehicle drive's shards (`grove run FILE --shard K/N`, each K once)
+into the run folder the unsharded `grove run FILE` makes: the Recording of shard 0 (scenario.yaml,
+gps/, truth/: every shard has the same), the LADAR's ladar/scans.csv, truth/ladar_clean.csv and
+truth/ladar_poses.tum joined in scan order, then every pipeline stage on it. The files are those
+of the unsharded run, byte for byte (tests/app/shard_test.cc). Refused, before any work: a folder
+that is no shard, shards of different scenarios or counts, a shard missing or given twice.
+)";
+
+// Whether `relative` is a file of the Recording (core/recording.h: "NNNNNN" a frame's number,
+// "<name>" any name), not a stage's output (those are made again on the merged Recording) nor
+// shard.yaml.
+bool Recorded(const fs::path& relative) {
+  if (relative == core::files::kShard.path) return false;
+  for (const core::RecordingFile& f : core::RecordingFiles()) {
+    if (f.side == core::FileSide::kStage) continue;
+    std::string pattern;
+    for (size_t i = 0; i < f.path.size(); ++i) {
+      if (f.path.compare(i, 6, "NNNNNN") == 0) {
+        pattern += "[0-9]{6}", i += 5;
+      } else if (f.path[i] == '<') {
+        pattern += "[^/]+", i = f.path.find('>', i);
+      } else {
+        pattern +=
+            std::isalnum(static_cast<unsigned char>(f.path[i])) ? std::string(1, f.path[i]) : "\\" + std::string(1, f.path[i]);
+      }
+    }
+    if (std::regex_match(relative.string(), std::regex(pattern))) return true;
+  }
+  return false;
+}
+
+// The files whose rows are split between the shards, and how many lines open each (a header).
+struct Joined {
+  const core::RecordingFile* file;
+  bool comments;  // opening lines are those starting with '#'; else one header line
+};
+const Joined kJoined[] = {
+    {&core::files::kLadarScans, false}, {&core::files::kTrueLadarClean, false}, {&core::files::kTrueLadarPoses, true}};
+
+// Appends `from` to `out`, without its opening lines unless `whole`.
+void Append(const fs::path& from, bool whole, bool comments, core::AtomicFile* out) {
+  std::ifstream in(from, std::ios::binary);
+  if (!in) throw core::InputError(core::Problem{from.string(), 0, 0, "", "cannot open"});
+  std::string line;
+  if (!whole) {
+    std::streampos body = in.tellg();
+    if (comments) {
+      while (in.peek() == '#' && std::getline(in, line)) body = in.tellg();
+    } else if (std::getline(in, line)) {
+      body = in.tellg();
+    }
+    in.clear();
+    in.seekg(body);
+  }
+  std::vector<char> buffer(1 << 20);
+  while (in) {
+    in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+    if (in.gcount() > 0) out->Write(std::string_view(buffer.data(), static_cast<size_t>(in.gcount())));
+  }
+}
+
+}  // namespace
+
+int MergeCommand(const std::vector<std::string>& args) {
+  const ParsedArgs a("merge", args, {{"--out", "a folder"}, {"--memory-budget", "a size"}});
+  if (a.help()) {
+    std::cout << kMergeHelp;
+    return 0;
+  }
+  if (a.positional().empty()) throw UsageError("merge takes the shards' run folders");
+  const std::optional<std::string> out = a.Value("--out");
+  if (!out) throw UsageError("merge needs --out DIR");
+  const auto start = std::chrono::steady_clock::now();
+  core::WatchInterrupts();
+
+  // The shards, in order, each once, of one scenario.
+  std::vector<std::pair<core::ShardInfo, fs::path>> shards;
+  for (const std::string& dir : a.positional()) {
+    const std::optional<core::ShardInfo> s = core::ReadShard(dir);
+    if (!s) throw core::InputError(core::Problem{dir, 0, 0, "", "holds no shard.yaml: not a shard (grove run --shard K/N)"});
+    shards.emplace_back(*s, dir);
+  }
+  std::sort(shards.begin(), shards.end(), [](const auto& x, const auto& y) { return x.first.index < y.first.index; });
+  const int count = shards.front().first.count;
+  const std::string scenario_text = core::ReadFile(core::PathOf(shards.front().second, core::files::kScenario));
+  for (size_t k = 0; k < shards.size(); ++k) {
+    const auto& [s, dir] = shards[k];
+    const std::string where = dir.string() + ": shard " + std::to_string(s.index) + " of " + std::to_string(s.count);
+    if (s.count != count)
+      throw core::InputError(core::Problem{dir.string(), 0, 0, "",
+                                           "a shard of " + std::to_string(s.count) + ", the others of " + std::to_string(count)});
+    if (s.index != static_cast<int>(k)) {
+      const std::string what = s.index < static_cast<int>(k) ? "given twice" : "missing: shard " + std::to_string(k);
+      throw core::InputError(
+          core::Problem{dir.string(), 0, 0, "", what + " (each of the " + std::to_string(count) + " shards once)"});
+    }
+    if (core::ReadFile(core::PathOf(dir, core::files::kScenario)) != scenario_text) {
+      throw core::InputError(
+          core::Problem{dir.string(), 0, 0, "", "a shard of another scenario than " + shards.front().second.string()});
+    }
+    const int expected_first = k == 0 ? 0 : shards[k - 1].first.end_scan;
+    if (s.first_scan != expected_first) {
+      throw core::InputError(core::Problem{dir.string(), 0, 0, "",
+                                           "its scans start at " + std::to_string(s.first_scan) + ", not at " +
+                                               std::to_string(expected_first) + " where the previous shard's end"});
+    }
+  }
+  if (static_cast<int>(shards.size()) != count) {
+    throw core::InputError(core::Problem{
+        shards.back().second.string(), 0, 0, "",
+        "missing: shard " + std::to_string(shards.size()) + " (each of the " + std::to_string(count) + " shards once)"});
+  }
+  const Scenario scenario = ParseScenario(scenario_text, core::PathOf(shards.front().second, core::files::kScenario).string());
+  CheckMemoryBudget(EstimateMemory(scenario), MemoryBudget::Given(a.Value("--memory-budget")));
+
+  core::RunFolder run(*out);
+  Progress progress("grove merge: " + scenario.name);
+  progress.Step("joining " + std::to_string(count) + " shards' Recordings");
+  const fs::path first = shards.front().second;
+  std::set<std::string> joined;
+  for (const Joined& j : kJoined) joined.insert(std::string(j.file->path));
+  for (const fs::directory_entry& e : fs::recursive_directory_iterator(first)) {
+    if (!e.is_regular_file()) continue;
+    const fs::path relative = e.path().lexically_relative(first);
+    if (!Recorded(relative) || joined.count(relative.string())) continue;
+    fs::create_directories((run.dir() / relative).parent_path());
+    fs::copy_file(e.path(), run.dir() / relative);
+  }
+  long beams = 0;
+  for (const Joined& j : kJoined) {
+    if (!fs::exists(core::PathOf(first, *j.file))) continue;
+    core::AtomicFile file(core::PathOf(run.dir(), *j.file));
+    for (size_t k = 0; k < shards.size(); ++k) Append(core::PathOf(shards[k].second, *j.file), k == 0, j.comments, &file);
+    file.Commit();
+  }
+  for (const auto& [s, dir] : shards) beams += s.end_scan - s.first_scan;
+  const std::string sensed = RunPipeline(scenario, run.dir(), &progress);
+  progress.Step("moving the run folder into place");
+  run.Commit();
+  progress.Done();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::fprintf(stderr, "grove merge: %s: %d shards, %ld scans%s; %.2f s, peak memory %s\n", scenario.name.c_str(), count, beams,
+               sensed.c_str(), seconds, core::FormatBytes(static_cast<double>(core::PeakRssBytes())).c_str());
+  std::cout << run.final_path().string() << std::endl;
+  return 0;
+}
+
+}  // namespace grove::app
