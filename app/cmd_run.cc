@@ -2,6 +2,8 @@
 // platform's Recording (or a real log's), then the pipeline on it.
 #include "app/cli.h"
 
+#include <malloc.h>
+
 #include <algorithm>
 #include <chrono>
 #include <memory>
@@ -298,6 +300,7 @@ int RunCommand(const std::string& command, const std::vector<std::string>& args)
     sensed += "; camera " + std::to_string(parsed.poses.size()) + " stills";
   } else {
     built.reset();
+    ::malloc_trim(0);  // the grove's many small arrays return to the system, not to the heap's free lists
     sensed += RunPipeline(scenario, run.dir(), &progress);
   }
   progress.Step("moving the run folder into place");

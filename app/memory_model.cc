@@ -30,10 +30,11 @@ constexpr double kGlBytesPerVertex = 40;        // the camera's vertex buffer (p
 constexpr double kGlBytesPerTriangle = 12;      // its index buffer
 constexpr double kGlFixedBytes = 120e6;         // llvmpipe: its threads, compiled shaders, the context
 constexpr double kFrameBytesPerPixel = 64;      // the renderer's colour, depth, ids and MSAA buffers, per pixel
+constexpr double kPanoramaBytesPerPixel = 30;  // the vehicle's true panorama: its strips, images and readback
 constexpr double kCameraStagesBytes = 130e6;    // the camera stages' matchers, trackers, images
 constexpr double kTruthBytesPerPixel = 8;       // the pipeline's camera truth: depth (float) and id (RGBA) per frame
-constexpr double kVolumetryBytesPerBeam = 230;  // the beams read back, the cloud, its grouping and hulls
-constexpr double kVolumetryFixedBytes = 220e6;  // its GIS layers (GDAL) and tables
+constexpr double kVolumetryBytesPerBeam = 110;  // the beams read back, the cloud, its grouping and hulls
+constexpr double kVolumetryFixedBytes = 20e6;   // its GIS layers (GDAL) and tables
 
 constexpr double kDefaultShare = 0.8;
 
@@ -56,6 +57,7 @@ std::string GroveKey(const scenes::GroveOptions& g) {
 struct Drive {
   double seconds = 0.0;
   std::string key;
+  double length_m = 0.0;
 };
 
 Drive VehicleDrive(const Scenario& s) {
@@ -63,8 +65,9 @@ Drive VehicleDrive(const Scenario& s) {
   const std::vector<Eigen::Vector2d> path = sim::PlanVehiclePath(v, s.grove);
   double length = 0.0;
   for (size_t i = 1; i < path.size(); ++i) length += (path[i] - path[i - 1]).norm();
-  Drive d{length / v.speed_mps, v.path == sim::VehiclePath::kSerpentine ? "platform.vehicle.alleys" : "grove.trees_per_row"};
-  if (v.duration_s > 0.0 && v.duration_s < d.seconds) d = {v.duration_s, "platform.vehicle.duration_s"};
+  Drive d{length / v.speed_mps, v.path == sim::VehiclePath::kSerpentine ? "platform.vehicle.alleys" : "grove.trees_per_row",
+          length};
+  if (v.duration_s > 0.0 && v.duration_s < d.seconds) d = {v.duration_s, "platform.vehicle.duration_s", v.duration_s * v.speed_mps};
   return d;
 }
 
@@ -188,6 +191,13 @@ MemoryEstimate EstimateMemory(const Scenario& s, const scenes::GroveSize& g) {
           {"the renderer's copy of the grove", grove_key,
            kGlBytesPerVertex * g.vertices + kGlBytesPerTriangle * g.triangles + kGlFixedBytes},
           {"its frame buffers", "sensors.camera.width", kFrameBytesPerPixel * pixels * (camera.motion_blur ? 2.0 : 1.0)}}});
+    if (vehicle && s.platform.vehicle.camera) {
+      // The true panorama of the canopy face along the drive: about fx pixels per metre of it (the
+      // canopy a metre away), the frame's height high.
+      e.stages.back().parts.push_back({"the true panorama", drive.key,
+                                       kPanoramaBytesPerPixel * drive.length_m * camera.intrinsics.fx *
+                                           camera.intrinsics.height});
+    }
   }
 
   // The pipeline reads the Recording back; the grove is gone by then.

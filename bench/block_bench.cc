@@ -4,6 +4,7 @@
 // the block (25: the whole hectare; 3: a slice of it, with as many alleys as rows + 1).
 // Targets (#27): the whole block at peak ≤ 8 GB and ≤ 30 min on 2 cores.
 #include <benchmark/benchmark.h>
+#include <malloc.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -71,6 +72,7 @@ void BM_Block(benchmark::State& state) {
     state.counters["trees"] = static_cast<double>(grove->trees.size());
     state.counters["triangles"] = static_cast<double>(grove->TriangleCount());
     grove.reset();
+    ::malloc_trim(0);  // as `grove run` does
     peak = std::max(peak,
                     Stage(state, "pipeline", Find(estimate, "the pipeline"), [&] { app::RunPipeline(scenario, out, nullptr); }));
   }

@@ -1,6 +1,7 @@
 // Trackers' cost per frame. BM_ActiveTreeVsActiveMesh: the models alone (the image measurement
 // left out), the active mesh against the multilayered active tree for 100, 500 and 2000 features
-// moving along the Fig 6-3 sinusoid with 1 px noise, in the same run. BM_TrackersEndToEnd: on
+// moving along the Fig 6-3 sinusoid with 1 px noise, in the same run; and the mesh as the
+// dissertation's Appendix code steps it (a dense n × n matrix of edge lengths each frame). BM_TrackersEndToEnd: on
 // rendered canopy frames, each tracker's gated Lucas–Kanade measurement of its nodes plus its
 // model, and the model alone, for 100 and 300 corners. The dissertation's target: the tree ≥ 10×
 // faster than the mesh, and real time (33 ms) at 30 fps with 500 features.
@@ -30,6 +31,28 @@ std::vector<Eigen::Vector2d> Scatter(int n, std::uint64_t seed) {
   return p;
 }
 
+// The active mesh as the dissertation's code steps it (Appendix, mesh_track): the Delaunay mesh
+// built once, as here, but each frame the edges' previous lengths go into a dense n × n matrix
+// (`Lprev(i, nj)`, grown from empty every frame) before the forces of 6-1 … 6-9 are summed. This
+// is ActiveMesh's step plus that matrix, zero-filled and filled: the least the printed code did.
+class DissertationMesh {
+ public:
+  explicit DissertationMesh(const std::vector<Eigen::Vector2d>& initial) : mesh_(initial) {}
+  const std::vector<Eigen::Vector2d>& positions() const { return mesh_.positions(); }
+  void Step(const std::vector<std::optional<Eigen::Vector2d>>& measured) {
+    const size_t n = mesh_.positions().size();
+    std::vector<double> lprev(n * n, 0.0);
+    for (size_t i = 0; i < n; ++i) {
+      for (int j : mesh_.neighbours()[i]) lprev[i * n + j] = (mesh_.positions()[j] - mesh_.positions()[i]).norm();
+    }
+    benchmark::DoNotOptimize(lprev.data());
+    mesh_.Step(measured);
+  }
+
+ private:
+  ActiveMesh mesh_;
+};
+
 // Steps `model` over 20 frames of noisy flow; returns seconds per frame.
 template <class Model>
 double SecondsPerFrame(Model& model, core::Rng& rng) {
@@ -52,19 +75,24 @@ void BM_ActiveTreeVsActiveMesh(benchmark::State& state) {
   std::vector<Eigen::Vector2d> all;
   for (const auto& l : layers) all.insert(all.end(), l.begin(), l.end());
   core::Rng rng(4);
-  double mesh_s = 0.0, tree_s = 0.0;
+  double mesh_s = 0.0, tree_s = 0.0, printed_s = 0.0;
   int rounds = 0;
   for (auto _ : state) {
     ActiveMesh mesh(all);
     ActiveTree tree(layers);
+    DissertationMesh printed(all);
     mesh_s += SecondsPerFrame(mesh, rng);
     tree_s += SecondsPerFrame(tree, rng);
+    printed_s += SecondsPerFrame(printed, rng);
     ++rounds;
     state.SetIterationTime(tree_s / rounds);
   }
   state.counters["mesh_ms_per_frame"] = 1e3 * mesh_s / rounds;
   state.counters["tree_ms_per_frame"] = 1e3 * tree_s / rounds;
   state.counters["tree_vs_mesh"] = mesh_s / tree_s;
+  // Against the dissertation's own per-frame mesh (its dense matrix of edge lengths): its "ten times".
+  state.counters["printed_mesh_ms_per_frame"] = 1e3 * printed_s / rounds;
+  state.counters["tree_vs_printed_mesh"] = printed_s / tree_s;
   state.counters["nodes"] = static_cast<double>(all.size());
 }
 BENCHMARK(BM_ActiveTreeVsActiveMesh)

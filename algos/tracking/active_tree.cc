@@ -32,10 +32,14 @@ ActiveTree::ActiveTree(const std::vector<std::vector<Eigen::Vector2d>>& layers) 
 }
 
 void ActiveTree::Step(const std::vector<std::optional<Eigen::Vector2d>>& measured) {
-  const std::vector<Eigen::Vector2d> before = positions_;
+  // The frame's scratch, kept between frames (no allocation once the first frame is done).
+  std::vector<Eigen::Vector2d>& before = before_;
+  before = positions_;
   // A top node that is not measured moves with its measured children's mean flow.
-  std::vector<Eigen::Vector2d> child_flow(positions_.size(), Eigen::Vector2d::Zero());
-  std::vector<int> child_count(positions_.size(), 0);
+  std::vector<Eigen::Vector2d>& child_flow = child_flow_;
+  std::vector<int>& child_count = child_count_;
+  child_flow.assign(positions_.size(), Eigen::Vector2d::Zero());
+  child_count.assign(positions_.size(), 0);
   for (size_t i = 0; i < positions_.size(); ++i) {
     if (parent_[i] >= 0 && measured[i]) child_flow[parent_[i]] += *measured[i] - before[i], ++child_count[parent_[i]];
   }

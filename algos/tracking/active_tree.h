@@ -34,7 +34,9 @@ class ActiveTree {
   std::vector<Eigen::Vector2d> positions_;
   std::vector<TrackState> states_;
   std::vector<int> parent_, layer_;
-  std::vector<int> order_;  // top layer first
+  std::vector<int> order_;                            // top layer first
+  std::vector<Eigen::Vector2d> before_, child_flow_;  // Step's scratch
+  std::vector<int> child_count_;
 };
 
 }  // namespace grove::algos
