@@ -30,7 +30,7 @@ constexpr double kGlBytesPerVertex = 40;        // the camera's vertex buffer (p
 constexpr double kGlBytesPerTriangle = 12;      // its index buffer
 constexpr double kGlFixedBytes = 120e6;         // llvmpipe: its threads, compiled shaders, the context
 constexpr double kFrameBytesPerPixel = 64;      // the renderer's colour, depth, ids and MSAA buffers, per pixel
-constexpr double kPanoramaBytesPerPixel = 30;  // the vehicle's true panorama: its strips, images and readback
+constexpr double kPanoramaBytesPerPixel = 30;   // the vehicle's true panorama: its strips, images and readback
 constexpr double kCameraStagesBytes = 130e6;    // the camera stages' matchers, trackers, images
 constexpr double kTruthBytesPerPixel = 8;       // the pipeline's camera truth: depth (float) and id (RGBA) per frame
 constexpr double kVolumetryBytesPerBeam = 110;  // the beams read back, the cloud, its grouping and hulls
@@ -67,7 +67,8 @@ Drive VehicleDrive(const Scenario& s) {
   for (size_t i = 1; i < path.size(); ++i) length += (path[i] - path[i - 1]).norm();
   Drive d{length / v.speed_mps, v.path == sim::VehiclePath::kSerpentine ? "platform.vehicle.alleys" : "grove.trees_per_row",
           length};
-  if (v.duration_s > 0.0 && v.duration_s < d.seconds) d = {v.duration_s, "platform.vehicle.duration_s", v.duration_s * v.speed_mps};
+  if (v.duration_s > 0.0 && v.duration_s < d.seconds)
+    d = {v.duration_s, "platform.vehicle.duration_s", v.duration_s * v.speed_mps};
   return d;
 }
 
@@ -194,9 +195,9 @@ MemoryEstimate EstimateMemory(const Scenario& s, const scenes::GroveSize& g) {
     if (vehicle && s.platform.vehicle.camera) {
       // The true panorama of the canopy face along the drive: about fx pixels per metre of it (the
       // canopy a metre away), the frame's height high.
-      e.stages.back().parts.push_back({"the true panorama", drive.key,
-                                       kPanoramaBytesPerPixel * drive.length_m * camera.intrinsics.fx *
-                                           camera.intrinsics.height});
+      e.stages.back().parts.push_back(
+          {"the true panorama", drive.key,
+           kPanoramaBytesPerPixel * drive.length_m * camera.intrinsics.fx * camera.intrinsics.height});
     }
   }
 
