@@ -22,19 +22,19 @@ constexpr double kProcessBytes = 100e6;          // the binary and its libraries
 constexpr double kTreeBytes = 20e3;              // per tree: its truth, crown, names
 constexpr double kEmbreeBytesPerTriangle = 150;  // Embree's vertex and index copies and its BVH, build peak
 constexpr double kEmbreeBytesPerSphere = 64;
-constexpr double kBeamInFlightBytes = 240;      // a beam traced: its record, ray, hit and time (sensors/ladar.cc)
-constexpr double kBeamsPerBlock = 65536;        // traced together, or a whole scan when it has more
-constexpr double kPatternBytesPerBeam = 48;     // the scan pattern: direction, time, angles
-constexpr double kStreamedTextBytes = 4e6;      // the LADAR CSVs as they stream (core::RowText)
-constexpr double kGlBytesPerVertex = 40;        // the camera's vertex buffer (position, normal, uv, id) in Mesa
-constexpr double kGlBytesPerTriangle = 12;      // its index buffer
-constexpr double kGlFixedBytes = 120e6;         // llvmpipe: its threads, compiled shaders, the context
-constexpr double kFrameBytesPerPixel = 64;      // the renderer's colour, depth, ids and MSAA buffers, per pixel
-constexpr double kPanoramaBytesPerPixel = 30;   // the vehicle's true panorama: its strips, images and readback
-constexpr double kCameraStagesBytes = 130e6;    // the camera stages' matchers, trackers, images
-constexpr double kTruthBytesPerPixel = 8;       // the pipeline's camera truth: depth (float) and id (RGBA) per frame
-constexpr double kVolumetryBytesPerBeam = 110;  // the beams read back, the cloud, its grouping and hulls
-constexpr double kVolumetryFixedBytes = 20e6;   // its GIS layers (GDAL) and tables
+constexpr double kBeamInFlightBytes = 240;              // a beam traced: its record, ray, hit and time (sensors/ladar.cc)
+constexpr double kBeamsPerBlock = 65536;                // traced together, or a whole scan when it has more
+constexpr double kPatternBytesPerBeam = 48;             // the scan pattern: direction, time, angles
+constexpr double kStreamedTextBytes = 4e6;              // the LADAR CSVs as they stream (core::RowText)
+constexpr double kGlBytesPerVertex = 40;                // the camera's vertex buffer (position, normal, uv, id) in Mesa
+constexpr double kGlBytesPerTriangle = 12;              // its index buffer
+constexpr double kGlFixedBytes = 120e6;                 // llvmpipe: its threads, compiled shaders, the context
+constexpr double kFrameBytesPerPixel = 64;              // the renderer's colour, depth, ids and MSAA buffers, per pixel
+constexpr double kPanoramaBytesPerPixel = 30;           // the vehicle's true panorama: its strips, images and readback
+constexpr double kCameraStagesBytes = 130e6;            // the camera stages' matchers, trackers, images
+constexpr double kTruthCacheBytes = 256.0 * (1 << 20);  // eval::CameraTruth's, of the depths (2 B a pixel) and ids (4 B)
+constexpr double kVolumetryBytesPerBeam = 110;          // the beams read back, the cloud, its grouping and hulls
+constexpr double kVolumetryFixedBytes = 20e6;           // its GIS layers (GDAL) and tables
 
 constexpr double kDefaultShare = 0.8;
 
@@ -206,8 +206,9 @@ MemoryEstimate EstimateMemory(const Scenario& s, const scenes::GroveSize& g) {
   const PipelineOptions& p = s.pipeline;
   if (frames > 0.0 && (p.reconstruct.enabled || p.tracking.enabled || p.detection.enabled || p.mosaic.enabled)) {
     pipeline.parts.push_back({"the camera stages", "", kCameraStagesBytes});
-    pipeline.parts.push_back({"the camera's truth (" + Count(frames) + " frames' depth and ids)",
-                              vehicle ? "sensors.camera.fps" : "platform.arm.path.shots", kTruthBytesPerPixel * pixels * frames});
+    const double bytes = std::min(2.0 * pixels * frames, kTruthCacheBytes) + std::min(4.0 * pixels * frames, kTruthCacheBytes);
+    pipeline.parts.push_back({"the camera's truth (depth and ids of the last frames read, of " + Count(frames) + ")",
+                              vehicle ? "sensors.camera.fps" : "platform.arm.path.shots", bytes});
   }
   if (p.volumetry.enabled && beams > 0.0) {
     pipeline.parts.push_back(

@@ -67,6 +67,10 @@ std::uint16_t* Image::Pixel16(int x, int y) {
   return reinterpret_cast<std::uint16_t*>(data.data()) + (static_cast<size_t>(y) * width + x) * channels;
 }
 
+const std::uint16_t* Image::Pixel16(int x, int y) const {
+  return reinterpret_cast<const std::uint16_t*>(data.data()) + (static_cast<size_t>(y) * width + x) * channels;
+}
+
 std::vector<std::uint8_t> EncodePng(const Image& image) {
   const int color_type = ColorType(image.channels);
   const size_t row_bytes = static_cast<size_t>(image.width) * image.channels * (image.bit_depth / 8);

@@ -22,6 +22,7 @@ struct Image {
   std::uint8_t* Pixel8(int x, int y) { return &data[(static_cast<size_t>(y) * width + x) * channels]; }
   const std::uint8_t* Pixel8(int x, int y) const { return &data[(static_cast<size_t>(y) * width + x) * channels]; }
   std::uint16_t* Pixel16(int x, int y);
+  const std::uint16_t* Pixel16(int x, int y) const;
 };
 
 // Throws RuntimeError on an invalid image.

@@ -13,13 +13,6 @@
 namespace grove::eval {
 namespace {
 
-core::Image& Frame(std::map<int, core::Image>& cache, const std::filesystem::path& run_dir, const core::RecordingFile& file,
-                   int frame) {
-  auto it = cache.find(frame);
-  if (it == cache.end()) it = cache.emplace(frame, core::ReadFrameImage(run_dir, file, frame)).first;
-  return it->second;
-}
-
 // The nearest pixel centre, or nullopt outside the image.
 std::optional<std::pair<int, int>> PixelOf(const core::Image& image, const Eigen::Vector2d& pixel) {
   const long u = std::lround(pixel.x()), v = std::lround(pixel.y());
@@ -30,6 +23,23 @@ std::optional<std::pair<int, int>> PixelOf(const core::Image& image, const Eigen
 }
 
 }  // namespace
+
+std::shared_ptr<const core::Image> CameraTruth::FrameCache::Get(const std::filesystem::path& run_dir,
+                                                                const core::RecordingFile& file, int frame) {
+  if (const auto it = where_.find(frame); it != where_.end()) {
+    recent_.splice(recent_.begin(), recent_, it->second);
+    return it->second->second;
+  }
+  recent_.emplace_front(frame, std::make_shared<const core::Image>(core::ReadFrameImage(run_dir, file, frame)));
+  where_[frame] = recent_.begin();
+  bytes_ += recent_.front().second->data.size();
+  while (bytes_ > kCachedBytes && recent_.size() > 1) {
+    bytes_ -= recent_.back().second->data.size();
+    where_.erase(recent_.back().first);
+    recent_.pop_back();
+  }
+  return recent_.front().second;
+}
 
 CameraTruth::CameraTruth(const std::filesystem::path& run_dir)
     : run_dir_(run_dir),
@@ -52,7 +62,8 @@ std::optional<Eigen::Vector3d> CameraTruth::PointThrough(int frame, const Eigen:
 }
 
 std::optional<Eigen::Vector3d> CameraTruth::SurfacePoint(int frame, const Eigen::Vector2d& pixel, bool through_pixel) {
-  core::Image& depth = Frame(depth_, run_dir_, core::files::kTrueDepth, frame);
+  const std::shared_ptr<const core::Image> image = depth_.Get(run_dir_, core::files::kTrueDepth, frame);
+  const core::Image& depth = *image;
   const auto uv = PixelOf(depth, pixel);
   if (!uv) return std::nullopt;
   const double z = *depth.Pixel16(uv->first, uv->second) / 1000.0;
@@ -100,7 +111,8 @@ const core::Rigid3d& CameraTruth::OccluderPose(int frame, int occluder) {
 }
 
 std::uint32_t CameraTruth::IdAt(int frame, const Eigen::Vector2d& pixel) {
-  core::Image& ids = Frame(ids_, run_dir_, core::files::kTrueIdImage, frame);
+  const std::shared_ptr<const core::Image> image = ids_.Get(run_dir_, core::files::kTrueIdImage, frame);
+  const core::Image& ids = *image;
   const auto uv = PixelOf(ids, pixel);
   if (!uv) return 0;
   const std::uint8_t* p = ids.Pixel8(uv->first, uv->second);

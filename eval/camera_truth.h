@@ -5,6 +5,8 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <filesystem>
+#include <memory>
+#include <list>
 #include <map>
 #include <optional>
 #include <vector>
@@ -13,6 +15,10 @@
 #include "core/png.h"
 #include "core/reconstruction.h"
 #include "core/tum.h"
+
+namespace grove::core {
+struct RecordingFile;
+}  // namespace grove::core
 
 namespace grove::eval {
 
@@ -57,7 +63,19 @@ class CameraTruth {
   std::filesystem::path run_dir_;
   core::CameraModel camera_;
   std::vector<core::StampedPose> poses_;
-  std::map<int, core::Image> depth_, ids_;
+  // The depth and id images read last, up to kCachedBytes of each kind: a long sequence holds its
+  // last few hundred frames, not all (one older is read again from its PNG when it is needed).
+  class FrameCache {
+   public:
+    static constexpr size_t kCachedBytes = 256 << 20;
+    std::shared_ptr<const core::Image> Get(const std::filesystem::path& run_dir, const core::RecordingFile& file, int frame);
+
+   private:
+    std::list<std::pair<int, std::shared_ptr<const core::Image>>> recent_;  // the most recent first
+    std::map<int, std::list<std::pair<int, std::shared_ptr<const core::Image>>>::iterator> where_;
+    size_t bytes_ = 0;
+  };
+  FrameCache depth_, ids_;
   std::optional<std::map<std::uint32_t, Fruit>> fruits_;
   std::optional<std::map<std::pair<int, int>, core::Rigid3d>> occluder_poses_;  // (frame, occluder)
   const core::Rigid3d& OccluderPose(int frame, int occluder);
