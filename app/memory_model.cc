@@ -211,8 +211,8 @@ MemoryEstimate EstimateMemory(const Scenario& s, const scenes::GroveSize& g) {
                               vehicle ? "sensors.camera.fps" : "platform.arm.path.shots", bytes});
   }
   if (p.volumetry.enabled && beams > 0.0) {
-    pipeline.parts.push_back(
-        {"the volumetry's " + Count(beams) + " beams", vehicle ? drive.key : "scan.duration_s", kVolumetryBytesPerBeam * beams});
+    pipeline.parts.push_back({"the volumetry's " + Count(beams) + " beams", vehicle ? drive.key : "scan.duration_s",
+                              kVolumetryBytesPerBeam * beams + kVolumetryFixedBytes});
   }
   e.stages.push_back(std::move(pipeline));
   return e;
