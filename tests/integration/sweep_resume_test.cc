@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <fcntl.h>
 #include <filesystem>
@@ -75,12 +76,17 @@ std::string Stderr(const fs::path& file) {
 
 TEST(SweepResumeTest, KilledAtRandomMomentsAndResumedEqualsAnUninterruptedSweep) {
   testing::ScratchDir dir;
+  const auto start = std::chrono::steady_clock::now();
   const auto reference = testing::RunGrove("sweep '" + kScenario + "' -j 1 --out ref", dir.path());
   ASSERT_EQ(reference.exit_code, 0) << reference.err;
   const std::string expected = core::ReadFile(dir.path() / "ref/summary.csv");
+  // Kills at random moments within the first part of a sweep (scaled to this machine's speed:
+  // the one-process reference took `reference_ms`), so that each lands while points still run.
+  const int reference_ms =
+      static_cast<int>(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
 
   std::mt19937 rng(20261212);
-  std::uniform_int_distribution<int> delay_ms(250, 2200);
+  std::uniform_int_distribution<int> delay_ms(std::max(50, reference_ms / 20), std::max(100, reference_ms / 5));
   int kills = 0;
   for (int attempt = 0; attempt < 4; ++attempt) {
     const auto before = FinishedPoints(dir.path() / "k");
