@@ -133,6 +133,14 @@ TEST(MemoryModelTest, ASweepPointOverTheBudgetIsRefusedAtItsValue) {
   EXPECT_NE(r.err.find("more than the memory budget of 2.00 GB"), std::string::npos) << r.err;
 }
 
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kAddressSanitizer = true;
+#elif defined(__has_feature)
+constexpr bool kAddressSanitizer = __has_feature(address_sanitizer);
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+
 // The bytes "1.23 GB" / "456 MB" of a line's "peak memory …".
 double PeakOf(const std::string& err) {
   std::smatch m;
@@ -145,6 +153,9 @@ double PeakOf(const std::string& err) {
 // LADAR block and a camera scenario. The model's units were measured on larger groves
 // (bench/block_bench.cc); these small ones keep the test short.
 TEST(MemoryModelTest, TheEstimateIsWithinAFactorOfTheMeasuredPeak) {
+  if (kAddressSanitizer) {
+    GTEST_SKIP() << "the model is of the plain build; AddressSanitizer's shadow memory and quarantine are not in it";
+  }
   ScratchDir dir;
   const std::pair<const char*, const char*> scenarios[] = {
       {"ladar.yaml",
