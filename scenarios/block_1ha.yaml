@@ -2,7 +2,7 @@
 # rows 6 m apart (96 m × 144 m of trees), the scouting vehicle's 2D LADAR and GPS down every alley
 # (26 alleys, serpentine), the volumetry and hedgerow metrics over the whole block and its GIS
 # layers. The camera is off (platform.vehicle.camera: true turns it on: 10 fps for ~1.8 h of driving).
-#   grove run scenarios/block_1ha.yaml        ~2.0 GB grove, ~11.7M beams; see README "Scale"
+#   grove run scenarios/block_1ha.yaml        2.5 min, 4.4 GB peak, 12.7M beams; see README "Scale"
 name: block_1ha
 seed: 27
 grove:
