@@ -1,7 +1,8 @@
 # A 1-ha block (#27's scale target): 600 trees in 25 rows of 24 at the dissertation's 4 m pitch,
 # rows 6 m apart (96 m × 144 m of trees), the scouting vehicle's 2D LADAR and GPS down every alley
 # (26 alleys, serpentine), the volumetry and hedgerow metrics over the whole block and its GIS
-# layers. The camera is off (platform.vehicle.camera: true turns it on: 10 fps for ~1.8 h of driving).
+# layers; 96 m × 144 m is 1.4 ha. The camera is off (platform.vehicle.camera: true turns it on, at
+# sensors.camera.fps: 1 by default, 7021 frames over the 1.95 h drive; `grove validate --memory`).
 #   grove run scenarios/block_1ha.yaml        2.5 min, 4.4 GB peak, 12.7M beams; see README "Scale"
 name: block_1ha
 seed: 27
