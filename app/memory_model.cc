@@ -10,6 +10,7 @@
 #include "app/scenario.h"
 #include "core/error.h"
 #include "core/memory.h"
+#include "sensors/ladar.h"
 #include "sim/vehicle.h"
 
 namespace grove::app {
@@ -23,7 +24,6 @@ constexpr double kTreeBytes = 20e3;              // per tree: its truth, crown, 
 constexpr double kEmbreeBytesPerTriangle = 150;  // Embree's vertex and index copies and its BVH, build peak
 constexpr double kEmbreeBytesPerSphere = 64;
 constexpr double kBeamInFlightBytes = 240;              // a beam traced: its record, ray, hit and time (sensors/ladar.cc)
-constexpr double kBeamsPerBlock = 65536;                // traced together, or a whole scan when it has more
 constexpr double kPatternBytesPerBeam = 48;             // the scan pattern: direction, time, angles
 constexpr double kStreamedTextBytes = 4e6;              // the LADAR CSVs as they stream (core::RowText)
 constexpr double kGlBytesPerVertex = 40;                // the camera's vertex buffer (position, normal, uv, id) in Mesa
@@ -167,15 +167,15 @@ MemoryEstimate EstimateMemory(const Scenario& s, const scenes::GroveSize& g) {
   if (ladar_s > 0.0) {
     // Fruit are traced as spheres, the rest as triangles.
     const double triangles = g.triangles - g.fruit * 320.0;
-    e.stages.push_back(
-        {"the LADAR",
-         {process,
-          grove,
-          {"Embree's copy of the grove and its BVH", grove_key,
-           kEmbreeBytesPerTriangle * triangles + kEmbreeBytesPerSphere * g.fruit},
-          {"the beams in flight",
-           ladar.pattern == sensors::ScanPattern::kLine2d ? "sensors.ladar.beams" : "sensors.ladar.azimuth_steps",
-           kBeamInFlightBytes * std::max(kBeamsPerBlock, per_scan) + kPatternBytesPerBeam * per_scan + kStreamedTextBytes}}});
+    e.stages.push_back({"the LADAR",
+                        {process,
+                         grove,
+                         {"Embree's copy of the grove and its BVH", grove_key,
+                          kEmbreeBytesPerTriangle * triangles + kEmbreeBytesPerSphere * g.fruit},
+                         {"the beams in flight",
+                          ladar.pattern == sensors::ScanPattern::kLine2d ? "sensors.ladar.beams" : "sensors.ladar.azimuth_steps",
+                          kBeamInFlightBytes * std::max(static_cast<double>(sensors::kBeamsPerBlock), per_scan) +
+                              kPatternBytesPerBeam * per_scan + kStreamedTextBytes}}});
   }
 
   const sensors::CameraOptions& camera = s.sensors.camera;

@@ -17,7 +17,6 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kDegToRad = core::kRadiansPerDegree;
-constexpr size_t kBeamsPerBlock = 1 << 16;  // beams traced together before they go to the sink
 constexpr size_t kBeamsPerTask = 512;
 
 }  // namespace

@@ -82,6 +82,9 @@ struct BeamRecord {
 // own stream: a uniform for the dropout, then a normal for the noise of a return.
 double NoisyRange(const LadarOptions& options, bool hit, double clean_range_m, double cos_incidence, core::Rng& rng);
 
+// Beams SimulateLadar traces together before they go to the sink (a whole scan when it has more).
+inline constexpr size_t kBeamsPerBlock = 1 << 16;
+
 // Simulates scans k = first_scan … scans − 1, starting at t0 + k / rate_hz, with the true pose
 // world_from_ladar(t); `sink` receives each scan's beams in order. Each beam draws from its own
 // stream (scan k, beam b), so a range of scans is the same as in the whole. `occluders`
