@@ -115,7 +115,6 @@ int MergeCommand(const std::vector<std::string>& args) {
   const std::string scenario_text = core::ReadFile(core::PathOf(shards.front().second, core::files::kScenario));
   for (size_t k = 0; k < shards.size(); ++k) {
     const auto& [s, dir] = shards[k];
-    const std::string where = dir.string() + ": shard " + std::to_string(s.index) + " of " + std::to_string(s.count);
     if (s.count != count)
       throw core::InputError(core::Problem{dir.string(), 0, 0, "",
                                            "a shard of " + std::to_string(s.count) + ", the others of " + std::to_string(count)});
@@ -132,7 +131,7 @@ int MergeCommand(const std::vector<std::string>& args) {
     if (s.first_scan != expected_first) {
       throw core::InputError(core::Problem{dir.string(), 0, 0, "",
                                            "its scans start at " + std::to_string(s.first_scan) + ", not at " +
-                                               std::to_string(expected_first) + " where the previous shard's end"});
+                                               std::to_string(expected_first) + ", where the previous shard ends"});
     }
   }
   if (static_cast<int>(shards.size()) != count) {
@@ -156,20 +155,20 @@ int MergeCommand(const std::vector<std::string>& args) {
     fs::create_directories((run.dir() / relative).parent_path());
     fs::copy_file(e.path(), run.dir() / relative);
   }
-  long beams = 0;
+  long scans = 0;
   for (const Joined& j : kJoined) {
     if (!fs::exists(core::PathOf(first, *j.file))) continue;
     core::AtomicFile file(core::PathOf(run.dir(), *j.file));
     for (size_t k = 0; k < shards.size(); ++k) Append(core::PathOf(shards[k].second, *j.file), k == 0, j.comments, &file);
     file.Commit();
   }
-  for (const auto& [s, dir] : shards) beams += s.end_scan - s.first_scan;
+  for (const auto& [s, dir] : shards) scans += s.end_scan - s.first_scan;
   const std::string sensed = RunPipeline(scenario, run.dir(), &progress);
   progress.Step("moving the run folder into place");
   run.Commit();
   progress.Done();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::fprintf(stderr, "grove merge: %s: %d shards, %ld scans%s; %.2f s, peak memory %s\n", scenario.name.c_str(), count, beams,
+  std::fprintf(stderr, "grove merge: %s: %d shards, %ld scans%s; %.2f s, peak memory %s\n", scenario.name.c_str(), count, scans,
                sensed.c_str(), seconds, core::FormatBytes(static_cast<double>(core::PeakRssBytes())).c_str());
   std::cout << run.final_path().string() << std::endl;
   return 0;

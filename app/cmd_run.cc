@@ -5,6 +5,7 @@
 #include <malloc.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <memory>
 #include <cmath>
@@ -136,7 +137,9 @@ sim::Shard ParseShard(const std::string& text) {
   const size_t slash = text.find('/');
   if (slash == std::string::npos || slash == 0 || slash + 1 >= text.size()) throw bad();
   const std::string k = text.substr(0, slash), n = text.substr(slash + 1);
-  const auto digits = [](const std::string& s) { return s.size() <= 2 && std::all_of(s.begin(), s.end(), ::isdigit); };
+  const auto digits = [](const std::string& s) {
+    return s.size() <= 2 && std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isdigit(c) != 0; });
+  };
   if (!digits(k) || !digits(n)) throw bad();
   const sim::Shard shard{std::stoi(k), std::stoi(n)};
   if (shard.count < 2 || shard.count > 64 || shard.index >= shard.count) throw bad();

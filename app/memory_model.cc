@@ -205,7 +205,12 @@ MemoryEstimate EstimateMemory(const Scenario& s, const scenes::GroveSize& g) {
   MemoryStage pipeline{"the pipeline", {process}};
   const PipelineOptions& p = s.pipeline;
   if (frames > 0.0 && (p.reconstruct.enabled || p.tracking.enabled || p.detection.enabled || p.mosaic.enabled)) {
-    pipeline.parts.push_back({"the camera stages", "", kCameraStagesBytes});
+    // Named after the first stage of the pipeline's order that runs.
+    const char* stage = p.reconstruct.enabled ? "pipeline.reconstruct.enabled"
+                        : p.tracking.enabled  ? "pipeline.tracking.enabled"
+                        : p.detection.enabled ? "pipeline.detection.enabled"
+                                              : "pipeline.mosaic.enabled";
+    pipeline.parts.push_back({"the camera stages", stage, kCameraStagesBytes});
     const double bytes = std::min(2.0 * pixels * frames, kTruthCacheBytes) + std::min(4.0 * pixels * frames, kTruthCacheBytes);
     pipeline.parts.push_back({"the camera's truth (depth and ids of the last frames read, of " + Count(frames) + ")",
                               vehicle ? "sensors.camera.fps" : "platform.arm.path.shots", bytes});
