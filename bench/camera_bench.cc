@@ -1,10 +1,11 @@
 // Camera frames/s (RGB + depth + ids, distorted and noisy) at 640×480 (Table 8-1) and 320×240
 // (Table 7-1) on a view of ≥ 200k triangles, against the raw cost of drawing and reading back
 // the same visible geometry with a trivial shader (with and without the leaves' alpha test),
-// measured in the same run; the same frame after an alpha-tested depth pre-pass
-// (prepass_vs_one_pass); and a recording's rate, frames rendered and written, against
-// rendering alone. llvmpipe reads its thread count once per process, so the thread count is a
-// flag, and the two-process figure spawns two 1-thread copies of this program:
+// measured in the same run; where a frame's time goes (draw, readback, lens stage) beside the
+// alpha-tested raw draw's, and the ratio left if shading cost nothing; the same frame after an
+// alpha-tested depth pre-pass (prepass_vs_one_pass); and a recording's rate, frames rendered and
+// written, against rendering alone. llvmpipe reads its thread count once per process, so the
+// thread count is a flag, and the two-process figure spawns two 1-thread copies of this program:
 //   camera_bench --lp_threads=1 | --lp_threads=2 | --two_processes
 #include <benchmark/benchmark.h>
 #include <spawn.h>
@@ -69,16 +70,22 @@ void BM_Frame(benchmark::State& state) {
   r.RenderRaw(View());
   r.RenderRaw(View(), true);
   double frame_s = 0, raw_s = 0, raw_alpha_s = 0, prepass_s = 0;
+  CameraRenderer::StageTimes frame_stages, raw_alpha_stages;  // summed
+  const auto add = [](CameraRenderer::StageTimes& sum, const CameraRenderer::StageTimes& t) {
+    sum.draw_s += t.draw_s, sum.readback_s += t.readback_s, sum.lens_s += t.lens_s;
+  };
   std::uint64_t index = 0;
   size_t triangles = 0;
   for (auto _ : state) {
     const auto t0 = Clock::now();
     benchmark::DoNotOptimize(r.Render(View(), 1, ++index));
     triangles = r.last_triangles_drawn();
+    add(frame_stages, r.last_stage_times());
     const auto t1 = Clock::now();
     r.RenderRaw(View());
     const auto t2 = Clock::now();
     r.RenderRaw(View(), true);
+    add(raw_alpha_stages, r.last_stage_times());
     const auto t3 = Clock::now();
     r.SetDepthPrepass(true);  // the alternative: an alpha-tested depth pre-pass, each pixel shaded once
     benchmark::DoNotOptimize(r.Render(View(), 1, index));
@@ -98,6 +105,16 @@ void BM_Frame(benchmark::State& state) {
   state.counters["vs_raw"] = raw_s / frame_s;
   state.counters["raw_alpha_fps"] = n / raw_alpha_s;
   state.counters["vs_raw_alpha"] = raw_alpha_s / frame_s;
+  // Where a frame's time goes, in ms a frame, beside the alpha-tested raw draw's; and the ratio
+  // a frame would reach if its shading cost nothing over the raw draw's: the raw draw, then the
+  // frame's own readback (colour and truth) and lens stage, which the raw draw does not do.
+  state.counters["draw_ms"] = 1e3 * frame_stages.draw_s / n;
+  state.counters["readback_ms"] = 1e3 * frame_stages.readback_s / n;
+  state.counters["lens_ms"] = 1e3 * frame_stages.lens_s / n;
+  state.counters["raw_alpha_draw_ms"] = 1e3 * raw_alpha_stages.draw_s / n;
+  state.counters["raw_alpha_readback_ms"] = 1e3 * raw_alpha_stages.readback_s / n;
+  state.counters["vs_raw_alpha_if_shading_were_free"] =
+      raw_alpha_s / (raw_alpha_stages.draw_s + frame_stages.readback_s + frame_stages.lens_s);
   // The depth pre-pass, against the one pass the renderer draws (> 1: the pre-pass is faster).
   state.counters["prepass_fps"] = n / prepass_s;
   state.counters["prepass_vs_one_pass"] = frame_s / prepass_s;

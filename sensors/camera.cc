@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
+#include <chrono>
 #include <memory>
 
 #include "core/error.h"
@@ -11,6 +13,9 @@
 #include "sensors/camera_scene.h"
 
 namespace grove::sensors {
+
+using Clock = std::chrono::steady_clock;
+
 void CameraOptions::ApplyPreset() {
   if (preset == CameraPreset::kTable8_1) intrinsics = core::CameraModel::DissertationTable8_1();
   if (preset == CameraPreset::kTable7_1) intrinsics = core::CameraModel::DissertationTable7_1();
@@ -66,6 +71,7 @@ struct CameraRenderer::Impl {
   LensStage lens;
   GlScene::Target frame_target;     // the lens stage's target, the perspective frames'
   GlScene::Target panorama_target;  // made on the first panorama strip
+  StageTimes times;                 // the last Render's or RenderRaw's
   // The perspective projection of the render target.
   Eigen::Matrix4d FrameProjection() const { return lens.target().ClipFromCamera(options.near_m, options.far_m); }
 };
@@ -88,6 +94,10 @@ void CameraRenderer::SetDepthPrepass(bool on) {
   impl_->scene.depth_prepass = on;
 }
 
+const CameraRenderer::StageTimes& CameraRenderer::last_stage_times() const {
+  return impl_->times;
+}
+
 size_t CameraRenderer::last_triangles_drawn() const {
   return impl_->scene.triangles_drawn();
 }
@@ -104,27 +114,43 @@ CameraFrame CameraRenderer::Render(const core::Rigid3d& world_from_camera, std::
   // With motion blur the colour is the mean of renders over the exposure; depth and ids come
   // from the frame's own pose.
   const bool blur = m.options.motion_blur && exposure_poses.size() >= 2;
+  StageTimes& times = m.times;
+  times = StageTimes{};
+  Clock::time_point t = Clock::now();
+  const auto lap = [&t](double& into) {
+    const Clock::time_point now = Clock::now();
+    into += std::chrono::duration<double>(now - t).count();
+    t = now;
+  };
   std::vector<float> blurred;
   if (blur) {
     blurred.assign(rpixels * 4, 0.0f);
     for (const core::Rigid3d& pose : exposure_poses) {
       m.scene.Draw(m.FrameProjection(), pose.Inverse().ToMatrix(), m.frame_target, time_s);
+      m.scene.Finish();
+      lap(times.draw_s);
       m.scene.ReadBack(m.frame_target, false);
+      lap(times.readback_s);
       for (size_t i = 0; i < rpixels * 4; ++i) blurred[i] += m.scene.color[i];
+      lap(times.lens_s);
     }
     for (float& v : blurred) v /= static_cast<float>(exposure_poses.size());
   }
   m.scene.Draw(m.FrameProjection(), world_from_camera.Inverse().ToMatrix(), m.frame_target, time_s);
+  m.scene.Finish();
+  lap(times.draw_s);
   m.scene.ReadBack(m.frame_target, true);
+  lap(times.readback_s);
   CameraFrame frame;
   frame.rgb = core::Image::Make(w, h, 3);
   frame.depth_m.resize(static_cast<size_t>(w) * h);
   frame.ids.resize(frame.depth_m.size());
   if (blur) {
-    m.lens.Deliver(blurred.data(), m.scene.depth.data(), m.scene.ids.data(), seed, frame_index, frame);
+    m.lens.Deliver(blurred.data(), m.scene.truth.data(), seed, frame_index, frame);
   } else {
-    m.lens.Deliver(m.scene.color.data(), m.scene.depth.data(), m.scene.ids.data(), seed, frame_index, frame);
+    m.lens.Deliver(m.scene.color.data(), m.scene.truth.data(), seed, frame_index, frame);
   }
+  lap(times.lens_s);
   return frame;
 }
 
@@ -172,8 +198,8 @@ CameraFrame CameraRenderer::RenderPanorama(const core::PanoramaView& view) {
           const double level = m.options.exposure_gain * m.scene.color[4 * from + c];
           frame.rgb.data[3 * to + c] = static_cast<std::uint8_t>(std::clamp(std::lround(level), 0L, 255L));
         }
-        frame.depth_m[to] = m.scene.depth[from];
-        frame.ids[to] = m.scene.ids[from];
+        frame.ids[to] = m.scene.truth[2 * from];
+        frame.depth_m[to] = std::bit_cast<float>(m.scene.truth[2 * from + 1]);
       }
     }
   }
@@ -183,8 +209,13 @@ CameraFrame CameraRenderer::RenderPanorama(const core::PanoramaView& view) {
 size_t CameraRenderer::RenderRaw(const core::Rigid3d& world_from_camera, bool alpha_test) {
   Impl& m = *impl_;
   const Eigen::Matrix4f vp = (m.FrameProjection() * world_from_camera.Inverse().ToMatrix()).cast<float>();
+  const Clock::time_point t0 = Clock::now();
   const size_t drawn = m.scene.DrawRaw(vp, m.frame_target, alpha_test);
+  m.scene.Finish();
+  const Clock::time_point t1 = Clock::now();
   m.scene.ReadBack(m.frame_target, false);
+  m.times =
+      StageTimes{std::chrono::duration<double>(t1 - t0).count(), std::chrono::duration<double>(Clock::now() - t1).count(), 0.0};
   return drawn;
 }
 

@@ -89,7 +89,14 @@ class CameraRenderer {
 
   const core::CameraModel& model() const;
   size_t last_triangles_drawn() const;  // after frustum culling, in the last Render or RenderRaw
-  std::string gl_renderer() const;      // e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
+  // Where the last Render or RenderRaw spent its wall time: drawing, to the end of the GL work;
+  // reading the target back; the lens stage's remap, exposure and noise (and a blurred
+  // exposure's sum), 0 for RenderRaw.
+  struct StageTimes {
+    double draw_s = 0, readback_s = 0, lens_s = 0;
+  };
+  const StageTimes& last_stage_times() const;
+  std::string gl_renderer() const;  // e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
 
  private:
   struct Impl;

@@ -1,6 +1,7 @@
 #include "sensors/camera_lens.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <numbers>
 #include <optional>
@@ -95,8 +96,8 @@ LensStage::LensStage(const CameraOptions& options, int max_target_px, int thread
 }
 
 template <typename T>
-void LensStage::Deliver(const T* rgba, const float* depth, const std::uint32_t* ids, std::uint64_t seed,
-                        std::uint64_t frame_index, CameraFrame& frame) const {
+void LensStage::Deliver(const T* rgba, const std::uint32_t* truth, std::uint64_t seed, std::uint64_t frame_index,
+                        CameraFrame& frame) const {
   const int w = options_.intrinsics.width, h = options_.intrinsics.height;
   const size_t down = 4 * static_cast<size_t>(target_.width);
   const auto clean = [&](const Tap& t, int c) {
@@ -124,27 +125,34 @@ void LensStage::Deliver(const T* rgba, const float* depth, const std::uint32_t* 
   const std::uint64_t key = core::Rng::StreamKey(seed, "sensors.camera");
   const float* normals = normal_table_.data();
   core::ParallelFor(static_cast<size_t>(h), 16, threads_, [&](size_t row_begin, size_t row_end) {
+    // Locals, not the captures: a byte store may alias anything the compiler cannot see is local.
+    const Tap* taps = taps_.data();
+    std::uint8_t* rgb = frame.rgb.data.data();
+    float* depth_m = frame.depth_m.data();
+    std::uint32_t* ids = frame.ids.data();
+    const double g = gain, s = sigma;
     for (size_t v = row_begin; v < row_end; ++v) {
       core::Rng rng = core::Rng::Stream(key, frame_index * static_cast<std::uint64_t>(h) + v);
       for (size_t i = v * w; i < (v + 1) * w; ++i) {
-        const Tap& t = taps_[i];
-        frame.depth_m[i] = depth[t.nearest];
-        frame.ids[i] = ids[t.nearest];
-        const std::uint64_t bits = sigma > 0.0 ? rng.NextU64() : 0;
+        const Tap t = taps[i];
+        ids[i] = truth[2 * static_cast<size_t>(t.nearest)];
+        depth_m[i] = std::bit_cast<float>(truth[2 * static_cast<size_t>(t.nearest) + 1]);
+        const std::uint64_t bits = s > 0.0 ? rng.NextU64() : 0;
+        std::uint8_t out[3];
         for (int c = 0; c < 3; ++c) {
-          const double z = sigma > 0.0 ? normals[(bits >> (16 * c)) & 0xffff] : 0.0;
+          const double z = s > 0.0 ? normals[(bits >> (16 * c)) & 0xffff] : 0.0;
           // Rounded half away from zero as std::lround, without its library call.
-          const double level = std::clamp(gain * clean(t, c) + sigma * z, 0.0, 255.0);
-          frame.rgb.data[3 * i + c] = static_cast<std::uint8_t>(level + 0.5);
+          const double level = std::clamp(g * clean(t, c) + s * z, 0.0, 255.0);
+          out[c] = static_cast<std::uint8_t>(level + 0.5);
         }
+        rgb[3 * i] = out[0], rgb[3 * i + 1] = out[1], rgb[3 * i + 2] = out[2];
       }
     }
   });
 }
 
-template void LensStage::Deliver<std::uint8_t>(const std::uint8_t*, const float*, const std::uint32_t*, std::uint64_t,
-                                               std::uint64_t, CameraFrame&) const;
-template void LensStage::Deliver<float>(const float*, const float*, const std::uint32_t*, std::uint64_t, std::uint64_t,
-                                        CameraFrame&) const;
+template void LensStage::Deliver<std::uint8_t>(const std::uint8_t*, const std::uint32_t*, std::uint64_t, std::uint64_t,
+                                               CameraFrame&) const;
+template void LensStage::Deliver<float>(const float*, const std::uint32_t*, std::uint64_t, std::uint64_t, CameraFrame&) const;
 
 }  // namespace grove::sensors

@@ -31,12 +31,13 @@ class LensStage {
   const RenderTarget& target() const { return target_; }
 
   // The delivered frame from a target rendered through target(): colour `rgba` (4 a pixel, the
-  // readback or the mean over a blurred exposure) bilinear through each pixel's taps, depth and
-  // ids from the sample nearest its ray (never blended); then the exposure gain (auto exposure:
+  // readback or the mean over a blurred exposure) bilinear through each pixel's taps, the truth
+  // (2 a pixel: its id, then its depth's float bits) from the sample nearest its ray (never
+  // blended); then the exposure gain (auto exposure:
   // towards target_mean_level) and grey-level noise, one random stream per row of frame
   // `frame_index`. T is std::uint8_t or float. `frame` has the delivered size.
   template <typename T>
-  void Deliver(const T* rgba, const float* depth, const std::uint32_t* ids, std::uint64_t seed, std::uint64_t frame_index,
+  void Deliver(const T* rgba, const std::uint32_t* truth, std::uint64_t seed, std::uint64_t frame_index,
                CameraFrame& frame) const;
 
  private:

@@ -219,17 +219,15 @@ GlScene::Target GlScene::MakeTarget(int w, int h) {
   Target t;
   t.w = w, t.h = h;
   t.color_tex = Target2D(GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, w, h);
-  t.id_tex = Target2D(GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, w, h);
-  t.depth_tex = Target2D(GL_R32F, GL_RED, GL_FLOAT, w, h);
+  t.truth_tex = Target2D(GL_RG32UI, GL_RG_INTEGER, GL_UNSIGNED_INT, w, h);
   t.zbuffer = Target2D(GL_DEPTH_COMPONENT24, GL_DEPTH_COMPONENT, GL_FLOAT, w, h);
   g.glGenFramebuffers(1, &t.fbo);
   g.glBindFramebuffer(GL_FRAMEBUFFER, t.fbo);
   g.glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, t.color_tex, 0);
-  g.glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, t.id_tex, 0);
-  g.glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT2, GL_TEXTURE_2D, t.depth_tex, 0);
+  g.glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, t.truth_tex, 0);
   g.glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, t.zbuffer, 0);
-  const GLenum buffers[3] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2};
-  g.glDrawBuffers(3, buffers);
+  const GLenum buffers[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+  g.glDrawBuffers(2, buffers);
   if (g.glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
     throw core::RuntimeError("camera: framebuffer incomplete");
   }
@@ -261,11 +259,10 @@ void GlScene::Draw(const Eigen::Matrix4d& proj, const Eigen::Matrix4d& view, con
   const Eigen::Matrix4f& cull = pushbroom ? pushbroom->cull : vp;
   g.glBindFramebuffer(GL_FRAMEBUFFER, target.fbo);
   g.glViewport(0, 0, target.w, target.h);
-  const float one = 1.0f, zero_f[4] = {0, 0, 0, 0};
-  const GLuint zero_u[4] = {0, 0, 0, 0};
+  const float one = 1.0f;
+  const GLuint zero_u[4] = {0, 0, 0, 0};  // id 0, depth 0.0f
   g.glClearBufferfv(GL_COLOR, 0, kSky);
   g.glClearBufferuiv(GL_COLOR, 1, zero_u);
-  g.glClearBufferfv(GL_COLOR, 2, zero_f);
   g.glClearBufferfv(GL_DEPTH, 0, &one);
   g.glEnable(GL_DEPTH_TEST);
   g.glDepthFunc(GL_LESS);
@@ -384,7 +381,7 @@ void GlScene::Draw(const Eigen::Matrix4d& proj, const Eigen::Matrix4d& view, con
   }
 }
 
-// The target just drawn into color, ids and depth (w·h each, row 0 the image's top).
+// The target just drawn into color and truth (row 0 the image's top).
 void GlScene::ReadBack(const Target& t, bool with_truth) {
   const size_t n = static_cast<size_t>(t.w) * t.h;
   color.resize(n * 4);
@@ -392,12 +389,9 @@ void GlScene::ReadBack(const Target& t, bool with_truth) {
   g.glReadBuffer(GL_COLOR_ATTACHMENT0);
   g.glReadPixels(0, 0, t.w, t.h, GL_RGBA, GL_UNSIGNED_BYTE, color.data());
   if (!with_truth) return;
-  ids.resize(n);
-  depth.resize(n);
+  truth.resize(2 * n);
   g.glReadBuffer(GL_COLOR_ATTACHMENT1);
-  g.glReadPixels(0, 0, t.w, t.h, GL_RED_INTEGER, GL_UNSIGNED_INT, ids.data());
-  g.glReadBuffer(GL_COLOR_ATTACHMENT2);
-  g.glReadPixels(0, 0, t.w, t.h, GL_RED, GL_FLOAT, depth.data());
+  g.glReadPixels(0, 0, t.w, t.h, GL_RG_INTEGER, GL_UNSIGNED_INT, truth.data());
 }
 
 size_t GlScene::DrawRaw(const Eigen::Matrix4f& vp, const Target& target, bool alpha_test) {

@@ -25,9 +25,10 @@ class GlScene {
   GlScene(const GlScene&) = delete;
   GlScene& operator=(const GlScene&) = delete;
 
-  // A framebuffer: colour, id and depth attachments and a z-buffer.
+  // A framebuffer: a colour attachment, a truth attachment (per pixel its id and its depth's
+  // float bits: one target, not two, is the cheaper write on llvmpipe) and a z-buffer.
   struct Target {
-    GLuint fbo = 0, color_tex = 0, id_tex = 0, depth_tex = 0, zbuffer = 0;
+    GLuint fbo = 0, color_tex = 0, truth_tex = 0, zbuffer = 0;
     int w = 0, h = 0;
   };
   Target MakeTarget(int w, int h);
@@ -45,10 +46,11 @@ class GlScene {
   // The raw cost: every chunk in view, white (leaves alpha-tested when `alpha_test`), no shading;
   // returns the triangles drawn.
   size_t DrawRaw(const Eigen::Matrix4f& clip_from_world, const Target& target, bool alpha_test);
-  // The target just drawn into `color`, `ids` and `depth` (w·h each, row 0 the image's top).
+  // The target just drawn into `color` (4 a pixel) and `truth` (2 a pixel), row 0 the image's top.
   void ReadBack(const Target& t, bool with_truth);
 
-  int MaxTextureSize() const;  // GL_MAX_TEXTURE_SIZE
+  void Finish() const { g.glFinish(); }  // waits for the GL work issued so far
+  int MaxTextureSize() const;            // GL_MAX_TEXTURE_SIZE
   std::string Renderer() const;
   bool HasError() const;  // glGetError() reports one
   size_t triangles_drawn() const { return triangles_drawn_; }
@@ -62,8 +64,7 @@ class GlScene {
 
   // The readback.
   std::vector<std::uint8_t> color;
-  std::vector<std::uint32_t> ids;
-  std::vector<float> depth;
+  std::vector<std::uint32_t> truth;  // per pixel its id, then its depth's float bits
 
  private:
   // A chunk of one part's triangles (its vertex array shared with the part's other chunks).

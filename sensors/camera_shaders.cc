@@ -61,8 +61,7 @@ uniform sampler2D u_texture;
 uniform sampler2DShadow u_shadow_map;
 uniform float u_ambient;
 layout(location = 0) out vec4 o_color;
-layout(location = 1) out uint o_id;
-layout(location = 2) out float o_depth;
+layout(location = 1) out uvec2 o_truth;  // the id, the depth's bits
 void main() {
 #ifdef ALPHA_TEST
   if (Transparent(u_texture, v_uv)) discard;
@@ -77,9 +76,9 @@ void main() {
   float diffuse = max(gl_FrontFacing ? -v_sun : v_sun, 0.0);
   if (u_shadows != 0) diffuse *= texture(u_shadow_map, vec3(v_light.xy, v_light.z - 0.0015));
   o_color = vec4(base * (u_ambient + (1.0 - u_ambient) * diffuse), 1.0);
-  o_id = v_id;
   // A perspective w is the view's z.
-  o_depth = u_linear_depth != 0 ? mix(u_near_far.x, u_near_far.y, gl_FragCoord.z) : 1.0 / gl_FragCoord.w;
+  float depth = u_linear_depth != 0 ? mix(u_near_far.x, u_near_far.y, gl_FragCoord.z) : 1.0 / gl_FragCoord.w;
+  o_truth = uvec2(v_id, floatBitsToUint(depth));
 }
 )";
 

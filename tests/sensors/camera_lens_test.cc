@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
 #include <numeric>
 
@@ -28,12 +29,21 @@ CameraFrame Frame(const core::CameraModel& k) {
   return f;
 }
 
+// The truth as the readback holds it: per pixel its id, then its depth's float bits.
+std::vector<std::uint32_t> Truth(const std::vector<std::uint32_t>& ids, const std::vector<float>& depth) {
+  std::vector<std::uint32_t> truth;
+  for (size_t i = 0; i < ids.size(); ++i) truth.insert(truth.end(), {ids[i], std::bit_cast<std::uint32_t>(depth[i])});
+  return truth;
+}
+
 // A target whose red channel is its pixel's x, green its y (a linear ramp: bilinear taps read it
 // exactly), depth x + y and id the pixel's index.
 struct Ramp {
-  std::vector<float> rgba, depth;
-  std::vector<std::uint32_t> ids;
+  std::vector<float> rgba;
+  std::vector<std::uint32_t> truth;
   explicit Ramp(const RenderTarget& t, float scale) {
+    std::vector<float> depth;
+    std::vector<std::uint32_t> ids;
     for (int y = 0; y < t.height; ++y) {
       for (int x = 0; x < t.width; ++x) {
         rgba.insert(rgba.end(), {scale * x, scale * y, 0.0f, 255.0f});
@@ -41,6 +51,7 @@ struct Ramp {
         ids.push_back(static_cast<std::uint32_t>(y * t.width + x));
       }
     }
+    truth = Truth(ids, depth);
   }
 };
 
@@ -53,7 +64,7 @@ TEST(CameraLensTest, WithoutDistortionTheTargetIsTheImageAndEachPixelReadsItsOwn
   EXPECT_EQ(t.fx, o.intrinsics.fx);
   const Ramp ramp(t, 0.25f);
   CameraFrame f = Frame(o.intrinsics);
-  lens.Deliver(ramp.rgba.data(), ramp.depth.data(), ramp.ids.data(), 1, 0, f);
+  lens.Deliver(ramp.rgba.data(), ramp.truth.data(), 1, 0, f);
   for (const auto& [u, v] : {std::pair{0, 0}, {17, 3}, {639, 479}, {320, 240}}) {
     const size_t i = static_cast<size_t>(v) * 640 + u;
     EXPECT_EQ(f.ids[i], i);
@@ -70,7 +81,7 @@ TEST(CameraLensTest, WithDistortionEachPixelReadsWhereItsUndistortedRayFalls) {
   EXPECT_GT(t.width, 640);  // oversampled, and wider than the image: the corners' rays bend out
   const Ramp ramp(t, 0.05f);
   CameraFrame f = Frame(o.intrinsics);
-  lens.Deliver(ramp.rgba.data(), ramp.depth.data(), ramp.ids.data(), 1, 0, f);
+  lens.Deliver(ramp.rgba.data(), ramp.truth.data(), 1, 0, f);
   const core::CameraModel& k = o.intrinsics;
   for (const auto& [u, v] : {std::pair{0, 0}, {100, 400}, {639, 479}, {320, 240}}) {
     const Eigen::Vector2d x = *k.Undistort(k.PixelToNormalized(Eigen::Vector2d(u, v)));
@@ -93,11 +104,11 @@ TEST(CameraLensTest, NoiseHasItsSigmaRepeatsPerFrameAndAutoExposureMeetsItsLevel
   const RenderTarget& t = lens.target();
   const std::vector<std::uint8_t> grey(4 * static_cast<size_t>(t.width) * t.height, 100);
   const std::vector<float> depth(static_cast<size_t>(t.width) * t.height, 1.0f);
-  const std::vector<std::uint32_t> ids(depth.size(), 7);
+  const std::vector<std::uint32_t> truth = Truth(std::vector<std::uint32_t>(depth.size(), 7), depth);
   CameraFrame a = Frame(o.intrinsics), b = Frame(o.intrinsics), c = Frame(o.intrinsics);
-  lens.Deliver(grey.data(), depth.data(), ids.data(), 5, 3, a);
-  lens.Deliver(grey.data(), depth.data(), ids.data(), 5, 3, b);
-  lens.Deliver(grey.data(), depth.data(), ids.data(), 5, 4, c);
+  lens.Deliver(grey.data(), truth.data(), 5, 3, a);
+  lens.Deliver(grey.data(), truth.data(), 5, 3, b);
+  lens.Deliver(grey.data(), truth.data(), 5, 4, c);
   EXPECT_EQ(a.rgb.data, b.rgb.data);  // the same frame: the same bytes
   EXPECT_NE(a.rgb.data, c.rgb.data);  // the next frame: new noise
   double sum = 0, sum2 = 0;
@@ -110,7 +121,7 @@ TEST(CameraLensTest, NoiseHasItsSigmaRepeatsPerFrameAndAutoExposureMeetsItsLevel
   o.auto_exposure = true;
   o.target_mean_level = 150.0;
   const LensStage exposed(o, 4096, 1);
-  exposed.Deliver(grey.data(), depth.data(), ids.data(), 5, 3, a);
+  exposed.Deliver(grey.data(), truth.data(), 5, 3, a);
   EXPECT_EQ(a.rgb.data[0], 150);
 }
 

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <fstream>
 
@@ -344,6 +345,28 @@ TEST(CameraTest, RenderingTwiceIsByteIdenticalAndNoiseHasItsSigma) {
   }
   EXPECT_NEAR(std::sqrt(sum2 / n), std::sqrt(9.0 + 1.0 / 12.0), 0.1);  // σ plus rounding
   EXPECT_NE(renderer.Render(pose, 5, 3).rgb.data, a.rgb.data);         // a new frame, new noise
+}
+
+// The benchmark's breakdown of a frame: each stage's wall time, all inside the call's; the raw
+// draw has no lens stage.
+TEST(CameraTest, AFramesStageTimesAreEachPositiveAndFitInsideTheCall) {
+  scenes::GroveOptions o;
+  o.trees_per_row = 1;
+  o.leaves.area_density_m2_per_m3 = 1.0;
+  const scenes::Grove grove = scenes::BuildGrove(o, 3);
+  CameraRenderer renderer(grove, Camera(true));
+  const core::Rigid3d pose = core::WorldFromCameraLooking(Vector3d(0, -3, 1.2), 0, 0.1, M_PI / 2);
+  const auto t0 = std::chrono::steady_clock::now();
+  renderer.Render(pose, 5, 2);
+  const double call_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const CameraRenderer::StageTimes frame = renderer.last_stage_times();
+  EXPECT_GT(frame.draw_s, 0.0);
+  EXPECT_GT(frame.readback_s, 0.0);
+  EXPECT_GT(frame.lens_s, 0.0);
+  EXPECT_LE(frame.draw_s + frame.readback_s + frame.lens_s, call_s);
+  renderer.RenderRaw(pose, true);
+  EXPECT_GT(renderer.last_stage_times().draw_s, 0.0);
+  EXPECT_EQ(renderer.last_stage_times().lens_s, 0.0);
 }
 
 // The depth pre-pass (the benchmark's alternative) shades each pixel once, by the fragment at the
