@@ -33,7 +33,8 @@ into the run folder the unsharded `grove run FILE` makes: the Recording of shard
 gps/, truth/: every shard has the same), the LADAR's ladar/scans.csv, truth/ladar_clean.csv and
 truth/ladar_poses.tum joined in scan order, then every pipeline stage on it. The files are those
 of the unsharded run, byte for byte (tests/app/shard_test.cc). Refused, before any work: a folder
-that is no shard, shards of different scenarios or counts, a shard missing or given twice.
+that is no shard, shards of different scenarios or counts, a shard missing or given twice, and a
+shard whose GPS or truth is not shard 0's, file for file and byte for byte.
 )";
 
 // Whether `relative` is a file of the Recording (core/recording.h: "NNNNNN" a frame's number,
@@ -89,6 +90,61 @@ void Append(const fs::path& from, bool whole, bool comments, core::AtomicFile* o
   }
 }
 
+// The Recording's files under `dir` that merge copies, not joins: relative paths, sorted.
+std::vector<fs::path> CopiedFiles(const fs::path& dir) {
+  std::set<std::string> joined;
+  for (const Joined& j : kJoined) joined.insert(std::string(j.file->path));
+  std::vector<fs::path> files;
+  for (const fs::directory_entry& e : fs::recursive_directory_iterator(dir)) {
+    if (!e.is_regular_file()) continue;
+    const fs::path relative = e.path().lexically_relative(dir);
+    if (Recorded(relative) && !joined.count(relative.generic_string())) files.push_back(relative);
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+// Whether the two files hold the same bytes, read a MiB at a time.
+bool SameBytes(const fs::path& a, const fs::path& b) {
+  if (fs::file_size(a) != fs::file_size(b)) return false;
+  std::ifstream x(a, std::ios::binary), y(b, std::ios::binary);
+  if (!x || !y) return false;
+  std::vector<char> p(1 << 20), q(1 << 20);
+  while (x && y) {
+    x.read(p.data(), static_cast<std::streamsize>(p.size()));
+    y.read(q.data(), static_cast<std::streamsize>(q.size()));
+    if (x.gcount() != y.gcount() || !std::equal(p.begin(), p.begin() + x.gcount(), q.begin())) return false;
+  }
+  return x.eof() && y.eof();
+}
+
+// Every shard records GPS and truth over the whole drive, and the merge copies shard 0's: each
+// other shard must hold the same files with the same bytes.
+void CheckSameRecording(const std::vector<std::pair<core::ShardInfo, fs::path>>& shards) {
+  const fs::path& first = shards.front().second;
+  const std::vector<fs::path> files = CopiedFiles(first);
+  for (size_t k = 1; k < shards.size(); ++k) {
+    const fs::path& dir = shards[k].second;
+    const std::vector<fs::path> theirs = CopiedFiles(dir);
+    for (const fs::path& f : theirs) {
+      if (!std::binary_search(files.begin(), files.end(), f)) {
+        throw core::InputError(
+            core::Problem{(dir / f).string(), 0, 0, "", "is not in " + first.string() + ": the shards recorded different files"});
+      }
+    }
+    for (const fs::path& f : files) {
+      if (!std::binary_search(theirs.begin(), theirs.end(), f)) {
+        throw core::InputError(core::Problem{(dir / f).string(), 0, 0, "", "is missing, which " + first.string() + " records"});
+      }
+      if (!SameBytes(first / f, dir / f)) {
+        throw core::InputError(core::Problem{
+            (dir / f).string(), 0, 0, "",
+            "differs from " + (first / f).string() + ": every shard records the same GPS and truth of the whole drive"});
+      }
+    }
+  }
+}
+
 }  // namespace
 
 int MergeCommand(const std::vector<std::string>& args) {
@@ -139,6 +195,7 @@ int MergeCommand(const std::vector<std::string>& args) {
         shards.back().second.string(), 0, 0, "",
         "missing: shard " + std::to_string(shards.size()) + " (each of the " + std::to_string(count) + " shards once)"});
   }
+  CheckSameRecording(shards);
   const Scenario scenario = ParseScenario(scenario_text, core::PathOf(shards.front().second, core::files::kScenario).string());
   CheckMemoryBudget(EstimateMemory(scenario), MemoryBudget::Given(a.Value("--memory-budget")));
 
@@ -146,14 +203,9 @@ int MergeCommand(const std::vector<std::string>& args) {
   Progress progress("grove merge: " + scenario.name);
   progress.Step("joining " + std::to_string(count) + " shards' Recordings");
   const fs::path first = shards.front().second;
-  std::set<std::string> joined;
-  for (const Joined& j : kJoined) joined.insert(std::string(j.file->path));
-  for (const fs::directory_entry& e : fs::recursive_directory_iterator(first)) {
-    if (!e.is_regular_file()) continue;
-    const fs::path relative = e.path().lexically_relative(first);
-    if (!Recorded(relative) || joined.count(relative.string())) continue;
+  for (const fs::path& relative : CopiedFiles(first)) {
     fs::create_directories((run.dir() / relative).parent_path());
-    fs::copy_file(e.path(), run.dir() / relative);
+    fs::copy_file(first / relative, run.dir() / relative);
   }
   long scans = 0;
   for (const Joined& j : kJoined) {

@@ -99,6 +99,21 @@ TEST(ShardTest, WhatIsNoDrivesShardIsRefusedByName) {
     EXPECT_EQ(r.err, expected) << args;
     EXPECT_FALSE(fs::exists(dir.path() / "m")) << args;
   }
+  // A shard whose truth or GPS is not shard 0's: changed, missing, or one more file.
+  const std::string fruits = core::ReadFile(dir.path() / "s1/truth/fruits.csv");
+  core::WriteFileAtomic(dir.path() / "s1/truth/fruits.csv", fruits + "0\n");
+  EXPECT_EQ(RunGrove("merge s0 s1 --out m", dir.path()).err,
+            "s1/truth/fruits.csv: differs from s0/truth/fruits.csv: every shard records the same GPS and truth of the whole "
+            "drive\n");
+  fs::rename(dir.path() / "s1/truth/fruits.csv", dir.path() / "fruits.csv");
+  EXPECT_EQ(RunGrove("merge s0 s1 --out m", dir.path()).err, "s1/truth/fruits.csv: is missing, which s0 records\n");
+  core::WriteFileAtomic(dir.path() / "s1/truth/fruits.csv", fruits);
+  fs::create_directories(dir.path() / "s1/camera");
+  core::WriteFileAtomic(dir.path() / "s1/camera/000000.png", "");
+  EXPECT_EQ(RunGrove("merge s0 s1 --out m", dir.path()).err,
+            "s1/camera/000000.png: is not in s0: the shards recorded different files\n");
+  fs::remove_all(dir.path() / "s1/camera");
+  EXPECT_FALSE(fs::exists(dir.path() / "m"));
   // A shard of another scenario (its scenario.yaml differs).
   core::WriteFileAtomic(dir.path() / "s1/scenario.yaml", core::ReadFile(dir.path() / "s1/scenario.yaml") + "# edited\n");
   EXPECT_EQ(RunGrove("merge s0 s1 --out m", dir.path()).err, "s1: a shard of another scenario than s0\n");
