@@ -119,8 +119,8 @@ bool SameBytes(const fs::path& a, const fs::path& b) {
 }
 
 // Every shard records GPS and truth over the whole drive, and the merge copies shard 0's: each
-// other shard must hold the same files with the same bytes.
-void CheckSameRecording(const std::vector<std::pair<core::ShardInfo, fs::path>>& shards) {
+// other shard must hold the same files with the same bytes. Returns those files (CopiedFiles).
+std::vector<fs::path> CheckSameRecording(const std::vector<std::pair<core::ShardInfo, fs::path>>& shards) {
   const fs::path& first = shards.front().second;
   const std::vector<fs::path> files = CopiedFiles(first);
   for (size_t k = 1; k < shards.size(); ++k) {
@@ -143,6 +143,7 @@ void CheckSameRecording(const std::vector<std::pair<core::ShardInfo, fs::path>>&
       }
     }
   }
+  return files;
 }
 
 }  // namespace
@@ -195,7 +196,7 @@ int MergeCommand(const std::vector<std::string>& args) {
         shards.back().second.string(), 0, 0, "",
         "missing: shard " + std::to_string(shards.size()) + " (each of the " + std::to_string(count) + " shards once)"});
   }
-  CheckSameRecording(shards);
+  const std::vector<fs::path> copied = CheckSameRecording(shards);
   const Scenario scenario = ParseScenario(scenario_text, core::PathOf(shards.front().second, core::files::kScenario).string());
   CheckMemoryBudget(EstimateMemory(scenario), MemoryBudget::Given(a.Value("--memory-budget")));
 
@@ -203,7 +204,7 @@ int MergeCommand(const std::vector<std::string>& args) {
   Progress progress("grove merge: " + scenario.name);
   progress.Step("joining " + std::to_string(count) + " shards' Recordings");
   const fs::path first = shards.front().second;
-  for (const fs::path& relative : CopiedFiles(first)) {
+  for (const fs::path& relative : copied) {
     fs::create_directories((run.dir() / relative).parent_path());
     fs::copy_file(first / relative, run.dir() / relative);
   }
