@@ -4,6 +4,8 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "core/error.h"
+#include "core/file_io.h"
 #include "importers/velodyne_import.h"
 
 namespace grove::app {
@@ -44,6 +46,19 @@ ParsedArgs::ParsedArgs(const std::string& command, const std::vector<std::string
     if (spec->takes && i + 1 < args.size()) g.value = args[++i];
     given_.push_back(std::move(g));
   }
+  for (const OptionSpec& o : options_) {
+    if (o.repeatable) continue;
+    std::vector<std::string> spelled;
+    for (const Given& g : given_) {
+      if (Find(g.spelling) == &o) spelled.push_back("'" + g.spelling + (g.value ? " " + *g.value : "") + "'");
+    }
+    if (spelled.size() < 2) continue;
+    std::string list;
+    for (size_t i = 0; i < spelled.size(); ++i) list += (i ? ", " : "") + spelled[i];
+    throw UsageError(std::string(o.name) + " given " +
+                     (spelled.size() == 2 ? "twice" : std::to_string(spelled.size()) + " times") + " (" + list +
+                     "): give it once");
+  }
 }
 
 const OptionSpec* ParsedArgs::Find(std::string_view spelling) const {
@@ -75,6 +90,16 @@ std::optional<std::string> ParsedArgs::Value(std::string_view option) const {
   return given.back()->value;
 }
 
+std::optional<std::filesystem::path> ParsedArgs::OutPath(std::string_view option) const {
+  const auto given = Occurrences(option);
+  if (given.empty()) return std::nullopt;
+  const std::string& text = *given.back()->value;
+  if (const std::string problem = core::OutputPathProblem(text); !problem.empty()) {
+    throw UsageError(given.back()->spelling + " '" + core::Printable(text) + "': " + problem);
+  }
+  return core::NormalizedOutputPath(text);
+}
+
 std::vector<std::string> ParsedArgs::Values(std::string_view option) const {
   std::vector<std::string> out;
   for (const Given* g : Occurrences(option)) out.push_back(g->value.value_or(""));
@@ -96,6 +121,14 @@ std::optional<double> ParsedArgs::Positive(std::string_view option, const char* 
   const auto given = Occurrences(option);
   if (given.empty()) return std::nullopt;
   return PositiveOption(given.back()->spelling, *given.back()->value, unit, max, min);
+}
+
+std::string RepairedPackets(const importers::VelodyneImportSummary& s) {
+  if (s.reordered_packets == 0 && s.duplicate_packets == 0) return "";
+  char text[200];
+  std::snprintf(text, sizeof(text), "; repaired: %d data packets out of time order put back in it, %d captured twice kept once",
+                s.reordered_packets, s.duplicate_packets);
+  return text;
 }
 
 std::string DroppedFixes(const importers::VelodyneImportSummary& s, const importers::TrackGate& gate) {

@@ -3,6 +3,7 @@
 // report and figures —, cmd_import; commands.cc dispatches by name).
 #pragma once
 
+#include <filesystem>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -26,17 +27,19 @@ class UsageError : public std::runtime_error {
 bool IsHelp(const std::string& arg);
 
 // An option a command takes: `name` (and `alias`) with the value `takes` describes ("a folder"),
-// or a flag where `takes` is null.
+// or a flag where `takes` is null; given twice it is a UsageError unless `repeatable`.
 struct OptionSpec {
   const char* name;
   const char* takes = nullptr;
   const char* alias = nullptr;
+  bool repeatable = false;
 };
 
 // A command's arguments parsed against its options, the one parser every subcommand uses. A
 // UsageError names an unknown option ("unknown option '--x' for sweep") or an option's missing
-// value ("--out needs a folder"); anything not starting with '-' is positional. With --help or -h
-// anywhere, help() is true and nothing else is checked.
+// value ("--out needs a folder") or one given twice ("--out given twice ('--out a', '--out b'):
+// give it once"); anything not starting with '-' is positional. With --help or -h anywhere,
+// help() is true and nothing else is checked.
 class ParsedArgs {
  public:
   ParsedArgs(const std::string& command, const std::vector<std::string>& args, std::vector<OptionSpec> options);
@@ -44,8 +47,11 @@ class ParsedArgs {
   bool help() const { return help_; }
   const std::vector<std::string>& positional() const { return positional_; }
   bool Has(std::string_view option) const;
-  std::optional<std::string> Value(std::string_view option) const;  // the last one given
-  std::vector<std::string> Values(std::string_view option) const;   // every one, in order
+  std::optional<std::string> Value(std::string_view option) const;  // the one given
+  // An output folder's path (core::NormalizedOutputPath), or a UsageError naming the option and
+  // core::OutputPathProblem's reason.
+  std::optional<std::filesystem::path> OutPath(std::string_view option) const;
+  std::vector<std::string> Values(std::string_view option) const;  // every one, in order
   // The option's integer value from `low` to `high` (UsageError "-j needs WHAT from LOW to HIGH",
   // as the user spelled the option), or `fallback` when it is not given.
   int Int(std::string_view option, int low, int high, const std::string& what, int fallback) const;
@@ -75,6 +81,8 @@ double PositiveOption(const std::string& option, const std::string& text, const 
 
 // "; N dropped (…)": the track fixes the gate dropped, the first lines named, or nothing.
 std::string DroppedFixes(const importers::VelodyneImportSummary& s, const importers::TrackGate& gate);
+// "; repaired: …": the data packets put back in time order or kept once, or nothing.
+std::string RepairedPackets(const importers::VelodyneImportSummary& s);
 
 // Each subcommand, given its own arguments (those after its name).
 int ValidateCommand(const std::vector<std::string>& args);

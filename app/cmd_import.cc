@@ -55,13 +55,14 @@ int ImportSick(const std::vector<std::string>& args) {
   const ParsedArgs a("import sick-scans", args, {{"--out", "a folder"}, {"--row-spacing", "metres"}});
   if (a.positional().size() > 1) throw UsageError("import sick-scans takes one CSV");
   if (a.positional().empty()) throw UsageError("import sick-scans needs a CSV file");
-  const std::optional<std::string> csv = a.positional()[0], out = a.Value("--out");
+  const std::string csv = a.positional()[0];
+  const std::optional<fs::path> out = a.OutPath("--out");
   const double row_spacing_m = a.Positive("--row-spacing", "metres", 50.0, 0.5).value_or(0.0);
-  core::RunFolder run(out ? fs::path(*out) : fs::path("results/import") / fs::path(*csv).stem());
-  const importers::SickImportSummary s = importers::ImportSickScans(*csv, run.dir(), row_spacing_m);
+  core::RunFolder run(out ? fs::path(*out) : fs::path("results/import") / fs::path(csv).stem());
+  const importers::SickImportSummary s = importers::ImportSickScans(csv, run.dir(), row_spacing_m);
   run.Commit();
   std::fprintf(stderr, "grove import: %s: %d scans of %d beams (%ld returns) over %.2f m of row\n",
-               fs::path(*csv).filename().c_str(), s.scans, s.beams_per_scan, s.returns, s.row_length_m);
+               fs::path(csv).filename().c_str(), s.scans, s.beams_per_scan, s.returns, s.row_length_m);
   std::cout << run.final_path().string() << std::endl;
   return 0;
 }
@@ -89,7 +90,8 @@ int ImportCommand(const std::vector<std::string>& args) {
                       {"--max-speed", "metres per second"}});
   if (a.positional().size() > 1) throw UsageError("import velodyne-pcap takes one PCAP");
   if (a.positional().empty()) throw UsageError("import velodyne-pcap needs a PCAP file");
-  const std::optional<std::string> pcap = a.positional()[0], out = a.Value("--out");
+  const std::optional<std::string> pcap = a.positional()[0];
+  const std::optional<fs::path> out = a.OutPath("--out");
   o.track = a.Value("--gnss").value_or("");
   if (const auto offset = a.Value("--offset")) {
     const std::string& text = *offset;
@@ -123,9 +125,9 @@ int ImportCommand(const std::vector<std::string>& args) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::fprintf(stderr,
                "grove import: %s: %d data packets (%d position packets skipped), %ld returns of %ld firings in %d "
-               "rotations over %.2f s (%ld outside the track); %d fixes%s; %.2f s\n",
+               "rotations over %.2f s (%ld outside the track); %d fixes%s%s; %.2f s\n",
                o.pcap.filename().c_str(), s.data_packets, s.position_packets, s.returns, s.firings, s.scans, s.duration_s,
-               s.outside_track, s.fixes, DroppedFixes(s, o.gate).c_str(), seconds);
+               s.outside_track, s.fixes, DroppedFixes(s, o.gate).c_str(), RepairedPackets(s).c_str(), seconds);
   std::cout << run.final_path().string() << std::endl;
   return 0;
 }

@@ -60,13 +60,11 @@ bool Recorded(const fs::path& relative) {
   return false;
 }
 
-// The files whose rows are split between the shards, and how many lines open each (a header).
-struct Joined {
-  const core::RecordingFile* file;
-  bool comments;  // opening lines are those starting with '#'; else one header line
-};
-const Joined kJoined[] = {
-    {&core::files::kLadarScans, false}, {&core::files::kTrueLadarClean, false}, {&core::files::kTrueLadarPoses, true}};
+// How a joined file (core::kShardJoinedFiles) opens: with lines starting '#' (a TUM file), else
+// with one header line.
+bool OpensWithComments(const core::RecordingFile& file) {
+  return &file == &core::files::kTrueLadarPoses;
+}
 
 // Appends `from` to `out`, without its opening lines unless `whole`.
 void Append(const fs::path& from, bool whole, bool comments, core::AtomicFile* out) {
@@ -93,7 +91,7 @@ void Append(const fs::path& from, bool whole, bool comments, core::AtomicFile* o
 // The Recording's files under `dir` that merge copies, not joins: relative paths, sorted.
 std::vector<fs::path> CopiedFiles(const fs::path& dir) {
   std::set<std::string> joined;
-  for (const Joined& j : kJoined) joined.insert(std::string(j.file->path));
+  for (const core::RecordingFile* j : core::kShardJoinedFiles) joined.insert(std::string(j->path));
   std::vector<fs::path> files;
   for (const fs::directory_entry& e : fs::recursive_directory_iterator(dir)) {
     if (!e.is_regular_file()) continue;
@@ -116,6 +114,33 @@ bool SameBytes(const fs::path& a, const fs::path& b) {
     if (x.gcount() != y.gcount() || !std::equal(p.begin(), p.begin() + x.gcount(), q.begin())) return false;
   }
   return x.eof() && y.eof();
+}
+
+// Each of the shard's joined files as its run measured it (shard.yaml's files): one changed, cut
+// short, added or lost since is refused by name.
+void CheckShardFiles(const core::ShardInfo& shard, const fs::path& dir) {
+  const std::string shard_yaml = core::PathOf(dir, core::files::kShard).string();
+  for (const core::RecordingFile* file : core::kShardJoinedFiles) {
+    const fs::path path = core::PathOf(dir, *file);
+    const auto recorded =
+        std::find_if(shard.files.begin(), shard.files.end(), [&](const auto& f) { return f.path == file->path; });
+    const bool there = fs::exists(path);
+    if (!there && recorded == shard.files.end()) continue;
+    const auto refuse = [&](const std::string& why) { return core::InputError(core::Problem{path.string(), 0, 0, "", why}); };
+    if (!there) throw refuse("is missing, which " + shard_yaml + " records: the shard lost it since its run");
+    if (recorded == shard.files.end())
+      throw refuse("is not among " + shard_yaml + "'s files: it was not written by the shard's run");
+    const core::ShardFile now = core::MeasureShardFile(dir, *file);
+    if (now.bytes != recorded->bytes || now.fnv1a64 != recorded->fnv1a64) {
+      char why[320];
+      std::snprintf(why, sizeof(why),
+                    "holds %ju bytes (FNV-1a %016llx), %s records %ju (%016llx): changed or cut short since the shard ran; run "
+                    "it again",
+                    now.bytes, static_cast<unsigned long long>(now.fnv1a64), shard_yaml.c_str(), recorded->bytes,
+                    static_cast<unsigned long long>(recorded->fnv1a64));
+      throw refuse(why);
+    }
+  }
 }
 
 // Every shard records GPS and truth over the whole drive, and the merge copies shard 0's: each
@@ -155,8 +180,11 @@ int MergeCommand(const std::vector<std::string>& args) {
     return 0;
   }
   if (a.positional().empty()) throw UsageError("merge takes the shards' run folders");
-  const std::optional<std::string> out = a.Value("--out");
+  const std::optional<fs::path> out = a.OutPath("--out");
   if (!out) throw UsageError("merge needs --out DIR");
+  if (const std::string problem = core::RunFolderProblem(*out); !problem.empty()) {
+    throw core::InputError(core::Problem{out->string(), 0, 0, "", problem});  // before reading a shard
+  }
   const auto start = std::chrono::steady_clock::now();
   core::WatchInterrupts();
 
@@ -196,6 +224,7 @@ int MergeCommand(const std::vector<std::string>& args) {
         shards.back().second.string(), 0, 0, "",
         "missing: shard " + std::to_string(shards.size()) + " (each of the " + std::to_string(count) + " shards once)"});
   }
+  for (const auto& [s, dir] : shards) CheckShardFiles(s, dir);
   const std::vector<fs::path> copied = CheckSameRecording(shards);
   const Scenario scenario = ParseScenario(scenario_text, core::PathOf(shards.front().second, core::files::kScenario).string());
   CheckMemoryBudget(EstimateMemory(scenario), MemoryBudget::Given(a.Value("--memory-budget")));
@@ -209,10 +238,10 @@ int MergeCommand(const std::vector<std::string>& args) {
     fs::copy_file(first / relative, run.dir() / relative);
   }
   long scans = 0;
-  for (const Joined& j : kJoined) {
-    if (!fs::exists(core::PathOf(first, *j.file))) continue;
-    core::AtomicFile file(core::PathOf(run.dir(), *j.file));
-    for (size_t k = 0; k < shards.size(); ++k) Append(core::PathOf(shards[k].second, *j.file), k == 0, j.comments, &file);
+  for (const core::RecordingFile* j : core::kShardJoinedFiles) {
+    if (!fs::exists(core::PathOf(first, *j))) continue;
+    core::AtomicFile file(core::PathOf(run.dir(), *j));
+    for (size_t k = 0; k < shards.size(); ++k) Append(core::PathOf(shards[k].second, *j), k == 0, OpensWithComments(*j), &file);
     file.Commit();
   }
   for (const auto& [s, dir] : shards) scans += s.end_scan - s.first_scan;

@@ -10,11 +10,14 @@
 #include <iostream>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "app/report.h"
+#include "app/run_folder_reader.h"
 #include "core/data_dir.h"
 #include "core/error.h"
+#include "core/file_io.h"
 #include "core/recording.h"
 
 namespace grove::app {
@@ -40,7 +43,7 @@ constexpr const char* kReportHelp = R"(usage: grove report DIR... [--out DIR] [-
 
 Finds the run folders (metrics.json or scenario.yaml) and sweep folders (summary.csv) at or under each DIR (four
 levels down at most; a sweep's points count as the sweep) and writes, into --out (default
-results/report),
+results/report; a new folder, made whole or not at all, like a run folder),
   report.md     Markdown: per run, its scenario and a table of headline numbers per stage
                 (reconstruction, volume, tracking, detection, mosaicing; a row per method);
                 per sweep, a row per point with its parameters and each method's headline
@@ -73,7 +76,11 @@ int ReportCommand(const std::vector<std::string>& args) {
     return 0;
   }
   const std::vector<fs::path> dirs(a.positional().begin(), a.positional().end());
-  const fs::path out = a.Value("--out").value_or((fs::path("results") / "report").string());
+  const fs::path out = a.OutPath("--out").value_or(fs::path("results") / "report");
+  if (const std::string problem = core::RunFolderProblem(out); !problem.empty()) {  // before reading a folder
+    throw core::InputError(core::Problem{out.string(), 0, 0, "", problem});
+  }
+  core::WatchInterrupts();  // Ctrl-C and SIGTERM remove the unfinished report
   std::optional<fs::path> claims;
   if (const auto file = a.Value("--claims")) {
     claims = *file;
@@ -102,11 +109,26 @@ int FiguresCommand(const std::vector<std::string>& args) {
     throw core::InputError(core::Problem{dir.string(), 0, 0, "",
                                          "neither a sweep folder (summary.csv) nor a run folder (metrics.json, scenario.yaml)"});
   }
+  CheckFiguresInputs(dir);  // through the readers `grove report` uses: a damaged file is refused here
   const std::string script = FiguresScript().string(), python = "/usr/bin/python3";
+  // Debian's interpreter, isolated from whatever environment is active (a venv, conda, pyenv):
+  // named by its absolute path (its prefix comes from argv[0]), -I (no PYTHON* variables, no user
+  // site, no script folder on sys.path), and an environment without the variables they set.
+  std::vector<std::string> environment = {"PATH=/usr/bin:/bin"};
+  for (char** e = environ; *e; ++e) {
+    const std::string_view entry(*e);
+    bool drop = entry.rfind("PATH=", 0) == 0;
+    for (const char* prefix : {"PYTHON", "VIRTUAL_ENV", "CONDA", "PYENV", "MPL", "__PYVENV"})
+      drop = drop || entry.rfind(prefix, 0) == 0;
+    if (!drop) environment.emplace_back(entry);
+  }
+  std::vector<char*> envp;
+  for (std::string& e : environment) envp.push_back(e.data());
+  envp.push_back(nullptr);
   const pid_t pid = ::fork();
   if (pid < 0) throw core::RuntimeError("grove figures: cannot start " + python);
   if (pid == 0) {
-    ::execl(python.c_str(), "python3", script.c_str(), dir.c_str(), static_cast<char*>(nullptr));
+    ::execle(python.c_str(), python.c_str(), "-I", script.c_str(), dir.c_str(), static_cast<char*>(nullptr), envp.data());
     std::fprintf(stderr, "grove figures: cannot run %s (install python3 and python3-matplotlib)\n", python.c_str());
     ::_exit(127);
   }

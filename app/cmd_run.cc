@@ -48,7 +48,8 @@ fs::path DefaultScenario() {
   return core::DataFile(kDefaultScenario);
 }
 
-constexpr const char* kRunHelp = R"(usage: grove run [FILE] [--out DIR] [--memory-budget SIZE] [--shard K/N] [--quiet]
+constexpr const char* kRunHelp = R"(usage: grove run [FILE] [--out DIR] [--memory-budget SIZE] [--disk-budget SIZE] [--shard K/N]
+                 [--quiet]
 
 Runs a scenario (default scenarios/quickstart.yaml) into a new run folder: the grove, the
 platform's Recording (what its sensors logged), then every pipeline stage on that Recording,
@@ -70,7 +71,9 @@ never reused. The run folder's path is the last line of standard output. Progres
 standard error (a line redrawn on a terminal, a line per step otherwise); --quiet silences it,
 leaving the one-line summary (with the run's peak memory) and any error. Before any work the run's
 peak memory is estimated, as `grove validate` does; over the budget (--memory-budget 8G, 512M or
-60%; else $GROVE_MEMORY_BUDGET; else 80 % of this machine's memory) the run is refused, exit 2.
+60%; else $GROVE_MEMORY_BUDGET; else 80 % of this machine's memory) the run is refused, exit 2;
+and so is one whose estimated writes (frames, beams and truth, at their largest) do not fit the
+space free where its folder will be made (--disk-budget 50G gives another bound).
 
 --shard K/N runs shard K (from 0) of N of a vehicle's drive (camera off): of its alleys in driving
 order the K-th of N even groups, the LADAR recording the scans taken nearest them (shard.yaml
@@ -165,6 +168,7 @@ core::Rigid3d ParsePose(const std::string& text) {
   if (!in_range) {
     throw UsageError("--pose needs x,y,z,roll,pitch,yaw (metres within ±100000, degrees within ±360), got '" + text + "'");
   }
+  if (!(v[2] > 0.0)) throw UsageError("--pose '" + text + "': the camera is not above the ground (z must be over 0 m)");
   const double deg = core::kRadiansPerDegree;
   return core::WorldFromCameraLooking(Eigen::Vector3d(v[0], v[1], v[2]), v[3] * deg, v[4] * deg, v[5] * deg);
 }
@@ -173,7 +177,7 @@ RunArgs ParseRunArgs(const std::string& command, const ParsedArgs& a) {
   RunArgs r;
   if (a.positional().size() > 1) throw UsageError(command + " takes one FILE");
   if (!a.positional().empty()) r.file = a.positional()[0];
-  r.out = a.Value("--out");
+  if (const auto out = a.OutPath("--out")) r.out = out->string();
   if (command == "run") {
     if (const auto shard = a.Value("--shard")) r.shard = ParseShard(*shard);
   }
@@ -189,15 +193,15 @@ int RunRecording(const Scenario& scenario, const std::string& resolved, core::Ru
                  std::chrono::steady_clock::time_point start) {
   const RecordingSourceOptions& r = scenario.recording;
   core::WriteRecordingFile(run.dir(), core::files::kScenario, resolved);
-  char text[256];
+  char text[512];
   if (r.format == RecordingFormat::kVelodynePcap) {
     importers::VelodyneImportOptions o;
     o.pcap = r.pcap, o.track = r.gnss;
     o.antenna_to_lidar_m = Eigen::Vector3d(r.offset_x_m, r.offset_y_m, r.offset_z_m);
     o.utm_zone = r.utm_zone, o.north = r.utm_north, o.max_gap_s = r.max_gap_s, o.gate.max_speed_m_s = r.max_speed_m_s;
     const importers::VelodyneImportSummary s = importers::ImportVelodynePcap(o, run.dir());
-    std::snprintf(text, sizeof(text), "VLP-16 log: %ld returns in %d rotations over %.2f s, %d fixes%s", s.returns, s.scans,
-                  s.duration_s, s.fixes, DroppedFixes(s, o.gate).c_str());
+    std::snprintf(text, sizeof(text), "VLP-16 log: %ld returns in %d rotations over %.2f s, %d fixes%s%s", s.returns, s.scans,
+                  s.duration_s, s.fixes, DroppedFixes(s, o.gate).c_str(), RepairedPackets(s).c_str());
   } else {
     const importers::SickImportSummary s = importers::ImportSickScans(r.csv, run.dir(), r.row_spacing_m);
     std::snprintf(text, sizeof(text), "LMS-200 log: %d scans of %d beams (%ld returns) over %.2f m", s.scans, s.beams_per_scan,
@@ -218,9 +222,9 @@ int RunRecording(const Scenario& scenario, const std::string& resolved, core::Ru
 
 // `grove run` and `grove scan`: every stage the scenario asks for, into one new run folder.
 int RunCommand(const std::string& command, const std::vector<std::string>& args) {
-  std::vector<OptionSpec> options = {{"--out", "a folder"}, {"--memory-budget", "a size"}};
+  std::vector<OptionSpec> options = {{"--out", "a folder"}, {"--memory-budget", "a size"}, {"--disk-budget", "a size"}};
   if (command == "run") options.push_back({"--shard", "K/N"});
-  if (command == "render") options.push_back({"--pose", "x,y,z,roll,pitch,yaw"});
+  if (command == "render") options.push_back({"--pose", "x,y,z,roll,pitch,yaw", nullptr, /*repeatable=*/true});
   const ParsedArgs a(command, args, options);
   if (a.help()) {
     std::cout << (command == "scan" ? kScanHelp : command == "render" ? kRenderHelp : kRunHelp);
@@ -231,10 +235,10 @@ int RunCommand(const std::string& command, const std::vector<std::string>& args)
   if (command == "render" && parsed.poses.empty()) throw UsageError("render needs at least one --pose");
   const auto start = std::chrono::steady_clock::now();
   core::WatchInterrupts();  // before any thread: Ctrl-C and SIGTERM remove the unfinished folder
-  Scenario scenario =
-      LoadScenario(parsed.file ? fs::path(*parsed.file) : DefaultScenario(), MemoryBudget::Given(a.Value("--memory-budget")));
-  if (command == "scan") scenario.scan.enabled = true;
-  if (command == "render") scenario.scan.enabled = false;  // stills only
+  const DiskBudget disk = DiskBudget::For(parsed.out ? fs::path(*parsed.out) : fs::path("results"), a.Value("--disk-budget"));
+  const ScenarioUse use = command == "scan" ? ScenarioUse::kScan : command == "render" ? ScenarioUse::kRender : ScenarioUse::kRun;
+  Scenario scenario = LoadScenario(parsed.file ? fs::path(*parsed.file) : DefaultScenario(),
+                                   MemoryBudget::Given(a.Value("--memory-budget")), &disk, use);
   if (parsed.shard.count > 1) {
     if (const std::string problem = ShardProblem(scenario, parsed.shard.count); !problem.empty()) {
       throw UsageError("--shard " + std::to_string(parsed.shard.index) + "/" + std::to_string(parsed.shard.count) + ": " +
@@ -278,7 +282,7 @@ int RunCommand(const std::string& command, const std::vector<std::string>& args)
     inputs.shard = parsed.shard;
     const sim::SimulationSummary s = sim::Simulate(inputs, run.dir());
     if (parsed.shard.count > 1) {
-      core::WriteShard(run.dir(), {parsed.shard.index, parsed.shard.count, s.ladar_scans.first, s.ladar_scans.end});
+      core::WriteShard(run.dir(), {parsed.shard.index, parsed.shard.count, s.ladar_scans.first, s.ladar_scans.end, {}});
     }
     char text[256];
     std::snprintf(text, sizeof(text), "; %s %.1f s simulated: camera %d frames", platform.c_str(), s.simulated_s, s.frames);

@@ -66,7 +66,7 @@ int ShardCommand(const std::vector<std::string>& args) {
   if (const std::string problem = ShardProblem(scenario, shards); !problem.empty()) {
     throw UsageError("--shards " + std::to_string(shards) + ": " + problem);
   }
-  const fs::path dir = a.Value("--out") ? fs::path(*a.Value("--out")) : fs::path("results") / scenario.name / "shards";
+  const fs::path dir = a.OutPath("--out").value_or(fs::path("results") / scenario.name / "shards");
   const std::string program = fs::read_symlink("/proc/self/exe").string();
   const SlurmScripts s = WriteShardScripts(scenario.name, file, dir, shards, program, so);
   std::fprintf(stderr, "grove shard: %s: %d shards, each estimated at %s: %s and %s\n", scenario.name.c_str(), shards,

@@ -79,7 +79,7 @@ int SweepCommand(const std::vector<std::string>& args) {
   if (a.positional().size() > 1) throw UsageError("sweep takes one FILE");
   if (a.positional().empty()) throw UsageError("sweep takes a FILE");
   const std::string file = a.positional()[0];
-  const std::optional<std::string> out = a.Value("--out");
+  const std::optional<fs::path> out = a.OutPath("--out");
   const int jobs =
       a.Int("--jobs", 1, 256, "a number of processes", static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
   const bool slurm = a.Has("--slurm"), submit = a.Has("--submit"), merge = a.Has("--merge");

@@ -72,7 +72,7 @@ const std::vector<Subcommand>& Subcommands() {
 
 std::string MainHelp() {
   std::string help =
-      "usage: grove [--help] [--version] COMMAND [ARGS]\n\n"
+      "usage: grove [--help] [--version] [--quiet] COMMAND [ARGS]\n\n"
       "Virtual Grove: a simulated citrus grove whose sensors feed real algorithms, scored\n"
       "against the ground truth only a simulator knows.\n\n"
       "commands:\n";
@@ -87,12 +87,14 @@ std::string MainHelp() {
 
 int Main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
-  const auto quiet = std::find(args.begin(), args.end(), "--quiet");
-  if (quiet != args.end() && quiet != args.begin()) {  // any command's option: no progress lines
-    Progress::SetQuiet(true);
-    args.erase(quiet);
-  }
   try {
+    // --quiet, before the command or among its arguments: no progress lines.
+    const auto quiets = std::count(args.begin(), args.end(), "--quiet");
+    if (quiets > 1) throw UsageError("--quiet given " + std::to_string(quiets) + " times: give it once");
+    if (quiets == 1) {
+      Progress::SetQuiet(true);
+      args.erase(std::find(args.begin(), args.end(), "--quiet"));
+    }
     if (args.empty() || IsHelp(args[0])) {
       std::cout << MainHelp();
       return args.empty() ? 2 : 0;

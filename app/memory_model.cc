@@ -72,6 +72,37 @@ Drive VehicleDrive(const Scenario& s) {
   return d;
 }
 
+// What a run makes, counted from its options: the basis of the memory, disk and time estimates.
+struct RunCounts {
+  bool vehicle = false, arm = false;
+  Drive drive;
+  double ladar_s = 0.0, per_scan = 0.0, beams = 0.0;
+  std::string beams_key;  // what sets the beams' count
+  double pixels = 0.0, frames = 0.0;
+  std::string frames_key;
+};
+
+RunCounts CountRun(const Scenario& s) {
+  RunCounts c;
+  c.vehicle = s.platform.type == sim::PlatformType::kVehicle;
+  c.arm = s.platform.type == sim::PlatformType::kArm;
+  if (c.vehicle) c.drive = VehicleDrive(s);
+  c.ladar_s = (c.vehicle ? c.drive.seconds : 0.0) + (s.scan.enabled ? s.scan.duration_s : 0.0);
+  const sensors::LadarOptions& ladar = s.sensors.ladar;
+  c.per_scan = ladar.BeamsPerScan();
+  c.beams = std::floor(c.ladar_s * ladar.rate_hz) * c.per_scan;
+  c.beams_key = c.vehicle ? c.drive.key : "scan.duration_s";
+  const sensors::CameraOptions& camera = s.sensors.camera;
+  c.pixels = static_cast<double>(camera.intrinsics.width) * camera.intrinsics.height;
+  if (c.vehicle && s.platform.vehicle.camera) c.frames += std::floor(c.drive.seconds * camera.fps) + 1;
+  if (c.arm) c.frames += s.platform.arm.path.shots * 2.0;  // extra shots where moves are long: at most about as many
+  if (s.scan.enabled && s.scan.camera) c.frames += std::floor(s.scan.duration_s * camera.fps) + 1;
+  c.frames_key = c.arm                                    ? "platform.arm.path.shots"
+                 : c.vehicle && s.platform.vehicle.camera ? "sensors.camera.fps"
+                                                          : "scan.duration_s";
+  return c;
+}
+
 }  // namespace
 
 MemoryBudget MemoryBudget::Default() {
@@ -84,23 +115,19 @@ MemoryBudget MemoryBudget::Given(const std::optional<std::string>& option) {
   return option ? Parse(*option) : Default();
 }
 
-MemoryBudget MemoryBudget::Parse(std::string_view text, const std::string& what) {
-  const std::string given(text);
-  const auto bad = [&] {
-    return UsageError(what + " needs a size such as 8G, 512M or 60% (of this machine's memory), not '" + core::Printable(given) +
-                      "'");
-  };
+namespace {
+
+// A size with a unit (k, M, G, T: powers of 1000, "B" optional, "i" for powers of 1024) from 1M
+// to 1000T, or a share ("60%", `*share` set, in (0, 100]); nullopt when `text` is neither.
+std::optional<double> SizeOrShare(std::string_view text, bool* share) {
   size_t digits = 0;
   while (digits < text.size() && (std::isdigit(static_cast<unsigned char>(text[digits])) || text[digits] == '.')) ++digits;
-  if (digits == 0 || std::count(text.begin(), text.begin() + static_cast<long>(digits), '.') > 1) throw bad();
+  if (digits == 0 || std::count(text.begin(), text.begin() + static_cast<long>(digits), '.') > 1) return std::nullopt;
   const double value = std::stod(std::string(text.substr(0, digits)));
   std::string unit(text.substr(digits));
   for (char& c : unit) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (unit == "%") {
-    if (!(value > 0.0 && value <= 100.0)) throw bad();
-    const double physical = static_cast<double>(core::PhysicalMemoryBytes());
-    return {value / 100.0 * physical, given + " of this machine's " + core::FormatBytes(physical) + ", " + what};
-  }
+  *share = unit == "%";
+  if (*share) return value > 0.0 && value <= 100.0 ? std::optional<double>(value) : std::nullopt;
   if (!unit.empty() && unit.back() == 'b') unit.pop_back();
   const bool binary = !unit.empty() && unit.back() == 'i';
   if (binary) unit.pop_back();
@@ -111,8 +138,43 @@ MemoryBudget MemoryBudget::Parse(std::string_view text, const std::string& what)
   if (unit == "m") scale = base * base;
   if (unit == "g") scale = base * base * base;
   if (unit == "t") scale = base * base * base * base;
-  if (scale == 0.0 || !(value > 0.0) || value * scale < 1e6) throw bad();
-  return {value * scale, what + " " + given};
+  if (scale == 0.0 || !(value > 0.0) || value * scale < 1e6 || value * scale > 1e15) return std::nullopt;
+  return value * scale;
+}
+
+}  // namespace
+
+MemoryBudget MemoryBudget::Parse(std::string_view text, const std::string& what) {
+  const std::string given(text);
+  bool share = false;
+  const std::optional<double> value = SizeOrShare(text, &share);
+  if (!value) {
+    throw UsageError(what + " needs a size from 1M to 1000T such as 8G, 512M or 60% (of this machine's memory), not '" +
+                     core::Printable(given) + "'");
+  }
+  if (share) {
+    const double physical = static_cast<double>(core::PhysicalMemoryBytes());
+    return {*value / 100.0 * physical, given + " of this machine's " + core::FormatBytes(physical) + ", " + what};
+  }
+  return {*value, what + " " + given};
+}
+
+DiskBudget DiskBudget::For(const std::filesystem::path& out, const std::optional<std::string>& option) {
+  if (option) {
+    bool share = false;
+    const std::optional<double> value = SizeOrShare(*option, &share);
+    if (!value || share) {
+      throw UsageError("--disk-budget needs a size from 1M to 1000T such as 50G or 2T, not '" + core::Printable(*option) + "'");
+    }
+    return {*value, "--disk-budget " + *option};
+  }
+  // The space free where the run folder will be made: its nearest existing parent's file system.
+  std::error_code ec;
+  std::filesystem::path at = std::filesystem::absolute(out, ec);
+  while (!at.empty() && !std::filesystem::exists(at, ec) && at != at.root_path()) at = at.parent_path();
+  const std::filesystem::space_info space = std::filesystem::space(at, ec);
+  if (ec) return {1e15, "no free space known at " + at.string()};
+  return {static_cast<double>(space.available), "the space free at " + at.string()};
 }
 
 double MemoryStage::bytes() const {
@@ -157,14 +219,12 @@ MemoryEstimate EstimateMemory(const Scenario& s, const scenes::GroveSize& g) {
                          g.mesh_bytes + kTreeBytes * g.trees};
   e.stages.push_back({"building the grove", {process, grove}});
 
-  const bool vehicle = s.platform.type == sim::PlatformType::kVehicle;
-  const bool arm = s.platform.type == sim::PlatformType::kArm;
-  const Drive drive = vehicle ? VehicleDrive(s) : Drive{};
-  const double ladar_s = (vehicle ? drive.seconds : 0.0) + (s.scan.enabled ? s.scan.duration_s : 0.0);
+  const RunCounts c = CountRun(s);
+  const bool vehicle = c.vehicle;
+  const Drive& drive = c.drive;
   const sensors::LadarOptions& ladar = s.sensors.ladar;
-  const double per_scan = ladar.BeamsPerScan();
-  const double beams = std::floor(ladar_s * ladar.rate_hz) * per_scan;
-  if (ladar_s > 0.0) {
+  const double per_scan = c.per_scan, beams = c.beams;
+  if (c.ladar_s > 0.0) {
     // Fruit are traced as spheres, the rest as triangles.
     const double triangles = g.triangles - g.fruit * 320.0;
     e.stages.push_back({"the LADAR",
@@ -179,11 +239,7 @@ MemoryEstimate EstimateMemory(const Scenario& s, const scenes::GroveSize& g) {
   }
 
   const sensors::CameraOptions& camera = s.sensors.camera;
-  const double pixels = static_cast<double>(camera.intrinsics.width) * camera.intrinsics.height;
-  double frames = 0.0;
-  if (vehicle && s.platform.vehicle.camera) frames += std::floor(drive.seconds * camera.fps) + 1;
-  if (arm) frames += s.platform.arm.path.shots * 2.0;  // extra shots where moves are long: at most about as many
-  if (s.scan.enabled && s.scan.camera) frames += std::floor(s.scan.duration_s * camera.fps) + 1;
+  const double pixels = c.pixels, frames = c.frames;
   if (frames > 0.0) {
     e.stages.push_back(
         {"the camera",
@@ -216,16 +272,25 @@ MemoryEstimate EstimateMemory(const Scenario& s, const scenes::GroveSize& g) {
                               vehicle ? "sensors.camera.fps" : "platform.arm.path.shots", bytes});
   }
   if (p.volumetry.enabled && beams > 0.0) {
-    pipeline.parts.push_back({"the volumetry's " + Count(beams) + " beams", vehicle ? drive.key : "scan.duration_s",
-                              kVolumetryBytesPerBeam * beams + kVolumetryFixedBytes});
+    pipeline.parts.push_back(
+        {"the volumetry's " + Count(beams) + " beams", c.beams_key, kVolumetryBytesPerBeam * beams + kVolumetryFixedBytes});
   }
   e.stages.push_back(std::move(pipeline));
   return e;
 }
 
+namespace {
+
+// The grove's size from `sample_trees` trees' layouts; none for a real log.
+scenes::GroveSize SampledGroveSize(const Scenario& scenario, int sample_trees) {
+  if (scenario.platform.type == sim::PlatformType::kRecording) return scenes::GroveSize{};
+  return scenes::EstimateGroveSize(scenario.grove, scenario.seed, sample_trees);
+}
+
+}  // namespace
+
 MemoryEstimate EstimateMemory(const Scenario& scenario, int sample_trees) {
-  if (scenario.platform.type == sim::PlatformType::kRecording) return EstimateMemory(scenario, scenes::GroveSize{});
-  return EstimateMemory(scenario, scenes::EstimateGroveSize(scenario.grove, scenario.seed, sample_trees));
+  return EstimateMemory(scenario, SampledGroveSize(scenario, sample_trees));
 }
 
 void CheckMemoryBudget(const MemoryEstimate& e, const MemoryBudget& budget) {
@@ -235,6 +300,89 @@ void CheckMemoryBudget(const MemoryEstimate& e, const MemoryBudget& budget) {
                                        "needs an estimated " + e.Describe() + "; more than the memory budget of " +
                                            core::FormatBytes(budget.bytes) + " (" + budget.source +
                                            "); make the grove or the recording smaller, or raise --memory-budget"});
+}
+
+namespace {
+
+// Bytes a run writes per unit, at their largest (measured on shard_block and 640 × 480 stills:
+// 39 and 94 bytes a beam in ladar/scans.csv and truth/ladar_clean.csv, 3.3 bytes a pixel in a
+// frame's three PNGs, 42 bytes a triangle in grove.glb).
+constexpr double kDiskBytesPerBeam = 45 + 100 + 40;  // scans.csv, truth/ladar_clean.csv, the cloud's points.ply
+constexpr double kDiskBytesPerPixel = 3 + 2 + 4;     // a frame's RGB, true depth (16 bit) and ids (32 bit), unpacked
+constexpr double kDiskBytesPerTriangle = 48;         // truth/grove.glb
+constexpr double kDiskFixedBytes = 10e6;             // the tables, the GIS layers, metrics.json
+// Seconds per unit on the development machine (2 cores): block_1ha's 12.7M beams in 150 s with its
+// volumetry; the camera at 8 frames/s of 640 × 480 and its stages about as much again.
+constexpr double kSecondsPerBeam = 1.2e-5;
+constexpr double kSecondsPerPixel = 0.25 / (640.0 * 480.0);
+constexpr double kSecondsPerTriangle = 2e-6;
+
+}  // namespace
+
+double DiskEstimate::bytes() const {
+  double sum = 0.0;
+  for (const MemoryPart& p : parts) sum += p.bytes;
+  return sum;
+}
+
+const MemoryPart& DiskEstimate::driver() const {
+  return *std::max_element(parts.begin(), parts.end(), [](const auto& a, const auto& b) { return a.bytes < b.bytes; });
+}
+
+std::string DiskEstimate::Describe() const {
+  std::vector<const MemoryPart*> sorted;
+  for (const MemoryPart& p : parts) sorted.push_back(&p);
+  std::sort(sorted.begin(), sorted.end(), [](const auto* a, const auto* b) { return a->bytes > b->bytes; });
+  std::string text = core::FormatBytes(bytes()) + ": ";
+  for (size_t i = 0; i < sorted.size(); ++i)
+    text += (i ? ", " : "") + sorted[i]->what + " " + core::FormatBytes(sorted[i]->bytes);
+  return text;
+}
+
+std::string DiskEstimate::Duration() const {
+  char text[64];
+  if (seconds < 120.0) {
+    std::snprintf(text, sizeof(text), "%.0f s", std::ceil(seconds));
+  } else if (seconds < 7200.0) {
+    std::snprintf(text, sizeof(text), "%.0f min", std::ceil(seconds / 60.0));
+  } else if (seconds < 3 * 86400.0) {
+    std::snprintf(text, sizeof(text), "%.1f h", seconds / 3600.0);
+  } else {
+    std::snprintf(text, sizeof(text), "%.3g days", seconds / 86400.0);
+  }
+  return text;
+}
+
+DiskEstimate EstimateDisk(const Scenario& s, const scenes::GroveSize& g) {
+  DiskEstimate e;
+  e.parts.push_back({"the tables and layers", "", kDiskFixedBytes});
+  if (s.platform.type == sim::PlatformType::kRecording) return e;  // the log's own size, read back: not known here
+  e.parts.push_back(
+      {"the grove's truth (" + Count(g.triangles) + " triangles)", GroveKey(s.grove), kDiskBytesPerTriangle * g.triangles});
+  e.seconds += kSecondsPerTriangle * g.triangles;
+  const RunCounts c = CountRun(s);
+  if (c.beams > 0.0) {
+    e.parts.push_back({"the LADAR's " + Count(c.beams) + " beams", c.beams_key, kDiskBytesPerBeam * c.beams});
+    e.seconds += kSecondsPerBeam * c.beams;
+  }
+  if (c.frames > 0.0) {
+    e.parts.push_back(
+        {"the camera's " + Count(c.frames) + " frames and their truth", c.frames_key, kDiskBytesPerPixel * c.pixels * c.frames});
+    e.seconds += kSecondsPerPixel * c.pixels * c.frames;
+  }
+  return e;
+}
+
+DiskEstimate EstimateDisk(const Scenario& scenario, int sample_trees) {
+  return EstimateDisk(scenario, SampledGroveSize(scenario, sample_trees));
+}
+
+void CheckDiskBudget(const DiskEstimate& e, const DiskBudget& budget) {
+  if (e.bytes() <= budget.bytes) return;
+  throw core::InputError(core::Problem{"", 0, 0, e.driver().key,
+                                       "would write an estimated " + e.Describe() + " in about " + e.Duration() +
+                                           "; more than the disk budget of " + core::FormatBytes(budget.bytes) + " (" +
+                                           budget.source + "); make the run smaller, or give --disk-budget"});
 }
 
 }  // namespace grove::app

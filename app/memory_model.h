@@ -2,6 +2,7 @@
 // layouts, stage by stage; and the budget `grove validate`, `run` and `sweep` hold it to.
 #pragma once
 
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -59,5 +60,30 @@ MemoryEstimate EstimateMemory(const Scenario& scenario, int sample_trees = 32);
 // InputError at the driving part's key when the estimate's peak is over the budget (unlocated:
 // CheckRunnable places it in the file).
 void CheckMemoryBudget(const MemoryEstimate& estimate, const MemoryBudget& budget);
+
+// What a run will write, file family by family (at their largest: PNGs and CSVs as if they did
+// not compress), and about how long it will take at the development machine's rates, from the
+// same counts as the memory. A real log's own size is not counted.
+struct DiskEstimate {
+  std::vector<MemoryPart> parts;
+  double seconds = 0.0;
+  double bytes() const;
+  const MemoryPart& driver() const;
+  std::string Describe() const;  // "2.35 GB: the LADAR's 12.70M beams 2.35 GB, …"
+  std::string Duration() const;  // "3 min", "2.5 h", "1.2e+05 days"
+};
+DiskEstimate EstimateDisk(const Scenario& scenario, const scenes::GroveSize& grove);
+DiskEstimate EstimateDisk(const Scenario& scenario, int sample_trees = 32);
+
+// How much a run may write: --disk-budget (a size, as --memory-budget's but no share), else the
+// space free on the file system of the output folder's nearest existing parent.
+struct DiskBudget {
+  double bytes = 0.0;
+  std::string source;  // "the space free at /work/results"
+  static DiskBudget For(const std::filesystem::path& out, const std::optional<std::string>& option);
+};
+
+// InputError at the driving part's key when the estimate is over the budget.
+void CheckDiskBudget(const DiskEstimate& estimate, const DiskBudget& budget);
 
 }  // namespace grove::app

@@ -1,6 +1,5 @@
 #include "app/pipeline.h"
 
-#include <cmath>
 #include <cstdio>
 #include <optional>
 #include <utility>
@@ -161,13 +160,16 @@ std::string RunPipeline(const Scenario& scenario, const fs::path& run_dir, Progr
     step("fruit detection: every detector on every frame");
     detection = Detect(scenario, *camera);
     sections.detection = &*detection;
-    const auto f1 = [&](const char* detector) {
+    const auto f1 = [&](const char* detector) {  // n/a, as the report says, where nothing was in view
       const std::optional<double>& f = detection->fruit.at(detector).at("all").f1;
-      return f ? *f : std::nan("");
+      char v[32] = "n/a";
+      if (f) std::snprintf(v, sizeof(v), "%.2f", *f);
+      return std::string(v);
     };
     const eval::FruitDetectionScore& all = detection->fruit.at("shape").at("all");
-    std::snprintf(text, sizeof(text), "; fruit F1 %.2f by shape (chance %.2f), %.2f by colour (chance %.2f), n %d visible",
-                  f1("shape"), f1("chance_shape"), f1("colour"), f1("chance_colour"), all.ripe.visible + all.unripe.visible);
+    std::snprintf(text, sizeof(text), "; fruit F1 %s by shape (chance %s), %s by colour (chance %s), n %d visible",
+                  f1("shape").c_str(), f1("chance_shape").c_str(), f1("colour").c_str(), f1("chance_colour").c_str(),
+                  all.ripe.visible + all.unripe.visible);
     summary += text;
   }
   std::optional<std::map<std::string, eval::MosaicScore>> mosaic;

@@ -13,6 +13,7 @@
 #include "app/report_claims.h"
 #include "app/report_document.h"
 #include "app/report_viewer.h"
+#include "app/run_folder_reader.h"
 #include "core/csv.h"
 #include "core/error.h"
 #include "core/recording.h"
@@ -235,7 +236,7 @@ std::vector<std::pair<fs::path, std::string>> Figures(const fs::path& folder, co
   if (!fs::is_directory(folder / "figures")) return figures;
   Metrics captions;
   const fs::path captions_file = folder / "figures/captions.json";
-  if (fs::is_regular_file(captions_file)) captions = eval::FlattenMetrics(core::ReadFile(captions_file), captions_file.string());
+  if (fs::is_regular_file(captions_file)) captions = eval::FlattenJson(core::ReadFile(captions_file), captions_file.string());
   for (const auto& entry : fs::directory_iterator(folder / "figures")) {
     if (entry.path().extension() != ".png") continue;
     const std::string caption = Lookup(captions, entry.path().stem().string());
@@ -355,24 +356,9 @@ Section RunSection(const fs::path& run, const fs::path& out_dir) {
 }
 
 Section SweepSection(const fs::path& sweep, const fs::path& out_dir) {
-  const fs::path file = sweep / "summary.csv";
-  const std::string text = core::ReadFile(file);
-  core::LineCursor lines(text);
-  std::string_view line;
-  std::vector<std::vector<std::string>> rows;
-  while (lines.Next(&line)) {
-    if (!line.empty()) rows.push_back(core::CsvFields(line));
-  }
-  if (rows.empty() || rows[0].size() < 2 || rows[0][0] != "point" || rows[0][1] != "status") {
-    throw core::InputError(core::Problem{file.string(), 1, 1, "", "not a summary.csv of 'grove sweep' (point,status,…)"});
-  }
-  for (size_t r = 1; r < rows.size(); ++r) {
-    if (rows[r].size() != rows[0].size()) {
-      throw core::InputError(
-          core::Problem{file.string(), static_cast<int>(r + 1), 0, "",
-                        "has " + std::to_string(rows[r].size()) + " fields, the header " + std::to_string(rows[0].size())});
-    }
-  }
+  SweepTable table = ReadSweepTable(sweep / "summary.csv", /*summary=*/true);
+  std::vector<std::vector<std::string>> rows = {std::move(table.header)};
+  for (auto& row : table.rows) rows.push_back(std::move(row));
   const std::vector<std::string>& header = rows[0];
   std::vector<size_t> params;
   for (size_t c = 2; c < header.size() && !IsMetricKey(header[c]); ++c) params.push_back(c);
@@ -453,7 +439,8 @@ std::vector<fs::path> FindResultFolders(const std::vector<fs::path>& dirs) {
 
 ReportFiles WriteReport(const std::vector<fs::path>& folders, const fs::path& out_dir, const std::optional<fs::path>& claims) {
   ReportFiles r;
-  const fs::path out = fs::absolute(out_dir).lexically_normal();
+  core::RunFolder staged(out_dir);  // a new folder, or nothing: written whole, renamed into place
+  const fs::path out = fs::absolute(staged.final_path()).lexically_normal(), dir = staged.dir();
   std::vector<Section> sections;
   std::string claims_md, claims_html;  // read first: a malformed claim leaves nothing behind
   if (claims) {
@@ -469,18 +456,18 @@ ReportFiles WriteReport(const std::vector<fs::path>& folders, const fs::path& ou
     sections.push_back(sweep ? SweepSection(folder, out) : RunSection(folder, out));
     ++(sweep ? r.sweeps : r.runs);
   }
-  const std::vector<std::string> views = WriteRunViewers(folders, out);  // once every folder was read
+  const std::vector<std::string> views = WriteRunViewers(folders, dir);  // once every folder was read
   const size_t first = claims ? 1 : 0;                                   // the claims' summary opens the report
   for (size_t i = 0; i < views.size(); ++i) sections[first + i].view_html = views[i];
-  r.markdown = out_dir / "report.md", r.html = out_dir / "report.html";
+  r.markdown = staged.final_path() / "report.md", r.html = staged.final_path() / "report.html";
   const std::string title = "Virtual Grove results";
-  const std::string markdown = Markdown(sections, title), html = HtmlPage(sections, title);  // all made before any is written
-  core::WriteFileAtomic(r.markdown, markdown);
-  core::WriteFileAtomic(r.html, html);
+  core::WriteFileAtomic(dir / "report.md", Markdown(sections, title));
+  core::WriteFileAtomic(dir / "report.html", HtmlPage(sections, title));
   if (claims) {
-    core::WriteFileAtomic(out_dir / "claims.md", claims_md);
-    core::WriteFileAtomic(out_dir / "claims.html", claims_html);
+    core::WriteFileAtomic(dir / "claims.md", claims_md);
+    core::WriteFileAtomic(dir / "claims.html", claims_html);
   }
+  staged.Commit();
   return r;
 }
 

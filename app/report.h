@@ -20,8 +20,10 @@ struct ReportFiles {
   int runs = 0, sweeps = 0, claims = 0;
 };
 
-// Writes out_dir/report.md and out_dir/report.html of `folders` (from FindResultFolders); the
-// figures are linked relative to out_dir, not copied. With `claims` (a claims.yaml, claims.h),
+// Writes out_dir/report.md and out_dir/report.html of `folders` (from FindResultFolders) into the
+// new folder out_dir, staged and renamed into place like a run folder (core::RunFolder: an
+// existing one is refused, a failure leaves nothing); the figures are linked relative to out_dir,
+// not copied. With `claims` (a claims.yaml, claims.h),
 // the report opens with the dissertation's claims and out_dir/claims.{md,html} hold each in full.
 ReportFiles WriteReport(const std::vector<std::filesystem::path>& folders, const std::filesystem::path& out_dir,
                         const std::optional<std::filesystem::path>& claims = std::nullopt);

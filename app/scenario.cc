@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <cstdio>
 #include <tuple>
 
 #include "core/error.h"
@@ -136,9 +138,133 @@ Scenario ParseScenario(const std::string& text, const std::string& file, const s
   return scenario;
 }
 
+std::vector<core::Problem> FindingProblems(const Scenario& s, ScenarioUse use) {
+  std::vector<core::Problem> out;
+  const auto refuse = [&](const std::string& key, const std::string& why) { out.push_back(core::Problem{"", 0, 0, key, why}); };
+  const sim::PlatformOptions& platform = s.platform;
+  const bool vehicle = platform.type == sim::PlatformType::kVehicle, arm = platform.type == sim::PlatformType::kArm;
+  const bool recording = platform.type == sim::PlatformType::kRecording;
+  const bool scan = use == ScenarioUse::kScan || (use == ScenarioUse::kRun && s.scan.enabled);
+  const bool frames = use != ScenarioUse::kRender && (arm || (vehicle && platform.vehicle.camera) || (scan && s.scan.camera));
+  const bool ladar = vehicle || scan || recording;
+  const std::string type(core::NameOf(platform.type));
+  if (use != ScenarioUse::kRender) {
+    const PipelineOptions& p = s.pipeline;
+    for (const auto& [enabled, stage] :
+         {std::pair{p.reconstruct.enabled, "reconstruct"}, std::pair{p.tracking.enabled, "tracking"},
+          std::pair{p.detection.enabled, "detection"}, std::pair{p.mosaic.enabled, "mosaic"}}) {
+      if (!enabled || frames) continue;
+      refuse(std::string("pipeline.") + stage + ".enabled",
+             recording ? "needs camera frames, and a real log has none"
+                       : "needs camera frames, and nothing here makes them (platform.type " + type +
+                             (vehicle ? " with camera: false" : "") +
+                             ", no scan: pass with camera: true): an arm, a vehicle with its camera or scan.camera would");
+    }
+    if (p.volumetry.enabled && !ladar) {
+      refuse("pipeline.volumetry.enabled", "needs a LADAR, and nothing here carries one (platform.type " + type +
+                                               ", scan.enabled false): a vehicle or the scan: pass would");
+    }
+    if (p.volumetry.enabled && !recording && s.sensors.ladar.noise.dropout_probability >= 1.0) {
+      refuse("sensors.ladar.noise.dropout_probability", "1 drops every beam: the volumetry would have no return to read");
+    }
+  }
+  const scenes::GroveOptions& g = s.grove;
+  if (!recording && g.missing_fraction >= 1.0) refuse("grove.missing_fraction", "1 removes every tree: the grove would be empty");
+  if (vehicle && use != ScenarioUse::kRender) {  // render: the poses given, not the platform
+    const sim::VehicleOptions& v = platform.vehicle;
+    for (const auto& [used, mount, key, what] :
+         {std::tuple{true, &v.ladar_mount, "platform.vehicle.ladar_mount.z_m", "LADAR"},
+          std::tuple{v.camera, &v.camera_mount, "platform.vehicle.camera_mount.z_m", "camera"}}) {
+      const double height = v.axle_height_m + mount->z_m - v.vibration.amplitude_m;
+      if (!used || height > 0.0) continue;
+      char why[200];
+      std::snprintf(why, sizeof(why),
+                    "puts the %s %.2f m under the ground at its lowest (axle_height_m %g + z_m %g - vibration %g)", what, -height,
+                    v.axle_height_m, mount->z_m, v.vibration.amplitude_m);
+      refuse(key, why);
+    }
+    // The nearest crown passes at least half the row spacing less the largest crown radius from
+    // the alley's centre, less the LADAR's own offset across the travel.
+    const double nearest = g.row_spacing_m / 2.0 - g.canopy.radius_m.max - std::abs(v.ladar_mount.y_m);
+    if (s.sensors.ladar.max_range_m < nearest) {
+      char why[240];
+      std::snprintf(why, sizeof(why),
+                    "the LADAR reaches %g m, and the nearest crown passes at least %.2f m from it (half the %g m row spacing "
+                    "less the %g m largest crown radius): it would see no tree",
+                    s.sensors.ladar.max_range_m, nearest, g.row_spacing_m, g.canopy.radius_m.max);
+      refuse("sensors.ladar.max_range_m", why);
+    }
+  }
+  if (arm && use != ScenarioUse::kRender) {
+    const sim::ZigzagOptions& z = platform.arm.path;
+    if (z.center_height_m > 0.0 && z.center_height_m - z.height_m / 2.0 < 0.0) {
+      char why[200];
+      std::snprintf(why, sizeof(why),
+                    "the lowest shots are %.2f m under the ground (center_height_m %g less half of height_m %g)",
+                    z.height_m / 2.0 - z.center_height_m, z.center_height_m, z.height_m);
+      refuse("platform.arm.path.center_height_m", why);
+    }
+  }
+  const bool by_tree = s.pipeline.volumetry.enabled && s.pipeline.volumetry.structure != algos::CanopyStructure::kHedgerow;
+  if (by_tree && ladar && !recording && g.rows * g.trees_per_row > 1 && g.tree_spacing_m < g.canopy.radius_m.min) {
+    char why[260];
+    std::snprintf(why, sizeof(why),
+                  "%g m puts each trunk inside its neighbour's crown (radius from %g m): the canopies cannot be scored tree by "
+                  "tree; set pipeline.volumetry.structure: hedgerow to score the rows as hedgerows",
+                  g.tree_spacing_m, g.canopy.radius_m.min);
+    refuse("grove.tree_spacing_m", why);
+  }
+  return out;
+}
+
+namespace {
+
+// What reads a group of keys, and the reason when nothing does ("" when the key is read).
+std::string KeyUnread(const Scenario& s, const std::string& key) {
+  const auto under = [&](const char* prefix) { return key.rfind(prefix, 0) == 0; };
+  const sim::PlatformType type = s.platform.type;
+  const bool vehicle = type == sim::PlatformType::kVehicle, arm = type == sim::PlatformType::kArm;
+  const bool frames = arm || (vehicle && s.platform.vehicle.camera) || (s.scan.enabled && s.scan.camera);
+  const bool ladar = vehicle || s.scan.enabled;
+  const std::string platform = "platform.type is " + std::string(core::NameOf(type));
+  const PipelineOptions& p = s.pipeline;
+  for (const auto& [enabled, stage, input, has] :
+       {std::tuple{p.reconstruct.enabled, "reconstruct", "camera frames", frames},
+        std::tuple{p.tracking.enabled, "tracking", "camera frames", frames},
+        std::tuple{p.detection.enabled, "detection", "camera frames", frames},
+        std::tuple{p.mosaic.enabled, "mosaic", "camera frames", frames},
+        std::tuple{p.volumetry.enabled, "volumetry", "a LADAR", ladar || type == sim::PlatformType::kRecording}}) {
+    const std::string section = std::string("pipeline.") + stage + ".";
+    if (!under(section.c_str()) || key == section + "enabled") continue;
+    if (!enabled) return section + "enabled is false";
+    if (!has) return std::string("the ") + stage + " stage has no " + input + ": " + platform;
+  }
+  if (under("platform.arm.") && !arm) return platform;
+  if (under("platform.vehicle.") && !vehicle) return platform;
+  if (under("recording.") && type != sim::PlatformType::kRecording) return platform;
+  if ((under("sensors.ladar.") || under("sensors.gps.")) && !ladar) return platform + " and scan.enabled is false";
+  if (under("sensors.camera.") && !frames) return "nothing makes camera frames: " + platform;
+  if (under("scan.") && key != "scan.enabled" && !s.scan.enabled) return "scan.enabled is false";
+  return "";
+}
+
+}  // namespace
+
+bool ReadsKey(const Scenario& scenario, const std::string& key) {
+  return KeyUnread(scenario, key).empty();
+}
+
+std::string UnreadBecause(const Scenario& scenario, const std::string& key) {
+  return KeyUnread(scenario, key);
+}
+
 MemoryEstimate CheckRunnable(const Scenario& scenario, const std::string& text, const std::string& file,
-                             const MemoryBudget& budget, scenes::GroveSize* size, bool layout) {
+                             const MemoryBudget& budget, scenes::GroveSize* size, bool layout, const DiskBudget* disk,
+                             ScenarioUse use) {
   try {
+    if (std::vector<core::Problem> found = FindingProblems(scenario, use); !found.empty()) {
+      throw core::InputError(std::move(found));
+    }
     // First: a grove too large to lay out in a second is refused from a sample of its trees.
     scenes::GroveSize sampled;
     if (!size) size = &sampled;
@@ -147,6 +273,7 @@ MemoryEstimate CheckRunnable(const Scenario& scenario, const std::string& text, 
     }
     MemoryEstimate estimate = EstimateMemory(scenario, *size);
     CheckMemoryBudget(estimate, budget);
+    if (disk) CheckDiskBudget(EstimateDisk(scenario, *size), *disk);
     if (layout) scenes::CheckGroveLayout(scenario.grove, scenario.seed);
     return estimate;
   } catch (const core::InputError& e) {
@@ -169,7 +296,7 @@ MemoryEstimate CheckRunnable(const Scenario& scenario, const std::string& text, 
   }
 }
 
-Scenario LoadScenario(const std::filesystem::path& file, const MemoryBudget& budget) {
+Scenario LoadScenario(const std::filesystem::path& file, const MemoryBudget& budget, const DiskBudget* disk, ScenarioUse use) {
   // The file's stem names a scenario without a name, when it is a valid name.
   std::string stem = file.stem().string();
   std::vector<core::Problem> bad_stem;
@@ -196,7 +323,9 @@ Scenario LoadScenario(const std::filesystem::path& file, const MemoryBudget& bud
     }
   }
   if (!missing.empty()) throw core::InputError(std::move(missing));
-  CheckRunnable(scenario, text, file.string(), budget);
+  if (use == ScenarioUse::kScan) scenario.scan.enabled = true;
+  if (use == ScenarioUse::kRender) scenario.scan.enabled = false;  // stills only
+  CheckRunnable(scenario, text, file.string(), budget, nullptr, true, disk, use);
   return scenario;
 }
 

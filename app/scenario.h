@@ -78,7 +78,27 @@ struct Scenario {
 // Reads and validates a scenario: the file (a regular file of at most core::kMaxYamlBytes), its
 // keys, the real log's files, and CheckRunnable. Throws core::InputError listing every problem,
 // each with file, line, column and key path. `grove run` and `grove validate` both start here.
-Scenario LoadScenario(const std::filesystem::path& file, const MemoryBudget& budget = MemoryBudget::Default());
+// What the scenario is loaded for: `grove run` (and validate), `grove scan` (the scan: pass made
+// whatever scan.enabled says) or `grove render` (stills: no pass, no pipeline).
+enum class ScenarioUse { kRun, kScan, kRender };
+
+// With `disk`, the run's estimated writes are held to it too (app/memory_model.h). `use` sets
+// scan.enabled as the command will, before the checks.
+Scenario LoadScenario(const std::filesystem::path& file, const MemoryBudget& budget = MemoryBudget::Default(),
+                      const DiskBudget* disk = nullptr, ScenarioUse use = ScenarioUse::kRun);
+
+// What the run would find only after its work, known from the options alone (unlocated, with
+// their keys): a stage enabled with nothing to read (camera stages without frames, the volumetry
+// without a LADAR), a sensor that can never see a tree (mounted under the ground, a LADAR that
+// drops every beam or whose range stops short of the nearest crown), arm shots under the ground,
+// a grove with every tree missing, crowns that hold their neighbours' trunks scored tree by tree.
+std::vector<core::Problem> FindingProblems(const Scenario& scenario, ScenarioUse use = ScenarioUse::kRun);
+
+// Whether `grove run` of the scenario reads the dotted key (a sweep over a key no point reads
+// runs one scenario many times): a stage's options only while the stage runs, a platform's only
+// for that platform, a sensor's only while something carries it. UnreadBecause says why not.
+bool ReadsKey(const Scenario& scenario, const std::string& key);
+std::string UnreadBecause(const Scenario& scenario, const std::string& key);
 
 // The checks `grove run` would otherwise make only after work began: the memory estimate against
 // `budget` (app/memory_model.h), over a grove of `size`'s (sampled from kSampledTrees trees'
@@ -87,7 +107,8 @@ Scenario LoadScenario(const std::filesystem::path& file, const MemoryBudget& bud
 inline constexpr int kSampledTrees = 32;
 // Returns the memory estimate.
 MemoryEstimate CheckRunnable(const Scenario& scenario, const std::string& text, const std::string& file,
-                             const MemoryBudget& budget, scenes::GroveSize* size = nullptr, bool layout = true);
+                             const MemoryBudget& budget, scenes::GroveSize* size = nullptr, bool layout = true,
+                             const DiskBudget* disk = nullptr, ScenarioUse use = ScenarioUse::kRun);
 // Same, from text: `file` names it in messages, `default_name` (if not empty) names a
 // scenario that has no `name:`.
 Scenario ParseScenario(const std::string& text, const std::string& file, const std::string& default_name = "");

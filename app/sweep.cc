@@ -124,6 +124,7 @@ std::vector<SweepPoint> ExpandSweep(const Scenario& base, const std::string& tex
   std::map<std::string, bool> reported;               // one problem per axis value
   std::map<std::string, size_t> first_of;             // a point's id -> its index in `points`
   std::map<std::string, scenes::GroveSize> laid_out;  // groves (with their seed) whose layout passed
+  std::vector<bool> read(base.sweep.size(), false);   // whether some point's run reads the axis's key
   for (const auto& combo : combos) {
     YAML::Node point = YAML::Clone(root);
     SweepPoint p;
@@ -153,6 +154,7 @@ std::vector<SweepPoint> ExpandSweep(const Scenario& base, const std::string& tex
         p.memory_bytes = CheckRunnable(s, p.scenario_yaml, file.string(), budget, &size, new_layout).peak_bytes();
         if (new_layout) laid_out.emplace(layout_key, size);
         p.pipeline = s.pipeline;
+        for (size_t a = 0; a < base.sweep.size(); ++a) read[a] = read[a] || ReadsKey(s, base.sweep[a].key);
         char id[17];
         std::snprintf(id, sizeof(id), "%016llx", static_cast<unsigned long long>(core::Fnv1a64(ResolvedScenarioYaml(s))));
         p.id = id;
@@ -198,6 +200,15 @@ std::vector<SweepPoint> ExpandSweep(const Scenario& base, const std::string& tex
       continue;
     }
     points.push_back(std::move(p));
+  }
+  for (size_t a = 0; problems.empty() && a < base.sweep.size(); ++a) {
+    const SweepAxis& axis = base.sweep[a];
+    if (read[a]) continue;
+    std::string why = UnreadBecause(base, axis.key);
+    if (why.empty()) why = "in none of the sweep's points";
+    problems.push_back(core::Problem{file.string(), axis.line, axis.column, "sweep." + axis.key,
+                                     "no point's run reads " + axis.key + " (" + why +
+                                         "): every point would be the same run; enable what reads it or drop the key"});
   }
   if (!problems.empty()) throw core::InputError(std::move(problems));
   return points;
@@ -408,8 +419,7 @@ SweepReport RunSweep(const std::vector<SweepPoint>& points, const fs::path& swee
   fs::create_directories(sweep_dir / ".inputs");
   fs::create_directories(sweep_dir / ".claims");
   fs::create_directories(sweep_dir / "logs");
-  core::RemoveDeadTemporaries(sweep_dir);
-  core::RemoveDeadTemporaries(sweep_dir / ".inputs");
+  core::RemoveDeadStaging(sweep_dir);  // the points' of killed runs
   std::deque<const SweepPoint*> queue;
   for (const SweepPoint& p : points) {
     if (PointDone(sweep_dir / p.id, p.pipeline)) {
@@ -446,12 +456,9 @@ SweepReport RunSweep(const std::vector<SweepPoint>& points, const fs::path& swee
         progress.Update("points run", ++finished, total);
         continue;
       }
-      // Under the claim nobody else works on the point: what is there was left by a killed run
-      // (an unfinished folder, staging folders).
+      // Under the claim nobody else works on the point: a folder there unfinished was left by a
+      // killed run (its staging folder goes with the next RemoveDeadStaging, as it proves it dead).
       fs::remove_all(sweep_dir / p->id);
-      for (const auto& entry : fs::directory_iterator(sweep_dir)) {
-        if (entry.path().filename().string().rfind("." + p->id + ".partial-", 0) == 0) fs::remove_all(entry.path());
-      }
       const std::vector<std::string> command = PointCommand(program, sweep_dir, p->id);
       const std::string log = (sweep_dir / "logs" / (p->id + ".log")).string();
       const pid_t pid = ::fork();

@@ -9,13 +9,15 @@
 
 namespace grove::core {
 
-// Writes to a temporary name beside `path`, then renames it into place.
+// Writes to a temporary file beside `path`, then renames it into place. The temporary has no name
+// until the commit (O_TMPFILE), so a killed writer leaves nothing; where the file system has no
+// unnamed files it is NAME.tmp-TOKEN (32 random hex digits), which nothing ever deletes by name.
 // Creates missing parent folders. Throws RuntimeError on failure.
 void WriteFileAtomic(const std::filesystem::path& path, std::string_view bytes);
 void WriteFileAtomic(const std::filesystem::path& path, const std::vector<std::uint8_t>& bytes);
 
 // WriteFileAtomic in pieces, for a file too large to hold in memory: Write() appends to the
-// temporary, Commit() renames it into place; destroyed uncommitted, it removes the temporary.
+// temporary, Commit() links it into place; destroyed uncommitted, the temporary is gone.
 class AtomicFile {
  public:
   explicit AtomicFile(std::filesystem::path path);  // throws RuntimeError when it cannot create
@@ -29,7 +31,8 @@ class AtomicFile {
  private:
   void Fail(const std::string& what);  // closes, removes the temporary, throws
 
-  std::filesystem::path path_, temp_;
+  std::filesystem::path path_;
+  std::filesystem::path temp_;  // the named temporary, or empty while it is unnamed (O_TMPFILE)
   int fd_ = -1;
 };
 
@@ -44,6 +47,10 @@ std::string InputFileProblem(const std::filesystem::path& path, std::uintmax_t m
 // Reads a whole regular file of at most `max_bytes`; never blocks on a FIFO nor reads a device.
 // Throws InputError naming the file (with InputFileProblem's reason) when it cannot.
 std::string ReadFile(const std::filesystem::path& path, std::uintmax_t max_bytes = kNoSizeLimit);
+
+// `text` with a UTF-8 byte-order mark at its start dropped and CR line breaks (classic Mac) made
+// LF, so that a log saved by any editor reads as the same lines; CRLF stays for LineCursor.
+std::string PlainLines(std::string text);
 
 // The lines of a text one at a time, numbered from 1, without their "\n" or "\r\n".
 class LineCursor {
@@ -68,25 +75,41 @@ class LineCursor {
   int number_ = 0;
 };
 
-// Removes what killed processes left in `dir`: files NAME.tmp-PID (WriteFileAtomic's) and folders
-// .NAME.partial-PID (RunFolder's) whose process is gone from this machine and that nobody touched
-// for a minute (a live process on another node of a shared file system touches its own sooner).
-void RemoveDeadTemporaries(const std::filesystem::path& dir);
+// A path given for a new output folder (--out), with trailing slashes dropped ("a/b/" is "a/b"),
+// or the reason it cannot name one: empty, a control character (a newline would break the
+// printed path), a name over 213 bytes (its staging name must fit the 255 a file system allows),
+// or a path over 3,800 bytes (room for the files inside under PATH_MAX).
+std::string OutputPathProblem(const std::string& path);
+std::filesystem::path NormalizedOutputPath(const std::string& path);
 
-// Why a new run folder cannot be made at `final_path`, or "": it is empty, exists already (a
-// dangling symbolic link included), or its nearest existing parent is not a folder we may write.
+// Removes the staging folders beside `dir` that this program provably made and whose maker is
+// dead: `.NAME.partial-TOKEN` folders holding the marker (kStagingMarker) that names TOKEN and
+// this kernel's boot id, whose lock nobody holds (and, in this PID namespace, whose process is
+// gone). Anything else — a user's look-alike, a live run's folder on this machine or in another
+// PID namespace, one made on another machine (whose lock may not reach us) — is left untouched.
+// Returns how many it removed.
+int RemoveDeadStaging(const std::filesystem::path& dir);
+
+// The marker file inside a staging folder; removed by Commit().
+inline constexpr const char* kStagingMarker = ".grove-staging";
+
+// Why a new run folder cannot be made at `final_path`, or "": OutputPathProblem's reasons, it
+// exists already (a dangling symbolic link included), or its nearest existing parent is not a
+// folder we may write.
 std::string RunFolderProblem(const std::filesystem::path& final_path);
 
 // A run folder built under a hidden staging name and renamed into place by Commit(), so a
 // crashed or interrupted run never leaves a folder that looks complete. An existing folder is
 // never reused or overwritten. Destroying an uncommitted RunFolder deletes the staging folder, and
 // so does SIGINT or SIGTERM (the process then exits 130 or 143) once WatchInterrupts() was called.
+// The staging folder is `.NAME.partial-TOKEN` and holds kStagingMarker, locked (flock) for as long
+// as this object lives; parent folders it had to create are removed again if it is not committed.
 class RunFolder {
  public:
   // Throws InputError, before any work, naming RunFolderProblem's reason or why the folder
-  // could not be created.
-  // Removes the staging folders of dead runs beside it (RemoveDeadTemporaries).
-  explicit RunFolder(std::filesystem::path final_path);
+  // could not be created. `final_path` is taken as NormalizedOutputPath gives it.
+  // Removes the staging folders of dead runs beside it (RemoveDeadStaging).
+  explicit RunFolder(const std::filesystem::path& final_path);
   ~RunFolder();
   RunFolder(const RunFolder&) = delete;
   RunFolder& operator=(const RunFolder&) = delete;
@@ -99,6 +122,8 @@ class RunFolder {
  private:
   std::filesystem::path final_;
   std::filesystem::path staging_;
+  std::vector<std::filesystem::path> created_parents_;  // deepest first
+  int marker_fd_ = -1;                                  // holds the lock
   bool committed_ = false;
 };
 

@@ -331,10 +331,25 @@ struct FrameAndClock {
 };
 FrameAndClock ReadFrameAndClock(const std::filesystem::path& run_dir, const FrameAndClock& simulated);
 
-// shard.yaml: which shard of a drive a run folder is (grove run --shard), and its scans.
+// The files whose rows a drive's shards split between them, and `grove merge` joins.
+inline constexpr const RecordingFile* kShardJoinedFiles[] = {&files::kLadarScans, &files::kTrueLadarClean,
+                                                             &files::kTrueLadarPoses};
+
+// One joined file of a shard as its run wrote it: its size and FNV-1a digest.
+struct ShardFile {
+  std::string path;  // relative to the run folder
+  std::uintmax_t bytes = 0;
+  std::uint64_t fnv1a64 = 0;
+};
+// The size and digest of `file` now (read a MiB at a time).
+ShardFile MeasureShardFile(const std::filesystem::path& run_dir, const RecordingFile& file);
+
+// shard.yaml: which shard of a drive a run folder is (grove run --shard), its scans, and each of
+// its joined files that exists, measured (so that a merge refuses one changed or cut short).
 struct ShardInfo {
   int index = 0, count = 1;
   int first_scan = 0, end_scan = 0;  // [first, end) of the whole drive's scans
+  std::vector<ShardFile> files;      // kShardJoinedFiles that the run wrote; filled by WriteShard
 };
 void WriteShard(const std::filesystem::path& run_dir, const ShardInfo& shard);
 // nullopt when the run is no shard; InputError naming the file and key when it is malformed.

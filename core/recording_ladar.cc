@@ -1,14 +1,19 @@
 // The Recording's ladar/, gps/, odometry/ and import.yaml files, and the LADAR's truth/ladar_clean.csv.
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <iterator>
+#include <string_view>
 
 #include "core/config.h"
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/recording.h"
 #include "core/recording_rows.h"
+#include "core/rng.h"
 
 namespace grove::core {
 namespace {
@@ -177,12 +182,34 @@ FrameAndClock ReadFrameAndClock(const std::filesystem::path& run_dir, const Fram
   return out;
 }
 
+ShardFile MeasureShardFile(const std::filesystem::path& run_dir, const RecordingFile& file) {
+  ShardFile f{std::string(file.path), 0, Fnv1a64("")};
+  std::ifstream in(PathOf(run_dir, file), std::ios::binary);
+  if (!in) throw InputError(Problem{PathOf(run_dir, file).string(), 0, 0, "", "cannot open"});
+  std::vector<char> buffer(1 << 20);
+  while (in) {
+    in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+    const auto n = static_cast<size_t>(in.gcount());
+    f.fnv1a64 = Fnv1a64(std::string_view(buffer.data(), n), f.fnv1a64);
+    f.bytes += n;
+  }
+  return f;
+}
+
 void WriteShard(const std::filesystem::path& run_dir, const ShardInfo& s) {
-  WriteRecordingFile(run_dir, files::kShard,
-                     "# shard index of count of a vehicle's drive (grove run --shard); its LADAR: scans [first_scan, "
-                     "end_scan)\nindex: " +
-                         std::to_string(s.index) + "\ncount: " + std::to_string(s.count) +
-                         "\nfirst_scan: " + std::to_string(s.first_scan) + "\nend_scan: " + std::to_string(s.end_scan) + "\n");
+  std::string text =
+      "# shard index of count of a vehicle's drive (grove run --shard); its LADAR: scans [first_scan, end_scan);\n"
+      "# files: the size and FNV-1a digest of each file the merge joins, as this run wrote it\nindex: " +
+      std::to_string(s.index) + "\ncount: " + std::to_string(s.count) + "\nfirst_scan: " + std::to_string(s.first_scan) +
+      "\nend_scan: " + std::to_string(s.end_scan) + "\nfiles:\n";
+  for (const RecordingFile* file : kShardJoinedFiles) {
+    if (!std::filesystem::exists(PathOf(run_dir, *file))) continue;
+    const ShardFile f = MeasureShardFile(run_dir, *file);
+    char digest[32];
+    std::snprintf(digest, sizeof(digest), "%016llx", static_cast<unsigned long long>(f.fnv1a64));
+    text += "  " + f.path + ": {bytes: " + std::to_string(f.bytes) + ", fnv1a64: \"" + digest + "\"}\n";
+  }
+  WriteRecordingFile(run_dir, files::kShard, text);
 }
 
 std::optional<ShardInfo> ReadShard(const std::filesystem::path& run_dir) {
@@ -205,6 +232,30 @@ std::optional<ShardInfo> ReadShard(const std::filesystem::path& run_dir) {
     throw InputError(
         Problem{file.string(), 0, 0, "",
                 "index, count, first_scan, end_scan are not a shard: need 0 ≤ index < count, 0 ≤ first_scan ≤ end_scan"});
+  }
+  const YAML::Node measured = n["files"];
+  if (!measured || !measured.IsMap()) {
+    throw InputError(Problem{file.string(), 0, 0, "files",
+                             "missing: the size and digest of each joined file (a shard of an older grove: run it again)"});
+  }
+  for (const auto& entry : measured) {
+    const YAML::Node v = entry.second;
+    ShardFile f;
+    try {
+      f.path = entry.first.as<std::string>();
+      const bool known = std::any_of(std::begin(kShardJoinedFiles), std::end(kShardJoinedFiles),
+                                     [&](const RecordingFile* r) { return r->path == f.path; });
+      const std::string digest = v.IsMap() && v["fnv1a64"] ? v["fnv1a64"].as<std::string>() : "";
+      if (!known || !v.IsMap() || !v["bytes"] || digest.size() != 16 ||
+          digest.find_first_not_of("0123456789abcdef") != std::string::npos)
+        throw YAML::Exception(v.Mark(), "bad");
+      f.bytes = v["bytes"].as<std::uintmax_t>();
+      f.fnv1a64 = std::stoull(digest, nullptr, 16);
+    } catch (const std::exception&) {
+      throw InputError(Problem{file.string(), v.Mark().line + 1, v.Mark().column + 1, "files." + f.path,
+                               "expected {bytes: N, fnv1a64: \"16 hex digits\"} for a file the merge joins"});
+    }
+    s.files.push_back(f);
   }
   return s;
 }

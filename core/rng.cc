@@ -12,8 +12,8 @@ std::uint64_t Rotl(std::uint64_t x, int k) {
 
 }  // namespace
 
-std::uint64_t Fnv1a64(std::string_view bytes) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
+std::uint64_t Fnv1a64(std::string_view bytes, std::uint64_t hash) {
+  std::uint64_t h = hash;
   for (unsigned char c : bytes) {
     h ^= c;
     h *= 0x100000001b3ULL;

@@ -40,8 +40,10 @@ class Rng {
 Eigen::Vector2d NormalVector2(Rng& rng);
 Eigen::Vector3d NormalVector3(Rng& rng);
 
-// FNV-1a of a byte string (stable across platforms and runs).
-std::uint64_t Fnv1a64(std::string_view bytes);
+// FNV-1a of a byte string (stable across platforms and runs); `hash` continues an earlier one,
+// so that a file can be digested in pieces.
+inline constexpr std::uint64_t kFnv1a64Offset = 0xcbf29ce484222325ULL;
+std::uint64_t Fnv1a64(std::string_view bytes, std::uint64_t hash = kFnv1a64Offset);
 
 // One step of SplitMix64: a well-mixed 64-bit value of `x`.
 std::uint64_t SplitMix64(std::uint64_t x);

@@ -58,7 +58,8 @@ void Finish(FruitDetectionScore& s) {
   s.f1 = F1(s.precision, s.recall);
   for (ClassDetectionScore* c : {&s.ripe, &s.unripe}) {
     c->recall = Ratio(c->matched, c->visible);
-    c->precision = Ratio(c->matched, c->matched + s.false_positives);
+    // A class with no fruit in view has no precision: no detection could have been one of it.
+    if (c->visible > 0) c->precision = Ratio(c->matched, c->matched + s.false_positives);
     c->f1 = F1(c->precision, c->recall);
   }
 }

@@ -27,7 +27,8 @@ struct FrameFruit {
 };
 
 // One ripeness class. Precision: its matches over its matches plus every unmatched detection
-// (a detector names no class, so the false ones count against each). null where a count is 0.
+// (a detector names no class, so the false ones count against each). null where a count is 0,
+// and precision null where the class has no fruit in view.
 struct ClassDetectionScore {
   int visible = 0, matched = 0;
   std::optional<double> recall, precision, f1;

@@ -38,24 +38,94 @@ nlohmann::ordered_json ByName(const std::map<std::string, T>& values) {
   return o;
 }
 
+// "ok", or why the volumetry measured nothing: known only once the cloud is made, so a status, not
+// an error after the work.
+std::string VolumetryStatus(const VolumetryScore& v) {
+  return v.canopies > 0 ? "ok"
+                        : "no canopy found in the LADAR's cloud (its range, dropout, path or mount keep it from the trees)";
+}
+
 // A measure, or null where nothing was measured.
 nlohmann::ordered_json Value(const std::optional<double>& x) {
   return x ? nlohmann::ordered_json(*x) : nlohmann::ordered_json();
 }
 
-}  // namespace
+// The line and column (from 1) of byte `at` of `text`.
+std::pair<int, int> LineColumn(const std::string& text, size_t at) {
+  int line = 1, column = 1;
+  for (size_t i = 0; i < at && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++line, column = 1;
+    } else {
+      ++column;
+    }
+  }
+  return {line, column};
+}
 
-nlohmann::ordered_json ParseMetrics(const std::string& text, const std::string& file) {
-  nlohmann::ordered_json root = nlohmann::ordered_json::parse(text, nullptr, /*allow_exceptions=*/false);
+// Refuses, at its bracket, nesting deeper than kMaxMetricsDepth (the parser and the readers after
+// it recurse), before anything is parsed.
+void CheckDepth(const std::string& text, const std::string& file) {
+  int depth = 0;
+  bool in_string = false;
+  for (size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (c == '\\') ++i;
+      if (c == '"') in_string = false;
+      continue;
+    }
+    if (c == '"') in_string = true;
+    if (c == ']' || c == '}') --depth;
+    if ((c == '[' || c == '{') && ++depth > kMaxMetricsDepth) {
+      const auto [line, column] = LineColumn(text, i);
+      throw core::InputError(core::Problem{
+          file, line, column, "",
+          "nested deeper than " + std::to_string(kMaxMetricsDepth) + " levels (metrics.json as 'grove run' writes it has 4)"});
+    }
+  }
+}
+
+nlohmann::ordered_json ParseObject(const std::string& text, const std::string& file) {
+  CheckDepth(text, file);
+  nlohmann::ordered_json root;
+  try {
+    root = nlohmann::ordered_json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    std::string what = e.what();  // "[json.exception.parse_error.101] parse error at line 1, column 2: syntax error …"
+    const size_t colon = what.find(": ");
+    what = colon == std::string::npos ? what : what.substr(colon + 2);
+    const auto [line, column] = LineColumn(text, e.byte > 0 ? e.byte - 1 : 0);
+    throw core::InputError(core::Problem{file, line, column, "", "not JSON: " + what});
+  }
   if (!root.is_object()) {
     throw core::InputError(core::Problem{file, 0, 0, "", "not a JSON object (metrics.json as 'grove run' writes it)"});
   }
   return root;
 }
 
+nlohmann::ordered_json ParseMetrics(const std::string& text, const std::string& file) {
+  nlohmann::ordered_json root = ParseObject(text, file);
+  for (auto it = root.begin(); it != root.end(); ++it) {  // each stage's section: an object of measures
+    if (!it->is_object()) {
+      throw core::InputError(
+          core::Problem{file, 0, 0, it.key(), std::string("expected an object (a stage's section), got ") + it->type_name()});
+    }
+  }
+  return root;
+}
+
+}  // namespace
+
 std::vector<std::pair<std::string, std::string>> FlattenMetrics(const std::string& text, const std::string& file) {
   std::vector<std::pair<std::string, std::string>> out;
   Flatten(ParseMetrics(text, file), "", &out);
+  return out;
+}
+
+std::vector<std::pair<std::string, std::string>> FlattenJson(const std::string& text, const std::string& file) {
+  std::vector<std::pair<std::string, std::string>> out;
+  Flatten(ParseObject(text, file), "", &out);
   return out;
 }
 
@@ -165,6 +235,7 @@ void WriteMetrics(const MetricsSections& sections, const std::filesystem::path& 
     nlohmann::ordered_json m;
     m["located"] = sections.volumetry->located;  // false: no GIS layer (the log has no origin)
     m["canopies"] = sections.volumetry->canopies;
+    m["status"] = VolumetryStatus(*sections.volumetry);
     measured(*sections.volumetry, m);
     root["volumetry"] = m;
   }
@@ -230,6 +301,7 @@ void WriteMetrics(const MetricsSections& sections, const std::filesystem::path& 
     }
     m["trees"] = v.trees;
     m["canopies"] = v.canopies;
+    m["status"] = VolumetryStatus(v);
     m["trees_found"] = v.trees_found;
     m["trees_merged"] = v.trees_merged;
     m["trees_split"] = v.trees_split;

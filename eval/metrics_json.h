@@ -38,8 +38,15 @@ struct MetricsSections {
 // (timings do not: same scenario and seed give the same bytes).
 void WriteMetrics(const MetricsSections& sections, const std::filesystem::path& file);
 
-// Throws InputError naming `file` when `text` is not a JSON object.
+// How deep metrics.json may nest (it has 4 levels; the readers recurse).
+inline constexpr int kMaxMetricsDepth = 32;
+
+// Throws InputError naming `file` (and the line and column, or the section) when `text` is not a
+// JSON object of sections, each an object, nested at most kMaxMetricsDepth deep.
 std::vector<std::pair<std::string, std::string>> FlattenMetrics(const std::string& text, const std::string& file);
+
+// The same of any JSON object (figures/captions.json): its sections need not be objects.
+std::vector<std::pair<std::string, std::string>> FlattenJson(const std::string& text, const std::string& file);
 
 // The top-level keys of a metrics.json text (its sections: "camera", "recon", …), in order.
 // Throws InputError naming `file` when `text` is not a JSON object.

@@ -10,7 +10,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {
       for (double v : {rows[i].utc_time_of_day_s, rows[i].easting_m, rows[i].northing_m, rows[i].altitude_m}) {
         grove::fuzz::Finite(v, "track value");
       }
-      grove::fuzz::Holds(i == 0 || rows[i].utc_time_of_day_s > rows[i - 1].utc_time_of_day_s, "the times do not increase");
+      grove::fuzz::Holds(i == 0 || rows[i].utc_s > rows[i - 1].utc_s, "the times do not increase");
     }
   });
   return 0;

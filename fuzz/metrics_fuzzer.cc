@@ -1,4 +1,5 @@
-// eval::FlattenMetrics: metrics.json of a run folder, as summary.csv and grove report read it.
+// eval::FlattenMetrics: metrics.json of a run folder, as summary.csv, grove report and grove
+// figures (before Python) read it: bounded nesting, every section an object.
 #include "eval/metrics_json.h"
 #include "fuzz/fuzz_support.h"
 

@@ -34,7 +34,8 @@ shopt -s nullglob globstar
 [[ -d "$repo/fuzz/seeds/$name" ]] && cp -f "$repo/fuzz/seeds/$name"/* "$corpus/"
 case "$name" in
   scenario | sweep) add "$repo"/scenarios/*.yaml "$repo"/tests/data/**/*.yaml ;;
-  metrics) add "$repo"/tests/data/**/*.json ;;
+  metrics) add "$repo"/tests/data/**/*.json "$repo"/results/reference/*/*/metrics.json ;;
+  summary) add "$repo"/results/reference/*/summary*.csv ;;
   png) add "$repo"/tests/data/**/*.png ;;
   nmea) add "$repo"/tests/data/**/*.nmea ;;
   tum) add "$repo"/tests/data/**/*.tum ;;

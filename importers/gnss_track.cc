@@ -11,6 +11,9 @@
 #include "core/file_io.h"
 
 namespace grove::importers {
+namespace {
+constexpr double kDay_s = 86400.0;
+}  // namespace
 
 double TimeOfDaySeconds(double hhmmss) {
   if (!(hhmmss >= 0.0 && hhmmss < 240000.0)) return -1.0;
@@ -21,8 +24,9 @@ double TimeOfDaySeconds(double hhmmss) {
   return hh * 3600.0 + mm * 60.0 + ss;
 }
 
-std::vector<TrackRow> ParseGnssTrack(const std::string& text, const std::string& file, double max_gap_s) {
+std::vector<TrackRow> ParseGnssTrack(const std::string& raw, const std::string& file, double max_gap_s) {
   std::vector<TrackRow> rows;
+  const std::string text = core::PlainLines(raw);
   core::LineCursor lines(text);
   std::string_view view;
   while (lines.Next(&view)) {
@@ -68,8 +72,12 @@ std::vector<TrackRow> ParseGnssTrack(const std::string& text, const std::string&
                                                  core::FormatReal(hi) + "]"});
       }
     }
+    r.utc_s = r.utc_time_of_day_s;
     if (!rows.empty()) {
-      const double dt = r.utc_time_of_day_s - rows.back().utc_time_of_day_s;
+      const double day = std::floor(rows.back().utc_s / kDay_s) * kDay_s;
+      const bool crossed = rows.back().utc_time_of_day_s - r.utc_time_of_day_s > kDay_s / 2;  // 23:59:59 → 00:00:00
+      r.utc_s = day + (crossed ? kDay_s : 0.0) + r.utc_time_of_day_s;
+      const double dt = r.utc_s - rows.back().utc_s;
       char text_dt[160];
       if (!(dt > 0.0)) {
         std::snprintf(text_dt, sizeof(text_dt), "the time %.2f s of day does not follow line %d's %.2f s", r.utc_time_of_day_s,
@@ -91,7 +99,7 @@ std::vector<TrackRow> ParseGnssTrack(const std::string& text, const std::string&
 
 GatedTrack GateTrack(const std::vector<TrackRow>& rows, const TrackGate& gate, const std::string& file) {
   const auto possible = [&](const TrackRow& a, const TrackRow& b) {
-    const double dt = std::abs(b.utc_time_of_day_s - a.utc_time_of_day_s);
+    const double dt = std::abs(b.utc_s - a.utc_s);
     const double d = std::sqrt(std::pow(b.easting_m - a.easting_m, 2) + std::pow(b.northing_m - a.northing_m, 2) +
                                std::pow(b.altitude_m - a.altitude_m, 2));
     return d <= gate.max_speed_m_s * dt;

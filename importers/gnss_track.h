@@ -12,12 +12,14 @@ namespace grove::importers {
 struct TrackRow {
   int line = 0;  // 1-based, in the file
   double utc_time_of_day_s = 0.0;
+  double utc_s = 0.0;  // the time of day continued across midnight: a day more at each 00:00 crossed
   double easting_m = 0.0, northing_m = 0.0, altitude_m = 0.0;
 };
 
 // Throws InputError naming the file, line and column for a line without six numbers, a time of day
 // that is not hhmmss.ss, a time that does not increase, or a gap between fixes longer than
-// `max_gap_s`; an empty track is an error too.
+// `max_gap_s`; an empty track is an error too. A time of day that falls by more than 12 h crosses
+// 00:00 UTC (utc_s goes on); a UTF-8 byte-order mark and CR or CRLF line breaks are read as text.
 std::vector<TrackRow> ParseGnssTrack(const std::string& text, const std::string& file, double max_gap_s);
 std::vector<TrackRow> ReadGnssTrack(const std::filesystem::path& file, double max_gap_s);
 

@@ -40,7 +40,8 @@ std::vector<SickScan> ParseSickScans(const std::string& text, const std::string&
                                          "this scan has " + std::to_string(scans.back().range_m.size()) + " beams, the first " +
                                              std::to_string(scans.front().range_m.size())});
   };
-  core::LineCursor lines(text);
+  const std::string plain = core::PlainLines(text);  // a byte-order mark, CR line breaks
+  core::LineCursor lines(plain);
   std::string_view view;
   while (lines.Next(&view)) {
     const std::string s(view);

@@ -26,6 +26,8 @@ struct VelodyneImportOptions {
 
 struct VelodyneImportSummary {
   int data_packets = 0, position_packets = 0, other_records = 0;
+  int reordered_packets = 0;       // data packets stamped before the one captured ahead of them
+  int duplicate_packets = 0;       // data packets captured twice, kept once
   long firings = 0, returns = 0;   // returns: firings with a distance, written
   long outside_track = 0;          // returns before the track's first fix or after its last
   int scans = 0;                   // rotations (a scan ends where the azimuth wraps)
@@ -39,7 +41,10 @@ struct VelodyneImportSummary {
 // Writes ladar/scans.csv, gps/fixes.nmea and import.yaml under `recording_dir` (files written
 // atomically). The capture's UTC date is the capturing host's; the LiDAR's time past the hour is
 // placed in the hour nearest the host's stamp. Throws InputError for unreadable or malformed
-// inputs, or a capture that holds no VLP-16 data or does not overlap the track.
+// inputs, or a capture that holds no VLP-16 data or does not overlap the track. Packets out of the
+// sensor's time order are put back in it, packets captured twice kept once (both counted in the
+// summary and import.yaml); a stationary track with a horizontal antenna offset is refused (it
+// gives no heading).
 VelodyneImportSummary ImportVelodynePcap(const VelodyneImportOptions& options, const std::filesystem::path& recording_dir);
 
 }  // namespace grove::importers

@@ -11,7 +11,7 @@ namespace grove::scenes {
 namespace {}  // namespace
 
 void OriginOptions::Visit(core::FieldVisitor& v) {
-  v.Real("lat_deg", lat_deg, -89.0, 89.0);
+  v.Real("lat_deg", lat_deg, -80.0, 84.0);  // UTM's band, in which the GIS layers are written
   v.Real("lon_deg", lon_deg, -180.0, 180.0);
   v.Real("alt_m", alt_m, -500.0, 9000.0);
 }

@@ -34,20 +34,38 @@ import sys
 # The modules, in figures/ beside this script (in the source tree, the build tree and the installation alike).
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 sys.dont_write_bytecode = True  # no __pycache__ beside them
+from figures.common import CAPTIONS  # noqa: E402
 from figures.run import RUN_FILES, run_figures  # noqa: E402
 from figures.sweep_figures import sweep_figures  # noqa: E402
 
 
-def main():
-    if len(sys.argv) != 2:
-        sys.exit("usage: grove_figures.py DIR")
-    folder = sys.argv[1]
+def draw(folder):
     if os.path.exists(os.path.join(folder, "summary.csv")):
         sweep_figures(folder)
     elif any(os.path.exists(os.path.join(folder, f)) for f in RUN_FILES):
         run_figures(folder)
     else:
         sys.exit(f"{folder}: neither a sweep folder (summary.csv) nor a run folder (metrics.json, scenario.yaml, camera/ or truth/)")
+
+
+def main():
+    if len(sys.argv) != 2:
+        sys.exit("usage: grove_figures.py DIR")
+    folder = sys.argv[1]
+    # 'grove figures' has read the folder's tables and frames through its own readers first; what
+    # still fails here (a stage file damaged by hand) is said in one line, exit code 2, no traceback.
+    try:
+        draw(folder)
+    except Exception as e:  # noqa: BLE001 (PIL says SyntaxError for a broken PNG; csv.Error, OSError, ValueError…)
+        print(f"grove figures: {folder}: cannot draw from its files: {type(e).__name__}: {e}", file=sys.stderr)
+        sys.exit(2)
+    drawn = len(CAPTIONS)
+    if drawn:
+        print(f"grove figures: {drawn} figure{'s' if drawn != 1 else ''} in {os.path.join(folder, 'figures')}", file=sys.stderr)
+    else:
+        print(f"grove figures: {folder}: no figure to draw: its files hold nothing the figures show "
+              "(a sweep needs a finished point and a swept parameter; a run, frames, a LADAR cloud or a scored stage)",
+              file=sys.stderr)
 
 
 if __name__ == "__main__":

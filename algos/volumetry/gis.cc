@@ -35,12 +35,13 @@ UtmGrid GridAround(const std::vector<Eigen::Vector2d>& points, const core::Local
   std::tie(g.zone, g.north) = UtmZoneOf(frame);
   g.cell_m = cell_m;
   double west = std::numeric_limits<double>::infinity(), east = -west, south = west, north = -west;
-  for (const Eigen::Vector2d& p : points) {
+  // No point (no canopy was found): an empty layer about the frame's origin.
+  const std::vector<Eigen::Vector2d> around = points.empty() ? std::vector<Eigen::Vector2d>{Eigen::Vector2d::Zero()} : points;
+  for (const Eigen::Vector2d& p : around) {
     const core::Utm u = core::ToUtm(frame.ToGeodetic(Eigen::Vector3d(p.x(), p.y(), 0.0)), g.zone, g.north);
     west = std::min(west, u.easting_m), east = std::max(east, u.easting_m);
     south = std::min(south, u.northing_m), north = std::max(north, u.northing_m);
   }
-  if (points.empty()) west = east = south = north = 0.0;
   // Corners on whole multiples of the cell, so that runs of one grove share their grid.
   g.west_m = std::floor((west - margin_m) / cell_m) * cell_m;
   g.north_m = std::ceil((north + margin_m) / cell_m) * cell_m;

@@ -23,7 +23,7 @@ struct UtmGrid {
 std::pair<int, bool> UtmZoneOf(const core::LocalFrame& frame);
 
 // A grid of `cell_m` cells covering `points` (x east, y north in the frame, m) and `margin_m`
-// around them, every value NaN.
+// around them, every value NaN; with no point, around the frame's origin.
 UtmGrid GridAround(const std::vector<Eigen::Vector2d>& points, const core::LocalFrame& frame, double cell_m, double margin_m);
 
 // m³ per cell: over each cell, the vertical extent of each canopy's convex hull above the cell's

@@ -13,6 +13,7 @@
 #include <fstream>
 #include <functional>
 
+#include "app/run_folder_reader.h"
 #include "core/error.h"
 #include "core/nmea.h"
 #include "core/panorama.h"
@@ -75,6 +76,7 @@ const auto kNmea = [](const std::string& t) { core::ParseNmea(t, "gps/fixes.nmea
 const auto kTum = [](const std::string& t) { core::ParseTum(t, "truth/poses.tum"); };
 const auto kPng = [](const std::string& t) { core::DecodePng(t, "camera/frame_000000.png"); };
 const auto kMetrics = [](const std::string& t) { eval::FlattenMetrics(t, "metrics.json"); };
+const auto kSummary = [](const std::string& t) { app::ParseSweepTable(t, "summary.csv", /*summary=*/true); };
 const auto kPanorama = [](const std::string& t) { core::ParsePanoramaYaml(t, "truth/panorama.yaml"); };
 
 const std::string kIntrinsicsOk = "width: 640\nheight: 480\nfx: 800\nfy: 800\ncx: 320\ncy: 240\nskew: 0\n";
@@ -152,8 +154,23 @@ const BadFile kBadFiles[] = {
     {"panorama: unknown key", kPanorama, "widht: 10\n",
      "truth/panorama.yaml:1:1: widht: unknown key 'widht' (did you mean 'width'?)"},
     {"metrics: truncated JSON", kMetrics, "{\"recon\": {\"median_mm\": 4",
-     "metrics.json: not a JSON object (metrics.json as 'grove run' writes it)"},
+     "metrics.json:1:26: not JSON: syntax error while parsing object - unexpected end of input; expected '}'"},
     {"metrics: an array", kMetrics, "[1, 2]", "metrics.json: not a JSON object (metrics.json as 'grove run' writes it)"},
+    {"metrics: NaN (not JSON, though Python reads it)", kMetrics, "{\"recon\": {\"median_mm\": NaN}}",
+     "metrics.json:1:25: not JSON: syntax error while parsing value - invalid literal; last read: '\"median_mm\": N'"},
+    {"metrics: a section that is no object", kMetrics, "{\"recon\": [1, 2]}",
+     "metrics.json: recon: expected an object (a stage's section), got array"},
+    {"metrics: nested 50,000 deep", kMetrics, std::string(50000, '[') + std::string(50000, ']'),
+     "metrics.json:1:33: nested deeper than 32 levels (metrics.json as 'grove run' writes it has 4)"},
+    {"summary.csv: a NaN", kSummary, "point,status,recon.plucker.median_error_m\na,done,nan\n",
+     "summary.csv:2: recon.plucker.median_error_m: 'nan' is not a measurement (one not measured is an empty field)"},
+    {"summary.csv: a ragged row", kSummary, "point,status,seed\na,done,1,2\n", "summary.csv:2: has 4 fields, the header 3"},
+    {"summary.csv: binary", kSummary, std::string("point,status\n\x01\x02\xff", 15),
+     "summary.csv:2: a control byte (0x01): not a table 'grove sweep' writes"},
+    {"summary.csv: not UTF-8", kSummary, "point,status\na,\xff\n",
+     "summary.csv:2: bytes that are not UTF-8: not a table 'grove sweep' writes"},
+    {"summary.csv: no point,status header", kSummary, "seed,x\n1,2\n",
+     "summary.csv:1: not a summary.csv of 'grove sweep' (point,status,…)"},
 };
 
 void PrintTo(const BadFile& c, std::ostream* os) {
@@ -397,7 +414,51 @@ const BadLog kBadLogs[] = {
     {"report: a loop of links", {}, "report loop", "loop/claims.yaml: is a loop of symbolic links\n", Links},
     {"figures: a loop of links", {}, "figures loop", "loop/summary.csv: is a loop of symbolic links\n", Links},
     // The output path, checked before any work.
-    {"--out empty", {{"tiny.yaml", kTiny}}, "run tiny.yaml --out ''", "--out: an empty path names no run folder\n"},
+    {"--out empty", {{"tiny.yaml", kTiny}}, "run tiny.yaml --out ''", "grove: --out '': an empty path names no output folder\n"},
+    {"--out with a newline (the printed path would be two lines)",
+     {{"tiny.yaml", kTiny}},
+     "run tiny.yaml --out \"$(printf 'a\\nb')\"",
+     "grove: --out 'a\\x0ab': holds a control character (\\x0a), which an output folder's path may not\n"},
+    {"import --out with a tab",
+     {{"row.csv", "80,3,0\n"}},
+     "import sick-scans row.csv --out \"$(printf 'a\\tb')\"",
+     "grove: --out 'a\\x09b': holds a control character (\\x09), which an output folder's path may not\n"},
+    {"--out a trailing slash on an existing folder",
+     {{"tiny.yaml", kTiny}},
+     "run tiny.yaml --out logs/",
+     "logs: run folder exists already; choose another --out or remove it\n",
+     Folders},
+    {"merge --out existing, before any shard is read",
+     {{"tiny.yaml", kTiny}},
+     "merge nowhere --out tiny.yaml",
+     "tiny.yaml: run folder exists already; choose another --out or remove it\n"},
+    {"report --out an existing folder (its report.md is not overwritten)",
+     {{"tiny.yaml", kTiny}},
+     "report . --out logs",
+     "logs: run folder exists already; choose another --out or remove it\n",
+     Folders},
+    {"report --out a dangling link (not written through)",
+     {{"tiny.yaml", kTiny}},
+     "report . --out dangling",
+     "dangling: is a symbolic link to nothing; choose another --out\n",
+     Links},
+    {"--out given twice",
+     {{"tiny.yaml", kTiny}},
+     "run tiny.yaml --out a --out b",
+     "grove: --out given twice ('--out a', '--out b'): give it once\n"},
+    {"-j given twice",
+     {{"tiny.yaml", kTiny}},
+     "sweep tiny.yaml -j 1 -j 2",
+     "grove: --jobs given twice ('-j 1', '-j 2'): give it once\n"},
+    {"--quiet given twice",
+     {{"tiny.yaml", kTiny}},
+     "--quiet run tiny.yaml --quiet --out a",
+     "grove: --quiet given 2 times: give it once\n"},
+    {"a memory budget of 10^23 bytes",
+     {{"tiny.yaml", kTiny}},
+     "run tiny.yaml --memory-budget 100000000000000000000000 --out a",
+     "grove: --memory-budget needs a size from 1M to 1000T such as 8G, 512M or 60% (of this machine's memory), not "
+     "'100000000000000000000000'\n"},
     {"validate --out: a dangling link",
      {{"tiny.yaml", kTiny}},
      "validate tiny.yaml --out dangling",
@@ -416,6 +477,10 @@ const BadLog kBadLogs[] = {
      {{"tiny.yaml", kTiny}},
      "render tiny.yaml --pose 1e300,0,1,0,0,0 --out out",
      "grove: --pose needs x,y,z,roll,pitch,yaw (metres within ±100000, degrees within ±360), got '1e300,0,1,0,0,0'\n"},
+    {"render: a pose under the ground",
+     {{"tiny.yaml", kTiny}},
+     "render tiny.yaml --pose 0,-3,-1,0,0,90 --out out",
+     "grove: --pose '0,-3,-1,0,0,90': the camera is not above the ground (z must be over 0 m)\n"},
     {"a command that is not UTF-8 (shown escaped)",
      {},
      "\"$(printf 'frob\\377')\"",

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -20,15 +21,16 @@ void Write(const fs::path& p, const std::string& text) {
   std::ofstream(p) << text;
 }
 
-// The one option parser every subcommand uses: aliases, the last value winning, repeats in order,
-// a value that starts with '-', and each usage error's text.
+// The one option parser every subcommand uses: aliases, repeats in order where an option may be
+// repeated, a value that starts with '-', and each usage error's text.
 TEST(ParsedArgsTest, OptionsPositionalsAndTheirErrors) {
-  const std::vector<OptionSpec> options = {{"--out", "a folder"}, {"--jobs", "a number", "-j"}, {"--pose", "x,y,z"}, {"--slurm"}};
-  const ParsedArgs a("sweep", {"s.yaml", "-j", "3", "--out", "a", "--pose", "-1,2,3", "--out", "b", "--pose", "4,5,6", "--slurm"},
-                     options);
+  const std::vector<OptionSpec> options = {
+      {"--out", "a folder"}, {"--jobs", "a number", "-j"}, {"--pose", "x,y,z", nullptr, /*repeatable=*/true}, {"--slurm"}};
+  const ParsedArgs a("sweep", {"s.yaml", "-j", "3", "--out", "b/", "--pose", "-1,2,3", "--pose", "4,5,6", "--slurm"}, options);
   EXPECT_FALSE(a.help());
   EXPECT_EQ(a.positional(), std::vector<std::string>{"s.yaml"});
-  EXPECT_EQ(a.Value("--out"), "b");
+  EXPECT_EQ(a.Value("--out"), "b/");
+  EXPECT_EQ(a.OutPath("--out"), fs::path("b"));
   EXPECT_EQ(a.Int("--jobs", 1, 8, "a number of processes", 1), 3);
   EXPECT_EQ(a.Values("--pose"), (std::vector<std::string>{"-1,2,3", "4,5,6"}));
   EXPECT_TRUE(a.Has("--slurm"));
@@ -48,6 +50,77 @@ TEST(ParsedArgsTest, OptionsPositionalsAndTheirErrors) {
             "-j needs a number of processes from 1 to 8");
   EXPECT_EQ(error({"--jobs"}, [](const ParsedArgs& p) { p.Int("--jobs", 1, 8, "a number of processes", 1); }),
             "--jobs needs a number of processes from 1 to 8");
+  EXPECT_EQ(error({"--out", "a", "--out", "b"}, [](const ParsedArgs&) {}),
+            "--out given twice ('--out a', '--out b'): give it once");
+  EXPECT_EQ(error({"-j", "1", "--jobs", "2", "-j", "3"}, [](const ParsedArgs&) {}),
+            "--jobs given 3 times ('-j 1', '--jobs 2', '-j 3'): give it once");
+  EXPECT_EQ(error({"--slurm", "--slurm"}, [](const ParsedArgs&) {}), "--slurm given twice ('--slurm', '--slurm'): give it once");
+  EXPECT_EQ(error({"--out", "a\nb"}, [](const ParsedArgs& p) { p.OutPath("--out"); }),
+            "--out 'a\\x0ab': holds a control character (\\x0a), which an output folder's path may not");
+}
+
+// Global options go before the command or among its arguments, once; a repeated option of any
+// command is refused before any work, and so is an output path that cannot be one.
+TEST(CliTest, GlobalOptionsAndRepeatedOrBadOutputPaths) {
+  ScratchDir dir;
+  Write(dir.path() / "tiny.yaml", "grove: {trees_per_row: 1, leaves: {area_density_m2_per_m3: 0.2}}\n");
+  const auto quiet = RunGrove("--quiet run tiny.yaml --out q", dir.path());
+  EXPECT_EQ(quiet.exit_code, 0) << quiet.err;
+  EXPECT_EQ(quiet.err.find("building the grove"), std::string::npos) << quiet.err;
+  EXPECT_EQ(quiet.out, "q\n");
+  const auto slash = RunGrove("run tiny.yaml --out s/ --quiet", dir.path());
+  EXPECT_EQ(slash.exit_code, 0) << slash.err;
+  EXPECT_EQ(slash.out, "s\n");  // the run folder as made, without the slash
+  EXPECT_TRUE(fs::exists(dir.path() / "s/scenario.yaml"));
+  const std::string long_name(214, 'n');
+  for (const auto& [args, expected] : std::vector<std::pair<std::string, std::string>>{
+           {"--quiet --quiet run tiny.yaml", "grove: --quiet given 2 times: give it once\n"},
+           {"run tiny.yaml --out a --out b", "grove: --out given twice ('--out a', '--out b'): give it once\n"},
+           {"sweep tiny.yaml -j 1 -j 2", "grove: --jobs given twice ('-j 1', '-j 2'): give it once\n"},
+           {"run tiny.yaml --memory-budget 1e23",
+            "grove: --memory-budget needs a size from 1M to 1000T such as 8G, 512M or 60% (of this machine's memory), not "
+            "'1e23'\n"},
+           {"run tiny.yaml --memory-budget 100000000000000000000000",
+            "grove: --memory-budget needs a size from 1M to 1000T such as 8G, 512M or 60% (of this machine's memory), not "
+            "'100000000000000000000000'\n"},
+           {"run tiny.yaml --out 'a\nb'",
+            "grove: --out 'a\\x0ab': holds a control character (\\x0a), which an output folder's path may not\n"},
+           {"run tiny.yaml --out s/", "s: run folder exists already; choose another --out or remove it\n"},
+           {"report s --out s", "s: run folder exists already; choose another --out or remove it\n"},
+           {"run tiny.yaml --out " + long_name,
+            "grove: --out '" + long_name +
+                "': its last name is 214 bytes; at most 213 (its staging name adds 42 to the 255 a file system allows)\n"},
+       }) {
+    const auto r = RunGrove(args, dir.path());
+    EXPECT_EQ(r.exit_code, 2) << args;
+    EXPECT_EQ(r.err, expected) << args;
+  }
+  // Nothing was made by the refusals: the two runs' folders and the scenario alone.
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir.path())) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"q", "s", "tiny.yaml"}));
+}
+
+// `grove figures` runs Debian's python3 whatever environment is active: a venv's python3 first in
+// PATH (without matplotlib) and PYTHONHOME / PYTHONPATH pointing nowhere change nothing.
+TEST(CliTest, FiguresIgnoreAnActivePythonEnvironment) {
+  ScratchDir dir;
+  Write(dir.path() / "tiny.yaml", "grove: {trees_per_row: 1, leaves: {area_density_m2_per_m3: 0.2}}\n");
+  ASSERT_EQ(RunGrove("scan tiny.yaml --out r --quiet", dir.path()).exit_code, 0);  // a LADAR cloud to draw
+  fs::create_directories(dir.path() / "venv/bin");
+  fs::create_symlink("/usr/bin/python3", dir.path() / "venv/bin/python3");
+  Write(dir.path() / "venv/pyvenv.cfg", "home = /usr/bin\ninclude-system-site-packages = false\n");
+  const std::string path = std::getenv("PATH") ? std::getenv("PATH") : "";
+  ::setenv("PATH", ((dir.path() / "venv/bin").string() + ":" + path).c_str(), 1);
+  ::setenv("VIRTUAL_ENV", (dir.path() / "venv").c_str(), 1);
+  ::setenv("PYTHONHOME", "/nonexistent", 1);
+  ::setenv("PYTHONPATH", "/nonexistent", 1);
+  const auto r = RunGrove("figures r", dir.path());
+  ::setenv("PATH", path.c_str(), 1);
+  for (const char* name : {"VIRTUAL_ENV", "PYTHONHOME", "PYTHONPATH"}) ::unsetenv(name);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir.path() / "r/figures/sensor_ladar_cloud.png")) << r.err << r.out;
 }
 
 struct BadScenario {
@@ -64,6 +137,34 @@ const BadScenario kBadScenarios[] = {
     {"wrong type", "grove:\n  trees_per_row: many\n", "bad.yaml:2:18: grove.trees_per_row: expected an integer, got 'many'"},
     {"out of range", "grove:\n  fruit: {ripe_fraction: 1.5}\n",
      "bad.yaml:2:26: grove.fruit.ripe_fraction: value 1.5 is out of range [0, 1]"},
+    // What the run would find only after its work, known from the options.
+    {"a camera stage without frames", "pipeline:\n  tracking: {enabled: true}\n",
+     "bad.yaml:2:23: pipeline.tracking.enabled: needs camera frames, and nothing here makes them (platform.type none, no "
+     "scan: pass with camera: true): an arm, a vehicle with its camera or scan.camera would"},
+    {"the volumetry without a LADAR", "pipeline:\n  volumetry: {enabled: true}\n",
+     "bad.yaml:2:24: pipeline.volumetry.enabled: needs a LADAR, and nothing here carries one (platform.type none, "
+     "scan.enabled false): a vehicle or the scan: pass would"},
+    {"a LADAR that drops every beam",
+     "platform: {type: vehicle}\nsensors:\n  ladar: {noise: {dropout_probability: 1}}\npipeline:\n  volumetry: {enabled: true}\n",
+     "bad.yaml:3:40: sensors.ladar.noise.dropout_probability: 1 drops every beam: the volumetry would have no return to read"},
+    {"a camera mounted under the ground", "platform:\n  type: vehicle\n  vehicle: {camera_mount: {z_m: -5}}\n",
+     "bad.yaml:3:33: platform.vehicle.camera_mount.z_m: puts the camera 4.50 m under the ground at its lowest (axle_height_m "
+     "0.5 + z_m -5 - vibration 0)"},
+    {"a LADAR whose range stops short of the crowns",
+     "grove: {trees_per_row: 1, row_spacing_m: 6}\nplatform: {type: vehicle}\nsensors:\n  ladar: {max_range_m: 0.5}\n",
+     "bad.yaml:4:24: sensors.ladar.max_range_m: the LADAR reaches 0.5 m, and the nearest crown passes at least 1.20 m from it "
+     "(half the 6 m row spacing less the 1.8 m largest crown radius): it would see no tree"},
+    {"arm shots under the ground", "platform:\n  type: arm\n  arm: {path: {center_height_m: 0.5, height_m: 3}}\n",
+     "bad.yaml:3:33: platform.arm.path.center_height_m: the lowest shots are 1.00 m under the ground (center_height_m 0.5 less "
+     "half of height_m 3)"},
+    {"a grove with every tree missing", "grove:\n  missing_fraction: 1\n",
+     "bad.yaml:2:21: grove.missing_fraction: 1 removes every tree: the grove would be empty"},
+    {"crowns holding their neighbours' trunks, scored tree by tree",
+     "grove:\n  tree_spacing_m: 0.5\nplatform: {type: vehicle}\npipeline:\n  volumetry: {enabled: true}\n",
+     "bad.yaml:2:19: grove.tree_spacing_m: 0.5 m puts each trunk inside its neighbour's crown (radius from 1 m): the canopies "
+     "cannot be scored tree by tree; set pipeline.volumetry.structure: hedgerow to score the rows as hedgerows"},
+    {"a latitude past UTM's band (the GIS layers are UTM)", "grove:\n  origin: {lat_deg: 88}\n",
+     "bad.yaml:2:21: grove.origin.lat_deg: value 88 is out of range [-80, 84]"},
     {"negative spacing", "grove:\n  tree_spacing_m: -4\n",
      "bad.yaml:2:19: grove.tree_spacing_m: value -4 is out of range [0.5, 50]"},
     {"unknown model", "grove:\n  canopy: {model: gausian_crown}\n",
@@ -225,6 +326,12 @@ TEST(CliTest, BadSweepValuesAreNamedWhereTheyStand) {
       {"sweep:\n  grove.tree_spacing_m: [4, 4.0]\n  seed: [1, 2]\n",
        "bad.yaml:2:29: sweep.grove.tree_spacing_m: value 4.0 makes the same scenario as 4 (the point would run twice); list "
        "each value once\n"},
+      {"sweep:\n  pipeline.tracking.features: [10, 20]\n",
+       "bad.yaml:2:3: sweep.pipeline.tracking.features: no point's run reads pipeline.tracking.features "
+       "(pipeline.tracking.enabled is false): every point would be the same run; enable what reads it or drop the key\n"},
+      {"sweep:\n  platform.arm.path.shots: [4, 8]\n",
+       "bad.yaml:2:3: sweep.platform.arm.path.shots: no point's run reads platform.arm.path.shots (platform.type is none): "
+       "every point would be the same run; enable what reads it or drop the key\n"},
       {"grove:\n  trees_per_row: 1\nsweep:\n  grove.leaves.leaf_length_m: [0.07, 0.01]\n",
        "bad.yaml:4:38: sweep.grove.leaves.leaf_length_m: grove.leaves.area_density_m2_per_m3: tree 1 would need 969383 "
        "leaves, more than the id scheme's 65535 per tree; lower the density or the shell depth, or raise leaf_length_m\n"},

@@ -36,12 +36,16 @@ TEST(MemoryBudgetTest, SizesTakeUnitsAndShares) {
   EXPECT_DOUBLE_EQ(MemoryBudget::Parse("8GB").bytes, 8e9);
   EXPECT_DOUBLE_EQ(MemoryBudget::Parse("512MiB").bytes, 512.0 * 1024 * 1024);
   EXPECT_DOUBLE_EQ(MemoryBudget::Parse("1.5t").bytes, 1.5e12);
+  EXPECT_DOUBLE_EQ(MemoryBudget::Parse("1000T").bytes, 1e15);
   EXPECT_DOUBLE_EQ(MemoryBudget::Parse("2000000").bytes, 2e6);
   EXPECT_DOUBLE_EQ(MemoryBudget::Parse("50%").bytes, 0.5 * static_cast<double>(core::PhysicalMemoryBytes()));
   EXPECT_EQ(MemoryBudget::Parse("8G").source, "--memory-budget 8G");
-  for (const char* bad : {"", "G", "8X", "-1G", "0", "0G", "1.2.3G", "150%", "0%", "100k", "8 G"}) {
-    EXPECT_EQ(UsageText(bad),
-              std::string("--memory-budget needs a size such as 8G, 512M or 60% (of this machine's memory), not '") + bad + "'")
+  for (const char* bad :
+       {"", "G", "8X", "-1G", "0", "0G", "1.2.3G", "150%", "0%", "100k", "8 G", "100000000000000000000000", "1001T"}) {
+    EXPECT_EQ(
+        UsageText(bad),
+        std::string("--memory-budget needs a size from 1M to 1000T such as 8G, 512M or 60% (of this machine's memory), not '") +
+            bad + "'")
         << bad;
   }
 }
@@ -118,9 +122,41 @@ TEST(MemoryModelTest, AScenarioOverTheBudgetIsRefusedAtItsKey) {
   EXPECT_NE(ladar.err.find("long.yaml:2:63: platform.vehicle.alleys: needs an estimated "), std::string::npos) << ladar.err;
   EXPECT_NE(ladar.err.find("at the pipeline: the volumetry's "), std::string::npos) << ladar.err;
   // Within the budget: valid.
-  EXPECT_EQ(RunGrove("validate long.yaml --memory-budget 100T", dir.path()).exit_code, 0);
-  EXPECT_EQ(RunGrove("validate big.yaml --memory-budget ten", dir.path()).err,
-            "grove: --memory-budget needs a size such as 8G, 512M or 60% (of this machine's memory), not 'ten'\n");
+  EXPECT_EQ(RunGrove("validate long.yaml --memory-budget 100T --disk-budget 1000T", dir.path()).exit_code, 0);
+  EXPECT_EQ(
+      RunGrove("validate big.yaml --memory-budget ten", dir.path()).err,
+      "grove: --memory-budget needs a size from 1M to 1000T such as 8G, 512M or 60% (of this machine's memory), not 'ten'\n");
+}
+
+// What a run would write is held to the space free where its folder goes, or to --disk-budget:
+// a scan of a 256-channel, 100-Hz LADAR for an hour (about 9 × 10^12 beams, petabytes) is refused
+// before any work at the key that drives it, as is a small drive under a 12-MB budget.
+TEST(MemoryModelTest, WhatARunWouldWriteIsHeldToTheFreeSpaceOrTheDiskBudget) {
+  ScratchDir dir;
+  Write(dir.path() / "huge.yaml",
+        "grove: {trees_per_row: 1, leaves: {area_density_m2_per_m3: 0.2}}\nscan: {enabled: true, duration_s: 3600}\n"
+        "sensors:\n  ladar: {pattern: spinning_3d, channels: 256, azimuth_steps: 100000, rate_hz: 100}\n");
+  const auto huge = RunGrove("validate huge.yaml", dir.path());
+  EXPECT_EQ(huge.exit_code, 2);
+  EXPECT_TRUE(std::regex_match(huge.err, std::regex("huge\\.yaml:2:35: scan\\.duration_s: would write an estimated [0-9.]+ GB: "
+                                                    "the LADAR's 9216000\\.00M beams [0-9.]+ GB, .* in about [0-9.e+]+ days; "
+                                                    "more than the disk budget of [0-9.]+ [GTM]B \\(the space free at .*\\); "
+                                                    "make the run smaller, or give --disk-budget\n")))
+      << huge.err;
+  Write(dir.path() / "block.yaml", core::ReadFile(std::filesystem::path(GROVE_SOURCE_DIR) / "tests/data/shard/block.yaml"));
+  const auto small = RunGrove("run block.yaml --out o --disk-budget 12M", dir.path());
+  EXPECT_EQ(small.exit_code, 2);
+  EXPECT_NE(small.err.find("block.yaml:14:39: platform.vehicle.alleys: would write an estimated "), std::string::npos)
+      << small.err;
+  EXPECT_NE(small.err.find("more than the disk budget of 12 MB (--disk-budget 12M)"), std::string::npos) << small.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "o"));
+  const auto memory = RunGrove("validate block.yaml --memory", dir.path());
+  EXPECT_EQ(memory.exit_code, 0) << memory.err;
+  EXPECT_NE(memory.out.find("estimated writes: "), std::string::npos) << memory.out;
+  EXPECT_NE(memory.out.find("the LADAR's 87061 beams: 16 MB (platform.vehicle.alleys)"), std::string::npos) << memory.out;
+  EXPECT_NE(memory.out.find("estimated time: about "), std::string::npos) << memory.out;
+  EXPECT_EQ(RunGrove("validate block.yaml --disk-budget 50%", dir.path()).err,
+            "grove: --disk-budget needs a size from 1M to 1000T such as 50G or 2T, not '50%'\n");
 }
 
 // A sweep point over the budget is refused at its sweep value (the 60 of [1, 60]).

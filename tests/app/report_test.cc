@@ -126,10 +126,10 @@ TEST(ReportTest, HeadlineTablesOfARunAndASweep) {
   EXPECT_EQ(html.find("<alpha>"), std::string::npos);
   EXPECT_EQ(html.substr(html.size() - 8), "</html>\n");
 
-  // From the folders alone: the same bytes again.
-  ASSERT_EQ(testing::RunGrove("report runs sw --out rep", dir.path()).exit_code, 0);
-  EXPECT_EQ(core::ReadFile(dir.path() / "rep/report.md"), expected);
-  EXPECT_EQ(core::ReadFile(dir.path() / "rep/report.html"), html);
+  // From the folders alone: the same bytes again (into a new folder: an existing one is refused).
+  ASSERT_EQ(testing::RunGrove("report runs sw --out rep2", dir.path()).exit_code, 0);
+  EXPECT_EQ(core::ReadFile(dir.path() / "rep2/report.md"), expected);
+  EXPECT_EQ(core::ReadFile(dir.path() / "rep2/report.html"), html);
 }
 
 TEST(ReportTest, CountsKeepEveryDigit) {

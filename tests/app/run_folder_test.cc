@@ -1,6 +1,6 @@
 // What `grove run` and `grove sweep` leave in their folders when something else is there or when
 // they are stopped: a sweep folder holds one sweep, an interrupted run removes its staging folder,
-// and the staging folders of killed runs are removed by the next.
+// and the staging folders of killed runs (and only those) are removed by the next.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <spawn.h>
@@ -8,12 +8,14 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <thread>
 #include <vector>
 
+#include "core/file_io.h"
 #include "support/test_support.h"
 
 namespace grove::app {
@@ -55,46 +57,56 @@ TEST(RunFolderTest, ASweepFolderHoldsOneSweep) {
   EXPECT_EQ(foreign.err, "mine: is not empty and holds no sweep; choose another --out or remove it\n");
 }
 
-// SIGTERM and Ctrl-C (SIGINT) on a run remove its unfinished folder and exit 143 and 130; a dead
-// run's staging folder is removed by the next run beside it.
+// Whether `dir` holds a staging folder of a run folder named `name`.
+bool HasStaging(const fs::path& dir, const std::string& name) {
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (e.path().filename().string().rfind("." + name + ".partial-", 0) == 0) return true;
+  }
+  return false;
+}
+
+// Starts `command` (found on PATH) with its stderr into `err`, its stdout discarded, and SIGINT and
+// SIGTERM at their default (a shell's background job would ignore SIGINT); -1 when it cannot.
+pid_t Spawn(std::vector<std::string> command, const std::string& err) {
+  std::vector<char*> argv;
+  for (std::string& a : command) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t files;
+  posix_spawn_file_actions_init(&files);
+  posix_spawn_file_actions_addopen(&files, STDERR_FILENO, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&files, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  posix_spawnattr_t attributes;
+  posix_spawnattr_init(&attributes);
+  sigset_t defaults;
+  sigemptyset(&defaults);
+  sigaddset(&defaults, SIGINT);
+  sigaddset(&defaults, SIGTERM);
+  posix_spawnattr_setsigdefault(&attributes, &defaults);
+  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGDEF);
+  pid_t pid = 0;
+  const int started = posix_spawnp(&pid, argv[0], &files, &attributes, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&files);
+  posix_spawnattr_destroy(&attributes);
+  return started == 0 ? pid : -1;
+}
+
+// SIGTERM and Ctrl-C (SIGINT) on a run remove its unfinished folder and exit 143 and 130; a
+// user's folder named like a staging folder is left alone by the next run beside it.
 TEST(RunFolderTest, AnInterruptedRunLeavesNothingBehind) {
   ScratchDir dir;
   Write(dir.path() / "s.yaml", "grove: {rows: 4, trees_per_row: 8}\n");  // seconds to build
   for (const auto& [signal, code] : {std::pair{SIGTERM, 143}, std::pair{SIGINT, 130}}) {
-    // Started with both signals at their default (a shell's background job would ignore SIGINT),
-    // signalled once its staging folder is there.
+    // Signalled once its staging folder is there.
     const std::string binary = GROVE_BINARY, scenario = (dir.path() / "s.yaml").string(), out = (dir.path() / "out").string();
     const std::string err = (dir.path() / "err.txt").string();
-    std::vector<std::string> args = {binary, "run", scenario, "--out", out};
-    std::vector<char*> argv;
-    for (std::string& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t files;
-    posix_spawn_file_actions_init(&files);
-    posix_spawn_file_actions_addopen(&files, STDERR_FILENO, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawnattr_t attributes;
-    posix_spawnattr_init(&attributes);
-    sigset_t defaults;
-    sigemptyset(&defaults);
-    sigaddset(&defaults, SIGINT);
-    sigaddset(&defaults, SIGTERM);
-    posix_spawnattr_setsigdefault(&attributes, &defaults);
-    posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGDEF);
-    pid_t pid = 0;
-    ASSERT_EQ(posix_spawn(&pid, binary.c_str(), &files, &attributes, argv.data(), environ), 0);
-    const auto staging = [&] {
-      for (const auto& e : fs::directory_iterator(dir.path())) {
-        if (e.path().filename().string().find(".partial-") != std::string::npos) return true;
-      }
-      return false;
-    };
+    const pid_t pid = Spawn({binary, "run", scenario, "--out", out}, err);
+    ASSERT_GT(pid, 0);
+    const auto staging = [&] { return HasStaging(dir.path(), "out"); };
     for (int wait = 0; wait < 1200 && !staging(); ++wait) std::this_thread::sleep_for(std::chrono::milliseconds(50));
     ASSERT_TRUE(staging()) << "the run made no staging folder";
     ::kill(pid, signal);
     int status = 0;
     ::waitpid(pid, &status, 0);
-    posix_spawn_file_actions_destroy(&files);
-    posix_spawnattr_destroy(&attributes);
     EXPECT_EQ(WIFEXITED(status) ? WEXITSTATUS(status) : -1, code) << signal;
     std::ifstream in(err);
     const std::string text((std::istreambuf_iterator<char>(in)), {});
@@ -105,12 +117,58 @@ TEST(RunFolderTest, AnInterruptedRunLeavesNothingBehind) {
     EXPECT_FALSE(staging()) << signal;
     EXPECT_FALSE(fs::exists(dir.path() / "out"));
   }
-  const fs::path dead = dir.path() / ".old.partial-999999999";  // no such process
-  fs::create_directories(dead / "truth");
-  fs::last_write_time(dead, fs::file_time_type::clock::now() - std::chrono::minutes(5));
+  // A user's folder that only looks like a staging folder is not the program's to remove.
+  const fs::path lookalike = dir.path() / ".old.partial-999999999";
+  fs::create_directories(lookalike / "truth");
+  fs::last_write_time(lookalike, fs::file_time_type::clock::now() - std::chrono::minutes(5));
   Write(dir.path() / "tiny.yaml", "grove: {trees_per_row: 1, leaves: {area_density_m2_per_m3: 0.2}}\n");
   ASSERT_EQ(RunGrove("run tiny.yaml --out next --quiet", dir.path()).exit_code, 0);
-  EXPECT_FALSE(fs::exists(dead));
+  EXPECT_TRUE(fs::exists(lookalike / "truth"));
+}
+
+// A run beside a live one in another PID namespace (as on another node's container: its pid is
+// nobody here) and beside a user's look-alikes of temporaries leaves all of them alone, and the
+// live run finishes; a run killed with SIGKILL (no clean-up) has its staging removed by the next.
+TEST(RunFolderTest, ARunRemovesOnlyTheStagingOfDeadRuns) {
+  ScratchDir dir;
+  if (std::system("unshare --pid --fork true 2>/dev/null") != 0) GTEST_SKIP() << "unshare --pid needs root here";
+  Write(dir.path() / "s.yaml", "grove: {rows: 4, trees_per_row: 8}\n");  // seconds to build
+  Write(dir.path() / "tiny.yaml", "grove: {trees_per_row: 1, leaves: {area_density_m2_per_m3: 0.2}}\n");
+  Write(dir.path() / "db.tmp-2024-01-05.sql", "user data");
+  fs::create_directories(dir.path() / ".thesis.partial-2024/chapters");
+  Write(dir.path() / ".thesis.partial-2024/chapters/ch1.tex", "chapter");
+  Write(dir.path() / "summary.csv.tmp-999999999", "half");
+  for (const char* p : {"db.tmp-2024-01-05.sql", ".thesis.partial-2024", "summary.csv.tmp-999999999"}) {
+    fs::last_write_time(dir.path() / p, fs::file_time_type::clock::now() - std::chrono::hours(2));
+  }
+  const auto wait_for_staging = [&](const std::string& name) {
+    for (int wait = 0; wait < 1200 && !HasStaging(dir.path(), name); ++wait)
+      std::this_thread::sleep_for(std::chrono::milliseconds(25));
+    return HasStaging(dir.path(), name);
+  };
+  const std::string binary = GROVE_BINARY, scenario = (dir.path() / "s.yaml").string();
+  const pid_t killed =
+      Spawn({binary, "run", scenario, "--out", (dir.path() / "killed").string()}, (dir.path() / "k.err").string());
+  ASSERT_TRUE(wait_for_staging("killed"));
+  ::kill(killed, SIGKILL);
+  ::waitpid(killed, nullptr, 0);
+  ASSERT_TRUE(HasStaging(dir.path(), "killed"));  // SIGKILL leaves it
+  const pid_t live = Spawn(
+      {"unshare", "--pid", "--fork", "--kill-child", binary, "run", scenario, "--out", (dir.path() / "live").string(), "--quiet"},
+      (dir.path() / "live.err").string());
+  ASSERT_TRUE(wait_for_staging("live"));
+  const auto next = RunGrove("run tiny.yaml --out next --quiet", dir.path());
+  ASSERT_EQ(next.exit_code, 0) << next.err;
+  EXPECT_FALSE(HasStaging(dir.path(), "killed"));
+  const bool still_running = ::waitpid(live, nullptr, WNOHANG) == 0;
+  EXPECT_TRUE(!still_running || HasStaging(dir.path(), "live")) << "a live run's staging folder was removed";
+  int status = 0;
+  ::waitpid(live, &status, 0);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << std::ifstream(dir.path() / "live.err").rdbuf();
+  EXPECT_TRUE(fs::exists(dir.path() / "live/scenario.yaml"));
+  EXPECT_EQ(core::ReadFile(dir.path() / "db.tmp-2024-01-05.sql"), "user data");
+  EXPECT_EQ(core::ReadFile(dir.path() / ".thesis.partial-2024/chapters/ch1.tex"), "chapter");
+  EXPECT_EQ(core::ReadFile(dir.path() / "summary.csv.tmp-999999999"), "half");
 }
 
 }  // namespace

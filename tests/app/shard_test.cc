@@ -114,6 +114,26 @@ TEST(ShardTest, WhatIsNoDrivesShardIsRefusedByName) {
             "s1/camera/000000.png: is not in s0: the shards recorded different files\n");
   fs::remove_all(dir.path() / "s1/camera");
   EXPECT_FALSE(fs::exists(dir.path() / "m"));
+  // A shard that lost half its scans: its shard.yaml holds the size and digest its run wrote.
+  const std::string scans = core::ReadFile(dir.path() / "s1/ladar/scans.csv");
+  core::WriteFileAtomic(dir.path() / "s1/ladar/scans.csv", scans.substr(0, scans.find('\n', scans.size() / 2) + 1));
+  const auto cut = RunGrove("merge s0 s1 --out m", dir.path());
+  EXPECT_EQ(cut.exit_code, 2);
+  EXPECT_EQ(cut.err.rfind("s1/ladar/scans.csv: holds ", 0), 0u) << cut.err;
+  EXPECT_NE(cut.err.find(" bytes (FNV-1a "), std::string::npos) << cut.err;
+  EXPECT_NE(cut.err.find("), s1/shard.yaml records " + std::to_string(scans.size()) + " ("), std::string::npos) << cut.err;
+  EXPECT_NE(cut.err.find("): changed or cut short since the shard ran; run it again\n"), std::string::npos) << cut.err;
+  core::WriteFileAtomic(dir.path() / "s1/ladar/scans.csv", scans);
+  const std::string shard_yaml = core::ReadFile(dir.path() / "s1/shard.yaml");
+  core::WriteFileAtomic(dir.path() / "s1/shard.yaml", shard_yaml.substr(0, shard_yaml.find("\nfiles:") + 1));
+  EXPECT_EQ(RunGrove("merge s0 s1 --out m", dir.path()).err,
+            "s1/shard.yaml: files: missing: the size and digest of each joined file (a shard of an older grove: run it again)\n");
+  core::WriteFileAtomic(dir.path() / "s1/shard.yaml", shard_yaml);
+  fs::rename(dir.path() / "s1/truth/ladar_poses.tum", dir.path() / "poses.tum");
+  EXPECT_EQ(RunGrove("merge s0 s1 --out m", dir.path()).err,
+            "s1/truth/ladar_poses.tum: is missing, which s1/shard.yaml records: the shard lost it since its run\n");
+  fs::rename(dir.path() / "poses.tum", dir.path() / "s1/truth/ladar_poses.tum");
+  EXPECT_FALSE(fs::exists(dir.path() / "m"));
   // A shard of another scenario (its scenario.yaml differs).
   core::WriteFileAtomic(dir.path() / "s1/scenario.yaml", core::ReadFile(dir.path() / "s1/scenario.yaml") + "# edited\n");
   EXPECT_EQ(RunGrove("merge s0 s1 --out m", dir.path()).err, "s1: a shard of another scenario than s0\n");

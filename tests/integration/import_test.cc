@@ -10,6 +10,8 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <tuple>
+#include <vector>
 
 #include "algos/volumetry/gps_path.h"
 #include "core/file_io.h"
@@ -117,6 +119,95 @@ TEST(ImportTest, AWildTrackFixIsDroppedAndSaid) {
             "short.txt:7: 1 of 16 fixes imply more than 10.0 m/s (6.2 %, at most 5.0 % may be dropped): "
             "the track is not to be trusted\n");
   EXPECT_FALSE(fs::exists(dir.path() / "refused"));
+}
+
+// Packets replayed in reverse or captured twice are put back in the sensor's order and kept once,
+// counted in import.yaml and said: the returns are those of the clean capture, byte for byte.
+TEST(ImportTest, PacketsOutOfOrderOrCapturedTwiceAreRepairedAndCounted) {
+  testing::ScratchDir dir;
+  const auto p = [](std::uint32_t stamp, std::uint8_t mode = 0x37) {
+    return std::pair{std::uint16_t{2368}, testing::Packet(mode, stamp)};
+  };
+  const auto write = [&](const char* name, const std::vector<std::pair<std::uint16_t, std::vector<std::uint8_t>>>& udp) {
+    std::ofstream(dir.path() / name, std::ios::binary) << testing::Pcap(udp, false, static_cast<std::uint32_t>(kHourUnix + 1));
+  };
+  write("clean.pcap", {p(1234567), p(1235867), p(1237167)});
+  write("reversed.pcap", {p(1237167), p(1235867), p(1234567)});
+  write("twice.pcap", {p(1234567), p(1234567), p(1235867), p(1235867), p(1237167), p(1237167)});
+  write("clash.pcap", {p(1234567), p(1234567, 0x38), p(1237167)});
+  std::ofstream(dir.path() / "track.txt") << Track(16);
+  ASSERT_EQ(testing::RunGrove("import velodyne-pcap clean.pcap --gnss track.txt --out clean", dir.path()).exit_code, 0);
+  const std::string clean = core::ReadFile(dir.path() / "clean/ladar/scans.csv");
+  EXPECT_NE(core::ReadFile(dir.path() / "clean/import.yaml").find("repaired: {reordered_packets: 0, duplicate_packets: 0}"),
+            std::string::npos);
+  for (const auto& [name, yaml, said] :
+       {std::tuple{"reversed", "repaired: {reordered_packets: 2, duplicate_packets: 0}",
+                   "; repaired: 2 data packets out of time order put back in it, 0 captured twice kept once;"},
+        std::tuple{"twice", "repaired: {reordered_packets: 0, duplicate_packets: 3}",
+                   "; repaired: 0 data packets out of time order put back in it, 3 captured twice kept once;"}}) {
+    const auto r =
+        testing::RunGrove(std::string("import velodyne-pcap ") + name + ".pcap --gnss track.txt --out " + name, dir.path());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.err.find(said), std::string::npos) << r.err;
+    EXPECT_NE(core::ReadFile(dir.path() / name / "import.yaml").find(yaml), std::string::npos) << name;
+    EXPECT_EQ(core::ReadFile(dir.path() / name / "ladar/scans.csv"), clean) << name;
+  }
+  const auto clash = testing::RunGrove("import velodyne-pcap clash.pcap --gnss track.txt --out clash", dir.path());
+  EXPECT_EQ(clash.exit_code, 2);
+  EXPECT_EQ(clash.err, "clash.pcap: record 1 has the time stamp of record 0 but other data: not one VLP-16's capture\n");
+  EXPECT_FALSE(fs::exists(dir.path() / "clash"));
+}
+
+// A track across 00:00 UTC is read on (the day goes on), and so is one saved with a byte-order
+// mark and CR line breaks; a track that never moves gives no heading for a horizontal offset.
+TEST(ImportTest, ATrackAcrossMidnightOrSavedOddlyIsReadAndAStationaryOneNeedsNoHeading) {
+  testing::ScratchDir dir;
+  constexpr double kMidnight = kHourUnix - 8 * 3600.0 + 86400.0;  // 2018-08-02 00:00:00 UTC
+  // Packets at 23:59:59.6 (3599.6 s past the hour), the host's clock half a second later.
+  std::ofstream(dir.path() / "late.pcap", std::ios::binary)
+      << testing::Pcap({{2368, testing::Packet(0x37, 3599600000u)}, {2368, testing::Packet(0x37, 3599601300u)}}, false,
+                       static_cast<std::uint32_t>(kMidnight - 1));
+  std::string across;  // 23:59:58.00 to 00:00:01.00, a fix each 0.2 s, driving east
+  for (int k = 0; k < 16; ++k) {
+    const double t = 86398.0 + 0.2 * k, tod = t >= 86400.0 ? t - 86400.0 : t;
+    const int hh = static_cast<int>(tod / 3600), mm = static_cast<int>(tod / 60) % 60;
+    char line[160];
+    std::snprintf(line, sizeof(line), "%02d%02d%05.2f\t%.3f\t%.3f\t4615913.838\t283.9\t%.3f\n", hh, mm, tod - hh * 3600 - mm * 60,
+                  t, 288334.55 + 0.2 * k, t);
+    across += line;
+  }
+  std::ofstream(dir.path() / "across.txt") << across;
+  const auto r = testing::RunGrove("import velodyne-pcap late.pcap --gnss across.txt --out across", dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto fixes = core::ParseNmea(core::ReadFile(dir.path() / "across/gps/fixes.nmea"), "fixes.nmea");
+  ASSERT_EQ(fixes.size(), 16u);
+  EXPECT_NEAR(fixes.front().unix_time_s, kMidnight - 2.0, 1e-6);
+  EXPECT_NEAR(fixes.back().unix_time_s, kMidnight + 1.0, 1e-6);
+  // The same track with a byte-order mark and classic-Mac line breaks: the same Recording.
+  std::string odd = "\xEF\xBB\xBF" + across;
+  std::replace(odd.begin(), odd.end(), '\n', '\r');
+  std::ofstream(dir.path() / "odd.txt", std::ios::binary) << odd;
+  const auto o = testing::RunGrove("import velodyne-pcap late.pcap --gnss odd.txt --out odd", dir.path());
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_EQ(core::ReadFile(dir.path() / "odd/gps/fixes.nmea"), core::ReadFile(dir.path() / "across/gps/fixes.nmea"));
+  // A receiver standing still: no heading, so an offset across the travel cannot be placed.
+  WriteCapture(dir.path() / "cap.pcap");
+  std::string still;
+  for (int k = 0; k < 16; ++k) {
+    char line[160];
+    std::snprintf(line, sizeof(line), "%.2f\t0\t288334.550\t4615913.838\t283.9\t0\n", 80000.0 + 0.2 * k);
+    still += line;
+  }
+  std::ofstream(dir.path() / "still.txt") << still;
+  const auto refused =
+      testing::RunGrove("import velodyne-pcap cap.pcap --gnss still.txt --offset 0,0.30,0.06 --out still", dir.path());
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_EQ(refused.err,
+            "still.txt: the track never moves faster than 0.05 m/s, so it gives no heading to turn the antenna-to-LiDAR "
+            "offset (0.000, 0.300) m by: give an offset of 0,0,z or a track that moves\n");
+  EXPECT_FALSE(fs::exists(dir.path() / "still"));
+  EXPECT_EQ(testing::RunGrove("import velodyne-pcap cap.pcap --gnss still.txt --offset 0,0,0.06 --out up", dir.path()).exit_code,
+            0);
 }
 
 TEST(ImportTest, BadInputsExit2NamingTheirFileAndWriteNothing) {

@@ -142,30 +142,24 @@ TEST(SweepResumeTest, TwoRunnersOnOneFolderShareThePoints) {
   EXPECT_EQ(core::ReadFile(dir.path() / "sw/summary.csv"), core::ReadFile(dir.path() / "alone/summary.csv"));
 }
 
-// What a writer killed on another run left (NAME.tmp-PID) is removed by the next runner once its
-// process is gone and it is a minute old; a live writer's file, or a fresh one, stays.
-TEST(SweepResumeTest, LeftoversOfKilledWritersAreRemovedAndLiveOnesKept) {
+// Files named like temporaries (NAME.tmp-PID of a dead process, old) are not the sweep's to
+// remove: its own temporaries have no name until they are complete, so a killed writer leaves none.
+TEST(SweepResumeTest, LookAlikesOfTemporariesAreLeftAlone) {
   testing::ScratchDir dir;
   ASSERT_EQ(testing::RunGrove("sweep '" + kScenario + "' -j 2 --out sw", dir.path()).exit_code, 0);
   const pid_t gone = ::fork();
   if (gone == 0) ::_exit(0);
   Wait(gone);
   const fs::path sw = dir.path() / "sw";
-  const auto plant = [&](const fs::path& file, pid_t pid, bool old) {
-    const fs::path path = file.string() + ".tmp-" + std::to_string(pid);
-    std::ofstream(path) << "half";
-    if (old) fs::last_write_time(path, fs::file_time_type::clock::now() - std::chrono::minutes(5));
+  const auto plant = [&](const fs::path& file) {
+    const fs::path path = file.string() + ".tmp-" + std::to_string(gone);
+    std::ofstream(path) << "mine";
+    fs::last_write_time(path, fs::file_time_type::clock::now() - std::chrono::minutes(5));
     return path;
   };
-  const fs::path stale = plant(sw / "summary.csv", gone, true);
-  const fs::path stale_input = plant(sw / ".inputs/0000000000000000.yaml", gone, true);
-  const fs::path fresh = plant(sw / "a.csv", gone, false);
-  const fs::path live = plant(sw / "b.csv", ::getpid(), true);
+  const fs::path planted[] = {plant(sw / "summary.csv"), plant(sw / ".inputs/0000000000000000.yaml"), plant(sw / "a.csv")};
   ASSERT_EQ(testing::RunGrove("sweep '" + kScenario + "' -j 2 --out sw", dir.path()).exit_code, 0);
-  EXPECT_FALSE(fs::exists(stale));
-  EXPECT_FALSE(fs::exists(stale_input));
-  EXPECT_TRUE(fs::exists(fresh));
-  EXPECT_TRUE(fs::exists(live));
+  for (const fs::path& p : planted) EXPECT_EQ(core::ReadFile(p), "mine") << p;
 }
 
 // The reviewed scripts in tests/data/sweep/slurm/, with @GROVE@, @SCENARIO@, @SWEEP@ and

@@ -108,7 +108,8 @@ TEST(SweepTest, HarvestSweepScoresResumesAndDraws) {
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
   EXPECT_NE(resumed.err.find("2 points: 1 already done, 1 run, 0 failed; 1 at a time"), std::string::npos) << resumed.err;
   EXPECT_EQ(core::ReadFile(dir.path() / "sw" / noisy_id / "metrics.json"), before);
-  EXPECT_FALSE(fs::exists(dir.path() / "sw" / ("." + noisy_id + ".partial-99999")));
+  // A folder only named like a staging folder holds no marker that proves it the sweep's: kept.
+  EXPECT_TRUE(fs::exists(dir.path() / "sw" / ("." + noisy_id + ".partial-99999")));
 
   // Figures from the files alone, the same SVG bytes each time.
   const auto figures = testing::RunGrove("figures sw", dir.path());

@@ -52,6 +52,28 @@ std::string Shell(const std::string& command) {
   return out;
 }
 
+// A cloud in which no canopy is found (here: none of a million returns, as a sparse LADAR would
+// give) is known only once the cloud is made: the run finishes, its metrics.json says so as a
+// status, and its GIS layers are empty ones GDAL opens. (A LADAR that cannot reach the crowns is
+// refused before the work: CliTest.)
+TEST(VolumetryTest, ALadarThatFindsNoCanopyEndsWithAStatusNotAnError) {
+  testing::ScratchDir dir;
+  std::string scenario = kScenario;
+  scenario.replace(scenario.find("volumetry: {enabled: true}"), 26, "volumetry: {enabled: true, min_points: 1000000}");
+  std::ofstream(dir.path() / "v.yaml") << scenario;
+  const auto r = testing::RunGrove("run v.yaml --out run", dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("; volumetry 0 canopies for 2 trees (0 found, 0 merged, 0 split)"), std::string::npos) << r.err;
+  std::map<std::string, std::string> m;
+  for (const auto& [key, value] : eval::FlattenMetrics(core::ReadFile(dir.path() / "run/metrics.json"), "metrics.json"))
+    m[key] = value;
+  EXPECT_EQ(m.at("volumetry.status"),
+            "no canopy found in the LADAR's cloud (its range, dropout, path or mount keep it from the trees)");
+  EXPECT_EQ(m.count("volumetry.height_error_m"), 0u);  // not measured: absent, never 0
+  const std::string gdal = Shell("gdalinfo '" + (dir.path() / "run/volumetry/canopy_volume.tif").string() + "'");
+  EXPECT_NE(gdal.find("WGS 84 / UTM zone 17N"), std::string::npos) << gdal;
+}
+
 TEST(VolumetryTest, BothSidesOfARowGiveEachCanopysVolumeAndHeight) {
   testing::ScratchDir dir;
   std::ofstream(dir.path() / "v.yaml") << kScenario;
@@ -61,6 +83,7 @@ TEST(VolumetryTest, BothSidesOfARowGiveEachCanopysVolumeAndHeight) {
   const fs::path metrics = dir.path() / "run/metrics.json";
   const std::map<std::string, double> m = testing::ReadMetrics(metrics);
   EXPECT_EQ(m.at("volumetry.trees_found"), 2);
+  EXPECT_NE(core::ReadFile(metrics).find("\"status\": \"ok\""), std::string::npos);
   EXPECT_EQ(m.at("volumetry.canopies_scored"), 2);
   EXPECT_LT(m.at("volumetry.volume_error_pct.convex_hull"), 15.0);
   EXPECT_NEAR(m.at("volumetry.volume_error_pct.delaunay"), m.at("volumetry.volume_error_pct.convex_hull"), 1e-3);
