@@ -128,8 +128,9 @@ fs::path DefaultRunPath(const Scenario& scenario, const std::string& resolved) {
 
 struct RunArgs {
   std::optional<std::string> file, out;
-  std::vector<core::Rigid3d> poses;  // render: world_from_camera of each still
-  sim::Shard shard;                  // run --shard K/N
+  std::vector<core::Rigid3d> poses;     // render: world_from_camera of each still
+  std::vector<std::string> pose_texts;  // as given, for messages
+  sim::Shard shard;                     // run --shard K/N
 };
 
 // "K/N": shard K (from 0) of N (2 to 64).
@@ -173,6 +174,25 @@ core::Rigid3d ParsePose(const std::string& text) {
   return core::WorldFromCameraLooking(Eigen::Vector3d(v[0], v[1], v[2]), v[3] * deg, v[4] * deg, v[5] * deg);
 }
 
+// A still from inside a trunk shows bark: refused, naming the pose and the tree, before the
+// rendering (the grove is built by then: where each tree stands is known only from it).
+void CheckPosesOutsideTrunks(const std::vector<std::string>& texts, const std::vector<core::Rigid3d>& poses,
+                             const scenes::Grove& grove) {
+  const double radius = grove.options.trunk.radius_m.max;
+  for (size_t k = 0; k < poses.size(); ++k) {
+    const Eigen::Vector3d& at = poses[k].translation;
+    for (const scenes::TreeTruth& t : grove.trees) {
+      const double off_axis = (at.head<2>() - t.base.head<2>()).norm();
+      if (off_axis >= radius || at.z() < t.base.z() || at.z() > t.crown->TopZ()) continue;
+      char why[200];
+      std::snprintf(why, sizeof(why),
+                    "': the camera is inside tree %d's trunk (%.3f m from its axis; a trunk's radius is up to %g m)", t.tree,
+                    off_axis, radius);
+      throw UsageError("--pose '" + texts[k] + why);
+    }
+  }
+}
+
 RunArgs ParseRunArgs(const std::string& command, const ParsedArgs& a) {
   RunArgs r;
   if (a.positional().size() > 1) throw UsageError(command + " takes one FILE");
@@ -182,7 +202,7 @@ RunArgs ParseRunArgs(const std::string& command, const ParsedArgs& a) {
     if (const auto shard = a.Value("--shard")) r.shard = ParseShard(*shard);
   }
   if (command == "render") {
-    for (const std::string& pose : a.Values("--pose")) r.poses.push_back(ParsePose(pose));
+    for (const std::string& pose : a.Values("--pose")) r.poses.push_back(ParsePose(pose)), r.pose_texts.push_back(pose);
   }
   return r;
 }
@@ -302,6 +322,7 @@ int RunCommand(const std::string& command, const std::vector<std::string>& args)
     }
   }
   if (command == "render") {
+    CheckPosesOutsideTrunks(parsed.pose_texts, parsed.poses, grove);
     progress.Step("rendering the stills");
     RenderStills(scenario.sensors.camera, grove, scenario.seed, parsed.poses, run.dir());
     sensed += "; camera " + std::to_string(parsed.poses.size()) + " stills";

@@ -53,13 +53,6 @@ std::string GroveKey(const scenes::GroveOptions& g) {
   return g.rows >= g.trees_per_row ? "grove.rows" : "grove.trees_per_row";
 }
 
-// How long the platform records, s, and the key that sets it.
-struct Drive {
-  double seconds = 0.0;
-  std::string key;
-  double length_m = 0.0;
-};
-
 Drive VehicleDrive(const Scenario& s) {
   const sim::VehicleOptions& v = s.platform.vehicle;
   const std::vector<Eigen::Vector2d> path = sim::PlanVehiclePath(v, s.grove);
@@ -72,15 +65,7 @@ Drive VehicleDrive(const Scenario& s) {
   return d;
 }
 
-// What a run makes, counted from its options: the basis of the memory, disk and time estimates.
-struct RunCounts {
-  bool vehicle = false, arm = false;
-  Drive drive;
-  double ladar_s = 0.0, per_scan = 0.0, beams = 0.0;
-  std::string beams_key;  // what sets the beams' count
-  double pixels = 0.0, frames = 0.0;
-  std::string frames_key;
-};
+}  // namespace
 
 RunCounts CountRun(const Scenario& s) {
   RunCounts c;
@@ -102,8 +87,6 @@ RunCounts CountRun(const Scenario& s) {
                                                           : "scan.duration_s";
   return c;
 }
-
-}  // namespace
 
 MemoryBudget MemoryBudget::Default() {
   if (const char* env = std::getenv("GROVE_MEMORY_BUDGET"); env && *env) return Parse(env, "GROVE_MEMORY_BUDGET");

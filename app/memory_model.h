@@ -28,6 +28,25 @@ struct MemoryBudget {
   static MemoryBudget Parse(std::string_view text, const std::string& what = "--memory-budget");
 };
 
+// How long the platform records, s, the key that sets it, and the path's length.
+struct Drive {
+  double seconds = 0.0;
+  std::string key;
+  double length_m = 0.0;
+};
+
+// What a run makes, counted from its options: the basis of the memory, disk and time estimates.
+struct RunCounts {
+  bool vehicle = false, arm = false;
+  Drive drive;
+  double ladar_s = 0.0, per_scan = 0.0, beams = 0.0;
+  std::string beams_key;  // what sets the beams' count
+  double pixels = 0.0;
+  double frames = 0.0;  // a vehicle's and the scan pass's exactly; an arm's at most about (twice its shots)
+  std::string frames_key;
+};
+RunCounts CountRun(const Scenario& scenario);
+
 // One thing held in memory, with the scenario key that drives its size.
 struct MemoryPart {
   std::string what;  // "the grove's meshes (600 trees, 8.80M leaves)"

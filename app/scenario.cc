@@ -160,6 +160,15 @@ std::vector<core::Problem> FindingProblems(const Scenario& s, ScenarioUse use) {
                              (vehicle ? " with camera: false" : "") +
                              ", no scan: pass with camera: true): an arm, a vehicle with its camera or scan.camera would");
     }
+    // A vehicle's and the scan pass's frames are as many as their duration and rate give.
+    const RunCounts counts = CountRun(s);
+    for (const auto& [enabled, first, stage] : {std::tuple{p.tracking.enabled, p.tracking.first_frame, "tracking"},
+                                                std::tuple{p.mosaic.enabled, p.mosaic.first_frame, "mosaic"}}) {
+      if (!enabled || !frames || arm || first < counts.frames) continue;
+      refuse(std::string("pipeline.") + stage + ".first_frame",
+             std::to_string(first) + " is past the last of the " + core::FormatReal(counts.frames) +
+                 " frames the run records (frame " + core::FormatReal(counts.frames - 1) + "; set by " + counts.frames_key + ")");
+    }
     if (p.volumetry.enabled && !ladar) {
       refuse("pipeline.volumetry.enabled", "needs a LADAR, and nothing here carries one (platform.type " + type +
                                                ", scan.enabled false): a vehicle or the scan: pass would");

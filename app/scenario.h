@@ -91,7 +91,8 @@ Scenario LoadScenario(const std::filesystem::path& file, const MemoryBudget& bud
 // their keys): a stage enabled with nothing to read (camera stages without frames, the volumetry
 // without a LADAR), a sensor that can never see a tree (mounted under the ground, a LADAR that
 // drops every beam or whose range stops short of the nearest crown), arm shots under the ground,
-// a grove with every tree missing, crowns that hold their neighbours' trunks scored tree by tree.
+// a grove with every tree missing, crowns that hold their neighbours' trunks scored tree by tree,
+// a tracking or mosaic first_frame past the frames a vehicle or the scan pass records.
 std::vector<core::Problem> FindingProblems(const Scenario& scenario, ScenarioUse use = ScenarioUse::kRun);
 
 // Whether `grove run` of the scenario reads the dotted key (a sweep over a key no point reads

@@ -481,6 +481,11 @@ const BadLog kBadLogs[] = {
      {{"tiny.yaml", kTiny}},
      "render tiny.yaml --pose 0,-3,-1,0,0,90 --out out",
      "grove: --pose '0,-3,-1,0,0,90': the camera is not above the ground (z must be over 0 m)\n"},
+    {"render: a pose inside a trunk",
+     {{"tiny.yaml", kTiny}},
+     "render tiny.yaml --pose 0.01,0,0.3,0,0,90 --out out --quiet",
+     "grove: --pose '0.01,0,0.3,0,0,90': the camera is inside tree 1's trunk (0.010 m from its axis; a trunk's radius is up "
+     "to 0.09 m)\n"},
     {"a command that is not UTF-8 (shown escaped)",
      {},
      "\"$(printf 'frob\\377')\"",

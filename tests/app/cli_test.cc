@@ -163,6 +163,11 @@ const BadScenario kBadScenarios[] = {
      "grove:\n  tree_spacing_m: 0.5\nplatform: {type: vehicle}\npipeline:\n  volumetry: {enabled: true}\n",
      "bad.yaml:2:19: grove.tree_spacing_m: 0.5 m puts each trunk inside its neighbour's crown (radius from 1 m): the canopies "
      "cannot be scored tree by tree; set pipeline.volumetry.structure: hedgerow to score the rows as hedgerows"},
+    {"tracking from a frame past the last",
+     "platform:\n  type: vehicle\n  vehicle: {path: alley, duration_s: 1}\nsensors:\n  camera: {fps: 10}\npipeline:\n"
+     "  tracking: {enabled: true, first_frame: 30}\n",
+     "bad.yaml:7:42: pipeline.tracking.first_frame: 30 is past the last of the 11 frames the run records (frame 10; set by "
+     "sensors.camera.fps)"},
     {"a latitude past UTM's band (the GIS layers are UTM)", "grove:\n  origin: {lat_deg: 88}\n",
      "bad.yaml:2:21: grove.origin.lat_deg: value 88 is out of range [-80, 84]"},
     {"negative spacing", "grove:\n  tree_spacing_m: -4\n",
