@@ -134,7 +134,8 @@ int FiguresCommand(const std::vector<std::string>& args) {
   }
   int status = 0;
   ::waitpid(pid, &status, 0);
-  return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? 0 : 1;
+  if (!WIFEXITED(status)) return 1;
+  return WEXITSTATUS(status) == 0 || WEXITSTATUS(status) == 2 ? WEXITSTATUS(status) : 1;  // 2: the script refused a file
 }
 
 }  // namespace grove::app

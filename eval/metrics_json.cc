@@ -97,6 +97,11 @@ nlohmann::ordered_json ParseObject(const std::string& text, const std::string& f
     what = colon == std::string::npos ? what : what.substr(colon + 2);
     const auto [line, column] = LineColumn(text, e.byte > 0 ? e.byte - 1 : 0);
     throw core::InputError(core::Problem{file, line, column, "", "not JSON: " + what});
+  } catch (const nlohmann::json::exception& e) {  // a number past a double's range (1e999), …
+    std::string what = e.what();                  // "[json.exception.out_of_range.406] number overflow parsing '1e999'"
+    const size_t bracket = what.find("] ");
+    throw core::InputError(
+        core::Problem{file, 0, 0, "", "not JSON we read: " + what.substr(bracket == std::string::npos ? 0 : bracket + 2)});
   }
   if (!root.is_object()) {
     throw core::InputError(core::Problem{file, 0, 0, "", "not a JSON object (metrics.json as 'grove run' writes it)"});

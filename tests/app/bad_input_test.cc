@@ -160,6 +160,8 @@ const BadFile kBadFiles[] = {
      "metrics.json:1:25: not JSON: syntax error while parsing value - invalid literal; last read: '\"median_mm\": N'"},
     {"metrics: a section that is no object", kMetrics, "{\"recon\": [1, 2]}",
      "metrics.json: recon: expected an object (a stage's section), got array"},
+    {"metrics: a number past a double's range", kMetrics, "{\"recon\": {\"median_mm\": 1e999}}",
+     "metrics.json: not JSON we read: number overflow parsing '1e999'"},
     {"metrics: nested 50,000 deep", kMetrics, std::string(50000, '[') + std::string(50000, ']'),
      "metrics.json:1:33: nested deeper than 32 levels (metrics.json as 'grove run' writes it has 4)"},
     {"summary.csv: a NaN", kSummary, "point,status,recon.plucker.median_error_m\na,done,nan\n",

@@ -102,6 +102,24 @@ TEST(CliTest, GlobalOptionsAndRepeatedOrBadOutputPaths) {
   EXPECT_EQ(names, (std::vector<std::string>{"q", "s", "tiny.yaml"}));
 }
 
+// What `grove figures` cannot draw from is said in one line, never a traceback: a metrics.json
+// of the right shape with a word for a number exits 2 naming the folder; a run with nothing to
+// draw says so and exits 0.
+TEST(CliTest, FiguresSayWhatTheyCannotDrawInOneLine) {
+  ScratchDir dir;
+  Write(dir.path() / "tiny.yaml", "grove: {trees_per_row: 1, leaves: {area_density_m2_per_m3: 0.2}}\n");
+  ASSERT_EQ(RunGrove("run tiny.yaml --out r --quiet", dir.path()).exit_code, 0);
+  const auto nothing = RunGrove("figures r", dir.path());
+  EXPECT_EQ(nothing.exit_code, 0) << nothing.err;
+  EXPECT_EQ(nothing.err.rfind("grove figures: r: no figure to draw: ", 0), 0u) << nothing.err;
+  Write(dir.path() / "r/metrics.json", R"({"recon": {"plucker": {"median_error_m": "x", "points": 3}}})");
+  const auto word = RunGrove("figures r", dir.path());
+  EXPECT_EQ(word.exit_code, 2);
+  EXPECT_EQ(word.err.rfind("grove figures: r: cannot draw from its files: ", 0), 0u) << word.err;
+  EXPECT_EQ(word.err.find("Traceback"), std::string::npos) << word.err;
+  EXPECT_EQ(std::count(word.err.begin(), word.err.end(), '\n'), 1) << word.err;
+}
+
 // `grove figures` runs Debian's python3 whatever environment is active: a venv's python3 first in
 // PATH (without matplotlib) and PYTHONHOME / PYTHONPATH pointing nowhere change nothing.
 TEST(CliTest, FiguresIgnoreAnActivePythonEnvironment) {
@@ -379,8 +397,11 @@ TEST(CliTest, ValidatePrintsEveryProblem) {
             "'leaf_length_m'?)\n");
 }
 
+// Each in a scratch folder of its own: RunGrove leaves .stdout and .stderr where it runs, and
+// tests run in parallel.
 TEST(CliTest, ValidScenarioValidatesSilently) {
-  const auto r = RunGrove("validate '" GROVE_SOURCE_DIR "/scenarios/quickstart.yaml'", fs::current_path());
+  ScratchDir dir;
+  const auto r = RunGrove("validate '" GROVE_SOURCE_DIR "/scenarios/quickstart.yaml'", dir.path());
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out, "");
   EXPECT_EQ(r.err, "");
@@ -388,11 +409,12 @@ TEST(CliTest, ValidScenarioValidatesSilently) {
 
 // Every scenario the repository ships validates, sweeps and real logs (data/real) included.
 TEST(CliTest, EveryShippedScenarioValidates) {
+  ScratchDir dir;
   int checked = 0;
   for (const auto& entry : fs::directory_iterator(GROVE_SOURCE_DIR "/scenarios")) {
     const std::string name = entry.path().filename().string();
     if (entry.path().extension() != ".yaml") continue;
-    const auto r = RunGrove("validate '" + entry.path().string() + "'", fs::current_path());
+    const auto r = RunGrove("validate '" + entry.path().string() + "'", dir.path());
     EXPECT_EQ(r.exit_code, 0) << name << ": " << r.err;
     ++checked;
   }
@@ -505,7 +527,8 @@ TEST(CliTest, AnArmScanOfATreeThatIsNotThereStopsTheRunAndLeavesNothing) {
 }
 
 TEST(CliTest, HelpVersionAndUsageErrors) {
-  const fs::path here = fs::current_path();
+  ScratchDir dir;
+  const fs::path here = dir.path();
   EXPECT_EQ(RunGrove("--version", here).out, "grove 0.1.0\n");
   const auto help = RunGrove("--help", here);
   EXPECT_EQ(help.exit_code, 0);
