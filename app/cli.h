@@ -93,5 +93,6 @@ int FiguresCommand(const std::vector<std::string>& args);
 int ImportCommand(const std::vector<std::string>& args);
 int MergeCommand(const std::vector<std::string>& args);
 int ShardCommand(const std::vector<std::string>& args);
+int KeysCommand(const std::vector<std::string>& args);
 
 }  // namespace grove::app

@@ -53,6 +53,8 @@ const std::vector<Subcommand>& Subcommands() {
        "  merge SHARD... --out DIR\n"
        "                         join the shards of one drive (run --shard K/N) into its run folder\n",
        [](const std::string&, Args a) { return MergeCommand(a); }},
+      {"keys", "  keys [--markdown]      every scenario key: type, default, allowed values, unit\n",
+       [](const std::string&, Args a) { return KeysCommand(a); }},
       {"figures", "  figures DIR            matplotlib figures (PNG, SVG) of a run or sweep folder\n",
        [](const std::string&, Args a) { return FiguresCommand(a); }},
       {"report",

@@ -6,8 +6,12 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "app/cli.h"
+#include "core/file_io.h"
 #include "support/test_support.h"
 
 namespace grove::app {
@@ -524,6 +528,51 @@ TEST(CliTest, AnArmScanOfATreeThatIsNotThereStopsTheRunAndLeavesNothing) {
   EXPECT_EQ(r.err, "platform.arm.path.tree: tree 5 is not in the grove\n");
   EXPECT_FALSE(fs::exists(dir.path() / "out"));
   for (const auto& e : fs::directory_iterator(dir.path())) EXPECT_EQ(e.path().filename(), "a.yaml");
+}
+
+// The scenario reference cannot drift: docs/reference/scenario.md is what `grove keys --markdown`
+// prints, and every key `grove keys` lists, each set to its default in one file, is a scenario
+// `grove validate` takes (the reader knows every key the reference names, at the type it says).
+TEST(CliTest, TheKeyReferenceIsTheCodesAndEveryKeyReadsBack) {
+  ScratchDir dir;
+  const auto markdown = RunGrove("keys --markdown", dir.path());
+  ASSERT_EQ(markdown.exit_code, 0) << markdown.err;
+  EXPECT_EQ(markdown.out, core::ReadFile(GROVE_SOURCE_DIR "/docs/reference/scenario.md"))
+      << "regenerate it: build/app/grove keys --markdown > docs/reference/scenario.md";
+  const auto plain = RunGrove("keys", dir.path());
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  std::istringstream lines(plain.out.substr(0, plain.out.find("\n\nchecked across keys:")));
+  std::string yaml, line;
+  std::vector<std::string> previous;
+  int keys = 0;
+  while (std::getline(lines, line)) {
+    const size_t type = line.find("  "), value = line.find("  default "), allowed = line.find("  allowed ");
+    ASSERT_TRUE(type != std::string::npos && value != std::string::npos && allowed != std::string::npos) << line;
+    const std::string path = line.substr(0, type), given = line.substr(value + 10, allowed - value - 10);
+    std::vector<std::string> parts;
+    for (size_t start = 0; start <= path.size();) {
+      const size_t dot = std::min(path.find('.', start), path.size());
+      parts.push_back(path.substr(start, dot - start));
+      start = dot + 1;
+    }
+    size_t common = 0;
+    while (common + 1 < parts.size() && common + 1 < previous.size() && parts[common] == previous[common]) ++common;
+    for (size_t i = common; i + 1 < parts.size(); ++i) yaml += std::string(2 * i, ' ') + parts[i] + ":\n";
+    if (given != "(none)") yaml += std::string(2 * (parts.size() - 1), ' ') + parts.back() + ": " + given + "\n";
+    previous = parts;
+    ++keys;
+  }
+  EXPECT_GT(keys, 250);
+  int rows = 0;  // the page's table rows: one a key
+  for (size_t at = markdown.out.find("\n| `"); at != std::string::npos; at = markdown.out.find("\n| `", at + 1)) ++rows;
+  EXPECT_EQ(rows, keys);
+  Write(dir.path() / "every.yaml", yaml);
+  const auto every = RunGrove("validate every.yaml", dir.path());
+  EXPECT_EQ(every.exit_code, 0) << every.err << "\n" << yaml;
+  // The ranges a user looks for, said.
+  EXPECT_NE(markdown.out.find("| `grove.fruit.per_tree` | integer | `60` | 0 … 2000 |  |"), std::string::npos);
+  EXPECT_NE(markdown.out.find("| `grove.leaves.area_density_m2_per_m3` | number | `4` | 0 … 20 | m²/m³ |"), std::string::npos);
+  EXPECT_NE(markdown.out.find("65535, the id scheme's 16 instance bits"), std::string::npos);
 }
 
 TEST(CliTest, HelpVersionAndUsageErrors) {

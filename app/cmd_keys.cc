@@ -1,0 +1,167 @@
+// `grove keys [--markdown]`: every scenario key with its type, default, allowed values and unit,
+// walked from the same Visit() the reader walks, so the reference cannot drift from the code.
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "app/cli.h"
+#include "app/scenario.h"
+#include "core/config.h"
+#include "core/ids.h"
+
+namespace grove::app {
+namespace {
+
+constexpr const char* kKeysHelp = R"(usage: grove keys [--markdown]
+
+Prints every key a scenario may set: its dotted path, its type, its default (as `grove run`
+resolves a scenario that does not set it), the values it allows and its unit (from the key's
+suffix: _m metres, _deg degrees, _s seconds, …); then the checks across keys that `validate`
+and `run` make. --markdown prints the same as the tables of docs/reference/scenario.md, which a
+test holds equal to this output. A preset (sensors.camera.preset, sensors.gps.preset) sets the
+defaults of the keys after it; the defaults shown are those without one.
+)";
+
+struct Key {
+  std::string path, type, value, allowed;
+};
+
+// The unit a key's name says, "" when it says none.
+std::string UnitOf(std::string_view key) {
+  const std::pair<std::string_view, std::string_view> suffixes[] = {
+      {"_m2_per_m3", "m²/m³"}, {"_rad_s", "rad/s"}, {"_per_m", "per m"}, {"_m_s", "m/s"}, {"_mps", "m/s"},
+      {"_m2", "m²"},           {"_m3", "m³"},       {"_mm", "mm"},       {"_deg", "°"},   {"_hz", "Hz"},
+      {"_px", "px"},           {"_pct", "%"},       {"_in", "in"},       {"_m", "m"},     {"_s", "s"}};
+  for (const auto& [suffix, unit] : suffixes) {
+    if (key.size() > suffix.size() && key.substr(key.size() - suffix.size()) == suffix) return std::string(unit);
+  }
+  if (key.ends_with("fraction") || key.ends_with("probability") || key.ends_with("share")) return "share of 1";
+  return "";
+}
+
+std::string Range(double min, double max) {
+  return core::FormatReal(min) + " … " + core::FormatReal(max);
+}
+
+// Records each field as it is visited, with the path of the sections it lies in.
+class KeyLister final : public core::FieldVisitor {
+ public:
+  std::vector<Key> keys;
+  std::vector<std::pair<std::string, std::string>> checks;  // (key, the rule's message)
+
+  void Real(std::string_view key, double& value, double min, double max) override {
+    Add(key, "number", core::FormatReal(value), Range(min, max));
+  }
+  void Integer(std::string_view key, int& value, int min, int max) override {
+    Add(key, "integer", std::to_string(value), Range(min, max));
+  }
+  void Seed(std::string_view key, std::uint64_t& value) override { Add(key, "integer", std::to_string(value), "0 … 2^64 − 1"); }
+  void Boolean(std::string_view key, bool& value) override { Add(key, "boolean", value ? "true" : "false", "true, false"); }
+  void Name(std::string_view key, std::string& value) override { Add(key, "name", value, "letters, digits, _ . -"); }
+  void Path(std::string_view key, std::string& value) override {
+    Add(key, "path", value, "a file, relative to the scenario's folder");
+  }
+  void Choice(std::string_view key, std::string& value, std::span<const std::string_view> allowed) override {
+    std::string names;
+    for (const std::string_view name : allowed) names += (names.empty() ? "" : ", ") + std::string(name);
+    Add(key, "choice", value, names);
+  }
+  using FieldVisitor::Choice;
+  void RealInterval(std::string_view key, core::Interval& value, double min, double max) override {
+    Add(key, "[min, max] or a number", "[" + core::FormatReal(value.min) + ", " + core::FormatReal(value.max) + "]",
+        "within " + Range(min, max));
+  }
+  void IntegerInterval(std::string_view key, core::IntInterval& value, int min, int max) override {
+    Add(key, "[min, max] or an integer", "[" + std::to_string(value.min) + ", " + std::to_string(value.max) + "]",
+        "within " + Range(min, max));
+  }
+  void Section(std::string_view key, const std::function<void(FieldVisitor&)>& fields) override {
+    const std::string outer = prefix_;
+    prefix_ = Join(key) + ".";
+    fields(*this);
+    prefix_ = outer;
+  }
+  void Require(bool, std::string_view key, std::string_view message) override { checks.emplace_back(Join(key), message); }
+
+ private:
+  std::string Join(std::string_view key) const { return prefix_ + std::string(key); }
+  void Add(std::string_view key, std::string type, std::string value, std::string allowed) {
+    if (Join(key) == "program_version") return;  // written for the record, never read
+    keys.push_back({Join(key), std::move(type), std::move(value), std::move(allowed)});
+  }
+  std::string prefix_;
+};
+
+// The checks made before a run that no single key's range says (FindingProblems and the layout).
+std::vector<std::string> RunChecks() {
+  return {
+      "each tree's leaves (its crown's shell area × grove.leaves.area_density_m2_per_m3 ÷ the leaf's area) at most " +
+          std::to_string(core::kMaxInstance) +
+          ", the id scheme's 16 instance bits: a dense grove of large crowns is refused "
+          "at the density key",
+      "the run's estimated peak memory within the memory budget, and its estimated writes within the disk budget",
+      "a camera stage (reconstruct, tracking, detection, mosaic) only with frames: an arm, a vehicle with its camera, or "
+      "the scan: pass with camera: true; the volumetry only with a LADAR: a vehicle or the scan: pass",
+      "a vehicle's camera and LADAR above the ground; a LADAR that drops fewer than every beam and reaches the nearest "
+      "crown (half the row spacing less the largest crown radius)",
+      "an arm's shots above the ground; a tracking or mosaic first_frame before the last frame",
+      "not every tree missing; a tree spacing at least the smallest crown radius when the volumetry scores tree by tree",
+      "every key a sweep varies read by some point's run",
+  };
+}
+
+std::string Cell(const std::string& text) {
+  std::string out;
+  for (const char c : text) out += c == '|' ? std::string("\\|") : std::string(1, c);
+  return out;
+}
+
+}  // namespace
+
+int KeysCommand(const std::vector<std::string>& args) {
+  const ParsedArgs a("keys", args, {{"--markdown"}});
+  if (a.help()) {
+    std::cout << kKeysHelp;
+    return 0;
+  }
+  if (!a.positional().empty()) throw UsageError("keys takes no FILE");
+  Scenario scenario;
+  KeyLister lister;
+  scenario.Visit(lister);
+  if (!a.Has("--markdown")) {
+    for (const Key& k : lister.keys) {
+      const std::string unit = UnitOf(k.path);
+      std::cout << k.path << "  " << k.type << "  default " << (k.value.empty() ? "(none)" : k.value) << "  allowed " << k.allowed
+                << (unit.empty() ? "" : "  unit " + unit) << "\n";
+    }
+    std::cout << "\nchecked across keys:\n";
+    for (const auto& [key, message] : lister.checks) std::cout << "  " << key << ": " << message << "\n";
+    for (const std::string& check : RunChecks()) std::cout << "  " << check << "\n";
+    return 0;
+  }
+  std::cout << "# Scenario keys\n\n"
+               "Every key a scenario may set, as `grove keys --markdown` prints it from the code (a test keeps this page\n"
+               "equal to that output: do not edit it by hand). The default is what `grove run` resolves when the key is\n"
+               "not set; a preset (`sensors.camera.preset`, `sensors.gps.preset`) sets the defaults of the keys after it.\n";
+  std::string section;
+  for (size_t i = 0; i < lister.keys.size(); ++i) {
+    const Key& k = lister.keys[i];
+    const size_t dot = k.path.find('.');
+    const std::string top = dot == std::string::npos ? "" : k.path.substr(0, dot);
+    if (i == 0 || top != section) {
+      section = top;
+      std::cout << "\n## " << (top.empty() ? std::string("The top level") : "`" + top + "`") << "\n\n"
+                << "| key | type | default | allowed | unit |\n|---|---|---|---|---|\n";
+    }
+    std::cout << "| `" << k.path << "` | " << Cell(k.type) << " | " << (k.value.empty() ? "" : "`" + Cell(k.value) + "`") << " | "
+              << Cell(k.allowed) << " | " << UnitOf(k.path) << " |\n";
+  }
+  std::cout << "\n## Checked across keys\n\n";
+  for (const auto& [key, message] : lister.checks) std::cout << "- `" << key << "`: " << message << "\n";
+  for (const std::string& check : RunChecks()) std::cout << "- " << check << "\n";
+  return 0;
+}
+
+}  // namespace grove::app
