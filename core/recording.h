@@ -65,9 +65,10 @@ inline constexpr RecordingFile kCameraPoses{"camera/poses.tum", FileSide::kSenso
 inline constexpr RecordingFile kPoseUncertainty{"camera/pose_uncertainty.yaml", FileSide::kSensor,
                                                 "position_sigma_m, rotation_sigma_deg: the per-frame error the robot states",
                                                 "per axis"};
-inline constexpr RecordingFile kLadarScans{"ladar/scans.csv", FileSide::kSensor,
-                                           "t_s, scan, beam, angle_rad, range_m[, elevation_rad] (no return: max range)",
-                                           "the LADAR's frame: angle from its x axis about z, elevation from its xy plane"};
+inline constexpr RecordingFile kLadarScans{
+    "ladar/scans.csv", FileSide::kSensor, "t_s, scan, beam, angle_rad, range_m[, elevation_rad] (no return: max range)",
+    "the LADAR's frame: line_2d: (0, cos a, sin a), the angle a from +y towards +z about its x axis (the travel); spinning_3d: "
+    "(cos e cos a, cos e sin a, sin e), the azimuth a from +x towards +y about z, the elevation e from its xy plane"};
 inline constexpr RecordingFile kGpsFixes{"gps/fixes.nmea", FileSide::kSensor, "NMEA 0183 GGA + RMC per fix",
                                          "WGS-84, UTC; the antenna"};
 inline constexpr RecordingFile kOdometry{

@@ -38,7 +38,7 @@ grove_test(app_test
   LIBS grove_app grove_eval)
 add_dependencies(app_test grove)
 grove_test(integration_test
-  SOURCES integration/import_test.cc integration/link_order_test.cc integration/mosaic_test.cc integration/platform_test.cc integration/quickstart_test.cc
+  SOURCES integration/conventions_test.cc integration/import_test.cc integration/link_order_test.cc integration/mosaic_test.cc integration/platform_test.cc integration/quickstart_test.cc
           integration/recon_pipeline_test.cc integration/report_browser_test.cc integration/sweep_resume_test.cc integration/sweep_test.cc integration/tracking_test.cc integration/volumetry_test.cc
   LIBS grove_app grove_algos grove_eval grove_importers)
 add_dependencies(integration_test grove)

@@ -1,0 +1,76 @@
+// The conventions the Recording's files state (core/recording.h, README's table), each checked
+// against a run folder: a sentence a user builds on must be what the files hold.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/file_io.h"
+#include "core/recording.h"
+#include "support/test_support.h"
+
+namespace grove {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Each beam's direction in the LADAR's own frame, from the truth (world direction, and the pose
+// at its scan's start: the scan: pass is straight, so the pose holds through the scan), beside
+// the angles ladar/scans.csv gives it.
+struct Beam {
+  double angle_rad = 0.0, elevation_rad = 0.0;
+  Eigen::Vector3d direction;
+};
+
+std::vector<Beam> BeamsInLadarFrame(const fs::path& run) {
+  const std::vector<core::LadarBeam> scans = core::ReadLadarScans(run);
+  const std::vector<core::CleanBeam> clean = core::ReadCleanBeams(run);
+  const std::vector<core::StampedPose> poses = core::ReadPoses(run, core::files::kTrueLadarPoses);
+  std::map<std::pair<int, int>, const core::LadarBeam*> by_beam;
+  for (const core::LadarBeam& b : scans) by_beam[{b.scan, b.beam}] = &b;
+  std::vector<Beam> out;
+  for (const core::CleanBeam& c : clean) {
+    const auto it = by_beam.find({c.scan, c.beam});
+    if (it == by_beam.end() || c.scan >= static_cast<int>(poses.size())) continue;
+    out.push_back({it->second->angle_rad, it->second->elevation_rad,
+                   poses[static_cast<size_t>(c.scan)].pose.rotation.inverse() * c.direction});
+  }
+  return out;
+}
+
+// ladar/scans.csv's angle_rad: a line_2d scanner's beam is (0, cos a, sin a) in its frame (from
+// +y towards +z, about its x axis, the travel); a spinning_3d scanner's is (cos e cos a, cos e sin
+// a, sin e) (the azimuth from +x towards +y about z, the elevation from the xy plane).
+TEST(ConventionsTest, TheLadarAnglesAreWhereTheFilesSayTheBeamsPoint) {
+  testing::ScratchDir dir;
+  const std::string grove = "grove: {trees_per_row: 1, leaves: {area_density_m2_per_m3: 0.2}}\n";
+  testing::WriteText(dir.path() / "line.yaml", grove + "sensors: {ladar: {pattern: line_2d, beams: 19, start_angle_deg: -30}}\n");
+  testing::WriteText(dir.path() / "spin.yaml",
+                     grove + "sensors: {ladar: {pattern: spinning_3d, channels: 4, azimuth_steps: 36}}\n");
+  for (const char* name : {"line", "spin"}) {
+    const auto r = testing::RunGrove(std::string("scan ") + name + ".yaml --out " + name + " --quiet", dir.path());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  const std::vector<Beam> line = BeamsInLadarFrame(dir.path() / "line");
+  ASSERT_GT(line.size(), 100u);
+  for (const Beam& b : line) {
+    EXPECT_LT((b.direction - Eigen::Vector3d(0.0, std::cos(b.angle_rad), std::sin(b.angle_rad))).norm(), 1e-4)
+        << b.angle_rad << ": " << b.direction.transpose();
+  }
+  const std::vector<Beam> spin = BeamsInLadarFrame(dir.path() / "spin");
+  ASSERT_GT(spin.size(), 100u);
+  for (const Beam& b : spin) {
+    const Eigen::Vector3d said(std::cos(b.elevation_rad) * std::cos(b.angle_rad),
+                               std::cos(b.elevation_rad) * std::sin(b.angle_rad), std::sin(b.elevation_rad));
+    EXPECT_LT((b.direction - said).norm(), 1e-4) << b.angle_rad << ", " << b.elevation_rad << ": " << b.direction.transpose();
+  }
+  // And the sentence says so.
+  EXPECT_NE(std::string(core::files::kLadarScans.frame).find("line_2d: (0, cos a, sin a)"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace grove
