@@ -182,9 +182,7 @@ int MergeCommand(const std::vector<std::string>& args) {
   if (a.positional().empty()) throw UsageError("merge takes the shards' run folders");
   const std::optional<fs::path> out = a.OutPath("--out");
   if (!out) throw UsageError("merge needs --out DIR");
-  if (const std::string problem = core::RunFolderProblem(*out); !problem.empty()) {
-    throw core::InputError(core::Problem{out->string(), 0, 0, "", problem});  // before reading a shard
-  }
+  core::CheckNewRunFolder(*out);  // before reading a shard
   const auto start = std::chrono::steady_clock::now();
   core::WatchInterrupts();
 

@@ -77,10 +77,8 @@ int ReportCommand(const std::vector<std::string>& args) {
   }
   const std::vector<fs::path> dirs(a.positional().begin(), a.positional().end());
   const fs::path out = a.OutPath("--out").value_or(fs::path("results") / "report");
-  if (const std::string problem = core::RunFolderProblem(out); !problem.empty()) {  // before reading a folder
-    throw core::InputError(core::Problem{out.string(), 0, 0, "", problem});
-  }
-  core::WatchInterrupts();  // Ctrl-C and SIGTERM remove the unfinished report
+  core::CheckNewRunFolder(out);  // before reading a folder
+  core::WatchInterrupts();       // Ctrl-C and SIGTERM remove the unfinished report
   std::optional<fs::path> claims;
   if (const auto file = a.Value("--claims")) {
     claims = *file;

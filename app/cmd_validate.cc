@@ -46,11 +46,7 @@ int ValidateCommand(const std::vector<std::string>& args) {
   const std::string& file = a.positional()[0];
   const MemoryBudget budget = MemoryBudget::Given(a.Value("--memory-budget"));
   const std::optional<std::filesystem::path> out = a.OutPath("--out");
-  if (out) {
-    if (const std::string problem = core::RunFolderProblem(*out); !problem.empty()) {
-      throw core::InputError(core::Problem{out->string(), 0, 0, "", problem});
-    }
-  }
+  if (out) core::CheckNewRunFolder(*out);
   const DiskBudget disk = DiskBudget::For(out.value_or("results"), a.Value("--disk-budget"));
   const Scenario scenario = LoadScenario(file, budget, &disk);
   if (!scenario.sweep.empty()) ExpandSweep(file, budget);  // every point a valid scenario

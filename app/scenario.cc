@@ -138,15 +138,31 @@ Scenario ParseScenario(const std::string& text, const std::string& file, const s
   return scenario;
 }
 
+namespace {
+
+// What feeds the stages of `grove run` (after LoadScenario has set scan.enabled for the command).
+struct StageInputs {
+  bool frames = false;  // camera frames: an arm, a vehicle with its camera, the scan pass with its camera
+  bool ladar = false;   // LADAR scans: a vehicle, the scan pass, a real log
+};
+
+StageInputs InputsOf(const Scenario& s) {
+  const sim::PlatformType type = s.platform.type;
+  const bool vehicle = type == sim::PlatformType::kVehicle;
+  return {type == sim::PlatformType::kArm || (vehicle && s.platform.vehicle.camera) || (s.scan.enabled && s.scan.camera),
+          vehicle || s.scan.enabled || type == sim::PlatformType::kRecording};
+}
+
+}  // namespace
+
 std::vector<core::Problem> FindingProblems(const Scenario& s, ScenarioUse use) {
   std::vector<core::Problem> out;
   const auto refuse = [&](const std::string& key, const std::string& why) { out.push_back(core::Problem{"", 0, 0, key, why}); };
   const sim::PlatformOptions& platform = s.platform;
   const bool vehicle = platform.type == sim::PlatformType::kVehicle, arm = platform.type == sim::PlatformType::kArm;
   const bool recording = platform.type == sim::PlatformType::kRecording;
-  const bool scan = use == ScenarioUse::kScan || (use == ScenarioUse::kRun && s.scan.enabled);
-  const bool frames = use != ScenarioUse::kRender && (arm || (vehicle && platform.vehicle.camera) || (scan && s.scan.camera));
-  const bool ladar = vehicle || scan || recording;
+  const StageInputs inputs = InputsOf(s);
+  const bool frames = use != ScenarioUse::kRender && inputs.frames, ladar = inputs.ladar;
   const std::string type(core::NameOf(platform.type));
   if (use != ScenarioUse::kRender) {
     const PipelineOptions& p = s.pipeline;
@@ -226,23 +242,19 @@ std::vector<core::Problem> FindingProblems(const Scenario& s, ScenarioUse use) {
   return out;
 }
 
-namespace {
-
-// What reads a group of keys, and the reason when nothing does ("" when the key is read).
-std::string KeyUnread(const Scenario& s, const std::string& key) {
+std::string UnreadBecause(const Scenario& s, const std::string& key) {
   const auto under = [&](const char* prefix) { return key.rfind(prefix, 0) == 0; };
   const sim::PlatformType type = s.platform.type;
   const bool vehicle = type == sim::PlatformType::kVehicle, arm = type == sim::PlatformType::kArm;
-  const bool frames = arm || (vehicle && s.platform.vehicle.camera) || (s.scan.enabled && s.scan.camera);
-  const bool ladar = vehicle || s.scan.enabled;
+  const StageInputs inputs = InputsOf(s);
+  const bool frames = inputs.frames, ladar = vehicle || s.scan.enabled;  // a real log reads no sensors.ladar key
   const std::string platform = "platform.type is " + std::string(core::NameOf(type));
   const PipelineOptions& p = s.pipeline;
-  for (const auto& [enabled, stage, input, has] :
-       {std::tuple{p.reconstruct.enabled, "reconstruct", "camera frames", frames},
-        std::tuple{p.tracking.enabled, "tracking", "camera frames", frames},
-        std::tuple{p.detection.enabled, "detection", "camera frames", frames},
-        std::tuple{p.mosaic.enabled, "mosaic", "camera frames", frames},
-        std::tuple{p.volumetry.enabled, "volumetry", "a LADAR", ladar || type == sim::PlatformType::kRecording}}) {
+  for (const auto& [enabled, stage, input, has] : {std::tuple{p.reconstruct.enabled, "reconstruct", "camera frames", frames},
+                                                   std::tuple{p.tracking.enabled, "tracking", "camera frames", frames},
+                                                   std::tuple{p.detection.enabled, "detection", "camera frames", frames},
+                                                   std::tuple{p.mosaic.enabled, "mosaic", "camera frames", frames},
+                                                   std::tuple{p.volumetry.enabled, "volumetry", "a LADAR", inputs.ladar}}) {
     const std::string section = std::string("pipeline.") + stage + ".";
     if (!under(section.c_str()) || key == section + "enabled") continue;
     if (!enabled) return section + "enabled is false";
@@ -255,16 +267,6 @@ std::string KeyUnread(const Scenario& s, const std::string& key) {
   if (under("sensors.camera.") && !frames) return "nothing makes camera frames: " + platform;
   if (under("scan.") && key != "scan.enabled" && !s.scan.enabled) return "scan.enabled is false";
   return "";
-}
-
-}  // namespace
-
-bool ReadsKey(const Scenario& scenario, const std::string& key) {
-  return KeyUnread(scenario, key).empty();
-}
-
-std::string UnreadBecause(const Scenario& scenario, const std::string& key) {
-  return KeyUnread(scenario, key);
 }
 
 MemoryEstimate CheckRunnable(const Scenario& scenario, const std::string& text, const std::string& file,

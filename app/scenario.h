@@ -95,10 +95,10 @@ Scenario LoadScenario(const std::filesystem::path& file, const MemoryBudget& bud
 // a tracking or mosaic first_frame past the frames a vehicle or the scan pass records.
 std::vector<core::Problem> FindingProblems(const Scenario& scenario, ScenarioUse use = ScenarioUse::kRun);
 
-// Whether `grove run` of the scenario reads the dotted key (a sweep over a key no point reads
-// runs one scenario many times): a stage's options only while the stage runs, a platform's only
-// for that platform, a sensor's only while something carries it. UnreadBecause says why not.
-bool ReadsKey(const Scenario& scenario, const std::string& key);
+// Why `grove run` of the scenario reads no value of the dotted key, or "" when it reads it (a
+// sweep over a key no point reads runs one scenario many times): a stage's options are read only
+// while the stage runs, a platform's only for that platform, a sensor's only while something
+// carries it.
 std::string UnreadBecause(const Scenario& scenario, const std::string& key);
 
 // The checks `grove run` would otherwise make only after work began: the memory estimate against

@@ -154,7 +154,7 @@ std::vector<SweepPoint> ExpandSweep(const Scenario& base, const std::string& tex
         p.memory_bytes = CheckRunnable(s, p.scenario_yaml, file.string(), budget, &size, new_layout).peak_bytes();
         if (new_layout) laid_out.emplace(layout_key, size);
         p.pipeline = s.pipeline;
-        for (size_t a = 0; a < base.sweep.size(); ++a) read[a] = read[a] || ReadsKey(s, base.sweep[a].key);
+        for (size_t a = 0; a < base.sweep.size(); ++a) read[a] = read[a] || UnreadBecause(s, base.sweep[a].key).empty();
         char id[17];
         std::snprintf(id, sizeof(id), "%016llx", static_cast<unsigned long long>(core::Fnv1a64(ResolvedScenarioYaml(s))));
         p.id = id;

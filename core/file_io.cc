@@ -355,11 +355,17 @@ std::string RunFolderProblem(const fs::path& given) {
   return "";
 }
 
+void CheckNewRunFolder(const fs::path& final_path) {
+  if (const std::string problem = RunFolderProblem(final_path); !problem.empty()) {
+    throw InputError(Problem{final_path.empty() ? "--out" : final_path.string(), 0, 0, "", problem});
+  }
+}
+
 RunFolder::RunFolder(const fs::path& final_path) : final_(NormalizedOutputPath(final_path.string())) {
   const auto refuse = [&](const std::string& why) {
     return InputError(Problem{final_.empty() ? "--out" : final_.string(), 0, 0, "", why});
   };
-  if (const std::string problem = RunFolderProblem(final_); !problem.empty()) throw refuse(problem);
+  CheckNewRunFolder(final_);
   const fs::path parent = final_.parent_path();
   std::error_code ec;
   std::vector<fs::path> missing;  // deepest first

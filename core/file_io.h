@@ -97,6 +97,9 @@ inline constexpr const char* kStagingMarker = ".grove-staging";
 // exists already (a dangling symbolic link included), or its nearest existing parent is not a
 // folder we may write.
 std::string RunFolderProblem(const std::filesystem::path& final_path);
+// The same as an InputError naming the path (or "--out" when it is empty), for a command to
+// refuse its output folder before any work.
+void CheckNewRunFolder(const std::filesystem::path& final_path);
 
 // A run folder built under a hidden staging name and renamed into place by Commit(), so a
 // crashed or interrupted run never leaves a folder that looks complete. An existing folder is

@@ -183,7 +183,7 @@ FrameAndClock ReadFrameAndClock(const std::filesystem::path& run_dir, const Fram
 }
 
 ShardFile MeasureShardFile(const std::filesystem::path& run_dir, const RecordingFile& file) {
-  ShardFile f{std::string(file.path), 0, Fnv1a64("")};
+  ShardFile f{std::string(file.path), 0, kFnv1a64Offset};
   std::ifstream in(PathOf(run_dir, file), std::ios::binary);
   if (!in) throw InputError(Problem{PathOf(run_dir, file).string(), 0, 0, "", "cannot open"});
   std::vector<char> buffer(1 << 20);

@@ -29,10 +29,15 @@ struct TrackFix {
   Eigen::Vector3d enu;  // about the first fix (the antenna's)
 };
 
-// The sensor's time of a data packet: its stamp past the hour, in the hour nearest the host's.
+// The hour a data packet's stamp belongs to (unix s): the one that puts it nearest the host's clock.
+double PacketHourUnixS(const UdpDatagram& d) {
+  const double past_hour = Vlp16StampUs(d.payload) * 1e-6;
+  return std::round((d.capture_unix_s - past_hour) / kHour_s) * kHour_s;
+}
+
+// The sensor's time of a data packet, unix s.
 double PacketUnixS(const UdpDatagram& d) {
-  const double past_hour = Vlp16StampPastHourS(d.payload);
-  return std::round((d.capture_unix_s - past_hour) / kHour_s) * kHour_s + past_hour;
+  return PacketHourUnixS(d) + Vlp16StampUs(d.payload) * 1e-6;
 }
 
 // The data packets in the sensor's time order, each once: a capture merged or replayed out of
@@ -43,7 +48,9 @@ std::vector<const UdpDatagram*> InSensorOrder(std::vector<const UdpDatagram*> da
   std::vector<std::pair<double, const UdpDatagram*>> stamped;
   for (const UdpDatagram* d : data) stamped.emplace_back(PacketUnixS(*d), d);
   for (size_t k = 1; k < stamped.size(); ++k) s->reordered_packets += stamped[k].first < stamped[k - 1].first ? 1 : 0;
-  std::stable_sort(stamped.begin(), stamped.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  if (s->reordered_packets > 0) {
+    std::stable_sort(stamped.begin(), stamped.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  }
   std::vector<const UdpDatagram*> out;
   for (size_t k = 0; k < stamped.size(); ++k) {
     if (k > 0 && stamped[k].first == stamped[k - 1].first) {
@@ -163,9 +170,7 @@ VelodyneImportSummary ImportVelodynePcap(const VelodyneImportOptions& o, const s
     const double next = k + 1 < data.size() ? Vlp16FirstAzimuthDeg(data[k + 1]->payload) : -1.0;
     const std::vector<Vlp16Firing> firings =
         DecodeVlp16(d.payload, next, o.pcap.string() + ": record " + std::to_string(d.record));
-    // The hour the sensor's stamp belongs to: the one that puts it nearest the host's clock.
-    const double past_hour = firings.front().t_past_hour_s;
-    const double hour = std::round((d.capture_unix_s - past_hour) / kHour_s) * kHour_s;
+    const double hour = PacketHourUnixS(d);
     for (const Vlp16Firing& f : firings) {
       ++s.firings;
       if (f.azimuth_rad < last_azimuth - std::numbers::pi) ++scan, beam = 0;  // wrapped: a new rotation

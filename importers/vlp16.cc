@@ -45,7 +45,7 @@ std::vector<Vlp16Firing> DecodeVlp16(std::span<const std::uint8_t> p, double nex
                   product);
     fail(text);
   }
-  const auto stamp_us = static_cast<std::uint32_t>(std::lround(Vlp16StampPastHourS(p) * 1e6));
+  const std::uint32_t stamp_us = Vlp16StampUs(p);
   double azimuth[kBlocks];
   for (int b = 0; b < kBlocks; ++b) {
     const size_t at = static_cast<size_t>(b) * kBlockBytes;
@@ -91,11 +91,10 @@ std::vector<Vlp16Firing> DecodeVlp16(std::span<const std::uint8_t> p, double nex
   return out;
 }
 
-double Vlp16StampPastHourS(std::span<const std::uint8_t> p) {
-  if (p.size() < 1204) return 0.0;
-  const std::uint32_t us = static_cast<std::uint32_t>(p[1200]) | static_cast<std::uint32_t>(p[1201]) << 8 |
-                           static_cast<std::uint32_t>(p[1202]) << 16 | static_cast<std::uint32_t>(p[1203]) << 24;
-  return us * 1e-6;
+std::uint32_t Vlp16StampUs(std::span<const std::uint8_t> p) {
+  if (p.size() < 1204) return 0;
+  return static_cast<std::uint32_t>(p[1200]) | static_cast<std::uint32_t>(p[1201]) << 8 |
+         static_cast<std::uint32_t>(p[1202]) << 16 | static_cast<std::uint32_t>(p[1203]) << 24;
 }
 
 }  // namespace grove::importers

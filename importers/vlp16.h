@@ -40,7 +40,7 @@ std::vector<Vlp16Firing> DecodeVlp16(std::span<const std::uint8_t> packet, doubl
 // The first block's azimuth of a data packet, degrees.
 double Vlp16FirstAzimuthDeg(std::span<const std::uint8_t> packet);
 
-// A data packet's time stamp, seconds past the hour (its bytes 1200…1203, µs).
-double Vlp16StampPastHourS(std::span<const std::uint8_t> packet);
+// A data packet's time stamp, µs past the hour (its bytes 1200…1203).
+std::uint32_t Vlp16StampUs(std::span<const std::uint8_t> packet);
 
 }  // namespace grove::importers

@@ -82,7 +82,8 @@ pid_t Spawn(std::vector<std::string> command, const std::string& err) {
   sigaddset(&defaults, SIGINT);
   sigaddset(&defaults, SIGTERM);
   posix_spawnattr_setsigdefault(&attributes, &defaults);
-  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGDEF);
+  posix_spawnattr_setpgroup(&attributes, 0);  // a group of its own: signalled as one with its children
+  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGDEF | POSIX_SPAWN_SETPGROUP);
   pid_t pid = 0;
   const int started = posix_spawnp(&pid, argv[0], &files, &attributes, argv.data(), environ);
   posix_spawn_file_actions_destroy(&files);
@@ -157,11 +158,12 @@ TEST(RunFolderTest, ARunRemovesOnlyTheStagingOfDeadRuns) {
       {"unshare", "--pid", "--fork", "--kill-child", binary, "run", scenario, "--out", (dir.path() / "live").string(), "--quiet"},
       (dir.path() / "live.err").string());
   ASSERT_TRUE(wait_for_staging("live"));
+  ::kill(-live, SIGSTOP);  // held alive (its lock held) while the next run looks beside it
   const auto next = RunGrove("run tiny.yaml --out next --quiet", dir.path());
   ASSERT_EQ(next.exit_code, 0) << next.err;
   EXPECT_FALSE(HasStaging(dir.path(), "killed"));
-  const bool still_running = ::waitpid(live, nullptr, WNOHANG) == 0;
-  EXPECT_TRUE(!still_running || HasStaging(dir.path(), "live")) << "a live run's staging folder was removed";
+  EXPECT_TRUE(HasStaging(dir.path(), "live")) << "a live run's staging folder was removed";
+  ::kill(-live, SIGCONT);
   int status = 0;
   ::waitpid(live, &status, 0);
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << std::ifstream(dir.path() / "live.err").rdbuf();

@@ -85,6 +85,9 @@ TEST(FileIoTest, RunFolderAppearsOnlyOnCommit) {
 // A writer that dies before its commit leaves nothing, not even a temporary under another name.
 TEST(FileIoTest, AKilledWritersTemporaryIsGoneWithIt) {
   testing::ScratchDir dir;
+  const int probe = ::open(dir.path().c_str(), O_TMPFILE | O_WRONLY, 0644);
+  if (probe < 0) GTEST_SKIP() << "no O_TMPFILE here: the temporary is named NAME.tmp-TOKEN and stays";
+  ::close(probe);
   const pid_t child = ::fork();
   if (child == 0) {
     AtomicFile file(dir.path() / "big.csv");
