@@ -12,8 +12,10 @@
 #include "app/cli.h"
 #include "app/progress.h"
 #include "app/scenario.h"
+#include "app/stages.h"
 #include "core/error.h"
 #include "core/file_io.h"
+#include "core/geodesy.h"
 #include "core/recording.h"
 #include "eval/camera_truth.h"
 #include "eval/cloud_files.h"
@@ -22,7 +24,10 @@
 #include "eval/detection_score.h"
 #include "eval/metrics_json.h"
 #include "eval/recon_score.h"
+#include "eval/track_results.h"
 #include "eval/trajectory_score.h"
+#include "eval/volume_results.h"
+#include "eval/volumetry_score.h"
 #include "exporters/masks.h"
 
 namespace grove::app {
@@ -33,6 +38,8 @@ namespace files = core::files;
 
 constexpr const char* kScoreHelp = R"(usage: grove score RUN --kind detections RESULT [--min-score S] [--out DIR]
        grove score RUN --kind points CLOUD [--max-depth M] [--out DIR]
+       grove score RUN --kind volumes CSV|GEOJSON [--against hull|envelope] [--out DIR]
+       grove score RUN --kind tracks CSV [--out DIR]
        grove score RUN --kind trajectory TUM [--reference camera|ladar|vehicle] [--out DIR]
 
 Scores a result made elsewhere against the run's truth, with the code that scores the built-in
@@ -52,6 +59,20 @@ methods, into DIR/score.json (default RUN/scores/KIND-<result's name>; never ove
               (the share of the canopy's surface seen by two cameras or more with a point within
               5 mm, 1 in) and the F-score of the two; every built-in reconstruction method of the
               run (recon/vertices.csv) scored the same way beside it
+  volumes     tree volumes (CSV: x_m, y_m in the grove's ENU frame, or tree; columns ending _m3;
+              height_m if estimated; or GeoJSON points, WGS 84, the same names as properties):
+              each estimate on the tree whose trunk is nearest, within its crown's radius (or the
+              tree it names), one to one, against the tree's true volume — its leaves' convex hull
+              (the default) or its crown's envelope (--against envelope) — as the built-in
+              volumetry is scored: signed median error (%), |error| median and p95, share within
+              ±10 %, n; beside the mean-tree baseline (every tree given the grove's mean true
+              volume) and, on the trees both scored, the run's built-in volumes
+              (volumetry/canopies.csv)
+  tracks      feature tracks (CSV: track, frame, u, v; OpenCV's pixels, the top-left pixel's centre
+              at (0, 0); a track's frames consecutive) against the true flow, as the built-in
+              trackers are scored: each track's first position fixes the world point it follows,
+              then endpoint error (median, p95), drift, error growth, occluded frames held; beside
+              the stationary baseline (every track held where it starts)
   trajectory  a TUM file (t tx ty tz qx qy qz qw, world_from_sensor) against the run's true one,
               as evo scores it: poses matched by time (within 0.01 s), aligned SE(3) and Sim(3)
               (Umeyama, positions), then ATE (m, °) and RPE between consecutive poses (m, °):
@@ -61,6 +82,7 @@ Options:
                  0.5; COCO's AP ranks them all)
   --max-depth M  points: the surface scored lies within M metres of the camera that saw it, and
                  so do the points (default: twice the frames' median canopy depth)
+  --against T    volumes: the true volume an estimate is held to: hull (the default) or envelope
   --reference R  trajectory: the true trajectory of the camera (truth/camera_poses.tum, the
                  default), the LADAR (truth/ladar_poses.tum) or the vehicle (truth/vehicle_path.tum)
   --out DIR      the new folder
@@ -160,6 +182,15 @@ int ScoreDetections(const fs::path& run, const fs::path& result, double min_scor
   return 0;
 }
 
+// The result's row name in the report: the score folder's (unique under scores/), less the
+// kind's prefix, with no dot (a row's name in the report holds none).
+std::string RowName(const core::RunFolder& folder, const std::string& kind) {
+  std::string name = folder.final_path().filename().string();
+  if (name.rfind(kind + "-", 0) == 0) name = name.substr(kind.size() + 1);
+  for (char& c : name) c = c == '.' ? '_' : c;
+  return name;
+}
+
 int ScorePoints(const fs::path& run, const fs::path& result, double max_depth_m, core::RunFolder& folder) {
   const std::vector<Eigen::Vector3d> cloud = eval::ReadCloud(result);
   std::map<std::string, std::vector<Eigen::Vector3d>> built_in;
@@ -173,11 +204,7 @@ int ScorePoints(const fs::path& run, const fs::path& result, double max_depth_m,
   score.result = result.string();
   score.spacing_m = surface.spacing_m;
   score.max_depth_m = surface.max_depth_m;
-  // The row's name: the score folder's (unique under scores/), less the kind's prefix.
-  std::string yours = folder.final_path().filename().string();
-  if (yours.rfind("points-", 0) == 0) yours = yours.substr(7);
-  yours += " (yours)";
-  for (char& c : yours) c = c == '.' ? '_' : c;  // a row's name in the report holds no dot
+  const std::string yours = RowName(folder, "points") + " (yours)";
   const eval::CloudScorer scorer(surface);
   score.clouds[yours] = scorer.Score(cloud);
   score.surface_samples = score.clouds[yours].surface;
@@ -224,6 +251,101 @@ int ScoreTrajectoryFile(const fs::path& run, const fs::path& result, const core:
   return 0;
 }
 
+// A signed error (+4.2 %) or a magnitude (4.2 %), or n/a over no tree.
+std::string Percent(const eval::VolumeErrors& e, double v, bool is_signed) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, is_signed ? "%+.1f %%" : "%.1f %%", v);
+  return e.n > 0 ? std::string(buf) : std::string("n/a");
+}
+
+int ScoreVolumes(const fs::path& run, const fs::path& result, eval::TrueVolume against, core::RunFolder& folder) {
+  const fs::path scenario_file = core::PathOf(run, files::kScenario);
+  Scenario scenario;
+  if (fs::exists(scenario_file))
+    scenario = ParseScenario(core::ReadFile(scenario_file, core::kMaxYamlBytes), scenario_file.string());
+  const core::LocalFrame frame(FrameAndClockOf(scenario, run).origin);
+  const eval::TreeEstimates estimates =
+      eval::ParseTreeVolumes(core::ReadFile(result, core::kMaxLogBytes), result.string(), frame);
+  std::optional<std::vector<eval::CanopyRow>> built_in;
+  if (core::Has(run, files::kVolumetryCanopies)) {
+    const fs::path table = core::PathOf(run, files::kVolumetryCanopies);
+    built_in = eval::ParseCanopyTable(core::ReadFile(table), table.string());
+  }
+  eval::VolumeResultScore score;
+  score.result = result.string();
+  score.score = eval::ScoreTreeVolumes(estimates.trees, core::ReadTrueCanopies(run), against, built_in ? &*built_in : nullptr);
+  const std::string name = RowName(folder, "volumes");
+  for (const std::string& column : estimates.columns) {
+    score.rows[column] = name + (estimates.columns.size() > 1 ? " " + column.substr(0, column.size() - 3) : "") + " (yours)";
+  }
+  for (const char* method : {"delaunay", "convex_hull", "alpha_shape"})
+    score.rows[method] = std::string(method) + " (beside " + name + ")";
+  score.mean_tree_row = "mean_tree_" + name + " (yours)";
+  eval::WriteVolumeResultScore(score, folder.dir() / "score.json");
+  folder.Commit();
+  const eval::TreeVolumeScore& s = score.score;
+  std::string line = "grove score: volumes: ";
+  for (const std::string& column : estimates.columns) {
+    const auto it = s.all.errors.find(column);
+    const eval::VolumeErrors e = it == s.all.errors.end() ? eval::VolumeErrors{} : it->second;
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "%s median error %s, |p95| %s, within ±10 %% %s (n %d); ", column.c_str(),
+                  Percent(e, e.median_pct, true).c_str(), Percent(e, e.p95_abs_pct, false).c_str(),
+                  e.n ? Fraction(e.within_10pct_share).c_str() : "n/a", e.n);
+    line += buf;
+  }
+  line += "mean tree median error " + Percent(s.all.mean_tree, s.all.mean_tree.median_pct, true) + ", |p95| " +
+          Percent(s.all.mean_tree, s.all.mean_tree.p95_abs_pct, false) + "; against the true " +
+          (against == eval::TrueVolume::kEnvelope ? "envelope" : "hull");
+  if (s.height) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "; height |error| median %.3f m", s.height->median_abs_m);
+    line += buf;
+  }
+  line += "; " + std::to_string(s.one_to_one) + " of " + std::to_string(s.estimates) + " estimates one to one (" +
+          std::to_string(s.unplaced) + " on no tree, " + std::to_string(s.shared_trees) + " trees shared), " +
+          std::to_string(s.trees) + " trees";
+  if (s.beside_built_in) line += ", " + std::to_string(s.beside_built_in->trees) + " beside the built-in volumetry";
+  std::fprintf(stderr, "%s\n", line.c_str());
+  std::cout << folder.final_path().string() << std::endl;
+  return 0;
+}
+
+int ScoreTrackFile(const fs::path& run, const fs::path& result, core::RunFolder& folder) {
+  eval::CameraTruth truth(run);
+  const std::vector<eval::TrackToScore> tracks =
+      eval::ParseTracks(core::ReadFile(result, core::kMaxLogBytes), result.string(), truth.frames());
+  eval::TrackResultScore score;
+  score.result = result.string();
+  score.tracks = static_cast<int>(tracks.size());
+  std::vector<eval::TrackToScore> stationary;
+  for (const eval::TrackToScore& t : tracks) {
+    score.positions += static_cast<int>(t.positions.size());
+    stationary.push_back({t.first_frame, std::vector<Eigen::Vector2d>(t.positions.size(), t.positions.front())});
+  }
+  const std::string name = RowName(folder, "tracks");
+  score.row = name + " (yours)";
+  score.stationary_row = "stationary_" + name + " (yours)";
+  score.score = eval::ScoreTracks(tracks, truth);
+  score.stationary = eval::ScoreTracks(stationary, truth);
+  eval::WriteTrackResultScore(score, folder.dir() / "score.json");
+  folder.Commit();
+  const auto px = [](const std::optional<double>& v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.2f px", v.value_or(0));
+    return v ? std::string(buf) : std::string("n/a");
+  };
+  const eval::TrackingScore& t = score.score;
+  std::fprintf(stderr,
+               "grove score: tracks: endpoint error median %s, p95 %s (stationary %s, %s), drift %s; %d tracks scored (%d on "
+               "no surface), %d positions, mean lifetime %.1f frames, %d of %d occluded frames held\n",
+               px(t.median_error_px).c_str(), px(t.p95_error_px).c_str(), px(score.stationary.median_error_px).c_str(),
+               px(score.stationary.p95_error_px).c_str(), px(t.drift_px).c_str(), t.features, t.no_truth, score.positions,
+               t.mean_lifetime_frames, t.held_through_occlusion, t.occluded_frames);
+  std::cout << folder.final_path().string() << std::endl;
+  return 0;
+}
+
 }  // namespace
 
 int ScoreCommand(const std::vector<std::string>& args) {
@@ -232,6 +354,7 @@ int ScoreCommand(const std::vector<std::string>& args) {
                       {"--min-score", "a score"},
                       {"--max-depth", "metres"},
                       {"--reference", "camera, ladar or vehicle"},
+                      {"--against", "hull or envelope"},
                       {"--out", "a folder"}});
   if (a.help()) {
     std::cout << kScoreHelp;
@@ -240,14 +363,24 @@ int ScoreCommand(const std::vector<std::string>& args) {
   if (a.positional().size() != 2)
     throw UsageError("score takes a run folder and a result file (grove score RUN --kind K RESULT)");
   const std::optional<std::string> kind = a.Value("--kind");
-  if (!kind) throw UsageError("score needs --kind: detections, points or trajectory");
-  if (*kind != "detections" && *kind != "points" && *kind != "trajectory") {
-    throw UsageError("--kind '" + *kind + "' is not one grove scores yet: detections, points or trajectory");
+  constexpr const char* kKinds = "detections, points, volumes, tracks or trajectory";
+  if (!kind) throw UsageError(std::string("score needs --kind: ") + kKinds);
+  if (*kind != "detections" && *kind != "points" && *kind != "trajectory" && *kind != "volumes" && *kind != "tracks") {
+    throw UsageError("--kind '" + *kind + "' is not one grove scores: " + kKinds);
   }
-  const bool points = *kind == "points", trajectory = *kind == "trajectory";
+  const bool points = *kind == "points", trajectory = *kind == "trajectory", volumes = *kind == "volumes";
   if (*kind != "detections" && a.Has("--min-score")) throw UsageError("--min-score is for --kind detections");
   if (!points && a.Has("--max-depth")) throw UsageError("--max-depth is for --kind points");
   if (!trajectory && a.Has("--reference")) throw UsageError("--reference is for --kind trajectory");
+  if (!volumes && a.Has("--against")) throw UsageError("--against is for --kind volumes");
+  eval::TrueVolume against = eval::TrueVolume::kHull;
+  if (const std::optional<std::string> t = a.Value("--against")) {
+    if (*t == "envelope") {
+      against = eval::TrueVolume::kEnvelope;
+    } else if (*t != "hull") {
+      throw UsageError("--against needs hull or envelope, got '" + *t + "'");
+    }
+  }
   const core::RecordingFile* reference = &files::kTrueCameraPoses;
   if (const std::optional<std::string> r = a.Value("--reference")) {
     if (*r == "ladar") {
@@ -270,19 +403,24 @@ int ScoreCommand(const std::vector<std::string>& args) {
   static constexpr const core::RecordingFile* kForDetections[] = {
       &files::kCameraFrame, &files::kIntrinsics, &files::kCameraPoses,    &files::kTrueIdImage,
       &files::kTrueDepth,   &files::kTrueFruits, &files::kTrueCameraPoses};
-  static constexpr const core::RecordingFile* kForPoints[] = {&files::kCameraFrame, &files::kIntrinsics, &files::kTrueIdImage,
+  // Points and tracks: the camera's frames and the truth of what each pixel sees.
+  static constexpr const core::RecordingFile* kForPixels[] = {&files::kCameraFrame, &files::kIntrinsics, &files::kTrueIdImage,
                                                               &files::kTrueDepth, &files::kTrueCameraPoses};
+  static constexpr const core::RecordingFile* kForVolumes[] = {&files::kTrueCanopies};
   const core::RecordingFile* const for_trajectory[] = {reference};
   RefuseLacking(run,
-                trajectory ? core::MissingFiles(run, for_trajectory)
-                : points   ? core::MissingFiles(run, kForPoints)
-                           : core::MissingFiles(run, kForDetections),
+                trajectory              ? core::MissingFiles(run, for_trajectory)
+                : volumes               ? core::MissingFiles(run, kForVolumes)
+                : *kind == "detections" ? core::MissingFiles(run, kForDetections)
+                                        : core::MissingFiles(run, kForPixels),
                 "scoring " + *kind);
   const std::string problem = core::InputFileProblem(result, core::kMaxLogBytes);
   if (!problem.empty()) throw core::InputError(core::Problem{result.string(), 0, 0, "", problem});
   const std::optional<fs::path> out = a.OutPath("--out");
   core::RunFolder folder(out ? *out : run / "scores" / (*kind + "-" + result.stem().string()));
   if (trajectory) return ScoreTrajectoryFile(run, result, *reference, folder);
+  if (volumes) return ScoreVolumes(run, result, against, folder);
+  if (*kind == "tracks") return ScoreTrackFile(run, result, folder);
   return points ? ScorePoints(run, result, max_depth_m, folder) : ScoreDetections(run, result, min_score, folder);
 }
 

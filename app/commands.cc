@@ -73,9 +73,9 @@ const std::vector<Subcommand>& Subcommands() {
        "                         a run folder in the field's formats, for algorithms made elsewhere\n",
        [](const std::string&, Args a) { return ExportCommand(a); }},
       {"score",
-       "  score RUN --kind detections|points|trajectory RESULT [--out DIR]\n"
-       "                         a result made elsewhere (COCO detections, a cloud, a TUM trajectory)\n"
-       "                         scored against the truth\n",
+       "  score RUN --kind detections|points|volumes|tracks|trajectory RESULT [--out DIR]\n"
+       "                         a result made elsewhere (COCO detections, a cloud, tree volumes,\n"
+       "                         feature tracks, a TUM trajectory) scored against the truth\n",
        [](const std::string&, Args a) { return ScoreCommand(a); }},
   };
   return table;

@@ -73,7 +73,7 @@ const std::vector<TableSpec>& HeadlineTables() {
         {"cross-section (m²)", "hedgerow.rows.*.cross_section_m2"},
         {"volume (m³)", "hedgerow.rows.*.volume_m3"},
         {"TRV (m³/ha)", "hedgerow.rows.*.trv_m3_per_ha"}}},
-      {"Feature tracking",
+      {"Feature tracking (stationary_*: the tracks of a tracker made elsewhere held where they start)",
        {{"median error (px)", "tracking.*.median_error_px"},
         {"p95 error (px)", "tracking.*.p95_error_px"},
         {"drift (px)", "tracking.*.drift_px"},
@@ -120,6 +120,21 @@ const std::vector<TableSpec>& HeadlineTables() {
         {"RPE RMSE (m)", "traj.*.se3.rpe_m.rmse"},
         {"RPE rotation RMSE (°)", "traj.*.se3.rpe_deg.rmse"},
         {"poses", "traj.*.se3.ate_m.n"}}},
+      {"Tree volumes made elsewhere (grove score --kind volumes; each estimate one to one with a true tree, against its true "
+       "hull or envelope as score.json says; mean_tree_*: every tree given the grove's mean true volume)",
+       {{"median error (%)", "vol.*.median_pct"},
+        {"|error| median (%)", "vol.*.median_abs_pct"},
+        {"|error| p95 (%)", "vol.*.p95_abs_pct"},
+        {"within ±10 %", "vol.*.within_10pct_share"},
+        {"n", "vol.*.n"},
+        {"height |error| median (m)", "vol.*.height_median_abs_m"}}},
+      {"Tree volumes made elsewhere beside the built-in volumetry, on the trees both scored (the built-in alpha shape against "
+       "the envelope, its hull and Delaunay volumes against the hull)",
+       {{"median error (%)", "vol_beside.*.median_pct"},
+        {"|error| median (%)", "vol_beside.*.median_abs_pct"},
+        {"|error| p95 (%)", "vol_beside.*.p95_abs_pct"},
+        {"within ±10 %", "vol_beside.*.within_10pct_share"},
+        {"n", "vol_beside.*.n"}}},
       {"Detections made elsewhere: COCO's AP of their fruit boxes (grove score; fruit under 30 % visible ignored)",
        {{"AP", "outside_coco.*.ap"},
         {"AP50", "outside_coco.*.ap50"},
@@ -353,7 +368,7 @@ std::vector<std::string> StageNotes(const Metrics& m) {
     notes.push_back("Ground: no return lay within 0.15 m of the ground plane, so its RMS and tilt are not measured (n/a).");
   }
   for (const auto& [key, value] : m) {
-    if (MatchRow("tracking.*.features", key)) {
+    if (MatchRow("tracking.*.features", key) && key.find("(yours)") == std::string::npos) {
       notes.push_back("Tracking: " + value +
                       " features a tracker; each error is against the feature's true position in the frames where it "
                       "stays visible, and the common-pairs table holds every node tracker to the same nodes and frames.");
@@ -388,6 +403,26 @@ std::vector<std::string> AddOutsideScores(const fs::path& run, Metrics* metrics)
     if (Lookup(score, "kind") == "points") {  // its rows are named already: the result's and the built-in methods'
       for (const auto& [key, value] : score) {
         if (key.rfind("points.", 0) == 0) metrics->emplace_back("cloud." + key.substr(7), value);
+      }
+      names.push_back(file.parent_path().filename().string());
+      continue;
+    }
+    if (Lookup(score, "kind") == "volumes" || Lookup(score, "kind") == "tracks") {  // named by the command, as points
+      std::vector<std::string> rows;
+      for (const auto& [key, value] : score) {
+        for (const auto& [from, to] : {std::pair<std::string, std::string>{"all.volumes.", "vol."},
+                                       {"beside_built_in.volumes.", "vol_beside."},
+                                       {"tracking.", "tracking."}}) {
+          if (key.rfind(from, 0) != 0) continue;
+          metrics->emplace_back(to + key.substr(from.size()), value);
+          const std::string row = key.substr(from.size(), key.find('.', from.size()) - from.size());
+          if (to == "vol." && (rows.empty() || rows.back() != row)) rows.push_back(row);
+        }
+      }
+      const std::string height = Lookup(score, "height.median_abs_m");
+      for (const std::string& row : rows) {  // the estimate's heights, on its rows (not the baseline's)
+        if (!height.empty() && row.rfind("mean_tree_", 0) != 0 && row.find("(yours)") != std::string::npos)
+          metrics->emplace_back("vol." + row + ".height_median_abs_m", height);
       }
       names.push_back(file.parent_path().filename().string());
       continue;

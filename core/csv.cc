@@ -1,6 +1,8 @@
 #include "core/csv.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
 
 #include "core/error.h"
 #include "core/file_io.h"
@@ -32,7 +34,10 @@ std::optional<size_t> CsvTable::Column(const std::string& name) const {
 }
 
 CsvTable ReadCsv(const std::filesystem::path& file) {
-  const std::string text = ReadFile(file);
+  return ParseCsv(ReadFile(file), file.string());
+}
+
+CsvTable ParseCsv(const std::string& text, const std::string& file) {
   CsvTable table;
   LineCursor lines(text);
   std::string_view line;
@@ -45,15 +50,28 @@ CsvTable ReadCsv(const std::filesystem::path& file) {
     std::vector<std::string> row = CsvFields(line);
     if (row.size() > table.header.size()) {
       throw InputError(
-          Problem{file.string(), lines.number(), 0, "",
+          Problem{file, lines.number(), 0, "",
                   std::to_string(row.size()) + " fields where the header has " + std::to_string(table.header.size())});
     }
     row.resize(table.header.size());
     table.rows.push_back(std::move(row));
     table.lines.push_back(lines.number());
   }
-  if (table.header.empty()) throw InputError(Problem{file.string(), 0, 0, "", "empty: no header line"});
+  if (table.header.empty()) throw InputError(Problem{file, 0, 0, "", "empty: no header line"});
   return table;
+}
+
+double CsvNumber(const CsvTable& table, size_t row, size_t column, const std::string& file) {
+  std::string cell = table.rows[row][column];
+  cell.erase(0, cell.find_first_not_of(" \t"));
+  cell.erase(cell.find_last_not_of(" \t") + 1);
+  char* end = nullptr;
+  const double v = std::strtod(cell.c_str(), &end);
+  if (cell.empty() || *end != '\0' || !std::isfinite(v)) {
+    throw InputError(
+        Problem{file, table.lines[row], 0, table.header[column], "needs a finite number, got '" + table.rows[row][column] + "'"});
+  }
+  return v;
 }
 
 }  // namespace grove::core

@@ -25,5 +25,11 @@ struct CsvTable {
 // Reads a CSV file; throws InputError naming the file (missing, empty, or a row longer than
 // its header, with the line).
 CsvTable ReadCsv(const std::filesystem::path& file);
+// The same of a file's text, `file` naming it in errors.
+CsvTable ParseCsv(const std::string& text, const std::string& file);
+
+// Row `row`'s cell of column `column` as a finite number (spaces round it allowed); InputError
+// naming the file, the row's line and the column's name when it is not one.
+double CsvNumber(const CsvTable& table, size_t row, size_t column, const std::string& file);
 
 }  // namespace grove::core

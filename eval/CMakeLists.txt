@@ -14,7 +14,9 @@ add_library(grove_eval
   panorama_score.cc
   recon_score.cc
   tracking_score.cc
+  track_results.cc
   trajectory_score.cc
+  volume_results.cc
   volumetry_score.cc
 )
 # OpenCV only for registering a mosaic onto the true panorama (panorama_score.cc).

@@ -50,6 +50,38 @@ nlohmann::ordered_json Value(const std::optional<double>& x) {
   return x ? nlohmann::ordered_json(*x) : nlohmann::ordered_json();
 }
 
+// A tracker's score (metrics.json's tracking sections, score.json's).
+nlohmann::ordered_json TrackingJson(const TrackingScore& t) {
+  nlohmann::ordered_json m;
+  m["endpoint_error_px"] = Value(t.endpoint_error_px);
+  m["median_error_px"] = Value(t.median_error_px);
+  m["p95_error_px"] = Value(t.p95_error_px);
+  m["drift_px"] = Value(t.drift_px);
+  m["error_growth_px_per_frame"] = Value(t.error_growth_px_per_frame);
+  m["mean_lifetime_frames"] = t.mean_lifetime_frames;
+  m["features"] = t.features;
+  m["no_truth"] = t.no_truth;
+  m["occluded_frames"] = t.occluded_frames;
+  m["held_through_occlusion"] = t.held_through_occlusion;
+  if (t.occluded_frames > 0) m["held_fraction"] = static_cast<double>(t.held_through_occlusion) / t.occluded_frames;
+  m["hidden_by_occluder"] = t.hidden_by_occluder;
+  m["held_through_occluder"] = t.held_through_occluder;
+  m["on_occluder"] = t.on_occluder;
+  if (!t.rejects.empty()) m["rejects"] = ByName(t.rejects);
+  return m;
+}
+
+// One volume definition's errors over a set of trees; their figures are null without a tree.
+nlohmann::ordered_json VolumeErrorsJson(const VolumeErrors& e) {
+  const auto v = [&](double x) { return e.n > 0 ? nlohmann::ordered_json(x) : nlohmann::ordered_json(); };
+  return {{"n", e.n},
+          {"median_pct", v(e.median_pct)},
+          {"median_abs_pct", v(e.median_abs_pct)},
+          {"p95_abs_pct", v(e.p95_abs_pct)},
+          {"max_abs_pct", v(e.max_abs_pct)},
+          {"within_10pct_share", v(e.within_10pct_share)}};
+}
+
 // A detector's fruit score (metrics.json's detection section, score.json's).
 nlohmann::ordered_json FruitJson(const FruitDetectionScore& f) {
   nlohmann::ordered_json m;
@@ -258,14 +290,7 @@ void WriteMetrics(const MetricsSections& sections, const std::filesystem::path& 
     m["volume_error_pct_vs_envelope"] = ByName(v.volume_error_pct_vs_envelope);
     const auto errors = [](const std::map<std::string, VolumeErrors>& by_method) {
       nlohmann::ordered_json out = nlohmann::ordered_json::object();
-      for (const auto& [method, e] : by_method) {
-        out[method] = {{"n", e.n},
-                       {"median_pct", e.median_pct},
-                       {"median_abs_pct", e.median_abs_pct},
-                       {"p95_abs_pct", e.p95_abs_pct},
-                       {"max_abs_pct", e.max_abs_pct},
-                       {"within_10pct_share", e.within_10pct_share}};
-      }
+      for (const auto& [method, e] : by_method) out[method] = VolumeErrorsJson(e);
       return out;
     };
     m["volume_errors"] = errors(v.volume_errors);  // signed median, |error| quantiles, share within ±10 %
@@ -289,25 +314,7 @@ void WriteMetrics(const MetricsSections& sections, const std::filesystem::path& 
   }
   const auto tracking = [](const std::map<std::string, TrackingScore>& scores) {
     nlohmann::ordered_json out = nlohmann::ordered_json::object();
-    for (const auto& [tracker, t] : scores) {
-      nlohmann::ordered_json m;
-      m["endpoint_error_px"] = Value(t.endpoint_error_px);
-      m["median_error_px"] = Value(t.median_error_px);
-      m["p95_error_px"] = Value(t.p95_error_px);
-      m["drift_px"] = Value(t.drift_px);
-      m["error_growth_px_per_frame"] = Value(t.error_growth_px_per_frame);
-      m["mean_lifetime_frames"] = t.mean_lifetime_frames;
-      m["features"] = t.features;
-      m["no_truth"] = t.no_truth;
-      m["occluded_frames"] = t.occluded_frames;
-      m["held_through_occlusion"] = t.held_through_occlusion;
-      if (t.occluded_frames > 0) m["held_fraction"] = static_cast<double>(t.held_through_occlusion) / t.occluded_frames;
-      m["hidden_by_occluder"] = t.hidden_by_occluder;
-      m["held_through_occluder"] = t.held_through_occluder;
-      m["on_occluder"] = t.on_occluder;
-      if (!t.rejects.empty()) m["rejects"] = ByName(t.rejects);
-      out[tracker] = m;
-    }
+    for (const auto& [tracker, t] : scores) out[tracker] = TrackingJson(t);
     return out;
   };
   if (sections.tracking) root["tracking"] = tracking(*sections.tracking);
@@ -444,6 +451,50 @@ void WriteTrajectoryResultScore(const TrajectoryResultScore& s, const std::files
   root["estimated"] = s.score.estimated;
   root["associated"] = s.score.associated;
   root["trajectory"] = {{"se3", aligned(s.score.se3)}, {"sim3", aligned(s.score.sim3)}};
+  core::WriteFileAtomic(file, root.dump(2) + "\n");
+}
+
+void WriteVolumeResultScore(const VolumeResultScore& s, const std::filesystem::path& file) {
+  const auto set = [&](const VolumeSet& v) {
+    nlohmann::ordered_json errors = nlohmann::ordered_json::object();
+    for (const auto& [column, e] : v.errors) {
+      const auto row = s.rows.find(column);
+      errors[row == s.rows.end() ? column : row->second] = VolumeErrorsJson(e);
+    }
+    errors[s.mean_tree_row] = VolumeErrorsJson(v.mean_tree);
+    return nlohmann::ordered_json{{"trees", v.trees}, {"volumes", errors}};
+  };
+  const TreeVolumeScore& t = s.score;
+  nlohmann::ordered_json root;
+  root["kind"] = "volumes";
+  root["result"] = s.result;
+  root["against"] = t.against == TrueVolume::kEnvelope ? "envelope" : "hull";
+  root["trees"] = t.trees;
+  root["estimates"] = t.estimates;
+  root["one_to_one"] = t.one_to_one;
+  root["unplaced"] = t.unplaced;
+  root["shared_trees"] = t.shared_trees;
+  root["missed_trees"] = t.missed_trees;
+  root["all"] = set(t.all);
+  if (t.height) {
+    root["height"] = {{"n", t.height->n},
+                      {"median_m", t.height->median_m},
+                      {"median_abs_m", t.height->median_abs_m},
+                      {"p95_abs_m", t.height->p95_abs_m}};
+  } else {
+    root["height"] = nullptr;  // not estimated
+  }
+  root["beside_built_in"] = t.beside_built_in ? set(*t.beside_built_in) : nlohmann::ordered_json();
+  core::WriteFileAtomic(file, root.dump(2) + "\n");
+}
+
+void WriteTrackResultScore(const TrackResultScore& s, const std::filesystem::path& file) {
+  nlohmann::ordered_json root;
+  root["kind"] = "tracks";
+  root["result"] = s.result;
+  root["tracks"] = s.tracks;
+  root["positions"] = s.positions;
+  root["tracking"] = {{s.row, TrackingJson(s.score)}, {s.stationary_row, TrackingJson(s.stationary)}};
   core::WriteFileAtomic(file, root.dump(2) + "\n");
 }
 

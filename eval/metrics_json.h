@@ -12,7 +12,9 @@
 #include "eval/cloud_score.h"
 #include "eval/coco_ap.h"
 #include "eval/detection_score.h"
+#include "eval/tracking_score.h"
 #include "eval/trajectory_score.h"
+#include "eval/volumetry_score.h"
 
 namespace grove::eval {
 
@@ -21,8 +23,6 @@ struct DetectionReport;
 struct MatchScore;
 struct MosaicScore;
 struct ReconScore;
-struct TrackingScore;
-struct VolumetryScore;
 
 // What a run measured, by stage; absent stages are left out of metrics.json.
 struct MetricsSections {
@@ -74,6 +74,26 @@ struct TrajectoryResultScore {
   TrajectoryScore score;
 };
 void WriteTrajectoryResultScore(const TrajectoryResultScore& score, const std::filesystem::path& file);
+
+// score.json of `grove score --kind volumes`: tree volumes against the true trees
+// (eval/volumetry_score.h), by the report's row names.
+struct VolumeResultScore {
+  std::string result;  // the file, as given
+  TreeVolumeScore score;
+  std::map<std::string, std::string> rows;  // an estimate column's row name
+  std::string mean_tree_row;                // the baseline's
+};
+void WriteVolumeResultScore(const VolumeResultScore& score, const std::filesystem::path& file);
+
+// score.json of `grove score --kind tracks`: tracks against the true flow (eval/tracking_score.h),
+// beside the stationary baseline (every track held where it starts).
+struct TrackResultScore {
+  std::string result;  // the file, as given
+  int tracks = 0, positions = 0;
+  std::string row, stationary_row;  // the report's row names
+  TrackingScore score, stationary;
+};
+void WriteTrackResultScore(const TrackResultScore& score, const std::filesystem::path& file);
 
 // How deep metrics.json may nest (it has 4 levels; the readers recurse).
 inline constexpr int kMaxMetricsDepth = 32;

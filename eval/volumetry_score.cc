@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 #include <tuple>
 
+#include "core/csv.h"
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/recording.h"
@@ -202,6 +204,127 @@ std::string CanopyTableCsv(const VolumetryScore& s) {
     out += line;
   }
   return out;
+}
+
+std::vector<CanopyRow> ParseCanopyTable(const std::string& text, const std::string& file) {
+  const core::CsvTable table = core::ParseCsv(text, file);
+  const auto column = [&](const char* name) {
+    const std::optional<size_t> c = table.Column(name);
+    if (!c) throw core::InputError(core::Problem{file, 1, 0, name, "the canopy table has no such column"});
+    return *c;
+  };
+  const size_t tree = column("tree"), seen = column("seen");
+  std::vector<std::pair<std::string, size_t>> methods;
+  for (const char* m : {"delaunay", "convex_hull", "alpha_shape"})
+    methods.emplace_back(m, column((std::string(m) + "_m3").c_str()));
+  std::vector<CanopyRow> rows;
+  for (size_t r = 0; r < table.rows.size(); ++r) {
+    CanopyRow row;
+    row.canopy = static_cast<int>(r);
+    row.tree = static_cast<int>(core::CsvNumber(table, r, tree, file));
+    row.fully_seen = table.rows[r][seen] == "fully";
+    for (const auto& [method, c] : methods) row.volume_m3[method] = core::CsvNumber(table, r, c, file);
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+namespace {
+
+double TrueOf(const core::TrueCanopy& t, TrueVolume against) {
+  return against == TrueVolume::kEnvelope ? t.volume_m3 : t.hull_volume_m3;
+}
+
+// Signed errors (% of true) of `volume` over `trees`, and the mean-tree baseline's on the same trees.
+struct Pairs {
+  std::map<std::string, std::vector<double>> signed_pct;
+  std::vector<double> mean_tree_pct;
+};
+
+VolumeSet Summarise(const Pairs& p, int trees) {
+  VolumeSet s;
+  s.trees = trees;
+  for (const auto& [name, v] : p.signed_pct) s.errors[name] = SummariseVolumeErrors(v);
+  s.mean_tree = SummariseVolumeErrors(p.mean_tree_pct);
+  return s;
+}
+
+}  // namespace
+
+TreeVolumeScore ScoreTreeVolumes(const std::vector<TreeEstimate>& estimates, const std::vector<core::TrueCanopy>& truth,
+                                 TrueVolume against, const std::vector<CanopyRow>* built_in) {
+  TreeVolumeScore s;
+  s.against = against;
+  s.trees = static_cast<int>(truth.size());
+  s.estimates = static_cast<int>(estimates.size());
+  std::map<int, size_t> by_number;  // tree number → index in truth
+  for (size_t t = 0; t < truth.size(); ++t) by_number[truth[t].tree] = t;
+  // The tree each estimate falls on (-1: none).
+  std::vector<int> on(estimates.size(), -1);
+  std::vector<int> count(truth.size(), 0);
+  for (size_t e = 0; e < estimates.size(); ++e) {
+    const TreeEstimate& est = estimates[e];
+    if (est.xy) {
+      double best = std::numeric_limits<double>::infinity();
+      for (size_t t = 0; t < truth.size(); ++t) {
+        const double d = (*est.xy - truth[t].base.head<2>()).norm();
+        if (d < best) best = d, on[e] = static_cast<int>(t);
+      }
+      if (on[e] >= 0 && best > truth[static_cast<size_t>(on[e])].footprint_radius_m) on[e] = -1;
+    } else if (est.tree) {
+      const auto it = by_number.find(*est.tree);
+      if (it != by_number.end()) on[e] = static_cast<int>(it->second);
+    }
+    if (on[e] < 0) {
+      ++s.unplaced;
+    } else {
+      ++count[static_cast<size_t>(on[e])];
+    }
+  }
+  for (int n : count) s.shared_trees += n > 1, s.missed_trees += n == 0;
+  double mean_true = 0.0;
+  for (const core::TrueCanopy& t : truth) mean_true += TrueOf(t, against);
+  if (!truth.empty()) mean_true /= static_cast<double>(truth.size());
+  // The built-in's fully seen one-to-one canopies, by tree number.
+  std::map<int, const CanopyRow*> built;
+  if (built_in) {
+    std::map<int, int> canopies_on;
+    for (const CanopyRow& r : *built_in) ++canopies_on[r.tree];
+    for (const CanopyRow& r : *built_in) {
+      if (r.tree >= 0 && r.fully_seen && canopies_on[r.tree] == 1) built[r.tree] = &r;
+    }
+  }
+  Pairs all, beside;
+  std::vector<double> height_signed, height_abs;
+  int beside_trees = 0;
+  for (size_t e = 0; e < estimates.size(); ++e) {
+    if (on[e] < 0 || count[static_cast<size_t>(on[e])] != 1) continue;
+    ++s.one_to_one;
+    const core::TrueCanopy& t = truth[static_cast<size_t>(on[e])];
+    const double truth_v = TrueOf(t, against);
+    const auto pct = [](double v, double truth) { return 100.0 * (v - truth) / truth; };
+    for (const auto& [column, v] : estimates[e].volume_m3) all.signed_pct[column].push_back(pct(v, truth_v));
+    all.mean_tree_pct.push_back(pct(mean_true, truth_v));
+    if (estimates[e].height_m) {
+      const double d = *estimates[e].height_m - t.height_m;
+      height_signed.push_back(d), height_abs.push_back(std::abs(d));
+    }
+    const auto b = built.find(t.tree);
+    if (b == built.end()) continue;
+    ++beside_trees;
+    for (const auto& [column, v] : estimates[e].volume_m3) beside.signed_pct[column].push_back(pct(v, truth_v));
+    for (const auto& [method, v] : b->second->volume_m3) {  // the alpha shape follows the envelope
+      beside.signed_pct[method].push_back(pct(v, method == "alpha_shape" ? t.volume_m3 : t.hull_volume_m3));
+    }
+    beside.mean_tree_pct.push_back(pct(mean_true, truth_v));
+  }
+  s.all = Summarise(all, s.one_to_one);
+  if (!height_signed.empty()) {
+    s.height = HeightErrors{static_cast<int>(height_signed.size()), core::Median(height_signed), core::Median(height_abs),
+                            core::Quantile(height_abs, 0.95)};
+  }
+  if (built_in) s.beside_built_in = Summarise(beside, beside_trees);
+  return s;
 }
 
 }  // namespace grove::eval

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "core/recording.h"
 #include "eval/cloud_checks.h"
 
 namespace grove::eval {
@@ -94,5 +95,54 @@ VolumetryScore ScoreVolumetry(const std::vector<MeasuredCanopy>& canopies, const
 
 // volumetry/canopies.csv: the per-canopy table (Table 9-1's columns and the truth beside them).
 std::string CanopyTableCsv(const VolumetryScore& score);
+// The table read back (`file`: its name in errors): each row's tree, volumes by method and whether
+// it was fully seen.
+std::vector<CanopyRow> ParseCanopyTable(const std::string& text, const std::string& file);
+
+// ---- Volumes estimated elsewhere (grove score --kind volumes)
+
+// One tree's estimate, placed by its position or named by its tree number.
+struct TreeEstimate {
+  std::string where;                        // "line 4", "features[3]": for the report
+  std::optional<Eigen::Vector2d> xy;        // the grove's ENU frame, m
+  std::optional<int> tree;                  // truth/canopies.csv's tree number, where no position is given
+  std::map<std::string, double> volume_m3;  // by column; a column left empty is absent
+  std::optional<double> height_m;
+};
+
+struct HeightErrors {  // measured − true top above the trunk's foot, m
+  int n = 0;
+  double median_m = 0.0, median_abs_m = 0.0, p95_abs_m = 0.0;
+};
+
+// Which true volume an estimate is held to: the convex hull of the tree's leaves (as the built-in
+// convex-hull and Delaunay volumes are) or its crown's envelope (as the alpha shape is).
+enum class TrueVolume { kHull, kEnvelope };
+
+struct VolumeSet {  // one set of trees, scored
+  int trees = 0;
+  std::map<std::string, VolumeErrors> errors;  // by estimate column (and built-in method)
+  VolumeErrors mean_tree;                      // the baseline: each of these trees given the grove's mean true volume
+};
+
+struct TreeVolumeScore {
+  TrueVolume against = TrueVolume::kHull;
+  int trees = 0, estimates = 0;
+  int one_to_one = 0;    // estimates alone on their tree: the scored ones
+  int unplaced = 0;      // no trunk within its crown's radius (or names no tree of the run)
+  int shared_trees = 0;  // trees two estimates or more fall on: none of them scored
+  int missed_trees = 0;  // trees no estimate falls on
+  VolumeSet all;         // every one-to-one tree
+  std::optional<HeightErrors> height;
+  // On the trees the built-in volumetry scored (one to one, fully seen) that an estimate holds
+  // one to one: the built-in methods against their own definition, the estimates against
+  // `against`; none without a volumetry table in the run.
+  std::optional<VolumeSet> beside_built_in;
+};
+
+// An estimate falls on the tree whose trunk is nearest its position, if within that tree's crown
+// radius (truth/canopies.csv's footprint radius), or on the tree it names.
+TreeVolumeScore ScoreTreeVolumes(const std::vector<TreeEstimate>& estimates, const std::vector<core::TrueCanopy>& truth,
+                                 TrueVolume against, const std::vector<CanopyRow>* built_in);
 
 }  // namespace grove::eval

@@ -28,7 +28,7 @@ grove_test(sim_test
   SOURCES sim/arm_test.cc sim/platform_test.cc
   LIBS grove_sim mujoco::mujoco)
 grove_test(algos_test
-  SOURCES eval/coco_ap_test.cc eval/cloud_test.cc eval/trajectory_test.cc algos/active_mesh_test.cc algos/detection_test.cc algos/guided_matching_test.cc algos/interest_points_test.cc algos/matching_test.cc algos/mosaic_test.cc algos/recon_test.cc algos/surface_grid_test.cc algos/volumetry_test.cc algos/cloud_checks_test.cc
+  SOURCES eval/coco_ap_test.cc eval/cloud_test.cc eval/outside_results_test.cc eval/trajectory_test.cc algos/active_mesh_test.cc algos/detection_test.cc algos/guided_matching_test.cc algos/interest_points_test.cc algos/matching_test.cc algos/mosaic_test.cc algos/recon_test.cc algos/surface_grid_test.cc algos/volumetry_test.cc algos/cloud_checks_test.cc
   LIBS grove_algos grove_eval)
 grove_test(importers_test
   SOURCES importers/importers_test.cc

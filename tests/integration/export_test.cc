@@ -395,6 +395,7 @@ TEST(ScoreTest, RefusalsNameTheLineOrPathAndWriteNothing) {
       {"noscore.json", "[{\"image_id\": 1, \"category_id\": 1, \"point\": [1, 2]}]"},
       {"bad.tum", "# t tx ty tz qx qy qz qw\n0 1 2 3 0 0 0\n"},
       {"huge.json", "[{\"image_id\": 1, \"category_id\": 1, \"bbox\": [1e308, 2, 1.7e308, 4], \"score\": 1}]"},
+      {"tracks.csv", "track,frame,u,v\n1,8,1,2\n1,9,1,2\n"},
   };
   for (const auto& [name, text] : files) testing::WriteText(dir.path() / name, text);
   fs::copy(dir.path() / "run", dir.path() / "no_truth", fs::copy_options::recursive);
@@ -415,9 +416,17 @@ TEST(ScoreTest, RefusalsNameTheLineOrPathAndWriteNothing) {
       {"score run --kind detections noscore.json --out x", "[0]: has no score"},
       {"score run --kind detections missing.json --out x", "missing.json: "},
       {"score no_truth --kind detections both.json --out x", "no_truth: scoring detections needs truth/ids/NNNNNN.png"},
-      {"score run both.json --out x", "score needs --kind: detections, points or trajectory"},
-      {"score run --kind volumes both.json --out x",
-       "--kind 'volumes' is not one grove scores yet: detections, points or trajectory"},
+      {"score run both.json --out x", "score needs --kind: detections, points, volumes, tracks or trajectory"},
+      {"score run --kind canopies both.json --out x",
+       "--kind 'canopies' is not one grove scores: detections, points, volumes, tracks or trajectory"},
+      {"score run --kind volumes both.json --out x", "both.json: not a GeoJSON FeatureCollection"},
+      {"score run --kind volumes bad.tum --out x", "bad.tum: tree volumes are read from .csv or .geojson, not '.tum'"},
+      {"score run --kind tracks both.json --against hull --out x", "--against is for --kind volumes"},
+      {"score run --kind volumes bad.tum --against convex --out x", "--against needs hull or envelope, got 'convex'"},
+      {"score run --kind tracks tracks.csv --out x", "tracks.csv:3: frame: needs a frame of the run from 0 to 8, got '9'"},
+      {"score no_truth --kind volumes bad.tum --out x",
+       "no_truth: scoring volumes needs truth/canopies.csv, which the run lacks"},
+      {"score no_truth --kind tracks tracks.csv --out x", "no_truth: scoring tracks needs truth/ids/NNNNNN.png"},
       {"score run --kind detections --out x", "score takes a run folder and a result file"},
       {"score run --kind detections both.json --min-score high --out x", "--min-score needs a number, got 'high'"},
       {"score run --kind points both.json --min-score 0.5 --out x", "--min-score is for --kind detections"},
@@ -564,6 +573,116 @@ TEST(ScoreTest, TheColmapPeerScriptScoresColmapsClouds) {
   }
   // A second peer folder of the same name is refused.
   EXPECT_EQ(testing::RunCommand("bash '" GROVE_SOURCE_DIR "/scripts/colmap_peer.sh' run peer", dir.path()).exit_code, 2);
+}
+
+// Tracks written outside (numpy and OpenCV: still world points under frame 0's pixels projected
+// into every frame by cv2.projectPoints through the true poses and the lens) score 0 px, and
+// 1 px when shifted by 1 px; OpenCV's own Lucas–Kanade (examples/track_features.py, as the
+// README runs it) scores within a few pixels, far below the stationary baseline.
+TEST(ScoreTest, TracksOfStillPointsScoreZeroAndOpenCvsLucasKanadeTracks) {
+  testing::ScratchDir dir;
+  MakeRun(dir.path());
+  const auto value = [&](const std::string& json, const std::string& row, const std::string& key) {
+    const size_t at = json.find("\"" + key + "\": ", json.find("\"" + row + "\""));
+    EXPECT_NE(at, std::string::npos) << row << " " << key << "\n" << json;
+    return at == std::string::npos ? -1.0 : std::stod(json.substr(at + key.size() + 4));
+  };
+  for (const auto& [shift, want] : {std::pair<const char*, double>{"0", 0.0}, {"1", 1.0}}) {
+    const std::string csv = std::string("still") + shift + ".csv";
+    const auto py = testing::RunCommand(
+        "/usr/bin/python3 -I '" GROVE_SOURCE_DIR "/tests/outside/true_tracks.py' run " + csv + " " + shift, dir.path());
+    ASSERT_EQ(py.exit_code, 0) << py.err;
+    const auto r = testing::RunGrove("score run --kind tracks " + csv, dir.path());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const std::string json = core::ReadFile(dir.path() / "run/scores" / ("tracks-still" + std::string(shift)) / "score.json");
+    const std::string row = std::string("still") + shift + " (yours)";
+    EXPECT_NEAR(value(json, row, "median_error_px"), want, 1e-3) << json;
+    EXPECT_NEAR(value(json, row, "p95_error_px"), want, 1e-3) << json;
+    EXPECT_GE(value(json, row, "features"), 20) << json;
+    EXPECT_GT(value(json, "stationary_" + row, "median_error_px"), 50) << json;  // the vehicle moves 0.2 m a frame
+  }
+  const auto lk =
+      testing::RunCommand("/usr/bin/python3 -I '" GROVE_SOURCE_DIR "/examples/track_features.py' run lk.csv", dir.path());
+  ASSERT_EQ(lk.exit_code, 0) << lk.err;
+  EXPECT_NE(lk.out.find("track_features: "), std::string::npos) << lk.out;
+  const auto r = testing::RunGrove("score run --kind tracks lk.csv", dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string json = core::ReadFile(dir.path() / "run/scores/tracks-lk/score.json");
+  EXPECT_LT(value(json, "lk (yours)", "median_error_px"), 2.0) << json;
+  EXPECT_GT(value(json, "lk (yours)", "features"), 100) << json;
+  EXPECT_GT(value(json, "stationary_lk (yours)", "median_error_px"), 50) << json;
+  const auto report = testing::RunGrove("report run --out rep", dir.path());
+  ASSERT_EQ(report.exit_code, 0) << report.err;
+  const std::string md = core::ReadFile(dir.path() / "rep/report.md");
+  EXPECT_NE(md.find("| lk (yours) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| stationary_lk (yours) |"), std::string::npos) << md;
+}
+
+// Tree volumes written by GDAL (ogr2ogr: a CSV in the grove's frame turned into WGS 84 GeoJSON)
+// score their known errors; the built-in volumetry's own GeoJSON layer, scored as if made
+// elsewhere, gives back the built-in rows on the same trees.
+TEST(ScoreTest, TreeVolumesFromGdalScoreTheirKnownErrors) {
+  testing::ScratchDir dir;
+  testing::WriteText(dir.path() / "v.yaml", R"(name: volumes
+seed: 11
+grove:
+  rows: 1
+  trees_per_row: 3
+  tree_spacing_m: 4.0
+  row_spacing_m: 6.0
+  missing_fraction: 0
+  origin: {lat_deg: 29.64, lon_deg: -82.35, alt_m: 30}
+  canopy: {height_m: [2.0, 2.6], radius_m: [1.1, 1.4]}
+platform:
+  type: vehicle
+  vehicle: {path: serpentine, first_alley: 0, alleys: 2, alley_step: 1, speed_mps: 0.6,
+            start_margin_m: 1.0, ladar_mount: {z_m: -0.25}}
+sensors:
+  camera: {preset: dissertation_table_7_1, fps: 0.05}
+  ladar: {rate_hz: 5}
+  gps: {preset: rtk}
+pipeline:
+  volumetry: {enabled: true}
+)");
+  const auto run = testing::RunGrove("run v.yaml --out run --quiet", dir.path());
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  // +10 %, −25 % and +40 % of each true hull, 0.3 m off the trunk; heights 0.1 m over.
+  const std::vector<core::TrueCanopy> truth = core::ReadTrueCanopies(dir.path() / "run");
+  ASSERT_EQ(truth.size(), 3u);
+  const double off[] = {0.10, -0.25, 0.40};
+  std::string csv = "name,x,y,volume_m3,height_m\n";
+  for (size_t i = 0; i < truth.size(); ++i) {
+    char line[200];
+    std::snprintf(line, sizeof line, "t%d,%.4f,%.4f,%.6f,%.4f\n", truth[i].tree, truth[i].base.x() + 0.3, truth[i].base.y() - 0.2,
+                  truth[i].hull_volume_m3 * (1 + off[i]), truth[i].height_m + 0.1);
+    csv += line;
+  }
+  testing::WriteText(dir.path() / "est.csv", csv);
+  const auto ogr = testing::RunCommand(
+      "ogr2ogr -f GeoJSON est.geojson est.csv -oo X_POSSIBLE_NAMES=x -oo Y_POSSIBLE_NAMES=y -oo AUTODETECT_TYPE=YES "
+      "-s_srs '+proj=ortho +lat_0=29.64 +lon_0=-82.35 +ellps=WGS84 +units=m' -t_srs EPSG:4326",
+      dir.path());
+  ASSERT_EQ(ogr.exit_code, 0) << ogr.err;
+  const auto r = testing::RunGrove("score run --kind volumes est.geojson", dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("volume_m3 median error +10.0 %, |p95| 40.0 %, within ±10 % 0.333 (n 3)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("height |error| median 0.100 m; 3 of 3 estimates one to one"), std::string::npos) << r.err;
+  // The built-in's layer: its convex hull beside the built-in convex hull, on the same trees.
+  const auto own = testing::RunGrove("score run --kind volumes run/volumetry/canopies.geojson --out own", dir.path());
+  ASSERT_EQ(own.exit_code, 0) << own.err;
+  const std::string json = core::ReadFile(dir.path() / "own/score.json");
+  const auto median = [&](const std::string& row) {
+    const size_t at = json.find("\"median_pct\": ", json.find("\"" + row + "\"", json.find("\"beside_built_in\"")));
+    EXPECT_NE(at, std::string::npos) << row << "\n" << json;
+    return at == std::string::npos ? 1e9 : std::stod(json.substr(at + 14));
+  };
+  EXPECT_NEAR(median("own convex_hull (yours)"), median("convex_hull (beside own)"), 0.01) << json;
+  EXPECT_NEAR(median("own delaunay (yours)"), median("delaunay (beside own)"), 0.01) << json;
+  const auto report = testing::RunGrove("report run --out rep", dir.path());
+  ASSERT_EQ(report.exit_code, 0) << report.err;
+  const std::string md = core::ReadFile(dir.path() / "rep/report.md");
+  EXPECT_NE(md.find("| est (yours) | 10 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| mean_tree_est (yours) |"), std::string::npos) << md;
 }
 
 }  // namespace

@@ -1,0 +1,55 @@
+"""Tracks that follow still world points exactly, written outside Virtual Grove (numpy and OpenCV,
+from the Recording's documented files alone): frame 0's true depth back-projected through
+cv2.undistortPoints and the true pose, each point projected into every frame by cv2.projectPoints.
+
+usage: python3 true_tracks.py RUN OUT_CSV [SHIFT_PX]
+
+SHIFT_PX (default 0) is added to u in every frame after the first."""
+import sys
+import cv2, numpy as np
+run = sys.argv[1]
+k = {}
+for line in open(run + '/camera/intrinsics.yaml'):
+    key, _, value = line.partition(':')
+    k[key.strip()] = value.split('#')[0].strip()
+K = np.array([[float(k['fx']), 0, float(k['cx'])], [0, float(k['fy']), float(k['cy'])], [0, 0, 1]])
+dist = np.array([float(v) for v in k['distortion'].strip('[]').split(',')])
+poses = []
+for row in open(run + '/truth/camera_poses.tum'):
+    if row.startswith('#') or not row.strip():
+        continue
+    v = [float(x) for x in row.split()]
+    qx, qy, qz, qw = v[4:8]
+    R = np.array([[1 - 2 * (qy * qy + qz * qz), 2 * (qx * qy - qz * qw), 2 * (qx * qz + qy * qw)],
+                  [2 * (qx * qy + qz * qw), 1 - 2 * (qx * qx + qz * qz), 2 * (qy * qz - qx * qw)],
+                  [2 * (qx * qz - qy * qw), 2 * (qy * qz + qx * qw), 1 - 2 * (qx * qx + qy * qy)]])
+    poses.append((R, np.array(v[1:4])))
+depth = cv2.imread(run + '/truth/depth/000000.png', cv2.IMREAD_UNCHANGED).astype(float) / 1000
+b, g, r, a = (c.astype(np.uint32) for c in cv2.split(cv2.imread(run + '/truth/ids/000000.png', cv2.IMREAD_UNCHANGED)))
+cls = ((r | (g << 8) | (b << 16) | (a << 24)) >> 28) & 0xF
+# a grid of pixels on still surfaces (ground, trunk, leaf, fruit: not the swaying occluders), each
+# the nearest to the camera of its 3 x 3 neighbours (as the scorer takes the front-most surface
+# within a pixel of a track's start)
+h, w = depth.shape
+grid = np.stack(np.meshgrid(np.arange(w), np.arange(h)), -1).reshape(-1, 1, 2).astype(np.float64)
+rays = cv2.undistortPoints(grid, K, dist).reshape(h, w, 2)
+distance = depth * np.sqrt(rays[..., 0] ** 2 + rays[..., 1] ** 2 + 1)
+distance[depth == 0] = np.inf
+nearest = cv2.erode(distance.astype(np.float32), np.ones((3, 3), np.uint8)) >= distance.astype(np.float32)
+ys, xs = np.mgrid[8:h - 8:4, 8:w - 8:4]
+ys, xs = ys.ravel(), xs.ravel()
+keep = (depth[ys, xs] > 0) & (cls[ys, xs] >= 1) & (cls[ys, xs] <= 4) & nearest[ys, xs]
+xs, ys = xs[keep], ys[keep]
+ray = cv2.undistortPoints(np.stack([xs, ys], 1).astype(np.float64).reshape(-1, 1, 2), K, dist).reshape(-1, 2)
+z = depth[ys, xs]
+R0, t0 = poses[0]
+world = np.stack([ray[:, 0] * z, ray[:, 1] * z, z], 1) @ R0.T + t0
+shift = float(sys.argv[3]) if len(sys.argv) > 3 else 0.0
+with open(sys.argv[2], 'w') as f:
+    f.write('track,frame,u,v\n')
+    for frame, (R, t) in enumerate(poses):
+        rvec, _ = cv2.Rodrigues(R.T)
+        uv, _ = cv2.projectPoints(world, rvec, -R.T @ t, K, dist)
+        for n, (u, v) in enumerate(uv.reshape(-1, 2)):
+            f.write(f'{n},{frame},{u + (shift if frame else 0):.4f},{v:.4f}\n')
+print(f'true_tracks: {len(world)} still points through {len(poses)} frames')
