@@ -448,24 +448,33 @@ TEST(ScoreTest, RefusalsNameTheLineOrPathAndWriteNothing) {
   EXPECT_FALSE(fs::exists(dir.path() / "run/scores"));
 }
 
-// README's "Score your own algorithm" example, run exactly as it is written there, in a folder
-// laid out as the repository is (build/app/grove, examples/, scenarios/), with Debian's python3
-// first on PATH (as on the fresh Debian the README is for).
+// A block of README's "Score your own algorithm", run exactly as it is written there, in `dir`
+// laid out as the repository is (build/app/grove, examples/, scenarios/, scripts/), with
+// Debian's python3 first on PATH (as on the fresh Debian the README is for); `close` is where
+// the block ends in the README.
+testing::CommandResult RunReadmeBlock(const std::string& readme, const std::string& marker, const fs::path& dir, size_t* close) {
+  const size_t at = readme.find("<!-- example: " + marker);
+  EXPECT_NE(at, std::string::npos) << marker;
+  const size_t open = readme.find("```sh\n", at);
+  *close = readme.find("\n```\n", open);
+  const std::string block = readme.substr(open + 6, *close - open - 6 + 1);
+  fs::create_directories(dir / "build/app");
+  fs::create_symlink(GROVE_BINARY, dir / "build/app/grove");
+  for (const char* folder : {"examples", "scenarios", "scripts"})
+    fs::create_directory_symlink(fs::path(GROVE_SOURCE_DIR) / folder, dir / folder);
+  testing::WriteText(dir / "example.sh", "set -euo pipefail\n" + block);
+  testing::CommandResult r = testing::RunCommand("PATH=/usr/bin:/bin:$PATH bash example.sh", dir);
+  EXPECT_EQ(r.exit_code, 0) << block << r.out << r.err;
+  return r;
+}
+
+// The detector and trajectory example.
 TEST(ScoreTest, TheReadmesExampleRunsAsWritten) {
   const std::string readme = core::ReadFile(fs::path(GROVE_SOURCE_DIR) / "README.md");
-  const size_t marker = readme.find("<!-- example: detections");
-  ASSERT_NE(marker, std::string::npos);
-  const size_t open = readme.find("```sh\n", marker), close = readme.find("\n```\n", open);
-  ASSERT_NE(open, std::string::npos);
-  const std::string block = readme.substr(open + 6, close - open - 6 + 1);
   testing::ScratchDir dir;
-  fs::create_directories(dir.path() / "build/app");
-  fs::create_symlink(GROVE_BINARY, dir.path() / "build/app/grove");
-  fs::create_directory_symlink(fs::path(GROVE_SOURCE_DIR) / "examples", dir.path() / "examples");
-  fs::create_directory_symlink(fs::path(GROVE_SOURCE_DIR) / "scenarios", dir.path() / "scenarios");
-  testing::WriteText(dir.path() / "example.sh", "set -euo pipefail\n" + block);
-  const auto r = testing::RunCommand("PATH=/usr/bin:/bin:$PATH bash example.sh", dir.path());
-  ASSERT_EQ(r.exit_code, 0) << block << r.out << r.err;
+  size_t close = 0;
+  const auto r = RunReadmeBlock(readme, "detections", dir.path(), &close);
+  ASSERT_EQ(r.exit_code, 0);
   EXPECT_NE(r.out.find("detect_oranges: "), std::string::npos) << r.out;
   // What the README says it prints, and the row it says the report has.
   const size_t said = readme.find("It prints `", close);
@@ -556,23 +565,27 @@ with open('depth0.ply', 'wb') as f:
 // scripts/colmap_peer.sh, the COLMAP peer, on the nine frames with the sequential matcher: its
 // known-poses cloud lies within a few millimetres of the true surface, and the SfM row says that
 // camera centres on a line leave its alignment's turn about the line free.
+// The COLMAP example: COLMAP's clouds with the known poses and from its own SfM scored beside
+// the run's built-in methods.
 TEST(ScoreTest, TheColmapPeerScriptScoresColmapsClouds) {
   if (!HaveColmap()) GTEST_SKIP() << "no colmap; run scripts/install-deps.sh --test";
+  const std::string readme = core::ReadFile(fs::path(GROVE_SOURCE_DIR) / "README.md");
   testing::ScratchDir dir;
-  MakeRun(dir.path());
-  const auto r = testing::RunCommand(
-      "bash '" GROVE_SOURCE_DIR "/scripts/colmap_peer.sh' run peer --matcher sequential --grove '" GROVE_BINARY "'", dir.path());
-  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
-  const std::string table = core::ReadFile(dir.path() / "peer/table.md");
+  size_t close = 0;
+  const auto r = RunReadmeBlock(readme, "colmap", dir.path(), &close);
+  ASSERT_EQ(r.exit_code, 0);
+  const fs::path peer = dir.path() / "results/short-colmap";
+  const std::string table = core::ReadFile(peer / "table.md");
   const size_t row = table.find("| COLMAP, known poses | ");
   ASSERT_NE(row, std::string::npos) << table;
-  EXPECT_LT(std::stod(table.substr(row + 23)), 20.0) << table;  // accuracy median, mm
-  EXPECT_NE(table.find("The camera centres lie on a line"), std::string::npos) << table;
+  EXPECT_LT(std::stod(table.substr(row + 23)), 5.0) << table;  // accuracy median, mm
+  EXPECT_NE(table.find("| plucker | "), std::string::npos) << table;
+  EXPECT_NE(table.find("| COLMAP SfM, aligned Sim(3) | "), std::string::npos) << table;
   for (const char* step : {"features", "matching", "triangulation", "sfm"}) {
-    EXPECT_NE(core::ReadFile(dir.path() / "peer/timings.csv").find(std::string(step) + ","), std::string::npos) << step;
+    EXPECT_NE(core::ReadFile(peer / "timings.csv").find(std::string(step) + ","), std::string::npos) << step;
   }
   // A second peer folder of the same name is refused.
-  EXPECT_EQ(testing::RunCommand("bash '" GROVE_SOURCE_DIR "/scripts/colmap_peer.sh' run peer", dir.path()).exit_code, 2);
+  EXPECT_EQ(testing::RunCommand("bash scripts/colmap_peer.sh results/short results/short-colmap", dir.path()).exit_code, 2);
 }
 
 // Tracks written outside (numpy and OpenCV: still world points under frame 0's pixels projected
