@@ -100,5 +100,6 @@ int ScoreCommand(const std::vector<std::string>& args);
 int MergeCommand(const std::vector<std::string>& args);
 int ShardCommand(const std::vector<std::string>& args);
 int KeysCommand(const std::vector<std::string>& args);
+int FilesCommand(const std::vector<std::string>& args);
 
 }  // namespace grove::app

@@ -1,5 +1,6 @@
 // `grove keys [--markdown]`: every scenario key with its type, default, allowed values and unit,
-// walked from the same Visit() the reader walks, so the reference cannot drift from the code.
+// walked from the same Visit() the reader walks; `grove files [--markdown]`: every file of a run
+// folder, from core/recording.h's table — so neither reference can drift from the code.
 #include <cstdio>
 #include <iostream>
 #include <string>
@@ -10,6 +11,7 @@
 #include "app/scenario.h"
 #include "core/config.h"
 #include "core/ids.h"
+#include "core/recording.h"
 
 namespace grove::app {
 namespace {
@@ -161,6 +163,50 @@ int KeysCommand(const std::vector<std::string>& args) {
   std::cout << "\n## Checked across keys\n\n";
   for (const auto& [key, message] : lister.checks) std::cout << "- `" << key << "`: " << message << "\n";
   for (const std::string& check : RunChecks()) std::cout << "- " << check << "\n";
+  return 0;
+}
+
+namespace {
+
+constexpr const char* kFilesHelp = R"(usage: grove files [--markdown]
+
+Prints every file a run folder may hold, as core/recording.h names it (the one place the code
+spells a run-folder path): its path (NNNNNN a frame's number, <name> a method's), its side —
+run (about the run), sensor (what a robot logs: the algorithms' only input), truth (what only
+the simulator knows: the scores' input), stage (a pipeline stage's output) —, what it holds with
+its units, and the coordinate frame and clock of its values. --markdown prints the same as
+docs/reference/recording.md, which a test holds equal to this output.
+)";
+
+}  // namespace
+
+int FilesCommand(const std::vector<std::string>& args) {
+  const ParsedArgs a("files", args, {{"--markdown"}});
+  if (a.help()) {
+    std::cout << kFilesHelp;
+    return 0;
+  }
+  if (!a.positional().empty()) throw UsageError("files takes no argument but --markdown");
+  if (!a.Has("--markdown")) {
+    for (const core::RecordingFile& f : core::RecordingFiles()) {
+      std::cout << f.path << "  " << core::SideName(f.side) << "\n  holds: " << f.contents << "\n";
+      if (!f.frame.empty()) std::cout << "  frame: " << f.frame << "\n";
+    }
+    return 0;
+  }
+  std::cout << "# The Recording's files\n\n"
+               "Every file of a run folder, as `grove files --markdown` prints it from `core/recording.h` (a test keeps\n"
+               "this page equal to that output: do not edit it by hand). Each is named once there, with the one function\n"
+               "that writes it and the one that reads it back. `sensor` files are what a robot logs (the algorithms'\n"
+               "only input), `truth` what only the simulator knows (the scores' input), `stage` the pipeline's outputs,\n"
+               "`run` about the run. NNNNNN is a frame's number, `<name>` a method's.\n";
+  for (const std::string_view side : {"run", "sensor", "truth", "stage"}) {
+    std::cout << "\n## " << side << "\n\n| file | holds | frame |\n|---|---|---|\n";
+    for (const core::RecordingFile& f : core::RecordingFiles()) {
+      if (core::SideName(f.side) != side) continue;
+      std::cout << "| `" << f.path << "` | " << Cell(std::string(f.contents)) << " | " << Cell(std::string(f.frame)) << " |\n";
+    }
+  }
   return 0;
 }
 

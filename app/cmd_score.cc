@@ -60,14 +60,15 @@ methods, into DIR/score.json (default RUN/scores/KIND-<result's name>; never ove
               5 mm, 1 in) and the F-score of the two; every built-in reconstruction method of the
               run (recon/vertices.csv) scored the same way beside it
   volumes     tree volumes (CSV: x_m, y_m in the grove's ENU frame, or tree; columns ending _m3;
-              height_m if estimated; or GeoJSON points, WGS 84, the same names as properties):
+              height_m, the top above the trunk's foot, if estimated; or GeoJSON (.geojson, .json)
+              points or polygons, WGS 84, the same names as properties):
               each estimate on the tree whose trunk is nearest, within its crown's radius (or the
               tree it names), one to one, against the tree's true volume — its leaves' convex hull
               (the default) or its crown's envelope (--against envelope) — as the built-in
               volumetry is scored: signed median error (%), |error| median and p95, share within
-              ±10 %, n; beside the mean-tree baseline (every tree given the grove's mean true
-              volume) and, on the trees both scored, the run's built-in volumes
-              (volumetry/canopies.csv)
+              ±10 %, n; beside the mean-tree baseline (every one-to-one tree given the grove's mean
+              true volume) and, on the trees both scored, the run's built-in volumes
+              (volumetry/canopies.csv, to its 4 decimals)
   tracks      feature tracks (CSV: track, frame, u, v; OpenCV's pixels, the top-left pixel's centre
               at (0, 0); a track's frames consecutive) against the true flow, as the built-in
               trackers are scored: each track's first position fixes the world point it follows,
@@ -274,16 +275,26 @@ int ScoreVolumes(const fs::path& run, const fs::path& result, eval::TrueVolume a
   eval::VolumeResultScore score;
   score.result = result.string();
   score.score = eval::ScoreTreeVolumes(estimates.trees, core::ReadTrueCanopies(run), against, built_in ? &*built_in : nullptr);
-  const std::string name = RowName(folder, "volumes");
+  const eval::TreeVolumeScore& s = score.score;
+  if (s.one_to_one == 0 && s.unplaced == s.estimates) {
+    throw core::InputError(core::Problem{
+        result.string(), 0, 0, "",
+        "no estimate falls on a tree of the run (within its crown's radius of its trunk, or by its number): positions are "
+        "the grove's ENU frame in metres about its origin (truth/canopies.csv's x_m, y_m), GeoJSON's WGS 84"});
+  }
+  // The rows' names: the folder's, the column's where there are several, the true volume where not the hull.
+  std::string name = RowName(folder, "volumes");
+  if (against == eval::TrueVolume::kEnvelope) name += " vs envelope";
   for (const std::string& column : estimates.columns) {
-    score.rows[column] = name + (estimates.columns.size() > 1 ? " " + column.substr(0, column.size() - 3) : "") + " (yours)";
+    std::string row = name + (estimates.columns.size() > 1 ? " " + column.substr(0, column.size() - 3) : "") + " (yours)";
+    for (char& c : row) c = c == '.' ? '_' : c;  // a row's name in the report holds no dot
+    score.rows[column] = row;
   }
   for (const char* method : {"delaunay", "convex_hull", "alpha_shape"})
     score.rows[method] = std::string(method) + " (beside " + name + ")";
   score.mean_tree_row = "mean_tree_" + name + " (yours)";
   eval::WriteVolumeResultScore(score, folder.dir() / "score.json");
   folder.Commit();
-  const eval::TreeVolumeScore& s = score.score;
   std::string line = "grove score: volumes: ";
   for (const std::string& column : estimates.columns) {
     const auto it = s.all.errors.find(column);

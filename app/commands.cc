@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,8 @@ struct Subcommand {
   const char* help;
   int (*run)(const std::string& command, const std::vector<std::string>& args);
 };
+
+int HelpCommand(const std::vector<std::string>& args);
 
 const std::vector<Subcommand>& Subcommands() {
   using Args = const std::vector<std::string>&;
@@ -55,6 +58,11 @@ const std::vector<Subcommand>& Subcommands() {
        [](const std::string&, Args a) { return MergeCommand(a); }},
       {"keys", "  keys [--markdown]      every scenario key: type, default, allowed values, unit\n",
        [](const std::string&, Args a) { return KeysCommand(a); }},
+      {"files", "  files [--markdown]     every file of a run folder: side, contents and units, frame\n",
+       [](const std::string&, Args a) { return FilesCommand(a); }},
+      {"help",
+       "  help [COMMAND] [--markdown]\n                         this text, a command's --help, or every one as Markdown\n",
+       [](const std::string&, Args a) { return HelpCommand(a); }},
       {"figures", "  figures DIR            matplotlib figures (PNG, SVG) of a run or sweep folder\n",
        [](const std::string&, Args a) { return FiguresCommand(a); }},
       {"report",
@@ -92,6 +100,58 @@ std::string MainHelp() {
          "\nRun 'grove COMMAND --help' for a command's options. Any command takes --quiet: no progress\n"
          "lines on standard error (the summary and errors stay).\n"
          "exit codes: 0 ok, 2 bad input, 1 run-time failure\n";
+}
+
+constexpr const char* kHelpHelp = R"(usage: grove help [COMMAND] [--markdown]
+
+Prints `grove --help`, or COMMAND's --help; --markdown prints every command's as the page
+docs/reference/cli.md, which a test holds equal to this output.
+)";
+
+// A command's --help text, as it prints it.
+std::string HelpOf(const Subcommand& s) {
+  std::ostringstream text;
+  std::streambuf* const was = std::cout.rdbuf(text.rdbuf());
+  try {
+    s.run(s.name, {"--help"});
+  } catch (...) {
+    std::cout.rdbuf(was);
+    throw;
+  }
+  std::cout.rdbuf(was);
+  return text.str();
+}
+
+int HelpCommand(const std::vector<std::string>& args) {
+  const ParsedArgs a("help", args, {{"--markdown"}});
+  if (a.help()) {
+    std::cout << kHelpHelp;
+    return 0;
+  }
+  if (a.positional().size() > 1) throw UsageError("help takes one command at most");
+  if (a.positional().size() == 1) {
+    if (a.Has("--markdown")) throw UsageError("--markdown prints every command: give no COMMAND with it");
+    for (const Subcommand& s : Subcommands()) {
+      if (a.positional()[0] == s.name) {
+        std::cout << HelpOf(s);
+        return 0;
+      }
+    }
+    throw UsageError("unknown command '" + a.positional()[0] + "'; see 'grove --help'");
+  }
+  if (!a.Has("--markdown")) {
+    std::cout << MainHelp();
+    return 0;
+  }
+  std::cout << "# The `grove` command\n\n"
+               "Every command's `--help`, as `grove help --markdown` prints it (a test keeps this page equal to that\n"
+               "output: do not edit it by hand).\n\n```text\n"
+            << MainHelp() << "```\n";
+  for (const Subcommand& s : Subcommands()) {
+    if (std::string(s.name) == "help") continue;
+    std::cout << "\n## grove " << s.name << "\n\n```text\n" << HelpOf(s) << "```\n";
+  }
+  return 0;
 }
 
 }  // namespace

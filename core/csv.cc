@@ -37,7 +37,8 @@ CsvTable ReadCsv(const std::filesystem::path& file) {
   return ParseCsv(ReadFile(file), file.string());
 }
 
-CsvTable ParseCsv(const std::string& text, const std::string& file) {
+CsvTable ParseCsv(const std::string& raw, const std::string& file) {
+  const std::string text = PlainLines(raw);  // a BOM dropped, CR line breaks made LF
   CsvTable table;
   LineCursor lines(text);
   std::string_view line;
@@ -61,15 +62,28 @@ CsvTable ParseCsv(const std::string& text, const std::string& file) {
   return table;
 }
 
+void RefuseRepeatedColumns(const CsvTable& table, const std::string& file) {
+  for (size_t i = 0; i < table.header.size(); ++i) {
+    for (size_t j = 0; j < i; ++j) {
+      if (!table.header[i].empty() && table.header[i] == table.header[j])
+        throw InputError(Problem{file, 1, 0, "", "the header names '" + table.header[i] + "' twice"});
+    }
+  }
+}
+
 double CsvNumber(const CsvTable& table, size_t row, size_t column, const std::string& file) {
   std::string cell = table.rows[row][column];
   cell.erase(0, cell.find_first_not_of(" \t"));
   cell.erase(cell.find_last_not_of(" \t") + 1);
+  // Decimal only: strtod would also take hex (0x10), and stop at a NUL.
+  const bool decimal = !cell.empty() && cell.find_first_not_of("0123456789+-.eE") == std::string::npos;
   char* end = nullptr;
-  const double v = std::strtod(cell.c_str(), &end);
-  if (cell.empty() || *end != '\0' || !std::isfinite(v)) {
+  const double v = decimal ? std::strtod(cell.c_str(), &end) : 0.0;
+  if (!decimal || *end != '\0' || !std::isfinite(v)) {
+    const std::string& given = table.rows[row][column];
     throw InputError(
-        Problem{file, table.lines[row], 0, table.header[column], "needs a finite number, got '" + table.rows[row][column] + "'"});
+        Problem{file, table.lines[row], 0, table.header[column],
+                "needs a finite number, got '" + Printable(given.substr(0, 40)) + (given.size() > 40 ? "…" : "") + "'"});
   }
   return v;
 }

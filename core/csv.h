@@ -28,6 +28,9 @@ CsvTable ReadCsv(const std::filesystem::path& file);
 // The same of a file's text, `file` naming it in errors.
 CsvTable ParseCsv(const std::string& text, const std::string& file);
 
+// InputError naming the file's first line when two columns of the header share a name.
+void RefuseRepeatedColumns(const CsvTable& table, const std::string& file);
+
 // Row `row`'s cell of column `column` as a finite number (spaces round it allowed); InputError
 // naming the file, the row's line and the column's name when it is not one.
 double CsvNumber(const CsvTable& table, size_t row, size_t column, const std::string& file);

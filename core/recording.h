@@ -172,7 +172,7 @@ inline constexpr RecordingFile kVolumetryHedgerow{
     "row, along_m, height_m, width_m, cross_section_m2, points: the hedgerow's slices", "the local frame"};
 }  // namespace files
 
-// Every file above, in that order (the README's table and `grove run --help` list them).
+// Every file above, in that order (`grove files` and docs/reference/recording.md list them).
 std::span<const RecordingFile> RecordingFiles();
 std::string_view SideName(FileSide side);  // "run", "sensor", "truth", "stage"
 

@@ -6,6 +6,7 @@
 #include <map>
 #include <optional>
 
+#include "core/config.h"
 #include "core/csv.h"
 #include "core/error.h"
 
@@ -21,6 +22,8 @@ std::string Trimmed(std::string s) {
   s.erase(s.find_last_not_of(" \t") + 1);
   return s;
 }
+
+constexpr double kMaxPixel = 1e6;  // a tracker may lose a point off the image, not a million pixels off
 
 struct Position {
   int frame = 0, line = 0;
@@ -45,7 +48,9 @@ std::vector<TrackToScore> ParseTracks(const std::string& text, const std::string
     }
     return *c;
   };
+  core::RefuseRepeatedColumns(table, file);  // after matching them ignoring case
   const size_t track = column("track", nullptr), frame = column("frame", nullptr), u = column("u", "x"), v = column("v", "y");
+  if (table.rows.empty()) Refuse(file, 0, "", "holds no tracked position: a row after the header");
   std::map<std::string, std::vector<Position>> by_track;
   std::vector<std::string> order;  // tracks in the order first met
   for (size_t r = 0; r < table.rows.size(); ++r) {
@@ -58,6 +63,12 @@ std::vector<TrackToScore> ParseTracks(const std::string& text, const std::string
              "needs a frame of the run from 0 to " + std::to_string(frames - 1) + ", got '" + table.rows[r][frame] + "'");
     }
     const Eigen::Vector2d pixel(core::CsvNumber(table, r, u, file), core::CsvNumber(table, r, v, file));
+    for (int c = 0; c < 2; ++c) {
+      if (std::abs(pixel[c]) > kMaxPixel) {
+        Refuse(file, line, c == 0 ? table.header[u] : table.header[v],
+               "a position is within 1e6 px of the image, got " + core::FormatReal(pixel[c]));
+      }
+    }
     auto [it, added] = by_track.try_emplace(id);
     if (added) order.push_back(id);
     it->second.push_back({static_cast<int>(f), line, pixel});

@@ -9,6 +9,7 @@
 
 #include "core/csv.h"
 #include "core/error.h"
+#include "core/config.h"
 #include "eval/json_text.h"
 
 namespace grove::eval {
@@ -31,8 +32,14 @@ bool IsVolume(const std::string& name) {
   return name.size() > 3 && name.compare(name.size() - 3, 3, "_m3") == 0 && name.rfind("true_", 0) != 0;
 }
 
+// A tree's volume or height, within what a tree can be.
 double Volume(double v, const std::string& file, int line, const std::string& key) {
-  if (v < 0) Refuse(file, line, key, "a volume is at least 0 m³, got " + std::to_string(v));
+  if (!(v >= 0 && v <= 1e6)) Refuse(file, line, key, "a tree's volume is from 0 to 1e6 m³, got " + core::FormatReal(v));
+  return v;
+}
+
+double Height(double v, const std::string& file, int line, const std::string& key) {
+  if (!(v >= 0 && v <= 1000)) Refuse(file, line, key, "a tree's height is from 0 to 1000 m, got " + core::FormatReal(v));
   return v;
 }
 
@@ -44,6 +51,7 @@ int TreeNumber(double v, const std::string& file, int line, const std::string& k
 TreeEstimates ParseCsvVolumes(const std::string& text, const std::string& file) {
   core::CsvTable table = core::ParseCsv(text, file);
   for (std::string& name : table.header) name = Lower(name);
+  core::RefuseRepeatedColumns(table, file);  // after matching them ignoring case
   const auto column = [&](std::initializer_list<const char*> names) {
     for (const char* n : names)
       if (const auto c = table.Column(n)) return c;
@@ -74,9 +82,10 @@ TreeEstimates ParseCsvVolumes(const std::string& text, const std::string& file) 
       if (!blank(r, c)) e.volume_m3[table.header[c]] = Volume(core::CsvNumber(table, r, c, file), file, line, table.header[c]);
     }
     if (e.volume_m3.empty()) Refuse(file, line, "", "the row estimates no volume");
-    if (height && !blank(r, *height)) e.height_m = core::CsvNumber(table, r, *height, file);
+    if (height && !blank(r, *height)) e.height_m = Height(core::CsvNumber(table, r, *height, file), file, line, "height_m");
     out.trees.push_back(std::move(e));
   }
+  if (out.trees.empty()) Refuse(file, 0, "", "holds no estimate: a tree a row after the header");
   return out;
 }
 
@@ -89,6 +98,7 @@ double Finite(const Json& v, const std::string& file, const std::string& path) {
 Eigen::Vector2d LonLat(const Json& p, const std::string& file, const std::string& path) {
   if (!p.is_array() || p.size() < 2 || p.size() > 3) Refuse(file, 0, path, "needs a position [longitude, latitude]");
   const double lon = Finite(p[0], file, path + "[0]"), lat = Finite(p[1], file, path + "[1]");
+  if (p.size() == 3) Finite(p[2], file, path + "[2]");  // an altitude, not used
   if (std::abs(lon) > 180) Refuse(file, 0, path + "[0]", "a longitude is from -180 to 180°");
   if (std::abs(lat) > 90) Refuse(file, 0, path + "[1]", "a latitude is from -90 to 90°");
   return {lon, lat};
@@ -114,11 +124,16 @@ TreeEstimates ParseGeoJsonVolumes(const std::string& text, const std::string& fi
     e.where = at;
     std::map<std::string, const Json*> properties;
     if (f.contains("properties") && f["properties"].is_object()) {
-      for (const auto& [key, value] : f["properties"].items()) properties[Lower(key)] = &value;
+      for (const auto& [key, value] : f["properties"].items()) {
+        if (!properties.emplace(Lower(key), &value).second)
+          Refuse(file, 0, at + ".properties", "names '" + Lower(key) + "' twice (names are matched ignoring case)");
+      }
     }
     const Json& g = f.contains("geometry") ? f["geometry"] : Json();
     if (g.is_object()) {
-      const std::string type = g.value("type", "");
+      const Json& t = g.contains("type") ? g["type"] : Json();
+      if (!t.is_string()) Refuse(file, 0, at + ".geometry.type", "needs a geometry type, as \"Point\", got " + t.dump());
+      const std::string type = t.get<std::string>();
       const std::string path = at + ".geometry.coordinates";
       const Json& c = g.contains("coordinates") ? g["coordinates"] : Json();
       if (type == "Point") {
@@ -127,8 +142,9 @@ TreeEstimates ParseGeoJsonVolumes(const std::string& text, const std::string& fi
         if (!c.is_array() || c.empty() || !c[0].is_array() || c[0].size() < 4) {
           Refuse(file, 0, path, "a Polygon needs an outer ring of four positions or more");
         }
+        if (c[0].front() != c[0].back()) Refuse(file, 0, path + "[0]", "a Polygon's ring closes on its first position");
         Eigen::Vector2d sum = Eigen::Vector2d::Zero();
-        const size_t n = c[0].size() - 1;  // the ring closes on its first position
+        const size_t n = c[0].size() - 1;  // the closing position is the first again
         for (size_t k = 0; k < n; ++k) sum += to_grove(LonLat(c[0][k], file, path + "[0][" + std::to_string(k) + "]"));
         e.xy = sum / static_cast<double>(n);
       } else {
@@ -145,12 +161,13 @@ TreeEstimates ParseGeoJsonVolumes(const std::string& text, const std::string& fi
         e.volume_m3[key] = Volume(Finite(*value, file, path), file, 0, path);
         if (std::find(out.columns.begin(), out.columns.end(), key) == out.columns.end()) out.columns.push_back(key);
       } else if (key == "height_m" && !value->is_null()) {
-        e.height_m = Finite(*value, file, path);
+        e.height_m = Height(Finite(*value, file, path), file, 0, path);
       }
     }
     if (e.volume_m3.empty()) Refuse(file, 0, at + ".properties", "estimates no volume (a number named ending _m3)");
     out.trees.push_back(std::move(e));
   }
+  if (out.trees.empty()) Refuse(file, 0, "features", "holds no estimate: a tree a feature");
   return out;
 }
 

@@ -12,6 +12,7 @@
 
 #include "app/cli.h"
 #include "core/file_io.h"
+#include "core/recording.h"
 #include "support/test_support.h"
 
 namespace grove::app {
@@ -528,6 +529,32 @@ TEST(CliTest, AnArmScanOfATreeThatIsNotThereStopsTheRunAndLeavesNothing) {
   EXPECT_EQ(r.err, "platform.arm.path.tree: tree 5 is not in the grove\n");
   EXPECT_FALSE(fs::exists(dir.path() / "out"));
   for (const auto& e : fs::directory_iterator(dir.path())) EXPECT_EQ(e.path().filename(), "a.yaml");
+}
+
+// The Recording's and the command line's references cannot drift either: each page is what its
+// command prints, and the files page lists every file of core/recording.h.
+TEST(CliTest, TheFilesAndHelpReferencesAreTheCodes) {
+  ScratchDir dir;
+  for (const auto& [command, page] :
+       {std::pair<const char*, const char*>{"files --markdown", "recording.md"}, {"help --markdown", "cli.md"}}) {
+    const auto r = RunGrove(command, dir.path());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.out, core::ReadFile(std::string(GROVE_SOURCE_DIR "/docs/reference/") + page))
+        << "regenerate it: build/app/grove " << command << " > docs/reference/" << page;
+  }
+  const std::string files = core::ReadFile(GROVE_SOURCE_DIR "/docs/reference/recording.md");
+  for (const core::RecordingFile& f : core::RecordingFiles())
+    EXPECT_NE(files.find("| `" + std::string(f.path) + "` | "), std::string::npos) << f.path;
+  const auto score = RunGrove("help score", dir.path());
+  EXPECT_EQ(score.exit_code, 0);
+  EXPECT_EQ(score.out, RunGrove("score --help", dir.path()).out);
+  EXPECT_EQ(RunGrove("help", dir.path()).out, RunGrove("--help", dir.path()).out);
+  const auto unknown = RunGrove("help scour", dir.path());
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_EQ(unknown.err, "grove: unknown command 'scour'; see 'grove --help'\n");
+  EXPECT_EQ(RunGrove("help score --markdown", dir.path()).err,
+            "grove: --markdown prints every command: give no COMMAND with it\n");
+  EXPECT_EQ(RunGrove("files x", dir.path()).err, "grove: files takes no argument but --markdown\n");
 }
 
 // The scenario reference cannot drift: docs/reference/scenario.md is what `grove keys --markdown`

@@ -43,15 +43,6 @@ TEST(RecordingFilesTest, EveryFileHasOnePathAndItsPlaceholdersFill) {
   EXPECT_EQ(SideName(files::kCameraPoses.side), "sensor");
 }
 
-// The README's table of the Recording's files lists every one, so that it cannot fall behind.
-TEST(RecordingFilesTest, TheReadmeListsEveryFile) {
-  const std::string readme = ReadFile(fs::path(GROVE_SOURCE_DIR) / "README.md");
-  for (const RecordingFile& f : RecordingFiles()) {
-    EXPECT_NE(readme.find("| `" + std::string(f.path) + "` | " + std::string(SideName(f.side)) + " |"), std::string::npos)
-        << f.path;
-  }
-}
-
 TEST(RecordingTest, IntrinsicsRoundTripAndNameTheirFileWhenBroken) {
   testing::ScratchDir dir;
   const CameraModel m = CameraModel::DissertationTable8_1();

@@ -122,6 +122,10 @@ TEST(TreeVolumesFileTest, CsvAndGeoJsonWrittenByHand) {
   EXPECT_DOUBLE_EQ(csv.trees[1].volume_m3.at("alpha_m3"), 18.0);
   const TreeEstimates by_tree = ParseTreeVolumes("tree,volume_m3\n3,7.5\n", "t.csv", frame);
   EXPECT_EQ(*by_tree.trees[0].tree, 3);
+  // A byte-order mark and classic Mac line breaks read as the same lines.
+  const TreeEstimates mac = ParseTreeVolumes("\xEF\xBB\xBFtree,volume_m3\r3,7.5\r4,8\r", "m.csv", frame);
+  ASSERT_EQ(mac.trees.size(), 2u);
+  EXPECT_EQ(*mac.trees[1].tree, 4);
 
   // A point 10 m east and 5 m north of the origin, and a square about (−2, 3).
   const core::Geodetic p = frame.ToGeodetic(Eigen::Vector3d(10, 5, 0));
@@ -158,7 +162,13 @@ TEST(TreeVolumesFileTest, RefusalsNameTheLineOrPath) {
       {"v.csv", "x,y,height_m\n1,2,3\n", "v.csv:1: the header names no volume column (a name ending _m3"},
       {"v.csv", "x,y,volume_m3\n1,2,3\n1,two,3\n", "v.csv:3: y: needs a finite number, got 'two'"},
       {"v.csv", "x,y,volume_m3\n1,2,nan\n", "v.csv:2: volume_m3: needs a finite number, got 'nan'"},
-      {"v.csv", "x,y,volume_m3\n1,2,-1\n", "v.csv:2: volume_m3: a volume is at least 0 m³"},
+      {"v.csv", "x,y,volume_m3\n1,2,-1\n", "v.csv:2: volume_m3: a tree's volume is from 0 to 1e6 m³, got -1"},
+      {"v.csv", "x,y,volume_m3\n1,2,1e308\n", "v.csv:2: volume_m3: a tree's volume is from 0 to 1e6 m³, got 1e+308"},
+      {"v.csv", "x,y,volume_m3,height_m\n1,2,3,-2\n", "v.csv:2: height_m: a tree's height is from 0 to 1000 m, got -2"},
+      {"v.csv", "x,y,volume_m3\n1,2,0x10\n", "v.csv:2: volume_m3: needs a finite number, got '0x10'"},
+      {"v.csv", "x,y,volume_m3\n1,2," + std::string(100, '9') + "x\n", "got '" + std::string(40, '9') + "…'"},
+      {"v.csv", "x,y,Volume_m3,volume_m3\n1,2,3,4\n", "v.csv:1: the header names 'volume_m3' twice"},
+      {"v.csv", "x,y,volume_m3\n", "v.csv: holds no estimate: a tree a row after the header"},
       {"v.csv", "x,y,volume_m3\n1,2,\n", "v.csv:2: the row estimates no volume"},
       {"v.csv", "tree,volume_m3\n1.5,2\n", "v.csv:2: tree: needs a tree number (a whole number from 0)"},
       {"v.csv", "tree,x,y,volume_m3\n,,,2\n", "v.csv:2: the row has neither a position (x_m, y_m) nor a tree"},
@@ -184,6 +194,20 @@ TEST(TreeVolumesFileTest, RefusalsNameTheLineOrPath) {
       {"v.geojson",
        R"({"type": "FeatureCollection", "features": [{"type": "Feature", "geometry": {"type": "Polygon", "coordinates": [[[1, 2]]]}}]})",
        "v.geojson: features[0].geometry.coordinates: a Polygon needs an outer ring of four positions or more"},
+      {"v.geojson",
+       R"({"type": "FeatureCollection", "features": [{"type": "Feature", "geometry": {"type": "Polygon", "coordinates": [[[1, 2], [1, 3], [2, 3], [2, 2]]]}}]})",
+       "v.geojson: features[0].geometry.coordinates[0]: a Polygon's ring closes on its first position"},
+      {"v.geojson",
+       R"({"type": "FeatureCollection", "features": [{"type": "Feature", "geometry": {"type": null, "coordinates": [1, 2]}}]})",
+       "v.geojson: features[0].geometry.type: needs a geometry type, as \"Point\", got null"},
+      {"v.geojson",
+       R"({"type": "FeatureCollection", "features": [{"type": "Feature", "geometry": {"type": "Point", "coordinates": [1, 2, "x"]}}]})",
+       "v.geojson: features[0].geometry.coordinates[2]: needs a finite number, got \"x\""},
+      {"v.geojson",
+       R"({"type": "FeatureCollection", "features": [{"type": "Feature", "geometry": {"type": "Point", "coordinates": [1, 2]},
+          "properties": {"Volume_m3": 1, "volume_m3": 2}}]})",
+       "v.geojson: features[0].properties: names 'volume_m3' twice"},
+      {"v.geojson", R"({"type": "FeatureCollection", "features": []})", "v.geojson: features: holds no estimate"},
   };
   for (const auto& [name, text, says] : cases) {
     const std::string error = VolumesError(text, name);
@@ -225,6 +249,9 @@ TEST(TracksFileTest, RefusalsNameTheLine) {
       {"track,frame,u,v\n,0,1,2\n", "t.csv:2: track: needs a track label"},
       {"track,frame,u,v\n7,0,1,2\n7,1,1,2\n7,0,3,3\n", "t.csv:4: frame: track '7' has frame 0 twice (lines 2 and 4)"},
       {"track,frame,u,v\n7,0,1,2\n7,2,1,2\n", "t.csv:3: frame: track '7' jumps from frame 0 to 2"},
+      {"track,frame,u,v,U\n7,0,1,2,3\n", "t.csv:1: the header names 'u' twice"},
+      {"track,frame,u,v\n", "t.csv: holds no tracked position: a row after the header"},
+      {"track,frame,u,v\n7,0,1e200,2\n", "t.csv:2: u: a position is within 1e6 px of the image, got 1e+200"},
   };
   for (const auto& [text, says] : cases) {
     const std::string error = TracksError(text);

@@ -1,4 +1,4 @@
-// The conventions the Recording's files state (core/recording.h, README's table), each checked
+// The conventions the Recording's files state (core/recording.h, docs/reference/recording.md), each checked
 // against a run folder: a sentence a user builds on must be what the files hold.
 #include <gtest/gtest.h>
 

@@ -396,6 +396,7 @@ TEST(ScoreTest, RefusalsNameTheLineOrPathAndWriteNothing) {
       {"bad.tum", "# t tx ty tz qx qy qz qw\n0 1 2 3 0 0 0\n"},
       {"huge.json", "[{\"image_id\": 1, \"category_id\": 1, \"bbox\": [1e308, 2, 1.7e308, 4], \"score\": 1}]"},
       {"tracks.csv", "track,frame,u,v\n1,8,1,2\n1,9,1,2\n"},
+      {"utm.csv", "x,y,volume_m3\n370000.5,3280000.2,6\n"},
   };
   for (const auto& [name, text] : files) testing::WriteText(dir.path() / name, text);
   fs::copy(dir.path() / "run", dir.path() / "no_truth", fs::copy_options::recursive);
@@ -424,6 +425,8 @@ TEST(ScoreTest, RefusalsNameTheLineOrPathAndWriteNothing) {
       {"score run --kind tracks both.json --against hull --out x", "--against is for --kind volumes"},
       {"score run --kind volumes bad.tum --against convex --out x", "--against needs hull or envelope, got 'convex'"},
       {"score run --kind tracks tracks.csv --out x", "tracks.csv:3: frame: needs a frame of the run from 0 to 8, got '9'"},
+      {"score run --kind volumes utm.csv --out x",
+       "utm.csv: no estimate falls on a tree of the run (within its crown's radius of its trunk, or by its number)"},
       {"score no_truth --kind volumes bad.tum --out x",
        "no_truth: scoring volumes needs truth/canopies.csv, which the run lacks"},
       {"score no_truth --kind tracks tracks.csv --out x", "no_truth: scoring tracks needs truth/ids/NNNNNN.png"},
