@@ -53,7 +53,7 @@ constexpr const char* kRunHelp = R"(usage: grove run [FILE] [--out DIR] [--memor
 
 Runs a scenario (default scenarios/quickstart.yaml) into a new run folder: the grove, the
 platform's Recording (what its sensors logged), then every pipeline stage on that Recording,
-scored against the truth. What lands there (README, "The run folder", has every column):
+scored against the truth. What lands there (docs/concepts.md, "What a run folder holds", has every column):
   scenario.yaml   the resolved scenario (every default, the seed, the program version)
   truth/          grove.glb (Y-up), canopies.csv, fruits.csv, ids.yaml; with a camera the true
                   poses, depth/ and ids/ per frame; with a LADAR its clean returns and poses;

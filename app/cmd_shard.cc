@@ -21,8 +21,9 @@ namespace fs = std::filesystem;
 constexpr const char* kShardHelp = R"(usage: grove shard FILE --shards N [--out DIR] [--submit] [--partition P] [--time T]
                    [--max-running N] [--cpus-per-task N] [--memory-budget SIZE]
 
-Cuts a vehicle's drive (platform.type: vehicle, camera off) into N shards by alley (README,
-"Scale") and writes the Slurm jobs that run them: DIR/slurm/array.sbatch, whose array task K runs
+Cuts a vehicle's drive (platform.type: vehicle, camera off) into N shards by alley
+(docs/tasks.md, "A farm") and writes the Slurm jobs that run them: DIR/slurm/array.sbatch, whose
+array task K runs
   grove run FILE --shard K/N --out DIR/shard_K
 (skipped when that shard is done, so a resubmission redoes the rest), and merge.sbatch, after the
 array, which runs

@@ -25,7 +25,7 @@ problem as FILE:LINE:COL: key.path: message and exits 2 otherwise. --out DIR che
 `grove run --out DIR` would, that a new run folder can be made there.
 
 The memory check: what the run will hold at its peak is estimated from the options and a sample
-of the trees' layouts (README, "Scale"); over the budget (--memory-budget 8G, 512M or 60%; else
+of the trees' layouts (docs/tasks.md, "A farm"); over the budget (--memory-budget 8G, 512M or 60%; else
 $GROVE_MEMORY_BUDGET; else 80 % of this machine's memory) it is refused at the key that drives it.
 The disk check: what the run will write (frames, beams, the grove's truth, at their largest) must
 fit the space free where its folder will be made (--out's, else results/'s file system), or

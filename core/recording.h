@@ -131,7 +131,7 @@ inline constexpr RecordingFile kTruePanoramaView{"truth/panorama.yaml", FileSide
                                                  "world ENU (core/panorama.h)"};
 // The stages.
 inline constexpr RecordingFile kMetrics{"metrics.json", FileSide::kStage,
-                                        "every stage's scores (README, \"What a run folder holds\")", ""};
+                                        "every stage's scores (docs/concepts.md, \"What a run folder holds\")", ""};
 inline constexpr RecordingFile kReconVertices{"recon/vertices.csv", FileSide::kStage,
                                               "method, frame, id, x_m, y_m, z_m, true_x_m, true_y_m, true_z_m, error_m, views",
                                               "world ENU"};

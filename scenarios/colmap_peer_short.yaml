@@ -1,5 +1,5 @@
-# COLMAP beside the built-in reconstruction methods in half a minute (README, "Score your own
-# algorithm"): harvest_zigzag's arm and canopy, its zigzag cut to 12 shots over a 0.3 m × 0.2 m
+# COLMAP beside the built-in reconstruction methods in half a minute (docs/tasks.md, "Score your
+# own algorithm"): harvest_zigzag's arm and canopy, its zigzag cut to 12 shots over a 0.3 m × 0.2 m
 # patch, for scripts/colmap_peer.sh with the sequential matcher. The full comparison, 75 shots
 # and exhaustive matching, is scripts/colmap_reference.sh's (results/reference/colmap_peer/).
 name: colmap_peer_short

@@ -1,4 +1,4 @@
-# Your own detector beside the built-in ones (README, "Score your own algorithm"): the quickstart's
+# Your own detector beside the built-in ones (docs/tasks.md, "Score your own algorithm"): the quickstart's
 # row seen from its alley, every built-in fruit detector run and scored into metrics.json; export
 # the frames (grove export RUN --format coco), run yours on them, and `grove score` puts its
 # score beside theirs, on the same frames and the same truth; and score the reported camera
@@ -25,7 +25,7 @@ platform:
     duration_s: 15
     camera_mount: {z_m: 0.8, yaw_deg: 90}
     # what the robot reports of its camera's pose: 5 mm and 0.2° of noise a frame on a 2 cm bias,
-    # for the trajectory score of the README's example
+    # for the trajectory score of the example (docs/tasks.md)
     reported_pose_error: {position_m: 0.005, rotation_deg: 0.2, bias_position_m: 0.02}
 sensors:
   camera: {preset: dissertation_table_8_1, image_noise_sigma: 2.0, fps: 2}

@@ -1,6 +1,7 @@
 # The quickstart: a small grove, the scouting vehicle down the alley beside it with its camera,
 # LADAR and GPS, into one run folder; then every reconstruction method on its frame pairs and the
-# LADAR volumetry of the row's south side, scored against the truth into metrics.json — in seconds.
+# LADAR volumetry of the row's south side, scored against the truth into metrics.json — about 40 s
+# on 2 cores (41 s measured on the 2-core development machine, nothing else running).
 name: quickstart
 seed: 7
 grove:

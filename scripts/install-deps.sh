@@ -17,7 +17,7 @@ packages=(g++ cmake ninja-build pkg-config
           libnanoflann-dev  # the k-d tree of the cloud scores (grove score --kind points)
           proj-data  # EGM96 (egm96_15.gtx): the geoid separation in the NMEA the GPS writes
           python3-matplotlib  # grove figures
-          python3-opencv)  # examples/detect_oranges.py, a detector made elsewhere (README, "Score your own algorithm")
+          python3-opencv)  # examples/detect_oranges.py, a detector made elsewhere (docs/tasks.md, "Score your own algorithm")
 # Node.js and npm: three.js and esbuild build the report's 3-D view (app/viewer/); the glTF
 # validator and the browser test (--test) run on them too.
 command -v node >/dev/null 2>&1 || packages+=(nodejs)

@@ -1,5 +1,5 @@
 // The layers' contract, checked on the sources: each folder includes the project's headers of
-// the layers below it only (README, "Layout"). The algorithms read what a robot logs, so they
+// the layers below it only (docs/concepts.md, "Layout"). The algorithms read what a robot logs, so they
 // see core/ alone; scoring reads truth and the Recording (core/) alone; only app/ wires modules.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// The bad-input catalogue (README, Troubleshooting): what goes wrong in practice with a Recording's
+// The bad-input catalogue (docs/troubleshooting.md): what goes wrong in practice with a Recording's
 // files and with a real log, each case refused with a message naming the file (with its line, or
 // key, where there is one) — by the reader, as InputError, and by the command, with exit code 2
 // and nothing written. The scenario's and the sweep's cases are the tables of cli_test.cc.

@@ -451,46 +451,27 @@ TEST(ScoreTest, RefusalsNameTheLineOrPathAndWriteNothing) {
   EXPECT_FALSE(fs::exists(dir.path() / "run/scores"));
 }
 
-// A block of README's "Score your own algorithm", run exactly as it is written there, in `dir`
-// laid out as the repository is (build/app/grove, examples/, scenarios/, scripts/), with
-// Debian's python3 first on PATH (as on the fresh Debian the README is for); `close` is where
-// the block ends in the README.
-testing::CommandResult RunReadmeBlock(const std::string& readme, const std::string& marker, const fs::path& dir, size_t* close) {
-  const size_t at = readme.find("<!-- example: " + marker);
-  EXPECT_NE(at, std::string::npos) << marker;
-  const size_t open = readme.find("```sh\n", at);
-  *close = readme.find("\n```\n", open);
-  const std::string block = readme.substr(open + 6, *close - open - 6 + 1);
-  fs::create_directories(dir / "build/app");
-  fs::create_symlink(GROVE_BINARY, dir / "build/app/grove");
-  for (const char* folder : {"examples", "scenarios", "scripts"})
-    fs::create_directory_symlink(fs::path(GROVE_SOURCE_DIR) / folder, dir / folder);
-  testing::WriteText(dir / "example.sh", "set -euo pipefail\n" + block);
-  testing::CommandResult r = testing::RunCommand("PATH=/usr/bin:/bin:$PATH bash example.sh", dir);
-  EXPECT_EQ(r.exit_code, 0) << block << r.out << r.err;
-  return r;
-}
-
-// The detector and trajectory example.
-TEST(ScoreTest, TheReadmesExampleRunsAsWritten) {
-  const std::string readme = core::ReadFile(fs::path(GROVE_SOURCE_DIR) / "README.md");
+// docs/tasks.md's "Score your own algorithm" examples, each run exactly as it is written there
+// (testing::RunDocBlock). The detector and trajectory example:
+TEST(ScoreTest, TheDocsDetectorExampleRunsAsWritten) {
   testing::ScratchDir dir;
+  std::string readme;
   size_t close = 0;
-  const auto r = RunReadmeBlock(readme, "detections", dir.path(), &close);
+  const auto r = testing::RunDocBlock("docs/tasks.md", "detections", dir.path(), &readme, &close);
   ASSERT_EQ(r.exit_code, 0);
   EXPECT_NE(r.out.find("detect_oranges: "), std::string::npos) << r.out;
-  // What the README says it prints, and the row it says the report has.
+  // What the page says it prints, and the row it says the report has.
   const size_t said = readme.find("It prints `", close);
   ASSERT_NE(said, std::string::npos);
   std::string line = readme.substr(said + 11, readme.find('`', said + 11) - said - 11);
   for (size_t at; (at = line.find('\n')) != std::string::npos;) line.replace(at, 1, " ");
-  EXPECT_NE(r.err.find(line), std::string::npos) << "README says: " << line << "\nthe run says:\n" << r.err;
+  EXPECT_NE(r.err.find(line), std::string::npos) << "docs/tasks.md says: " << line << "\nthe run says:\n" << r.err;
   EXPECT_NE(core::ReadFile(dir.path() / "results/mine-report/report.md").find("| oranges (yours) |"), std::string::npos);
   const size_t traj = readme.find("prints `grove score: trajectory: ", close);
   ASSERT_NE(traj, std::string::npos);
   std::string traj_line = readme.substr(traj + 8, readme.find('`', traj + 8) - traj - 8);
   for (size_t at; (at = traj_line.find('\n')) != std::string::npos;) traj_line.replace(at, 1, " ");
-  EXPECT_NE(r.err.find(traj_line), std::string::npos) << "README says: " << traj_line << "\nthe run says:\n" << r.err;
+  EXPECT_NE(r.err.find(traj_line), std::string::npos) << "docs/tasks.md says: " << traj_line << "\nthe run says:\n" << r.err;
 }
 
 // A cloud written outside (numpy and OpenCV: frame 0's true depth back-projected through
@@ -572,10 +553,10 @@ with open('depth0.ply', 'wb') as f:
 // the run's built-in methods.
 TEST(ScoreTest, TheColmapPeerScriptScoresColmapsClouds) {
   if (!HaveColmap()) GTEST_SKIP() << "no colmap; run scripts/install-deps.sh --test";
-  const std::string readme = core::ReadFile(fs::path(GROVE_SOURCE_DIR) / "README.md");
   testing::ScratchDir dir;
+  std::string doc;
   size_t close = 0;
-  const auto r = RunReadmeBlock(readme, "colmap", dir.path(), &close);
+  const auto r = testing::RunDocBlock("docs/tasks.md", "colmap", dir.path(), &doc, &close);
   ASSERT_EQ(r.exit_code, 0);
   const fs::path peer = dir.path() / "results/short-colmap";
   const std::string table = core::ReadFile(peer / "table.md");
@@ -594,7 +575,7 @@ TEST(ScoreTest, TheColmapPeerScriptScoresColmapsClouds) {
 // Tracks written outside (numpy and OpenCV: still world points under frame 0's pixels projected
 // into every frame by cv2.projectPoints through the true poses and the lens) score 0 px, and
 // 1 px when shifted by 1 px; OpenCV's own Lucas–Kanade (examples/track_features.py, as the
-// README runs it) scores within a few pixels, far below the stationary baseline.
+// docs/tasks.md runs it) scores within a few pixels, far below the stationary baseline.
 TEST(ScoreTest, TracksOfStillPointsScoreZeroAndOpenCvsLucasKanadeTracks) {
   testing::ScratchDir dir;
   MakeRun(dir.path());

@@ -1,9 +1,13 @@
-// The quickstart end to end: the run folder it leaves is complete, valid and reproducible.
+// The quickstart end to end, as docs/getting-started.md runs it: the run folder it leaves is
+// complete, valid and reproducible, with its figures and report; and every shell block of the
+// documentation is run by a test or says why not.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "core/file_io.h"
 #include "support/test_support.h"
@@ -18,13 +22,19 @@ size_t Lines(const std::string& text) {
 }
 
 TEST(QuickstartTest, RunFolderIsCompleteValidAndReproducible) {
-  testing::ScratchDir dir;
-  const std::string scenario = "'" GROVE_SOURCE_DIR "/scenarios/quickstart.yaml'";
-  const auto a = testing::RunGrove("run " + scenario + " --out a", dir.path());
-  ASSERT_EQ(a.exit_code, 0) << a.err;
-  EXPECT_EQ(a.out, "a\n");
+  testing::ScratchDir scratch;
+  std::string page;
+  size_t end = 0;
+  const auto a = testing::RunDocBlock("docs/getting-started.md", "quickstart", scratch.path(), &page, &end);
+  ASSERT_EQ(a.exit_code, 0);
+  EXPECT_EQ(a.out.substr(0, a.out.find('\n')), "results/first");  // the run folder's path, last on stdout
+  const fs::path dir = scratch.path() / "results";
+  EXPECT_TRUE(fs::exists(dir / "first-report/report.html"));
+  EXPECT_NE(core::ReadFile(dir / "first-report/report.md").find("claim"), std::string::npos);
+  EXPECT_TRUE(fs::exists(dir / "first/figures/captions.json"));
+  fs::rename(dir / "first", dir / "a");
   // The resolved scenario runs again to the same bytes: same scenario and seed, same output.
-  const auto c = testing::RunGrove("run a/scenario.yaml --out c", dir.path());
+  const auto c = testing::RunGrove("run a/scenario.yaml --out c", dir);
   ASSERT_EQ(c.exit_code, 0) << c.err;
   for (const char* f : {"scenario.yaml",          "truth/grove.glb",        "truth/canopies.csv",
                         "truth/fruits.csv",       "truth/ids.yaml",         "ladar/scans.csv",
@@ -34,14 +44,14 @@ TEST(QuickstartTest, RunFolderIsCompleteValidAndReproducible) {
                         "truth/depth/000060.png", "truth/ids/000060.png",   "metrics.json",
                         "ladar/points.ply",       "volumetry/canopies.csv", "volumetry/canopies.geojson",
                         "recon/vertices.csv"}) {
-    EXPECT_TRUE(fs::exists(dir.path() / "a" / f)) << f;
-    EXPECT_EQ(core::ReadFile(dir.path() / "a" / f), core::ReadFile(dir.path() / "c" / f)) << f;
+    EXPECT_TRUE(fs::exists(dir / "a" / f)) << f;
+    EXPECT_EQ(core::ReadFile(dir / "a" / f), core::ReadFile(dir / "c" / f)) << f;
   }
-  EXPECT_EQ(Lines(core::ReadFile(dir.path() / "a/truth/canopies.csv")), 1u + 3u);  // header + 3 trees
-  EXPECT_GT(Lines(core::ReadFile(dir.path() / "a/truth/fruits.csv")), 1u + 150u);
-  EXPECT_EQ(Lines(core::ReadFile(dir.path() / "a/ladar/scans.csv")), 1u + 75u * 180u);  // 15 s at 5 Hz
-  EXPECT_EQ(Lines(core::ReadFile(dir.path() / "a/gps/fixes.nmea")), 2u * 16u);          // GGA + RMC at 1 Hz
-  const std::string metrics = core::ReadFile(dir.path() / "a/metrics.json");
+  EXPECT_EQ(Lines(core::ReadFile(dir / "a/truth/canopies.csv")), 1u + 3u);  // header + 3 trees
+  EXPECT_GT(Lines(core::ReadFile(dir / "a/truth/fruits.csv")), 1u + 150u);
+  EXPECT_EQ(Lines(core::ReadFile(dir / "a/ladar/scans.csv")), 1u + 75u * 180u);  // 15 s at 5 Hz
+  EXPECT_EQ(Lines(core::ReadFile(dir / "a/gps/fixes.nmea")), 2u * 16u);          // GGA + RMC at 1 Hz
+  const std::string metrics = core::ReadFile(dir / "a/metrics.json");
   for (const char* key :
        {"\"plucker\"", "\"dlt\"", "\"eight_point\"", "\"eight_point_ransac\"", "\"opencv_5pt\"", "\"median_error_m\"",
         "\"outlier_share\"", "\"recon_control\"", "\"recon_matches\"", "\"reconstructed_fraction\"", "\"bundle_adjusted\"",
@@ -49,8 +59,39 @@ TEST(QuickstartTest, RunFolderIsCompleteValidAndReproducible) {
     EXPECT_NE(metrics.find(key), std::string::npos) << key;
   }
   EXPECT_EQ(metrics.find("nan"), std::string::npos);
-  const std::string report = testing::ValidateGltf(dir.path() / "a/truth/grove.glb");
+  const std::string report = testing::ValidateGltf(dir / "a/truth/grove.glb");
   EXPECT_NE(report.find("\"errors\":0,\"warnings\":0,"), std::string::npos) << report;
+}
+
+// Every ```sh block of README.md and docs/ follows a line `<!-- example: NAME -->`, whose block a
+// test runs (testing::RunDocBlock(…, "NAME", …) in tests/), or `<!-- not run: why -->`.
+TEST(DocsTest, EveryShellBlockRunsInATestOrSaysWhyNot) {
+  std::string tests;
+  for (const auto& entry : fs::recursive_directory_iterator(GROVE_SOURCE_DIR "/tests")) {
+    if (entry.path().extension() == ".cc") tests += core::ReadFile(entry.path());
+  }
+  std::vector<fs::path> pages = {GROVE_SOURCE_DIR "/README.md"};
+  for (const auto& entry : fs::recursive_directory_iterator(GROVE_SOURCE_DIR "/docs")) {
+    if (entry.path().extension() == ".md") pages.push_back(entry.path());
+  }
+  int blocks = 0;
+  for (const fs::path& page : pages) {
+    std::istringstream lines(core::ReadFile(page));
+    std::string line, before;
+    for (int number = 1; std::getline(lines, line); ++number) {
+      if (line.rfind("```sh", 0) == 0 || line.rfind("```bash", 0) == 0) {
+        ++blocks;
+        if (before.rfind("<!-- not run: ", 0) == 0) continue;
+        const std::string marker = "<!-- example: ";
+        ASSERT_EQ(before.rfind(marker, 0), 0u) << page << ":" << number << ": a shell block without <!-- example: NAME -->";
+        const std::string name = before.substr(marker.size(), before.find_first_of(" -", marker.size()) - marker.size());
+        EXPECT_NE(tests.find("\"" + name + "\", "), std::string::npos)
+            << page << ":" << number << ": no test runs example " << name;
+      }
+      if (!line.empty()) before = line;
+    }
+  }
+  EXPECT_GE(blocks, 4);
 }
 
 }  // namespace

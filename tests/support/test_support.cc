@@ -76,4 +76,29 @@ std::string ValidateGltf(const fs::path& file) {
   return text;
 }
 
+CommandResult RunDocBlock(const std::string& doc, const std::string& name, const std::filesystem::path& dir, std::string* text,
+                          size_t* end) {
+  namespace fs = std::filesystem;
+  std::ifstream in(fs::path(GROVE_SOURCE_DIR) / doc, std::ios::binary);
+  *text = std::string(std::istreambuf_iterator<char>(in), {});
+  const size_t at = text->find("<!-- example: " + name);
+  const size_t open = at == std::string::npos ? at : text->find("```sh\n", at);
+  *end = open == std::string::npos ? open : text->find("\n```\n", open);
+  if (*end == std::string::npos) {
+    ADD_FAILURE() << doc << " has no ```sh block after <!-- example: " << name;
+    return {};
+  }
+  const std::string block = text->substr(open + 6, *end - open - 6 + 1);
+  fs::create_directories(dir / "build/app");
+  fs::create_symlink(GROVE_BINARY, dir / "build/app/grove");
+  for (const char* folder : {"examples", "scenarios", "scripts"})
+    fs::create_directory_symlink(fs::path(GROVE_SOURCE_DIR) / folder, dir / folder);
+  fs::create_directories(dir / "results");
+  fs::create_directory_symlink(fs::path(GROVE_SOURCE_DIR) / "results/reference", dir / "results/reference");
+  WriteText(dir / "example.sh", "set -euo pipefail\n" + block);
+  CommandResult r = RunCommand("PATH=/usr/bin:/bin:$PATH bash example.sh", dir);
+  EXPECT_EQ(r.exit_code, 0) << doc << ":\n" << block << r.out << r.err;
+  return r;
+}
+
 }  // namespace grove::testing
