@@ -307,9 +307,18 @@ int RunCommand(const std::string& command, const std::vector<std::string>& args)
     char text[256];
     std::snprintf(text, sizeof(text), "; %s %.1f s simulated: camera %d frames", platform.c_str(), s.simulated_s, s.frames);
     sensed += text;
-    if (s.shots_planned > 0) {
-      std::snprintf(text, sizeof(text), " (%d of %d shots unreachable)", s.shots_unreachable, s.shots_planned);
+    if (s.shots_planned > 0) {  // why there are more shots than asked for, and why some were not taken
+      const double max_step_in = scenario.platform.arm.path.max_step_in;
+      std::snprintf(text, sizeof(text), " (%d shots: %d on the zigzag", s.shots_planned, s.shots_planned - s.shots_added);
       sensed += text;
+      if (s.shots_added > 0) {
+        std::snprintf(text, sizeof(text), ", %d added so that no move exceeds max_step_in %s in", s.shots_added,
+                      core::FormatReal(max_step_in).c_str());
+        sensed += text;
+      }
+      std::snprintf(text, sizeof(text), "; %d unreachable: no joint angles put the camera there, arm/shots.csv)",
+                    s.shots_unreachable);
+      sensed += s.shots_unreachable > 0 ? std::string(text) : std::string("; every one reached)");
     }
     if (s.ladar.scans > 0) {
       std::snprintf(text, sizeof(text), ", ladar %d scans (%ld of %ld beams returned), gps %d fixes", s.ladar.scans,

@@ -64,20 +64,22 @@ ArmTrajectory ArmTrajectory::Plan(const ArmOptions& o, const ArmModel& arm, cons
   }
   // No move longer than max_step: extra shots in between.
   const double max_step = o.path.max_step_in * kInch;
-  std::vector<Eigen::Vector3d> stops;
+  std::vector<std::pair<Eigen::Vector3d, bool>> stops;  // (position, added)
   for (size_t i = 0; i < points.size(); ++i) {
     if (i > 0) {
       const int extra = static_cast<int>(std::ceil((points[i] - points[i - 1]).norm() / max_step)) - 1;
-      for (int k = 1; k <= extra; ++k) stops.push_back(points[i - 1] + (points[i] - points[i - 1]) * (k / double(extra + 1)));
+      for (int k = 1; k <= extra; ++k)
+        stops.emplace_back(points[i - 1] + (points[i] - points[i - 1]) * (k / double(extra + 1)), true);
     }
-    stops.push_back(points[i]);
+    stops.emplace_back(points[i], false);
   }
   // Joint angles, each shot seeded by the one before.
   const core::Rigid3d base_from_world = plan.world_from_base_.Inverse();
   JointVector seed = JointVector::Zero();
   seed[1] = 0.6, seed[3] = 1.2, seed[5] = -0.2;  // a bent, forward-reaching start
-  for (const Eigen::Vector3d& p : stops) {
+  for (const auto& [p, added] : stops) {
     Shot s;
+    s.added = added;
     s.world_from_camera = core::WorldFromCameraLooking(p, 0.0, 0.0, heading);
     const core::Rigid3d target = base_from_world * s.world_from_camera;
     IkResult r = arm.SolveIk(target, seed);

@@ -17,6 +17,7 @@ struct Shot {
   bool reached = false;           // false: IK found no joint angles; the shot is skipped
   double position_error_m = 0.0;  // IK residual
   double capture_t_s = -1.0;      // mid-stop; −1 for skipped shots
+  bool added = false;             // put between two grid points so that no move exceeds max_step_in
 };
 
 class ArmTrajectory {

@@ -56,6 +56,7 @@ SimulationSummary SimulateArm(const SimulationInputs& in, const std::filesystem:
   for (size_t i = 0; i < plan.shots().size(); ++i) {
     const Shot& s = plan.shots()[i];
     ++summary.shots_planned;
+    summary.shots_added += s.added;
     summary.shots_unreachable += !s.reached;
     const Eigen::Vector3d& p = s.world_from_camera.translation;
     std::snprintf(line, sizeof(line), "%zu,%d,%.6f,%.6f,%.6f,%.6f,%.6f\n", i, s.reached ? 1 : 0, s.position_error_m,

@@ -52,6 +52,7 @@ struct SimulationSummary {
   LadarCounts ladar;
   int fixes = 0;
   int shots_planned = 0;
+  int shots_added = 0;  // of those, put between grid points so that no move exceeds max_step_in
   int shots_unreachable = 0;
   double camera_s = 0.0, ladar_s = 0.0, gps_s = 0.0, platform_s = 0.0;  // wall time per part
 };

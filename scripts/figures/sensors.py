@@ -161,24 +161,25 @@ RASTERIZE_OVER = 20000  # points: drawn as an image inside the SVG beyond this m
 
 def read_ladar_returns(path, max_range):
     """Each true return's point (o + range·d, n×3), id and scan; a beam at the maximum range (or
-    beyond) has no return. And the number of beams."""
+    beyond) has no return. And the number of beams and of scans (with a return or not)."""
     with open(path) as f:
         header = f.readline().strip().split(",")
         table = np.loadtxt(f, delimiter=",", ndmin=2)
     if not len(table):
-        return np.zeros((0, 3)), np.zeros(0, np.int64), np.zeros(0), 0
+        return np.zeros((0, 3)), np.zeros(0, np.int64), np.zeros(0), 0, 0
     col = {name: table[:, k] for k, name in enumerate(header)}
     max_range = max_range if max_range is not None else col["range_m"].max()
     hit = col["range_m"] < max_range - 1e-6
     o = np.column_stack([col["ox_m"], col["oy_m"], col["oz_m"]])[hit]
     d = np.column_stack([col["dx"], col["dy"], col["dz"]])[hit]
-    return o + col["range_m"][hit, None] * d, col["id"][hit].astype(np.int64), col["scan"][hit], len(table)
+    return (o + col["range_m"][hit, None] * d, col["id"][hit].astype(np.int64), col["scan"][hit], len(table),
+            len(set(col["scan"].tolist())))
 
 
 def sensor_ladar_figure(folder, out_dir, scenario):
     """The true returns from above and from the side, coloured by what they hit: each class in its
     colour, the leaves a colour per tree."""
-    points, ids, scans, beams = read_ladar_returns(os.path.join(folder, "truth", "ladar_clean.csv"),
+    points, ids, scans, beams, all_scans = read_ladar_returns(os.path.join(folder, "truth", "ladar_clean.csv"),
                                                    number(scenario.get("sensors.ladar.max_range_m")))
     if not len(points):
         return
@@ -222,7 +223,8 @@ def sensor_ladar_figure(folder, out_dir, scenario):
     hit = ", ".join(f"{ID_CLASSES.get(c, OTHER_CLASS)[0]} {n}" for c, n in counts.items())
     save(fig, out_dir, "sensor_ladar_cloud",
          f"The LADAR's true returns (truth/ladar_clean.csv: point = origin + range · direction; n = {len(ids)} returns of "
-         f"{beams} beams over {len(set(scans.tolist()))} scans; a beam at the maximum range has no return and is left "
+         f"{beams} beams in {all_scans} scans, {len(set(scans.tolist()))} of them with a return; a beam at the maximum range "
+         f"has no return and is left "
          f"out" + (f"; every {ordinal(step)} return drawn" if step > 1 else "") + ") from above and from the side, at equal "
          f"aspect, coloured by the class of what each hit (the leaves a colour per tree, {len(leaf_trees)} trees): "
          f"{hit}. " + settings_text(scenario, LADAR_PATTERN_SETTINGS.get(scenario.get("sensors.ladar.pattern"), ())

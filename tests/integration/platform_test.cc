@@ -57,7 +57,11 @@ TEST(PlatformTest, HarvestFramesAgreeWithTheFruitTruthAndRepeatByteForByte) {
   const auto a = testing::RunGrove("run h.yaml --out a", dir.path());
   ASSERT_EQ(a.exit_code, 0) << a.err;
   // 2 rows of 4 shots; the 0.4 m climb between the rows exceeds 10 in, so one shot is added.
-  EXPECT_NE(a.err.find("camera 9 frames (0 of 9 shots unreachable)"), std::string::npos) << a.err;
+  EXPECT_NE(
+      a.err.find(
+          "camera 9 frames (9 shots: 8 on the zigzag, 1 added so that no move exceeds max_step_in 10 in; every one reached)"),
+      std::string::npos)
+      << a.err;
   const fs::path run = dir.path() / "a";
   const core::CameraModel model = core::ReadIntrinsics(run);
   const auto poses = core::ParseTum(core::ReadFile(run / "truth/camera_poses.tum"), "camera_poses.tum");
@@ -141,6 +145,8 @@ TEST(PlatformTest, ScoutingRecordingHasEverySensor) {
       std::string::npos)
       << captions;
   EXPECT_NE(captions.find("\"sensor_ladar_cloud\": \"The LADAR's true returns"), std::string::npos) << captions;
+  // Its scans are the run's summary's (30), those with a return apart.
+  EXPECT_NE(captions.find(" beams in 30 scans, "), std::string::npos) << captions;
 }
 
 }  // namespace
