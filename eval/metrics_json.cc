@@ -299,6 +299,19 @@ void WriteMetrics(const MetricsSections& sections, const std::filesystem::path& 
       m["height_error_m"] = v.height_error_m;
       m["height_error_max_m"] = v.height_error_max_m;
     }
+    // The block's total against the truth's, the same definition (the alpha shape follows the
+    // envelope): what a grower's block estimate is worth, whatever the matching of trees.
+    std::map<std::string, double> total;
+    for (const CanopyRow& r : v.rows) {
+      for (const auto& [method, x] : r.volume_m3) total[method] += x;
+    }
+    nlohmann::ordered_json total_error = nlohmann::ordered_json::object();
+    for (const auto& [method, x] : total) {
+      const double truth = method == "alpha_shape" ? v.true_total_envelope_m3 : v.true_total_hull_m3;
+      total_error[method] = truth > 0 ? nlohmann::ordered_json(100.0 * (x - truth) / truth) : nlohmann::ordered_json();
+    }
+    m["total_volume_error_pct"] = total_error;
+    m["true_total_volume_m3"] = {{"hull", v.true_total_hull_m3}, {"envelope", v.true_total_envelope_m3}};
     m["trees"] = v.trees;
     m["canopies"] = v.canopies;
     m["status"] = VolumetryStatus(v);

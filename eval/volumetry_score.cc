@@ -99,6 +99,7 @@ VolumetryScore ScoreVolumetry(const std::vector<MeasuredCanopy>& canopies, const
   const std::vector<TrueTree> truth = s.has_truth ? ReadTrees(run_dir) : std::vector<TrueTree>{};
   s.trees = static_cast<int>(truth.size());
   s.canopies = static_cast<int>(canopies.size());
+  for (const TrueTree& t : truth) s.true_total_hull_m3 += t.hull_m3, s.true_total_envelope_m3 += t.envelope_m3;
   // Which trees each canopy holds: those nearest to at least a fifth of its returns.
   std::vector<std::vector<int>> held(canopies.size());
   std::vector<int> holders(truth.size(), 0);

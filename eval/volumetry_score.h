@@ -74,6 +74,9 @@ struct VolumetryScore {
   // The one-to-one canopies only partly seen, apart:
   int partly_seen = 0;
   std::map<std::string, VolumeErrors> volume_errors_partly_seen;
+  // The block's totals: every measured canopy's volume against every true tree's, whatever the
+  // one-to-one matching (a merged or split tree counts too).
+  double true_total_hull_m3 = 0.0, true_total_envelope_m3 = 0.0;
   int path_fixes_scored = 0;  // the fixes inside the true path's span (the path ATEs' n)
   double path_ate_raw_m = 0.0, path_ate_spline_m = 0.0;
   std::vector<CanopyRow> rows;

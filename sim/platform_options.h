@@ -24,7 +24,8 @@ constexpr std::array<std::string_view, 4> ChoiceNames(PlatformType) {
   return {"none", "arm", "vehicle", "recording"};
 }
 
-struct MountOptions {  // a sensor's pose on its carrier (metres; degrees)
+struct MountOptions {  // a sensor's pose on its carrier: metres from its origin (a vehicle's rear-axle centre, axle_height_m
+                       // above the ground), degrees
   double x_m = 0.0, y_m = 0.0, z_m = 0.0;
   double roll_deg = 0.0, pitch_deg = 0.0, yaw_deg = 0.0;
   void Visit(core::FieldVisitor& v);

@@ -95,17 +95,22 @@ SWEEP_FAMILIES = (
      ("detection.{}.all.ripe.visible", "visible ripe fruit")),
     ("fruit_f1", rows_of("detection.{}.", "all.f1"), ("detection.{}.all.ripe.visible", "visible ripe fruit")),
     ("fruit_precision", rows_of("detection.{}.", "all.precision"), ("detection.{}.all.ripe.visible", "visible ripe fruit")),
-    ("volume_error", [("volumetry.volume_error_pct.{}", "volume_error_pct")], ("volumetry.canopies_scored", "trees scored")),
+    ("volume_error", [("volumetry.volume_error_pct.{}", "volume_error_pct")],
+     ("volumetry.canopies_scored", "trees scored", "volumetry.trees")),
+    # The block's total against the true total: every canopy counts, merged or split.
+    ("total_volume_error", [("volumetry.total_volume_error_pct.{}", "total_volume_error_pct")], ("volumetry.trees", "trees")),
     ("volume_within_10pct", rows_of("volumetry.volume_errors.{}.", "within_10pct_share"),
      ("volumetry.volume_errors.{}.n", "fully seen trees")),
-    ("height_error", rows_of("volumetry.", "height_error_m", "height_error_max_m"), ("volumetry.canopies_scored", "trees scored")),
+    ("height_error", rows_of("volumetry.", "height_error_m", "height_error_max_m"),
+     ("volumetry.canopies_scored", "trees scored", "volumetry.trees")),
     ("mosaic_path_error", rows_of("mosaic.{}.", "path_error_px"), ("mosaic.{}.frames", "frames")),
     ("mosaic_drift", rows_of("mosaic.{}.", "drift_px_per_10m", "vertical_deviation_px_per_10m"), ("mosaic.{}.frames", "frames")),
     ("mosaic_quality", rows_of("mosaic.{}.", "ssim", "psnr_db", "seam_discord"), ("mosaic.{}.frames", "frames")),
 )
 FAMILY_TITLES = {"recon_error": "3D error, the run's front end", "recon_control_error": "3D error, truth-correspondence control",
                  "reprojection": "reprojection error, truth-correspondence control", "fruit_recall": "fruit detection rate by class",
-                 "height_error": "canopy height error", "mosaic_drift": "mosaic vertical drift",
+                 "height_error": "canopy height error",
+                 "total_volume_error": "the block's total canopy volume against the true total", "mosaic_drift": "mosaic vertical drift",
                  "mosaic_quality": "mosaic quality against the true panorama"}
 NOISE, DROPOUT = "pipeline.tracking.noise_px", "pipeline.tracking.dropout"
 PIXEL_NOISE, BIAS = "pipeline.reconstruct.pixel_noise_px", "platform.arm.reported_pose_error.bias_position_m"

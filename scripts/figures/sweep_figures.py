@@ -57,7 +57,24 @@ def x_positions(sweep, x):
     return np.arange(len(sweep.values[x]), dtype=float), False
 
 
-def draw_panel(ax, sweep, panel, x, line):
+def missing_note(sweep, panel, n_column, x, line, v, xv):
+    """What a missing category says: "n/a", or, where the family counts its items against a
+    total (n_column's third part), how many of how many were scorable ("0 of 6 trees scored")."""
+    if n_column is None or len(n_column) < 3:
+        return "n/a"
+    pattern, what, total_column = n_column
+    rows = [r for r in sweep.rows if r[x] == xv and all(r[p] == fv for p, fv in panel.facet.items())
+            and (line is None or r[line] == v)]
+    if not rows:
+        return "n/a"
+    counted = sweep.get(rows[0], pattern.format(panel.method) if panel.method else pattern)[0]
+    total = sweep.get(rows[0], total_column)[0]
+    if total is None:
+        return "n/a"
+    return f"{0 if counted is None else counted:.0f} of {total:.0f}\n{what}"
+
+
+def draw_panel(ax, sweep, panel, x, line, n_column=None):
     """Each series of the panel: lines over a numeric x, offset markers over categories."""
     xs, numeric = x_positions(sweep, x)
     line_values = sweep.values[line] if line else [None]
@@ -71,9 +88,11 @@ def draw_panel(ax, sweep, panel, x, line):
                 continue
             ys, es, _ = series_points(sweep, panel, method, x, line, v)
             if not numeric and not style:
-                for position in (xs + shift)[np.isnan(ys)]:  # a missing category says so
-                    ax.annotate("n/a", (position, 0.02), xycoords=("data", "axes fraction"), ha="center", fontsize=5.5,
-                                color=f"C{k}")
+                for position, xv in zip(xs + shift, sweep.values[x]):  # a missing category says why
+                    if not np.isnan(ys[list(sweep.values[x]).index(xv)]):
+                        continue
+                    ax.annotate(missing_note(sweep, panel, n_column, x, line, v, xv), (position, 0.02),
+                                xycoords=("data", "axes fraction"), ha="center", fontsize=5.5, color=f"C{k}")
             if np.all(np.isnan(ys)):
                 continue
             if style and not numeric:
@@ -144,12 +163,12 @@ def grid_shape(panels, methods, combos, rows):
     return math.ceil(len(panels) / ncols), ncols
 
 
-def draw_panels(axes, sweep, panels, methods, rows, x, line):
+def draw_panels(axes, sweep, panels, methods, rows, x, line, n_column=None):
     ncols = axes.shape[1]
     by_metric, drawn = {}, {}
     for index, panel in enumerate(panels):
         ax = axes.flat[index]
-        drawn.setdefault(panel.metric, []).extend(draw_panel(ax, sweep, panel, x, line))
+        drawn.setdefault(panel.metric, []).extend(draw_panel(ax, sweep, panel, x, line, n_column))
         by_metric.setdefault(panel.metric, []).append(ax)
         reference_marks(ax, panel, x, sweep)
         title = method_label(panel.method) if panel.method or len(methods) > 1 else ""
@@ -199,7 +218,7 @@ def sweep_figure(sweep, family, rows, n_column, x, out_dir):
     fig, axes = plt.subplots(nrows, ncols, figsize=(max(3.0 * ncols, 6.0), height), squeeze=False)
     for ax in axes.flat[len(panels):]:
         ax.set_visible(False)
-    draw_panels(axes, sweep, panels, methods, rows, x, line)
+    draw_panels(axes, sweep, panels, methods, rows, x, line, n_column)
     fig.tight_layout(rect=(0, 0, 1, 1 - band / height))
     fig.suptitle(sweep_title(sweep, family, rows, x), fontsize=9, y=1 - 0.04 / height, va="top")
     if line:
@@ -210,7 +229,7 @@ def sweep_figure(sweep, family, rows, n_column, x, out_dir):
 
 def count_range(sweep, n_column, methods):
     """The range of what one point measured (n), over the points and methods."""
-    pattern, what = n_column
+    pattern, what = n_column[:2]
     values = []
     for m in methods:
         column = pattern.format(m) if m else pattern
@@ -260,8 +279,11 @@ def sweep_caption(sweep, rows, methods, x, line, facets, n_column, panels):
     elif any(metric(k)[3] == "log" for _, k in rows):
         text += " Log scale: values under 10⁻⁶ (exact up to rounding) drawn at 10⁻⁶."
     if missing:
+        counted = len(n_column) > 2 and not sweep.numeric(x)
         text += f" {missing} of {total} values are missing (not measured) and left as gaps" + \
-                (" (n/a)." if not sweep.numeric(x) else ".")
+                (f", each marked with how many of its {n_column[1].split()[0]} were scored (k of n): the rest were "
+                 f"merged, split or not seen from enough sides." if counted else
+                 " (n/a)." if not sweep.numeric(x) else ".")
     return text
 
 

@@ -75,6 +75,8 @@ METRICS = {
     "all.ripe.recall": ("ripe fruit detected (recall)", "%", 100.0, "share"),
     "all.unripe.recall": ("unripe fruit detected (recall)", "%", 100.0, "share"),
     "volume_error_pct": ("mean |volume error| against the true shape (same definition)", "%", 1.0, "log"),
+    "total_volume_error_pct": ("total volume error of the block against the true total (same definition)", "%", 1.0,
+                               "linear"),
     "within_10pct_share": ("fully seen trees within ±10 % of their volume", "%", 100.0, "share"),
     "median_abs_pct": ("median |volume error|", "%", 1.0, "log"),
     "height_error_m": ("mean |height error|", "m", 1.0, "linear"),

@@ -13,6 +13,8 @@
 #include <vector>
 
 #include "core/file_io.h"
+#include "core/csv.h"
+#include "core/recording.h"
 #include "eval/metrics_json.h"
 #include "support/metrics.h"
 #include "support/test_support.h"
@@ -115,6 +117,11 @@ TEST(VolumetryTest, BothSidesOfARowGiveEachCanopysVolumeAndHeight) {
   }
   ASSERT_EQ(heights.size(), 2u);
   EXPECT_NEAR(m.at("volumetry.total_volume_m3.convex_hull"), hull_total, 1e-4);
+  // The block's total against the true trees' total (truth/canopies.csv, hull_volume_m3).
+  double true_hull = 0.0;
+  for (const core::TrueCanopy& t : core::ReadTrueCanopies(dir.path() / "run")) true_hull += t.hull_volume_m3;
+  EXPECT_NEAR(m.at("volumetry.true_total_volume_m3.hull"), true_hull, 1e-9);
+  EXPECT_NEAR(m.at("volumetry.total_volume_error_pct.convex_hull"), 100.0 * (hull_total - true_hull) / true_hull, 1e-2);
   EXPECT_NEAR(m.at("volumetry.height_m.min"), std::min(heights[0], heights[1]), 1e-4);
   EXPECT_NEAR(m.at("volumetry.height_m.max"), std::max(heights[0], heights[1]), 1e-4);
   EXPECT_GT(m.at("volumetry.width_m.median"), 1.5);  // crowns 1.1–1.4 m in radius
@@ -155,6 +162,29 @@ TEST(VolumetryTest, BothSidesOfARowGiveEachCanopysVolumeAndHeight) {
   ASSERT_EQ(figures.exit_code, 0) << figures.err;
   EXPECT_TRUE(fs::exists(dir.path() / "run/figures/fig9-14_volumetry_cloud.png"));
   EXPECT_TRUE(fs::exists(dir.path() / "run/figures/fig9-17_volume_variability.svg"));
+}
+
+// The GPS-preset sweep as shipped (results/reference/gps_presets): the block's total volume error
+// ranks the receivers as their fixes' quality does (RTK, DGPS, standalone), and the per-tree
+// figure says how many trees a receiver had scored where it has no value, not a bare n/a.
+TEST(VolumetryTest, TheGpsSweepsFiguresRankByTheBlocksTotalAndCountWhatWasScored) {
+  testing::ScratchDir dir;
+  fs::copy(GROVE_SOURCE_DIR "/results/reference/gps_presets", dir.path() / "gps", fs::copy_options::recursive);
+  fs::remove_all(dir.path() / "gps/figures");
+  std::map<std::string, double> total;
+  const core::CsvTable table = core::ReadCsv(dir.path() / "gps/summary_by_seed.csv");
+  const size_t preset = *table.Column("sensors.gps.preset");
+  const size_t error = *table.Column("volumetry.total_volume_error_pct.convex_hull.mean");
+  for (const auto& row : table.rows) total[row[preset]] = std::stod(row[error]);
+  ASSERT_EQ(total.size(), 3u);
+  EXPECT_LT(std::abs(total["rtk"]), std::abs(total["dgps"]));
+  EXPECT_LT(std::abs(total["dgps"]), std::abs(total["standalone"]));
+  const auto r = testing::RunGrove("figures gps", dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir.path() / "gps/figures/total_volume_error_vs_preset.png"));
+  const std::string captions = core::ReadFile(dir.path() / "gps/figures/captions.json");
+  EXPECT_NE(captions.find("each marked with how many of its trees were scored (k of n)"), std::string::npos) << captions;
+  EXPECT_NE(captions.find("\"total_volume_error_vs_preset\": \"Total volume error of the block"), std::string::npos) << captions;
 }
 
 }  // namespace
