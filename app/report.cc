@@ -169,6 +169,7 @@ const std::vector<std::pair<std::string, std::string>>& HeadlineScalars() {
       {"camera range to the canopy, median (m)", "camera.median_canopy_range_m"},
       {"camera baseline between frames, median (m)", "camera.median_baseline_m"},
       {"parallax between frames (°)", "camera.parallax_deg"},
+      {"depth moved by 1 px of matching error (m)", "camera.depth_per_px_m"},
       {"ground returns", "real.ground_points"},
       {"ground RMS (m)", "real.ground_rms_m"},
       {"ground tilt (°)", "real.ground_tilt_deg"},
@@ -350,6 +351,17 @@ std::vector<std::string> StageNotes(const Metrics& m) {
                                                : ", so the poses and the views' geometry, not only the matches, limit it";
     }
     notes.push_back(text + ". The share over 1 in counts each point's error against the true surface point it was matched on.");
+    // An alarming share over 1 in beside good matches: the geometry's sensitivity, from the run.
+    const auto share = n("recon." + best_real_method + ".outlier_share"), per_px = n("camera.depth_per_px_m");
+    if (share && per_px && *share > 0.2 && *per_px > 0) {
+      notes.push_back(
+          "Why so many points are over 1 in: at the camera's median range and baseline, one pixel of matching "
+          "error along the motion moves a point by about " +
+          Significant(1000.0 * *per_px) + " mm (" + Significant(*per_px / 0.0254) +
+          " in; range² / (fx · baseline)), so 1 in takes only " + Significant(0.0254 / *per_px) +
+          " px: matches within 2 px still leave " + Fixed(100.0 * *share, 1) + " % of " + best_real_method +
+          "'s points more than 1 in off. A longer baseline or a nearer canopy lowers it.");
+    }
   }
   if (const auto trees = n("volumetry.trees"), fully = n("volumetry.canopies_scored"),
       partly = n("volumetry.canopies_partly_seen");

@@ -148,6 +148,9 @@ CameraConditions MeasureCameraConditions(CameraTruth& truth) {
   c.median_baseline_m = core::TryQuantile(baselines, 0.5);
   if (c.median_canopy_range_m && c.median_baseline_m && *c.median_canopy_range_m > 0.0) {
     c.parallax_deg = core::Degrees(std::atan(*c.median_baseline_m / *c.median_canopy_range_m));
+    if (*c.median_baseline_m > 0.0 && truth.camera().fx > 0.0) {
+      c.depth_per_px_m = *c.median_canopy_range_m * *c.median_canopy_range_m / (truth.camera().fx * *c.median_baseline_m);
+    }
   }
   return c;
 }

@@ -91,6 +91,9 @@ struct CameraConditions {
   std::optional<double> median_canopy_range_m;  // over frames, each the median depth of its leaf and fruit pixels
   std::optional<double> median_baseline_m;      // between consecutive true camera positions
   std::optional<double> parallax_deg;           // atan(baseline / range): the angle a point subtends between frames
+  // How far one pixel of matching error along the motion moves a point in depth at that range
+  // and baseline: range² / (fx · baseline), the two-view triangulation's first-order sensitivity.
+  std::optional<double> depth_per_px_m;
 };
 CameraConditions MeasureCameraConditions(CameraTruth& truth);
 

@@ -150,7 +150,8 @@ void WriteMetrics(const MetricsSections& sections, const std::filesystem::path& 
     root["camera"] = {{"frames", c.frames},
                       {"median_canopy_range_m", Value(c.median_canopy_range_m)},
                       {"median_baseline_m", Value(c.median_baseline_m)},
-                      {"parallax_deg", Value(c.parallax_deg)}};
+                      {"parallax_deg", Value(c.parallax_deg)},
+                      {"depth_per_px_m", Value(c.depth_per_px_m)}};
   }
   const auto recon = [](const std::map<std::string, ReconScore>& scores) {
     nlohmann::ordered_json out = nlohmann::ordered_json::object();

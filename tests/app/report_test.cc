@@ -42,6 +42,28 @@ void MakeFolders(const fs::path& root) {
                      "0000000000000002,missing,2,\"[1.5, 2]\",,,\n");
 }
 
+// A run whose matches are good but whose points are often over 1 in off (the quickstart: 98.7 %
+// of guided matches within 2 px, 57.7 % of Plücker points over 1 in) says why, from its numbers.
+TEST(ReportTest, AnAlarmingShareOver1InSaysWhyFromTheRunsGeometry) {
+  testing::ScratchDir dir;
+  testing::WriteText(dir.path() / "q/scenario.yaml", "name: q\nseed: 7\n");
+  testing::WriteText(dir.path() / "q/metrics.json", R"({
+  "camera": {"frames": 61, "median_canopy_range_m": 1.868, "median_baseline_m": 0.2, "parallax_deg": 6.11,
+             "depth_per_px_m": 0.0234},
+  "recon": {"plucker": {"matches": "guided", "points": 12486, "median_error_m": 0.032, "outlier_share": 0.577}}
+}
+)");
+  const auto r = testing::RunGrove("report q --out rep", dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string md = core::ReadFile(dir.path() / "rep/report.md");
+  EXPECT_NE(md.find("- Why so many points are over 1 in: at the camera's median range and baseline, one pixel of matching "
+                    "error along the motion moves a point by about 23.4 mm (0.921 in; range² / (fx · baseline)), so 1 in "
+                    "takes only 1.09 px: matches within 2 px still leave 57.7 % of plucker's points more than 1 in off."),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| depth moved by 1 px of matching error (m) | 0.0234 |"), std::string::npos) << md;
+}
+
 TEST(ReportTest, HeadlineTablesOfARunAndASweep) {
   testing::ScratchDir dir;
   MakeFolders(dir.path());

@@ -63,8 +63,11 @@ TEST(SweepTest, HarvestSweepScoresResumesAndDraws) {
   EXPECT_EQ(rows[0][1], "status");
   EXPECT_EQ(rows[0][2], "pipeline.reconstruct.pixel_noise_px");
   EXPECT_EQ(rows[0][3], "camera.frames");  // metrics in metrics.json order: what drove them first
-  EXPECT_EQ(rows[0][7], "recon.bundle_adjusted.matches");
-  EXPECT_EQ(rows[1][7], "truth");
+  EXPECT_EQ(rows[0][6], "camera.parallax_deg");
+  EXPECT_EQ(rows[0][7], "camera.depth_per_px_m");  // range² / (fx · baseline) at the median range and baseline
+  EXPECT_GT(std::stod(rows[1][7]), 0.0);
+  EXPECT_EQ(rows[0][8], "recon.bundle_adjusted.matches");
+  EXPECT_EQ(rows[1][8], "truth");
   EXPECT_EQ(rows[1][1], "done");
   EXPECT_EQ(rows[1][2], "0");
   EXPECT_EQ(rows[2][2], "2");
