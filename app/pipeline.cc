@@ -158,7 +158,7 @@ std::string RunPipeline(const Scenario& scenario, const fs::path& run_dir, Progr
   std::optional<eval::DetectionReport> detection;
   if (plan.detection) {
     step("fruit detection: every detector on every frame");
-    detection = Detect(scenario, *camera);
+    detection = Detect(scenario, run_dir, *camera);
     sections.detection = &*detection;
     const auto f1 = [&](const char* detector) {  // n/a, as the report says, where nothing was in view
       const std::optional<double>& f = detection->fruit.at(detector).at("all").f1;

@@ -38,13 +38,14 @@ const std::vector<TableSpec>& HeadlineTables() {
   static const std::vector<TableSpec> tables = {
       {"3-D reconstruction (error against the truth; share > 1 in: the outliers; the truth control: the same method on exact "
        "matches)",
-       {{"median error (m)", "recon.*.median_error_m"},
-        {"p95 error (m)", "recon.*.p95_error_m"},
+       {{"median error (mm)", "recon.*.median_error_m"},
+        {"median error (in)", "recon.*.median_error_in"},
+        {"p95 error (mm)", "recon.*.p95_error_m"},
         {"share > 1 in", "recon.*.outlier_share"},
         {"n", "recon.*.points"},
-        {"truth control: median (m)", "recon_control.*.median_error_m"},
+        {"truth control: median (mm)", "recon_control.*.median_error_m"},
         {"truth control: share > 1 in", "recon_control.*.outlier_share"},
-        {"RMS, best 95 % (m)", "recon.*.trimmed_rms_error_m"},
+        {"RMS, best 95 % (mm)", "recon.*.trimmed_rms_error_m"},
         {"reprojection, 2nd view, median (px)", "recon.*.reprojection_second_median_px"},
         {"views per point, median", "recon.*.median_views"},
         {"matches", "recon.*.matches"}}},
@@ -102,8 +103,8 @@ const std::vector<TableSpec>& HeadlineTables() {
         {"F1, backlit", "detection.*.backlit.f1"}}},
       {"Point clouds against the true surface (grove score --kind points; Tanks and Temples' measures: completeness of the "
        "canopy seen by two cameras or more)",
-       {{"accuracy median (m)", "cloud.*.accuracy_median_m"},
-        {"accuracy p95 (m)", "cloud.*.accuracy_p95_m"},
+       {{"accuracy median (mm)", "cloud.*.accuracy_median_m"},
+        {"accuracy p95 (mm)", "cloud.*.accuracy_p95_m"},
         {"over 1 in", "cloud.*.over_1in_share"},
         {"completeness, 5 mm", "cloud.*.completeness_5mm"},
         {"F, 5 mm", "cloud.*.f_5mm"},
@@ -112,13 +113,13 @@ const std::vector<TableSpec>& HeadlineTables() {
         {"points", "cloud.*.points"}}},
       {"Trajectories made elsewhere (grove score --kind trajectory; evo's ATE after alignment, RPE between consecutive "
        "poses)",
-       {{"ATE SE(3) RMSE (m)", "traj.*.se3.ate_m.rmse"},
-        {"median (m)", "traj.*.se3.ate_m.median"},
-        {"p95 (m)", "traj.*.se3.ate_m.p95"},
+       {{"ATE SE(3) RMSE (mm)", "traj.*.se3.ate_m.rmse"},
+        {"median (mm)", "traj.*.se3.ate_m.median"},
+        {"p95 (mm)", "traj.*.se3.ate_m.p95"},
         {"rotation RMSE (°)", "traj.*.se3.ate_deg.rmse"},
-        {"ATE Sim(3) RMSE (m)", "traj.*.sim3.ate_m.rmse"},
+        {"ATE Sim(3) RMSE (mm)", "traj.*.sim3.ate_m.rmse"},
         {"Sim(3) scale", "traj.*.sim3.scale"},
-        {"RPE RMSE (m)", "traj.*.se3.rpe_m.rmse"},
+        {"RPE RMSE (mm)", "traj.*.se3.rpe_m.rmse"},
         {"RPE rotation RMSE (°)", "traj.*.se3.rpe_deg.rmse"},
         {"poses", "traj.*.se3.ate_m.n"}}},
       {"Tree volumes made elsewhere (grove score --kind volumes; each estimate one to one with a true tree, against its true "
@@ -205,6 +206,20 @@ std::string Number(const std::string& value) {
   return text;
 }
 
+// A cell in its column's unit: a column labelled in mm shows a key in metres times 1000 (one
+// unit per quantity: 3-D, cloud and trajectory errors in mm, the dissertation's inches beside).
+std::string InColumnUnit(const std::string& label, const std::string& key, const std::string& value) {
+  const bool mm = label.size() >= 4 && label.compare(label.size() - 4, 4, "(mm)") == 0;
+  const bool metres = (key.size() >= 2 && key.compare(key.size() - 2, 2, "_m") == 0) || key.find("_m.") != std::string::npos;
+  if (!mm || !metres || value == "null" || value.empty()) return Number(value);
+  char* end = nullptr;
+  const double x = std::strtod(value.c_str(), &end);
+  if (*end != '\0') return Number(value);
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.4g", 1000.0 * x);
+  return text;
+}
+
 using Metrics = std::vector<std::pair<std::string, std::string>>;
 
 std::string Lookup(const Metrics& m, const std::string& key) {
@@ -224,7 +239,7 @@ std::vector<std::pair<std::string, Table>> RunTables(const Metrics& metrics) {
       for (size_t c = 0; c < spec.columns.size(); ++c) {
         if (const auto row = MatchRow(spec.columns[c].second, key)) {
           if (std::find(rows.begin(), rows.end(), *row) == rows.end()) rows.push_back(*row);
-          cells[*row][c] = Number(value);
+          cells[*row][c] = InColumnUnit(spec.columns[c].first, spec.columns[c].second, value);
         }
       }
     }
@@ -526,7 +541,7 @@ Section SweepSection(const fs::path& sweep, const fs::path& out_dir) {
   for (size_t r = 1; r < rows.size(); ++r) {
     std::vector<std::string> row;
     for (size_t c : params) row.push_back(rows[r][c]);
-    for (const auto& [label, c] : columns) row.push_back(rows[r][c].empty() ? "–" : Number(rows[r][c]));
+    for (const auto& [label, c] : columns) row.push_back(rows[r][c].empty() ? "–" : InColumnUnit(label, header[c], rows[r][c]));
     t.rows.push_back(std::move(row));
   }
   s.tables.emplace_back("Headline numbers by point (every metric is in summary.csv)", std::move(t));

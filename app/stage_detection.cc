@@ -1,10 +1,12 @@
 // The fruit-detection stage: every detector on every frame, beside its chance level.
 #include "app/stages.h"
 
+#include <cstdio>
 #include <vector>
 
 #include "algos/detection/enhancement.h"
 #include "algos/detection/fruit_detection.h"
+#include "core/file_io.h"
 
 namespace grove::app {
 namespace {
@@ -13,7 +15,7 @@ namespace fs = std::filesystem;
 
 }  // namespace
 
-eval::DetectionReport Detect(const Scenario& scenario, CameraSide& camera) {
+eval::DetectionReport Detect(const Scenario& scenario, const std::filesystem::path& run_dir, CameraSide& camera) {
   const algos::DetectionOptions& o = scenario.pipeline.detection;
   o.Validate();
   const core::CameraRecording& recording = camera.recording;
@@ -55,14 +57,23 @@ eval::DetectionReport Detect(const Scenario& scenario, CameraSide& camera) {
   }
   report.leaf_patches_per_frame = report.frames ? patches / report.frames : 0.0;
   const int width = recording.intrinsics.width, height = recording.intrinsics.height;
+  std::string detections = "detector,frame,u_px,v_px\n";  // what was scored, for a scorer of one's own
   for (const auto& [detector, frames] :
        {std::pair<std::string, const std::vector<eval::FrameFruit>*>{"leaf_points", &by_leaf_points},
         {"shape", &by_shape},
         {"colour", &by_colour}}) {
+    for (const eval::FrameFruit& f : *frames) {
+      for (const Eigen::Vector2d& p : f.detections) {
+        char line[96];
+        std::snprintf(line, sizeof line, "%s,%d,%.6f,%.6f\n", detector.c_str(), f.frame, p.x(), p.y());
+        detections += line;
+      }
+    }
     report.fruit[detector] = eval::ScoreFruitDetections(*frames, truth);
     report.fruit["chance_" + detector] =
         eval::ScoreFruitDetections(eval::ChanceDetections(*frames, width, height, scenario.seed, detector), truth);
   }
+  core::WriteRecordingFile(run_dir, core::files::kDetections, detections);
   return report;
 }
 

@@ -63,7 +63,7 @@ eval::VolumetryScore Volumetry(const Scenario& scenario, const std::filesystem::
 TrackStage Track(const Scenario& scenario, const std::filesystem::path& run_dir, CameraSide& camera);
 
 // Every fruit detector on every frame, beside its chance level.
-eval::DetectionReport Detect(const Scenario& scenario, CameraSide& camera);
+eval::DetectionReport Detect(const Scenario& scenario, const std::filesystem::path& run_dir, CameraSide& camera);
 
 // The mosaics (mosaic/<method>.png, the crop edge's tiles under mosaic/crop_edge_tiles/), each
 // method's path beside the true one (mosaic/path.csv) and their scores.

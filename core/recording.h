@@ -143,6 +143,11 @@ inline constexpr RecordingFile kTrackingLifetimes{"tracking/lifetimes.csv", File
 inline constexpr RecordingFile kTrackingErrorByAge{
     "tracking/error_by_age.csv", FileSide::kStage,
     "tracker, frames_since_start, mean_endpoint_error_px, samples (Figs 6-4, 6-14)", ""};
+inline constexpr RecordingFile kDetections{
+    "detection/detections.csv", FileSide::kStage,
+    "detector, frame, u_px, v_px: every fruit detection of the built-in detectors (leaf_points, shape, colour), as "
+    "metrics.json's detection section scores them (docs/concepts.md, \"Scoring fruit detections\")",
+    "camera/NNNNNN.png's pixels: the top-left pixel's centre at (0, 0)"};
 inline constexpr RecordingFile kMosaicImage{"mosaic/<name>.png", FileSide::kStage, "a method's mosaic of the row",
                                             "the mosaic's pixels"};
 inline constexpr RecordingFile kMosaicRegistered{"mosaic/registered/<name>.png", FileSide::kStage,

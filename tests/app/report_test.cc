@@ -89,10 +89,10 @@ TEST(ReportTest, HeadlineTablesOfARunAndASweep) {
 
 **3-D reconstruction (error against the truth; share > 1 in: the outliers; the truth control: the same method on exact matches)**
 
-|  | median error (m) | p95 error (m) | share > 1 in | n | truth control: median (m) | truth control: share > 1 in | RMS, best 95 % (m) | reprojection, 2nd view, median (px) | views per point, median | matches |
-| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |
-| plucker | 0.25 | 0.5 | 0 | 9 | 2.5e-13 | 0 | 0.3 | 0.125 | 2 | guided |
-| eight_point | n/a | n/a | n/a | 0 | n/a | n/a | n/a | n/a | n/a | unguided |
+|  | median error (mm) | median error (in) | p95 error (mm) | share > 1 in | n | truth control: median (mm) | truth control: share > 1 in | RMS, best 95 % (mm) | reprojection, 2nd view, median (px) | views per point, median | matches |
+| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |
+| plucker | 250 | n/a | 500 | 0 | 9 | 2.5e-10 | 0 | 300 | 0.125 | 2 | guided |
+| eight_point | n/a | n/a | n/a | n/a | 0 | n/a | n/a | n/a | n/a | n/a | unguided |
 
 **Fruit detection (one to one; chance_*: as many detections per frame, uniform)**
 
@@ -131,18 +131,19 @@ TEST(ReportTest, HeadlineTablesOfARunAndASweep) {
 
 **Headline numbers by point (every metric is in summary.csv)**
 
-| pipeline.reconstruct.pixel_noise_px | grove.canopy.height_m | plucker: median error (m) | dlt: median error (m) |
+| pipeline.reconstruct.pixel_noise_px | grove.canopy.height_m | plucker: median error (mm) | dlt: median error (mm) |
 | --- | ---: | ---: | ---: |
-| 0 | [1.5, 2] | 0.001 | 0.002 |
+| 0 | [1.5, 2] | 1 | 2 |
 | 2 | [1.5, 2] | – | – |
 )";
   EXPECT_EQ(core::ReadFile(dir.path() / "rep/report.md"), expected);
   const std::string html = core::ReadFile(dir.path() / "rep/report.html");
   EXPECT_EQ(html.rfind("<!DOCTYPE html>\n", 0), 0u);
   EXPECT_NE(html.find("<h2>&lt;alpha&gt; — run</h2>"), std::string::npos);
-  EXPECT_NE(html.find("<tr><td>plucker</td><td>0.25</td><td>0.5</td><td>0</td><td>9</td><td>2.5e-13</td><td>0</td><td>0.3</"
-                      "td><td>0.125</td><td>2</td><td>guided</td></tr>"),
-            std::string::npos);
+  EXPECT_NE(
+      html.find("<tr><td>plucker</td><td>250</td><td>n/a</td><td>500</td><td>0</td><td>9</td><td>2.5e-10</td><td>0</td><td>300</"
+                "td><td>0.125</td><td>2</td><td>guided</td></tr>"),
+      std::string::npos);
   EXPECT_NE(html.find("<figcaption>Each method's errors &lt;m&gt;.</figcaption>"), std::string::npos);  // captions.json
   EXPECT_NE(html.find("<img src=\"../runs/b/figures/recon_errors.png\""), std::string::npos);
   EXPECT_EQ(html.find("<alpha>"), std::string::npos);
@@ -159,8 +160,8 @@ TEST(ReportTest, CountsKeepEveryDigit) {
   testing::WriteText(dir.path() / "run/metrics.json",
                      R"({"recon": {"plucker": {"median_error_m": 0.000634219, "points": 12099}}})");
   ASSERT_EQ(testing::RunGrove("report run --out rep", dir.path()).exit_code, 0);
-  // A count as written; a measure to four significant digits.
-  EXPECT_NE(core::ReadFile(dir.path() / "rep/report.md").find("| plucker | 0.0006342 | n/a | n/a | 12099 | n/a | n/a | n/a |"),
+  // A count as written; a measure to four significant digits, in its column's unit (mm).
+  EXPECT_NE(core::ReadFile(dir.path() / "rep/report.md").find("| plucker | 0.6342 | n/a | n/a | n/a | 12099 | n/a | n/a | n/a |"),
             std::string::npos)
       << core::ReadFile(dir.path() / "rep/report.md");
 }

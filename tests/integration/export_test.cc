@@ -16,6 +16,7 @@
 #include "core/file_io.h"
 #include "core/ids.h"
 #include "core/recording.h"
+#include "support/metrics.h"
 #include "support/test_support.h"
 
 namespace grove {
@@ -472,6 +473,28 @@ TEST(ScoreTest, TheDocsDetectorExampleRunsAsWritten) {
   std::string traj_line = readme.substr(traj + 8, readme.find('`', traj + 8) - traj - 8);
   for (size_t at; (at = traj_line.find('\n')) != std::string::npos;) traj_line.replace(at, 1, " ");
   EXPECT_NE(r.err.find(traj_line), std::string::npos) << "docs/tasks.md says: " << traj_line << "\nthe run says:\n" << r.err;
+  // The built-in detectors' detections (detection/detections.csv), scored again by a scorer written
+  // from docs/concepts.md's "Scoring fruit detections" alone, give the built-in counts.
+  const auto again = testing::RunCommand(
+      "/usr/bin/python3 -I '" GROVE_SOURCE_DIR "/tests/outside/score_detections.py' results/mine", dir.path());
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  testing::WriteText(dir.path() / "again.json", again.out);
+  const std::map<std::string, double> theirs = testing::ReadMetrics(dir.path() / "again.json");
+  const std::map<std::string, double> ours = testing::ReadMetrics(dir.path() / "results/mine/metrics.json");
+  for (const char* detector : {"leaf_points", "shape", "colour"}) {
+    const std::string d = detector, at = "detection." + d + ".all.";
+    for (const auto& [key, mine] : std::vector<std::pair<std::string, std::string>>{{"detections", "detections"},
+                                                                                    {"matched", "matched"},
+                                                                                    {"ignored", "ignored"},
+                                                                                    {"false_positives", "false_positives"},
+                                                                                    {"ripe_visible", "ripe.visible"},
+                                                                                    {"unripe_visible", "unripe.visible"},
+                                                                                    {"ripe_matched", "ripe.matched"},
+                                                                                    {"unripe_matched", "unripe.matched"}}) {
+      EXPECT_EQ(theirs.at(d + "." + key), ours.at(at + mine)) << d << " " << key;
+    }
+  }
+  EXPECT_GT(ours.at("detection.colour.all.matched"), 50);  // a case with matches, ignored and false positives
 }
 
 // A cloud written outside (numpy and OpenCV: frame 0's true depth back-projected through
