@@ -1,6 +1,9 @@
 // The reconstruction stage: every method on the real front ends, the truth control beside them.
 #include "app/stages.h"
 
+#include <cstdio>
+#include <map>
+#include <string>
 #include <vector>
 
 #include "algos/features/matching.h"
@@ -57,6 +60,20 @@ ReconStage Reconstruct(const Scenario& scenario, const std::filesystem::path& ru
     stage.control = eval::ScoreReconstruction(c.methods, truth);
   }
   eval::WriteReconVertices(stage.scores, core::PathOf(run_dir, core::files::kReconVertices));
+  // Wall time: not in metrics.json (same scenario and seed give the same bytes there).
+  std::string timing = "method,front_end,matching_s,solve_s,total_s\n";
+  for (const auto& [method, result] : r.methods) {
+    const auto seconds = [](const std::map<std::string, double>& by, const std::string& key) {
+      const auto it = by.find(key);
+      return it == by.end() ? 0.0 : it->second;
+    };
+    const double matching = seconds(r.matching_seconds, result.matches), solve = seconds(r.solve_seconds, method);
+    const double total = matching + solve + (method == "bundle_adjusted" ? seconds(r.solve_seconds, "plucker") : 0.0);
+    char line[160];
+    std::snprintf(line, sizeof line, "%s,%s,%.3f,%.3f,%.3f\n", method.c_str(), result.matches.c_str(), matching, solve, total);
+    timing += line;
+  }
+  core::WriteRecordingFile(run_dir, core::files::kReconTiming, timing);
   for (const auto& [method, result] : r.methods) {
     if (result.surface.nu == 0) continue;
     std::vector<Eigen::Vector3d> vertices;

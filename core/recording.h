@@ -135,6 +135,11 @@ inline constexpr RecordingFile kMetrics{"metrics.json", FileSide::kStage,
 inline constexpr RecordingFile kReconVertices{"recon/vertices.csv", FileSide::kStage,
                                               "method, frame, id, x_m, y_m, z_m, true_x_m, true_y_m, true_z_m, error_m, views",
                                               "world ENU"};
+inline constexpr RecordingFile kReconTiming{
+    "recon/timing.csv", FileSide::kStage,
+    "method, front_end, matching_s, solve_s, total_s (wall time, summed over the frame pairs): its front end's matching, "
+    "its own solve, and what running that method alone costs (bundle_adjusted's with Plücker's solve)",
+    ""};
 inline constexpr RecordingFile kReconSurface{"recon/surface_<name>.ply", FileSide::kStage,
                                              "a method's surface grid as a triangle mesh", "world ENU"};
 inline constexpr RecordingFile kTrackingTiming{"tracking/timing.csv", FileSide::kStage, "tracker, ms_per_frame (wall time)", ""};

@@ -114,43 +114,4 @@ if [[ $sfm != none ]]; then
     sfm=none
   fi
 fi
-/usr/bin/python3 -I - "$out" "$sfm" <<'PY'
-import csv, json, os, sys
-out, sfm = sys.argv[1], sys.argv[2]
-times = {r["step"]: float(r["seconds"]) for r in csv.DictReader(open(os.path.join(out, "timings.csv")))}
-rows = {}
-for name in ("colmap_known_poses", "colmap_sfm_aligned"):
-    f = os.path.join(out, "scores", name, "score.json")
-    if os.path.exists(f):
-        for method, s in json.load(open(f))["points"].items():
-            rows["COLMAP, known poses" if name == "colmap_known_poses" and method.endswith("(yours)") else
-                 "COLMAP SfM, aligned Sim(3)" if method.endswith("(yours)") else method] = s
-wall = {"COLMAP, known poses": times.get("features", 0) + times.get("matching", 0) + times.get("triangulation", 0),
-        "COLMAP SfM, aligned Sim(3)": times.get("features", 0) + times.get("matching", 0) + times.get("sfm", 0) + times.get("align", 0)}
-def f(v, scale=1.0, digits=3):
-    return "n/a" if v is None else f"{v * scale:.{digits}f}"
-lines = ["| method | accuracy median (mm) | p95 (mm) | over 1 in | completeness 5 mm | F 5 mm | completeness 1 in | F 1 in | n | wall (s) |",
-         "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"]
-for method, s in rows.items():
-    lines.append(f"| {method} | {f(s['accuracy_median_m'], 1000, 1)} | {f(s['accuracy_p95_m'], 1000, 1)} | {f(s['over_1in_share'])} | "
-                 f"{f(s['completeness_5mm'])} | {f(s['f_5mm'])} | {f(s['completeness_1in'])} | {f(s['f_1in'])} | {s['points']} | "
-                 f"{f(wall.get(method), 1, 0) if method in wall else 'in the run'} |")
-if sfm == "none":
-    lines.append("| COLMAP SfM, aligned Sim(3) | no model (mapper or alignment failed: sfm.log, align.log) | | | | | | | | |")
-else:
-    # A Sim(3) from camera centres on a line leaves the turn about that line free.
-    centres = [[float(v) for v in line.split()[1:4]] for line in open(os.path.join(out, "reference_centres.txt"))]
-    n = len(centres)
-    mean = [sum(c[k] for c in centres) / n for k in range(3)]
-    cov = [[sum((c[i] - mean[i]) * (c[j] - mean[j]) for c in centres) / n for j in range(3)] for i in range(3)]
-    # The covariance's eigenvalues from its characteristic polynomial's invariants.
-    tr = cov[0][0] + cov[1][1] + cov[2][2]
-    minors = (cov[0][0] * cov[1][1] - cov[0][1] ** 2 + cov[0][0] * cov[2][2] - cov[0][2] ** 2 +
-              cov[1][1] * cov[2][2] - cov[1][2] ** 2)
-    if tr > 0 and minors / tr ** 2 < 1e-4:  # the second eigenvalue under ~1e-4 of the first: a line
-        lines.append("")
-        lines.append("The camera centres lie on a line: the SfM model's alignment to them leaves its turn about that "
-                     "line free, so its row measures that, not COLMAP's SfM.")
-open(os.path.join(out, "table.md"), "w").write("\n".join(lines) + "\n")
-print(f"colmap_peer: {len(rows)} rows in {os.path.join(out, 'table.md')}")
-PY
+/usr/bin/python3 -I "$(dirname "$0")/colmap_peer_table.py" "$out" "$sfm" "$run"

@@ -1,6 +1,7 @@
 #include "algos/recon/two_view_pipeline.h"
 
 #include <algorithm>
+#include <chrono>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -157,6 +158,19 @@ bool InFront(const core::Rigid3d& world_from_camera, const Eigen::Vector3d& worl
   return (world_from_camera.Inverse() * world).z() > 0.0;
 }
 
+// Adds the wall seconds of its scope to a total.
+class Stopwatch {
+ public:
+  explicit Stopwatch(double* total) : total_(total), start_(std::chrono::steady_clock::now()) {}
+  ~Stopwatch() { *total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+  Stopwatch(const Stopwatch&) = delete;
+  Stopwatch& operator=(const Stopwatch&) = delete;
+
+ private:
+  double* total_;
+  std::chrono::steady_clock::time_point start_;
+};
+
 }  // namespace
 
 Reconstruction ReconstructPairs(const core::CameraRecording& rec, const ReconstructOptions& o, std::uint64_t seed,
@@ -227,6 +241,7 @@ Reconstruction ReconstructPairs(const core::CameraRecording& rec, const Reconstr
       return *corners;
     };
     for (const std::string& name : front_ends) {
+      const Stopwatch watch(&out.matching_seconds[name]);
       FrontEndPair pair;
       pair.frame = k;
       std::vector<int> ids;  // the manager's, with manage_points
@@ -308,18 +323,22 @@ Reconstruction ReconstructPairs(const core::CameraRecording& rec, const Reconstr
     std::vector<size_t> triangulated;  // which correspondences Plücker reconstructed
     std::vector<Eigen::Vector3d> plucker_points;
     std::vector<TriangulatedPoint> lines(dp.x1.size());  // every correspondence's result, for the manager
-    for (size_t i = 0; i < dp.x1.size(); ++i) {
-      const TriangulatedPoint& t = lines[i] = TriangulatePlucker(world_from_1, dp.x1[i], world_from_2, dp.x2[i]);
-      if (t.ok()) {
-        add(plucker, dp, i, t.point);
-        triangulated.push_back(i), plucker_points.push_back(t.point);
-      } else {
-        ++plucker.failures[t.status == TriangulationStatus::kNearParallel ? "near_parallel" : "behind_camera"];
+    {
+      const Stopwatch watch(&out.solve_seconds["plucker"]);
+      for (size_t i = 0; i < dp.x1.size(); ++i) {
+        const TriangulatedPoint& t = lines[i] = TriangulatePlucker(world_from_1, dp.x1[i], world_from_2, dp.x2[i]);
+        if (t.ok()) {
+          add(plucker, dp, i, t.point);
+          triangulated.push_back(i), plucker_points.push_back(t.point);
+        } else {
+          ++plucker.failures[t.status == TriangulationStatus::kNearParallel ? "near_parallel" : "behind_camera"];
+        }
       }
     }
     if (o.bundle_adjust) {
       // Bundle adjustment from the Plücker points (same matches): points and the second camera's
       // motion refined; points whose reprojection stays above the bound are dropped and counted.
+      const Stopwatch watch(&out.solve_seconds["bundle_adjusted"]);
       core::MethodResult& ba = out.methods["bundle_adjusted"];
       ba.attempted += static_cast<int>(dp.x1.size());
       std::vector<Eigen::Vector2d> y1, y2;
@@ -352,6 +371,7 @@ Reconstruction ReconstructPairs(const core::CameraRecording& rec, const Reconstr
       // Each guided match extends its track (or opens one); the manager drops what it must (lost,
       // overlapping, at the edge, or whose track no longer reprojects within its threshold: that
       // last view is the bad link and is dropped); ended tracks are triangulated; new corners.
+      const Stopwatch watch(&out.solve_seconds["plucker_tracks"]);
       const Delivered& dg = chained;
       std::map<int, Eigen::Vector2d> moved;
       std::map<int, double> reprojection;
@@ -405,17 +425,20 @@ Reconstruction ReconstructPairs(const core::CameraRecording& rec, const Reconstr
       manager.Select(k + 1, DetectCorners(next, matching));
     }
     // DLT from the same poses, kept only in front of both reported cameras (cheirality).
-    core::MethodResult& dlt = out.methods["dlt"];
-    const Delivered& dd = delivered[dlt.matches];
-    dlt.attempted += static_cast<int>(dd.x1.size());
-    const auto dlt_points = TriangulateDlt(world_from_1, dd.x1, world_from_2, dd.x2);
-    for (size_t i = 0; i < dd.x1.size(); ++i) {
-      if (!dlt_points[i]) {
-        ++dlt.failures["at_infinity"];
-      } else if (!InFront(world_from_1, *dlt_points[i]) || !InFront(world_from_2, *dlt_points[i])) {
-        ++dlt.failures["behind_camera"];
-      } else {
-        add(dlt, dd, i, *dlt_points[i]);
+    {
+      const Stopwatch watch(&out.solve_seconds["dlt"]);
+      core::MethodResult& dlt = out.methods["dlt"];
+      const Delivered& dd = delivered[dlt.matches];
+      dlt.attempted += static_cast<int>(dd.x1.size());
+      const auto dlt_points = TriangulateDlt(world_from_1, dd.x1, world_from_2, dd.x2);
+      for (size_t i = 0; i < dd.x1.size(); ++i) {
+        if (!dlt_points[i]) {
+          ++dlt.failures["at_infinity"];
+        } else if (!InFront(world_from_1, *dlt_points[i]) || !InFront(world_from_2, *dlt_points[i])) {
+          ++dlt.failures["behind_camera"];
+        } else {
+          add(dlt, dd, i, *dlt_points[i]);
+        }
       }
     }
     // The 8-point algorithm: motion from the images, scale from the reported baseline.
@@ -427,6 +450,7 @@ Reconstruction ReconstructPairs(const core::CameraRecording& rec, const Reconstr
     ransac.max_residual = threshold;
     ransac.seed = seed + static_cast<std::uint64_t>(k);
     for (const char* name : {"eight_point", "eight_point_ransac"}) {
+      const Stopwatch watch(&out.solve_seconds[name]);
       core::MethodResult& m = out.methods[name];
       const Delivered& d = delivered[m.matches];
       m.attempted += static_cast<int>(d.x1.size());
@@ -447,19 +471,25 @@ Reconstruction ReconstructPairs(const core::CameraRecording& rec, const Reconstr
       }
     }
     // OpenCV's 5-point with the same scale.
-    core::MethodResult& five = out.methods["opencv_5pt"];
-    const Delivered& df = delivered[five.matches];
-    five.attempted += static_cast<int>(df.x1.size());
-    const FivePointResult f = FivePointOpenCv(df.x1, df.x2, threshold, baseline, static_cast<int>(seed + k));
-    if (!f.ok) {
-      ++five.failures["no_solution"];
-    } else {
-      for (size_t i = 0; i < df.x1.size(); ++i) {
-        if (f.inlier_mask[i] && f.points_in_camera1[i].z() > 0) add(five, df, i, world_from_1 * f.points_in_camera1[i]);
+    {
+      const Stopwatch watch(&out.solve_seconds["opencv_5pt"]);
+      core::MethodResult& five = out.methods["opencv_5pt"];
+      const Delivered& df = delivered[five.matches];
+      five.attempted += static_cast<int>(df.x1.size());
+      const FivePointResult f = FivePointOpenCv(df.x1, df.x2, threshold, baseline, static_cast<int>(seed + k));
+      if (!f.ok) {
+        ++five.failures["no_solution"];
+      } else {
+        for (size_t i = 0; i < df.x1.size(); ++i) {
+          if (f.inlier_mask[i] && f.points_in_camera1[i].z() > 0) add(five, df, i, world_from_1 * f.points_in_camera1[i]);
+        }
       }
     }
   }
-  for (const auto& [id, t] : open_tracks) close_track(t);  // the tracks seen in the last frame
+  if (o.tracks) {
+    const Stopwatch watch(&out.solve_seconds["plucker_tracks"]);
+    for (const auto& [id, t] : open_tracks) close_track(t);  // the tracks seen in the last frame
+  }
   if (o.surface_cell_m > 0) {
     // The grid faces the way the cameras looked, on average, as reported.
     Eigen::Vector3d view = Eigen::Vector3d::Zero();

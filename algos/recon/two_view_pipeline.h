@@ -105,6 +105,9 @@ struct Reconstruction {
   std::map<std::string, core::MethodResult> methods;
   std::map<std::string, std::vector<FrontEndPair>> front_ends;  // by front end, pair by pair
   std::map<std::string, int> interest_point_events;             // with manage_points, by event
+  // Wall seconds (not deterministic, so never in metrics.json): each front end's matching and
+  // delivery, and each method's own solve (bundle_adjusted's after Plücker's).
+  std::map<std::string, double> matching_seconds, solve_seconds;
 };
 
 // `matcher` replaces the front end (required for features: truth); `progress` hears of each

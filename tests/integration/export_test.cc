@@ -587,6 +587,7 @@ TEST(ScoreTest, TheColmapPeerScriptScoresColmapsClouds) {
   ASSERT_NE(row, std::string::npos) << table;
   EXPECT_LT(std::stod(table.substr(row + 23)), 5.0) << table;  // accuracy median, mm
   EXPECT_NE(table.find("| plucker | "), std::string::npos) << table;
+  EXPECT_EQ(table.find("in the run"), std::string::npos) << table;  // every built-in method timed (recon/timing.csv)
   EXPECT_NE(table.find("| COLMAP SfM, aligned Sim(3) | "), std::string::npos) << table;
   for (const char* step : {"features", "matching", "triangulation", "sfm"}) {
     EXPECT_NE(core::ReadFile(peer / "timings.csv").find(std::string(step) + ","), std::string::npos) << step;
