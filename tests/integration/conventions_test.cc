@@ -72,5 +72,27 @@ TEST(ConventionsTest, TheLadarAnglesAreWhereTheFilesSayTheBeamsPoint) {
   EXPECT_NE(std::string(core::files::kLadarScans.frame).find("line_2d: (0, cos a, sin a)"), std::string::npos);
 }
 
+// A vehicle's mounts are metres from its rear-axle centre, which rides axle_height_m above the
+// ground (sim/platform_options.h, docs/concepts.md): a LADAR at z_m 0.3 on a 0.5 m axle scans
+// from 0.8 m over flat ground, and the vehicle's path is the axle's.
+TEST(ConventionsTest, AMountsHeightIsAboveTheRearAxleCentre) {
+  testing::ScratchDir dir;
+  testing::WriteText(dir.path() / "v.yaml", R"(grove: {trees_per_row: 1, leaves: {area_density_m2_per_m3: 0.2}}
+platform:
+  type: vehicle
+  vehicle: {path: alley, first_alley: 0, duration_s: 1, camera: false, axle_height_m: 0.5,
+            ladar_mount: {z_m: 0.3}}
+sensors: {ladar: {rate_hz: 5}}
+)");
+  const auto r = testing::RunGrove("run v.yaml --out v --quiet", dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::vector<core::StampedPose> ladar = core::ReadPoses(dir.path() / "v", core::files::kTrueLadarPoses);
+  const std::vector<core::StampedPose> vehicle = core::ReadPoses(dir.path() / "v", core::files::kTrueVehiclePath);
+  ASSERT_FALSE(ladar.empty());
+  ASSERT_FALSE(vehicle.empty());
+  for (const core::StampedPose& p : ladar) EXPECT_NEAR(p.pose.translation.z(), 0.8, 1e-9) << p.t_s;
+  for (const core::StampedPose& p : vehicle) EXPECT_NEAR(p.pose.translation.z(), 0.5, 1e-9) << p.t_s;
+}
+
 }  // namespace
 }  // namespace grove
