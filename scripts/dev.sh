@@ -50,7 +50,7 @@ case "$mode" in
     # peer and the true-surface cloud (whole sequences through Python and COLMAP).
     trim=()
     if [[ "${2:-}" == "--trimmed" ]]; then
-      trim=(-LE slurm -E "^(QuickstartTest|ReportBrowserTest|SweepResumeTest|SweepSlurmTest|SweepTest|TrackingTest|MosaicStageTest|VolumetryTest)[.]|^(CliTest[.]RunWithoutAFile|DetectionTest[.]Fruit|PlatformTest[.](Harvest|Scouting)|ScoreTest[.](TheDocs|TheColmapPeer|ACloudOnTheTrue))")
+      trim=(-LE slurm -E "^(QuickstartTest|ReportBrowserTest|SweepResumeTest|SweepSlurmTest|SweepTest|TrackingTest|MosaicStageTest|VolumetryTest)[.]|^(DetectionTest[.]Fruit|PlatformTest[.](Harvest|Scouting)|ScoreTest[.](TheDocs|TheColmapPeer|ACloudOnTheTrue))")
     fi
     scripts/install-deps.sh --test --fuzz
     dir=${GROVE_BUILD_DIR:-build-asan}

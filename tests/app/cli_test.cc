@@ -471,12 +471,17 @@ TEST(CliTest, RunShowsEachStepUnlessQuiet) {
   EXPECT_EQ(std::count(quiet.err.begin(), quiet.err.end(), '\n'), 1) << quiet.err;
 }
 
-TEST(CliTest, RunWithoutAFileRunsTheQuickstart) {
-  ScratchDir dir;  // no scenarios/ here: the source tree's quickstart is found
-  const auto r = RunGrove("run --out q", dir.path());
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(r.out, "q\n");
-  EXPECT_NE(r.err.find("grove run: quickstart: 3 trees"), std::string::npos) << r.err;
+// Without a FILE, `grove run` takes the quickstart (found beside the program, not in the working
+// folder): a disk budget too small for it refuses it by its own path and numbers, before any work
+// (QuickstartTest runs the same scenario to the end).
+TEST(CliTest, RunWithoutAFileTakesTheQuickstart) {
+  ScratchDir dir;  // no scenarios/ here: the program's own quickstart is found
+  const auto r = RunGrove("run --out q --disk-budget 1M", dir.path());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(r.out, "");
+  EXPECT_NE(r.err.find("scenarios/quickstart.yaml:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("the camera's 61 frames"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir.path() / "q"));
 }
 
 TEST(CliTest, ScanOutputDoesNotDependOnTheThreadCount) {
