@@ -403,8 +403,16 @@ std::string RunView(const fs::path& run, const fs::path& out_dir, int number, bo
   js += "],\nglb:" + (glb.empty() ? std::string("null") : "\"" + glb + "\"") + "};\n";
   core::WriteFileAtomic(out_dir / data, js);
 
-  std::string html = heading + "<div class=\"grove-viewer\" data-key=\"" + key + "\" data-src=\"" + data +
-                     "\"><p class=\"gv-status\">The 3-D view needs JavaScript.</p></div>\n<p>Layers: " + list(shown) + ".";
+  // The still `grove figures` draws of the grove: what a screenshot or a print shows before (or
+  // without) the live view.
+  std::string poster;
+  if (const fs::path still = run / "figures" / "grove_overview.png"; fs::is_regular_file(still)) {
+    poster = "<img class=\"gv-poster\" style=\"display: block; max-width: 100%\" src=\"" +
+             HtmlText(fs::relative(fs::absolute(still), out_dir).generic_string()) +
+             "\" alt=\"the grove and the sensors' paths, from above at an angle (figures/grove_overview.png)\">";
+  }
+  std::string html = heading + "<div class=\"grove-viewer\" data-key=\"" + key + "\" data-src=\"" + data + "\">" + poster +
+                     "<p class=\"gv-status\">The 3-D view needs JavaScript.</p></div>\n<p>Layers: " + list(shown) + ".";
   if (!absent.empty()) html += " Not in this folder: " + list(absent) + ".";
   return html + " The grove is the run's glTF as it is; the rest is in the world's frame (x east, y north, z up).</p>\n";
 }

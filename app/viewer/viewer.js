@@ -39,6 +39,11 @@ const kStyle = `
 .grove-viewer .gv-groups { margin: 0 0 .2em 1.6em; break-inside: avoid; }
 .grove-viewer .gv-groups span { white-space: nowrap; margin-right: .6em; }
 .grove-viewer button { font-size: .85em; margin-top: .3em; }
+.grove-viewer[data-ready="true"] .gv-poster { display: none !important; }
+@media print {
+  .grove-viewer .gv-stage, .grove-viewer .gv-panel, .grove-viewer button { display: none !important; }
+  .grove-viewer .gv-poster { display: block !important; }
+}
 `;
 
 function addStyle() {

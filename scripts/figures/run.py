@@ -4,6 +4,7 @@ import os
 
 from .common import read_scenario, save, settings_text, write_captions
 from .mosaic import mosaic_figures
+from .overview import overview_figure
 from .reconstruction import (RECON_SETTINGS, recon_errors_figure, reconstruction_columns, reconstruction_figure,
                              reconstruction_methods)
 from .sensors import sensor_figures
@@ -21,6 +22,7 @@ def run_figures(folder):
     scenario = read_scenario(folder)
     out_dir = os.path.join(folder, "figures")
     sensor_figures(folder, out_dir, scenario)
+    overview_figure(folder, out_dir, scenario)
     if "volumetry" in metrics:
         volumetry_figures(folder, out_dir, scenario)
     if "tracking" in metrics:

@@ -32,6 +32,12 @@ TEST(QuickstartTest, RunFolderIsCompleteValidAndReproducible) {
   EXPECT_TRUE(fs::exists(dir / "first-report/report.html"));
   EXPECT_NE(core::ReadFile(dir / "first-report/report.md").find("claim"), std::string::npos);
   EXPECT_TRUE(fs::exists(dir / "first/figures/captions.json"));
+  // The grove's still, shown before the 3-D view loads (a screenshot, a print) and in its place.
+  EXPECT_TRUE(fs::exists(dir / "first/figures/grove_overview.png"));
+  EXPECT_NE(
+      core::ReadFile(dir / "first-report/report.html")
+          .find("<img class=\"gv-poster\" style=\"display: block; max-width: 100%\" src=\"../first/figures/grove_overview.png\""),
+      std::string::npos);
   fs::rename(dir / "first", dir / "a");
   // The resolved scenario runs again to the same bytes: same scenario and seed, same output.
   const auto c = testing::RunGrove("run a/scenario.yaml --out c", dir);
