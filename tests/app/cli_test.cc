@@ -109,11 +109,17 @@ TEST(CliTest, GlobalOptionsAndRepeatedOrBadOutputPaths) {
 
 // What `grove figures` cannot draw from is said in one line, never a traceback: a metrics.json
 // of the right shape with a word for a number exits 2 naming the folder; a run with nothing to
-// draw says so and exits 0.
+// draw says so and exits 0. A run without sensors still has its grove to draw.
 TEST(CliTest, FiguresSayWhatTheyCannotDrawInOneLine) {
   ScratchDir dir;
   Write(dir.path() / "tiny.yaml", "grove: {trees_per_row: 1, leaves: {area_density_m2_per_m3: 0.2}}\n");
   ASSERT_EQ(RunGrove("run tiny.yaml --out r --quiet", dir.path()).exit_code, 0);
+  const auto grove = RunGrove("figures r", dir.path());
+  EXPECT_EQ(grove.exit_code, 0) << grove.err;
+  EXPECT_EQ(grove.err, "grove figures: 1 figure in r/figures\n");
+  EXPECT_TRUE(fs::exists(dir.path() / "r/figures/grove_overview.png"));
+  fs::remove_all(dir.path() / "r/figures");
+  fs::remove(dir.path() / "r/truth/grove.glb");
   const auto nothing = RunGrove("figures r", dir.path());
   EXPECT_EQ(nothing.exit_code, 0) << nothing.err;
   EXPECT_EQ(nothing.err.rfind("grove figures: r: no figure to draw: ", 0), 0u) << nothing.err;
