@@ -3,7 +3,6 @@ with the paths the sensors took: the still that the report's 3-D view shows befo
 and in print."""
 import json
 import os
-import struct
 
 import matplotlib.pyplot as plt
 import numpy as np
@@ -16,28 +15,32 @@ CLASS_OF_MESH = {"ground": 1, "trunk": 2, "leaves": 3, "fruit_ripe": 4, "fruit_u
 RIPE_COLOUR, UNRIPE_COLOUR = "#f28e2b", "#9acd32"
 
 
-def glb_meshes(path):
-    """Each mesh's name and vertex positions (n×3, the world's frame: the file's root node turns
-    it Y-up for viewers, its meshes are as the world has them)."""
-    with open(path, "rb") as f:
-        data = f.read()
-    magic, _, _ = struct.unpack_from("<4sII", data, 0)
-    if magic != b"glTF":
-        return []
-    json_length, = struct.unpack_from("<I", data, 12)
-    gltf = json.loads(data[20:20 + json_length])
-    binary = data[20 + json_length + 8:]
-    meshes = []
+def glb_meshes(path, limit):
+    """Each mesh's name, its vertex count and every step-th of its vertex positions (the world's
+    frame: the file's root node turns it Y-up for viewers, its meshes are as the world has them),
+    with step such that at most about `limit` are kept in all. The file is mapped, not read: a
+    block's glb may hold millions of vertices."""
+    data = np.memmap(path, dtype=np.uint8, mode="r")
+    if len(data) < 20 or bytes(data[:4]) != b"glTF":
+        return [], 1
+    json_length = int(np.frombuffer(data[12:16].tobytes(), "<u4")[0])
+    gltf = json.loads(data[20:20 + json_length].tobytes())
+    binary_start = 20 + json_length + 8
+    positions = []
     for mesh in gltf.get("meshes", []):
         for primitive in mesh.get("primitives", []):
-            accessor = gltf["accessors"][primitive["attributes"]["POSITION"]]
-            view = gltf["bufferViews"][accessor["bufferView"]]
-            start = view.get("byteOffset", 0) + accessor.get("byteOffset", 0)
-            stride = view.get("byteStride", 12)
-            raw = np.frombuffer(binary, np.uint8, count=stride * (accessor["count"] - 1) + 12, offset=start)
-            rows = np.lib.stride_tricks.as_strided(raw, (accessor["count"], 12), (stride, 1))
-            meshes.append((mesh.get("name", ""), rows.copy().view("<f4").reshape(-1, 3).astype(float)))
-    return meshes
+            positions.append((mesh.get("name", ""), gltf["accessors"][primitive["attributes"]["POSITION"]]))
+    total = sum(a["count"] for _, a in positions)
+    step = max(1, -(-total // limit))
+    meshes = []
+    for name, accessor in positions:
+        view = gltf["bufferViews"][accessor["bufferView"]]
+        start = binary_start + view.get("byteOffset", 0) + accessor.get("byteOffset", 0)
+        stride = view.get("byteStride", 12)
+        count = accessor["count"]
+        rows = np.lib.stride_tricks.as_strided(data[start:start + stride * (count - 1) + 12], (count, 12), (stride, 1))
+        meshes.append((name, count, rows[::step].copy().view("<f4").reshape(-1, 3).astype(float)))
+    return meshes, step
 
 
 def read_path(path):
@@ -51,24 +54,21 @@ def overview_figure(folder, out_dir, scenario):
     glb = os.path.join(folder, "truth", "grove.glb")
     if not os.path.exists(glb):
         return
-    meshes = glb_meshes(glb)
-    total = sum(len(p) for _, p in meshes)
-    if not total:
+    meshes, step = glb_meshes(glb, POINT_LIMIT)
+    if not sum(count for _, count, _ in meshes):
         return
-    step = max(1, -(-total // POINT_LIMIT))
     fig = plt.figure(figsize=(8.0, 5.0))
     ax = fig.add_subplot(projection="3d")
     everything = []
     counts = {}
     order = {1: 0, 2: 1, 5: 2, 3: 3, 4: 4}  # the ground first, the fruit last: drawn over the leaves
     meshes.sort(key=lambda m: order.get(CLASS_OF_MESH.get(m[0].split("/")[-1], 0), 5))
-    for name, points in meshes:
+    for name, count, shown in meshes:
         part = name.split("/")[-1]
         cls = CLASS_OF_MESH.get(part, 0)
         colour = RIPE_COLOUR if part == "fruit_ripe" else UNRIPE_COLOUR if part == "fruit_unripe" else \
             ID_CLASSES.get(cls, ("", "#888888"))[1]
-        shown = points[::step]
-        counts[part] = counts.get(part, 0) + len(points)
+        counts[part] = counts.get(part, 0) + count
         size = 6.0 if cls == 4 else 1.5 if cls == 1 else 0.8
         ax.scatter(shown[:, 0], shown[:, 1], shown[:, 2], s=size, c=colour, depthshade=False, linewidths=0,
                    alpha=0.35 if cls == 1 else 0.6 if cls == 3 else 1.0)
@@ -97,7 +97,7 @@ def overview_figure(folder, out_dir, scenario):
     fig.tight_layout()
     drawn = ", ".join(f"{part.replace('_', ' ')} {n}" for part, n in counts.items())
     save(fig, out_dir, "grove_overview",
-         f"The grove as truth/grove.glb holds it, from above at 28° looking north-east, at equal aspect: every "
+         f"The grove as truth/grove.glb holds it, from the south-east and 28° above, at equal aspect: every "
          f"{'' if step == 1 else f'{step}th '}vertex of each mesh, coloured by class (vertices: {drawn}), with the "
          f"true paths of the sensors ({', '.join(paths) if paths else 'none in this folder'}); the still the report's "
          "3-D view shows before it loads and in print.")
