@@ -60,18 +60,19 @@ def x_positions(sweep, x):
 def missing_note(sweep, panel, n_column, x, line, v, xv):
     """What a missing category says: "n/a", or, where the family counts its items against a
     total (n_column's third part), how many of how many were scorable ("0 of 6 trees scored")."""
-    if n_column is None or len(n_column) < 3:
+    if n_column is None:
         return "n/a"
-    pattern, what, total_column = n_column
+    pattern, what = n_column[:2]
     rows = [r for r in sweep.rows if r[x] == xv and all(r[p] == fv for p, fv in panel.facet.items())
             and (line is None or r[line] == v)]
     if not rows:
         return "n/a"
     counted = sweep.get(rows[0], pattern.format(panel.method) if panel.method else pattern)[0]
-    total = sweep.get(rows[0], total_column)[0]
-    if total is None:
-        return "n/a"
-    return f"{0 if counted is None else counted:.0f} of {total:.0f}\n{what}"
+    total = sweep.get(rows[0], n_column[2])[0] if len(n_column) > 2 else None
+    if total is not None:
+        return f"{0 if counted is None else counted:.0f} of {total:.0f}\n{what}"
+    # Without a total, at least what the point had: "0 features", "0 visible ripe fruit".
+    return "n/a" if counted is None else f"n/a:\n{counted:.0f} {what}"
 
 
 def draw_panel(ax, sweep, panel, x, line, n_column=None):
