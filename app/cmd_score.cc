@@ -89,17 +89,26 @@ Options:
   --out DIR      the new folder
 )";
 
-// A measure for the summary line, or n/a where it was not measured.
-std::string Millimetres(const std::optional<double>& v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1f mm", v.value_or(0) * 1000);
-  return v ? std::string(buf) : std::string("n/a");
+// A measure for a summary line, `scale` times it in `format`, or n/a where it was not measured.
+std::string Shown(const std::optional<double>& v, const char* format, double scale = 1.0) {
+  if (!v) return "n/a";
+  char buf[48];
+  std::snprintf(buf, sizeof buf, format, *v * scale);
+  return buf;
 }
 
+std::string Millimetres(const std::optional<double>& v) {
+  return Shown(v, "%.1f mm", 1000.0);
+}
 std::string Fraction(const std::optional<double>& v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3f", v.value_or(0));
-  return v ? std::string(buf) : std::string("n/a");
+  return Shown(v, "%.3f");
+}
+
+// The run's resolved scenario (scenario.yaml), or none for a folder without one.
+std::optional<Scenario> RunScenario(const fs::path& run) {
+  const fs::path file = core::PathOf(run, files::kScenario);
+  if (!fs::exists(file)) return std::nullopt;
+  return ParseScenario(core::ReadFile(file, core::kMaxYamlBytes), file.string());
 }
 
 int ScoreDetections(const fs::path& run, const fs::path& result, double min_score, core::RunFolder& folder) {
@@ -115,11 +124,9 @@ int ScoreDetections(const fs::path& run, const fs::path& result, double min_scor
   // Lighting and the chance draws as the run's own detection stage has them.
   std::uint64_t seed = 0;
   std::optional<Eigen::Vector3d> to_sun;
-  const fs::path scenario_file = core::PathOf(run, files::kScenario);
-  if (fs::exists(scenario_file)) {
-    const Scenario scenario = ParseScenario(core::ReadFile(scenario_file, core::kMaxYamlBytes), scenario_file.string());
-    seed = scenario.seed;
-    if (scenario.platform.type != sim::PlatformType::kRecording) to_sun = scenario.grove.light.ToSun();
+  if (const std::optional<Scenario> scenario = RunScenario(run)) {
+    seed = scenario->seed;
+    if (scenario->platform.type != sim::PlatformType::kRecording) to_sun = scenario->grove.light.ToSun();
   }
   eval::DetectionResultScore score;
   score.result = result.string();
@@ -235,11 +242,7 @@ int ScoreTrajectoryFile(const fs::path& run, const fs::path& result, const core:
   eval::WriteTrajectoryResultScore(score, folder.dir() / "score.json");
   folder.Commit();
   const auto m = [](const std::optional<double>& v) { return Millimetres(v); };
-  const auto deg = [](const std::optional<double>& v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.3f°", v.value_or(0));
-    return v ? std::string(buf) : std::string("n/a");
-  };
+  const auto deg = [](const std::optional<double>& v) { return Shown(v, "%.3f°"); };
   const eval::TrajectoryScore& t = score.score;
   std::fprintf(stderr,
                "grove score: trajectory: ATE SE(3) median %s, p95 %s, RMSE %s, rotation RMSE %s; Sim(3) RMSE %s (scale %s); "
@@ -254,17 +257,11 @@ int ScoreTrajectoryFile(const fs::path& run, const fs::path& result, const core:
 
 // A signed error (+4.2 %) or a magnitude (4.2 %), or n/a over no tree.
 std::string Percent(const eval::VolumeErrors& e, double v, bool is_signed) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, is_signed ? "%+.1f %%" : "%.1f %%", v);
-  return e.n > 0 ? std::string(buf) : std::string("n/a");
+  return Shown(e.n > 0 ? std::optional<double>(v) : std::nullopt, is_signed ? "%+.1f %%" : "%.1f %%");
 }
 
 int ScoreVolumes(const fs::path& run, const fs::path& result, eval::TrueVolume against, core::RunFolder& folder) {
-  const fs::path scenario_file = core::PathOf(run, files::kScenario);
-  Scenario scenario;
-  if (fs::exists(scenario_file))
-    scenario = ParseScenario(core::ReadFile(scenario_file, core::kMaxYamlBytes), scenario_file.string());
-  const core::LocalFrame frame(FrameAndClockOf(scenario, run).origin);
+  const core::LocalFrame frame(FrameAndClockOf(RunScenario(run).value_or(Scenario{}), run).origin);
   const eval::TreeEstimates estimates =
       eval::ParseTreeVolumes(core::ReadFile(result, core::kMaxLogBytes), result.string(), frame);
   std::optional<std::vector<eval::CanopyRow>> built_in;
@@ -309,9 +306,7 @@ int ScoreVolumes(const fs::path& run, const fs::path& result, eval::TrueVolume a
           Percent(s.all.mean_tree, s.all.mean_tree.p95_abs_pct, false) + "; against the true " +
           (against == eval::TrueVolume::kEnvelope ? "envelope" : "hull");
   if (s.height) {
-    char buf[96];
-    std::snprintf(buf, sizeof buf, "; height |error| median %.3f m", s.height->median_abs_m);
-    line += buf;
+    line += "; height |error| median " + Shown(s.height->median_abs_m, "%.3f m");
   }
   line += "; " + std::to_string(s.one_to_one) + " of " + std::to_string(s.estimates) + " estimates one to one (" +
           std::to_string(s.unplaced) + " on no tree, " + std::to_string(s.shared_trees) + " trees shared), " +
@@ -341,11 +336,7 @@ int ScoreTrackFile(const fs::path& run, const fs::path& result, core::RunFolder&
   score.stationary = eval::ScoreTracks(stationary, truth);
   eval::WriteTrackResultScore(score, folder.dir() / "score.json");
   folder.Commit();
-  const auto px = [](const std::optional<double>& v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.2f px", v.value_or(0));
-    return v ? std::string(buf) : std::string("n/a");
-  };
+  const auto px = [](const std::optional<double>& v) { return Shown(v, "%.2f px"); };
   const eval::TrackingScore& t = score.score;
   std::fprintf(stderr,
                "grove score: tracks: endpoint error median %s, p95 %s (stationary %s, %s), drift %s; %d tracks scored (%d on "

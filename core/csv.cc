@@ -1,6 +1,7 @@
 #include "core/csv.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 
@@ -62,6 +63,17 @@ CsvTable ParseCsv(const std::string& raw, const std::string& file) {
   return table;
 }
 
+std::string CsvTrimmed(std::string_view text) {
+  const size_t first = text.find_first_not_of(" \t"), last = text.find_last_not_of(" \t");
+  return std::string(first == std::string_view::npos ? std::string_view() : text.substr(first, last - first + 1));
+}
+
+std::string CsvName(std::string_view text) {
+  std::string name = CsvTrimmed(text);
+  std::transform(name.begin(), name.end(), name.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return name;
+}
+
 void RefuseRepeatedColumns(const CsvTable& table, const std::string& file) {
   for (size_t i = 0; i < table.header.size(); ++i) {
     for (size_t j = 0; j < i; ++j) {
@@ -72,9 +84,7 @@ void RefuseRepeatedColumns(const CsvTable& table, const std::string& file) {
 }
 
 double CsvNumber(const CsvTable& table, size_t row, size_t column, const std::string& file) {
-  std::string cell = table.rows[row][column];
-  cell.erase(0, cell.find_first_not_of(" \t"));
-  cell.erase(cell.find_last_not_of(" \t") + 1);
+  const std::string cell = CsvTrimmed(table.rows[row][column]);
   // Decimal only: strtod would also take hex (0x10), and stop at a NUL.
   const bool decimal = !cell.empty() && cell.find_first_not_of("0123456789+-.eE") == std::string::npos;
   char* end = nullptr;

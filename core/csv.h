@@ -28,6 +28,11 @@ CsvTable ReadCsv(const std::filesystem::path& file);
 // The same of a file's text, `file` naming it in errors.
 CsvTable ParseCsv(const std::string& text, const std::string& file);
 
+// A field without the spaces round it.
+std::string CsvTrimmed(std::string_view text);
+// A header name as readers made elsewhere match it: trimmed, lower case.
+std::string CsvName(std::string_view text);
+
 // InputError naming the file's first line when two columns of the header share a name.
 void RefuseRepeatedColumns(const CsvTable& table, const std::string& file);
 

@@ -17,12 +17,6 @@ namespace {
   throw core::InputError(core::Problem{file, line, 0, key, why});
 }
 
-std::string Trimmed(std::string s) {
-  s.erase(0, s.find_first_not_of(" \t"));
-  s.erase(s.find_last_not_of(" \t") + 1);
-  return s;
-}
-
 constexpr double kMaxPixel = 1e6;  // a tracker may lose a point off the image, not a million pixels off
 
 struct Position {
@@ -34,10 +28,7 @@ struct Position {
 
 std::vector<TrackToScore> ParseTracks(const std::string& text, const std::string& file, int frames) {
   core::CsvTable table = core::ParseCsv(text, file);
-  for (std::string& name : table.header) {
-    name = Trimmed(name);
-    std::transform(name.begin(), name.end(), name.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  }
+  for (std::string& name : table.header) name = core::CsvName(name);
   const auto column = [&](const char* name, const char* other) {
     std::optional<size_t> c = table.Column(name);
     if (!c && other) c = table.Column(other);
@@ -55,7 +46,7 @@ std::vector<TrackToScore> ParseTracks(const std::string& text, const std::string
   std::vector<std::string> order;  // tracks in the order first met
   for (size_t r = 0; r < table.rows.size(); ++r) {
     const int line = table.lines[r];
-    const std::string id = Trimmed(table.rows[r][track]);
+    const std::string id = core::CsvTrimmed(table.rows[r][track]);
     if (id.empty()) Refuse(file, line, "track", "needs a track label");
     const double f = core::CsvNumber(table, r, frame, file);
     if (f != std::floor(f) || f < 0 || f > frames - 1) {

@@ -21,13 +21,6 @@ using Json = nlohmann::ordered_json;
   throw core::InputError(core::Problem{file, line, 0, key, why});
 }
 
-std::string Lower(std::string s) {
-  s.erase(0, s.find_first_not_of(" \t"));
-  s.erase(s.find_last_not_of(" \t") + 1);
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return s;
-}
-
 bool IsVolume(const std::string& name) {
   return name.size() > 3 && name.compare(name.size() - 3, 3, "_m3") == 0 && name.rfind("true_", 0) != 0;
 }
@@ -50,7 +43,7 @@ int TreeNumber(double v, const std::string& file, int line, const std::string& k
 
 TreeEstimates ParseCsvVolumes(const std::string& text, const std::string& file) {
   core::CsvTable table = core::ParseCsv(text, file);
-  for (std::string& name : table.header) name = Lower(name);
+  for (std::string& name : table.header) name = core::CsvName(name);
   core::RefuseRepeatedColumns(table, file);  // after matching them ignoring case
   const auto column = [&](std::initializer_list<const char*> names) {
     for (const char* n : names)
@@ -66,7 +59,7 @@ TreeEstimates ParseCsvVolumes(const std::string& text, const std::string& file) 
     if (IsVolume(table.header[c])) volumes.push_back(c), out.columns.push_back(table.header[c]);
   }
   if (volumes.empty()) Refuse(file, 1, "", "the header names no volume column (a name ending _m3, as volume_m3)");
-  const auto blank = [&](size_t r, size_t c) { return Lower(table.rows[r][c]).empty(); };
+  const auto blank = [&](size_t r, size_t c) { return core::CsvTrimmed(table.rows[r][c]).empty(); };
   for (size_t r = 0; r < table.rows.size(); ++r) {
     const int line = table.lines[r];
     TreeEstimate e;
@@ -125,8 +118,8 @@ TreeEstimates ParseGeoJsonVolumes(const std::string& text, const std::string& fi
     std::map<std::string, const Json*> properties;
     if (f.contains("properties") && f["properties"].is_object()) {
       for (const auto& [key, value] : f["properties"].items()) {
-        if (!properties.emplace(Lower(key), &value).second)
-          Refuse(file, 0, at + ".properties", "names '" + Lower(key) + "' twice (names are matched ignoring case)");
+        if (!properties.emplace(core::CsvName(key), &value).second)
+          Refuse(file, 0, at + ".properties", "names '" + core::CsvName(key) + "' twice (names are matched ignoring case)");
       }
     }
     const Json& g = f.contains("geometry") ? f["geometry"] : Json();
@@ -175,7 +168,7 @@ TreeEstimates ParseGeoJsonVolumes(const std::string& text, const std::string& fi
 
 TreeEstimates ParseTreeVolumes(const std::string& text, const std::string& file, const core::LocalFrame& frame) {
   std::string ext = std::filesystem::path(file).extension().string();
-  ext = Lower(ext);
+  ext = core::CsvName(ext);
   if (ext == ".csv") return ParseCsvVolumes(text, file);
   if (ext == ".geojson" || ext == ".json") return ParseGeoJsonVolumes(text, file, frame);
   Refuse(file, 0, "", "tree volumes are read from .csv or .geojson, not '" + ext + "'");

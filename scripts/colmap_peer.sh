@@ -98,14 +98,8 @@ if timed sfm colmap mapper --database_path "$out/db.db" --image_path "$out/expor
   done
 fi
 if [[ $sfm != none ]]; then
-  # The reported camera centres, c = -R^T t of each images.txt line, as model_aligner's reference.
-  awk '/^#/ { next } { if (++line % 2 == 0) next
-       w=$2; x=$3; y=$4; z=$5; tx=$6; ty=$7; tz=$8
-       r11=1-2*(y*y+z*z); r12=2*(x*y-z*w); r13=2*(x*z+y*w)
-       r21=2*(x*y+z*w); r22=1-2*(x*x+z*z); r23=2*(y*z-x*w)
-       r31=2*(x*z-y*w); r32=2*(y*z+x*w); r33=1-2*(x*x+y*y)
-       printf "%s %.9f %.9f %.9f\n", $10, -(r11*tx+r21*ty+r31*tz), -(r12*tx+r22*ty+r32*tz), -(r13*tx+r23*ty+r33*tz) }' \
-    "$model/images.txt" > "$out/reference_centres.txt"
+  # The reported camera centres, model_aligner's reference.
+  /usr/bin/python3 -I "$(dirname "$0")/colmap_peer_table.py" centres "$model/images.txt" > "$out/reference_centres.txt"
   if timed align colmap model_aligner --input_path "$sfm" --output_path "$out/aligned" \
        --ref_images_path "$out/reference_centres.txt" --ref_is_gps 0 --alignment_type custom \
        --robust_alignment 1 --robust_alignment_max_error 0.05; then

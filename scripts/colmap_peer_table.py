@@ -3,8 +3,30 @@ beside the run's built-in reconstruction methods, each as `grove score --kind po
 with the wall time of each: COLMAP's steps (OUT/timings.csv), the built-in methods' matching and
 solve (RUN/recon/timing.csv; "in the run" for a run made before it was written).
 
-usage: colmap_peer_table.py OUT SFM RUN   (SFM: the SfM model's folder, or none)"""
+usage: colmap_peer_table.py OUT SFM RUN   (SFM: the SfM model's folder, or none)
+       colmap_peer_table.py centres IMAGES_TXT   (each image's name and reported camera centre:
+                                                  model_aligner's reference)"""
 import csv, json, os, sys
+
+
+def camera_centres(images_txt):
+    """Each image's name and camera centre c = −Rᵀ t, from a COLMAP images.txt (world-to-camera)."""
+    lines = [l for l in open(images_txt) if not l.startswith("#")]
+    centres = []
+    for line in lines[::2]:  # an image's line, then its points' line
+        f = line.split()
+        qw, qx, qy, qz, tx, ty, tz = (float(v) for v in f[1:8])
+        r = [[1 - 2 * (qy * qy + qz * qz), 2 * (qx * qy - qz * qw), 2 * (qx * qz + qy * qw)],
+             [2 * (qx * qy + qz * qw), 1 - 2 * (qx * qx + qz * qz), 2 * (qy * qz - qx * qw)],
+             [2 * (qx * qz - qy * qw), 2 * (qy * qz + qx * qw), 1 - 2 * (qx * qx + qy * qy)]]
+        centres.append((f[9], [-(r[0][k] * tx + r[1][k] * ty + r[2][k] * tz) for k in range(3)]))
+    return centres
+
+
+if sys.argv[1] == "centres":
+    for name, c in camera_centres(sys.argv[2]):
+        print(f"{name} {c[0]:.9f} {c[1]:.9f} {c[2]:.9f}")
+    sys.exit(0)
 out, sfm, run = sys.argv[1], sys.argv[2], sys.argv[3]
 times = {r["step"]: float(r["seconds"]) for r in csv.DictReader(open(os.path.join(out, "timings.csv")))}
 # The built-in methods' own wall time: their front end's matching and their solve (the run's
@@ -32,15 +54,7 @@ if sfm == "none":
     lines.append("| COLMAP SfM, aligned Sim(3) | no model (mapper or alignment failed: sfm.log, align.log) | | | | | | | | |")
 else:
     # A Sim(3) from camera centres on a line leaves the turn about that line free.
-    # The reported camera centres, c = −Rᵀ t of each image line of the exported model.
-    centres = []
-    lines_of_model = [l for l in open(os.path.join(out, "export", "model", "images.txt")) if not l.startswith("#")]
-    for line in lines_of_model[::2]:
-        qw, qx, qy, qz, tx, ty, tz = (float(v) for v in line.split()[1:8])
-        r = [[1 - 2 * (qy * qy + qz * qz), 2 * (qx * qy - qz * qw), 2 * (qx * qz + qy * qw)],
-             [2 * (qx * qy + qz * qw), 1 - 2 * (qx * qx + qz * qz), 2 * (qy * qz - qx * qw)],
-             [2 * (qx * qz - qy * qw), 2 * (qy * qz + qx * qw), 1 - 2 * (qx * qx + qy * qy)]]
-        centres.append([-(r[0][k] * tx + r[1][k] * ty + r[2][k] * tz) for k in range(3)])
+    centres = [c for _, c in camera_centres(os.path.join(out, "export", "model", "images.txt"))]
     n = len(centres)
     mean = [sum(c[k] for c in centres) / n for k in range(3)]
     cov = [[sum((c[i] - mean[i]) * (c[j] - mean[j]) for c in centres) / n for j in range(3)] for i in range(3)]
