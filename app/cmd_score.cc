@@ -287,8 +287,7 @@ int ScoreVolumes(const fs::path& run, const fs::path& result, eval::TrueVolume a
     for (char& c : row) c = c == '.' ? '_' : c;  // a row's name in the report holds no dot
     score.rows[column] = row;
   }
-  for (const char* method : {"delaunay", "convex_hull", "alpha_shape"})
-    score.rows[method] = std::string(method) + " (beside " + name + ")";
+  for (const char* method : eval::kVolumeMethods) score.rows[method] = std::string(method) + " (beside " + name + ")";
   score.mean_tree_row = "mean_tree_" + name + " (yours)";
   eval::WriteVolumeResultScore(score, folder.dir() / "score.json");
   folder.Commit();

@@ -220,15 +220,19 @@ void WriteMetrics(const MetricsSections& sections, const std::filesystem::path& 
   if (sections.interest_points && !sections.interest_points->empty()) {
     root["interest_points"] = ByName(*sections.interest_points);
   }
-  // What was measured, real log or simulated: the canopies' height and width as {min, median,
-  // max} and each method's total volume.
-  const auto measured = [](const VolumetryScore& v, nlohmann::ordered_json& m) {
-    std::vector<double> heights, widths;
+  // Each method's total volume over the measured canopies.
+  const auto totals = [](const VolumetryScore& v) {
     std::map<std::string, double> total;
     for (const CanopyRow& r : v.rows) {
-      heights.push_back(r.height_m), widths.push_back(r.width_m);
       for (const auto& [method, x] : r.volume_m3) total[method] += x;
     }
+    return total;
+  };
+  // What was measured, real log or simulated: the canopies' height and width as {min, median,
+  // max} and each method's total volume.
+  const auto measured = [&](const VolumetryScore& v, nlohmann::ordered_json& m) {
+    std::vector<double> heights, widths;
+    for (const CanopyRow& r : v.rows) heights.push_back(r.height_m), widths.push_back(r.width_m);
     const auto spread = [](std::vector<double> x) {
       std::sort(x.begin(), x.end());
       return nlohmann::ordered_json{{"min", x.front()}, {"median", x[x.size() / 2]}, {"max", x.back()}};
@@ -237,7 +241,7 @@ void WriteMetrics(const MetricsSections& sections, const std::filesystem::path& 
       m["height_m"] = spread(heights);
       m["width_m"] = spread(widths);
     }
-    m["total_volume_m3"] = ByName(total);
+    m["total_volume_m3"] = ByName(totals(v));
   };
   if (sections.volumetry && !sections.volumetry->has_truth) {  // a real log: nothing scored
     nlohmann::ordered_json m;
@@ -300,15 +304,11 @@ void WriteMetrics(const MetricsSections& sections, const std::filesystem::path& 
       m["height_error_m"] = v.height_error_m;
       m["height_error_max_m"] = v.height_error_max_m;
     }
-    // The block's total against the truth's, the same definition (the alpha shape follows the
-    // envelope): what a grower's block estimate is worth, whatever the matching of trees.
-    std::map<std::string, double> total;
-    for (const CanopyRow& r : v.rows) {
-      for (const auto& [method, x] : r.volume_m3) total[method] += x;
-    }
+    // The block's total against the truth's, the same definition: what a grower's block estimate
+    // is worth, whatever the matching of trees.
     nlohmann::ordered_json total_error = nlohmann::ordered_json::object();
-    for (const auto& [method, x] : total) {
-      const double truth = method == "alpha_shape" ? v.true_total_envelope_m3 : v.true_total_hull_m3;
+    for (const auto& [method, x] : totals(v)) {
+      const double truth = SameDefinition(method, v.true_total_hull_m3, v.true_total_envelope_m3);
       total_error[method] = truth > 0 ? nlohmann::ordered_json(100.0 * (x - truth) / truth) : nlohmann::ordered_json();
     }
     m["total_volume_error_pct"] = total_error;

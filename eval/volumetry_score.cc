@@ -144,8 +144,7 @@ VolumetryScore ScoreVolumetry(const std::vector<MeasuredCanopy>& canopies, const
       row.tree = t.tree, row.row = t.row, row.true_hull_m3 = t.hull_m3, row.true_envelope_m3 = t.envelope_m3,
       row.true_height_m = t.top_m;
       for (const auto& [method, v] : canopies[c].volume_m3) {
-        // The alpha shape follows the concave envelope; the tetrahedra sum and the hull are convex.
-        const double same = method == "alpha_shape" ? t.envelope_m3 : t.hull_m3;
+        const double same = SameDefinition(method, t.hull_m3, t.envelope_m3);
         (row.fully_seen ? signed_pct : signed_pct_partly)[method].push_back(100.0 * (v - same) / same);
         if (!row.fully_seen) continue;
         measured[method].push_back(v), hull[method].push_back(t.hull_m3), envelope[method].push_back(t.envelope_m3);
@@ -216,8 +215,7 @@ std::vector<CanopyRow> ParseCanopyTable(const std::string& text, const std::stri
   };
   const size_t tree = column("tree"), seen = column("seen");
   std::vector<std::pair<std::string, size_t>> methods;
-  for (const char* m : {"delaunay", "convex_hull", "alpha_shape"})
-    methods.emplace_back(m, column((std::string(m) + "_m3").c_str()));
+  for (const char* m : kVolumeMethods) methods.emplace_back(m, column((std::string(m) + "_m3").c_str()));
   std::vector<CanopyRow> rows;
   for (size_t r = 0; r < table.rows.size(); ++r) {
     CanopyRow row;
@@ -314,8 +312,8 @@ TreeVolumeScore ScoreTreeVolumes(const std::vector<TreeEstimate>& estimates, con
     if (b == built.end()) continue;
     ++beside_trees;
     for (const auto& [column, v] : estimates[e].volume_m3) beside.signed_pct[column].push_back(pct(v, truth_v));
-    for (const auto& [method, v] : b->second->volume_m3) {  // the alpha shape follows the envelope
-      beside.signed_pct[method].push_back(pct(v, method == "alpha_shape" ? t.volume_m3 : t.hull_volume_m3));
+    for (const auto& [method, v] : b->second->volume_m3) {
+      beside.signed_pct[method].push_back(pct(v, SameDefinition(method, t.hull_volume_m3, t.volume_m3)));
     }
     beside.mean_tree_pct.push_back(pct(mean_true, truth_v));
   }

@@ -33,6 +33,13 @@ struct MeasuredCanopy {
 // kFullySeenAzimuthCoverage; the headline errors are over the fully seen, the partly seen apart.
 inline constexpr double kFullySeenAzimuthCoverage = 0.9;
 
+// The built-in volume definitions, and the true volume each is held to: the alpha shape follows
+// the crown's concave envelope, the tetrahedra sum and the convex hull the leaves' hull.
+inline constexpr const char* kVolumeMethods[] = {"delaunay", "convex_hull", "alpha_shape"};
+inline double SameDefinition(const std::string& method, double hull_m3, double envelope_m3) {
+  return method == "alpha_shape" ? envelope_m3 : hull_m3;
+}
+
 struct CanopyRow {  // one measured canopy against its tree (tree = -1: none or several)
   int canopy = 0, row = -1, tree = -1, trees_held = 0;
   std::map<std::string, double> volume_m3;
