@@ -497,41 +497,14 @@ TEST(ScoreTest, TheDocsDetectorExampleRunsAsWritten) {
   EXPECT_GT(ours.at("detection.colour.all.matched"), 50);  // a case with matches, ignored and false positives
 }
 
-// A cloud written outside (numpy and OpenCV: frame 0's true depth back-projected through
+// A cloud written outside (tests/outside/true_cloud.py, numpy and OpenCV: frame 0's true depth back-projected through
 // cv2.undistortPoints and its true pose, as binary PLY) lies on the true surface: accuracy under
 // a millimetre, every point within 5 mm. COLMAP's own points3D.bin and PLY read back whole.
 TEST(ScoreTest, ACloudOnTheTrueSurfaceScoresAsOneAndColmapsFilesRead) {
   testing::ScratchDir dir;
   MakeRun(dir.path());
-  const std::string script = R"(import sys
-import cv2, numpy as np
-run = sys.argv[1]
-k = {}
-for line in open(run + '/camera/intrinsics.yaml'):
-    key, _, value = line.partition(':')
-    k[key.strip()] = value.split('#')[0].strip()
-K = np.array([[float(k['fx']), 0, float(k['cx'])], [0, float(k['fy']), float(k['cy'])], [0, 0, 1]])
-dist = np.array([float(v) for v in k['distortion'].strip('[]').split(',')])
-depth = cv2.imread(run + '/truth/depth/000000.png', cv2.IMREAD_UNCHANGED).astype(float) / 1000
-ys, xs = np.nonzero(depth)
-pixels = np.stack([xs, ys], axis=1).astype(np.float64).reshape(-1, 1, 2)
-ray = cv2.undistortPoints(pixels, K, dist).reshape(-1, 2)
-z = depth[ys, xs]
-cam = np.stack([ray[:, 0] * z, ray[:, 1] * z, z], axis=1)
-row = [l for l in open(run + '/truth/camera_poses.tum') if not l.startswith('#')][0].split()
-t = np.array([float(v) for v in row[1:4]])
-qx, qy, qz, qw = (float(v) for v in row[4:8])
-R = np.array([[1 - 2 * (qy * qy + qz * qz), 2 * (qx * qy - qz * qw), 2 * (qx * qz + qy * qw)],
-              [2 * (qx * qy + qz * qw), 1 - 2 * (qx * qx + qz * qz), 2 * (qy * qz - qx * qw)],
-              [2 * (qx * qz - qy * qw), 2 * (qy * qz + qx * qw), 1 - 2 * (qx * qx + qy * qy)]])
-world = cam @ R.T + t
-with open('depth0.ply', 'wb') as f:
-    f.write(b'ply\nformat binary_little_endian 1.0\nelement vertex %d\nproperty double x\nproperty double y\n'
-            b'property double z\nend_header\n' % len(world))
-    f.write(world.astype('<f8').tobytes())
-)";
-  testing::WriteText(dir.path() / "depth0.py", script);
-  const auto py = testing::RunCommand("/usr/bin/python3 -I depth0.py run", dir.path());
+  const auto py =
+      testing::RunCommand("/usr/bin/python3 -I '" GROVE_SOURCE_DIR "/tests/outside/true_cloud.py' run depth0.ply", dir.path());
   ASSERT_EQ(py.exit_code, 0) << py.err;
   const auto r = testing::RunGrove("score run --kind points depth0.ply --max-depth 30", dir.path());
   ASSERT_EQ(r.exit_code, 0) << r.err;

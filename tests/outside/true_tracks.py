@@ -5,25 +5,19 @@ cv2.undistortPoints and the true pose, each point projected into every frame by 
 usage: python3 true_tracks.py RUN OUT_CSV [SHIFT_PX]
 
 SHIFT_PX (default 0) is added to u in every frame after the first."""
+import os
 import sys
-import cv2, numpy as np
+
+import cv2
+import numpy as np
+
+sys.dont_write_bytecode = True  # nothing left in the source tree
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from run_files import read_intrinsics, read_poses  # noqa: E402
+
 run = sys.argv[1]
-k = {}
-for line in open(run + '/camera/intrinsics.yaml'):
-    key, _, value = line.partition(':')
-    k[key.strip()] = value.split('#')[0].strip()
-K = np.array([[float(k['fx']), 0, float(k['cx'])], [0, float(k['fy']), float(k['cy'])], [0, 0, 1]])
-dist = np.array([float(v) for v in k['distortion'].strip('[]').split(',')])
-poses = []
-for row in open(run + '/truth/camera_poses.tum'):
-    if row.startswith('#') or not row.strip():
-        continue
-    v = [float(x) for x in row.split()]
-    qx, qy, qz, qw = v[4:8]
-    R = np.array([[1 - 2 * (qy * qy + qz * qz), 2 * (qx * qy - qz * qw), 2 * (qx * qz + qy * qw)],
-                  [2 * (qx * qy + qz * qw), 1 - 2 * (qx * qx + qz * qz), 2 * (qy * qz - qx * qw)],
-                  [2 * (qx * qz - qy * qw), 2 * (qy * qz + qx * qw), 1 - 2 * (qx * qx + qy * qy)]])
-    poses.append((R, np.array(v[1:4])))
+K, dist = read_intrinsics(run)
+poses = read_poses(run + '/truth/camera_poses.tum')
 depth = cv2.imread(run + '/truth/depth/000000.png', cv2.IMREAD_UNCHANGED).astype(float) / 1000
 b, g, r, a = (c.astype(np.uint32) for c in cv2.split(cv2.imread(run + '/truth/ids/000000.png', cv2.IMREAD_UNCHANGED)))
 cls = ((r | (g << 8) | (b << 16) | (a << 24)) >> 28) & 0xF
