@@ -48,7 +48,8 @@ std::string UnitOf(std::string_view key) {
 std::string SourceOf(std::string_view key) {
   static const std::pair<std::string_view, std::string_view> sources[] = {
       {"grove.canopy.structure",
-       "shoots: a branch skeleton, radii by the pipe model (Shinozaki et al. 1964); shell: the dissertation's canopy"},
+       "shoots: a branch skeleton, radii by the pipe model (Shinozaki et al. 1964); shell: the dissertation's canopy, "
+       "the default before 2026-12-25"},
       {"grove.canopy.height_m", "Valencia at 9 years: about 3.8 m tall, 3.3–4.4 m by rootstock (Proc. Fla. State Hort. Soc.)"},
       {"grove.canopy.skirt_height_m",
        "trees for mechanical harvest skirted to 36 in (0.9 m) (Roka & Rouse, Proc. Fla. State Hort. Soc.)"},
@@ -60,6 +61,9 @@ std::string SourceOf(std::string_view key) {
        "assumption: no citrus leaf area profile found; fruit set falls from the outside in (orange light study, "
        "core.ac.uk/works/4969565)"},
       {"grove.shoots.depth_max_m", "assumption: no citrus leaf area profile found"},
+      {"grove.shoots.tip_depth_min_m",
+       "calibration: the default puts the leaves' convex hull within 5 % of the envelope's (GroveTest), so the "
+       "canopy's true volume is its foliage's outline"},
       {"grove.shoots.leaves_per_shoot", "assumption: no citrus measurement found"},
       {"grove.shoots.length_m", "assumption: no citrus measurement found"},
       {"grove.shoots.petiole_length_m", "assumption: no citrus measurement found"},
@@ -70,10 +74,11 @@ std::string SourceOf(std::string_view key) {
       {"grove.shoots.fruit_south_share",
        "most fruit on the south half (Boswell & Burns 1973, Calif. Agric. 27(12):3–5); the share is not stated: assumed"},
       {"grove.fruit.per_tree",
-       "mature orange: 342–639 fruit a tree (NASS: California Valencia 2008–15, Florida 2023–24); the default is far "
-       "below it"},
+       "mature orange: 342–639 fruit a tree (NASS: California Valencia 2008–15, Florida 2023–24); the default is "
+       "2008–09's Valencia survey; with canopy.structure: shell the default is 60, as the shell always had"},
       {"grove.fruit.radius_m",
-       "California Valencia: mean diameter 65.3–65.7 mm, radius 33 mm (NASS 2008–15); the default is larger"},
+       "California Valencia: mean diameter 65.3–65.7 mm (NASS 2008–15); the default's mean is 66 mm, its ±12 % "
+       "spread assumed (no distribution found); with canopy.structure: shell the default is 0.035–0.045"},
   };
   for (const auto& [k, source] : sources) {
     if (k == key) return std::string(source);

@@ -266,6 +266,14 @@ std::string UnreadBecause(const Scenario& s, const std::string& key) {
   if ((under("sensors.ladar.") || under("sensors.gps.")) && !ladar) return platform + " and scan.enabled is false";
   if (under("sensors.camera.") && !frames) return "nothing makes camera frames: " + platform;
   if (under("scan.") && key != "scan.enabled" && !s.scan.enabled) return "scan.enabled is false";
+  const bool shoots = s.grove.canopy.structure == scenes::CrownStructure::kShoots;
+  if (under("grove.shoots.") && !shoots) return "grove.canopy.structure is shell";
+  if ((key == "grove.leaves.angle_distribution" || key == "grove.leaves.outward_tilt_sigma_deg") && shoots) {
+    return "grove.canopy.structure is shoots: a shoot's leaves face as its phyllotaxis turns them";
+  }
+  if (key == "grove.leaves.leaf_length_m" && shoots && s.grove.occluders.spacing_m <= 0.0) {
+    return "grove.canopy.structure is shoots (its leaves are grove.shoots.leaf_length_m long) and grove.occluders.spacing_m is 0";
+  }
   return "";
 }
 

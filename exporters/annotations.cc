@@ -77,7 +77,8 @@ annotations.json  COCO's object-detection format: images, categories, annotation
 images/           the camera's frames as it delivered them (distorted, noisy), NNNNNN.png = frame N
 
 images:       id = frame + 1, file_name, width, height; extra: frame, t_s (the run's clock, s)
-categories:   1 ripe_fruit, 2 unripe_fruit, 3 trunk, 4 leaf, 5 occluder (a swaying branch)
+categories:   1 ripe_fruit, 2 unripe_fruit, 3 trunk (a tree's wood: its trunk and its branches),
+              4 leaf, 5 occluder (a swaying branch)
 annotations:  one per object that a frame shows at least one pixel of, from truth/ids (what each
               pixel shows, aligned with the delivered frame): trunks, fruit and occluders, and
               leaves only when exported with --leaves; never the ground or the sky
@@ -87,7 +88,8 @@ annotations:  one per object that a frame shows at least one pixel of, from trut
   iscrowd       0
   extra:
   grove_id           the 32-bit id: class << 28 | tree << 16 | instance (truth/ids.yaml); an
-                     occluder's stem and leaves are one object, its id the stem's (instance 0)
+                     occluder's stem and leaves are one object, its id the stem's (instance 0); a
+                     tree's trunk and branches are one object, its id the trunk's
   tree               the tree's number (for an occluder: the occluder's)
   depth_m            the median depth of its visible pixels along the optical axis, m
   visible_fraction   fruit: visible pixels over the pixels its sphere (truth/fruits.csv) would
@@ -109,7 +111,8 @@ labels/        NNNNNN.txt per frame, one line per object that frame shows
                part through its boundary pixels' centres, or for a part one pixel wide or high
                the box of its pixels; the other parts of an object split by an occluder are left
                out: COCO's export has every pixel)
-classes:       0 ripe_fruit, 1 unripe_fruit, 2 trunk, 3 leaf (only with --leaves), 4 occluder
+classes:       0 ripe_fruit, 1 unripe_fruit, 2 trunk (its branches too), 3 leaf (only with --leaves),
+               4 occluder
 Objects are read from truth/ids (what each pixel shows); never the ground or the sky.
 Coordinates are normalised: x over the image's width, y over its height, from its top-left
 corner (a pixel's centre at (i + 0.5) / width).

@@ -62,7 +62,14 @@ std::optional<Category> CategoryOf(std::uint32_t id, const std::map<std::uint32_
 }  // namespace
 
 std::uint32_t ObjectOf(std::uint32_t id) {
-  return core::ClassOfId(id) == core::IdClass::kOccluder ? id & ~core::kMaxInstance : id;
+  switch (core::ClassOfId(id)) {
+    case core::IdClass::kOccluder:
+      return id & ~core::kMaxInstance;
+    case core::IdClass::kBranch:  // a tree's wood is one object: its trunk's
+      return core::MakeId(core::IdClass::kTrunk, core::TreeOfId(id), 1);
+    default:
+      return id;
+  }
 }
 
 std::vector<Instance> FrameInstances(const core::Image& ids, const core::Image& depth, const std::map<std::uint32_t, bool>& ripe,

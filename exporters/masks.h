@@ -18,8 +18,8 @@ inline constexpr Category kCategories[] = {Category::kRipeFruit, Category::kUnri
                                            Category::kOccluder};
 const char* CategoryName(Category category);  // "ripe_fruit", …
 
-// The object a pixel's id belongs to: an occluder's stem and leaves are one (its instance-0 id);
-// every other id is an object of its own.
+// The object a pixel's id belongs to: an occluder's stem and leaves are one (its instance-0 id), a
+// tree's trunk and branches are one (the trunk's id); every other id is an object of its own.
 std::uint32_t ObjectOf(std::uint32_t id);
 
 // One object's visible pixels in one frame.

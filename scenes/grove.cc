@@ -24,6 +24,9 @@ constexpr double kPi = std::numbers::pi;
 constexpr double kDegToRad = core::kRadiansPerDegree;
 constexpr int kFruitLevel = 2;    // fruit sphere subdivisions (320 triangles)
 constexpr int kFruitTries = 100;  // placement attempts before a fruit is given up
+// A shoot's leaves lean toward its tip: the petiole by this much of the shoot's direction added to
+// a unit vector across it, the blade by this much added to the petiole's direction.
+constexpr double kPetioleLean = 0.7, kBladeLean = 0.5;
 
 // Samples points on a surface mesh uniformly by area.
 class SurfaceSampler {
@@ -150,11 +153,12 @@ std::optional<TreeLayout> LayOutTree(const GroveOptions& o, std::uint64_t seed, 
   l.foliage = truth.crown->FoliageSurface(o.canopy.mesh_level);
   l.leaf_count = o.leaves.area_density_m2_per_m3 * SurfaceSampler(l.foliage).area() * o.leaves.shell_depth_m / leaf_area;
   if (l.leaf_count > core::kMaxInstance) {
-    throw core::InputError(core::Problem{"", 0, 0, "grove.leaves.area_density_m2_per_m3",
-                                         "tree " + std::to_string(tree) + " would need " +
-                                             std::to_string(std::lround(l.leaf_count)) +
-                                             " leaves, more than the id scheme's 65535 per tree; lower the density or the "
-                                             "shell depth, or raise leaf_length_m"});
+    throw core::InputError(
+        core::Problem{"", 0, 0, "grove.leaves.area_density_m2_per_m3",
+                      "tree " + std::to_string(tree) + " would need " + std::to_string(std::lround(l.leaf_count)) +
+                          " leaves, more than the id scheme's 65535 per tree; lower the density or the "
+                          "shell depth, or raise " +
+                          (o.canopy.structure == CrownStructure::kShoots ? "shoots.leaf_length_m" : "leaf_length_m")});
   }
   if (o.canopy.structure == CrownStructure::kShoots) {
     // At most four branches a shoot (its shoot, the twig to it, the branch into its group, and one
@@ -240,14 +244,12 @@ void GrowShoots(const GroveOptions& o, std::uint64_t seed, const TreeLayout& lay
   const SurfaceSampler surface(layout.foliage);
   const int leaf_total = static_cast<int>(std::lround(layout.leaf_count));
   const int shoots = ShootCount(s, layout.leaf_count);
-  // A tip a leaf's reach (petiole and the longest blade) under the envelope at least, so that no
-  // leaf pokes out of it; deeper by a truncated exponential.
-  const double reach = s.petiole_length_m + s.leaf_length_m.max;
+  // A tip shoots.tip_depth_min_m under the envelope at least, deeper by a truncated exponential.
   const double keep = 1.0 - std::exp(-s.depth_max_m / s.depth_efold_m);
   std::vector<Vector3d> tips;
   for (int k = 0; k < shoots; ++k) {
     const auto [on_surface, outward] = surface.Sample(rng);
-    const double depth = reach - s.depth_efold_m * std::log(1.0 - rng.Uniform() * keep);
+    const double depth = s.tip_depth_min_m - s.depth_efold_m * std::log(1.0 - rng.Uniform() * keep);
     tips.push_back(on_surface - depth * outward);
   }
   // LayOutTree has checked that the branches and peduncles fit the id scheme.
@@ -273,9 +275,9 @@ void GrowShoots(const GroveOptions& o, std::uint64_t seed, const TreeLayout& lay
     for (int m = 0; m < count; ++m) {
       const Vector3d at = shoot.base + (m + 0.5) / count * along;
       const double phi = phase + m * s.phyllotaxis_deg * kDegToRad;
-      const Vector3d petiole = (std::cos(phi) * e1 + std::sin(phi) * e2 + 0.7 * u).normalized();  // leaning to the tip
+      const Vector3d petiole = (std::cos(phi) * e1 + std::sin(phi) * e2 + kPetioleLean * u).normalized();  // leaning to the tip
       const double length = s.leaf_length_m.Lerp(rng.Uniform());
-      const Vector3d axis = (petiole + 0.5 * u).normalized();
+      const Vector3d axis = (petiole + kBladeLean * u).normalized();
       const Vector3d centre = at + s.petiole_length_m * petiole + 0.5 * length * axis;
       Vector3d away = centre - truth->base;
       away.z() = 0.0;
@@ -459,6 +461,7 @@ Grove BuildGrove(const GroveOptions& o, std::uint64_t seed, const core::Progress
       truth.fruits = static_cast<int>(placed.size());
       grove.fruits.insert(grove.fruits.end(), placed.begin(), placed.end());
 
+      leaves.mesh.ShrinkToFit();  // the shoots' leaves grow by appending
       grove.parts.push_back(std::move(trunk));
       grove.parts.push_back(std::move(leaves));
       for (Part* p : {&wood, &ripe, &unripe}) {

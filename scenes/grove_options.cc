@@ -8,8 +8,6 @@
 #include "core/ids.h"
 
 namespace grove::scenes {
-namespace {}  // namespace
-
 void OriginOptions::Visit(core::FieldVisitor& v) {
   v.Real("lat_deg", lat_deg, -80.0, 84.0);  // UTM's band, in which the GIS layers are written
   v.Real("lon_deg", lon_deg, -180.0, 180.0);
@@ -51,12 +49,22 @@ void ShootOptions::Visit(core::FieldVisitor& v) {
   v.RealInterval("leaf_length_m", leaf_length_m, 0.01, 0.3);
   v.Real("petiole_length_m", petiole_length_m, 0.0, 0.1);
   v.Real("phyllotaxis_deg", phyllotaxis_deg, 0.0, 360.0);
+  v.Real("tip_depth_min_m", tip_depth_min_m, 0.0, 1.0);
   v.Real("depth_efold_m", depth_efold_m, 0.01, 5.0);
   v.Real("depth_max_m", depth_max_m, 0.01, 5.0);
   v.Integer("scaffolds", scaffolds, 1, 8);
   v.Real("twig_radius_m", twig_radius_m, 0.0005, 0.05);
   v.Real("peduncle_length_m", peduncle_length_m, 0.0, 0.3);
   v.Real("fruit_south_share", fruit_south_share, 0.2, 0.8);
+}
+
+FruitOptions FruitOptions::For(CrownStructure structure) {
+  FruitOptions o;
+  if (structure == CrownStructure::kShell) {
+    o.per_tree = 60;
+    o.radius_m = {0.035, 0.045};
+  }
+  return o;
 }
 
 void FruitOptions::Visit(core::FieldVisitor& v) {
@@ -98,6 +106,7 @@ void GroveOptions::Visit(core::FieldVisitor& v) {
   v.Section("trunk", [&](core::FieldVisitor& s) { trunk.Visit(s); });
   v.Section("leaves", [&](core::FieldVisitor& s) { leaves.Visit(s); });
   v.Section("shoots", [&](core::FieldVisitor& s) { shoots.Visit(s); });
+  if (v.Reading()) fruit = FruitOptions::For(canopy.structure);  // the structure's defaults, then the file's
   v.Section("fruit", [&](core::FieldVisitor& s) { fruit.Visit(s); });
   v.Section("ground", [&](core::FieldVisitor& s) { ground.Visit(s); });
   v.Section("light", [&](core::FieldVisitor& s) { light.Visit(s); });

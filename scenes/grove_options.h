@@ -27,8 +27,9 @@ constexpr std::array<std::string_view, 4> ChoiceNames(LeafAngles) {
   return {"outward", "spherical", "planophile", "erectophile"};
 }
 
-// What grows under the envelope: shell, leaves scattered through a layer under it around a bare
-// trunk; shoots, a branch skeleton whose shoots bear the leaves and, on peduncles, the fruit.
+// What grows under the envelope: shoots, a branch skeleton whose shoots bear the leaves and, on
+// peduncles, the fruit; shell, the earlier crown (leaves scattered through a layer under the
+// envelope around a bare trunk), kept so that earlier results reproduce byte for byte.
 enum class CrownStructure { kShell, kShoots };
 constexpr std::array<std::string_view, 2> ChoiceNames(CrownStructure) {
   return {"shell", "shoots"};
@@ -36,7 +37,7 @@ constexpr std::array<std::string_view, 2> ChoiceNames(CrownStructure) {
 
 struct CanopyOptions {
   CanopyModel model = CanopyModel::kGaussianCrown;
-  CrownStructure structure = CrownStructure::kShell;
+  CrownStructure structure = CrownStructure::kShoots;
   core::Interval height_m{1.5, 3.0};          // ground to the top of the crown
   core::Interval radius_m{1.0, 1.8};          // horizontal radius before bumps
   core::Interval skirt_height_m{0.3, 0.5};    // ground to the crown's lowest point
@@ -72,6 +73,7 @@ struct ShootOptions {
   core::Interval leaf_length_m{0.065, 0.15};  // sweet orange: 6.5–15 cm (Morton 1987)
   double petiole_length_m = 0.015;
   double phyllotaxis_deg = 144.0;  // divergence between successive leaves (2/5)
+  double tip_depth_min_m = 0.08;   // the shallowest tip: the leaves' outline is then the envelope's
   double depth_efold_m = 0.25;     // tips thin out e-fold per this depth under the envelope
   double depth_max_m = 0.8;
   int scaffolds = 3;  // branches from the trunk's top
@@ -81,10 +83,13 @@ struct ShootOptions {
   void Visit(core::FieldVisitor& v);
 };
 
+// The defaults are a mature orange tree's (the shoots structure); a scenario read with
+// canopy.structure: shell starts from the shell's own (60 fruit, 35–45 mm), as it always had.
 struct FruitOptions {
-  int per_tree = 60;
+  int per_tree = 435;  // California Valencia, 2008–09 (NASS objective survey)
   double ripe_fraction = 0.7;
-  core::Interval radius_m{0.035, 0.045};
+  core::Interval radius_m{0.029, 0.037};              // mean 66 mm, as NASS's 65.3–65.7 mm; the spread assumed
+  static FruitOptions For(CrownStructure structure);  // the defaults that go with a structure
   void Visit(core::FieldVisitor& v);
 };
 

@@ -28,8 +28,9 @@ def arm_run(tmp_path_factory):
     return vg.Recording(out)
 
 
-def _millimetres(depth):
-    return np.where(np.isnan(depth), 0, np.clip(np.round(depth.astype(np.float64) * 1000), 1, 65535)).astype(np.uint16)
+def _millimetres(depth):  # as truth/depth holds it: to the nearest mm, halves away from zero
+    mm = np.floor(depth.astype(np.float64) * 1000 + 0.5)
+    return np.where(np.isnan(depth), 0, np.clip(mm, 1, 65535)).astype(np.uint16)
 
 
 def test_the_world_renders_the_runs_frames_byte_for_byte(arm_run):

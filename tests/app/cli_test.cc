@@ -299,9 +299,14 @@ const BadScenario kBadScenarios[] = {
      "bad.yaml:1:15: grove.rows: value -99999999999999999999 is out of range [1, 64]"},
     // What `run` found only after work began: validate finds it too.
     {"more leaves than the id scheme allows",
-     "grove:\n  trees_per_row: 1\n  leaves: {leaf_length_m: 0.01, area_density_m2_per_m3: 20, shell_depth_m: 2}\n",
+     "grove:\n  trees_per_row: 1\n  leaves: {leaf_length_m: 0.01, area_density_m2_per_m3: 20, shell_depth_m: 2}\n"
+     "  canopy: {structure: shell}\n",
      "bad.yaml:3:57: grove.leaves.area_density_m2_per_m3: tree 1 would need 32312771 leaves, more than the id scheme's 65535 "
      "per tree; lower the density or the shell depth, or raise leaf_length_m"},
+    {"more leaves on shoots than the id scheme allows",
+     "grove:\n  trees_per_row: 1\n  leaves: {area_density_m2_per_m3: 20, shell_depth_m: 2}\n",
+     "bad.yaml:3:36: grove.leaves.area_density_m2_per_m3: tree 1 would need 265766 leaves, more than the id scheme's 65535 "
+     "per tree; lower the density or the shell depth, or raise shoots.leaf_length_m"},
     {"sweep not a mapping", "sweep: [1, 2]\n", "bad.yaml:1:8: sweep: expected a mapping of dotted keys to lists of values"},
     {"sweep value not a list", "sweep:\n  seed: 3\n",
      "bad.yaml:2:9: sweep.seed: expected a non-empty list of values, e.g. [0, 1, 2]"},
@@ -369,9 +374,20 @@ TEST(CliTest, BadSweepValuesAreNamedWhereTheyStand) {
       {"sweep:\n  platform.arm.path.shots: [4, 8]\n",
        "bad.yaml:2:3: sweep.platform.arm.path.shots: no point's run reads platform.arm.path.shots (platform.type is none): "
        "every point would be the same run; enable what reads it or drop the key\n"},
-      {"grove:\n  trees_per_row: 1\nsweep:\n  grove.leaves.leaf_length_m: [0.07, 0.01]\n",
-       "bad.yaml:4:38: sweep.grove.leaves.leaf_length_m: grove.leaves.area_density_m2_per_m3: tree 1 would need 969383 "
+      {"grove:\n  trees_per_row: 1\n  canopy: {structure: shell}\nsweep:\n  grove.leaves.leaf_length_m: [0.07, 0.01]\n",
+       "bad.yaml:5:38: sweep.grove.leaves.leaf_length_m: grove.leaves.area_density_m2_per_m3: tree 1 would need 969383 "
        "leaves, more than the id scheme's 65535 per tree; lower the density or the shell depth, or raise leaf_length_m\n"},
+      {"grove:\n  trees_per_row: 1\nsweep:\n  grove.shoots.leaf_length_m: [0.1, 0.01]\n",
+       "bad.yaml:4:37: sweep.grove.shoots.leaf_length_m: grove.leaves.area_density_m2_per_m3: tree 1 would need 969383 "
+       "leaves, more than the id scheme's 65535 per tree; lower the density or the shell depth, or raise "
+       "shoots.leaf_length_m\n"},
+      {"sweep:\n  grove.leaves.angle_distribution: [spherical, planophile]\n",
+       "bad.yaml:2:3: sweep.grove.leaves.angle_distribution: no point's run reads grove.leaves.angle_distribution "
+       "(grove.canopy.structure is shoots: a shoot's leaves face as its phyllotaxis turns them): every point would be "
+       "the same run; enable what reads it or drop the key\n"},
+      {"grove:\n  canopy: {structure: shell}\nsweep:\n  grove.shoots.scaffolds: [2, 3]\n",
+       "bad.yaml:4:3: sweep.grove.shoots.scaffolds: no point's run reads grove.shoots.scaffolds (grove.canopy.structure "
+       "is shell): every point would be the same run; enable what reads it or drop the key\n"},
   };
   for (const auto& [yaml, expected] : cases) {
     ScratchDir dir;
@@ -623,7 +639,7 @@ TEST(CliTest, TheKeyReferenceIsTheCodesAndEveryKeyReadsBack) {
       EXPECT_GT(row.size() - row.rfind("| ", row.size() - 3), 4u) << row;  // a source cell that is not empty
     }
   }
-  EXPECT_EQ(sourced, 16);
+  EXPECT_EQ(sourced, 17);
   const auto plain = RunGrove("keys", dir.path());
   ASSERT_EQ(plain.exit_code, 0) << plain.err;
   std::istringstream lines(plain.out.substr(0, plain.out.find("\n\nchecked across keys:")));
@@ -655,7 +671,7 @@ TEST(CliTest, TheKeyReferenceIsTheCodesAndEveryKeyReadsBack) {
   const auto every = RunGrove("validate every.yaml", dir.path());
   EXPECT_EQ(every.exit_code, 0) << every.err << "\n" << yaml;
   // The ranges a user looks for, said.
-  EXPECT_NE(markdown.out.find("| `grove.fruit.per_tree` | integer | `60` | 0 … 2000 |  |"), std::string::npos);
+  EXPECT_NE(markdown.out.find("| `grove.fruit.per_tree` | integer | `435` | 0 … 2000 |  |"), std::string::npos);
   EXPECT_NE(markdown.out.find("| `grove.leaves.area_density_m2_per_m3` | number | `4` | 0 … 20 | m²/m³ |"), std::string::npos);
   EXPECT_NE(markdown.out.find("65535, the id scheme's 16 instance bits"), std::string::npos);
 }

@@ -63,35 +63,42 @@ TEST(MemoryBudgetTest, TheDefaultIsEightyPercentOrTheEnvironments) {
   ::unsetenv("GROVE_MEMORY_BUDGET");
 }
 
-// The grove's size from its layouts equals what BuildGrove builds, exactly when every tree is
-// laid out (the Mesh arrays hold no growth slack), and within a few per cent from a sample.
+// The grove's size from its layouts equals what BuildGrove builds: exactly for the shell when
+// every tree is laid out (the Mesh arrays hold no growth slack), within 3 % for the shoots (their
+// tubes a measured mean), and within a few per cent from a sample.
 TEST(MemoryModelTest, TheGrovesSizeIsWhatBuildGroveBuilds) {
-  scenes::GroveOptions o;
-  o.rows = 2;
-  o.trees_per_row = 5;
-  o.missing_fraction = 0.2;
-  const scenes::Grove grove = scenes::BuildGrove(o, 4);
-  double leaves = 0, vertices = 0, triangles = 0, bytes = 0;
-  for (const scenes::TreeTruth& t : grove.trees) leaves += t.leaves;
-  for (const scenes::Part& p : grove.parts) {
-    if (p.tree == 0) continue;  // the ground and the occluders are not the trees'
-    const scenes::Mesh& m = p.mesh;
-    vertices += static_cast<double>(m.VertexCount());
-    triangles += static_cast<double>(m.TriangleCount());
-    bytes += static_cast<double>(m.positions.capacity() * 12 + m.normals.capacity() * 12 + m.uvs.capacity() * 8 +
-                                 m.ids.capacity() * 4 + m.triangles.capacity() * 12);
+  for (const scenes::CrownStructure structure : {scenes::CrownStructure::kShell, scenes::CrownStructure::kShoots}) {
+    SCOPED_TRACE(std::string(core::NameOf(structure)));
+    scenes::GroveOptions o;
+    o.rows = 2;
+    o.trees_per_row = 5;
+    o.missing_fraction = 0.2;
+    o.canopy.structure = structure;
+    o.fruit.per_tree = 200;  // every one placed (the estimate counts each fruit asked for)
+    const scenes::Grove grove = scenes::BuildGrove(o, 4);
+    double leaves = 0, vertices = 0, triangles = 0, bytes = 0;
+    for (const scenes::TreeTruth& t : grove.trees) leaves += t.leaves;
+    for (const scenes::Part& p : grove.parts) {
+      if (p.tree == 0) continue;  // the ground and the occluders are not the trees'
+      const scenes::Mesh& m = p.mesh;
+      vertices += static_cast<double>(m.VertexCount());
+      triangles += static_cast<double>(m.TriangleCount());
+      bytes += static_cast<double>(m.positions.capacity() * 12 + m.normals.capacity() * 12 + m.uvs.capacity() * 8 +
+                                   m.ids.capacity() * 4 + m.triangles.capacity() * 12);
+    }
+    const scenes::GroveSize exact = scenes::EstimateGroveSize(o, 4);
+    EXPECT_EQ(exact.laid_out, 10);
+    EXPECT_EQ(exact.trees, static_cast<double>(grove.trees.size()));
+    EXPECT_EQ(exact.leaves, leaves);
+    EXPECT_EQ(grove.fruit_placement_failures, 0);
+    const double tolerance = structure == scenes::CrownStructure::kShell ? 0.0 : 0.03;
+    EXPECT_NEAR(exact.vertices / vertices, 1.0, tolerance);
+    EXPECT_NEAR(exact.triangles / triangles, 1.0, tolerance);
+    EXPECT_NEAR(exact.mesh_bytes / bytes, 1.0, tolerance);
+    const scenes::GroveSize sampled = scenes::EstimateGroveSize(o, 4, 5);
+    EXPECT_EQ(sampled.laid_out, 5);
+    EXPECT_NEAR(sampled.leaves / leaves, 1.0, 0.35);
   }
-  const scenes::GroveSize exact = scenes::EstimateGroveSize(o, 4);
-  EXPECT_EQ(exact.laid_out, 10);
-  EXPECT_EQ(exact.trees, static_cast<double>(grove.trees.size()));
-  EXPECT_EQ(exact.leaves, leaves);
-  EXPECT_EQ(grove.fruit_placement_failures, 0);
-  EXPECT_EQ(exact.vertices, vertices);
-  EXPECT_EQ(exact.triangles, triangles);
-  EXPECT_EQ(exact.mesh_bytes, bytes);
-  const scenes::GroveSize sampled = scenes::EstimateGroveSize(o, 4, 5);
-  EXPECT_EQ(sampled.laid_out, 5);
-  EXPECT_NEAR(sampled.leaves / leaves, 1.0, 0.35);
 }
 
 // 64 × 63 trees (what the ranges allow) would need ~60 GB: refused at grove.rows, with the
@@ -146,8 +153,8 @@ TEST(MemoryModelTest, WhatARunWouldWriteIsHeldToTheFreeSpaceOrTheDiskBudget) {
   Write(dir.path() / "block.yaml", core::ReadFile(std::filesystem::path(GROVE_SOURCE_DIR) / "tests/data/shard/block.yaml"));
   const auto small = RunGrove("run block.yaml --out o --disk-budget 12M", dir.path());
   EXPECT_EQ(small.exit_code, 2);
-  EXPECT_NE(small.err.find("block.yaml:14:39: platform.vehicle.alleys: would write an estimated "), std::string::npos)
-      << small.err;
+  // the shoots' grove truth (1.33M triangles, 64 MB) is the larger part, so grove.rows is named
+  EXPECT_NE(small.err.find("block.yaml:6:9: grove.rows: would write an estimated "), std::string::npos) << small.err;
   EXPECT_NE(small.err.find("more than the disk budget of 12 MB (--disk-budget 12M)"), std::string::npos) << small.err;
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "o"));
   const auto memory = RunGrove("validate block.yaml --memory", dir.path());
@@ -165,7 +172,7 @@ TEST(MemoryModelTest, ASweepPointOverTheBudgetIsRefusedAtItsValue) {
   Write(dir.path() / "s.yaml", "grove: {trees_per_row: 40}\nsweep:\n  grove.rows: [1, 60]\n");
   const auto r = RunGrove("validate s.yaml --memory-budget 2G", dir.path());
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("s.yaml:3:19: sweep.grove.rows: needs an estimated 7."), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("s.yaml:3:19: sweep.grove.rows: needs an estimated 13."), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("more than the memory budget of 2.00 GB"), std::string::npos) << r.err;
 }
 

@@ -84,14 +84,20 @@ TEST(SweepTest, HarvestSweepScoresResumesAndDraws) {
   // ±2 px in both views: the midpoint's reprojection into the second view is off by about a pixel.
   EXPECT_GT(noisy.at("recon.plucker.reprojection_second_p95_px"), 0.5);
   EXPECT_LT(noisy.at("recon.plucker.reprojection_second_median_px"), 2.0);
-  // The page's reading of the figure at ±4 px: every method within 5 mm of the Plücker lines' median
-  // but OpenCV's 5-point, over ten times theirs, and under twice theirs after each pair's alignment.
+  // The page's reading of the figure at ±4 px: the DLT within 5 mm of the Plücker lines' median
+  // (both given the poses); the methods that recover the motion further off, but within 1.5 times
+  // the Plücker lines after each pair's alignment (their extra error is the motion); OpenCV's
+  // 5-point over ten times theirs, and still over twice after the alignment.
   const auto noisiest = testing::ReadMetrics(sw / noisiest_id / "metrics.json");
   const double plucker = noisiest.at("recon.plucker.median_error_m");
-  for (const char* m : {"dlt", "eight_point", "eight_point_ransac", "bundle_adjusted"})
-    EXPECT_NEAR(noisiest.at(std::string("recon.") + m + ".median_error_m"), plucker, 0.005) << m;
+  const double plucker_aligned = noisiest.at("recon.plucker.aligned_median_error_m");
+  EXPECT_NEAR(noisiest.at("recon.dlt.median_error_m"), plucker, 0.005);
+  for (const char* m : {"eight_point", "eight_point_ransac", "bundle_adjusted"}) {
+    EXPECT_GT(noisiest.at(std::string("recon.") + m + ".median_error_m"), plucker) << m;
+    EXPECT_LT(noisiest.at(std::string("recon.") + m + ".aligned_median_error_m"), 1.5 * plucker_aligned) << m;
+  }
   EXPECT_GT(noisiest.at("recon.opencv_5pt.median_error_m"), 10 * plucker);
-  EXPECT_LT(noisiest.at("recon.opencv_5pt.aligned_median_error_m"), 2 * noisiest.at("recon.plucker.aligned_median_error_m"));
+  EXPECT_GT(noisiest.at("recon.opencv_5pt.aligned_median_error_m"), 2 * plucker_aligned);
 
   // Nothing to do the second time; a point whose metrics are gone (and a killed run's staging
   // folder) is redone alone, to the same bytes, at another process count.

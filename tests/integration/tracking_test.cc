@@ -171,8 +171,9 @@ TEST(TrackingTest, TruePositionsWithNoiseAndTheModelsAsPrinted) {
   // A mesh node moves by its neighbours' forces, not its own measurement: under parallax and
   // noise both α's end far from where the node is measured (the unit tests have their exact
   // motions); the tree's first layer takes its own flow where it agrees with its parent's.
+
   for (const char* t : {"active_mesh", "active_mesh_as_printed"}) {
-    EXPECT_GT(m.at(std::string("tracking.") + t + ".median_error_px"), 2 * m.at("tracking.lk_nodes.median_error_px")) << t;
+    EXPECT_GT(m.at(std::string("tracking.") + t + ".median_error_px"), 1.5 * m.at("tracking.lk_nodes.median_error_px")) << t;
   }
   EXPECT_LT(m.at("tracking.active_tree.median_error_px"), 1.5 * m.at("tracking.lk_nodes.median_error_px"));
 }

@@ -31,7 +31,7 @@ grove:
   trees_per_row: 2
   tree_spacing_m: 4.0
   row_spacing_m: 6.0
-  canopy: {height_m: [2.0, 2.6], radius_m: [1.1, 1.4]}
+  canopy: {structure: shell, height_m: [2.0, 2.6], radius_m: [1.1, 1.4]}   # dense to its envelope: the method, not the crown
 platform:
   type: vehicle
   vehicle: {path: serpentine, first_alley: 0, alleys: 2, alley_step: 1, speed_mps: 0.6,

@@ -62,7 +62,7 @@ except ImportError:  # a pyenv python without the distribution's packages
 FORMATS = ("coco", "yolo", "yolo-seg", "colmap", "nerfstudio", "kitti")
 
 # id scheme: class * 2^28 + tree * 2^16 + instance
-CLS_NOTHING, CLS_GROUND, CLS_TRUNK, CLS_LEAF, CLS_FRUIT, CLS_OCCLUDER = range(6)
+CLS_NOTHING, CLS_GROUND, CLS_TRUNK, CLS_LEAF, CLS_FRUIT, CLS_OCCLUDER, CLS_BRANCH = range(7)
 COCO_CATS = {1: "ripe_fruit", 2: "unripe_fruit", 3: "trunk", 4: "leaf", 5: "occluder"}
 YOLO_NAMES = ["ripe_fruit", "unripe_fruit", "trunk", "leaf", "occluder"]
 
@@ -316,8 +316,11 @@ class Instances:
         H, W = ids_img.shape
         self.H, self.W = H, W
         flat = ids_img.T.reshape(-1)  # column-major
-        # One object per occluder: its stem and leaves (instances 0, 1, ...) under the stem's id.
+        # One object per occluder: its stem and leaves (instances 0, 1, ...) under the stem's id;
+        # one per tree's wood: its branches under its trunk's id (class 2, instance 1).
         flat = np.where((flat >> 28) == CLS_OCCLUDER, flat & np.uint32(0xFFFF0000), flat)
+        wood = (flat & np.uint32(0x0FFF0000)) | np.uint32((CLS_TRUNK << 28) | 1)
+        flat = np.where((flat >> 28) == CLS_BRANCH, wood, flat)
         order = np.argsort(flat, kind="stable")
         sv = flat[order]
         uniq, start, cnt = np.unique(sv, return_index=True, return_counts=True)
@@ -1210,7 +1213,7 @@ def check_kitti(run, exp, args):
                 sem, ins = 0, 0
             elif c == CLS_GROUND:
                 sem, ins = 72, 0
-            elif c == CLS_TRUNK:
+            elif c == CLS_TRUNK or c == CLS_BRANCH:
                 sem, ins = 71, tree + 1
             elif c == CLS_LEAF:
                 sem, ins = 70, tree + 1

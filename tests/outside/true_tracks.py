@@ -1,6 +1,8 @@
 """Tracks that follow still world points exactly, written outside Virtual Grove (numpy and OpenCV,
 from the Recording's documented files alone): frame 0's true depth back-projected through
 cv2.undistortPoints and the true pose, each point projected into every frame by cv2.projectPoints.
+A track starts on the grid of every 4th pixel, at the depth of the front-most surface within a
+pixel (eval/tracking_score.h's definition of a feature's truth).
 
 usage: python3 true_tracks.py RUN OUT_CSV [SHIFT_PX]
 
@@ -21,21 +23,28 @@ poses = read_poses(run + '/truth/camera_poses.tum')
 depth = cv2.imread(run + '/truth/depth/000000.png', cv2.IMREAD_UNCHANGED).astype(float) / 1000
 b, g, r, a = (c.astype(np.uint32) for c in cv2.split(cv2.imread(run + '/truth/ids/000000.png', cv2.IMREAD_UNCHANGED)))
 cls = ((r | (g << 8) | (b << 16) | (a << 24)) >> 28) & 0xF
-# a grid of pixels on still surfaces (ground, trunk, leaf, fruit: not the swaying occluders), each
-# the nearest to the camera of its 3 x 3 neighbours (as the scorer takes the front-most surface
-# within a pixel of a track's start)
+# a grid of pixels, each at the depth of the surface nearest the camera among its 3 x 3 neighbours
+# (the scorer's definition of a track's start: the front-most surface within a pixel, the first
+# found of equals in row-major order), kept where that surface is still (ground, trunk, leaf, fruit,
+# branch: not the swaying occluders)
 h, w = depth.shape
 grid = np.stack(np.meshgrid(np.arange(w), np.arange(h)), -1).reshape(-1, 1, 2).astype(np.float64)
 rays = cv2.undistortPoints(grid, K, dist).reshape(h, w, 2)
 distance = depth * np.sqrt(rays[..., 0] ** 2 + rays[..., 1] ** 2 + 1)
 distance[depth == 0] = np.inf
-nearest = cv2.erode(distance.astype(np.float32), np.ones((3, 3), np.uint8)) >= distance.astype(np.float32)
 ys, xs = np.mgrid[8:h - 8:4, 8:w - 8:4]
 ys, xs = ys.ravel(), xs.ravel()
-keep = (depth[ys, xs] > 0) & (cls[ys, xs] >= 1) & (cls[ys, xs] <= 4) & nearest[ys, xs]
+best_y, best_x, best_d = ys.copy(), xs.copy(), np.full(len(ys), np.inf)
+for dv in (-1, 0, 1):
+    for du in (-1, 0, 1):
+        d = distance[ys + dv, xs + du]
+        better = d < best_d
+        best_y, best_x, best_d = np.where(better, ys + dv, best_y), np.where(better, xs + du, best_x), np.minimum(d, best_d)
+front_cls = cls[best_y, best_x]
+keep = np.isfinite(best_d) & (((front_cls >= 1) & (front_cls <= 4)) | (front_cls == 6))
 xs, ys = xs[keep], ys[keep]
 ray = cv2.undistortPoints(np.stack([xs, ys], 1).astype(np.float64).reshape(-1, 1, 2), K, dist).reshape(-1, 2)
-z = depth[ys, xs]
+z = depth[best_y[keep], best_x[keep]]
 R0, t0 = poses[0]
 world = np.stack([ray[:, 0] * z, ray[:, 1] * z, z], 1) @ R0.T + t0
 shift = float(sys.argv[3]) if len(sys.argv) > 3 else 0.0

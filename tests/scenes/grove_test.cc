@@ -8,6 +8,7 @@
 #include <set>
 
 #include "core/error.h"
+#include "core/hull.h"
 #include "scenes/gltf_export.h"
 #include "scenes/textures.h"
 #include "scenes/truth_writer.h"
@@ -115,6 +116,7 @@ double DepthUnder(const GaussianCrown& crown, const Eigen::Vector3d& p) {
 TEST(GroveTest, LeavesAndFruitGrowInTheShellUnderTheEnvelope) {
   GroveOptions o = SmallGrove();
   o.rows = 1;
+  o.canopy.structure = CrownStructure::kShell;
   const Grove g = BuildGrove(o, 12);
   for (const TreeTruth& t : g.trees) {
     const auto& crown = dynamic_cast<const GaussianCrown&>(*t.crown);
@@ -216,6 +218,39 @@ TEST(GroveTest, OnShootsEveryLeafAndFruitIsAttachedToTheSkeleton) {
     }
     EXPECT_LT(on, 1e-4) << f.id;
   }
+}
+
+// The canopy's truth is its foliage's outline: on shoots, the convex hull of a tree's leaves is
+// its envelope's within 5 % (tips start shoots.tip_depth_min_m under it: 0.97–1.00 measured), and
+// its top leaf within 5 cm of the crown's top (0.3–2.5 cm); with the tips a leaf's full reach
+// (0.165 m) under it, the outline shrinks well inside (0.78, 0.83), the reason for the default.
+TEST(GroveTest, OnShootsTheLeavesOutlineIsTheEnvelope) {
+  GroveOptions o;
+  o.trees_per_row = 2;
+  o.fruit.per_tree = 0;
+  // Per tree: the leaves' hull over the envelope's, and the top leaf's height under the crown's top.
+  const auto outline = [](const Grove& g) {
+    std::vector<std::pair<double, double>> trees;
+    for (const TreeTruth& t : g.trees) {
+      std::vector<Eigen::Vector3d> points;
+      double top = 0.0;
+      for (const Part& p : g.parts) {
+        if (p.tree != t.tree || p.id_class != core::IdClass::kLeaf) continue;
+        for (const Eigen::Vector3f& v : p.mesh.positions)
+          points.push_back(v.cast<double>()), top = std::max(top, points.back().z());
+      }
+      trees.emplace_back(core::ConvexHullVolume(points).value() / t.hull_volume_m3, t.crown->TopZ() - top);
+    }
+    return trees;
+  };
+  for (const std::uint64_t seed : {3u, 4u}) {
+    for (const auto& [ratio, under_top] : outline(BuildGrove(o, seed))) {
+      EXPECT_NEAR(ratio, 1.0, 0.05) << seed;
+      EXPECT_NEAR(under_top, 0.0, 0.05) << seed;
+    }
+  }
+  o.shoots.tip_depth_min_m = 0.165;  // the petiole and the longest blade
+  for (const auto& [ratio, under_top] : outline(BuildGrove(o, 3))) EXPECT_LT(ratio, 0.9);
 }
 
 TEST(GroveTest, TooManyLeavesForTheIdSchemeIsAnInputErrorWithItsKey) {

@@ -375,6 +375,7 @@ TEST(CameraTest, AFramesStageTimesAreEachPositiveAndFitInsideTheCall) {
 TEST(CameraTest, TheDepthPrePassDrawsTheSameFrameButAtDepthTies) {
   scenes::GroveOptions o;
   o.trees_per_row = 2;
+  o.canopy.structure = scenes::CrownStructure::kShell;  // the counts below were measured on it
   const scenes::Grove grove = scenes::BuildGrove(o, 3);
   CameraRenderer renderer(grove, Camera(true));
   for (const Vector3d& from : {Vector3d(0, -2.2, 1.2), Vector3d(-3, -6, 1.6)}) {
