@@ -223,6 +223,19 @@ std::vector<ClaimResult> EvaluateClaims(const fs::path& claims_yaml) {
   }
   const YAML::Node list = root["claims"];
   if (!list || !list.IsSequence()) throw r.Error(root, "claims", "expected a list of claims");
+  // The crowns' sweep folders, the first the claims' own.
+  std::vector<std::pair<std::string, fs::path>> crowns;
+  if (const YAML::Node c = root["crowns"]) {
+    if (!c.IsMap() || c.size() == 0) throw r.Error(c, "crowns", "expected a map of crown: folder beside claims.yaml");
+    for (const auto& kv : c) {
+      const std::string name = kv.first.Scalar(), folder = kv.second.IsScalar() ? kv.second.Scalar() : "";
+      if (folder.empty() || folder.find('/') != std::string::npos || folder == "..") {
+        throw r.Error(kv.second, "crowns." + name, "a folder beside claims.yaml (\".\" for beside it), not a path");
+      }
+      crowns.emplace_back(name, claims_yaml.parent_path() / folder);
+    }
+  }
+  const fs::path first = crowns.empty() ? claims_yaml.parent_path() : crowns.front().second;
   std::vector<ClaimResult> results;
   std::set<std::string> ids;
   for (size_t i = 0; i < list.size(); ++i) {
@@ -253,8 +266,23 @@ std::vector<ClaimResult> EvaluateClaims(const fs::path& claims_yaml) {
     const Region region = ReadTest(r, claim, key);
     c.test = region.text;
     c.test_reason = r.Text(claim, "test_reason", key, false);
-    Measure(r, claim, key, claims_yaml.parent_path(), &c);
+    Measure(r, claim, key, first, &c);
     c.verdict = Judge(c, region);
+    if (!crowns.empty()) c.crown = crowns.front().first;
+    for (size_t k = 1; k < crowns.size(); ++k) {
+      ClaimResult::OnCrown on;
+      on.crown = crowns[k].first;
+      if (fs::is_regular_file(crowns[k].second / r.Text(claim, "sweep", key) / "summary.csv")) {
+        ClaimResult there;
+        Measure(r, claim, key, crowns[k].second, &there);
+        on.measure = there.measure, on.ci95 = there.ci95, on.n = there.n;
+        on.verdict = Judge(there, region);
+        on.why_not_measurable = there.why_not_measurable;
+      } else {
+        on.why_not_measurable = "its sweep is not yet run on the " + on.crown + " crown";
+      }
+      c.other_crowns.push_back(std::move(on));
+    }
     results.push_back(std::move(c));
   }
   return results;

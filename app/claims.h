@@ -27,9 +27,21 @@ struct ClaimResult {
   std::string measured;  // what was measured: sweep, rows, metric
   Verdict verdict = Verdict::kNotMeasurable;
   std::string why_not_measurable;
+  // The same measure on the reference sweeps of the other crown structures claims.yaml's `crowns:`
+  // lists (the first is the one above): none measured where that crown's sweep is not there yet.
+  struct OnCrown {
+    std::string crown;
+    std::optional<double> measure, ci95;
+    int n = 0;
+    Verdict verdict = Verdict::kNotMeasurable;
+    std::string why_not_measurable;
+  };
+  std::string crown;  // the first crown's name; empty when claims.yaml lists none
+  std::vector<OnCrown> other_crowns;
 };
 
-// Every claim of `claims_yaml`, whose sweeps are folders beside it. Throws core::InputError
+// Every claim of `claims_yaml`, whose sweeps are folders beside it (with `crowns: {name: folder,
+// …}`, each crown's sweeps are in its folder beside it, "." for beside it). Throws core::InputError
 // naming the file, line, column and key of a malformed claim, or of rows it selects that differ
 // in more than the seed.
 std::vector<ClaimResult> EvaluateClaims(const std::filesystem::path& claims_yaml);

@@ -79,12 +79,21 @@ std::string RunPipeline(const Scenario& scenario, const fs::path& run_dir, Progr
     realism = eval::MeasureCameraRealism(camera->truth);
     sections.realism_camera = &*realism;
   }
-  std::vector<core::TrueCanopy> canopies;  // read once, for the grove's realism and the LADAR's
+  // Read once, for the grove's realism, the tree views' and the LADAR's.
+  std::vector<core::TrueCanopy> canopies;
   if (core::Has(run_dir, files::kTrueCanopies)) canopies = core::ReadTrueCanopies(run_dir);
+  const bool has_fruits = core::Has(run_dir, files::kTrueFruits);
+  const std::vector<core::TrueFruit> fruits = has_fruits ? core::ReadTrueFruits(run_dir) : std::vector<core::TrueFruit>();
   std::optional<eval::GroveRealism> grove_realism;
-  if (core::Has(run_dir, files::kTrueCanopies) && core::Has(run_dir, files::kTrueFruits)) {
-    grove_realism = eval::MeasureGroveRealism(canopies, core::ReadTrueFruits(run_dir));
+  if (core::Has(run_dir, files::kTrueCanopies) && has_fruits) {
+    grove_realism = eval::MeasureGroveRealism(canopies, fruits);
     sections.realism_grove = &*grove_realism;
+  }
+  std::optional<eval::TreeViewRealism> tree_view_realism;
+  if (core::Has(run_dir, files::kTrueTreeViews) && has_fruits) {
+    step("realism: what whole-tree views show");
+    tree_view_realism = eval::MeasureTreeViewRealism(run_dir, fruits);
+    sections.realism_tree_views = &*tree_view_realism;
   }
   std::optional<eval::LadarRealism> ladar_realism;
   if (core::Has(run_dir, files::kTrueLadarClean) && core::Has(run_dir, files::kTrueCanopies)) {

@@ -17,6 +17,14 @@ std::string Measured(const ClaimResult& c) {
   return text;
 }
 
+// A measure on another crown: its value and verdict, or why there is none.
+std::string OnCrown(const ClaimResult::OnCrown& o, const std::string& unit) {
+  if (!o.measure) return o.why_not_measurable.empty() ? "not measurable" : o.why_not_measurable;
+  ClaimResult c;
+  c.measure = o.measure, c.ci95 = o.ci95, c.n = o.n, c.unit = unit;
+  return Measured(c) + ": " + VerdictName(o.verdict);
+}
+
 std::string VerdictCounts(const std::vector<ClaimResult>& claims) {
   std::map<Verdict, int> counts;
   for (const ClaimResult& c : claims) ++counts[c.verdict];
@@ -36,9 +44,17 @@ Section ClaimsSummary(const std::vector<ClaimResult>& claims, const std::filesys
   s.facts = {{"claims", yaml.string()}, {"verdicts", VerdictCounts(claims)}};
   Table t;
   t.header = {"claim", "chapter", "published", "testbed: mean ± 95 % (n)", "verdict"};
+  const std::string first = claims.empty() || claims.front().crown.empty() ? "" : " (" + claims.front().crown + " crown)";
+  if (!first.empty()) t.header[3] += first, t.header[4] += first;
+  if (!claims.empty()) {
+    for (const ClaimResult::OnCrown& o : claims.front().other_crowns) t.header.push_back("on the " + o.crown + " crown");
+  }
   for (const ClaimResult& c : claims) {
     t.rows.push_back(
         {c.id, std::to_string(c.chapter) + " (" + c.published_in + ")", c.published, Measured(c), VerdictName(c.verdict)});
+    for (size_t k = 0; k + 5 < t.header.size(); ++k) {
+      t.rows.back().push_back(k < c.other_crowns.size() ? OnCrown(c.other_crowns[k], c.unit) : "not measurable");
+    }
   }
   s.tables.emplace_back(
       "Each claim of chapters 5–9 beside what the testbed measured (claims.md: the quotes, the tests and the conditions)",
@@ -72,7 +88,10 @@ std::vector<Section> ClaimsPage(const std::vector<ClaimResult>& claims, const st
       s.facts.emplace_back("not measurable", c.why_not_measurable);
     } else {
       s.facts.emplace_back("measured", c.measured);
-      s.facts.emplace_back("testbed", Measured(c));
+      s.facts.emplace_back(c.crown.empty() ? "testbed" : "testbed, " + c.crown + " crown", Measured(c));
+      for (const ClaimResult::OnCrown& o : c.other_crowns) {
+        s.facts.emplace_back("testbed, " + o.crown + " crown", OnCrown(o, c.unit));
+      }
       s.facts.emplace_back("test", c.test + (c.unit.empty() ? "" : " " + c.unit));
       if (!c.test_reason.empty()) s.facts.emplace_back("why this test", c.test_reason);
     }

@@ -130,6 +130,14 @@ inline constexpr RecordingFile kTruePanoramaIds{"truth/panorama_ids.png", FileSi
 inline constexpr RecordingFile kTruePanoramaView{"truth/panorama.yaml", FileSide::kTruth,
                                                  "the panorama's world_from_view, depth_m, px_per_m, x0_m, y0_m, width, height",
                                                  "world ENU (core/panorama.h)"};
+inline constexpr RecordingFile kTrueTreeViews{
+    "truth/tree_views.csv", FileSide::kTruth,
+    "view, tree, side, tx, ty, tz, qx, qy, qz, qw, width, height, f, cx, cy: the whole-tree views of a camera run, a "
+    "pinhole each (f, cx, cy in px), the tree filling the frame from the alley south and north of it",
+    "world_from_camera (x right, y down, z along the view); pixel (0, 0) the top-left pixel's centre"};
+inline constexpr RecordingFile kTrueTreeViewIds{"truth/tree_views/NNNNNN.png", FileSide::kTruth,
+                                                "RGBA8: each view's ids as truth/ids (NNNNNN = view)",
+                                                "truth/tree_views.csv's pinhole"};
 // The stages.
 inline constexpr RecordingFile kMetrics{"metrics.json", FileSide::kStage,
                                         "every stage's scores (docs/concepts.md, \"What a run folder holds\")", ""};
@@ -435,5 +443,18 @@ struct TruePanoramaImages {
 void WriteTruePanorama(const std::filesystem::path& run_dir, const TruePanoramaImages& panorama);
 // InputError when an image's size or format is not what panorama.yaml says.
 TruePanoramaImages ReadTruePanorama(const std::filesystem::path& run_dir);
+
+// One whole-tree view (truth/tree_views.csv) and its ids image (truth/tree_views/NNNNNN.png).
+struct TreeView {
+  int view = 0, tree = 0;
+  std::string side;  // "south" or "north": where the camera stands
+  Rigid3d world_from_camera;
+  int width = 0, height = 0;
+  double f = 0.0, cx = 0.0, cy = 0.0;  // px
+};
+void WriteTreeViews(const std::filesystem::path& run_dir, std::span<const TreeView> views, std::span<const Image> ids);
+std::vector<TreeView> ReadTreeViews(const std::filesystem::path& run_dir);  // none when the run has no tree views
+// InputError when the image is not RGBA8 of the view's size.
+Image ReadTreeViewIds(const std::filesystem::path& run_dir, const TreeView& view);
 
 }  // namespace grove::core

@@ -200,4 +200,61 @@ TruePanoramaImages ReadTruePanorama(const std::filesystem::path& run_dir) {
   return t;
 }
 
+namespace {
+constexpr const char* kTreeViewsHeader = "view,tree,side,tx,ty,tz,qx,qy,qz,qw,width,height,f,cx,cy";
+}  // namespace
+
+void WriteTreeViews(const std::filesystem::path& run_dir, std::span<const TreeView> views, std::span<const Image> ids) {
+  std::string text = std::string(kTreeViewsHeader) + "\n";
+  char row[512];
+  for (size_t k = 0; k < views.size(); ++k) {
+    const TreeView& v = views[k];
+    const Eigen::Quaterniond q(v.world_from_camera.rotation);
+    const Eigen::Vector3d& t = v.world_from_camera.translation;
+    std::snprintf(row, sizeof(row), "%d,%d,%s,%.6f,%.6f,%.6f,%.9f,%.9f,%.9f,%.9f,%d,%d,%.6f,%.6f,%.6f\n", v.view, v.tree,
+                  v.side.c_str(), t.x(), t.y(), t.z(), q.x(), q.y(), q.z(), q.w(), v.width, v.height, v.f, v.cx, v.cy);
+    text += row;
+    WriteFileAtomic(PathOf(run_dir, files::kTrueTreeViewIds, v.view), EncodePng(ids[k]));
+  }
+  WriteRecordingFile(run_dir, files::kTrueTreeViews, text);
+}
+
+std::vector<TreeView> ReadTreeViews(const std::filesystem::path& run_dir) {
+  const std::filesystem::path file = PathOf(run_dir, files::kTrueTreeViews);
+  std::vector<TreeView> out;
+  if (!std::filesystem::exists(file)) return out;
+  ForEachCsvRow(ReadFile(file), file.string(), kTreeViewsHeader, [&](const std::string& row, int line) {
+    TreeView v;
+    char side[16] = {};
+    double x = 0, y = 0, z = 0, qx = 0, qy = 0, qz = 0, qw = 1;
+    if (std::sscanf(row.c_str(), "%d,%d,%15[a-z],%lf,%lf,%lf,%lf,%lf,%lf,%lf,%d,%d,%lf,%lf,%lf", &v.view, &v.tree, side, &x, &y,
+                    &z, &qx, &qy, &qz, &qw, &v.width, &v.height, &v.f, &v.cx, &v.cy) != 15 ||
+        v.view < 0 || v.width < 1 || v.height < 1 || v.width > 16384 || v.height > 16384 || !(v.f > 0.0) ||
+        !std::isfinite(v.f + v.cx + v.cy + x + y + z + qx + qy + qz + qw)) {
+      throw InputError(Problem{
+          file.string(), line, 0, "",
+          std::string("expected ") + kTreeViewsHeader + " (a view ≥ 0, width and height 1…16384, f > 0, finite numbers)"});
+    }
+    const Eigen::Quaterniond q(qw, qx, qy, qz);
+    if (std::abs(q.norm() - 1.0) > 1e-3) {
+      throw InputError(Problem{file.string(), line, 0, "", "the rotation qx, qy, qz, qw is not a unit quaternion"});
+    }
+    v.side = side;
+    v.world_from_camera = Rigid3d(q.normalized(), Eigen::Vector3d(x, y, z));
+    out.push_back(v);
+  });
+  return out;
+}
+
+Image ReadTreeViewIds(const std::filesystem::path& run_dir, const TreeView& view) {
+  const std::filesystem::path file = PathOf(run_dir, files::kTrueTreeViewIds, view.view);
+  Image image = ReadPng(file);
+  if (image.width != view.width || image.height != view.height || image.channels != 4 || image.bit_depth != 8) {
+    throw InputError(Problem{
+        file.string(), 0, 0, "",
+        "expected " + std::to_string(view.width) + "×" + std::to_string(view.height) + " RGBA8, as truth/tree_views.csv says"});
+  }
+  return image;
+}
+
 }  // namespace grove::core

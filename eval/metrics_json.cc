@@ -418,6 +418,15 @@ void WriteMetrics(const MetricsSections& sections, const std::filesystem::path& 
                                 {"lai_error_p95_abs_pct", Value(r.lai_error_p95_abs_pct)},
                                 {"voxels_seen_median", Value(r.voxels_seen_median)}};
   }
+  if (sections.realism_tree_views) {
+    const TreeViewRealism& r = *sections.realism_tree_views;
+    root["realism"]["tree_views"] = {{"views", r.views},
+                                     {"trees", r.trees},
+                                     {"fruit_seen_median", Value(r.fruit_seen_median)},
+                                     {"fruit_seen_max", Value(r.fruit_seen_max)},
+                                     {"share_seen_one_view_median", Value(r.share_seen_one_view_median)},
+                                     {"share_seen_both_views_median", Value(r.share_seen_both_views_median)}};
+  }
   core::WriteFileAtomic(file, root.dump(2) + "\n");
 }
 

@@ -40,6 +40,7 @@ struct MetricsSections {
   const CameraRealism* realism_camera = nullptr;               // how real the grove looks to the camera
   const LadarRealism* realism_ladar = nullptr;                 // and to the LADAR
   const GroveRealism* realism_grove = nullptr;                 // what its truth holds
+  const TreeViewRealism* realism_tree_views = nullptr;         // what whole-tree views show of it
 };
 
 // Writes metrics.json: {"recon": {method: {…}}, "recon_control": {method: {…}}, "recon_matches":

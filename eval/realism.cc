@@ -3,6 +3,7 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <set>
 #include <vector>
 
 #include "core/ids.h"
@@ -74,6 +75,47 @@ CameraRealism MeasureCameraRealism(CameraTruth& truth) {
   r.sky_in_crown_p95 = core::TryQuantile(sky, 0.95);
   r.fruit_visible_per_frame_median = core::TryQuantile(fruit, 0.5);
   r.fruit_visible_per_frame_max = core::TryQuantile(fruit, 1.0);
+  return r;
+}
+
+TreeViewRealism MeasureTreeViewRealism(const std::filesystem::path& run_dir, std::span<const core::TrueFruit> fruits) {
+  TreeViewRealism r;
+  const std::vector<core::TreeView> views = core::ReadTreeViews(run_dir);
+  std::vector<TrueFruitDisk> disks;
+  std::map<int, int> fruit_of_tree;
+  for (const core::TrueFruit& f : fruits) disks.push_back({f.id, f.center, f.radius_m, f.ripe}), ++fruit_of_tree[f.tree];
+  std::vector<double> seen_per_view;
+  std::map<int, std::vector<double>> one_view;    // by tree: each view's share of its fruit
+  std::map<int, std::set<std::uint32_t>> either;  // by tree: its fruit either view shows
+  for (const core::TreeView& v : views) {
+    const core::Image ids = core::ReadTreeViewIds(run_dir, v);
+    core::CameraModel camera;
+    camera.width = v.width, camera.height = v.height, camera.fx = camera.fy = v.f, camera.cx = v.cx, camera.cy = v.cy;
+    const auto id_at = [&](const Eigen::Vector2d& p) -> std::uint32_t {
+      const long u = std::lround(p.x()), w = std::lround(p.y());
+      if (u < 0 || w < 0 || u >= ids.width || w >= ids.height) return 0;
+      return core::IdFromRgba(ids.Pixel8(static_cast<int>(u), static_cast<int>(w)));
+    };
+    int seen = 0, own = 0;
+    for (const FruitDisk& d : FruitDisks(camera, v.world_from_camera, disks, id_at)) {
+      if (d.showing < kTreeViewSeenFraction * d.pixels) continue;
+      ++seen;
+      if (static_cast<int>(core::TreeOfId(d.id)) == v.tree) ++own, either[v.tree].insert(d.id);
+    }
+    seen_per_view.push_back(seen);
+    if (fruit_of_tree[v.tree] > 0) one_view[v.tree].push_back(static_cast<double>(own) / fruit_of_tree[v.tree]);
+  }
+  r.views = static_cast<int>(views.size());
+  std::vector<double> one, both;
+  for (const auto& [tree, shares] : one_view) {
+    one.push_back(*core::TryQuantile(shares, 0.5));
+    both.push_back(static_cast<double>(either[tree].size()) / fruit_of_tree[tree]);
+  }
+  r.trees = static_cast<int>(one.size());
+  r.fruit_seen_median = core::TryQuantile(seen_per_view, 0.5);
+  r.fruit_seen_max = core::TryQuantile(seen_per_view, 1.0);
+  r.share_seen_one_view_median = core::TryQuantile(one, 0.5);
+  r.share_seen_both_views_median = core::TryQuantile(both, 0.5);
   return r;
 }
 

@@ -45,6 +45,18 @@ struct CameraRealism {
 inline constexpr int kMinCrownPixels = 2000;
 CameraRealism MeasureCameraRealism(CameraTruth& truth);
 
+// What the whole-tree views (truth/tree_views/, sim/recorders.h) show, beside CitDet's whole-tree
+// photographs and the published fruit visibility of citrus trees: per view, the fruit it shows at
+// least kTreeViewSeenFraction of (any tree's, as a photograph's boxes are); per viewed tree, the
+// share of its own fruit one view shows (the median over its views) and its two views together.
+struct TreeViewRealism {
+  int views = 0, trees = 0;
+  std::optional<double> fruit_seen_median, fruit_seen_max;                         // per view
+  std::optional<double> share_seen_one_view_median, share_seen_both_views_median;  // per tree
+};
+inline constexpr double kTreeViewSeenFraction = 0.1;  // of a fruit's projected disk
+TreeViewRealism MeasureTreeViewRealism(const std::filesystem::path& run_dir, std::span<const core::TrueFruit> fruits);
+
 // What the grove's truth holds, beside the published citrus ranges: fruit per tree, fruit
 // diameter, leaf area and LAI (leaf area over the crown's footprint), medians over the trees.
 struct GroveRealism {

@@ -34,6 +34,7 @@
 #include "sim/arm.h"
 #include "sim/arm_path.h"
 #include "sim/pose_track.h"
+#include "sim/recorders.h"
 #include "sim/simulate.h"
 #include "sim/vehicle.h"
 
@@ -454,7 +455,11 @@ class World {
                      reported.Report(o.pose, i));
       }
       recorder.Finish();
-      if (!observed_.empty()) core::WritePoseUncertainty(run->dir(), reported.Stated());
+      if (!observed_.empty()) {
+        core::WritePoseUncertainty(run->dir(), reported.Stated());
+        renderer_.reset();  // one renderer a thread at a time: the tree views' own (made again when next needed)
+        sim::RecordTreeViews(scenario_.sensors.camera, *grove_, run->dir());
+      }
       if (!scans_taken_.empty()) {
         sensors::LadarRecorder ladar(scenario_.sensors.ladar);
         for (const TakenScan& s : scans_taken_) ladar.Add(s.beams, s.world_from_ladar);

@@ -174,7 +174,8 @@ class World:
         rendered so far, in order (camera/ with the poses as the platform's reported-pose model
         reports them; truth/ depth, ids and true poses), every LADAR scan (ladar/scans.csv,
         truth/ladar_clean.csv, truth/ladar_poses.tum) and GPS fix (gps/fixes.nmea), the grove's
-        truth and scenario.yaml. With `pipeline`, the scenario's stages then run on it as `grove
+        truth, its whole-tree views when a frame was rendered (truth/tree_views/, as `grove run`
+        draws them) and scenario.yaml. With `pipeline`, the scenario's stages then run on it as `grove
         run` runs them after its simulation — the reconstruction, detection, tracking, volumetry
         the scenario enables, scored against the truth into metrics.json (Run.summary: their
         headline). Returns it as a Run."""

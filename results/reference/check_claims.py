@@ -11,6 +11,10 @@ interval; several: mean ± t(0.975, n−1)·s/√n. `scale` multiplies mean and 
 interval entirely inside the test's region → reproduced, entirely outside → refuted, otherwise
 inconclusive; nothing left to measure, or `not_measurable` → not measurable.
 
+With `crowns: {name: folder, ...}` the sweeps of each crown structure lie in its folder beside
+claims.yaml ("." for beside it); the first crown's are the claims' own, and each other crown that
+has a claim's sweep adds a line for it, its id followed by "@" and the crown's name.
+
 Usage: check_claims.py [claims.yaml]   (default: the claims.yaml beside this script)
 Prints one line per claim: id, n, measure, half-width, verdict; exits 1 if the file is malformed.
 Stdlib plus python3-yaml.
@@ -193,20 +197,31 @@ def main():
     for ch in range(5, 10):
         if ch not in chapters:
             problems.append(f"no claim for chapter {ch}")
+    crowns = doc.get("crowns") or {}
+    if not isinstance(crowns, dict):
+        problems.append("crowns: expected a map of crown: folder")
+        crowns = {}
+    folders = [(name, os.path.join(root, str(folder))) for name, folder in crowns.items()] or [("", root)]
     counts = {}
     print(f"{'id':44} {'n':>2} {'measure':>12} {'±95%':>10}  verdict")
     for c in claims:
         if not isinstance(c, dict):
             continue
-        try:
-            n, mean, half, v = measure(c, root)
-        except (OSError, ValueError, KeyError) as e:
-            problems.append(str(e))
-            continue
-        counts[v] = counts.get(v, 0) + 1
-        m = "—" if mean is None else f"{mean:.4g}"
-        h = "—" if half is None else ("" if n == 1 else f"{half:.3g}")
-        print(f"{c['id']:44} {n:>2} {m:>12} {h:>10}  {v}")
+        for k, (crown, folder) in enumerate(folders):
+            if k > 0 and ("not_measurable" in c or
+                          not os.path.isfile(os.path.join(folder, c.get("sweep", ""), "summary.csv"))):
+                continue  # not run on this crown yet
+            try:
+                n, mean, half, v = measure(c, folder)
+            except (OSError, ValueError, KeyError) as e:
+                problems.append(str(e))
+                continue
+            if k == 0:
+                counts[v] = counts.get(v, 0) + 1
+            m = "—" if mean is None else f"{mean:.4g}"
+            h = "—" if half is None else ("" if n == 1 else f"{half:.3g}")
+            name = c['id'] + (f"@{crown}" if k > 0 else "")
+            print(f"{name:44} {n:>2} {m:>12} {h:>10}  {v}")
     print(", ".join(f"{k}: {counts[k]}" for k in
                     ("reproduced", "refuted", "inconclusive", "not measurable") if k in counts))
     for p in problems:

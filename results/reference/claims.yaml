@@ -17,6 +17,13 @@
 #
 # Each test was written from the claim's own words before its verdict was computed; where the
 # dissertation gives no bar, the test_reason says which bar was taken and why.
+#
+# crowns: the reference sweeps per crown structure (grove.canopy.structure), each a folder beside
+# this file. The first crown's sweeps are the claims' own verdicts; each claim is measured the same
+# way on every other crown whose folder has its sweep, and the report shows each beside the first.
+crowns:
+  shell: .         # results/reference/<sweep>/: made on the shell crown, the default until 2026-12-25
+  shoots: shoots   # results/reference/shoots/<sweep>/: re-run on the shoots crown, the default since
 claims:
   # ---------------------------------------------------------------- chapter 5: fruit detection
   - id: table5-1-ripe-detection-rate

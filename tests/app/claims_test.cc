@@ -10,6 +10,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 #include "core/error.h"
 #include "support/test_support.h"
@@ -117,6 +118,47 @@ TEST(ClaimsTest, NothingMeasuredIsNotMeasurableNeverZero) {
   EXPECT_STREQ(VerdictName(r[1].verdict), "not measurable");
 }
 
+// With crowns, each claim is measured in each crown's folder: the first's are its verdict, the
+// others beside it, "not yet run" where a crown's folder lacks the sweep; a crown's folder must lie
+// beside claims.yaml.
+TEST(ClaimsTest, EachCrownsSweepsAreMeasuredTheSameWay) {
+  testing::ScratchDir dir;
+  testing::WriteText(dir.path() / "sw/summary.csv", kSummary);
+  testing::WriteText(dir.path() / "b/sw/summary.csv",  // kSummary's rows at noise 1, recon.a doubled: mean 4
+                     "point,status,seed,pipeline.noise_px,recon.a.error_in,recon.b.error_in,recon.c.f1\n"
+                     "p1,done,1,1,2,0.5,\np2,done,2,1,4,1,\np3,done,3,1,6,1.5,\n");
+  testing::WriteText(dir.path() / "claims.yaml",
+                     std::string("crowns: {a: ., b: b, c: c}\n") + kHead +
+                         Claim("held",
+                               "    sweep: sw\n    where: {pipeline.noise_px: 1}\n    metric: recon.a.error_in\n"
+                               "    test: {within: [-1, 5]}\n"));
+  const auto r = EvaluateClaims(dir.path() / "claims.yaml");
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_EQ(r[0].crown, "a");
+  EXPECT_DOUBLE_EQ(*r[0].measure, 2.0);
+  EXPECT_EQ(r[0].verdict, Verdict::kReproduced);
+  ASSERT_EQ(r[0].other_crowns.size(), 2u);
+  EXPECT_EQ(r[0].other_crowns[0].crown, "b");
+  EXPECT_DOUBLE_EQ(*r[0].other_crowns[0].measure, 4.0);
+  EXPECT_NEAR(*r[0].other_crowns[0].ci95, 2 * 4.303 / std::sqrt(3.0), 1e-12);
+  EXPECT_EQ(r[0].other_crowns[0].n, 3);
+  EXPECT_EQ(r[0].other_crowns[0].verdict, Verdict::kInconclusive);  // [−0.97, 8.97] across 5
+  EXPECT_FALSE(r[0].other_crowns[1].measure);
+  EXPECT_EQ(r[0].other_crowns[1].verdict, Verdict::kNotMeasurable);
+  EXPECT_EQ(r[0].other_crowns[1].why_not_measurable, "its sweep is not yet run on the c crown");
+  testing::WriteText(dir.path() / "claims.yaml",
+                     std::string("crowns: {a: ., b: ../b}\n") + kHead + Claim("x", "    not_measurable: \"n\"\n"));
+  try {
+    EvaluateClaims(dir.path() / "claims.yaml");
+    FAIL();
+  } catch (const core::InputError& e) {
+    EXPECT_EQ(e.problems().front().key, "crowns.b");
+    EXPECT_EQ(e.problems().front().line, 1);
+    EXPECT_NE(std::string(e.what()).find("a folder beside claims.yaml (\".\" for beside it), not a path"), std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(ClaimsTest, MalformedClaimsAreRefusedWhereTheyAre) {
   EXPECT_EQ(ErrorOf(Claim("x", "    sweep: sw\n    metric: recon.a.error_in\n    test: {at_least: 1}\n")),
             "claims.yaml:2:5: claims[0].where: the rows it selects differ in pipeline.noise_px (1, 4): fix it");
@@ -172,19 +214,34 @@ TEST(ClaimsTest, ShippedClaimsAgreeWithTheIndependentChecker) {
     for (std::string f; fields >> f;) rest.push_back(f);
     theirs[id] = rest;
   }
+  // Each claim on its own crown, and on each other crown whose sweep is there ("id@crown").
+  int on_other_crowns = 0;
   for (const ClaimResult& c : ours) {
-    ASSERT_TRUE(theirs.count(c.id)) << c.id << " missing from\n" << text;
-    const std::vector<std::string>& t = theirs[c.id];
-    ASSERT_GE(t.size(), 3u) << c.id;
-    EXPECT_EQ(std::stoi(t[0]), c.n) << c.id;
-    const std::string verdict = t.back() == "measurable" ? "not measurable" : t.back();
-    EXPECT_EQ(verdict, VerdictName(c.verdict)) << c.id;
-    if (!c.measure) continue;
-    EXPECT_NEAR(std::stod(t[1]), *c.measure, 5e-4 * std::abs(*c.measure)) << c.id;
-    if (c.ci95) {
-      EXPECT_NEAR(std::stod(t[2]), *c.ci95, 5e-3 * *c.ci95) << c.id;
+    std::vector<std::tuple<std::string, int, std::optional<double>, std::optional<double>, Verdict>> measures = {
+        {c.id, c.n, c.measure, c.ci95, c.verdict}};
+    for (const ClaimResult::OnCrown& o : c.other_crowns) {
+      if (o.why_not_measurable.rfind("its sweep is not yet run", 0) == 0) {
+        EXPECT_FALSE(theirs.count(c.id + "@" + o.crown)) << c.id << "@" << o.crown;
+        continue;
+      }
+      measures.emplace_back(c.id + "@" + o.crown, o.n, o.measure, o.ci95, o.verdict);
+      ++on_other_crowns;
+    }
+    for (const auto& [id, n, measure, ci95, verdict] : measures) {
+      ASSERT_TRUE(theirs.count(id)) << id << " missing from\n" << text;
+      const std::vector<std::string>& t = theirs[id];
+      ASSERT_GE(t.size(), 3u) << id;
+      EXPECT_EQ(std::stoi(t[0]), n) << id;
+      const std::string words = t.back() == "measurable" ? "not measurable" : t.back();
+      EXPECT_EQ(words, VerdictName(verdict)) << id;
+      if (!measure) continue;
+      EXPECT_NEAR(std::stod(t[1]), *measure, 5e-4 * std::abs(*measure)) << id;
+      if (ci95) {
+        EXPECT_NEAR(std::stod(t[2]), *ci95, 5e-3 * *ci95) << id;
+      }
     }
   }
+  EXPECT_GE(on_other_crowns, 2);  // the LADAR claims, re-run on the shoots crown
 }
 
 }  // namespace

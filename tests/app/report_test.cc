@@ -231,6 +231,23 @@ TEST(ReportTest, AReferenceFolderBringsItsDissertationClaims) {
   EXPECT_NE(page.find("## field — not measurable\n"), std::string::npos) << page;
   EXPECT_NE(page.find("- not measurable: `field trees`"), std::string::npos) << page;
   EXPECT_TRUE(fs::exists(dir.path() / "rep/claims.html"));
+  // Sweeps on a second crown: its measure and verdict beside the first's, in the table and on the page.
+  testing::WriteText(dir.path() / "ref/shoots/sw/summary.csv", "point,status,pipeline.noise_px,recon.a.error_in\np1,done,4,13\n");
+  const std::string claims = core::ReadFile(dir.path() / "ref/claims.yaml");
+  testing::WriteText(dir.path() / "ref/claims.yaml", "crowns: {shell: ., shoots: shoots}\n" + claims);
+  ASSERT_EQ(testing::RunGrove("report ref --out rep3", dir.path()).exit_code, 0);
+  const std::string md3 = core::ReadFile(dir.path() / "rep3/report.md");
+  EXPECT_NE(md3.find("| claim | chapter | published | testbed: mean ± 95 % (n) (shell crown) | verdict (shell crown) | on the "
+                     "shoots crown |"),
+            std::string::npos)
+      << md3;
+  EXPECT_NE(md3.find("| 5.1 in (n = 1, no interval) | reproduced | 13 in (n = 1, no interval): refuted |"), std::string::npos)
+      << md3;
+  const std::string page3 = core::ReadFile(dir.path() / "rep3/claims.md");
+  EXPECT_NE(page3.find("- testbed, shell crown: `5.1 in (n = 1, no interval)`\n- testbed, shoots crown: `13 in (n = 1, no "
+                       "interval): refuted`"),
+            std::string::npos)
+      << page3;
   // A malformed claim stops the report, named, with nothing written.
   testing::WriteText(dir.path() / "ref/claims.yaml", "claims:\n  - id: x\n");
   const auto bad = testing::RunGrove("report ref --out rep2", dir.path());

@@ -94,6 +94,27 @@ TEST(ScenarioTest, DefaultsResolveAndReadBackIdentically) {
   EXPECT_EQ(ResolvedScenarioYaml(again), resolved);
 }
 
+// The crown structure sets the fruit's defaults: a mature orange's on shoots, the old shell's own
+// (60 a tree, 35–45 mm) on the shell, so a shell scenario written before the shoots reads as it
+// did; what the file gives still wins, and a resolved scenario reads back the same.
+TEST(ScenarioTest, TheStructureSetsTheFruitsDefaults) {
+  const Scenario shoots = ParseScenario("grove: {rows: 1}\n", "t.yaml");
+  EXPECT_EQ(shoots.grove.canopy.structure, scenes::CrownStructure::kShoots);
+  EXPECT_EQ(shoots.grove.fruit.per_tree, 435);
+  EXPECT_EQ(shoots.grove.fruit.radius_m.min, 0.029);
+  EXPECT_EQ(shoots.grove.fruit.radius_m.max, 0.037);
+  const Scenario shell = ParseScenario("grove: {canopy: {structure: shell}}\n", "t.yaml");
+  EXPECT_EQ(shell.grove.fruit.per_tree, 60);
+  EXPECT_EQ(shell.grove.fruit.radius_m.min, 0.035);
+  EXPECT_EQ(shell.grove.fruit.radius_m.max, 0.045);
+  EXPECT_EQ(shell.grove.fruit.ripe_fraction, 0.7);
+  const Scenario given = ParseScenario("grove: {canopy: {structure: shell}, fruit: {per_tree: 7}}\n", "t.yaml");
+  EXPECT_EQ(given.grove.fruit.per_tree, 7);
+  EXPECT_EQ(given.grove.fruit.radius_m.max, 0.045);
+  const std::string resolved = ResolvedScenarioYaml(shell);
+  EXPECT_EQ(ResolvedScenarioYaml(ParseScenario(resolved, "resolved.yaml")), resolved);
+}
+
 TEST(ScenarioTest, NameDefaultsToTheGivenName) {
   EXPECT_EQ(ParseScenario("seed: 1\n", "x.yaml", "from_stem").name, "from_stem");
   EXPECT_EQ(ParseScenario("name: own\n", "x.yaml", "from_stem").name, "own");

@@ -15,9 +15,11 @@
 #include <vector>
 
 #include "core/ids.h"
+#include "core/recording.h"
 #include "scenes/mesh.h"
 #include "sensors/embree_caster.h"
 #include "sensors/ray_geometry.h"
+#include "support/test_support.h"
 
 namespace grove::eval {
 namespace {
@@ -120,6 +122,91 @@ TEST(RealismTest, ARandomLeafCloudsGapFractionAndLaiAreTheAnalyticOnes) {
     EXPECT_NEAR(measured, lai, 0.1 * lai) << theta;
     std::printf("zenith %.0f°: gap fraction %.4f (analytic %.4f), LAI %.3f (true %.1f)\n", theta * 180 / std::numbers::pi, gap,
                 expected, measured, lai);
+  }
+}
+
+// Two views of tree 1 (200 × 100 px, f = 100) 2 m from its fruit: the south view shows A whole,
+// B's upper half (≥ 10 %: seen), F's 4 pixels (under 10 %: not) and tree 2's D whole; the north
+// view shows C whole; E is behind the south view. Per view 3 and 1 fruit seen; tree 1's four
+// fruit: 2/4 and 1/4 a view (the upper median of the two: 0.5), 3/4 both views together.
+TEST(RealismTest, TreeViewsCountTheFruitEachShowsAndTheShareOfItsTrees) {
+  testing::ScratchDir dir;
+  const auto fruit = [](int tree, int k, double x, double y, double z) {
+    return core::TrueFruit{core::MakeId(core::IdClass::kFruit, static_cast<std::uint32_t>(tree), static_cast<std::uint32_t>(k)),
+                           tree, Eigen::Vector3d(x, y, z), 0.1, true};
+  };
+  const std::vector<core::TrueFruit> fruits = {fruit(1, 1, 0, 2, 0),       // A: south view (99.5, 49.5), r 5 px
+                                               fruit(1, 2, 0.6, 2, 0),     // B: south view (129.5, 49.5)
+                                               fruit(1, 3, -0.6, 2, 0),    // C: north view (129.5, 49.5)
+                                               fruit(1, 4, 0, -2, 0),      // E: behind the south view
+                                               fruit(2, 1, 0, 2, 0.6),     // D: south view (99.5, 19.5)
+                                               fruit(2, 2, 0.6, 2, 0.6)};  // F: south view (129.5, 19.5)
+  core::WriteTrueFruits(dir.path(), fruits);
+  std::vector<core::TreeView> views(2);
+  std::vector<core::Image> ids;
+  for (int k = 0; k < 2; ++k) {
+    core::TreeView& v = views[static_cast<size_t>(k)];
+    v.view = k, v.tree = 1, v.side = k == 0 ? "south" : "north";
+    const double north = k == 0 ? 1.0 : -1.0;
+    Eigen::Matrix3d r;
+    r.col(2) = Eigen::Vector3d(0, north, 0), r.col(1) = -Eigen::Vector3d::UnitZ(), r.col(0) = r.col(1).cross(r.col(2));
+    v.world_from_camera = core::Rigid3d(Eigen::Quaterniond(r), Eigen::Vector3d(0, k == 0 ? 0.0 : 4.0, 0));
+    v.width = 200, v.height = 100, v.f = 100, v.cx = 99.5, v.cy = 49.5;
+    ids.push_back(core::Image::Make(200, 100, 4));
+  }
+  const auto paint = [&](int view, const core::TrueFruit& f, int u0, int u1, int v0, int v1) {
+    for (int v = v0; v <= v1; ++v) {
+      for (int u = u0; u <= u1; ++u) {
+        std::uint8_t* p = ids[static_cast<size_t>(view)].Pixel8(u, v);
+        for (int b = 0; b < 4; ++b) p[b] = static_cast<std::uint8_t>(f.id >> (8 * b));
+      }
+    }
+  };
+  paint(0, fruits[0], 90, 109, 40, 59);   // A whole
+  paint(0, fruits[1], 120, 139, 40, 49);  // B above its centre row
+  paint(0, fruits[4], 90, 109, 10, 29);   // D whole
+  paint(0, fruits[5], 129, 130, 19, 20);  // F: 4 of its ~80 points
+  paint(1, fruits[2], 120, 139, 40, 59);  // C whole
+  core::WriteTreeViews(dir.path(), views, ids);
+  ASSERT_EQ(core::ReadTreeViews(dir.path()).size(), 2u);
+  const TreeViewRealism r = MeasureTreeViewRealism(dir.path(), fruits);
+  EXPECT_EQ(r.views, 2);
+  EXPECT_EQ(r.trees, 1);
+  EXPECT_EQ(*r.fruit_seen_median, 3.0);
+  EXPECT_EQ(*r.fruit_seen_max, 3.0);
+  EXPECT_EQ(*r.share_seen_one_view_median, 0.5);
+  EXPECT_EQ(*r.share_seen_both_views_median, 0.75);
+  // No views: nothing measured, null rather than 0.
+  testing::ScratchDir none;
+  const TreeViewRealism empty = MeasureTreeViewRealism(none.path(), fruits);
+  EXPECT_EQ(empty.views, 0);
+  EXPECT_FALSE(empty.fruit_seen_median);
+  EXPECT_FALSE(empty.share_seen_both_views_median);
+}
+
+// A tree-views table that is not one is refused by file and line.
+TEST(RealismTest, AMalformedTreeViewsTableIsNamedByItsLine) {
+  testing::ScratchDir dir;
+  std::filesystem::create_directories(dir.path() / "truth");
+  testing::WriteText(dir.path() / "truth/tree_views.csv",
+                     "view,tree,side,tx,ty,tz,qx,qy,qz,qw,width,height,f,cx,cy\n0,1,south,0,0,0,0,0,0,1,200,100,100,99.5,49.5\n"
+                     "1,1,north,0,0,0,0,0,0,1,200,100,-5,99.5,49.5\n");
+  try {
+    core::ReadTreeViews(dir.path());
+    FAIL();
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("tree_views.csv:3: expected view,tree,side"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("f > 0"), std::string::npos) << e.what();
+  }
+  testing::WriteText(dir.path() / "truth/tree_views.csv",
+                     "view,tree,side,tx,ty,tz,qx,qy,qz,qw,width,height,f,cx,cy\n0,1,south,0,0,0,0,0,0,2,200,100,100,99.5,49.5\n");
+  try {
+    core::ReadTreeViews(dir.path());
+    FAIL();
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("tree_views.csv:2: the rotation qx, qy, qz, qw is not a unit quaternion"),
+              std::string::npos)
+        << e.what();
   }
 }
 

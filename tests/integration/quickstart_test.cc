@@ -38,7 +38,7 @@ TEST(QuickstartTest, RunFolderIsCompleteValidAndReproducible) {
   EXPECT_TRUE(fs::exists(dir / "first/figures/captions.json"));
   // The realism measures beside their published ranges, as the report's table has them.
   EXPECT_TRUE(fs::exists(dir / "first/figures/realism.png"));
-  EXPECT_NE(core::ReadFile(dir / "first/figures/captions.json").find("\"realism\": \"How real the grove is: 7 of the run's"),
+  EXPECT_NE(core::ReadFile(dir / "first/figures/captions.json").find("\"realism\": \"How real the grove is: 10 of the run's"),
             std::string::npos);
   // The grove's still, shown before the 3-D view loads (a screenshot, a print) and in its place.
   EXPECT_TRUE(fs::exists(dir / "first/figures/grove_overview.png"));
@@ -109,6 +109,19 @@ TEST(QuickstartTest, RunFolderIsCompleteValidAndReproducible) {
     for (const auto& [key, value] : theirs) {
       EXPECT_NEAR(value, m.at("realism." + key), 1e-9 * std::max(1.0, std::abs(value))) << key;
     }
+  }
+  // The whole-tree views: two of each of the three trees, their counts and shares the same by a
+  // re-implementation written from docs/concepts.md alone (NumPy and OpenCV on the ids images).
+  EXPECT_EQ(m.at("realism.tree_views.views"), 6);
+  EXPECT_EQ(m.at("realism.tree_views.trees"), 3);
+  EXPECT_GT(m.at("realism.tree_views.fruit_seen_median"), 0);
+  EXPECT_LE(m.at("realism.tree_views.share_seen_one_view_median"), m.at("realism.tree_views.share_seen_both_views_median"));
+  EXPECT_LE(m.at("realism.tree_views.share_seen_both_views_median"), 1.0);
+  {
+    const auto outside =
+        testing::RunCommand("/usr/bin/python3 -I '" GROVE_SOURCE_DIR "/tests/outside/tree_views.py' results/a", scratch.path());
+    EXPECT_EQ(outside.exit_code, 0) << outside.out << outside.err;
+    EXPECT_NE(outside.out.find("tree_views: ok"), std::string::npos) << outside.out;
   }
   const std::string report = testing::ValidateGltf(dir / "a/truth/grove.glb");
   EXPECT_NE(report.find("\"errors\":0,\"warnings\":0,"), std::string::npos) << report;
