@@ -11,7 +11,6 @@
 #include "core/error.h"
 #include "core/memory.h"
 #include "sensors/ladar.h"
-#include "sim/recorders.h"
 #include "sim/vehicle.h"
 
 namespace grove::app {
@@ -225,15 +224,13 @@ MemoryEstimate EstimateMemory(const Scenario& s, const scenes::GroveSize& g) {
   const sensors::CameraOptions& camera = s.sensors.camera;
   const double pixels = c.pixels, frames = c.frames;
   if (frames > 0.0) {
-    e.stages.push_back({"the camera",
-                        {process,
-                         grove,
-                         {"the renderer's copy of the grove", grove_key,
-                          kGlBytesPerVertex * g.vertices + kGlBytesPerTriangle * g.triangles + kGlFixedBytes},
-                         // the frames', or the whole-tree views' after them (sim/recorders.h) where those are larger
-                         {"its frame buffers", "sensors.camera.width",
-                          kFrameBytesPerPixel * std::max(pixels * (camera.motion_blur ? 2.0 : 1.0),
-                                                         static_cast<double>(sim::kTreeViewWidth) * sim::kTreeViewHeight)}}});
+    e.stages.push_back(
+        {"the camera",
+         {process,
+          grove,
+          {"the renderer's copy of the grove", grove_key,
+           kGlBytesPerVertex * g.vertices + kGlBytesPerTriangle * g.triangles + kGlFixedBytes},
+          {"its frame buffers", "sensors.camera.width", kFrameBytesPerPixel * pixels * (camera.motion_blur ? 2.0 : 1.0)}}});
     if (vehicle && s.platform.vehicle.camera) {
       // The true panorama of the canopy face along the drive: about fx pixels per metre of it (the
       // canopy a metre away), the frame's height high.

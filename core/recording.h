@@ -132,12 +132,12 @@ inline constexpr RecordingFile kTruePanoramaView{"truth/panorama.yaml", FileSide
                                                  "world ENU (core/panorama.h)"};
 inline constexpr RecordingFile kTrueTreeViews{
     "truth/tree_views.csv", FileSide::kTruth,
-    "view, tree, side, tx, ty, tz, qx, qy, qz, qw, width, height, f, cx, cy: the whole-tree views of a camera run, a "
-    "pinhole each (f, cx, cy in px), the tree filling the frame from the alley south and north of it",
-    "world_from_camera (x right, y down, z along the view); pixel (0, 0) the top-left pixel's centre"};
+    "view, tree, side, tx, ty, tz, qx, qy, qz, qw: the whole-tree views of a camera run, through its camera "
+    "(camera/intrinsics.yaml), the tree filling the frame from the alley south and north of it",
+    "world_from_camera (x right, y down, z along the view)"};
 inline constexpr RecordingFile kTrueTreeViewIds{"truth/tree_views/NNNNNN.png", FileSide::kTruth,
                                                 "RGBA8: each view's ids as truth/ids (NNNNNN = view)",
-                                                "truth/tree_views.csv's pinhole"};
+                                                "camera/NNNNNN.png's pixels, as delivered (distorted)"};
 // The stages.
 inline constexpr RecordingFile kMetrics{"metrics.json", FileSide::kStage,
                                         "every stage's scores (docs/concepts.md, \"What a run folder holds\")", ""};
@@ -449,12 +449,10 @@ struct TreeView {
   int view = 0, tree = 0;
   std::string side;  // "south" or "north": where the camera stands
   Rigid3d world_from_camera;
-  int width = 0, height = 0;
-  double f = 0.0, cx = 0.0, cy = 0.0;  // px
 };
 void WriteTreeViews(const std::filesystem::path& run_dir, std::span<const TreeView> views, std::span<const Image> ids);
 std::vector<TreeView> ReadTreeViews(const std::filesystem::path& run_dir);  // none when the run has no tree views
-// InputError when the image is not RGBA8 of the view's size.
-Image ReadTreeViewIds(const std::filesystem::path& run_dir, const TreeView& view);
+// InputError when the image is not RGBA8 of the camera's size.
+Image ReadTreeViewIds(const std::filesystem::path& run_dir, const TreeView& view, int width, int height);
 
 }  // namespace grove::core

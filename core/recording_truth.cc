@@ -201,7 +201,7 @@ TruePanoramaImages ReadTruePanorama(const std::filesystem::path& run_dir) {
 }
 
 namespace {
-constexpr const char* kTreeViewsHeader = "view,tree,side,tx,ty,tz,qx,qy,qz,qw,width,height,f,cx,cy";
+constexpr const char* kTreeViewsHeader = "view,tree,side,tx,ty,tz,qx,qy,qz,qw";
 }  // namespace
 
 void WriteTreeViews(const std::filesystem::path& run_dir, std::span<const TreeView> views, std::span<const Image> ids) {
@@ -211,8 +211,8 @@ void WriteTreeViews(const std::filesystem::path& run_dir, std::span<const TreeVi
     const TreeView& v = views[k];
     const Eigen::Quaterniond q(v.world_from_camera.rotation);
     const Eigen::Vector3d& t = v.world_from_camera.translation;
-    std::snprintf(row, sizeof(row), "%d,%d,%s,%.6f,%.6f,%.6f,%.9f,%.9f,%.9f,%.9f,%d,%d,%.6f,%.6f,%.6f\n", v.view, v.tree,
-                  v.side.c_str(), t.x(), t.y(), t.z(), q.x(), q.y(), q.z(), q.w(), v.width, v.height, v.f, v.cx, v.cy);
+    std::snprintf(row, sizeof(row), "%d,%d,%s,%.6f,%.6f,%.6f,%.9f,%.9f,%.9f,%.9f\n", v.view, v.tree, v.side.c_str(), t.x(), t.y(),
+                  t.z(), q.x(), q.y(), q.z(), q.w());
     text += row;
     WriteFileAtomic(PathOf(run_dir, files::kTrueTreeViewIds, v.view), EncodePng(ids[k]));
   }
@@ -227,13 +227,11 @@ std::vector<TreeView> ReadTreeViews(const std::filesystem::path& run_dir) {
     TreeView v;
     char side[16] = {};
     double x = 0, y = 0, z = 0, qx = 0, qy = 0, qz = 0, qw = 1;
-    if (std::sscanf(row.c_str(), "%d,%d,%15[a-z],%lf,%lf,%lf,%lf,%lf,%lf,%lf,%d,%d,%lf,%lf,%lf", &v.view, &v.tree, side, &x, &y,
-                    &z, &qx, &qy, &qz, &qw, &v.width, &v.height, &v.f, &v.cx, &v.cy) != 15 ||
-        v.view < 0 || v.width < 1 || v.height < 1 || v.width > 16384 || v.height > 16384 || !(v.f > 0.0) ||
-        !std::isfinite(v.f + v.cx + v.cy + x + y + z + qx + qy + qz + qw)) {
-      throw InputError(Problem{
-          file.string(), line, 0, "",
-          std::string("expected ") + kTreeViewsHeader + " (a view ≥ 0, width and height 1…16384, f > 0, finite numbers)"});
+    if (std::sscanf(row.c_str(), "%d,%d,%15[a-z],%lf,%lf,%lf,%lf,%lf,%lf,%lf", &v.view, &v.tree, side, &x, &y, &z, &qx, &qy, &qz,
+                    &qw) != 10 ||
+        v.view < 0 || !std::isfinite(x + y + z + qx + qy + qz + qw)) {
+      throw InputError(
+          Problem{file.string(), line, 0, "", std::string("expected ") + kTreeViewsHeader + " (a view ≥ 0, finite numbers)"});
     }
     const Eigen::Quaterniond q(qw, qx, qy, qz);
     if (std::abs(q.norm() - 1.0) > 1e-3) {
@@ -246,13 +244,13 @@ std::vector<TreeView> ReadTreeViews(const std::filesystem::path& run_dir) {
   return out;
 }
 
-Image ReadTreeViewIds(const std::filesystem::path& run_dir, const TreeView& view) {
+Image ReadTreeViewIds(const std::filesystem::path& run_dir, const TreeView& view, int width, int height) {
   const std::filesystem::path file = PathOf(run_dir, files::kTrueTreeViewIds, view.view);
   Image image = ReadPng(file);
-  if (image.width != view.width || image.height != view.height || image.channels != 4 || image.bit_depth != 8) {
-    throw InputError(Problem{
-        file.string(), 0, 0, "",
-        "expected " + std::to_string(view.width) + "×" + std::to_string(view.height) + " RGBA8, as truth/tree_views.csv says"});
+  if (image.width != width || image.height != height || image.channels != 4 || image.bit_depth != 8) {
+    throw InputError(
+        Problem{file.string(), 0, 0, "",
+                "expected " + std::to_string(width) + "×" + std::to_string(height) + " RGBA8, as camera/intrinsics.yaml says"});
   }
   return image;
 }

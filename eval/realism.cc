@@ -87,10 +87,9 @@ TreeViewRealism MeasureTreeViewRealism(const std::filesystem::path& run_dir, std
   std::vector<double> seen_per_view;
   std::map<int, std::vector<double>> one_view;    // by tree: each view's share of its fruit
   std::map<int, std::set<std::uint32_t>> either;  // by tree: its fruit either view shows
+  const core::CameraModel camera = views.empty() ? core::CameraModel() : core::ReadIntrinsics(run_dir);
   for (const core::TreeView& v : views) {
-    const core::Image ids = core::ReadTreeViewIds(run_dir, v);
-    core::CameraModel camera;
-    camera.width = v.width, camera.height = v.height, camera.fx = camera.fy = v.f, camera.cx = v.cx, camera.cy = v.cy;
+    const core::Image ids = core::ReadTreeViewIds(run_dir, v, camera.width, camera.height);
     const auto id_at = [&](const Eigen::Vector2d& p) -> std::uint32_t {
       const long u = std::lround(p.x()), w = std::lround(p.y());
       if (u < 0 || w < 0 || u >= ids.width || w >= ids.height) return 0;

@@ -81,6 +81,8 @@ int RecordCamera(const sensors::CameraOptions& camera, const scenes::Grove& grov
     }
   }
   recorder.Finish();
+  if (progress) progress("whole-tree views", 0, 1);
+  RecordTreeViews(renderer, grove, run_dir);
   if (reported) core::WritePoseUncertainty(run_dir, reported->Stated());
   if (panorama && !canopy_depths.empty()) {
     const auto mid = canopy_depths.begin() + canopy_depths.size() / 2;
@@ -95,28 +97,19 @@ int RecordCamera(const sensors::CameraOptions& camera, const scenes::Grove& grov
   return static_cast<int>(times.size());
 }
 
-int RecordTreeViews(const sensors::CameraOptions& camera, const scenes::Grove& grove, const std::filesystem::path& run_dir) {
+int RecordTreeViews(sensors::CameraRenderer& renderer, const scenes::Grove& grove, const std::filesystem::path& run_dir) {
   const int n = static_cast<int>(grove.trees.size());
   if (n == 0) return 0;
-  sensors::CameraOptions o = camera;
-  o.preset = sensors::CameraPreset::kCustom;
-  const double half_across = 35.0 * std::acos(-1.0) / 180.0;  // 70° across
-  o.intrinsics = core::CameraModel{};
-  o.intrinsics.width = kTreeViewWidth, o.intrinsics.height = kTreeViewHeight;
-  o.intrinsics.fx = o.intrinsics.fy = 0.5 * o.intrinsics.width / std::tan(half_across);
-  o.intrinsics.cx = 0.5 * o.intrinsics.width - 0.5, o.intrinsics.cy = 0.5 * o.intrinsics.height - 0.5;
-  o.image_noise_sigma = 0.0, o.auto_exposure = false, o.motion_blur = false, o.oversample = 1.0;
-  const core::CameraModel& m = o.intrinsics;
-  const double tan_across = 0.5 * m.width / m.fx, tan_up = 0.5 * m.height / m.fy;
-  sensors::CameraRenderer renderer(grove, o);
+  const core::CameraModel& m = renderer.model();
+  const double tan_across = (0.5 * m.width) / m.fx, tan_up = (0.5 * m.height) / m.fy;
   std::vector<core::TreeView> views;
   std::vector<core::Image> ids;
   const int trees = std::min(n, kTreeViewTrees);
   for (int k = 0; k < trees; ++k) {
     const scenes::TreeTruth& t = grove.trees[static_cast<size_t>(k * n / trees + n / (2 * trees))];
     const double radius = t.footprint.radius_m, height = t.crown->TopZ() - t.base.z();
-    // The nearest distance from which the tree's box (its crown's reach about the trunk on every
-    // side, its height) lies wholly in the frame: its near face a half-height up or a reach aside.
+    // The nearest distance from which the tree's box lies wholly in the frame: its near face a
+    // half-height up or a reach aside.
     double distance = radius + std::max(0.5 * height / tan_up, radius / tan_across);
     if (grove.options.rows > 1) distance = std::min(distance, 0.5 * grove.options.row_spacing_m);
     for (const double north : {1.0, -1.0}) {  // from the south looking north, then from the north
@@ -129,7 +122,6 @@ int RecordTreeViews(const sensors::CameraOptions& camera, const scenes::Grove& g
       r.col(1) = -Eigen::Vector3d::UnitZ();
       r.col(0) = r.col(1).cross(r.col(2));
       v.world_from_camera = core::Rigid3d(Eigen::Quaterniond(r), t.base + Eigen::Vector3d(0.0, -north * distance, 0.5 * height));
-      v.width = m.width, v.height = m.height, v.f = m.fx, v.cx = m.cx, v.cy = m.cy;
       const sensors::CameraFrame frame = renderer.Render(v.world_from_camera, grove.seed, static_cast<std::uint64_t>(v.view));
       ids.push_back(sensors::IdsToRgba(frame.ids, m.width, m.height));
       views.push_back(v);

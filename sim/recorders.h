@@ -30,23 +30,23 @@ int RecordGps(const sensors::GpsOptions& gps, const scenes::Grove& grove, std::u
               const sensors::PositionAtTime& antenna_enu, double duration_s, const std::filesystem::path& run_dir);
 
 // Frames at `times` posed by the true world_from_camera `pose_at` (also sampled over the exposure
-// for motion blur), reported through `reported` (nullptr: exactly). camera/ and truth/ files; with
+// for motion blur), reported through `reported` (nullptr: exactly). camera/ and truth/ files, the
+// whole-tree views (RecordTreeViews) among them; with
 // `panorama`, also the true orthographic panorama of the canopy face along the path
 // (truth/panorama.png, panorama_ids.png and panorama.yaml; see PanoramaAlongPath).
 int RecordCamera(const sensors::CameraOptions& camera, const scenes::Grove& grove, std::uint64_t seed,
                  const std::vector<double>& times, const core::PoseAtTime& pose_at, const ReportedPoseModel* reported,
                  const std::filesystem::path& run_dir, const core::ProgressFn& progress = {}, bool panorama = false);
 
-// Whole-tree views, as a field photographer takes them (CitDet's front and back of each tree):
-// of up to kTreeViewTrees trees spread along the grove, a view from the south and one from the
-// north, level at half the tree's height, looking at its trunk from the nearest distance at which
-// the tree's box (its crown's reach about the trunk on every side, its height) lies wholly in a
-// 1024 × 768 pinhole of 70° across, but no farther out than the alley's middle when the grove has
-// more than one row. Their ids into
-// truth/tree_views/ and truth/tree_views.csv, drawn with `camera`'s light and threads; returns
-// the views' count.
-inline constexpr int kTreeViewTrees = 3, kTreeViewWidth = 1024, kTreeViewHeight = 768;
-int RecordTreeViews(const sensors::CameraOptions& camera, const scenes::Grove& grove, const std::filesystem::path& run_dir);
+// Whole-tree views, as a field photographer takes them (CitDet's front and back of each tree),
+// through the run's own camera (`renderer`, its lens): of up to kTreeViewTrees trees spread along
+// the grove, a view from the south and one from the north, level at half the tree's height,
+// looking at its trunk from the nearest distance at which the tree's box (its crown's reach about
+// the trunk on every side, its height) lies wholly in the frame, but no farther out than the
+// alley's middle when the grove has more than one row. Their ids into truth/tree_views/ and their
+// poses into truth/tree_views.csv; returns the views' count.
+inline constexpr int kTreeViewTrees = 3;
+int RecordTreeViews(sensors::CameraRenderer& renderer, const scenes::Grove& grove, const std::filesystem::path& run_dir);
 
 // The orthographic view of the canopy face that a camera travelling through `world_from_camera`
 // (in order) sees: x along the travel (the positions' principal direction), z the mean optical axis made

@@ -68,8 +68,6 @@ SimulationSummary SimulateArm(const SimulationInputs& in, const std::filesystem:
   t0 = Clock::now();
   const ReportedPoseModel reported(o.reported_pose_error, in.seed);
   summary.frames = RecordCamera(in.sensors.camera, *in.grove, in.seed, captures, world_from_camera, &reported, dir, in.progress);
-  if (in.progress) in.progress("whole-tree views", 0, 1);
-  summary.tree_views = RecordTreeViews(in.sensors.camera, *in.grove, dir);
   summary.camera_s = Since(t0);
   return summary;
 }
@@ -128,8 +126,6 @@ SimulationSummary SimulateVehicle(const SimulationInputs& in, const std::filesys
       in.sensors.camera, *in.grove, in.seed, ScheduleTimes(in.sensors.camera.fps, summary.simulated_s),
       [&](double t) { return track.At(t) * vehicle_from_camera; }, &reported, dir, in.progress,
       /*panorama=*/true);
-  if (in.progress) in.progress("whole-tree views", 0, 1);
-  summary.tree_views = RecordTreeViews(in.sensors.camera, *in.grove, dir);
   summary.camera_s = Since(t0);
   return summary;
 }

@@ -49,7 +49,6 @@ struct SimulationSummary {
   double simulated_s = 0.0;
   ScanRange ladar_scans;  // which of the drive's scans the LADAR recorded
   int frames = 0;
-  int tree_views = 0;  // whole-tree views (truth/tree_views/), with a camera
   LadarCounts ladar;
   int fixes = 0;
   int shots_planned = 0;

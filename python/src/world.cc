@@ -457,8 +457,7 @@ class World {
       recorder.Finish();
       if (!observed_.empty()) {
         core::WritePoseUncertainty(run->dir(), reported.Stated());
-        renderer_.reset();  // one renderer a thread at a time: the tree views' own (made again when next needed)
-        sim::RecordTreeViews(scenario_.sensors.camera, *grove_, run->dir());
+        sim::RecordTreeViews(renderer, *grove_, run->dir());
       }
       if (!scans_taken_.empty()) {
         sensors::LadarRecorder ladar(scenario_.sensors.ladar);

@@ -125,7 +125,7 @@ TEST(RealismTest, ARandomLeafCloudsGapFractionAndLaiAreTheAnalyticOnes) {
   }
 }
 
-// Two views of tree 1 (200 × 100 px, f = 100) 2 m from its fruit: the south view shows A whole,
+// Two views of tree 1 through the run's camera (200 × 100 px, f = 100) 2 m from its fruit: the south view shows A whole,
 // B's upper half (≥ 10 %: seen), F's 4 pixels (under 10 %: not) and tree 2's D whole; the north
 // view shows C whole; E is behind the south view. Per view 3 and 1 fruit seen; tree 1's four
 // fruit: 2/4 and 1/4 a view (the upper median of the two: 0.5), 3/4 both views together.
@@ -151,9 +151,11 @@ TEST(RealismTest, TreeViewsCountTheFruitEachShowsAndTheShareOfItsTrees) {
     Eigen::Matrix3d r;
     r.col(2) = Eigen::Vector3d(0, north, 0), r.col(1) = -Eigen::Vector3d::UnitZ(), r.col(0) = r.col(1).cross(r.col(2));
     v.world_from_camera = core::Rigid3d(Eigen::Quaterniond(r), Eigen::Vector3d(0, k == 0 ? 0.0 : 4.0, 0));
-    v.width = 200, v.height = 100, v.f = 100, v.cx = 99.5, v.cy = 49.5;
     ids.push_back(core::Image::Make(200, 100, 4));
   }
+  core::CameraModel camera;  // the run's camera, which the views look through
+  camera.width = 200, camera.height = 100, camera.fx = camera.fy = 100, camera.cx = 99.5, camera.cy = 49.5;
+  core::WriteIntrinsics(dir.path(), camera);
   const auto paint = [&](int view, const core::TrueFruit& f, int u0, int u1, int v0, int v1) {
     for (int v = v0; v <= v1; ++v) {
       for (int u = u0; u <= u1; ++u) {
@@ -189,17 +191,15 @@ TEST(RealismTest, AMalformedTreeViewsTableIsNamedByItsLine) {
   testing::ScratchDir dir;
   std::filesystem::create_directories(dir.path() / "truth");
   testing::WriteText(dir.path() / "truth/tree_views.csv",
-                     "view,tree,side,tx,ty,tz,qx,qy,qz,qw,width,height,f,cx,cy\n0,1,south,0,0,0,0,0,0,1,200,100,100,99.5,49.5\n"
-                     "1,1,north,0,0,0,0,0,0,1,200,100,-5,99.5,49.5\n");
+                     "view,tree,side,tx,ty,tz,qx,qy,qz,qw\n0,1,south,0,0,0,0,0,0,1\n1,1,north,0,0,nan,0,0,0,1\n");
   try {
     core::ReadTreeViews(dir.path());
     FAIL();
   } catch (const core::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("tree_views.csv:3: expected view,tree,side"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("f > 0"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("finite numbers"), std::string::npos) << e.what();
   }
-  testing::WriteText(dir.path() / "truth/tree_views.csv",
-                     "view,tree,side,tx,ty,tz,qx,qy,qz,qw,width,height,f,cx,cy\n0,1,south,0,0,0,0,0,0,2,200,100,100,99.5,49.5\n");
+  testing::WriteText(dir.path() / "truth/tree_views.csv", "view,tree,side,tx,ty,tz,qx,qy,qz,qw\n0,1,south,0,0,0,0,0,0,2\n");
   try {
     core::ReadTreeViews(dir.path());
     FAIL();

@@ -103,22 +103,33 @@ def measure(run):
     fpos = np.array([[float(x["x_m"]), float(x["y_m"]), float(x["z_m"])] for x in fruits]).reshape(-1, 3)
     frad = [float(x["radius_m"]) for x in fruits]
 
+    # The views are the run's camera (camera/intrinsics.yaml): its lens, distortion included
+    # (k1 k2 p1 p2 k3, OpenCV's order), through cv2.projectPoints.
+    cam_yaml = {}
+    for line in open(os.path.join(run, "camera", "intrinsics.yaml")):
+        key, _, value = line.partition(":")
+        cam_yaml[key.strip()] = value.split("#")[0].strip()
+    w, h = int(cam_yaml["width"]), int(cam_yaml["height"])
+    fx = float(cam_yaml["fx"])
+    K = np.array([[fx, 0, float(cam_yaml["cx"])], [0, float(cam_yaml["fy"]), float(cam_yaml["cy"])], [0, 0, 1]])
+    dist = np.array([float(x) for x in cam_yaml["distortion"].strip("[]").split(",")])
+
     seen_per_view = []        # (tree, set of fruit rows seen in the view)
     borderline = 0            # fruit where count >= 0.1*n and 10*count >= n disagree
     for v in views:
-        w, h = int(v["width"]), int(v["height"])
-        f, cx, cy = float(v["f"]), float(v["cx"]), float(v["cy"])
         t = np.array([float(v["tx"]), float(v["ty"]), float(v["tz"])])
         rot = rotation(*(float(v[k]) for k in ("qx", "qy", "qz", "qw")))
         ids = read_ids(os.path.join(run, "truth", "tree_views", "%06d.png" % int(v["view"])), w, h)
         cam = (fpos - t) @ rot               # rows of R^T (p - t): camera_from_world
+        uv = cv2.projectPoints(cam.reshape(-1, 1, 3), np.zeros(3), np.zeros(3), K, dist)[0].reshape(-1, 2) \
+            if len(cam) else np.zeros((0, 2))
         seen = set()
         for i in range(len(fruits)):
             x, y, z = cam[i].tolist()
             if not z > frad[i]:
                 continue
-            r = f * frad[i] / z
-            total, shown = disk_counts(ids, f * x / z + cx, f * y / z + cy, r, fid[i])
+            r = fx * frad[i] / z
+            total, shown = disk_counts(ids, uv[i, 0], uv[i, 1], r, fid[i])
             if shown > 0 and shown >= SEEN_SHARE * total:
                 seen.add(i)
             if shown > 0 and (shown >= SEEN_SHARE * total) != (10 * shown >= total):
