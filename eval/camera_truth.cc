@@ -11,9 +11,7 @@
 #include "core/statistics.h"
 
 namespace grove::eval {
-namespace {
 
-// The nearest pixel centre, or nullopt outside the image.
 std::optional<std::pair<int, int>> PixelOf(const core::Image& image, const Eigen::Vector2d& pixel) {
   const long u = std::lround(pixel.x()), v = std::lround(pixel.y());
   if (!std::isfinite(pixel.x()) || !std::isfinite(pixel.y()) || u < 0 || v < 0 || u >= image.width || v >= image.height) {
@@ -21,8 +19,6 @@ std::optional<std::pair<int, int>> PixelOf(const core::Image& image, const Eigen
   }
   return std::make_pair(static_cast<int>(u), static_cast<int>(v));
 }
-
-}  // namespace
 
 std::shared_ptr<const core::Image> CameraTruth::FrameCache::Get(const std::filesystem::path& run_dir,
                                                                 const core::RecordingFile& file, int frame) {

@@ -9,6 +9,7 @@
 #include <list>
 #include <map>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "core/camera_model.h"
@@ -21,6 +22,9 @@ struct RecordingFile;
 }  // namespace grove::core
 
 namespace grove::eval {
+
+// The nearest pixel centre of an image to a pixel position, or nullopt outside it (or not finite).
+std::optional<std::pair<int, int>> PixelOf(const core::Image& image, const Eigen::Vector2d& pixel);
 
 class CameraTruth {
  public:

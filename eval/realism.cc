@@ -91,9 +91,8 @@ TreeViewRealism MeasureTreeViewRealism(const std::filesystem::path& run_dir, std
   for (const core::TreeView& v : views) {
     const core::Image ids = core::ReadTreeViewIds(run_dir, v, camera.width, camera.height);
     const auto id_at = [&](const Eigen::Vector2d& p) -> std::uint32_t {
-      const long u = std::lround(p.x()), w = std::lround(p.y());
-      if (u < 0 || w < 0 || u >= ids.width || w >= ids.height) return 0;
-      return core::IdFromRgba(ids.Pixel8(static_cast<int>(u), static_cast<int>(w)));
+      const auto uv = PixelOf(ids, p);
+      return uv ? core::IdFromRgba(ids.Pixel8(uv->first, uv->second)) : 0;
     };
     int seen = 0, own = 0;
     for (const FruitDisk& d : FruitDisks(camera, v.world_from_camera, disks, id_at)) {

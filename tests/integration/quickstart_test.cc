@@ -85,7 +85,9 @@ TEST(QuickstartTest, RunFolderIsCompleteValidAndReproducible) {
   // LAI of each beside its true LAI (its leaf area over its footprint, as truth/canopies.csv has it).
   EXPECT_EQ(m.at("realism.ladar.beams"), 75 * 180);
   EXPECT_EQ(m.at("realism.ladar.trees_crossed"), 3);
-  EXPECT_GE(m.at("realism.ladar.gap_fraction_median"), 0.0);  // 0 on the shoots' crowns: no core beam through
+  // 0 on the shoots' crowns (no core beam through), the p95 above it: a crown's thin edge lets some through
+  EXPECT_LE(m.at("realism.ladar.gap_fraction_median"), m.at("realism.ladar.gap_fraction_p95"));
+  EXPECT_GT(m.at("realism.ladar.gap_fraction_p95"), 0.0);
   EXPECT_LT(m.at("realism.ladar.gap_fraction_median"), 0.5);
   EXPECT_EQ(m.at("realism.ladar.trees_scanned"), 3);
   EXPECT_GT(m.at("realism.ladar.lai_median"), 0.0);
